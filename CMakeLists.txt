@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.22)
+project(covnav VERSION 0.1.0 LANGUAGES CXX)
+
+# covnav: risk-aware robot navigation through human crowds.
+# Layout and dependency direction: docs/architecture.md (core <- prediction, collision <- planner
+# <- scenarios <- apps).
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(COVNAV_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(COVNAV_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(COVNAV_WITH_TORCH "Build the libtorch networks (goal predictor, CovarianceNet)" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+include(cmake/CovnavHelpers.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(prediction)
+add_subdirectory(collision)
+add_subdirectory(planner)
+add_subdirectory(scenarios)
+add_subdirectory(apps)
+
+if(COVNAV_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+if(COVNAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# ---- install / export -------------------------------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(EXPORT covnavTargets NAMESPACE covnav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/covnav)
+configure_package_config_file(cmake/covnavConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/covnavConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/covnav)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/covnavConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/covnavConfig.cmake ${PROJECT_BINARY_DIR}/covnavConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/covnav)
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/covnav/models
+  FILES_MATCHING PATTERN "*.pt" PATTERN "*.json" PATTERN "README.md")

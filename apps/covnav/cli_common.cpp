@@ -1,0 +1,28 @@
+#include "cli_common.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#ifndef COVNAV_SOURCE_DIR
+#define COVNAV_SOURCE_DIR "."
+#endif
+
+namespace covnav::apps {
+
+namespace fs = std::filesystem;
+
+std::string resolveModelsDir(const std::string& cli_value) {
+  if (!cli_value.empty()) return cli_value;
+  if (const char* env = std::getenv("COVNAV_MODELS"); env && *env) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path() / ".." / "share" / "covnav" / "models";
+    if (fs::is_directory(installed, ec)) return installed.lexically_normal().string();
+  }
+  return (fs::path(COVNAV_SOURCE_DIR) / "models").string();
+}
+
+}  // namespace covnav::apps

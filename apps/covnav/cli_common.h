@@ -1,0 +1,29 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace covnav::apps {
+
+/// A subcommand of the covnav CLI: its parser and the action run after a successful parse.
+/// The action returns the process exit code; covnav::Error thrown from it exits 1 with the message.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+using CommandList = std::vector<Command>;
+
+void addEvaluateCommand(CLI::App& root, CommandList& commands);
+
+/// The folder of trained models: `cli_value` if set, else $COVNAV_MODELS, else the install's
+/// share/covnav/models next to the executable, else the repository's models/.
+std::string resolveModelsDir(const std::string& cli_value);
+
+/// Thrown by an action for a bad option value found after parsing: exits 2 like a parse error.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace covnav::apps

@@ -1,0 +1,260 @@
+// `covnav evaluate`: scores predictors on the ETH/UCY leave-one-out splits or on any file of the
+// same format, prints a markdown table and optionally writes JSON and per-horizon plots.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_common.h"
+#include "covnav/core/error.h"
+#include "covnav/prediction/evaluation.h"
+#include "covnav/prediction/predictor_registry.h"
+#include "covnav/prediction/splits.h"
+#include "svg_plot.h"
+
+namespace covnav::apps {
+
+namespace {
+
+namespace pred = covnav::prediction;
+
+struct EvaluateArgs {
+  std::vector<std::string> predictors;
+  std::string split;
+  std::string data;
+  std::vector<std::string> test_files;
+  std::string json_out;
+  std::string plot_dir;
+  std::string models;
+  int bootstrap = 1000;
+  bool no_progress = false;
+};
+
+struct Row {
+  std::string predictor, split;
+  bool oracle = false;
+  pred::MetricsReport report;
+};
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string markdownTable(const std::vector<Row>& rows) {
+  std::ostringstream os;
+  os << "| predictor | split | samples | ADE m [95% CI] | FDE m [95% CI] | PPEI1 % +-std (delta) "
+        "[95% CI] | PPEI3 % +-std (delta) [95% CI] | median MD | NLL | cal. err % | sharpness "
+        "m^2 |\n";
+  os << "|---|---|---:|---|---|---|---|---:|---:|---:|---:|\n";
+  for (const auto& row : rows) {
+    const auto& r = row.report;
+    os << "| " << row.predictor << (row.oracle ? " (oracle*)" : "") << " | " << row.split
+       << " | " << r.samples << " | " << fmt("%.3f", r.ade) << " [" << fmt("%.2f", r.ci_ade.lo)
+       << ", " << fmt("%.2f", r.ci_ade.hi) << "] | " << fmt("%.3f", r.fde) << " ["
+       << fmt("%.2f", r.ci_fde.lo) << ", " << fmt("%.2f", r.ci_fde.hi) << "] | "
+       << fmt("%.1f", 100 * r.ppei1) << " +-" << fmt("%.1f", 100 * r.ppei1_std) << " ("
+       << fmt("%+.1f", 100 * (r.ppei1 - pred::kIdealPpei1)) << ") ["
+       << fmt("%.1f", 100 * r.ci_ppei1.lo) << ", " << fmt("%.1f", 100 * r.ci_ppei1.hi) << "] | "
+       << fmt("%.1f", 100 * r.ppei3) << " +-" << fmt("%.1f", 100 * r.ppei3_std) << " ("
+       << fmt("%+.1f", 100 * (r.ppei3 - pred::kIdealPpei3)) << ") ["
+       << fmt("%.1f", 100 * r.ci_ppei3.lo) << ", " << fmt("%.1f", 100 * r.ci_ppei3.hi) << "] | "
+       << fmt("%.3f", r.median_mahalanobis) << " | " << fmt("%.3f", r.nll) << " | "
+       << fmt("%.1f", 100 * r.calibration_error) << " | " << fmt("%.4f", r.sharpness) << " |\n";
+  }
+  os << "\nIdeal for a calibrated 2-D Gaussian: PPEI1 39.35 %, PPEI3 98.89 %, median Mahalanobis "
+        "distance 1.177. Rows marked oracle* see the true future.\n";
+  return os.str();
+}
+
+nlohmann::json percentVec(const std::vector<double>& v) {
+  nlohmann::json j = nlohmann::json::array();
+  for (double x : v) j.push_back(100.0 * x);
+  return j;
+}
+
+nlohmann::json rowJson(const Row& row) {
+  const auto& r = row.report;
+  const auto& ph = r.per_horizon;
+  nlohmann::json j;
+  j["predictor"] = row.predictor;
+  j["split"] = row.split;
+  j["samples"] = r.samples;
+  j["oracle"] = row.oracle;
+  j["mixture"] = r.mixture;
+  j["ade"] = r.ade;
+  j["fde"] = r.fde;
+  j["ppei1"] = 100 * r.ppei1;
+  j["ppei1_std"] = 100 * r.ppei1_std;
+  j["ppei1_delta"] = 100 * (r.ppei1 - pred::kIdealPpei1);
+  j["ppei3"] = 100 * r.ppei3;
+  j["ppei3_std"] = 100 * r.ppei3_std;
+  j["ppei3_delta"] = 100 * (r.ppei3 - pred::kIdealPpei3);
+  j["ci95"] = {{"ade", {r.ci_ade.lo, r.ci_ade.hi}},
+               {"fde", {r.ci_fde.lo, r.ci_fde.hi}},
+               {"ppei1", {100 * r.ci_ppei1.lo, 100 * r.ci_ppei1.hi}},
+               {"ppei3", {100 * r.ci_ppei3.lo, 100 * r.ci_ppei3.hi}}};
+  j["median_mahalanobis"] = r.median_mahalanobis;
+  j["nll"] = r.nll;
+  j["nll_top"] = r.nll_top;
+  j["calibration_error"] = 100 * r.calibration_error;
+  j["calibration_curve"] = {{"nominal", percentVec(r.calibration_levels)},
+                            {"coverage", percentVec(r.calibration_coverage)}};
+  j["sharpness"] = r.sharpness;
+  j["per_horizon"] = {{"ade", ph.ade},
+                      {"ppei1", percentVec(ph.ppei1)},
+                      {"ppei3", percentVec(ph.ppei3)},
+                      {"median_mahalanobis", ph.median_mahalanobis},
+                      {"mahalanobis_q25", ph.mahalanobis_q25},
+                      {"mahalanobis_q75", ph.mahalanobis_q75},
+                      {"nll", ph.nll},
+                      {"sharpness", ph.sharpness}};
+  return j;
+}
+
+void writePlots(const std::vector<Row>& rows, const std::string& dir) {
+  std::map<std::string, std::vector<const Row*>> by_split;
+  std::vector<std::string> order;
+  for (const auto& r : rows) {
+    if (!by_split.count(r.split)) order.push_back(r.split);
+    by_split[r.split].push_back(&r);
+  }
+  for (const auto& split : order) {
+    LinePanel p1{"PPEI_1 (ideal 39.35 %)", "prediction horizon (s)", "% inside 1 sigma", {}, 0,
+                 100, false};
+    LinePanel p3{"PPEI_3 (ideal 98.89 %)", "prediction horizon (s)", "% inside 3 sigma", {}, 0,
+                 100, false};
+    LinePanel md{"Mahalanobis distance (median, ideal 1.177)", "prediction horizon (s)",
+                 "median distance", {}, 0, 1, true};
+    std::vector<double> x;
+    for (const Row* r : by_split[split]) {
+      x.clear();
+      for (int k = 0; k < r->report.horizon; ++k) x.push_back(0.4 * (k + 1));
+      const std::string label = r->predictor + (r->oracle ? "*" : "");
+      auto pct = [](std::vector<double> v) {
+        for (auto& e : v) e *= 100;
+        return v;
+      };
+      p1.series.push_back({label, x, pct(r->report.per_horizon.ppei1), false});
+      p3.series.push_back({label, x, pct(r->report.per_horizon.ppei3), false});
+      md.series.push_back({label, x, r->report.per_horizon.median_mahalanobis, false});
+    }
+    p1.series.push_back({"ideal", x, std::vector<double>(x.size(), 100 * pred::kIdealPpei1), true});
+    p3.series.push_back({"ideal", x, std::vector<double>(x.size(), 100 * pred::kIdealPpei3), true});
+    md.series.push_back(
+        {"ideal", x, std::vector<double>(x.size(), pred::kIdealMedianMahalanobis), true});
+    const std::string path = (std::filesystem::path(dir) / ("ppei_" + split + ".svg")).string();
+    writeFileAtomic(path, renderSvg({p1, p3, md}, "Calibration over the horizon: " + split));
+    std::cerr << "wrote " << path << "\n";
+  }
+}
+
+int runEvaluate(const EvaluateArgs& args) {
+  auto& registry = pred::PredictorRegistry::instance();
+  for (const auto& name : args.predictors) {
+    if (!registry.contains(name)) {
+      std::string known;
+      for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
+      throw UsageError("unknown predictor '" + name + "' (known: " + known + ")");
+    }
+  }
+  if (args.bootstrap < 10) throw UsageError("--bootstrap must be at least 10");
+  const std::string root = pred::resolveDataRoot(args.data);
+  const std::string models = resolveModelsDir(args.models);
+  std::vector<std::string> splits;
+  if (args.split == "all") {
+    splits = pred::splitNames();
+  } else {
+    splits = {args.split};
+  }
+  pred::MetricsOptions mopts;
+  mopts.bootstrap_replicates = args.bootstrap;
+  pred::EvaluationOptions eopts;
+  eopts.progress = !args.no_progress;
+
+  std::vector<Row> rows;
+  std::map<std::string, std::vector<pred::MetricsReport>> per_predictor;
+  std::map<std::string, std::unique_ptr<pred::Predictor>> first_split_predictors;
+  for (std::size_t si = 0; si < splits.size(); ++si) {
+    const auto& split = splits[si];
+    const auto windows = pred::loadSplitWindows(root, split, "test");
+    if (windows.empty()) throw Error("split " + split + ": the test part yields no window");
+    const auto ctx = pred::makeDatasetContext(split, root, models);
+    for (const auto& name : args.predictors) {
+      auto predictor = registry.create(name, ctx);
+      eopts.label = name + " on " + split;
+      const auto scores = pred::scoreWindows(*predictor, windows, eopts);
+      Row row{name, split, pred::isOracle(*predictor), pred::computeMetrics(scores, mopts)};
+      per_predictor[name].push_back(row.report);
+      rows.push_back(std::move(row));
+      if (si == 0) first_split_predictors[name] = std::move(predictor);
+    }
+  }
+  if (args.split == "all") {
+    for (const auto& name : args.predictors) {
+      rows.push_back({name, "average", registry.entry(name).oracle,
+                      pred::averageReports(per_predictor[name])});
+    }
+  }
+  for (const auto& file : args.test_files) {
+    const auto windows = pred::loadFileWindows(file);
+    if (windows.empty()) {
+      throw Error(file + ": yields no evaluation window (need 20 consecutive frames with at least "
+                         "two agents present throughout)");
+    }
+    const std::string base = std::filesystem::path(file).stem().string();
+    for (const auto& name : args.predictors) {
+      const auto& predictor = *first_split_predictors.at(name);
+      eopts.label = name + " on " + base;
+      const auto scores = pred::scoreWindows(predictor, windows, eopts);
+      rows.push_back({name, base, pred::isOracle(predictor), pred::computeMetrics(scores, mopts)});
+    }
+  }
+  std::cout << markdownTable(rows);
+  if (!args.json_out.empty()) {
+    nlohmann::json j;
+    j["rows"] = nlohmann::json::array();
+    for (const auto& r : rows) j["rows"].push_back(rowJson(r));
+    j["units"] = {{"ade", "m"}, {"fde", "m"}, {"ppei", "percent"},
+                  {"calibration_error", "percentage points"}, {"nll", "nats per 2-D point"},
+                  {"sharpness", "m^2 (mean sqrt det Sigma)"}};
+    j["data"] = root;
+    j["models_split_for_test_files"] = splits.front();
+    writeFileAtomic(args.json_out, j.dump(2) + "\n");
+    std::cerr << "wrote " << args.json_out << "\n";
+  }
+  if (!args.plot_dir.empty()) writePlots(rows, args.plot_dir);
+  return 0;
+}
+
+}  // namespace
+
+void addEvaluateCommand(CLI::App& root, CommandList& commands) {
+  auto args = std::make_shared<EvaluateArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "evaluate", "Score predictors on ETH/UCY (leave-one-scene-out) or on other files");
+  cmd->add_option("--predictor", args->predictors, "predictor name (repeatable)")->required();
+  std::vector<std::string> split_choices = covnav::prediction::splitNames();
+  split_choices.push_back("all");
+  cmd->add_option("--split", args->split, "eth|hotel|univ|zara1|zara2|all")
+      ->required()
+      ->check(CLI::IsMember(split_choices));
+  cmd->add_option("--data", args->data,
+                  "ETH/UCY root (default: $COVNAV_DATA or ../shared/data/eth_ucy of the repo)");
+  cmd->add_option("--test-file", args->test_files,
+                  "also evaluate on this file (repeatable), with the first split's models")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--json", args->json_out, "write the rows as JSON to this file");
+  cmd->add_option("--plot", args->plot_dir, "write per-horizon PPEI plots (SVG) to this folder");
+  cmd->add_option("--models", args->models, "folder of trained models (default: models/)");
+  cmd->add_option("--bootstrap", args->bootstrap, "bootstrap replicates for the 95% intervals")
+      ->check(CLI::Range(10, 100000));
+  cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");
+  commands.push_back({cmd, [args] { return runEvaluate(*args); }});
+}
+
+}  // namespace covnav::apps

@@ -1,0 +1,44 @@
+// covnav: risk-aware robot navigation through human crowds. The command-line entry point.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "cli_common.h"
+#include "covnav/core/error.h"
+
+int main(int argc, char** argv) {
+  using covnav::apps::CommandList;
+  CLI::App app{"covnav: calibrated pedestrian prediction, chance-constrained collision risk and "
+               "risk-bounded planning"};
+  app.require_subcommand(1);
+  CommandList commands;
+  covnav::apps::addEvaluateCommand(app, commands);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  for (auto& cmd : commands) {
+    if (!cmd.app->parsed()) continue;
+    try {
+      return cmd.run();
+    } catch (const covnav::apps::UsageError& e) {
+      std::cerr << "covnav " << cmd.app->get_name() << ": " << e.what() << "\n"
+                << "Run with --help for more information.\n";
+      return 2;
+    } catch (const covnav::Error& e) {
+      std::cerr << "covnav " << cmd.app->get_name() << ": error: " << e.what() << "\n";
+      return 1;
+    } catch (const std::exception& e) {
+      std::cerr << "covnav " << cmd.app->get_name() << ": unexpected failure: " << e.what()
+                << "\n";
+      return 1;
+    }
+  }
+  return 2;
+}

@@ -1,0 +1,134 @@
+#include "svg_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "covnav/core/error.h"
+
+namespace covnav::apps {
+
+namespace {
+const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
+                         "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else o += c;
+  }
+  return o;
+}
+
+double niceStep(double range) {
+  const double raw = range / 5.0;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (raw <= m * mag) return m * mag;
+  }
+  return 10.0 * mag;
+}
+}  // namespace
+
+std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& title) {
+  const double pw = 440, ph = 330, ml = 60, mr = 20, mt = 50, mb = 50;
+  const double width = pw * static_cast<double>(std::max<std::size_t>(panels.size(), 1));
+  const double height = ph + 30;
+  std::ostringstream os;
+  os.precision(6);
+  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
+     << "' font-family='sans-serif' font-size='12'>\n"
+     << "<rect width='100%' height='100%' fill='white'/>\n"
+     << "<text x='" << width / 2 << "' y='20' text-anchor='middle' font-size='15'>" << esc(title)
+     << "</text>\n";
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const auto& panel = panels[p];
+    const double ox = pw * static_cast<double>(p);
+    double x_min = 1e300, x_max = -1e300, y_min = panel.y_min, y_max = panel.y_max;
+    if (panel.y_auto) {
+      y_min = 1e300;
+      y_max = -1e300;
+    }
+    for (const auto& s : panel.series) {
+      for (double x : s.x) x_min = std::min(x_min, x), x_max = std::max(x_max, x);
+      if (panel.y_auto) {
+        for (double y : s.y) y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+      }
+    }
+    if (!(x_max > x_min)) x_min = 0, x_max = 1;
+    if (!(y_max > y_min)) y_max = y_min + 1;
+    if (panel.y_auto) {
+      const double pad = 0.05 * (y_max - y_min);
+      y_min -= pad;
+      y_max += pad;
+    }
+    const double x0 = ox + ml, x1 = ox + pw - mr, y0 = mt + ph - mb - 20, y1 = mt;
+    auto sx = [&](double x) { return x0 + (x - x_min) / (x_max - x_min) * (x1 - x0); };
+    auto sy = [&](double y) { return y0 - (y - y_min) / (y_max - y_min) * (y0 - y1); };
+    os << "<text x='" << (x0 + x1) / 2 << "' y='" << y1 - 10
+       << "' text-anchor='middle' font-size='13'>" << esc(panel.title) << "</text>\n";
+    os << "<rect x='" << x0 << "' y='" << y1 << "' width='" << x1 - x0 << "' height='" << y0 - y1
+       << "' fill='none' stroke='black'/>\n";
+    const double ys = niceStep(y_max - y_min);
+    for (double y = std::ceil(y_min / ys) * ys; y <= y_max + 1e-9; y += ys) {
+      os << "<line x1='" << x0 << "' x2='" << x1 << "' y1='" << sy(y) << "' y2='" << sy(y)
+         << "' stroke='#ddd'/><text x='" << x0 - 5 << "' y='" << sy(y) + 4
+         << "' text-anchor='end'>" << y << "</text>\n";
+    }
+    const double xs = niceStep(x_max - x_min);
+    for (double x = std::ceil(x_min / xs) * xs; x <= x_max + 1e-9; x += xs) {
+      os << "<text x='" << sx(x) << "' y='" << y0 + 15 << "' text-anchor='middle'>" << x
+         << "</text>\n";
+    }
+    os << "<text x='" << (x0 + x1) / 2 << "' y='" << y0 + 33 << "' text-anchor='middle'>"
+       << esc(panel.x_label) << "</text>\n";
+    os << "<text transform='translate(" << ox + 15 << "," << (y0 + y1) / 2
+       << ") rotate(-90)' text-anchor='middle'>" << esc(panel.y_label) << "</text>\n";
+    for (std::size_t i = 0; i < panel.series.size(); ++i) {
+      const auto& s = panel.series[i];
+      const char* color = s.dashed ? "black" : kColors[i % 10];
+      os << "<polyline fill='none' stroke='" << color << "' stroke-width='1.8'"
+         << (s.dashed ? " stroke-dasharray='6,4'" : "") << " points='";
+      for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
+        const double y = std::clamp(s.y[k], y_min, y_max);
+        os << sx(s.x[k]) << "," << sy(y) << " ";
+      }
+      os << "'/>\n";
+      const double ly = y1 + 14 + 15 * static_cast<double>(i);
+      os << "<line x1='" << x1 - 150 << "' x2='" << x1 - 130 << "' y1='" << ly - 4 << "' y2='"
+         << ly - 4 << "' stroke='" << color << "' stroke-width='2'"
+         << (s.dashed ? " stroke-dasharray='6,4'" : "") << "/><text x='" << x1 - 125 << "' y='"
+         << ly << "'>" << esc(s.label) << "</text>\n";
+    }
+  }
+  os << "</svg>\n";
+  return os.str();
+}
+
+void writeFileAtomic(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (target.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(target.parent_path(), ec);
+  }
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw Error(path + ": cannot write (" + tmp + " could not be created)");
+    f << text;
+    f.flush();
+    if (!f) throw Error(path + ": write failed");
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) throw Error(path + ": cannot rename the temporary file: " + ec.message());
+}
+
+}  // namespace covnav::apps

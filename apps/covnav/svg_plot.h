@@ -1,0 +1,29 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace covnav::apps {
+
+/// A minimal SVG line chart (no dependency): several series over a shared x axis, an optional
+/// dashed reference line, axis ticks and a legend. Enough for the paper-style figures.
+struct LineSeries {
+  std::string label;
+  std::vector<double> x, y;
+  bool dashed = false;
+};
+
+struct LinePanel {
+  std::string title, x_label, y_label;
+  std::vector<LineSeries> series;
+  double y_min = 0.0, y_max = 1.0;  ///< fixed y range; set y_auto to fit the data instead
+  bool y_auto = false;
+};
+
+/// Renders panels side by side into one SVG document.
+std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& title);
+
+/// Writes text to path through a temporary file and a rename; throws covnav::Error on failure.
+void writeFileAtomic(const std::string& path, const std::string& text);
+
+}  // namespace covnav::apps

@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+
+# Google Benchmark programs; each prints its figures. Run: build/bin/bench_kinematic
+add_executable(bench_kinematic kinematic_bench.cpp)
+target_link_libraries(bench_kinematic PRIVATE covnav::prediction benchmark::benchmark)

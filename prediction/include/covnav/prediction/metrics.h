@@ -1,0 +1,87 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "covnav/core/predicted_trajectory.h"
+
+namespace covnav::prediction {
+
+/// The ideal fractions of a 2-D Gaussian inside Mahalanobis radius a: 1 - exp(-a^2 / 2).
+constexpr double kIdealPpei1 = 0.39346934028736658;
+constexpr double kIdealPpei3 = 0.98889100346175773;
+/// The ideal median Mahalanobis distance of a 2-D Gaussian: sqrt(2 ln 2).
+constexpr double kIdealMedianMahalanobis = 1.1774100225154747;
+
+/// Per-step scores of one target agent in one window (the unit the bootstrap resamples).
+struct SampleScores {
+  std::string scene;
+  std::int64_t first_frame = 0;
+  int agent_id = -1;
+  std::vector<double> displacement_m;  ///< |truth - mean| with the mean of the top component
+  std::vector<double> mahalanobis;     ///< of the top (highest-weight) component
+  std::vector<double> nll;             ///< -log p(truth) of the full mixture, nats
+  std::vector<double> nll_top;         ///< -log p(truth) of the top component, nats
+  std::vector<double> sqrt_det_m2;     ///< sqrt(det Sigma) of the top component
+  bool mixture = false;                ///< some step had more than one component
+};
+
+/// Scores one predicted trajectory against the true positions (one per step). Throws
+/// covnav::Error when the lengths differ.
+SampleScores scoreSample(const core::PredictedTrajectory& pred,
+                         const std::vector<Eigen::Vector2d>& truth);
+
+struct MetricsOptions {
+  int bootstrap_replicates = 1000;
+  std::uint64_t bootstrap_seed = 12345;
+  /// Nominal levels of the calibration curve.
+  std::vector<double> calibration_levels = {0.05, 0.10, 0.15, 0.20, 0.25, 0.30, 0.35,
+                                            0.40, 0.45, 0.50, 0.55, 0.60, 0.65, 0.70,
+                                            0.75, 0.80, 0.85, 0.90, 0.95, 0.99};
+};
+
+struct Interval {
+  double lo = 0.0, hi = 0.0;
+};
+
+/// Aggregated metrics of one predictor on one set of samples. Fractions (PPEI, coverage) are in
+/// [0, 1]; distances in metres; NLL in nats per 2-D point.
+struct MetricsReport {
+  std::size_t samples = 0;
+  int horizon = 0;
+  bool mixture = false;
+  double ade = 0, fde = 0;
+  double ppei1 = 0, ppei1_std = 0, ppei3 = 0, ppei3_std = 0;  ///< mean / std over the steps
+  double median_mahalanobis = 0;
+  double nll = 0;      ///< mixture NLL (equals nll_top for a single Gaussian)
+  double nll_top = 0;  ///< NLL of the highest-weight component
+  double calibration_error = 0;  ///< mean |coverage - nominal| over the levels
+  double sharpness = 0;          ///< mean sqrt(det Sigma), m^2
+  Interval ci_ade, ci_fde, ci_ppei1, ci_ppei3;  ///< 95 % percentile bootstrap over samples
+
+  struct PerStep {
+    std::vector<double> ade, ppei1, ppei3, median_mahalanobis, mahalanobis_q25, mahalanobis_q75,
+        nll, sharpness;
+  } per_horizon;
+  std::vector<double> calibration_levels, calibration_coverage;
+
+  /// Bootstrap replicates of (ade, fde, ppei1, ppei3), kept so an average over splits can be
+  /// bootstrapped split by split.
+  std::vector<std::array<double, 4>> replicates;
+};
+
+/// Aggregates sample scores. Throws covnav::Error when there are none or the horizons differ.
+MetricsReport computeMetrics(const std::vector<SampleScores>& samples,
+                             const MetricsOptions& options = {});
+
+/// The unweighted mean over reports (the published 'average' row over five splits); its
+/// intervals come from averaging the splits' bootstrap replicates index by index.
+MetricsReport averageReports(const std::vector<MetricsReport>& reports);
+
+/// The q-quantile (linear interpolation) of the values; the vector is copied.
+double quantile(std::vector<double> values, double q);
+
+}  // namespace covnav::prediction

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "covnav/core/agent_track.h"
+#include "covnav/core/predicted_trajectory.h"
+#include "covnav/prediction/observation.h"
+
+namespace covnav::prediction {
+
+/// Predicts every observed agent's future as one Gaussian mixture per step.
+/// Contract: predict() returns one PredictedTrajectory per agent of the observation (same order),
+/// with observation.horizon_steps steps at observation.dt_s starting at observation.t0_s; it reads
+/// nothing after t0. Implementations are immutable after construction, so predict() is safe to
+/// call from several threads at once.
+class Predictor {
+ public:
+  Predictor() = default;
+  virtual ~Predictor() = default;
+  Predictor(const Predictor&) = delete;
+  Predictor& operator=(const Predictor&) = delete;
+
+  /// The registry name ("cv", "linear", ...).
+  virtual std::string name() const = 0;
+  /// Predicts from the observation alone.
+  virtual std::vector<core::PredictedTrajectory> predict(const Observation& observation) const = 0;
+};
+
+/// A predictor that is allowed to look at the future (an upper bound for comparison, never a
+/// deployable predictor). The evaluation harness is the only caller that passes the future; every
+/// table marks these rows as oracles.
+class OraclePredictor : public Predictor {
+ public:
+  /// `future[i]` holds agent i's samples after t0 (possibly partial or empty).
+  virtual std::vector<core::PredictedTrajectory> predictWithFuture(
+      const Observation& observation, const std::vector<core::AgentTrack>& future) const = 0;
+  /// Without the future an oracle cannot predict: throws covnav::Error.
+  std::vector<core::PredictedTrajectory> predict(const Observation& observation) const override;
+};
+
+}  // namespace covnav::prediction

@@ -1,0 +1,252 @@
+#include "covnav/prediction/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "covnav/core/error.h"
+
+namespace covnav::prediction {
+
+SampleScores scoreSample(const core::PredictedTrajectory& pred,
+                         const std::vector<Eigen::Vector2d>& truth) {
+  if (pred.steps.size() != truth.size()) {
+    throw Error("scoreSample: agent " + std::to_string(pred.agent_id) + " has " +
+                std::to_string(pred.steps.size()) + " predicted steps but " +
+                std::to_string(truth.size()) + " true positions");
+  }
+  SampleScores s;
+  s.agent_id = pred.agent_id;
+  const std::size_t n = truth.size();
+  s.displacement_m.resize(n);
+  s.mahalanobis.resize(n);
+  s.nll.resize(n);
+  s.nll_top.resize(n);
+  s.sqrt_det_m2.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& mix = pred.steps[k];
+    const auto& g = mix.top();
+    s.displacement_m[k] = (truth[k] - g.mean()).norm();
+    s.mahalanobis[k] = std::sqrt(g.mahalanobisSq(truth[k]));
+    s.nll_top[k] = -g.logPdf(truth[k]);
+    s.nll[k] = mix.size() == 1 ? s.nll_top[k] : -mix.logPdf(truth[k]);
+    s.sqrt_det_m2[k] = g.sqrtDet();
+    if (mix.size() > 1) s.mixture = true;
+  }
+  return s;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) throw Error("quantile of an empty set");
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const auto hi = std::min(lo + 1, v.size() - 1);
+  const double frac = pos - static_cast<double>(lo);
+  return v[lo] * (1.0 - frac) + v[hi] * frac;
+}
+
+namespace {
+
+double mean(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+double stddev(const std::vector<double>& v) {
+  const double m = mean(v);
+  double s = 0.0;
+  for (double x : v) s += (x - m) * (x - m);
+  return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
+}
+
+Interval percentileInterval(std::vector<double> values) {
+  return {quantile(values, 0.025), quantile(std::move(values), 0.975)};
+}
+
+void setIntervals(MetricsReport& r) {
+  std::array<std::vector<double>, 4> cols;
+  for (const auto& rep : r.replicates) {
+    for (int i = 0; i < 4; ++i) cols[i].push_back(rep[i]);
+  }
+  if (r.replicates.empty()) return;
+  r.ci_ade = percentileInterval(cols[0]);
+  r.ci_fde = percentileInterval(cols[1]);
+  r.ci_ppei1 = percentileInterval(cols[2]);
+  r.ci_ppei3 = percentileInterval(cols[3]);
+}
+
+}  // namespace
+
+MetricsReport computeMetrics(const std::vector<SampleScores>& samples,
+                             const MetricsOptions& options) {
+  if (samples.empty()) throw Error("computeMetrics: no samples to score");
+  const std::size_t h = samples.front().displacement_m.size();
+  if (h == 0) throw Error("computeMetrics: samples have no steps");
+  for (const auto& s : samples) {
+    if (s.displacement_m.size() != h) throw Error("computeMetrics: samples differ in horizon");
+  }
+  const std::size_t n = samples.size();
+  MetricsReport r;
+  r.samples = n;
+  r.horizon = static_cast<int>(h);
+  std::vector<double> all_d, all_nll, all_nll_top, all_sd;
+  all_d.reserve(n * h);
+  std::vector<double> per_ade(n), per_fde(n), per_in1(n), per_in3(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& s = samples[i];
+    r.mixture = r.mixture || s.mixture;
+    per_ade[i] = mean(s.displacement_m);
+    per_fde[i] = s.displacement_m.back();
+    double in1 = 0, in3 = 0;
+    for (std::size_t k = 0; k < h; ++k) {
+      in1 += s.mahalanobis[k] < 1.0;
+      in3 += s.mahalanobis[k] < 3.0;
+      all_d.push_back(s.mahalanobis[k]);
+      all_nll.push_back(s.nll[k]);
+      all_nll_top.push_back(s.nll_top[k]);
+      all_sd.push_back(s.sqrt_det_m2[k]);
+    }
+    per_in1[i] = in1 / static_cast<double>(h);
+    per_in3[i] = in3 / static_cast<double>(h);
+  }
+  auto& ph = r.per_horizon;
+  for (std::size_t k = 0; k < h; ++k) {
+    std::vector<double> disp(n), d(n), nll(n), sd(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      disp[i] = samples[i].displacement_m[k];
+      d[i] = samples[i].mahalanobis[k];
+      nll[i] = samples[i].nll[k];
+      sd[i] = samples[i].sqrt_det_m2[k];
+    }
+    ph.ade.push_back(mean(disp));
+    double in1 = 0, in3 = 0;
+    for (double x : d) {
+      in1 += x < 1.0;
+      in3 += x < 3.0;
+    }
+    ph.ppei1.push_back(in1 / static_cast<double>(n));
+    ph.ppei3.push_back(in3 / static_cast<double>(n));
+    ph.median_mahalanobis.push_back(quantile(d, 0.5));
+    ph.mahalanobis_q25.push_back(quantile(d, 0.25));
+    ph.mahalanobis_q75.push_back(quantile(d, 0.75));
+    ph.nll.push_back(mean(nll));
+    ph.sharpness.push_back(mean(sd));
+  }
+  r.ade = mean(per_ade);
+  r.fde = mean(per_fde);
+  r.ppei1 = mean(ph.ppei1);
+  r.ppei1_std = stddev(ph.ppei1);
+  r.ppei3 = mean(ph.ppei3);
+  r.ppei3_std = stddev(ph.ppei3);
+  r.median_mahalanobis = quantile(all_d, 0.5);
+  r.nll = mean(all_nll);
+  r.nll_top = mean(all_nll_top);
+  r.sharpness = mean(all_sd);
+  double cal_err = 0.0;
+  for (double level : options.calibration_levels) {
+    const double r2 = -2.0 * std::log1p(-level);
+    std::size_t inside = 0;
+    for (double x : all_d) inside += x * x <= r2;
+    const double cov = static_cast<double>(inside) / static_cast<double>(all_d.size());
+    r.calibration_levels.push_back(level);
+    r.calibration_coverage.push_back(cov);
+    cal_err += std::abs(cov - level);
+  }
+  r.calibration_error =
+      options.calibration_levels.empty() ? 0.0 : cal_err / options.calibration_levels.size();
+
+  std::mt19937_64 rng(options.bootstrap_seed);
+  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  r.replicates.reserve(options.bootstrap_replicates);
+  for (int b = 0; b < options.bootstrap_replicates; ++b) {
+    std::array<double, 4> acc{0, 0, 0, 0};
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t i = pick(rng);
+      acc[0] += per_ade[i];
+      acc[1] += per_fde[i];
+      acc[2] += per_in1[i];
+      acc[3] += per_in3[i];
+    }
+    for (auto& a : acc) a /= static_cast<double>(n);
+    r.replicates.push_back(acc);
+  }
+  setIntervals(r);
+  return r;
+}
+
+MetricsReport averageReports(const std::vector<MetricsReport>& reports) {
+  if (reports.empty()) throw Error("averageReports: nothing to average");
+  const double m = static_cast<double>(reports.size());
+  MetricsReport a;
+  a.horizon = reports.front().horizon;
+  for (const auto& r : reports) {
+    if (r.horizon != a.horizon) throw Error("averageReports: reports differ in horizon");
+  }
+  auto avg = [&](auto getter) {
+    double s = 0.0;
+    for (const auto& r : reports) s += getter(r);
+    return s / m;
+  };
+  auto avg_vec = [&](auto getter) {
+    std::vector<double> out(getter(reports.front()).size(), 0.0);
+    for (const auto& r : reports) {
+      const auto& v = getter(r);
+      for (std::size_t i = 0; i < out.size() && i < v.size(); ++i) out[i] += v[i] / m;
+    }
+    return out;
+  };
+  for (const auto& r : reports) {
+    a.samples += r.samples;
+    a.mixture = a.mixture || r.mixture;
+  }
+  a.ade = avg([](const MetricsReport& r) { return r.ade; });
+  a.fde = avg([](const MetricsReport& r) { return r.fde; });
+  a.ppei1 = avg([](const MetricsReport& r) { return r.ppei1; });
+  a.ppei3 = avg([](const MetricsReport& r) { return r.ppei3; });
+  a.median_mahalanobis = avg([](const MetricsReport& r) { return r.median_mahalanobis; });
+  a.nll = avg([](const MetricsReport& r) { return r.nll; });
+  a.nll_top = avg([](const MetricsReport& r) { return r.nll_top; });
+  a.calibration_error = avg([](const MetricsReport& r) { return r.calibration_error; });
+  a.sharpness = avg([](const MetricsReport& r) { return r.sharpness; });
+  auto& ph = a.per_horizon;
+  ph.ade = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.ade; });
+  ph.ppei1 = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.ppei1; });
+  ph.ppei3 = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.ppei3; });
+  ph.median_mahalanobis = avg_vec(
+      [](const MetricsReport& r) -> const auto& { return r.per_horizon.median_mahalanobis; });
+  ph.mahalanobis_q25 = avg_vec(
+      [](const MetricsReport& r) -> const auto& { return r.per_horizon.mahalanobis_q25; });
+  ph.mahalanobis_q75 = avg_vec(
+      [](const MetricsReport& r) -> const auto& { return r.per_horizon.mahalanobis_q75; });
+  ph.nll = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.nll; });
+  ph.sharpness =
+      avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.sharpness; });
+  a.calibration_levels = reports.front().calibration_levels;
+  a.calibration_coverage =
+      avg_vec([](const MetricsReport& r) -> const auto& { return r.calibration_coverage; });
+  // The spread over steps of the averaged per-step curve.
+  auto stddev_of = [](const std::vector<double>& v) {
+    double mu = 0.0;
+    for (double x : v) mu += x;
+    mu /= static_cast<double>(v.size());
+    double s = 0.0;
+    for (double x : v) s += (x - mu) * (x - mu);
+    return std::sqrt(s / static_cast<double>(v.size()));
+  };
+  a.ppei1_std = stddev_of(ph.ppei1);
+  a.ppei3_std = stddev_of(ph.ppei3);
+  std::size_t b = reports.front().replicates.size();
+  for (const auto& r : reports) b = std::min(b, r.replicates.size());
+  for (std::size_t i = 0; i < b; ++i) {
+    std::array<double, 4> acc{0, 0, 0, 0};
+    for (const auto& r : reports) {
+      for (int j = 0; j < 4; ++j) acc[j] += r.replicates[i][j] / m;
+    }
+    a.replicates.push_back(acc);
+  }
+  setIntervals(a);
+  return a;
+}
+
+}  // namespace covnav::prediction

@@ -1,0 +1,37 @@
+#include "common/test_data.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <tuple>
+
+#include "covnav/prediction/splits.h"
+
+namespace covnav::test {
+
+std::string sharedDataRoot() { return prediction::findDataRoot(); }
+
+bool runningInCi() {
+  const char* ci = std::getenv("CI");
+  return ci && (std::strcmp(ci, "true") == 0 || std::strcmp(ci, "1") == 0);
+}
+
+std::string walkersToText(const std::vector<Walker>& walkers) {
+  std::vector<std::tuple<std::int64_t, int, double, double>> rows;
+  for (const auto& w : walkers) {
+    for (int k = 0; k < w.frames; ++k) {
+      const Eigen::Vector2d p = w.p0 + w.v * (0.4 * k);
+      rows.emplace_back(w.first + 10 * k, w.id, p.x(), p.y());
+    }
+  }
+  std::sort(rows.begin(), rows.end());
+  std::ostringstream os;
+  os.precision(10);
+  for (const auto& [f, id, x, y] : rows) {
+    os << static_cast<double>(f) << ".0\t" << id << ".0\t" << x << "\t" << y << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace covnav::test

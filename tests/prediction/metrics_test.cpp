@@ -1,0 +1,137 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <Eigen/Cholesky>
+#include <random>
+
+#include "covnav/core/error.h"
+#include "covnav/prediction/metrics.h"
+
+using namespace covnav::prediction;
+using covnav::core::Gaussian2;
+using covnav::core::GaussianMixture2;
+using covnav::core::PredictedTrajectory;
+
+namespace {
+
+// Samples truths from the predicted Gaussians themselves: a perfectly calibrated predictor.
+std::vector<SampleScores> calibratedSamples(int n, int horizon, unsigned seed,
+                                            double scale = 1.0) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> z(0.0, 1.0);
+  std::vector<SampleScores> out;
+  for (int i = 0; i < n; ++i) {
+    PredictedTrajectory p;
+    p.agent_id = i;
+    std::vector<Eigen::Vector2d> truth;
+    for (int k = 0; k < horizon; ++k) {
+      const double sx = 0.1 + 0.1 * k, sy = 0.05 + 0.2 * k, rho = 0.6;
+      const auto g = Gaussian2::fromSigmaRho({1.0 * k, -0.5 * k}, sx, sy, rho);
+      Eigen::Matrix2d l = g.cov().llt().matrixL();
+      truth.push_back(g.mean() + scale * l * Eigen::Vector2d(z(rng), z(rng)));
+      p.steps.emplace_back(g);
+    }
+    out.push_back(scoreSample(p, truth));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Metrics, CalibratedGaussianHitsTheIdeals) {
+  const auto s = calibratedSamples(100000 / 12 + 1, 12, 1);
+  const auto r = computeMetrics(s);
+  EXPECT_NEAR(r.ppei1, kIdealPpei1, 0.005);
+  EXPECT_NEAR(r.ppei3, kIdealPpei3, 0.005);
+  EXPECT_NEAR(r.median_mahalanobis, kIdealMedianMahalanobis, 0.01);
+  EXPECT_LT(r.calibration_error, 0.005);
+  for (std::size_t i = 0; i < r.calibration_levels.size(); ++i) {
+    EXPECT_NEAR(r.calibration_coverage[i], r.calibration_levels[i], 0.01);
+  }
+  // E[-log p] of a 2-D Gaussian is 1 + log(2 pi) + log sqrt(det Sigma).
+  double expected_nll = 0.0;
+  for (int k = 0; k < 12; ++k) {
+    const double sx = 0.1 + 0.1 * k, sy = 0.05 + 0.2 * k;
+    expected_nll += 1.0 + std::log(2 * M_PI) + std::log(sx * sy * std::sqrt(1 - 0.36));
+  }
+  EXPECT_NEAR(r.nll, expected_nll / 12, 0.02);
+  EXPECT_DOUBLE_EQ(r.nll, r.nll_top);
+  EXPECT_FALSE(r.mixture);
+}
+
+TEST(Metrics, OverconfidentPredictorIsDetected) {
+  // Truth spread twice the predicted sigma: d^2 ~ 4 chi2_2, so PPEI1 = 1 - exp(-1/8).
+  const auto r = computeMetrics(calibratedSamples(10000, 12, 2, 2.0));
+  EXPECT_NEAR(r.ppei1, 1 - std::exp(-1.0 / 8.0), 0.01);
+  EXPECT_NEAR(r.median_mahalanobis, 2 * kIdealMedianMahalanobis, 0.03);
+  EXPECT_GT(r.calibration_error, 0.2);
+}
+
+TEST(Metrics, HandComputedCase) {
+  // Two samples, two steps, identity covariance at the origin.
+  std::vector<SampleScores> s(2);
+  PredictedTrajectory p;
+  p.steps.emplace_back(Gaussian2({0, 0}, Eigen::Matrix2d::Identity()));
+  p.steps.emplace_back(Gaussian2({0, 0}, Eigen::Matrix2d::Identity()));
+  s[0] = scoreSample(p, {{0.5, 0}, {2.0, 0}});  // d = 0.5, 2
+  s[1] = scoreSample(p, {{0, 0.8}, {0, 4.0}});  // d = 0.8, 4
+  MetricsOptions o;
+  o.bootstrap_replicates = 200;
+  const auto r = computeMetrics(s, o);
+  EXPECT_NEAR(r.ade, (0.5 + 2.0 + 0.8 + 4.0) / 4, 1e-12);
+  EXPECT_NEAR(r.fde, 3.0, 1e-12);
+  EXPECT_NEAR(r.per_horizon.ppei1[0], 1.0, 1e-12);
+  EXPECT_NEAR(r.per_horizon.ppei1[1], 0.0, 1e-12);
+  EXPECT_NEAR(r.ppei1, 0.5, 1e-12);
+  EXPECT_NEAR(r.ppei1_std, 0.5, 1e-12);
+  EXPECT_NEAR(r.per_horizon.ppei3[1], 0.5, 1e-12);
+  EXPECT_NEAR(r.ppei3, 0.75, 1e-12);
+  EXPECT_NEAR(r.median_mahalanobis, (0.8 + 2.0) / 2, 1e-12);
+  EXPECT_NEAR(r.sharpness, 1.0, 1e-12);
+  const double nll0 = 0.5 * 0.25 + std::log(2 * M_PI);
+  EXPECT_NEAR(s[0].nll[0], nll0, 1e-12);
+  EXPECT_LE(r.ci_ade.lo, r.ade);
+  EXPECT_GE(r.ci_ade.hi, r.ade);
+}
+
+TEST(Metrics, BootstrapIntervalCoversTheTruthAtTheExpectedWidth) {
+  // 2000 calibrated samples: standard error of per-sample PPEI1 (12 steps) is about
+  // sqrt(p(1-p)/12/2000) ~ 0.0032, so the 95 % interval is about +-0.006 wide.
+  const auto r = computeMetrics(calibratedSamples(2000, 12, 5));
+  EXPECT_LT(r.ci_ppei1.lo, kIdealPpei1);
+  EXPECT_GT(r.ci_ppei1.hi, kIdealPpei1);
+  const double half = 0.5 * (r.ci_ppei1.hi - r.ci_ppei1.lo);
+  EXPECT_GT(half, 0.003);
+  EXPECT_LT(half, 0.012);
+}
+
+TEST(Metrics, MixtureUsesTopComponentAndMixtureNll) {
+  const Gaussian2 a({0, 0}, Eigen::Matrix2d::Identity());
+  const Gaussian2 b({10, 0}, Eigen::Matrix2d::Identity());
+  PredictedTrajectory p;
+  p.steps.emplace_back(GaussianMixture2(std::vector<GaussianMixture2::Component>{{0.4, a}, {0.6, b}}));
+  const auto s = scoreSample(p, {{0, 0}});
+  EXPECT_TRUE(s.mixture);
+  EXPECT_NEAR(s.displacement_m[0], 10.0, 1e-12);  // top component is b
+  EXPECT_NEAR(s.mahalanobis[0], 10.0, 1e-12);
+  EXPECT_NEAR(s.nll[0], -GaussianMixture2(std::vector<GaussianMixture2::Component>{{0.4, a}, {0.6, b}}).logPdf({0, 0}), 1e-12);
+  EXPECT_LT(s.nll[0], s.nll_top[0]);
+}
+
+TEST(Metrics, AverageOfReports) {
+  const auto r1 = computeMetrics(calibratedSamples(500, 12, 7));
+  const auto r2 = computeMetrics(calibratedSamples(500, 12, 8, 2.0));
+  const auto a = averageReports({r1, r2});
+  EXPECT_NEAR(a.ppei1, 0.5 * (r1.ppei1 + r2.ppei1), 1e-12);
+  EXPECT_NEAR(a.ade, 0.5 * (r1.ade + r2.ade), 1e-12);
+  EXPECT_EQ(a.samples, 1000u);
+  EXPECT_LT(a.ci_ppei1.lo, a.ppei1);
+  EXPECT_GT(a.ci_ppei1.hi, a.ppei1);
+}
+
+TEST(Metrics, RejectsEmptyAndMismatchedInput) {
+  EXPECT_THROW(computeMetrics({}), covnav::Error);
+  PredictedTrajectory p;
+  p.steps.emplace_back(Gaussian2({0, 0}, Eigen::Matrix2d::Identity()));
+  EXPECT_THROW(scoreSample(p, {{0, 0}, {1, 1}}), covnav::Error);
+}

@@ -1,0 +1,165 @@
+// Contract tests run over every registered predictor: later predictors are covered by
+// registering them.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "common/test_data.h"
+#include "covnav/core/error.h"
+#include "covnav/prediction/dataset.h"
+#include "covnav/prediction/evaluation.h"
+#include "covnav/prediction/predictor_registry.h"
+
+using namespace covnav::prediction;
+
+namespace {
+
+// Ten walkers on curved, noisy paths, some arriving late and some leaving early.
+RecordedScene syntheticScene(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> z(0.0, 1.0);
+  std::string text;
+  std::vector<std::tuple<long, int, double, double>> rows;
+  for (int id = 0; id < 10; ++id) {
+    const long first = 10 * (id % 4);
+    const int frames = 40 - 3 * (id % 3);
+    Eigen::Vector2d p(z(rng) * 3, z(rng) * 3), v(1.0 + 0.2 * z(rng), 0.3 * z(rng));
+    for (int k = 0; k < frames; ++k) {
+      rows.emplace_back(first + 10 * k, id, p.x(), p.y());
+      v += Eigen::Vector2d(0.05 * z(rng), 0.05 * z(rng));
+      p += 0.4 * v + Eigen::Vector2d(0.02 * z(rng), 0.02 * z(rng));
+    }
+  }
+  std::sort(rows.begin(), rows.end());
+  for (const auto& [f, id, x, y] : rows) {
+    text += std::to_string(f) + "\t" + std::to_string(id) + "\t" + std::to_string(x) + "\t" +
+            std::to_string(y) + "\n";
+  }
+  return parseTrajectoryText(text, "synthetic");
+}
+
+PredictorContext syntheticContext() {
+  auto ctx = makeDatasetContext("eth", "", COVNAV_TEST_MODELS_DIR);
+  auto train = std::make_shared<std::vector<Window>>();
+  for (unsigned s = 0; s < 5; ++s) {
+    auto w = buildWindows(syntheticScene(100 + s));
+    train->insert(train->end(), w.begin(), w.end());
+  }
+  ctx.train_windows = [train]() -> const std::vector<Window>& { return *train; };
+  ctx.val_windows = ctx.train_windows;
+  return ctx;
+}
+
+bool samePrediction(const std::vector<covnav::core::PredictedTrajectory>& a,
+                    const std::vector<covnav::core::PredictedTrajectory>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].agent_id != b[i].agent_id || a[i].steps.size() != b[i].steps.size()) return false;
+    for (std::size_t k = 0; k < a[i].steps.size(); ++k) {
+      const auto& ca = a[i].steps[k].components();
+      const auto& cb = b[i].steps[k].components();
+      if (ca.size() != cb.size()) return false;
+      for (std::size_t c = 0; c < ca.size(); ++c) {
+        if (ca[c].weight != cb[c].weight || ca[c].gaussian.mean() != cb[c].gaussian.mean() ||
+            ca[c].gaussian.cov() != cb[c].gaussian.cov()) {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(PredictorContract, NoRegisteredPredictorSeesTheFuture) {
+  const auto ctx = syntheticContext();
+  const RecordedScene rec = syntheticScene(1);
+  // The same recording with every position after each window's t0 moved at random.
+  const auto windows = buildWindows(rec);
+  ASSERT_GT(windows.size(), 3u);
+  auto& registry = PredictorRegistry::instance();
+  int checked = 0;
+  for (const auto& name : registry.names()) {
+    if (registry.entry(name).oracle) continue;
+    auto predictor = registry.create(name, ctx);
+    ASSERT_FALSE(isOracle(*predictor)) << name;
+    for (std::size_t wi = 0; wi < windows.size(); wi += 3) {
+      const double t0 = windows[wi].observation.t0_s;
+      RecordedScene moved = rec;
+      std::mt19937 rng(wi);
+      std::normal_distribution<double> z(0.0, 2.0);
+      for (auto& a : moved.scene.agents) {
+        for (std::size_t k = 0; k < a.size(); ++k) {
+          if (a.t_s[k] > t0 + 1e-9) a.p_world[k] += Eigen::Vector2d(z(rng), z(rng));
+        }
+      }
+      const auto moved_windows = buildWindows(moved);
+      const auto it = std::find_if(moved_windows.begin(), moved_windows.end(),
+                                   [&](const Window& w) {
+                                     return w.first_frame == windows[wi].first_frame;
+                                   });
+      ASSERT_NE(it, moved_windows.end());
+      const auto a = predictWindow(*predictor, windows[wi]);
+      const auto b = predictWindow(*predictor, *it);
+      EXPECT_TRUE(samePrediction(a, b)) << name << " changed its output when the future moved";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
+}
+
+TEST(PredictorContract, EveryPredictorHandlesShortTracksAndKeepsTheContract) {
+  const auto ctx = syntheticContext();
+  Observation obs;
+  obs.t0_s = 2.8;
+  covnav::core::AgentTrack one, two, full;
+  one.id = 7;
+  one.append(2.8, {1, 1});
+  two.id = 8;
+  two.append(2.4, {0, 0});
+  two.append(2.8, {0.5, 0.1});
+  full.id = 9;
+  for (int k = 0; k < 8; ++k) full.append(0.4 * k, {0.5 * k, 2.0});
+  obs.agents = {one, two, full};
+  Window w;
+  w.observation = obs;
+  w.future.resize(3);
+  for (std::size_t i = 0; i < 3; ++i) w.future[i].id = obs.agents[i].id;
+  auto& registry = PredictorRegistry::instance();
+  for (const auto& name : registry.names()) {
+    if (registry.entry(name).oracle) continue;
+    auto predictor = registry.create(name, ctx);
+    const auto pred = predictWindow(*predictor, w);  // throws on a broken contract
+    ASSERT_EQ(pred.size(), 3u) << name;
+    for (const auto& p : pred) {
+      for (const auto& step : p.steps) {
+        EXPECT_TRUE(step.top().mean().allFinite()) << name;
+        EXPECT_TRUE(step.top().cov().allFinite()) << name;
+      }
+    }
+  }
+}
+
+TEST(PredictorContract, ObservationsReachingIntoTheFutureAreRejected) {
+  const auto ctx = syntheticContext();
+  auto predictor = PredictorRegistry::instance().create("cv", ctx);
+  Window w;
+  w.observation.t0_s = 1.0;
+  covnav::core::AgentTrack t;
+  t.id = 1;
+  t.append(0.6, {0, 0});
+  t.append(1.4, {1, 0});  // after t0
+  w.observation.agents = {t};
+  w.future.resize(1);
+  EXPECT_THROW(predictWindow(*predictor, w), covnav::Error);
+}
+
+TEST(PredictorRegistry, UnknownNameListsTheKnownOnes) {
+  try {
+    PredictorRegistry::instance().create("nope", syntheticContext());
+    FAIL() << "no exception";
+  } catch (const covnav::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cv"), std::string::npos);
+  }
+}

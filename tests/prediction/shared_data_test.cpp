@@ -1,0 +1,40 @@
+// Tests on the shared ETH/UCY data: they fail under CI when the data is missing, skip elsewhere.
+#include <gtest/gtest.h>
+
+#include "common/test_data.h"
+#include "covnav/prediction/evaluation.h"
+#include "covnav/prediction/predictor_registry.h"
+#include "covnav/prediction/splits.h"
+
+using namespace covnav::prediction;
+
+TEST(SharedData, EthTestSplitHasTheStandardSampleCount) {
+  COVNAV_REQUIRE_SHARED_DATA(root);
+  const auto windows = loadSplitWindows(root, "eth", "test");
+  std::size_t samples = 0;
+  for (const auto& w : windows) samples += w.targets.size();
+  // 181 target agents under the 20-frame protocol without gap-straddling windows.
+  EXPECT_EQ(samples, 181u);
+}
+
+TEST(SharedData, ConstantVelocityMatchesThePublishedEthFigures) {
+  COVNAV_REQUIRE_SHARED_DATA(root);
+  const auto windows = loadSplitWindows(root, "eth", "test");
+  const auto ctx = makeDatasetContext("eth", root, "");
+  auto cv = PredictorRegistry::instance().create("cv", ctx);
+  EvaluationOptions o;
+  o.progress = false;
+  const auto r = computeMetrics(scoreWindows(*cv, windows, o));
+  // Published constant velocity under this protocol: ADE 1.00, FDE 2.23 m.
+  EXPECT_NEAR(r.ade, 1.00, 0.02);
+  EXPECT_NEAR(r.fde, 2.23, 0.03);
+}
+
+TEST(SharedData, EverySplitLoads) {
+  COVNAV_REQUIRE_SHARED_DATA(root);
+  for (const auto& split : splitNames()) {
+    for (const char* part : {"train", "val", "test"}) {
+      EXPECT_FALSE(loadSplitWindows(root, split, part).empty()) << split << "/" << part;
+    }
+  }
+}
