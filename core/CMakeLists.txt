@@ -2,5 +2,6 @@ covnav_add_library(NAME core SOURCES
   src/agent_track.cpp
   src/gaussian2.cpp
   src/gaussian_mixture.cpp
+  src/obstacles.cpp
   src/progress.cpp)
 target_link_libraries(covnav_core PUBLIC Eigen3::Eigen)
