@@ -2,6 +2,7 @@ covnav_add_library(NAME prediction SOURCES
   src/builtin_predictors.cpp
   src/dataset.cpp
   src/evaluation.cpp
+  src/goal_predictor.cpp
   src/kinematic_predictor.cpp
   src/metrics.cpp
   src/observation.cpp

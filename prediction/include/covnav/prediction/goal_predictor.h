@@ -1,0 +1,42 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "covnav/prediction/observation.h"
+
+namespace covnav::prediction {
+
+struct PredictorContext;
+
+/// Predicts each observed agent's goal: its world position at t0 + horizon_steps * dt (4.8 s in
+/// the standard protocol). The Social Force Model walks toward it.
+class GoalPredictor {
+ public:
+  GoalPredictor() = default;
+  virtual ~GoalPredictor() = default;
+  GoalPredictor(const GoalPredictor&) = delete;
+  GoalPredictor& operator=(const GoalPredictor&) = delete;
+
+  virtual std::string name() const = 0;
+  /// One goal per agent of the observation, same order, world frame (m). Reads nothing after t0.
+  virtual std::vector<Eigen::Vector2d> predictGoals(const Observation& observation) const = 0;
+};
+
+/// The constant-velocity goal: the last observed displacement extrapolated to the horizon (an
+/// agent seen once stays where it is).
+class ConstantVelocityGoal final : public GoalPredictor {
+ public:
+  std::string name() const override { return "cv_goal"; }
+  std::vector<Eigen::Vector2d> predictGoals(const Observation& observation) const override;
+};
+
+/// Creates a goal predictor by kind: "cv" (ConstantVelocityGoal) or "transformer" (the trained
+/// goal network of ctx.split, loaded from ctx.models_dir). Throws covnav::Error naming the file
+/// when a model is missing or invalid.
+std::unique_ptr<GoalPredictor> createGoalPredictor(const std::string& kind,
+                                                   const PredictorContext& ctx);
+
+}  // namespace covnav::prediction

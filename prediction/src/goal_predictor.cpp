@@ -1,0 +1,32 @@
+#include "covnav/prediction/goal_predictor.h"
+
+#include "covnav/core/error.h"
+#include "covnav/prediction/predictor_registry.h"
+
+namespace covnav::prediction {
+
+std::vector<Eigen::Vector2d> ConstantVelocityGoal::predictGoals(
+    const Observation& observation) const {
+  std::vector<Eigen::Vector2d> goals;
+  goals.reserve(observation.agents.size());
+  const double t_goal = observation.t0_s + observation.horizon_steps * observation.dt_s;
+  for (const auto& a : observation.agents) {
+    const std::size_t n = a.size();
+    if (n < 2) {
+      goals.push_back(a.p_world.back());
+      continue;
+    }
+    const Eigen::Vector2d v = (a.p_world[n - 1] - a.p_world[n - 2]) / (a.t_s[n - 1] - a.t_s[n - 2]);
+    goals.push_back(a.p_world[n - 1] + v * (t_goal - a.t_s[n - 1]));
+  }
+  return goals;
+}
+
+std::unique_ptr<GoalPredictor> createGoalPredictor(const std::string& kind,
+                                                   const PredictorContext& ctx) {
+  (void)ctx;
+  if (kind == "cv") return std::make_unique<ConstantVelocityGoal>();
+  throw Error("unknown goal predictor kind '" + kind + "' (known: cv)");
+}
+
+}  // namespace covnav::prediction
