@@ -11,20 +11,25 @@ endif()
 
 option(COVNAV_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(COVNAV_BUILD_BENCH "Build the benchmarks in bench/" ON)
-option(COVNAV_WITH_TORCH "Build the libtorch networks (goal predictor, CovarianceNet)" ON)
+option(BUILD_SHARED_LIBS "Build the covnav libraries as shared libraries" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-
 include(GNUInstallDirs)
+# Relative run paths: a copied or installed tree finds its libraries in ../lib.
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
 include(cmake/CovnavHelpers.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# libtorch (Debian libtorch-dev): used only inside prediction/src (goal predictor, CovarianceNet).
+find_package(Torch REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(prediction)

@@ -16,6 +16,24 @@ struct Command {
 using CommandList = std::vector<Command>;
 
 void addEvaluateCommand(CLI::App& root, CommandList& commands);
+void addTrainCommand(CLI::App& root, CommandList& commands);
+
+/// The options of `covnav train MODEL`, shared by every trainer.
+struct TrainArgs {
+  std::string model;         ///< goal, covnet, sfm, ...
+  std::string split;         ///< eth|hotel|univ|zara1|zara2|all5
+  std::string data;          ///< ETH/UCY root ("" = default)
+  std::string models;        ///< output folder ("" = the repository's models/)
+  std::string goals = "gt";  ///< sfm only: which goals the fit uses (gt|cv|transformer)
+  int epochs = 0;            ///< 0 = the model's default
+  unsigned seed = 1;
+  bool resume = false;
+  bool no_progress = false;
+};
+
+/// Fits the Social Force Model parameters of one split and writes models/sfm_<goals>_<split>.json
+/// (apps/covnav/train_sfm.cpp).
+int runTrainSfm(const TrainArgs& args);
 
 /// The folder of trained models: `cli_value` if set, else $COVNAV_MODELS, else the install's
 /// share/covnav/models next to the executable, else the repository's models/.

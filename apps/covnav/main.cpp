@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   CommandList commands;
   covnav::apps::addEvaluateCommand(app, commands);
+  covnav::apps::addTrainCommand(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

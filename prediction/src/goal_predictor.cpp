@@ -2,6 +2,7 @@
 
 #include "covnav/core/error.h"
 #include "covnav/prediction/predictor_registry.h"
+#include "networks.h"
 
 namespace covnav::prediction {
 
@@ -24,9 +25,11 @@ std::vector<Eigen::Vector2d> ConstantVelocityGoal::predictGoals(
 
 std::unique_ptr<GoalPredictor> createGoalPredictor(const std::string& kind,
                                                    const PredictorContext& ctx) {
-  (void)ctx;
   if (kind == "cv") return std::make_unique<ConstantVelocityGoal>();
-  throw Error("unknown goal predictor kind '" + kind + "' (known: cv)");
+  if (kind == "transformer") {
+    return detail::loadTransformerGoal(detail::goalModelPath(ctx.models_dir, ctx.split), ctx.split);
+  }
+  throw Error("unknown goal predictor kind '" + kind + "' (known: cv, transformer)");
 }
 
 }  // namespace covnav::prediction

@@ -1,0 +1,76 @@
+// `covnav train MODEL --split SPLIT`: fits or trains one model of one split and writes it under
+// models/ (atomically: a temporary file, then a rename).
+#include <iostream>
+#include <memory>
+
+#include "cli_common.h"
+#include "covnav/prediction/splits.h"
+#include "covnav/prediction/training.h"
+
+namespace covnav::apps {
+
+namespace {
+
+int runTrainNetwork(const TrainArgs& args, const std::string& command) {
+  covnav::prediction::TrainOptions o;
+  o.model = args.model;
+  o.split = args.split;
+  o.data_root = covnav::prediction::resolveDataRoot(args.data);
+  o.models_dir = resolveModelsDir(args.models);
+  o.epochs = args.epochs;
+  o.seed = args.seed;
+  o.resume = args.resume;
+  o.progress = !args.no_progress;
+  o.command = command;
+  const auto rep = covnav::prediction::trainModel(o);
+  std::cout << rep.summary << "\nwrote " << rep.model_path << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void addTrainCommand(CLI::App& root, CommandList& commands) {
+  auto args = std::make_shared<TrainArgs>();
+  auto command = std::make_shared<std::string>();
+  CLI::App* cmd = root.add_subcommand("train", "Train or fit a model of one split");
+  std::vector<std::string> models = {"goal"};
+#ifdef COVNAV_HAVE_TRAIN_SFM
+  models.push_back("sfm");
+#endif
+  cmd->add_option("model", args->model, "model to train: goal (transformer goal predictor), sfm")
+      ->required()
+      ->check(CLI::IsMember(models));
+  std::vector<std::string> splits = covnav::prediction::splitNames();
+  splits.push_back("all5");
+  cmd->add_option("--split", args->split, "eth|hotel|univ|zara1|zara2|all5 (all five train parts)")
+      ->required()
+      ->check(CLI::IsMember(splits));
+  cmd->add_option("--data", args->data,
+                  "ETH/UCY root (default: $COVNAV_DATA or ../shared/data/eth_ucy)");
+  cmd->add_option("--models", args->models, "output folder (default: the repository's models/)");
+  cmd->add_option("--goals", args->goals, "sfm: goals used by the fit (gt|cv|transformer)")
+      ->check(CLI::IsMember({"gt", "cv", "transformer"}));
+  cmd->add_option("--epochs", args->epochs, "epochs (0 = the model's default)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", args->seed, "random seed");
+  cmd->add_flag("--resume", args->resume, "resume from the last checkpoint");
+  cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");
+  cmd->parse_complete_callback([cmd, command] {
+    // The command line as typed after `covnav`, stored in the model's metadata.
+    std::string s = "covnav train";
+    for (const auto& r : cmd->get_options()) {
+      for (const auto& v : r->results()) {
+        s += " " + (r->get_name().rfind("--", 0) == 0 ? r->get_name() + " " : std::string()) + v;
+      }
+    }
+    *command = s;
+  });
+  commands.push_back({cmd, [args, command]() -> int {
+#ifdef COVNAV_HAVE_TRAIN_SFM
+                        if (args->model == "sfm") return runTrainSfm(*args);
+#endif
+                        return runTrainNetwork(*args, *command);
+                      }});
+}
+
+}  // namespace covnav::apps

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <string>
+
+namespace covnav::prediction {
+
+/// Options of one training run (`covnav train MODEL`).
+struct TrainOptions {
+  std::string model;       ///< "goal" (the transformer goal predictor)
+  std::string split;       ///< eth|hotel|univ|zara1|zara2|all5
+  std::string data_root;   ///< ETH/UCY root
+  std::string models_dir;  ///< where models/<model>_<split>.pt is written
+  int epochs = 0;          ///< 0 = the model's default
+  unsigned seed = 1;
+  bool resume = false;     ///< continue from models_dir/checkpoints/<model>_<split>.ckpt
+  bool progress = true;
+  int threads = 2;         ///< intra-op threads
+  std::string command;     ///< the command line, stored in the model's metadata
+  std::string validate() const;
+};
+
+struct TrainReport {
+  std::string model_path;
+  int epochs_run = 0;
+  int best_epoch = 0;
+  double best_val = 0.0;      ///< the validation metric at the best epoch
+  std::string val_metric;     ///< what best_val measures
+  double baseline_val = 0.0;  ///< the same metric for the model's reference (e.g. cv goal)
+  double seconds = 0.0;
+  bool resumed = false;
+  std::string summary;        ///< one paragraph for the log and models/README.md
+};
+
+/// Trains a network on <data_root>/<split>/train (all five train parts for all5), early-stopped
+/// on val, and writes it atomically; the file that was there stays until the new one is complete.
+/// Deterministic for a seed and thread count. Throws covnav::Error on bad options or data.
+TrainReport trainModel(const TrainOptions& options);
+
+/// Sets the intra-op threads of the networks (libtorch) for this process.
+void setNetworkThreads(int threads);
+
+}  // namespace covnav::prediction

@@ -1,0 +1,32 @@
+#include "covnav/prediction/training.h"
+
+#include <torch/torch.h>
+
+#include "covnav/core/error.h"
+#include "covnav/prediction/splits.h"
+#include "networks.h"
+
+namespace covnav::prediction {
+
+std::string TrainOptions::validate() const {
+  if (model != "goal") return "unknown model '" + model + "' (known: goal)";
+  if (split != "all5" && !isSplitName(split)) return "unknown split '" + split + "'";
+  if (models_dir.empty()) return "no models folder given";
+  if (epochs < 0) return "epochs must be >= 0";
+  if (threads < 1) return "threads must be >= 1";
+  return {};
+}
+
+TrainReport trainModel(const TrainOptions& options) {
+  if (auto p = options.validate(); !p.empty()) throw Error("train: " + p);
+  try {
+    if (options.model == "goal") return detail::trainGoalTransformer(options);
+  } catch (const c10::Error& e) {
+    throw Error("train " + options.model + ": libtorch failed: " + e.what_without_backtrace());
+  }
+  throw Error("train: unknown model '" + options.model + "'");
+}
+
+void setNetworkThreads(int threads) { torch::set_num_threads(std::max(1, threads)); }
+
+}  // namespace covnav::prediction
