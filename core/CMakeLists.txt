@@ -1,5 +1,6 @@
 covnav_add_library(NAME core SOURCES
   src/agent_track.cpp
+  src/atomic_file.cpp
   src/gaussian2.cpp
   src/gaussian_mixture.cpp
   src/obstacles.cpp

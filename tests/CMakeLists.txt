@@ -6,11 +6,11 @@ target_include_directories(covnav_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(covnav_test_common PUBLIC covnav::prediction GTest::gtest)
 
 covnav_add_test(NAME covnav_core_tests
-  SOURCES core/gaussian_test.cpp core/agent_track_test.cpp core/obstacles_test.cpp
+  SOURCES core/gaussian_test.cpp core/agent_track_test.cpp core/obstacles_test.cpp core/atomic_file_test.cpp
   LIBS covnav::core)
 covnav_add_test(NAME covnav_prediction_tests
   SOURCES prediction/dataset_test.cpp prediction/windows_test.cpp prediction/metrics_test.cpp
           prediction/kinematic_predictor_test.cpp prediction/predictor_contract_test.cpp
-          prediction/shared_data_test.cpp
+          prediction/shared_data_test.cpp prediction/goal_model_test.cpp
   LIBS covnav::prediction)
 target_compile_definitions(covnav_prediction_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

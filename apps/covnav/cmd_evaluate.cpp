@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli_common.h"
+#include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/predictor_registry.h"
@@ -148,7 +149,7 @@ void writePlots(const std::vector<Row>& rows, const std::string& dir) {
     md.series.push_back(
         {"ideal", x, std::vector<double>(x.size(), pred::kIdealMedianMahalanobis), true});
     const std::string path = (std::filesystem::path(dir) / ("ppei_" + split + ".svg")).string();
-    writeFileAtomic(path, renderSvg({p1, p3, md}, "Calibration over the horizon: " + split));
+    core::writeFileAtomic(path, renderSvg({p1, p3, md}, "Calibration over the horizon: " + split));
     std::cerr << "wrote " << path << "\n";
   }
 }
@@ -224,7 +225,7 @@ int runEvaluate(const EvaluateArgs& args) {
                   {"sharpness", "m^2 (mean sqrt det Sigma)"}};
     j["data"] = root;
     j["models_split_for_test_files"] = splits.front();
-    writeFileAtomic(args.json_out, j.dump(2) + "\n");
+    core::writeFileAtomic(args.json_out, j.dump(2) + "\n");
     std::cerr << "wrote " << args.json_out << "\n";
   }
   if (!args.plot_dir.empty()) writePlots(rows, args.plot_dir);

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "covnav/core/error.h"
@@ -100,6 +98,13 @@ std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& t
         os << sx(s.x[k]) << "," << sy(y) << " ";
       }
       os << "'/>\n";
+    }
+    // Legend on top of the lines, on a translucent box.
+    os << "<rect x='" << x1 - 155 << "' y='" << y1 + 3 << "' width='150' height='"
+       << 15 * panel.series.size() + 6 << "' fill='white' fill-opacity='0.85' stroke='#ccc'/>\n";
+    for (std::size_t i = 0; i < panel.series.size(); ++i) {
+      const auto& s = panel.series[i];
+      const char* color = s.dashed ? "black" : kColors[i % 10];
       const double ly = y1 + 14 + 15 * static_cast<double>(i);
       os << "<line x1='" << x1 - 150 << "' x2='" << x1 - 130 << "' y1='" << ly - 4 << "' y2='"
          << ly - 4 << "' stroke='" << color << "' stroke-width='2'"
@@ -109,26 +114,6 @@ std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& t
   }
   os << "</svg>\n";
   return os.str();
-}
-
-void writeFileAtomic(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.has_parent_path()) {
-    std::error_code ec;
-    fs::create_directories(target.parent_path(), ec);
-  }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw Error(path + ": cannot write (" + tmp + " could not be created)");
-    f << text;
-    f.flush();
-    if (!f) throw Error(path + ": write failed");
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) throw Error(path + ": cannot rename the temporary file: " + ec.message());
 }
 
 }  // namespace covnav::apps

@@ -23,7 +23,4 @@ struct LinePanel {
 /// Renders panels side by side into one SVG document.
 std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& title);
 
-/// Writes text to path through a temporary file and a rename; throws covnav::Error on failure.
-void writeFileAtomic(const std::string& path, const std::string& text);
-
 }  // namespace covnav::apps

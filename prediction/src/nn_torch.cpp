@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
 #include "covnav/core/progress.h"
 
@@ -56,17 +57,13 @@ void readState(torch::serialize::InputArchive& a, torch::nn::Module& m, const st
 }
 
 void atomicSave(torch::serialize::OutputArchive& a, const std::string& path) {
-  const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const std::string tmp = path + ".tmp";
-  try {
-    a.save_to(tmp);
-  } catch (const c10::Error& e) {
-    throw Error(path + ": cannot write model file: " + e.what_without_backtrace());
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) throw Error(path + ": cannot rename temporary file: " + ec.message());
+  core::writeFileAtomicWith(path, [&](const std::string& tmp) {
+    try {
+      a.save_to(tmp);
+    } catch (const c10::Error& e) {
+      throw Error(path + ": cannot write model file: " + e.what_without_backtrace());
+    }
+  });
 }
 
 torch::serialize::InputArchive openArchive(const std::string& path) {
@@ -305,6 +302,7 @@ TrainLoopResult runTrainLoop(
     std::snprintf(st, sizeof st, "loss %.4f val %.4f best %.4f (epoch %d) lr %.2g",
                   loss_sum / static_cast<double>(nb), val, best, res.best_epoch + 1, lr);
     bar.finish(st);
+    if (!cfg.progress) std::fprintf(stderr, "%s: %s\n", label, st);
     if (!cfg.checkpoint_path.empty()) {
       torch::serialize::OutputArchive a, ma, ba, oa;
       writeState(ma, module);

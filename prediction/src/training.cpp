@@ -5,6 +5,7 @@
 #include "covnav/core/error.h"
 #include "covnav/prediction/splits.h"
 #include "networks.h"
+#include "nn_torch.h"
 
 namespace covnav::prediction {
 
@@ -25,6 +26,15 @@ TrainReport trainModel(const TrainOptions& options) {
     throw Error("train " + options.model + ": libtorch failed: " + e.what_without_backtrace());
   }
   throw Error("train: unknown model '" + options.model + "'");
+}
+
+std::string readModelMetadata(const std::string& path, const std::string& model,
+                              const std::string& split) {
+  try {
+    return detail::readModelMeta(path, model, split).dump();
+  } catch (const c10::Error& e) {
+    throw Error(path + ": cannot read model file: " + e.what_without_backtrace());
+  }
 }
 
 void setNetworkThreads(int threads) { torch::set_num_threads(std::max(1, threads)); }

@@ -36,6 +36,12 @@ struct TrainReport {
 /// Deterministic for a seed and thread count. Throws covnav::Error on bad options or data.
 TrainReport trainModel(const TrainOptions& options);
 
+/// Reads and checks the metadata of a covnav model file (format version, model name, and the
+/// split unless `split` is empty) and returns it as JSON text. Throws covnav::Error naming the
+/// file when it is missing, truncated, foreign or for another model or split.
+std::string readModelMetadata(const std::string& path, const std::string& model,
+                              const std::string& split = "");
+
 /// Sets the intra-op threads of the networks (libtorch) for this process.
 void setNetworkThreads(int threads);
 

@@ -1,0 +1,71 @@
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "covnav/core/atomic_file.h"
+#include "covnav/core/error.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string readAll(const std::string& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST(AtomicFile, WritesAndReplaces) {
+  const auto dir = fs::temp_directory_path() / ("covnav_atomic_" + std::to_string(getpid()));
+  const std::string p = (dir / "sub" / "a.txt").string();
+  covnav::core::writeFileAtomic(p, "first");
+  EXPECT_EQ(readAll(p), "first");
+  covnav::core::writeFileAtomic(p, "second");
+  EXPECT_EQ(readAll(p), "second");
+  EXPECT_FALSE(fs::exists(p + ".tmp"));
+  // A failing writer leaves the previous file untouched.
+  EXPECT_THROW(covnav::core::writeFileAtomicWith(
+                   p, [](const std::string&) { throw covnav::Error("disk full"); }),
+               covnav::Error);
+  EXPECT_EQ(readAll(p), "second");
+  fs::remove_all(dir);
+}
+
+TEST(AtomicFile, KillMidWriteLeavesACompleteFile) {
+  // A child rewrites a 4 MB file again and again, each version filled with one letter; the
+  // parent kills it at random moments. The file must always hold one complete version.
+  const auto dir = fs::temp_directory_path() / ("covnav_kill_" + std::to_string(getpid()));
+  const std::string p = (dir / "model.bin").string();
+  constexpr std::size_t kSize = 4 << 20;
+  covnav::core::writeFileAtomic(p, std::string(kSize, 'a'));
+  std::mt19937 rng(5);
+  for (int round = 0; round < 6; ++round) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      for (int v = 0;; ++v) {
+        covnav::core::writeFileAtomicWith(p, [&](const std::string& tmp) {
+          std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+          const std::string chunk(4096, static_cast<char>('b' + v % 20));
+          for (std::size_t i = 0; i < kSize / chunk.size(); ++i) f << chunk;  // slow-ish write
+        });
+      }
+    }
+    usleep(20000 + rng() % 80000);
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    const std::string s = readAll(p);
+    ASSERT_EQ(s.size(), kSize) << "round " << round;
+    EXPECT_EQ(s.find_first_not_of(s[0]), std::string::npos) << "mixed versions, round " << round;
+  }
+  fs::remove_all(dir);
+}
