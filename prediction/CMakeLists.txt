@@ -1,5 +1,6 @@
 covnav_add_library(NAME prediction SOURCES
   src/builtin_predictors.cpp
+  src/covariance_net.cpp
   src/dataset.cpp
   src/evaluation.cpp
   src/goal_predictor.cpp

@@ -14,3 +14,11 @@ covnav_add_test(NAME covnav_prediction_tests
           prediction/shared_data_test.cpp prediction/goal_model_test.cpp
   LIBS covnav::prediction)
 target_compile_definitions(covnav_prediction_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
+# CovarianceNet's network tests include the private network header and libtorch (slow to compile:
+# the only test file that does).
+covnav_add_test(NAME covnav_network_tests
+  SOURCES prediction/covariance_net_test.cpp
+  LIBS covnav::prediction)
+target_include_directories(covnav_network_tests PRIVATE ${PROJECT_SOURCE_DIR}/prediction/src)
+target_link_libraries(covnav_network_tests PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)

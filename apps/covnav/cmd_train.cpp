@@ -33,11 +33,11 @@ void addTrainCommand(CLI::App& root, CommandList& commands) {
   auto args = std::make_shared<TrainArgs>();
   auto command = std::make_shared<std::string>();
   CLI::App* cmd = root.add_subcommand("train", "Train or fit a model of one split");
-  std::vector<std::string> models = {"goal"};
+  std::vector<std::string> models = {"goal", "covnet", "covnet_cv"};
 #ifdef COVNAV_HAVE_TRAIN_SFM
   models.push_back("sfm");
 #endif
-  cmd->add_option("model", args->model, "model to train: goal (transformer goal predictor), sfm")
+  cmd->add_option("model", args->model, "model to train: goal (transformer goal predictor), covnet (CovarianceNet around sfm_goal), covnet_cv (around cv), sfm")
       ->required()
       ->check(CLI::IsMember(models));
   std::vector<std::string> splits = covnav::prediction::splitNames();

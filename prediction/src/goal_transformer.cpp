@@ -218,7 +218,7 @@ TrainReport trainGoalTransformer(const TrainOptions& o) {
   lc.checkpoint_path =
       (std::filesystem::path(o.models_dir) / "checkpoints" / ("goal_" + o.split + ".ckpt")).string();
   lc.label = "goal " + o.split;
-  auto batch_loss = [&](const Batch& b, torch::Generator& gen) {
+  auto batch_loss = [&](const Batch& b, torch::Generator& gen, int /*epoch*/) {
     const auto angles = torch::rand({b.size()}, gen) * (2 * M_PI);
     const Batch r = truncateHistories(rotate(b, angles), 0.15, gen);
     const auto goal = r.fut.select(1, cfg.pred_len - 1);

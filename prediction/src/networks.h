@@ -6,6 +6,7 @@
 #include <string>
 
 #include "covnav/prediction/goal_predictor.h"
+#include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/training.h"
 
 namespace covnav::prediction::detail {
@@ -16,5 +17,14 @@ std::string goalModelPath(const std::string& models_dir, const std::string& spli
 std::unique_ptr<GoalPredictor> loadTransformerGoal(const std::string& path,
                                                    const std::string& split);
 TrainReport trainGoalTransformer(const TrainOptions& options);
+
+/// models_dir/<variant>_<split>.pt (variant covnet or covnet_cv).
+std::string covnetModelPath(const std::string& models_dir, const std::string& variant,
+                            const std::string& split);
+/// Trains CovarianceNet around the means of the registered predictor `base_name`.
+TrainReport trainCovarianceNet(const TrainOptions& options, const std::string& variant,
+                               const std::string& base_name);
+/// Registers covnet, covnet_k, covnet_cal and covnet_cv.
+void registerCovarianceNetPredictors(PredictorRegistry& registry);
 
 }  // namespace covnav::prediction::detail

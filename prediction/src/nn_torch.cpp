@@ -202,7 +202,7 @@ void loadModelWeights(const std::string& path, torch::nn::Module& module) {
 
 TrainLoopResult runTrainLoop(
     torch::nn::Module& module, const Batch& train,
-    const std::function<torch::Tensor(const Batch&, torch::Generator&)>& batch_loss,
+    const std::function<torch::Tensor(const Batch&, torch::Generator&, int)>& batch_loss,
     const std::function<double()>& validate, const TrainLoopConfig& cfg) {
   const auto t_start = std::chrono::steady_clock::now();
   torch::optim::Adam opt(module.parameters(),
@@ -267,7 +267,7 @@ TrainLoopResult runTrainLoop(
     double loss_sum = 0.0;
     for (int64_t b = 0; b < nb; ++b) {
       const auto idx = perm.slice(0, b * cfg.batch_size, std::min(n, (b + 1) * cfg.batch_size));
-      const auto loss = batch_loss(slice(train, idx), gen);
+      const auto loss = batch_loss(slice(train, idx), gen, epoch);
       opt.zero_grad();
       loss.backward();
       torch::nn::utils::clip_grad_norm_(module.parameters(), 5.0);

@@ -75,10 +75,11 @@ struct TrainLoopResult {
 /// the same sequence), Adam, validation after every epoch, learning-rate halving and early
 /// stopping on the validation metric (lower is better), an atomic checkpoint after every epoch
 /// (model, best model, optimizer, loop state) and, at the end, the best weights in `module`.
-/// `batch_loss(batch, generator)` returns the scalar training loss of one batch;
+/// `batch_loss(batch, generator, epoch)` returns the scalar training loss of one batch (epoch is
+/// 0-based, for schedules);
 /// `validate()` returns the validation metric with the module in eval mode.
 TrainLoopResult runTrainLoop(torch::nn::Module& module, const Batch& train,
-                             const std::function<torch::Tensor(const Batch&, torch::Generator&)>& batch_loss,
+                             const std::function<torch::Tensor(const Batch&, torch::Generator&, int)>& batch_loss,
                              const std::function<double()>& validate, const TrainLoopConfig& config);
 
 }  // namespace covnav::prediction::detail

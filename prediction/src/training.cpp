@@ -10,7 +10,9 @@
 namespace covnav::prediction {
 
 std::string TrainOptions::validate() const {
-  if (model != "goal") return "unknown model '" + model + "' (known: goal)";
+  if (model != "goal" && model != "covnet" && model != "covnet_cv") {
+    return "unknown model '" + model + "' (known: goal, covnet, covnet_cv)";
+  }
   if (split != "all5" && !isSplitName(split)) return "unknown split '" + split + "'";
   if (models_dir.empty()) return "no models folder given";
   if (epochs < 0) return "epochs must be >= 0";
@@ -22,6 +24,8 @@ TrainReport trainModel(const TrainOptions& options) {
   if (auto p = options.validate(); !p.empty()) throw Error("train: " + p);
   try {
     if (options.model == "goal") return detail::trainGoalTransformer(options);
+    if (options.model == "covnet") return detail::trainCovarianceNet(options, "covnet", "sfm_goal");
+    if (options.model == "covnet_cv") return detail::trainCovarianceNet(options, "covnet_cv", "cv");
   } catch (const c10::Error& e) {
     throw Error("train " + options.model + ": libtorch failed: " + e.what_without_backtrace());
   }

@@ -1,0 +1,289 @@
+// CovarianceNet (Postnikov, Gamayunov, Ferrer 2021): a conditional VAE that predicts the
+// covariance of every future step around the means of another predictor (the SFM with learned
+// goals in the paper). Architecture, loss and every hyper-parameter: docs/covariance_net.md.
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "covnav/core/error.h"
+#include "covnav/core/progress.h"
+#include "covnav/prediction/evaluation.h"
+#include "covnav/prediction/metrics.h"
+#include "covnav/prediction/predictor_registry.h"
+#include "covnav/prediction/splits.h"
+#include "networks.h"
+#include "covariance_net_model.h"
+#include "nn_torch.h"
+
+namespace covnav::prediction::detail {
+
+namespace {
+
+/// Agent-centric base means [N,P,2] of the windows' targets, in samplesFromWindows order.
+std::vector<float> baseForWindows(const Predictor& base, const std::vector<Window>& windows,
+                                  const SampleSet& samples, bool progress,
+                                  const std::string& label) {
+  std::vector<float> out;
+  out.reserve(samples.size * samples.P() * 2);
+  std::size_t n = 0;
+  core::ProgressBar bar(label, windows.size(), progress);
+  for (std::size_t wi = 0; wi < windows.size(); ++wi) {
+    const auto& w = windows[wi];
+    const auto preds = predictWindow(base, w);
+    for (std::size_t idx : w.targets) {
+      const Eigen::Vector2d origin = samples.origin_world.at(n++);
+      for (const auto& step : preds[idx].steps) {
+        const Eigen::Vector2d m = step.top().mean() - origin;
+        out.push_back(static_cast<float>(m.x()));
+        out.push_back(static_cast<float>(m.y()));
+      }
+    }
+    bar.update(wi + 1);
+  }
+  bar.finish();
+  if (n != samples.size) throw Error("baseForWindows: sample order mismatch");
+  return out;
+}
+
+std::vector<Window> loadWindows(const TrainOptions& o, const std::string& part) {
+  if (o.split == "all5") {
+    std::vector<Window> all;
+    for (const auto& s : splitNames()) {
+      auto w = loadSplitWindows(o.data_root, s, part);
+      all.insert(all.end(), std::make_move_iterator(w.begin()), std::make_move_iterator(w.end()));
+    }
+    return all;
+  }
+  return loadSplitWindows(o.data_root, o.split, part);
+}
+
+/// The predictor: base means from another registered predictor, covariances from the network.
+class CovNetPredictor final : public Predictor {
+ public:
+  enum class Mode { kPriorMean, kSampled, kCalibrated };
+
+  CovNetPredictor(std::string name, const std::string& path, const PredictorContext& ctx,
+                  Mode mode, int samples)
+      : name_(std::move(name)), mode_(mode), samples_(samples) {
+    const auto meta = readModelMeta(path, kCovNetModelName, ctx.split);
+    try {
+      cfg_ = CovNetConfig::fromJson(meta.at("config"));
+      if (mode_ == Mode::kCalibrated) {
+        calibration_ = meta.at("calibration").get<std::vector<double>>();
+        if (static_cast<int>(calibration_.size()) != cfg_.pred_len) throw Error("length");
+      }
+    } catch (const std::exception& e) {
+      throw Error(path + ": bad covnet metadata: " + e.what());
+    }
+    net_ = CovNet(cfg_);
+    loadModelWeights(path, *net_);
+    net_->eval();
+    base_ = PredictorRegistry::instance().create(cfg_.base, ctx);
+    if (isOracle(*base_)) throw Error(path + ": base predictor '" + cfg_.base + "' is an oracle");
+  }
+
+  std::string name() const override { return name_; }
+
+  std::vector<core::PredictedTrajectory> predict(const Observation& obs) const override {
+    auto preds = base_->predict(obs);
+    if (obs.agents.empty()) return preds;
+    if (std::abs(obs.dt_s - cfg_.dt_s) > 1e-9 || obs.horizon_steps != cfg_.pred_len) {
+      throw Error(name_ + ": trained for dt " + std::to_string(cfg_.dt_s) + " s and " +
+                  std::to_string(cfg_.pred_len) + " steps");
+    }
+    SampleOptions so;
+    so.obs_len = cfg_.obs_len;
+    so.pred_len = cfg_.pred_len;
+    auto samples = samplesFromObservation(obs, so);
+    samples.base.reserve(samples.size * so.pred_len * 2);
+    for (std::size_t i = 0; i < samples.size; ++i) {
+      for (const auto& step : preds[i].steps) {
+        const Eigen::Vector2d m = step.top().mean() - samples.origin_world[i];
+        samples.base.push_back(static_cast<float>(m.x()));
+        samples.base.push_back(static_cast<float>(m.y()));
+      }
+    }
+    torch::NoGradGuard ng;
+    const Batch b = toBatch(samples);
+    const int64_t n = b.size(), P = cfg_.pred_len;
+    torch::Tensor cxx, cxy, cyy;
+    if (mode_ == Mode::kSampled) {
+      auto gen = at::make_generator<at::CPUGeneratorImpl>(12345);
+      cxx = torch::zeros({n, P});
+      cxy = torch::zeros({n, P});
+      cyy = torch::zeros({n, P});
+      for (int k = 0; k < samples_; ++k) {
+        const auto c = net_->infer(b, true, &gen);
+        cxx += c.sx * c.sx / samples_;
+        cyy += c.sy * c.sy / samples_;
+        cxy += c.rho * c.sx * c.sy / samples_;
+      }
+    } else {
+      const auto c = net_->infer(b, false);
+      cxx = c.sx * c.sx;
+      cyy = c.sy * c.sy;
+      cxy = c.rho * c.sx * c.sy;
+    }
+    const auto axx = cxx.to(torch::kFloat64).contiguous(), axy = cxy.to(torch::kFloat64).contiguous(),
+               ayy = cyy.to(torch::kFloat64).contiguous();
+    const auto xx = axx.accessor<double, 2>(), xy = axy.accessor<double, 2>(),
+               yy = ayy.accessor<double, 2>();
+    for (int64_t i = 0; i < n; ++i) {
+      auto& traj = preds[i];
+      for (int64_t k = 0; k < P; ++k) {
+        const double c = mode_ == Mode::kCalibrated ? calibration_[k] : 1.0;
+        Eigen::Matrix2d cov;
+        cov << c * xx[i][k], c * xy[i][k], c * xy[i][k], c * yy[i][k];
+        traj.steps[k] = core::GaussianMixture2(core::Gaussian2(traj.steps[k].top().mean(), cov));
+      }
+    }
+    return preds;
+  }
+
+ private:
+  std::string name_;
+  Mode mode_;
+  int samples_;
+  CovNetConfig cfg_;
+  std::vector<double> calibration_;
+  mutable CovNet net_{nullptr};
+  std::unique_ptr<Predictor> base_;
+};
+
+}  // namespace
+
+std::string covnetModelPath(const std::string& models_dir, const std::string& variant,
+                            const std::string& split) {
+  return (std::filesystem::path(models_dir) / (variant + "_" + split + ".pt")).string();
+}
+
+void registerCovarianceNetPredictors(PredictorRegistry& registry) {
+  using Mode = CovNetPredictor::Mode;
+  auto add = [&](const std::string& name, const std::string& file, Mode mode, int k,
+                 const std::string& what) {
+    registry.add({name, what, false, [=](const PredictorContext& ctx) -> std::unique_ptr<Predictor> {
+                    try {
+                      return std::make_unique<CovNetPredictor>(
+                          name, covnetModelPath(ctx.models_dir, file, ctx.split), ctx, mode, k);
+                    } catch (const c10::Error& e) {
+                      throw Error(name + ": libtorch failed: " + e.what_without_backtrace());
+                    }
+                  }});
+  };
+  add("covnet", "covnet", Mode::kPriorMean, 1,
+      "CovarianceNet around sfm_goal, z at the prior mean (the paper's method)");
+  add("covnet_k", "covnet", Mode::kSampled, 20,
+      "CovarianceNet around sfm_goal, covariances averaged over 20 prior samples of z");
+  add("covnet_cal", "covnet", Mode::kCalibrated, 1,
+      "covnet with per-horizon temperature scaling fitted on val (beyond the paper)");
+  add("covnet_cv", "covnet_cv", Mode::kPriorMean, 1,
+      "CovarianceNet around constant velocity, z at the prior mean");
+}
+
+TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant,
+                               const std::string& base_name) {
+  torch::set_num_threads(o.threads);
+  torch::manual_seed(o.seed);
+  CovNetConfig cfg;
+  cfg.base = base_name;
+  SampleOptions so;
+  const auto train_w = loadWindows(o, "train");
+  const auto val_w = loadWindows(o, "val");
+  auto train_s = samplesFromWindows(train_w, so);
+  auto val_s = samplesFromWindows(val_w, so);
+  if (train_s.size == 0 || val_s.size == 0) throw Error("covnet training: no samples");
+  const auto ctx = makeDatasetContext(o.split, o.data_root, o.models_dir, o.seed);
+  const auto base = PredictorRegistry::instance().create(base_name, ctx);
+  train_s.base = baseForWindows(*base, train_w, train_s, o.progress, "base " + base_name + " train");
+  val_s.base = baseForWindows(*base, val_w, val_s, o.progress, "base " + base_name + " val");
+  double ss = 0.0, cnt = 0.0;
+  for (std::size_t i = 0; i < train_s.obs_mask.size(); ++i) {
+    if (train_s.obs_mask[i] > 0) {
+      ss += train_s.obs[2 * i] * train_s.obs[2 * i] + train_s.obs[2 * i + 1] * train_s.obs[2 * i + 1];
+      cnt += 2;
+    }
+  }
+  cfg.pos_scale_m = std::sqrt(ss / std::max(cnt, 1.0));
+  CovNet net(cfg);
+  const Batch train = toBatch(train_s), val = toBatch(val_s);
+  const auto val_err = val.fut - val.base;
+  TrainLoopConfig lc;
+  lc.epochs = o.epochs > 0 ? o.epochs : 40;
+  lc.batch_size = 128;
+  lc.lr = 1e-3;
+  lc.weight_decay = 1e-5;
+  lc.patience = 8;
+  lc.lr_patience = 3;
+  lc.seed = o.seed;
+  lc.resume = o.resume;
+  lc.progress = o.progress;
+  lc.checkpoint_path = (std::filesystem::path(o.models_dir) / "checkpoints" /
+                        (variant + "_" + o.split + ".ckpt"))
+                           .string();
+  lc.label = variant + " " + o.split;
+  auto batch_loss = [&](const Batch& b, torch::Generator& gen, int epoch) {
+    return covnetLoss(net, b, gen, epoch, /*augment=*/true);
+  };
+  auto validate = [&]() {
+    const auto c = net->infer(val, false);
+    return gaussianNll(c, val_err).mean().item<double>();
+  };
+  const auto res = runTrainLoop(*net, train, batch_loss, validate, lc);
+  // Per-horizon temperature scaling on val (Guo et al. 2017): the NLL-optimal factor c_k of
+  // Sigma' = c_k Sigma is mean(d_k^2) / 2.
+  std::vector<double> calibration;
+  double val_ppei1 = 0.0, val_ppei3 = 0.0;
+  {
+    torch::NoGradGuard ng;
+    const auto c = net->infer(val, false);
+    const auto d2 = mahalanobisSq(c, val_err);  // [N,P]
+    const auto cal = (d2.mean(0) / 2.0).to(torch::kFloat64).contiguous();
+    for (int k = 0; k < cfg.pred_len; ++k) calibration.push_back(cal[k].item<double>());
+    val_ppei1 = (d2 < 1.0).to(torch::kFloat64).mean().item<double>();
+    val_ppei3 = (d2 < 9.0).to(torch::kFloat64).mean().item<double>();
+  }
+  const std::string path = covnetModelPath(o.models_dir, variant, o.split);
+  nlohmann::json meta = {{"format_version", kModelFormatVersion},
+                         {"model", kCovNetModelName},
+                         {"variant", variant},
+                         {"split", o.split},
+                         {"dt_s", cfg.dt_s},
+                         {"obs_len", cfg.obs_len},
+                         {"pred_len", cfg.pred_len},
+                         {"normalization", {{"pos_scale_m", cfg.pos_scale_m}}},
+                         {"config", cfg.toJson()},
+                         {"loss", {{"alpha", kCovNetAlpha}, {"kl_warmup_epochs", kCovNetKlWarmupEpochs}}},
+                         {"calibration", calibration},
+                         {"seed", o.seed},
+                         {"command", o.command},
+                         {"train_samples", train_s.size},
+                         {"val_samples", val_s.size},
+                         {"best_epoch", res.best_epoch + 1},
+                         {"val_nll", res.best_val},
+                         {"val_ppei1", 100 * val_ppei1},
+                         {"val_ppei3", 100 * val_ppei3},
+                         {"train_seconds", res.seconds}};
+  saveModelFile(path, meta, *net);
+  TrainReport rep;
+  rep.model_path = path;
+  rep.epochs_run = res.epochs_run;
+  rep.best_epoch = res.best_epoch + 1;
+  rep.best_val = res.best_val;
+  rep.val_metric = "val NLL per step (nats)";
+  rep.seconds = res.seconds;
+  rep.resumed = res.resumed;
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "%s %s (base %s): %zu train / %zu val samples, best epoch %d of %d, val NLL "
+                "%.4f, val PPEI1 %.1f %%, PPEI3 %.1f %%, %.0f s%s",
+                variant.c_str(), o.split.c_str(), base_name.c_str(), train_s.size, val_s.size,
+                rep.best_epoch, rep.epochs_run, rep.best_val, 100 * val_ppei1, 100 * val_ppei3,
+                rep.seconds, res.resumed ? " (this run, resumed)" : "");
+  rep.summary = buf;
+  return rep;
+}
+
+}  // namespace covnav::prediction::detail
