@@ -211,11 +211,11 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
   const Batch train = toBatch(train_s), val = toBatch(val_s);
   const auto val_err = val.fut - val.base;
   TrainLoopConfig lc;
-  lc.epochs = o.epochs > 0 ? o.epochs : 40;
-  lc.batch_size = 128;
+  lc.epochs = o.epochs > 0 ? o.epochs : 30;
+  lc.batch_size = 256;
   lc.lr = 1e-3;
   lc.weight_decay = 1e-5;
-  lc.patience = 8;
+  lc.patience = 6;
   lc.lr_patience = 3;
   lc.seed = o.seed;
   lc.resume = o.resume;

@@ -210,8 +210,8 @@ TrainReport trainGoalTransformer(const TrainOptions& o) {
   lc.batch_size = 128;
   lc.lr = 1e-3;
   lc.weight_decay = 1e-5;
-  lc.patience = 10;
-  lc.lr_patience = 4;
+  lc.patience = 6;
+  lc.lr_patience = 3;
   lc.seed = o.seed;
   lc.resume = o.resume;
   lc.progress = o.progress;
