@@ -58,4 +58,5 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/covnavConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/covnavConfig.cmake ${PROJECT_BINARY_DIR}/covnavConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/covnav)
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/covnav/models
-  FILES_MATCHING PATTERN "*.pt" PATTERN "*.json" PATTERN "README.md")
+  FILES_MATCHING PATTERN "*.pt" PATTERN "*.json" PATTERN "README.md"
+  PATTERN "checkpoints" EXCLUDE)

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# End-to-end checks of the covnav command line: help, exit codes, error messages, --test-file.
+# Usage: cli_test.sh PATH/TO/covnav
+set -u
+covnav=$1
+fails=0; passes=0
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+
+expect() {  # expect CODE PATTERN -- command...
+  local code=$1 pattern=$2; shift 3
+  local out rc
+  out=$("$@" 2>&1); rc=$?
+  if [ "$rc" -ne "$code" ] || ! grep -qE -- "$pattern" <<<"$out"; then
+    echo "FAIL: '$*' exited $rc (want $code), output lacks /$pattern/:"; echo "$out" | tail -5
+    fails=$((fails + 1))
+  else
+    passes=$((passes + 1))
+  fi
+}
+
+expect 0 "evaluate" -- "$covnav" --help
+expect 0 "--predictor" -- "$covnav" evaluate --help
+expect 0 "--split" -- "$covnav" train --help
+expect 2 "" -- "$covnav"
+expect 2 "bogus" -- "$covnav" evaluate --predictor cv --split eth --bogus
+expect 2 "split" -- "$covnav" evaluate --predictor cv --split nowhere
+expect 2 "unknown predictor 'nope'" -- "$covnav" evaluate --predictor nope --split eth
+expect 2 "bootstrap" -- "$covnav" evaluate --predictor cv --split eth --bootstrap 1
+expect 1 "data directory not found" -- "$covnav" evaluate --predictor cv --split eth --data "$tmp/none"
+expect 2 "model" -- "$covnav" train nomodel --split eth
+
+# A data root of synthetic files: bad input gets file:line, good input gets its own row.
+mkdir -p "$tmp/data/eth/train" "$tmp/data/eth/val" "$tmp/data/eth/test"
+awk 'BEGIN { for (f = 0; f < 30; f++) for (id = 1; id <= 3; id++)
+  printf "%d.0\t%d.0\t%.3f\t%.3f\n", 10 * f, id, 0.5 * f + id, 0.1 * f * id }' > "$tmp/good.txt"
+for p in train val test; do cp "$tmp/good.txt" "$tmp/data/eth/$p/scene.txt"; done
+printf '10\t1\t0\t0\n20\t1\tnan\t0\n' > "$tmp/bad.txt"
+expect 1 "bad.txt:2: field 'x' is not finite" -- "$covnav" evaluate --predictor cv --split eth \
+  --data "$tmp/data" --test-file "$tmp/bad.txt" --no-progress
+expect 0 "\| cv \| good \| 33 \|" -- "$covnav" evaluate --predictor cv --split eth \
+  --data "$tmp/data" --test-file "$tmp/good.txt" --json "$tmp/out.json" --plot "$tmp/plots" --no-progress
+[ -s "$tmp/out.json" ] && grep -q '"per_horizon"' "$tmp/out.json" && [ -s "$tmp/plots/ppei_good.svg" ] \
+  && passes=$((passes + 1)) || { echo "FAIL: JSON or plot missing"; fails=$((fails + 1)); }
+
+echo "cli: $passes passed, $fails failed"
+[ "$fails" -eq 0 ]
