@@ -22,6 +22,13 @@ covnav_add_test(NAME covnav_network_tests
   LIBS covnav::prediction)
 target_include_directories(covnav_network_tests PRIVATE ${PROJECT_SOURCE_DIR}/prediction/src)
 target_link_libraries(covnav_network_tests PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+covnav_add_test(NAME covnav_collision_tests
+  SOURCES collision/disc_probability_test.cpp collision/bounds_test.cpp
+          collision/normal_tail_test.cpp collision/collision_risk_test.cpp
+          collision/plan_risk_test.cpp collision/convex_decomposition_test.cpp
+          collision/static_world_test.cpp collision/distance_field_test.cpp
+          collision/risk_costs_test.cpp collision/risk_calibration_test.cpp
+  LIBS covnav::collision)
 
 # The command line end to end (exit codes, messages, --test-file, JSON and plots).
 add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:covnav_cli>)
