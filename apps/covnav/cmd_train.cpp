@@ -37,7 +37,9 @@ void addTrainCommand(CLI::App& root, CommandList& commands) {
 #ifdef COVNAV_HAVE_TRAIN_SFM
   models.push_back("sfm");
 #endif
-  cmd->add_option("model", args->model, "model to train: goal (transformer goal predictor), covnet (CovarianceNet around sfm_goal), covnet_cv (around cv), sfm")
+  cmd->add_option("model", args->model,
+                  "model to train: goal (transformer goal predictor), covnet (CovarianceNet around "
+                  "sfm_goal), covnet_cv (around cv), sfm")
       ->required()
       ->check(CLI::IsMember(models));
   std::vector<std::string> splits = covnav::prediction::splitNames();

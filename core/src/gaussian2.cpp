@@ -17,8 +17,7 @@ std::string checkSpd(const Eigen::Matrix2d& cov) {
   }
   const double scale = std::max({std::abs(cov(0, 0)), std::abs(cov(1, 1)), 1e-300});
   if (std::abs(cov(0, 1) - cov(1, 0)) > 1e-9 * scale) {
-    os << "covariance is not symmetric (off-diagonals " << cov(0, 1) << " and " << cov(1, 0)
-       << ")";
+    os << "covariance is not symmetric (off-diagonals " << cov(0, 1) << " and " << cov(1, 0) << ")";
     return os.str();
   }
   const double a = cov(0, 0), b = 0.5 * (cov(0, 1) + cov(1, 0)), c = cov(1, 1);
@@ -44,8 +43,8 @@ Gaussian2::Gaussian2(const Eigen::Vector2d& mean_m, const Eigen::Matrix2d& cov_m
   cov_(0, 1) = cov_(1, 0) = off;
 }
 
-Gaussian2 Gaussian2::fromSigmaRho(const Eigen::Vector2d& mean_m, double sigma_x_m,
-                                  double sigma_y_m, double rho) {
+Gaussian2 Gaussian2::fromSigmaRho(const Eigen::Vector2d& mean_m, double sigma_x_m, double sigma_y_m,
+                                  double rho) {
   if (!(sigma_x_m > 0.0) || !(sigma_y_m > 0.0) || !std::isfinite(sigma_x_m) ||
       !std::isfinite(sigma_y_m) || !(std::abs(rho) < 1.0)) {
     std::ostringstream os;

@@ -33,9 +33,9 @@ GaussianMixture2::GaussianMixture2(std::vector<Component> components)
 }
 
 const Gaussian2& GaussianMixture2::top() const {
-  const auto it = std::max_element(
-      components_.begin(), components_.end(),
-      [](const Component& a, const Component& b) { return a.weight < b.weight; });
+  const auto it =
+      std::max_element(components_.begin(), components_.end(),
+                       [](const Component& a, const Component& b) { return a.weight < b.weight; });
   return it->gaussian;
 }
 

@@ -45,8 +45,7 @@ void ProgressBar::finish(const std::string& status) {
 void ProgressBar::draw(bool final_line) {
   if (!enabled_) return;
   last_draw_ = std::chrono::steady_clock::now();
-  const double elapsed =
-      std::chrono::duration<double>(last_draw_ - start_).count();
+  const double elapsed = std::chrono::duration<double>(last_draw_ - start_).count();
   const double frac = static_cast<double>(done_) / static_cast<double>(total_);
   const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
   constexpr int kWidth = 24;

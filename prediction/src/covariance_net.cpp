@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "covariance_net_model.h"
 #include "covnav/core/error.h"
 #include "covnav/core/progress.h"
 #include "covnav/prediction/evaluation.h"
@@ -15,7 +16,6 @@
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
 #include "networks.h"
-#include "covariance_net_model.h"
 #include "nn_torch.h"
 
 namespace covnav::prediction::detail {
@@ -48,25 +48,14 @@ std::vector<float> baseForWindows(const Predictor& base, const std::vector<Windo
   return out;
 }
 
-std::vector<Window> loadWindows(const TrainOptions& o, const std::string& part) {
-  if (o.split == "all5") {
-    std::vector<Window> all;
-    for (const auto& s : splitNames()) {
-      auto w = loadSplitWindows(o.data_root, s, part);
-      all.insert(all.end(), std::make_move_iterator(w.begin()), std::make_move_iterator(w.end()));
-    }
-    return all;
-  }
-  return loadSplitWindows(o.data_root, o.split, part);
-}
 
 /// The predictor: base means from another registered predictor, covariances from the network.
 class CovNetPredictor final : public Predictor {
  public:
   enum class Mode { kPriorMean, kSampled, kCalibrated };
 
-  CovNetPredictor(std::string name, const std::string& path, const PredictorContext& ctx,
-                  Mode mode, int samples)
+  CovNetPredictor(std::string name, const std::string& path, const PredictorContext& ctx, Mode mode,
+                  int samples)
       : name_(std::move(name)), mode_(mode), samples_(samples) {
     const auto meta = readModelMeta(path, kCovNetModelName, ctx.split);
     try {
@@ -127,7 +116,8 @@ class CovNetPredictor final : public Predictor {
       cyy = c.sy * c.sy;
       cxy = c.rho * c.sx * c.sy;
     }
-    const auto axx = cxx.to(torch::kFloat64).contiguous(), axy = cxy.to(torch::kFloat64).contiguous(),
+    const auto axx = cxx.to(torch::kFloat64).contiguous(),
+               axy = cxy.to(torch::kFloat64).contiguous(),
                ayy = cyy.to(torch::kFloat64).contiguous();
     const auto xx = axx.accessor<double, 2>(), xy = axy.accessor<double, 2>(),
                yy = ayy.accessor<double, 2>();
@@ -164,14 +154,15 @@ void registerCovarianceNetPredictors(PredictorRegistry& registry) {
   using Mode = CovNetPredictor::Mode;
   auto add = [&](const std::string& name, const std::string& file, Mode mode, int k,
                  const std::string& what) {
-    registry.add({name, what, false, [=](const PredictorContext& ctx) -> std::unique_ptr<Predictor> {
-                    try {
-                      return std::make_unique<CovNetPredictor>(
-                          name, covnetModelPath(ctx.models_dir, file, ctx.split), ctx, mode, k);
-                    } catch (const c10::Error& e) {
-                      throw Error(name + ": libtorch failed: " + e.what_without_backtrace());
-                    }
-                  }});
+    registry.add(
+        {name, what, false, [=](const PredictorContext& ctx) -> std::unique_ptr<Predictor> {
+           try {
+             return std::make_unique<CovNetPredictor>(
+                 name, covnetModelPath(ctx.models_dir, file, ctx.split), ctx, mode, k);
+           } catch (const c10::Error& e) {
+             throw Error(name + ": libtorch failed: " + e.what_without_backtrace());
+           }
+         }});
   };
   add("covnet", "covnet", Mode::kPriorMean, 1,
       "CovarianceNet around sfm_goal, z at the prior mean (the paper's method)");
@@ -190,23 +181,17 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
   CovNetConfig cfg;
   cfg.base = base_name;
   SampleOptions so;
-  const auto train_w = loadWindows(o, "train");
-  const auto val_w = loadWindows(o, "val");
+  const auto train_w = trainingWindows(o.data_root, o.split, "train");
+  const auto val_w = trainingWindows(o.data_root, o.split, "val");
   auto train_s = samplesFromWindows(train_w, so);
   auto val_s = samplesFromWindows(val_w, so);
   if (train_s.size == 0 || val_s.size == 0) throw Error("covnet training: no samples");
   const auto ctx = makeDatasetContext(o.split, o.data_root, o.models_dir, o.seed);
   const auto base = PredictorRegistry::instance().create(base_name, ctx);
-  train_s.base = baseForWindows(*base, train_w, train_s, o.progress, "base " + base_name + " train");
+  train_s.base =
+      baseForWindows(*base, train_w, train_s, o.progress, "base " + base_name + " train");
   val_s.base = baseForWindows(*base, val_w, val_s, o.progress, "base " + base_name + " val");
-  double ss = 0.0, cnt = 0.0;
-  for (std::size_t i = 0; i < train_s.obs_mask.size(); ++i) {
-    if (train_s.obs_mask[i] > 0) {
-      ss += train_s.obs[2 * i] * train_s.obs[2 * i] + train_s.obs[2 * i + 1] * train_s.obs[2 * i + 1];
-      cnt += 2;
-    }
-  }
-  cfg.pos_scale_m = std::sqrt(ss / std::max(cnt, 1.0));
+  cfg.pos_scale_m = rmsObservedPosition(train_s);
   CovNet net(cfg);
   const Batch train = toBatch(train_s), val = toBatch(val_s);
   const auto val_err = val.fut - val.base;
@@ -220,9 +205,9 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
   lc.seed = o.seed;
   lc.resume = o.resume;
   lc.progress = o.progress;
-  lc.checkpoint_path = (std::filesystem::path(o.models_dir) / "checkpoints" /
-                        (variant + "_" + o.split + ".ckpt"))
-                           .string();
+  lc.checkpoint_path =
+      (std::filesystem::path(o.models_dir) / "checkpoints" / (variant + "_" + o.split + ".ckpt"))
+          .string();
   lc.label = variant + " " + o.split;
   auto batch_loss = [&](const Batch& b, torch::Generator& gen, int epoch) {
     return covnetLoss(net, b, gen, epoch, /*augment=*/true);
@@ -246,26 +231,27 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
     val_ppei3 = (d2 < 9.0).to(torch::kFloat64).mean().item<double>();
   }
   const std::string path = covnetModelPath(o.models_dir, variant, o.split);
-  nlohmann::json meta = {{"format_version", kModelFormatVersion},
-                         {"model", kCovNetModelName},
-                         {"variant", variant},
-                         {"split", o.split},
-                         {"dt_s", cfg.dt_s},
-                         {"obs_len", cfg.obs_len},
-                         {"pred_len", cfg.pred_len},
-                         {"normalization", {{"pos_scale_m", cfg.pos_scale_m}}},
-                         {"config", cfg.toJson()},
-                         {"loss", {{"alpha", kCovNetAlpha}, {"kl_warmup_epochs", kCovNetKlWarmupEpochs}}},
-                         {"calibration", calibration},
-                         {"seed", o.seed},
-                         {"command", o.command},
-                         {"train_samples", train_s.size},
-                         {"val_samples", val_s.size},
-                         {"best_epoch", res.best_epoch + 1},
-                         {"val_nll", res.best_val},
-                         {"val_ppei1", 100 * val_ppei1},
-                         {"val_ppei3", 100 * val_ppei3},
-                         {"train_seconds", res.seconds}};
+  nlohmann::json meta = {
+      {"format_version", kModelFormatVersion},
+      {"model", kCovNetModelName},
+      {"variant", variant},
+      {"split", o.split},
+      {"dt_s", cfg.dt_s},
+      {"obs_len", cfg.obs_len},
+      {"pred_len", cfg.pred_len},
+      {"normalization", {{"pos_scale_m", cfg.pos_scale_m}}},
+      {"config", cfg.toJson()},
+      {"loss", {{"alpha", kCovNetAlpha}, {"kl_warmup_epochs", kCovNetKlWarmupEpochs}}},
+      {"calibration", calibration},
+      {"seed", o.seed},
+      {"command", o.command},
+      {"train_samples", train_s.size},
+      {"val_samples", val_s.size},
+      {"best_epoch", res.best_epoch + 1},
+      {"val_nll", res.best_val},
+      {"val_ppei1", 100 * val_ppei1},
+      {"val_ppei3", 100 * val_ppei3},
+      {"train_seconds", res.seconds}};
   saveModelFile(path, meta, *net);
   TrainReport rep;
   rep.model_path = path;

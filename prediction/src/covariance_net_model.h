@@ -24,8 +24,8 @@ struct CovNetConfig {
   std::string base = "sfm_goal";  ///< the mean predictor the covariances are trained around
 
   nlohmann::json toJson() const {
-    return {{"obs_len", obs_len}, {"pred_len", pred_len},          {"dt_s", dt_s},
-            {"hidden", hidden},   {"attention", attention},        {"z_dim", z_dim},
+    return {{"obs_len", obs_len}, {"pred_len", pred_len},           {"dt_s", dt_s},
+            {"hidden", hidden},   {"attention", attention},         {"z_dim", z_dim},
             {"dropout", dropout}, {"sigma_floor_m", sigma_floor_m}, {"pos_scale_m", pos_scale_m},
             {"base", base}};
   }
@@ -104,22 +104,21 @@ struct CovNetImpl : torch::nn::Module {
     const auto h_traj = std::get<0>(std::get<1>(pos_out)).squeeze(0);
     const auto v_mask = (vel.abs().sum(-1, true) > 0).to(torch::kFloat32);
     const auto h_vel = lastHidden(vel_enc, torch::cat({vel * (cfg.dt_s / s), m}, -1));
-    const auto h_acc =
-        lastHidden(acc_enc, torch::cat({acc * (cfg.dt_s * cfg.dt_s / s), m}, -1));
+    const auto h_acc = lastHidden(acc_enc, torch::cat({acc * (cfg.dt_s * cfg.dt_s / s), m}, -1));
     (void)v_mask;
     const auto e_hist = h_traj + h_vel + h_acc;
     // Additive attention of the agent (query: its trajectory state at t) over its neighbours'
     // relative positions at t; masked neighbours get exactly zero weight.
-    const auto keys = torch::tanh(nb_embed->forward(b.nb / s));               // [B,K,T,H]
-    const auto q = att_q->forward(pos_seq).unsqueeze(1);                      // [B,1,T,A]
+    const auto keys = torch::tanh(nb_embed->forward(b.nb / s));                      // [B,K,T,H]
+    const auto q = att_q->forward(pos_seq).unsqueeze(1);                             // [B,1,T,A]
     auto score = att_v->forward(torch::tanh(q + att_k->forward(keys))).squeeze(-1);  // [B,K,T]
     const auto valid = b.nb_mask > 0.5;
     const auto masked = score.masked_fill(~valid, -1e30);
-    const auto mx = std::get<0>(masked.max(1, true));                         // [B,1,T]
-    const auto w = torch::exp((score - mx).masked_fill(~valid, -INFINITY));   // 0 where masked
+    const auto mx = std::get<0>(masked.max(1, true));                        // [B,1,T]
+    const auto w = torch::exp((score - mx).masked_fill(~valid, -INFINITY));  // 0 where masked
     const auto alpha = w / (w.sum(1, true) + 1e-12);
-    const auto ctx = (alpha.unsqueeze(-1) * keys).sum(1);                     // [B,T,H]
-    const auto any_nb = valid.any(1).to(torch::kFloat32).unsqueeze(-1);       // [B,T,1]
+    const auto ctx = (alpha.unsqueeze(-1) * keys).sum(1);                // [B,T,H]
+    const auto any_nb = valid.any(1).to(torch::kFloat32).unsqueeze(-1);  // [B,T,1]
     const auto e_neigh = lastHidden(nb_lstm, torch::cat({ctx, any_nb}, -1));
     return e_hist + e_neigh;
   }
@@ -164,8 +163,8 @@ struct CovNetImpl : torch::nn::Module {
     auto [mu_q, lv_q] = split(posterior->forward(torch::cat({e, e_fut}, -1)), cfg.z_dim);
     const auto z = mu_q + torch::exp(0.5 * lv_q) * torch::randn(mu_q.sizes(), gen);
     const auto kl =
-        0.5 * (lv_p - lv_q + (torch::exp(lv_q) + (mu_q - mu_p).pow(2)) / torch::exp(lv_p) - 1.0)
-                  .sum(-1);
+        0.5 *
+        (lv_p - lv_q + (torch::exp(lv_q) + (mu_q - mu_p).pow(2)) / torch::exp(lv_p) - 1.0).sum(-1);
     return {decode(e, z, b.base), kl};
   }
 
@@ -195,8 +194,7 @@ inline torch::Tensor mahalanobisSq(const CovOut& c, const torch::Tensor& e) {
   return (ex * ex + ey * ey - 2.0 * c.rho * ex * ey) / (1.0 - c.rho * c.rho);
 }
 
-
-constexpr double kCovNetAlpha = 1.0;     ///< NLL weight of the loss alpha * NLL + beta * KL
+constexpr double kCovNetAlpha = 1.0;      ///< NLL weight of the loss alpha * NLL + beta * KL
 constexpr int kCovNetKlWarmupEpochs = 5;  ///< beta ramps linearly from 1/5 to 1 over these epochs
 
 /// The training loss of one batch: alpha * NLL (summed over the steps) + beta(epoch) * KL, averaged

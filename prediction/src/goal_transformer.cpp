@@ -52,13 +52,12 @@ struct GoalNetImpl : torch::nn::Module {
       : cfg(c),
         embed(register_module("embed", torch::nn::Linear(5, c.d_model))),
         encoder(register_module(
-            "encoder",
-            torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(
-                torch::nn::TransformerEncoderLayer(
-                    torch::nn::TransformerEncoderLayerOptions(c.d_model, c.heads)
-                        .dim_feedforward(c.ff)
-                        .dropout(c.dropout)),
-                c.layers)))),
+            "encoder", torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(
+                           torch::nn::TransformerEncoderLayer(
+                               torch::nn::TransformerEncoderLayerOptions(c.d_model, c.heads)
+                                   .dim_feedforward(c.ff)
+                                   .dropout(c.dropout)),
+                           c.layers)))),
         head1(register_module("head1", torch::nn::Linear(c.d_model, c.d_model))),
         head2(register_module("head2", torch::nn::Linear(c.d_model, 2))) {
     // Sinusoidal positional encoding [T, d], slot T-1 is t0.
@@ -82,8 +81,8 @@ struct GoalNetImpl : torch::nn::Module {
       return x.gather(1, i.view({-1, 1, 1}).expand({x.size(0), 1, 2})).squeeze(1);
     };
     const auto p_last = gather(b.obs, last), p_prev = gather(b.obs, prev);
-    const auto ok = (b.obs_mask.gather(1, prev.view({-1, 1})).squeeze(1) *
-                     (last > 0).to(torch::kFloat32));
+    const auto ok =
+        (b.obs_mask.gather(1, prev.view({-1, 1})).squeeze(1) * (last > 0).to(torch::kFloat32));
     const auto v = (p_last - p_prev) / cfg.dt_s * ok.unsqueeze(1);
     const auto horizon = (static_cast<double>(cfg.pred_len) + b.shift) * cfg.dt_s;  // [B]
     return p_last + v * horizon.unsqueeze(1);
@@ -95,8 +94,8 @@ struct GoalNetImpl : torch::nn::Module {
     (void)acc;
     const double s = cfg.pos_scale_m;
     const auto x = torch::cat({b.obs / s, vel * (cfg.dt_s / s), b.obs_mask.unsqueeze(-1)}, -1);
-    auto h = embed->forward(x) + pos_enc.unsqueeze(0);  // [B,T,d]
-    const auto pad = b.obs_mask < 0.5;                  // [B,T] true = padding
+    auto h = embed->forward(x) + pos_enc.unsqueeze(0);                 // [B,T,d]
+    const auto pad = b.obs_mask < 0.5;                                 // [B,T] true = padding
     h = encoder->forward(h.transpose(0, 1), {}, pad).transpose(0, 1);  // [B,T,d]
     const int64_t T = b.obs.size(1);
     const auto last = (T - 1 - b.shift).to(torch::kLong).clamp(0, T - 1);
@@ -153,17 +152,6 @@ class TransformerGoal final : public GoalPredictor {
   mutable GoalNet net_{nullptr};
 };
 
-std::vector<Window> loadWindows(const TrainOptions& o, const std::string& part) {
-  if (o.split == "all5") {
-    std::vector<Window> all;
-    for (const auto& s : splitNames()) {
-      auto w = loadSplitWindows(o.data_root, s, part);
-      all.insert(all.end(), std::make_move_iterator(w.begin()), std::make_move_iterator(w.end()));
-    }
-    return all;
-  }
-  return loadSplitWindows(o.data_root, o.split, part);
-}
 
 }  // namespace
 
@@ -185,18 +173,11 @@ TrainReport trainGoalTransformer(const TrainOptions& o) {
   torch::manual_seed(o.seed);
   GoalNetConfig cfg;
   SampleOptions so;
-  const auto train_s = samplesFromWindows(loadWindows(o, "train"), so);
-  const auto val_s = samplesFromWindows(loadWindows(o, "val"), so);
+  const auto train_s = samplesFromWindows(trainingWindows(o.data_root, o.split, "train"), so);
+  const auto val_s = samplesFromWindows(trainingWindows(o.data_root, o.split, "val"), so);
   if (train_s.size == 0 || val_s.size == 0) throw Error("goal training: no train or val samples");
   // Normalization: RMS of the agent-centric observed positions over observed slots.
-  double ss = 0.0, cnt = 0.0;
-  for (std::size_t i = 0; i < train_s.obs_mask.size(); ++i) {
-    if (train_s.obs_mask[i] > 0) {
-      ss += train_s.obs[2 * i] * train_s.obs[2 * i] + train_s.obs[2 * i + 1] * train_s.obs[2 * i + 1];
-      cnt += 2;
-    }
-  }
-  cfg.pos_scale_m = std::sqrt(ss / std::max(cnt, 1.0));
+  cfg.pos_scale_m = rmsObservedPosition(train_s);
   GoalNet net(cfg);
   const Batch train = toBatch(train_s), val = toBatch(val_s);
   const auto val_goal = val.fut.select(1, cfg.pred_len - 1);
@@ -216,7 +197,8 @@ TrainReport trainGoalTransformer(const TrainOptions& o) {
   lc.resume = o.resume;
   lc.progress = o.progress;
   lc.checkpoint_path =
-      (std::filesystem::path(o.models_dir) / "checkpoints" / ("goal_" + o.split + ".ckpt")).string();
+      (std::filesystem::path(o.models_dir) / "checkpoints" / ("goal_" + o.split + ".ckpt"))
+          .string();
   lc.label = "goal " + o.split;
   auto batch_loss = [&](const Batch& b, torch::Generator& gen, int /*epoch*/) {
     const auto angles = torch::rand({b.size()}, gen) * (2 * M_PI);

@@ -215,10 +215,10 @@ MetricsReport averageReports(const std::vector<MetricsReport>& reports) {
   ph.ppei3 = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.ppei3; });
   ph.median_mahalanobis = avg_vec(
       [](const MetricsReport& r) -> const auto& { return r.per_horizon.median_mahalanobis; });
-  ph.mahalanobis_q25 = avg_vec(
-      [](const MetricsReport& r) -> const auto& { return r.per_horizon.mahalanobis_q25; });
-  ph.mahalanobis_q75 = avg_vec(
-      [](const MetricsReport& r) -> const auto& { return r.per_horizon.mahalanobis_q75; });
+  ph.mahalanobis_q25 =
+      avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.mahalanobis_q25; });
+  ph.mahalanobis_q75 =
+      avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.mahalanobis_q75; });
   ph.nll = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.nll; });
   ph.sharpness =
       avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.sharpness; });

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "covnav/core/error.h"
+#include "covnav/prediction/splits.h"
 
 namespace covnav::prediction::detail {
 
@@ -37,7 +38,8 @@ void appendAgent(SampleSet& s, const Observation& obs, std::size_t self,
   s.horizon_shift.push_back(static_cast<float>(T - 1 - last[self]));
   for (int t = 0; t < T; ++t) {
     const bool m = grid_mask[self][t] > 0;
-    const Eigen::Vector2d p = m ? Eigen::Vector2d(grid_pos[self][t] - origin) : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d p =
+        m ? Eigen::Vector2d(grid_pos[self][t] - origin) : Eigen::Vector2d::Zero();
     s.obs.push_back(static_cast<float>(p.x()));
     s.obs.push_back(static_cast<float>(p.y()));
     s.obs_mask.push_back(m ? 1.0f : 0.0f);
@@ -155,6 +157,28 @@ SampleSet samplesFromWindows(const std::vector<Window>& windows, const SampleOpt
     }
   }
   return all;
+}
+
+std::vector<Window> trainingWindows(const std::string& root, const std::string& split,
+                                    const std::string& part) {
+  if (split != "all5") return loadSplitWindows(root, split, part);
+  std::vector<Window> all;
+  for (const auto& s : splitNames()) {
+    auto w = loadSplitWindows(root, s, part);
+    all.insert(all.end(), std::make_move_iterator(w.begin()), std::make_move_iterator(w.end()));
+  }
+  return all;
+}
+
+double rmsObservedPosition(const SampleSet& s) {
+  double ss = 0.0, cnt = 0.0;
+  for (std::size_t i = 0; i < s.obs_mask.size(); ++i) {
+    if (s.obs_mask[i] > 0) {
+      ss += s.obs[2 * i] * s.obs[2 * i] + s.obs[2 * i + 1] * s.obs[2 * i + 1];
+      cnt += 2;
+    }
+  }
+  return cnt > 0 ? std::sqrt(ss / cnt) : 1.0;
 }
 
 }  // namespace covnav::prediction::detail

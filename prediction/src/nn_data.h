@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "covnav/core/agent_track.h"
@@ -30,12 +31,12 @@ struct SampleOptions {
 struct SampleSet {
   SampleOptions options;
   std::size_t size = 0;
-  std::vector<float> obs;       ///< [N, T, 2]
-  std::vector<float> obs_mask;  ///< [N, T]
-  std::vector<float> nb;        ///< [N, K, T, 2] neighbour positions relative to the origin
-  std::vector<float> nb_mask;   ///< [N, K, T]
-  std::vector<float> fut;       ///< [N, P, 2] true future (training only; else empty)
-  std::vector<float> base;      ///< [N, P, 2] a base mean prediction (optional; else empty)
+  std::vector<float> obs;            ///< [N, T, 2]
+  std::vector<float> obs_mask;       ///< [N, T]
+  std::vector<float> nb;             ///< [N, K, T, 2] neighbour positions relative to the origin
+  std::vector<float> nb_mask;        ///< [N, K, T]
+  std::vector<float> fut;            ///< [N, P, 2] true future (training only; else empty)
+  std::vector<float> base;           ///< [N, P, 2] a base mean prediction (optional; else empty)
   std::vector<float> horizon_shift;  ///< [N] (t0 - last observed time) / dt, 0 for most agents
   std::vector<Eigen::Vector2d> origin_world;
   std::vector<int> agent_id;
@@ -54,5 +55,13 @@ SampleSet samplesFromObservation(const Observation& obs, const SampleOptions& op
 
 /// Samples for the target agents of every window, with their true future (training).
 SampleSet samplesFromWindows(const std::vector<Window>& windows, const SampleOptions& options);
+
+/// The windows a network trains on: <root>/<split>/<part>, or the five splits' parts for all5.
+std::vector<Window> trainingWindows(const std::string& root, const std::string& split,
+                                    const std::string& part);
+
+/// RMS of the observed agent-centric positions over observed slots (m): the networks' input
+/// normalization.
+double rmsObservedPosition(const SampleSet& s);
 
 }  // namespace covnav::prediction::detail

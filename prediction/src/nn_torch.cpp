@@ -141,25 +141,23 @@ std::pair<torch::Tensor, torch::Tensor> differences(const torch::Tensor& pos,
                                                     const torch::Tensor& mask, double dt) {
   const auto zeros_p = torch::zeros_like(pos.narrow(1, 0, 1));
   const auto zeros_m = torch::zeros_like(mask.narrow(1, 0, 1));
-  const auto vm = torch::cat({zeros_m, mask.narrow(1, 1, mask.size(1) - 1) *
-                                           mask.narrow(1, 0, mask.size(1) - 1)},
-                             1);
-  const auto v = torch::cat({zeros_p, (pos.narrow(1, 1, pos.size(1) - 1) -
-                                       pos.narrow(1, 0, pos.size(1) - 1)) / dt},
-                            1) *
-                 vm.unsqueeze(-1);
-  const auto am = torch::cat({zeros_m, vm.narrow(1, 1, vm.size(1) - 1) *
-                                           vm.narrow(1, 0, vm.size(1) - 1)},
-                             1);
-  const auto a = torch::cat({zeros_p, (v.narrow(1, 1, v.size(1) - 1) -
-                                       v.narrow(1, 0, v.size(1) - 1)) / dt},
-                            1) *
-                 am.unsqueeze(-1);
+  const auto vm = torch::cat(
+      {zeros_m, mask.narrow(1, 1, mask.size(1) - 1) * mask.narrow(1, 0, mask.size(1) - 1)}, 1);
+  const auto v =
+      torch::cat(
+          {zeros_p, (pos.narrow(1, 1, pos.size(1) - 1) - pos.narrow(1, 0, pos.size(1) - 1)) / dt},
+          1) *
+      vm.unsqueeze(-1);
+  const auto am =
+      torch::cat({zeros_m, vm.narrow(1, 1, vm.size(1) - 1) * vm.narrow(1, 0, vm.size(1) - 1)}, 1);
+  const auto a =
+      torch::cat({zeros_p, (v.narrow(1, 1, v.size(1) - 1) - v.narrow(1, 0, v.size(1) - 1)) / dt},
+                 1) *
+      am.unsqueeze(-1);
   return {v, a};
 }
 
-void saveModelFile(const std::string& path, const nlohmann::json& meta,
-                   torch::nn::Module& module) {
+void saveModelFile(const std::string& path, const nlohmann::json& meta, torch::nn::Module& module) {
   torch::serialize::OutputArchive a;
   writeState(a, module);
   a.write("covnav_meta", c10::IValue(meta.dump()));
@@ -316,8 +314,9 @@ TrainLoopResult runTrainLoop(
       a.write("model", ma);
       a.write("best", ba);
       a.write("optim", oa);
-      nlohmann::json st_json = {{"epoch", epoch}, {"best_val", best}, {"best_epoch", res.best_epoch},
-                                {"bad", bad},     {"lr_bad", lr_bad}, {"lr", lr}};
+      nlohmann::json st_json = {
+          {"epoch", epoch}, {"best_val", best}, {"best_epoch", res.best_epoch},
+          {"bad", bad},     {"lr_bad", lr_bad}, {"lr", lr}};
       a.write("loop_state", c10::IValue(st_json.dump()));
       atomicSave(a, cfg.checkpoint_path);
     }
@@ -326,8 +325,7 @@ TrainLoopResult runTrainLoop(
   module.eval();
   res.epochs_run = epoch;
   res.best_val = best;
-  res.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return res;
 }
 

@@ -53,8 +53,8 @@ struct TrainLoopConfig {
   int batch_size = 128;
   double lr = 1e-3;
   double weight_decay = 0.0;
-  int patience = 8;       ///< early stop after this many epochs without val improvement
-  int lr_patience = 3;    ///< halve the learning rate after this many
+  int patience = 8;     ///< early stop after this many epochs without val improvement
+  int lr_patience = 3;  ///< halve the learning rate after this many
   unsigned seed = 1;
   bool resume = false;
   bool progress = true;
@@ -78,8 +78,9 @@ struct TrainLoopResult {
 /// `batch_loss(batch, generator, epoch)` returns the scalar training loss of one batch (epoch is
 /// 0-based, for schedules);
 /// `validate()` returns the validation metric with the module in eval mode.
-TrainLoopResult runTrainLoop(torch::nn::Module& module, const Batch& train,
-                             const std::function<torch::Tensor(const Batch&, torch::Generator&, int)>& batch_loss,
-                             const std::function<double()>& validate, const TrainLoopConfig& config);
+TrainLoopResult runTrainLoop(
+    torch::nn::Module& module, const Batch& train,
+    const std::function<torch::Tensor(const Batch&, torch::Generator&, int)>& batch_loss,
+    const std::function<double()>& validate, const TrainLoopConfig& config);
 
 }  // namespace covnav::prediction::detail

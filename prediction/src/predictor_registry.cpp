@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <memory>
 
+#include "builtin_predictors.h"
+#include "nn_data.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/splits.h"
-#include "builtin_predictors.h"
 
 namespace covnav::prediction {
 
@@ -30,15 +31,7 @@ PredictorContext makeDatasetContext(const std::string& split, const std::string&
           throw Error("predictor needs the '" + split + "' " + part +
                       " data to fit its parameters, but no data directory was given");
         }
-        if (split == "all5") {
-          for (const auto& s : splitNames()) {
-            auto w = loadSplitWindows(data_root, s, part);
-            cache->insert(cache->end(), std::make_move_iterator(w.begin()),
-                          std::make_move_iterator(w.end()));
-          }
-        } else {
-          *cache = loadSplitWindows(data_root, split, part);
-        }
+        *cache = detail::trainingWindows(data_root, split, part);
         *loaded = true;
       }
       return *cache;

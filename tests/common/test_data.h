@@ -32,11 +32,11 @@ std::string walkersToText(const std::vector<Walker>& walkers);
 }  // namespace covnav::test
 
 /// Puts the shared data root in `var`; fails under CI when missing, skips otherwise.
-#define COVNAV_REQUIRE_SHARED_DATA(var)                                                    \
-  const std::string var = ::covnav::test::sharedDataRoot();                                \
-  if (var.empty()) {                                                                       \
-    if (::covnav::test::runningInCi()) {                                                   \
-      FAIL() << "shared ETH/UCY data missing under CI (expected ../shared/data/eth_ucy)";  \
-    }                                                                                      \
-    GTEST_SKIP() << "shared ETH/UCY data not found";                                       \
+#define COVNAV_REQUIRE_SHARED_DATA(var)                                                   \
+  const std::string var = ::covnav::test::sharedDataRoot();                               \
+  if (var.empty()) {                                                                      \
+    if (::covnav::test::runningInCi()) {                                                  \
+      FAIL() << "shared ETH/UCY data missing under CI (expected ../shared/data/eth_ucy)"; \
+    }                                                                                     \
+    GTEST_SKIP() << "shared ETH/UCY data not found";                                      \
   }

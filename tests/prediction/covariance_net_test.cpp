@@ -94,7 +94,8 @@ TEST(CovarianceNet, SigmaPositiveRhoInsideAndNoNanOnExtremeInputs) {
 TEST(CovarianceNet, SaveLoadGivesIdenticalOutputs) {
   CovNet a(smallConfig());
   a->eval();
-  const auto path = (fs::temp_directory_path() / ("covnet_" + std::to_string(getpid()) + ".pt")).string();
+  const auto path =
+      (fs::temp_directory_path() / ("covnet_" + std::to_string(getpid()) + ".pt")).string();
   saveModelFile(path, {{"format_version", kModelFormatVersion}, {"model", "covnet"}}, *a);
   CovNet b(smallConfig());
   loadModelWeights(path, *b);
@@ -115,8 +116,8 @@ TEST(CovarianceNet, ShortTrainingRecoversKnownHeteroscedasticCovariances) {
     const auto speed = torch::rand({n}) * 1.5;
     const auto ang = torch::rand({n}) * 2 * M_PI;
     const auto v = torch::stack({torch::cos(ang), torch::sin(ang)}, -1) * speed.unsqueeze(-1);
-    const auto ts = torch::arange(-(T - 1), 1).to(torch::kFloat32) * 0.4;   // [T]
-    const auto tf = torch::arange(1, P + 1).to(torch::kFloat32) * 0.4;      // [P]
+    const auto ts = torch::arange(-(T - 1), 1).to(torch::kFloat32) * 0.4;  // [T]
+    const auto tf = torch::arange(1, P + 1).to(torch::kFloat32) * 0.4;     // [P]
     Batch b;
     b.obs = ts.view({1, T, 1}) * v.unsqueeze(1);
     b.obs_mask = torch::ones({n, T});

@@ -20,7 +20,8 @@ std::string errorOf(const std::string& text) {
 
 TEST(Dataset, ParsesTabsSpacesAndFloatIds) {
   const auto rec = parseTrajectoryText(
-      "780.0\t1.0\t8.46\t3.59\n790 1 9.57 3.79\n790.0  2.0  1.0  2.0\n\n# comment\n800\t2\t1.5\t2.5\n",
+      "780.0\t1.0\t8.46\t3.59\n790 1 9.57 3.79\n790.0  2.0  1.0  2.0\n\n# "
+      "comment\n800\t2\t1.5\t2.5\n",
       "mem");
   ASSERT_EQ(rec.frames.size(), 3u);
   EXPECT_EQ(rec.frames.front(), 780);

@@ -30,8 +30,8 @@ std::string plaza(unsigned seed) {
   std::vector<covnav::test::Walker> w;
   for (int i = 0; i < 40; ++i) {
     const double a = z(rng);
-    w.push_back({i, {z(rng) * 4, z(rng) * 4}, {std::cos(a) * 1.2, std::sin(a) * 1.2},
-                 10 * (i % 8), 24});
+    w.push_back(
+        {i, {z(rng) * 4, z(rng) * 4}, {std::cos(a) * 1.2, std::sin(a) * 1.2}, 10 * (i % 8), 24});
   }
   return covnav::test::walkersToText(w);
 }

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <random>
 
 #include "covnav/core/error.h"
@@ -15,8 +15,7 @@ using covnav::core::PredictedTrajectory;
 namespace {
 
 // Samples truths from the predicted Gaussians themselves: a perfectly calibrated predictor.
-std::vector<SampleScores> calibratedSamples(int n, int horizon, unsigned seed,
-                                            double scale = 1.0) {
+std::vector<SampleScores> calibratedSamples(int n, int horizon, unsigned seed, double scale = 1.0) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> z(0.0, 1.0);
   std::vector<SampleScores> out;
@@ -109,12 +108,16 @@ TEST(Metrics, MixtureUsesTopComponentAndMixtureNll) {
   const Gaussian2 a({0, 0}, Eigen::Matrix2d::Identity());
   const Gaussian2 b({10, 0}, Eigen::Matrix2d::Identity());
   PredictedTrajectory p;
-  p.steps.emplace_back(GaussianMixture2(std::vector<GaussianMixture2::Component>{{0.4, a}, {0.6, b}}));
+  p.steps.emplace_back(
+      GaussianMixture2(std::vector<GaussianMixture2::Component>{{0.4, a}, {0.6, b}}));
   const auto s = scoreSample(p, {{0, 0}});
   EXPECT_TRUE(s.mixture);
   EXPECT_NEAR(s.displacement_m[0], 10.0, 1e-12);  // top component is b
   EXPECT_NEAR(s.mahalanobis[0], 10.0, 1e-12);
-  EXPECT_NEAR(s.nll[0], -GaussianMixture2(std::vector<GaussianMixture2::Component>{{0.4, a}, {0.6, b}}).logPdf({0, 0}), 1e-12);
+  EXPECT_NEAR(s.nll[0],
+              -GaussianMixture2(std::vector<GaussianMixture2::Component>{{0.4, a}, {0.6, b}})
+                   .logPdf({0, 0}),
+              1e-12);
   EXPECT_LT(s.nll[0], s.nll_top[0]);
 }
 

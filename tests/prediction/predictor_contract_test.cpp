@@ -95,10 +95,9 @@ TEST(PredictorContract, NoRegisteredPredictorSeesTheFuture) {
         }
       }
       const auto moved_windows = buildWindows(moved);
-      const auto it = std::find_if(moved_windows.begin(), moved_windows.end(),
-                                   [&](const Window& w) {
-                                     return w.first_frame == windows[wi].first_frame;
-                                   });
+      const auto it =
+          std::find_if(moved_windows.begin(), moved_windows.end(),
+                       [&](const Window& w) { return w.first_frame == windows[wi].first_frame; });
       ASSERT_NE(it, moved_windows.end());
       const auto a = predictWindow(*predictor, windows[wi]);
       const auto b = predictWindow(*predictor, *it);

@@ -43,10 +43,10 @@ TEST(Windows, NeedTwoFullLengthTargets) {
 
 TEST(Windows, PartialNeighboursKeptButNotTargets) {
   // Walker 3 appears at frame 50 (observed 3 times in the first window ending at frame 70).
-  const auto rec = parseTrajectoryText(walkersToText({{1, {0, 0}, {1, 0}, 0, 20},
-                                                      {2, {0, 5}, {0, 1}, 0, 20},
-                                                      {3, {5, 5}, {1, 1}, 50, 10}}),
-                                       "partial");
+  const auto rec = parseTrajectoryText(
+      walkersToText(
+          {{1, {0, 0}, {1, 0}, 0, 20}, {2, {0, 5}, {0, 1}, 0, 20}, {3, {5, 5}, {1, 1}, 50, 10}}),
+      "partial");
   const auto w = buildWindows(rec);
   ASSERT_EQ(w.size(), 1u);
   ASSERT_EQ(w[0].observation.agents.size(), 3u);
@@ -57,8 +57,10 @@ TEST(Windows, PartialNeighboursKeptButNotTargets) {
 
 TEST(Windows, NeverStraddleAGap) {
   // Frames 0..150 (16 frames), a gap, then 1000..1150: no 20-frame run exists.
-  std::string text = walkersToText({{1, {0, 0}, {1, 0}, 0, 16}, {2, {0, 5}, {0, 1}, 0, 16},
-                                    {1, {0, 0}, {1, 0}, 1000, 16}, {2, {0, 5}, {0, 1}, 1000, 16}});
+  std::string text = walkersToText({{1, {0, 0}, {1, 0}, 0, 16},
+                                    {2, {0, 5}, {0, 1}, 0, 16},
+                                    {1, {0, 0}, {1, 0}, 1000, 16},
+                                    {2, {0, 5}, {0, 1}, 1000, 16}});
   // Ids repeat across the gap (same people re-annotated), which is legal.
   const auto rec = parseTrajectoryText(text, "gap");
   EXPECT_EQ(rec.frames.size(), 32u);

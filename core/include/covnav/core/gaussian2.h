@@ -14,8 +14,8 @@ class Gaussian2 final {
   Gaussian2(const Eigen::Vector2d& mean_m, const Eigen::Matrix2d& cov_m2);
 
   /// From standard deviations (m) and correlation coefficient rho in (-1, 1).
-  static Gaussian2 fromSigmaRho(const Eigen::Vector2d& mean_m, double sigma_x_m,
-                                double sigma_y_m, double rho);
+  static Gaussian2 fromSigmaRho(const Eigen::Vector2d& mean_m, double sigma_x_m, double sigma_y_m,
+                                double rho);
 
   const Eigen::Vector2d& mean() const { return mean_; }
   const Eigen::Matrix2d& cov() const { return cov_; }

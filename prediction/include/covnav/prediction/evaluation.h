@@ -19,8 +19,8 @@ std::vector<core::PredictedTrajectory> predictWindow(const Predictor& predictor,
 bool isOracle(const Predictor& predictor);
 
 struct EvaluationOptions {
-  bool progress = true;    ///< progress bar on stderr
-  std::string label;       ///< shown in the progress bar
+  bool progress = true;  ///< progress bar on stderr
+  std::string label;     ///< shown in the progress bar
 };
 
 /// Scores every target agent of every window.

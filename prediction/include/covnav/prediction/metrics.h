@@ -56,8 +56,8 @@ struct MetricsReport {
   double ade = 0, fde = 0;
   double ppei1 = 0, ppei1_std = 0, ppei3 = 0, ppei3_std = 0;  ///< mean / std over the steps
   double median_mahalanobis = 0;
-  double nll = 0;      ///< mixture NLL (equals nll_top for a single Gaussian)
-  double nll_top = 0;  ///< NLL of the highest-weight component
+  double nll = 0;                ///< mixture NLL (equals nll_top for a single Gaussian)
+  double nll_top = 0;            ///< NLL of the highest-weight component
   double calibration_error = 0;  ///< mean |coverage - nominal| over the levels
   double sharpness = 0;          ///< mean sqrt(det Sigma), m^2
   Interval ci_ade, ci_fde, ci_ppei1, ci_ppei3;  ///< 95 % percentile bootstrap over samples

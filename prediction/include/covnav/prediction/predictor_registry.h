@@ -14,9 +14,9 @@ namespace covnav::prediction {
 /// live, and lazy access to the split's training and validation windows (for predictors whose
 /// parameters are fitted, such as the cv process noise).
 struct PredictorContext {
-  std::string split = "eth";   ///< eth, hotel, univ, zara1, zara2 or all5
-  std::string data_root;       ///< may be empty when no dataset is available
-  std::string models_dir;      ///< folder of trained model files
+  std::string split = "eth";  ///< eth, hotel, univ, zara1, zara2 or all5
+  std::string data_root;      ///< may be empty when no dataset is available
+  std::string models_dir;     ///< folder of trained model files
   unsigned seed = 0;
   /// The split's training windows; loaded on first use from data_root. Throws covnav::Error when
   /// there is no data.

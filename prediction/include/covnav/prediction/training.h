@@ -12,10 +12,10 @@ struct TrainOptions {
   std::string models_dir;  ///< where models/<model>_<split>.pt is written
   int epochs = 0;          ///< 0 = the model's default
   unsigned seed = 1;
-  bool resume = false;     ///< continue from models_dir/checkpoints/<model>_<split>.ckpt
+  bool resume = false;  ///< continue from models_dir/checkpoints/<model>_<split>.ckpt
   bool progress = true;
-  int threads = 2;         ///< intra-op threads
-  std::string command;     ///< the command line, stored in the model's metadata
+  int threads = 2;      ///< intra-op threads
+  std::string command;  ///< the command line, stored in the model's metadata
   std::string validate() const;
 };
 
@@ -28,7 +28,7 @@ struct TrainReport {
   double baseline_val = 0.0;  ///< the same metric for the model's reference (e.g. cv goal)
   double seconds = 0.0;
   bool resumed = false;
-  std::string summary;        ///< one paragraph for the log and models/README.md
+  std::string summary;  ///< one paragraph for the log and models/README.md
 };
 
 /// Trains a network on <data_root>/<split>/train (all five train parts for all5), early-stopped

@@ -12,10 +12,10 @@ namespace covnav::prediction {
 
 /// The standard (Social-GAN) windowing protocol.
 struct WindowOptions {
-  int obs_len = 8;       ///< observed frames, the last one is t0
-  int pred_len = 12;     ///< future frames
-  int stride = 1;        ///< frames between window starts
-  int min_targets = 2;   ///< a window counts only with at least this many full-length agents
+  int obs_len = 8;      ///< observed frames, the last one is t0
+  int pred_len = 12;    ///< future frames
+  int stride = 1;       ///< frames between window starts
+  int min_targets = 2;  ///< a window counts only with at least this many full-length agents
   std::string validate() const;
 };
 
