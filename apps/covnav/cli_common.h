@@ -17,6 +17,11 @@ using CommandList = std::vector<Command>;
 
 void addEvaluateCommand(CLI::App& root, CommandList& commands);
 void addTrainCommand(CLI::App& root, CommandList& commands);
+void addRiskCommand(CLI::App& root, CommandList& commands);
+/// `covnav bench collision`; benchSubcommand() finds or creates the `bench` group that other
+/// benchmarks (`covnav bench predict`, ...) attach to.
+void addBenchCollisionCommand(CLI::App& root, CommandList& commands);
+CLI::App& benchSubcommand(CLI::App& root);
 
 /// The options of `covnav train MODEL`, shared by every trainer.
 struct TrainArgs {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli_common.h"
+#include "covnav/collision/risk_calibration.h"
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/evaluation.h"
@@ -32,12 +33,16 @@ struct EvaluateArgs {
   std::string models;
   int bootstrap = 1000;
   bool no_progress = false;
+  bool risk_calibration = false;  ///< --risk-calibration
+  double probe_radius = 0.6;
+  int probes = 4;
 };
 
 struct Row {
   std::string predictor, split;
   bool oracle = false;
   pred::MetricsReport report;
+  std::vector<collision::RiskCalibrationBin> risk_calibration{};  ///< with --risk-calibration
 };
 
 std::string fmt(const char* f, double v) {
@@ -78,6 +83,97 @@ nlohmann::json percentVec(const std::vector<double>& v) {
   return j;
 }
 
+// ---- --risk-calibration: exact collision probability of probe discs vs the truth ------------
+
+/// Re-runs the predictor on the windows (in chunks, to bound memory) and bins the probes of
+/// every target agent with covnav::collision::computeRiskCalibration.
+std::vector<collision::RiskCalibrationBin> riskCalibration(const pred::Predictor& predictor,
+                                                           const std::vector<pred::Window>& windows,
+                                                           const EvaluateArgs& args) {
+  collision::RiskCalibrationOptions options;
+  options.probe_radius_m = args.probe_radius;
+  options.probes_per_step = args.probes;
+  const std::size_t chunk = 256;
+  std::vector<std::vector<collision::RiskCalibrationBin>> parts;
+  for (std::size_t start = 0; start < windows.size(); start += chunk) {
+    std::vector<collision::CalibrationSample> samples;
+    for (std::size_t w = start; w < std::min(windows.size(), start + chunk); ++w) {
+      auto preds = pred::predictWindow(predictor, windows[w]);
+      for (std::size_t idx : windows[w].targets) {
+        samples.push_back({std::move(preds[idx]), windows[w].future[idx].p_world});
+      }
+    }
+    options.seed = 1 + start / chunk;
+    parts.push_back(collision::computeRiskCalibration(samples, options));
+  }
+  return collision::mergeRiskCalibration(parts);
+}
+
+nlohmann::json riskCalibrationJson(const Row& row) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& b : row.risk_calibration) {  // NaN (empty bin) is written as null
+    out.push_back({{"p_lo", b.p_lo},
+                   {"p_hi", b.p_hi},
+                   {"probes", b.probes},
+                   {"hits", b.hits},
+                   {"predicted", b.predicted},
+                   {"observed", b.observed},
+                   {"ratio", b.ratio},
+                   {"ci95",
+                    {{"observed", {b.ci95_observed.lo, b.ci95_observed.hi}},
+                     {"ratio", {b.ci95_ratio.lo, b.ci95_ratio.hi}}}}});
+  }
+  return out;
+}
+
+std::string riskCalibrationTable(const std::vector<Row>& rows, double probe_radius) {
+  std::ostringstream os;
+  os << "\nRisk calibration (probe discs of radius " << probe_radius
+     << " m, 0-4 sigma from the predicted mean; ideal observed/predicted = 1):\n\n"
+     << "| predictor | split | P bin | probes | predicted | observed [95% CI] | observed/predicted "
+        "[95% CI] |\n|---|---|---|---:|---:|---|---|\n";
+  for (const auto& row : rows) {
+    for (const auto& b : row.risk_calibration) {
+      if (b.probes == 0) continue;
+      os << "| " << row.predictor << " | " << row.split << " | [" << b.p_lo << ", " << b.p_hi
+         << ") | " << b.probes << " | " << fmt("%.4g", b.predicted) << " | "
+         << fmt("%.4g", b.observed) << " [" << fmt("%.3g", b.ci95_observed.lo) << ", "
+         << fmt("%.3g", b.ci95_observed.hi) << "] | " << fmt("%.3g", b.ratio) << " ["
+         << fmt("%.3g", b.ci95_ratio.lo) << ", " << fmt("%.3g", b.ci95_ratio.hi) << "] |\n";
+    }
+  }
+  return os.str();
+}
+
+/// reliability_<split>.svg: observed vs predicted probability on log axes, one line per
+/// predictor, the diagonal for reference.
+void writeReliabilityPlots(const std::vector<Row>& rows, const std::string& dir) {
+  std::map<std::string, std::vector<const Row*>> by_split;
+  for (const auto& r : rows) by_split[r.split].push_back(&r);
+  for (const auto& [split, split_rows] : by_split) {
+    LinePanel panel;
+    panel.title = "Reliability of the exact collision probability";
+    panel.x_label = "predicted P";
+    panel.y_label = "observed frequency";
+    panel.y_min = 1e-4;
+    panel.x_log = panel.y_log = true;
+    for (const Row* r : split_rows) {
+      LineSeries s{r->predictor + (r->oracle ? "*" : ""), {}, {}, false, true};
+      for (const auto& b : r->risk_calibration) {
+        if (b.probes == 0) continue;
+        s.x.push_back(b.predicted);
+        s.y.push_back(b.observed);
+      }
+      panel.series.push_back(std::move(s));
+    }
+    panel.series.push_back({"ideal", {1e-4, 1.0}, {1e-4, 1.0}, true, false});
+    const std::string path =
+        (std::filesystem::path(dir) / ("reliability_" + split + ".svg")).string();
+    core::writeFileAtomic(path, renderSvg({panel}, "Risk calibration: " + split));
+    std::cerr << "wrote " << path << "\n";
+  }
+}
+
 nlohmann::json rowJson(const Row& row) {
   const auto& r = row.report;
   const auto& ph = r.per_horizon;
@@ -114,6 +210,7 @@ nlohmann::json rowJson(const Row& row) {
                       {"mahalanobis_q75", ph.mahalanobis_q75},
                       {"nll", ph.nll},
                       {"sharpness", ph.sharpness}};
+  if (!row.risk_calibration.empty()) j["risk_calibration"] = riskCalibrationJson(row);
   return j;
 }
 
@@ -190,6 +287,7 @@ int runEvaluate(const EvaluateArgs& args) {
       eopts.label = name + " on " + split;
       const auto scores = pred::scoreWindows(*predictor, windows, eopts);
       Row row{name, split, pred::isOracle(*predictor), pred::computeMetrics(scores, mopts)};
+      if (args.risk_calibration) row.risk_calibration = riskCalibration(*predictor, windows, args);
       per_predictor[name].push_back(row.report);
       rows.push_back(std::move(row));
       if (si == 0) first_split_predictors[name] = std::move(predictor);
@@ -199,6 +297,13 @@ int runEvaluate(const EvaluateArgs& args) {
     for (const auto& name : args.predictors) {
       rows.push_back({name, "average", registry.entry(name).oracle,
                       pred::averageReports(per_predictor[name])});
+      if (args.risk_calibration) {
+        std::vector<std::vector<collision::RiskCalibrationBin>> parts;
+        for (const auto& r : rows) {
+          if (r.predictor == name && r.split != "average") parts.push_back(r.risk_calibration);
+        }
+        rows.back().risk_calibration = collision::mergeRiskCalibration(parts);
+      }
     }
   }
   for (const auto& file : args.test_files) {
@@ -213,9 +318,12 @@ int runEvaluate(const EvaluateArgs& args) {
       eopts.label = name + " on " + base;
       const auto scores = pred::scoreWindows(predictor, windows, eopts);
       rows.push_back({name, base, pred::isOracle(predictor), pred::computeMetrics(scores, mopts)});
+      if (args.risk_calibration)
+        rows.back().risk_calibration = riskCalibration(predictor, windows, args);
     }
   }
   std::cout << markdownTable(rows);
+  if (args.risk_calibration) std::cout << riskCalibrationTable(rows, args.probe_radius);
   if (!args.json_out.empty()) {
     nlohmann::json j;
     j["rows"] = nlohmann::json::array();
@@ -229,6 +337,7 @@ int runEvaluate(const EvaluateArgs& args) {
     std::cerr << "wrote " << args.json_out << "\n";
   }
   if (!args.plot_dir.empty()) writePlots(rows, args.plot_dir);
+  if (!args.plot_dir.empty() && args.risk_calibration) writeReliabilityPlots(rows, args.plot_dir);
   return 0;
 }
 
@@ -255,6 +364,13 @@ void addEvaluateCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--bootstrap", args->bootstrap, "bootstrap replicates for the 95% intervals")
       ->check(CLI::Range(10, 100000));
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");
+  cmd->add_flag("--risk-calibration", args->risk_calibration,
+                "also bin the exact collision probability of probe discs against the truth "
+                "(JSON risk_calibration, a table, and reliability_<split>.svg with --plot)");
+  cmd->add_option("--probe-radius", args->probe_radius, "probe disc radius R in m (default 0.6)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--probes", args->probes, "probe discs per prediction step (default 4)")
+      ->check(CLI::Range(1, 1000));
   commands.push_back({cmd, [args] { return runEvaluate(*args); }});
 }
 

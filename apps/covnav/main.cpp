@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   CommandList commands;
   covnav::apps::addEvaluateCommand(app, commands);
   covnav::apps::addTrainCommand(app, commands);
+  covnav::apps::addRiskCommand(app, commands);
+  covnav::apps::addBenchCollisionCommand(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -48,15 +48,23 @@ std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& t
   for (std::size_t p = 0; p < panels.size(); ++p) {
     const auto& panel = panels[p];
     const double ox = pw * static_cast<double>(p);
-    double x_min = 1e300, x_max = -1e300, y_min = panel.y_min, y_max = panel.y_max;
+    // On a log axis every coordinate below is log10 of the value.
+    auto tx = [&](double x) { return panel.x_log ? std::log10(x) : x; };
+    auto ty = [&](double y) { return panel.y_log ? std::log10(y) : y; };
+    auto drawable = [&](double x, double y) {
+      return (!panel.x_log || x > 0) && (!panel.y_log || y > 0) && std::isfinite(x) &&
+             std::isfinite(y);
+    };
+    double x_min = 1e300, x_max = -1e300, y_min = ty(panel.y_min), y_max = ty(panel.y_max);
     if (panel.y_auto) {
       y_min = 1e300;
       y_max = -1e300;
     }
     for (const auto& s : panel.series) {
-      for (double x : s.x) x_min = std::min(x_min, x), x_max = std::max(x_max, x);
-      if (panel.y_auto) {
-        for (double y : s.y) y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+      for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
+        if (!drawable(s.x[k], s.y[k])) continue;
+        x_min = std::min(x_min, tx(s.x[k])), x_max = std::max(x_max, tx(s.x[k]));
+        if (panel.y_auto) y_min = std::min(y_min, ty(s.y[k])), y_max = std::max(y_max, ty(s.y[k]));
       }
     }
     if (!(x_max > x_min)) x_min = 0, x_max = 1;
@@ -73,16 +81,23 @@ std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& t
        << "' text-anchor='middle' font-size='13'>" << esc(panel.title) << "</text>\n";
     os << "<rect x='" << x0 << "' y='" << y1 << "' width='" << x1 - x0 << "' height='" << y0 - y1
        << "' fill='none' stroke='black'/>\n";
-    const double ys = niceStep(y_max - y_min);
+    auto label = [](bool log, double v) {  // decade ticks read 10^v
+      std::ostringstream l;
+      l << (log ? std::pow(10.0, v) : v);
+      return l.str();
+    };
+    const double ys =
+        panel.y_log ? std::max(1.0, std::round(niceStep(y_max - y_min))) : niceStep(y_max - y_min);
     for (double y = std::ceil(y_min / ys) * ys; y <= y_max + 1e-9; y += ys) {
       os << "<line x1='" << x0 << "' x2='" << x1 << "' y1='" << sy(y) << "' y2='" << sy(y)
-         << "' stroke='#ddd'/><text x='" << x0 - 5 << "' y='" << sy(y) + 4
-         << "' text-anchor='end'>" << y << "</text>\n";
+         << "' stroke='#ddd'/><text x='" << x0 - 5 << "' y='" << sy(y) + 4 << "' text-anchor='end'>"
+         << label(panel.y_log, y) << "</text>\n";
     }
-    const double xs = niceStep(x_max - x_min);
+    const double xs =
+        panel.x_log ? std::max(1.0, std::round(niceStep(x_max - x_min))) : niceStep(x_max - x_min);
     for (double x = std::ceil(x_min / xs) * xs; x <= x_max + 1e-9; x += xs) {
-      os << "<text x='" << sx(x) << "' y='" << y0 + 15 << "' text-anchor='middle'>" << x
-         << "</text>\n";
+      os << "<text x='" << sx(x) << "' y='" << y0 + 15 << "' text-anchor='middle'>"
+         << label(panel.x_log, x) << "</text>\n";
     }
     os << "<text x='" << (x0 + x1) / 2 << "' y='" << y0 + 33 << "' text-anchor='middle'>"
        << esc(panel.x_label) << "</text>\n";
@@ -94,10 +109,16 @@ std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& t
       os << "<polyline fill='none' stroke='" << color << "' stroke-width='1.8'"
          << (s.dashed ? " stroke-dasharray='6,4'" : "") << " points='";
       for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
-        const double y = std::clamp(s.y[k], y_min, y_max);
-        os << sx(s.x[k]) << "," << sy(y) << " ";
+        if (!drawable(s.x[k], s.y[k])) continue;
+        const double y = std::clamp(ty(s.y[k]), y_min, y_max);
+        os << sx(tx(s.x[k])) << "," << sy(y) << " ";
       }
       os << "'/>\n";
+      for (std::size_t k = 0; s.markers && k < s.x.size() && k < s.y.size(); ++k) {
+        if (!drawable(s.x[k], s.y[k])) continue;
+        os << "<circle cx='" << sx(tx(s.x[k])) << "' cy='"
+           << sy(std::clamp(ty(s.y[k]), y_min, y_max)) << "' r='3' fill='" << color << "'/>\n";
+      }
     }
     // Legend on top of the lines, on a translucent box.
     os << "<rect x='" << x1 - 155 << "' y='" << y1 + 3 << "' width='150' height='"

@@ -73,7 +73,8 @@ Interval wilsonInterval(std::size_t hits, std::size_t n) {
   const double denom = 1.0 + z2 / nn;
   const double centre = (p + z2 / (2.0 * nn)) / denom;
   const double half = z * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn)) / denom;
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  return {hits == 0 ? 0.0 : std::max(0.0, centre - half),
+          hits == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 std::vector<RiskCalibrationBin> computeRiskCalibration(

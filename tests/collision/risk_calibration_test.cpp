@@ -45,7 +45,7 @@ TEST(RiskCalibration, WilsonIntervalKnownValues) {
   EXPECT_NEAR(a.lo, 0.2366, 1e-4);
   EXPECT_NEAR(a.hi, 0.7634, 1e-4);
   const Interval z = wilsonInterval(0, 100);
-  EXPECT_NEAR(z.lo, 0.0, 1e-12);
+  EXPECT_EQ(z.lo, 0.0);
   EXPECT_NEAR(z.hi, 0.0370, 1e-4);
   const Interval e = wilsonInterval(0, 0);
   EXPECT_EQ(e.lo, 0.0);

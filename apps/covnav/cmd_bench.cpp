@@ -1,0 +1,254 @@
+// `covnav bench collision`: speed and accuracy of the exact disc probability and its bounds on a
+// fixed seeded set of cases, as JSON and a short table.
+#include <time.h>
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cli_common.h"
+#include "covnav/collision/disc_probability.h"
+#include "covnav/core/atomic_file.h"
+
+namespace covnav::apps {
+
+namespace {
+
+namespace col = covnav::collision;
+
+struct BenchArgs {
+  std::string json_out;
+  double min_seconds = 1.0;
+};
+
+struct Case {
+  core::Gaussian2 g;
+  Eigen::Vector2d p;
+  double radius;
+};
+
+constexpr std::uint64_t kSeed = 20240605;
+constexpr int kCases = 10000;
+
+/// The fixed benchmark set: Mahalanobis distance of p uniform in [0, 6], anisotropy
+/// sigma_max / sigma_min uniform in [1, 10], sigma_max log-uniform in [0.1, 2] m, orientation
+/// uniform, R uniform in [0.3, 1.0] m. std::mt19937_64 with 53-bit uniforms: the same cases on
+/// every platform.
+std::vector<Case> benchCases() {
+  std::mt19937_64 rng(kSeed);
+  auto u = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  std::vector<Case> out;
+  out.reserve(kCases);
+  for (int i = 0; i < kCases; ++i) {
+    const double s_max = 0.1 * std::pow(20.0, u());
+    const double s_min = s_max / (1.0 + 9.0 * u());
+    const double theta = M_PI * u();
+    Eigen::Matrix2d rot;
+    rot << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta);
+    Eigen::Matrix2d cov =
+        rot * Eigen::Vector2d(s_max * s_max, s_min * s_min).asDiagonal() * rot.transpose();
+    cov(1, 0) = cov(0, 1);
+    const Eigen::Vector2d mu(10.0 * u(), 10.0 * u());
+    const double d = 6.0 * u(), a = 2.0 * M_PI * u();
+    const Eigen::Matrix2d l = cov.llt().matrixL();
+    const Eigen::Vector2d p = mu + l * Eigen::Vector2d(d * std::cos(a), d * std::sin(a));
+    out.push_back({core::Gaussian2(mu, cov), p, 0.3 + 0.7 * u()});
+  }
+  return out;
+}
+
+double threadCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Rate {
+  double cpu_per_s = 0.0;   ///< evaluations per second of this thread's CPU time
+  double wall_per_s = 0.0;  ///< evaluations per second of wall-clock time
+};
+
+/// Evaluates f over all cases, repeating until min_seconds of CPU time have passed.
+Rate measure(const std::vector<Case>& cases, const std::function<double(const Case&)>& f,
+             double min_seconds) {
+  volatile double sink = 0.0;
+  std::size_t evals = 0;
+  const double cpu0 = threadCpuSeconds();
+  const auto wall0 = std::chrono::steady_clock::now();
+  double cpu = 0.0;
+  do {
+    double s = 0.0;
+    for (const auto& c : cases) s += f(c);
+    sink = sink + s;
+    evals += cases.size();
+    cpu = threadCpuSeconds() - cpu0;
+  } while (cpu < min_seconds);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return {static_cast<double>(evals) / cpu, static_cast<double>(evals) / wall};
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+int runBenchCollision(const BenchArgs& args) {
+  if (!(args.min_seconds > 0.0)) throw UsageError("--min-seconds must be > 0");
+  const auto cases = benchCases();
+  std::cerr << "bench collision: " << cases.size() << " cases (seed " << kSeed
+            << "), reference quadrature first...\n";
+  std::vector<double> ref(cases.size()), exact(cases.size());
+  std::map<std::string, int> paths;
+  long evaluations = 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto& c = cases[i];
+    ref[i] = col::discProbabilityReference(c.g, c.p, c.radius);
+    col::DiscProbabilityInfo info;
+    exact[i] = col::discProbability(c.g, c.p, c.radius, &info);
+    evaluations += info.evaluations;
+    using Path = col::DiscProbabilityInfo::Path;
+    paths[info.path == Path::kTrapezoid  ? "trapezoid"
+          : info.path == Path::kAdaptive ? "adaptive"
+          : info.path == Path::kFlat     ? "flat"
+                                         : "trivial"]++;
+  }
+  double max_err = 0.0;
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    max_err = std::max(max_err, std::abs(exact[i] - ref[i]));
+
+  struct BoundInfo {
+    std::string name;
+    std::function<double(const Case&)> f;
+    double min_margin = 1.0;
+    double min_ratio = 1e300;  ///< over cases with reference P > 1e-12
+    std::vector<double> tightness;
+    Rate rate;
+  };
+  std::vector<BoundInfo> bounds = {
+      {"halfplane",
+       [](const Case& c) { return col::halfPlaneBound(c.g, c.p, c.radius); },
+       1.0,
+       1e300,
+       {},
+       {}},
+      {"annulus",
+       [](const Case& c) { return col::annulusBound(c.g, c.p, c.radius); },
+       1.0,
+       1e300,
+       {},
+       {}}};
+  std::size_t in_range = 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const bool tight_case = ref[i] >= 1e-4 && ref[i] <= 0.1;
+    in_range += tight_case;
+    for (auto& b : bounds) {
+      const double v = b.f(cases[i]);
+      b.min_margin = std::min(b.min_margin, v - ref[i]);
+      if (ref[i] > 1e-12) b.min_ratio = std::min(b.min_ratio, v / ref[i]);
+      if (tight_case) b.tightness.push_back(v / ref[i]);
+    }
+  }
+  std::cerr << "timing (at least " << args.min_seconds << " s of CPU time each)...\n";
+  const Rate exact_rate = measure(
+      cases, [](const Case& c) { return col::discProbability(c.g, c.p, c.radius); },
+      args.min_seconds);
+  for (auto& b : bounds) b.rate = measure(cases, b.f, args.min_seconds);
+  const Rate ref_rate = measure(
+      cases, [](const Case& c) { return col::discProbabilityReference(c.g, c.p, c.radius); },
+      0.2 * args.min_seconds);
+
+  std::printf(
+      "covnav bench collision: %zu cases, seed %llu (Mahalanobis distance 0..6, "
+      "anisotropy 1..10, sigma_max 0.1..2 m, R 0.3..1.0 m)\n",
+      cases.size(), static_cast<unsigned long long>(kSeed));
+  std::printf(
+      "| method | evals/s (CPU) | evals/s (wall) | speed-up vs exact | worst error or "
+      "margin | median bound/exact, P in [1e-4, 0.1] |\n|---|---:|---:|---:|---:|---:|\n");
+  std::printf("| exact | %.3g | %.3g | 1 | max |exact - ref| %.2g | - |\n", exact_rate.cpu_per_s,
+              exact_rate.wall_per_s, max_err);
+  for (const auto& b : bounds) {
+    std::printf("| %s | %.3g | %.3g | %.1f | min bound - ref %.3g (min bound/ref %.6g) | %.3g |\n",
+                b.name.c_str(), b.rate.cpu_per_s, b.rate.wall_per_s,
+                b.rate.cpu_per_s / exact_rate.cpu_per_s, b.min_margin, b.min_ratio,
+                median(b.tightness));
+  }
+  std::printf("| reference | %.3g | %.3g | %.3f | - | - |\n", ref_rate.cpu_per_s,
+              ref_rate.wall_per_s, ref_rate.cpu_per_s / exact_rate.cpu_per_s);
+  std::printf(
+      "\n%zu cases with reference P in [1e-4, 0.1]; exact used %.1f integrand "
+      "evaluations per case on average. Rates are per second of this thread's CPU time "
+      "(wall-clock rates depend on the machine's load). Targets: exact >= 1e6/s on one "
+      "core, bounds >= 10x faster.\n",
+      in_range, static_cast<double>(evaluations) / cases.size());
+
+  if (!args.json_out.empty()) {
+    nlohmann::json j;
+    j["exact_evals_per_s"] = exact_rate.cpu_per_s;
+    j["bound_evals_per_s"] = nlohmann::json::object();
+    j["min_margin_bounds"] = nlohmann::json::object();
+    j["median_tightness"] = nlohmann::json::object();
+    j["min_ratio_bounds"] = nlohmann::json::object();
+    for (const auto& b : bounds) {
+      j["bound_evals_per_s"][b.name] = b.rate.cpu_per_s;
+      j["min_margin_bounds"][b.name] = b.min_margin;
+      j["median_tightness"][b.name] = median(b.tightness);
+      j["min_ratio_bounds"][b.name] = b.min_ratio;
+    }
+    j["max_abs_err_exact"] = max_err;
+    j["wall_clock_evals_per_s"] = {{"exact", exact_rate.wall_per_s},
+                                   {"halfplane", bounds[0].rate.wall_per_s},
+                                   {"annulus", bounds[1].rate.wall_per_s},
+                                   {"reference", ref_rate.wall_per_s}};
+    j["reference_evals_per_s"] = ref_rate.cpu_per_s;
+    j["cases"] = cases.size();
+    j["seed"] = kSeed;
+    j["tightness_cases"] = in_range;
+    j["exact_paths"] = paths;
+    j["exact_mean_integrand_evaluations"] = static_cast<double>(evaluations) / cases.size();
+    j["timing"] = "evaluations per second of single-thread CPU time (CLOCK_THREAD_CPUTIME_ID)";
+    j["case_distribution"] =
+        "Mahalanobis distance U[0,6], sigma_max/sigma_min U[1,10], sigma_max log-U[0.1,2] m, "
+        "orientation U[0,pi), R U[0.3,1.0] m";
+    core::writeFileAtomic(args.json_out, j.dump(2) + "\n");
+    std::cerr << "wrote " << args.json_out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+CLI::App& benchSubcommand(CLI::App& root) {
+  const auto found =
+      root.get_subcommands([](const CLI::App* app) { return app->get_name() == "bench"; });
+  if (!found.empty()) return *found.front();
+  CLI::App* bench = root.add_subcommand("bench", "Benchmarks that print their figures");
+  bench->require_subcommand(1);
+  return *bench;
+}
+
+void addBenchCollisionCommand(CLI::App& root, CommandList& commands) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = benchSubcommand(root).add_subcommand(
+      "collision",
+      "Speed and accuracy of the exact collision probability and its bounds on 10,000 fixed "
+      "seeded cases");
+  cmd->add_option("--json", args->json_out, "write the figures as JSON to this file");
+  cmd->add_option("--min-seconds", args->min_seconds,
+                  "CPU time spent timing each method (default 1)");
+  commands.push_back({cmd, [args] { return runBenchCollision(*args); }});
+}
+
+}  // namespace covnav::apps
