@@ -3,3 +3,8 @@ find_package(benchmark REQUIRED)
 # Google Benchmark programs; each prints its figures. Run: build/bin/bench_kinematic
 add_executable(bench_kinematic kinematic_bench.cpp)
 target_link_libraries(bench_kinematic PRIVATE covnav::prediction benchmark::benchmark)
+
+# The collision module (disc probability and bounds, FCL world, distance field).
+# Run: build/bin/bench_collision
+add_executable(bench_collision collision_bench.cpp)
+target_link_libraries(bench_collision PRIVATE covnav::collision benchmark::benchmark)
