@@ -8,6 +8,7 @@
 
 #include "covnav/collision/normal_tail.h"
 #include "covnav/core/error.h"
+#include "mills_ratio.h"
 #include "numerics.h"
 
 namespace covnav::collision {
@@ -95,26 +96,26 @@ constexpr double kInv2Pi = 0.159154943091895335768883763372514362;
 /// Each normal tail is written phi * M (Mills ratio) and its exponent merged with phi(y)'s, so a
 /// node costs one or two exp calls; tails below 1e-18 of the kept terms are skipped. A Taylor
 /// series for small h keeps the relative accuracy of tiny discs (truncation < 1e-15 relative).
-double weightedBand(double y, double e, double h) {
+double weightedBand(const double* mills, double y, double e, double h) {
   const double y2 = y * y;
   if (h < 1e-3) {
     return kInv2Pi * std::exp(-0.5 * (y2 + e * e)) * 2.0 * h * (1.0 + (e * e - 1.0) * h * h / 6.0);
   }
   const double a = e - h, b = e + h, a2 = a * a, b2 = b * b;
   if (a >= 0.0) {  // both ends in the upper tail: Q(a) - Q(b)
-    double v = std::exp(-0.5 * (y2 + a2)) * millsRatio(a);
-    if (b2 - a2 < 84.0) v -= std::exp(-0.5 * (y2 + b2)) * millsRatio(b);
+    double v = std::exp(-0.5 * (y2 + a2)) * millsRatioFast(mills, a);
+    if (b2 - a2 < 84.0) v -= std::exp(-0.5 * (y2 + b2)) * millsRatioFast(mills, b);
     return kInv2Pi * v;
   }
   if (b <= 0.0) {  // both in the lower tail: Q(-b) - Q(-a)
-    double v = std::exp(-0.5 * (y2 + b2)) * millsRatio(-b);
-    if (a2 - b2 < 84.0) v -= std::exp(-0.5 * (y2 + a2)) * millsRatio(-a);
+    double v = std::exp(-0.5 * (y2 + b2)) * millsRatioFast(mills, -b);
+    if (a2 - b2 < 84.0) v -= std::exp(-0.5 * (y2 + a2)) * millsRatioFast(mills, -a);
     return kInv2Pi * v;
   }
   // a < 0 < b: 1 - Q(-a) - Q(b)
   double v = kInvSqrt2Pi * std::exp(-0.5 * y2);
-  if (a2 < 84.0) v -= kInv2Pi * std::exp(-0.5 * (y2 + a2)) * millsRatio(-a);
-  if (b2 < 84.0) v -= kInv2Pi * std::exp(-0.5 * (y2 + b2)) * millsRatio(b);
+  if (a2 < 84.0) v -= kInv2Pi * std::exp(-0.5 * (y2 + a2)) * millsRatioFast(mills, -a);
+  if (b2 < 84.0) v -= kInv2Pi * std::exp(-0.5 * (y2 + b2)) * millsRatioFast(mills, b);
   return v;
 }
 
@@ -144,6 +145,7 @@ bool ellipseAngleTrapezoid(const DiscGeometry& geo, double* p, int* evals) {
     return true;
   }
   const double t_a = std::acos(c_hi), t_b = std::acos(c_lo);
+  const double* mills = millsTable();
   // Angles are t = t0 + d with |d| <= half. Keeping (sin d, 1 - cos d) instead of (cos t, sin t)
   // makes the rounding of y = e2 - a2 cos t scale with the window, not with a2 (which reaches
   // 1e12 for tiny covariances).
@@ -153,7 +155,7 @@ bool ellipseAngleTrapezoid(const DiscGeometry& geo, double* p, int* evals) {
   auto f = [&](double sin_d, double vers_d) {  // vers_d = 1 - cos d
     const double y = y0 + a2 * (s0 * sin_d + c0 * vers_d);
     const double sin_t = s0 - s0 * vers_d + c0 * sin_d;
-    return a2 * sin_t * weightedBand(y, e1, a1 * sin_t);
+    return a2 * sin_t * weightedBand(mills, y, e1, a1 * sin_t);
   };
   auto versine = [](double d) {
     const double h = std::sin(0.5 * d);
@@ -163,27 +165,47 @@ bool ellipseAngleTrapezoid(const DiscGeometry& geo, double* p, int* evals) {
   int n = static_cast<int>(std::min<double>(kMaxNodes, std::ceil(span * a2 / kFirstSpacing)));
   n = std::max(n, 8);
   double step = span / n;
-  double sum = 0.5 * (f(-std::sin(half), versine(half)) + f(std::sin(half), versine(half)));
-  // Adds f at d = start, start + step, ... (count nodes) by exact rotation formulas on
-  // (sin d, 1 - cos d), whose rounding is relative to those small quantities.
-  auto add = [&](double start, int count) {
-    double sd = std::sin(start), vd = versine(start);
-    const double ss = std::sin(step), vs = versine(step);
+  const double sin_half = std::sin(half), vers_half = versine(half);
+  double sum = 0.5 * (f(-sin_half, vers_half) + f(sin_half, vers_half));
+  // Rotation by the node step as (sin, 1 - cos); rotate() applies it to (sin d, 1 - cos d) with
+  // rounding relative to those small quantities.
+  double ss = std::sin(step), vs = versine(step);
+  auto rotate = [&](double* sd, double* vd) {
+    const double sd_next = *sd * (1.0 - vs) + (1.0 - *vd) * ss;
+    *vd = *vd + vs - *vd * vs + *sd * ss;
+    *sd = sd_next;
+  };
+  // Adds f at d = start + step, start + 2 step, ... (count nodes) from (sin, vers) of `start`.
+  auto add = [&](double sd, double vd, int count) {
     for (int k = 0; k < count; ++k) {
+      rotate(&sd, &vd);
       sum += f(sd, vd);
-      const double sd_next = sd * (1.0 - vs) + (1.0 - vd) * ss;
-      vd = vd + vs - vd * vs + sd * ss;
-      sd = sd_next;
     }
     *evals += count;
   };
-  add(-half + step, n - 1);
+  add(-sin_half, vers_half, n - 1);
   *evals += 2;
   double estimate = sum * step;
   while (2 * n <= kMaxNodes) {
-    add(-half + 0.5 * step, n);
-    n *= 2;
+    // Halve the step; the half-angle formulas keep the relative accuracy (cos(s/2) from vers(s)).
+    const double ss_old = ss, vs_old = vs;
+    const double c_half = std::sqrt(1.0 - 0.5 * vs_old);
+    const double ss_half = ss_old / (2.0 * c_half), vs_half = vs_old / (2.0 * (1.0 + c_half));
     step *= 0.5;
+    // The new nodes are -half + step, -half + 3 step, ...: the first one a half step in, then
+    // strides of the old step.
+    double sd = -sin_half, vd = vers_half;
+    ss = ss_half;
+    vs = vs_half;
+    rotate(&sd, &vd);
+    sum += f(sd, vd);
+    ss = ss_old;
+    vs = vs_old;
+    add(sd, vd, n - 1);
+    *evals += 1;
+    ss = ss_half;
+    vs = vs_half;
+    n *= 2;
     const double refined = sum * step;
     if (std::abs(refined - estimate) <= std::max(kAbsTol, kRelTol * std::abs(refined))) {
       *p = refined;
