@@ -57,9 +57,9 @@ double annulusBound(const core::Gaussian2& g, const Eigen::Vector2d& p_world, do
 
 /// A Monte Carlo estimate with its standard error, for sanity checks only.
 struct MonteCarloEstimate {
-  double probability = 0.0;
-  double std_error = 0.0;  ///< sqrt(p (1 - p) / samples)
-  std::size_t samples = 0;
+  double probability = 0.0;  ///< fraction of samples inside the disc
+  double std_error = 0.0;    ///< sqrt(p (1 - p) / samples)
+  std::size_t samples = 0;   ///< number of samples drawn
 };
 /// Draws `samples` points from g with a generator seeded by `seed` (deterministic: the same
 /// arguments give the same estimate). Throws covnav::Error when samples is 0.

@@ -29,11 +29,12 @@ struct DistanceFieldOptions {
 };
 
 /// The signed distance of a StaticWorld sampled on a regular grid and interpolated with bicubic
-/// (Catmull-Rom) splines: continuous with a continuous gradient, so an optimizer can use it where
-/// FCL distances are not differentiable. value() is templated: with Ceres Jets it returns exact
-/// derivatives of the interpolant. Points outside the grid are clamped onto its border (value and
-/// gradient of the border point, gradient component across the border zero). Immutable after
-/// construction, thread-safe. Metres, world frame.
+/// Catmull-Rom splines (cubic convolution, Keys, "Cubic convolution interpolation for digital
+/// image processing", IEEE TASSP 1981): continuous with a continuous gradient, so an optimizer can
+/// use it where FCL distances are not differentiable. value() is templated: with Ceres Jets it
+/// returns exact derivatives of the interpolant. Points outside the grid are clamped onto its
+/// border (value and gradient of the border point, gradient component across the border zero).
+/// Immutable after construction, thread-safe. Metres, world frame.
 class DistanceField final {
  public:
   /// Samples `world` on the grid from lo_m to hi_m (inclusive, at least 2x2 nodes). Throws
@@ -51,9 +52,13 @@ class DistanceField final {
   /// The same with the analytic gradient (may be null).
   double value(const Eigen::Vector2d& p_world, Eigen::Vector2d* gradient = nullptr) const;
 
+  /// World position of grid node (0, 0), metres.
   const Eigen::Vector2d& lo() const { return lo_; }
+  /// Grid spacing, metres.
   double resolution() const { return resolution_; }
+  /// Number of grid nodes along x.
   int cols() const { return cols_; }
+  /// Number of grid nodes along y.
   int rows() const { return rows_; }
   /// The sampled value at grid node (i, j), x = lo.x + i * resolution.
   double node(int i, int j) const { return data_[static_cast<std::size_t>(j) * cols_ + i]; }

@@ -25,14 +25,14 @@ core::GaussianMixture2 interpolatePrediction(const core::PredictedTrajectory& pr
 
 /// A robot position at a time; a plan is piecewise linear between its samples.
 struct TimedPosition {
-  double t_s = 0.0;
-  Eigen::Vector2d p_world = Eigen::Vector2d::Zero();
+  double t_s = 0.0;                                   ///< time, seconds
+  Eigen::Vector2d p_world = Eigen::Vector2d::Zero();  ///< robot disc centre, metres
 };
 
 /// Configuration of evaluatePlanRisk().
 struct PlanRiskOptions {
-  double robot_radius_m = 0.3;
-  double pedestrian_radius_m = 0.3;
+  double robot_radius_m = 0.3;       ///< robot disc radius
+  double pedestrian_radius_m = 0.3;  ///< added to the robot radius: R of the disc probability
   /// The plan is checked at t_start, t_start + time_resolution_s, ..., and t_end.
   double time_resolution_s = 0.1;
   /// Empty when usable, else what is wrong.

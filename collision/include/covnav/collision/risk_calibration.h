@@ -34,20 +34,20 @@ struct RiskCalibrationOptions {
 
 /// A closed interval.
 struct Interval {
-  double lo = 0.0, hi = 0.0;
+  double lo = 0.0, hi = 0.0;  ///< bounds, lo <= hi
 };
 
 /// One bin of the reliability diagram: probes whose exact predicted P fell in [p_lo, p_hi)
 /// (the last bin includes 1).
 struct RiskCalibrationBin {
-  double p_lo = 0.0, p_hi = 0.0;
-  std::size_t probes = 0;
-  std::size_t hits = 0;    ///< probes whose disc contained the true position
-  double predicted = 0.0;  ///< mean predicted P (NaN when the bin is empty)
-  double observed = 0.0;   ///< hits / probes (NaN when empty)
-  Interval ci95_observed;  ///< Wilson score interval of observed
-  double ratio = 0.0;      ///< observed / predicted (NaN when empty or predicted is 0)
-  Interval ci95_ratio;     ///< ci95_observed / predicted
+  double p_lo = 0.0, p_hi = 0.0;  ///< the bin's range of predicted P
+  std::size_t probes = 0;         ///< probes whose predicted P fell in the bin
+  std::size_t hits = 0;           ///< probes whose disc contained the true position
+  double predicted = 0.0;         ///< mean predicted P (NaN when the bin is empty)
+  double observed = 0.0;          ///< hits / probes (NaN when empty)
+  Interval ci95_observed;         ///< Wilson score interval of observed
+  double ratio = 0.0;             ///< observed / predicted (NaN when empty or predicted is 0)
+  Interval ci95_ratio;            ///< ci95_observed / predicted
 };
 
 /// Risk calibration of a predictor (the direct test that "the promised risk holds"): for every

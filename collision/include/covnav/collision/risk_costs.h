@@ -22,8 +22,8 @@ namespace covnav::collision {
 /// Shape of the smooth hinges below: residual = sqrt(weight) * softplus(sharpness * z) /
 /// sharpness, which is ~0 for z << 0 and ~sqrt(weight) z for z >> 0.
 struct HingeOptions {
-  double weight = 1.0;
-  double sharpness = 4.0;
+  double weight = 1.0;     ///< w: the residual scales with sqrt(w), the cost with w
+  double sharpness = 4.0;  ///< k: width of the smooth corner, 1/k in units of the argument
   /// Empty when usable, else what is wrong.
   std::string validate() const {
     std::ostringstream os;

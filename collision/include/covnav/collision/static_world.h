@@ -38,6 +38,7 @@ class StaticWorld final {
   StaticWorld(const StaticWorld&) = delete;
   StaticWorld& operator=(const StaticWorld&) = delete;
 
+  /// The obstacles as given, in order (indices used by Nearest::obstacle).
   const std::vector<core::Obstacle>& obstacles() const;
   /// Number of FCL objects (convex parts) in the broad phase.
   std::size_t partCount() const;
