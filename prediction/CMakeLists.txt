@@ -11,6 +11,11 @@ covnav_add_library(NAME prediction SOURCES
   src/nn_torch.cpp
   src/observation.cpp
   src/predictor_registry.cpp
+  src/social_force.cpp
+  src/social_force_fit.cpp
+  src/social_force_fp.cpp
+  src/social_force_model.cpp
+  src/social_force_predictor.cpp
   src/splits.cpp
   src/training.cpp
   src/windows.cpp)

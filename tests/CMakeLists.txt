@@ -11,7 +11,7 @@ covnav_add_test(NAME covnav_core_tests
 covnav_add_test(NAME covnav_prediction_tests
   SOURCES prediction/dataset_test.cpp prediction/windows_test.cpp prediction/metrics_test.cpp
           prediction/kinematic_predictor_test.cpp prediction/predictor_contract_test.cpp
-          prediction/shared_data_test.cpp prediction/goal_model_test.cpp
+          prediction/shared_data_test.cpp prediction/social_force_test.cpp prediction/goal_model_test.cpp
   LIBS covnav::prediction)
 target_compile_definitions(covnav_prediction_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 

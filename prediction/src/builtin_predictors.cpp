@@ -5,6 +5,7 @@
 
 #include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/prediction/predictor_registry.h"
+#include "sfm_registration.h"
 
 namespace covnav::prediction::detail {
 
@@ -41,6 +42,7 @@ void registerBuiltinPredictors(PredictorRegistry& registry) {
                 false, [](const PredictorContext& ctx) {
                   return makeKinematic(KinematicMean::kLinearFit, ctx);
                 }});
+  registerSocialForcePredictors(registry);
 }
 
 }  // namespace covnav::prediction::detail

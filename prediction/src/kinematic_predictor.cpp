@@ -159,33 +159,54 @@ class GrowthNll final : public ceres::FirstOrderFunction {
   const std::vector<FitTerm>* terms_;
 };
 
-}  // namespace
-
-GrowthParams fitGrowthParams(KinematicMean mean, const std::vector<Window>& windows,
-                             GrowthFitReport* report) {
+/// Builds the likelihood terms of the targets of `windows`: the errors of the mean (the
+/// estimator's own extrapolation when `means` is null) in the estimator's heading frame.
+std::vector<FitTerm> growthTerms(KinematicMean mean, const std::vector<Window>& windows,
+                                 const GrowthMeanFunction* means, std::size_t* samples) {
   KinematicOptions defaults;
   std::vector<FitTerm> terms;
-  std::size_t samples = 0;
+  *samples = 0;
   for (const auto& w : windows) {
-    for (std::size_t idx : w.targets) {
+    std::vector<std::vector<Eigen::Vector2d>> given;
+    if (means) {
+      given = (*means)(w);
+      if (given.size() != w.targets.size()) {
+        throw Error("fitGrowthParams: the mean function returned " + std::to_string(given.size()) +
+                    " trajectories for " + std::to_string(w.targets.size()) + " targets");
+      }
+    }
+    for (std::size_t ti = 0; ti < w.targets.size(); ++ti) {
+      const std::size_t idx = w.targets[ti];
       const auto& obs = w.observation.agents[idx];
       const auto& fut = w.future[idx];
       const auto est = detail::estimateMotion(obs, mean);
       if (!est.has_velocity) continue;
+      if (means && given[ti].size() != fut.size()) {
+        throw Error("fitGrowthParams: the mean function returned " +
+                    std::to_string(given[ti].size()) + " positions for a future of " +
+                    std::to_string(fut.size()) + " samples");
+      }
       bool standing = false;
-      const Eigen::Matrix2d r = headingFrame(est.velocity_mps, defaults.standing_speed_mps, &standing);
-      ++samples;
+      const Eigen::Matrix2d r =
+          headingFrame(est.velocity_mps, defaults.standing_speed_mps, &standing);
+      ++*samples;
       for (std::size_t k = 0; k < fut.size(); ++k) {
         const double t = fut.t_s[k];
-        const Eigen::Vector2d e = r.transpose() * (fut.p_world[k] - est.meanAt(t));
+        const Eigen::Vector2d m = means ? given[ti][k] : est.meanAt(t);
+        const Eigen::Vector2d e = r.transpose() * (fut.p_world[k] - m);
         const double h = t - est.last_t_s;
-        FitTerm term{e.x() * e.x(),      e.y() * e.y(), est.noiseFactor(t), h * h, h * h * h,
-                     est.velocity_mps.squaredNorm() * h * h};
+        FitTerm term{e.x() * e.x(), e.y() * e.y(), est.noiseFactor(t),
+                     h * h,         h * h * h,     est.velocity_mps.squaredNorm() * h * h};
         if (standing) term.e_long2 = term.e_lat2 = 0.5 * e.squaredNorm();
         terms.push_back(term);
       }
     }
   }
+  return terms;
+}
+
+GrowthParams solveGrowth(const std::vector<FitTerm>& terms, std::size_t samples,
+                         GrowthFitReport* report) {
   if (terms.empty()) throw Error("fitGrowthParams: the windows hold no target agent to fit on");
   double x[8] = {std::log(0.05), std::log(0.05), std::log(0.2), std::log(0.2),
                  std::log(0.1),  std::log(0.1),  std::log(0.1), std::log(0.1)};
@@ -217,6 +238,23 @@ GrowthParams fitGrowthParams(KinematicMean mean, const std::vector<Window>& wind
     report->summary = summary.BriefReport();
   }
   return p;
+}
+
+}  // namespace
+
+GrowthParams fitGrowthParams(KinematicMean mean, const std::vector<Window>& windows,
+                             GrowthFitReport* report) {
+  std::size_t samples = 0;
+  const auto terms = growthTerms(mean, windows, nullptr, &samples);
+  return solveGrowth(terms, samples, report);
+}
+
+GrowthParams fitGrowthParams(KinematicMean frame, const std::vector<Window>& windows,
+                             const GrowthMeanFunction& means, GrowthFitReport* report) {
+  if (!means) throw Error("fitGrowthParams: no mean function given");
+  std::size_t samples = 0;
+  const auto terms = growthTerms(frame, windows, &means, &samples);
+  return solveGrowth(terms, samples, report);
 }
 
 KinematicPredictor::KinematicPredictor(const KinematicOptions& options) : options_(options) {

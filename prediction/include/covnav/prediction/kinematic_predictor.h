@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,19 @@ struct GrowthFitReport {
 /// log-parameters. Throws covnav::Error when the windows hold no target agent.
 GrowthParams fitGrowthParams(KinematicMean mean, const std::vector<Window>& windows,
                              GrowthFitReport* report = nullptr);
+
+/// For each target of a window (in window.targets order), the predicted mean position at each
+/// of its future sample times (m, world frame).
+using GrowthMeanFunction =
+    std::function<std::vector<std::vector<Eigen::Vector2d>>(const Window& window)>;
+
+/// The same maximum-likelihood fit around an arbitrary mean (the Social Force Model's): the
+/// variance model keeps the `frame` estimator's noise factor, heading frame and speed, so a
+/// KinematicPredictor with the result gives the fitted covariance, to be centred on that mean.
+/// Throws covnav::Error when the function returns the wrong number of trajectories or positions,
+/// or when the windows hold no target agent.
+GrowthParams fitGrowthParams(KinematicMean frame, const std::vector<Window>& windows,
+                             const GrowthMeanFunction& means, GrowthFitReport* report = nullptr);
 
 /// Constant-velocity or least-squares-linear extrapolation with a fitted Gaussian per step.
 /// Velocities come from observed samples only.
