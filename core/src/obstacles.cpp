@@ -35,17 +35,6 @@ Eigen::Vector2d closestOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d
   return a + t * ab;
 }
 
-bool insidePolygon(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p) {
-  bool inside = false;
-  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-    if (((v[i].y() > p.y()) != (v[j].y() > p.y())) &&
-        (p.x() < (v[j].x() - v[i].x()) * (p.y() - v[i].y()) / (v[j].y() - v[i].y()) + v[i].x())) {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
 ClosestPoint closestToOutline(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p) {
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector2d best_pt = v.front();
@@ -54,7 +43,7 @@ ClosestPoint closestToOutline(const std::vector<Eigen::Vector2d>& v, const Eigen
     const double d = (c - p).norm();
     if (d < best) best = d, best_pt = c;
   }
-  const bool inside = insidePolygon(v, p);
+  const bool inside = insideOutline(v, p);
   return {inside ? p : best_pt, inside ? -best : best};
 }
 
@@ -66,6 +55,17 @@ std::vector<Eigen::Vector2d> boxCorners(const BoxObstacle& b) {
 }
 
 }  // namespace
+
+bool insideOutline(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p) {
+  bool inside = false;
+  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+    if (((v[i].y() > p.y()) != (v[j].y() > p.y())) &&
+        (p.x() < (v[j].x() - v[i].x()) * (p.y() - v[i].y()) / (v[j].y() - v[i].y()) + v[i].x())) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
 
 std::string validateObstacle(const Obstacle& obstacle) {
   return std::visit(

@@ -44,14 +44,7 @@ std::string SocialForceParams::validate() const {
 namespace detail {
 
 bool insideOutline(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p) {
-  bool inside = false;
-  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-    if (((v[i].y() > p.y()) != (v[j].y() > p.y())) &&
-        (p.x() < (v[j].x() - v[i].x()) * (p.y() - v[i].y()) / (v[j].y() - v[i].y()) + v[i].x())) {
-      inside = !inside;
-    }
-  }
-  return inside;
+  return core::insideOutline(v, p);
 }
 
 }  // namespace detail

@@ -47,6 +47,9 @@ std::string validateObstacle(const Obstacle& obstacle);
 /// circumscribed regular `circle_segments`-gon, so the outline contains the disc).
 std::vector<Eigen::Vector2d> obstacleOutline(const Obstacle& obstacle, int circle_segments = 16);
 
+/// Whether p lies inside the closed outline (even-odd rule; either orientation).
+bool insideOutline(const std::vector<Eigen::Vector2d>& outline, const Eigen::Vector2d& p_world);
+
 /// Closest point on the obstacle's boundary-or-interior to p, and the signed distance from p to
 /// the obstacle (negative inside). Exact for every type (circles exactly, not via the outline).
 struct ClosestPoint {
