@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Trains MODEL (default: goal) for the five splits and all5, resuming from checkpoints, so it can
 # be re-run after an interruption. Logs to out/train-<model>.log. Usage: scripts/train-all.sh [MODEL]
+# Extra `covnav train` options (e.g. --threads 1) come from $TRAIN_ARGS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 model=${1:-goal}
@@ -15,6 +16,6 @@ for split in eth hotel univ zara1 zara2 all5; do
     echo "== ${model} ${split}: done (models/${model}_${split}.pt)"; continue
   fi
   echo "== ${model} ${split}: $(date -u +%T)"
-  "$bin/covnav" train "$model" --split "$split" --resume --no-progress
+  "$bin/covnav" train "$model" --split "$split" --resume --no-progress ${TRAIN_ARGS:-}
   rm -f "models/checkpoints/${model}_${split}.ckpt"
 done

@@ -34,6 +34,7 @@ struct TrainArgs {
   unsigned seed = 1;
   bool resume = false;
   bool no_progress = false;
+  int threads = 2;  ///< intra-op threads of the network trainers
 };
 
 /// Fits the Social Force Model parameters of one split and writes models/sfm_<goals>_<split>.json

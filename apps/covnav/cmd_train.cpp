@@ -21,6 +21,7 @@ int runTrainNetwork(const TrainArgs& args, const std::string& command) {
   o.seed = args.seed;
   o.resume = args.resume;
   o.progress = !args.no_progress;
+  o.threads = args.threads;
   o.command = command;
   const auto rep = covnav::prediction::trainModel(o);
   std::cout << rep.summary << "\nwrote " << rep.model_path << "\n";
@@ -57,6 +58,10 @@ void addTrainCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--seed", args->seed, "random seed");
   cmd->add_flag("--resume", args->resume, "resume from the last checkpoint");
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");
+  cmd->add_option("--threads", args->threads,
+                  "networks: intra-op threads (results are reproducible for a seed and thread "
+                  "count)")
+      ->check(CLI::Range(1, 64));
   cmd->parse_complete_callback([cmd, command] {
     // The command line as typed after `covnav`, stored in the model's metadata.
     std::string s = "covnav train";

@@ -196,12 +196,12 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
   const Batch train = toBatch(train_s), val = toBatch(val_s);
   const auto val_err = val.fut - val.base;
   TrainLoopConfig lc;
-  lc.epochs = o.epochs > 0 ? o.epochs : 30;
+  lc.epochs = o.epochs > 0 ? o.epochs : 16;
   lc.batch_size = 256;
   lc.lr = 1e-3;
   lc.weight_decay = 1e-5;
-  lc.patience = 6;
-  lc.lr_patience = 3;
+  lc.patience = 4;
+  lc.lr_patience = 2;
   lc.seed = o.seed;
   lc.resume = o.resume;
   lc.progress = o.progress;
@@ -212,9 +212,25 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
   auto batch_loss = [&](const Batch& b, torch::Generator& gen, int epoch) {
     return covnetLoss(net, b, gen, epoch, /*augment=*/true);
   };
+  int val_round = 0;
   auto validate = [&]() {
+    // The metric: NLL per step with z at the prior mean. Logged beside it: the NLL with z from
+    // the posterior (the gap between the two is what the prior has not learnt), PPEI_1/3 and the
+    // worst per-step NLL (overconfidence shows there first).
     const auto c = net->infer(val, false);
-    return gaussianNll(c, val_err).mean().item<double>();
+    const auto nll = gaussianNll(c, val_err);
+    const double val_nll = nll.mean().item<double>();
+    auto gen = at::make_generator<at::CPUGeneratorImpl>(o.seed);
+    const auto post = net->trainForward(val, gen);
+    const auto d2 = mahalanobisSq(c, val_err);
+    std::fprintf(stderr,
+                 "%s %s validation %d: NLL prior-mean %.4f posterior %.4f, KL %.3f, PPEI1 %.1f %%, "
+                 "PPEI3 %.1f %%, max step NLL %.1f\n",
+                 variant.c_str(), o.split.c_str(), ++val_round, val_nll,
+                 gaussianNll(post.posterior, val_err).mean().item<double>(),
+                 post.kl.mean().item<double>(), 100 * (d2 < 1.0).to(torch::kFloat64).mean().item<double>(),
+                 100 * (d2 < 9.0).to(torch::kFloat64).mean().item<double>(), nll.max().item<double>());
+    return val_nll;
   };
   const auto res = runTrainLoop(*net, train, batch_loss, validate, lc);
   // Per-horizon temperature scaling on val (Guo et al. 2017): the NLL-optimal factor c_k of

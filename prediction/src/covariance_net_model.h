@@ -155,8 +155,15 @@ struct CovNetImpl : torch::nn::Module {
     return decode(e, z, b.base);
   }
 
-  /// Training: z from the posterior (reparametrized); returns the outputs and the KL.
-  std::pair<CovOut, torch::Tensor> trainForward(const Batch& b, torch::Generator& gen) {
+  /// What one training pass gives: the outputs with z drawn from the posterior, the outputs
+  /// with z at the prior mean (the inference path) and the KL [B] between the two.
+  struct TrainOut {
+    CovOut posterior, prior_mean;
+    torch::Tensor kl;
+  };
+
+  /// Training: z from the posterior (reparametrized) and at the prior mean, and the KL.
+  TrainOut trainForward(const Batch& b, torch::Generator& gen) {
     const auto e = encode(b);
     const auto e_fut = lastHidden(fut_enc, b.fut / cfg.pos_scale_m);
     auto [mu_p, lv_p] = split(prior->forward(e), cfg.z_dim);
@@ -165,7 +172,7 @@ struct CovNetImpl : torch::nn::Module {
     const auto kl =
         0.5 *
         (lv_p - lv_q + (torch::exp(lv_q) + (mu_q - mu_p).pow(2)) / torch::exp(lv_p) - 1.0).sum(-1);
-    return {decode(e, z, b.base), kl};
+    return {decode(e, z, b.base), decode(e, mu_p, b.base), kl};
   }
 
   CovNetConfig cfg;
@@ -196,9 +203,14 @@ inline torch::Tensor mahalanobisSq(const CovOut& c, const torch::Tensor& e) {
 
 constexpr double kCovNetAlpha = 1.0;      ///< NLL weight of the loss alpha * NLL + beta * KL
 constexpr int kCovNetKlWarmupEpochs = 5;  ///< beta ramps linearly from 1/5 to 1 over these epochs
+/// Weight of the NLL with z at the prior mean in the hybrid objective (Sohn et al. 2015, sec. 4.2):
+/// NLL = (1 - g) NLL(z ~ posterior) + g NLL(z = prior mean). Without it the decoder only ever
+/// sees posterior codes, which know the future, and the prior-mean path used at inference grows
+/// overconfident (docs/covariance_net.md).
+constexpr double kCovNetPriorNllWeight = 0.5;
 
-/// The training loss of one batch: alpha * NLL (summed over the steps) + beta(epoch) * KL, averaged
-/// over the batch; with `augment`, a random rotation and random history truncation first.
+/// The training loss of one batch: alpha * hybrid NLL (summed over the steps) + beta(epoch) * KL,
+/// averaged over the batch; with `augment`, a random rotation and random history truncation first.
 inline torch::Tensor covnetLoss(CovNet& net, const Batch& b, torch::Generator& gen, int epoch,
                                 bool augment) {
   Batch r = b;
@@ -206,10 +218,12 @@ inline torch::Tensor covnetLoss(CovNet& net, const Batch& b, torch::Generator& g
     const auto angles = torch::rand({b.size()}, gen) * (2 * M_PI);
     r = truncateHistories(rotate(b, angles), 0.15, gen);
   }
-  auto [c, kl] = net->trainForward(r, gen);
-  const auto nll = gaussianNll(c, r.fut - r.base).sum(1);
+  const auto out = net->trainForward(r, gen);
+  const auto err = r.fut - r.base;
+  const auto nll = (1.0 - kCovNetPriorNllWeight) * gaussianNll(out.posterior, err).sum(1) +
+                   kCovNetPriorNllWeight * gaussianNll(out.prior_mean, err).sum(1);
   const double beta = std::min(1.0, static_cast<double>(epoch + 1) / kCovNetKlWarmupEpochs);
-  return (kCovNetAlpha * nll + beta * kl).mean();
+  return (kCovNetAlpha * nll + beta * out.kl).mean();
 }
 
 }  // namespace covnav::prediction::detail

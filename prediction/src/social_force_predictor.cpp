@@ -153,6 +153,16 @@ void registerSocialForcePredictors(PredictorRegistry& registry) {
   add("sfm_fp_q_cvgoal", "cv", SfmCovariance::kForwardPropagationQ,
       "SFM toward the constant-velocity goal with forward propagation plus process noise Q "
       "fitted by maximum likelihood on train");
+  add("sfm_goal", "transformer", SfmCovariance::kGrowth,
+      "Social Force Model toward the transformer goal predictor's goal, Kalman-style growth "
+      "covariance fitted on the SFM's errors (models/sfm_transformer_<split>.json; the paper's "
+      "mean)");
+  add("sfm_fp", "transformer", SfmCovariance::kForwardPropagation,
+      "SFM toward the transformer goal with covariance forward propagation from the observation "
+      "noise (the paper's SFM + FP baseline)");
+  add("sfm_fp_q", "transformer", SfmCovariance::kForwardPropagationQ,
+      "SFM toward the transformer goal with forward propagation plus process noise Q fitted by "
+      "maximum likelihood on train");
 }
 
 }  // namespace detail
