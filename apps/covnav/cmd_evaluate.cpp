@@ -1,5 +1,6 @@
 // `covnav evaluate`: scores predictors on the ETH/UCY leave-one-out splits or on any file of the
 // same format, prints a markdown table and optionally writes JSON and per-horizon plots.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -214,6 +215,34 @@ nlohmann::json rowJson(const Row& row) {
   return j;
 }
 
+/// mahalanobis_<split>.svg, the paper's Fig. 5: per predictor, the median and quartiles of the
+/// Mahalanobis distance over the horizon against those of a calibrated 2-D Gaussian (the chi
+/// distribution with two degrees of freedom: quantile q at sqrt(-2 ln(1 - q))).
+void writeMahalanobisPlot(const std::string& split, const std::vector<const Row*>& rows,
+                          const std::string& dir) {
+  std::vector<LinePanel> panels;
+  for (const Row* r : rows) {
+    const auto& ph = r->report.per_horizon;
+    std::vector<double> x;
+    for (int k = 0; k < r->report.horizon; ++k) x.push_back(0.4 * (k + 1));
+    LinePanel p{r->predictor + (r->oracle ? "*" : ""), "prediction horizon (s)",
+                "Mahalanobis distance", {}, 0, 1, true};
+    p.series.push_back({"median", x, ph.median_mahalanobis, false, true});
+    p.series.push_back({"25 %", x, ph.mahalanobis_q25, false});
+    p.series.push_back({"75 %", x, ph.mahalanobis_q75, false});
+    for (double q : {0.25, 0.5, 0.75}) {
+      const double ideal = std::sqrt(-2.0 * std::log(1.0 - q));
+      p.series.push_back({q == 0.5 ? "ideal median" : q < 0.5 ? "ideal 25 %" : "ideal 75 %", x,
+                          std::vector<double>(x.size(), ideal), true});
+    }
+    panels.push_back(std::move(p));
+  }
+  const std::string path =
+      (std::filesystem::path(dir) / ("mahalanobis_" + split + ".svg")).string();
+  core::writeFileAtomic(path, renderSvg(panels, "Mahalanobis distance over the horizon: " + split));
+  std::cerr << "wrote " << path << "\n";
+}
+
 void writePlots(const std::vector<Row>& rows, const std::string& dir) {
   std::map<std::string, std::vector<const Row*>> by_split;
   std::vector<std::string> order;
@@ -248,6 +277,7 @@ void writePlots(const std::vector<Row>& rows, const std::string& dir) {
     const std::string path = (std::filesystem::path(dir) / ("ppei_" + split + ".svg")).string();
     core::writeFileAtomic(path, renderSvg({p1, p3, md}, "Calibration over the horizon: " + split));
     std::cerr << "wrote " << path << "\n";
+    writeMahalanobisPlot(split, by_split[split], dir);
   }
 }
 
@@ -359,7 +389,7 @@ void addEvaluateCommand(CLI::App& root, CommandList& commands) {
                   "also evaluate on this file (repeatable), with the first split's models")
       ->check(CLI::ExistingFile);
   cmd->add_option("--json", args->json_out, "write the rows as JSON to this file");
-  cmd->add_option("--plot", args->plot_dir, "write per-horizon PPEI plots (SVG) to this folder");
+  cmd->add_option("--plot", args->plot_dir, "write per-horizon PPEI and Mahalanobis-distance plots (SVG) to this folder");
   cmd->add_option("--models", args->models, "folder of trained models (default: models/)");
   cmd->add_option("--bootstrap", args->bootstrap, "bootstrap replicates for the 95% intervals")
       ->check(CLI::Range(10, 100000));
