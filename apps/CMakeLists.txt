@@ -2,6 +2,7 @@ add_executable(covnav_cli
   covnav/main.cpp
   covnav/cli_common.cpp
   covnav/cmd_bench.cpp
+  covnav/cmd_bench_predict.cpp
   covnav/cmd_evaluate.cpp
   covnav/cmd_risk.cpp
   covnav/cmd_train.cpp

@@ -12,15 +12,21 @@ covnav_add_test(NAME covnav_prediction_tests
   SOURCES prediction/dataset_test.cpp prediction/windows_test.cpp prediction/metrics_test.cpp
           prediction/kinematic_predictor_test.cpp prediction/predictor_contract_test.cpp
           prediction/shared_data_test.cpp prediction/social_force_test.cpp prediction/goal_model_test.cpp
+          prediction/golden_models_test.cpp
   LIBS covnav::prediction)
-target_compile_definitions(covnav_prediction_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_definitions(covnav_prediction_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+  COVNAV_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-# CovarianceNet's network tests include the private network header and libtorch (slow to compile:
-# the only test file that does).
+# The network tests (CovarianceNet, the Eigen inference path against libtorch) include the private
+# network headers and libtorch (slow to compile: the only test files that do).
 covnav_add_test(NAME covnav_network_tests
-  SOURCES prediction/covariance_net_test.cpp
+  SOURCES prediction/covariance_net_test.cpp prediction/eigen_nn_test.cpp
   LIBS covnav::prediction)
 target_include_directories(covnav_network_tests PRIVATE ${PROJECT_SOURCE_DIR}/prediction/src)
+target_compile_definitions(covnav_network_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+if(COVNAV_NN_ARCH)
+  target_compile_definitions(covnav_network_tests PRIVATE COVNAV_NN_ARCH_BUILD=1)
+endif()
 target_link_libraries(covnav_network_tests PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
 covnav_add_test(NAME covnav_collision_tests
   SOURCES collision/disc_probability_test.cpp collision/bounds_test.cpp

@@ -22,6 +22,9 @@ void addRiskCommand(CLI::App& root, CommandList& commands);
 /// benchmarks (`covnav bench predict`, ...) attach to.
 void addBenchCollisionCommand(CLI::App& root, CommandList& commands);
 CLI::App& benchSubcommand(CLI::App& root);
+/// `covnav bench predict`: single-thread latency of one full scene prediction
+/// (apps/covnav/cmd_bench_predict.cpp).
+void addBenchPredictCommand(CLI::App& root, CommandList& commands);
 
 /// The options of `covnav train MODEL`, shared by every trainer.
 struct TrainArgs {

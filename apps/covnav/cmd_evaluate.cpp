@@ -60,9 +60,9 @@ std::string markdownTable(const std::vector<Row>& rows) {
   os << "|---|---|---:|---|---|---|---|---:|---:|---:|---:|\n";
   for (const auto& row : rows) {
     const auto& r = row.report;
-    os << "| " << row.predictor << (row.oracle ? " (oracle*)" : "") << " | " << row.split
-       << " | " << r.samples << " | " << fmt("%.3f", r.ade) << " [" << fmt("%.2f", r.ci_ade.lo)
-       << ", " << fmt("%.2f", r.ci_ade.hi) << "] | " << fmt("%.3f", r.fde) << " ["
+    os << "| " << row.predictor << (row.oracle ? " (oracle*)" : "") << " | " << row.split << " | "
+       << r.samples << " | " << fmt("%.3f", r.ade) << " [" << fmt("%.2f", r.ci_ade.lo) << ", "
+       << fmt("%.2f", r.ci_ade.hi) << "] | " << fmt("%.3f", r.fde) << " ["
        << fmt("%.2f", r.ci_fde.lo) << ", " << fmt("%.2f", r.ci_fde.hi) << "] | "
        << fmt("%.1f", 100 * r.ppei1) << " +-" << fmt("%.1f", 100 * r.ppei1_std) << " ("
        << fmt("%+.1f", 100 * (r.ppei1 - pred::kIdealPpei1)) << ") ["
@@ -225,15 +225,22 @@ void writeMahalanobisPlot(const std::string& split, const std::vector<const Row*
     const auto& ph = r->report.per_horizon;
     std::vector<double> x;
     for (int k = 0; k < r->report.horizon; ++k) x.push_back(0.4 * (k + 1));
-    LinePanel p{r->predictor + (r->oracle ? "*" : ""), "prediction horizon (s)",
-                "Mahalanobis distance", {}, 0, 1, true};
+    LinePanel p{r->predictor + (r->oracle ? "*" : ""),
+                "prediction horizon (s)",
+                "Mahalanobis distance",
+                {},
+                0,
+                1,
+                true};
     p.series.push_back({"median", x, ph.median_mahalanobis, false, true});
     p.series.push_back({"25 %", x, ph.mahalanobis_q25, false});
     p.series.push_back({"75 %", x, ph.mahalanobis_q75, false});
     for (double q : {0.25, 0.5, 0.75}) {
       const double ideal = std::sqrt(-2.0 * std::log(1.0 - q));
-      p.series.push_back({q == 0.5 ? "ideal median" : q < 0.5 ? "ideal 25 %" : "ideal 75 %", x,
-                          std::vector<double>(x.size(), ideal), true});
+      p.series.push_back({q == 0.5  ? "ideal median"
+                          : q < 0.5 ? "ideal 25 %"
+                                    : "ideal 75 %",
+                          x, std::vector<double>(x.size(), ideal), true});
     }
     panels.push_back(std::move(p));
   }
@@ -251,12 +258,17 @@ void writePlots(const std::vector<Row>& rows, const std::string& dir) {
     by_split[r.split].push_back(&r);
   }
   for (const auto& split : order) {
-    LinePanel p1{"PPEI_1 (ideal 39.35 %)", "prediction horizon (s)", "% inside 1 sigma", {}, 0,
-                 100, false};
-    LinePanel p3{"PPEI_3 (ideal 98.89 %)", "prediction horizon (s)", "% inside 3 sigma", {}, 0,
-                 100, false};
-    LinePanel md{"Mahalanobis distance (median, ideal 1.177)", "prediction horizon (s)",
-                 "median distance", {}, 0, 1, true};
+    LinePanel p1{
+        "PPEI_1 (ideal 39.35 %)", "prediction horizon (s)", "% inside 1 sigma", {}, 0, 100, false};
+    LinePanel p3{
+        "PPEI_3 (ideal 98.89 %)", "prediction horizon (s)", "% inside 3 sigma", {}, 0, 100, false};
+    LinePanel md{"Mahalanobis distance (median, ideal 1.177)",
+                 "prediction horizon (s)",
+                 "median distance",
+                 {},
+                 0,
+                 1,
+                 true};
     std::vector<double> x;
     for (const Row* r : by_split[split]) {
       x.clear();
@@ -339,8 +351,9 @@ int runEvaluate(const EvaluateArgs& args) {
   for (const auto& file : args.test_files) {
     const auto windows = pred::loadFileWindows(file);
     if (windows.empty()) {
-      throw Error(file + ": yields no evaluation window (need 20 consecutive frames with at least "
-                         "two agents present throughout)");
+      throw Error(file +
+                  ": yields no evaluation window (need 20 consecutive frames with at least "
+                  "two agents present throughout)");
     }
     const std::string base = std::filesystem::path(file).stem().string();
     for (const auto& name : args.predictors) {
@@ -358,8 +371,11 @@ int runEvaluate(const EvaluateArgs& args) {
     nlohmann::json j;
     j["rows"] = nlohmann::json::array();
     for (const auto& r : rows) j["rows"].push_back(rowJson(r));
-    j["units"] = {{"ade", "m"}, {"fde", "m"}, {"ppei", "percent"},
-                  {"calibration_error", "percentage points"}, {"nll", "nats per 2-D point"},
+    j["units"] = {{"ade", "m"},
+                  {"fde", "m"},
+                  {"ppei", "percent"},
+                  {"calibration_error", "percentage points"},
+                  {"nll", "nats per 2-D point"},
                   {"sharpness", "m^2 (mean sqrt det Sigma)"}};
     j["data"] = root;
     j["models_split_for_test_files"] = splits.front();
@@ -389,7 +405,8 @@ void addEvaluateCommand(CLI::App& root, CommandList& commands) {
                   "also evaluate on this file (repeatable), with the first split's models")
       ->check(CLI::ExistingFile);
   cmd->add_option("--json", args->json_out, "write the rows as JSON to this file");
-  cmd->add_option("--plot", args->plot_dir, "write per-horizon PPEI and Mahalanobis-distance plots (SVG) to this folder");
+  cmd->add_option("--plot", args->plot_dir,
+                  "write per-horizon PPEI and Mahalanobis-distance plots (SVG) to this folder");
   cmd->add_option("--models", args->models, "folder of trained models (default: models/)");
   cmd->add_option("--bootstrap", args->bootstrap, "bootstrap replicates for the 95% intervals")
       ->check(CLI::Range(10, 100000));

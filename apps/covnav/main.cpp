@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   covnav::apps::addTrainCommand(app, commands);
   covnav::apps::addRiskCommand(app, commands);
   covnav::apps::addBenchCollisionCommand(app, commands);
+  covnav::apps::addBenchPredictCommand(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

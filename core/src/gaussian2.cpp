@@ -9,20 +9,23 @@
 namespace covnav::core {
 
 std::string checkSpd(const Eigen::Matrix2d& cov) {
-  std::ostringstream os;
+  // The stream only on the failure paths: this runs for every predicted step.
   if (!cov.allFinite()) {
+    std::ostringstream os;
     os << "covariance has a non-finite entry [" << cov(0, 0) << ", " << cov(0, 1) << "; "
        << cov(1, 0) << ", " << cov(1, 1) << "]";
     return os.str();
   }
   const double scale = std::max({std::abs(cov(0, 0)), std::abs(cov(1, 1)), 1e-300});
   if (std::abs(cov(0, 1) - cov(1, 0)) > 1e-9 * scale) {
+    std::ostringstream os;
     os << "covariance is not symmetric (off-diagonals " << cov(0, 1) << " and " << cov(1, 0) << ")";
     return os.str();
   }
   const double a = cov(0, 0), b = 0.5 * (cov(0, 1) + cov(1, 0)), c = cov(1, 1);
   const double det = a * c - b * b;
   if (!(a > 0.0) || !(c > 0.0) || !(det > 0.0)) {
+    std::ostringstream os;
     os << "covariance is not positive definite (sxx " << a << ", sxy " << b << ", syy " << c
        << ", det " << det << ")";
     return os.str();

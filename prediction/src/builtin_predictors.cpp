@@ -5,6 +5,7 @@
 
 #include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/prediction/predictor_registry.h"
+#include "networks.h"
 #include "sfm_registration.h"
 
 namespace covnav::prediction::detail {
@@ -32,8 +33,7 @@ void registerBuiltinPredictors(PredictorRegistry& registry) {
   registry.add({"cv",
                 "constant velocity (last displacement), Kalman-style covariance growth fitted by "
                 "maximum likelihood on the split's train data",
-                false,
-                [](const PredictorContext& ctx) {
+                false, [](const PredictorContext& ctx) {
                   return makeKinematic(KinematicMean::kConstantVelocity, ctx);
                 }});
   registry.add({"linear",
@@ -43,6 +43,7 @@ void registerBuiltinPredictors(PredictorRegistry& registry) {
                   return makeKinematic(KinematicMean::kLinearFit, ctx);
                 }});
   registerSocialForcePredictors(registry);
+  registerCovarianceNetPredictors(registry);
 }
 
 }  // namespace covnav::prediction::detail

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <random>
 
 #include "covariance_net_model.h"
 #include "covnav/core/error.h"
@@ -15,6 +16,7 @@
 #include "covnav/prediction/metrics.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
+#include "eigen_nn.h"
 #include "networks.h"
 #include "nn_torch.h"
 
@@ -48,15 +50,18 @@ std::vector<float> baseForWindows(const Predictor& base, const std::vector<Windo
   return out;
 }
 
-
 /// The predictor: base means from another registered predictor, covariances from the network.
+/// The network runs on the Eigen path (eigen_nn.h; the default) or on libtorch (the reference).
+/// kSampled on the Eigen path draws its K codes from its own seeded std::mt19937, so they are
+/// other draws of the same prior than libtorch's (results agree in distribution, not bit for bit).
 class CovNetPredictor final : public Predictor {
  public:
-  enum class Mode { kPriorMean, kSampled, kCalibrated };
+  using Mode = CovNetMode;
 
   CovNetPredictor(std::string name, const std::string& path, const PredictorContext& ctx, Mode mode,
-                  int samples)
-      : name_(std::move(name)), mode_(mode), samples_(samples) {
+                  int samples, NetworkBackend backend = defaultNetworkBackend())
+      : name_(std::move(name)), mode_(mode), samples_(samples), backend_(backend) {
+    if (mode_ == Mode::kSampled && samples_ < 1) throw Error(name_ + ": needs at least one sample");
     const auto meta = readModelMeta(path, kCovNetModelName, ctx.split);
     try {
       cfg_ = CovNetConfig::fromJson(meta.at("config"));
@@ -70,6 +75,17 @@ class CovNetPredictor final : public Predictor {
     net_ = CovNet(cfg_);
     loadModelWeights(path, *net_);
     net_->eval();
+    if (backend_ == NetworkBackend::kEigen) {
+      EigenCovNet::Options eo;
+      eo.dt_s = cfg_.dt_s;
+      eo.pos_scale_m = cfg_.pos_scale_m;
+      eo.sigma_floor_m = cfg_.sigma_floor_m;
+      try {
+        eigen_ = EigenCovNet(namedWeights(*net_), eo);
+      } catch (const Error& e) {
+        throw Error(path + ": " + e.what());
+      }
+    }
     base_ = PredictorRegistry::instance().create(cfg_.base, ctx);
     if (isOracle(*base_)) throw Error(path + ": base predictor '" + cfg_.base + "' is an oracle");
   }
@@ -95,6 +111,69 @@ class CovNetPredictor final : public Predictor {
         samples.base.push_back(static_cast<float>(m.y()));
       }
     }
+    const Moments m =
+        backend_ == NetworkBackend::kEigen ? momentsEigen(samples) : momentsLibtorch(samples);
+    for (std::size_t i = 0; i < samples.size; ++i) {
+      auto& traj = preds[i];
+      for (int k = 0; k < cfg_.pred_len; ++k) {
+        const double c = mode_ == Mode::kCalibrated ? calibration_[k] : 1.0;
+        const Eigen::Index col = static_cast<Eigen::Index>(i);
+        Eigen::Matrix2d cov;
+        cov << c * m.xx(k, col), c * m.xy(k, col), c * m.xy(k, col), c * m.yy(k, col);
+        traj.steps[k] = core::GaussianMixture2(core::Gaussian2(traj.steps[k].top().mean(), cov));
+      }
+    }
+    return preds;
+  }
+
+ private:
+  /// Covariance entries [P, n] (column i = agent i), m^2, before calibration.
+  struct Moments {
+    Eigen::ArrayXXd xx, xy, yy;
+  };
+
+  Moments momentsEigen(const SampleSet& samples) const {
+    const int P = cfg_.pred_len;
+    const Eigen::Index n = static_cast<Eigen::Index>(samples.size);
+    Moments m;
+    if (mode_ != Mode::kSampled) {
+      const auto o = eigen_.inferPriorMean(samples);
+      const Eigen::ArrayXXd sx = o.sx.cast<double>(), sy = o.sy.cast<double>();
+      m.xx = sx.square();
+      m.yy = sy.square();
+      m.xy = o.rho.cast<double>() * sx * sy;
+      return m;
+    }
+    // All K codes in one decoder pass: column k * n + i is sample k of agent i.
+    const int K = samples_;
+    const NnMatrix e = eigen_.encode(samples);
+    const auto [mu, logvar] = eigen_.prior(e);
+    std::mt19937 rng(12345);
+    std::normal_distribution<float> normal;
+    NnMatrix z(mu.rows(), K * n);
+    for (int k = 0; k < K; ++k) {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        for (Eigen::Index r = 0; r < mu.rows(); ++r) {
+          z(r, k * n + i) = mu(r, i) + std::exp(0.5f * logvar(r, i)) * normal(rng);
+        }
+      }
+    }
+    std::vector<float> base;
+    base.reserve(samples.base.size() * K);
+    for (int k = 0; k < K; ++k) base.insert(base.end(), samples.base.begin(), samples.base.end());
+    const auto o = eigen_.decode(e.replicate(1, K), z, base.data(), P);
+    m.xx = m.xy = m.yy = Eigen::ArrayXXd::Zero(P, n);
+    for (int k = 0; k < K; ++k) {
+      const Eigen::ArrayXXd sx = o.sx.middleCols(k * n, n).cast<double>(),
+                            sy = o.sy.middleCols(k * n, n).cast<double>();
+      m.xx += sx.square() / K;
+      m.yy += sy.square() / K;
+      m.xy += o.rho.middleCols(k * n, n).cast<double>() * sx * sy / K;
+    }
+    return m;
+  }
+
+  Moments momentsLibtorch(const SampleSet& samples) const {
     torch::NoGradGuard ng;
     const Batch b = toBatch(samples);
     const int64_t n = b.size(), P = cfg_.pred_len;
@@ -116,34 +195,36 @@ class CovNetPredictor final : public Predictor {
       cyy = c.sy * c.sy;
       cxy = c.rho * c.sx * c.sy;
     }
-    const auto axx = cxx.to(torch::kFloat64).contiguous(),
-               axy = cxy.to(torch::kFloat64).contiguous(),
-               ayy = cyy.to(torch::kFloat64).contiguous();
-    const auto xx = axx.accessor<double, 2>(), xy = axy.accessor<double, 2>(),
-               yy = ayy.accessor<double, 2>();
-    for (int64_t i = 0; i < n; ++i) {
-      auto& traj = preds[i];
-      for (int64_t k = 0; k < P; ++k) {
-        const double c = mode_ == Mode::kCalibrated ? calibration_[k] : 1.0;
-        Eigen::Matrix2d cov;
-        cov << c * xx[i][k], c * xy[i][k], c * xy[i][k], c * yy[i][k];
-        traj.steps[k] = core::GaussianMixture2(core::Gaussian2(traj.steps[k].top().mean(), cov));
-      }
-    }
-    return preds;
+    // [n, P] row-major tensors are [P, n] column-major arrays.
+    auto toArray = [&](const torch::Tensor& t) {
+      const auto d = t.to(torch::kFloat64).contiguous();
+      return Eigen::ArrayXXd(Eigen::Map<const Eigen::ArrayXXd>(d.data_ptr<double>(), P, n));
+    };
+    return {toArray(cxx), toArray(cxy), toArray(cyy)};
   }
 
- private:
   std::string name_;
   Mode mode_;
   int samples_;
+  NetworkBackend backend_;
   CovNetConfig cfg_;
   std::vector<double> calibration_;
   mutable CovNet net_{nullptr};
+  EigenCovNet eigen_;
   std::unique_ptr<Predictor> base_;
 };
 
 }  // namespace
+
+std::unique_ptr<Predictor> makeCovNetPredictor(const std::string& name, const std::string& path,
+                                               const PredictorContext& ctx, CovNetMode mode,
+                                               int samples, NetworkBackend backend) {
+  try {
+    return std::make_unique<CovNetPredictor>(name, path, ctx, mode, samples, backend);
+  } catch (const c10::Error& e) {
+    throw Error(name + ": libtorch failed: " + e.what_without_backtrace());
+  }
+}
 
 std::string covnetModelPath(const std::string& models_dir, const std::string& variant,
                             const std::string& split) {
@@ -223,13 +304,14 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
     auto gen = at::make_generator<at::CPUGeneratorImpl>(o.seed);
     const auto post = net->trainForward(val, gen);
     const auto d2 = mahalanobisSq(c, val_err);
-    std::fprintf(stderr,
-                 "%s %s validation %d: NLL prior-mean %.4f posterior %.4f, KL %.3f, PPEI1 %.1f %%, "
-                 "PPEI3 %.1f %%, max step NLL %.1f\n",
-                 variant.c_str(), o.split.c_str(), ++val_round, val_nll,
-                 gaussianNll(post.posterior, val_err).mean().item<double>(),
-                 post.kl.mean().item<double>(), 100 * (d2 < 1.0).to(torch::kFloat64).mean().item<double>(),
-                 100 * (d2 < 9.0).to(torch::kFloat64).mean().item<double>(), nll.max().item<double>());
+    std::fprintf(
+        stderr,
+        "%s %s validation %d: NLL prior-mean %.4f posterior %.4f, KL %.3f, PPEI1 %.1f %%, "
+        "PPEI3 %.1f %%, max step NLL %.1f\n",
+        variant.c_str(), o.split.c_str(), ++val_round, val_nll,
+        gaussianNll(post.posterior, val_err).mean().item<double>(), post.kl.mean().item<double>(),
+        100 * (d2 < 1.0).to(torch::kFloat64).mean().item<double>(),
+        100 * (d2 < 9.0).to(torch::kFloat64).mean().item<double>(), nll.max().item<double>());
     return val_nll;
   };
   const auto res = runTrainLoop(*net, train, batch_loss, validate, lc);

@@ -19,7 +19,7 @@ struct CovNetConfig {
   int attention = 32;
   int z_dim = 16;
   double dropout = 0.1;
-  double sigma_floor_m = 0.01;
+  double sigma_floor_m = 0.05;
   double pos_scale_m = 1.0;
   std::string base = "sfm_goal";  ///< the mean predictor the covariances are trained around
 

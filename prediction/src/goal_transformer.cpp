@@ -7,6 +7,8 @@
 
 #include "covnav/core/error.h"
 #include "covnav/prediction/splits.h"
+#include "eigen_nn.h"
+#include "goal_net_model.h"
 #include "networks.h"
 #include "nn_torch.h"
 
@@ -16,106 +18,11 @@ namespace {
 
 constexpr const char* kModelName = "goal";
 
-struct GoalNetConfig {
-  int obs_len = 8;
-  int pred_len = 12;
-  double dt_s = 0.4;
-  int d_model = 64;
-  int heads = 4;
-  int layers = 2;
-  int ff = 128;
-  double dropout = 0.1;
-  double pos_scale_m = 1.0;  ///< inputs are divided by it (normalization)
-
-  nlohmann::json toJson() const {
-    return {{"obs_len", obs_len}, {"pred_len", pred_len}, {"dt_s", dt_s},
-            {"d_model", d_model}, {"heads", heads},       {"layers", layers},
-            {"ff", ff},           {"dropout", dropout},   {"pos_scale_m", pos_scale_m}};
-  }
-  static GoalNetConfig fromJson(const nlohmann::json& j) {
-    GoalNetConfig c;
-    c.obs_len = j.at("obs_len");
-    c.pred_len = j.at("pred_len");
-    c.dt_s = j.at("dt_s");
-    c.d_model = j.at("d_model");
-    c.heads = j.at("heads");
-    c.layers = j.at("layers");
-    c.ff = j.at("ff");
-    c.dropout = j.at("dropout");
-    c.pos_scale_m = j.at("pos_scale_m");
-    return c;
-  }
-};
-
-struct GoalNetImpl : torch::nn::Module {
-  explicit GoalNetImpl(const GoalNetConfig& c)
-      : cfg(c),
-        embed(register_module("embed", torch::nn::Linear(5, c.d_model))),
-        encoder(register_module(
-            "encoder", torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(
-                           torch::nn::TransformerEncoderLayer(
-                               torch::nn::TransformerEncoderLayerOptions(c.d_model, c.heads)
-                                   .dim_feedforward(c.ff)
-                                   .dropout(c.dropout)),
-                           c.layers)))),
-        head1(register_module("head1", torch::nn::Linear(c.d_model, c.d_model))),
-        head2(register_module("head2", torch::nn::Linear(c.d_model, 2))) {
-    // Sinusoidal positional encoding [T, d], slot T-1 is t0.
-    auto pe = torch::zeros({c.obs_len, c.d_model});
-    for (int t = 0; t < c.obs_len; ++t) {
-      for (int i = 0; i < c.d_model; i += 2) {
-        const double f = std::exp(-std::log(10000.0) * i / c.d_model);
-        pe[t][i] = std::sin(t * f);
-        if (i + 1 < c.d_model) pe[t][i + 1] = std::cos(t * f);
-      }
-    }
-    pos_enc = register_buffer("pos_enc", pe);
-  }
-
-  /// Agent-centric constant-velocity goal [B,2] from the last two valid slots.
-  torch::Tensor cvGoal(const Batch& b) const {
-    const int64_t T = b.obs.size(1);
-    const auto last = (T - 1 - b.shift).to(torch::kLong).clamp(0, T - 1);  // [B]
-    const auto prev = (last - 1).clamp(0, T - 1);
-    auto gather = [&](const torch::Tensor& x, const torch::Tensor& i) {
-      return x.gather(1, i.view({-1, 1, 1}).expand({x.size(0), 1, 2})).squeeze(1);
-    };
-    const auto p_last = gather(b.obs, last), p_prev = gather(b.obs, prev);
-    const auto ok =
-        (b.obs_mask.gather(1, prev.view({-1, 1})).squeeze(1) * (last > 0).to(torch::kFloat32));
-    const auto v = (p_last - p_prev) / cfg.dt_s * ok.unsqueeze(1);
-    const auto horizon = (static_cast<double>(cfg.pred_len) + b.shift) * cfg.dt_s;  // [B]
-    return p_last + v * horizon.unsqueeze(1);
-  }
-
-  /// Predicted goals [B,2], agent-centric, metres.
-  torch::Tensor forward(const Batch& b) {
-    const auto [vel, acc] = differences(b.obs, b.obs_mask, cfg.dt_s);
-    (void)acc;
-    const double s = cfg.pos_scale_m;
-    const auto x = torch::cat({b.obs / s, vel * (cfg.dt_s / s), b.obs_mask.unsqueeze(-1)}, -1);
-    auto h = embed->forward(x) + pos_enc.unsqueeze(0);                 // [B,T,d]
-    const auto pad = b.obs_mask < 0.5;                                 // [B,T] true = padding
-    h = encoder->forward(h.transpose(0, 1), {}, pad).transpose(0, 1);  // [B,T,d]
-    const int64_t T = b.obs.size(1);
-    const auto last = (T - 1 - b.shift).to(torch::kLong).clamp(0, T - 1);
-    const auto h_last =
-        h.gather(1, last.view({-1, 1, 1}).expand({h.size(0), 1, h.size(2)})).squeeze(1);
-    const auto offset = head2->forward(torch::relu(head1->forward(h_last))) * s;
-    return cvGoal(b) + offset;
-  }
-
-  GoalNetConfig cfg;
-  torch::nn::Linear embed;
-  torch::nn::TransformerEncoder encoder;
-  torch::nn::Linear head1, head2;
-  torch::Tensor pos_enc;
-};
-TORCH_MODULE(GoalNet);
-
+/// The goal predictor; the network runs on the Eigen path (eigen_nn.h) or on libtorch.
 class TransformerGoal final : public GoalPredictor {
  public:
-  TransformerGoal(const std::string& path, const std::string& split) {
+  TransformerGoal(const std::string& path, const std::string& split, NetworkBackend backend)
+      : backend_(backend) {
     const auto meta = readModelMeta(path, kModelName, split);
     try {
       cfg_ = GoalNetConfig::fromJson(meta.at("config"));
@@ -125,6 +32,23 @@ class TransformerGoal final : public GoalPredictor {
     net_ = GoalNet(cfg_);
     loadModelWeights(path, *net_);
     net_->eval();
+    if (backend_ == NetworkBackend::kEigen) {
+      // EigenGoalNet implements the post-norm ReLU layer that GoalNet configures.
+      const auto& layer_options = net_->encoder->options.encoder_layer()->options;
+      if (!c10::get_if<torch::enumtype::kReLU>(&layer_options.activation())) {
+        throw Error(path + ": the Eigen goal network supports ReLU encoder layers only");
+      }
+      EigenGoalNet::Options eo;
+      eo.heads = cfg_.heads;
+      eo.dt_s = cfg_.dt_s;
+      eo.pos_scale_m = cfg_.pos_scale_m;
+      eo.pred_len = cfg_.pred_len;
+      try {
+        eigen_ = EigenGoalNet(namedWeights(*net_), eo);
+      } catch (const Error& e) {
+        throw Error(path + ": " + e.what());
+      }
+    }
   }
   std::string name() const override { return "transformer_goal"; }
   std::vector<Eigen::Vector2d> predictGoals(const Observation& obs) const override {
@@ -138,6 +62,15 @@ class TransformerGoal final : public GoalPredictor {
                   " s and " + std::to_string(cfg_.pred_len) + " steps");
     }
     const auto samples = samplesFromObservation(obs, so);
+    out.reserve(samples.size);
+    if (backend_ == NetworkBackend::kEigen) {
+      const NnMatrix g = eigen_.goals(samples);
+      for (std::size_t i = 0; i < samples.size; ++i) {
+        const auto col = static_cast<Eigen::Index>(i);
+        out.push_back(samples.origin_world[i] + g.col(col).cast<double>());
+      }
+      return out;
+    }
     torch::NoGradGuard ng;
     const auto g = net_->forward(toBatch(samples)).contiguous();
     const auto acc = g.accessor<float, 2>();
@@ -148,10 +81,11 @@ class TransformerGoal final : public GoalPredictor {
   }
 
  private:
+  NetworkBackend backend_;
   GoalNetConfig cfg_;
   mutable GoalNet net_{nullptr};
+  EigenGoalNet eigen_;
 };
-
 
 }  // namespace
 
@@ -160,9 +94,10 @@ std::string goalModelPath(const std::string& models_dir, const std::string& spli
 }
 
 std::unique_ptr<GoalPredictor> loadTransformerGoal(const std::string& path,
-                                                   const std::string& split) {
+                                                   const std::string& split,
+                                                   NetworkBackend backend) {
   try {
-    return std::make_unique<TransformerGoal>(path, split);
+    return std::make_unique<TransformerGoal>(path, split, backend);
   } catch (const c10::Error& e) {
     throw Error(path + ": cannot load the goal model: " + e.what_without_backtrace());
   }

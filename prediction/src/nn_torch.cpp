@@ -157,6 +157,24 @@ std::pair<torch::Tensor, torch::Tensor> differences(const torch::Tensor& pos,
   return {v, a};
 }
 
+NamedWeights namedWeights(const torch::nn::Module& module) {
+  NamedWeights out;
+  auto add = [&out](const std::string& name, const torch::Tensor& tensor) {
+    const auto t = tensor.detach().to(torch::kCPU, torch::kFloat32).contiguous();
+    if (t.dim() == 1) {
+      out[name] = Eigen::Map<const NnMatrix>(t.data_ptr<float>(), t.size(0), 1);
+    } else if (t.dim() == 2) {
+      // Row-major [r, c] seen as column-major [c, r], transposed.
+      out[name] = Eigen::Map<const NnMatrix>(t.data_ptr<float>(), t.size(1), t.size(0)).transpose();
+    } else {
+      throw Error("namedWeights: '" + name + "' has " + std::to_string(t.dim()) + " dimensions");
+    }
+  };
+  for (const auto& p : module.named_parameters(true)) add(p.key(), p.value());
+  for (const auto& b : module.named_buffers(true)) add(b.key(), b.value());
+  return out;
+}
+
 void saveModelFile(const std::string& path, const nlohmann::json& meta, torch::nn::Module& module) {
   torch::serialize::OutputArchive a;
   writeState(a, module);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "eigen_nn.h"
 #include "nn_data.h"
 
 namespace covnav::prediction::detail {
@@ -36,6 +37,11 @@ Batch truncateHistories(const Batch& b, double p, torch::Generator& gen);
 /// [B,T,2] and mask [B,T]; zero where an operand is missing. Uses observed slots only.
 std::pair<torch::Tensor, torch::Tensor> differences(const torch::Tensor& pos,
                                                     const torch::Tensor& mask, double dt);
+
+/// The module's parameters and buffers (recursively, by their dotted names) as float matrices,
+/// for the Eigen inference path: 2-D tensors as they are, 1-D tensors as column vectors. Throws
+/// covnav::Error on a tensor of another rank.
+NamedWeights namedWeights(const torch::nn::Module& module);
 
 /// Writes module parameters and buffers plus metadata to `path` atomically (temporary + rename).
 void saveModelFile(const std::string& path, const nlohmann::json& meta, torch::nn::Module& module);

@@ -1,0 +1,322 @@
+// `covnav bench predict`: the single-thread latency of one full scene prediction (goal network,
+// Social Force Model and CovarianceNet, batched over the agents) for synthetic scenes of 1 to 50
+// agents, as p50/p95 milliseconds, a short table and JSON.
+#include <time.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cli_common.h"
+#include "covnav/core/atomic_file.h"
+#include "covnav/core/error.h"
+#include "covnav/prediction/goal_predictor.h"
+#include "covnav/prediction/predictor_registry.h"
+#include "covnav/prediction/social_force_model.h"
+#include "covnav/prediction/social_force_predictor.h"
+#include "covnav/prediction/splits.h"
+#include "covnav/prediction/training.h"
+
+namespace covnav::apps {
+
+namespace {
+
+namespace pred = covnav::prediction;
+
+struct BenchPredictArgs {
+  std::string json_out;
+  std::string models;
+  std::string data;
+  std::string split = "all5";
+  std::string predictor = "covnet";
+  int repeats = 200;
+  double min_seconds = 0.0;
+  unsigned seed = 1;
+  bool no_stages = false;
+  std::vector<int> agents = {1, 5, 10, 20, 50};
+};
+
+constexpr double kDtS = 0.4;
+constexpr int kObsLen = 8;
+constexpr int kHorizonSteps = 12;
+constexpr double kAreaM = 15.0;
+constexpr int kWarmupCalls = 10;
+
+/// N agents at t0 uniform in a 15 x 15 m square (so that most are each other's neighbours),
+/// walking at 0.8-1.6 m/s in uniform directions, with full 8-step histories (slightly curved,
+/// 1 cm noise). std::mt19937_64 with 53-bit uniforms: the same scene on every platform.
+pred::Observation syntheticScene(int n, unsigned seed) {
+  std::mt19937_64 rng(seed * 1000003ULL + static_cast<unsigned>(n));
+  auto u = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  pred::Observation obs;
+  obs.t0_s = 100.0;
+  obs.dt_s = kDtS;
+  obs.horizon_steps = kHorizonSteps;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d p0(kAreaM * u(), kAreaM * u());
+    const double speed_mps = 0.8 + 0.8 * u();
+    const double heading = 2.0 * M_PI * u();
+    const double turn_rad_per_s = 0.2 * (u() - 0.5);
+    core::AgentTrack track;
+    track.id = i;
+    std::vector<Eigen::Vector2d> back(kObsLen);
+    Eigen::Vector2d p = p0;
+    for (int k = kObsLen - 1; k >= 0; --k) {
+      back[k] = p;
+      const double h = heading - turn_rad_per_s * (kObsLen - 1 - k) * kDtS;
+      p -= speed_mps * kDtS * Eigen::Vector2d(std::cos(h), std::sin(h));
+    }
+    for (int k = 0; k < kObsLen; ++k) {
+      const Eigen::Vector2d noise(0.01 * (u() - 0.5), 0.01 * (u() - 0.5));
+      track.append(obs.t0_s - (kObsLen - 1 - k) * kDtS, back[k] + noise);
+    }
+    obs.agents.push_back(std::move(track));
+  }
+  return obs;
+}
+
+double threadCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// The q-quantile (nearest rank) of v.
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+/// The goals of the scene being timed, computed once (so that the SFM stage is timed alone).
+class GivenGoals final : public pred::GoalPredictor {
+ public:
+  explicit GivenGoals(const std::vector<Eigen::Vector2d>* goals) : goals_(goals) {}
+  std::string name() const override { return "given_goals"; }
+  std::vector<Eigen::Vector2d> predictGoals(const pred::Observation&) const override {
+    return *goals_;
+  }
+
+ private:
+  const std::vector<Eigen::Vector2d>* goals_;
+};
+
+/// One timed stage: a callable and its per-call wall and thread-CPU times (ms).
+struct Stage {
+  std::string name;
+  std::function<std::size_t(const pred::Observation&)> call;  ///< returns its output count
+  std::vector<double> wall_ms, cpu_ms;
+};
+
+void checkOutput(const std::vector<core::PredictedTrajectory>& out, const pred::Observation& obs,
+                 const std::string& name) {
+  if (out.size() != obs.agents.size()) throw Error(name + ": wrong number of predictions");
+  for (const auto& t : out) {
+    if (static_cast<int>(t.steps.size()) != obs.horizon_steps) throw Error(name + ": wrong steps");
+    for (const auto& s : t.steps) {
+      const auto& g = s.top();
+      if (!g.mean().allFinite() || !g.cov().allFinite()) throw Error(name + ": non-finite output");
+    }
+  }
+}
+
+int runBenchPredict(const BenchPredictArgs& args) {
+  if (args.repeats < 1) throw UsageError("--repeats must be >= 1");
+  for (int n : args.agents) {
+    if (n < 1 || n > 1000) throw UsageError("--agents: each count must be in [1, 1000]");
+  }
+  if (args.min_seconds < 0.0) throw UsageError("--min-seconds must be >= 0");
+  if (args.split != "all5" && !pred::isSplitName(args.split)) {
+    throw UsageError("unknown split '" + args.split + "'");
+  }
+  pred::setNetworkThreads(1);
+  Eigen::setNbThreads(1);
+  auto& registry = pred::PredictorRegistry::instance();
+  const std::string models = resolveModelsDir(args.models);
+  // Only predictors that fit parameters when they are built need data; they say so themselves.
+  const std::string data_root = pred::findDataRoot(args.data);
+  const auto ctx = pred::makeDatasetContext(args.split, data_root, models, args.seed);
+  const auto predictor = registry.create(args.predictor, ctx);
+
+  // Per-stage times for the predictors built on sfm_goal: the goal network alone, the Social
+  // Force Model (with its growth covariance) toward those goals given, and the whole predictor;
+  // the CovarianceNet stage is the whole minus the other two (medians).
+  const bool on_sfm_goal = args.predictor == "sfm_goal" || args.predictor == "covnet" ||
+                           args.predictor == "covnet_k" || args.predictor == "covnet_cal";
+  const bool stages_on = on_sfm_goal && !args.no_stages;
+  std::unique_ptr<pred::GoalPredictor> goal;
+  std::unique_ptr<pred::Predictor> sfm;
+  std::vector<Eigen::Vector2d> scene_goals;
+  std::vector<Stage> stages;
+  if (stages_on) {
+    goal = pred::createGoalPredictor("transformer", ctx);
+    sfm = std::make_unique<pred::SocialForcePredictor>(
+        "sfm_given_goals",
+        pred::loadSocialForceModel(pred::socialForceModelPath(models, "transformer", args.split),
+                                   args.split, "transformer"),
+        pred::SfmCovariance::kGrowth, std::make_unique<GivenGoals>(&scene_goals));
+    stages.push_back({"goal",
+                      [&goal](const pred::Observation& o) { return goal->predictGoals(o).size(); },
+                      {},
+                      {}});
+    stages.push_back({"sfm",
+                      [&sfm](const pred::Observation& o) {
+                        const auto out = sfm->predict(o);
+                        checkOutput(out, o, "sfm");
+                        return out.size();
+                      },
+                      {},
+                      {}});
+  }
+  const bool covnet_stage = stages_on && args.predictor != "sfm_goal";
+  stages.push_back({args.predictor,
+                    [&predictor, &args](const pred::Observation& o) {
+                      const auto out = predictor->predict(o);
+                      checkOutput(out, o, args.predictor);
+                      return out.size();
+                    },
+                    {},
+                    {}});
+  Stage& full = stages.back();
+
+  std::fprintf(stderr,
+               "bench predict: %s (%s, models %s), one thread, %d repeats%s per scene size\n",
+               args.predictor.c_str(), args.split.c_str(), models.c_str(), args.repeats,
+               args.min_seconds > 0 ? " (or more, to fill --min-seconds)" : "");
+  nlohmann::json j;
+  j["agents"] = args.agents;
+  std::vector<double> p50, p95, cpu50, cpu95;
+  std::vector<std::vector<double>> stage_p50(stages.size());
+  for (int n : args.agents) {
+    const auto scene = syntheticScene(n, args.seed);
+    if (stages_on) scene_goals = goal->predictGoals(scene);
+    volatile std::size_t sink = 0;
+    for (int w = 0; w < kWarmupCalls; ++w) {
+      for (auto& s : stages) sink = sink + s.call(scene);
+    }
+    for (auto& s : stages) {
+      s.wall_ms.clear();
+      s.cpu_ms.clear();
+    }
+    // The stages alternate call by call, so that a change of the machine's load affects all.
+    const auto start = std::chrono::steady_clock::now();
+    for (int r = 0;; ++r) {
+      const double elapsed_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (r >= args.repeats && elapsed_s >= args.min_seconds) break;
+      for (auto& s : stages) {
+        const double c0 = threadCpuSeconds();
+        const auto w0 = std::chrono::steady_clock::now();
+        sink = sink + s.call(scene);
+        const auto w1 = std::chrono::steady_clock::now();
+        s.cpu_ms.push_back(1e3 * (threadCpuSeconds() - c0));
+        s.wall_ms.push_back(1e3 * std::chrono::duration<double>(w1 - w0).count());
+      }
+    }
+    p50.push_back(quantile(full.wall_ms, 0.5));
+    p95.push_back(quantile(full.wall_ms, 0.95));
+    cpu50.push_back(quantile(full.cpu_ms, 0.5));
+    cpu95.push_back(quantile(full.cpu_ms, 0.95));
+    for (std::size_t i = 0; i < stages.size(); ++i) {
+      stage_p50[i].push_back(quantile(stages[i].wall_ms, 0.5));
+    }
+  }
+
+  std::printf("covnav bench predict: %s, split %s, one thread, seed %u, %zu+ calls per size\n",
+              args.predictor.c_str(), args.split.c_str(), args.seed, full.wall_ms.size());
+  std::printf("| agents | p50 ms | p95 ms | CPU p50 ms | CPU p95 ms |%s%s\n",
+              stages_on ? " goal p50 ms | sfm p50 ms |" : "",
+              covnet_stage ? " covnet p50 ms |" : "");
+  std::printf("|---:|---:|---:|---:|---:|%s%s\n", stages_on ? "---:|---:|" : "",
+              covnet_stage ? "---:|" : "");
+  std::vector<double> goal_ms, sfm_ms, covnet_ms;
+  for (std::size_t i = 0; i < args.agents.size(); ++i) {
+    std::printf("| %d | %.3f | %.3f | %.3f | %.3f |", args.agents[i], p50[i], p95[i], cpu50[i],
+                cpu95[i]);
+    if (stages_on) {
+      goal_ms.push_back(stage_p50[0][i]);
+      sfm_ms.push_back(stage_p50[1][i]);
+      std::printf(" %.3f | %.3f |", goal_ms.back(), sfm_ms.back());
+    }
+    if (covnet_stage) {
+      covnet_ms.push_back(p50[i] - goal_ms.back() - sfm_ms.back());
+      std::printf(" %.3f |", covnet_ms.back());
+    }
+    std::printf("\n");
+  }
+  std::printf(
+      "\nWall-clock and thread-CPU milliseconds per predict() call of a synthetic scene "
+      "(agents in %.0f x %.0f m at 0.8-1.6 m/s, 8 observed steps, dt %.1f s, %d steps). "
+      "Target: p50 <= 2 ms at 20 agents on one thread.%s\n",
+      kAreaM, kAreaM, kDtS, kHorizonSteps,
+      covnet_stage ? " Stages: goal = the goal network alone, sfm = the SFM toward given goals, "
+                     "covnet = p50 - goal - sfm (medians of separately timed calls)."
+                   : "");
+
+  if (!args.json_out.empty()) {
+    j["p50_ms"] = p50;
+    j["p95_ms"] = p95;
+    j["cpu_p50_ms"] = cpu50;
+    j["cpu_p95_ms"] = cpu95;
+    if (stages_on) {
+      j["stage_p50_ms"] = {{"goal", goal_ms}, {"sfm", sfm_ms}};
+      if (!covnet_ms.empty()) j["stage_p50_ms"]["covnet"] = covnet_ms;
+      j["stages_note"] =
+          "goal = the transformer goal predictor alone; sfm = the Social Force Model (growth "
+          "covariance) toward the goals given; covnet = p50 - goal - sfm; medians of separately "
+          "timed calls";
+    }
+    j["predictor"] = args.predictor;
+    j["split"] = args.split;
+    j["models"] = models;
+    j["seed"] = args.seed;
+    j["calls_per_size"] = full.wall_ms.size();
+    j["threads"] = 1;
+    j["scene"] =
+        "uniform in 15 x 15 m, speed U[0.8,1.6] m/s, uniform heading, 8 observed steps, "
+        "dt 0.4 s, 12 steps";
+    j["timing"] =
+        "wall clock (steady_clock) and thread CPU time (CLOCK_THREAD_CPUTIME_ID) per "
+        "predict() call after 10 warm-up calls; p50/p95 nearest rank";
+    core::writeFileAtomic(args.json_out, j.dump(2) + "\n");
+    std::cerr << "wrote " << args.json_out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addBenchPredictCommand(CLI::App& root, CommandList& commands) {
+  auto args = std::make_shared<BenchPredictArgs>();
+  CLI::App* cmd = benchSubcommand(root).add_subcommand(
+      "predict",
+      "Single-thread latency (p50/p95) of one full scene prediction for 1, 5, 10, 20 and 50 "
+      "synthetic agents");
+  cmd->add_option("--json", args->json_out, "write the figures as JSON to this file");
+  cmd->add_option("--models", args->models,
+                  "folder of trained models (default: $COVNAV_MODELS or the repository's models/)");
+  cmd->add_option("--data", args->data,
+                  "ETH/UCY root, only for predictors that fit parameters when they are built");
+  cmd->add_option("--split", args->split, "the split whose models are loaded (default all5)");
+  cmd->add_option("--predictor", args->predictor, "registered predictor to time (default covnet)");
+  cmd->add_option("--repeats", args->repeats, "timed calls per scene size (default 200)");
+  cmd->add_option("--min-seconds", args->min_seconds,
+                  "keep timing each scene size for at least this long (default 0)");
+  cmd->add_option("--agents", args->agents, "scene sizes to time (default 1 5 10 20 50)");
+  cmd->add_option("--seed", args->seed, "seed of the synthetic scenes (default 1)");
+  cmd->add_flag("--no-stages", args->no_stages,
+                "time only the predictor, not its goal and SFM stages");
+  commands.push_back({cmd, [args] { return runBenchPredict(*args); }});
+}
+
+}  // namespace covnav::apps
