@@ -44,6 +44,19 @@ SampleSet agentBlock(const SampleSet& s, std::size_t first, std::size_t count) {
   return s.select(idx);
 }
 
+/// Runs `block` (a SampleSet -> [rows, agents] matrix) on the agents in blocks of
+/// kNnAgentsPerBlock and puts the columns side by side (one call when the set fits one block).
+template <class Block>
+NnMatrix inAgentBlocks(const SampleSet& s, Index rows, const Block& block) {
+  if (s.size <= kNnAgentsPerBlock) return block(s);
+  NnMatrix out(rows, static_cast<Index>(s.size));
+  for (std::size_t a = 0; a < s.size; a += kNnAgentsPerBlock) {
+    const std::size_t len = std::min(kNnAgentsPerBlock, s.size - a);
+    out.middleCols(static_cast<Index>(a), static_cast<Index>(len)) = block(agentBlock(s, a, len));
+  }
+  return out;
+}
+
 /// libtorch's softplus (beta 1, threshold 20).
 float softplus(float x) { return x > 20.0f ? x : std::log1p(std::exp(x)); }
 
@@ -174,14 +187,7 @@ EigenCovNet::EigenCovNet(const NamedWeights& p, const Options& options) : opt_(o
 }
 
 NnMatrix EigenCovNet::encode(const SampleSet& s) const {
-  if (s.size <= kNnAgentsPerBlock) return encodeBlock(s);
-  NnMatrix e(hidden_, static_cast<Index>(s.size));
-  for (std::size_t a = 0; a < s.size; a += kNnAgentsPerBlock) {
-    const std::size_t len = std::min(kNnAgentsPerBlock, s.size - a);
-    e.middleCols(static_cast<Index>(a), static_cast<Index>(len)) =
-        encodeBlock(agentBlock(s, a, len));
-  }
-  return e;
+  return inAgentBlocks(s, hidden_, [this](const SampleSet& b) { return encodeBlock(b); });
 }
 
 NnMatrix EigenCovNet::encodeBlock(const SampleSet& s) const {
@@ -427,14 +433,7 @@ NnMatrix EigenGoalNet::layer(const Layer& l, const NnMatrix& x,
 }
 
 NnMatrix EigenGoalNet::goals(const SampleSet& s) const {
-  if (s.size <= kNnAgentsPerBlock) return goalsBlock(s);
-  NnMatrix g(2, static_cast<Index>(s.size));
-  for (std::size_t a = 0; a < s.size; a += kNnAgentsPerBlock) {
-    const std::size_t len = std::min(kNnAgentsPerBlock, s.size - a);
-    g.middleCols(static_cast<Index>(a), static_cast<Index>(len)) =
-        goalsBlock(agentBlock(s, a, len));
-  }
-  return g;
+  return inAgentBlocks(s, 2, [this](const SampleSet& b) { return goalsBlock(b); });
 }
 
 NnMatrix EigenGoalNet::goalsBlock(const SampleSet& s) const {
