@@ -276,20 +276,13 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
   CovNet net(cfg);
   const Batch train = toBatch(train_s), val = toBatch(val_s);
   const auto val_err = val.fut - val.base;
-  TrainLoopConfig lc;
+  TrainLoopConfig lc = trainLoopConfigFor(o, variant);
   lc.epochs = o.epochs > 0 ? o.epochs : 16;
   lc.batch_size = 256;
   lc.lr = 1e-3;
   lc.weight_decay = 1e-5;
   lc.patience = 4;
   lc.lr_patience = 2;
-  lc.seed = o.seed;
-  lc.resume = o.resume;
-  lc.progress = o.progress;
-  lc.checkpoint_path =
-      (std::filesystem::path(o.models_dir) / "checkpoints" / (variant + "_" + o.split + ".ckpt"))
-          .string();
-  lc.label = variant + " " + o.split;
   auto batch_loss = [&](const Batch& b, torch::Generator& gen, int epoch) {
     return covnetLoss(net, b, gen, epoch, /*augment=*/true);
   };
@@ -329,36 +322,17 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
     val_ppei3 = (d2 < 9.0).to(torch::kFloat64).mean().item<double>();
   }
   const std::string path = covnetModelPath(o.models_dir, variant, o.split);
-  nlohmann::json meta = {
-      {"format_version", kModelFormatVersion},
-      {"model", kCovNetModelName},
-      {"variant", variant},
-      {"split", o.split},
-      {"dt_s", cfg.dt_s},
-      {"obs_len", cfg.obs_len},
-      {"pred_len", cfg.pred_len},
-      {"normalization", {{"pos_scale_m", cfg.pos_scale_m}}},
-      {"config", cfg.toJson()},
-      {"loss", {{"alpha", kCovNetAlpha}, {"kl_warmup_epochs", kCovNetKlWarmupEpochs}}},
-      {"calibration", calibration},
-      {"seed", o.seed},
-      {"command", o.command},
-      {"train_samples", train_s.size},
-      {"val_samples", val_s.size},
-      {"best_epoch", res.best_epoch + 1},
-      {"val_nll", res.best_val},
-      {"val_ppei1", 100 * val_ppei1},
-      {"val_ppei3", 100 * val_ppei3},
-      {"train_seconds", res.seconds}};
+  nlohmann::json meta =
+      trainedModelMetadata(kCovNetModelName, o, cfg.dt_s, cfg.obs_len, cfg.pred_len,
+                           cfg.pos_scale_m, cfg.toJson(), train_s.size, val_s.size, res);
+  meta["variant"] = variant;
+  meta["loss"] = {{"alpha", kCovNetAlpha}, {"kl_warmup_epochs", kCovNetKlWarmupEpochs}};
+  meta["calibration"] = calibration;
+  meta["val_nll"] = res.best_val;
+  meta["val_ppei1"] = 100 * val_ppei1;
+  meta["val_ppei3"] = 100 * val_ppei3;
   saveModelFile(path, meta, *net);
-  TrainReport rep;
-  rep.model_path = path;
-  rep.epochs_run = res.epochs_run;
-  rep.best_epoch = res.best_epoch + 1;
-  rep.best_val = res.best_val;
-  rep.val_metric = "val NLL per step (nats)";
-  rep.seconds = res.seconds;
-  rep.resumed = res.resumed;
+  TrainReport rep = trainReportFor(path, res, "val NLL per step (nats)");
   char buf[400];
   std::snprintf(buf, sizeof buf,
                 "%s %s (base %s): %zu train / %zu val samples, best epoch %d of %d, val NLL "

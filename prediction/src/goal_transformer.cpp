@@ -121,20 +121,13 @@ TrainReport trainGoalTransformer(const TrainOptions& o) {
     torch::NoGradGuard ng;
     cv_fde = (net->cvGoal(val) - val_goal).norm(2, -1).mean().item<double>();
   }
-  TrainLoopConfig lc;
+  TrainLoopConfig lc = trainLoopConfigFor(o, "goal");
   lc.epochs = o.epochs > 0 ? o.epochs : 60;
   lc.batch_size = 128;
   lc.lr = 1e-3;
   lc.weight_decay = 1e-5;
   lc.patience = 6;
   lc.lr_patience = 3;
-  lc.seed = o.seed;
-  lc.resume = o.resume;
-  lc.progress = o.progress;
-  lc.checkpoint_path =
-      (std::filesystem::path(o.models_dir) / "checkpoints" / ("goal_" + o.split + ".ckpt"))
-          .string();
-  lc.label = "goal " + o.split;
   auto batch_loss = [&](const Batch& b, torch::Generator& gen, int /*epoch*/) {
     const auto angles = torch::rand({b.size()}, gen) * (2 * M_PI);
     const Batch r = truncateHistories(rotate(b, angles), 0.15, gen);
@@ -146,32 +139,14 @@ TrainReport trainGoalTransformer(const TrainOptions& o) {
   };
   const auto res = runTrainLoop(*net, train, batch_loss, validate, lc);
   const std::string path = goalModelPath(o.models_dir, o.split);
-  nlohmann::json meta = {{"format_version", kModelFormatVersion},
-                         {"model", kModelName},
-                         {"split", o.split},
-                         {"dt_s", cfg.dt_s},
-                         {"obs_len", cfg.obs_len},
-                         {"pred_len", cfg.pred_len},
-                         {"normalization", {{"pos_scale_m", cfg.pos_scale_m}}},
-                         {"config", cfg.toJson()},
-                         {"seed", o.seed},
-                         {"command", o.command},
-                         {"train_samples", train_s.size},
-                         {"val_samples", val_s.size},
-                         {"best_epoch", res.best_epoch + 1},
-                         {"val_goal_fde_m", res.best_val},
-                         {"val_cv_goal_fde_m", cv_fde},
-                         {"train_seconds", res.seconds}};
+  nlohmann::json meta =
+      trainedModelMetadata(kModelName, o, cfg.dt_s, cfg.obs_len, cfg.pred_len, cfg.pos_scale_m,
+                           cfg.toJson(), train_s.size, val_s.size, res);
+  meta["val_goal_fde_m"] = res.best_val;
+  meta["val_cv_goal_fde_m"] = cv_fde;
   saveModelFile(path, meta, *net);
-  TrainReport rep;
-  rep.model_path = path;
-  rep.epochs_run = res.epochs_run;
-  rep.best_epoch = res.best_epoch + 1;
-  rep.best_val = res.best_val;
-  rep.val_metric = "val goal FDE (m)";
+  TrainReport rep = trainReportFor(path, res, "val goal FDE (m)");
   rep.baseline_val = cv_fde;
-  rep.seconds = res.seconds;
-  rep.resumed = res.resumed;
   char buf[400];
   std::snprintf(buf, sizeof buf,
                 "goal %s: %zu train / %zu val samples, best epoch %d of %d, val goal FDE %.4f m "

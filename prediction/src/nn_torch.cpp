@@ -347,4 +347,48 @@ TrainLoopResult runTrainLoop(
   return res;
 }
 
+TrainLoopConfig trainLoopConfigFor(const TrainOptions& o, const std::string& stem) {
+  TrainLoopConfig lc;
+  lc.seed = o.seed;
+  lc.resume = o.resume;
+  lc.progress = o.progress;
+  lc.checkpoint_path =
+      (fs::path(o.models_dir) / "checkpoints" / (stem + "_" + o.split + ".ckpt")).string();
+  lc.label = stem + " " + o.split;
+  return lc;
+}
+
+nlohmann::json trainedModelMetadata(const std::string& model, const TrainOptions& o, double dt_s,
+                                    int obs_len, int pred_len, double pos_scale_m,
+                                    const nlohmann::json& config, std::size_t train_samples,
+                                    std::size_t val_samples, const TrainLoopResult& res) {
+  return {{"format_version", kModelFormatVersion},
+          {"model", model},
+          {"split", o.split},
+          {"dt_s", dt_s},
+          {"obs_len", obs_len},
+          {"pred_len", pred_len},
+          {"normalization", {{"pos_scale_m", pos_scale_m}}},
+          {"config", config},
+          {"seed", o.seed},
+          {"command", o.command},
+          {"train_samples", train_samples},
+          {"val_samples", val_samples},
+          {"best_epoch", res.best_epoch + 1},
+          {"train_seconds", res.seconds}};
+}
+
+TrainReport trainReportFor(const std::string& model_path, const TrainLoopResult& res,
+                           const std::string& val_metric) {
+  TrainReport rep;
+  rep.model_path = model_path;
+  rep.epochs_run = res.epochs_run;
+  rep.best_epoch = res.best_epoch + 1;
+  rep.best_val = res.best_val;
+  rep.val_metric = val_metric;
+  rep.seconds = res.seconds;
+  rep.resumed = res.resumed;
+  return rep;
+}
+
 }  // namespace covnav::prediction::detail

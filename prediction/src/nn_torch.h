@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "covnav/prediction/training.h"
 #include "eigen_nn.h"
 #include "nn_data.h"
 
@@ -88,5 +89,21 @@ TrainLoopResult runTrainLoop(
     torch::nn::Module& module, const Batch& train,
     const std::function<torch::Tensor(const Batch&, torch::Generator&, int)>& batch_loss,
     const std::function<double()>& validate, const TrainLoopConfig& config);
+
+/// The loop settings every trainer takes from the command line: seed, resume, progress, the
+/// checkpoint models_dir/checkpoints/<stem>_<split>.ckpt and the label "<stem> <split>".
+TrainLoopConfig trainLoopConfigFor(const TrainOptions& options, const std::string& stem);
+
+/// What every trained network's file records, whatever the network: format version, model name,
+/// split, dt, lengths, normalization, architecture, seed, command, sample counts, best epoch and
+/// training time. Trainers add their own validation figures.
+nlohmann::json trainedModelMetadata(const std::string& model, const TrainOptions& options,
+                                    double dt_s, int obs_len, int pred_len, double pos_scale_m,
+                                    const nlohmann::json& config, std::size_t train_samples,
+                                    std::size_t val_samples, const TrainLoopResult& result);
+
+/// The report fields every trainer fills the same way (the summary and baseline are its own).
+TrainReport trainReportFor(const std::string& model_path, const TrainLoopResult& result,
+                           const std::string& val_metric);
 
 }  // namespace covnav::prediction::detail
