@@ -37,6 +37,8 @@ for path in sorted(glob.glob(os.path.join(a.data, a.split, a.part, '*.txt'))):
             errs.append(e)
             if math.hypot(o[7][0] - o[0][0], o[7][1] - o[0][1]) / (7 * 0.4) < 0.05:
                 stand.append(e)
+if not errs:
+    raise SystemExit(f'error-profile: no full 20-frame track in {os.path.join(a.data, a.split, a.part)}')
 errs.sort(); stand.sort()
 q = lambda v, x: v[int(x * (len(v) - 1))]
 qs = (0.1, 0.25, 0.5, 0.75, 0.9, 0.99)

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "covnav/prediction/predictor_registry.h"
+
 #ifndef COVNAV_SOURCE_DIR
 #define COVNAV_SOURCE_DIR "."
 #endif
@@ -23,6 +25,14 @@ std::string resolveModelsDir(const std::string& cli_value) {
     if (fs::is_directory(installed, ec)) return installed.lexically_normal().string();
   }
   return (fs::path(COVNAV_SOURCE_DIR) / "models").string();
+}
+
+void requireRegisteredPredictor(const std::string& name) {
+  const auto& registry = covnav::prediction::PredictorRegistry::instance();
+  if (registry.contains(name)) return;
+  std::string known;
+  for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
+  throw UsageError("unknown predictor '" + name + "' (known: " + known + ")");
 }
 
 }  // namespace covnav::apps

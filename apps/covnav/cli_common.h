@@ -53,4 +53,7 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Throws UsageError, listing the registered names, unless `name` is a registered predictor.
+void requireRegisteredPredictor(const std::string& name);
+
 }  // namespace covnav::apps

@@ -135,10 +135,13 @@ int runBenchPredict(const BenchPredictArgs& args) {
   for (int n : args.agents) {
     if (n < 1 || n > 1000) throw UsageError("--agents: each count must be in [1, 1000]");
   }
-  if (args.min_seconds < 0.0) throw UsageError("--min-seconds must be >= 0");
+  if (!(args.min_seconds >= 0.0 && args.min_seconds <= 3600.0)) {
+    throw UsageError("--min-seconds must be in [0, 3600]");
+  }
   if (args.split != "all5" && !pred::isSplitName(args.split)) {
     throw UsageError("unknown split '" + args.split + "'");
   }
+  requireRegisteredPredictor(args.predictor);
   pred::setNetworkThreads(1);
   Eigen::setNbThreads(1);
   auto& registry = pred::PredictorRegistry::instance();

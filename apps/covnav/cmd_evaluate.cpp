@@ -295,13 +295,7 @@ void writePlots(const std::vector<Row>& rows, const std::string& dir) {
 
 int runEvaluate(const EvaluateArgs& args) {
   auto& registry = pred::PredictorRegistry::instance();
-  for (const auto& name : args.predictors) {
-    if (!registry.contains(name)) {
-      std::string known;
-      for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
-      throw UsageError("unknown predictor '" + name + "' (known: " + known + ")");
-    }
-  }
+  for (const auto& name : args.predictors) requireRegisteredPredictor(name);
   if (args.bootstrap < 10) throw UsageError("--bootstrap must be at least 10");
   const std::string root = pred::resolveDataRoot(args.data);
   const std::string models = resolveModelsDir(args.models);

@@ -28,6 +28,11 @@ expect 2 "unknown predictor 'nope'" -- "$covnav" evaluate --predictor nope --spl
 expect 2 "bootstrap" -- "$covnav" evaluate --predictor cv --split eth --bootstrap 1
 expect 1 "data directory not found" -- "$covnav" evaluate --predictor cv --split eth --data "$tmp/none"
 expect 2 "model" -- "$covnav" train nomodel --split eth
+expect 2 "threads" -- "$covnav" train covnet --split eth --threads 0
+expect 2 "repeats" -- "$covnav" bench predict --repeats 0
+expect 2 "min-seconds" -- "$covnav" bench predict --min-seconds nan
+expect 2 "agents" -- "$covnav" bench predict --agents 0
+expect 2 "unknown predictor 'nope'" -- "$covnav" bench predict --predictor nope
 
 # A data root of synthetic files: bad input gets file:line, good input gets its own row.
 mkdir -p "$tmp/data/eth/train" "$tmp/data/eth/val" "$tmp/data/eth/test"
