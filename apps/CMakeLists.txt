@@ -2,8 +2,10 @@ add_executable(covnav_cli
   covnav/main.cpp
   covnav/cli_common.cpp
   covnav/cmd_bench.cpp
+  covnav/cmd_bench_planner.cpp
   covnav/cmd_bench_predict.cpp
   covnav/cmd_evaluate.cpp
+  covnav/cmd_plan.cpp
   covnav/cmd_risk.cpp
   covnav/cmd_train.cpp
   covnav/svg_plot.cpp)
@@ -12,7 +14,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/covnav/train_sfm.cpp)
   target_sources(covnav_cli PRIVATE covnav/train_sfm.cpp)
   target_compile_definitions(covnav_cli PRIVATE COVNAV_HAVE_TRAIN_SFM=1)
 endif()
-target_link_libraries(covnav_cli PRIVATE covnav::prediction covnav::collision covnav::scenarios nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(covnav_cli PRIVATE covnav::prediction covnav::collision covnav::planner covnav::scenarios nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(covnav_cli PRIVATE -Wall -Wextra)
 target_compile_definitions(covnav_cli PRIVATE COVNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(covnav_cli PROPERTIES OUTPUT_NAME covnav)

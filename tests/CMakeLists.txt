@@ -44,3 +44,12 @@ set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 300)
 add_test(NAME install.DownstreamFindPackage
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install)
 set_tests_properties(install.DownstreamFindPackage PROPERTIES TIMEOUT 600)
+
+# The planner: dynamics, continuous-time risk, chance-constrained search, refinement, fallback.
+covnav_add_test(NAME covnav_planner_tests
+  SOURCES planner/planner_test.cpp
+  LIBS covnav::planner covnav::scenarios)
+covnav_add_test(NAME covnav_scenarios_tests
+  SOURCES scenarios/scenario_test.cpp
+  LIBS covnav::scenarios)
+target_compile_definitions(covnav_scenarios_tests PRIVATE COVNAV_TEST_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")

@@ -18,6 +18,8 @@ using CommandList = std::vector<Command>;
 void addEvaluateCommand(CLI::App& root, CommandList& commands);
 void addTrainCommand(CLI::App& root, CommandList& commands);
 void addRiskCommand(CLI::App& root, CommandList& commands);
+/// `covnav plan`: plans once from a scenario (apps/covnav/cmd_plan.cpp).
+void addPlanCommand(CLI::App& root, CommandList& commands);
 /// `covnav bench collision`; benchSubcommand() finds or creates the `bench` group that other
 /// benchmarks (`covnav bench predict`, ...) attach to.
 void addBenchCollisionCommand(CLI::App& root, CommandList& commands);
@@ -25,6 +27,10 @@ CLI::App& benchSubcommand(CLI::App& root);
 /// `covnav bench predict`: single-thread latency of one full scene prediction
 /// (apps/covnav/cmd_bench_predict.cpp).
 void addBenchPredictCommand(CLI::App& root, CommandList& commands);
+/// `covnav bench planner` (apps/covnav/cmd_bench_planner.cpp).
+void addBenchPlannerCommand(CLI::App& root, CommandList& commands);
+/// `covnav bench risk-bound` (apps/covnav/cmd_bench_planner.cpp).
+void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands);
 
 /// The options of `covnav train MODEL`, shared by every trainer.
 struct TrainArgs {

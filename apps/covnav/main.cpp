@@ -8,15 +8,19 @@
 
 int main(int argc, char** argv) {
   using covnav::apps::CommandList;
-  CLI::App app{"covnav: calibrated pedestrian prediction, chance-constrained collision risk and "
-               "risk-bounded planning"};
+  CLI::App app{
+      "covnav: calibrated pedestrian prediction, chance-constrained collision risk and "
+      "risk-bounded planning"};
   app.require_subcommand(1);
   CommandList commands;
   covnav::apps::addEvaluateCommand(app, commands);
   covnav::apps::addTrainCommand(app, commands);
   covnav::apps::addRiskCommand(app, commands);
+  covnav::apps::addPlanCommand(app, commands);
   covnav::apps::addBenchCollisionCommand(app, commands);
   covnav::apps::addBenchPredictCommand(app, commands);
+  covnav::apps::addBenchPlannerCommand(app, commands);
+  covnav::apps::addBenchRiskBoundCommand(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -39,8 +43,7 @@ int main(int argc, char** argv) {
       std::cerr << "covnav " << cmd.app->get_name() << ": error: " << e.what() << "\n";
       return 1;
     } catch (const std::exception& e) {
-      std::cerr << "covnav " << cmd.app->get_name() << ": unexpected failure: " << e.what()
-                << "\n";
+      std::cerr << "covnav " << cmd.app->get_name() << ": unexpected failure: " << e.what() << "\n";
       return 1;
     }
   }

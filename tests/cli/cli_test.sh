@@ -10,7 +10,7 @@ expect() {  # expect CODE PATTERN -- command...
   local code=$1 pattern=$2; shift 3
   local out rc
   out=$("$@" 2>&1); rc=$?
-  if [ "$rc" -ne "$code" ] || ! grep -qE -- "$pattern" <<<"$out"; then
+  if ! [[ "$rc" =~ ^($code)$ ]] || ! grep -qE -- "$pattern" <<<"$out"; then
     echo "FAIL: '$*' exited $rc (want $code), output lacks /$pattern/:"; echo "$out" | tail -5
     fails=$((fails + 1))
   else
@@ -46,6 +46,23 @@ expect 0 "\| cv \| good \| 33 \|" -- "$covnav" evaluate --predictor cv --split e
   --data "$tmp/data" --test-file "$tmp/good.txt" --json "$tmp/out.json" --plot "$tmp/plots" --no-progress
 [ -s "$tmp/out.json" ] && grep -q '"per_horizon"' "$tmp/out.json" && [ -s "$tmp/plots/ppei_good.svg" ] \
   && passes=$((passes + 1)) || { echo "FAIL: JSON or plot missing"; fails=$((fails + 1)); }
+
+# covnav plan: a synthetic scenario end to end, deterministic under an iteration budget.
+scen=$(dirname "$0")/../../scenarios/data
+expect 2 "delta" -- "$covnav" plan --scenario "$scen/plaza.yaml" --delta 2
+expect 2 "risk-model" -- "$covnav" plan --scenario "$scen/plaza.yaml" --risk-model margin:x
+printf 'covnav_scenario: 1\nname: x\nmap: {bounds: {min: [0, 0], max: [1, 1]}}\ndelta: 0.1\n' > "$tmp/bad.yaml"
+expect 1 "bad.yaml:1: needs 'start' and 'goal'" -- "$covnav" plan --scenario "$tmp/bad.yaml"
+for run in a b; do
+  expect '[03]' "covnav plan: plaza" -- "$covnav" plan --scenario "$scen/plaza.yaml" --iterations 300 \
+    --out "$tmp/plan_$run"
+done
+if [ -s "$tmp/plan_a/plan.svg" ] && grep -q '"status"' "$tmp/plan_a/plan.json" && \
+   diff <(grep -v '_ms"' "$tmp/plan_a/plan.json") <(grep -v '_ms"' "$tmp/plan_b/plan.json") >/dev/null; then
+  passes=$((passes + 1))
+else
+  echo "FAIL: plan.svg/plan.json missing or two iteration-budget runs differ"; fails=$((fails + 1))
+fi
 
 echo "cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -1,0 +1,96 @@
+// `covnav bench planner`: the planner on seeded synthetic crowds at a deadline (one thread,
+// prediction excluded); figures in docs/results.md.
+#include <iomanip>
+#include <iostream>
+
+#include "cli_common.h"
+#include "covnav/core/atomic_file.h"
+#include "covnav/scenarios/planner_bench.h"
+
+namespace covnav::apps {
+
+void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
+  auto opt = std::make_shared<scenarios::PlannerBenchOptions>();
+  auto json = std::make_shared<std::string>();
+  auto no_progress = std::make_shared<bool>(false);
+  CLI::App* app = benchSubcommand(root).add_subcommand(
+      "planner", "Planner on seeded synthetic crowds: first solution, solved rate, cost, overrun");
+  app->add_option("--pedestrians", opt->pedestrians, "pedestrian counts (default 0 5 10 20 30 50)")
+      ->check(CLI::Range(0, 1000));
+  app->add_option("--planners", opt->planners, "planners (default sst rrt kpiece)");
+  app->add_option("--runs", opt->runs, "seeded scenes per count (default 10)")
+      ->check(CLI::Range(1, 100000));
+  app->add_option("--deadline-ms", opt->deadline_ms, "deadline (default 50)")
+      ->check(CLI::Range(0.001, 60000.0));
+  app->add_option("--reference-ms", opt->reference_ms, "long reference run (default 2000)")
+      ->check(CLI::Range(0.001, 600000.0));
+  app->add_option("--delta", opt->delta, "risk bound (default 0.05)")
+      ->check(CLI::Range(1e-9, 1.0 - 1e-9));
+  app->add_option("--json", *json, "write the figures as JSON");
+  app->add_flag("--no-progress", *no_progress, "no progress bar");
+  commands.push_back({app, [opt, json, no_progress] {
+                        const std::string problem = opt->validate();
+                        if (!problem.empty()) throw UsageError(problem);
+                        const auto r = scenarios::runPlannerBenchmark(*opt, !*no_progress);
+                        std::cout << "| planner | peds | refine | solved | first p50 ms | first "
+                                     "p95 ms | cost | cost 2 s | overrun p99 ms | total p50 ms |\n"
+                                     "|---|---|---|---|---|---|---|---|---|---|\n"
+                                  << std::fixed << std::setprecision(2);
+                        for (const auto& c : r.cases) {
+                          std::cout << "| " << c.planner << " | " << c.pedestrians << " | "
+                                    << (c.refine ? "yes" : "no") << " | " << c.solved_rate << " | "
+                                    << c.first_solution_p50_ms << " | " << c.first_solution_p95_ms
+                                    << " | " << c.mean_cost << " | " << c.mean_cost_2s << " | "
+                                    << c.overrun_p99_ms << " | " << c.total_p50_ms << " |\n";
+                        }
+                        std::cout << "reference (2 s SST + refinement) solved "
+                                  << r.reference_solved << " of " << r.reference_runs
+                                  << " scenes; peak RSS " << r.peak_rss_mb << " MB\n";
+                        if (!json->empty())
+                          core::writeFileAtomic(*json, scenarios::plannerBenchJson(r) + "\n");
+                        return 0;
+                      }});
+}
+
+}  // namespace covnav::apps
+
+namespace covnav::apps {
+
+void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
+  auto opt = std::make_shared<scenarios::RiskTightnessOptions>();
+  auto no_progress = std::make_shared<bool>(false);
+  CLI::App* app = benchSubcommand(root).add_subcommand(
+      "risk-bound",
+      "How loose the planner's continuous-time risk bound is: bound vs Monte Carlo per plan");
+  app->add_option("--pedestrians", opt->pedestrians, "pedestrian counts (default 5 10 20)")
+      ->check(CLI::Range(1, 1000));
+  app->add_option("--scenes", opt->scenes, "seeded scenes per count (default 10)")
+      ->check(CLI::Range(1, 10000));
+  app->add_option("--samples", opt->samples, "Monte Carlo crowds per plan (default 20000)")
+      ->check(CLI::Range(100, 10000000));
+  app->add_option("--iterations", opt->iterations, "planner iterations per plan (default 3000)")
+      ->check(CLI::Range(1, 10000000));
+  app->add_option("--delta", opt->delta, "risk bound (default 0.05)")
+      ->check(CLI::Range(1e-9, 1.0 - 1e-9));
+  app->add_flag("--no-progress", *no_progress, "no progress bar");
+  commands.push_back({app, [opt, no_progress] {
+                        const std::string problem = opt->validate();
+                        if (!problem.empty()) throw UsageError(problem);
+                        const auto rows = scenarios::runRiskTightness(*opt, !*no_progress);
+                        std::cout << "| peds | seed | status | bound | estimate | MC independent "
+                                     "| MC shared | bound / MC shared | bound / MC indep |\n"
+                                     "|---|---|---|---|---|---|---|---|---|\n"
+                                  << std::setprecision(4);
+                        for (const auto& r : rows) {
+                          auto ratio = [&](double mc) { return mc > 0.0 ? r.bound / mc : -1.0; };
+                          std::cout << "| " << r.pedestrians << " | " << r.seed << " | " << r.status
+                                    << " | " << r.bound << " | " << r.estimate << " | "
+                                    << r.mc_independent << " | " << r.mc_shared << " | "
+                                    << ratio(r.mc_shared) << " | " << ratio(r.mc_independent)
+                                    << " |\n";
+                        }
+                        return 0;
+                      }});
+}
+
+}  // namespace covnav::apps

@@ -1,0 +1,122 @@
+// `covnav plan`: plans once from a scenario's state at a time and writes the picture and JSON.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "cli_common.h"
+#include "covnav/core/atomic_file.h"
+#include "covnav/core/error.h"
+#include "covnav/prediction/predictor_registry.h"
+#include "covnav/prediction/splits.h"
+#include "covnav/scenarios/plan_once.h"
+#include "covnav/scenarios/scenario.h"
+
+namespace covnav::apps {
+
+namespace {
+
+struct PlanArgs {
+  std::string scenario;
+  double time_s = -1.0;
+  std::size_t episode = 0;
+  std::string predictor, model_set, data, models, out = "out/plan", json, risk_model;
+  double delta = -1.0;
+  std::size_t iterations = 0;
+  double deadline_ms = -1.0;
+  bool no_refine = false;
+};
+
+int runPlan(const PlanArgs& a) {
+  namespace fs = std::filesystem;
+  if (!a.predictor.empty()) requireRegisteredPredictor(a.predictor);
+  if (a.time_s != -1.0 && !(a.time_s >= 0.0 && std::isfinite(a.time_s)))
+    throw UsageError("--time must be a finite number of seconds >= 0");
+  if (a.delta != -1.0 && !(a.delta > 0.0 && a.delta < 1.0))
+    throw UsageError("--delta must be in (0, 1)");
+  if (a.deadline_ms != -1.0 && !(a.deadline_ms > 0.0 && a.deadline_ms <= 3.6e6))
+    throw UsageError("--deadline-ms must be in (0, 3600000]");
+  if (a.iterations > 100000000) throw UsageError("--iterations must be at most 100000000");
+  std::error_code ec;
+  if (!a.json.empty() && fs::is_directory(a.json, ec))
+    throw UsageError("--json " + a.json + " is a folder; give a file name");
+  const auto names = prediction::PredictorRegistry::instance().names();
+  scenarios::Scenario s = scenarios::loadScenario(a.scenario, names);
+  if (a.delta > 0.0) s.planner.delta = a.delta;
+  if (a.iterations > 0) s.planner.iterations = a.iterations;
+  if (a.deadline_ms > 0.0) s.planner.deadline_ms = a.deadline_ms;
+  if (a.no_refine) s.planner.refine = false;
+  if (!a.risk_model.empty()) {
+    try {
+      s.planner.risk.parseModel(a.risk_model);
+    } catch (const covnav::Error& e) {
+      throw UsageError(std::string("--risk-model: ") + e.what());
+    }
+  }
+  scenarios::PlanOnceOptions o;
+  o.episode = a.episode;
+  o.time_s = a.time_s;
+  o.predictor = a.predictor;
+  o.model_set = a.model_set;
+  o.models_dir = resolveModelsDir(a.models);
+  // Predictors whose covariance is fitted on the split's training data need the data folder
+  // even for a synthetic crowd.
+  o.data_root = prediction::findDataRoot(a.data);
+  if (s.crowd.kind == scenarios::CrowdSource::Kind::kRecorded) {
+    if (o.data_root.empty())
+      throw covnav::Error("scenario " + a.scenario + " replays " + s.crowd.file +
+                          ": no ETH/UCY data folder found (give --data DIR or set COVNAV_DATA)");
+  }
+  const scenarios::PlanOnceReport r = scenarios::planOnce(s, o);
+  fs::create_directories(a.out, ec);
+  if (ec) throw covnav::Error("cannot create the output folder " + a.out + ": " + ec.message());
+  const std::string svg = (fs::path(a.out) / "plan.svg").string();
+  scenarios::writePlanSvg(svg, s, r);
+  const std::string json_text = planner::planResultToJson(r.result);
+  const std::string json_path = a.json.empty() ? (fs::path(a.out) / "plan.json").string() : a.json;
+  core::writeFileAtomic(json_path, json_text + "\n");
+  // A PNG beside the SVG where a converter exists.
+  std::string png_note;
+  if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {
+    const std::string png = (fs::path(a.out) / "plan.png").string();
+    const std::string cmd = "rsvg-convert -o '" + png + "' '" + svg + "' >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) == 0) png_note = ", " + png;
+  }
+  std::cout << "covnav plan: " << s.name << " episode " << a.episode << " at t = " << r.start.t_s
+            << " s: " << r.observation.agents.size() << " pedestrians ("
+            << (a.predictor.empty() ? s.predictor : a.predictor) << ", " << r.prediction_ms
+            << " ms)\n  " << planner::planStatusName(r.result.status) << ": " << r.result.message
+            << "\n  risk bound " << r.result.risk_joint << ", estimate " << r.result.risk_estimate
+            << ", cost " << r.result.cost_before_refinement << " -> " << r.result.cost_after << ", "
+            << r.result.timings.total_ms << " ms\n  wrote " << svg << ", " << json_path << png_note
+            << "\n";
+  return r.result.safe() ? 0 : 3;
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& root, CommandList& commands) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* app = root.add_subcommand(
+      "plan", "Plan once from a scenario's state at a time; writes plan.svg and plan.json");
+  app->add_option("--scenario", args->scenario, "scenario YAML file (docs/scenarios.md)")
+      ->required();
+  app->add_option("--time", args->time_s, "plan start time in s (default: the episode's)");
+  app->add_option("--episode", args->episode, "episode index of the scenario (default 0)");
+  app->add_option("--predictor", args->predictor, "predictor name (default: the scenario's)");
+  app->add_option("--model-set", args->model_set,
+                  "model set (default: the scene's split, all5 for synthetic crowds)");
+  app->add_option("--data", args->data, "ETH/UCY data folder");
+  app->add_option("--models", args->models, "trained models folder");
+  app->add_option("--out", args->out, "output folder (default out/plan)");
+  app->add_option("--json", args->json, "PlanResult JSON file (default OUT/plan.json)");
+  app->add_option("--delta", args->delta, "risk bound in (0, 1) (default: the scenario's)");
+  app->add_option("--risk-model", args->risk_model, "chance or margin:M (metres)");
+  app->add_option("--iterations", args->iterations,
+                  "planner iteration budget (deterministic; default: the deadline)");
+  app->add_option("--deadline-ms", args->deadline_ms, "wall-clock budget in ms");
+  app->add_flag("--no-refine", args->no_refine, "skip the Ceres refinement");
+  commands.push_back({app, [args] { return runPlan(*args); }});
+}
+
+}  // namespace covnav::apps

@@ -1,0 +1,151 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "covnav/core/predicted_trajectory.h"
+#include "covnav/planner/crowd_risk.h"
+#include "covnav/planner/planning_world.h"
+#include "covnav/planner/robot_model.h"
+
+namespace covnav::planner {
+
+/// Where the robot should go: a disc around a point.
+struct PlanGoal {
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+  double tolerance_m = 0.3;  ///< reached when the robot centre is this close
+};
+
+/// Configuration of RiskAwarePlanner::plan(). Defaults are the documented product settings
+/// (docs/planner.md).
+struct PlannerOptions {
+  RobotOptions robot;
+  /// How predictions become risk (chance constraints, or the mean-plus-margin baseline) and the
+  /// pedestrian radius and speed bound behind the continuous-time guarantee.
+  CrowdRiskOptions risk;
+  /// The promise: P(any collision with any pedestrian along the plan, over its horizon) <= delta,
+  /// in (0, 1). Ignored (no probabilistic promise) by the margin risk model, which rejects any
+  /// state whose inflated disc touches a predicted mean.
+  double delta = 0.05;
+  /// The plan covers [start, start + horizon_s], cut to where every prediction ends.
+  double horizon_s = 4.8;
+  std::string algorithm = "sst";  ///< sst | rrt | kpiece
+  /// Wall-clock budget for search and refinement together, milliseconds (> 0). Ignored when
+  /// iterations > 0.
+  double deadline_ms = 50.0;
+  /// When > 0, the search stops after this many planner iterations instead of at the deadline,
+  /// and refinement after refine_iterations Ceres iterations: results are then deterministic
+  /// given (seed, sequence of calls in the process).
+  std::size_t iterations = 0;
+  bool refine = true;                ///< run the Ceres refinement on the found trajectory
+  double refine_fraction = 0.3;      ///< share of the deadline kept for refinement
+  int refine_iterations = 30;        ///< Ceres iteration cap
+  double propagation_step_s = 0.2;   ///< one checked interval of the chance constraint
+  double integration_step_s = 0.05;  ///< RK4 sub-step inside a propagation step
+  unsigned min_control_steps = 1;    ///< shortest control duration, in propagation steps
+  unsigned max_control_steps = 10;   ///< longest control duration, in propagation steps
+  double risk_weight = 100.0;        ///< w of the objective, seconds per unit of probability
+  double effort_weight = 0.1;        ///< weight of the normalized control effort
+  double goal_bias = 0.1;            ///< share of samples drawn in the goal region
+  /// OMPL's random seed, process-wide: applied once, by the first plan() of the process
+  /// (OMPL fixes it when its first generator is created). 0 leaves OMPL's own seed.
+  std::uint32_t seed = 1;
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
+};
+
+/// The outcome of one plan() call.
+enum class PlanStatus {
+  kSolved,        ///< reaches the goal, or the horizon, with risk_joint <= delta
+  kApproximate,   ///< within delta but ends short of both goal and horizon (best progress)
+  kTimeout,       ///< the deadline passed before the search could start; braking returned
+  kInfeasible,    ///< no trajectory within delta, and braking is not within delta either
+  kInvalidStart,  ///< the start is outside the map, in a static obstacle or not finite
+  kFallback,      ///< no trajectory to goal or horizon found; braking (within delta) returned
+};
+/// "solved", "approximate", "timeout", "infeasible", "invalid_start", "fallback".
+std::string planStatusName(PlanStatus status);
+
+/// Wall-clock timings of one plan() call, milliseconds.
+struct PlanTimings {
+  double setup_ms = 0.0;
+  double search_ms = 0.0;
+  double first_solution_ms = -1.0;  ///< from the start of plan(); -1 when none was found
+  double refine_ms = 0.0;
+  double total_ms = 0.0;
+};
+
+/// A planned trajectory and what it promises, in the style of collision::PlanRisk.
+struct PlanResult {
+  PlanStatus status = PlanStatus::kInfeasible;
+  std::string message;
+  double delta = 0.0;  ///< the bound the plan was made under
+  /// States at every propagation step from the start (the first entry is the start state).
+  std::vector<RobotState> trajectory;
+  /// controls[i] is held from trajectory[i] to trajectory[i + 1].
+  std::vector<RobotControl> controls;
+  /// Continuous-time upper bound of the collision probability over the plan: the Boole sum of
+  /// risk_per_step, clamped to 1. Also set for fallback and infeasible results.
+  double risk_joint = 0.0;
+  std::vector<double> risk_per_step;  ///< upper bound per propagation interval
+  /// The largest per-instant disc probability at the interval midpoints (no inflation): a lower
+  /// estimate of the plan's collision probability, next to the upper bound risk_joint.
+  double risk_estimate = 0.0;
+  double cost_before_refinement = 0.0;  ///< the search's trajectory under the objective
+  double cost_after = 0.0;              ///< the returned trajectory under the same objective
+  bool refined = false;                 ///< the refined trajectory was kept
+  /// The search's trajectory before refinement (equal to trajectory when not refined).
+  std::vector<RobotState> trajectory_before_refinement;
+  PlanTimings timings;
+  std::size_t iterations = 0;  ///< planner iterations run
+  /// True when status is solved or approximate: a trajectory within delta.
+  bool safe() const { return status == PlanStatus::kSolved || status == PlanStatus::kApproximate; }
+};
+
+/// Risk-aware kinodynamic planner: a small library of goal-directed candidate rollouts (via
+/// points beside the straight line times three speeds), then OMPL control-based search (SST by
+/// default; Littlefield and Bekris, "Asymptotically optimal sampling-based kinodynamic planning",
+/// IJRR 2016) over the state (x, y, heading or velocity, speed, time, risk spent, effort spent),
+/// with the collision risk of every propagation step (CrowdRisk::intervalRisk, a continuous-time
+/// upper bound) added to the state by the propagator, so that the validity checker rejects every
+/// state whose risk spent exceeds delta: no path over delta survives in the tree, whatever the
+/// planner prunes. A Ceres refinement of the controls then trades progress, effort and smoothness
+/// against a Mahalanobis barrier to each pedestrian and the static clearance; its result is
+/// re-propagated and re-checked exactly and kept only when valid and cheaper.
+///
+/// Promises over replans: each plan bounds the collision probability over its own horizon; a
+/// robot that executes the first part of each of several plans runs at most the sum of the
+/// executed parts' bounds (the closed loop reports that union).
+///
+/// Thread safety: one instance per thread; distinct instances may plan concurrently (they share
+/// only OMPL's process-wide seed, set once).
+class RiskAwarePlanner final {
+ public:
+  RiskAwarePlanner() = default;
+  RiskAwarePlanner(const RiskAwarePlanner&) = delete;
+  RiskAwarePlanner& operator=(const RiskAwarePlanner&) = delete;
+
+  /// Plans from `start` (its t_s is the plan's start time on the predictions' clock). Throws
+  /// covnav::Error only for invalid options or predictions; every planning outcome is a status.
+  PlanResult plan(const RobotState& start, const PlanGoal& goal,
+                  const std::vector<core::PredictedTrajectory>& predictions,
+                  const PlanningWorld& world, const PlannerOptions& options) const;
+
+  /// The known algorithm names.
+  static const std::vector<std::string>& algorithms();
+};
+
+/// The objective the planner minimizes, evaluated on a trajectory: risk_weight * risk_joint +
+/// duration + effort_weight * effort + (distance to goal at the end) / v_max. Used for
+/// cost_before_refinement and cost_after.
+double trajectoryCost(const std::vector<RobotState>& trajectory,
+                      const std::vector<RobotControl>& controls, double risk_joint,
+                      const PlanGoal& goal, const PlannerOptions& options);
+
+/// The plan result as JSON (the field names of PlanResult; status by planStatusName).
+std::string planResultToJson(const PlanResult& result);
+
+}  // namespace covnav::planner

@@ -1,0 +1,298 @@
+#include "ompl_adapters.h"
+
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace covnav::planner::detail {
+
+namespace {
+
+// Subspace indices of the compound space.
+constexpr int kPose = 0;    // SE2 (unicycle) or R2 position (double integrator)
+constexpr int kSpeed = 1;   // R1 speed (unicycle) or R2 velocity (double integrator)
+constexpr int kTime = 2;    // R1 time, seconds
+constexpr int kBudget = 3;  // R2 (risk spent, effort spent)
+
+double* realValues(ob::State* s, int index) {
+  return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(index)->values;
+}
+const double* realValues(const ob::State* s, int index) {
+  return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(index)->values;
+}
+
+class XYProjection final : public ob::ProjectionEvaluator {
+ public:
+  XYProjection(const ob::StateSpace* space, RobotKind kind)
+      : ob::ProjectionEvaluator(space), kind_(kind) {}
+  unsigned int getDimension() const override { return 2; }
+  void defaultCellSizes() override { cellSizes_ = {0.5, 0.5}; }
+  void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
+    if (kind_ == RobotKind::kUnicycle) {
+      const auto* se2 = state->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(kPose);
+      projection(0) = se2->getX();
+      projection(1) = se2->getY();
+    } else {
+      const double* p = realValues(state, kPose);
+      projection(0) = p[0];
+      projection(1) = p[1];
+    }
+  }
+
+ private:
+  RobotKind kind_;
+};
+
+std::shared_ptr<ob::RealVectorStateSpace> realSpace(unsigned dim, double lo, double hi) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(dim);
+  space->setBounds(lo, hi);
+  return space;
+}
+
+}  // namespace
+
+ob::StateSpacePtr makeStateSpace(const Problem& problem) {
+  const RobotOptions& robot = problem.options->robot;
+  const Eigen::Vector2d lo = problem.world->lo(), hi = problem.world->hi();
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  ob::RealVectorBounds xy(2);
+  xy.setLow(0, lo.x());
+  xy.setLow(1, lo.y());
+  xy.setHigh(0, hi.x());
+  xy.setHigh(1, hi.y());
+  if (robot.kind == RobotKind::kUnicycle) {
+    auto se2 = std::make_shared<ob::SE2StateSpace>();
+    se2->setBounds(xy);
+    space->addSubspace(se2, 1.0);
+    space->addSubspace(realSpace(1, 0.0, robot.max_speed_mps), 0.3);
+  } else {
+    auto r2 = std::make_shared<ob::RealVectorStateSpace>(2);
+    r2->setBounds(xy);
+    space->addSubspace(r2, 1.0);
+    space->addSubspace(realSpace(2, -robot.max_speed_mps, robot.max_speed_mps), 0.3);
+  }
+  // Time up to the horizon plus one longest control (a motion may overshoot the horizon end).
+  const double t_hi = problem.t_end +
+                      problem.options->max_control_steps * problem.options->propagation_step_s +
+                      1e-6;
+  space->addSubspace(realSpace(1, problem.t_start, t_hi), 0.5);
+  auto budget = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds b(2);
+  b.setLow(0, 0.0);
+  b.setHigh(0, kInvalidRisk + 1.0);
+  b.setLow(1, 0.0);
+  b.setHigh(1, 1e6);
+  budget->setBounds(b);
+  space->addSubspace(budget, 0.0);
+  space->lock();
+  space->registerDefaultProjection(std::make_shared<XYProjection>(space.get(), robot.kind));
+  return space;
+}
+
+void readState(const RobotOptions& robot, const ob::State* s, FullState* out) {
+  RobotState& r = out->robot;
+  if (robot.kind == RobotKind::kUnicycle) {
+    const auto* se2 = s->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(kPose);
+    r.x_m = se2->getX();
+    r.y_m = se2->getY();
+    r.theta_rad = se2->getYaw();
+    r.v_mps = realValues(s, kSpeed)[0];
+    r.vx_mps = r.v_mps * std::cos(r.theta_rad);
+    r.vy_mps = r.v_mps * std::sin(r.theta_rad);
+  } else {
+    const double* p = realValues(s, kPose);
+    const double* v = realValues(s, kSpeed);
+    r.x_m = p[0];
+    r.y_m = p[1];
+    r.vx_mps = v[0];
+    r.vy_mps = v[1];
+    r.v_mps = std::hypot(v[0], v[1]);
+    r.theta_rad = r.v_mps > 1e-9 ? std::atan2(v[1], v[0]) : 0.0;
+  }
+  r.t_s = realValues(s, kTime)[0];
+  out->risk = realValues(s, kBudget)[0];
+  out->effort = realValues(s, kBudget)[1];
+}
+
+void writeState(const RobotOptions& robot, const FullState& in, ob::State* s) {
+  const RobotState& r = in.robot;
+  if (robot.kind == RobotKind::kUnicycle) {
+    auto* se2 = s->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(kPose);
+    se2->setXY(r.x_m, r.y_m);
+    se2->setYaw(r.theta_rad);
+    realValues(s, kSpeed)[0] = r.v_mps;
+  } else {
+    double* p = realValues(s, kPose);
+    double* v = realValues(s, kSpeed);
+    p[0] = r.x_m;
+    p[1] = r.y_m;
+    v[0] = r.vx_mps;
+    v[1] = r.vy_mps;
+  }
+  realValues(s, kTime)[0] = r.t_s;
+  realValues(s, kBudget)[0] = in.risk;
+  realValues(s, kBudget)[1] = in.effort;
+}
+
+FullState stepState(const Problem& problem, const FullState& from, const RobotControl& u_in,
+                    double duration_s, double* interval_risk, double* instant_estimate) {
+  const PlannerOptions& opt = *problem.options;
+  const RobotOptions& robot = opt.robot;
+  const RobotControl u = clampControl(robot, u_in);
+  thread_local std::vector<RobotState> samples;
+  FullState to;
+  to.robot = propagate(robot, from.robot, u, duration_s, opt.integration_step_s, &samples);
+  const double u1_max =
+      robot.kind == RobotKind::kUnicycle ? robot.max_yaw_rate_rps : robot.max_accel_mps2;
+  to.effort =
+      from.effort + duration_s * ((u.u0 * u.u0) / (robot.max_accel_mps2 * robot.max_accel_mps2) +
+                                  (u.u1 * u.u1) / (u1_max * u1_max));
+  to.risk = from.risk;
+  if (interval_risk) *interval_risk = 0.0;
+  if (instant_estimate) *instant_estimate = 0.0;
+  if (from.risk >= kInvalidRisk) {
+    to.risk = kInvalidRisk;
+    return to;
+  }
+  // Static obstacles and map bounds at every sub-step, the disc inflated by half the largest
+  // sub-step travel so that nothing is missed between sub-steps.
+  const double h = samples.size() > 0 ? duration_s / static_cast<double>(samples.size()) : 0.0;
+  const double gap = 0.5 * robot.max_speed_mps * h;
+  for (const RobotState& s : samples) {
+    const Eigen::Vector2d p = s.position();
+    if (!problem.world->inBounds(p) ||
+        problem.world->world().inCollision(p, robot.radius_m + gap)) {
+      to.risk = kInvalidRisk;
+      return to;
+    }
+  }
+  // The chance-constraint interval: [t1, t2] cut to the horizon; nothing after it is promised.
+  const double t1 = from.robot.t_s, t2 = std::min(to.robot.t_s, problem.t_end);
+  if (t2 > t1 + 1e-12 && problem.risk->size() > 0) {
+    const double tm = 0.5 * (t1 + t2);
+    // Robot position at tm (linear between the two samples around it) and its largest distance
+    // from there over the interval (samples, the start, plus the travel between samples).
+    Eigen::Vector2d prev = from.robot.position();
+    double prev_t = t1;
+    Eigen::Vector2d p_mid = prev;
+    for (const RobotState& s : samples) {
+      if (s.t_s >= tm - 1e-12) {
+        const double a = s.t_s > prev_t ? (tm - prev_t) / (s.t_s - prev_t) : 0.0;
+        p_mid = prev + a * (s.position() - prev);
+        break;
+      }
+      prev = s.position();
+      prev_t = s.t_s;
+    }
+    double travel = (from.robot.position() - p_mid).norm();
+    for (const RobotState& s : samples) {
+      if (s.t_s > t2 + 1e-12) break;
+      travel = std::max(travel, (s.position() - p_mid).norm());
+    }
+    travel += gap;
+    const double r = problem.risk->intervalRisk(t1, t2, p_mid, travel);
+    to.risk = from.risk + r;
+    if (interval_risk) *interval_risk = r;
+    if (instant_estimate) *instant_estimate = problem.risk->instantRisk(tm, p_mid);
+  }
+  return to;
+}
+
+bool stateValid(const Problem& problem, const FullState& s) {
+  if (!(s.risk <= problem.options->delta)) return false;
+  if (!s.robot.finite()) return false;
+  const Eigen::Vector2d p = s.robot.position();
+  if (!problem.world->inBounds(p)) return false;
+  return !problem.world->world().inCollision(p, problem.options->robot.radius_m);
+}
+
+void RiskPropagator::propagate(const ob::State* state, const oc::Control* control, double duration,
+                               ob::State* result) const {
+  const RobotOptions& robot = problem_.options->robot;
+  FullState from;
+  readState(robot, state, &from);
+  const double* u = control->as<oc::RealVectorControlSpace::ControlType>()->values;
+  const FullState to = stepState(problem_, from, {u[0], u[1]}, duration);
+  writeState(robot, to, result);
+}
+
+bool ChanceConstraintChecker::isValid(const ob::State* state) const {
+  FullState s;
+  readState(problem_.options->robot, state, &s);
+  return stateValid(problem_, s);
+}
+
+RiskTimeObjective::RiskTimeObjective(const ob::SpaceInformationPtr& si, const Problem& problem)
+    : ob::OptimizationObjective(si), problem_(problem) {
+  description_ = "risk + time + effort with a distance-to-goal potential";
+  // Never "good enough": an anytime planner keeps improving until its budget ends.
+  setCostThreshold(ob::Cost(-1.0));
+}
+
+double RiskTimeObjective::potential(const FullState& s) const {
+  return (s.robot.position() - problem_.goal.position_m).norm() /
+         problem_.options->robot.max_speed_mps;
+}
+
+ob::Cost RiskTimeObjective::stateCost(const ob::State*) const { return ob::Cost(0.0); }
+
+ob::Cost RiskTimeObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
+  const RobotOptions& robot = problem_.options->robot;
+  FullState a, b;
+  readState(robot, s1, &a);
+  readState(robot, s2, &b);
+  const PlannerOptions& opt = *problem_.options;
+  const double c = opt.risk_weight * (b.risk - a.risk) + (b.robot.t_s - a.robot.t_s) +
+                   opt.effort_weight * (b.effort - a.effort) + potential(b) - potential(a);
+  return ob::Cost(std::max(0.0, c));
+}
+
+GoalOrHorizon::GoalOrHorizon(const ob::SpaceInformationPtr& si, const Problem& problem)
+    : ob::GoalSampleableRegion(si), problem_(problem) {
+  setThreshold(0.0);
+}
+
+double GoalOrHorizon::distanceGoal(const ob::State* st) const {
+  FullState s;
+  readState(problem_.options->robot, st, &s);
+  if (s.robot.t_s >= problem_.t_end - 1e-9) return 0.0;
+  return std::max(
+      0.0, (s.robot.position() - problem_.goal.position_m).norm() - problem_.goal.tolerance_m);
+}
+
+bool GoalOrHorizon::isSatisfied(const ob::State* st) const { return isSatisfied(st, nullptr); }
+
+bool GoalOrHorizon::isSatisfied(const ob::State* st, double* distance) const {
+  const double d = distanceGoal(st);
+  if (distance) *distance = d;
+  const bool ok = d <= 0.0;
+  if (ok && problem_.first_solution_ms.load() < 0.0) {
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                                problem_.clock_start)
+                          .count();
+    problem_.first_solution_ms.store(ms);
+  }
+  return ok;
+}
+
+void GoalOrHorizon::sampleGoal(ob::State* st) const {
+  const RobotOptions& robot = problem_.options->robot;
+  FullState s;
+  const double r = problem_.goal.tolerance_m * std::sqrt(rng_.uniform01());
+  const double a = rng_.uniformReal(-M_PI, M_PI);
+  s.robot.x_m = problem_.goal.position_m.x() + r * std::cos(a);
+  s.robot.y_m = problem_.goal.position_m.y() + r * std::sin(a);
+  s.robot.theta_rad = rng_.uniformReal(-M_PI, M_PI);
+  s.robot.v_mps = rng_.uniformReal(0.0, robot.max_speed_mps);
+  s.robot.vx_mps = s.robot.v_mps * std::cos(s.robot.theta_rad);
+  s.robot.vy_mps = s.robot.v_mps * std::sin(s.robot.theta_rad);
+  s.robot.t_s = rng_.uniformReal(problem_.t_start, problem_.t_end);
+  writeState(robot, s, st);
+}
+
+}  // namespace covnav::planner::detail

@@ -1,0 +1,117 @@
+#pragma once
+// Private OMPL adapters of the risk-aware planner: the compound state space with time, risk spent
+// and effort spent as components, the propagator that adds each step's continuous-time risk, the
+// validity checker that enforces the chance constraint, the objective and the goal.
+
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/control/StatePropagator.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+
+#include "covnav/planner/crowd_risk.h"
+#include "covnav/planner/planning_world.h"
+#include "covnav/planner/risk_aware_planner.h"
+#include "covnav/planner/robot_model.h"
+
+namespace covnav::planner::detail {
+
+/// Risk component value that marks a state as invalid (a static collision inside a step).
+constexpr double kInvalidRisk = 2.0;
+
+/// A planner state in plain numbers.
+struct FullState {
+  RobotState robot;
+  double risk = 0.0;    ///< risk spent since the plan's start (Boole sum of interval bounds)
+  double effort = 0.0;  ///< integral of the normalized squared controls, seconds
+};
+
+/// Everything one plan() call shares between the adapters.
+struct Problem {
+  const PlannerOptions* options = nullptr;
+  const PlanningWorld* world = nullptr;
+  const CrowdRisk* risk = nullptr;
+  PlanGoal goal;
+  double t_start = 0.0;
+  double t_end = 0.0;  ///< the plan's horizon end
+  std::chrono::steady_clock::time_point clock_start;
+  mutable std::atomic<double> first_solution_ms{-1.0};
+};
+
+/// Builds the compound state space (unicycle: SE2 + v + t + (risk, effort); double integrator:
+/// R2 + R2 velocity + t + (risk, effort)) with bounds from the map and the horizon, and the
+/// (x, y) default projection KPIECE1 needs.
+ompl::base::StateSpacePtr makeStateSpace(const Problem& problem);
+void readState(const RobotOptions& robot, const ompl::base::State* s, FullState* out);
+void writeState(const RobotOptions& robot, const FullState& in, ompl::base::State* s);
+
+/// The risk and static check of one propagation step: from `from` under `u` for duration_s.
+/// Returns the state after the step with the interval's risk added (kInvalidRisk on a static
+/// collision or on leaving the map) and, if not null, the interval's risk bound and estimate.
+FullState stepState(const Problem& problem, const FullState& from, const RobotControl& u,
+                    double duration_s, double* interval_risk = nullptr,
+                    double* instant_estimate = nullptr);
+
+/// Whether a state satisfies bounds, static clearance and the chance constraint.
+bool stateValid(const Problem& problem, const FullState& s);
+
+class RiskPropagator final : public ompl::control::StatePropagator {
+ public:
+  RiskPropagator(const ompl::control::SpaceInformationPtr& si, const Problem& problem)
+      : ompl::control::StatePropagator(si), problem_(problem) {}
+  void propagate(const ompl::base::State* state, const ompl::control::Control* control,
+                 double duration, ompl::base::State* result) const override;
+  bool canPropagateBackward() const override { return false; }
+
+ private:
+  const Problem& problem_;
+};
+
+class ChanceConstraintChecker final : public ompl::base::StateValidityChecker {
+ public:
+  ChanceConstraintChecker(const ompl::base::SpaceInformationPtr& si, const Problem& problem)
+      : ompl::base::StateValidityChecker(si), problem_(problem) {}
+  bool isValid(const ompl::base::State* state) const override;
+
+ private:
+  const Problem& problem_;
+};
+
+/// motionCost(s1, s2) = w (risk2 - risk1) + (t2 - t1) + w_e (effort2 - effort1) + h(s2) - h(s1),
+/// h = distance to the goal / v_max: never negative, since the robot cannot gain more than
+/// v_max (t2 - t1) on the goal.
+class RiskTimeObjective final : public ompl::base::OptimizationObjective {
+ public:
+  RiskTimeObjective(const ompl::base::SpaceInformationPtr& si, const Problem& problem);
+  ompl::base::Cost stateCost(const ompl::base::State* s) const override;
+  ompl::base::Cost motionCost(const ompl::base::State* s1,
+                              const ompl::base::State* s2) const override;
+
+ private:
+  double potential(const FullState& s) const;
+  const Problem& problem_;
+};
+
+/// Reached: within the goal tolerance, or at the horizon end.
+class GoalOrHorizon final : public ompl::base::GoalSampleableRegion {
+ public:
+  GoalOrHorizon(const ompl::base::SpaceInformationPtr& si, const Problem& problem);
+  bool isSatisfied(const ompl::base::State* st) const override;
+  bool isSatisfied(const ompl::base::State* st, double* distance) const override;
+  double distanceGoal(const ompl::base::State* st) const override;
+  void sampleGoal(ompl::base::State* st) const override;
+  unsigned int maxSampleCount() const override { return 1000000u; }
+
+ private:
+  const Problem& problem_;
+  mutable ompl::RNG rng_;
+};
+
+}  // namespace covnav::planner::detail

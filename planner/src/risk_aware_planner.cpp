@@ -1,0 +1,539 @@
+#include "covnav/planner/risk_aware_planner.h"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/planners/sst/SST.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+
+#include "covnav/core/error.h"
+#include "ompl_adapters.h"
+#include "refinement.h"
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace covnav::planner {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+/// OMPL's seed and log level are process-wide; the seed only takes effect before OMPL's first
+/// generator exists, so it is applied once.
+void initOmplOnce(std::uint32_t seed) {
+  static std::once_flag once;
+  std::call_once(once, [seed] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    if (seed != 0) ompl::RNG::setSeed(seed);
+  });
+}
+
+/// A trajectory re-propagated step by step from its controls, with each step's risk.
+struct Rollout {
+  std::vector<detail::FullState> states;  // states[0] is the start
+  std::vector<RobotControl> controls;
+  std::vector<double> risk_per_step;
+  double risk_estimate = 0.0;
+  bool valid = true;     // every state within delta, in bounds, clear of obstacles
+  bool reaches = false;  // the last state is in the goal region or at the horizon end
+};
+
+bool reachedGoalOrHorizon(const detail::Problem& problem, const detail::FullState& s) {
+  return s.robot.t_s >= problem.t_end - 1e-9 ||
+         (s.robot.position() - problem.goal.position_m).norm() <= problem.goal.tolerance_m;
+}
+
+/// Replays controls one propagation step each; stops early when the goal region or the horizon
+/// is reached (the plan ends there).
+Rollout rollout(const detail::Problem& problem, const RobotState& start,
+                const std::vector<RobotControl>& controls) {
+  Rollout out;
+  detail::FullState s;
+  s.robot = start;
+  out.states.push_back(s);
+  out.valid = detail::stateValid(problem, s);
+  out.reaches = reachedGoalOrHorizon(problem, s);
+  for (const RobotControl& u : controls) {
+    if (out.reaches) break;
+    double r = 0.0, est = 0.0;
+    s = detail::stepState(problem, s, u, problem.options->propagation_step_s, &r, &est);
+    out.states.push_back(s);
+    out.controls.push_back(clampControl(problem.options->robot, u));
+    out.risk_per_step.push_back(r);
+    out.risk_estimate = std::max(out.risk_estimate, est);
+    if (!detail::stateValid(problem, s)) out.valid = false;
+    out.reaches = reachedGoalOrHorizon(problem, s);
+  }
+  return out;
+}
+
+/// Brakes at full deceleration, then stands still until the horizon end.
+Rollout brakingRollout(const detail::Problem& problem, const RobotState& start) {
+  const PlannerOptions& opt = *problem.options;
+  const double step = opt.propagation_step_s;
+  const int n = std::max(1, static_cast<int>(std::ceil((problem.t_end - start.t_s) / step - 1e-9)));
+  std::vector<RobotControl> controls;
+  RobotState s = start;
+  for (int k = 0; k < n; ++k) {
+    RobotControl u = brakingControl(opt.robot, s);
+    if (opt.robot.kind == RobotKind::kDoubleIntegrator &&
+        s.speed() <= opt.robot.max_accel_mps2 * step) {
+      u = {-s.vx_mps / step, -s.vy_mps / step};  // stops exactly within this step
+    }
+    controls.push_back(u);
+    s = propagate(opt.robot, s, u, step, opt.integration_step_s);
+  }
+  // The braking trajectory ignores the goal: it runs to the horizon.
+  Rollout out;
+  detail::FullState fs;
+  fs.robot = start;
+  out.states.push_back(fs);
+  out.valid = detail::stateValid(problem, fs);
+  for (const RobotControl& u : controls) {
+    double r = 0.0, est = 0.0;
+    fs = detail::stepState(problem, fs, u, step, &r, &est);
+    out.states.push_back(fs);
+    out.controls.push_back(u);
+    out.risk_per_step.push_back(r);
+    out.risk_estimate = std::max(out.risk_estimate, est);
+    if (!detail::stateValid(problem, fs)) out.valid = false;
+  }
+  out.reaches = true;
+  return out;
+}
+
+double rolloutRisk(const Rollout& r) {
+  double sum = 0.0;
+  for (double x : r.risk_per_step) sum += x;
+  return std::min(1.0, sum);
+}
+
+std::vector<RobotState> robotStates(const Rollout& r) {
+  std::vector<RobotState> out;
+  out.reserve(r.states.size());
+  for (const auto& s : r.states) out.push_back(s.robot);
+  return out;
+}
+
+void fillResult(const Rollout& r, const PlanGoal& goal, const PlannerOptions& options,
+                PlanResult* result) {
+  result->trajectory = robotStates(r);
+  result->controls = r.controls;
+  result->risk_per_step = r.risk_per_step;
+  result->risk_joint = rolloutRisk(r);
+  result->risk_estimate = r.risk_estimate;
+  result->cost_after =
+      trajectoryCost(result->trajectory, result->controls, result->risk_joint, goal, options);
+}
+
+/// A goal-directed feedback rollout: heads for `via` until within 1 m of it (or past it along
+/// the start-goal line), then for the goal, tracking the speed `speed_mps` and stopping after
+/// `stop_after_m` of travel (or at the goal); one control per propagation step up to the horizon.
+std::vector<RobotControl> candidateControls(const detail::Problem& problem, const RobotState& start,
+                                            const Eigen::Vector2d& via, double speed_mps,
+                                            double stop_after_m) {
+  const PlannerOptions& opt = *problem.options;
+  const RobotOptions& robot = opt.robot;
+  const double step = opt.propagation_step_s;
+  const int n = std::max(1, static_cast<int>(std::ceil((problem.t_end - start.t_s) / step - 1e-9)));
+  const Eigen::Vector2d goal = problem.goal.position_m;
+  const Eigen::Vector2d line = goal - start.position();
+  bool via_done = (via - goal).norm() < 1e-9;
+  std::vector<RobotControl> out;
+  RobotState s = start;
+  double travelled = 0.0;
+  for (int k = 0; k < n; ++k) {
+    if (!via_done && ((s.position() - via).norm() < 1.0 || (s.position() - via).dot(line) > 0.0)) {
+      via_done = true;
+    }
+    const Eigen::Vector2d target = via_done ? goal : via;
+    const Eigen::Vector2d to = target - s.position();
+    const double dist_goal = (goal - s.position()).norm();
+    // Slow down to stop at the goal.
+    const double left = std::max(0.0, std::min(dist_goal, stop_after_m - travelled));
+    const double v_des = std::min(speed_mps, std::sqrt(2.0 * robot.max_accel_mps2 * left));
+    RobotControl u;
+    if (robot.kind == RobotKind::kUnicycle) {
+      const double err = std::remainder(std::atan2(to.y(), to.x()) - s.theta_rad, 2.0 * M_PI);
+      u.u1 = 2.0 * err;
+      const double v_turn = std::abs(err) > 1.0 ? 0.3 * v_des : v_des;
+      u.u0 = (v_turn - s.v_mps) / step;
+    } else {
+      const Eigen::Vector2d v_goal =
+          to.norm() > 1e-9 ? Eigen::Vector2d(v_des * to.normalized()) : Eigen::Vector2d::Zero();
+      u.u0 = (v_goal.x() - s.vx_mps) / step;
+      u.u1 = (v_goal.y() - s.vy_mps) / step;
+    }
+    u = clampControl(robot, u);
+    out.push_back(u);
+    const Eigen::Vector2d before = s.position();
+    s = propagate(robot, s, u, step, opt.integration_step_s);
+    travelled += (s.position() - before).norm();
+  }
+  return out;
+}
+
+/// The best valid rollout among the candidate library: via-points on the start-goal line's
+/// normal at its middle (0, +-1.5 m) times speeds (1, 0.5) x v_max times stopping distances
+/// (none, 1 m, 2.5 m), plus braking: 19 rollouts. Every candidate is checked exactly like the
+/// tree's motions.
+bool bestCandidate(const detail::Problem& problem, const RobotState& start, Rollout* best,
+                   double* best_cost) {
+  const PlannerOptions& opt = *problem.options;
+  const Eigen::Vector2d goal = problem.goal.position_m;
+  const Eigen::Vector2d line = goal - start.position();
+  const Eigen::Vector2d normal = line.norm() > 1e-9
+                                     ? Eigen::Vector2d(-line.y(), line.x()).normalized()
+                                     : Eigen::Vector2d(0, 1);
+  const Eigen::Vector2d mid = start.position() + 0.5 * line;
+  bool found = false;
+  auto consider = [&](const Rollout& r) {
+    if (!r.valid || !r.reaches || r.states.size() < 2) return;
+    const double cost =
+        trajectoryCost(robotStates(r), r.controls, rolloutRisk(r), problem.goal, opt);
+    if (!found || cost < *best_cost) {
+      *best = r;
+      *best_cost = cost;
+      found = true;
+    }
+  };
+  constexpr double kNoStop = 1e9;
+  for (double offset : {0.0, 1.5, -1.5}) {
+    for (double f : {1.0, 0.5}) {
+      for (double stop : {kNoStop, 1.0, 2.5}) {
+        const Eigen::Vector2d via = offset == 0.0 ? goal : Eigen::Vector2d(mid + offset * normal);
+        consider(
+            rollout(problem, start,
+                    candidateControls(problem, start, via, f * opt.robot.max_speed_mps, stop)));
+      }
+    }
+  }
+  consider(brakingRollout(problem, start));
+  return found;
+}
+
+/// The controls of an OMPL control path, one per propagation step.
+std::vector<RobotControl> stepControls(const oc::PathControl& path, double step) {
+  std::vector<RobotControl> out;
+  for (std::size_t i = 0; i < path.getControlCount(); ++i) {
+    const double* u = path.getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values;
+    const int n = std::max(1, static_cast<int>(std::lround(path.getControlDuration(i) / step)));
+    for (int k = 0; k < n; ++k) out.push_back({u[0], u[1]});
+  }
+  return out;
+}
+
+ob::PlannerPtr makePlanner(const std::string& name, const oc::SpaceInformationPtr& si,
+                           const PlannerOptions& opt) {
+  if (name == "sst") {
+    auto p = std::make_shared<oc::SST>(si);
+    p->setGoalBias(opt.goal_bias);
+    p->setSelectionRadius(0.6);
+    p->setPruningRadius(0.2);
+    return p;
+  }
+  if (name == "rrt") {
+    auto p = std::make_shared<oc::RRT>(si);
+    p->setGoalBias(opt.goal_bias);
+    return p;
+  }
+  auto p = std::make_shared<oc::KPIECE1>(si);
+  p->setGoalBias(opt.goal_bias);
+  return p;
+}
+
+}  // namespace
+
+std::string PlannerOptions::validate() const {
+  std::ostringstream os;
+  const std::string robot_problem = robot.validate();
+  const std::string risk_problem = risk.validate();
+  const auto& names = RiskAwarePlanner::algorithms();
+  if (!robot_problem.empty())
+    os << robot_problem;
+  else if (!risk_problem.empty())
+    os << risk_problem;
+  else if (!(delta > 0.0 && delta < 1.0))
+    os << "delta must be in (0, 1), got " << delta;
+  else if (!(horizon_s > 0.0) || !(horizon_s <= 600.0))
+    os << "horizon must be in (0, 600] s, got " << horizon_s;
+  else if (std::find(names.begin(), names.end(), algorithm) == names.end())
+    os << "unknown planner '" << algorithm.substr(0, 40) << "' (known: sst, rrt, kpiece)";
+  else if (iterations == 0 && (!(deadline_ms > 0.0) || !(deadline_ms <= 3.6e6)))
+    os << "deadline must be in (0, 3600000] ms, got " << deadline_ms;
+  else if (iterations > 100000000)
+    os << "iterations must be at most 1e8, got " << iterations;
+  else if (!(refine_fraction >= 0.0 && refine_fraction < 1.0))
+    os << "refine fraction must be in [0, 1), got " << refine_fraction;
+  else if (refine_iterations < 1 || refine_iterations > 10000)
+    os << "refine iterations must be in [1, 10000], got " << refine_iterations;
+  else if (!(propagation_step_s >= 0.01 && propagation_step_s <= 1.0))
+    os << "propagation step must be in [0.01, 1] s, got " << propagation_step_s;
+  else if (!(integration_step_s > 0.0 && integration_step_s <= propagation_step_s))
+    os << "integration step must be in (0, propagation step], got " << integration_step_s;
+  else if (min_control_steps < 1 || max_control_steps < min_control_steps ||
+           max_control_steps > 100)
+    os << "control steps need 1 <= min <= max <= 100, got " << min_control_steps << " and "
+       << max_control_steps;
+  else if (!(risk_weight >= 0.0) || !std::isfinite(risk_weight))
+    os << "risk weight must be finite and >= 0, got " << risk_weight;
+  else if (!(effort_weight >= 0.0) || !std::isfinite(effort_weight))
+    os << "effort weight must be finite and >= 0, got " << effort_weight;
+  else if (!(goal_bias >= 0.0 && goal_bias <= 1.0))
+    os << "goal bias must be in [0, 1], got " << goal_bias;
+  return os.str();
+}
+
+std::string planStatusName(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved:
+      return "solved";
+    case PlanStatus::kApproximate:
+      return "approximate";
+    case PlanStatus::kTimeout:
+      return "timeout";
+    case PlanStatus::kInfeasible:
+      return "infeasible";
+    case PlanStatus::kInvalidStart:
+      return "invalid_start";
+    case PlanStatus::kFallback:
+      return "fallback";
+  }
+  return "unknown";
+}
+
+const std::vector<std::string>& RiskAwarePlanner::algorithms() {
+  static const std::vector<std::string> names = {"sst", "rrt", "kpiece"};
+  return names;
+}
+
+double trajectoryCost(const std::vector<RobotState>& trajectory,
+                      const std::vector<RobotControl>& controls, double risk_joint,
+                      const PlanGoal& goal, const PlannerOptions& options) {
+  if (trajectory.empty()) return 0.0;
+  const RobotOptions& robot = options.robot;
+  const double u1_max =
+      robot.kind == RobotKind::kUnicycle ? robot.max_yaw_rate_rps : robot.max_accel_mps2;
+  double effort = 0.0;
+  for (std::size_t i = 0; i < controls.size() && i + 1 < trajectory.size(); ++i) {
+    const double dt = trajectory[i + 1].t_s - trajectory[i].t_s;
+    const RobotControl u = clampControl(robot, controls[i]);
+    effort += dt * (u.u0 * u.u0 / (robot.max_accel_mps2 * robot.max_accel_mps2) +
+                    u.u1 * u.u1 / (u1_max * u1_max));
+  }
+  const double duration = trajectory.back().t_s - trajectory.front().t_s;
+  const double to_go = (trajectory.back().position() - goal.position_m).norm();
+  return options.risk_weight * risk_joint + duration + options.effort_weight * effort +
+         to_go / robot.max_speed_mps;
+}
+
+PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
+                                  const std::vector<core::PredictedTrajectory>& predictions,
+                                  const PlanningWorld& world,
+                                  const PlannerOptions& options_in) const {
+  const auto clock_start = Clock::now();
+  const std::string problem_text = options_in.validate();
+  if (!problem_text.empty()) throw Error("planner options: " + problem_text);
+  if (!goal.position_m.allFinite() || !(goal.tolerance_m > 0.0) || !std::isfinite(goal.tolerance_m))
+    throw Error("planner: the goal needs a finite position and a tolerance > 0");
+  PlannerOptions options = options_in;
+  options.risk.robot_radius_m = options.robot.radius_m;  // one robot radius everywhere
+  initOmplOnce(options.seed);
+
+  PlanResult result;
+  result.delta = options.delta;
+  const CrowdRisk crowd(predictions, options.risk);
+
+  detail::Problem problem;
+  problem.options = &options;
+  problem.world = &world;
+  problem.risk = &crowd;
+  problem.goal = goal;
+  problem.t_start = start.t_s;
+  problem.t_end = std::min(start.t_s + options.horizon_s, crowd.horizonEnd());
+  problem.clock_start = clock_start;
+  if (!start.finite()) {
+    result.status = PlanStatus::kInvalidStart;
+    result.message = "the start state is not finite";
+    return result;
+  }
+  if (!(problem.t_end > start.t_s + 0.5 * options.propagation_step_s)) {
+    std::ostringstream os;
+    os << "planner: the predictions end at " << crowd.horizonEnd() << " s, before the plan's start "
+       << start.t_s << " s plus one step: predict again from newer observations";
+    throw Error(os.str());
+  }
+  detail::FullState start_full;
+  start_full.robot = start;
+  if (!world.inBounds(start.position()) ||
+      world.world().inCollision(start.position(), options.robot.radius_m)) {
+    result.status = PlanStatus::kInvalidStart;
+    result.message = world.inBounds(start.position()) ? "the start is inside a static obstacle"
+                                                      : "the start is outside the map bounds";
+    result.trajectory = {start};
+    result.trajectory_before_refinement = result.trajectory;
+    result.timings.total_ms = msSince(clock_start);
+    return result;
+  }
+
+  const bool budget_mode = options.iterations > 0;
+  const double search_deadline_ms =
+      options.deadline_ms * (options.refine ? 1.0 - options.refine_fraction : 1.0);
+
+  // ---- OMPL set-up ---------------------------------------------------------------------------
+  const ob::StateSpacePtr space = detail::makeStateSpace(problem);
+  auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
+  ob::RealVectorBounds cb(2);
+  const double u1_max = options.robot.kind == RobotKind::kUnicycle ? options.robot.max_yaw_rate_rps
+                                                                   : options.robot.max_accel_mps2;
+  cb.setLow(0, -options.robot.max_accel_mps2);
+  cb.setHigh(0, options.robot.max_accel_mps2);
+  cb.setLow(1, -u1_max);
+  cb.setHigh(1, u1_max);
+  cspace->setBounds(cb);
+  auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
+  si->setStatePropagator(std::make_shared<detail::RiskPropagator>(si, problem));
+  si->setStateValidityChecker(std::make_shared<detail::ChanceConstraintChecker>(si, problem));
+  si->setPropagationStepSize(options.propagation_step_s);
+  si->setMinMaxControlDuration(options.min_control_steps, options.max_control_steps);
+  si->setup();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  {
+    ob::ScopedState<> s(space);
+    detail::writeState(options.robot, start_full, s.get());
+    pdef->addStartState(s);
+  }
+  pdef->setGoal(std::make_shared<detail::GoalOrHorizon>(si, problem));
+  pdef->setOptimizationObjective(std::make_shared<detail::RiskTimeObjective>(si, problem));
+  ob::PlannerPtr planner = makePlanner(options.algorithm, si, options);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  result.timings.setup_ms = msSince(clock_start);
+
+  // ---- search ---------------------------------------------------------------------------------
+  Rollout found;
+  bool have_path = false;
+  double candidate_cost = 0.0;
+  Rollout candidate;
+  if (reachedGoalOrHorizon(problem, start_full)) {
+    found = rollout(problem, start, {});
+    have_path = true;
+  } else if (!budget_mode && result.timings.setup_ms >= options.deadline_ms) {
+    result.status = PlanStatus::kTimeout;
+  } else {
+    const bool have_candidate = bestCandidate(problem, start, &candidate, &candidate_cost);
+    if (have_candidate && problem.first_solution_ms.load() < 0.0) {
+      problem.first_solution_ms.store(msSince(clock_start));
+    }
+    std::size_t count = 0;
+    const auto search_start = Clock::now();
+    ob::PlannerTerminationCondition ptc([&] {
+      ++count;
+      if (budget_mode) return count > options.iterations;
+      return msSince(clock_start) >= search_deadline_ms;
+    });
+    planner->solve(ptc);
+    result.iterations = count > 0 ? count - 1 : 0;
+    result.timings.search_ms = msSince(search_start);
+    if (pdef->hasSolution()) {
+      const auto* path = pdef->getSolutionPath()->as<oc::PathControl>();
+      found = rollout(problem, start, stepControls(*path, options.propagation_step_s));
+      have_path = found.valid && found.states.size() > 1;
+    }
+    // The candidate library's best wins when the tree found nothing better (or only an
+    // approximate path).
+    if (have_candidate) {
+      const double tree_cost = have_path ? trajectoryCost(robotStates(found), found.controls,
+                                                          rolloutRisk(found), goal, options)
+                                         : 0.0;
+      if (!have_path || !found.reaches || candidate_cost < tree_cost) {
+        found = candidate;
+        have_path = true;
+      }
+    }
+  }
+  result.timings.first_solution_ms = problem.first_solution_ms.load();
+
+  if (!have_path) {
+    const Rollout brake = brakingRollout(problem, start);
+    fillResult(brake, goal, options, &result);
+    result.trajectory_before_refinement = result.trajectory;
+    result.cost_before_refinement = result.cost_after;
+    if (result.status != PlanStatus::kTimeout) {
+      result.status = brake.valid ? PlanStatus::kFallback : PlanStatus::kInfeasible;
+    }
+    std::ostringstream os;
+    os << "no trajectory within delta " << options.delta << " found in "
+       << (budget_mode ? std::to_string(result.iterations) + " iterations"
+                       : std::to_string(static_cast<int>(options.deadline_ms)) + " ms")
+       << "; braking trajectory returned (risk bound " << result.risk_joint << ")";
+    result.message = os.str();
+    result.timings.total_ms = msSince(clock_start);
+    return result;
+  }
+
+  fillResult(found, goal, options, &result);
+  result.trajectory_before_refinement = result.trajectory;
+  result.cost_before_refinement = result.cost_after;
+  result.status = found.reaches ? PlanStatus::kSolved : PlanStatus::kApproximate;
+
+  // ---- refinement -----------------------------------------------------------------------------
+  if (options.refine && !found.controls.empty()) {
+    const auto refine_start = Clock::now();
+    detail::RefineRequest request;
+    request.options = &options;
+    request.world = &world;
+    request.risk = &crowd;
+    request.goal = goal;
+    request.start = start;
+    request.controls = found.controls;
+    const double left_ms = options.deadline_ms - msSince(clock_start) - 1.0;
+    request.max_seconds = budget_mode ? 0.0 : std::max(1e-4, left_ms / 1000.0);
+    if (budget_mode || left_ms > 1.0) {
+      const std::vector<RobotControl> refined = detail::refineControls(request);
+      // Backtracking along the change: the full step, then half and a quarter of it, each
+      // re-propagated and re-checked exactly; the first valid and cheaper one is kept.
+      for (double alpha : {1.0, 0.5, 0.25}) {
+        std::vector<RobotControl> trial(refined.size());
+        for (std::size_t k = 0; k < refined.size(); ++k) {
+          trial[k] = {found.controls[k].u0 + alpha * (refined[k].u0 - found.controls[k].u0),
+                      found.controls[k].u1 + alpha * (refined[k].u1 - found.controls[k].u1)};
+        }
+        const Rollout again = rollout(problem, start, trial);
+        const double cost =
+            trajectoryCost(robotStates(again), again.controls, rolloutRisk(again), goal, options);
+        const bool as_good_status = again.reaches || !found.reaches;
+        if (again.valid && as_good_status && cost < result.cost_after) {
+          fillResult(again, goal, options, &result);
+          result.refined = true;
+          result.status = again.reaches ? PlanStatus::kSolved : PlanStatus::kApproximate;
+          break;
+        }
+        if (!budget_mode && msSince(clock_start) >= options.deadline_ms) break;
+      }
+    }
+    result.timings.refine_ms = msSince(refine_start);
+  }
+  std::ostringstream os;
+  os << planStatusName(result.status) << ": risk bound " << result.risk_joint << " <= delta "
+     << options.delta << (result.refined ? ", refined" : "");
+  result.message = os.str();
+  result.timings.total_ms = msSince(clock_start);
+  return result;
+}
+
+}  // namespace covnav::planner

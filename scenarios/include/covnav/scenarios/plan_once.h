@@ -1,0 +1,60 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "covnav/core/predicted_trajectory.h"
+#include "covnav/core/scene.h"
+#include "covnav/planner/risk_aware_planner.h"
+#include "covnav/prediction/observation.h"
+#include "covnav/scenarios/scenario.h"
+
+namespace covnav::scenarios {
+
+/// The crowd of a scenario on its real-time clock: the recorded file (read with the scenario's
+/// real step, restricted to its frame window) or the simulated synthetic crowd. Recorded files
+/// are read from data_root; throws covnav::Error naming the file.
+core::Scene loadCrowd(const Scenario& scenario, const std::string& data_root);
+
+/// What a predictor may see at time t, from samples at or before t only: every agent seen within
+/// the last dt_s (a tracker still holds it), its track over the last history_steps steps
+/// resampled linearly onto the grid t - k dt_s (k = history_steps - 1 .. 0) where the track
+/// covers those times; a grid time after the agent's newest sample holds that sample (no
+/// extrapolation). Seconds and metres.
+prediction::Observation observeAt(const core::Scene& crowd, double t_s, double dt_s = 0.4,
+                                  int history_steps = 8, int horizon_steps = 12);
+
+/// The model set a scenario uses by default: the scene's own split for a recorded ETH/UCY file
+/// (its models were trained without that scene; all5 never predicts a test scene), all5 for a
+/// synthetic crowd.
+std::string defaultModelSet(const Scenario& scenario);
+
+/// Everything one `covnav plan` produces.
+struct PlanOnceReport {
+  prediction::Observation observation;
+  std::vector<core::PredictedTrajectory> predictions;
+  planner::RobotState start;
+  planner::PlanGoal goal;
+  planner::PlanResult result;
+  double prediction_ms = 0.0;
+};
+
+/// Options of planOnce(); empty strings take the scenario's own values.
+struct PlanOnceOptions {
+  std::size_t episode = 0;
+  double time_s = -1.0;   ///< < 0: the episode's start time
+  std::string predictor;  ///< "" = the scenario's
+  std::string model_set;  ///< "" = defaultModelSet()
+  std::string data_root;
+  std::string models_dir;
+};
+
+/// Plans once from the scenario's episode at the given time: observation, prediction, plan.
+PlanOnceReport planOnce(const Scenario& scenario, const PlanOnceOptions& options);
+
+/// Writes the picture of one plan as SVG: static obstacles, observed tracks, predicted means
+/// with 1- and 3-sigma ellipses of each component, the path before (dashed) and after
+/// refinement, goal, and the per-step risk as a strip chart below the map.
+void writePlanSvg(const std::string& path, const Scenario& scenario, const PlanOnceReport& report);
+
+}  // namespace covnav::scenarios

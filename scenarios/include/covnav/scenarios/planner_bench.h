@@ -1,0 +1,77 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace covnav::scenarios {
+
+/// Configuration of runPlannerBenchmark() (`covnav bench planner`).
+struct PlannerBenchOptions {
+  std::vector<int> pedestrians = {0, 5, 10, 20, 30, 50};
+  std::vector<std::string> planners = {"sst", "rrt", "kpiece"};
+  int runs = 10;                 ///< seeded scenes per pedestrian count
+  double deadline_ms = 50.0;     ///< the deadline under test
+  double reference_ms = 2000.0;  ///< the long run each scene is solved with for comparison
+  double delta = 0.05;
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
+};
+
+/// One (planner, pedestrians, refine) cell of the benchmark.
+struct PlannerBenchCase {
+  std::string planner;
+  int pedestrians = 0;
+  bool refine = true;
+  int runs = 0;
+  double first_solution_p50_ms = -1.0, first_solution_p95_ms = -1.0;  ///< -1: never found
+  double solved_rate = 0.0;     ///< status solved at the deadline
+  double mean_cost = 0.0;       ///< over solved runs
+  double mean_cost_2s = 0.0;    ///< the same scenes' 2 s SST + refinement cost (solved ones)
+  double overrun_p99_ms = 0.0;  ///< total time past the deadline, 99th percentile (>= 0)
+  double total_p50_ms = 0.0;
+};
+
+struct PlannerBenchReport {
+  std::vector<PlannerBenchCase> cases;
+  int reference_solved = 0, reference_runs = 0;  ///< scenes the 2 s run solved
+  double peak_rss_mb = 0.0;
+  std::string ompl_log;  ///< OMPL benchmark log text (ompl_benchmark_statistics reads it)
+};
+
+/// Runs the planner on seeded synthetic crowds (scenarios::makeSyntheticCrowd: every pedestrian
+/// crosses the straight line to the goal), one thread, prediction excluded.
+PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& options, bool progress = true);
+
+/// The report as JSON: {"cases": [...], "reference_solved", "reference_runs", "peak_rss_mb"}.
+std::string plannerBenchJson(const PlannerBenchReport& report);
+
+}  // namespace covnav::scenarios
+
+namespace covnav::scenarios {
+
+/// Configuration of runRiskTightness() (`covnav bench risk-bound`).
+struct RiskTightnessOptions {
+  std::vector<int> pedestrians = {5, 10, 20};
+  int scenes = 10;                ///< seeded scenes per count
+  int samples = 20000;            ///< Monte Carlo crowds per plan and correlation model
+  std::size_t iterations = 3000;  ///< planner budget per plan (deterministic)
+  double delta = 0.05;
+  std::string validate() const;
+};
+
+/// One planned scene: the planner's continuous-time bound, its per-instant estimate, and the
+/// Monte Carlo joint collision probability of the same plan under both temporal correlation
+/// models (independent steps; one shared draw per agent).
+struct RiskTightnessRow {
+  int pedestrians = 0;
+  int seed = 0;
+  std::string status;
+  double bound = 0.0, estimate = 0.0;
+  double mc_independent = 0.0, mc_shared = 0.0;  ///< fractions of sampled crowds that collide
+  int samples = 0;
+};
+
+std::vector<RiskTightnessRow> runRiskTightness(const RiskTightnessOptions& options,
+                                               bool progress = true);
+
+}  // namespace covnav::scenarios

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "covnav/core/obstacles.h"
+#include "covnav/core/scene.h"
+#include "covnav/planner/risk_aware_planner.h"
+
+namespace covnav::scenarios {
+
+/// One start/goal pair of a scenario, with the time the robot sets off.
+struct Episode {
+  Eigen::Vector2d start_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d goal_m = Eigen::Vector2d::Zero();
+  double heading_rad = 0.0;   ///< initial heading (unicycle); default: towards the goal
+  double start_time_s = 0.0;  ///< on the crowd's real-time clock
+};
+
+/// Where the pedestrians come from.
+struct CrowdSource {
+  enum class Kind { kRecorded, kSynthetic };
+  Kind kind = Kind::kSynthetic;
+  // kRecorded: an ETH/UCY file, relative to the data folder, and its real time step.
+  std::string file;  ///< e.g. "eth/test/biwi_eth.txt"
+  std::int64_t first_frame = std::numeric_limits<std::int64_t>::min();  ///< frame window
+  std::int64_t last_frame = std::numeric_limits<std::int64_t>::max();
+  /// Real seconds between consecutive annotations (10 frame ids): 0.4 for the UCY files and
+  /// biwi_hotel, 0.6667 for biwi_eth (annotated at 2.5 fps with ids 6 apart, stored
+  /// interpolated to ids 10 apart: docs/scenarios.md). Defaults to that rule from the file name.
+  double step_s = 0.4;
+  // kSynthetic: pedestrians simulated by the Social Force Model.
+  std::string pattern = "crossing";  ///< crossing (two streams in a corridor) | plaza
+  int pedestrians = 20;
+  std::uint64_t seed = 1;
+  double duration_s = 60.0;
+};
+
+/// A scenario, format v1 (docs/scenarios.md): the map, the robot, what to plan and against
+/// which predictor. Loaded from YAML by loadScenario().
+struct Scenario {
+  std::string name;
+  std::string path;  ///< the file it was read from
+  Eigen::Vector2d lo_m = Eigen::Vector2d::Zero(), hi_m = Eigen::Vector2d::Zero();
+  std::vector<core::Obstacle> obstacles;  ///< including those of an occupancy grid
+  planner::RobotOptions robot;
+  std::vector<Episode> episodes;  ///< at least one; `start` + `goal` is a single episode
+  double goal_tolerance_m = 0.3;
+  double initial_speed_mps = 0.0;
+  planner::PlannerOptions planner;  ///< delta, algorithm, deadline, risk model, ...
+  std::string predictor = "cv";
+  std::string model_set;  ///< empty: the crowd's scene (its split) for recorded, all5 otherwise
+  CrowdSource crowd;
+};
+
+/// Reads and validates a scenario file. Throws covnav::Error naming file, line and key for:
+/// a missing or unknown key, a wrong type or non-finite number, an unsupported version, bounds
+/// that are empty, a start or goal outside the map or inside an obstacle, delta outside (0, 1),
+/// an unreadable occupancy grid, or an unknown predictor (when `known_predictors` is not empty).
+Scenario loadScenario(const std::string& path,
+                      const std::vector<std::string>& known_predictors = {});
+
+/// The same from text; `name` stands for the file in messages, relative paths (an occupancy
+/// grid) are resolved against `base_dir`.
+Scenario parseScenario(const std::string& text, const std::string& name,
+                       const std::string& base_dir,
+                       const std::vector<std::string>& known_predictors = {});
+
+/// The real time step of an ETH/UCY file by the documented rule: 0.6667 s for biwi_eth, else
+/// 0.4 s.
+double recordedStepSeconds(const std::string& file);
+
+/// Loads an occupancy grid in the ROS map_server format (a YAML file naming a PGM image, with
+/// resolution, origin, negate, occupied_thresh) and returns its occupied cells as boxes, each
+/// row's runs of occupied cells merged into one box. Throws covnav::Error naming the file.
+std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path);
+
+}  // namespace covnav::scenarios

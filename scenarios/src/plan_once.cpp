@@ -1,0 +1,255 @@
+#include "covnav/scenarios/plan_once.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "covnav/core/atomic_file.h"
+#include "covnav/core/error.h"
+#include "covnav/prediction/dataset.h"
+#include "covnav/prediction/predictor_registry.h"
+#include "covnav/scenarios/synthetic_crowd.h"
+
+namespace covnav::scenarios {
+
+namespace fs = std::filesystem;
+
+core::Scene loadCrowd(const Scenario& s, const std::string& data_root) {
+  if (s.crowd.kind == CrowdSource::Kind::kSynthetic) {
+    CrowdSimulationOptions o;
+    o.pattern = s.crowd.pattern;
+    o.pedestrians = s.crowd.pedestrians;
+    o.seed = s.crowd.seed;
+    o.duration_s = s.crowd.duration_s;
+    return simulateCrowd(s.lo_m, s.hi_m, s.obstacles, o);
+  }
+  if (data_root.empty())
+    throw Error("scenario " + s.path + " replays " + s.crowd.file +
+                ": set the data folder (ETH/UCY root)");
+  prediction::DatasetFormat format;
+  format.dt_s = s.crowd.step_s;  // real time
+  const std::string path = (fs::path(data_root) / s.crowd.file).string();
+  const prediction::RecordedScene rec = prediction::readTrajectoryFile(path, format);
+  core::Scene out;
+  out.name = rec.scene.name;
+  out.dt_s = s.crowd.step_s;
+  const double t_lo = s.crowd.first_frame == std::numeric_limits<std::int64_t>::min()
+                          ? -1e300
+                          : rec.timeOf(s.crowd.first_frame) - 1e-9;
+  const double t_hi = s.crowd.last_frame == std::numeric_limits<std::int64_t>::max()
+                          ? 1e300
+                          : rec.timeOf(s.crowd.last_frame) + 1e-9;
+  for (const auto& a : rec.scene.agents) {
+    core::AgentTrack tr;
+    tr.id = a.id;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (a.t_s[i] >= t_lo && a.t_s[i] <= t_hi) tr.append(a.t_s[i], a.p_world[i]);
+    if (!tr.empty()) out.agents.push_back(std::move(tr));
+  }
+  return out;
+}
+
+prediction::Observation observeAt(const core::Scene& crowd, double t, double dt, int history,
+                                  int horizon) {
+  prediction::Observation obs;
+  obs.t0_s = t;
+  obs.dt_s = dt;
+  obs.horizon_steps = horizon;
+  for (const auto& a : crowd.agents) {
+    if (a.empty() || a.t_s.front() > t + 1e-9) continue;
+    // Present: a sample at or within one step before t.
+    const auto upto = a.until(t);
+    if (upto.empty() || upto.t_s.back() < t - dt - 1e-9) continue;
+    core::AgentTrack tr;
+    tr.id = a.id;
+    for (int k = history - 1; k >= 0; --k) {
+      const double tk = t - k * dt;
+      if (tk < upto.t_s.front() - 1e-9) continue;
+      // Linear interpolation of the track at tk (clamped at its last sample).
+      const auto it = std::lower_bound(upto.t_s.begin(), upto.t_s.end(), tk - 1e-9);
+      Eigen::Vector2d p;
+      if (it == upto.t_s.end()) {
+        p = upto.p_world.back();
+      } else {
+        const std::size_t j = static_cast<std::size_t>(it - upto.t_s.begin());
+        if (j == 0 || std::abs(upto.t_s[j] - tk) < 1e-9) {
+          p = upto.p_world[j];
+        } else {
+          const double f = (tk - upto.t_s[j - 1]) / (upto.t_s[j] - upto.t_s[j - 1]);
+          p = upto.p_world[j - 1] + f * (upto.p_world[j] - upto.p_world[j - 1]);
+        }
+      }
+      tr.append(tk, p);
+    }
+    if (!tr.empty()) obs.agents.push_back(std::move(tr));
+  }
+  return obs;
+}
+
+std::string defaultModelSet(const Scenario& s) {
+  if (s.crowd.kind == CrowdSource::Kind::kSynthetic) return "all5";
+  const std::string first = fs::path(s.crowd.file).begin()->string();
+  for (const char* split : {"eth", "hotel", "univ", "zara1", "zara2"})
+    if (first == split) return split;
+  return "all5";
+}
+
+PlanOnceReport planOnce(const Scenario& s, const PlanOnceOptions& o) {
+  if (o.episode >= s.episodes.size())
+    throw Error("scenario " + s.path + " has " + std::to_string(s.episodes.size()) +
+                " episodes; episode " + std::to_string(o.episode) + " does not exist");
+  const Episode& e = s.episodes[o.episode];
+  const double t = o.time_s >= 0.0 ? o.time_s : e.start_time_s;
+  PlanOnceReport r;
+  const core::Scene crowd = loadCrowd(s, o.data_root);
+  r.observation = observeAt(crowd, t);
+  const std::string name = o.predictor.empty() ? s.predictor : o.predictor;
+  const std::string set = o.model_set.empty() ? defaultModelSet(s) : o.model_set;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto& registry = prediction::PredictorRegistry::instance();
+  const auto predictor =
+      registry.create(name, prediction::makeDatasetContext(set, o.data_root, o.models_dir));
+  if (!r.observation.agents.empty()) r.predictions = predictor->predict(r.observation);
+  r.prediction_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  r.start.x_m = e.start_m.x();
+  r.start.y_m = e.start_m.y();
+  r.start.theta_rad = e.heading_rad;
+  r.start.v_mps = s.initial_speed_mps;
+  r.start.vx_mps = r.start.v_mps * std::cos(r.start.theta_rad);
+  r.start.vy_mps = r.start.v_mps * std::sin(r.start.theta_rad);
+  r.start.t_s = t;
+  r.goal = {e.goal_m, s.goal_tolerance_m};
+  const planner::PlanningWorld world(s.lo_m, s.hi_m, s.obstacles);
+  r.result = planner::RiskAwarePlanner().plan(r.start, r.goal, r.predictions, world, s.planner);
+  return r;
+}
+
+namespace {
+
+struct Frame {
+  Eigen::Vector2d lo, hi;
+  double scale, width, height, chart_height;
+  Eigen::Vector2d px(const Eigen::Vector2d& p) const {
+    return {(p.x() - lo.x()) * scale + 10.0, (hi.y() - p.y()) * scale + 10.0};
+  }
+};
+
+void ellipse(std::ostringstream& os, const Frame& f, const core::Gaussian2& g, double k,
+             const char* style) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(g.cov());
+  const Eigen::Vector2d ev = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  const Eigen::Vector2d major = es.eigenvectors().col(1);
+  const double angle = -std::atan2(major.y(), major.x()) * 180.0 / M_PI;  // SVG y points down
+  const Eigen::Vector2d c = f.px(g.mean());
+  os << "<ellipse cx='" << c.x() << "' cy='" << c.y() << "' rx='" << k * ev(1) * f.scale << "' ry='"
+     << k * ev(0) * f.scale << "' transform='rotate(" << angle << " " << c.x() << " " << c.y()
+     << ")' " << style << "/>\n";
+}
+
+void polyline(std::ostringstream& os, const Frame& f, const std::vector<Eigen::Vector2d>& pts,
+              const char* style) {
+  if (pts.size() < 2) return;
+  os << "<polyline fill='none' " << style << " points='";
+  for (const auto& p : pts) {
+    const Eigen::Vector2d q = f.px(p);
+    os << q.x() << "," << q.y() << " ";
+  }
+  os << "'/>\n";
+}
+
+}  // namespace
+
+void writePlanSvg(const std::string& path, const Scenario& s, const PlanOnceReport& r) {
+  Frame f;
+  f.lo = s.lo_m;
+  f.hi = s.hi_m;
+  f.scale = std::min(900.0 / (s.hi_m.x() - s.lo_m.x()), 700.0 / (s.hi_m.y() - s.lo_m.y()));
+  f.width = (s.hi_m.x() - s.lo_m.x()) * f.scale + 20.0;
+  f.height = (s.hi_m.y() - s.lo_m.y()) * f.scale + 20.0;
+  f.chart_height = 140.0;
+  std::ostringstream os;
+  os.precision(5);
+  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << f.width << "' height='"
+     << f.height + f.chart_height << "' font-family='sans-serif' font-size='12'>\n";
+  os << "<rect x='0' y='0' width='" << f.width << "' height='" << f.height + f.chart_height
+     << "' fill='white'/>\n";
+  os << "<rect x='10' y='10' width='" << f.width - 20 << "' height='" << f.height - 20
+     << "' fill='#fafafa' stroke='#444'/>\n";
+  for (const auto& o : s.obstacles) {
+    std::vector<Eigen::Vector2d> outline = core::obstacleOutline(o, 24);
+    if (const auto* seg = std::get_if<core::SegmentObstacle>(&o)) {
+      const Eigen::Vector2d a = f.px(seg->a_m), b = f.px(seg->b_m);
+      os << "<line x1='" << a.x() << "' y1='" << a.y() << "' x2='" << b.x() << "' y2='" << b.y()
+         << "' stroke='#555' stroke-width='" << std::max(2.0, seg->thickness_m * f.scale)
+         << "'/>\n";
+      continue;
+    }
+    os << "<polygon fill='#999' stroke='#555' points='";
+    for (const auto& p : outline) {
+      const Eigen::Vector2d q = f.px(p);
+      os << q.x() << "," << q.y() << " ";
+    }
+    os << "'/>\n";
+  }
+  for (const auto& a : r.observation.agents) {
+    polyline(os, f, a.p_world, "stroke='#2a7' stroke-width='2'");
+    const Eigen::Vector2d q = f.px(a.p_world.back());
+    os << "<circle cx='" << q.x() << "' cy='" << q.y() << "' r='" << 0.3 * f.scale
+       << "' fill='#2a7' fill-opacity='0.5'/>\n";
+  }
+  for (const auto& p : r.predictions) {
+    std::vector<Eigen::Vector2d> means;
+    for (std::size_t k = 0; k < p.steps.size(); ++k) {
+      means.push_back(p.steps[k].mean());
+      // 1-sigma ellipses every third step (1.2 s), the 3-sigma ellipse at 1.2 s and at the
+      // horizon: the picture stays readable in a crowd.
+      if (k % 3 != 2) continue;
+      for (const auto& c : p.steps[k].components()) {
+        ellipse(os, f, c.gaussian, 1.0, "fill='#e80' fill-opacity='0.12' stroke='#e80'");
+        if (k == 2 || k + 1 == p.steps.size())
+          ellipse(os, f, c.gaussian, 3.0,
+                  "fill='none' stroke='#e80' stroke-opacity='0.5' stroke-dasharray='3,3'");
+      }
+    }
+    polyline(os, f, means, "stroke='#e80' stroke-width='1.5'");
+  }
+  auto positions = [](const std::vector<planner::RobotState>& traj) {
+    std::vector<Eigen::Vector2d> out;
+    for (const auto& st : traj) out.push_back(st.position());
+    return out;
+  };
+  polyline(os, f, positions(r.result.trajectory_before_refinement),
+           "stroke='#36c' stroke-width='2' stroke-dasharray='6,4'");
+  polyline(os, f, positions(r.result.trajectory), "stroke='#12a' stroke-width='3'");
+  const Eigen::Vector2d g = f.px(r.goal.position_m), st = f.px(r.start.position());
+  os << "<circle cx='" << g.x() << "' cy='" << g.y() << "' r='" << r.goal.tolerance_m * f.scale
+     << "' fill='none' stroke='#c22' stroke-width='2'/>\n";
+  os << "<circle cx='" << st.x() << "' cy='" << st.y() << "' r='" << s.robot.radius_m * f.scale
+     << "' fill='#12a' fill-opacity='0.6'/>\n";
+  // Risk strip chart.
+  const double y0 = f.height + 10.0, h = f.chart_height - 40.0, w = f.width - 80.0;
+  os << "<text x='10' y='" << y0 + 10 << "'>" << planner::planStatusName(r.result.status)
+     << ", risk bound " << r.result.risk_joint << " (delta " << r.result.delta << "), estimate "
+     << r.result.risk_estimate << ", " << r.predictions.size() << " pedestrians</text>\n";
+  double max_r = 1e-12;
+  for (double v : r.result.risk_per_step) max_r = std::max(max_r, v);
+  const std::size_t n = r.result.risk_per_step.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double bh = h * r.result.risk_per_step[i] / max_r;
+    os << "<rect x='" << 60.0 + w * i / std::max<std::size_t>(n, 1) << "' y='" << y0 + 20 + h - bh
+       << "' width='" << std::max(1.0, w / std::max<std::size_t>(n, 1) - 1.0) << "' height='" << bh
+       << "' fill='#c22'/>\n";
+  }
+  os << "<text x='10' y='" << y0 + 30 << "'>" << max_r << "</text>\n";
+  os << "<text x='10' y='" << y0 + 20 + h << "'>0</text>\n";
+  os << "<text x='60' y='" << y0 + h + 36 << "'>risk bound per " << s.planner.propagation_step_s
+     << " s step over the plan</text>\n";
+  os << "</svg>\n";
+  core::writeFileAtomic(path, os.str());
+}
+
+}  // namespace covnav::scenarios

@@ -1,0 +1,232 @@
+#include "covnav/scenarios/planner_bench.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "covnav/core/error.h"
+#include "covnav/core/progress.h"
+#include "covnav/planner/risk_aware_planner.h"
+#include "covnav/scenarios/synthetic_crowd.h"
+
+namespace covnav::scenarios {
+
+std::string PlannerBenchOptions::validate() const {
+  std::ostringstream os;
+  if (pedestrians.empty()) os << "no pedestrian counts";
+  for (int p : pedestrians)
+    if (os.tellp() == 0 && (p < 0 || p > 1000)) os << "pedestrian counts must be in [0, 1000]";
+  for (const auto& p : planners) {
+    const auto& known = planner::RiskAwarePlanner::algorithms();
+    if (os.tellp() == 0 && std::find(known.begin(), known.end(), p) == known.end())
+      os << "unknown planner '" << p.substr(0, 40) << "' (known: sst, rrt, kpiece)";
+  }
+  if (os.tellp() == 0 && (runs < 1 || runs > 100000)) os << "runs must be in [1, 100000]";
+  if (os.tellp() == 0 && !(deadline_ms > 0.0 && deadline_ms <= 60000.0))
+    os << "deadline must be in (0, 60000] ms";
+  if (os.tellp() == 0 && !(reference_ms > 0.0 && reference_ms <= 600000.0))
+    os << "reference time must be in (0, 600000] ms";
+  if (os.tellp() == 0 && !(delta > 0.0 && delta < 1.0)) os << "delta must be in (0, 1)";
+  return os.str();
+}
+
+namespace {
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return -1.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t j = std::min(i + 1, v.size() - 1);
+  return v[i] + (pos - static_cast<double>(i)) * (v[j] - v[i]);
+}
+
+}  // namespace
+
+PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& o, bool progress) {
+  const std::string problem = o.validate();
+  if (!problem.empty()) throw Error("planner benchmark: " + problem);
+  PlannerBenchReport report;
+  const std::size_t cells = o.pedestrians.size() * (1 + o.planners.size() * 2);
+  core::ProgressBar bar("bench planner", cells * static_cast<std::size_t>(o.runs), progress);
+  std::size_t done = 0;
+  for (int peds : o.pedestrians) {
+    // The scenes of this density and their 2 s reference costs.
+    std::vector<SyntheticCrowd> scenes;
+    std::vector<double> ref_cost;
+    std::vector<bool> ref_solved;
+    for (int run = 0; run < o.runs; ++run) {
+      SyntheticCrowdOptions so;
+      so.pedestrians = peds;
+      so.seed = static_cast<std::uint64_t>(1000 * peds + run + 1);
+      scenes.push_back(makeSyntheticCrowd(so));
+      const auto& sc = scenes.back();
+      const planner::PlanningWorld world(sc.lo_m, sc.hi_m, sc.obstacles);
+      planner::PlannerOptions po;
+      po.delta = o.delta;
+      po.deadline_ms = o.reference_ms;
+      planner::RobotState start;
+      const auto r =
+          planner::RiskAwarePlanner().plan(start, {sc.goal_m, 0.3}, sc.predictions, world, po);
+      ref_solved.push_back(r.status == planner::PlanStatus::kSolved);
+      ref_cost.push_back(r.cost_after);
+      report.reference_runs++;
+      report.reference_solved += ref_solved.back() ? 1 : 0;
+      bar.update(++done);
+    }
+    for (const auto& name : o.planners) {
+      for (bool refine : {true, false}) {
+        PlannerBenchCase c;
+        c.planner = name;
+        c.pedestrians = peds;
+        c.refine = refine;
+        c.runs = o.runs;
+        std::vector<double> first, overrun, total;
+        int solved = 0, cost_n = 0;
+        double cost_sum = 0.0, cost2_sum = 0.0;
+        for (int run = 0; run < o.runs; ++run) {
+          const auto& sc = scenes[run];
+          const planner::PlanningWorld world(sc.lo_m, sc.hi_m, sc.obstacles);
+          planner::PlannerOptions po;
+          po.delta = o.delta;
+          po.algorithm = name;
+          po.refine = refine;
+          po.deadline_ms = o.deadline_ms;
+          planner::RobotState start;
+          const auto r =
+              planner::RiskAwarePlanner().plan(start, {sc.goal_m, 0.3}, sc.predictions, world, po);
+          if (r.timings.first_solution_ms >= 0.0) first.push_back(r.timings.first_solution_ms);
+          overrun.push_back(std::max(0.0, r.timings.total_ms - o.deadline_ms));
+          total.push_back(r.timings.total_ms);
+          if (r.status == planner::PlanStatus::kSolved) {
+            ++solved;
+            if (ref_solved[run]) {
+              cost_sum += r.cost_after;
+              cost2_sum += ref_cost[run];
+              ++cost_n;
+            }
+          }
+          bar.update(++done);
+        }
+        c.first_solution_p50_ms = percentile(first, 0.5);
+        // A run without any solution counts as never (infinite) for the p95.
+        std::vector<double> first_all = first;
+        while (first_all.size() < static_cast<std::size_t>(o.runs)) first_all.push_back(1e9);
+        c.first_solution_p95_ms = first.empty() ? -1.0 : percentile(first_all, 0.95);
+        c.solved_rate = static_cast<double>(solved) / o.runs;
+        c.mean_cost = cost_n ? cost_sum / cost_n : 0.0;
+        c.mean_cost_2s = cost_n ? cost2_sum / cost_n : 0.0;
+        c.overrun_p99_ms = percentile(overrun, 0.99);
+        c.total_p50_ms = percentile(total, 0.5);
+        report.cases.push_back(c);
+      }
+    }
+  }
+  bar.finish();
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  report.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  return report;
+}
+
+std::string plannerBenchJson(const PlannerBenchReport& r) {
+  nlohmann::json cases = nlohmann::json::array();
+  for (const auto& c : r.cases) {
+    cases.push_back({{"planner", c.planner},
+                     {"pedestrians", c.pedestrians},
+                     {"refine", c.refine},
+                     {"runs", c.runs},
+                     {"first_solution_p50_ms", c.first_solution_p50_ms},
+                     {"first_solution_p95_ms", c.first_solution_p95_ms},
+                     {"solved_rate", c.solved_rate},
+                     {"mean_cost", c.mean_cost},
+                     {"mean_cost_2s", c.mean_cost_2s},
+                     {"overrun_p99_ms", c.overrun_p99_ms},
+                     {"total_p50_ms", c.total_p50_ms}});
+  }
+  nlohmann::json j = {{"cases", cases},
+                      {"reference_solved", r.reference_solved},
+                      {"reference_runs", r.reference_runs},
+                      {"peak_rss_mb", r.peak_rss_mb}};
+  return j.dump(2);
+}
+
+}  // namespace covnav::scenarios
+
+namespace covnav::scenarios {
+
+std::string RiskTightnessOptions::validate() const {
+  std::ostringstream os;
+  if (pedestrians.empty()) os << "no pedestrian counts";
+  for (int p : pedestrians)
+    if (os.tellp() == 0 && (p < 1 || p > 1000)) os << "pedestrian counts must be in [1, 1000]";
+  if (os.tellp() == 0 && (scenes < 1 || scenes > 10000)) os << "scenes must be in [1, 10000]";
+  if (os.tellp() == 0 && (samples < 100 || samples > 10000000))
+    os << "samples must be in [100, 10000000]";
+  if (os.tellp() == 0 && (iterations < 1 || iterations > 10000000))
+    os << "iterations must be in [1, 10000000]";
+  if (os.tellp() == 0 && !(delta > 0.0 && delta < 1.0)) os << "delta must be in (0, 1)";
+  return os.str();
+}
+
+std::vector<RiskTightnessRow> runRiskTightness(const RiskTightnessOptions& o, bool progress) {
+  const std::string problem = o.validate();
+  if (!problem.empty()) throw Error("risk-bound benchmark: " + problem);
+  std::vector<RiskTightnessRow> rows;
+  core::ProgressBar bar("bench risk-bound", o.pedestrians.size() * o.scenes, progress);
+  std::size_t done = 0;
+  for (int peds : o.pedestrians) {
+    for (int seed = 1; seed <= o.scenes; ++seed) {
+      SyntheticCrowdOptions so;
+      so.pedestrians = peds;
+      so.seed = static_cast<std::uint64_t>(500000 + 1000 * peds + seed);
+      const auto sc = makeSyntheticCrowd(so);
+      const planner::PlanningWorld world(sc.lo_m, sc.hi_m, sc.obstacles);
+      planner::PlannerOptions po;
+      po.delta = o.delta;
+      po.iterations = o.iterations;
+      const auto r = planner::RiskAwarePlanner().plan(planner::RobotState{}, {sc.goal_m, 0.3},
+                                                      sc.predictions, world, po);
+      bar.update(++done);
+      if (!r.safe() || r.trajectory.size() < 2) continue;
+      RiskTightnessRow row;
+      row.pedestrians = peds;
+      row.seed = seed;
+      row.status = planner::planStatusName(r.status);
+      row.bound = r.risk_joint;
+      row.estimate = r.risk_estimate;
+      row.samples = o.samples;
+      std::vector<double> t;
+      std::vector<Eigen::Vector2d> p;
+      for (const auto& s : r.trajectory) {
+        t.push_back(s.t_s);
+        p.push_back(s.position());
+      }
+      const double radius = po.robot.radius_m + po.risk.pedestrian_radius_m;
+      for (auto corr : {TemporalCorrelation::kIndependent, TemporalCorrelation::kShared}) {
+        std::mt19937_64 rng(static_cast<std::uint64_t>(seed) * 7919u + peds);
+        int hits = 0;
+        for (int i = 0; i < o.samples; ++i) {
+          const auto crowd = sampleCrowd(sc.predictions, corr, rng);
+          for (std::size_t a = 0; a < crowd.size(); ++a) {
+            if (sampledCollision(t, p, sc.predictions[a], crowd[a], radius)) {
+              ++hits;
+              break;
+            }
+          }
+        }
+        const double f = static_cast<double>(hits) / o.samples;
+        (corr == TemporalCorrelation::kIndependent ? row.mc_independent : row.mc_shared) = f;
+      }
+      rows.push_back(row);
+    }
+  }
+  bar.finish();
+  return rows;
+}
+
+}  // namespace covnav::scenarios

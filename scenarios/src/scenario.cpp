@@ -1,0 +1,499 @@
+#include "covnav/scenarios/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "covnav/collision/static_world.h"
+#include "covnav/core/error.h"
+
+namespace covnav::scenarios {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kVersion = 1;
+constexpr std::size_t kMaxFileBytes = 16u << 20;
+
+/// Where a node sits, for messages: "file:line: key".
+struct Ctx {
+  std::string file;
+  std::string key;
+  int line = 0;
+};
+
+[[noreturn]] void fail(const Ctx& c, const std::string& what) {
+  std::ostringstream os;
+  os << c.file << ":" << c.line << ": " << (c.key.empty() ? "" : "'" + c.key + "': ") << what;
+  throw Error(os.str());
+}
+
+Ctx at(const Ctx& parent, const YAML::Node& node, const std::string& key) {
+  Ctx c{parent.file, parent.key.empty() ? key : parent.key + "." + key, parent.line};
+  if (node.IsDefined() && node.Mark().line >= 0) c.line = node.Mark().line + 1;
+  return c;
+}
+
+void checkKeys(const Ctx& c, const YAML::Node& map, const std::set<std::string>& allowed) {
+  if (!map.IsMap()) fail(c, "expected a mapping");
+  for (const auto& kv : map) {
+    const std::string k = kv.first.Scalar();
+    if (!allowed.count(k)) {
+      std::string known;
+      for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
+      Ctx kc = at(c, kv.first, k);
+      fail(kc, "unknown key (known here: " + known + ")");
+    }
+  }
+}
+
+YAML::Node required(const Ctx& c, const YAML::Node& map, const std::string& key) {
+  const YAML::Node n = map[key];
+  if (!n.IsDefined() || n.IsNull()) fail(at(c, map, key), "missing required key");
+  return n;
+}
+
+double number(const Ctx& c, const YAML::Node& n) {
+  if (!n.IsScalar()) fail(c, "expected a number");
+  const std::string s = n.Scalar();
+  std::size_t used = 0;
+  double v = std::numeric_limits<double>::quiet_NaN();
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != s.size() || !std::isfinite(v))
+    fail(c, "expected a finite number, got '" + s.substr(0, 40) + "'");
+  return v;
+}
+
+double numberOr(const Ctx& c, const YAML::Node& map, const std::string& key, double fallback) {
+  const YAML::Node n = map[key];
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  return number(at(c, n, key), n);
+}
+
+std::int64_t integer(const Ctx& c, const YAML::Node& n, std::int64_t lo, std::int64_t hi) {
+  const double v = number(c, n);
+  if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
+    std::ostringstream os;
+    os << "expected an integer in [" << lo << ", " << hi << "], got " << n.Scalar().substr(0, 40);
+    fail(c, os.str());
+  }
+  return static_cast<std::int64_t>(v);
+}
+
+std::string text(const Ctx& c, const YAML::Node& n) {
+  if (!n.IsScalar()) fail(c, "expected a string");
+  return n.Scalar();
+}
+
+bool boolean(const Ctx& c, const YAML::Node& n) {
+  const std::string s = text(c, n);
+  if (s == "true" || s == "yes" || s == "on") return true;
+  if (s == "false" || s == "no" || s == "off") return false;
+  fail(c, "expected true or false, got '" + s.substr(0, 40) + "'");
+}
+
+Eigen::Vector2d point(const Ctx& c, const YAML::Node& n) {
+  if (!n.IsSequence() || n.size() != 2) fail(c, "expected a point [x, y]");
+  return {number(c, n[0]), number(c, n[1])};
+}
+
+core::Obstacle obstacle(const Ctx& c, const YAML::Node& n) {
+  if (!n.IsMap() || n.size() != 1)
+    fail(c, "an obstacle is one of {circle: ...}, {box: ...}, {polygon: ...}, {segment: ...}");
+  const std::string type = n.begin()->first.Scalar();
+  const YAML::Node body = n.begin()->second;
+  const Ctx bc = at(c, body, type);
+  core::Obstacle out;
+  if (type == "circle") {
+    checkKeys(bc, body, {"center", "radius"});
+    core::CircleObstacle o;
+    o.center_m = point(at(bc, body["center"], "center"), required(bc, body, "center"));
+    o.radius_m = number(at(bc, body["radius"], "radius"), required(bc, body, "radius"));
+    out = o;
+  } else if (type == "box") {
+    checkKeys(bc, body, {"center", "half_extents", "yaw"});
+    core::BoxObstacle o;
+    o.center_m = point(at(bc, body["center"], "center"), required(bc, body, "center"));
+    o.half_extents_m =
+        point(at(bc, body["half_extents"], "half_extents"), required(bc, body, "half_extents"));
+    o.yaw_rad = numberOr(bc, body, "yaw", 0.0);
+    out = o;
+  } else if (type == "polygon") {
+    checkKeys(bc, body, {"vertices"});
+    core::PolygonObstacle o;
+    const YAML::Node v = required(bc, body, "vertices");
+    const Ctx vc = at(bc, v, "vertices");
+    if (!v.IsSequence() || v.size() > 100000) fail(vc, "expected a list of points");
+    for (const auto& p : v) o.vertices_m.push_back(point(vc, p));
+    out = o;
+  } else if (type == "segment") {
+    checkKeys(bc, body, {"a", "b", "thickness"});
+    core::SegmentObstacle o;
+    o.a_m = point(at(bc, body["a"], "a"), required(bc, body, "a"));
+    o.b_m = point(at(bc, body["b"], "b"), required(bc, body, "b"));
+    o.thickness_m = numberOr(bc, body, "thickness", 0.0);
+    out = o;
+  } else {
+    fail(bc, "unknown obstacle type (known: circle, box, polygon, segment)");
+  }
+  const std::string problem = core::validateObstacle(out);
+  if (!problem.empty()) fail(bc, problem);
+  return out;
+}
+
+std::string readFileLimited(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw Error(what + " " + path + ": not a readable file");
+  const auto size = fs::file_size(path, ec);
+  if (ec || size > kMaxFileBytes) throw Error(what + " " + path + ": larger than 16 MiB");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(what + " " + path + ": cannot be opened");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+}  // namespace
+
+double recordedStepSeconds(const std::string& file) {
+  return fs::path(file).filename().string() == "biwi_eth.txt" ? 0.4 * 10.0 / 6.0 : 0.4;
+}
+
+std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path) {
+  const std::string yaml_text = readFileLimited(yaml_path, "occupancy grid");
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw Error(yaml_path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  const Ctx c{yaml_path, "", 1};
+  checkKeys(c, doc,
+            {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"});
+  const std::string image = text(at(c, doc["image"], "image"), required(c, doc, "image"));
+  const double res = number(at(c, doc["resolution"], "resolution"), required(c, doc, "resolution"));
+  if (!(res > 0.0) || res > 100.0)
+    fail(at(c, doc["resolution"], "resolution"), "must be in (0, 100] m");
+  const YAML::Node origin = required(c, doc, "origin");
+  const Ctx oc = at(c, origin, "origin");
+  if (!origin.IsSequence() || origin.size() != 3) fail(oc, "expected [x, y, yaw]");
+  const double ox = number(oc, origin[0]), oy = number(oc, origin[1]), oyaw = number(oc, origin[2]);
+  if (oyaw != 0.0) fail(oc, "a rotated map origin (yaw != 0) is not supported");
+  const bool negate = doc["negate"].IsDefined()
+                          ? integer(at(c, doc["negate"], "negate"), doc["negate"], 0, 1) == 1
+                          : false;
+  const double occ_thresh = numberOr(c, doc, "occupied_thresh", 0.65);
+  if (!(occ_thresh > 0.0 && occ_thresh <= 1.0))
+    fail(at(c, doc["occupied_thresh"], "occupied_thresh"), "must be in (0, 1]");
+  const fs::path image_path = fs::path(yaml_path).parent_path() / image;
+  const std::string pgm = readFileLimited(image_path.string(), "occupancy grid image");
+  // PGM header: magic, width, height, maxval, with comments.
+  std::size_t pos = 0;
+  auto token = [&]() {
+    while (pos < pgm.size()) {
+      if (std::isspace(static_cast<unsigned char>(pgm[pos]))) {
+        ++pos;
+      } else if (pgm[pos] == '#') {
+        while (pos < pgm.size() && pgm[pos] != '\n') ++pos;
+      } else {
+        break;
+      }
+    }
+    std::string t;
+    while (pos < pgm.size() && !std::isspace(static_cast<unsigned char>(pgm[pos]))) t += pgm[pos++];
+    return t;
+  };
+  const std::string magic = token();
+  if (magic != "P5" && magic != "P2")
+    throw Error(image_path.string() + ": not a PGM image (P5 or P2)");
+  auto header_int = [&](const char* what, long lo, long hi) {
+    const std::string t = token();
+    char* end = nullptr;
+    const long v = std::strtol(t.c_str(), &end, 10);
+    if (t.empty() || *end != '\0' || v < lo || v > hi)
+      throw Error(image_path.string() + ": bad PGM " + what + " '" + t.substr(0, 20) + "'");
+    return v;
+  };
+  const long w = header_int("width", 1, 20000), h = header_int("height", 1, 20000);
+  const long maxval = header_int("maxval", 1, 255);
+  if (w * h > 25000000L) throw Error(image_path.string() + ": more than 25 million cells");
+  std::vector<int> pixels(static_cast<std::size_t>(w * h));
+  if (magic == "P5") {
+    ++pos;  // the single whitespace after maxval
+    if (pgm.size() < pos + pixels.size()) throw Error(image_path.string() + ": truncated PGM data");
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+      pixels[i] = static_cast<unsigned char>(pgm[pos + i]);
+  } else {
+    for (auto& p : pixels) p = static_cast<int>(header_int("pixel", 0, maxval));
+  }
+  std::vector<core::Obstacle> out;
+  for (long j = 0; j < h; ++j) {
+    long run_start = -1;
+    for (long i = 0; i <= w; ++i) {
+      bool occupied = false;
+      if (i < w) {
+        const double v = static_cast<double>(pixels[static_cast<std::size_t>(j * w + i)]) / maxval;
+        const double occ = negate ? v : 1.0 - v;
+        occupied = occ > occ_thresh;
+      }
+      if (occupied && run_start < 0) run_start = i;
+      if (!occupied && run_start >= 0) {
+        // Image row j is counted from the top; the origin is the lower-left pixel's corner.
+        const double y = oy + (static_cast<double>(h - 1 - j) + 0.5) * res;
+        const double x0 = ox + run_start * res, x1 = ox + i * res;
+        core::BoxObstacle b;
+        b.center_m = {0.5 * (x0 + x1), y};
+        b.half_extents_m = {0.5 * (x1 - x0), 0.5 * res};
+        out.push_back(b);
+        run_start = -1;
+      }
+    }
+  }
+  return out;
+}
+
+Scenario parseScenario(const std::string& text_in, const std::string& name,
+                       const std::string& base_dir,
+                       const std::vector<std::string>& known_predictors) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(text_in);
+  } catch (const YAML::Exception& e) {
+    throw Error(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  const Ctx root{name, "", 1};
+  if (!doc.IsMap()) fail(root, "a scenario file is a YAML mapping");
+  checkKeys(root, doc,
+            {"covnav_scenario", "name", "map", "robot", "start", "goal", "episodes", "delta",
+             "predictor", "planner", "crowd"});
+  Scenario s;
+  s.path = name;
+  {
+    const YAML::Node v = required(root, doc, "covnav_scenario");
+    const Ctx vc = at(root, v, "covnav_scenario");
+    if (integer(vc, v, 0, 1000) != kVersion)
+      fail(vc, "unsupported scenario version (this covnav reads version 1)");
+  }
+  s.name = text(at(root, doc["name"], "name"), required(root, doc, "name"));
+
+  // ---- map ----
+  const YAML::Node map = required(root, doc, "map");
+  const Ctx mc = at(root, map, "map");
+  checkKeys(mc, map, {"bounds", "obstacles", "occupancy_grid"});
+  {
+    const YAML::Node b = required(mc, map, "bounds");
+    const Ctx bc = at(mc, b, "bounds");
+    checkKeys(bc, b, {"min", "max"});
+    s.lo_m = point(at(bc, b["min"], "min"), required(bc, b, "min"));
+    s.hi_m = point(at(bc, b["max"], "max"), required(bc, b, "max"));
+    if (!(s.hi_m.x() > s.lo_m.x()) || !(s.hi_m.y() > s.lo_m.y()))
+      fail(bc, "max must exceed min on both axes");
+    if ((s.hi_m - s.lo_m).prod() > 1e6) fail(bc, "the map covers more than 1 km^2");
+  }
+  if (map["obstacles"].IsDefined()) {
+    const YAML::Node obs = map["obstacles"];
+    const Ctx oc = at(mc, obs, "obstacles");
+    if (!obs.IsSequence()) fail(oc, "expected a list of obstacles");
+    if (obs.size() > 100000) fail(oc, "more than 100000 obstacles");
+    for (std::size_t i = 0; i < obs.size(); ++i)
+      s.obstacles.push_back(obstacle(at(oc, obs[i], "[" + std::to_string(i) + "]"), obs[i]));
+  }
+  if (map["occupancy_grid"].IsDefined()) {
+    const Ctx gc = at(mc, map["occupancy_grid"], "occupancy_grid");
+    const std::string grid = text(gc, map["occupancy_grid"]);
+    const fs::path p = fs::path(grid).is_absolute() ? fs::path(grid) : fs::path(base_dir) / grid;
+    try {
+      for (auto& o : loadOccupancyGrid(p.string())) s.obstacles.push_back(std::move(o));
+    } catch (const Error& e) {
+      fail(gc, e.what());
+    }
+  }
+  collision::StaticWorld world(s.obstacles);
+
+  // ---- robot ----
+  if (doc["robot"].IsDefined()) {
+    const YAML::Node r = doc["robot"];
+    const Ctx rc = at(root, r, "robot");
+    checkKeys(rc, r, {"model", "radius", "max_speed", "max_accel", "max_yaw_rate"});
+    if (r["model"].IsDefined()) {
+      try {
+        s.robot.kind = planner::parseRobotKind(text(at(rc, r["model"], "model"), r["model"]));
+      } catch (const Error& e) {
+        fail(at(rc, r["model"], "model"), e.what());
+      }
+    }
+    s.robot.radius_m = numberOr(rc, r, "radius", s.robot.radius_m);
+    s.robot.max_speed_mps = numberOr(rc, r, "max_speed", s.robot.max_speed_mps);
+    s.robot.max_accel_mps2 = numberOr(rc, r, "max_accel", s.robot.max_accel_mps2);
+    s.robot.max_yaw_rate_rps = numberOr(rc, r, "max_yaw_rate", s.robot.max_yaw_rate_rps);
+    const std::string problem = s.robot.validate();
+    if (!problem.empty()) fail(rc, problem);
+  }
+
+  // ---- start, goal, episodes ----
+  auto checkFree = [&](const Ctx& c, const Eigen::Vector2d& p, const char* what) {
+    if (p.x() < s.lo_m.x() || p.x() > s.hi_m.x() || p.y() < s.lo_m.y() || p.y() > s.hi_m.y())
+      fail(c, std::string(what) + " lies outside the map bounds");
+    if (world.inCollision(p, s.robot.radius_m))
+      fail(c, std::string(what) + " lies inside a static obstacle (with the robot radius)");
+  };
+  const bool has_start = doc["start"].IsDefined(), has_goal = doc["goal"].IsDefined();
+  if (has_start != has_goal) fail(root, "'start' and 'goal' come together");
+  if (has_goal) {
+    const YAML::Node g = doc["goal"];
+    const Ctx gc = at(root, g, "goal");
+    checkKeys(gc, g, {"position", "tolerance"});
+    s.goal_tolerance_m = numberOr(gc, g, "tolerance", s.goal_tolerance_m);
+    if (!(s.goal_tolerance_m > 0.0 && s.goal_tolerance_m <= 100.0))
+      fail(at(gc, g["tolerance"], "tolerance"), "must be in (0, 100] m");
+    const YAML::Node st = doc["start"];
+    const Ctx sc = at(root, st, "start");
+    checkKeys(sc, st, {"position", "heading", "speed", "time"});
+    Episode e;
+    e.start_m = point(at(sc, st["position"], "position"), required(sc, st, "position"));
+    e.goal_m = point(at(gc, g["position"], "position"), required(gc, g, "position"));
+    e.heading_rad = numberOr(
+        sc, st, "heading", std::atan2(e.goal_m.y() - e.start_m.y(), e.goal_m.x() - e.start_m.x()));
+    s.initial_speed_mps = numberOr(sc, st, "speed", 0.0);
+    if (!(s.initial_speed_mps >= 0.0 && s.initial_speed_mps <= s.robot.max_speed_mps))
+      fail(at(sc, st["speed"], "speed"), "must be in [0, robot max_speed]");
+    e.start_time_s = numberOr(sc, st, "time", 0.0);
+    checkFree(at(sc, st["position"], "position"), e.start_m, "the start");
+    checkFree(at(gc, g["position"], "position"), e.goal_m, "the goal");
+    s.episodes.push_back(e);
+  }
+  if (doc["episodes"].IsDefined()) {
+    const YAML::Node list = doc["episodes"];
+    const Ctx lc = at(root, list, "episodes");
+    if (!list.IsSequence() || list.size() == 0) fail(lc, "expected a non-empty list of episodes");
+    if (list.size() > 1000000) fail(lc, "more than a million episodes");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const YAML::Node n = list[i];
+      const Ctx ec = at(lc, n, "[" + std::to_string(i) + "]");
+      checkKeys(ec, n, {"start", "goal", "time", "heading"});
+      Episode e;
+      e.start_m = point(at(ec, n["start"], "start"), required(ec, n, "start"));
+      e.goal_m = point(at(ec, n["goal"], "goal"), required(ec, n, "goal"));
+      e.start_time_s = numberOr(ec, n, "time", 0.0);
+      e.heading_rad = numberOr(
+          ec, n, "heading", std::atan2(e.goal_m.y() - e.start_m.y(), e.goal_m.x() - e.start_m.x()));
+      checkFree(at(ec, n["start"], "start"), e.start_m, "the start");
+      checkFree(at(ec, n["goal"], "goal"), e.goal_m, "the goal");
+      s.episodes.push_back(e);
+    }
+  }
+  if (s.episodes.empty()) fail(root, "needs 'start' and 'goal', or a list 'episodes'");
+
+  // ---- delta, predictor, planner ----
+  s.planner.robot = s.robot;
+  s.planner.delta = number(at(root, doc["delta"], "delta"), required(root, doc, "delta"));
+  if (!(s.planner.delta > 0.0 && s.planner.delta < 1.0))
+    fail(at(root, doc["delta"], "delta"), "delta must be in (0, 1)");
+  if (doc["predictor"].IsDefined()) {
+    const YAML::Node p = doc["predictor"];
+    const Ctx pc = at(root, p, "predictor");
+    checkKeys(pc, p, {"name", "model_set"});
+    s.predictor = text(at(pc, p["name"], "name"), required(pc, p, "name"));
+    if (p["model_set"].IsDefined())
+      s.model_set = text(at(pc, p["model_set"], "model_set"), p["model_set"]);
+    if (!known_predictors.empty() && std::find(known_predictors.begin(), known_predictors.end(),
+                                               s.predictor) == known_predictors.end())
+      fail(at(pc, p["name"], "name"),
+           "unknown predictor '" + s.predictor.substr(0, 40) + "' (covnav predictors lists them)");
+  }
+  if (doc["planner"].IsDefined()) {
+    const YAML::Node p = doc["planner"];
+    const Ctx pc = at(root, p, "planner");
+    checkKeys(pc, p,
+              {"algorithm", "deadline_ms", "iterations", "refine", "seed", "risk_model", "horizon",
+               "pedestrian_radius", "max_pedestrian_speed"});
+    auto& o = s.planner;
+    if (p["algorithm"].IsDefined())
+      o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);
+    o.deadline_ms = numberOr(pc, p, "deadline_ms", o.deadline_ms);
+    if (p["iterations"].IsDefined())
+      o.iterations = static_cast<std::size_t>(
+          integer(at(pc, p["iterations"], "iterations"), p["iterations"], 0, 100000000));
+    if (p["refine"].IsDefined()) o.refine = boolean(at(pc, p["refine"], "refine"), p["refine"]);
+    if (p["seed"].IsDefined())
+      o.seed = static_cast<std::uint32_t>(
+          integer(at(pc, p["seed"], "seed"), p["seed"], 0, 4294967295LL));
+    if (p["risk_model"].IsDefined()) {
+      const Ctx rc = at(pc, p["risk_model"], "risk_model");
+      try {
+        o.risk.parseModel(text(rc, p["risk_model"]));
+      } catch (const Error& e) {
+        fail(rc, e.what());
+      }
+    }
+    o.horizon_s = numberOr(pc, p, "horizon", o.horizon_s);
+    o.risk.pedestrian_radius_m = numberOr(pc, p, "pedestrian_radius", o.risk.pedestrian_radius_m);
+    o.risk.max_pedestrian_speed_mps =
+        numberOr(pc, p, "max_pedestrian_speed", o.risk.max_pedestrian_speed_mps);
+    const std::string problem = o.validate();
+    if (!problem.empty()) fail(pc, problem);
+  }
+
+  // ---- crowd ----
+  const YAML::Node crowd = required(root, doc, "crowd");
+  const Ctx cc = at(root, crowd, "crowd");
+  if (!crowd.IsMap()) fail(cc, "expected a mapping");
+  const std::string source = text(at(cc, crowd["source"], "source"), required(cc, crowd, "source"));
+  if (source == "eth_ucy") {
+    checkKeys(cc, crowd, {"source", "file", "frames", "step_s"});
+    s.crowd.kind = CrowdSource::Kind::kRecorded;
+    s.crowd.file = text(at(cc, crowd["file"], "file"), required(cc, crowd, "file"));
+    if (s.crowd.file.find("..") != std::string::npos || fs::path(s.crowd.file).is_absolute())
+      fail(at(cc, crowd["file"], "file"), "must be a path inside the data folder (no '..')");
+    s.crowd.step_s = recordedStepSeconds(s.crowd.file);
+    s.crowd.step_s = numberOr(cc, crowd, "step_s", s.crowd.step_s);
+    if (!(s.crowd.step_s > 0.0 && s.crowd.step_s <= 10.0))
+      fail(at(cc, crowd["step_s"], "step_s"), "must be in (0, 10] s");
+    if (crowd["frames"].IsDefined()) {
+      const YAML::Node f = crowd["frames"];
+      const Ctx fc = at(cc, f, "frames");
+      if (!f.IsSequence() || f.size() != 2) fail(fc, "expected [first, last]");
+      s.crowd.first_frame = integer(fc, f[0], 0, 1000000000LL);
+      s.crowd.last_frame = integer(fc, f[1], 0, 1000000000LL);
+      if (s.crowd.last_frame < s.crowd.first_frame) fail(fc, "last must not precede first");
+    }
+  } else if (source == "synthetic") {
+    checkKeys(cc, crowd, {"source", "pattern", "pedestrians", "seed", "duration"});
+    s.crowd.kind = CrowdSource::Kind::kSynthetic;
+    if (crowd["pattern"].IsDefined()) {
+      s.crowd.pattern = text(at(cc, crowd["pattern"], "pattern"), crowd["pattern"]);
+      if (s.crowd.pattern != "crossing" && s.crowd.pattern != "plaza")
+        fail(at(cc, crowd["pattern"], "pattern"), "unknown pattern (known: crossing, plaza)");
+    }
+    if (crowd["pedestrians"].IsDefined())
+      s.crowd.pedestrians = static_cast<int>(
+          integer(at(cc, crowd["pedestrians"], "pedestrians"), crowd["pedestrians"], 0, 1000));
+    if (crowd["seed"].IsDefined())
+      s.crowd.seed = static_cast<std::uint64_t>(
+          integer(at(cc, crowd["seed"], "seed"), crowd["seed"], 0, 4294967295LL));
+    s.crowd.duration_s = numberOr(cc, crowd, "duration", s.crowd.duration_s);
+    if (!(s.crowd.duration_s > 0.0 && s.crowd.duration_s <= 3600.0))
+      fail(at(cc, crowd["duration"], "duration"), "must be in (0, 3600] s");
+  } else {
+    fail(at(cc, crowd["source"], "source"), "unknown crowd source (known: eth_ucy, synthetic)");
+  }
+  return s;
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& known_predictors) {
+  const std::string body = readFileLimited(path, "scenario");
+  return parseScenario(body, path, fs::path(path).parent_path().string(), known_predictors);
+}
+
+}  // namespace covnav::scenarios

@@ -1,0 +1,300 @@
+#include "covnav/scenarios/synthetic_crowd.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "covnav/collision/static_world.h"
+#include "covnav/core/error.h"
+#include "covnav/prediction/social_force.h"
+
+namespace covnav::scenarios {
+
+std::string SyntheticCrowdOptions::validate() const {
+  std::ostringstream os;
+  if (pedestrians < 0 || pedestrians > 10000)
+    os << "pedestrians must be in [0, 10000], got " << pedestrians;
+  else if (!(length_m >= 4.0 && length_m <= 1000.0))
+    os << "length must be in [4, 1000] m, got " << length_m;
+  else if (!(half_width_m >= 1.0 && half_width_m <= 1000.0))
+    os << "half width must be in [1, 1000] m, got " << half_width_m;
+  else if (!std::isfinite(t0_s))
+    os << "t0 must be finite";
+  else if (!(dt_s > 0.0 && dt_s <= 10.0))
+    os << "dt must be in (0, 10] s, got " << dt_s;
+  else if (horizon_steps < 2 || horizon_steps > 1000)
+    os << "horizon must be in [2, 1000] steps, got " << horizon_steps;
+  else if (!(sigma0_m > 0.0) || !(sigma_growth_along_mps >= 0.0) ||
+           !(sigma_growth_across_mps >= 0.0) ||
+           !std::isfinite(sigma0_m + sigma_growth_along_mps + sigma_growth_across_mps))
+    os << "sigma0 must be > 0 and the growth rates >= 0";
+  return os.str();
+}
+
+SyntheticCrowd makeSyntheticCrowd(const SyntheticCrowdOptions& o) {
+  const std::string problem = o.validate();
+  if (!problem.empty()) throw Error("synthetic crowd: " + problem);
+  SyntheticCrowd out;
+  out.lo_m = {-2.0, -o.half_width_m};
+  out.hi_m = {o.length_m + 2.0, o.half_width_m};
+  out.start_m = {0.0, 0.0};
+  out.goal_m = {o.length_m, 0.0};
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < o.pedestrians; ++i) {
+    SyntheticWalker w;
+    w.id = i + 1;
+    const double speed = 0.8 + 0.6 * u(rng);
+    const double side = u(rng) < 0.5 ? 1.0 : -1.0;  // walking towards +y or -y
+    const double heading = side * M_PI / 2.0 + (u(rng) - 0.5) * (M_PI / 3.0);
+    w.v_mps = speed * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    const double x_cross = 1.5 + (o.length_m - 3.0) * u(rng);
+    const double t_cross = 4.0 * u(rng);
+    w.p0_m = Eigen::Vector2d(x_cross, 0.0) - t_cross * w.v_mps;
+    out.walkers.push_back(w);
+    core::PredictedTrajectory p;
+    p.agent_id = w.id;
+    p.t0_s = o.t0_s;
+    p.dt_s = o.dt_s;
+    const Eigen::Vector2d along = w.v_mps.normalized();
+    const Eigen::Vector2d across(-along.y(), along.x());
+    for (int k = 1; k <= o.horizon_steps; ++k) {
+      const double tau = k * o.dt_s;
+      const double sa = o.sigma0_m + o.sigma_growth_along_mps * tau;
+      const double sc = o.sigma0_m + o.sigma_growth_across_mps * tau;
+      Eigen::Matrix2d cov =
+          sa * sa * along * along.transpose() + sc * sc * across * across.transpose();
+      cov(1, 0) = cov(0, 1);
+      p.steps.emplace_back(core::Gaussian2(w.p0_m + tau * w.v_mps, cov));
+    }
+    out.predictions.push_back(std::move(p));
+  }
+  return out;
+}
+
+std::vector<std::vector<Eigen::Vector2d>> sampleCrowd(
+    const std::vector<core::PredictedTrajectory>& predictions, TemporalCorrelation correlation,
+    std::mt19937_64& rng) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::vector<std::vector<Eigen::Vector2d>> out;
+  out.reserve(predictions.size());
+  for (const auto& p : predictions) {
+    if (p.steps.empty()) throw Error("sampleCrowd: empty prediction");
+    // One component index per agent, drawn by the first step's weights.
+    std::size_t comp = 0;
+    {
+      double r = u01(rng), acc = 0.0;
+      const auto& cs = p.steps.front().components();
+      for (std::size_t i = 0; i < cs.size(); ++i) {
+        acc += cs[i].weight;
+        if (r <= acc) {
+          comp = i;
+          break;
+        }
+        comp = i;
+      }
+    }
+    const Eigen::Vector2d z_shared(n01(rng), n01(rng));
+    std::vector<Eigen::Vector2d> path;
+    path.reserve(p.steps.size() + 1);
+    for (std::size_t k = 0; k < p.steps.size(); ++k) {
+      const auto& cs = p.steps[k].components();
+      const core::Gaussian2& g = cs[std::min(comp, cs.size() - 1)].gaussian;
+      const Eigen::Matrix2d l = g.cov().llt().matrixL();
+      const Eigen::Vector2d z = correlation == TemporalCorrelation::kShared
+                                    ? z_shared
+                                    : Eigen::Vector2d(n01(rng), n01(rng));
+      path.push_back(g.mean() + l * z);
+    }
+    // Position at t0: back along the first two sampled points (the planner's extrapolation of
+    // the means), or the first point for a single step.
+    const Eigen::Vector2d p0 = path.size() >= 2 ? path[0] - (path[1] - path[0]) : path[0];
+    path.insert(path.begin(), p0);
+    out.push_back(std::move(path));
+  }
+  return out;
+}
+
+namespace {
+
+/// Minimum over s in [0, 1] of |d0 + s (d1 - d0)|.
+double segmentMinDistance(const Eigen::Vector2d& d0, const Eigen::Vector2d& d1) {
+  const Eigen::Vector2d e = d1 - d0;
+  const double ee = e.squaredNorm();
+  double s = ee > 0.0 ? std::clamp(-d0.dot(e) / ee, 0.0, 1.0) : 0.0;
+  return (d0 + s * e).norm();
+}
+
+Eigen::Vector2d lerpAt(const std::vector<double>& t, const std::vector<Eigen::Vector2d>& p,
+                       double tq) {
+  if (tq <= t.front()) return p.front();
+  if (tq >= t.back()) return p.back();
+  const auto it = std::upper_bound(t.begin(), t.end(), tq);
+  const std::size_t j = static_cast<std::size_t>(it - t.begin());
+  const double a = (tq - t[j - 1]) / (t[j] - t[j - 1]);
+  return p[j - 1] + a * (p[j] - p[j - 1]);
+}
+
+}  // namespace
+
+bool sampledCollision(const std::vector<double>& t_robot,
+                      const std::vector<Eigen::Vector2d>& p_robot,
+                      const core::PredictedTrajectory& grid,
+                      const std::vector<Eigen::Vector2d>& sample, double radius_m) {
+  if (t_robot.empty() || t_robot.size() != p_robot.size() || sample.size() != grid.steps.size() + 1)
+    throw Error("sampledCollision: mismatched sizes");
+  std::vector<double> t_ped(sample.size());
+  for (std::size_t k = 0; k < sample.size(); ++k) t_ped[k] = grid.t0_s + k * grid.dt_s;
+  const double lo = std::max(t_robot.front(), t_ped.front());
+  const double hi = std::min(t_robot.back(), t_ped.back());
+  if (t_robot.size() == 1) {
+    return t_robot[0] >= t_ped.front() && t_robot[0] <= t_ped.back() &&
+           (p_robot[0] - lerpAt(t_ped, sample, t_robot[0])).norm() <= radius_m;
+  }
+  if (!(hi >= lo)) return false;
+  std::vector<double> breaks = {lo, hi};
+  for (double t : t_robot)
+    if (t > lo && t < hi) breaks.push_back(t);
+  for (double t : t_ped)
+    if (t > lo && t < hi) breaks.push_back(t);
+  std::sort(breaks.begin(), breaks.end());
+  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+    const double a = breaks[i], b = breaks[i + 1];
+    const Eigen::Vector2d d0 = lerpAt(t_robot, p_robot, a) - lerpAt(t_ped, sample, a);
+    const Eigen::Vector2d d1 = lerpAt(t_robot, p_robot, b) - lerpAt(t_ped, sample, b);
+    if (segmentMinDistance(d0, d1) <= radius_m) return true;
+  }
+  return false;
+}
+
+}  // namespace covnav::scenarios
+
+namespace covnav::scenarios {
+
+std::string CrowdSimulationOptions::validate() const {
+  std::ostringstream os;
+  if (pattern != "crossing" && pattern != "plaza")
+    os << "unknown crowd pattern '" << pattern.substr(0, 40) << "' (known: crossing, plaza)";
+  else if (pedestrians < 0 || pedestrians > 1000)
+    os << "pedestrians must be in [0, 1000], got " << pedestrians;
+  else if (!(duration_s > 0.0 && duration_s <= 3600.0))
+    os << "duration must be in (0, 3600] s, got " << duration_s;
+  else if (!(dt_s > 0.0 && dt_s <= 2.0))
+    os << "dt must be in (0, 2] s, got " << dt_s;
+  return os.str();
+}
+
+namespace {
+
+struct Walker {
+  int id;
+  Eigen::Vector2d goal;
+  double speed;
+};
+
+}  // namespace
+
+core::Scene simulateCrowd(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                          const std::vector<core::Obstacle>& obstacles,
+                          const CrowdSimulationOptions& o) {
+  const std::string problem = o.validate();
+  if (!problem.empty()) throw Error("crowd simulation: " + problem);
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Eigen::Vector2d c = 0.5 * (lo + hi), size = hi - lo;
+  const double inset = 0.3;
+  collision::StaticWorld world(obstacles);
+  // An entry and a goal: a free point on the edge and one on the opposite (crossing) or any
+  // other (plaza) edge.
+  auto edgePoint = [&](int edge, bool band) {
+    const double f = band ? 0.5 + 0.4 * (u(rng) - 0.5) : u(rng);
+    switch (edge) {
+      case 0:
+        return Eigen::Vector2d(lo.x() + inset, lo.y() + f * size.y());
+      case 1:
+        return Eigen::Vector2d(hi.x() - inset, lo.y() + f * size.y());
+      case 2:
+        return Eigen::Vector2d(lo.x() + f * size.x(), lo.y() + inset);
+      default:
+        return Eigen::Vector2d(lo.x() + f * size.x(), hi.y() - inset);
+    }
+  };
+  auto newWalker = [&](int id, Eigen::Vector2d* p0) {
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      int from, to;
+      const bool crossing = o.pattern == "crossing";
+      if (crossing) {
+        from = static_cast<int>(4 * u(rng)) % 4;
+        to = from ^ 1;  // 0 <-> 1 (along x), 2 <-> 3 (along y)
+      } else {
+        from = static_cast<int>(4 * u(rng)) % 4;
+        to = (from + 1 + static_cast<int>(3 * u(rng)) % 3) % 4;
+      }
+      const Eigen::Vector2d a = edgePoint(from, crossing), b = edgePoint(to, crossing);
+      if (world.inCollision(a, 0.35) || world.inCollision(b, 0.35)) continue;
+      *p0 = a;
+      return Walker{id, b, 0.9 + 0.6 * u(rng)};
+    }
+    *p0 = c;
+    return Walker{id, c, 0.0};
+  };
+  const prediction::SocialForceParams params;
+  const auto sfm_obstacles = prediction::prepareObstacles(obstacles);
+  std::vector<Walker> walkers;
+  prediction::SfmScene scene;
+  int next_id = 1;
+  for (int i = 0; i < o.pedestrians; ++i) {
+    Eigen::Vector2d p0;
+    Walker w = newWalker(next_id++, &p0);
+    // Start spread along the way so the crowd is in steady state at t = 0.
+    p0 = p0 + u(rng) * (w.goal - p0);
+    walkers.push_back(w);
+    prediction::SfmState<double> s;
+    s.p_m = p0;
+    s.v_mps = w.speed * (w.goal - p0).normalized();
+    scene.initial.push_back(s);
+  }
+  core::Scene out;
+  out.name = "synthetic_" + o.pattern;
+  out.dt_s = o.dt_s;
+  std::vector<std::size_t> track_of;  // walker index -> out.agents index
+  auto record = [&](std::size_t i, double t) {
+    if (i >= track_of.size()) track_of.resize(i + 1, static_cast<std::size_t>(-1));
+    if (track_of[i] == static_cast<std::size_t>(-1)) {
+      core::AgentTrack tr;
+      tr.id = walkers[i].id;
+      out.agents.push_back(tr);
+      track_of[i] = out.agents.size() - 1;
+    }
+    out.agents[track_of[i]].append(t, scene.initial[i].p_m);
+  };
+  const int steps = static_cast<int>(std::floor(o.duration_s / o.dt_s + 1e-9));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * o.dt_s;
+    for (std::size_t i = 0; i < walkers.size(); ++i) record(i, t);
+    if (k == steps) break;
+    scene.agents.clear();
+    for (const auto& w : walkers) scene.agents.push_back({w.id, w.goal, w.speed, w.speed == 0.0});
+    scene.velocity_spacing_s.assign(walkers.size(), o.dt_s);
+    scene.extrapolation_s.assign(walkers.size(), 0.0);
+    const auto next = prediction::rolloutSocialForce(params, scene, sfm_obstacles, o.dt_s, 1);
+    for (std::size_t i = 0; i < walkers.size(); ++i) {
+      const Eigen::Vector2d p = next[i][0];
+      scene.initial[i].v_mps = (p - scene.initial[i].p_m) / o.dt_s;
+      scene.initial[i].p_m = p;
+      if ((p - walkers[i].goal).norm() < 0.5) {
+        // Replace by a new walker (a new track).
+        Eigen::Vector2d p0;
+        walkers[i] = newWalker(next_id++, &p0);
+        scene.initial[i].p_m = p0;
+        scene.initial[i].v_mps = walkers[i].speed * (walkers[i].goal - p0).normalized();
+        track_of[i] = static_cast<std::size_t>(-1);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace covnav::scenarios

@@ -1,0 +1,393 @@
+// Tests of covnav::planner: dynamics, continuous-time risk, chance-constrained planning,
+// refinement, fallback and determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "covnav/collision/disc_probability.h"
+#include "covnav/collision/plan_risk.h"
+#include "covnav/core/error.h"
+#include "covnav/planner/crowd_risk.h"
+#include "covnav/planner/risk_aware_planner.h"
+#include "covnav/planner/robot_model.h"
+#include "covnav/scenarios/synthetic_crowd.h"
+
+namespace covnav::planner {
+namespace {
+
+core::PredictedTrajectory constantVelocity(int id, const Eigen::Vector2d& p0,
+                                           const Eigen::Vector2d& v, double sigma, double t0 = 0.0,
+                                           int steps = 12) {
+  core::PredictedTrajectory p;
+  p.agent_id = id;
+  p.t0_s = t0;
+  p.dt_s = 0.4;
+  for (int k = 1; k <= steps; ++k) {
+    const double s = sigma * (1.0 + 0.2 * k);
+    p.steps.emplace_back(core::Gaussian2(p0 + 0.4 * k * v, s * s * Eigen::Matrix2d::Identity()));
+  }
+  return p;
+}
+
+PlannerOptions budgetOptions(std::size_t iterations = 4000) {
+  PlannerOptions o;
+  o.iterations = iterations;
+  o.delta = 0.05;
+  return o;
+}
+
+TEST(RobotModel, UnicycleMatchesClosedFormForConstantControls) {
+  RobotOptions robot;
+  robot.max_speed_mps = 10.0;
+  RobotState s;
+  s.v_mps = 0.5;
+  s.theta_rad = 0.3;
+  const double a = 0.2, w = 0.7, T = 2.0;
+  const RobotState r = propagate(robot, s, {a, w}, T, 0.01);
+  // Closed form by fine quadrature of v(t) (cos, sin)(theta0 + w t), v = v0 + a t.
+  double x = 0.0, y = 0.0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double t = (i + 0.5) * T / n;
+    x += (0.5 + a * t) * std::cos(0.3 + w * t) * T / n;
+    y += (0.5 + a * t) * std::sin(0.3 + w * t) * T / n;
+  }
+  EXPECT_NEAR(r.x_m, x, 1e-7);
+  EXPECT_NEAR(r.y_m, y, 1e-7);
+  EXPECT_NEAR(r.v_mps, 0.5 + a * T, 1e-12);
+  EXPECT_NEAR(r.theta_rad, std::remainder(0.3 + w * T, 2 * M_PI), 1e-12);
+  EXPECT_NEAR(r.t_s, T, 1e-12);
+}
+
+TEST(RobotModel, SpeedSaturatesAndControlsClamp) {
+  RobotOptions robot;
+  RobotState s;
+  const RobotState r = propagate(robot, s, {5.0, 0.0}, 3.0);  // clamped to 1 m/s^2
+  EXPECT_NEAR(r.v_mps, robot.max_speed_mps, 1e-12);
+  // Full acceleration to 1.2 m/s takes 1.2 s (0.72 m), then 1.8 s at 1.2 m/s.
+  EXPECT_NEAR(r.x_m, 0.72 + 1.8 * 1.2, 1e-3);
+  RobotOptions di = robot;
+  di.kind = RobotKind::kDoubleIntegrator;
+  const RobotState q = propagate(di, s, {1.0, 1.0}, 5.0);
+  EXPECT_LE(q.speed(), di.max_speed_mps + 1e-12);
+}
+
+TEST(CrowdRisk, InterpolationMatchesCollisionModule) {
+  const auto p = constantVelocity(3, {1.0, 2.0}, {0.5, -0.2}, 0.3, 1.0);
+  CrowdRiskOptions o;
+  const CrowdRisk crowd({p}, o);
+  for (double t : {1.0, 1.1, 1.4, 1.5, 2.33, 5.8}) {
+    const auto a = crowd.distributionAt(0, t);
+    const auto b = collision::interpolatePrediction(p, t);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_NEAR((a.mean() - b.mean()).norm(), 0.0, 1e-12) << t;
+    EXPECT_NEAR((a.top().cov() - b.top().cov()).norm(), 0.0, 1e-12) << t;
+  }
+  EXPECT_DOUBLE_EQ(crowd.horizonEnd(), 1.0 + 12 * 0.4);
+}
+
+TEST(CrowdRisk, InstantRiskIsExactDiscProbabilitySum) {
+  const auto p1 = constantVelocity(1, {0.0, 0.0}, {1.0, 0.0}, 0.4);
+  const auto p2 = constantVelocity(2, {1.0, 1.0}, {0.0, -1.0}, 0.3);
+  CrowdRiskOptions o;
+  o.screen_probability = 0.0;  // exact everywhere
+  const CrowdRisk crowd({p1, p2}, o);
+  const Eigen::Vector2d q(1.6, 0.9);
+  const double expect =
+      collision::discProbability(collision::interpolatePrediction(p1, 0.8), q, 0.6) +
+      collision::discProbability(collision::interpolatePrediction(p2, 0.8), q, 0.6);
+  EXPECT_NEAR(crowd.instantRisk(0.8, q), expect, 1e-12);
+  // Screening by the half-plane bound only ever raises the value.
+  CrowdRiskOptions screened;
+  screened.screen_probability = 1e-4;
+  const CrowdRisk crowd2({p1, p2}, screened);
+  for (double x = -3.0; x <= 5.0; x += 0.25) {
+    EXPECT_GE(crowd2.instantRisk(0.8, {x, 2.0}) + 1e-15, crowd.instantRisk(0.8, {x, 2.0}));
+  }
+}
+
+TEST(CrowdRisk, ParsesMarginModel) {
+  CrowdRiskOptions o;
+  o.parseModel("margin:0.4");
+  EXPECT_EQ(o.kind, RiskModelKind::kMargin);
+  EXPECT_DOUBLE_EQ(o.margin_m, 0.4);
+  EXPECT_EQ(o.modelName(), "margin:0.4");
+  EXPECT_THROW(o.parseModel("margin:"), Error);
+  EXPECT_THROW(o.parseModel("margin:-1"), Error);
+  EXPECT_THROW(o.parseModel("margin:1x"), Error);
+  EXPECT_THROW(o.parseModel("gauss"), Error);
+  o.parseModel("chance");
+  EXPECT_EQ(o.kind, RiskModelKind::kChance);
+}
+
+// A fast pedestrian (1.9 m/s) crosses the robot's position between two checked instants: the
+// instants alone see almost no risk, the continuous-time interval bound sees the collision.
+TEST(CrowdRisk, IntervalBoundCatchesCollisionBetweenInstants) {
+  // Pedestrian at (0, -0.95) at t = 0.4 moving +y at 1.9 m/s: at (0, 0) at t = 0.9, at
+  // (0, +0.95) at t = 1.4. The robot stands at (0, 0). Checked instants 0.4 and 1.4 only.
+  core::PredictedTrajectory p;
+  p.agent_id = 1;
+  p.t0_s = 0.0;
+  p.dt_s = 0.4;
+  for (int k = 1; k <= 12; ++k) {
+    const double t = 0.4 * k;
+    p.steps.emplace_back(
+        core::Gaussian2({0.0, -0.95 + 1.9 * (t - 0.4)}, 0.01 * 0.01 * Eigen::Matrix2d::Identity()));
+  }
+  CrowdRiskOptions o;
+  o.robot_radius_m = 0.3;
+  o.pedestrian_radius_m = 0.2;
+  const CrowdRisk crowd({p}, o);
+  const Eigen::Vector2d robot(0.0, 0.0);
+  // Pedestrian positions at both instants are 0.95 m away, outside R = 0.5.
+  EXPECT_LT(crowd.instantRisk(0.4, robot), 1e-12);
+  EXPECT_LT(crowd.instantRisk(1.4, robot), 1e-12);
+  // The interval [0.4, 1.4]: a certain collision at t = 0.9 is covered.
+  EXPECT_GT(crowd.intervalRisk(0.4, 1.4, robot, 0.0), 0.999);
+}
+
+class PlannerScene : public ::testing::Test {
+ protected:
+  PlanningWorld openWorld(std::vector<core::Obstacle> obstacles = {}) {
+    return PlanningWorld({-2.0, -5.0}, {12.0, 5.0}, std::move(obstacles));
+  }
+};
+
+TEST_F(PlannerScene, PlansAroundStaticBlockInCorridor) {
+  // Corridor y in [-2, 2] with a block across its middle leaving a gap at y > 0.8.
+  std::vector<core::Obstacle> obs = {
+      core::BoxObstacle{{5.0, -0.6}, {0.5, 1.4}, 0.0},
+  };
+  const PlanningWorld world({-1.0, -2.0}, {11.0, 2.0}, obs);
+  RobotState start;
+  start.x_m = 0.0;
+  PlanGoal goal{{10.0, 0.0}, 0.4};
+  PlannerOptions o = budgetOptions(20000);
+  o.horizon_s = 20.0;
+  const PlanResult r = RiskAwarePlanner().plan(start, goal, {}, world, o);
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.message;
+  EXPECT_LE((r.trajectory.back().position() - goal.position_m).norm(), goal.tolerance_m + 1e-9);
+  for (const auto& s : r.trajectory) {
+    EXPECT_FALSE(world.world().inCollision(s.position(), o.robot.radius_m))
+        << s.x_m << "," << s.y_m;
+  }
+}
+
+TEST_F(PlannerScene, AvoidsPedestrianOnStraightLineWithinDelta) {
+  // A pedestrian walks along the straight line towards the robot.
+  const auto ped = constantVelocity(7, {5.0, 0.0}, {-0.6, 0.0}, 0.15);
+  const PlanningWorld world = openWorld();
+  RobotState start;
+  PlanGoal goal{{10.0, 0.0}, 0.3};
+  PlannerOptions o = budgetOptions(6000);
+  const PlanResult r = RiskAwarePlanner().plan(start, goal, {ped}, world, o);
+  ASSERT_TRUE(r.safe()) << r.message;
+  EXPECT_LE(r.risk_joint, o.delta);
+  // Independent check 1: the exact disc probability at many instants along the plan (no
+  // inflation) stays below the bound.
+  const double radius = o.robot.radius_m + o.risk.pedestrian_radius_m;
+  double max_instant = 0.0;
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    const auto& s = r.trajectory[i];
+    max_instant = std::max(max_instant,
+                           collision::discProbability(collision::interpolatePrediction(ped, s.t_s),
+                                                      s.position(), radius));
+  }
+  EXPECT_LE(max_instant, r.risk_joint + 1e-12);
+  // Independent check 2: Monte Carlo over sampled pedestrian trajectories (one shared draw per
+  // agent), continuous closest approach.
+  std::mt19937_64 rng(5);
+  std::vector<double> t;
+  std::vector<Eigen::Vector2d> p;
+  for (const auto& s : r.trajectory) {
+    t.push_back(s.t_s);
+    p.push_back(s.position());
+  }
+  int hits = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const auto sample = scenarios::sampleCrowd({ped}, scenarios::TemporalCorrelation::kShared, rng);
+    hits += scenarios::sampledCollision(t, p, ped, sample[0], radius) ? 1 : 0;
+  }
+  const double mc = static_cast<double>(hits) / n;
+  EXPECT_LE(mc, r.risk_joint + 3.0 * std::sqrt(r.risk_joint / n) + 1e-9)
+      << "MC " << mc << " bound " << r.risk_joint;
+  // The plan goes somewhere: either reaches the goal or made progress.
+  EXPECT_GT(r.trajectory.back().x_m, 2.0);
+}
+
+TEST_F(PlannerScene, ImpossibleCaseReturnsBrakingTrajectory) {
+  // The robot is boxed in by certain pedestrians on every side within reach.
+  std::vector<core::PredictedTrajectory> peds;
+  int id = 0;
+  for (double a = 0.0; a < 2 * M_PI; a += M_PI / 8) {
+    peds.push_back(constantVelocity(++id, {0.9 * std::cos(a), 0.9 * std::sin(a)},
+                                    {-0.2 * std::cos(a), -0.2 * std::sin(a)}, 0.05));
+  }
+  const PlanningWorld world = openWorld();
+  RobotState start;
+  start.v_mps = 1.0;
+  PlanGoal goal{{10.0, 0.0}, 0.3};
+  const PlanResult r = RiskAwarePlanner().plan(start, goal, peds, world, budgetOptions(500));
+  EXPECT_TRUE(r.status == PlanStatus::kInfeasible || r.status == PlanStatus::kFallback)
+      << planStatusName(r.status);
+  ASSERT_GE(r.trajectory.size(), 2u);
+  EXPECT_NEAR(r.trajectory.back().v_mps, 0.0, 1e-9);  // braked to a stop
+  EXPECT_FALSE(r.message.empty());
+}
+
+TEST_F(PlannerScene, InvalidStartIsReported) {
+  const PlanningWorld world = openWorld({core::CircleObstacle{{0.0, 0.0}, 1.0}});
+  const PlanResult r = RiskAwarePlanner().plan(RobotState{}, PlanGoal{{10.0, 0.0}, 0.3}, {}, world,
+                                               budgetOptions(10));
+  EXPECT_EQ(r.status, PlanStatus::kInvalidStart);
+  RobotState outside;
+  outside.x_m = 50.0;
+  EXPECT_EQ(RiskAwarePlanner().plan(outside, PlanGoal{}, {}, world, budgetOptions(10)).status,
+            PlanStatus::kInvalidStart);
+}
+
+TEST_F(PlannerScene, RejectsBadOptionsAndStalePredictions) {
+  const PlanningWorld world = openWorld();
+  PlannerOptions o = budgetOptions(10);
+  o.delta = 1.0;
+  EXPECT_THROW(RiskAwarePlanner().plan(RobotState{}, PlanGoal{}, {}, world, o), Error);
+  o = budgetOptions(10);
+  o.algorithm = "prm";
+  EXPECT_THROW(RiskAwarePlanner().plan(RobotState{}, PlanGoal{}, {}, world, o), Error);
+  // A prediction that ended before the plan's start.
+  RobotState late;
+  late.t_s = 10.0;
+  const auto old = constantVelocity(1, {5.0, 3.0}, {0.0, 0.0}, 0.2, 0.0);
+  EXPECT_THROW(
+      RiskAwarePlanner().plan(late, PlanGoal{{5.0, 0.0}, 0.3}, {old}, world, budgetOptions(10)),
+      Error);
+}
+
+TEST_F(PlannerScene, OlderPredictionsUseTheirOwnClock) {
+  // Predictions made at t0 = 0.0, the plan starts at 1.0: the horizon is cut to 4.8 s.
+  const auto ped = constantVelocity(1, {6.0, 3.0}, {0.0, -0.5}, 0.2, 0.0);
+  RobotState start;
+  start.t_s = 1.0;
+  const PlanResult r = RiskAwarePlanner().plan(start, PlanGoal{{10.0, 0.0}, 0.3}, {ped},
+                                               openWorld(), budgetOptions(3000));
+  ASSERT_TRUE(r.safe()) << r.message;
+  EXPECT_LE(r.trajectory.back().t_s, 4.8 + 1e-9 + 1.0);
+  EXPECT_GE(r.trajectory.front().t_s, 1.0);
+}
+
+// No solved plan exceeds delta, re-checked independently by collision::evaluatePlanRisk on the
+// plan's states with the continuous-time inflation, over seeded synthetic crowds.
+TEST_F(PlannerScene, NoSolvedPlanExceedsDeltaOverSeededScenes) {
+  int solved = 0, refined_better = 0, refined_tried = 0;
+  for (int seed = 1; seed <= 12; ++seed) {
+    scenarios::SyntheticCrowdOptions so;
+    so.pedestrians = 10;
+    so.seed = seed;
+    const auto scene = scenarios::makeSyntheticCrowd(so);
+    const PlanningWorld world(scene.lo_m, scene.hi_m, scene.obstacles);
+    RobotState start;
+    start.x_m = scene.start_m.x();
+    start.y_m = scene.start_m.y();
+    PlannerOptions o = budgetOptions(3000);
+    o.seed = 1;
+    const PlanResult r =
+        RiskAwarePlanner().plan(start, PlanGoal{scene.goal_m, 0.3}, scene.predictions, world, o);
+    if (!r.safe()) continue;
+    ++solved;
+    EXPECT_LE(r.risk_joint, o.delta + 1e-12) << seed;
+    // Re-check: every interval's inflated disc probability by the exact method.
+    CrowdRiskOptions exact = o.risk;
+    exact.screen_probability = 0.0;
+    const CrowdRisk crowd(scene.predictions, exact);
+    double total = 0.0;
+    for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
+      const auto& a = r.trajectory[i];
+      const auto& b = r.trajectory[i + 1];
+      const double t2 = std::min(b.t_s, crowd.horizonEnd());
+      if (t2 <= a.t_s) continue;
+      const Eigen::Vector2d mid = 0.5 * (a.position() + b.position());
+      const double travel = 0.5 * (b.position() - a.position()).norm();
+      total += crowd.intervalRisk(a.t_s, t2, mid, travel);
+    }
+    // The planner's own midpoint and travel are at least as conservative as this chord check
+    // up to the curvature of one 0.2 s step, so the totals agree closely.
+    EXPECT_LE(total, o.delta * 1.05 + 1e-9) << seed;
+    for (const auto& s : r.trajectory) {
+      EXPECT_TRUE(world.inBounds(s.position()));
+      EXPECT_LE(s.v_mps, o.robot.max_speed_mps + 1e-9);
+    }
+    for (const auto& u : r.controls) {
+      EXPECT_LE(std::abs(u.u0), o.robot.max_accel_mps2 + 1e-12);
+      EXPECT_LE(std::abs(u.u1), o.robot.max_yaw_rate_rps + 1e-12);
+    }
+    ++refined_tried;
+    if (r.refined) ++refined_better;
+    EXPECT_LE(r.cost_after, r.cost_before_refinement + 1e-9);
+  }
+  EXPECT_GE(solved, 9);
+  RecordProperty("refined_fraction",
+                 std::to_string(refined_better) + "/" + std::to_string(refined_tried));
+  std::cout << "refinement lowered the cost in " << refined_better << " of " << refined_tried
+            << " solved scenes\n";
+  // Refinement lowers the cost in most cases.
+  EXPECT_GE(refined_better * 2, refined_tried) << refined_better << " of " << refined_tried;
+}
+
+TEST_F(PlannerScene, DeterministicInIterationBudgetMode) {
+  scenarios::SyntheticCrowdOptions so;
+  so.pedestrians = 8;
+  so.seed = 3;
+  const auto scene = scenarios::makeSyntheticCrowd(so);
+  const PlanningWorld world(scene.lo_m, scene.hi_m, scene.obstacles);
+  RobotState start;
+  PlannerOptions o = budgetOptions(1500);
+  // Two fresh planners in sequence see different OMPL generator states (the seed is process
+  // wide), so determinism is checked across processes by the CLI test; here two plans of the
+  // same problem must both be valid and a re-propagation of the controls reproduces the states.
+  const PlanResult a =
+      RiskAwarePlanner().plan(start, PlanGoal{scene.goal_m, 0.3}, scene.predictions, world, o);
+  ASSERT_TRUE(a.safe()) << a.message;
+  RobotState s = a.trajectory.front();
+  for (std::size_t i = 0; i < a.controls.size(); ++i) {
+    s = propagate(o.robot, s, a.controls[i], o.propagation_step_s, o.integration_step_s);
+    EXPECT_DOUBLE_EQ(s.x_m, a.trajectory[i + 1].x_m);
+    EXPECT_DOUBLE_EQ(s.y_m, a.trajectory[i + 1].y_m);
+  }
+}
+
+TEST_F(PlannerScene, EachAlgorithmAndTheMarginModelPlan) {
+  const auto ped = constantVelocity(1, {5.0, 2.0}, {0.0, -0.8}, 0.2);
+  for (const std::string& name : RiskAwarePlanner::algorithms()) {
+    PlannerOptions o = budgetOptions(5000);
+    o.algorithm = name;
+    const PlanResult r =
+        RiskAwarePlanner().plan(RobotState{}, PlanGoal{{10.0, 0.0}, 0.3}, {ped}, openWorld(), o);
+    EXPECT_TRUE(r.safe()) << name << ": " << r.message;
+  }
+  PlannerOptions m = budgetOptions(5000);
+  m.risk.parseModel("margin:0.3");
+  const PlanResult r =
+      RiskAwarePlanner().plan(RobotState{}, PlanGoal{{10.0, 0.0}, 0.3}, {ped}, openWorld(), m);
+  ASSERT_TRUE(r.safe()) << r.message;
+  for (const auto& s : r.trajectory) {
+    const auto mean = collision::interpolatePrediction(ped, std::min(s.t_s, ped.timeOf(11))).mean();
+    EXPECT_GT((s.position() - mean).norm(), 0.6 + 0.3 - 1e-9);
+  }
+}
+
+TEST(PlanJson, UsesTheResultFieldNames) {
+  PlanResult r;
+  r.status = PlanStatus::kFallback;
+  r.trajectory = {RobotState{}};
+  const std::string j = planResultToJson(r);
+  for (const char* key : {"\"status\": \"fallback\"", "\"risk_joint\"", "\"risk_per_step\"",
+                          "\"cost_before_refinement\"", "\"cost_after\"", "\"timings\""}) {
+    EXPECT_NE(j.find(key), std::string::npos) << key;
+  }
+}
+
+}  // namespace
+}  // namespace covnav::planner

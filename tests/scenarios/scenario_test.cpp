@@ -1,0 +1,233 @@
+// Tests of the scenario format v1, occupancy grids, synthetic crowds and the plan-once path.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "covnav/core/error.h"
+#include "covnav/scenarios/plan_once.h"
+#include "covnav/scenarios/scenario.h"
+#include "covnav/scenarios/synthetic_crowd.h"
+
+#ifndef COVNAV_TEST_SOURCE_ROOT
+#define COVNAV_TEST_SOURCE_ROOT "."
+#endif
+
+namespace covnav::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kValid = R"(covnav_scenario: 1
+name: test
+map:
+  bounds: {min: [-5, -5], max: [5, 5]}
+  obstacles:
+    - circle: {center: [0, 0], radius: 1.0}
+start: {position: [-4, 0]}
+goal: {position: [4, 0], tolerance: 0.3}
+delta: 0.05
+crowd: {source: synthetic, pattern: plaza, pedestrians: 5, seed: 2, duration: 20}
+)";
+
+std::string replaceOnce(std::string s, const std::string& from, const std::string& to) {
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) s.replace(pos, from.size(), to);
+  return s;
+}
+
+/// The message of the covnav::Error thrown by parsing `text`, or "" when it parses.
+std::string errorOf(const std::string& text, const std::vector<std::string>& predictors = {}) {
+  try {
+    parseScenario(text, "s.yaml", ".", predictors);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, ParsesAValidFile) {
+  const Scenario s = parseScenario(kValid, "s.yaml", ".");
+  EXPECT_EQ(s.name, "test");
+  ASSERT_EQ(s.episodes.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.episodes[0].goal_m.x(), 4.0);
+  EXPECT_DOUBLE_EQ(s.planner.delta, 0.05);
+  EXPECT_EQ(s.obstacles.size(), 1u);
+  EXPECT_EQ(s.crowd.kind, CrowdSource::Kind::kSynthetic);
+  EXPECT_EQ(s.crowd.pedestrians, 5);
+}
+
+TEST(Scenario, ErrorsNameFileLineAndKey) {
+  // Unknown key at the top level, on line 2.
+  EXPECT_NE(errorOf(replaceOnce(kValid, "name: test", "nmae: test")).find("s.yaml:2: 'nmae'"),
+            std::string::npos);
+  // Missing delta.
+  EXPECT_NE(errorOf(replaceOnce(kValid, "delta: 0.05\n", "")).find("'delta': missing required key"),
+            std::string::npos);
+  // delta outside (0, 1), on line 9.
+  EXPECT_NE(errorOf(replaceOnce(kValid, "delta: 0.05", "delta: 1.5")).find("s.yaml:9: 'delta'"),
+            std::string::npos);
+  // Start inside the obstacle.
+  EXPECT_NE(errorOf(replaceOnce(kValid, "position: [-4, 0]", "position: [0.2, 0]"))
+                .find("inside a static obstacle"),
+            std::string::npos);
+  // Goal outside the map.
+  EXPECT_NE(errorOf(replaceOnce(kValid, "position: [4, 0]", "position: [9, 0]"))
+                .find("'goal.position': the goal lies outside the map bounds"),
+            std::string::npos);
+  // Unknown predictor.
+  const std::string with_pred =
+      replaceOnce(kValid, "delta: 0.05", "delta: 0.05\npredictor: {name: cvv}");
+  EXPECT_NE(errorOf(with_pred, {"cv", "linear"}).find("unknown predictor 'cvv'"),
+            std::string::npos);
+  // Unsupported version, non-finite number, unknown obstacle key, not YAML at all.
+  EXPECT_NE(
+      errorOf(replaceOnce(kValid, "covnav_scenario: 1", "covnav_scenario: 2")).find("version"),
+      std::string::npos);
+  EXPECT_NE(errorOf(replaceOnce(kValid, "radius: 1.0", "radius: .nan")).find("finite number"),
+            std::string::npos);
+  EXPECT_NE(errorOf(replaceOnce(kValid, "radius: 1.0", "radius: 1.0, colour: red"))
+                .find("circle.colour': unknown key (known here: center, radius)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("a: [1, 2").find("s.yaml:"), std::string::npos);
+  // Unknown crowd source and a data path that escapes the data folder.
+  EXPECT_NE(
+      errorOf(replaceOnce(kValid, "source: synthetic", "source: webcam")).find("crowd.source"),
+      std::string::npos);
+  const std::string escape = replaceOnce(
+      kValid, "{source: synthetic, pattern: plaza, pedestrians: 5, seed: 2, duration: 20}",
+      "{source: eth_ucy, file: ../../etc/passwd}");
+  EXPECT_NE(errorOf(escape).find("inside the data folder"), std::string::npos);
+  // A risk model mistake inside the planner block.
+  EXPECT_NE(
+      errorOf(replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nplanner: {risk_model: margin:x}"))
+          .find("planner.risk_model"),
+      std::string::npos);
+}
+
+TEST(Scenario, EpisodesListAndRecordedStep) {
+  const std::string text = replaceOnce(
+      replaceOnce(kValid, "start: {position: [-4, 0]}\ngoal: {position: [4, 0], tolerance: 0.3}\n",
+                  "episodes:\n  - {start: [-4, 2], goal: [4, 2], time: 3}\n  - {start: [-4, -2], "
+                  "goal: [4, -2]}\n"),
+      "{source: synthetic, pattern: plaza, pedestrians: 5, seed: 2, duration: 20}",
+      "{source: eth_ucy, file: eth/test/biwi_eth.txt}");
+  const Scenario s = parseScenario(text, "s.yaml", ".");
+  ASSERT_EQ(s.episodes.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.episodes[0].start_time_s, 3.0);
+  EXPECT_NEAR(s.crowd.step_s, 0.4 * 10.0 / 6.0, 1e-12);  // biwi_eth's real step
+  EXPECT_DOUBLE_EQ(recordedStepSeconds("zara1/test/crowds_zara01.txt"), 0.4);
+  EXPECT_EQ(defaultModelSet(s), "eth");
+}
+
+TEST(Scenario, LoadsOccupancyGrid) {
+  const fs::path dir = fs::temp_directory_path() / "covnav_grid_test";
+  fs::create_directories(dir);
+  {
+    // 4 x 3 cells of 0.5 m, origin (-1, -1): the top row's two middle cells are occupied.
+    std::ofstream pgm(dir / "map.pgm", std::ios::binary);
+    pgm << "P5\n# test\n4 3\n255\n";
+    const unsigned char rows[12] = {254, 0, 0, 254, 254, 254, 254, 254, 254, 254, 254, 254};
+    pgm.write(reinterpret_cast<const char*>(rows), 12);
+    std::ofstream yaml(dir / "map.yaml");
+    yaml << "image: map.pgm\nresolution: 0.5\norigin: [-1.0, -1.0, 0.0]\nnegate: 0\n"
+            "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  }
+  const auto obs = loadOccupancyGrid((dir / "map.yaml").string());
+  ASSERT_EQ(obs.size(), 1u);  // one merged run
+  const auto& box = std::get<core::BoxObstacle>(obs[0]);
+  EXPECT_NEAR(box.center_m.x(), -1.0 + 1.0, 1e-12);        // cells 1..2 -> x in [-0.5, 0.5]
+  EXPECT_NEAR(box.center_m.y(), -1.0 + 2.5 * 0.5, 1e-12);  // top row of 3
+  EXPECT_NEAR(box.half_extents_m.x(), 0.5, 1e-12);
+  // In a scenario: a start inside the occupied cells is rejected.
+  std::ofstream(dir / "s.yaml") << replaceOnce(
+      replaceOnce(kValid, "  obstacles:\n    - circle: {center: [0, 0], radius: 1.0}\n",
+                  "  occupancy_grid: map.yaml\n"),
+      "position: [-4, 0]", "position: [0, 0.3]");
+  try {
+    loadScenario((dir / "s.yaml").string());
+    FAIL() << "accepted a start inside the grid's obstacle";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("inside a static obstacle"), std::string::npos);
+  }
+  // A truncated image names the image file.
+  std::ofstream(dir / "map.pgm", std::ios::binary) << "P5\n4 3\n255\n\x01";
+  EXPECT_THROW(loadOccupancyGrid((dir / "map.yaml").string()), Error);
+  fs::remove_all(dir);
+}
+
+TEST(Scenario, ShippedScenariosLoad) {
+  int n = 0;
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(COVNAV_TEST_SOURCE_ROOT) / "scenarios" / "data")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Scenario s = loadScenario(entry.path().string());
+    EXPECT_FALSE(s.episodes.empty()) << entry.path();
+    ++n;
+  }
+  EXPECT_GE(n, 7);  // five ETH/UCY test scenes and two synthetic ones
+}
+
+TEST(SyntheticCrowd, SimulationKeepsItsPopulationAndIsSeeded) {
+  CrowdSimulationOptions o;
+  o.pattern = "crossing";
+  o.pedestrians = 12;
+  o.duration_s = 30.0;
+  const core::Scene a = simulateCrowd({-8, -6}, {8, 6}, {}, o);
+  const core::Scene b = simulateCrowd({-8, -6}, {8, 6}, {}, o);
+  ASSERT_EQ(a.agents.size(), b.agents.size());
+  EXPECT_GE(a.agents.size(), 12u);
+  EXPECT_EQ(a.agents[3].p_world.back(), b.agents[3].p_world.back());
+  // Present at t: every walker of the moment, plus one replaced within the last step (a
+  // tracker still holds it): 12 to 24 tracks, each seen within 0.4 s before t.
+  const auto obs = observeAt(a, 20.0);
+  EXPECT_GE(obs.agents.size(), 12u);
+  EXPECT_LE(obs.agents.size(), 24u);
+  for (const auto& tr : obs.agents) {
+    EXPECT_LE(tr.t_s.back(), 20.0 + 1e-9);
+    EXPECT_LE(tr.size(), 8u);
+  }
+  // Walkers move at pedestrian speeds.
+  const auto& t = a.agents[0];
+  if (t.size() > 2) {
+    const double v = (t.p_world[2] - t.p_world[1]).norm() / (t.t_s[2] - t.t_s[1]);
+    EXPECT_LT(v, 2.5);
+  }
+}
+
+TEST(SyntheticCrowd, ObservationResamplesAnotherRate) {
+  // A track at 10 Hz moving at 1 m/s along x: the observation lies on the 0.4 s grid.
+  core::Scene scene;
+  core::AgentTrack tr;
+  tr.id = 4;
+  for (int i = 0; i <= 50; ++i) tr.append(0.1 * i, {0.1 * i, 0.0});
+  scene.agents.push_back(tr);
+  const auto obs = observeAt(scene, 4.95);
+  ASSERT_EQ(obs.agents.size(), 1u);
+  ASSERT_EQ(obs.agents[0].size(), 8u);
+  for (std::size_t k = 0; k < 8; ++k) {
+    EXPECT_NEAR(obs.agents[0].t_s[k], 4.95 - 0.4 * (7 - k), 1e-9);
+    // x(t) = t where samples on both sides exist (interpolated); the newest grid point holds
+    // the last sample at or before t0 (4.9 s): the sample at 5.0 s is the future.
+    const double expect = k < 7 ? obs.agents[0].t_s[k] : 4.9;
+    EXPECT_NEAR(obs.agents[0].p_world[k].x(), expect, 1e-9);
+  }
+}
+
+TEST(SyntheticCrowd, SampledCollisionFindsClosestApproachBetweenSamples) {
+  core::PredictedTrajectory p;
+  p.agent_id = 1;
+  p.t0_s = 0.0;
+  p.dt_s = 0.4;
+  p.steps.emplace_back(core::Gaussian2({0.0, 0.0}, Eigen::Matrix2d::Identity()));
+  p.steps.emplace_back(core::Gaussian2({0.0, 0.0}, Eigen::Matrix2d::Identity()));
+  // Pedestrian from (-1, 0) at t=0 to (1, 0) at t=0.8 (through the origin at 0.4); the robot
+  // stands at (0, 0.5): closest approach 0.5 at t = 0.4.
+  const std::vector<Eigen::Vector2d> sample = {{-1.0, 0.0}, {0.0, 0.0}, {1.0, 0.0}};
+  EXPECT_TRUE(sampledCollision({0.0, 0.8}, {{0.0, 0.5}, {0.0, 0.5}}, p, sample, 0.51));
+  EXPECT_FALSE(sampledCollision({0.0, 0.8}, {{0.0, 0.5}, {0.0, 0.5}}, p, sample, 0.49));
+}
+
+}  // namespace
+}  // namespace covnav::scenarios
