@@ -1,5 +1,6 @@
 // `covnav bench planner`: the planner on seeded synthetic crowds at a deadline (one thread,
 // prediction excluded); figures in docs/results.md.
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
@@ -26,6 +27,8 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
       ->check(CLI::Range(0.001, 600000.0));
   app->add_option("--delta", opt->delta, "risk bound (default 0.05)")
       ->check(CLI::Range(1e-9, 1.0 - 1e-9));
+  app->add_flag("--cpu-time", opt->cpu_time,
+                "deadlines on the planning thread's CPU clock (for a shared machine)");
   app->add_option("--json", *json, "write the figures as JSON");
   app->add_flag("--no-progress", *no_progress, "no progress bar");
   commands.push_back({app, [opt, json, no_progress] {
@@ -43,7 +46,8 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
                                     << " | " << c.mean_cost << " | " << c.mean_cost_2s << " | "
                                     << c.overrun_p99_ms << " | " << c.total_p50_ms << " |\n";
                         }
-                        std::cout << "reference (2 s SST + refinement) solved "
+                        std::cout << "deadlines on the " << (opt->cpu_time ? "thread CPU" : "wall")
+                                  << " clock; reference (2 s SST + refinement) solved "
                                   << r.reference_solved << " of " << r.reference_runs
                                   << " scenes; peak RSS " << r.peak_rss_mb << " MB\n";
                         if (!json->empty())
@@ -77,10 +81,11 @@ void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
                         const std::string problem = opt->validate();
                         if (!problem.empty()) throw UsageError(problem);
                         const auto rows = scenarios::runRiskTightness(*opt, !*no_progress);
-                        std::cout << "| peds | seed | status | bound | estimate | MC independent "
-                                     "| MC shared | bound / MC shared | bound / MC indep |\n"
-                                     "|---|---|---|---|---|---|---|---|---|\n"
+                        std::cout << "| peds | seed | trajectory | status | bound | estimate | "
+                                     "MC independent | MC shared | bound / MC shared | bound / "
+                                     "MC indep |\n|---|---|---|---|---|---|---|---|---|---|\n"
                                   << std::setprecision(4);
+                        std::vector<double> ratio_shared, ratio_indep;
                         for (const auto& r : rows) {
                           auto ratio = [&](double mc) { return mc > 0.0 ? r.bound / mc : -1.0; };
                           std::cout << "| " << r.pedestrians << " | " << r.seed << " | " << r.status
@@ -89,6 +94,18 @@ void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
                                     << ratio(r.mc_shared) << " | " << ratio(r.mc_independent)
                                     << " |\n";
                         }
+                        auto summary = [](std::vector<double> v, const char* what) {
+                          if (v.empty()) {
+                            std::cout << what << ": no row with >= 20 Monte Carlo hits\n";
+                            return;
+                          }
+                          std::sort(v.begin(), v.end());
+                          std::cout << what << " (rows with >= 20 hits: " << v.size() << "): min "
+                                    << v.front() << ", median " << v[v.size() / 2] << ", max "
+                                    << v.back() << "\n";
+                        };
+                        summary(ratio_shared, "bound / MC, one shared draw per agent");
+                        summary(ratio_indep, "bound / MC, independent steps");
                         return 0;
                       }});
 }

@@ -272,9 +272,7 @@ bool GoalOrHorizon::isSatisfied(const ob::State* st, double* distance) const {
   if (distance) *distance = d;
   const bool ok = d <= 0.0;
   if (ok && problem_.first_solution_ms.load() < 0.0) {
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                                problem_.clock_start)
-                          .count();
+    const double ms = problem_.clock->elapsedMs();
     problem_.first_solution_ms.store(ms);
   }
   return ok;

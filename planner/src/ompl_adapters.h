@@ -19,6 +19,7 @@
 #include "covnav/planner/crowd_risk.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/planner/risk_aware_planner.h"
+#include "budget_clock.h"
 #include "covnav/planner/robot_model.h"
 
 namespace covnav::planner::detail {
@@ -41,7 +42,7 @@ struct Problem {
   PlanGoal goal;
   double t_start = 0.0;
   double t_end = 0.0;  ///< the plan's horizon end
-  std::chrono::steady_clock::time_point clock_start;
+  const BudgetClock* clock = nullptr;  ///< the deadline's clock, started with plan()
   mutable std::atomic<double> first_solution_ms{-1.0};
 };
 

@@ -39,7 +39,8 @@ std::string planResultToJson(const PlanResult& r) {
               {"search_ms", r.timings.search_ms},
               {"first_solution_ms", r.timings.first_solution_ms},
               {"refine_ms", r.timings.refine_ms},
-              {"total_ms", r.timings.total_ms}}}};
+              {"total_ms", r.timings.total_ms},
+              {"wall_total_ms", r.timings.wall_total_ms}}}};
   return j.dump(2);
 }
 

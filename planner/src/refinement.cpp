@@ -138,13 +138,12 @@ class RolloutCost {
 
 }  // namespace
 
-std::vector<RobotControl> refineControls(const RefineRequest& request, int* iterations) {
+namespace {
+
+std::vector<Barrier> nearBarriers(const RefineRequest& request) {
   const PlannerOptions& opt = *request.options;
   const RobotOptions& robot = opt.robot;
   const int n = static_cast<int>(request.controls.size());
-  if (iterations) *iterations = 0;
-  if (n == 0) return request.controls;
-
   // Barriers against the components near the initial trajectory.
   std::vector<Barrier> barriers;
   const double radius = opt.risk.robot_radius_m + opt.risk.pedestrian_radius_m;
@@ -171,20 +170,35 @@ std::vector<RobotControl> refineControls(const RefineRequest& request, int* iter
     }
   }
 
+  return barriers;
+}
+
+}  // namespace
+
+ceres::CostFunction* makeRefinementCost(const RefineRequest& request) {
+  auto* functor = new RolloutCost(request, nearBarriers(request));
+  auto* cost = new ceres::DynamicAutoDiffCostFunction<RolloutCost, 8>(functor);
+  for (std::size_t k = 0; k < request.controls.size(); ++k) cost->AddParameterBlock(2);
+  cost->SetNumResiduals(functor->residualCount());
+  return cost;
+}
+
+std::vector<RobotControl> refineControls(const RefineRequest& request, int* iterations) {
+  const PlannerOptions& opt = *request.options;
+  const RobotOptions& robot = opt.robot;
+  const int n = static_cast<int>(request.controls.size());
+  if (iterations) *iterations = 0;
+  if (n == 0) return request.controls;
+
   std::vector<double> params(2 * n);
   for (int k = 0; k < n; ++k) {
     const RobotControl c = clampControl(robot, request.controls[k]);
     params[2 * k] = c.u0;
     params[2 * k + 1] = c.u1;
   }
-  auto* functor = new RolloutCost(request, std::move(barriers));
-  auto* cost = new ceres::DynamicAutoDiffCostFunction<RolloutCost, 8>(functor);
+  ceres::CostFunction* cost = makeRefinementCost(request);
   std::vector<double*> blocks;
-  for (int k = 0; k < n; ++k) {
-    cost->AddParameterBlock(2);
-    blocks.push_back(&params[2 * k]);
-  }
-  cost->SetNumResiduals(functor->residualCount());
+  for (int k = 0; k < n; ++k) blocks.push_back(&params[2 * k]);
   ceres::Problem problem;
   problem.AddResidualBlock(cost, nullptr, blocks);
   const double u1_max =

@@ -1,6 +1,8 @@
 #pragma once
 // Ceres refinement of a planned control sequence (private to the planner).
 
+#include <ceres/cost_function.h>
+
 #include <vector>
 
 #include "covnav/planner/crowd_risk.h"
@@ -33,5 +35,9 @@ struct RefineRequest {
 ///               residuals), with the covariance inflated by the collision radius.
 /// Returns the optimized controls (the caller re-propagates and re-checks them exactly).
 std::vector<RobotControl> refineControls(const RefineRequest& request, int* iterations = nullptr);
+
+/// The refinement's cost function over the request's controls (one parameter block of size 2
+/// per control), for tests: the caller owns it. `request` must outlive it.
+ceres::CostFunction* makeRefinementCost(const RefineRequest& request);
 
 }  // namespace covnav::planner::detail

@@ -15,6 +15,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "budget_clock.h"
 #include "covnav/core/error.h"
 #include "ompl_adapters.h"
 #include "refinement.h"
@@ -25,12 +26,6 @@ namespace oc = ompl::control;
 namespace covnav::planner {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 /// OMPL's seed and log level are process-wide; the seed only takes effect before OMPL's first
 /// generator exists, so it is applied once.
@@ -345,7 +340,12 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
                                   const std::vector<core::PredictedTrajectory>& predictions,
                                   const PlanningWorld& world,
                                   const PlannerOptions& options_in) const {
-  const auto clock_start = Clock::now();
+  const detail::BudgetClock clock(options_in.cpu_time_budget);
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto wallMs = [&] {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start)
+        .count();
+  };
   const std::string problem_text = options_in.validate();
   if (!problem_text.empty()) throw Error("planner options: " + problem_text);
   if (!goal.position_m.allFinite() || !(goal.tolerance_m > 0.0) || !std::isfinite(goal.tolerance_m))
@@ -365,7 +365,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
   problem.goal = goal;
   problem.t_start = start.t_s;
   problem.t_end = std::min(start.t_s + options.horizon_s, crowd.horizonEnd());
-  problem.clock_start = clock_start;
+  problem.clock = &clock;
   if (!start.finite()) {
     result.status = PlanStatus::kInvalidStart;
     result.message = "the start state is not finite";
@@ -386,7 +386,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
                                                       : "the start is outside the map bounds";
     result.trajectory = {start};
     result.trajectory_before_refinement = result.trajectory;
-    result.timings.total_ms = msSince(clock_start);
+    result.timings.total_ms = clock.elapsedMs();
     return result;
   }
 
@@ -422,7 +422,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
   ob::PlannerPtr planner = makePlanner(options.algorithm, si, options);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  result.timings.setup_ms = msSince(clock_start);
+  result.timings.setup_ms = clock.elapsedMs();
 
   // ---- search ---------------------------------------------------------------------------------
   Rollout found;
@@ -437,18 +437,18 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
   } else {
     const bool have_candidate = bestCandidate(problem, start, &candidate, &candidate_cost);
     if (have_candidate && problem.first_solution_ms.load() < 0.0) {
-      problem.first_solution_ms.store(msSince(clock_start));
+      problem.first_solution_ms.store(clock.elapsedMs());
     }
     std::size_t count = 0;
-    const auto search_start = Clock::now();
+    const double search_start = clock.elapsedMs();
     ob::PlannerTerminationCondition ptc([&] {
       ++count;
       if (budget_mode) return count > options.iterations;
-      return msSince(clock_start) >= search_deadline_ms;
+      return clock.elapsedMs() >= search_deadline_ms;
     });
     planner->solve(ptc);
     result.iterations = count > 0 ? count - 1 : 0;
-    result.timings.search_ms = msSince(search_start);
+    result.timings.search_ms = clock.elapsedMs() - search_start;
     if (pdef->hasSolution()) {
       const auto* path = pdef->getSolutionPath()->as<oc::PathControl>();
       found = rollout(problem, start, stepControls(*path, options.propagation_step_s));
@@ -482,7 +482,8 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
                        : std::to_string(static_cast<int>(options.deadline_ms)) + " ms")
        << "; braking trajectory returned (risk bound " << result.risk_joint << ")";
     result.message = os.str();
-    result.timings.total_ms = msSince(clock_start);
+    result.timings.total_ms = clock.elapsedMs();
+    result.timings.wall_total_ms = wallMs();
     return result;
   }
 
@@ -493,7 +494,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
 
   // ---- refinement -----------------------------------------------------------------------------
   if (options.refine && !found.controls.empty()) {
-    const auto refine_start = Clock::now();
+    const double refine_start = clock.elapsedMs();
     detail::RefineRequest request;
     request.options = &options;
     request.world = &world;
@@ -501,7 +502,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
     request.goal = goal;
     request.start = start;
     request.controls = found.controls;
-    const double left_ms = options.deadline_ms - msSince(clock_start) - 1.0;
+    const double left_ms = options.deadline_ms - clock.elapsedMs() - 1.0;
     request.max_seconds = budget_mode ? 0.0 : std::max(1e-4, left_ms / 1000.0);
     if (budget_mode || left_ms > 1.0) {
       const std::vector<RobotControl> refined = detail::refineControls(request);
@@ -523,16 +524,17 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
           result.status = again.reaches ? PlanStatus::kSolved : PlanStatus::kApproximate;
           break;
         }
-        if (!budget_mode && msSince(clock_start) >= options.deadline_ms) break;
+        if (!budget_mode && clock.elapsedMs() >= options.deadline_ms) break;
       }
     }
-    result.timings.refine_ms = msSince(refine_start);
+    result.timings.refine_ms = clock.elapsedMs() - refine_start;
   }
   std::ostringstream os;
   os << planStatusName(result.status) << ": risk bound " << result.risk_joint << " <= delta "
      << options.delta << (result.refined ? ", refined" : "");
   result.message = os.str();
-  result.timings.total_ms = msSince(clock_start);
+  result.timings.total_ms = clock.elapsedMs();
+  result.timings.wall_total_ms = wallMs();
   return result;
 }
 

@@ -69,6 +69,7 @@ PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& o, bool progre
       planner::PlannerOptions po;
       po.delta = o.delta;
       po.deadline_ms = o.reference_ms;
+      po.cpu_time_budget = o.cpu_time;
       planner::RobotState start;
       const auto r =
           planner::RiskAwarePlanner().plan(start, {sc.goal_m, 0.3}, sc.predictions, world, po);
@@ -96,6 +97,7 @@ PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& o, bool progre
           po.algorithm = name;
           po.refine = refine;
           po.deadline_ms = o.deadline_ms;
+          po.cpu_time_budget = o.cpu_time;
           planner::RobotState start;
           const auto r =
               planner::RiskAwarePlanner().plan(start, {sc.goal_m, 0.3}, sc.predictions, world, po);
@@ -192,37 +194,77 @@ std::vector<RiskTightnessRow> runRiskTightness(const RiskTightnessOptions& o, bo
       const auto r = planner::RiskAwarePlanner().plan(planner::RobotState{}, {sc.goal_m, 0.3},
                                                       sc.predictions, world, po);
       bar.update(++done);
-      if (!r.safe() || r.trajectory.size() < 2) continue;
-      RiskTightnessRow row;
-      row.pedestrians = peds;
-      row.seed = seed;
-      row.status = planner::planStatusName(r.status);
-      row.bound = r.risk_joint;
-      row.estimate = r.risk_estimate;
-      row.samples = o.samples;
-      std::vector<double> t;
-      std::vector<Eigen::Vector2d> p;
-      for (const auto& s : r.trajectory) {
-        t.push_back(s.t_s);
-        p.push_back(s.position());
+      // The straight line at full acceleration, its bound by the same interval rule as the
+      // planner (midpoint, half-chord travel plus the sub-step gap).
+      std::vector<planner::RobotState> straight = {planner::RobotState{}};
+      std::vector<double> straight_risk;
+      {
+        planner::CrowdRiskOptions ro = po.risk;
+        ro.robot_radius_m = po.robot.radius_m;
+        const planner::CrowdRisk crowd(sc.predictions, ro);
+        const double t_end = std::min(po.horizon_s, crowd.horizonEnd());
+        while (straight.back().t_s < t_end - 1e-9) {
+          const planner::RobotState a = straight.back();
+          const planner::RobotState b =
+              planner::propagate(po.robot, a, {po.robot.max_accel_mps2, 0.0}, po.propagation_step_s,
+                                 po.integration_step_s);
+          const double gap = 0.5 * po.robot.max_speed_mps * po.integration_step_s;
+          straight_risk.push_back(
+              crowd.intervalRisk(a.t_s, std::min(b.t_s, t_end), 0.5 * (a.position() + b.position()),
+                                 0.5 * (b.position() - a.position()).norm() + gap));
+          straight.push_back(b);
+        }
       }
-      const double radius = po.robot.radius_m + po.risk.pedestrian_radius_m;
-      for (auto corr : {TemporalCorrelation::kIndependent, TemporalCorrelation::kShared}) {
-        std::mt19937_64 rng(static_cast<std::uint64_t>(seed) * 7919u + peds);
-        int hits = 0;
-        for (int i = 0; i < o.samples; ++i) {
-          const auto crowd = sampleCrowd(sc.predictions, corr, rng);
-          for (std::size_t a = 0; a < crowd.size(); ++a) {
-            if (sampledCollision(t, p, sc.predictions[a], crowd[a], radius)) {
-              ++hits;
-              break;
+      double straight_bound = 0.0;
+      for (double x : straight_risk) straight_bound += x;
+      struct Candidate {
+        std::string name;
+        std::vector<planner::RobotState> traj;
+        double bound, estimate;
+      };
+      std::vector<Candidate> candidates;
+      if (r.safe() && r.trajectory.size() >= 2)
+        candidates.push_back({"planned", r.trajectory, r.risk_joint, r.risk_estimate});
+      candidates.push_back({"straight", straight, std::min(1.0, straight_bound), -1.0});
+      for (const auto& cand : candidates) {
+        RiskTightnessRow row;
+        row.pedestrians = peds;
+        row.seed = seed;
+        row.trajectory = cand.name;
+        row.status = cand.name == "planned" ? planner::planStatusName(r.status) : "-";
+        row.bound = cand.bound;
+        row.estimate = cand.estimate;
+        row.samples = o.samples;
+        std::vector<double> t;
+        std::vector<Eigen::Vector2d> p;
+        for (const auto& s : cand.traj) {
+          t.push_back(s.t_s);
+          p.push_back(s.position());
+        }
+        const double radius = po.robot.radius_m + po.risk.pedestrian_radius_m;
+        for (auto corr : {TemporalCorrelation::kIndependent, TemporalCorrelation::kShared}) {
+          std::mt19937_64 rng(static_cast<std::uint64_t>(seed) * 7919u + peds);
+          int hits = 0;
+          for (int i = 0; i < o.samples; ++i) {
+            const auto crowd = sampleCrowd(sc.predictions, corr, rng);
+            for (std::size_t a = 0; a < crowd.size(); ++a) {
+              if (sampledCollision(t, p, sc.predictions[a], crowd[a], radius)) {
+                ++hits;
+                break;
+              }
             }
           }
+          const double f = static_cast<double>(hits) / o.samples;
+          if (corr == TemporalCorrelation::kIndependent) {
+            row.mc_independent = f;
+            row.hits_independent = hits;
+          } else {
+            row.mc_shared = f;
+            row.hits_shared = hits;
+          }
         }
-        const double f = static_cast<double>(hits) / o.samples;
-        (corr == TemporalCorrelation::kIndependent ? row.mc_independent : row.mc_shared) = f;
+        rows.push_back(row);
       }
-      rows.push_back(row);
     }
   }
   bar.finish();

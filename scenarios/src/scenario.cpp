@@ -426,6 +426,9 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
       o.iterations = static_cast<std::size_t>(
           integer(at(pc, p["iterations"], "iterations"), p["iterations"], 0, 100000000));
     if (p["refine"].IsDefined()) o.refine = boolean(at(pc, p["refine"], "refine"), p["refine"]);
+    if (p["cpu_time_budget"].IsDefined())
+      o.cpu_time_budget =
+          boolean(at(pc, p["cpu_time_budget"], "cpu_time_budget"), p["cpu_time_budget"]);
     if (p["seed"].IsDefined())
       o.seed = static_cast<std::uint32_t>(
           integer(at(pc, p["seed"], "seed"), p["seed"], 0, 4294967295LL));

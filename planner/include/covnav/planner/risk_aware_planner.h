@@ -33,9 +33,13 @@ struct PlannerOptions {
   /// The plan covers [start, start + horizon_s], cut to where every prediction ends.
   double horizon_s = 4.8;
   std::string algorithm = "sst";  ///< sst | rrt | kpiece
-  /// Wall-clock budget for search and refinement together, milliseconds (> 0). Ignored when
-  /// iterations > 0.
+  /// Budget for search and refinement together, milliseconds (> 0), on the wall clock or, with
+  /// cpu_time_budget, on the planning thread's CPU clock. Ignored when iterations > 0.
   double deadline_ms = 50.0;
+  /// Measure deadline_ms (and every timing of the result) in the calling thread's CPU time: the
+  /// time a dedicated core would have given, so that other processes on a shared machine (two
+  /// closed-loop jobs on two cores, a benchmark beside a build) do not change the results.
+  bool cpu_time_budget = false;
   /// When > 0, the search stops after this many planner iterations instead of at the deadline,
   /// and refinement after refine_iterations Ceres iterations: results are then deterministic
   /// given (seed, sequence of calls in the process).
@@ -69,13 +73,15 @@ enum class PlanStatus {
 /// "solved", "approximate", "timeout", "infeasible", "invalid_start", "fallback".
 std::string planStatusName(PlanStatus status);
 
-/// Wall-clock timings of one plan() call, milliseconds.
+/// Timings of one plan() call, milliseconds, on the budget's clock (wall, or the thread's CPU
+/// time with PlannerOptions::cpu_time_budget); wall_total_ms is always wall-clock.
 struct PlanTimings {
   double setup_ms = 0.0;
   double search_ms = 0.0;
   double first_solution_ms = -1.0;  ///< from the start of plan(); -1 when none was found
   double refine_ms = 0.0;
   double total_ms = 0.0;
+  double wall_total_ms = 0.0;
 };
 
 /// A planned trajectory and what it promises, in the style of collision::PlanRisk.

@@ -13,6 +13,8 @@ struct PlannerBenchOptions {
   double deadline_ms = 50.0;     ///< the deadline under test
   double reference_ms = 2000.0;  ///< the long run each scene is solved with for comparison
   double delta = 0.05;
+  /// Deadlines on the planning thread's CPU clock instead of the wall clock (a shared machine).
+  bool cpu_time = false;
   /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
@@ -65,10 +67,14 @@ struct RiskTightnessOptions {
 struct RiskTightnessRow {
   int pedestrians = 0;
   int seed = 0;
+  /// "planned" (the planner's plan) or "straight" (full acceleration along the straight line to
+  /// the goal, ignoring the crowd: a plan with a measurable risk).
+  std::string trajectory;
   std::string status;
   double bound = 0.0, estimate = 0.0;
   double mc_independent = 0.0, mc_shared = 0.0;  ///< fractions of sampled crowds that collide
   int samples = 0;
+  int hits_independent = 0, hits_shared = 0;
 };
 
 std::vector<RiskTightnessRow> runRiskTightness(const RiskTightnessOptions& options,
