@@ -74,8 +74,10 @@ void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
       ->check(CLI::Range(100, 10000000));
   app->add_option("--iterations", opt->iterations, "planner iterations per plan (default 3000)")
       ->check(CLI::Range(1, 10000000));
-  app->add_option("--delta", opt->delta, "risk bound (default 0.05)")
+  app->add_option("--delta", opt->delta, "risk bound (default 0.2)")
       ->check(CLI::Range(1e-9, 1.0 - 1e-9));
+  app->add_option("--risk-weight", opt->risk_weight, "objective's risk weight (default 1)")
+      ->check(CLI::Range(0.0, 1e9));
   app->add_flag("--no-progress", *no_progress, "no progress bar");
   commands.push_back({app, [opt, no_progress] {
                         const std::string problem = opt->validate();
@@ -88,7 +90,15 @@ void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
                         std::vector<double> ratio_shared, ratio_indep;
                         for (const auto& r : rows) {
                           auto ratio = [&](double mc) { return mc > 0.0 ? r.bound / mc : -1.0; };
-                          std::cout << "| " << r.pedestrians << " | " << r.seed << " | " << r.status
+                          // A ratio only for planned trajectories (the straight line's bound
+                          // saturates at 1) where the Monte Carlo estimate has >= 20 hits.
+                          const bool planned = r.trajectory == "planned";
+                          if (planned && r.hits_shared >= 20)
+                            ratio_shared.push_back(r.bound / r.mc_shared);
+                          if (planned && r.hits_independent >= 20)
+                            ratio_indep.push_back(r.bound / r.mc_independent);
+                          std::cout << "| " << r.pedestrians << " | " << r.seed << " | "
+                                    << r.trajectory << " | " << r.status
                                     << " | " << r.bound << " | " << r.estimate << " | "
                                     << r.mc_independent << " | " << r.mc_shared << " | "
                                     << ratio(r.mc_shared) << " | " << ratio(r.mc_independent)
@@ -100,7 +110,7 @@ void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
                             return;
                           }
                           std::sort(v.begin(), v.end());
-                          std::cout << what << " (rows with >= 20 hits: " << v.size() << "): min "
+                          std::cout << what << " (planned rows with >= 20 hits: " << v.size() << "): min "
                                     << v.front() << ", median " << v[v.size() / 2] << ", max "
                                     << v.back() << "\n";
                         };

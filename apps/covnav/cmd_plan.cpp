@@ -25,6 +25,7 @@ struct PlanArgs {
   std::size_t iterations = 0;
   double deadline_ms = -1.0;
   bool no_refine = false;
+  bool cpu_time = false;
 };
 
 int runPlan(const PlanArgs& a) {
@@ -46,6 +47,7 @@ int runPlan(const PlanArgs& a) {
   if (a.iterations > 0) s.planner.iterations = a.iterations;
   if (a.deadline_ms > 0.0) s.planner.deadline_ms = a.deadline_ms;
   if (a.no_refine) s.planner.refine = false;
+  if (a.cpu_time) s.planner.cpu_time_budget = true;
   if (!a.risk_model.empty()) {
     try {
       s.planner.risk.parseModel(a.risk_model);
@@ -116,6 +118,8 @@ void addPlanCommand(CLI::App& root, CommandList& commands) {
                   "planner iteration budget (deterministic; default: the deadline)");
   app->add_option("--deadline-ms", args->deadline_ms, "wall-clock budget in ms");
   app->add_flag("--no-refine", args->no_refine, "skip the Ceres refinement");
+  app->add_flag("--cpu-time", args->cpu_time,
+                "count the deadline in the planning thread's CPU time (a shared machine)");
   commands.push_back({app, [args] { return runPlan(*args); }});
 }
 

@@ -16,10 +16,10 @@
 #include <chrono>
 #include <memory>
 
+#include "budget_clock.h"
 #include "covnav/planner/crowd_risk.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/planner/risk_aware_planner.h"
-#include "budget_clock.h"
 #include "covnav/planner/robot_model.h"
 
 namespace covnav::planner::detail {
@@ -41,7 +41,7 @@ struct Problem {
   const CrowdRisk* risk = nullptr;
   PlanGoal goal;
   double t_start = 0.0;
-  double t_end = 0.0;  ///< the plan's horizon end
+  double t_end = 0.0;                  ///< the plan's horizon end
   const BudgetClock* clock = nullptr;  ///< the deadline's clock, started with plan()
   mutable std::atomic<double> first_solution_ms{-1.0};
 };

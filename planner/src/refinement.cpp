@@ -212,7 +212,27 @@ std::vector<RobotControl> refineControls(const RefineRequest& request, int* iter
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = std::max(1, opt.refine_iterations);
-  if (request.max_seconds > 0.0) so.max_solver_time_in_seconds = request.max_seconds;
+  if (request.max_seconds > 0.0 && request.clock != nullptr) {
+    // Ceres checks its own (wall-clock) limit only between iterations, and one iteration can
+    // take milliseconds in a crowd: time one residual-and-Jacobian evaluation on the plan's
+    // clock and allow as many iterations as fit (each costs about two evaluations), none if
+    // not even one fits.
+    const double t0 = request.clock->elapsedMs();
+    std::vector<double> residuals(cost->num_residuals());
+    std::vector<std::vector<double>> jac(n, std::vector<double>(2 * cost->num_residuals()));
+    std::vector<double*> jac_ptr;
+    for (auto& j : jac) jac_ptr.push_back(j.data());
+    cost->Evaluate(blocks.data(), residuals.data(), jac_ptr.data());
+    const double eval_ms = std::max(1e-3, request.clock->elapsedMs() - t0);
+    const double left_ms = request.max_seconds * 1e3 - eval_ms;
+    const int fit = static_cast<int>(std::floor(left_ms / (2.0 * eval_ms)));
+    if (fit < 1) {
+      if (iterations) *iterations = 0;
+      return request.controls;
+    }
+    so.max_num_iterations = std::min(so.max_num_iterations, fit);
+    so.max_solver_time_in_seconds = std::max(1e-4, left_ms / 1e3);
+  }
   so.logging_type = ceres::SILENT;
   so.minimizer_progress_to_stdout = false;
   so.num_threads = 1;

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "budget_clock.h"
 #include "covnav/planner/crowd_risk.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/planner/risk_aware_planner.h"
@@ -20,7 +21,8 @@ struct RefineRequest {
   PlanGoal goal;
   RobotState start;
   std::vector<RobotControl> controls;  ///< one per propagation step, the initial guess
-  double max_seconds = 0.0;            ///< wall-clock cap (0: none, only the iteration cap)
+  double max_seconds = 0.0;            ///< time cap on `clock` (0: none, only the iteration cap)
+  const BudgetClock* clock = nullptr;  ///< the plan's deadline clock (needed with max_seconds)
 };
 
 /// Optimizes the controls (single shooting: the positions are an RK4 rollout of the controls,

@@ -428,6 +428,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
   Rollout found;
   bool have_path = false;
   double candidate_cost = 0.0;
+  double rollout_ms = 0.0;
   Rollout candidate;
   if (reachedGoalOrHorizon(problem, start_full)) {
     found = rollout(problem, start, {});
@@ -435,7 +436,10 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
   } else if (!budget_mode && result.timings.setup_ms >= options.deadline_ms) {
     result.status = PlanStatus::kTimeout;
   } else {
+    const double candidates_start = clock.elapsedMs();
     const bool have_candidate = bestCandidate(problem, start, &candidate, &candidate_cost);
+    // One exact rollout's cost, for the refinement's time budget (19 candidates were rolled out).
+    rollout_ms = (clock.elapsedMs() - candidates_start) / 19.0;
     if (have_candidate && problem.first_solution_ms.load() < 0.0) {
       problem.first_solution_ms.store(clock.elapsedMs());
     }
@@ -502,9 +506,12 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
     request.goal = goal;
     request.start = start;
     request.controls = found.controls;
-    const double left_ms = options.deadline_ms - clock.elapsedMs() - 1.0;
+    // Keep time for two exact re-checks after Ceres (its time limit is checked only between
+    // iterations, so it also gets a margin of one rollout).
+    const double left_ms = options.deadline_ms - clock.elapsedMs() - 3.0 * rollout_ms - 0.5;
     request.max_seconds = budget_mode ? 0.0 : std::max(1e-4, left_ms / 1000.0);
-    if (budget_mode || left_ms > 1.0) {
+    request.clock = &clock;
+    if (budget_mode || left_ms > 2.0) {
       const std::vector<RobotControl> refined = detail::refineControls(request);
       // Backtracking along the change: the full step, then half and a quarter of it, each
       // re-propagated and re-checked exactly; the first valid and cheaper one is kept.
@@ -524,7 +531,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
           result.status = again.reaches ? PlanStatus::kSolved : PlanStatus::kApproximate;
           break;
         }
-        if (!budget_mode && clock.elapsedMs() >= options.deadline_ms) break;
+        if (!budget_mode && clock.elapsedMs() + rollout_ms >= options.deadline_ms) break;
       }
     }
     result.timings.refine_ms = clock.elapsedMs() - refine_start;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -115,10 +116,15 @@ PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& o, bool progre
           bar.update(++done);
         }
         c.first_solution_p50_ms = percentile(first, 0.5);
-        // A run without any solution counts as never (infinite) for the p95.
+        // A run without any solution counts as never (infinite) for the p95: the p95 is then
+        // infinite (JSON null) when more than 5 % of the runs found nothing.
         std::vector<double> first_all = first;
-        while (first_all.size() < static_cast<std::size_t>(o.runs)) first_all.push_back(1e9);
-        c.first_solution_p95_ms = first.empty() ? -1.0 : percentile(first_all, 0.95);
+        while (first_all.size() < static_cast<std::size_t>(o.runs))
+          first_all.push_back(std::numeric_limits<double>::infinity());
+        std::sort(first_all.begin(), first_all.end());
+        const std::size_t rank = static_cast<std::size_t>(
+            std::ceil(0.95 * static_cast<double>(first_all.size()))) - 1;
+        c.first_solution_p95_ms = first_all[std::min(rank, first_all.size() - 1)];
         c.solved_rate = static_cast<double>(solved) / o.runs;
         c.mean_cost = cost_n ? cost_sum / cost_n : 0.0;
         c.mean_cost_2s = cost_n ? cost2_sum / cost_n : 0.0;
@@ -172,6 +178,8 @@ std::string RiskTightnessOptions::validate() const {
   if (os.tellp() == 0 && (iterations < 1 || iterations > 10000000))
     os << "iterations must be in [1, 10000000]";
   if (os.tellp() == 0 && !(delta > 0.0 && delta < 1.0)) os << "delta must be in (0, 1)";
+  if (os.tellp() == 0 && !(risk_weight >= 0.0 && risk_weight < 1e9))
+    os << "risk weight must be in [0, 1e9)";
   return os.str();
 }
 
@@ -191,6 +199,7 @@ std::vector<RiskTightnessRow> runRiskTightness(const RiskTightnessOptions& o, bo
       planner::PlannerOptions po;
       po.delta = o.delta;
       po.iterations = o.iterations;
+      po.risk_weight = o.risk_weight;
       const auto r = planner::RiskAwarePlanner().plan(planner::RobotState{}, {sc.goal_m, 0.3},
                                                       sc.predictions, world, po);
       bar.update(++done);

@@ -204,7 +204,7 @@ core::Scene simulateCrowd(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const Eigen::Vector2d c = 0.5 * (lo + hi), size = hi - lo;
-  const double inset = 0.3;
+  const double inset = 0.6;  // entries and goals this far inside the map edge
   collision::StaticWorld world(obstacles);
   // An entry and a goal: a free point on the edge and one on the opposite (crossing) or any
   // other (plaza) edge.

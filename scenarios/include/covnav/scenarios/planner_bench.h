@@ -25,7 +25,10 @@ struct PlannerBenchCase {
   int pedestrians = 0;
   bool refine = true;
   int runs = 0;
-  double first_solution_p50_ms = -1.0, first_solution_p95_ms = -1.0;  ///< -1: never found
+  /// Time to the first solution (candidate or tree), ms on the budget's clock: the median over
+  /// runs that found one, and the nearest-rank 95th percentile over all runs, infinite (JSON
+  /// null) when more than 5 % of the runs found none.
+  double first_solution_p50_ms = -1.0, first_solution_p95_ms = -1.0;
   double solved_rate = 0.0;     ///< status solved at the deadline
   double mean_cost = 0.0;       ///< over solved runs
   double mean_cost_2s = 0.0;    ///< the same scenes' 2 s SST + refinement cost (solved ones)
@@ -57,7 +60,11 @@ struct RiskTightnessOptions {
   int scenes = 10;                ///< seeded scenes per count
   int samples = 20000;            ///< Monte Carlo crowds per plan and correlation model
   std::size_t iterations = 3000;  ///< planner budget per plan (deterministic)
-  double delta = 0.05;
+  /// A large delta and a small risk weight make the planner spend its risk budget, so the plans
+  /// carry probabilities that a Monte Carlo estimate resolves (a plan that keeps its risk at
+  /// 1e-4 says nothing about the bound's looseness with 1e4 samples).
+  double delta = 0.2;
+  double risk_weight = 1.0;
   std::string validate() const;
 };
 
