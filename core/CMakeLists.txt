@@ -3,6 +3,7 @@ covnav_add_library(NAME core SOURCES
   src/atomic_file.cpp
   src/gaussian2.cpp
   src/gaussian_mixture.cpp
+  src/isa.cpp
   src/obstacles.cpp
   src/progress.cpp)
 target_link_libraries(covnav_core PUBLIC Eigen3::Eigen)

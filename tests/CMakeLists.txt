@@ -34,7 +34,13 @@ covnav_add_test(NAME covnav_collision_tests
           collision/plan_risk_test.cpp collision/convex_decomposition_test.cpp
           collision/static_world_test.cpp collision/distance_field_test.cpp
           collision/risk_costs_test.cpp collision/risk_calibration_test.cpp
+          collision/batch_risk_test.cpp
   LIBS covnav::collision)
+# The batch kernels again on the SSE2 path chosen through the environment (the default run tests
+# every instruction set the CPU has through BatchRiskOptions::isa; this one tests the switch too).
+add_test(NAME collision.BatchRiskSse2
+  COMMAND covnav_collision_tests --gtest_filter=BatchRisk*:Isa*)
+set_tests_properties(collision.BatchRiskSse2 PROPERTIES ENVIRONMENT COVNAV_ISA=sse2 TIMEOUT 900)
 
 # The command line end to end (exit codes, messages, --test-file, JSON and plots).
 add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:covnav_cli>)

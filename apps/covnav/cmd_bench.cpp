@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cli_common.h"
+#include "covnav/collision/batch_risk.h"
 #include "covnav/collision/disc_probability.h"
 #include "covnav/core/atomic_file.h"
 
@@ -98,6 +99,80 @@ Rate measure(const std::vector<Case>& cases, const std::function<double(const Ca
   return {static_cast<double>(evals) / cpu, static_cast<double>(evals) / wall};
 }
 
+/// Runs `batch` (one call over all cases) until min_seconds of CPU time have passed.
+Rate measureBatch(std::size_t cases, const std::function<void()>& batch, double min_seconds) {
+  std::size_t evals = 0;
+  const double cpu0 = threadCpuSeconds();
+  const auto wall0 = std::chrono::steady_clock::now();
+  double cpu = 0.0;
+  do {
+    batch();
+    evals += cases;
+    cpu = threadCpuSeconds() - cpu0;
+  } while (cpu < min_seconds);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return {static_cast<double>(evals) / cpu, static_cast<double>(evals) / wall};
+}
+
+/// The batch API's figures: exact (screening off, then screened by both bounds at
+/// kScreenBelow) and the two bounds, on one instruction set.
+struct BatchFigures {
+  Rate exact, screened, halfplane, annulus;
+  double max_err = 0.0, screened_max_overestimate = 0.0;
+  col::BatchInfo info, screened_info;
+};
+constexpr double kScreenBelow = 1e-4;
+
+BatchFigures batchFigures(const std::vector<Case>& cases, const std::vector<double>& ref,
+                          core::Isa isa, double min_seconds) {
+  col::GaussianBatch g;
+  col::DiscBatch d;
+  for (const auto& c : cases) {
+    g.add(c.g);
+    d.add(c.p, c.radius);
+  }
+  std::vector<double> out(cases.size());
+  BatchFigures f;
+  col::BatchRiskOptions exact;
+  exact.isa = isa;
+  col::BatchRiskOptions screened = exact;
+  screened.screening = col::BatchRiskOptions::Screening::kBoth;
+  screened.screen_below = kScreenBelow;
+  col::discProbabilityBatch(g, d, out.data(), exact, &f.info);
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    f.max_err = std::max(f.max_err, std::abs(out[i] - ref[i]));
+  col::discProbabilityBatch(g, d, out.data(), screened, &f.screened_info);
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    f.screened_max_overestimate = std::max(f.screened_max_overestimate, out[i] - ref[i]);
+  f.exact = measureBatch(
+      cases.size(), [&] { col::discProbabilityBatch(g, d, out.data(), exact); }, min_seconds);
+  f.screened = measureBatch(
+      cases.size(), [&] { col::discProbabilityBatch(g, d, out.data(), screened); }, min_seconds);
+  f.halfplane = measureBatch(
+      cases.size(), [&] { col::halfPlaneBoundBatch(g, d, out.data(), isa); }, min_seconds);
+  f.annulus = measureBatch(
+      cases.size(), [&] { col::annulusBoundBatch(g, d, out.data(), isa); }, min_seconds);
+  return f;
+}
+
+nlohmann::json batchJson(const BatchFigures& f) {
+  return {{"exact_evals_per_s", f.exact.cpu_per_s},
+          {"exact_screened_evals_per_s", f.screened.cpu_per_s},
+          {"bound_evals_per_s",
+           {{"halfplane", f.halfplane.cpu_per_s}, {"annulus", f.annulus.cpu_per_s}}},
+          {"wall_clock_exact_evals_per_s", f.exact.wall_per_s},
+          {"max_abs_err_exact", f.max_err},
+          {"screened_max_overestimate", f.screened_max_overestimate},
+          {"paths",
+           {{"vector", f.info.vector}, {"scalar", f.info.scalar}, {"trivial", f.info.trivial}}},
+          {"screened_paths",
+           {{"screened", f.screened_info.screened},
+            {"vector", f.screened_info.vector},
+            {"scalar", f.screened_info.scalar},
+            {"trivial", f.screened_info.trivial}}}};
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
@@ -169,6 +244,12 @@ int runBenchCollision(const BenchArgs& args) {
   const Rate ref_rate = measure(
       cases, [](const Case& c) { return col::discProbabilityReference(c.g, c.p, c.radius); },
       0.2 * args.min_seconds);
+  // The batch API on the active instruction set and, where that is not SSE2 already, on SSE2.
+  const core::Isa isa = core::activeIsa();
+  std::vector<core::Isa> isas = {isa};
+  if (isa != core::Isa::kSse2) isas.push_back(core::Isa::kSse2);
+  std::vector<BatchFigures> batch;
+  for (core::Isa i : isas) batch.push_back(batchFigures(cases, ref, i, args.min_seconds));
 
   std::printf(
       "covnav bench collision: %zu cases, seed %llu (Mahalanobis distance 0..6, "
@@ -187,11 +268,29 @@ int runBenchCollision(const BenchArgs& args) {
   }
   std::printf("| reference | %.3g | %.3g | %.3f | - | - |\n", ref_rate.cpu_per_s,
               ref_rate.wall_per_s, ref_rate.cpu_per_s / exact_rate.cpu_per_s);
+  for (std::size_t k = 0; k < isas.size(); ++k) {
+    const BatchFigures& f = batch[k];
+    const char* name = core::isaName(isas[k]);
+    std::printf("| exact batch (%s) | %.3g | %.3g | %.1f | max |exact - ref| %.2g | - |\n", name,
+                f.exact.cpu_per_s, f.exact.wall_per_s, f.exact.cpu_per_s / exact_rate.cpu_per_s,
+                f.max_err);
+    std::printf(
+        "| exact batch, screened below %g (%s) | %.3g | %.3g | %.1f | %zu of %zu answered by a "
+        "bound; max answer - ref %.2g | - |\n",
+        kScreenBelow, name, f.screened.cpu_per_s, f.screened.wall_per_s,
+        f.screened.cpu_per_s / exact_rate.cpu_per_s, f.screened_info.screened, cases.size(),
+        f.screened_max_overestimate);
+    std::printf("| halfplane batch (%s) | %.3g | %.3g | %.1f | - | - |\n", name,
+                f.halfplane.cpu_per_s, f.halfplane.wall_per_s,
+                f.halfplane.cpu_per_s / exact_rate.cpu_per_s);
+    std::printf("| annulus batch (%s) | %.3g | %.3g | %.1f | - | - |\n", name, f.annulus.cpu_per_s,
+                f.annulus.wall_per_s, f.annulus.cpu_per_s / exact_rate.cpu_per_s);
+  }
   std::printf(
       "\n%zu cases with reference P in [1e-4, 0.1]; exact used %.1f integrand "
       "evaluations per case on average. Rates are per second of this thread's CPU time "
       "(wall-clock rates depend on the machine's load). Targets: exact >= 1e6/s on one "
-      "core, bounds >= 10x faster.\n",
+      "core, bounds >= 10x faster; batch: exact >= 4e6/s, batch bounds >= 10x the batch exact.\n",
       in_range, static_cast<double>(evaluations) / cases.size());
 
   if (!args.json_out.empty()) {
@@ -213,6 +312,14 @@ int runBenchCollision(const BenchArgs& args) {
                                    {"annulus", bounds[1].rate.wall_per_s},
                                    {"reference", ref_rate.wall_per_s}};
     j["reference_evals_per_s"] = ref_rate.cpu_per_s;
+    j["isa"] = core::isaName(isa);
+    j["exact_batch_evals_per_s"] = batch[0].exact.cpu_per_s;
+    j["exact_batch_screened_evals_per_s"] = batch[0].screened.cpu_per_s;
+    j["screen_below"] = kScreenBelow;
+    j["bound_batch_evals_per_s"] = batchJson(batch[0])["bound_evals_per_s"];
+    j["batch"] = nlohmann::json::object();
+    for (std::size_t k = 0; k < isas.size(); ++k)
+      j["batch"][core::isaName(isas[k])] = batchJson(batch[k]);
     j["cases"] = cases.size();
     j["seed"] = kSeed;
     j["tightness_cases"] = in_range;

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <sstream>
 
+#include "check_query.h"
 #include "covnav/collision/normal_tail.h"
 #include "covnav/core/error.h"
+#include "eigen2.h"
 #include "mills_ratio.h"
 #include "numerics.h"
 
@@ -30,10 +32,6 @@ struct DiscGeometry {
   double gamma = 0.0;  ///< (|c|^2 - R^2) / l1: negative when mu is inside the disc
 };
 
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
 void checkQuery(const Eigen::Vector2d& p_world, double radius_m, const char* who) {
   if (!p_world.allFinite()) {
     std::ostringstream os;
@@ -47,21 +45,13 @@ void checkQuery(const Eigen::Vector2d& p_world, double radius_m, const char* who
   }
 }
 
-/// Eigen decomposition of a 2x2 SPD matrix without cancellation: the small eigenvalue as
-/// det / l1, the eigenvector from the better-conditioned of the two null-space candidates.
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// eigen2() of eigen2.h on Eigen types.
 void eigen2(const Eigen::Matrix2d& cov, double* l1, double* l2, Eigen::Vector2d* u1) {
-  const double a = cov(0, 0), b = cov(0, 1), c = cov(1, 1);
-  const double scale = std::max(a, c);
-  const double an = a / scale, bn = b / scale, cn = c / scale;
-  const double hd = 0.5 * (an - cn);
-  const double rad = std::sqrt(hd * hd + bn * bn);
-  const double l1n = 0.5 * (an + cn) + rad;
-  const double detn = an * cn - bn * bn;
-  *l1 = l1n * scale;
-  *l2 = std::max(detn / l1n, 0.0) * scale;
-  Eigen::Vector2d v = hd >= 0.0 ? Eigen::Vector2d(hd + rad, bn) : Eigen::Vector2d(bn, rad - hd);
-  const double n = v.norm();
-  *u1 = n > 0.0 ? Eigen::Vector2d(v / n) : Eigen::Vector2d(1.0, 0.0);
+  detail::eigen2(cov(0, 0), cov(0, 1), cov(1, 1), l1, l2, &u1->x(), &u1->y());
 }
 
 }  // namespace

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <string>
+
+namespace covnav::core {
+
+/// The x86-64 instruction sets covnav's own vectorised kernels are built for (collision batch risk,
+/// prediction network kernels). Each kernel set lives in one translation unit per instruction set,
+/// compiled with that unit's flags only; the set is chosen once at run time, so one binary runs on
+/// every x86-64 CPU.
+enum class Isa {
+  kAuto,  ///< the process default: activeIsa()
+  kSse2,  ///< the x86-64 baseline, 2 doubles per vector
+  kAvx2,  ///< AVX2 + FMA, 4 doubles per vector
+};
+
+/// "auto", "sse2" or "avx2".
+const char* isaName(Isa isa);
+
+/// True when this CPU can run kernels built for `isa` (kAuto: always).
+bool isaSupported(Isa isa);
+
+/// The instruction set the kernels use when asked for kAuto, chosen once per process: the value of
+/// the environment variable COVNAV_ISA (sse2, avx2 or auto) when set and not empty, else the widest
+/// the CPU supports (__builtin_cpu_supports). Throws covnav::Error when COVNAV_ISA names an unknown
+/// instruction set or one this CPU lacks (the call after that throws again).
+Isa activeIsa();
+
+/// `isa` itself, or activeIsa() for kAuto; throws covnav::Error when this CPU cannot run it.
+Isa resolveIsa(Isa isa);
+
+}  // namespace covnav::core
