@@ -109,6 +109,30 @@ struct BatchKernel {
     return S::fma(dx4, S::fma(dx2, p67, p45), S::fma(dx2, p23, p01));
   }
 
+  /// M(x) for x >= 0 as a degree 6/7 rational function, relative error below 3e-13 on [0, 9.5]
+  /// (coefficients from scripts/fit_mills_rational.py 6 7; all positive, so Horner's rule in x >= 0
+  /// does not cancel and Q >= 1 has no pole); x is clamped to 9.5, where callers multiply M by
+  /// phi(x) < 1.3e-20. About a third of the cost of mills() in the exact kernel's inner loop.
+  static V millsRational(V x) {
+    x = S::min(x, S::set1(9.5));
+    V p = S::set1(0.00036724901758968182045);
+    p = S::fma(p, x, S::set1(0.00636452848076708093));
+    p = S::fma(p, x, S::set1(0.051880812574232255867));
+    p = S::fma(p, x, S::set1(0.25127542496928357626));
+    p = S::fma(p, x, S::set1(0.76257399616821582698));
+    p = S::fma(p, x, S::set1(1.3910129085261565842));
+    p = S::fma(p, x, S::set1(1.2533141373158289983));
+    V q = S::set1(0.00036724881317279990955);
+    q = S::fma(q, x, S::set1(0.0063645419652807755532));
+    q = S::fma(q, x, S::set1(0.052247647056647253105));
+    q = S::fma(q, x, S::set1(0.25764787751658741743));
+    q = S::fma(q, x, S::set1(0.81361439433425782042));
+    q = S::fma(q, x, S::set1(1.6306121108465393424));
+    q = S::fma(q, x, S::set1(1.9077522844281730648));
+    q = S::fma(q, x, S::set1(1.0));
+    return S::div(p, q);
+  }
+
   /// Q(z), the standard normal upper tail, in both tails.
   static V upperTail(const double* table, V z) {
     const V t = S::mul(S::mul(expNeg(S::mul(S::set1(-0.5), S::mul(z, z))), mills(table, S::abs(z))),
@@ -136,7 +160,7 @@ struct BatchKernel {
   /// Same whitened ellipse-angle integral as the scalar fast path, but one midpoint rule with an a
   /// priori node count (a multiple of 4) instead of nested doubling, the nodes in vector lanes.
   static double exactOne(double mx, double my, double cxx, double cxy, double cyy, double px,
-                         double py, double radius, const double* table, std::uint8_t* path) {
+                         double py, double radius, std::uint8_t* path) {
     *path = kPathTrivial;
     if (radius == 0.0) return 0.0;
     const double cx = px - mx, cy = py - my;
@@ -198,8 +222,8 @@ struct BatchKernel {
       const V lo = S::sub(v_e1, h), hi = S::add(v_e1, h);
       const V hy = S::mul(m_half, S::mul(y, y));
       const V ey = expNeg(hy);
-      const V ta = S::mul(expNeg(S::fma(m_half, S::mul(lo, lo), hy)), mills(table, S::abs(lo)));
-      const V tb = S::mul(expNeg(S::fma(m_half, S::mul(hi, hi), hy)), mills(table, S::abs(hi)));
+      const V ta = S::mul(expNeg(S::fma(m_half, S::mul(lo, lo), hy)), millsRational(S::abs(lo)));
+      const V tb = S::mul(expNeg(S::fma(m_half, S::mul(hi, hi), hy)), millsRational(S::abs(hi)));
       const V inner = S::sub(S::negSelect(lo, ey, zero), S::negSelect(hi, ey, zero));
       const V tails = S::sub(S::copySign(ta, lo), S::copySign(tb, hi));
       const V band = S::fma(inner, S::set1(kBatchInvSqrt2Pi), S::mul(tails, S::set1(kBatchInv2Pi)));
@@ -226,7 +250,7 @@ struct BatchKernel {
       }
       const std::size_t d = i * a.disc_stride;
       a.out[i] = exactOne(a.mean_x[i], a.mean_y[i], a.cov_xx[i], a.cov_xy[i], a.cov_yy[i],
-                          a.disc_x[d], a.disc_y[d], a.radius[d], a.mills, path);
+                          a.disc_x[d], a.disc_y[d], a.radius[d], path);
     }
   }
 
