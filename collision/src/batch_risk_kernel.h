@@ -156,31 +156,52 @@ struct BatchKernel {
                                   x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800 + x2 / 479001600.0)))));
   }
 
-  /// P for one element, or NaN where the scalar discProbability() must answer (path kScalar).
-  /// Same whitened ellipse-angle integral as the scalar fast path, but one midpoint rule with an a
+  /// One element after its set-up: either a final answer (`value`, NaN where the scalar
+  /// discProbability() must answer) or the parameters of its node loop (`nodes` > 0).
+  struct Prepared {
+    alignas(32) double lane_c[kLanes];  ///< cos and sin of the first kLanes node angles
+    alignas(32) double lane_s[kLanes];
+    double a1, a2, e1, e2;
+    double cl, sl;  ///< the rotation by kLanes steps
+    double weight;  ///< a2 * step: the midpoint weight with the Jacobian's constant factor
+    double value;
+    int nodes;
+  };
+
+  /// The set-up of one element: the whitened geometry, the trivial exits and the node angles. Same
+  /// whitened ellipse-angle integral as the scalar fast path, but one midpoint rule with an a
   /// priori node count (a multiple of 4) instead of nested doubling, the nodes in vector lanes.
-  static double exactOne(double mx, double my, double cxx, double cxy, double cyy, double px,
-                         double py, double radius, std::uint8_t* path) {
+  static void prepare(double mx, double my, double cxx, double cxy, double cyy, double px,
+                      double py, double radius, Prepared* out, std::uint8_t* path) {
+    out->nodes = 0;
+    out->value = 0.0;
     *path = kPathTrivial;
-    if (radius == 0.0) return 0.0;
+    if (radius == 0.0) return;
     const double cx = px - mx, cy = py - my;
     const double s_max = std::sqrt(2.0 * (cxx > cyy ? cxx : cyy));
     const double acx = std::fabs(cx), acy = std::fabs(cy);
-    if ((acx > acy ? acx : acy) > radius + 40.0 * s_max) return 0.0;
-    if (acx + acy < radius - 40.0 * s_max) return 1.0;
+    if ((acx > acy ? acx : acy) > radius + 40.0 * s_max) return;
+    if (acx + acy < radius - 40.0 * s_max) {
+      out->value = 1.0;
+      return;
+    }
     double l1, l2, ux, uy;
     eigen2(cxx, cxy, cyy, &l1, &l2, &ux, &uy);
     *path = kPathScalar;
-    if (!(l2 > 0.0)) return NAN;
+    out->value = NAN;
+    if (!(l2 > 0.0)) return;
     const double s1 = std::sqrt(l1), s2 = std::sqrt(l2);
-    const double a1 = radius / s1, a2 = radius / s2;
-    if (a1 * (s2 / s1) >= 2e9 || a2 > kBatchMaxA2) return NAN;  // flat limit or huge ratio
-    const double e1 = (ux * cx + uy * cy) / s1, e2 = (ux * cy - uy * cx) / s2;
+    const double inv_s1 = 1.0 / s1, inv_s2 = 1.0 / s2;
+    const double a1 = radius * inv_s1, a2 = radius * inv_s2;
+    if (a1 * (s2 * inv_s1) >= 2e9 || a2 > kBatchMaxA2) return;  // flat limit or huge ratio
+    const double e1 = (ux * cx + uy * cy) * inv_s1, e2 = (ux * cy - uy * cx) * inv_s2;
     *path = kPathTrivial;
-    if (std::fabs(e1) > a1 + 9.0) return 0.0;  // every inner band below Q(9) = 1e-19
-    const double hi_raw = (e2 + kBatchClip) / a2, lo_raw = (e2 - kBatchClip) / a2;
+    out->value = 0.0;
+    if (std::fabs(e1) > a1 + 9.0) return;  // every inner band below Q(9) = 1e-19
+    const double inv_a2 = s2 / radius;
+    const double hi_raw = (e2 + kBatchClip) * inv_a2, lo_raw = (e2 - kBatchClip) * inv_a2;
     const double c_hi = hi_raw < 1.0 ? hi_raw : 1.0, c_lo = lo_raw > -1.0 ? lo_raw : -1.0;
-    if (!(c_hi > c_lo)) return 0.0;  // the ellipse lies beyond |y| = kBatchClip
+    if (!(c_hi > c_lo)) return;  // the ellipse lies beyond |y| = kBatchClip
     const double sn_hi = std::sqrt((1.0 - c_hi) * (1.0 + c_hi));
     const double sn_lo = std::sqrt((1.0 - c_lo) * (1.0 + c_lo));
     const double span = c_hi == 1.0 && c_lo == -1.0
@@ -190,28 +211,40 @@ struct BatchKernel {
     int nodes = wanted > kBatchMinNodes ? static_cast<int>(wanted) : kBatchMinNodes;
     nodes = (nodes + 3) / 4 * 4;
     *path = kPathScalar;
-    if (nodes > kBatchMaxNodes || !(span > 0.0)) return NAN;
+    out->value = NAN;
+    if (nodes > kBatchMaxNodes || !(span > 0.0)) return;
     *path = kPathVector;
     const double step = span / nodes;
     // Nodes t_a + (j + 1/2) step, j = 0 .. nodes - 1: rotations of (cos t_a, sin t_a).
     double sh, ch;
     smallSinCos(0.5 * step, &sh, &ch);
     const double cs = 1.0 - 2.0 * sh * sh, ss = 2.0 * sh * ch;  // the rotation by one step
-    alignas(32) double lane_c[kLanes], lane_s[kLanes];
-    lane_c[0] = c_hi * ch - sn_hi * sh;
-    lane_s[0] = sn_hi * ch + c_hi * sh;
-    double cl = cs, sl = ss;  // the rotation by kLanes steps
+    out->lane_c[0] = c_hi * ch - sn_hi * sh;
+    out->lane_s[0] = sn_hi * ch + c_hi * sh;
+    double cl = cs, sl = ss;
     for (int j = 1; j < kLanes; ++j) {
-      lane_c[j] = lane_c[j - 1] * cs - lane_s[j - 1] * ss;
-      lane_s[j] = lane_s[j - 1] * cs + lane_c[j - 1] * ss;
+      out->lane_c[j] = out->lane_c[j - 1] * cs - out->lane_s[j - 1] * ss;
+      out->lane_s[j] = out->lane_s[j - 1] * cs + out->lane_c[j - 1] * ss;
       const double cn = cl * cs - sl * ss;
       sl = sl * cs + cl * ss;
       cl = cn;
     }
-    V c = S::load(lane_c), s = S::load(lane_s), acc = S::set1(0.0);
-    const V v_a1 = S::set1(a1), v_a2 = S::set1(a2), v_e1 = S::set1(e1), v_e2 = S::set1(e2);
-    const V v_cl = S::set1(cl), v_sl = S::set1(sl), zero = S::set1(0.0), m_half = S::set1(-0.5);
-    for (int b = 0; b < nodes; b += kLanes) {
+    out->a1 = a1;
+    out->a2 = a2;
+    out->e1 = e1;
+    out->e2 = e2;
+    out->cl = cl;
+    out->sl = sl;
+    out->weight = a2 * step;
+    out->nodes = nodes;
+  }
+
+  /// The midpoint rule of a prepared element, clamped to [0, 1].
+  static double integrate(const Prepared& e) {
+    V c = S::load(e.lane_c), s = S::load(e.lane_s), acc = S::set1(0.0);
+    const V v_a1 = S::set1(e.a1), v_a2 = S::set1(e.a2), v_e1 = S::set1(e.e1), v_e2 = S::set1(e.e2);
+    const V v_cl = S::set1(e.cl), v_sl = S::set1(e.sl), zero = S::set1(0.0), m_half = S::set1(-0.5);
+    for (int b = 0; b < e.nodes; b += kLanes) {
       // phi(y) [Phi(e1 + h) - Phi(e1 - h)] sin t with y = e2 - a2 cos t, h = a1 sin t, each tail
       // Q(x) = phi(x) M(|x|) merged with phi(y): Phi(b) - Phi(a) = [b >= 0] - [a >= 0] +
       // sgn(a) phi(a) M(|a|) - sgn(b) phi(b) M(|b|) (signs from the sign bits, so -0 is negative
@@ -236,21 +269,35 @@ struct BatchKernel {
     S::store(lanes, acc);
     double sum = 0.0;
     for (int j = 0; j < kLanes; ++j) sum += lanes[j];  // fixed order: bit-identical results
-    const double p = a2 * step * sum;
+    const double p = e.weight * sum;
     return p < 0.0 ? 0.0 : (p > 1.0 ? 1.0 : p);
   }
 
+  /// Elements are set up kChunk at a time before their node loops run: the set-ups' long
+  /// dependency chains (square roots, divisions, atan2) of neighbouring elements then overlap.
+  static constexpr std::size_t kChunk = 32;
+
   static void exact(const BatchKernelArgs& a) {
-    std::uint8_t scratch = 0;
-    for (std::size_t i = 0; i < a.n; ++i) {
-      std::uint8_t* path = a.path ? a.path + i : &scratch;
-      if (a.screening != 0 && a.out[i] < a.screen_below) {
-        *path = kPathScreened;
-        continue;
+    Prepared prepared[kChunk];
+    std::uint8_t scratch[kChunk];
+    for (std::size_t first = 0; first < a.n; first += kChunk) {
+      const std::size_t count = a.n - first < kChunk ? a.n - first : kChunk;
+      std::uint8_t* path = a.path ? a.path + first : scratch;
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t i = first + k;
+        if (a.screening != 0 && a.out[i] < a.screen_below) {
+          path[k] = kPathScreened;
+          prepared[k].nodes = -1;
+          continue;
+        }
+        const std::size_t d = i * a.disc_stride;
+        prepare(a.mean_x[i], a.mean_y[i], a.cov_xx[i], a.cov_xy[i], a.cov_yy[i], a.disc_x[d],
+                a.disc_y[d], a.radius[d], &prepared[k], &path[k]);
       }
-      const std::size_t d = i * a.disc_stride;
-      a.out[i] = exactOne(a.mean_x[i], a.mean_y[i], a.cov_xx[i], a.cov_xy[i], a.cov_yy[i],
-                          a.disc_x[d], a.disc_y[d], a.radius[d], path);
+      for (std::size_t k = 0; k < count; ++k) {
+        if (prepared[k].nodes < 0) continue;  // screened: the bound stays
+        a.out[first + k] = prepared[k].nodes > 0 ? integrate(prepared[k]) : prepared[k].value;
+      }
     }
   }
 
