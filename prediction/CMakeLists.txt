@@ -9,6 +9,9 @@ covnav_add_library(NAME prediction SOURCES
   src/kinematic_predictor.cpp
   src/metrics.cpp
   src/nn_data.cpp
+  src/nn_kernels.cpp
+  src/nn_kernels_avx2.cpp
+  src/nn_kernels_sse2.cpp
   src/nn_torch.cpp
   src/observation.cpp
   src/predictor_registry.cpp
@@ -24,17 +27,11 @@ target_link_libraries(covnav_prediction PUBLIC covnav::core
   PRIVATE Ceres::ceres nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
 target_compile_definitions(covnav_prediction PRIVATE COVNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The Eigen network kernels (single-scene inference) are GEMM bound; built for a newer instruction
-# set they run 2-3x faster. Opt-in, since the library then needs such a CPU: e.g.
-# -DCOVNAV_NN_ARCH=x86-64-v3 (AVX2 + FMA) or native. Eigen's alignment stays at 16 bytes and its
-# heap blocks come from plain malloc in that file, as in the rest of the build, so that matrices
-# allocated in one file and freed in another stay compatible (Eigen's way of mixing SIMD levels).
-set(COVNAV_NN_ARCH "" CACHE STRING
-  "-march for prediction/src/eigen_nn.cpp (e.g. x86-64-v3 or native); empty = compiler default")
+# The network kernels (GEMM of the Eigen inference path): one translation unit per instruction set,
+# chosen at run time (core::activeIsa(), COVNAV_ISA overrides); only nn_kernels_avx2.cpp gets
+# AVX2 + FMA and no Eigen code is compiled with those flags (nn_kernels.h).
+set_source_files_properties(src/nn_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 if(COVNAV_NN_ARCH)
-  set_source_files_properties(src/eigen_nn.cpp PROPERTIES
-    # GCC 12 warns inside its own AVX-512 intrinsics headers when Eigen uses them.
-    COMPILE_OPTIONS "-march=${COVNAV_NN_ARCH};$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>"
-    COMPILE_DEFINITIONS
-    "EIGEN_MAX_ALIGN_BYTES=16;EIGEN_MAX_STATIC_ALIGN_BYTES=16;EIGEN_MALLOC_ALREADY_ALIGNED=1")
+  message(WARNING "COVNAV_NN_ARCH is gone: the network kernels pick AVX2 + FMA or SSE2 at run time "
+                  "(set COVNAV_ISA=sse2 to force the baseline); the value is ignored.")
 endif()

@@ -9,6 +9,7 @@
 
 #include "covnav/core/error.h"
 #include "networks.h"
+#include "nn_kernels.h"
 
 namespace covnav::prediction::detail {
 
@@ -57,6 +58,17 @@ NnMatrix inAgentBlocks(const SampleSet& s, Index rows, const Block& block) {
   return out;
 }
 
+/// y = w x, or y += w x with `accumulate`: the run-time dispatched kernel of nn_kernels.h (every
+/// element one sum in a fixed order, so bit-identical between calls on one instruction set).
+void gemm(const Eigen::Ref<const NnMatrix>& w, const Eigen::Ref<const NnMatrix>& x,
+          Eigen::Ref<NnMatrix> y, bool accumulate = false) {
+  static const NnKernels& kernels = nnKernels();
+  kernels.gemm(static_cast<int>(w.rows()), static_cast<int>(x.cols()), static_cast<int>(w.cols()),
+               w.data(), static_cast<int>(w.outerStride()), x.data(),
+               static_cast<int>(x.outerStride()), y.data(), static_cast<int>(y.outerStride()),
+               accumulate);
+}
+
 /// libtorch's softplus (beta 1, threshold 20).
 float softplus(float x) { return x > 20.0f ? x : std::log1p(std::exp(x)); }
 
@@ -80,7 +92,7 @@ NnLinear NnLinear::from(const NamedWeights& p, const std::string& prefix) {
 
 NnMatrix NnLinear::operator()(const NnMatrix& x) const {
   NnMatrix y(w.rows(), x.cols());
-  y.noalias() = w * x;
+  gemm(w, x, y);
   y.colwise() += b;
   return y;
 }
@@ -117,8 +129,8 @@ NnMatrix NnLstm::run(const NnMatrix& x, int steps, NnMatrix* seq) const {
   Eigen::ArrayXXf c = Eigen::ArrayXXf::Zero(H, n);
   if (seq) seq->resize(H, x.cols());
   for (int t = 0; t < steps; ++t) {
-    g.noalias() = w_ih * x.middleCols(t * n, n);
-    if (t > 0) g.noalias() += w_hh * h;
+    gemm(w_ih, x.middleCols(t * n, n), g);
+    if (t > 0) gemm(w_hh, h, g, true);
     g.colwise() += b;
     const auto gates = g.array();
     c = gates.middleRows(H, H).logistic() * c +
@@ -143,7 +155,7 @@ NnGruCell NnGruCell::from(const NamedWeights& p, const std::string& prefix) {
 void NnGruCell::step(const Eigen::Ref<const NnMatrix>& gi, NnMatrix& h) const {
   const Index H = w_hh.cols();
   NnMatrix gh(3 * H, h.cols());
-  gh.noalias() = w_hh * h;
+  gemm(w_hh, h, gh);
   gh.colwise() += b_hh;
   const auto a = gi.array();
   const auto b = gh.array();
@@ -254,11 +266,11 @@ NnMatrix EigenCovNet::encodeBlock(const SampleSet& s) const {
     group_start[n] = C;
     if (C == 0) continue;
     keys.resize(hidden_, C);
-    keys.noalias() = nb_embed_.w * Eigen::Map<const NnMatrix>(nb_xy.data(), 2, C);
+    gemm(nb_embed_.w, Eigen::Map<const NnMatrix>(nb_xy.data(), 2, C), keys);
     keys.colwise() += nb_embed_.b;
     keys = keys.array().tanh();
     kp.resize(att_k_.out(), C);
-    kp.noalias() = att_k_.w * keys;
+    gemm(att_k_.w, keys, kp);
     for (Index c = 0; c < C; ++c) kp.col(c) += att_k_.b + q.col(t * n + col_agent[c]);
     kp = kp.array().tanh();
     score.noalias() = att_v_.w * kp;
@@ -318,7 +330,7 @@ EigenCovNet::Output EigenCovNet::decodeBlock(const NnMatrix& e_scene, const NnMa
   const NnMatrix in = dec_in_(x).cwiseMax(0.0f);
   NnMatrix h = e_scene, gi(3 * H, n), hs(H, P * n);
   for (Index t = 0; t < P; ++t) {
-    gi.noalias() = gru_.w_ih * in.middleCols(t * n, n);
+    gemm(gru_.w_ih, in.middleCols(t * n, n), gi);
     gi.colwise() += gru_.b_ih;
     gru_.step(gi, h);
     hs.middleCols(t * n, n) = h;
@@ -401,11 +413,11 @@ NnMatrix EigenGoalNet::layer(const Layer& l, const NnMatrix& x,
   for (Index j = 0; j < nq; ++j) xq.col(j) = x.col(query[j]);
   // Projections: queries for the query columns only, keys and values for all tokens.
   NnMatrix q(d, nq);
-  q.noalias() = l.in_w.topRows(d) * xq;
+  gemm(l.in_w.topRows(d), xq, q);
   q.colwise() += l.in_b.head(d);
   q *= static_cast<float>(1.0 / std::sqrt(static_cast<double>(hd)));
   NnMatrix kv(2 * d, x.cols());
-  kv.noalias() = l.in_w.bottomRows(2 * d) * x;
+  gemm(l.in_w.bottomRows(2 * d), x, kv);
   kv.colwise() += l.in_b.tail(2 * d);
   NnMatrix att(d, nq);
   Eigen::VectorXf sc(T);

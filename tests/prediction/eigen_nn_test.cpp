@@ -354,13 +354,7 @@ TEST(EigenNn, PredictorsGiveTheSameResultsOnBothBackends) {
   for (std::size_t i = 0; i < s1.size(); ++i) {
     for (std::size_t k = 0; k < s1[i].steps.size(); ++k) {
       const Eigen::Matrix2d c = s1[i].steps[k].top().cov();
-#ifdef COVNAV_NN_ARCH_BUILD
-      // Built for a wider SIMD level than the heap's 16-byte alignment, Eigen's loops start
-      // where the data happens to be aligned, so repeated calls may differ in the last bits.
-      EXPECT_LE((c - s2[i].steps[k].top().cov()).cwiseAbs().maxCoeff(), 1e-6 * c.norm());
-#else
-      EXPECT_EQ(c, s2[i].steps[k].top().cov());
-#endif
+      EXPECT_EQ(c, s2[i].steps[k].top().cov());  // bit-identical between calls
       EXPECT_GT(c.determinant(), 0.0);
       const double ratio = c.trace() / sr[i].steps[k].top().cov().trace();
       EXPECT_GT(ratio, 0.3);
