@@ -99,22 +99,8 @@ void runExact(const GaussianBatch& g, detail::BatchKernelArgs args, const BatchR
   if (info) {
     static_assert(sizeof(BatchPath) == 1, "BatchPath is one byte: the kernels write it");
     info->trivial = info->vector = info->scalar = info->screened = 0;
-    for (BatchPath p : info->paths) {
-      switch (p) {
-        case BatchPath::kTrivial:
-          ++info->trivial;
-          break;
-        case BatchPath::kVector:
-          ++info->vector;
-          break;
-        case BatchPath::kScalar:
-          ++info->scalar;
-          break;
-        case BatchPath::kScreened:
-          ++info->screened;
-          break;
-      }
-    }
+    std::size_t* counts[] = {&info->trivial, &info->vector, &info->scalar, &info->screened};
+    for (BatchPath p : info->paths) ++*counts[static_cast<std::size_t>(p)];  // BatchPath's order
     info->isa = isa;
   }
 }

@@ -114,23 +114,28 @@ struct BatchKernel {
   /// does not cancel and Q >= 1 has no pole); x is clamped to 9.5, where callers multiply M by
   /// phi(x) < 1.3e-20. About a third of the cost of mills() in the exact kernel's inner loop.
   static V millsRational(V x) {
+    static constexpr double kP[7] = {1.2533141373158289983,    1.3910129085261565842,
+                                     0.76257399616821582698,   0.25127542496928357626,
+                                     0.051880812574232255867,  0.00636452848076708093,
+                                     0.00036724901758968182045};
+    static constexpr double kQ[8] = {1.0,
+                                     1.9077522844281730648,
+                                     1.6306121108465393424,
+                                     0.81361439433425782042,
+                                     0.25764787751658741743,
+                                     0.052247647056647253105,
+                                     0.0063645419652807755532,
+                                     0.00036724881317279990955};
     x = S::min(x, S::set1(9.5));
-    V p = S::set1(0.00036724901758968182045);
-    p = S::fma(p, x, S::set1(0.00636452848076708093));
-    p = S::fma(p, x, S::set1(0.051880812574232255867));
-    p = S::fma(p, x, S::set1(0.25127542496928357626));
-    p = S::fma(p, x, S::set1(0.76257399616821582698));
-    p = S::fma(p, x, S::set1(1.3910129085261565842));
-    p = S::fma(p, x, S::set1(1.2533141373158289983));
-    V q = S::set1(0.00036724881317279990955);
-    q = S::fma(q, x, S::set1(0.0063645419652807755532));
-    q = S::fma(q, x, S::set1(0.052247647056647253105));
-    q = S::fma(q, x, S::set1(0.25764787751658741743));
-    q = S::fma(q, x, S::set1(0.81361439433425782042));
-    q = S::fma(q, x, S::set1(1.6306121108465393424));
-    q = S::fma(q, x, S::set1(1.9077522844281730648));
-    q = S::fma(q, x, S::set1(1.0));
-    return S::div(p, q);
+    return S::div(horner(kP, x), horner(kQ, x));
+  }
+
+  /// sum_i c[i] x^i by Horner's rule (coefficients lowest degree first).
+  template <int N>
+  static V horner(const double (&c)[N], V x) {
+    V p = S::set1(c[N - 1]);
+    for (int i = N - 2; i >= 0; --i) p = S::fma(p, x, S::set1(c[i]));
+    return p;
   }
 
   /// Q(z), the standard normal upper tail, in both tails.

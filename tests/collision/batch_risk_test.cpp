@@ -47,13 +47,21 @@ std::vector<double> exactBatch(const Packed& p, core::Isa isa, BatchInfo* info =
   return out;
 }
 
-TEST(BatchRisk, MatchesTheReferenceOnPedestrianCasesOnEveryPath) {
-  const auto cases = test::typicalCases(1500, 515);
+/// The exact batch of `cases` on every instruction set: check(isa, answers, info).
+template <class Check>
+void onEveryIsa(const std::vector<DiscCase>& cases, const Check& check) {
   const Packed p = pack(cases);
   for (core::Isa isa : isas()) {
     SCOPED_TRACE(core::isaName(isa));
     BatchInfo info;
     const auto out = exactBatch(p, isa, &info);
+    check(isa, out, info);
+  }
+}
+
+TEST(BatchRisk, MatchesTheReferenceOnPedestrianCasesOnEveryPath) {
+  const auto cases = test::typicalCases(1500, 515);
+  onEveryIsa(cases, [&](core::Isa isa, const std::vector<double>& out, const BatchInfo& info) {
     EXPECT_EQ(info.isa, isa);
     EXPECT_GT(info.vector, 1400u);  // the vectorised rule answers nearly all of these
     EXPECT_EQ(info.trivial + info.vector + info.scalar + info.screened, cases.size());
@@ -61,19 +69,17 @@ TEST(BatchRisk, MatchesTheReferenceOnPedestrianCasesOnEveryPath) {
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const double ref = discProbabilityReference(cases[i].g, cases[i].p, cases[i].radius);
       worst = std::max(worst, std::abs(out[i] - ref));
-      if (ref > 1e-4) EXPECT_LT(std::abs(out[i] - ref) / ref, 1e-7) << "case " << i;
+      if (ref > 1e-4) {
+        EXPECT_LT(std::abs(out[i] - ref) / ref, 1e-7) << "case " << i;
+      }
     }
     EXPECT_LT(worst, 1e-9);
-  }
+  });
 }
 
 TEST(BatchRisk, MatchesTheReferenceOnExtremeCasesWithFallbacks) {
   const auto cases = test::extremeCases(1200, 929);
-  const Packed p = pack(cases);
-  for (core::Isa isa : isas()) {
-    SCOPED_TRACE(core::isaName(isa));
-    BatchInfo info;
-    const auto out = exactBatch(p, isa, &info);
+  onEveryIsa(cases, [&](core::Isa, const std::vector<double>& out, const BatchInfo& info) {
     EXPECT_GT(info.vector, 200u);
     EXPECT_GT(info.scalar + info.trivial, 50u);  // flat limits and huge ratios go elsewhere
     for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -84,7 +90,7 @@ TEST(BatchRisk, MatchesTheReferenceOnExtremeCasesWithFallbacks) {
       EXPECT_LT(std::abs(out[i] - ref), 1e-8)
           << "case " << i << " path " << static_cast<int>(info.paths[i]);
     }
-  }
+  });
 }
 
 TEST(BatchRisk, BitIdenticalBetweenCallsAndPositionsInTheBatch) {
