@@ -4,8 +4,10 @@ covnav_add_library(NAME prediction SOURCES
   src/dataset.cpp
   src/eigen_nn.cpp
   src/evaluation.cpp
+  src/folders.cpp
   src/goal_predictor.cpp
   src/goal_transformer.cpp
+  src/kinematic_model.cpp
   src/kinematic_predictor.cpp
   src/metrics.cpp
   src/nn_data.cpp
@@ -21,7 +23,7 @@ covnav_add_library(NAME prediction SOURCES
   src/training.cpp
   src/windows.cpp)
 target_link_libraries(covnav_prediction PUBLIC covnav::core
-  PRIVATE Ceres::ceres nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
+  PRIVATE Ceres::ceres nlohmann_json::nlohmann_json ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_definitions(covnav_prediction PRIVATE COVNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The Eigen network kernels (single-scene inference) are GEMM bound; built for a newer instruction

@@ -44,9 +44,8 @@ struct TrainArgs {
 /// (apps/covnav/train_sfm.cpp).
 int runTrainSfm(const TrainArgs& args);
 
-/// The folder of trained models: `cli_value` if set, else $COVNAV_MODELS, else the install's
-/// share/covnav/models next to the executable, else the repository's models/.
-std::string resolveModelsDir(const std::string& cli_value);
+/// The ETH/UCY folder for a --data value (prediction::resolveDataRoot); its error names the flag.
+std::string dataRootFromFlag(const std::string& data_flag);
 
 /// Thrown by an action for a bad option value found after parsing: exits 2 like a parse error.
 struct UsageError : std::runtime_error {

@@ -35,7 +35,6 @@ namespace pred = covnav::prediction;
 struct BenchPredictArgs {
   std::string json_out;
   std::string models;
-  std::string data;
   std::string split = "all5";
   std::string predictor = "covnet";
   int repeats = 200;
@@ -145,11 +144,12 @@ int runBenchPredict(const BenchPredictArgs& args) {
   pred::setNetworkThreads(1);
   Eigen::setNbThreads(1);
   auto& registry = pred::PredictorRegistry::instance();
-  const std::string models = resolveModelsDir(args.models);
-  // Only predictors that fit parameters when they are built need data; they say so themselves.
-  const std::string data_root = pred::findDataRoot(args.data);
-  const auto ctx = pred::makeDatasetContext(args.split, data_root, models, args.seed);
-  const auto predictor = registry.create(args.predictor, ctx);
+  const std::string models = pred::resolveModelsDir(args.models);
+  pred::PredictorConfig config;
+  config.models_dir = models;
+  config.model_set = args.split;
+  config.options.seed = args.seed;
+  const auto predictor = registry.create(args.predictor, config);
 
   // Per-stage times for the predictors built on sfm_goal: the goal network alone, the Social
   // Force Model (with its growth covariance) toward those goals given, and the whole predictor;
@@ -162,7 +162,7 @@ int runBenchPredict(const BenchPredictArgs& args) {
   std::vector<Eigen::Vector2d> scene_goals;
   std::vector<Stage> stages;
   if (stages_on) {
-    goal = pred::createGoalPredictor("transformer", ctx);
+    goal = pred::createGoalPredictor("transformer", config);
     sfm = std::make_unique<pred::SocialForcePredictor>(
         "sfm_given_goals",
         pred::loadSocialForceModel(pred::socialForceModelPath(models, "transformer", args.split),
@@ -308,8 +308,6 @@ void addBenchPredictCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--json", args->json_out, "write the figures as JSON to this file");
   cmd->add_option("--models", args->models,
                   "folder of trained models (default: $COVNAV_MODELS or the repository's models/)");
-  cmd->add_option("--data", args->data,
-                  "ETH/UCY root, only for predictors that fit parameters when they are built");
   cmd->add_option("--split", args->split, "the split whose models are loaded (default all5)");
   cmd->add_option("--predictor", args->predictor, "registered predictor to time (default covnet)");
   cmd->add_option("--repeats", args->repeats, "timed calls per scene size (default 200)");

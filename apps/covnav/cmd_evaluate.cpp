@@ -14,6 +14,7 @@
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/evaluation.h"
+#include "covnav/prediction/folders.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
 #include "svg_plot.h"
@@ -297,8 +298,8 @@ int runEvaluate(const EvaluateArgs& args) {
   auto& registry = pred::PredictorRegistry::instance();
   for (const auto& name : args.predictors) requireRegisteredPredictor(name);
   if (args.bootstrap < 10) throw UsageError("--bootstrap must be at least 10");
-  const std::string root = pred::resolveDataRoot(args.data);
-  const std::string models = resolveModelsDir(args.models);
+  const std::string root = dataRootFromFlag(args.data);
+  const std::string models = pred::resolveModelsDir(args.models);
   std::vector<std::string> splits;
   if (args.split == "all") {
     splits = pred::splitNames();
@@ -317,9 +318,11 @@ int runEvaluate(const EvaluateArgs& args) {
     const auto& split = splits[si];
     const auto windows = pred::loadSplitWindows(root, split, "test");
     if (windows.empty()) throw Error("split " + split + ": the test part yields no window");
-    const auto ctx = pred::makeDatasetContext(split, root, models);
+    pred::PredictorConfig config;
+    config.models_dir = models;
+    config.model_set = split;  // leave-one-scene-out: the models trained without this scene
     for (const auto& name : args.predictors) {
-      auto predictor = registry.create(name, ctx);
+      auto predictor = registry.create(name, config);
       eopts.label = name + " on " + split;
       const auto scores = pred::scoreWindows(*predictor, windows, eopts);
       Row row{name, split, pred::isOracle(*predictor), pred::computeMetrics(scores, mopts)};

@@ -15,8 +15,8 @@ int runTrainNetwork(const TrainArgs& args, const std::string& command) {
   covnav::prediction::TrainOptions o;
   o.model = args.model;
   o.split = args.split;
-  o.data_root = covnav::prediction::resolveDataRoot(args.data);
-  o.models_dir = resolveModelsDir(args.models);
+  o.data_root = dataRootFromFlag(args.data);
+  o.models_dir = covnav::prediction::resolveModelsDir(args.models);
   o.epochs = args.epochs;
   o.seed = args.seed;
   o.resume = args.resume;
@@ -34,15 +34,17 @@ void addTrainCommand(CLI::App& root, CommandList& commands) {
   auto args = std::make_shared<TrainArgs>();
   auto command = std::make_shared<std::string>();
   CLI::App* cmd = root.add_subcommand("train", "Train or fit a model of one split");
-  std::vector<std::string> models = {"goal", "covnet", "covnet_cv"};
+  std::vector<std::string> models;
+  std::string help = "model to train:";
+  for (const auto& t : covnav::prediction::trainers()) {
+    models.push_back(t.model);
+    help += " " + t.model + " (" + t.description + "),";
+  }
 #ifdef COVNAV_HAVE_TRAIN_SFM
   models.push_back("sfm");
+  help += " sfm (Social Force Model with --goals)";
 #endif
-  cmd->add_option("model", args->model,
-                  "model to train: goal (transformer goal predictor), covnet (CovarianceNet around "
-                  "sfm_goal), covnet_cv (around cv), sfm")
-      ->required()
-      ->check(CLI::IsMember(models));
+  cmd->add_option("model", args->model, help)->required()->check(CLI::IsMember(models));
   std::vector<std::string> splits = covnav::prediction::splitNames();
   splits.push_back("all5");
   cmd->add_option("--split", args->split, "eth|hotel|univ|zara1|zara2|all5 (all five train parts)")

@@ -36,18 +36,18 @@ std::string trainingCommand(const TrainArgs& args) {
 
 /// Scores one SFM predictor built from the in-memory model on the val windows.
 pred::SfmValidationRow validate(const std::string& label, const pred::SocialForceModel& model,
-                                pred::SfmCovariance covariance, const pred::PredictorContext& ctx,
+                                pred::SfmCovariance covariance, const pred::PredictorConfig& config,
                                 const std::vector<pred::Window>& val, bool progress) {
   std::unique_ptr<pred::Predictor> p;
   if (model.goals == "gt") {
     p = std::make_unique<pred::SocialForceOracle>(label, model, covariance);
   } else {
-    p = std::make_unique<pred::SocialForcePredictor>(label, model, covariance,
-                                                     pred::createGoalPredictor(model.goals, ctx));
+    p = std::make_unique<pred::SocialForcePredictor>(
+        label, model, covariance, pred::createGoalPredictor(model.goals, config));
   }
   pred::EvaluationOptions eo;
   eo.progress = progress;
-  eo.label = label + " on " + ctx.split + " val";
+  eo.label = label + " on " + config.model_set + " val";
   pred::MetricsOptions mo;
   mo.bootstrap_replicates = 10;  // point estimates only
   const auto r = pred::computeMetrics(pred::scoreWindows(*p, val, eo), mo);
@@ -63,13 +63,16 @@ int runTrainSfm(const TrainArgs& args) {
   }
   const auto start = std::chrono::steady_clock::now();
   const bool progress = !args.no_progress;
-  const std::string root = pred::resolveDataRoot(args.data);
-  const std::string models = resolveModelsDir(args.models);
-  const auto ctx = pred::makeDatasetContext(args.split, root, models, args.seed);
+  const std::string root = dataRootFromFlag(args.data);
+  const std::string models = pred::resolveModelsDir(args.models);
+  pred::PredictorConfig config;
+  config.models_dir = models;
+  config.model_set = args.split;
+  config.options.seed = args.seed;
   std::unique_ptr<pred::GoalPredictor> goals;
-  if (args.goals != "gt") goals = pred::createGoalPredictor(args.goals, ctx);
-  const auto& train = ctx.train_windows();
-  const auto& val = ctx.val_windows();
+  if (args.goals != "gt") goals = pred::createGoalPredictor(args.goals, config);
+  const auto train = pred::trainingWindows(root, args.split, "train");
+  const auto val = pred::trainingWindows(root, args.split, "val");
   std::cerr << "sfm " << args.split << " (goals " << args.goals << "): " << train.size()
             << " train windows, " << val.size() << " val windows\n";
 
@@ -117,11 +120,11 @@ int runTrainSfm(const TrainArgs& args) {
 
   const std::string prefix = "sfm_" + args.goals;
   model.validation.push_back(
-      validate(prefix, model, pred::SfmCovariance::kGrowth, ctx, val, progress));
+      validate(prefix, model, pred::SfmCovariance::kGrowth, config, val, progress));
   model.validation.push_back(validate(
-      prefix + "_fp", model, pred::SfmCovariance::kForwardPropagation, ctx, val, progress));
+      prefix + "_fp", model, pred::SfmCovariance::kForwardPropagation, config, val, progress));
   model.validation.push_back(validate(
-      prefix + "_fp_q", model, pred::SfmCovariance::kForwardPropagationQ, ctx, val, progress));
+      prefix + "_fp_q", model, pred::SfmCovariance::kForwardPropagationQ, config, val, progress));
   for (const auto& v : model.validation) {
     std::fprintf(stderr,
                  "val %-16s ADE %.3f m  FDE %.3f m  NLL %.3f  PPEI1 %.1f %%  PPEI3 %.1f %%\n",

@@ -1,8 +1,8 @@
 #include "builtin_predictors.h"
 
-#include <cstdio>
 #include <memory>
 
+#include "covnav/prediction/kinematic_model.h"
 #include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "networks.h"
@@ -11,36 +11,31 @@
 namespace covnav::prediction::detail {
 
 namespace {
-std::unique_ptr<Predictor> makeKinematic(KinematicMean mean, const PredictorContext& ctx) {
-  KinematicOptions opts;
-  opts.mean = mean;
-  GrowthFitReport rep;
-  opts.growth = fitGrowthParams(mean, ctx.train_windows(), &rep);
-  const auto& g = opts.growth;
-  std::fprintf(stderr,
-               "%s %s: growth fit on %zu train samples, NLL %.4f, %s: obs %.4f/%.4f m, vel "
-               "%.4f/%.4f m/s + %.4f/%.4f x speed, accel psd %.4f/%.4f m^2/s^3 (long/lat)\n",
-               mean == KinematicMean::kConstantVelocity ? "cv" : "linear", ctx.split.c_str(),
-               rep.samples, rep.mean_nll, rep.converged ? "converged" : "NOT converged",
-               g.obs_noise_long_m, g.obs_noise_lat_m, g.vel_noise_long_mps, g.vel_noise_lat_mps,
-               g.vel_noise_per_speed_long, g.vel_noise_per_speed_lat, g.accel_psd_long,
-               g.accel_psd_lat);
-  return std::make_unique<KinematicPredictor>(opts);
+std::unique_ptr<Predictor> makeKinematic(KinematicMean mean, const PredictorConfig& config) {
+  const KinematicModel model = loadKinematicModel(
+      kinematicModelPath(config.models_dir, mean, config.model_set), mean, config.model_set);
+  return std::make_unique<KinematicPredictor>(model.options);
 }
 }  // namespace
+
+NetworkBackend networkBackendFor(const PredictorOptions& options) {
+  if (options.network_backend == "eigen") return NetworkBackend::kEigen;
+  if (options.network_backend == "libtorch") return NetworkBackend::kLibtorch;
+  return defaultNetworkBackend();
+}
 
 void registerBuiltinPredictors(PredictorRegistry& registry) {
   registry.add({"cv",
                 "constant velocity (last displacement), Kalman-style covariance growth fitted by "
-                "maximum likelihood on the split's train data",
-                false, [](const PredictorContext& ctx) {
-                  return makeKinematic(KinematicMean::kConstantVelocity, ctx);
+                "maximum likelihood on the set's train data (models/cv_<set>.json)",
+                false, [](const PredictorConfig& config) {
+                  return makeKinematic(KinematicMean::kConstantVelocity, config);
                 }});
   registry.add({"linear",
                 "least-squares line through the observed track ('Linear'), same covariance model "
-                "fitted on train",
-                false, [](const PredictorContext& ctx) {
-                  return makeKinematic(KinematicMean::kLinearFit, ctx);
+                "fitted on train (models/linear_<set>.json)",
+                false, [](const PredictorConfig& config) {
+                  return makeKinematic(KinematicMean::kLinearFit, config);
                 }});
   registerSocialForcePredictors(registry);
   registerCovarianceNetPredictors(registry);

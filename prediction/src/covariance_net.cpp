@@ -58,11 +58,11 @@ class CovNetPredictor final : public Predictor {
  public:
   using Mode = CovNetMode;
 
-  CovNetPredictor(std::string name, const std::string& path, const PredictorContext& ctx, Mode mode,
-                  int samples, NetworkBackend backend = defaultNetworkBackend())
+  CovNetPredictor(std::string name, const std::string& path, const PredictorConfig& config,
+                  Mode mode, int samples, NetworkBackend backend)
       : name_(std::move(name)), mode_(mode), samples_(samples), backend_(backend) {
     if (mode_ == Mode::kSampled && samples_ < 1) throw Error(name_ + ": needs at least one sample");
-    const auto meta = readModelMeta(path, kCovNetModelName, ctx.split);
+    const auto meta = readModelMeta(path, kCovNetModelName, config.model_set);
     try {
       cfg_ = CovNetConfig::fromJson(meta.at("config"));
       if (mode_ == Mode::kCalibrated) {
@@ -86,7 +86,7 @@ class CovNetPredictor final : public Predictor {
         throw Error(path + ": " + e.what());
       }
     }
-    base_ = PredictorRegistry::instance().create(cfg_.base, ctx);
+    base_ = PredictorRegistry::instance().create(cfg_.base, config);
     if (isOracle(*base_)) throw Error(path + ": base predictor '" + cfg_.base + "' is an oracle");
   }
 
@@ -217,10 +217,10 @@ class CovNetPredictor final : public Predictor {
 }  // namespace
 
 std::unique_ptr<Predictor> makeCovNetPredictor(const std::string& name, const std::string& path,
-                                               const PredictorContext& ctx, CovNetMode mode,
+                                               const PredictorConfig& config, CovNetMode mode,
                                                int samples, NetworkBackend backend) {
   try {
-    return std::make_unique<CovNetPredictor>(name, path, ctx, mode, samples, backend);
+    return std::make_unique<CovNetPredictor>(name, path, config, mode, samples, backend);
   } catch (const c10::Error& e) {
     throw Error(name + ": libtorch failed: " + e.what_without_backtrace());
   }
@@ -236,13 +236,12 @@ void registerCovarianceNetPredictors(PredictorRegistry& registry) {
   auto add = [&](const std::string& name, const std::string& file, Mode mode, int k,
                  const std::string& what) {
     registry.add(
-        {name, what, false, [=](const PredictorContext& ctx) -> std::unique_ptr<Predictor> {
-           try {
-             return std::make_unique<CovNetPredictor>(
-                 name, covnetModelPath(ctx.models_dir, file, ctx.split), ctx, mode, k);
-           } catch (const c10::Error& e) {
-             throw Error(name + ": libtorch failed: " + e.what_without_backtrace());
-           }
+        {name, what, false, [=](const PredictorConfig& config) -> std::unique_ptr<Predictor> {
+           const int samples =
+               mode == Mode::kSampled && config.options.samples > 0 ? config.options.samples : k;
+           return makeCovNetPredictor(name,
+                                      covnetModelPath(config.models_dir, file, config.model_set),
+                                      config, mode, samples, networkBackendFor(config.options));
          }});
   };
   add("covnet", "covnet", Mode::kPriorMean, 1,
@@ -267,8 +266,10 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
   auto train_s = samplesFromWindows(train_w, so);
   auto val_s = samplesFromWindows(val_w, so);
   if (train_s.size == 0 || val_s.size == 0) throw Error("covnet training: no samples");
-  const auto ctx = makeDatasetContext(o.split, o.data_root, o.models_dir, o.seed);
-  const auto base = PredictorRegistry::instance().create(base_name, ctx);
+  PredictorConfig base_config;
+  base_config.models_dir = o.models_dir;
+  base_config.model_set = o.split;
+  const auto base = PredictorRegistry::instance().create(base_name, base_config);
   train_s.base =
       baseForWindows(*base, train_w, train_s, o.progress, "base " + base_name + " train");
   val_s.base = baseForWindows(*base, val_w, val_s, o.progress, "base " + base_name + " val");

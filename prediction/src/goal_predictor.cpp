@@ -24,10 +24,11 @@ std::vector<Eigen::Vector2d> ConstantVelocityGoal::predictGoals(
 }
 
 std::unique_ptr<GoalPredictor> createGoalPredictor(const std::string& kind,
-                                                   const PredictorContext& ctx) {
+                                                   const PredictorConfig& config) {
   if (kind == "cv") return std::make_unique<ConstantVelocityGoal>();
   if (kind == "transformer") {
-    return detail::loadTransformerGoal(detail::goalModelPath(ctx.models_dir, ctx.split), ctx.split);
+    return detail::loadTransformerGoal(detail::goalModelPath(config.models_dir, config.model_set),
+                                       config.model_set, detail::networkBackendFor(config.options));
   }
   throw Error("unknown goal predictor kind '" + kind + "' (known: cv, transformer)");
 }

@@ -17,6 +17,8 @@ enum class NetworkBackend { kEigen, kLibtorch };
 /// The backend predictors use when none is named: $COVNAV_NN_BACKEND (eigen or libtorch) if set,
 /// else kEigen. Throws covnav::Error on another value.
 NetworkBackend defaultNetworkBackend();
+/// options.network_backend ("eigen", "libtorch"), or defaultNetworkBackend() when empty.
+NetworkBackend networkBackendFor(const PredictorOptions& options);
 
 /// models_dir/goal_<split>.pt
 std::string goalModelPath(const std::string& models_dir, const std::string& split);
@@ -35,9 +37,10 @@ TrainReport trainCovarianceNet(const TrainOptions& options, const std::string& v
 /// How CovNetPredictor turns the network into covariances (docs/covariance_net.md).
 enum class CovNetMode { kPriorMean, kSampled, kCalibrated };
 /// The CovarianceNet predictor of a model file (what the registry's covnet* entries build);
-/// `samples` is K for kSampled. Throws covnav::Error naming the file on a bad model.
+/// `samples` is K for kSampled; the base predictor is built from `config` (the same model set).
+/// Throws covnav::Error naming the file on a bad model.
 std::unique_ptr<Predictor> makeCovNetPredictor(const std::string& name, const std::string& path,
-                                               const PredictorContext& ctx, CovNetMode mode,
+                                               const PredictorConfig& config, CovNetMode mode,
                                                int samples,
                                                NetworkBackend backend = defaultNetworkBackend());
 /// Registers covnet, covnet_k, covnet_cal and covnet_cv.

@@ -159,17 +159,6 @@ SampleSet samplesFromWindows(const std::vector<Window>& windows, const SampleOpt
   return all;
 }
 
-std::vector<Window> trainingWindows(const std::string& root, const std::string& split,
-                                    const std::string& part) {
-  if (split != "all5") return loadSplitWindows(root, split, part);
-  std::vector<Window> all;
-  for (const auto& s : splitNames()) {
-    auto w = loadSplitWindows(root, s, part);
-    all.insert(all.end(), std::make_move_iterator(w.begin()), std::make_move_iterator(w.end()));
-  }
-  return all;
-}
-
 double rmsObservedPosition(const SampleSet& s) {
   double ss = 0.0, cnt = 0.0;
   for (std::size_t i = 0; i < s.obs_mask.size(); ++i) {

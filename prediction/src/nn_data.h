@@ -56,10 +56,6 @@ SampleSet samplesFromObservation(const Observation& obs, const SampleOptions& op
 /// Samples for the target agents of every window, with their true future (training).
 SampleSet samplesFromWindows(const std::vector<Window>& windows, const SampleOptions& options);
 
-/// The windows a network trains on: <root>/<split>/<part>, or the five splits' parts for all5.
-std::vector<Window> trainingWindows(const std::string& root, const std::string& split,
-                                    const std::string& part);
-
 /// RMS of the observed agent-centric positions over observed slots (m): the networks' input
 /// normalization.
 double rmsObservedPosition(const SampleSet& s);

@@ -4,9 +4,8 @@
 #include <memory>
 
 #include "builtin_predictors.h"
-#include "nn_data.h"
 #include "covnav/core/error.h"
-#include "covnav/prediction/splits.h"
+#include "covnav/prediction/folders.h"
 
 namespace covnav::prediction {
 
@@ -15,31 +14,20 @@ std::vector<core::PredictedTrajectory> OraclePredictor::predict(const Observatio
               "' is an oracle: it needs the true future, which only the evaluation harness gives");
 }
 
-PredictorContext makeDatasetContext(const std::string& split, const std::string& data_root,
-                                    const std::string& models_dir, unsigned seed) {
-  PredictorContext ctx;
-  ctx.split = split;
-  ctx.data_root = data_root;
-  ctx.models_dir = models_dir;
-  ctx.seed = seed;
-  auto make_loader = [split, data_root](const std::string& part) {
-    auto cache = std::make_shared<std::vector<Window>>();
-    auto loaded = std::make_shared<bool>(false);
-    return [=]() -> const std::vector<Window>& {
-      if (!*loaded) {
-        if (data_root.empty()) {
-          throw Error("predictor needs the '" + split + "' " + part +
-                      " data to fit its parameters, but no data directory was given");
-        }
-        *cache = detail::trainingWindows(data_root, split, part);
-        *loaded = true;
-      }
-      return *cache;
-    };
-  };
-  ctx.train_windows = make_loader("train");
-  ctx.val_windows = make_loader("val");
-  return ctx;
+std::string PredictorOptions::validate() const {
+  if (!network_backend.empty() && network_backend != "eigen" && network_backend != "libtorch") {
+    return "network_backend '" + network_backend + "': expected eigen, libtorch or empty";
+  }
+  if (samples < 0) return "samples must be >= 0 (0 = the predictor's default)";
+  return {};
+}
+
+std::string PredictorConfig::validate() const {
+  if (!isModelSetName(model_set)) {
+    return "unknown model set '" + model_set +
+           "' (expected all5, eth, hotel, univ, zara1 or zara2)";
+  }
+  return options.validate();
 }
 
 PredictorRegistry& PredictorRegistry::instance() {
@@ -69,14 +57,28 @@ const PredictorRegistry::Entry& PredictorRegistry::entry(const std::string& name
 }
 
 std::unique_ptr<Predictor> PredictorRegistry::create(const std::string& name,
-                                                     const PredictorContext& ctx) const {
-  return entry(name).factory(ctx);
+                                                     const PredictorConfig& config) const {
+  const Entry& e = entry(name);
+  if (auto p = config.validate(); !p.empty()) throw Error("predictor '" + name + "': " + p);
+  PredictorConfig resolved = config;
+  resolved.models_dir = resolveModelsDir(config.models_dir);
+  return e.factory(resolved);
 }
 
 std::vector<std::string> PredictorRegistry::names() const {
   std::vector<std::string> out;
   for (const auto& e : entries_) out.push_back(e.name);
   return out;
+}
+
+std::unique_ptr<Predictor> makePredictor(const std::string& name, const std::string& models_dir,
+                                         const std::string& model_set,
+                                         const PredictorOptions& options) {
+  PredictorConfig config;
+  config.models_dir = models_dir;
+  config.model_set = model_set;
+  config.options = options;
+  return PredictorRegistry::instance().create(name, config);
 }
 
 }  // namespace covnav::prediction

@@ -119,12 +119,12 @@ std::vector<core::PredictedTrajectory> SocialForceOracle::predictWithFuture(
 std::unique_ptr<Predictor> makeSocialForcePredictor(const std::string& name,
                                                     const std::string& goals,
                                                     SfmCovariance covariance,
-                                                    const PredictorContext& ctx) {
+                                                    const PredictorConfig& config) {
   SocialForceModel model = loadSocialForceModel(
-      socialForceModelPath(ctx.models_dir, goals, ctx.split), ctx.split, goals);
+      socialForceModelPath(config.models_dir, goals, config.model_set), config.model_set, goals);
   if (goals == "gt") return std::make_unique<SocialForceOracle>(name, std::move(model), covariance);
   return std::make_unique<SocialForcePredictor>(name, std::move(model), covariance,
-                                                createGoalPredictor(goals, ctx));
+                                                createGoalPredictor(goals, config));
 }
 
 namespace detail {
@@ -134,8 +134,8 @@ void registerSocialForcePredictors(PredictorRegistry& registry) {
                          const char* description) {
     registry.add({name, description, std::string(goals) == "gt",
                   [name = std::string(name), goals = std::string(goals),
-                   covariance](const PredictorContext& ctx) {
-                    return makeSocialForcePredictor(name, goals, covariance, ctx);
+                   covariance](const PredictorConfig& config) {
+                    return makeSocialForcePredictor(name, goals, covariance, config);
                   }});
   };
   add("sfm_gtgoal", "gt", SfmCovariance::kGrowth,

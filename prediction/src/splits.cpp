@@ -1,14 +1,9 @@
 #include "covnav/prediction/splits.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 
 #include "covnav/core/error.h"
-
-#ifndef COVNAV_SOURCE_DIR
-#define COVNAV_SOURCE_DIR "."
-#endif
 
 namespace covnav::prediction {
 
@@ -22,40 +17,6 @@ const std::vector<std::string>& splitNames() {
 bool isSplitName(const std::string& name) {
   const auto& n = splitNames();
   return std::find(n.begin(), n.end(), name) != n.end();
-}
-
-namespace {
-std::string defaultDataRoot() {
-  return (fs::path(COVNAV_SOURCE_DIR) / ".." / "shared" / "data" / "eth_ucy")
-      .lexically_normal()
-      .string();
-}
-}  // namespace
-
-std::string findDataRoot(const std::string& cli_value) {
-  std::string chosen = cli_value;
-  if (chosen.empty()) {
-    if (const char* env = std::getenv("COVNAV_DATA"); env && *env) chosen = env;
-  }
-  if (chosen.empty()) chosen = defaultDataRoot();
-  std::error_code ec;
-  return fs::is_directory(chosen, ec) ? chosen : std::string();
-}
-
-std::string resolveDataRoot(const std::string& cli_value) {
-  const std::string found = findDataRoot(cli_value);
-  if (!found.empty()) return found;
-  std::string where;
-  if (!cli_value.empty()) {
-    where = "--data " + cli_value;
-  } else if (const char* env = std::getenv("COVNAV_DATA"); env && *env) {
-    where = std::string("COVNAV_DATA=") + env;
-  } else {
-    where = "the default " + defaultDataRoot();
-  }
-  throw Error("ETH/UCY data directory not found (" + where +
-              "); pass --data DIR or set COVNAV_DATA to the folder holding eth/ hotel/ univ/ "
-              "zara1/ zara2/");
 }
 
 std::vector<std::string> splitFiles(const std::string& root, const std::string& split,
@@ -88,6 +49,17 @@ std::vector<Window> loadSplitWindows(const std::string& root, const std::string&
   std::vector<Window> all;
   for (const auto& f : splitFiles(root, split, part)) {
     auto w = loadFileWindows(f, format, options);
+    all.insert(all.end(), std::make_move_iterator(w.begin()), std::make_move_iterator(w.end()));
+  }
+  return all;
+}
+
+std::vector<Window> trainingWindows(const std::string& root, const std::string& model_set,
+                                    const std::string& part) {
+  if (model_set != "all5") return loadSplitWindows(root, model_set, part);
+  std::vector<Window> all;
+  for (const auto& s : splitNames()) {
+    auto w = loadSplitWindows(root, s, part);
     all.insert(all.end(), std::make_move_iterator(w.begin()), std::make_move_iterator(w.end()));
   }
   return all;

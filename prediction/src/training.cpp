@@ -2,16 +2,65 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
 #include "covnav/core/error.h"
+#include "covnav/prediction/kinematic_model.h"
 #include "covnav/prediction/splits.h"
 #include "networks.h"
 #include "nn_torch.h"
 
 namespace covnav::prediction {
 
+namespace {
+
+TrainReport trainKinematic(const TrainOptions& o, KinematicMean mean) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto train = trainingWindows(o.data_root, o.split, "train");
+  KinematicModel model = fitKinematicModel(mean, o.split, train);
+  model.training_command = o.command;
+  const std::string path = kinematicModelPath(o.models_dir, mean, o.split);
+  saveKinematicModel(model, path);
+  TrainReport rep;
+  rep.model_path = path;
+  rep.best_val = model.fit.mean_nll;
+  rep.val_metric = "train NLL per step (nats)";
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto& g = model.options.growth;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%s %s: growth fit on %zu train samples, NLL %.4f, %s: obs %.4f/%.4f m, vel "
+                "%.4f/%.4f m/s + %.4f/%.4f x speed, accel psd %.4f/%.4f m^2/s^3 (long/lat)",
+                kinematicModelName(mean).c_str(), o.split.c_str(), model.fit.samples,
+                model.fit.mean_nll, model.fit.converged ? "converged" : "NOT converged",
+                g.obs_noise_long_m, g.obs_noise_lat_m, g.vel_noise_long_mps, g.vel_noise_lat_mps,
+                g.vel_noise_per_speed_long, g.vel_noise_per_speed_lat, g.accel_psd_long,
+                g.accel_psd_lat);
+  rep.summary = buf;
+  return rep;
+}
+
+}  // namespace
+
+const std::vector<TrainerInfo>& trainers() {
+  static const std::vector<TrainerInfo> kTrainers = {
+      {"goal", "transformer goal predictor"},
+      {"covnet", "CovarianceNet around sfm_goal"},
+      {"covnet_cv", "CovarianceNet around cv"},
+      {"cv", "covariance growth of the constant-velocity predictor (maximum likelihood)"},
+      {"linear", "covariance growth of the least-squares linear predictor"},
+  };
+  return kTrainers;
+}
+
 std::string TrainOptions::validate() const {
-  if (model != "goal" && model != "covnet" && model != "covnet_cv") {
-    return "unknown model '" + model + "' (known: goal, covnet, covnet_cv)";
+  const auto& t = trainers();
+  if (std::none_of(t.begin(), t.end(), [&](const TrainerInfo& i) { return i.model == model; })) {
+    std::string known;
+    for (const auto& i : t) known += (known.empty() ? "" : ", ") + i.model;
+    return "unknown model '" + model + "' (known: " + known + ")";
   }
   if (split != "all5" && !isSplitName(split)) return "unknown split '" + split + "'";
   if (models_dir.empty()) return "no models folder given";
@@ -26,6 +75,8 @@ TrainReport trainModel(const TrainOptions& options) {
     if (options.model == "goal") return detail::trainGoalTransformer(options);
     if (options.model == "covnet") return detail::trainCovarianceNet(options, "covnet", "sfm_goal");
     if (options.model == "covnet_cv") return detail::trainCovarianceNet(options, "covnet_cv", "cv");
+    if (options.model == "cv") return trainKinematic(options, KinematicMean::kConstantVelocity);
+    if (options.model == "linear") return trainKinematic(options, KinematicMean::kLinearFit);
   } catch (const c10::Error& e) {
     throw Error("train " + options.model + ": libtorch failed: " + e.what_without_backtrace());
   }

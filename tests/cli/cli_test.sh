@@ -26,7 +26,7 @@ expect 2 "bogus" -- "$covnav" evaluate --predictor cv --split eth --bogus
 expect 2 "split" -- "$covnav" evaluate --predictor cv --split nowhere
 expect 2 "unknown predictor 'nope'" -- "$covnav" evaluate --predictor nope --split eth
 expect 2 "bootstrap" -- "$covnav" evaluate --predictor cv --split eth --bootstrap 1
-expect 1 "data directory not found" -- "$covnav" evaluate --predictor cv --split eth --data "$tmp/none"
+expect 1 "data folder not found.*--data DIR" -- "$covnav" evaluate --predictor cv --split eth --data "$tmp/none"
 expect 2 "model" -- "$covnav" train nomodel --split eth
 expect 2 "threads" -- "$covnav" train covnet --split eth --threads 0
 expect 2 "repeats" -- "$covnav" bench predict --repeats 0

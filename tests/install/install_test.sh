@@ -7,6 +7,10 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
 cmake -S "$src" -B "$tmp/down" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$tmp/down" >/dev/null
-"$tmp/down/downstream"
+out=$(cd "$tmp" && env -u COVNAV_MODELS "$tmp/down/downstream")
+echo "$out"
+# The installed models are found beside the installed library, not in the source tree.
+grep -qF "models folder $tmp/prefix/share/covnav/models" <<<"$out" \
+  || { echo "install: downstream did not find the installed models"; exit 1; }
 "$tmp/prefix/bin/covnav" --help >/dev/null
 echo "install: 1 passed, 0 failed"

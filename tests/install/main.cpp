@@ -1,5 +1,7 @@
 // A downstream program built against an installed covnav through find_package(covnav).
+#include <covnav/prediction/folders.h>
 #include <covnav/prediction/kinematic_predictor.h>
+#include <covnav/prediction/predictor_registry.h>
 
 #include <cmath>
 #include <iostream>
@@ -15,5 +17,12 @@ int main() {
   obs.agents = {t};
   const auto mean = predictor.predict(obs)[0].steps.back().top().mean();
   std::cout << "downstream: final mean " << mean.transpose() << "\n";
-  return std::abs(mean.x() - 6.5) < 1e-9 ? 0 : 1;
+  if (std::abs(mean.x() - 6.5) > 1e-9) return 1;
+  // The deployment door finds the installed models (share/covnav/models) without being told.
+  std::cout << "downstream: models folder " << covnav::prediction::resolveModelsDir() << "\n";
+  const auto cv = covnav::prediction::makePredictor("cv");
+  const auto from_models = cv->predict(obs)[0].steps.back().top();
+  std::cout << "downstream: installed cv model, final mean " << from_models.mean().transpose()
+            << "\n";
+  return std::abs(from_models.mean().x() - 6.5) < 1e-9 && from_models.cov().trace() > 0 ? 0 : 1;
 }

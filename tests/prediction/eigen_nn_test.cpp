@@ -315,7 +315,7 @@ TEST(EigenNn, PredictorsGiveTheSameResultsOnBothBackends) {
                  {"split", "eth"},
                  {"config", gcfg.toJson()}},
                 *gnet);
-  const auto ctx = makeDatasetContext("eth", "", dir.path.string());
+  const PredictorConfig ctx{dir.path.string(), "eth", {}};
   const Observation obs = sceneObservation();
 
   const auto g_eig =

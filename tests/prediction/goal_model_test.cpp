@@ -95,7 +95,7 @@ TEST(GoalModel, TrainsSavesLoadsAndIsDeterministic) {
   const auto meta = readModelMetadata(rep.model_path, "goal", "eth");
   EXPECT_NE(meta.find("\"pos_scale_m\""), std::string::npos);
   EXPECT_NE(meta.find("\"command\":\"test\""), std::string::npos);
-  auto ctx = makeDatasetContext("eth", d.root.string(), d.models.string());
+  PredictorConfig ctx{d.models.string(), "eth", {}};
   const auto goal = createGoalPredictor("transformer", ctx);
   const auto obs = sampleObservation();
   const auto g1 = goal->predictGoals(obs);
@@ -103,7 +103,7 @@ TEST(GoalModel, TrainsSavesLoadsAndIsDeterministic) {
   for (const auto& g : g1) EXPECT_TRUE(g.allFinite());
   // The same seed trains the same network.
   const auto rep2 = d.train(d.root / "models2");
-  auto ctx2 = makeDatasetContext("eth", d.root.string(), (d.root / "models2").string());
+  PredictorConfig ctx2{(d.root / "models2").string(), "eth", {}};
   const auto g2 = createGoalPredictor("transformer", ctx2)->predictGoals(obs);
   for (std::size_t i = 0; i < g1.size(); ++i) EXPECT_LT((g1[i] - g2[i]).norm(), 1e-6);
   EXPECT_DOUBLE_EQ(rep.best_val, rep2.best_val);
@@ -133,7 +133,7 @@ TEST(GoalModel, ResumeContinuesFromTheCheckpoint) {
 TEST(GoalModel, BadModelFilesGiveClearErrors) {
   TinyData d;
   const auto rep = d.train(d.models);
-  auto ctx = makeDatasetContext("eth", d.root.string(), (d.root / "bad").string());
+  PredictorConfig ctx{(d.root / "bad").string(), "eth", {}};
   const fs::path bad = d.root / "bad" / "goal_eth.pt";
   fs::create_directories(bad.parent_path());
   // Missing.
@@ -154,7 +154,7 @@ TEST(GoalModel, BadModelFilesGiveClearErrors) {
   // Another split's model.
   fs::copy_file(rep.model_path, bad, fs::copy_options::overwrite_existing);
   auto ctx_hotel = ctx;
-  ctx_hotel.split = "hotel";
+  ctx_hotel.model_set = "hotel";
   fs::copy_file(rep.model_path, d.root / "bad" / "goal_hotel.pt");
   msg = errorOf([&] { createGoalPredictor("transformer", ctx_hotel); });
   EXPECT_NE(msg.find("trained for split 'eth'"), std::string::npos) << msg;

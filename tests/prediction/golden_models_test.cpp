@@ -33,8 +33,7 @@ const std::string kGoldenPath = std::string(COVNAV_TEST_SOURCE_DIR) + "/golden/m
 constexpr int kWindowsPerSplit = 6;
 constexpr double kTolerance = 1e-4;
 
-/// Which predictors score each kind of model file (models/<prefix>_<split>.<ext>). cv is there
-/// for the preprocessing (its covariance is fitted on the split's train windows at start-up).
+/// Which predictors score each kind of model file (models/<prefix>_<split>.<ext>).
 const std::map<std::string, std::vector<std::string>>& predictorsByModel() {
   static const std::map<std::string, std::vector<std::string>> m = {
       {"goal", {"goal"}},  // the goal network alone (goal error), and through sfm_goal below
@@ -43,7 +42,8 @@ const std::map<std::string, std::vector<std::string>>& predictorsByModel() {
       {"sfm_transformer", {"sfm_goal", "sfm_fp", "sfm_fp_q"}},
       {"covnet", {"covnet", "covnet_k", "covnet_cal"}},
       {"covnet_cv", {"covnet_cv"}},
-      {"preprocessing", {"cv"}},
+      {"cv", {"cv"}},
+      {"linear", {"linear"}},
   };
   return m;
 }
@@ -66,7 +66,7 @@ std::vector<Window> subset(const std::string& root, const std::string& split) {
 }
 
 /// Means over every target step of the subset.
-nlohmann::json figures(const std::string& predictor, const PredictorContext& ctx,
+nlohmann::json figures(const std::string& predictor, const PredictorConfig& ctx,
                        const std::vector<Window>& windows) {
   if (predictor == "goal") {
     const auto goal = createGoalPredictor("transformer", ctx);
@@ -111,7 +111,7 @@ bool close(double a, double b) {
 // Every file under models/ is one of the kinds above, so a new model cannot skip the check.
 TEST(GoldenModels, EveryCommittedModelFileIsCovered) {
   const std::regex name(
-      R"(^(goal|sfm_gt|sfm_cv|sfm_transformer|covnet|covnet_cv)_([a-z0-9]+)\.(pt|json)$)");
+      R"(^(goal|sfm_gt|sfm_cv|sfm_transformer|covnet|covnet_cv|cv|linear)_([a-z0-9]+)\.(pt|json)$)");
   int files = 0;
   for (const auto& e : fs::directory_iterator(COVNAV_TEST_MODELS_DIR)) {
     const std::string f = e.path().filename().string();
@@ -143,7 +143,7 @@ TEST(GoldenModels, FiguresMatchTheRecordedOnes) {
   for (const auto& split : modelSplits()) {
     const auto windows = subset(root, split);
     ASSERT_EQ(static_cast<int>(windows.size()), kWindowsPerSplit) << split;
-    const auto ctx = makeDatasetContext(split, root, COVNAV_TEST_MODELS_DIR);
+    const PredictorConfig ctx{COVNAV_TEST_MODELS_DIR, split, {}};
     for (const auto& [model, predictors] : predictorsByModel()) {
       for (const auto& pred : predictors) {
         if (pred != "goal") {

@@ -38,16 +38,12 @@ RecordedScene syntheticScene(unsigned seed) {
   return parseTrajectoryText(text, "synthetic");
 }
 
-PredictorContext syntheticContext() {
-  auto ctx = makeDatasetContext("eth", "", COVNAV_TEST_MODELS_DIR);
-  auto train = std::make_shared<std::vector<Window>>();
-  for (unsigned s = 0; s < 5; ++s) {
-    auto w = buildWindows(syntheticScene(100 + s));
-    train->insert(train->end(), w.begin(), w.end());
-  }
-  ctx.train_windows = [train]() -> const std::vector<Window>& { return *train; };
-  ctx.val_windows = ctx.train_windows;
-  return ctx;
+/// Every predictor is built from the committed models of one split, as evaluate builds them.
+PredictorConfig committedModels() {
+  PredictorConfig config;
+  config.models_dir = COVNAV_TEST_MODELS_DIR;
+  config.model_set = "eth";
+  return config;
 }
 
 bool samePrediction(const std::vector<covnav::core::PredictedTrajectory>& a,
@@ -73,7 +69,7 @@ bool samePrediction(const std::vector<covnav::core::PredictedTrajectory>& a,
 }  // namespace
 
 TEST(PredictorContract, NoRegisteredPredictorSeesTheFuture) {
-  const auto ctx = syntheticContext();
+  const auto ctx = committedModels();
   const RecordedScene rec = syntheticScene(1);
   // The same recording with every position after each window's t0 moved at random.
   const auto windows = buildWindows(rec);
@@ -109,7 +105,7 @@ TEST(PredictorContract, NoRegisteredPredictorSeesTheFuture) {
 }
 
 TEST(PredictorContract, EveryPredictorHandlesShortTracksAndKeepsTheContract) {
-  const auto ctx = syntheticContext();
+  const auto ctx = committedModels();
   Observation obs;
   obs.t0_s = 2.8;
   covnav::core::AgentTrack one, two, full;
@@ -141,7 +137,7 @@ TEST(PredictorContract, EveryPredictorHandlesShortTracksAndKeepsTheContract) {
 }
 
 TEST(PredictorContract, ObservationsReachingIntoTheFutureAreRejected) {
-  const auto ctx = syntheticContext();
+  const auto ctx = committedModels();
   auto predictor = PredictorRegistry::instance().create("cv", ctx);
   Window w;
   w.observation.t0_s = 1.0;
@@ -156,7 +152,7 @@ TEST(PredictorContract, ObservationsReachingIntoTheFutureAreRejected) {
 
 TEST(PredictorRegistry, UnknownNameListsTheKnownOnes) {
   try {
-    PredictorRegistry::instance().create("nope", syntheticContext());
+    PredictorRegistry::instance().create("nope", committedModels());
     FAIL() << "no exception";
   } catch (const covnav::Error& e) {
     EXPECT_NE(std::string(e.what()).find("cv"), std::string::npos);

@@ -20,8 +20,7 @@ TEST(SharedData, EthTestSplitHasTheStandardSampleCount) {
 TEST(SharedData, ConstantVelocityMatchesThePublishedEthFigures) {
   COVNAV_REQUIRE_SHARED_DATA(root);
   const auto windows = loadSplitWindows(root, "eth", "test");
-  const auto ctx = makeDatasetContext("eth", root, "");
-  auto cv = PredictorRegistry::instance().create("cv", ctx);
+  auto cv = makePredictor("cv", COVNAV_TEST_MODELS_DIR, "eth");
   EvaluationOptions o;
   o.progress = false;
   const auto r = computeMetrics(scoreWindows(*cv, windows, o));

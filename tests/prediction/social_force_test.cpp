@@ -878,7 +878,7 @@ TEST(SocialForcePredictor, PredictsFromAModelFileAndMarksTheOracle) {
     model.goals = goals;
     saveSocialForceModel(model, socialForceModelPath(dir.file(""), goals, "eth"));
   }
-  PredictorContext ctx = makeDatasetContext("eth", "", dir.file(""));
+  const PredictorConfig ctx{dir.file(""), "eth", {}};
   const Window w = turningWindow();
   for (auto cov : {SfmCovariance::kGrowth, SfmCovariance::kForwardPropagation,
                    SfmCovariance::kForwardPropagationQ}) {
@@ -899,7 +899,7 @@ TEST(SocialForcePredictor, PredictsFromAModelFileAndMarksTheOracle) {
     EXPECT_EQ(pp[1].steps[11].top().mean(), Eigen::Vector2d(20, 20));
   }
   EXPECT_THROW(makeSocialForcePredictor("x", "cv", SfmCovariance::kGrowth,
-                                        makeDatasetContext("hotel", "", dir.file(""))),
+                                        PredictorConfig{dir.file(""), "hotel", {}}),
                covnav::Error);
   EXPECT_THROW(SocialForcePredictor("x", model, SfmCovariance::kGrowth, nullptr), covnav::Error);
 }

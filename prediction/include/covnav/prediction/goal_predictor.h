@@ -9,7 +9,7 @@
 
 namespace covnav::prediction {
 
-struct PredictorContext;
+struct PredictorConfig;
 
 /// Predicts each observed agent's goal: its world position at t0 + horizon_steps * dt (4.8 s in
 /// the standard protocol). The Social Force Model walks toward it.
@@ -34,9 +34,9 @@ class ConstantVelocityGoal final : public GoalPredictor {
 };
 
 /// Creates a goal predictor by kind: "cv" (ConstantVelocityGoal) or "transformer" (the trained
-/// goal network of ctx.split, loaded from ctx.models_dir). Throws covnav::Error naming the file
-/// when a model is missing or invalid.
+/// goal network of config.model_set, loaded from config.models_dir, which must be resolved).
+/// Throws covnav::Error naming the file when a model is missing or invalid.
 std::unique_ptr<GoalPredictor> createGoalPredictor(const std::string& kind,
-                                                   const PredictorContext& ctx);
+                                                   const PredictorConfig& config);
 
 }  // namespace covnav::prediction

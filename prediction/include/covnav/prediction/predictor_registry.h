@@ -6,38 +6,43 @@
 #include <vector>
 
 #include "covnav/prediction/predictor.h"
-#include "covnav/prediction/windows.h"
 
 namespace covnav::prediction {
 
-/// What a predictor factory may use: the split it is made for, where data and trained models
-/// live, and lazy access to the split's training and validation windows (for predictors whose
-/// parameters are fitted, such as the cv process noise).
-struct PredictorContext {
-  std::string split = "eth";  ///< eth, hotel, univ, zara1, zara2 or all5
-  std::string data_root;      ///< may be empty when no dataset is available
-  std::string models_dir;     ///< folder of trained model files
+/// Per-predictor deployment options (docs/predictors.md). Every field has a default that gives
+/// the predictor as it is evaluated in docs/results.md.
+struct PredictorOptions {
+  /// Seed of predictors that draw random samples (reserved: today's sampled predictors draw from
+  /// fixed seeds, so predictions are reproducible without it).
   unsigned seed = 0;
-  /// The split's training windows; loaded on first use from data_root. Throws covnav::Error when
-  /// there is no data.
-  std::function<const std::vector<Window>&()> train_windows;
-  std::function<const std::vector<Window>&()> val_windows;
+  /// Which implementation runs a trained network: "eigen", "libtorch", or "" for
+  /// $COVNAV_NN_BACKEND if set, else eigen.
+  std::string network_backend;
+  /// covnet_k: prior samples of the latent code averaged per prediction (0 = its default, 20).
+  int samples = 0;
+  /// Empty when every field is valid, else what is wrong.
+  std::string validate() const;
 };
 
-/// Builds a context that loads <data_root>/<split>/{train,val} on demand (all five train parts
-/// for split all5) and caches them.
-PredictorContext makeDatasetContext(const std::string& split, const std::string& data_root,
-                                    const std::string& models_dir, unsigned seed = 0);
+/// Everything a predictor factory may use: model files and options, never a dataset. A factory
+/// reads only <models_dir>/<model>_<model_set>.{json,pt} and prints nothing.
+struct PredictorConfig {
+  std::string models_dir;          ///< folder of trained model files (see resolveModelsDir)
+  std::string model_set = "all5";  ///< all5 (deployment) or eth|hotel|univ|zara1|zara2
+  PredictorOptions options;
+  /// Empty when valid (a known model set, valid options), else what is wrong.
+  std::string validate() const;
+};
 
 /// Creates predictors by name. Built-in predictors are registered when the registry is first
 /// used; later modules add theirs with add().
 class PredictorRegistry final {
  public:
-  using Factory = std::function<std::unique_ptr<Predictor>(const PredictorContext&)>;
+  using Factory = std::function<std::unique_ptr<Predictor>(const PredictorConfig&)>;
   struct Entry {
     std::string name;
     std::string description;
-    bool oracle = false;
+    bool oracle = false;  ///< the predictor is an OraclePredictor (checked by the tests)
     Factory factory;
   };
 
@@ -46,8 +51,10 @@ class PredictorRegistry final {
 
   /// Registers a predictor; throws covnav::Error on a duplicate name.
   void add(Entry entry);
+  /// Validates the config and builds the predictor. Throws covnav::Error listing the known names
+  /// when `name` is unknown, and naming the file when a model file is missing or invalid.
+  std::unique_ptr<Predictor> create(const std::string& name, const PredictorConfig& config) const;
   /// Throws covnav::Error listing the known names when `name` is unknown.
-  std::unique_ptr<Predictor> create(const std::string& name, const PredictorContext& ctx) const;
   const Entry& entry(const std::string& name) const;
   bool contains(const std::string& name) const;
   std::vector<std::string> names() const;
@@ -56,5 +63,19 @@ class PredictorRegistry final {
   PredictorRegistry();
   std::vector<Entry> entries_;
 };
+
+/// The deployment entry point: builds the registered predictor `name` from the model files of
+/// `model_set` in `models_dir` ("" = resolveModelsDir(""), which finds an installed package's
+/// share/covnav/models). Example (docs/predictors.md):
+///
+///     auto predictor = covnav::prediction::makePredictor("covnet", "", "all5");
+///     std::vector<covnav::core::PredictedTrajectory> out = predictor->predict(observation);
+///
+/// Throws covnav::Error on an unknown name, a bad model set or options, or a missing or invalid
+/// model file (naming it).
+std::unique_ptr<Predictor> makePredictor(const std::string& name,
+                                         const std::string& models_dir = "",
+                                         const std::string& model_set = "all5",
+                                         const PredictorOptions& options = {});
 
 }  // namespace covnav::prediction

@@ -78,12 +78,12 @@ class SocialForceOracle final : public OraclePredictor {
 };
 
 /// Creates an SFM predictor for a registry entry from
-/// <ctx.models_dir>/sfm_<goals>_<ctx.split>.json: goals "gt" gives a SocialForceOracle, any other
-/// kind a SocialForcePredictor toward createGoalPredictor(goals, ctx). Throws covnav::Error naming
-/// the file when it is missing or invalid.
+/// <config.models_dir>/sfm_<goals>_<config.model_set>.json: goals "gt" gives a SocialForceOracle,
+/// any other kind a SocialForcePredictor toward createGoalPredictor(goals, config). Throws
+/// covnav::Error naming the file when it is missing or invalid.
 std::unique_ptr<Predictor> makeSocialForcePredictor(const std::string& name,
                                                     const std::string& goals,
                                                     SfmCovariance covariance,
-                                                    const PredictorContext& ctx);
+                                                    const PredictorConfig& config);
 
 }  // namespace covnav::prediction

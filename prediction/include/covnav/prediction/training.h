@@ -1,12 +1,13 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace covnav::prediction {
 
 /// Options of one training run (`covnav train MODEL`).
 struct TrainOptions {
-  std::string model;       ///< "goal" (the transformer goal predictor)
+  std::string model;       ///< one of trainers() (goal, covnet, covnet_cv, cv, linear)
   std::string split;       ///< eth|hotel|univ|zara1|zara2|all5
   std::string data_root;   ///< ETH/UCY root
   std::string models_dir;  ///< where models/<model>_<split>.pt is written
@@ -31,9 +32,18 @@ struct TrainReport {
   std::string summary;  ///< one paragraph for the log and models/README.md
 };
 
-/// Trains a network on <data_root>/<split>/train (all five train parts for all5), early-stopped
-/// on val, and writes it atomically; the file that was there stays until the new one is complete.
-/// Deterministic for a seed and thread count. Throws covnav::Error on bad options or data.
+/// A model `covnav train` can produce, in the order the CLI lists them.
+struct TrainerInfo {
+  std::string model;        ///< the TrainOptions::model value
+  std::string description;  ///< one line for --help
+};
+/// Every trainer of the library (one table; the CLI lists these).
+const std::vector<TrainerInfo>& trainers();
+
+/// Trains a model (a network, or the cv/linear covariance fit) on <data_root>/<split>/train (all
+/// five train parts for all5), early-stopped on val, and writes it atomically; the file that was
+/// there stays until the new one is complete. Deterministic for a seed and thread count. Throws
+/// covnav::Error on bad options or data.
 TrainReport trainModel(const TrainOptions& options);
 
 /// Reads and checks the metadata of a covnav model file (format version, model name, and the

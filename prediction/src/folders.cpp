@@ -1,0 +1,84 @@
+#include "covnav/prediction/folders.h"
+
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "covnav/core/error.h"
+#include "covnav/prediction/splits.h"
+
+#ifndef COVNAV_SOURCE_DIR
+#define COVNAV_SOURCE_DIR "."
+#endif
+
+namespace covnav::prediction {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string defaultDataRoot() {
+  return (fs::path(COVNAV_SOURCE_DIR) / ".." / "shared" / "data" / "eth_ucy")
+      .lexically_normal()
+      .string();
+}
+
+/// <dir of `file`>/../share/covnav/models when that folder exists, else empty.
+std::string installedModelsBeside(const fs::path& file) {
+  std::error_code ec;
+  const fs::path dir = file.parent_path() / ".." / "share" / "covnav" / "models";
+  return fs::is_directory(dir, ec) ? dir.lexically_normal().string() : std::string();
+}
+
+}  // namespace
+
+std::string findDataRoot(const std::string& value) {
+  std::string chosen = value;
+  if (chosen.empty()) {
+    if (const char* env = std::getenv("COVNAV_DATA"); env && *env) chosen = env;
+  }
+  if (chosen.empty()) chosen = defaultDataRoot();
+  std::error_code ec;
+  return fs::is_directory(chosen, ec) ? chosen : std::string();
+}
+
+std::string resolveDataRoot(const std::string& value) {
+  const std::string found = findDataRoot(value);
+  if (!found.empty()) return found;
+  std::string where;
+  if (!value.empty()) {
+    where = "the given folder " + value;
+  } else if (const char* env = std::getenv("COVNAV_DATA"); env && *env) {
+    where = std::string("COVNAV_DATA=") + env;
+  } else {
+    where = "the default " + defaultDataRoot();
+  }
+  throw Error("ETH/UCY data folder not found (" + where +
+              "); set the data folder (or COVNAV_DATA) to the folder holding eth/ hotel/ univ/ "
+              "zara1/ zara2/");
+}
+
+std::string resolveModelsDir(const std::string& value) {
+  if (!value.empty()) return value;
+  if (const char* env = std::getenv("COVNAV_MODELS"); env && *env) return env;
+  // The installed layout: <prefix>/lib/libcovnav_prediction.so and <prefix>/share/covnav/models.
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&resolveModelsDir), &info) != 0 && info.dli_fname) {
+    std::error_code ec;
+    const fs::path lib = fs::weakly_canonical(fs::path(info.dli_fname), ec);
+    if (!ec) {
+      if (auto dir = installedModelsBeside(lib); !dir.empty()) return dir;
+    }
+  }
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    if (auto dir = installedModelsBeside(exe); !dir.empty()) return dir;
+  }
+  return (fs::path(COVNAV_SOURCE_DIR) / "models").string();
+}
+
+bool isModelSetName(const std::string& name) { return name == "all5" || isSplitName(name); }
+
+}  // namespace covnav::prediction

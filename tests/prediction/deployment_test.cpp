@@ -1,0 +1,199 @@
+// The deployment door: predictors built from model files and options alone (makePredictor), the
+// cv/linear model files, and the resolver of the models folder.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "covnav/core/error.h"
+#include "covnav/prediction/evaluation.h"
+#include "covnav/prediction/folders.h"
+#include "covnav/prediction/kinematic_model.h"
+#include "covnav/prediction/predictor_registry.h"
+
+using namespace covnav::prediction;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path =
+        fs::temp_directory_path() / ("covnav_deploy_" + std::to_string(std::random_device{}()) +
+                                     "_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+/// Windows of walkers whose heading noise differs along and across the heading.
+std::vector<Window> noisyWindows(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> z(0.0, 1.0);
+  std::vector<Window> out;
+  for (int w = 0; w < 40; ++w) {
+    Window win;
+    win.observation.t0_s = 2.8;
+    for (int a = 0; a < 3; ++a) {
+      covnav::core::AgentTrack obs, fut;
+      obs.id = fut.id = a;
+      Eigen::Vector2d p(z(rng), z(rng)), v(1.2 + 0.1 * z(rng), 0.0);
+      for (int k = 0; k < 20; ++k) {
+        const double t = 0.4 * k;
+        (k < 8 ? obs : fut).append(t, p);
+        v += Eigen::Vector2d(0.06 * z(rng), 0.02 * z(rng));
+        p += 0.4 * v;
+      }
+      win.observation.agents.push_back(obs);
+      win.future.push_back(fut);
+      win.targets.push_back(static_cast<std::size_t>(a));
+    }
+    out.push_back(std::move(win));
+  }
+  return out;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const covnav::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(KinematicModel, SavedFitLoadsBitForBitAndPredictsLikeTheFit) {
+  TempDir dir;
+  const auto windows = noisyWindows(3);
+  for (auto mean : {KinematicMean::kConstantVelocity, KinematicMean::kLinearFit}) {
+    KinematicModel m = fitKinematicModel(mean, "eth", windows);
+    EXPECT_TRUE(m.fit.converged);
+    EXPECT_GT(m.fit.samples, 0u);
+    // The fit found the anisotropy of the synthetic walkers (they walk along x with more
+    // velocity noise along the heading): the predicted spread at 4.8 s is wider along x.
+    const auto last = KinematicPredictor(m.options).predict(windows[0].observation)[0].steps.back();
+    EXPECT_GT(last.top().cov()(0, 0), 1.5 * last.top().cov()(1, 1));
+    const std::string path = kinematicModelPath(dir.path.string(), mean, "eth");
+    saveKinematicModel(m, path);
+    const KinematicModel back = loadKinematicModel(path, mean, "eth");
+    EXPECT_EQ(back.options.growth.obs_noise_long_m, m.options.growth.obs_noise_long_m);
+    EXPECT_EQ(back.options.growth.accel_psd_lat, m.options.growth.accel_psd_lat);
+    EXPECT_EQ(back.options.growth.vel_noise_per_speed_long,
+              m.options.growth.vel_noise_per_speed_long);
+    EXPECT_EQ(back.fit.samples, m.fit.samples);
+    // The registered predictor built from the file alone gives the fitted predictor's output.
+    const auto from_file =
+        makePredictor(kinematicModelName(mean), dir.path.string(), "eth", PredictorOptions{});
+    const KinematicPredictor direct(m.options);
+    const auto a = from_file->predict(windows[0].observation);
+    const auto b = direct.predict(windows[0].observation);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      for (std::size_t k = 0; k < a[i].steps.size(); ++k) {
+        EXPECT_EQ(a[i].steps[k].top().cov(), b[i].steps[k].top().cov());
+        EXPECT_EQ(a[i].steps[k].top().mean(), b[i].steps[k].top().mean());
+      }
+    }
+  }
+}
+
+TEST(KinematicModel, BadFilesGiveErrorsThatSayHowToRegenerate) {
+  TempDir dir;
+  const std::string d = dir.path.string();
+  const std::string path = kinematicModelPath(d, KinematicMean::kConstantVelocity, "eth");
+  std::string msg = errorOf([&] { makePredictor("cv", d, "eth"); });
+  EXPECT_NE(msg.find("not found"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("covnav train cv --split eth"), std::string::npos) << msg;
+  std::ofstream(path) << "{\"format\": \"covnav-kinematic\", \"format_";
+  msg = errorOf([&] { makePredictor("cv", d, "eth"); });
+  EXPECT_NE(msg.find("not a valid cv model file"), std::string::npos) << msg;
+  // A linear file under the cv name, and a file of another set.
+  KinematicModel lin = fitKinematicModel(KinematicMean::kLinearFit, "eth", noisyWindows(4));
+  saveKinematicModel(lin, path);
+  msg = errorOf([&] { makePredictor("cv", d, "eth"); });
+  EXPECT_NE(msg.find("holds model 'linear'"), std::string::npos) << msg;
+  saveKinematicModel(lin, kinematicModelPath(d, KinematicMean::kLinearFit, "hotel"));
+  msg = errorOf([&] { makePredictor("linear", d, "hotel"); });
+  EXPECT_NE(msg.find("fitted on 'eth', expected 'hotel'"), std::string::npos) << msg;
+}
+
+TEST(MakePredictor, BuildsEveryNonOracleFromTheCommittedModelsWithoutDataOrOutput) {
+  // No data folder anywhere: a factory that reached for the dataset would throw.
+  const char* old = std::getenv("COVNAV_DATA");
+  const std::string saved = old ? old : "";
+  setenv("COVNAV_DATA", "/nonexistent/covnav-data", 1);
+  auto& registry = PredictorRegistry::instance();
+  int built = 0;
+  for (const auto& name : registry.names()) {
+    testing::internal::CaptureStdout();
+    testing::internal::CaptureStderr();
+    const auto p = makePredictor(name, COVNAV_TEST_MODELS_DIR, "all5");
+    const std::string out = testing::internal::GetCapturedStdout();
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(out + err, "") << name << " printed while being built";
+    EXPECT_EQ(p->name(), name);
+    ++built;
+  }
+  EXPECT_GE(built, 10);
+  if (old) {
+    setenv("COVNAV_DATA", saved.c_str(), 1);
+  } else {
+    unsetenv("COVNAV_DATA");
+  }
+}
+
+TEST(MakePredictor, RejectsUnknownSetsAndOptions) {
+  EXPECT_NE(errorOf([] {
+              makePredictor("cv", COVNAV_TEST_MODELS_DIR, "mars");
+            }).find("unknown model set 'mars'"),
+            std::string::npos);
+  PredictorOptions o;
+  o.network_backend = "cuda";
+  EXPECT_NE(errorOf([&] {
+              makePredictor("covnet", COVNAV_TEST_MODELS_DIR, "all5", o);
+            }).find("network_backend"),
+            std::string::npos);
+  o = {};
+  o.samples = -1;
+  EXPECT_FALSE(o.validate().empty());
+  EXPECT_NE(errorOf([] { makePredictor("nope"); }).find("unknown predictor 'nope'"),
+            std::string::npos);
+}
+
+TEST(MakePredictor, OptionsReachThePredictor) {
+  // covnet_k with 1 sample differs from its default of 20 samples.
+  PredictorOptions one;
+  one.samples = 1;
+  const auto k1 = makePredictor("covnet_k", COVNAV_TEST_MODELS_DIR, "all5", one);
+  const auto k20 = makePredictor("covnet_k", COVNAV_TEST_MODELS_DIR, "all5");
+  const auto w = noisyWindows(5).front();
+  const auto a = k1->predict(w.observation), b = k20->predict(w.observation);
+  EXPECT_NE(a[0].steps.back().top().cov(), b[0].steps.back().top().cov());
+}
+
+TEST(Folders, ModelsFolderPrecedence) {
+  EXPECT_EQ(resolveModelsDir("/some/where"), "/some/where");
+  const char* old = std::getenv("COVNAV_MODELS");
+  const std::string saved = old ? old : "";
+  setenv("COVNAV_MODELS", "/from/env", 1);
+  EXPECT_EQ(resolveModelsDir(""), "/from/env");
+  unsetenv("COVNAV_MODELS");
+  // In the build tree there is no share/covnav/models beside the library: the source models/.
+  EXPECT_EQ(fs::weakly_canonical(resolveModelsDir("")),
+            fs::weakly_canonical(COVNAV_TEST_MODELS_DIR));
+  if (old) setenv("COVNAV_MODELS", saved.c_str(), 1);
+}
+
+TEST(Folders, DataFolderErrorSpeaksOfTheLibrary) {
+  const std::string msg = errorOf([] { resolveDataRoot("/nonexistent/covnav-data"); });
+  EXPECT_NE(msg.find("set the data folder"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("--data"), std::string::npos) << "a CLI flag in a library error: " << msg;
+  EXPECT_TRUE(isModelSetName("all5"));
+  EXPECT_TRUE(isModelSetName("zara2"));
+  EXPECT_FALSE(isModelSetName("all"));
+}
