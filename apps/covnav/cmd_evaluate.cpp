@@ -55,17 +55,18 @@ std::string fmt(const char* f, double v) {
 
 std::string markdownTable(const std::vector<Row>& rows) {
   std::ostringstream os;
-  os << "| predictor | split | samples | ADE m [95% CI] | FDE m [95% CI] | PPEI1 % +-std (delta) "
+  os << "| predictor | split | samples (pedestrians) | ADE m [95% CI] | FDE m [95% CI] | PPEI1 % "
+        "+-std (delta) "
         "[95% CI] | PPEI3 % +-std (delta) [95% CI] | median MD | NLL | cal. err % | sharpness "
         "m^2 |\n";
   os << "|---|---|---:|---|---|---|---|---:|---:|---:|---:|\n";
   for (const auto& row : rows) {
     const auto& r = row.report;
     os << "| " << row.predictor << (row.oracle ? " (oracle*)" : "") << " | " << row.split << " | "
-       << r.samples << " | " << fmt("%.3f", r.ade) << " [" << fmt("%.2f", r.ci_ade.lo) << ", "
-       << fmt("%.2f", r.ci_ade.hi) << "] | " << fmt("%.3f", r.fde) << " ["
-       << fmt("%.2f", r.ci_fde.lo) << ", " << fmt("%.2f", r.ci_fde.hi) << "] | "
-       << fmt("%.1f", 100 * r.ppei1) << " +-" << fmt("%.1f", 100 * r.ppei1_std) << " ("
+       << r.samples << " (" << r.pedestrians << ") | " << fmt("%.3f", r.ade) << " ["
+       << fmt("%.2f", r.ci_ade.lo) << ", " << fmt("%.2f", r.ci_ade.hi) << "] | "
+       << fmt("%.3f", r.fde) << " [" << fmt("%.2f", r.ci_fde.lo) << ", " << fmt("%.2f", r.ci_fde.hi)
+       << "] | " << fmt("%.1f", 100 * r.ppei1) << " +-" << fmt("%.1f", 100 * r.ppei1_std) << " ("
        << fmt("%+.1f", 100 * (r.ppei1 - pred::kIdealPpei1)) << ") ["
        << fmt("%.1f", 100 * r.ci_ppei1.lo) << ", " << fmt("%.1f", 100 * r.ci_ppei1.hi) << "] | "
        << fmt("%.1f", 100 * r.ppei3) << " +-" << fmt("%.1f", 100 * r.ppei3_std) << " ("
@@ -75,7 +76,8 @@ std::string markdownTable(const std::vector<Row>& rows) {
        << fmt("%.1f", 100 * r.calibration_error) << " | " << fmt("%.4f", r.sharpness) << " |\n";
   }
   os << "\nIdeal for a calibrated 2-D Gaussian: PPEI1 39.35 %, PPEI3 98.89 %, median Mahalanobis "
-        "distance 1.177. Rows marked oracle* see the true future.\n";
+        "distance 1.177. Rows marked oracle* see the true future. Intervals: cluster bootstrap "
+        "over pedestrians (scene, agent id).\n";
   return os.str();
 }
 
@@ -183,6 +185,7 @@ nlohmann::json rowJson(const Row& row) {
   j["predictor"] = row.predictor;
   j["split"] = row.split;
   j["samples"] = r.samples;
+  j["pedestrians"] = r.pedestrians;
   j["oracle"] = row.oracle;
   j["mixture"] = r.mixture;
   j["ade"] = r.ade;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <random>
+#include <utility>
 
 #include "covnav/core/error.h"
 
@@ -156,19 +158,40 @@ MetricsReport computeMetrics(const std::vector<SampleScores>& samples,
   r.calibration_error =
       options.calibration_levels.empty() ? 0.0 : cal_err / options.calibration_levels.size();
 
+  // Cluster bootstrap over pedestrians: per (scene, agent id) the sums of the per-sample values
+  // and the sample count; a replicate draws clusters with replacement and divides the drawn sums
+  // by the drawn count (the mean over the samples of the drawn pedestrians).
+  std::map<std::pair<std::string, int>, std::size_t> cluster_of;
+  std::vector<std::array<double, 4>> cluster_sum;
+  std::vector<double> cluster_n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto key = std::make_pair(samples[i].scene, samples[i].agent_id);
+    const auto [it, added] = cluster_of.emplace(key, cluster_sum.size());
+    if (added) {
+      cluster_sum.push_back({0, 0, 0, 0});
+      cluster_n.push_back(0);
+    }
+    auto& c = cluster_sum[it->second];
+    c[0] += per_ade[i];
+    c[1] += per_fde[i];
+    c[2] += per_in1[i];
+    c[3] += per_in3[i];
+    cluster_n[it->second] += 1;
+  }
+  const std::size_t clusters = cluster_sum.size();
+  r.pedestrians = clusters;
   std::mt19937_64 rng(options.bootstrap_seed);
-  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  std::uniform_int_distribution<std::size_t> pick(0, clusters - 1);
   r.replicates.reserve(options.bootstrap_replicates);
   for (int b = 0; b < options.bootstrap_replicates; ++b) {
     std::array<double, 4> acc{0, 0, 0, 0};
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::size_t i = pick(rng);
-      acc[0] += per_ade[i];
-      acc[1] += per_fde[i];
-      acc[2] += per_in1[i];
-      acc[3] += per_in3[i];
+    double count = 0;
+    for (std::size_t j = 0; j < clusters; ++j) {
+      const std::size_t c = pick(rng);
+      for (int m = 0; m < 4; ++m) acc[m] += cluster_sum[c][m];
+      count += cluster_n[c];
     }
-    for (auto& a : acc) a /= static_cast<double>(n);
+    for (auto& a : acc) a /= count;
     r.replicates.push_back(acc);
   }
   setIntervals(r);
@@ -198,6 +221,7 @@ MetricsReport averageReports(const std::vector<MetricsReport>& reports) {
   };
   for (const auto& r : reports) {
     a.samples += r.samples;
+    a.pedestrians += r.pedestrians;
     a.mixture = a.mixture || r.mixture;
   }
   a.ade = avg([](const MetricsReport& r) { return r.ade; });

@@ -42,7 +42,7 @@ for p in train val test; do cp "$tmp/good.txt" "$tmp/data/eth/$p/scene.txt"; don
 printf '10\t1\t0\t0\n20\t1\tnan\t0\n' > "$tmp/bad.txt"
 expect 1 "bad.txt:2: field 'x' is not finite" -- "$covnav" evaluate --predictor cv --split eth \
   --data "$tmp/data" --test-file "$tmp/bad.txt" --no-progress
-expect 0 "\| cv \| good \| 33 \|" -- "$covnav" evaluate --predictor cv --split eth \
+expect 0 "\| cv \| good \| 33 \(3\) \|" -- "$covnav" evaluate --predictor cv --split eth \
   --data "$tmp/data" --test-file "$tmp/good.txt" --json "$tmp/out.json" --plot "$tmp/plots" --no-progress
 [ -s "$tmp/out.json" ] && grep -q '"per_horizon"' "$tmp/out.json" && [ -s "$tmp/plots/ppei_good.svg" ] \
   && passes=$((passes + 1)) || { echo "FAIL: JSON or plot missing"; fails=$((fails + 1)); }

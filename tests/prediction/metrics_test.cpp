@@ -89,8 +89,10 @@ TEST(Metrics, HandComputedCase) {
   EXPECT_NEAR(r.sharpness, 1.0, 1e-12);
   const double nll0 = 0.5 * 0.25 + std::log(2 * M_PI);
   EXPECT_NEAR(s[0].nll[0], nll0, 1e-12);
-  EXPECT_LE(r.ci_ade.lo, r.ade);
-  EXPECT_GE(r.ci_ade.hi, r.ade);
+  // One pedestrian (same scene and id): the cluster bootstrap interval collapses onto the mean.
+  EXPECT_EQ(r.pedestrians, 1u);
+  EXPECT_NEAR(r.ci_ade.lo, r.ade, 1e-12);
+  EXPECT_NEAR(r.ci_ade.hi, r.ade, 1e-12);
 }
 
 TEST(Metrics, BootstrapIntervalCoversTheTruthAtTheExpectedWidth) {
@@ -102,6 +104,37 @@ TEST(Metrics, BootstrapIntervalCoversTheTruthAtTheExpectedWidth) {
   const double half = 0.5 * (r.ci_ppei1.hi - r.ci_ppei1.lo);
   EXPECT_GT(half, 0.003);
   EXPECT_LT(half, 0.012);
+}
+
+TEST(Metrics, BootstrapResamplesPedestriansNotWindows) {
+  // 60 pedestrians, each scored in 30 windows with the same errors (the correlation of windows
+  // sliding with stride 1, taken to the extreme): the data hold 60 independent values, so the
+  // interval must be as wide as that of the 60 distinct samples, not sqrt(30) times narrower.
+  const auto distinct = calibratedSamples(60, 12, 11);
+  std::vector<SampleScores> repeated;
+  for (const auto& s : distinct) {
+    for (int w = 0; w < 30; ++w) {
+      SampleScores c = s;
+      c.scene = "scene";
+      c.first_frame = 10 * w;
+      repeated.push_back(c);
+    }
+  }
+  const auto one = computeMetrics(distinct), many = computeMetrics(repeated);
+  EXPECT_EQ(one.pedestrians, 60u);
+  EXPECT_EQ(many.pedestrians, 60u);
+  EXPECT_EQ(many.samples, 1800u);
+  EXPECT_NEAR(many.ade, one.ade, 1e-12);
+  const double w_one = one.ci_ade.hi - one.ci_ade.lo, w_many = many.ci_ade.hi - many.ci_ade.lo;
+  EXPECT_GT(w_many, 0.8 * w_one);
+  EXPECT_LT(w_many, 1.25 * w_one);
+  // The same agent id in another scene is another pedestrian.
+  std::vector<SampleScores> two_scenes = distinct;
+  for (auto s : distinct) {
+    s.scene = "other";
+    two_scenes.push_back(s);
+  }
+  EXPECT_EQ(computeMetrics(two_scenes).pedestrians, 120u);
 }
 
 TEST(Metrics, MixtureUsesTopComponentAndMixtureNll) {

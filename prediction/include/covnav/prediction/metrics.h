@@ -16,7 +16,9 @@ constexpr double kIdealPpei3 = 0.98889100346175773;
 /// The ideal median Mahalanobis distance of a 2-D Gaussian: sqrt(2 ln 2).
 constexpr double kIdealMedianMahalanobis = 1.1774100225154747;
 
-/// Per-step scores of one target agent in one window (the unit the bootstrap resamples).
+/// Per-step scores of one target agent in one window. The bootstrap resamples pedestrians
+/// (all windows of one (scene, agent_id)), not these samples: windows slide with stride 1, so one
+/// pedestrian gives many correlated samples.
 struct SampleScores {
   std::string scene;
   std::int64_t first_frame = 0;
@@ -51,6 +53,7 @@ struct Interval {
 /// [0, 1]; distances in metres; NLL in nats per 2-D point.
 struct MetricsReport {
   std::size_t samples = 0;
+  std::size_t pedestrians = 0;  ///< distinct (scene, agent_id): the clusters the bootstrap draws
   int horizon = 0;
   bool mixture = false;
   double ade = 0, fde = 0;
@@ -60,7 +63,9 @@ struct MetricsReport {
   double nll_top = 0;            ///< NLL of the highest-weight component
   double calibration_error = 0;  ///< mean |coverage - nominal| over the levels
   double sharpness = 0;          ///< mean sqrt(det Sigma), m^2
-  Interval ci_ade, ci_fde, ci_ppei1, ci_ppei3;  ///< 95 % percentile bootstrap over samples
+  /// 95 % percentile intervals of a cluster bootstrap: each replicate draws as many pedestrians
+  /// as there are, with replacement, and takes all their samples (docs/metrics.md).
+  Interval ci_ade, ci_fde, ci_ppei1, ci_ppei3;
 
   struct PerStep {
     std::vector<double> ade, ppei1, ppei3, median_mahalanobis, mahalanobis_q25, mahalanobis_q75,
