@@ -4,6 +4,7 @@ add_executable(covnav_cli
   covnav/cmd_bench.cpp
   covnav/cmd_bench_predict.cpp
   covnav/cmd_evaluate.cpp
+  covnav/cmd_predict.cpp
   covnav/cmd_risk.cpp
   covnav/cmd_train.cpp
   covnav/svg_plot.cpp)

@@ -13,7 +13,9 @@ covnav_add_library(NAME prediction SOURCES
   src/nn_data.cpp
   src/nn_torch.cpp
   src/observation.cpp
+  src/prediction_io.cpp
   src/predictor_registry.cpp
+  src/resampling.cpp
   src/social_force.cpp
   src/social_force_fit.cpp
   src/social_force_fp.cpp

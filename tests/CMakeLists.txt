@@ -13,6 +13,7 @@ covnav_add_test(NAME covnav_prediction_tests
           prediction/kinematic_predictor_test.cpp prediction/predictor_contract_test.cpp
           prediction/shared_data_test.cpp prediction/social_force_test.cpp prediction/goal_model_test.cpp
           prediction/golden_models_test.cpp prediction/deployment_test.cpp
+          prediction/resampling_test.cpp
   LIBS covnav::prediction)
 target_compile_definitions(covnav_prediction_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   COVNAV_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -38,7 +39,7 @@ covnav_add_test(NAME covnav_collision_tests
 
 # The command line end to end (exit codes, messages, --test-file, JSON and plots).
 add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:covnav_cli>)
-set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 300)
+set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 900)
 
 # cmake --install and a downstream find_package(covnav) project.
 add_test(NAME install.DownstreamFindPackage

@@ -17,6 +17,8 @@ using CommandList = std::vector<Command>;
 
 void addEvaluateCommand(CLI::App& root, CommandList& commands);
 void addTrainCommand(CLI::App& root, CommandList& commands);
+/// `covnav predict`: JSON Lines of every agent's predicted distribution for a tracks file.
+void addPredictCommand(CLI::App& root, CommandList& commands);
 void addRiskCommand(CLI::App& root, CommandList& commands);
 /// `covnav bench collision`; benchSubcommand() finds or creates the `bench` group that other
 /// benchmarks (`covnav bench predict`, ...) attach to.

@@ -15,6 +15,7 @@
 #include "covnav/core/error.h"
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/folders.h"
+#include "covnav/prediction/prediction_io.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
 #include "svg_plot.h"
@@ -33,6 +34,7 @@ struct EvaluateArgs {
   std::string json_out;
   std::string plot_dir;
   std::string models;
+  std::string dump_dir;  ///< --dump: prediction JSON Lines of every scored window
   int bootstrap = 1000;
   bool no_progress = false;
   bool risk_calibration = false;  ///< --risk-calibration
@@ -297,6 +299,24 @@ void writePlots(const std::vector<Row>& rows, const std::string& dir) {
   }
 }
 
+/// <dir>/<predictor>_<split>.jsonl: the prediction of every scored target with its truth.
+void dumpPredictions(const pred::Predictor& predictor, const std::string& name,
+                     const std::string& split, const std::vector<pred::Window>& windows,
+                     const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  std::ostringstream out;
+  for (const auto& w : windows) {
+    const auto preds = pred::predictWindow(predictor, w);
+    for (std::size_t idx : w.targets) {
+      out << pred::predictionJsonLine(preds[idx], {name, w.scene, w.first_frame, &w.future[idx]})
+          << "\n";
+    }
+  }
+  const std::string path = (std::filesystem::path(dir) / (name + "_" + split + ".jsonl")).string();
+  core::writeFileAtomic(path, out.str());
+  std::cerr << "wrote " << path << "\n";
+}
+
 int runEvaluate(const EvaluateArgs& args) {
   auto& registry = pred::PredictorRegistry::instance();
   for (const auto& name : args.predictors) requireRegisteredPredictor(name);
@@ -330,6 +350,7 @@ int runEvaluate(const EvaluateArgs& args) {
       const auto scores = pred::scoreWindows(*predictor, windows, eopts);
       Row row{name, split, pred::isOracle(*predictor), pred::computeMetrics(scores, mopts)};
       if (args.risk_calibration) row.risk_calibration = riskCalibration(*predictor, windows, args);
+      if (!args.dump_dir.empty()) dumpPredictions(*predictor, name, split, windows, args.dump_dir);
       per_predictor[name].push_back(row.report);
       rows.push_back(std::move(row));
       if (si == 0) first_split_predictors[name] = std::move(predictor);
@@ -363,6 +384,7 @@ int runEvaluate(const EvaluateArgs& args) {
       rows.push_back({name, base, pred::isOracle(predictor), pred::computeMetrics(scores, mopts)});
       if (args.risk_calibration)
         rows.back().risk_calibration = riskCalibration(predictor, windows, args);
+      if (!args.dump_dir.empty()) dumpPredictions(predictor, name, base, windows, args.dump_dir);
     }
   }
   std::cout << markdownTable(rows);
@@ -408,6 +430,9 @@ void addEvaluateCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--plot", args->plot_dir,
                   "write per-horizon PPEI and Mahalanobis-distance plots (SVG) to this folder");
   cmd->add_option("--models", args->models, "folder of trained models (default: models/)");
+  cmd->add_option("--dump", args->dump_dir,
+                  "write every scored prediction with its truth as JSON Lines to "
+                  "DIR/<predictor>_<split>.jsonl (schema: docs/predictors.md)");
   cmd->add_option("--bootstrap", args->bootstrap, "bootstrap replicates for the 95% intervals")
       ->check(CLI::Range(10, 100000));
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");

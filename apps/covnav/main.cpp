@@ -8,12 +8,14 @@
 
 int main(int argc, char** argv) {
   using covnav::apps::CommandList;
-  CLI::App app{"covnav: calibrated pedestrian prediction, chance-constrained collision risk and "
-               "risk-bounded planning"};
+  CLI::App app{
+      "covnav: calibrated pedestrian prediction, chance-constrained collision risk and "
+      "risk-bounded planning"};
   app.require_subcommand(1);
   CommandList commands;
   covnav::apps::addEvaluateCommand(app, commands);
   covnav::apps::addTrainCommand(app, commands);
+  covnav::apps::addPredictCommand(app, commands);
   covnav::apps::addRiskCommand(app, commands);
   covnav::apps::addBenchCollisionCommand(app, commands);
   covnav::apps::addBenchPredictCommand(app, commands);
@@ -39,8 +41,7 @@ int main(int argc, char** argv) {
       std::cerr << "covnav " << cmd.app->get_name() << ": error: " << e.what() << "\n";
       return 1;
     } catch (const std::exception& e) {
-      std::cerr << "covnav " << cmd.app->get_name() << ": unexpected failure: " << e.what()
-                << "\n";
+      std::cerr << "covnav " << cmd.app->get_name() << ": unexpected failure: " << e.what() << "\n";
       return 1;
     }
   }

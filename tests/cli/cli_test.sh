@@ -43,7 +43,24 @@ printf '10\t1\t0\t0\n20\t1\tnan\t0\n' > "$tmp/bad.txt"
 expect 1 "bad.txt:2: field 'x' is not finite" -- "$covnav" evaluate --predictor cv --split eth \
   --data "$tmp/data" --test-file "$tmp/bad.txt" --no-progress
 expect 0 "\| cv \| good \| 33 \(3\) \|" -- "$covnav" evaluate --predictor cv --split eth \
-  --data "$tmp/data" --test-file "$tmp/good.txt" --json "$tmp/out.json" --plot "$tmp/plots" --no-progress
+  --data "$tmp/data" --test-file "$tmp/good.txt" --json "$tmp/out.json" --plot "$tmp/plots" \
+  --dump "$tmp/dump" --no-progress
+# --dump: one line per scored target with its truth (33 on the test file).
+[ "$(grep -c '"truth"' "$tmp/dump/cv_good.jsonl")" -eq 33 ] && [ -s "$tmp/dump/cv_eth.jsonl" ] \
+  && passes=$((passes + 1)) || { echo "FAIL: evaluate --dump"; fails=$((fails + 1)); }
+
+# covnav predict: one line per agent and t0, on the 0.4 s file and on a 10 Hz file of the same walks.
+expect 0 "wrote .*3 agent predictions at 1 t0" -- "$covnav" predict --predictor cv \
+  --tracks "$tmp/good.txt" --t0 8 --out "$tmp/pred.jsonl"
+[ "$(grep -c '"covariances"' "$tmp/pred.jsonl")" -eq 3 ] && grep -q '"t0_s":8.0' "$tmp/pred.jsonl" \
+  && passes=$((passes + 1)) || { echo "FAIL: predict JSON Lines"; fails=$((fails + 1)); }
+awk 'BEGIN { for (f = 0; f < 120; f++) for (id = 1; id <= 3; id++)
+  printf "%d\t%d\t%.4f\t%.4f\n", f, id, 0.125 * f + id, 0.025 * f * id }' > "$tmp/fast.txt"
+expect 0 "wrote .*6 agent predictions at 2 t0" -- "$covnav" predict --predictor covnet \
+  --tracks "$tmp/fast.txt" --frame-step 1 --frame-dt 0.1 --t0 8 --t0 10 --out "$tmp/fast.jsonl"
+expect 1 "oracle" -- "$covnav" predict --predictor sfm_gtgoal --tracks "$tmp/good.txt" --out "$tmp/o.jsonl"
+expect 1 "no agent is observed" -- "$covnav" predict --predictor cv --tracks "$tmp/good.txt" \
+  --t0 100 --out "$tmp/late.jsonl"
 [ -s "$tmp/out.json" ] && grep -q '"per_horizon"' "$tmp/out.json" && [ -s "$tmp/plots/ppei_good.svg" ] \
   && passes=$((passes + 1)) || { echo "FAIL: JSON or plot missing"; fails=$((fails + 1)); }
 
