@@ -35,6 +35,7 @@ covnav_add_test(NAME covnav_collision_tests
           collision/plan_risk_test.cpp collision/convex_decomposition_test.cpp
           collision/static_world_test.cpp collision/distance_field_test.cpp
           collision/risk_costs_test.cpp collision/risk_calibration_test.cpp
+          collision/polar_reference_test.cpp
   LIBS covnav::collision)
 
 # The command line end to end (exit codes, messages, --test-file, JSON and plots).

@@ -379,7 +379,9 @@ double halfPlaneBound(const core::Gaussian2& g, const Eigen::Vector2d& p_world, 
   } else {
     const double hd = 0.5 * (s(0, 0) - s(1, 1));
     const double l1 = 0.5 * (s(0, 0) + s(1, 1)) + std::sqrt(hd * hd + s(0, 1) * s(0, 1));
-    var_n = g.det() / l1;  // smallest eigenvalue: the tightest direction when p = mu
+    // p = mu: every direction gives Phi(R / sqrt(n' Sigma n)); the largest variance, along the
+    // major axis, gives the smallest (tightest) bound Phi(R / s1).
+    var_n = l1;
   }
   return clamp01(normalUpperTail((dist - radius_m) / std::sqrt(var_n)));
 }

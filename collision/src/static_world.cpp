@@ -1,5 +1,7 @@
 #include "covnav/collision/static_world.h"
 
+#include "covnav/core/overloaded.h"
+
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/broadphase/default_broadphase_callbacks.h>
 #include <fcl/geometry/shape/box.h>
@@ -22,13 +24,6 @@ namespace covnav::collision {
 namespace {
 
 using Object = fcl::CollisionObjectd;
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 /// The probe used for point queries: a thin vertical cylinder.
 constexpr double kProbeRadius = 1e-4;
@@ -67,7 +62,7 @@ struct Part {
 
 std::vector<Part> partsOf(const core::Obstacle& obstacle, double height) {
   return std::visit(
-      Overloaded{
+      core::Overloaded{
           [&](const core::CircleObstacle& c) {
             return std::vector<Part>{
                 {std::make_shared<fcl::Cylinderd>(c.radius_m, height), translation(c.center_m)}};

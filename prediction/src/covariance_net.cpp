@@ -64,7 +64,10 @@ class CovNetPredictor final : public Predictor {
     if (mode_ == Mode::kSampled && samples_ < 1) throw Error(name_ + ": needs at least one sample");
     const auto meta = readModelMeta(path, kCovNetModelName, config.model_set);
     try {
-      cfg_ = CovNetConfig::fromJson(meta.at("config"));
+      const auto& config = meta.at("config");
+      // The sigma floor always comes from the file, never from a default.
+      if (!config.contains("sigma_floor_m")) throw Error("config has no sigma_floor_m");
+      cfg_ = config.get<CovNetConfig>();
       if (mode_ == Mode::kCalibrated) {
         calibration_ = meta.at("calibration").get<std::vector<double>>();
         if (static_cast<int>(calibration_.size()) != cfg_.pred_len) throw Error("length");
@@ -325,7 +328,7 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
   const std::string path = covnetModelPath(o.models_dir, variant, o.split);
   nlohmann::json meta =
       trainedModelMetadata(kCovNetModelName, o, cfg.dt_s, cfg.obs_len, cfg.pred_len,
-                           cfg.pos_scale_m, cfg.toJson(), train_s.size, val_s.size, res);
+                           cfg.pos_scale_m, nlohmann::json(cfg), train_s.size, val_s.size, res);
   meta["variant"] = variant;
   meta["loss"] = {{"alpha", kCovNetAlpha}, {"kl_warmup_epochs", kCovNetKlWarmupEpochs}};
   meta["calibration"] = calibration;

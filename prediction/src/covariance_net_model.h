@@ -10,6 +10,9 @@
 namespace covnav::prediction::detail {
 
 inline constexpr const char* kCovNetModelName = "covnet";
+/// The sigma floor (m) new CovarianceNet models are trained with (docs/covariance_net.md).
+/// Inference always reads the floor of the model file.
+inline constexpr double kCovNetTrainingSigmaFloorM = 0.05;
 
 struct CovNetConfig {
   int obs_len = 8;
@@ -19,31 +22,14 @@ struct CovNetConfig {
   int attention = 32;
   int z_dim = 16;
   double dropout = 0.1;
-  double sigma_floor_m = 0.05;
+  double sigma_floor_m = kCovNetTrainingSigmaFloorM;
   double pos_scale_m = 1.0;
   std::string base = "sfm_goal";  ///< the mean predictor the covariances are trained around
-
-  nlohmann::json toJson() const {
-    return {{"obs_len", obs_len}, {"pred_len", pred_len},           {"dt_s", dt_s},
-            {"hidden", hidden},   {"attention", attention},         {"z_dim", z_dim},
-            {"dropout", dropout}, {"sigma_floor_m", sigma_floor_m}, {"pos_scale_m", pos_scale_m},
-            {"base", base}};
-  }
-  static CovNetConfig fromJson(const nlohmann::json& j) {
-    CovNetConfig c;
-    c.obs_len = j.at("obs_len");
-    c.pred_len = j.at("pred_len");
-    c.dt_s = j.at("dt_s");
-    c.hidden = j.at("hidden");
-    c.attention = j.at("attention");
-    c.z_dim = j.at("z_dim");
-    c.dropout = j.at("dropout");
-    c.sigma_floor_m = j.at("sigma_floor_m");
-    c.pos_scale_m = j.at("pos_scale_m");
-    c.base = j.at("base").get<std::string>();
-    return c;
-  }
 };
+// The one field list of the "config" object in covnet model files (missing keys: defaults).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(CovNetConfig, obs_len, pred_len, dt_s, hidden,
+                                                attention, z_dim, dropout, sigma_floor_m,
+                                                pos_scale_m, base)
 
 /// The paper's MLP: two fully connected layers with dropout and a sigmoid between them.
 struct MlpImpl : torch::nn::Module {

@@ -156,6 +156,8 @@ void NnGruCell::step(const Eigen::Ref<const NnMatrix>& gi, NnMatrix& h) const {
 // ---- CovNet ------------------------------------------------------------------------------------
 
 EigenCovNet::EigenCovNet(const NamedWeights& p, const Options& options) : opt_(options) {
+  if (!(opt_.sigma_floor_m >= 0.0))
+    throw Error("EigenCovNet: sigma_floor_m not set (it comes from the model file)");
   pos_enc_ = NnLstm::from(p, "pos_enc");
   vel_enc_ = NnLstm::from(p, "vel_enc");
   acc_enc_ = NnLstm::from(p, "acc_enc");

@@ -10,6 +10,7 @@
 // weights are stored as libtorch stores them, [out, in].
 
 #include <Eigen/Core>
+#include <limits>
 #include <map>
 #include <random>
 #include <string>
@@ -74,7 +75,9 @@ class EigenCovNet final {
   struct Options {
     double dt_s = 0.4;
     double pos_scale_m = 1.0;
-    double sigma_floor_m = 0.01;
+    /// The model file's sigma floor (CovNetConfig::sigma_floor_m); no default, the constructor
+    /// throws when it is not set.
+    double sigma_floor_m = std::numeric_limits<double>::quiet_NaN();
   };
   /// Outputs for n agents, each [P, n] (column i = agent i): sigma_x, sigma_y (m), rho.
   struct Output {

@@ -19,26 +19,10 @@ struct GoalNetConfig {
   int ff = 128;
   double dropout = 0.1;
   double pos_scale_m = 1.0;  ///< inputs are divided by it (normalization)
-
-  nlohmann::json toJson() const {
-    return {{"obs_len", obs_len}, {"pred_len", pred_len}, {"dt_s", dt_s},
-            {"d_model", d_model}, {"heads", heads},       {"layers", layers},
-            {"ff", ff},           {"dropout", dropout},   {"pos_scale_m", pos_scale_m}};
-  }
-  static GoalNetConfig fromJson(const nlohmann::json& j) {
-    GoalNetConfig c;
-    c.obs_len = j.at("obs_len");
-    c.pred_len = j.at("pred_len");
-    c.dt_s = j.at("dt_s");
-    c.d_model = j.at("d_model");
-    c.heads = j.at("heads");
-    c.layers = j.at("layers");
-    c.ff = j.at("ff");
-    c.dropout = j.at("dropout");
-    c.pos_scale_m = j.at("pos_scale_m");
-    return c;
-  }
 };
+// The one field list of the "config" object in goal model files (missing keys: defaults).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(GoalNetConfig, obs_len, pred_len, dt_s, d_model,
+                                                heads, layers, ff, dropout, pos_scale_m)
 
 struct GoalNetImpl : torch::nn::Module {
   explicit GoalNetImpl(const GoalNetConfig& c)

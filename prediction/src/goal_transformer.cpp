@@ -25,7 +25,7 @@ class TransformerGoal final : public GoalPredictor {
       : backend_(backend) {
     const auto meta = readModelMeta(path, kModelName, split);
     try {
-      cfg_ = GoalNetConfig::fromJson(meta.at("config"));
+      cfg_ = meta.at("config").get<GoalNetConfig>();
     } catch (const std::exception& e) {
       throw Error(path + ": bad goal model config: " + e.what());
     }
@@ -141,7 +141,7 @@ TrainReport trainGoalTransformer(const TrainOptions& o) {
   const std::string path = goalModelPath(o.models_dir, o.split);
   nlohmann::json meta =
       trainedModelMetadata(kModelName, o, cfg.dt_s, cfg.obs_len, cfg.pred_len, cfg.pos_scale_m,
-                           cfg.toJson(), train_s.size, val_s.size, res);
+                           nlohmann::json(cfg), train_s.size, val_s.size, res);
   meta["val_goal_fde_m"] = res.best_val;
   meta["val_cv_goal_fde_m"] = cv_fde;
   saveModelFile(path, meta, *net);

@@ -6,13 +6,14 @@
 #include <sstream>
 
 #include "covnav/core/error.h"
+#include "lbfgs_options.h"
 
 namespace covnav::prediction {
 
 std::string GrowthParams::validate() const {
-  const double v[] = {obs_noise_long_m,         obs_noise_lat_m,         vel_noise_long_mps,
-                      vel_noise_lat_mps,        vel_noise_per_speed_long, vel_noise_per_speed_lat,
-                      accel_psd_long,           accel_psd_lat};
+  const double v[] = {
+      obs_noise_long_m,         obs_noise_lat_m,         vel_noise_long_mps, vel_noise_lat_mps,
+      vel_noise_per_speed_long, vel_noise_per_speed_lat, accel_psd_long,     accel_psd_lat};
   for (double x : v) {
     if (!(x >= 0.0) || !std::isfinite(x)) return "growth parameters must be finite and >= 0";
   }
@@ -211,13 +212,7 @@ GrowthParams solveGrowth(const std::vector<FitTerm>& terms, std::size_t samples,
   double x[8] = {std::log(0.05), std::log(0.05), std::log(0.2), std::log(0.2),
                  std::log(0.1),  std::log(0.1),  std::log(0.1), std::log(0.1)};
   ceres::GradientProblem problem(new GrowthNll(&terms));
-  ceres::GradientProblemSolver::Options opts;
-  opts.line_search_direction_type = ceres::LBFGS;
-  opts.max_num_iterations = 500;
-  opts.function_tolerance = 1e-12;
-  opts.gradient_tolerance = 1e-10;
-  opts.parameter_tolerance = 1e-12;
-  opts.logging_type = ceres::SILENT;
+  const ceres::GradientProblemSolver::Options opts = detail::lbfgsOptions();
   ceres::GradientProblemSolver::Summary summary;
   ceres::Solve(opts, problem, x, &summary);
   GrowthParams p;

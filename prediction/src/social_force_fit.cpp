@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "covnav/core/error.h"
+#include "lbfgs_options.h"
 
 namespace covnav::prediction {
 
@@ -177,13 +178,7 @@ ceres::GradientProblemSolver::Summary minimizeNll(const std::vector<NoiseTerm>& 
   ceres::GradientProblem problem(
       new ceres::AutoDiffFirstOrderFunction<FpNoiseNll<kParams>, kParams>(
           new FpNoiseNll<kParams>(&terms, floor_m)));
-  ceres::GradientProblemSolver::Options opts;
-  opts.line_search_direction_type = ceres::LBFGS;
-  opts.max_num_iterations = 500;
-  opts.function_tolerance = 1e-12;
-  opts.gradient_tolerance = 1e-10;
-  opts.parameter_tolerance = 1e-12;
-  opts.logging_type = ceres::SILENT;
+  const ceres::GradientProblemSolver::Options opts = detail::lbfgsOptions();
   ceres::GradientProblemSolver::Summary summary;
   ceres::Solve(opts, problem, x, &summary);
   return summary;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "covnav/collision/disc_probability.h"
+#include "polar_reference.h"
 #include "random_cases.h"
 
 using covnav::core::Gaussian2;
@@ -12,12 +13,17 @@ using namespace covnav::collision;
 
 namespace {
 
-/// Smallest bound - exact over the cases (negative means the bound failed somewhere).
+/// Smallest bound - exact over the cases (negative means the bound failed somewhere); the exact
+/// probability from discProbability (checked against the polar reference in
+/// polar_reference_test.cpp), or from the polar reference itself when asked (slow).
 template <typename Bound>
-double minMargin(const std::vector<covnav::test::DiscCase>& cases, Bound bound) {
+double minMargin(const std::vector<covnav::test::DiscCase>& cases, Bound bound,
+                 bool polar_reference = false) {
   double worst = 1.0;
   for (const auto& c : cases) {
-    worst = std::min(worst, bound(c.g, c.p, c.radius) - discProbability(c.g, c.p, c.radius));
+    const double exact = polar_reference ? covnav::test::discProbabilityPolar(c.g, c.p, c.radius)
+                                         : discProbability(c.g, c.p, c.radius);
+    worst = std::min(worst, bound(c.g, c.p, c.radius) - exact);
   }
   return worst;
 }
@@ -27,12 +33,12 @@ double minMargin(const std::vector<covnav::test::DiscCase>& cases, Bound bound) 
 TEST(HalfPlaneBound, NeverBelowExactOnTypicalAndExtremeCases) {
   // Exact is accurate to ~1e-10, so a margin above -1e-9 means the bound holds.
   EXPECT_GT(minMargin(covnav::test::typicalCases(5000, 31), halfPlaneBound), -1e-9);
-  EXPECT_GT(minMargin(covnav::test::extremeCases(3000, 32), halfPlaneBound), -1e-8);
+  EXPECT_GT(minMargin(covnav::test::extremeCases(3000, 32), halfPlaneBound, false), -1e-8);
 }
 
 TEST(AnnulusBound, NeverBelowExactOnTypicalAndExtremeCases) {
   EXPECT_GT(minMargin(covnav::test::typicalCases(5000, 33), annulusBound), -1e-9);
-  EXPECT_GT(minMargin(covnav::test::extremeCases(3000, 34), annulusBound), -1e-8);
+  EXPECT_GT(minMargin(covnav::test::extremeCases(3000, 34), annulusBound, false), -1e-8);
 }
 
 TEST(HalfPlaneBound, MatchesTheClosedFormAndIsExactForAFlatBoundary) {
@@ -50,10 +56,18 @@ TEST(HalfPlaneBound, MatchesTheClosedFormAndIsExactForAFlatBoundary) {
   EXPECT_NEAR(halfPlaneBound(small, far, 1000.0), 0.15865525393145707, 1e-6);
 }
 
-TEST(HalfPlaneBound, AtTheMeanUsesTheMinorAxis) {
+TEST(HalfPlaneBound, AtTheMeanUsesTheMajorAxis) {
   const Gaussian2 g({0.0, 0.0}, covnav::test::rotatedCov(2.0, 0.5, 0.3));
-  // Phi(R / sigma_min)
-  EXPECT_NEAR(halfPlaneBound(g, {0.0, 0.0}, 0.5), 0.5 * std::erfc(-1.0 / std::sqrt(2.0)), 1e-12);
+  // Phi(R / sigma_max), the tightest direction at the mean (the minor axis would give Phi(1)).
+  const double bound = halfPlaneBound(g, {0.0, 0.0}, 0.5);
+  EXPECT_NEAR(bound, 0.5 * std::erfc(-0.25 / std::sqrt(2.0)), 1e-12);
+  // Still a bound, and no looser than along any other direction.
+  EXPECT_GE(bound, covnav::test::discProbabilityPolar(g, {0.0, 0.0}, 0.5));
+  for (double a = 0.0; a < M_PI; a += 0.1) {
+    const Eigen::Vector2d n(std::cos(a), std::sin(a));
+    EXPECT_LE(bound,
+              0.5 * std::erfc(-0.5 / std::sqrt(n.dot(g.cov() * n)) / std::sqrt(2.0)) + 1e-15);
+  }
 }
 
 TEST(AnnulusBound, MatchesTheChiSquareRingMass) {

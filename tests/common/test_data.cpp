@@ -6,6 +6,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "covnav/core/error.h"
 #include "covnav/prediction/splits.h"
 
 namespace covnav::test {
@@ -15,6 +16,15 @@ std::string sharedDataRoot() { return prediction::findDataRoot(); }
 bool runningInCi() {
   const char* ci = std::getenv("CI");
   return ci && (std::strcmp(ci, "true") == 0 || std::strcmp(ci, "1") == 0);
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
 }
 
 std::string walkersToText(const std::vector<Walker>& walkers) {

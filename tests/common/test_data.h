@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,10 +28,20 @@ struct Walker {
   int frames;
 };
 
+/// The message of the covnav::Error that f throws, or "" when it throws none.
+std::string errorOf(const std::function<void()>& f);
+
 /// Renders walkers to ETH/UCY text (frame step 10, dt 0.4 s), rows sorted by frame.
 std::string walkersToText(const std::vector<Walker>& walkers);
 
 }  // namespace covnav::test
+
+/// Skips the test when `path` (a committed model file) is missing; fails under CI.
+#define COVNAV_REQUIRE_FILE(path)                                               \
+  if (!std::filesystem::exists(path)) {                                         \
+    if (::covnav::test::runningInCi()) FAIL() << (path) << " missing under CI"; \
+    GTEST_SKIP() << (path) << " not found";                                     \
+  }
 
 /// Puts the shared data root in `var`; fails under CI when missing, skips otherwise.
 #define COVNAV_REQUIRE_SHARED_DATA(var)                                                   \

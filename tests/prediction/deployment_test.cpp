@@ -7,6 +7,7 @@
 #include <fstream>
 #include <random>
 
+#include "common/test_data.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/folders.h"
@@ -15,6 +16,7 @@
 
 using namespace covnav::prediction;
 namespace fs = std::filesystem;
+using covnav::test::errorOf;
 
 namespace {
 
@@ -54,15 +56,6 @@ std::vector<Window> noisyWindows(unsigned seed) {
     out.push_back(std::move(win));
   }
   return out;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const covnav::Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace
@@ -122,7 +115,7 @@ TEST(KinematicModel, BadFilesGiveErrorsThatSayHowToRegenerate) {
   EXPECT_NE(msg.find("fitted on 'eth', expected 'hotel'"), std::string::npos) << msg;
 }
 
-TEST(MakePredictor, BuildsEveryNonOracleFromTheCommittedModelsWithoutDataOrOutput) {
+TEST(MakePredictor, BuildsEveryPredictorFromTheCommittedModelsWithoutDataOrOutput) {
   // No data folder anywhere: a factory that reached for the dataset would throw.
   const char* old = std::getenv("COVNAV_DATA");
   const std::string saved = old ? old : "";
@@ -137,6 +130,8 @@ TEST(MakePredictor, BuildsEveryNonOracleFromTheCommittedModelsWithoutDataOrOutpu
     const std::string err = testing::internal::GetCapturedStderr();
     EXPECT_EQ(out + err, "") << name << " printed while being built";
     EXPECT_EQ(p->name(), name);
+    // The registry's oracle flag (what tables mark) is what the predictor is.
+    EXPECT_EQ(registry.entry(name).oracle, isOracle(*p)) << name;
     ++built;
   }
   EXPECT_GE(built, 10);

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <random>
 
+#include "common/test_data.h"
 #include "covariance_net_model.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/predictor_registry.h"
@@ -273,9 +274,9 @@ TEST(EigenNn, ScenesLargerThanOneBlockMatchLibtorch) {
 
 TEST(EigenNn, TrainedGoalNetworkMatchesLibtorch) {
   const fs::path path = fs::path(COVNAV_TEST_MODELS_DIR) / "goal_eth.pt";
-  if (!fs::exists(path)) GTEST_SKIP() << path << " not found";
+  COVNAV_REQUIRE_FILE(path);
   const auto meta = readModelMeta(path.string(), "goal", "eth");
-  GoalNet net(GoalNetConfig::fromJson(meta.at("config")));
+  GoalNet net(meta.at("config").get<GoalNetConfig>());
   loadModelWeights(path.string(), *net);
   net->eval();
   const SampleSet s = randomSamples(20, 7);
@@ -283,9 +284,19 @@ TEST(EigenNn, TrainedGoalNetworkMatchesLibtorch) {
   expectGoalsClose(eigenOf(net).goals(s), net->forward(toBatch(s)));
 }
 
+TEST(EigenNn, SigmaFloorMustComeFromTheModel) {
+  torch::manual_seed(5);
+  CovNet net(covConfig(64, 32, 16));
+  EigenCovNet::Options o;  // no sigma floor given: the constructor must not invent one
+  o.pos_scale_m = net->cfg.pos_scale_m;
+  EXPECT_THROW(EigenCovNet(namedWeights(*net), o), covnav::Error);
+  o.sigma_floor_m = net->cfg.sigma_floor_m;
+  EXPECT_NO_THROW(EigenCovNet(namedWeights(*net), o));
+}
+
 TEST(EigenNn, PredictorsGiveTheSameResultsOnBothBackends) {
   const fs::path sfm_cv = fs::path(COVNAV_TEST_MODELS_DIR) / "sfm_cv_eth.json";
-  if (!fs::exists(sfm_cv)) GTEST_SKIP() << sfm_cv << " not found";
+  COVNAV_REQUIRE_FILE(sfm_cv);
   TempDir dir;
   fs::copy_file(sfm_cv, dir.path / "sfm_cv_eth.json");
   // A random CovNet around sfm_cvgoal (no data needed) and a random goal network, as model files.
@@ -301,7 +312,7 @@ TEST(EigenNn, PredictorsGiveTheSameResultsOnBothBackends) {
                 {{"format_version", kModelFormatVersion},
                  {"model", kCovNetModelName},
                  {"split", "eth"},
-                 {"config", cfg.toJson()},
+                 {"config", nlohmann::json(cfg)},
                  {"calibration", calibration}},
                 *net);
   GoalNetConfig gcfg;
@@ -313,7 +324,7 @@ TEST(EigenNn, PredictorsGiveTheSameResultsOnBothBackends) {
                 {{"format_version", kModelFormatVersion},
                  {"model", "goal"},
                  {"split", "eth"},
-                 {"config", gcfg.toJson()}},
+                 {"config", nlohmann::json(gcfg)}},
                 *gnet);
   const PredictorConfig ctx{dir.path.string(), "eth", {}};
   const Observation obs = sceneObservation();

@@ -14,6 +14,7 @@
 #include "covnav/prediction/training.h"
 
 namespace fs = std::filesystem;
+using covnav::test::errorOf;
 using namespace covnav::prediction;
 
 namespace {
@@ -74,15 +75,6 @@ Observation sampleObservation() {
     obs.agents.push_back(t);
   }
   return obs;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const covnav::Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace

@@ -131,6 +131,9 @@ TEST(GoldenModels, EveryCommittedModelFileIsCovered) {
 TEST(GoldenModels, FiguresMatchTheRecordedOnes) {
   COVNAV_REQUIRE_SHARED_DATA(root);
   const bool update = std::getenv("COVNAV_UPDATE_GOLDEN") != nullptr;
+  // CI checks the recorded figures; it never rewrites them.
+  ASSERT_FALSE(update && covnav::test::runningInCi())
+      << "COVNAV_UPDATE_GOLDEN is set under CI: regenerate the golden figures locally";
   nlohmann::json golden;
   if (!update) {
     std::ifstream in(kGoldenPath);

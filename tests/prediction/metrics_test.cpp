@@ -54,7 +54,19 @@ TEST(Metrics, CalibratedGaussianHitsTheIdeals) {
     expected_nll += 1.0 + std::log(2 * M_PI) + std::log(sx * sy * std::sqrt(1 - 0.36));
   }
   EXPECT_NEAR(r.nll, expected_nll / 12, 0.02);
-  EXPECT_DOUBLE_EQ(r.nll, r.nll_top);
+  // The NLL of a single Gaussian from its own closed form, 0.5 d^2 + log 2 pi + log sqrt det,
+  // with the scored Mahalanobis distance and determinant (not the logPdf that scored it).
+  double closed = 0.0;
+  std::size_t count = 0;
+  for (const auto& x : s) {
+    for (std::size_t k = 0; k < x.nll.size(); ++k) {
+      closed += 0.5 * x.mahalanobis[k] * x.mahalanobis[k] + std::log(2 * M_PI) +
+                std::log(x.sqrt_det_m2[k]);
+      ++count;
+    }
+  }
+  EXPECT_NEAR(r.nll, closed / static_cast<double>(count), 1e-9);
+  EXPECT_NEAR(r.nll_top, r.nll, 1e-9);
   EXPECT_FALSE(r.mixture);
 }
 

@@ -71,11 +71,12 @@ bool samePrediction(const std::vector<covnav::core::PredictedTrajectory>& a,
 TEST(PredictorContract, NoRegisteredPredictorSeesTheFuture) {
   const auto ctx = committedModels();
   const RecordedScene rec = syntheticScene(1);
-  // The same recording with every position after each window's t0 moved at random.
+  // The same recording with every position after each window's t0 moved at random, an agent
+  // added that appears only after t0, and the samples after t0 of a non-target agent removed.
   const auto windows = buildWindows(rec);
   ASSERT_GT(windows.size(), 3u);
   auto& registry = PredictorRegistry::instance();
-  int checked = 0;
+  int checked = 0, removals = 0;
   for (const auto& name : registry.names()) {
     if (registry.entry(name).oracle) continue;
     auto predictor = registry.create(name, ctx);
@@ -90,11 +91,28 @@ TEST(PredictorContract, NoRegisteredPredictorSeesTheFuture) {
           if (a.t_s[k] > t0 + 1e-9) a.p_world[k] += Eigen::Vector2d(z(rng), z(rng));
         }
       }
+      covnav::core::AgentTrack newcomer;
+      newcomer.id = 1000;
+      for (int k = 1; k <= 12; ++k) newcomer.append(t0 + 0.4 * k, {z(rng), z(rng)});
+      moved.scene.agents.push_back(newcomer);
+      const auto& w = windows[wi];
+      int removed = -1;
+      for (std::size_t i = 0; i < w.observation.agents.size(); ++i) {
+        if (std::find(w.targets.begin(), w.targets.end(), i) != w.targets.end()) continue;
+        removed = w.observation.agents[i].id;
+        break;
+      }
+      for (auto& a : moved.scene.agents) {
+        if (a.id == removed) a = a.until(t0);
+      }
+      removals += removed >= 0;
       const auto moved_windows = buildWindows(moved);
       const auto it =
           std::find_if(moved_windows.begin(), moved_windows.end(),
                        [&](const Window& w) { return w.first_frame == windows[wi].first_frame; });
       ASSERT_NE(it, moved_windows.end());
+      // The observation is unchanged; the predictor must not see the difference after t0.
+      ASSERT_EQ(it->observation.agents.size(), w.observation.agents.size());
       const auto a = predictWindow(*predictor, windows[wi]);
       const auto b = predictWindow(*predictor, *it);
       EXPECT_TRUE(samePrediction(a, b)) << name << " changed its output when the future moved";
@@ -102,6 +120,7 @@ TEST(PredictorContract, NoRegisteredPredictorSeesTheFuture) {
     }
   }
   EXPECT_GT(checked, 0);
+  EXPECT_GT(removals, 0) << "no window had a non-target agent to remove samples from";
 }
 
 TEST(PredictorContract, EveryPredictorHandlesShortTracksAndKeepsTheContract) {

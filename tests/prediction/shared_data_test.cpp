@@ -1,6 +1,9 @@
 // Tests on the shared ETH/UCY data: they fail under CI when the data is missing, skip elsewhere.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <set>
+
 #include "common/test_data.h"
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/predictor_registry.h"
@@ -34,6 +37,30 @@ TEST(SharedData, EverySplitLoads) {
   for (const auto& split : splitNames()) {
     for (const char* part : {"train", "val", "test"}) {
       EXPECT_FALSE(loadSplitWindows(root, split, part).empty()) << split << "/" << part;
+    }
+  }
+}
+
+TEST(SharedData, NoTrainOrValFileComesFromTheSplitsTestScene) {
+  COVNAV_REQUIRE_SHARED_DATA(root);
+  namespace fs = std::filesystem;
+  for (const auto& split : splitNames()) {
+    std::set<std::string> test_scenes;
+    for (const auto& f : splitFiles(root, split, "test")) test_scenes.insert(fs::path(f).stem());
+    ASSERT_FALSE(test_scenes.empty()) << split;
+    for (const char* part : {"train", "val"}) {
+      const std::string suffix = std::string("_") + part;
+      for (const auto& f : splitFiles(root, split, part)) {
+        std::string scene = fs::path(f).stem();
+        // biwi_hotel_train -> biwi_hotel: the recording the part was cut from.
+        if (scene.size() > suffix.size() &&
+            scene.compare(scene.size() - suffix.size(), suffix.size(), suffix) == 0) {
+          scene.resize(scene.size() - suffix.size());
+        }
+        EXPECT_EQ(test_scenes.count(scene), 0u)
+            << split << "/" << part << "/" << fs::path(f).filename().string()
+            << " comes from the test scene " << scene;
+      }
     }
   }
 }

@@ -47,7 +47,8 @@ double discProbabilityReference(const core::Gaussian2& g, const Eigen::Vector2d&
 /// Linearized half-plane upper bound (Zhu & Alonso-Mora, "Chance-constrained collision avoidance
 /// for MAVs in dynamic environments", RA-L 2019, as used in CC-MPC): the disc lies in the
 /// half-plane {x : n.(x - p) >= -R}, n = (p - mu)/|p - mu|, so
-/// P <= Phi((R - |p - mu|) / sqrt(n' Sigma n)). For p = mu, n is the minor eigenvector.
+/// P <= Phi((R - |p - mu|) / sqrt(n' Sigma n)). For p = mu any n gives a bound; the major
+/// eigenvector gives the tightest, Phi(R / s1) (s1 the largest standard deviation).
 double halfPlaneBound(const core::Gaussian2& g, const Eigen::Vector2d& p_world, double radius_m);
 
 /// Mahalanobis annulus upper bound: every x in the disc has |x - mu|_Sigma in
