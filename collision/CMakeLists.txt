@@ -13,7 +13,7 @@ covnav_add_library(NAME collision SOURCES
   src/risk_calibration.cpp
   src/static_world.cpp)
 target_link_libraries(covnav_collision
-  PUBLIC covnav::core $<BUILD_INTERFACE:Ceres::ceres>
+  PUBLIC covnav::core Ceres::ceres
   PRIVATE fcl)
 # errno is never read: lets the compiler inline sqrt in the quadrature loops.
 target_compile_options(covnav_collision PRIVATE -fno-math-errno)

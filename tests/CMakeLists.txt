@@ -44,5 +44,5 @@ set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 900)
 
 # cmake --install and a downstream find_package(covnav) project.
 add_test(NAME install.DownstreamFindPackage
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/downstream)
 set_tests_properties(install.DownstreamFindPackage PROPERTIES TIMEOUT 600)

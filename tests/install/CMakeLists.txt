@@ -1,5 +1,0 @@
-cmake_minimum_required(VERSION 3.22)
-project(covnav_downstream CXX)
-find_package(covnav REQUIRED)
-add_executable(downstream main.cpp)
-target_link_libraries(downstream PRIVATE covnav::prediction)
