@@ -156,8 +156,6 @@ void NnGruCell::step(const Eigen::Ref<const NnMatrix>& gi, NnMatrix& h) const {
 // ---- CovNet ------------------------------------------------------------------------------------
 
 EigenCovNet::EigenCovNet(const NamedWeights& p, const Options& options) : opt_(options) {
-  if (!(opt_.sigma_floor_m >= 0.0))
-    throw Error("EigenCovNet: sigma_floor_m not set (it comes from the model file)");
   pos_enc_ = NnLstm::from(p, "pos_enc");
   vel_enc_ = NnLstm::from(p, "vel_enc");
   acc_enc_ = NnLstm::from(p, "acc_enc");
@@ -186,6 +184,9 @@ EigenCovNet::EigenCovNet(const NamedWeights& p, const Options& options) : opt_(o
   requireShape(dec_in_.in() == 2 + z_dim_ && dec_in_.out() == H && gru_.w_ih.cols() == H &&
                    gru_.w_hh.cols() == H && head_.l1.in() == H && head_.l2.out() == 3,
                "covnet: decoder shapes");
+  // Checked after the weights, so a bad weight file is reported as such first.
+  if (!(opt_.sigma_floor_m >= 0.0))
+    throw Error("EigenCovNet: sigma_floor_m not set (it comes from the model file)");
 }
 
 NnMatrix EigenCovNet::encode(const SampleSet& s) const {
