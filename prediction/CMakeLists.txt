@@ -4,8 +4,10 @@ covnav_add_library(NAME prediction SOURCES
   src/dataset.cpp
   src/eigen_nn.cpp
   src/evaluation.cpp
+  src/folders.cpp
   src/goal_predictor.cpp
   src/goal_transformer.cpp
+  src/kinematic_model.cpp
   src/kinematic_predictor.cpp
   src/metrics.cpp
   src/nn_data.cpp
@@ -14,7 +16,9 @@ covnav_add_library(NAME prediction SOURCES
   src/nn_kernels_sse2.cpp
   src/nn_torch.cpp
   src/observation.cpp
+  src/prediction_io.cpp
   src/predictor_registry.cpp
+  src/resampling.cpp
   src/social_force.cpp
   src/social_force_fit.cpp
   src/social_force_fp.cpp
@@ -24,7 +28,7 @@ covnav_add_library(NAME prediction SOURCES
   src/training.cpp
   src/windows.cpp)
 target_link_libraries(covnav_prediction PUBLIC covnav::core
-  PRIVATE Ceres::ceres nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
+  PRIVATE Ceres::ceres nlohmann_json::nlohmann_json ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_definitions(covnav_prediction PRIVATE COVNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The network kernels (GEMM of the Eigen inference path): one translation unit per instruction set,

@@ -12,7 +12,8 @@ covnav_add_test(NAME covnav_prediction_tests
   SOURCES prediction/dataset_test.cpp prediction/windows_test.cpp prediction/metrics_test.cpp
           prediction/kinematic_predictor_test.cpp prediction/predictor_contract_test.cpp
           prediction/shared_data_test.cpp prediction/social_force_test.cpp prediction/goal_model_test.cpp
-          prediction/golden_models_test.cpp
+          prediction/golden_models_test.cpp prediction/deployment_test.cpp
+          prediction/resampling_test.cpp
   LIBS covnav::prediction)
 target_compile_definitions(covnav_prediction_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   COVNAV_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -42,6 +43,7 @@ covnav_add_test(NAME covnav_collision_tests
           collision/static_world_test.cpp collision/distance_field_test.cpp
           collision/risk_costs_test.cpp collision/risk_calibration_test.cpp
           collision/batch_risk_test.cpp
+          collision/polar_reference_test.cpp
   LIBS covnav::collision)
 # The batch kernels again on the SSE2 path chosen through the environment (the default run tests
 # every instruction set the CPU has through BatchRiskOptions::isa; this one tests the switch too).
@@ -51,11 +53,11 @@ set_tests_properties(collision.BatchRiskSse2 PROPERTIES ENVIRONMENT COVNAV_ISA=s
 
 # The command line end to end (exit codes, messages, --test-file, JSON and plots).
 add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:covnav_cli>)
-set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 300)
+set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 900)
 
 # cmake --install and a downstream find_package(covnav) project.
 add_test(NAME install.DownstreamFindPackage
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/downstream)
 set_tests_properties(install.DownstreamFindPackage PROPERTIES TIMEOUT 600)
 
 # The planner: dynamics, continuous-time risk, chance-constrained search, refinement, fallback.

@@ -17,6 +17,8 @@ using CommandList = std::vector<Command>;
 
 void addEvaluateCommand(CLI::App& root, CommandList& commands);
 void addTrainCommand(CLI::App& root, CommandList& commands);
+/// `covnav predict`: JSON Lines of every agent's predicted distribution for a tracks file.
+void addPredictCommand(CLI::App& root, CommandList& commands);
 void addRiskCommand(CLI::App& root, CommandList& commands);
 /// `covnav plan`: plans once from a scenario (apps/covnav/cmd_plan.cpp).
 void addPlanCommand(CLI::App& root, CommandList& commands);
@@ -50,9 +52,8 @@ struct TrainArgs {
 /// (apps/covnav/train_sfm.cpp).
 int runTrainSfm(const TrainArgs& args);
 
-/// The folder of trained models: `cli_value` if set, else $COVNAV_MODELS, else the install's
-/// share/covnav/models next to the executable, else the repository's models/.
-std::string resolveModelsDir(const std::string& cli_value);
+/// The ETH/UCY folder for a --data value (prediction::resolveDataRoot); its error names the flag.
+std::string dataRootFromFlag(const std::string& data_flag);
 
 /// Thrown by an action for a bad option value found after parsing: exits 2 like a parse error.
 struct UsageError : std::runtime_error {

@@ -14,6 +14,8 @@
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/evaluation.h"
+#include "covnav/prediction/folders.h"
+#include "covnav/prediction/prediction_io.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
 #include "svg_plot.h"
@@ -32,6 +34,7 @@ struct EvaluateArgs {
   std::string json_out;
   std::string plot_dir;
   std::string models;
+  std::string dump_dir;  ///< --dump: prediction JSON Lines of every scored window
   int bootstrap = 1000;
   bool no_progress = false;
   bool risk_calibration = false;  ///< --risk-calibration
@@ -54,17 +57,18 @@ std::string fmt(const char* f, double v) {
 
 std::string markdownTable(const std::vector<Row>& rows) {
   std::ostringstream os;
-  os << "| predictor | split | samples | ADE m [95% CI] | FDE m [95% CI] | PPEI1 % +-std (delta) "
+  os << "| predictor | split | samples (pedestrians) | ADE m [95% CI] | FDE m [95% CI] | PPEI1 % "
+        "+-std (delta) "
         "[95% CI] | PPEI3 % +-std (delta) [95% CI] | median MD | NLL | cal. err % | sharpness "
         "m^2 |\n";
   os << "|---|---|---:|---|---|---|---|---:|---:|---:|---:|\n";
   for (const auto& row : rows) {
     const auto& r = row.report;
     os << "| " << row.predictor << (row.oracle ? " (oracle*)" : "") << " | " << row.split << " | "
-       << r.samples << " | " << fmt("%.3f", r.ade) << " [" << fmt("%.2f", r.ci_ade.lo) << ", "
-       << fmt("%.2f", r.ci_ade.hi) << "] | " << fmt("%.3f", r.fde) << " ["
-       << fmt("%.2f", r.ci_fde.lo) << ", " << fmt("%.2f", r.ci_fde.hi) << "] | "
-       << fmt("%.1f", 100 * r.ppei1) << " +-" << fmt("%.1f", 100 * r.ppei1_std) << " ("
+       << r.samples << " (" << r.pedestrians << ") | " << fmt("%.3f", r.ade) << " ["
+       << fmt("%.2f", r.ci_ade.lo) << ", " << fmt("%.2f", r.ci_ade.hi) << "] | "
+       << fmt("%.3f", r.fde) << " [" << fmt("%.2f", r.ci_fde.lo) << ", " << fmt("%.2f", r.ci_fde.hi)
+       << "] | " << fmt("%.1f", 100 * r.ppei1) << " +-" << fmt("%.1f", 100 * r.ppei1_std) << " ("
        << fmt("%+.1f", 100 * (r.ppei1 - pred::kIdealPpei1)) << ") ["
        << fmt("%.1f", 100 * r.ci_ppei1.lo) << ", " << fmt("%.1f", 100 * r.ci_ppei1.hi) << "] | "
        << fmt("%.1f", 100 * r.ppei3) << " +-" << fmt("%.1f", 100 * r.ppei3_std) << " ("
@@ -74,7 +78,8 @@ std::string markdownTable(const std::vector<Row>& rows) {
        << fmt("%.1f", 100 * r.calibration_error) << " | " << fmt("%.4f", r.sharpness) << " |\n";
   }
   os << "\nIdeal for a calibrated 2-D Gaussian: PPEI1 39.35 %, PPEI3 98.89 %, median Mahalanobis "
-        "distance 1.177. Rows marked oracle* see the true future.\n";
+        "distance 1.177. Rows marked oracle* see the true future. Intervals: cluster bootstrap "
+        "over pedestrians (scene, agent id).\n";
   return os.str();
 }
 
@@ -182,6 +187,7 @@ nlohmann::json rowJson(const Row& row) {
   j["predictor"] = row.predictor;
   j["split"] = row.split;
   j["samples"] = r.samples;
+  j["pedestrians"] = r.pedestrians;
   j["oracle"] = row.oracle;
   j["mixture"] = r.mixture;
   j["ade"] = r.ade;
@@ -293,12 +299,30 @@ void writePlots(const std::vector<Row>& rows, const std::string& dir) {
   }
 }
 
+/// <dir>/<predictor>_<split>.jsonl: the prediction of every scored target with its truth.
+void dumpPredictions(const pred::Predictor& predictor, const std::string& name,
+                     const std::string& split, const std::vector<pred::Window>& windows,
+                     const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  std::ostringstream out;
+  for (const auto& w : windows) {
+    const auto preds = pred::predictWindow(predictor, w);
+    for (std::size_t idx : w.targets) {
+      out << pred::predictionJsonLine(preds[idx], {name, w.scene, w.first_frame, &w.future[idx]})
+          << "\n";
+    }
+  }
+  const std::string path = (std::filesystem::path(dir) / (name + "_" + split + ".jsonl")).string();
+  core::writeFileAtomic(path, out.str());
+  std::cerr << "wrote " << path << "\n";
+}
+
 int runEvaluate(const EvaluateArgs& args) {
   auto& registry = pred::PredictorRegistry::instance();
   for (const auto& name : args.predictors) requireRegisteredPredictor(name);
   if (args.bootstrap < 10) throw UsageError("--bootstrap must be at least 10");
-  const std::string root = pred::resolveDataRoot(args.data);
-  const std::string models = resolveModelsDir(args.models);
+  const std::string root = dataRootFromFlag(args.data);
+  const std::string models = pred::resolveModelsDir(args.models);
   std::vector<std::string> splits;
   if (args.split == "all") {
     splits = pred::splitNames();
@@ -317,13 +341,16 @@ int runEvaluate(const EvaluateArgs& args) {
     const auto& split = splits[si];
     const auto windows = pred::loadSplitWindows(root, split, "test");
     if (windows.empty()) throw Error("split " + split + ": the test part yields no window");
-    const auto ctx = pred::makeDatasetContext(split, root, models);
+    pred::PredictorConfig config;
+    config.models_dir = models;
+    config.model_set = split;  // leave-one-scene-out: the models trained without this scene
     for (const auto& name : args.predictors) {
-      auto predictor = registry.create(name, ctx);
+      auto predictor = registry.create(name, config);
       eopts.label = name + " on " + split;
       const auto scores = pred::scoreWindows(*predictor, windows, eopts);
       Row row{name, split, pred::isOracle(*predictor), pred::computeMetrics(scores, mopts)};
       if (args.risk_calibration) row.risk_calibration = riskCalibration(*predictor, windows, args);
+      if (!args.dump_dir.empty()) dumpPredictions(*predictor, name, split, windows, args.dump_dir);
       per_predictor[name].push_back(row.report);
       rows.push_back(std::move(row));
       if (si == 0) first_split_predictors[name] = std::move(predictor);
@@ -357,6 +384,7 @@ int runEvaluate(const EvaluateArgs& args) {
       rows.push_back({name, base, pred::isOracle(predictor), pred::computeMetrics(scores, mopts)});
       if (args.risk_calibration)
         rows.back().risk_calibration = riskCalibration(predictor, windows, args);
+      if (!args.dump_dir.empty()) dumpPredictions(predictor, name, base, windows, args.dump_dir);
     }
   }
   std::cout << markdownTable(rows);
@@ -402,6 +430,9 @@ void addEvaluateCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--plot", args->plot_dir,
                   "write per-horizon PPEI and Mahalanobis-distance plots (SVG) to this folder");
   cmd->add_option("--models", args->models, "folder of trained models (default: models/)");
+  cmd->add_option("--dump", args->dump_dir,
+                  "write every scored prediction with its truth as JSON Lines to "
+                  "DIR/<predictor>_<split>.jsonl (schema: docs/predictors.md)");
   cmd->add_option("--bootstrap", args->bootstrap, "bootstrap replicates for the 95% intervals")
       ->check(CLI::Range(10, 100000));
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");

@@ -7,8 +7,8 @@
 #include "cli_common.h"
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
+#include "covnav/prediction/folders.h"
 #include "covnav/prediction/predictor_registry.h"
-#include "covnav/prediction/splits.h"
 #include "covnav/scenarios/plan_once.h"
 #include "covnav/scenarios/scenario.h"
 
@@ -60,11 +60,9 @@ int runPlan(const PlanArgs& a) {
   o.time_s = a.time_s;
   o.predictor = a.predictor;
   o.model_set = a.model_set;
-  o.models_dir = resolveModelsDir(a.models);
-  // Predictors whose covariance is fitted on the split's training data need the data folder
-  // even for a synthetic crowd.
-  o.data_root = prediction::findDataRoot(a.data);
+  o.models_dir = prediction::resolveModelsDir(a.models);
   if (s.crowd.kind == scenarios::CrowdSource::Kind::kRecorded) {
+    o.data_root = prediction::findDataRoot(a.data);
     if (o.data_root.empty())
       throw covnav::Error("scenario " + a.scenario + " replays " + s.crowd.file +
                           ": no ETH/UCY data folder found (give --data DIR or set COVNAV_DATA)");

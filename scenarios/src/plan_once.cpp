@@ -11,6 +11,7 @@
 #include "covnav/core/error.h"
 #include "covnav/prediction/dataset.h"
 #include "covnav/prediction/predictor_registry.h"
+#include "covnav/prediction/resampling.h"
 #include "covnav/scenarios/synthetic_crowd.h"
 
 namespace covnav::scenarios {
@@ -54,39 +55,19 @@ core::Scene loadCrowd(const Scenario& s, const std::string& data_root) {
 
 prediction::Observation observeAt(const core::Scene& crowd, double t, double dt, int history,
                                   int horizon) {
-  prediction::Observation obs;
-  obs.t0_s = t;
-  obs.dt_s = dt;
-  obs.horizon_steps = horizon;
+  // Present: seen within the last step (a tracker still holds it); then the one resampling rule
+  // of covnav (prediction::resampleObservation) puts each track on the predictor's grid.
+  std::vector<core::AgentTrack> present;
   for (const auto& a : crowd.agents) {
-    if (a.empty() || a.t_s.front() > t + 1e-9) continue;
-    // Present: a sample at or within one step before t.
-    const auto upto = a.until(t);
+    const core::AgentTrack upto = a.until(t);
     if (upto.empty() || upto.t_s.back() < t - dt - 1e-9) continue;
-    core::AgentTrack tr;
-    tr.id = a.id;
-    for (int k = history - 1; k >= 0; --k) {
-      const double tk = t - k * dt;
-      if (tk < upto.t_s.front() - 1e-9) continue;
-      // Linear interpolation of the track at tk (clamped at its last sample).
-      const auto it = std::lower_bound(upto.t_s.begin(), upto.t_s.end(), tk - 1e-9);
-      Eigen::Vector2d p;
-      if (it == upto.t_s.end()) {
-        p = upto.p_world.back();
-      } else {
-        const std::size_t j = static_cast<std::size_t>(it - upto.t_s.begin());
-        if (j == 0 || std::abs(upto.t_s[j] - tk) < 1e-9) {
-          p = upto.p_world[j];
-        } else {
-          const double f = (tk - upto.t_s[j - 1]) / (upto.t_s[j] - upto.t_s[j - 1]);
-          p = upto.p_world[j - 1] + f * (upto.p_world[j] - upto.p_world[j - 1]);
-        }
-      }
-      tr.append(tk, p);
-    }
-    if (!tr.empty()) obs.agents.push_back(std::move(tr));
+    present.push_back(upto);
   }
-  return obs;
+  prediction::GridOptions grid;
+  grid.dt_s = dt;
+  grid.obs_len = history;
+  grid.horizon_steps = horizon;
+  return prediction::resampleObservation(present, t, grid);
 }
 
 std::string defaultModelSet(const Scenario& s) {
@@ -109,9 +90,7 @@ PlanOnceReport planOnce(const Scenario& s, const PlanOnceOptions& o) {
   const std::string name = o.predictor.empty() ? s.predictor : o.predictor;
   const std::string set = o.model_set.empty() ? defaultModelSet(s) : o.model_set;
   const auto t0 = std::chrono::steady_clock::now();
-  auto& registry = prediction::PredictorRegistry::instance();
-  const auto predictor =
-      registry.create(name, prediction::makeDatasetContext(set, o.data_root, o.models_dir));
+  const auto predictor = prediction::makePredictor(name, o.models_dir, set);
   if (!r.observation.agents.empty()) r.predictions = predictor->predict(r.observation);
   r.prediction_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

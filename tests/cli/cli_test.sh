@@ -26,7 +26,7 @@ expect 2 "bogus" -- "$covnav" evaluate --predictor cv --split eth --bogus
 expect 2 "split" -- "$covnav" evaluate --predictor cv --split nowhere
 expect 2 "unknown predictor 'nope'" -- "$covnav" evaluate --predictor nope --split eth
 expect 2 "bootstrap" -- "$covnav" evaluate --predictor cv --split eth --bootstrap 1
-expect 1 "data directory not found" -- "$covnav" evaluate --predictor cv --split eth --data "$tmp/none"
+expect 1 "data folder not found.*--data DIR" -- "$covnav" evaluate --predictor cv --split eth --data "$tmp/none"
 expect 2 "model" -- "$covnav" train nomodel --split eth
 expect 2 "threads" -- "$covnav" train covnet --split eth --threads 0
 expect 2 "repeats" -- "$covnav" bench predict --repeats 0
@@ -42,8 +42,25 @@ for p in train val test; do cp "$tmp/good.txt" "$tmp/data/eth/$p/scene.txt"; don
 printf '10\t1\t0\t0\n20\t1\tnan\t0\n' > "$tmp/bad.txt"
 expect 1 "bad.txt:2: field 'x' is not finite" -- "$covnav" evaluate --predictor cv --split eth \
   --data "$tmp/data" --test-file "$tmp/bad.txt" --no-progress
-expect 0 "\| cv \| good \| 33 \|" -- "$covnav" evaluate --predictor cv --split eth \
-  --data "$tmp/data" --test-file "$tmp/good.txt" --json "$tmp/out.json" --plot "$tmp/plots" --no-progress
+expect 0 "\| cv \| good \| 33 \(3\) \|" -- "$covnav" evaluate --predictor cv --split eth \
+  --data "$tmp/data" --test-file "$tmp/good.txt" --json "$tmp/out.json" --plot "$tmp/plots" \
+  --dump "$tmp/dump" --no-progress
+# --dump: one line per scored target with its truth (33 on the test file).
+[ "$(grep -c '"truth"' "$tmp/dump/cv_good.jsonl")" -eq 33 ] && [ -s "$tmp/dump/cv_eth.jsonl" ] \
+  && passes=$((passes + 1)) || { echo "FAIL: evaluate --dump"; fails=$((fails + 1)); }
+
+# covnav predict: one line per agent and t0, on the 0.4 s file and on a 10 Hz file of the same walks.
+expect 0 "wrote .*3 agent predictions at 1 t0" -- "$covnav" predict --predictor cv \
+  --tracks "$tmp/good.txt" --t0 8 --out "$tmp/pred.jsonl"
+[ "$(grep -c '"covariances"' "$tmp/pred.jsonl")" -eq 3 ] && grep -q '"t0_s":8.0' "$tmp/pred.jsonl" \
+  && passes=$((passes + 1)) || { echo "FAIL: predict JSON Lines"; fails=$((fails + 1)); }
+awk 'BEGIN { for (f = 0; f < 120; f++) for (id = 1; id <= 3; id++)
+  printf "%d\t%d\t%.4f\t%.4f\n", f, id, 0.125 * f + id, 0.025 * f * id }' > "$tmp/fast.txt"
+expect 0 "wrote .*6 agent predictions at 2 t0" -- "$covnav" predict --predictor covnet \
+  --tracks "$tmp/fast.txt" --frame-step 1 --frame-dt 0.1 --t0 8 --t0 10 --out "$tmp/fast.jsonl"
+expect 1 "oracle" -- "$covnav" predict --predictor sfm_gtgoal --tracks "$tmp/good.txt" --out "$tmp/o.jsonl"
+expect 1 "no agent is observed" -- "$covnav" predict --predictor cv --tracks "$tmp/good.txt" \
+  --t0 100 --out "$tmp/late.jsonl"
 [ -s "$tmp/out.json" ] && grep -q '"per_horizon"' "$tmp/out.json" && [ -s "$tmp/plots/ppei_good.svg" ] \
   && passes=$((passes + 1)) || { echo "FAIL: JSON or plot missing"; fails=$((fails + 1)); }
 

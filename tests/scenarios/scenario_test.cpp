@@ -205,14 +205,15 @@ TEST(SyntheticCrowd, ObservationResamplesAnotherRate) {
   scene.agents.push_back(tr);
   const auto obs = observeAt(scene, 4.95);
   ASSERT_EQ(obs.agents.size(), 1u);
-  ASSERT_EQ(obs.agents[0].size(), 8u);
-  for (std::size_t k = 0; k < 8; ++k) {
+  // The grid 4.95 - 0.4 k: the sample at 5.0 s is the future, so t0 itself lies after the
+  // track's newest sample (4.9 s) and stays empty; the 7 earlier grid times are interpolated.
+  ASSERT_EQ(obs.agents[0].size(), 7u);
+  for (std::size_t k = 0; k < 7; ++k) {
     EXPECT_NEAR(obs.agents[0].t_s[k], 4.95 - 0.4 * (7 - k), 1e-9);
-    // x(t) = t where samples on both sides exist (interpolated); the newest grid point holds
-    // the last sample at or before t0 (4.9 s): the sample at 5.0 s is the future.
-    const double expect = k < 7 ? obs.agents[0].t_s[k] : 4.9;
-    EXPECT_NEAR(obs.agents[0].p_world[k].x(), expect, 1e-9);
+    EXPECT_NEAR(obs.agents[0].p_world[k].x(), obs.agents[0].t_s[k], 1e-9);
   }
+  // An agent last seen more than a step before t has left: not observed.
+  EXPECT_TRUE(observeAt(scene, 6.0).agents.empty());
 }
 
 TEST(SyntheticCrowd, SampledCollisionFindsClosestApproachBetweenSamples) {

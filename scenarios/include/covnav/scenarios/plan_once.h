@@ -17,10 +17,9 @@ namespace covnav::scenarios {
 core::Scene loadCrowd(const Scenario& scenario, const std::string& data_root);
 
 /// What a predictor may see at time t, from samples at or before t only: every agent seen within
-/// the last dt_s (a tracker still holds it), its track over the last history_steps steps
-/// resampled linearly onto the grid t - k dt_s (k = history_steps - 1 .. 0) where the track
-/// covers those times; a grid time after the agent's newest sample holds that sample (no
-/// extrapolation). Seconds and metres.
+/// the last dt_s (a tracker still holds it), its track put on the grid t - k dt_s
+/// (k = history_steps - 1 .. 0) by prediction::resampleObservation (linear interpolation inside
+/// the track's span, nothing extrapolated). Seconds and metres.
 prediction::Observation observeAt(const core::Scene& crowd, double t_s, double dt_s = 0.4,
                                   int history_steps = 8, int horizon_steps = 12);
 
@@ -45,8 +44,8 @@ struct PlanOnceOptions {
   double time_s = -1.0;   ///< < 0: the episode's start time
   std::string predictor;  ///< "" = the scenario's
   std::string model_set;  ///< "" = defaultModelSet()
-  std::string data_root;
-  std::string models_dir;
+  std::string data_root;   ///< the ETH/UCY folder (recorded crowds only)
+  std::string models_dir;  ///< "" = prediction::resolveModelsDir("")
 };
 
 /// Plans once from the scenario's episode at the given time: observation, prediction, plan.
