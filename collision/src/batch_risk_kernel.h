@@ -338,6 +338,12 @@ struct BatchKernel {
     S::store(tmp, v);
     for (std::size_t j = 0; i + j < a.n; ++j) a.out[i + j] = tmp[j];
   }
+  /// The larger eigenvalue l1.
+  static V maxEigen(const Block& b) {
+    const V hd = S::mul(S::set1(0.5), S::sub(b.cxx, b.cyy));
+    return S::fma(S::set1(0.5), S::add(b.cxx, b.cyy),
+                  S::sqrt(S::fma(hd, hd, S::mul(b.cxy, b.cxy))));
+  }
   /// The smaller eigenvalue det / l1 and the determinant.
   static V minEigen(const Block& b, V* det) {
     const V hd = S::mul(S::set1(0.5), S::sub(b.cxx, b.cyy));
@@ -356,8 +362,9 @@ struct BatchKernel {
       const V var_c = S::fma(
           S::mul(cx, cx), b.cxx,
           S::fma(S::mul(S::set1(2.0), S::mul(cx, cy)), b.cxy, S::mul(S::mul(cy, cy), b.cyy)));
-      V det;
-      const V var_n = S::select(S::greater(d2, zero), S::div(var_c, d2), minEigen(b, &det));
+      // At p = mu every direction is a valid half-plane; the major axis (largest variance)
+      // gives the tightest bound Phi(R / s1), as collision::halfPlaneBound does.
+      const V var_n = S::select(S::greater(d2, zero), S::div(var_c, d2), maxEigen(b));
       const V z = S::div(S::sub(S::sqrt(d2), b.r), S::sqrt(var_n));
       const V q = upperTail(a.mills, z);
       put(a, i, S::select(S::equal(b.r, zero), zero, clamp01(q)));
