@@ -14,6 +14,7 @@ covnav_add_library(NAME collision SOURCES
   src/normal_tail.cpp
   src/plan_risk.cpp
   src/risk_calibration.cpp
+  src/shared_draw.cpp
   src/static_world.cpp)
 target_link_libraries(covnav_collision
   PUBLIC covnav::core Ceres::ceres

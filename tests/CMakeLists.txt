@@ -43,7 +43,7 @@ covnav_add_test(NAME covnav_collision_tests
           collision/static_world_test.cpp collision/distance_field_test.cpp
           collision/risk_costs_test.cpp collision/risk_calibration_test.cpp
           collision/batch_risk_test.cpp
-          collision/polar_reference_test.cpp
+          collision/polar_reference_test.cpp collision/shared_draw_test.cpp
   LIBS covnav::collision)
 # The batch kernels again on the SSE2 path chosen through the environment (the default run tests
 # every instruction set the CPU has through BatchRiskOptions::isa; this one tests the switch too).

@@ -20,7 +20,7 @@ struct PlanArgs {
   std::string scenario;
   double time_s = -1.0;
   std::size_t episode = 0;
-  std::string predictor, model_set, data, models, out = "out/plan", json, risk_model;
+  std::string predictor, model_set, data, models, out = "out/plan", json, risk_model, risk_temporal;
   double delta = -1.0;
   std::size_t iterations = 0;
   double deadline_ms = -1.0;
@@ -53,6 +53,13 @@ int runPlan(const PlanArgs& a) {
       s.planner.risk.parseModel(a.risk_model);
     } catch (const covnav::Error& e) {
       throw UsageError(std::string("--risk-model: ") + e.what());
+    }
+  }
+  if (!a.risk_temporal.empty()) {
+    try {
+      s.planner.risk.parseTemporal(a.risk_temporal);
+    } catch (const covnav::Error& e) {
+      throw UsageError(std::string("--risk-temporal: ") + e.what());
     }
   }
   scenarios::PlanOnceOptions o;
@@ -112,6 +119,9 @@ void addPlanCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--json", args->json, "PlanResult JSON file (default OUT/plan.json)");
   app->add_option("--delta", args->delta, "risk bound in (0, 1) (default: the scenario's)");
   app->add_option("--risk-model", args->risk_model, "chance or margin:M (metres)");
+  app->add_option("--risk-temporal", args->risk_temporal,
+                  "how one agent's risk adds up over time: shared-draw (default; the chain bound "
+                  "under one persistent error per agent) or any (Boole, for any correlation)");
   app->add_option("--iterations", args->iterations,
                   "planner iteration budget (deterministic; default: the deadline)");
   app->add_option("--deadline-ms", args->deadline_ms, "wall-clock budget in ms");

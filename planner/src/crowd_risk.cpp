@@ -7,9 +7,23 @@
 
 #include "covnav/collision/disc_probability.h"
 #include "covnav/collision/normal_tail.h"
+#include "covnav/collision/shared_draw.h"
 #include "covnav/core/error.h"
 
 namespace covnav::planner {
+
+RobotInterval chordInterval(double t1_s, double t2_s, const Eigen::Vector2d& p1_m,
+                            const Eigen::Vector2d& p2_m, double slack_m) {
+  RobotInterval iv;
+  iv.t1_s = t1_s;
+  iv.t2_s = t2_s;
+  iv.p1_m = p1_m;
+  iv.p2_m = p2_m;
+  iv.p_mid_m = 0.5 * (p1_m + p2_m);
+  iv.slack_m = std::max(0.0, slack_m);
+  iv.travel_m = 0.5 * (p2_m - p1_m).norm() + iv.slack_m;
+  return iv;
+}
 
 void CrowdRiskOptions::parseModel(const std::string& spec) {
   if (spec == "chance") {
@@ -34,6 +48,21 @@ void CrowdRiskOptions::parseModel(const std::string& spec) {
     return;
   }
   throw Error("unknown risk model '" + spec.substr(0, 40) + "' (known: chance, margin:M)");
+}
+
+void CrowdRiskOptions::parseTemporal(const std::string& spec) {
+  if (spec == "any") {
+    temporal = TemporalModel::kAny;
+  } else if (spec == "shared-draw") {
+    temporal = TemporalModel::kSharedDraw;
+  } else {
+    throw Error("unknown temporal risk model '" + spec.substr(0, 40) +
+                "' (known: any, shared-draw)");
+  }
+}
+
+std::string CrowdRiskOptions::temporalName() const {
+  return temporal == TemporalModel::kAny ? "any" : "shared-draw";
 }
 
 std::string CrowdRiskOptions::modelName() const {
@@ -141,36 +170,38 @@ void CrowdRisk::componentsAt(const Agent& a, double t, std::vector<Component>* o
   }
 }
 
+double CrowdRisk::componentDiscRisk(const Component& c, const Eigen::Vector2d& p,
+                                    double radius) const {
+  const double dx = p.x() - c.mx, dy = p.y() - c.my;
+  const double d2 = dx * dx + dy * dy;
+  if (options_.kind == RiskModelKind::kMargin) {
+    // Deterministic: certain collision inside the inflated disc around the mean, none outside.
+    const double r = radius + options_.margin_m;
+    return d2 <= r * r ? 1.0 : 0.0;
+  }
+  const double bound = screenBound(c, p, radius);
+  if (bound < options_.screen_probability) return bound;
+  Eigen::Matrix2d cov;
+  cov << c.sxx, c.sxy, c.sxy, c.syy;
+  return collision::discProbability(core::Gaussian2({c.mx, c.my}, cov), p, radius);
+}
+
 double CrowdRisk::discRisk(const std::vector<Component>& comps, const Eigen::Vector2d& p,
                            double radius) const {
   double total = 0.0, weight_sum = 0.0;
   for (const auto& c : comps) weight_sum += c.w;
-  for (const auto& c : comps) {
-    const double w = c.w / weight_sum;
-    const double dx = p.x() - c.mx, dy = p.y() - c.my;
-    const double d2 = dx * dx + dy * dy;
-    if (options_.kind == RiskModelKind::kMargin) {
-      // Deterministic: certain collision inside the inflated disc around the mean, none outside.
-      const double r = radius + options_.margin_m;
-      if (d2 <= r * r) total += w;
-      continue;
-    }
-    const double d = std::sqrt(d2);
-    if (d > radius) {
-      // Half-plane bound: the disc lies in {x : n.(x - p) >= -R}, n = (p - mu) / d.
-      const double nx = dx / d, ny = dy / d;
-      const double s2 = c.sxx * nx * nx + 2.0 * c.sxy * nx * ny + c.syy * ny * ny;
-      const double bound = collision::normalUpperTail((d - radius) / std::sqrt(s2));
-      if (bound < options_.screen_probability) {
-        total += w * bound;
-        continue;
-      }
-    }
-    Eigen::Matrix2d cov;
-    cov << c.sxx, c.sxy, c.sxy, c.syy;
-    total += w * collision::discProbability(core::Gaussian2({c.mx, c.my}, cov), p, radius);
-  }
+  for (const auto& c : comps) total += c.w / weight_sum * componentDiscRisk(c, p, radius);
   return total;
+}
+
+double CrowdRisk::screenBound(const Component& c, const Eigen::Vector2d& p, double radius) {
+  const double dx = p.x() - c.mx, dy = p.y() - c.my;
+  const double d = std::sqrt(dx * dx + dy * dy);
+  if (!(d > radius)) return 1.0;
+  // Half-plane bound: the disc lies in {x : n.(x - p) >= -R}, n = (p - mu) / d.
+  const double nx = dx / d, ny = dy / d;
+  const double s2 = c.sxx * nx * nx + 2.0 * c.sxy * nx * ny + c.syy * ny * ny;
+  return collision::normalUpperTail((d - radius) / std::sqrt(s2));
 }
 
 double CrowdRisk::intervalRisk(double t1_s, double t2_s, const Eigen::Vector2d& p_mid,
@@ -184,6 +215,136 @@ double CrowdRisk::intervalRisk(double t1_s, double t2_s, const Eigen::Vector2d& 
   for (const auto& a : agents_) {
     componentsAt(a, tm, &comps);
     total += discRisk(comps, p_mid, radius);
+    if (total >= 1.0) return 1.0;
+  }
+  return std::min(total, 1.0);
+}
+
+namespace {
+
+struct Chol {
+  double l00, l10, l11;
+  bool ok;
+};
+
+Chol cholesky(double sxx, double sxy, double syy) {
+  Chol c{0.0, 0.0, 0.0, false};
+  if (!(sxx > 0.0)) return c;
+  c.l00 = std::sqrt(sxx);
+  c.l10 = sxy / c.l00;
+  const double r = syy - c.l10 * c.l10;
+  if (!(r > 0.0)) return c;
+  c.l11 = std::sqrt(r);
+  c.ok = true;
+  return c;
+}
+
+// Spectral norm of (L_t - L_m) L_m^-1 for lower-triangular factors.
+double relativeChange(const Chol& t, const Chol& m) {
+  // L_m^-1 = [1/a, 0; -b/(a c), 1/c] for L_m = [a, 0; b, c].
+  const double i00 = 1.0 / m.l00, i10 = -m.l10 / (m.l00 * m.l11), i11 = 1.0 / m.l11;
+  const double d00 = t.l00 - m.l00, d10 = t.l10 - m.l10, d11 = t.l11 - m.l11;
+  // D = [d00, 0; d10, d11] * [i00, 0; i10, i11]
+  const double a = d00 * i00, b = 0.0, c = d10 * i00 + d11 * i10, d = d11 * i11;
+  const double fro2 = a * a + b * b + c * c + d * d, det = a * d - b * c;
+  return std::sqrt(0.5 * (fro2 + std::sqrt(std::max(0.0, fro2 * fro2 - 4.0 * det * det))));
+}
+
+}  // namespace
+
+void CrowdRisk::modelEvents(const Agent& a, double t1, double t2, const Eigen::Vector2d& p1,
+                            const Eigen::Vector2d& p2, double slack,
+                            std::vector<ModelEvent>* out) const {
+  thread_local std::vector<Component> c1, c2, cm;
+  const double tm = 0.5 * (t1 + t2);
+  componentsAt(a, t1, &c1);
+  componentsAt(a, t2, &c2);
+  componentsAt(a, tm, &cm);
+  out->clear();
+  const double r0 = options_.robot_radius_m + options_.pedestrian_radius_m;
+  // A grid time strictly inside the interval, where the mean's linear pieces meet.
+  double t_kink = -1.0;
+  const double k = std::ceil((t1 - a.t0) / a.dt + 1e-9);
+  if (k >= 0.0 && a.t0 + k * a.dt < t2 - 1e-9 && k <= static_cast<double>(a.steps.size()))
+    t_kink = a.t0 + k * a.dt;
+  thread_local std::vector<Component> ck;
+  if (t_kink >= 0.0) componentsAt(a, t_kink, &ck);
+  const bool same = c1.size() == cm.size() && c2.size() == cm.size() &&
+                    (t_kink < 0.0 || ck.size() == cm.size());
+  for (std::size_t i = 0; i < cm.size(); ++i) {
+    const Component& m = cm[i];
+    const Component& a1 = same ? c1[i] : m;
+    const Component& a2 = same ? c2[i] : m;
+    const Eigen::Vector2d mu1(a1.mx, a1.my), mu2(a2.mx, a2.my), mum(m.mx, m.my);
+    const Eigen::Vector2d q1 = p1 - mu1, q2 = p2 - mu2;
+    double h = std::max(0.0, slack);
+    if (same && t_kink >= 0.0) {
+      const double f = (t_kink - t1) / (t2 - t1);
+      h += (Eigen::Vector2d(ck[i].mx, ck[i].my) - (mu1 + f * (mu2 - mu1))).norm();
+    }
+    // Relative change of the covariance factor over the interval.
+    const Chol lm = cholesky(m.sxx, m.sxy, m.syy);
+    double kappa = 1.0;
+    if (lm.ok && same) {
+      const Chol l1 = cholesky(a1.sxx, a1.sxy, a1.syy), l2 = cholesky(a2.sxx, a2.sxy, a2.syy);
+      if (l1.ok && l2.ok) kappa = std::max(relativeChange(l1, lm), relativeChange(l2, lm));
+    }
+    if (kappa < 0.5) {
+      // x(tm) within R + h + kappa |x(tm) - mu(tm)| of the relative chord, moved to mu(tm).
+      const double q_far = std::max(q1.norm(), q2.norm());
+      const double radius = r0 + h + kappa * (q_far + r0 + h) / (1.0 - kappa);
+      out->push_back({m, {mum + q1, mum + q2, radius}});
+    } else {
+      // The covariance changes too fast within the interval for the model's event: the
+      // any-model inflation (pedestrian speed bound) about the robot's midpoint instead.
+      const double radius = r0 + 0.5 * (p2 - p1).norm() + std::max(0.0, slack) +
+                            options_.max_pedestrian_speed_mps * 0.5 * (t2 - t1);
+      const Eigen::Vector2d c = 0.5 * (p1 + p2);
+      out->push_back({m, {c, c, radius}});
+    }
+  }
+}
+
+double CrowdRisk::intervalRisk(const RobotInterval& iv, const RiskEvent& previous_in,
+                               RiskEvent* event) const {
+  const RiskEvent previous = previous_in;  // event may alias previous_in
+  if (event) *event = RiskEvent{iv.t1_s, iv.t2_s, iv.p1_m, iv.p2_m, std::max(0.0, iv.slack_m)};
+  if (options_.kind != RiskModelKind::kChance || options_.temporal == TemporalModel::kAny)
+    return intervalRisk(iv.t1_s, iv.t2_s, iv.p_mid_m, iv.travel_m);
+  thread_local std::vector<ModelEvent> now, before;
+  double total = 0.0;
+  for (const auto& a : agents_) {
+    modelEvents(a, iv.t1_s, iv.t2_s, iv.p1_m, iv.p2_m, iv.slack_m, &now);
+    const bool chain = previous.valid();
+    if (chain) {
+      modelEvents(a, previous.t1_s, previous.t2_s, previous.p1_m, previous.p2_m, previous.slack_m,
+                  &before);
+    }
+    double weight_sum = 0.0;
+    for (const auto& e : now) weight_sum += e.at_mid.w;
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      const ModelEvent& e = now[i];
+      const Eigen::Vector2d mu(e.at_mid.mx, e.at_mid.my);
+      Eigen::Matrix2d cov;
+      cov << e.at_mid.sxx, e.at_mid.sxy, e.at_mid.sxy, e.at_mid.syy;
+      // Screening: the disc about the capsule's middle that holds it, by the half-plane bound
+      // (an upper bound on P(A_k), so also on P(A_k and not A_k-1)).
+      const Eigen::Vector2d mid = 0.5 * (e.capsule.a_m + e.capsule.b_m);
+      const double hull = e.capsule.radius_m + 0.5 * (e.capsule.b_m - e.capsule.a_m).norm();
+      double term = screenBound(e.at_mid, mid, hull);
+      if (term >= options_.screen_probability) {
+        const bool chained = chain && before.size() == now.size();
+        const ModelEvent* b = chained ? &before[i] : nullptr;
+        Eigen::Matrix2d cov_b = cov;
+        if (b) cov_b << b->at_mid.sxx, b->at_mid.sxy, b->at_mid.sxy, b->at_mid.syy;
+        const collision::Capsule none{mid, mid, -1.0};
+        const double exact = collision::sharedDrawDifference(
+            mu, cov, e.capsule, b ? Eigen::Vector2d(b->at_mid.mx, b->at_mid.my) : mu, cov_b,
+            b ? b->capsule : none, 1e-4 * term);
+        if (exact >= 0.0) term = std::min(term, exact);
+      }
+      total += e.at_mid.w / weight_sum * term;
+    }
     if (total >= 1.0) return 1.0;
   }
   return std::min(total, 1.0);

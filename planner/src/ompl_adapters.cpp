@@ -17,7 +17,7 @@ namespace {
 constexpr int kPose = 0;    // SE2 (unicycle) or R2 position (double integrator)
 constexpr int kSpeed = 1;   // R1 speed (unicycle) or R2 velocity (double integrator)
 constexpr int kTime = 2;    // R1 time, seconds
-constexpr int kBudget = 3;  // R2 (risk spent, effort spent)
+constexpr int kBudget = 3;  // R9: risk spent, effort spent, the last interval's RiskEvent (7)
 
 double* realValues(ob::State* s, int index) {
   return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(index)->values;
@@ -81,12 +81,18 @@ ob::StateSpacePtr makeStateSpace(const Problem& problem) {
                       problem.options->max_control_steps * problem.options->propagation_step_s +
                       1e-6;
   space->addSubspace(realSpace(1, problem.t_start, t_hi), 0.5);
-  auto budget = std::make_shared<ob::RealVectorStateSpace>(2);
-  ob::RealVectorBounds b(2);
-  b.setLow(0, 0.0);
-  b.setHigh(0, kInvalidRisk + 1.0);
-  b.setLow(1, 0.0);
-  b.setHigh(1, 1e6);
+  // Weight 0: the budget and the chain's memory take no part in distances.
+  auto budget = std::make_shared<ob::RealVectorStateSpace>(9);
+  ob::RealVectorBounds b(9);
+  const double t_lo = problem.t_start - 1.0;
+  const double lows[9] = {0.0, 0.0, t_lo, t_lo, lo.x() - 1.0, lo.y() - 1.0, lo.x() - 1.0,
+                          lo.y() - 1.0, -1.0};
+  const double highs[9] = {kInvalidRisk + 1.0, 1e6, t_hi, t_hi, hi.x() + 1.0, hi.y() + 1.0,
+                           hi.x() + 1.0, hi.y() + 1.0, 1e3};
+  for (int i = 0; i < 9; ++i) {
+    b.setLow(i, lows[i]);
+    b.setHigh(i, highs[i]);
+  }
   budget->setBounds(b);
   space->addSubspace(budget, 0.0);
   space->lock();
@@ -115,8 +121,14 @@ void readState(const RobotOptions& robot, const ob::State* s, FullState* out) {
     r.theta_rad = r.v_mps > 1e-9 ? std::atan2(v[1], v[0]) : 0.0;
   }
   r.t_s = realValues(s, kTime)[0];
-  out->risk = realValues(s, kBudget)[0];
-  out->effort = realValues(s, kBudget)[1];
+  const double* budget = realValues(s, kBudget);
+  out->risk = budget[0];
+  out->effort = budget[1];
+  out->last.t1_s = budget[2];
+  out->last.t2_s = budget[3];
+  out->last.p1_m = {budget[4], budget[5]};
+  out->last.p2_m = {budget[6], budget[7]};
+  out->last.slack_m = budget[8];
 }
 
 void writeState(const RobotOptions& robot, const FullState& in, ob::State* s) {
@@ -135,8 +147,16 @@ void writeState(const RobotOptions& robot, const FullState& in, ob::State* s) {
     v[1] = r.vy_mps;
   }
   realValues(s, kTime)[0] = r.t_s;
-  realValues(s, kBudget)[0] = in.risk;
-  realValues(s, kBudget)[1] = in.effort;
+  double* budget = realValues(s, kBudget);
+  budget[0] = in.risk;
+  budget[1] = in.effort;
+  budget[2] = in.last.t1_s;
+  budget[3] = in.last.t2_s;
+  budget[4] = in.last.p1_m.x();
+  budget[5] = in.last.p1_m.y();
+  budget[6] = in.last.p2_m.x();
+  budget[7] = in.last.p2_m.y();
+  budget[8] = in.last.slack_m;
 }
 
 FullState stepState(const Problem& problem, const FullState& from, const RobotControl& u_in,
@@ -153,6 +173,7 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
       from.effort + duration_s * ((u.u0 * u.u0) / (robot.max_accel_mps2 * robot.max_accel_mps2) +
                                   (u.u1 * u.u1) / (u1_max * u1_max));
   to.risk = from.risk;
+  to.last = from.last;
   if (interval_risk) *interval_risk = 0.0;
   if (instant_estimate) *instant_estimate = 0.0;
   if (from.risk >= kInvalidRisk) {
@@ -175,30 +196,43 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
   const double t1 = from.robot.t_s, t2 = std::min(to.robot.t_s, problem.t_end);
   if (t2 > t1 + 1e-12 && problem.risk->size() > 0) {
     const double tm = 0.5 * (t1 + t2);
-    // Robot position at tm (linear between the two samples around it) and its largest distance
-    // from there over the interval (samples, the start, plus the travel between samples).
-    Eigen::Vector2d prev = from.robot.position();
-    double prev_t = t1;
-    Eigen::Vector2d p_mid = prev;
-    for (const RobotState& s : samples) {
-      if (s.t_s >= tm - 1e-12) {
-        const double a = s.t_s > prev_t ? (tm - prev_t) / (s.t_s - prev_t) : 0.0;
-        p_mid = prev + a * (s.position() - prev);
-        break;
+    // The robot's position at time t (linear between the samples around it).
+    auto at = [&](double t) {
+      Eigen::Vector2d prev = from.robot.position();
+      double prev_t = t1;
+      for (const RobotState& s : samples) {
+        if (s.t_s >= t - 1e-12) {
+          const double a = s.t_s > prev_t ? (t - prev_t) / (s.t_s - prev_t) : 0.0;
+          return Eigen::Vector2d(prev + a * (s.position() - prev));
+        }
+        prev = s.position();
+        prev_t = s.t_s;
       }
-      prev = s.position();
-      prev_t = s.t_s;
-    }
-    double travel = (from.robot.position() - p_mid).norm();
+      return prev;
+    };
+    RobotInterval iv;
+    iv.t1_s = t1;
+    iv.t2_s = t2;
+    iv.p1_m = from.robot.position();
+    iv.p2_m = at(t2);
+    iv.p_mid_m = at(tm);
+    // The largest distance from the midpoint position and from the even-speed chord over the
+    // samples, plus the travel between samples.
+    iv.travel_m = (iv.p1_m - iv.p_mid_m).norm();
+    iv.slack_m = 0.0;
     for (const RobotState& s : samples) {
       if (s.t_s > t2 + 1e-12) break;
-      travel = std::max(travel, (s.position() - p_mid).norm());
+      iv.travel_m = std::max(iv.travel_m, (s.position() - iv.p_mid_m).norm());
+      const double f = (s.t_s - t1) / (t2 - t1);
+      iv.slack_m =
+          std::max(iv.slack_m, (s.position() - (iv.p1_m + f * (iv.p2_m - iv.p1_m))).norm());
     }
-    travel += gap;
-    const double r = problem.risk->intervalRisk(t1, t2, p_mid, travel);
+    iv.travel_m += gap;
+    iv.slack_m += gap;
+    const double r = problem.risk->intervalRisk(iv, from.last, &to.last);
     to.risk = from.risk + r;
     if (interval_risk) *interval_risk = r;
-    if (instant_estimate) *instant_estimate = problem.risk->instantRisk(tm, p_mid);
+    if (instant_estimate) *instant_estimate = problem.risk->instantRisk(tm, iv.p_mid_m);
   }
   return to;
 }

@@ -32,6 +32,7 @@ struct FullState {
   RobotState robot;
   double risk = 0.0;    ///< risk spent since the plan's start (Boole sum of interval bounds)
   double effort = 0.0;  ///< integral of the normalized squared controls, seconds
+  RiskEvent last;       ///< the last checked interval's event (the shared-draw chain's memory)
 };
 
 /// Everything one plan() call shares between the adapters.
@@ -46,8 +47,8 @@ struct Problem {
   mutable std::atomic<double> first_solution_ms{-1.0};
 };
 
-/// Builds the compound state space (unicycle: SE2 + v + t + (risk, effort); double integrator:
-/// R2 + R2 velocity + t + (risk, effort)) with bounds from the map and the horizon, and the
+/// Builds the compound state space (unicycle: SE2 + v + t + (risk, effort, last event t, x, y,
+/// radius); double integrator: R2 + R2 velocity + t + the same six) with bounds from the map and the horizon, and the
 /// (x, y) default projection KPIECE1 needs.
 ompl::base::StateSpacePtr makeStateSpace(const Problem& problem);
 void readState(const RobotOptions& robot, const ompl::base::State* s, FullState* out);

@@ -28,6 +28,8 @@ std::string planResultToJson(const PlanResult& r) {
             {"controls", controls},
             {"risk_joint", r.risk_joint},
             {"risk_per_step", r.risk_per_step},
+            {"risk_model", r.risk_model},
+            {"risk_temporal", r.risk_temporal},
             {"risk_estimate", r.risk_estimate},
             {"cost_before_refinement", r.cost_before_refinement},
             {"cost_after", r.cost_after},

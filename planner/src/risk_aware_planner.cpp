@@ -356,6 +356,8 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
 
   PlanResult result;
   result.delta = options.delta;
+  result.risk_model = options.risk.modelName();
+  result.risk_temporal = options.risk.temporalName();
   const CrowdRisk crowd(predictions, options.risk);
 
   detail::Problem problem;

@@ -212,6 +212,7 @@ std::vector<RiskTightnessRow> runRiskTightness(const RiskTightnessOptions& o, bo
         ro.robot_radius_m = po.robot.radius_m;
         const planner::CrowdRisk crowd(sc.predictions, ro);
         const double t_end = std::min(po.horizon_s, crowd.horizonEnd());
+        planner::RiskEvent last;
         while (straight.back().t_s < t_end - 1e-9) {
           const planner::RobotState a = straight.back();
           const planner::RobotState b =
@@ -219,8 +220,9 @@ std::vector<RiskTightnessRow> runRiskTightness(const RiskTightnessOptions& o, bo
                                  po.integration_step_s);
           const double gap = 0.5 * po.robot.max_speed_mps * po.integration_step_s;
           straight_risk.push_back(
-              crowd.intervalRisk(a.t_s, std::min(b.t_s, t_end), 0.5 * (a.position() + b.position()),
-                                 0.5 * (b.position() - a.position()).norm() + gap));
+              crowd.intervalRisk(planner::chordInterval(a.t_s, std::min(b.t_s, t_end),
+                                                        a.position(), b.position(), gap),
+                                 last, &last));
           straight.push_back(b);
         }
       }

@@ -416,8 +416,9 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     const YAML::Node p = doc["planner"];
     const Ctx pc = at(root, p, "planner");
     checkKeys(pc, p,
-              {"algorithm", "deadline_ms", "iterations", "refine", "seed", "risk_model", "horizon",
-               "pedestrian_radius", "max_pedestrian_speed"});
+              {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
+               "risk_model", "risk_temporal", "horizon", "pedestrian_radius",
+               "max_pedestrian_speed"});
     auto& o = s.planner;
     if (p["algorithm"].IsDefined())
       o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);
@@ -436,6 +437,14 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
       const Ctx rc = at(pc, p["risk_model"], "risk_model");
       try {
         o.risk.parseModel(text(rc, p["risk_model"]));
+      } catch (const Error& e) {
+        fail(rc, e.what());
+      }
+    }
+    if (p["risk_temporal"].IsDefined()) {
+      const Ctx rc = at(pc, p["risk_temporal"], "risk_temporal");
+      try {
+        o.risk.parseTemporal(text(rc, p["risk_temporal"]));
       } catch (const Error& e) {
         fail(rc, e.what());
       }

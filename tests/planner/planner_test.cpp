@@ -148,6 +148,58 @@ TEST(CrowdRisk, IntervalBoundCatchesCollisionBetweenInstants) {
   EXPECT_GT(crowd.intervalRisk(0.4, 1.4, robot, 0.0), 0.999);
 }
 
+// The shared-draw chain against Boole and Monte Carlo (scenarios::sampleCrowd, one shared draw
+// per agent, continuous closest approach): a robot waiting 0.9 m beside a standing pedestrian
+// and a robot driving past a walker.
+TEST(CrowdRisk, SharedDrawChainHoldsUnderItsModelAndIsTighterThanBoole) {
+  struct Case {
+    const char* name;
+    core::PredictedTrajectory ped;
+    Eigen::Vector2d robot_from, robot_to;
+  };
+  std::vector<Case> cases = {
+      {"waiting", constantVelocity(1, {1.2, 0.0}, {0.0, 0.0}, 0.08), {0.0, 0.0}, {0.0, 0.0}},
+      {"passing", constantVelocity(2, {2.4, 2.2}, {0.0, -0.3}, 0.1), {0.0, 0.0}, {4.8, 0.0}}};
+  for (const Case& c : cases) {
+    double bound[2] = {0.0, 0.0};
+    std::vector<double> t;
+    std::vector<Eigen::Vector2d> p;
+    const double dt = 0.2;
+    for (int m = 0; m < 2; ++m) {
+      CrowdRiskOptions o;
+      o.temporal = m == 0 ? TemporalModel::kAny : TemporalModel::kSharedDraw;
+      const CrowdRisk crowd({c.ped}, o);
+      RiskEvent last;
+      t.clear();
+      p.clear();
+      for (int i = 0; i < 24; ++i) {
+        const double t1 = dt * i, t2 = t1 + dt;
+        const Eigen::Vector2d a = c.robot_from + (c.robot_to - c.robot_from) * (t1 / 4.8);
+        const Eigen::Vector2d b = c.robot_from + (c.robot_to - c.robot_from) * (t2 / 4.8);
+        bound[m] += crowd.intervalRisk(chordInterval(t1, t2, a, b), last, &last);
+        t.push_back(t1);
+        p.push_back(a);
+      }
+      t.push_back(4.8);
+      p.push_back(c.robot_to);
+    }
+    std::mt19937_64 rng(5);
+    int hits = 0;
+    const int n = 40000;
+    for (int i = 0; i < n; ++i) {
+      const auto crowd = scenarios::sampleCrowd({c.ped}, scenarios::TemporalCorrelation::kShared, rng);
+      if (scenarios::sampledCollision(t, p, c.ped, crowd[0], 0.6)) ++hits;
+    }
+    const double mc = static_cast<double>(hits) / n;
+    const double se = std::sqrt(mc * (1.0 - mc) / n) + 1.0 / n;
+    std::cout << "[chain] " << c.name << ": Boole " << bound[0] << ", shared-draw chain "
+              << bound[1] << ", Monte Carlo (shared draw) " << mc << "\n";
+    EXPECT_GE(bound[1], mc - 3.0 * se) << c.name;  // sound under its model
+    EXPECT_LE(bound[1], bound[0] + 1e-12) << c.name;
+    EXPECT_LT(bound[1] * 3.0, bound[0]) << c.name;  // and far tighter than Boole here
+  }
+}
+
 class PlannerScene : public ::testing::Test {
  protected:
   PlanningWorld openWorld(std::vector<core::Obstacle> obstacles = {}) {
@@ -303,14 +355,14 @@ TEST_F(PlannerScene, NoSolvedPlanExceedsDeltaOverSeededScenes) {
     exact.screen_probability = 0.0;
     const CrowdRisk crowd(scene.predictions, exact);
     double total = 0.0;
+    RiskEvent last;
     for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
       const auto& a = r.trajectory[i];
       const auto& b = r.trajectory[i + 1];
       const double t2 = std::min(b.t_s, crowd.horizonEnd());
       if (t2 <= a.t_s) continue;
-      const Eigen::Vector2d mid = 0.5 * (a.position() + b.position());
-      const double travel = 0.5 * (b.position() - a.position()).norm();
-      total += crowd.intervalRisk(a.t_s, t2, mid, travel);
+      total += crowd.intervalRisk(chordInterval(a.t_s, t2, a.position(), b.position()), last,
+                                  &last);
     }
     // The planner's own midpoint and travel are at least as conservative as this chord check
     // up to the curvature of one 0.2 s step, so the totals agree closely.

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "covnav/collision/shared_draw.h"
 #include "covnav/core/gaussian_mixture.h"
 #include "covnav/core/predicted_trajectory.h"
 
@@ -13,6 +14,36 @@ namespace covnav::planner {
 enum class RiskModelKind {
   kChance,  ///< probabilistic: the exact Gaussian disc probability (chance constraints)
   kMargin,  ///< deterministic: each predicted mean inflated by a fixed margin, covariance ignored
+};
+
+/// How the risks of one agent's successive intervals are combined (see CrowdRisk).
+enum class TemporalModel {
+  kAny,         ///< Boole's bound over intervals: holds for any temporal correlation
+  kSharedDraw,  ///< the chain bound under one shared draw per agent: tighter, model-dependent
+};
+
+/// The robot over one checked interval [t1_s, t2_s]: what the risk of the interval needs.
+struct RobotInterval {
+  double t1_s = 0.0, t2_s = 0.0;
+  Eigen::Vector2d p1_m = Eigen::Vector2d::Zero();     ///< position at t1
+  Eigen::Vector2d p2_m = Eigen::Vector2d::Zero();     ///< position at t2
+  Eigen::Vector2d p_mid_m = Eigen::Vector2d::Zero();  ///< position at the midpoint time
+  double travel_m = 0.0;  ///< the largest distance from p_mid over the interval
+  double slack_m = 0.0;   ///< the largest distance from the chord p1 -> p2 traversed at even speed
+};
+
+/// The interval of a robot moving at even speed from p1 (at t1) to p2 (at t2), strayed from that
+/// chord by at most slack_m.
+RobotInterval chordInterval(double t1_s, double t2_s, const Eigen::Vector2d& p1_m,
+                            const Eigen::Vector2d& p2_m, double slack_m = 0.0);
+
+/// What the shared-draw chain remembers of the previous interval (slack_m < 0: none, the plan's
+/// first interval).
+struct RiskEvent {
+  double t1_s = 0.0, t2_s = 0.0;
+  Eigen::Vector2d p1_m = Eigen::Vector2d::Zero(), p2_m = Eigen::Vector2d::Zero();
+  double slack_m = -1.0;
+  bool valid() const { return slack_m >= 0.0; }
 };
 
 /// Configuration of CrowdRisk. Metres, seconds.
@@ -28,6 +59,12 @@ struct CrowdRiskOptions {
   /// Below this the cheap half-plane upper bound is used as the answer instead of the exact
   /// integral: still an upper bound, so the total stays sound.
   double screen_probability = 1e-7;
+  /// How one agent's risk adds up over time (kChance only; see CrowdRisk).
+  TemporalModel temporal = TemporalModel::kSharedDraw;
+  /// Parses "any" or "shared-draw" into temporal; throws covnav::Error.
+  void parseTemporal(const std::string& spec);
+  /// "any" or "shared-draw".
+  std::string temporalName() const;
   /// Parses "chance" or "margin:M" (M in metres) into kind and margin_m; throws covnav::Error.
   void parseModel(const std::string& spec);
   /// "chance" or "margin:M".
@@ -48,6 +85,30 @@ struct CrowdRiskOptions {
 /// than max_pedestrian_speed_mps). Agents are combined by Boole's bound (sum, clamped to 1); a
 /// mixture's disc probability is the weighted sum of its components'.
 ///
+/// Over time, one agent's interval events A_1, A_2, ... are combined in one of two ways
+/// (CrowdRiskOptions::temporal):
+/// - TemporalModel::kAny: the inflated discs above and Boole over intervals, P(A_1) + P(A_2) +
+///   ...: sound whatever the joint law of the agent's positions over time (for pedestrians no
+///   faster than max_pedestrian_speed_mps), and loose by about the number of intervals the robot
+///   spends near the agent: the marginals alone allow nothing better.
+/// - TemporalModel::kSharedDraw (the default): under the shared-draw model, x(t) = mu(t) + L(t) e
+///   with L(t) the Cholesky factor of Sigma(t) and one standard normal e per agent for the whole
+///   horizon (a walker who keeps a wrong speed or heading), the model of
+///   scenarios::sampleCrowd(kShared). The interval event is then a capsule, exact up to small
+///   slacks: with q(t) = r(t) - mu(t) the robot relative to the agent's mean, a collision in
+///   [t1, t2] puts x(tm) within R + h + kappa (max |q| + R + h) / (1 - kappa) of the segment
+///   mu(tm) + [q(t1), q(t2)], where h is the robot's slack from its even-speed chord plus the kink
+///   of the mean at a grid time inside the interval and kappa = max ||(L(t) - L(tm)) L(tm)^-1||
+///   over the ends (the relative change of the covariance factor). No pedestrian speed bound is
+///   needed: the mean motion is known. The union over intervals uses the chain bound
+///   P(A_1 or ... or A_n) <= P(A_1) + sum_k P(A_k and not A_k-1), true for any law, with its terms
+///   computed under the model by collision::sharedDrawDiscDifference (quadrature, its error
+///   estimate included). Mixtures: each component is followed through time by its index
+///   (weights per step); when the component count changes the term is P(A_k). The model holds for
+///   errors that persist over the horizon; errors that decorrelate quickly make it optimistic,
+///   which the risk-bound benchmark measures against independent steps and the closed loop
+///   measures on real crowds.
+///
 /// Predictions may start before the query time (an older prediction: times are absolute). The
 /// usable window is [max t0, min last step time] over agents (horizonEnd()); queries outside it
 /// are clamped to it. Immutable after construction: thread-safe.
@@ -58,9 +119,16 @@ class CrowdRisk final {
             const CrowdRiskOptions& options);
 
   /// Upper bound on P(any collision in [t1_s, t2_s]) for a robot whose position at the interval's
-  /// midpoint is p_mid and which stays within robot_travel_m of it during the interval.
+  /// midpoint is p_mid and which stays within robot_travel_m of it during the interval: the
+  /// TemporalModel::kAny interval bound, whatever options().temporal says.
   double intervalRisk(double t1_s, double t2_s, const Eigen::Vector2d& p_mid,
                       double robot_travel_m) const;
+  /// What the interval adds to the bound on the union over the plan so far, the interval after
+  /// `previous` (an invalid event for the first): under TemporalModel::kAny the bound above at
+  /// (p_mid, travel), under kSharedDraw the chain term. Writes this interval's event to *event
+  /// when not null (it may alias previous).
+  double intervalRisk(const RobotInterval& interval, const RiskEvent& previous,
+                      RiskEvent* event) const;
   /// The disc probability (Boole over agents) at one instant, radius R: no interval inflation.
   /// With the exact method this is a lower bound on the collision probability over any interval
   /// containing t (the per-instant "estimate" of the closed loop).
@@ -91,6 +159,18 @@ class CrowdRisk final {
   void componentsAt(const Agent& a, double t, std::vector<Component>* out) const;
   double discRisk(const std::vector<Component>& comps, const Eigen::Vector2d& p,
                   double radius) const;
+  // One component's disc probability (the half-plane bound below the screening level).
+  double componentDiscRisk(const Component& c, const Eigen::Vector2d& p, double radius) const;
+  // The shared-draw interval event of every component of agent a: x(tm) in disc(centre, radius).
+  struct ModelEvent {
+    Component at_mid;
+    collision::Capsule capsule;
+  };
+  // The half-plane upper bound on one component's disc probability (1 inside the disc).
+  static double screenBound(const Component& c, const Eigen::Vector2d& p, double radius);
+  void modelEvents(const Agent& a, double t1, double t2, const Eigen::Vector2d& p1,
+                   const Eigen::Vector2d& p2, double slack, std::vector<ModelEvent>* out) const;
+
 
   CrowdRiskOptions options_;
   std::vector<Agent> agents_;

@@ -93,10 +93,14 @@ struct PlanResult {
   std::vector<RobotState> trajectory;
   /// controls[i] is held from trajectory[i] to trajectory[i + 1].
   std::vector<RobotControl> controls;
-  /// Continuous-time upper bound of the collision probability over the plan: the Boole sum of
-  /// risk_per_step, clamped to 1. Also set for fallback and infeasible results.
+  /// Continuous-time upper bound of the collision probability over the plan: the sum of
+  /// risk_per_step, clamped to 1 (Boole over agents; over time the chain or Boole bound that
+  /// risk_temporal names, see CrowdRisk). Also set for fallback and infeasible results.
   double risk_joint = 0.0;
-  std::vector<double> risk_per_step;  ///< upper bound per propagation interval
+  /// What each propagation interval adds to the bound (with shared-draw: the chain term).
+  std::vector<double> risk_per_step;
+  std::string risk_model = "chance";          ///< CrowdRiskOptions::modelName()
+  std::string risk_temporal = "shared-draw";  ///< CrowdRiskOptions::temporalName()
   /// The largest per-instant disc probability at the interval midpoints (no inflation): a lower
   /// estimate of the plan's collision probability, next to the upper bound risk_joint.
   double risk_estimate = 0.0;
