@@ -27,6 +27,8 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
       ->check(CLI::Range(0.001, 600000.0));
   app->add_option("--delta", opt->delta, "risk bound (default 0.05)")
       ->check(CLI::Range(1e-9, 1.0 - 1e-9));
+  app->add_option("--risk-temporal", opt->temporal,
+                  "how one agent's risk adds up over time: shared-draw (default) or any");
   app->add_flag("--cpu-time", opt->cpu_time,
                 "deadlines on the planning thread's CPU clock (for a shared machine)");
   app->add_option("--json", *json, "write the figures as JSON");
@@ -76,6 +78,8 @@ void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
       ->check(CLI::Range(1, 10000000));
   app->add_option("--delta", opt->delta, "risk bound (default 0.2)")
       ->check(CLI::Range(1e-9, 1.0 - 1e-9));
+  app->add_option("--risk-temporal", opt->temporal,
+                  "how one agent's risk adds up over time: shared-draw (default) or any");
   app->add_option("--risk-weight", opt->risk_weight, "objective's risk weight (default 1)")
       ->check(CLI::Range(0.0, 1e9));
   app->add_flag("--no-progress", *no_progress, "no progress bar");

@@ -1,5 +1,8 @@
 #include "ompl_adapters.h"
 
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/planners/sst/SST.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include <algorithm>
@@ -99,6 +102,58 @@ ob::StateSpacePtr makeStateSpace(const Problem& problem) {
   space->registerDefaultProjection(std::make_shared<XYProjection>(space.get(), robot.kind));
   return space;
 }
+
+oc::SpaceInformationPtr makeSpaceInformation(const Problem& problem) {
+  const PlannerOptions& options = *problem.options;
+  const ob::StateSpacePtr space = makeStateSpace(problem);
+  auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
+  ob::RealVectorBounds cb(2);
+  const double u1_max = options.robot.kind == RobotKind::kUnicycle ? options.robot.max_yaw_rate_rps
+                                                                   : options.robot.max_accel_mps2;
+  cb.setLow(0, -options.robot.max_accel_mps2);
+  cb.setHigh(0, options.robot.max_accel_mps2);
+  cb.setLow(1, -u1_max);
+  cb.setHigh(1, u1_max);
+  cspace->setBounds(cb);
+  auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
+  si->setStatePropagator(std::make_shared<RiskPropagator>(si, problem));
+  si->setStateValidityChecker(std::make_shared<ChanceConstraintChecker>(si, problem));
+  si->setPropagationStepSize(options.propagation_step_s);
+  si->setMinMaxControlDuration(options.min_control_steps, options.max_control_steps);
+  si->setup();
+  return si;
+}
+
+ob::ProblemDefinitionPtr makeProblemDefinition(const oc::SpaceInformationPtr& si,
+                                               const Problem& problem, const FullState& start) {
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> s(si->getStateSpace());
+  writeState(problem.options->robot, start, s.get());
+  pdef->addStartState(s);
+  pdef->setGoal(std::make_shared<GoalOrHorizon>(si, problem));
+  pdef->setOptimizationObjective(std::make_shared<RiskTimeObjective>(si, problem));
+  return pdef;
+}
+
+ob::PlannerPtr makePlanner(const std::string& name, const oc::SpaceInformationPtr& si,
+                           const PlannerOptions& opt) {
+  if (name == "sst") {
+    auto p = std::make_shared<oc::SST>(si);
+    p->setGoalBias(opt.goal_bias);
+    p->setSelectionRadius(0.6);
+    p->setPruningRadius(0.2);
+    return p;
+  }
+  if (name == "rrt") {
+    auto p = std::make_shared<oc::RRT>(si);
+    p->setGoalBias(opt.goal_bias);
+    return p;
+  }
+  auto p = std::make_shared<oc::KPIECE1>(si);
+  p->setGoalBias(opt.goal_bias);
+  return p;
+}
+
 
 void readState(const RobotOptions& robot, const ob::State* s, FullState* out) {
   RobotState& r = out->robot;

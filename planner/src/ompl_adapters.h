@@ -4,6 +4,8 @@
 // validity checker that enforces the chance constraint, the objective and the goal.
 
 #include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/Planner.h>
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -51,6 +53,16 @@ struct Problem {
 /// radius); double integrator: R2 + R2 velocity + t + the same six) with bounds from the map and the horizon, and the
 /// (x, y) default projection KPIECE1 needs.
 ompl::base::StateSpacePtr makeStateSpace(const Problem& problem);
+/// The control space information of a problem: makeStateSpace's space, (a, omega) or (ax, ay)
+/// controls within the robot's limits, the RiskPropagator and the ChanceConstraintChecker.
+ompl::control::SpaceInformationPtr makeSpaceInformation(const Problem& problem);
+/// The start state, GoalOrHorizon and RiskTimeObjective.
+ompl::base::ProblemDefinitionPtr makeProblemDefinition(
+    const ompl::control::SpaceInformationPtr& si, const Problem& problem, const FullState& start);
+/// SST, RRT or KPIECE1 (by PlannerOptions::algorithm name) with covnav's settings.
+ompl::base::PlannerPtr makePlanner(const std::string& name,
+                                   const ompl::control::SpaceInformationPtr& si,
+                                   const PlannerOptions& opt);
 void readState(const RobotOptions& robot, const ompl::base::State* s, FullState* out);
 void writeState(const RobotOptions& robot, const FullState& in, ompl::base::State* s);
 

@@ -215,7 +215,7 @@ std::vector<RobotControl> refineControls(const RefineRequest& request, int* iter
   if (request.max_seconds > 0.0 && request.clock != nullptr) {
     // Ceres checks its own (wall-clock) limit only between iterations, and one iteration can
     // take milliseconds in a crowd: time one residual-and-Jacobian evaluation on the plan's
-    // clock and allow as many iterations as fit (each costs about two evaluations), none if
+    // clock and allow as many iterations as fit (see below), none if
     // not even one fits.
     const double t0 = request.clock->elapsedMs();
     std::vector<double> residuals(cost->num_residuals());
@@ -225,7 +225,9 @@ std::vector<RobotControl> refineControls(const RefineRequest& request, int* iter
     cost->Evaluate(blocks.data(), residuals.data(), jac_ptr.data());
     const double eval_ms = std::max(1e-3, request.clock->elapsedMs() - t0);
     const double left_ms = request.max_seconds * 1e3 - eval_ms;
-    const int fit = static_cast<int>(std::floor(left_ms / (2.0 * eval_ms)));
+    // Three evaluations per iteration: a Jacobian, a trial step's residuals and a rejected step
+    // now and then (a margin against the deadline's overrun).
+    const int fit = static_cast<int>(std::floor(left_ms / (3.0 * eval_ms)));
     if (fit < 1) {
       if (iterations) *iterations = 0;
       return request.controls;

@@ -2,9 +2,6 @@
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/control/PathControl.h>
-#include <ompl/control/planners/kpiece/KPIECE1.h>
-#include <ompl/control/planners/rrt/RRT.h>
-#include <ompl/control/planners/sst/SST.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -232,25 +229,6 @@ std::vector<RobotControl> stepControls(const oc::PathControl& path, double step)
   return out;
 }
 
-ob::PlannerPtr makePlanner(const std::string& name, const oc::SpaceInformationPtr& si,
-                           const PlannerOptions& opt) {
-  if (name == "sst") {
-    auto p = std::make_shared<oc::SST>(si);
-    p->setGoalBias(opt.goal_bias);
-    p->setSelectionRadius(0.6);
-    p->setPruningRadius(0.2);
-    return p;
-  }
-  if (name == "rrt") {
-    auto p = std::make_shared<oc::RRT>(si);
-    p->setGoalBias(opt.goal_bias);
-    return p;
-  }
-  auto p = std::make_shared<oc::KPIECE1>(si);
-  p->setGoalBias(opt.goal_bias);
-  return p;
-}
-
 }  // namespace
 
 std::string PlannerOptions::validate() const {
@@ -397,31 +375,9 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
       options.deadline_ms * (options.refine ? 1.0 - options.refine_fraction : 1.0);
 
   // ---- OMPL set-up ---------------------------------------------------------------------------
-  const ob::StateSpacePtr space = detail::makeStateSpace(problem);
-  auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
-  ob::RealVectorBounds cb(2);
-  const double u1_max = options.robot.kind == RobotKind::kUnicycle ? options.robot.max_yaw_rate_rps
-                                                                   : options.robot.max_accel_mps2;
-  cb.setLow(0, -options.robot.max_accel_mps2);
-  cb.setHigh(0, options.robot.max_accel_mps2);
-  cb.setLow(1, -u1_max);
-  cb.setHigh(1, u1_max);
-  cspace->setBounds(cb);
-  auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
-  si->setStatePropagator(std::make_shared<detail::RiskPropagator>(si, problem));
-  si->setStateValidityChecker(std::make_shared<detail::ChanceConstraintChecker>(si, problem));
-  si->setPropagationStepSize(options.propagation_step_s);
-  si->setMinMaxControlDuration(options.min_control_steps, options.max_control_steps);
-  si->setup();
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  {
-    ob::ScopedState<> s(space);
-    detail::writeState(options.robot, start_full, s.get());
-    pdef->addStartState(s);
-  }
-  pdef->setGoal(std::make_shared<detail::GoalOrHorizon>(si, problem));
-  pdef->setOptimizationObjective(std::make_shared<detail::RiskTimeObjective>(si, problem));
-  ob::PlannerPtr planner = makePlanner(options.algorithm, si, options);
+  const oc::SpaceInformationPtr si = detail::makeSpaceInformation(problem);
+  const ob::ProblemDefinitionPtr pdef = detail::makeProblemDefinition(si, problem, start_full);
+  ob::PlannerPtr planner = detail::makePlanner(options.algorithm, si, options);
   planner->setProblemDefinition(pdef);
   planner->setup();
   result.timings.setup_ms = clock.elapsedMs();
@@ -518,6 +474,8 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
       // Backtracking along the change: the full step, then half and a quarter of it, each
       // re-propagated and re-checked exactly; the first valid and cheaper one is kept.
       for (double alpha : {1.0, 0.5, 0.25}) {
+        // Each trial is one exact rollout: none that would end past the deadline.
+        if (!budget_mode && clock.elapsedMs() + rollout_ms >= options.deadline_ms) break;
         std::vector<RobotControl> trial(refined.size());
         for (std::size_t k = 0; k < refined.size(); ++k) {
           trial[k] = {found.controls[k].u0 + alpha * (refined[k].u0 - found.controls[k].u0),
@@ -533,7 +491,6 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
           result.status = again.reaches ? PlanStatus::kSolved : PlanStatus::kApproximate;
           break;
         }
-        if (!budget_mode && clock.elapsedMs() + rollout_ms >= options.deadline_ms) break;
       }
     }
     result.timings.refine_ms = clock.elapsedMs() - refine_start;

@@ -32,6 +32,8 @@ std::string PlannerBenchOptions::validate() const {
   if (os.tellp() == 0 && !(reference_ms > 0.0 && reference_ms <= 600000.0))
     os << "reference time must be in (0, 600000] ms";
   if (os.tellp() == 0 && !(delta > 0.0 && delta < 1.0)) os << "delta must be in (0, 1)";
+  if (os.tellp() == 0 && temporal != "any" && temporal != "shared-draw")
+    os << "unknown temporal risk model '" << temporal.substr(0, 40) << "' (known: any, shared-draw)";
   return os.str();
 }
 
@@ -69,6 +71,7 @@ PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& o, bool progre
       const planner::PlanningWorld world(sc.lo_m, sc.hi_m, sc.obstacles);
       planner::PlannerOptions po;
       po.delta = o.delta;
+      po.risk.parseTemporal(o.temporal);
       po.deadline_ms = o.reference_ms;
       po.cpu_time_budget = o.cpu_time;
       planner::RobotState start;
@@ -95,6 +98,7 @@ PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& o, bool progre
           const planner::PlanningWorld world(sc.lo_m, sc.hi_m, sc.obstacles);
           planner::PlannerOptions po;
           po.delta = o.delta;
+          po.risk.parseTemporal(o.temporal);
           po.algorithm = name;
           po.refine = refine;
           po.deadline_ms = o.deadline_ms;
@@ -180,6 +184,8 @@ std::string RiskTightnessOptions::validate() const {
   if (os.tellp() == 0 && !(delta > 0.0 && delta < 1.0)) os << "delta must be in (0, 1)";
   if (os.tellp() == 0 && !(risk_weight >= 0.0 && risk_weight < 1e9))
     os << "risk weight must be in [0, 1e9)";
+  if (os.tellp() == 0 && temporal != "any" && temporal != "shared-draw")
+    os << "unknown temporal risk model '" << temporal.substr(0, 40) << "' (known: any, shared-draw)";
   return os.str();
 }
 
@@ -198,6 +204,7 @@ std::vector<RiskTightnessRow> runRiskTightness(const RiskTightnessOptions& o, bo
       const planner::PlanningWorld world(sc.lo_m, sc.hi_m, sc.obstacles);
       planner::PlannerOptions po;
       po.delta = o.delta;
+      po.risk.parseTemporal(o.temporal);
       po.iterations = o.iterations;
       po.risk_weight = o.risk_weight;
       const auto r = planner::RiskAwarePlanner().plan(planner::RobotState{}, {sc.goal_m, 0.3},

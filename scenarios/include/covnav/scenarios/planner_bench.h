@@ -15,6 +15,8 @@ struct PlannerBenchOptions {
   double delta = 0.05;
   /// Deadlines on the planning thread's CPU clock instead of the wall clock (a shared machine).
   bool cpu_time = false;
+  /// How one agent's risk adds up over time: "shared-draw" or "any" (planner::TemporalModel).
+  std::string temporal = "shared-draw";
   /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
@@ -65,6 +67,8 @@ struct RiskTightnessOptions {
   /// 1e-4 says nothing about the bound's looseness with 1e4 samples).
   double delta = 0.2;
   double risk_weight = 1.0;
+  /// How one agent's risk adds up over time: "shared-draw" or "any" (planner::TemporalModel).
+  std::string temporal = "shared-draw";
   std::string validate() const;
 };
 
