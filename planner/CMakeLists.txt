@@ -7,6 +7,7 @@ find_package(ompl REQUIRED)
 covnav_add_library(NAME planner SOURCES
   src/crowd_risk.cpp
   src/ompl_adapters.cpp
+  src/ompl_benchmark.cpp
   src/plan_json.cpp
   src/planning_world.cpp
   src/refinement.cpp

@@ -10,7 +10,7 @@ PKGS=(
   libtorch-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  clang-format librsvg2-bin
+  clang-format librsvg2-bin ompl-demos
 )
 
 SUDO=""

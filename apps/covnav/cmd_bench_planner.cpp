@@ -1,6 +1,7 @@
 // `covnav bench planner`: the planner on seeded synthetic crowds at a deadline (one thread,
 // prediction excluded); figures in docs/results.md.
 #include <algorithm>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 
@@ -29,6 +30,9 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
       ->check(CLI::Range(1e-9, 1.0 - 1e-9));
   app->add_option("--risk-temporal", opt->temporal,
                   "how one agent's risk adds up over time: shared-draw (default) or any");
+  app->add_option("--ompl-log", opt->ompl_log_dir,
+                  "also run OMPL's own benchmark of the search on each density's first scene and "
+                  "write DIR/ompl_<N>_pedestrians.log (ompl_benchmark_statistics reads them)");
   app->add_flag("--cpu-time", opt->cpu_time,
                 "deadlines on the planning thread's CPU clock (for a shared machine)");
   app->add_option("--json", *json, "write the figures as JSON");
@@ -36,6 +40,12 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
   commands.push_back({app, [opt, json, no_progress] {
                         const std::string problem = opt->validate();
                         if (!problem.empty()) throw UsageError(problem);
+                        if (!opt->ompl_log_dir.empty()) {
+                          std::error_code ec;
+                          std::filesystem::create_directories(opt->ompl_log_dir, ec);
+                          if (ec)
+                            throw UsageError("--ompl-log: cannot create " + opt->ompl_log_dir);
+                        }
                         const auto r = scenarios::runPlannerBenchmark(*opt, !*no_progress);
                         std::cout << "| planner | peds | refine | solved | first p50 ms | first "
                                      "p95 ms | cost | cost 2 s | overrun p99 ms | total p50 ms |\n"
@@ -52,6 +62,9 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
                                   << " clock; reference (2 s SST + refinement) solved "
                                   << r.reference_solved << " of " << r.reference_runs
                                   << " scenes; peak RSS " << r.peak_rss_mb << " MB\n";
+                        for (const auto& log : r.ompl_logs)
+                          std::cout << "OMPL benchmark log: " << log
+                                    << " (ompl_benchmark_statistics " << log << " -d out.db)\n";
                         if (!json->empty())
                           core::writeFileAtomic(*json, scenarios::plannerBenchJson(r) + "\n");
                         return 0;

@@ -4,9 +4,11 @@
 #include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/control/planners/sst/SST.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <ompl/util/Console.h>
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <vector>
 
 namespace ob = ompl::base;
@@ -101,6 +103,16 @@ ob::StateSpacePtr makeStateSpace(const Problem& problem) {
   space->lock();
   space->registerDefaultProjection(std::make_shared<XYProjection>(space.get(), robot.kind));
   return space;
+}
+
+// OMPL's seed and log level are process-wide; the seed only takes effect before OMPL's first
+// generator exists, so it is applied once.
+void initOmplOnce(std::uint32_t seed) {
+  static std::once_flag once;
+  std::call_once(once, [seed] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    if (seed != 0) ompl::RNG::setSeed(seed);
+  });
 }
 
 oc::SpaceInformationPtr makeSpaceInformation(const Problem& problem) {

@@ -53,6 +53,10 @@ struct Problem {
 /// radius); double integrator: R2 + R2 velocity + t + the same six) with bounds from the map and the horizon, and the
 /// (x, y) default projection KPIECE1 needs.
 ompl::base::StateSpacePtr makeStateSpace(const Problem& problem);
+/// OMPL's seed and log level are process-wide; the seed only takes effect before OMPL's first
+/// generator exists, so the first call's seed is applied, once per process.
+void initOmplOnce(std::uint32_t seed);
+
 /// The control space information of a problem: makeStateSpace's space, (a, omega) or (ax, ay)
 /// controls within the robot's limits, the RiskPropagator and the ChanceConstraintChecker.
 ompl::control::SpaceInformationPtr makeSpaceInformation(const Problem& problem);

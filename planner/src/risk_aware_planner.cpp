@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <mutex>
 #include <sstream>
 
 #include "budget_clock.h"
@@ -23,16 +22,6 @@ namespace oc = ompl::control;
 namespace covnav::planner {
 
 namespace {
-
-/// OMPL's seed and log level are process-wide; the seed only takes effect before OMPL's first
-/// generator exists, so it is applied once.
-void initOmplOnce(std::uint32_t seed) {
-  static std::once_flag once;
-  std::call_once(once, [seed] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    if (seed != 0) ompl::RNG::setSeed(seed);
-  });
-}
 
 /// A trajectory re-propagated step by step from its controls, with each step's risk.
 struct Rollout {
@@ -330,7 +319,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
     throw Error("planner: the goal needs a finite position and a tolerance > 0");
   PlannerOptions options = options_in;
   options.risk.robot_radius_m = options.robot.radius_m;  // one robot radius everywhere
-  initOmplOnce(options.seed);
+  detail::initOmplOnce(options.seed);
 
   PlanResult result;
   result.delta = options.delta;

@@ -83,6 +83,24 @@ PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& o, bool progre
       report.reference_solved += ref_solved.back() ? 1 : 0;
       bar.update(++done);
     }
+    if (!o.ompl_log_dir.empty() && !scenes.empty()) {
+      // OMPL's own benchmark of the search on this density's first scene.
+      const auto& sc = scenes.front();
+      const planner::PlanningWorld world(sc.lo_m, sc.hi_m, sc.obstacles);
+      planner::PlannerOptions po;
+      po.delta = o.delta;
+      po.risk.parseTemporal(o.temporal);
+      planner::OmplBenchmarkRequest req;
+      req.algorithms = o.planners;
+      req.time_limit_s = o.deadline_ms / 1000.0;
+      req.runs = o.runs;
+      req.experiment = "covnav_" + std::to_string(peds) + "_pedestrians";
+      const std::string path =
+          o.ompl_log_dir + "/ompl_" + std::to_string(peds) + "_pedestrians.log";
+      planner::writeOmplBenchmarkLog(planner::RobotState{}, {sc.goal_m, 0.3}, sc.predictions, world,
+                                     po, req, path);
+      report.ompl_logs.push_back(path);
+    }
     for (const auto& name : o.planners) {
       for (bool refine : {true, false}) {
         PlannerBenchCase c;

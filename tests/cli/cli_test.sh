@@ -81,5 +81,19 @@ else
   echo "FAIL: plan.svg/plan.json missing or two iteration-budget runs differ"; fails=$((fails + 1))
 fi
 
+expect 2 "risk-temporal" -- "$covnav" plan --scenario "$scen/plaza.yaml" --risk-temporal sometimes
+
+# OMPL's own benchmark log, read by Debian's ompl_benchmark_statistics (ompl-demos) when present.
+expect 0 "OMPL benchmark log" -- "$covnav" bench planner --planners sst --pedestrians 5 --runs 2 \
+  --deadline-ms 20 --reference-ms 50 --cpu-time --ompl-log "$tmp/ompl" --no-progress
+if command -v ompl_benchmark_statistics >/dev/null; then
+  if (cd "$tmp/ompl" && ompl_benchmark_statistics ompl_5_pedestrians.log -d bench.db >/dev/null 2>&1) &&
+     [ -s "$tmp/ompl/bench.db" ]; then
+    passes=$((passes + 1))
+  else
+    echo "FAIL: ompl_benchmark_statistics could not read the OMPL benchmark log"; fails=$((fails + 1))
+  fi
+fi
+
 echo "cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]

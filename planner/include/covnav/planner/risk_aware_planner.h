@@ -158,4 +158,24 @@ double trajectoryCost(const std::vector<RobotState>& trajectory,
 /// The plan result as JSON (the field names of PlanResult; status by planStatusName).
 std::string planResultToJson(const PlanResult& result);
 
+/// What writeOmplBenchmarkLog runs.
+struct OmplBenchmarkRequest {
+  std::vector<std::string> algorithms = {"sst", "rrt", "kpiece"};
+  double time_limit_s = 0.05;  ///< per run
+  int runs = 10;               ///< per algorithm
+  std::string experiment = "covnav";
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
+};
+
+/// OMPL's own benchmark (ompl::tools::Benchmark) of the search alone on one problem: the same
+/// state space, propagator, chance-constraint checker, objective and goal as plan(), without the
+/// candidate rollouts, the refinement and the fallback. Writes the log format that Debian's
+/// `ompl_benchmark_statistics` (package ompl-demos) turns into an SQLite database and plots.
+/// Throws covnav::Error for bad options or an unwritable path.
+void writeOmplBenchmarkLog(const RobotState& start, const PlanGoal& goal,
+                           const std::vector<core::PredictedTrajectory>& predictions,
+                           const PlanningWorld& world, const PlannerOptions& options,
+                           const OmplBenchmarkRequest& request, const std::string& path);
+
 }  // namespace covnav::planner

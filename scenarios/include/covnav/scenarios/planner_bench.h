@@ -17,6 +17,10 @@ struct PlannerBenchOptions {
   bool cpu_time = false;
   /// How one agent's risk adds up over time: "shared-draw" or "any" (planner::TemporalModel).
   std::string temporal = "shared-draw";
+  /// Non-empty: also run OMPL's own benchmark (planner::writeOmplBenchmarkLog, the search alone,
+  /// runs x planners at the deadline) on each density's first scene and write
+  /// DIR/ompl_<N>_pedestrians.log for ompl_benchmark_statistics. The folder must exist.
+  std::string ompl_log_dir;
   /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
@@ -42,7 +46,7 @@ struct PlannerBenchReport {
   std::vector<PlannerBenchCase> cases;
   int reference_solved = 0, reference_runs = 0;  ///< scenes the 2 s run solved
   double peak_rss_mb = 0.0;
-  std::string ompl_log;  ///< OMPL benchmark log text (ompl_benchmark_statistics reads it)
+  std::vector<std::string> ompl_logs;  ///< the OMPL benchmark logs written (ompl_log_dir)
 };
 
 /// Runs the planner on seeded synthetic crowds (scenarios::makeSyntheticCrowd: every pedestrian
