@@ -134,11 +134,11 @@ double sharedDrawDifference(const Eigen::Vector2d& mu, const Eigen::Matrix2d& co
   detail::GaussKronrod15<double> gk(0.25 * tolerance, 64);  // up to four integrals
   double value = 0.0, error = 0.0;
   if (segmentDistance(mu, a) <= a.radius_m) {
-    // mu inside A: every direction, four panels.
+    // mu inside A: every direction, from the direction of A's middle.
     const Eigen::Vector2d d = 0.5 * (a.a_m + a.b_m) - mu;
     const double phi0 = d.squaredNorm() > 0.0 ? std::atan2(d.y(), d.x()) : 0.0;
-    for (int i = 0; i < 4; ++i) {
-      value += gk.integrate(ray, phi0 + 0.5 * M_PI * i, phi0 + 0.5 * M_PI * (i + 1));
+    for (int i = 0; i < 4; ++i) {  // four panels: kinks where B's trace begins and ends
+      value += gk.integrate(ray, phi0 + 0.5 * M_PI * (i - 2), phi0 + 0.5 * M_PI * (i - 1));
       error += gk.error();
     }
   } else {

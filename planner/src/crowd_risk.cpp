@@ -1,6 +1,8 @@
 #include "covnav/planner/crowd_risk.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -11,6 +13,15 @@
 #include "covnav/core/error.h"
 
 namespace covnav::planner {
+
+namespace {
+// Chain terms whose screening bound is below this use the bound (cheap) instead of the chain's
+// quadrature: at most 1e-6 per agent and interval more than the chain would give.
+constexpr double kChainFloor = 1e-6;
+// The chain quadrature's absolute tolerance floor (its error estimate is added to each term).
+constexpr double kChainTolerance = 1e-7;
+std::atomic<std::uint64_t> next_instance_id{1};
+}  // namespace
 
 RobotInterval chordInterval(double t1_s, double t2_s, const Eigen::Vector2d& p1_m,
                             const Eigen::Vector2d& p2_m, double slack_m) {
@@ -90,6 +101,7 @@ std::string CrowdRiskOptions::validate() const {
 CrowdRisk::CrowdRisk(const std::vector<core::PredictedTrajectory>& predictions,
                      const CrowdRiskOptions& options)
     : options_(options),
+      id_(next_instance_id.fetch_add(1)),
       horizon_start_s_(-std::numeric_limits<double>::infinity()),
       horizon_end_s_(std::numeric_limits<double>::infinity()) {
   const std::string problem = options.validate();
@@ -311,14 +323,42 @@ double CrowdRisk::intervalRisk(const RobotInterval& iv, const RiskEvent& previou
   if (event) *event = RiskEvent{iv.t1_s, iv.t2_s, iv.p1_m, iv.p2_m, std::max(0.0, iv.slack_m)};
   if (options_.kind != RiskModelKind::kChance || options_.temporal == TemporalModel::kAny)
     return intervalRisk(iv.t1_s, iv.t2_s, iv.p_mid_m, iv.travel_m);
-  thread_local std::vector<ModelEvent> now, before;
+  // The previous interval's events are usually the ones the last call on this thread computed
+  // (a rollout checks its intervals in order): kept per thread, keyed by instance and event.
+  struct Cache {
+    std::uint64_t owner = 0;
+    RiskEvent event;
+    std::vector<std::size_t> offset;  // agent a's events: [offset[a], offset[a + 1])
+    std::vector<ModelEvent> events;
+  };
+  thread_local Cache last, next;
+  const auto same = [](const RiskEvent& x, const RiskEvent& y) {
+    return x.t1_s == y.t1_s && x.t2_s == y.t2_s && x.p1_m == y.p1_m && x.p2_m == y.p2_m &&
+           x.slack_m == y.slack_m;
+  };
+  const bool chain = previous.valid();
+  const bool cached = chain && last.owner == id_ && same(last.event, previous);
+  next.owner = id_;
+  next.event = RiskEvent{iv.t1_s, iv.t2_s, iv.p1_m, iv.p2_m, std::max(0.0, iv.slack_m)};
+  next.offset.assign(1, 0);
+  next.events.clear();
+  thread_local std::vector<ModelEvent> now, computed;
   double total = 0.0;
-  for (const auto& a : agents_) {
+  for (std::size_t ai = 0; ai < agents_.size(); ++ai) {
+    const Agent& a = agents_[ai];
     modelEvents(a, iv.t1_s, iv.t2_s, iv.p1_m, iv.p2_m, iv.slack_m, &now);
-    const bool chain = previous.valid();
-    if (chain) {
+    next.events.insert(next.events.end(), now.begin(), now.end());
+    next.offset.push_back(next.events.size());
+    const ModelEvent* before_begin = nullptr;
+    std::size_t before_size = 0;
+    if (cached) {
+      before_begin = last.events.data() + last.offset[ai];
+      before_size = last.offset[ai + 1] - last.offset[ai];
+    } else if (chain) {
       modelEvents(a, previous.t1_s, previous.t2_s, previous.p1_m, previous.p2_m, previous.slack_m,
-                  &before);
+                  &computed);
+      before_begin = computed.data();
+      before_size = computed.size();
     }
     double weight_sum = 0.0;
     for (const auto& e : now) weight_sum += e.at_mid.w;
@@ -332,21 +372,23 @@ double CrowdRisk::intervalRisk(const RobotInterval& iv, const RiskEvent& previou
       const Eigen::Vector2d mid = 0.5 * (e.capsule.a_m + e.capsule.b_m);
       const double hull = e.capsule.radius_m + 0.5 * (e.capsule.b_m - e.capsule.a_m).norm();
       double term = screenBound(e.at_mid, mid, hull);
-      if (term >= options_.screen_probability) {
-        const bool chained = chain && before.size() == now.size();
-        const ModelEvent* b = chained ? &before[i] : nullptr;
+      // Below kChainFloor the bound itself is used (the quadrature costs microseconds).
+      if (term >= std::max(options_.screen_probability, kChainFloor)) {
+        const bool chained = chain && before_size == now.size();
+        const ModelEvent* b = chained ? before_begin + i : nullptr;
         Eigen::Matrix2d cov_b = cov;
         if (b) cov_b << b->at_mid.sxx, b->at_mid.sxy, b->at_mid.sxy, b->at_mid.syy;
         const collision::Capsule none{mid, mid, -1.0};
         const double exact = collision::sharedDrawDifference(
             mu, cov, e.capsule, b ? Eigen::Vector2d(b->at_mid.mx, b->at_mid.my) : mu, cov_b,
-            b ? b->capsule : none, 1e-4 * term);
+            b ? b->capsule : none, std::max(1e-3 * term, kChainTolerance));
         if (exact >= 0.0) term = std::min(term, exact);
       }
       total += e.at_mid.w / weight_sum * term;
     }
-    if (total >= 1.0) return 1.0;
+    if (total >= 1.0) break;
   }
+  if (next.offset.size() == agents_.size() + 1) std::swap(last, next);
   return std::min(total, 1.0);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -173,6 +174,7 @@ class CrowdRisk final {
 
 
   CrowdRiskOptions options_;
+  std::uint64_t id_;  // unique per instance: the key of the per-thread event cache
   std::vector<Agent> agents_;
   double horizon_start_s_, horizon_end_s_;
 };
