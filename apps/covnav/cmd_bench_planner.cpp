@@ -29,7 +29,7 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--delta", opt->delta, "risk bound (default 0.05)")
       ->check(CLI::Range(1e-9, 1.0 - 1e-9));
   app->add_option("--risk-temporal", opt->temporal,
-                  "how one agent's risk adds up over time: shared-draw (default) or any");
+                  "how one agent's risk adds up over time: any (default) or shared-draw");
   app->add_option("--ompl-log", opt->ompl_log_dir,
                   "also run OMPL's own benchmark of the search on each density's first scene and "
                   "write DIR/ompl_<N>_pedestrians.log (ompl_benchmark_statistics reads them)");
@@ -92,7 +92,7 @@ void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--delta", opt->delta, "risk bound (default 0.2)")
       ->check(CLI::Range(1e-9, 1.0 - 1e-9));
   app->add_option("--risk-temporal", opt->temporal,
-                  "how one agent's risk adds up over time: shared-draw (default) or any");
+                  "how one agent's risk adds up over time: any (default) or shared-draw");
   app->add_option("--risk-weight", opt->risk_weight, "objective's risk weight (default 1)")
       ->check(CLI::Range(0.0, 1e9));
   app->add_flag("--no-progress", *no_progress, "no progress bar");

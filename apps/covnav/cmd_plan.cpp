@@ -120,8 +120,9 @@ void addPlanCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--delta", args->delta, "risk bound in (0, 1) (default: the scenario's)");
   app->add_option("--risk-model", args->risk_model, "chance or margin:M (metres)");
   app->add_option("--risk-temporal", args->risk_temporal,
-                  "how one agent's risk adds up over time: shared-draw (default; the chain bound "
-                  "under one persistent error per agent) or any (Boole, for any correlation)");
+                  "how one agent's risk adds up over time: any (default; Boole, sound for any "
+                  "correlation) or shared-draw (the chain bound under one persistent error per "
+                  "agent: tighter, slower)");
   app->add_option("--iterations", args->iterations,
                   "planner iteration budget (deterministic; default: the deadline)");
   app->add_option("--deadline-ms", args->deadline_ms, "wall-clock budget in ms");

@@ -61,7 +61,7 @@ struct CrowdRiskOptions {
   /// integral: still an upper bound, so the total stays sound.
   double screen_probability = 1e-7;
   /// How one agent's risk adds up over time (kChance only; see CrowdRisk).
-  TemporalModel temporal = TemporalModel::kSharedDraw;
+  TemporalModel temporal = TemporalModel::kAny;
   /// Parses "any" or "shared-draw" into temporal; throws covnav::Error.
   void parseTemporal(const std::string& spec);
   /// "any" or "shared-draw".
@@ -88,11 +88,11 @@ struct CrowdRiskOptions {
 ///
 /// Over time, one agent's interval events A_1, A_2, ... are combined in one of two ways
 /// (CrowdRiskOptions::temporal):
-/// - TemporalModel::kAny: the inflated discs above and Boole over intervals, P(A_1) + P(A_2) +
+/// - TemporalModel::kAny (the default): the inflated discs above and Boole over intervals, P(A_1) + P(A_2) +
 ///   ...: sound whatever the joint law of the agent's positions over time (for pedestrians no
 ///   faster than max_pedestrian_speed_mps), and loose by about the number of intervals the robot
 ///   spends near the agent: the marginals alone allow nothing better.
-/// - TemporalModel::kSharedDraw (the default): under the shared-draw model, x(t) = mu(t) + L(t) e
+/// - TemporalModel::kSharedDraw (6x tighter, 4x slower; docs/planner.md): under the shared-draw model, x(t) = mu(t) + L(t) e
 ///   with L(t) the Cholesky factor of Sigma(t) and one standard normal e per agent for the whole
 ///   horizon (a walker who keeps a wrong speed or heading), the model of
 ///   scenarios::sampleCrowd(kShared). The interval event is then a capsule, exact up to small

@@ -100,7 +100,7 @@ struct PlanResult {
   /// What each propagation interval adds to the bound (with shared-draw: the chain term).
   std::vector<double> risk_per_step;
   std::string risk_model = "chance";          ///< CrowdRiskOptions::modelName()
-  std::string risk_temporal = "shared-draw";  ///< CrowdRiskOptions::temporalName()
+  std::string risk_temporal = "any";  ///< CrowdRiskOptions::temporalName()
   /// The largest per-instant disc probability at the interval midpoints (no inflation): a lower
   /// estimate of the plan's collision probability, next to the upper bound risk_joint.
   double risk_estimate = 0.0;

@@ -16,7 +16,7 @@ struct PlannerBenchOptions {
   /// Deadlines on the planning thread's CPU clock instead of the wall clock (a shared machine).
   bool cpu_time = false;
   /// How one agent's risk adds up over time: "shared-draw" or "any" (planner::TemporalModel).
-  std::string temporal = "shared-draw";
+  std::string temporal = "any";
   /// Non-empty: also run OMPL's own benchmark (planner::writeOmplBenchmarkLog, the search alone,
   /// runs x planners at the deadline) on each density's first scene and write
   /// DIR/ompl_<N>_pedestrians.log for ompl_benchmark_statistics. The folder must exist.
@@ -72,7 +72,7 @@ struct RiskTightnessOptions {
   double delta = 0.2;
   double risk_weight = 1.0;
   /// How one agent's risk adds up over time: "shared-draw" or "any" (planner::TemporalModel).
-  std::string temporal = "shared-draw";
+  std::string temporal = "any";
   std::string validate() const;
 };
 
