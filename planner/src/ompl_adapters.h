@@ -14,6 +14,7 @@
 #include <ompl/control/StatePropagator.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -47,6 +48,18 @@ struct Problem {
   double t_end = 0.0;                  ///< the plan's horizon end
   const BudgetClock* clock = nullptr;  ///< the deadline's clock, started with plan()
   mutable std::atomic<double> first_solution_ms{-1.0};
+
+  /// Points at everything and sets the horizon: [start time, min(start + horizon, the
+  /// predictions' end)].
+  Problem(const PlannerOptions& opt, const PlanningWorld& w, const CrowdRisk& crowd,
+          const PlanGoal& g, double start_s, const BudgetClock& c)
+      : options(&opt),
+        world(&w),
+        risk(&crowd),
+        goal(g),
+        t_start(start_s),
+        t_end(std::min(start_s + opt.horizon_s, crowd.horizonEnd())),
+        clock(&c) {}
 };
 
 /// Builds the compound state space (unicycle: SE2 + v + t + (risk, effort, last event t, x, y,

@@ -39,14 +39,7 @@ void writeOmplBenchmarkLog(const RobotState& start, const PlanGoal& goal,
   detail::initOmplOnce(options.seed);
   const CrowdRisk crowd(predictions, options.risk);
   const detail::BudgetClock clock(false);
-  detail::Problem problem;
-  problem.options = &options;
-  problem.world = &world;
-  problem.risk = &crowd;
-  problem.goal = goal;
-  problem.t_start = start.t_s;
-  problem.t_end = std::min(start.t_s + options.horizon_s, crowd.horizonEnd());
-  problem.clock = &clock;
+  const detail::Problem problem(options, world, crowd, goal, start.t_s, clock);
   if (!(problem.t_end > start.t_s + 0.5 * options.propagation_step_s))
     throw Error("OMPL benchmark: the predictions end before the plan's start plus one step");
 

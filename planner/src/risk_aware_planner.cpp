@@ -327,14 +327,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
   result.risk_temporal = options.risk.temporalName();
   const CrowdRisk crowd(predictions, options.risk);
 
-  detail::Problem problem;
-  problem.options = &options;
-  problem.world = &world;
-  problem.risk = &crowd;
-  problem.goal = goal;
-  problem.t_start = start.t_s;
-  problem.t_end = std::min(start.t_s + options.horizon_s, crowd.horizonEnd());
-  problem.clock = &clock;
+  const detail::Problem problem(options, world, crowd, goal, start.t_s, clock);
   if (!start.finite()) {
     result.status = PlanStatus::kInvalidStart;
     result.message = "the start state is not finite";
