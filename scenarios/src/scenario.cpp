@@ -433,22 +433,19 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     if (p["seed"].IsDefined())
       o.seed = static_cast<std::uint32_t>(
           integer(at(pc, p["seed"], "seed"), p["seed"], 0, 4294967295LL));
-    if (p["risk_model"].IsDefined()) {
-      const Ctx rc = at(pc, p["risk_model"], "risk_model");
+    // Keys parsed by a CrowdRiskOptions method: its error, with the key's file and line.
+    const auto parsed = [&](const char* key, void (planner::CrowdRiskOptions::*parse)(
+                                                 const std::string&)) {
+      if (!p[key].IsDefined()) return;
+      const Ctx rc = at(pc, p[key], key);
       try {
-        o.risk.parseModel(text(rc, p["risk_model"]));
+        (o.risk.*parse)(text(rc, p[key]));
       } catch (const Error& e) {
         fail(rc, e.what());
       }
-    }
-    if (p["risk_temporal"].IsDefined()) {
-      const Ctx rc = at(pc, p["risk_temporal"], "risk_temporal");
-      try {
-        o.risk.parseTemporal(text(rc, p["risk_temporal"]));
-      } catch (const Error& e) {
-        fail(rc, e.what());
-      }
-    }
+    };
+    parsed("risk_model", &planner::CrowdRiskOptions::parseModel);
+    parsed("risk_temporal", &planner::CrowdRiskOptions::parseTemporal);
     o.horizon_s = numberOr(pc, p, "horizon", o.horizon_s);
     o.risk.pedestrian_radius_m = numberOr(pc, p, "pedestrian_radius", o.risk.pedestrian_radius_m);
     o.risk.max_pedestrian_speed_mps =

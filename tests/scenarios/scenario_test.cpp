@@ -104,6 +104,10 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
       errorOf(replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nplanner: {risk_model: margin:x}"))
           .find("planner.risk_model"),
       std::string::npos);
+  EXPECT_NE(errorOf(replaceOnce(kValid, "delta: 0.05",
+                                "delta: 0.05\nplanner: {risk_temporal: sometimes}"))
+                .find("planner.risk_temporal"),
+            std::string::npos);
 }
 
 TEST(Scenario, EpisodesListAndRecordedStep) {
