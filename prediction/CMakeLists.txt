@@ -1,5 +1,6 @@
 covnav_add_library(NAME prediction SOURCES
   src/builtin_predictors.cpp
+  src/calibration_split.cpp
   src/covariance_net.cpp
   src/dataset.cpp
   src/eigen_nn.cpp
@@ -7,6 +8,7 @@ covnav_add_library(NAME prediction SOURCES
   src/folders.cpp
   src/goal_predictor.cpp
   src/goal_transformer.cpp
+  src/hdr.cpp
   src/kinematic_model.cpp
   src/kinematic_predictor.cpp
   src/metrics.cpp

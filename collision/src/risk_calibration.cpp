@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <sstream>
 
 #include "covnav/collision/disc_probability.h"
@@ -25,6 +26,7 @@ void finish(RiskCalibrationBin& bin, double predicted_sum) {
     return;
   }
   const double n = static_cast<double>(bin.probes);
+  bin.expected_hits = predicted_sum;
   bin.predicted = predicted_sum / n;
   bin.observed = static_cast<double>(bin.hits) / n;
   bin.ci95_observed = wilsonInterval(bin.hits, bin.probes);
@@ -145,6 +147,127 @@ std::vector<RiskCalibrationBin> mergeRiskCalibration(
     }
   }
   for (std::size_t b = 0; b < out.size(); ++b) finish(out[b], predicted_sum[b]);
+  return out;
+}
+
+std::string ProbeRule::validate() const {
+  std::ostringstream os;
+  if (!(radius_m > 0.0) || !std::isfinite(radius_m)) {
+    os << "radius_m must be finite and > 0, got " << radius_m;
+  } else if (probes_per_step < 1) {
+    os << "probes_per_step must be at least 1, got " << probes_per_step;
+  } else if (!(reach_base_m >= 0.0 && reach_per_s >= 0.0) || !std::isfinite(reach_base_m) ||
+             !std::isfinite(reach_per_s)) {
+    os << "reach_base_m and reach_per_s must be finite and >= 0";
+  }
+  return os.str();
+}
+
+std::vector<Eigen::Vector2d> probeCentres(const Eigen::Vector2d& anchor, double lead_s,
+                                          std::uint64_t key, int step, const ProbeRule& rule) {
+  if (auto p = rule.validate(); !p.empty()) throw Error("probeCentres: " + p);
+  // splitmix64 of (seed, key, step): independent streams per target and step.
+  auto mix = [](std::uint64_t x) {
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+  };
+  detail::Rng rng(mix(mix(mix(rule.seed) ^ key) ^ static_cast<std::uint64_t>(step)));
+  const double reach = rule.reach_base_m + rule.reach_per_s * std::max(0.0, lead_s);
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(rule.probes_per_step);
+  for (int j = 0; j < rule.probes_per_step; ++j) {
+    const double rho = reach * rng.uniform();
+    const double a = 2.0 * 3.14159265358979323846 * rng.uniform();
+    out.push_back(anchor + rho * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  return out;
+}
+
+RiskCalibrationTally::RiskCalibrationTally(std::vector<double> bin_edges)
+    : edges_(std::move(bin_edges)) {
+  RiskCalibrationOptions check;
+  check.bin_edges = edges_;
+  if (auto p = check.validate(); !p.empty()) throw Error("RiskCalibrationTally: " + p);
+}
+
+void RiskCalibrationTally::add(const core::GaussianMixture2& mixture, const Eigen::Vector2d& truth,
+                               const Eigen::Vector2d& centre, double radius_m,
+                               std::uint64_t cluster) {
+  if (!truth.allFinite() || !centre.allFinite()) {
+    throw Error("RiskCalibrationTally: non-finite truth or probe centre");
+  }
+  const double p = discProbability(mixture, centre, radius_m);
+  auto& cells = cells_[cluster];
+  if (cells.empty()) cells.resize(edges_.size() - 1);
+  Cell& c = cells[binOf(edges_, p)];
+  c.probes += 1;
+  c.hits += (truth - centre).squaredNorm() <= radius_m * radius_m;
+  c.predicted += p;
+}
+
+void RiskCalibrationTally::merge(const RiskCalibrationTally& other) {
+  if (other.edges_ != edges_) throw Error("RiskCalibrationTally::merge: bin edges differ");
+  for (const auto& [key, cells] : other.cells_) {
+    auto& mine = cells_[key];
+    if (mine.empty()) mine.resize(edges_.size() - 1);
+    for (std::size_t b = 0; b < cells.size(); ++b) {
+      mine[b].probes += cells[b].probes;
+      mine[b].hits += cells[b].hits;
+      mine[b].predicted += cells[b].predicted;
+    }
+  }
+}
+
+std::vector<RiskCalibrationBin> RiskCalibrationTally::bins(int replicates,
+                                                            std::uint64_t seed) const {
+  const std::size_t nb = edges_.size() - 1;
+  std::vector<RiskCalibrationBin> out(nb);
+  std::vector<double> predicted(nb, 0.0);
+  for (std::size_t b = 0; b < nb; ++b) out[b].p_lo = edges_[b], out[b].p_hi = edges_[b + 1];
+  std::vector<const std::vector<Cell>*> clusters;
+  for (const auto& [key, cells] : cells_) {
+    clusters.push_back(&cells);
+    for (std::size_t b = 0; b < nb; ++b) {
+      out[b].probes += cells[b].probes;
+      out[b].hits += cells[b].hits;
+      predicted[b] += cells[b].predicted;
+      out[b].pedestrians += cells[b].probes > 0;
+    }
+  }
+  for (std::size_t b = 0; b < nb; ++b) finish(out[b], predicted[b]);
+  if (replicates <= 0 || clusters.empty()) return out;
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, clusters.size() - 1);
+  std::vector<std::vector<double>> ratios(nb);
+  std::vector<double> hits(nb), pred(nb);
+  for (int r = 0; r < replicates; ++r) {
+    std::fill(hits.begin(), hits.end(), 0.0);
+    std::fill(pred.begin(), pred.end(), 0.0);
+    for (std::size_t j = 0; j < clusters.size(); ++j) {
+      const auto& cells = *clusters[pick(rng)];
+      for (std::size_t b = 0; b < nb; ++b) {
+        hits[b] += static_cast<double>(cells[b].hits);
+        pred[b] += cells[b].predicted;
+      }
+    }
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (pred[b] > 0.0) ratios[b].push_back(hits[b] / pred[b]);
+    }
+  }
+  for (std::size_t b = 0; b < nb; ++b) {
+    auto& v = ratios[b];
+    if (out[b].probes == 0 || v.empty()) continue;
+    std::sort(v.begin(), v.end());
+    auto at = [&](double q) {
+      const double pos = q * static_cast<double>(v.size() - 1);
+      const auto lo = static_cast<std::size_t>(std::floor(pos));
+      const auto hi = std::min(lo + 1, v.size() - 1);
+      return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+    };
+    out[b].ci95_ratio_cluster = {at(0.025), at(0.975)};
+  }
   return out;
 }
 

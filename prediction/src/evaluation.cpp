@@ -1,11 +1,21 @@
 #include "covnav/prediction/evaluation.h"
 
+#include <algorithm>
 #include <cmath>
+#include <deque>
+#include <numeric>
 
 #include "covnav/core/error.h"
 #include "covnav/core/progress.h"
 
 namespace covnav::prediction {
+
+double observedNetSpeed(const core::AgentTrack& track) {
+  if (track.size() < 2) return 0.0;
+  const double dt = track.t_s.back() - track.t_s.front();
+  if (!(dt > 0.0)) return 0.0;
+  return (track.p_world.back() - track.p_world.front()).norm() / dt;
+}
 
 bool isOracle(const Predictor& predictor) {
   return dynamic_cast<const OraclePredictor*>(&predictor) != nullptr;
@@ -42,26 +52,108 @@ std::vector<core::PredictedTrajectory> predictWindow(const Predictor& predictor,
   return preds;
 }
 
-std::vector<SampleScores> scoreWindows(const Predictor& predictor,
-                                       const std::vector<Window>& windows,
-                                       const EvaluationOptions& options) {
-  std::vector<SampleScores> out;
+bool isOnline(const Predictor& predictor) {
+  return dynamic_cast<const OnlinePredictor*>(&predictor) != nullptr;
+}
+
+namespace {
+
+/// Offline: the windows in order.
+void visitOffline(const Predictor& predictor, const std::vector<Window>& windows,
+                  const PredictionVisitor& visit, const EvaluationOptions& options) {
   core::ProgressBar bar(options.label.empty() ? predictor.name() : options.label, windows.size(),
                         options.progress && windows.size() > 200);
   for (std::size_t w = 0; w < windows.size(); ++w) {
-    const auto& window = windows[w];
-    const auto preds = predictWindow(predictor, window);
-    for (std::size_t idx : window.targets) {
-      const auto& fut = window.future[idx];
-      auto s = scoreSample(preds[idx], fut.p_world);
-      s.scene = window.scene;
-      s.first_frame = window.first_frame;
-      out.push_back(std::move(s));
-    }
+    const auto preds = predictWindow(predictor, windows[w]);
+    for (std::size_t idx : windows[w].targets) visit(windows[w], idx, preds[idx]);
     bar.update(w + 1);
   }
   bar.finish();
+}
+
+std::vector<Eigen::Vector2d> truthOf(const core::AgentTrack& future) { return future.p_world; }
+
+}  // namespace
+
+void visitPredictions(Predictor& predictor, const std::vector<Window>& windows,
+                      const PredictionVisitor& visit, const EvaluationOptions& options) {
+  auto* online = dynamic_cast<OnlinePredictor*>(&predictor);
+  if (online == nullptr) return visitOffline(predictor, windows, visit, options);
+  // Scene by scene (first appearance order), each in t0 order.
+  std::vector<std::size_t> order(windows.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<std::string> scenes;
+  for (const auto& w : windows) {
+    if (std::find(scenes.begin(), scenes.end(), w.scene) == scenes.end()) scenes.push_back(w.scene);
+  }
+  auto scene_rank = [&](const std::string& s) {
+    return std::find(scenes.begin(), scenes.end(), s) - scenes.begin();
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const auto ra = scene_rank(windows[a].scene), rb = scene_rank(windows[b].scene);
+    if (ra != rb) return ra < rb;
+    return windows[a].observation.t0_s < windows[b].observation.t0_s;
+  });
+  struct Pending {
+    double end_s;
+    const Window* window;
+    std::vector<core::PredictedTrajectory> preds;
+  };
+  std::deque<Pending> pending;  // in t0 order, so in end order
+  core::ProgressBar bar(options.label.empty() ? predictor.name() : options.label, windows.size(),
+                        options.progress && windows.size() > 200);
+  std::string scene;
+  std::size_t done = 0;
+  for (std::size_t oi : order) {
+    const Window& w = windows[oi];
+    if (w.scene != scene || done == 0) {
+      online->reset();
+      pending.clear();
+      scene = w.scene;
+    }
+    const double t0 = w.observation.t0_s;
+    while (!pending.empty() && pending.front().end_s <= t0 + 1e-9) {
+      const Pending& p = pending.front();
+      for (std::size_t idx : p.window->targets) {
+        online->reveal(p.preds[idx], truthOf(p.window->future[idx]));
+      }
+      pending.pop_front();
+    }
+    auto preds = predictWindow(predictor, w);
+    for (std::size_t idx : w.targets) visit(w, idx, preds[idx]);
+    pending.push_back({t0 + w.observation.horizon_steps * w.observation.dt_s, &w, std::move(preds)});
+    bar.update(++done);
+  }
+  bar.finish();
+}
+
+namespace {
+std::vector<SampleScores> score(const std::function<void(const PredictionVisitor&)>& run) {
+  std::vector<SampleScores> out;
+  run([&](const Window& window, std::size_t idx, const core::PredictedTrajectory& pred) {
+    auto s = scoreSample(pred, window.future[idx].p_world);
+    s.scene = window.scene;
+    s.first_frame = window.first_frame;
+    s.observed_speed_mps = observedNetSpeed(window.observation.agents[idx]);
+    out.push_back(std::move(s));
+  });
   return out;
+}
+}  // namespace
+
+std::vector<SampleScores> scoreWindows(Predictor& predictor, const std::vector<Window>& windows,
+                                       const EvaluationOptions& options) {
+  return score([&](const PredictionVisitor& v) { visitPredictions(predictor, windows, v, options); });
+}
+
+std::vector<SampleScores> scoreWindows(const Predictor& predictor,
+                                       const std::vector<Window>& windows,
+                                       const EvaluationOptions& options) {
+  if (isOnline(predictor)) {
+    throw Error("predictor '" + predictor.name() +
+                "' adapts online: score it through the online protocol (a non-const predictor)");
+  }
+  return score([&](const PredictionVisitor& v) { visitOffline(predictor, windows, v, options); });
 }
 
 }  // namespace covnav::prediction

@@ -1,5 +1,7 @@
 #include "covnav/prediction/metrics.h"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -8,8 +10,32 @@
 #include <utility>
 
 #include "covnav/core/error.h"
+#include "covnav/prediction/hdr.h"
 
 namespace covnav::prediction {
+
+std::string agentMotionName(AgentMotion motion) {
+  switch (motion) {
+    case AgentMotion::kAll:
+      return "all";
+    case AgentMotion::kMoving:
+      return "moving";
+    case AgentMotion::kStanding:
+      return "standing";
+  }
+  return "all";
+}
+
+std::vector<SampleScores> selectAgents(const std::vector<SampleScores>& samples,
+                                       AgentMotion motion) {
+  if (motion == AgentMotion::kAll) return samples;
+  std::vector<SampleScores> out;
+  for (const auto& s : samples) {
+    const bool standing = s.observed_speed_mps < kStandingSpeedMps;  // NaN: moving
+    if (standing == (motion == AgentMotion::kStanding)) out.push_back(s);
+  }
+  return out;
+}
 
 SampleScores scoreSample(const core::PredictedTrajectory& pred,
                          const std::vector<Eigen::Vector2d>& truth) {
@@ -23,18 +49,32 @@ SampleScores scoreSample(const core::PredictedTrajectory& pred,
   const std::size_t n = truth.size();
   s.displacement_m.resize(n);
   s.mahalanobis.resize(n);
+  s.hdr_level.resize(n);
   s.nll.resize(n);
   s.nll_top.resize(n);
   s.sqrt_det_m2.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const auto& mix = pred.steps[k];
     const auto& g = mix.top();
-    s.displacement_m[k] = (truth[k] - g.mean()).norm();
     s.mahalanobis[k] = std::sqrt(g.mahalanobisSq(truth[k]));
     s.nll_top[k] = -g.logPdf(truth[k]);
-    s.nll[k] = mix.size() == 1 ? s.nll_top[k] : -mix.logPdf(truth[k]);
-    s.sqrt_det_m2[k] = g.sqrtDet();
-    if (mix.size() > 1) s.mixture = true;
+    s.hdr_level[k] = hdrLevel(mix, truth[k]);
+    if (mix.size() == 1) {
+      s.displacement_m[k] = (truth[k] - g.mean()).norm();
+      s.nll[k] = s.nll_top[k];
+      s.sqrt_det_m2[k] = g.sqrtDet();
+    } else {
+      const Eigen::Vector2d m = mix.mean();
+      Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+      for (const auto& c : mix.components()) {
+        const Eigen::Vector2d d = c.gaussian.mean() - m;
+        cov += c.weight * (c.gaussian.cov() + d * d.transpose());
+      }
+      s.displacement_m[k] = (truth[k] - m).norm();
+      s.nll[k] = -mix.logPdf(truth[k]);
+      s.sqrt_det_m2[k] = std::sqrt(std::max(0.0, cov.determinant()));
+      s.mixture = true;
+    }
   }
   return s;
 }
@@ -67,15 +107,22 @@ Interval percentileInterval(std::vector<double> values) {
 }
 
 void setIntervals(MetricsReport& r) {
-  std::array<std::vector<double>, 4> cols;
-  for (const auto& rep : r.replicates) {
-    for (int i = 0; i < 4; ++i) cols[i].push_back(rep[i]);
-  }
   if (r.replicates.empty()) return;
+  const std::size_t m = r.replicates.front().size();
+  std::vector<std::vector<double>> cols(m);
+  for (const auto& rep : r.replicates) {
+    for (std::size_t i = 0; i < m && i < rep.size(); ++i) cols[i].push_back(rep[i]);
+  }
   r.ci_ade = percentileInterval(cols[0]);
   r.ci_fde = percentileInterval(cols[1]);
   r.ci_ppei1 = percentileInterval(cols[2]);
   r.ci_ppei3 = percentileInterval(cols[3]);
+  r.ci_hdr1 = percentileInterval(cols[4]);
+  r.ci_hdr3 = percentileInterval(cols[5]);
+  r.ci_coverage.clear();
+  for (std::size_t i = MetricsReport::kBootstrapped; i < m; ++i) {
+    r.ci_coverage.push_back(percentileInterval(cols[i]));
+  }
 }
 
 }  // namespace
@@ -86,61 +133,85 @@ MetricsReport computeMetrics(const std::vector<SampleScores>& samples,
   const std::size_t h = samples.front().displacement_m.size();
   if (h == 0) throw Error("computeMetrics: samples have no steps");
   for (const auto& s : samples) {
-    if (s.displacement_m.size() != h) throw Error("computeMetrics: samples differ in horizon");
+    if (s.displacement_m.size() != h || s.hdr_level.size() != h) {
+      throw Error("computeMetrics: samples differ in horizon");
+    }
   }
   const std::size_t n = samples.size();
+  const std::size_t levels = options.coverage_levels.size();
   MetricsReport r;
   r.samples = n;
   r.horizon = static_cast<int>(h);
   std::vector<double> all_d, all_nll, all_nll_top, all_sd;
   all_d.reserve(n * h);
-  std::vector<double> per_ade(n), per_fde(n), per_in1(n), per_in3(n);
+  // Per sample, the figures the bootstrap resamples: ade, fde, ppei1, ppei3, hdr1, hdr3 and the
+  // coverage at each level (each the mean over the sample's steps).
+  const std::size_t width = MetricsReport::kBootstrapped + levels;
+  std::vector<double> per(n * width, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& s = samples[i];
     r.mixture = r.mixture || s.mixture;
-    per_ade[i] = mean(s.displacement_m);
-    per_fde[i] = s.displacement_m.back();
-    double in1 = 0, in3 = 0;
+    double* row = &per[i * width];
+    const double inv_h = 1.0 / static_cast<double>(h);
+    row[0] = mean(s.displacement_m);
+    row[1] = s.displacement_m.back();
     for (std::size_t k = 0; k < h; ++k) {
-      in1 += s.mahalanobis[k] < 1.0;
-      in3 += s.mahalanobis[k] < 3.0;
+      row[2] += (s.mahalanobis[k] < 1.0) * inv_h;
+      row[3] += (s.mahalanobis[k] < 3.0) * inv_h;
+      row[4] += (s.hdr_level[k] < kIdealPpei1) * inv_h;
+      row[5] += (s.hdr_level[k] < kIdealPpei3) * inv_h;
+      for (std::size_t l = 0; l < levels; ++l) {
+        row[MetricsReport::kBootstrapped + l] +=
+            (s.hdr_level[k] < options.coverage_levels[l]) * inv_h;
+      }
       all_d.push_back(s.mahalanobis[k]);
       all_nll.push_back(s.nll[k]);
       all_nll_top.push_back(s.nll_top[k]);
       all_sd.push_back(s.sqrt_det_m2[k]);
     }
-    per_in1[i] = in1 / static_cast<double>(h);
-    per_in3[i] = in3 / static_cast<double>(h);
   }
   auto& ph = r.per_horizon;
   for (std::size_t k = 0; k < h; ++k) {
     std::vector<double> disp(n), d(n), nll(n), sd(n);
+    double in1 = 0, in3 = 0, hdr1 = 0, hdr3 = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      disp[i] = samples[i].displacement_m[k];
-      d[i] = samples[i].mahalanobis[k];
-      nll[i] = samples[i].nll[k];
-      sd[i] = samples[i].sqrt_det_m2[k];
+      const auto& s = samples[i];
+      disp[i] = s.displacement_m[k];
+      d[i] = s.mahalanobis[k];
+      nll[i] = s.nll[k];
+      sd[i] = s.sqrt_det_m2[k];
+      in1 += d[i] < 1.0;
+      in3 += d[i] < 3.0;
+      hdr1 += s.hdr_level[k] < kIdealPpei1;
+      hdr3 += s.hdr_level[k] < kIdealPpei3;
     }
+    const double nn = static_cast<double>(n);
     ph.ade.push_back(mean(disp));
-    double in1 = 0, in3 = 0;
-    for (double x : d) {
-      in1 += x < 1.0;
-      in3 += x < 3.0;
-    }
-    ph.ppei1.push_back(in1 / static_cast<double>(n));
-    ph.ppei3.push_back(in3 / static_cast<double>(n));
+    ph.ppei1.push_back(in1 / nn);
+    ph.ppei3.push_back(in3 / nn);
+    ph.hdr1.push_back(hdr1 / nn);
+    ph.hdr3.push_back(hdr3 / nn);
     ph.median_mahalanobis.push_back(quantile(d, 0.5));
     ph.mahalanobis_q25.push_back(quantile(d, 0.25));
     ph.mahalanobis_q75.push_back(quantile(d, 0.75));
     ph.nll.push_back(mean(nll));
     ph.sharpness.push_back(mean(sd));
   }
-  r.ade = mean(per_ade);
-  r.fde = mean(per_fde);
+  std::vector<double> col(n);
+  auto column_mean = [&](std::size_t c) {
+    for (std::size_t i = 0; i < n; ++i) col[i] = per[i * width + c];
+    return mean(col);
+  };
+  r.ade = column_mean(0);
+  r.fde = column_mean(1);
   r.ppei1 = mean(ph.ppei1);
   r.ppei1_std = stddev(ph.ppei1);
   r.ppei3 = mean(ph.ppei3);
   r.ppei3_std = stddev(ph.ppei3);
+  r.hdr1 = mean(ph.hdr1);
+  r.hdr1_std = stddev(ph.hdr1);
+  r.hdr3 = mean(ph.hdr3);
+  r.hdr3_std = stddev(ph.hdr3);
   r.median_mahalanobis = quantile(all_d, 0.5);
   r.nll = mean(all_nll);
   r.nll_top = mean(all_nll_top);
@@ -157,42 +228,43 @@ MetricsReport computeMetrics(const std::vector<SampleScores>& samples,
   }
   r.calibration_error =
       options.calibration_levels.empty() ? 0.0 : cal_err / options.calibration_levels.size();
+  r.coverage_levels = options.coverage_levels;
+  for (std::size_t l = 0; l < levels; ++l) {
+    r.coverage.push_back(column_mean(MetricsReport::kBootstrapped + l));
+  }
 
   // Cluster bootstrap over pedestrians: per (scene, agent id) the sums of the per-sample values
   // and the sample count; a replicate draws clusters with replacement and divides the drawn sums
   // by the drawn count (the mean over the samples of the drawn pedestrians).
   std::map<std::pair<std::string, int>, std::size_t> cluster_of;
-  std::vector<std::array<double, 4>> cluster_sum;
+  std::vector<double> cluster_sum;
   std::vector<double> cluster_n;
   for (std::size_t i = 0; i < n; ++i) {
     const auto key = std::make_pair(samples[i].scene, samples[i].agent_id);
-    const auto [it, added] = cluster_of.emplace(key, cluster_sum.size());
+    const auto [it, added] = cluster_of.emplace(key, cluster_n.size());
     if (added) {
-      cluster_sum.push_back({0, 0, 0, 0});
+      cluster_sum.resize(cluster_sum.size() + width, 0.0);
       cluster_n.push_back(0);
     }
-    auto& c = cluster_sum[it->second];
-    c[0] += per_ade[i];
-    c[1] += per_fde[i];
-    c[2] += per_in1[i];
-    c[3] += per_in3[i];
+    double* c = &cluster_sum[it->second * width];
+    for (std::size_t m = 0; m < width; ++m) c[m] += per[i * width + m];
     cluster_n[it->second] += 1;
   }
-  const std::size_t clusters = cluster_sum.size();
+  const std::size_t clusters = cluster_n.size();
   r.pedestrians = clusters;
   std::mt19937_64 rng(options.bootstrap_seed);
   std::uniform_int_distribution<std::size_t> pick(0, clusters - 1);
   r.replicates.reserve(options.bootstrap_replicates);
   for (int b = 0; b < options.bootstrap_replicates; ++b) {
-    std::array<double, 4> acc{0, 0, 0, 0};
+    std::vector<double> acc(width, 0.0);
     double count = 0;
     for (std::size_t j = 0; j < clusters; ++j) {
       const std::size_t c = pick(rng);
-      for (int m = 0; m < 4; ++m) acc[m] += cluster_sum[c][m];
+      for (std::size_t m = 0; m < width; ++m) acc[m] += cluster_sum[c * width + m];
       count += cluster_n[c];
     }
     for (auto& a : acc) a /= count;
-    r.replicates.push_back(acc);
+    r.replicates.push_back(std::move(acc));
   }
   setIntervals(r);
   return r;
@@ -228,6 +300,8 @@ MetricsReport averageReports(const std::vector<MetricsReport>& reports) {
   a.fde = avg([](const MetricsReport& r) { return r.fde; });
   a.ppei1 = avg([](const MetricsReport& r) { return r.ppei1; });
   a.ppei3 = avg([](const MetricsReport& r) { return r.ppei3; });
+  a.hdr1 = avg([](const MetricsReport& r) { return r.hdr1; });
+  a.hdr3 = avg([](const MetricsReport& r) { return r.hdr3; });
   a.median_mahalanobis = avg([](const MetricsReport& r) { return r.median_mahalanobis; });
   a.nll = avg([](const MetricsReport& r) { return r.nll; });
   a.nll_top = avg([](const MetricsReport& r) { return r.nll_top; });
@@ -237,6 +311,8 @@ MetricsReport averageReports(const std::vector<MetricsReport>& reports) {
   ph.ade = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.ade; });
   ph.ppei1 = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.ppei1; });
   ph.ppei3 = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.ppei3; });
+  ph.hdr1 = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.hdr1; });
+  ph.hdr3 = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.hdr3; });
   ph.median_mahalanobis = avg_vec(
       [](const MetricsReport& r) -> const auto& { return r.per_horizon.median_mahalanobis; });
   ph.mahalanobis_q25 =
@@ -249,6 +325,13 @@ MetricsReport averageReports(const std::vector<MetricsReport>& reports) {
   a.calibration_levels = reports.front().calibration_levels;
   a.calibration_coverage =
       avg_vec([](const MetricsReport& r) -> const auto& { return r.calibration_coverage; });
+  a.coverage_levels = reports.front().coverage_levels;
+  for (const auto& r : reports) {
+    if (r.coverage_levels != a.coverage_levels) {
+      throw Error("averageReports: reports differ in coverage levels");
+    }
+  }
+  a.coverage = avg_vec([](const MetricsReport& r) -> const auto& { return r.coverage; });
   // The spread over steps of the averaged per-step curve.
   auto stddev_of = [](const std::vector<double>& v) {
     double mu = 0.0;
@@ -260,14 +343,18 @@ MetricsReport averageReports(const std::vector<MetricsReport>& reports) {
   };
   a.ppei1_std = stddev_of(ph.ppei1);
   a.ppei3_std = stddev_of(ph.ppei3);
+  a.hdr1_std = stddev_of(ph.hdr1);
+  a.hdr3_std = stddev_of(ph.hdr3);
   std::size_t b = reports.front().replicates.size();
   for (const auto& r : reports) b = std::min(b, r.replicates.size());
   for (std::size_t i = 0; i < b; ++i) {
-    std::array<double, 4> acc{0, 0, 0, 0};
+    std::vector<double> acc(reports.front().replicates[i].size(), 0.0);
     for (const auto& r : reports) {
-      for (int j = 0; j < 4; ++j) acc[j] += r.replicates[i][j] / m;
+      for (std::size_t j = 0; j < acc.size() && j < r.replicates[i].size(); ++j) {
+        acc[j] += r.replicates[i][j] / m;
+      }
     }
-    a.replicates.push_back(acc);
+    a.replicates.push_back(std::move(acc));
   }
   setIntervals(a);
   return a;

@@ -33,6 +33,7 @@ expect 2 "repeats" -- "$covnav" bench predict --repeats 0
 expect 2 "min-seconds" -- "$covnav" bench predict --min-seconds nan
 expect 2 "agents" -- "$covnav" bench predict --agents 0
 expect 2 "unknown predictor 'nope'" -- "$covnav" bench predict --predictor nope
+expect 2 "part" -- "$covnav" evaluate --predictor cv --split eth --part train
 
 # A data root of synthetic files: bad input gets file:line, good input gets its own row.
 mkdir -p "$tmp/data/eth/train" "$tmp/data/eth/val" "$tmp/data/eth/test"
@@ -42,7 +43,7 @@ for p in train val test; do cp "$tmp/good.txt" "$tmp/data/eth/$p/scene.txt"; don
 printf '10\t1\t0\t0\n20\t1\tnan\t0\n' > "$tmp/bad.txt"
 expect 1 "bad.txt:2: field 'x' is not finite" -- "$covnav" evaluate --predictor cv --split eth \
   --data "$tmp/data" --test-file "$tmp/bad.txt" --no-progress
-expect 0 "\| cv \| good \| 33 \(3\) \|" -- "$covnav" evaluate --predictor cv --split eth \
+expect 0 "\| cv \| good \| all \| 1 \| 33 \(3\) \|" -- "$covnav" evaluate --predictor cv --split eth \
   --data "$tmp/data" --test-file "$tmp/good.txt" --json "$tmp/out.json" --plot "$tmp/plots" \
   --dump "$tmp/dump" --no-progress
 # --dump: one line per scored target with its truth (33 on the test file).

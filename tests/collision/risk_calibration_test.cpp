@@ -129,3 +129,93 @@ TEST(RiskCalibration, InvalidOptionsAndTruthThrow) {
   for (const auto& b : computeRiskCalibration(samples, one)) probes += b.probes;
   EXPECT_EQ(probes, 5u);
 }
+
+namespace {
+
+/// Feeds a tally with the shared probe rule around each step's mean (the anchor), `copies`
+/// windows per pedestrian with the same truths (the extreme of stride-1 windows).
+RiskCalibrationTally sharedProbeTally(const std::vector<CalibrationSample>& samples, int copies,
+                                      std::uint64_t cluster_offset = 0) {
+  RiskCalibrationTally tally;
+  ProbeRule rule;
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    for (int c = 0; c < copies; ++c) {
+      for (std::size_t k = 0; k < samples[s].truth.size(); ++k) {
+        const auto& step = samples[s].prediction.steps[k];
+        // The copies repeat the same probes at the same truths.
+        for (const auto& p : probeCentres(step.mean(), 0.4 * (k + 1), s * 1000,
+                                          static_cast<int>(k), rule)) {
+          tally.add(step, samples[s].truth[k], p, rule.radius_m, s + cluster_offset);
+        }
+      }
+    }
+  }
+  return tally;
+}
+
+}  // namespace
+
+TEST(RiskCalibration, ProbeRuleIsThePredictorsNot) {
+  ProbeRule rule;
+  const auto a = probeCentres({1.0, 2.0}, 2.0, 42, 3, rule);
+  const auto b = probeCentres({1.0, 2.0}, 2.0, 42, 3, rule);
+  ASSERT_EQ(a.size(), 4u);
+  EXPECT_EQ(a, b);  // a function of anchor, lead time, key and step alone
+  EXPECT_NE(a, probeCentres({1.0, 2.0}, 2.0, 43, 3, rule));
+  EXPECT_NE(a, probeCentres({1.0, 2.0}, 2.0, 42, 4, rule));
+  for (const auto& p : a) EXPECT_LE((p - Eigen::Vector2d(1.0, 2.0)).norm(), 0.4 + 1.0 * 2.0);
+  rule.probes_per_step = 0;
+  EXPECT_THROW(probeCentres({0, 0}, 1.0, 1, 0, rule), covnav::Error);
+}
+
+TEST(RiskCalibration, TallyIsCalibratedForACalibratedPredictorAndResamplesPedestrians) {
+  const auto samples = syntheticSamples(800, 1.0, 71);
+  const auto bins = sharedProbeTally(samples, 1).bins(400);
+  int checked = 0;
+  for (const auto& b : bins) {
+    if (b.expected_hits < 30) continue;
+    ++checked;
+    EXPECT_LE(b.ci95_ratio_cluster.lo, 1.0) << b.p_lo;
+    EXPECT_GE(b.ci95_ratio_cluster.hi, 1.0) << b.p_lo;
+    EXPECT_NEAR(b.expected_hits, b.predicted * b.probes, 1e-6 * b.expected_hits);
+  }
+  EXPECT_GE(checked, 4);
+  // The same pedestrians in 20 windows each: point estimates unchanged, intervals about as wide
+  // (the pedestrians, not the windows, are the independent draws).
+  const auto few = sharedProbeTally(syntheticSamples(80, 1.0, 72), 1).bins(400);
+  const auto many = sharedProbeTally(syntheticSamples(80, 1.0, 72), 20).bins(400);
+  int compared = 0;
+  for (std::size_t i = 0; i < few.size(); ++i) {
+    if (few[i].expected_hits < 20) continue;
+    ++compared;
+    const double w_few = few[i].ci95_ratio_cluster.hi - few[i].ci95_ratio_cluster.lo;
+    const double w_many = many[i].ci95_ratio_cluster.hi - many[i].ci95_ratio_cluster.lo;
+    EXPECT_GT(w_many, 0.5 * w_few) << few[i].p_lo;
+    // The Wilson interval, which treats probes as independent, shrinks with the copies.
+    EXPECT_LT(many[i].ci95_ratio.hi - many[i].ci95_ratio.lo, 0.5 * w_few) << few[i].p_lo;
+  }
+  EXPECT_GE(compared, 2);
+}
+
+TEST(RiskCalibration, TallyDetectsLightTailsAndMerges) {
+  // Truths spread twice as wide as predicted: the small predicted probabilities come true far
+  // more often (the heavy-tail failure issue 11 is about).
+  const auto bins = sharedProbeTally(syntheticSamples(800, 2.0, 73), 1).bins(200);
+  bool detected = false;
+  for (const auto& b : bins) {
+    if (b.p_hi <= 0.01 && b.expected_hits >= 5 && b.ci95_ratio_cluster.lo > 1.5) detected = true;
+  }
+  EXPECT_TRUE(detected);
+  const auto s1 = syntheticSamples(50, 1.0, 74), s2 = syntheticSamples(40, 1.0, 75);
+  auto t1 = sharedProbeTally(s1, 1), t2 = sharedProbeTally(s2, 1, 100000);
+  t1.merge(t2);
+  EXPECT_EQ(t1.clusters(), 90u);
+  const auto a = sharedProbeTally(s1, 1).bins(0), b = sharedProbeTally(s2, 1, 100000).bins(0);
+  const auto m = t1.bins(0);
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    EXPECT_EQ(m[i].probes, a[i].probes + b[i].probes);
+    EXPECT_EQ(m[i].hits, a[i].hits + b[i].hits);
+    EXPECT_TRUE(std::isnan(m[i].ci95_ratio_cluster.lo));  // not bootstrapped
+  }
+  EXPECT_THROW(RiskCalibrationTally({0.0, 0.5, 0.4, 1.0}), covnav::Error);
+}

@@ -149,7 +149,7 @@ TEST(Metrics, BootstrapResamplesPedestriansNotWindows) {
   EXPECT_EQ(computeMetrics(two_scenes).pedestrians, 120u);
 }
 
-TEST(Metrics, MixtureUsesTopComponentAndMixtureNll) {
+TEST(Metrics, MixtureUsesItsMeanForDistancesTopComponentForPpeiAndMixtureNll) {
   const Gaussian2 a({0, 0}, Eigen::Matrix2d::Identity());
   const Gaussian2 b({10, 0}, Eigen::Matrix2d::Identity());
   PredictedTrajectory p;
@@ -157,8 +157,13 @@ TEST(Metrics, MixtureUsesTopComponentAndMixtureNll) {
       GaussianMixture2(std::vector<GaussianMixture2::Component>{{0.4, a}, {0.6, b}}));
   const auto s = scoreSample(p, {{0, 0}});
   EXPECT_TRUE(s.mixture);
-  EXPECT_NEAR(s.displacement_m[0], 10.0, 1e-12);  // top component is b
-  EXPECT_NEAR(s.mahalanobis[0], 10.0, 1e-12);
+  EXPECT_NEAR(s.displacement_m[0], 6.0, 1e-12);  // the mixture mean (6, 0)
+  EXPECT_NEAR(s.mahalanobis[0], 10.0, 1e-12);    // top component is b
+  // Sharpness of the mixture covariance: I + 0.4 * 0.6 * 10^2 along x.
+  EXPECT_NEAR(s.sqrt_det_m2[0], std::sqrt(1.0 + 0.24 * 100.0), 1e-9);
+  // The truth sits at the mode of a: only the region around b's mode is denser.
+  EXPECT_GT(s.hdr_level[0], 0.0);
+  EXPECT_LT(s.hdr_level[0], 0.6);
   EXPECT_NEAR(s.nll[0],
               -GaussianMixture2(std::vector<GaussianMixture2::Component>{{0.4, a}, {0.6, b}})
                    .logPdf({0, 0}),
@@ -182,4 +187,16 @@ TEST(Metrics, RejectsEmptyAndMismatchedInput) {
   PredictedTrajectory p;
   p.steps.emplace_back(Gaussian2({0, 0}, Eigen::Matrix2d::Identity()));
   EXPECT_THROW(scoreSample(p, {{0, 0}, {1, 1}}), covnav::Error);
+}
+
+TEST(Metrics, MovingAndStandingAgentsAreSelectedByObservedSpeed) {
+  auto samples = calibratedSamples(30, 3, 17);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    samples[i].observed_speed_mps = i % 3 == 0 ? 0.01 : 1.2;
+  }
+  samples[1].observed_speed_mps = std::numeric_limits<double>::quiet_NaN();  // unknown: moving
+  EXPECT_EQ(selectAgents(samples, AgentMotion::kStanding).size(), 10u);
+  EXPECT_EQ(selectAgents(samples, AgentMotion::kMoving).size(), 20u);
+  EXPECT_EQ(selectAgents(samples, AgentMotion::kAll).size(), 30u);
+  EXPECT_EQ(agentMotionName(AgentMotion::kStanding), "standing");
 }

@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,14 @@ struct RiskCalibrationBin {
   Interval ci95_observed;         ///< Wilson score interval of observed
   double ratio = 0.0;             ///< observed / predicted (NaN when empty or predicted is 0)
   Interval ci95_ratio;            ///< ci95_observed / predicted
+  /// The sum of predicted P over the bin's probes: the hits a calibrated predictor expects.
+  double expected_hits = 0.0;
+  /// RiskCalibrationTally only: pedestrians with a probe in the bin, and the 95 % percentile
+  /// interval of hits / expected_hits from a cluster bootstrap over pedestrians (NaN when not
+  /// bootstrapped or empty).
+  std::size_t pedestrians = 0;
+  Interval ci95_ratio_cluster{std::numeric_limits<double>::quiet_NaN(),
+                              std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// Risk calibration of a predictor (the direct test that "the promised risk holds"): for every
@@ -66,5 +76,53 @@ std::vector<RiskCalibrationBin> mergeRiskCalibration(
 
 /// Wilson score interval for hits out of n at 95 % (z = 1.96); [0, 1] when n = 0.
 Interval wilsonInterval(std::size_t hits, std::size_t n);
+
+/// The predictor-independent probe rule of `covnav evaluate --risk-calibration`
+/// (docs/collision.md): around an anchor known before any predictor runs (the constant-velocity
+/// extrapolation of the observed track), probe centres at anchor + rho (cos a, sin a) with rho
+/// uniform in [0, reach_m] and a uniform, reach_m = reach_base_m + reach_per_s * lead time, from
+/// a generator seeded by (seed, key, step) alone: every predictor meets the same discs.
+struct ProbeRule {
+  double radius_m = 0.6;      ///< R of the probe discs (robot + pedestrian radius)
+  int probes_per_step = 4;
+  double reach_base_m = 0.4;  ///< 4 x (0.1 m + 0.25 m/s x lead): four "typical sigmas"
+  double reach_per_s = 1.0;
+  std::uint64_t seed = 1;
+  std::string validate() const;  ///< empty when valid
+};
+
+/// The probe centres of one target (key: e.g. a hash of scene, window and agent) at one step
+/// whose truth lies lead_s after t0.
+std::vector<Eigen::Vector2d> probeCentres(const Eigen::Vector2d& anchor, double lead_s,
+                                          std::uint64_t key, int step, const ProbeRule& rule);
+
+/// Risk calibration accumulated probe by probe with the pedestrian each probe belongs to, so
+/// its intervals can resample pedestrians (windows sliding with stride 1 give one pedestrian
+/// many correlated probes). Tallies of different splits merge into a pooled one.
+class RiskCalibrationTally final {
+ public:
+  /// Bin edges as RiskCalibrationOptions::bin_edges (validated the same way).
+  explicit RiskCalibrationTally(std::vector<double> bin_edges = RiskCalibrationOptions{}.bin_edges);
+  /// One probe disc: the exact collision probability of `mixture` with the disc (centre,
+  /// radius_m), whether `truth` lies in it, and the pedestrian (cluster) it belongs to.
+  void add(const core::GaussianMixture2& mixture, const Eigen::Vector2d& truth,
+           const Eigen::Vector2d& centre, double radius_m, std::uint64_t cluster);
+  /// Adds another tally's probes (same edges; its clusters are taken as distinct from this
+  /// one's only if their keys differ). Throws covnav::Error when the edges differ.
+  void merge(const RiskCalibrationTally& other);
+  /// The bins with Wilson intervals and, for replicates > 0, cluster-bootstrap intervals of the
+  /// ratio (percentile, `replicates` draws of as many pedestrians as there are, with
+  /// replacement, from `seed`).
+  std::vector<RiskCalibrationBin> bins(int replicates = 1000, std::uint64_t seed = 12345) const;
+  std::size_t clusters() const { return cells_.size(); }
+
+ private:
+  struct Cell {
+    std::size_t probes = 0, hits = 0;
+    double predicted = 0.0;
+  };
+  std::vector<double> edges_;
+  std::map<std::uint64_t, std::vector<Cell>> cells_;  ///< per cluster, per bin
+};
 
 }  // namespace covnav::collision

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,24 @@ class OraclePredictor : public Predictor {
       const Observation& observation, const std::vector<core::AgentTrack>& future) const = 0;
   /// Without the future an oracle cannot predict: throws covnav::Error.
   std::vector<core::PredictedTrajectory> predict(const Observation& observation) const override;
+};
+
+/// A predictor that adapts online to outcomes as they are revealed (adaptive conformal
+/// inference, `<base>_aci`): predict() uses the outcomes revealed so far and nothing else. The
+/// evaluation harness (visitPredictions) and a robot's loop call reveal() with a past prediction
+/// once its whole future has been observed, never earlier. reveal() and reset() must not run
+/// concurrently with each other; predict() may run concurrently with either (the state is
+/// guarded).
+class OnlinePredictor : public Predictor {
+ public:
+  /// Forgets every revealed outcome: the state of a freshly built predictor.
+  virtual void reset() = 0;
+  /// Reveals the outcome of an earlier prediction: `prediction` as predict() returned it for one
+  /// agent, `truth[k]` the agent's true position at step k (prediction.timeOf(k)); call it only
+  /// once prediction.timeOf(horizon - 1) has passed. A shorter truth (an agent lost early) updates
+  /// only the steps it has. Throws covnav::Error on a non-finite truth.
+  virtual void reveal(const core::PredictedTrajectory& prediction,
+                      const std::vector<Eigen::Vector2d>& truth) = 0;
 };
 
 }  // namespace covnav::prediction
