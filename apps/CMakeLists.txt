@@ -4,6 +4,7 @@ add_executable(covnav_cli
   covnav/cmd_bench.cpp
   covnav/cmd_bench_planner.cpp
   covnav/cmd_bench_predict.cpp
+  covnav/cmd_calibrate.cpp
   covnav/cmd_evaluate.cpp
   covnav/cmd_plan.cpp
   covnav/cmd_predict.cpp

@@ -1,7 +1,11 @@
 covnav_add_library(NAME prediction SOURCES
   src/builtin_predictors.cpp
+  src/calibrated_predictors.cpp
+  src/calibration.cpp
   src/calibration_split.cpp
+  src/conformal.cpp
   src/covariance_net.cpp
+  src/covnet_mix.cpp
   src/dataset.cpp
   src/eigen_nn.cpp
   src/evaluation.cpp
@@ -21,6 +25,7 @@ covnav_add_library(NAME prediction SOURCES
   src/prediction_io.cpp
   src/predictor_registry.cpp
   src/resampling.cpp
+  src/scale_mixture.cpp
   src/social_force.cpp
   src/social_force_fit.cpp
   src/social_force_fp.cpp

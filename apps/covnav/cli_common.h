@@ -17,6 +17,8 @@ using CommandList = std::vector<Command>;
 
 void addEvaluateCommand(CLI::App& root, CommandList& commands);
 void addTrainCommand(CLI::App& root, CommandList& commands);
+/// `covnav calibrate`: post-hoc calibration files (apps/covnav/cmd_calibrate.cpp).
+void addCalibrateCommand(CLI::App& root, CommandList& commands);
 /// `covnav predict`: JSON Lines of every agent's predicted distribution for a tracks file.
 void addPredictCommand(CLI::App& root, CommandList& commands);
 void addRiskCommand(CLI::App& root, CommandList& commands);

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   CommandList commands;
   covnav::apps::addEvaluateCommand(app, commands);
   covnav::apps::addTrainCommand(app, commands);
+  covnav::apps::addCalibrateCommand(app, commands);
   covnav::apps::addPredictCommand(app, commands);
   covnav::apps::addRiskCommand(app, commands);
   covnav::apps::addPlanCommand(app, commands);

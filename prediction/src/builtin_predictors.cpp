@@ -5,6 +5,7 @@
 #include "covnav/prediction/kinematic_model.h"
 #include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/prediction/predictor_registry.h"
+#include "calibrated_predictors.h"
 #include "networks.h"
 #include "sfm_registration.h"
 
@@ -39,6 +40,8 @@ void registerBuiltinPredictors(PredictorRegistry& registry) {
                 }});
   registerSocialForcePredictors(registry);
   registerCovarianceNetPredictors(registry);
+  registerCovNetMixPredictor(registry);
+  registerCalibratedPredictors(registry);
 }
 
 }  // namespace covnav::prediction::detail

@@ -24,32 +24,6 @@ namespace covnav::prediction::detail {
 
 namespace {
 
-/// Agent-centric base means [N,P,2] of the windows' targets, in samplesFromWindows order.
-std::vector<float> baseForWindows(const Predictor& base, const std::vector<Window>& windows,
-                                  const SampleSet& samples, bool progress,
-                                  const std::string& label) {
-  std::vector<float> out;
-  out.reserve(samples.size * samples.P() * 2);
-  std::size_t n = 0;
-  core::ProgressBar bar(label, windows.size(), progress);
-  for (std::size_t wi = 0; wi < windows.size(); ++wi) {
-    const auto& w = windows[wi];
-    const auto preds = predictWindow(base, w);
-    for (std::size_t idx : w.targets) {
-      const Eigen::Vector2d origin = samples.origin_world.at(n++);
-      for (const auto& step : preds[idx].steps) {
-        const Eigen::Vector2d m = step.top().mean() - origin;
-        out.push_back(static_cast<float>(m.x()));
-        out.push_back(static_cast<float>(m.y()));
-      }
-    }
-    bar.update(wi + 1);
-  }
-  bar.finish();
-  if (n != samples.size) throw Error("baseForWindows: sample order mismatch");
-  return out;
-}
-
 /// The predictor: base means from another registered predictor, covariances from the network.
 /// The network runs on the Eigen path (eigen_nn.h; the default) or on libtorch (the reference).
 /// kSampled on the Eigen path draws its K codes from its own seeded std::mt19937, so they are
@@ -106,14 +80,7 @@ class CovNetPredictor final : public Predictor {
     so.obs_len = cfg_.obs_len;
     so.pred_len = cfg_.pred_len;
     auto samples = samplesFromObservation(obs, so);
-    samples.base.reserve(samples.size * so.pred_len * 2);
-    for (std::size_t i = 0; i < samples.size; ++i) {
-      for (const auto& step : preds[i].steps) {
-        const Eigen::Vector2d m = step.top().mean() - samples.origin_world[i];
-        samples.base.push_back(static_cast<float>(m.x()));
-        samples.base.push_back(static_cast<float>(m.y()));
-      }
-    }
+    setBaseMeans(samples, preds);
     const Moments m =
         backend_ == NetworkBackend::kEigen ? momentsEigen(samples) : momentsLibtorch(samples);
     for (std::size_t i = 0; i < samples.size; ++i) {
@@ -274,8 +241,8 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
   base_config.model_set = o.split;
   const auto base = PredictorRegistry::instance().create(base_name, base_config);
   train_s.base =
-      baseForWindows(*base, train_w, train_s, o.progress, "base " + base_name + " train");
-  val_s.base = baseForWindows(*base, val_w, val_s, o.progress, "base " + base_name + " val");
+      baseMeansForWindows(*base, train_w, train_s, o.progress, "base " + base_name + " train");
+  val_s.base = baseMeansForWindows(*base, val_w, val_s, o.progress, "base " + base_name + " val");
   cfg.pos_scale_m = rmsObservedPosition(train_s);
   CovNet net(cfg);
   const Batch train = toBatch(train_s), val = toBatch(val_s);

@@ -25,11 +25,14 @@ struct CovNetConfig {
   double sigma_floor_m = kCovNetTrainingSigmaFloorM;
   double pos_scale_m = 1.0;
   std::string base = "sfm_goal";  ///< the mean predictor the covariances are trained around
+  /// Outputs of the decoder head per step: 3 (sigma_x, sigma_y, rho) for CovarianceNet,
+  /// 6 per component for the mixture head of covnet_mix (covnet_mix.h).
+  int head_outputs = 3;
 };
 // The one field list of the "config" object in covnet model files (missing keys: defaults).
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(CovNetConfig, obs_len, pred_len, dt_s, hidden,
                                                 attention, z_dim, dropout, sigma_floor_m,
-                                                pos_scale_m, base)
+                                                pos_scale_m, base, head_outputs)
 
 /// The paper's MLP: two fully connected layers with dropout and a sigmoid between them.
 struct MlpImpl : torch::nn::Module {
@@ -71,7 +74,7 @@ struct CovNetImpl : torch::nn::Module {
             register_module("posterior", Mlp(2 * c.hidden, c.hidden, 2 * c.z_dim, c.dropout))),
         dec_in(register_module("dec_in", torch::nn::Linear(2 + c.z_dim, c.hidden))),
         gru(register_module("gru", torch::nn::GRUCell(c.hidden, c.hidden))),
-        head(register_module("head", Mlp(c.hidden, c.hidden, 3, c.dropout))) {}
+        head(register_module("head", Mlp(c.hidden, c.hidden, c.head_outputs, c.dropout))) {}
 
   /// Final hidden state [B,H] of an LSTM over [B,T,F].
   static torch::Tensor lastHidden(torch::nn::LSTM& l, const torch::Tensor& x) {
@@ -113,7 +116,9 @@ struct CovNetImpl : torch::nn::Module {
     return {x.narrow(-1, 0, z), x.narrow(-1, z, z).clamp(-8.0, 8.0)};  // mu, log variance
   }
 
-  CovOut decode(const torch::Tensor& e_scene, const torch::Tensor& z, const torch::Tensor& base) {
+  /// The head's raw outputs [B,P,head_outputs] for codes z and base means [B,P,2].
+  torch::Tensor decodeRaw(const torch::Tensor& e_scene, const torch::Tensor& z,
+                          const torch::Tensor& base) {
     const double s = cfg.pos_scale_m;
     auto h = e_scene;
     auto prev = torch::zeros({e_scene.size(0), 2});
@@ -124,21 +129,53 @@ struct CovNetImpl : torch::nn::Module {
       o.push_back(head->forward(h));
       prev = base.select(1, t);
     }
-    const auto out = torch::stack(o, 1);  // [B,P,3]
+    return torch::stack(o, 1);  // [B,P,out]
+  }
+
+  /// sigma_x, sigma_y (positive, floored, metres) and rho from three raw outputs [B,P,>=3]
+  /// starting at column `first`.
+  CovOut covOutOf(const torch::Tensor& out, int64_t first = 0) const {
+    const double s = cfg.pos_scale_m;
     CovOut c;
-    c.sx = torch::nn::functional::softplus(out.select(2, 0)) * s + cfg.sigma_floor_m;
-    c.sy = torch::nn::functional::softplus(out.select(2, 1)) * s + cfg.sigma_floor_m;
-    c.rho = torch::tanh(out.select(2, 2)) * 0.995;
+    c.sx = torch::nn::functional::softplus(out.select(2, first)) * s + cfg.sigma_floor_m;
+    c.sy = torch::nn::functional::softplus(out.select(2, first + 1)) * s + cfg.sigma_floor_m;
+    c.rho = torch::tanh(out.select(2, first + 2)) * 0.995;
     return c;
   }
 
-  /// Inference with z at the prior mean (deterministic), or a sample of the prior.
-  CovOut infer(const Batch& b, bool sample, torch::Generator* gen = nullptr) {
+  CovOut decode(const torch::Tensor& e_scene, const torch::Tensor& z, const torch::Tensor& base) {
+    return covOutOf(decodeRaw(e_scene, z, base));
+  }
+
+  /// Raw head outputs with z at the prior mean (deterministic), or a sample of the prior.
+  torch::Tensor inferRaw(const Batch& b, bool sample, torch::Generator* gen = nullptr) {
     const auto e = encode(b);
     auto [mu, logvar] = split(prior->forward(e), cfg.z_dim);
     auto z = mu;
     if (sample) z = mu + torch::exp(0.5 * logvar) * torch::randn(mu.sizes(), *gen);
-    return decode(e, z, b.base);
+    return decodeRaw(e, z, b.base);
+  }
+
+  /// Inference with z at the prior mean (deterministic), or a sample of the prior.
+  CovOut infer(const Batch& b, bool sample, torch::Generator* gen = nullptr) {
+    return covOutOf(inferRaw(b, sample, gen));
+  }
+
+  /// One training pass in raw outputs: z from the posterior (reparametrized), z at the prior
+  /// mean (the inference path), and the KL [B] between posterior and prior.
+  struct RawTrainOut {
+    torch::Tensor posterior, prior_mean, kl;
+  };
+  RawTrainOut trainForwardRaw(const Batch& b, torch::Generator& gen) {
+    const auto e = encode(b);
+    const auto e_fut = lastHidden(fut_enc, b.fut / cfg.pos_scale_m);
+    auto [mu_p, lv_p] = split(prior->forward(e), cfg.z_dim);
+    auto [mu_q, lv_q] = split(posterior->forward(torch::cat({e, e_fut}, -1)), cfg.z_dim);
+    const auto z = mu_q + torch::exp(0.5 * lv_q) * torch::randn(mu_q.sizes(), gen);
+    const auto kl =
+        0.5 *
+        (lv_p - lv_q + (torch::exp(lv_q) + (mu_q - mu_p).pow(2)) / torch::exp(lv_p) - 1.0).sum(-1);
+    return {decodeRaw(e, z, b.base), decodeRaw(e, mu_p, b.base), kl};
   }
 
   /// What one training pass gives: the outputs with z drawn from the posterior, the outputs
@@ -150,15 +187,8 @@ struct CovNetImpl : torch::nn::Module {
 
   /// Training: z from the posterior (reparametrized) and at the prior mean, and the KL.
   TrainOut trainForward(const Batch& b, torch::Generator& gen) {
-    const auto e = encode(b);
-    const auto e_fut = lastHidden(fut_enc, b.fut / cfg.pos_scale_m);
-    auto [mu_p, lv_p] = split(prior->forward(e), cfg.z_dim);
-    auto [mu_q, lv_q] = split(posterior->forward(torch::cat({e, e_fut}, -1)), cfg.z_dim);
-    const auto z = mu_q + torch::exp(0.5 * lv_q) * torch::randn(mu_q.sizes(), gen);
-    const auto kl =
-        0.5 *
-        (lv_p - lv_q + (torch::exp(lv_q) + (mu_q - mu_p).pow(2)) / torch::exp(lv_p) - 1.0).sum(-1);
-    return {decode(e, z, b.base), decode(e, mu_p, b.base), kl};
+    const auto r = trainForwardRaw(b, gen);
+    return {covOutOf(r.posterior), covOutOf(r.prior_mean), r.kl};
   }
 
   CovNetConfig cfg;

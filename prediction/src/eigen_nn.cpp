@@ -69,8 +69,7 @@ void gemm(const Eigen::Ref<const NnMatrix>& w, const Eigen::Ref<const NnMatrix>&
                accumulate);
 }
 
-/// libtorch's softplus (beta 1, threshold 20).
-float softplus(float x) { return x > 20.0f ? x : std::log1p(std::exp(x)); }
+float softplus(float x) { return nnSoftplus(x); }
 
 }  // namespace
 
@@ -194,7 +193,8 @@ EigenCovNet::EigenCovNet(const NamedWeights& p, const Options& options) : opt_(o
                "covnet: nb_lstm is not LSTM(H + 1, H)");
   requireShape(prior_.l1.in() == H && prior_.l2.out() == 2 * z_dim_, "covnet: prior shape");
   requireShape(dec_in_.in() == 2 + z_dim_ && dec_in_.out() == H && gru_.w_ih.cols() == H &&
-                   gru_.w_hh.cols() == H && head_.l1.in() == H && head_.l2.out() == 3,
+                   gru_.w_hh.cols() == H && head_.l1.in() == H &&
+                   head_.l2.out() == opt_.head_outputs,
                "covnet: decoder shapes");
   // Checked after the weights, so a bad weight file is reported as such first.
   if (!(opt_.sigma_floor_m >= 0.0))
@@ -315,8 +315,8 @@ EigenCovNet::Output EigenCovNet::decode(const NnMatrix& e_scene, const NnMatrix&
   return o;
 }
 
-EigenCovNet::Output EigenCovNet::decodeBlock(const NnMatrix& e_scene, const NnMatrix& z,
-                                             const float* base, int steps) const {
+NnMatrix EigenCovNet::decodeHeadBlock(const NnMatrix& e_scene, const NnMatrix& z,
+                                      const float* base, int steps) const {
   const Index n = e_scene.cols(), P = steps, H = hidden_;
   const float inv_s = static_cast<float>(1.0 / opt_.pos_scale_m);
   // The decoder's inputs do not depend on its state: [base_{t-1} / s, z] for every step at once,
@@ -338,7 +338,14 @@ EigenCovNet::Output EigenCovNet::decodeBlock(const NnMatrix& e_scene, const NnMa
     gru_.step(gi, h);
     hs.middleCols(t * n, n) = h;
   }
-  const NnMatrix out = head_(hs);  // [3, P n]
+  return head_(hs);  // [out, P n]
+}
+
+EigenCovNet::Output EigenCovNet::decodeBlock(const NnMatrix& e_scene, const NnMatrix& z,
+                                             const float* base, int steps) const {
+  if (opt_.head_outputs != 3) throw Error("EigenCovNet::decode needs a 3-output head");
+  const Index n = e_scene.cols(), P = steps;
+  const NnMatrix out = decodeHeadBlock(e_scene, z, base, steps);  // [3, P n]
   const float s = static_cast<float>(opt_.pos_scale_m),
               floor_m = static_cast<float>(opt_.sigma_floor_m);
   Output o;
@@ -354,6 +361,23 @@ EigenCovNet::Output EigenCovNet::decodeBlock(const NnMatrix& e_scene, const NnMa
     }
   }
   return o;
+}
+
+NnMatrix EigenCovNet::inferPriorMeanHead(const SampleSet& s) const {
+  if (s.base.size() != s.size * s.P() * 2) throw Error("EigenCovNet: samples have no base means");
+  const NnMatrix e = encode(s);
+  const NnMatrix z = prior(e).first;
+  const Index n = e.cols(), block = static_cast<Index>(kNnAgentsPerBlock), P = s.P();
+  const int steps = static_cast<int>(P);
+  if (n <= block) return decodeHeadBlock(e, z, s.base.data(), steps);
+  NnMatrix out(opt_.head_outputs, P * n);
+  for (Index a = 0; a < n; a += block) {
+    const Index len = std::min(block, n - a);
+    const NnMatrix b = decodeHeadBlock(e.middleCols(a, len), z.middleCols(a, len),
+                                       s.base.data() + a * P * 2, steps);
+    for (Index t = 0; t < P; ++t) out.middleCols(t * n + a, len) = b.middleCols(t * len, len);
+  }
+  return out;
 }
 
 EigenCovNet::Output EigenCovNet::inferPriorMean(const SampleSet& s) const {

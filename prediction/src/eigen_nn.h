@@ -10,6 +10,7 @@
 // weights are stored as libtorch stores them, [out, in].
 
 #include <Eigen/Core>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <random>
@@ -64,6 +65,9 @@ struct NnGruCell {
   void step(const Eigen::Ref<const NnMatrix>& gi, NnMatrix& h) const;
 };
 
+/// libtorch's softplus (beta 1, threshold 20).
+inline float nnSoftplus(float x) { return x > 20.0f ? x : std::log1p(std::exp(x)); }
+
 /// Scenes with more agents run in blocks of this many (the matrices of one block stay in cache
 /// and below the allocator's trim threshold; every agent's result is the same either way).
 inline constexpr std::size_t kNnAgentsPerBlock = 32;
@@ -78,6 +82,9 @@ class EigenCovNet final {
     /// The model file's sigma floor (CovNetConfig::sigma_floor_m); no default, the constructor
     /// throws when it is not set.
     double sigma_floor_m = std::numeric_limits<double>::quiet_NaN();
+    /// Outputs of the decoder head per step (CovNetConfig::head_outputs): 3 for CovarianceNet;
+    /// decode() needs 3, decodeHead() takes any.
+    int head_outputs = 3;
   };
   /// Outputs for n agents, each [P, n] (column i = agent i): sigma_x, sigma_y (m), rho.
   struct Output {
@@ -99,9 +106,14 @@ class EigenCovNet final {
   Output decode(const NnMatrix& e_scene, const NnMatrix& z, const float* base, int steps) const;
   /// z at the prior mean (deterministic): CovNet::infer(batch, false).
   Output inferPriorMean(const SampleSet& s) const;
+  /// The head's raw outputs [head_outputs, P * n], time-major (column t * n + i is step t of
+  /// agent i), with z at the prior mean: CovNet::inferRaw(batch, false).
+  NnMatrix inferPriorMeanHead(const SampleSet& s) const;
 
  private:
   NnMatrix encodeBlock(const SampleSet& s) const;
+  NnMatrix decodeHeadBlock(const NnMatrix& e_scene, const NnMatrix& z, const float* base,
+                           int steps) const;
   Output decodeBlock(const NnMatrix& e_scene, const NnMatrix& z, const float* base,
                      int steps) const;
 

@@ -45,5 +45,9 @@ std::unique_ptr<Predictor> makeCovNetPredictor(const std::string& name, const st
                                                NetworkBackend backend = defaultNetworkBackend());
 /// Registers covnet, covnet_k, covnet_cal and covnet_cv.
 void registerCovarianceNetPredictors(PredictorRegistry& registry);
+/// Registers covnet_mix (covnet_mix.cpp).
+void registerCovNetMixPredictor(PredictorRegistry& registry);
+/// Trains covnet_mix around sfm_goal, warm-started from covnet_<set>.pt.
+TrainReport trainCovNetMix(const TrainOptions& options);
 
 }  // namespace covnav::prediction::detail

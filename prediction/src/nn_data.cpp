@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "covnav/core/error.h"
+#include "covnav/core/progress.h"
+#include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/splits.h"
 
 namespace covnav::prediction::detail {
@@ -168,6 +170,44 @@ double rmsObservedPosition(const SampleSet& s) {
     }
   }
   return cnt > 0 ? std::sqrt(ss / cnt) : 1.0;
+}
+
+std::vector<float> baseMeansForWindows(const Predictor& base, const std::vector<Window>& windows,
+                                       const SampleSet& samples, bool progress,
+                                       const std::string& label) {
+  std::vector<float> out;
+  out.reserve(samples.size * samples.P() * 2);
+  std::size_t n = 0;
+  core::ProgressBar bar(label, windows.size(), progress);
+  for (std::size_t wi = 0; wi < windows.size(); ++wi) {
+    const auto& w = windows[wi];
+    const auto preds = predictWindow(base, w);
+    for (std::size_t idx : w.targets) {
+      const Eigen::Vector2d origin = samples.origin_world.at(n++);
+      for (const auto& step : preds[idx].steps) {
+        const Eigen::Vector2d m = step.top().mean() - origin;
+        out.push_back(static_cast<float>(m.x()));
+        out.push_back(static_cast<float>(m.y()));
+      }
+    }
+    bar.update(wi + 1);
+  }
+  bar.finish();
+  if (n != samples.size) throw Error("baseMeansForWindows: sample order mismatch");
+  return out;
+}
+
+void setBaseMeans(SampleSet& samples, const std::vector<core::PredictedTrajectory>& preds) {
+  if (preds.size() != samples.size) throw Error("setBaseMeans: one prediction per sample needed");
+  samples.base.clear();
+  samples.base.reserve(samples.size * samples.P() * 2);
+  for (std::size_t i = 0; i < samples.size; ++i) {
+    for (const auto& step : preds[i].steps) {
+      const Eigen::Vector2d m = step.top().mean() - samples.origin_world[i];
+      samples.base.push_back(static_cast<float>(m.x()));
+      samples.base.push_back(static_cast<float>(m.y()));
+    }
+  }
 }
 
 }  // namespace covnav::prediction::detail

@@ -11,6 +11,7 @@
 
 #include "covnav/core/agent_track.h"
 #include "covnav/prediction/observation.h"
+#include "covnav/prediction/predictor.h"
 #include "covnav/prediction/windows.h"
 
 namespace covnav::prediction::detail {
@@ -55,6 +56,14 @@ SampleSet samplesFromObservation(const Observation& obs, const SampleOptions& op
 
 /// Samples for the target agents of every window, with their true future (training).
 SampleSet samplesFromWindows(const std::vector<Window>& windows, const SampleOptions& options);
+
+/// Agent-centric base means [N,P,2] (SampleSet::base layout) of the windows' targets, in
+/// samplesFromWindows order, from the top component of `base`'s predictions.
+std::vector<float> baseMeansForWindows(const Predictor& base, const std::vector<Window>& windows,
+                                       const SampleSet& samples, bool progress,
+                                       const std::string& label);
+/// Fills samples.base from one prediction per sample (samplesFromObservation order).
+void setBaseMeans(SampleSet& samples, const std::vector<core::PredictedTrajectory>& preds);
 
 /// RMS of the observed agent-centric positions over observed slots (m): the networks' input
 /// normalization.

@@ -19,6 +19,7 @@ std::string PredictorOptions::validate() const {
     return "network_backend '" + network_backend + "': expected eigen, libtorch or empty";
   }
   if (samples < 0) return "samples must be >= 0 (0 = the predictor's default)";
+  if (!(alpha >= 0.0 && alpha < 1.0)) return "alpha must lie in [0, 1) (0 = the model's)";
   return {};
 }
 

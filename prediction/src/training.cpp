@@ -49,6 +49,7 @@ const std::vector<TrainerInfo>& trainers() {
       {"goal", "transformer goal predictor"},
       {"covnet", "CovarianceNet around sfm_goal"},
       {"covnet_cv", "CovarianceNet around cv"},
+      {"covnet_mix", "CovarianceNet with a stays / moves mixture head around sfm_goal"},
       {"cv", "covariance growth of the constant-velocity predictor (maximum likelihood)"},
       {"linear", "covariance growth of the least-squares linear predictor"},
   };
@@ -75,6 +76,7 @@ TrainReport trainModel(const TrainOptions& options) {
     if (options.model == "goal") return detail::trainGoalTransformer(options);
     if (options.model == "covnet") return detail::trainCovarianceNet(options, "covnet", "sfm_goal");
     if (options.model == "covnet_cv") return detail::trainCovarianceNet(options, "covnet_cv", "cv");
+    if (options.model == "covnet_mix") return detail::trainCovNetMix(options);
     if (options.model == "cv") return trainKinematic(options, KinematicMean::kConstantVelocity);
     if (options.model == "linear") return trainKinematic(options, KinematicMean::kLinearFit);
   } catch (const c10::Error& e) {

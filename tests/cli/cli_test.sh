@@ -33,6 +33,8 @@ expect 2 "repeats" -- "$covnav" bench predict --repeats 0
 expect 2 "min-seconds" -- "$covnav" bench predict --min-seconds nan
 expect 2 "agents" -- "$covnav" bench predict --agents 0
 expect 2 "unknown predictor 'nope'" -- "$covnav" bench predict --predictor nope
+expect 2 "method" -- "$covnav" calibrate nomethod --base cv --split eth
+expect 2 "unknown predictor 'nope'" -- "$covnav" calibrate gsm --base nope --split eth
 expect 2 "part" -- "$covnav" evaluate --predictor cv --split eth --part train
 
 # A data root of synthetic files: bad input gets file:line, good input gets its own row.

@@ -12,6 +12,7 @@
 
 #include "common/test_data.h"
 #include "covariance_net_model.h"
+#include "covnet_mix.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "eigen_nn.h"
@@ -388,4 +389,86 @@ TEST(EigenNn, BadWeightsGiveClearErrors) {
   w = namedWeights(*net);
   w["att_v.weight"] = NnMatrix::Zero(2, 16);
   EXPECT_THROW(EigenCovNet(w, {}), covnav::Error);
+}
+
+TEST(EigenNn, MixtureHeadMatchesLibtorchAndItsLossIsTheMixtureLogDensity) {
+  CovNetConfig cfg = covConfig(32, 16, 8);
+  cfg.head_outputs = kMixComponents * kOutputsPerComponent;
+  torch::manual_seed(21);
+  CovNet net(cfg);
+  scaleParameters(*net, 2.0);
+  net->eval();
+  EigenCovNet::Options o;
+  o.dt_s = cfg.dt_s;
+  o.pos_scale_m = cfg.pos_scale_m;
+  o.sigma_floor_m = cfg.sigma_floor_m;
+  o.head_outputs = cfg.head_outputs;
+  const EigenCovNet eig(namedWeights(*net), o);
+  // 40 agents: more than one block of kNnAgentsPerBlock.
+  const SampleSet s = randomSamples(40, 9);
+  torch::NoGradGuard ng;
+  const Batch b = toBatch(s);
+  const auto raw_ref = net->inferRaw(b, false).contiguous();  // [n, P, 18]
+  const NnMatrix raw = eig.inferPriorMeanHead(s);              // [18, P n]
+  const auto acc = raw_ref.accessor<float, 3>();
+  const auto n = static_cast<Eigen::Index>(s.size), P = static_cast<Eigen::Index>(s.P());
+  ASSERT_EQ(raw.rows(), cfg.head_outputs);
+  ASSERT_EQ(raw.cols(), P * n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index k = 0; k < P; ++k) {
+      for (int c = 0; c < cfg.head_outputs; ++c) {
+        ASSERT_NEAR(raw(c, k * n + i), acc[i][k][c], kAtol + kRtol * std::abs(acc[i][k][c]))
+            << "agent " << i << " step " << k << " output " << c;
+      }
+    }
+  }
+  // The libtorch mixture NLL against GaussianMixture2::logPdf of the same mixture.
+  const Batch fb = [&] {
+    Batch x = b;
+    x.fut = b.base + 0.5 * torch::randn(b.base.sizes());
+    return x;
+  }();
+  const auto nll = mixtureNll(mixOf(cfg, raw_ref, fb.base), fb.fut).contiguous();
+  const auto nll_acc = nll.accessor<float, 2>();
+  const auto fut = fb.fut.accessor<float, 3>();
+  for (Eigen::Index i = 0; i < n; i += 7) {
+    for (Eigen::Index k = 0; k < P; k += 3) {
+      const float* r = raw.col(k * n + i).data();
+      const Eigen::Vector2d base(s.base[(i * P + k) * 2], s.base[(i * P + k) * 2 + 1]);
+      const auto mix = mixtureFromRaw(cfg, r, kMixComponents, base, Eigen::Vector2d::Zero());
+      ASSERT_EQ(mix.size(), 3u);
+      EXPECT_EQ(mix.components()[0].gaussian.mean(), Eigen::Vector2d::Zero());  // stays
+      EXPECT_NEAR((mix.components()[1].gaussian.mean() - base).norm(), 0.0, 1e-6);  // moves
+      const double ref = -mix.logPdf(Eigen::Vector2d(fut[i][k][0], fut[i][k][1]));
+      EXPECT_NEAR(nll_acc[i][k], ref, 1e-4 + 1e-4 * std::abs(ref)) << i << " " << k;
+    }
+  }
+}
+
+TEST(EigenNn, MixtureWarmStartGivesEveryComponentCovnetsCovariance) {
+  const std::string path = std::string(COVNAV_TEST_MODELS_DIR) + "/covnet_eth.pt";
+  COVNAV_REQUIRE_FILE(path);
+  const auto meta = readModelMeta(path, kCovNetModelName, "eth");
+  const CovNetConfig cov_cfg = meta.at("config").get<CovNetConfig>();
+  CovNet covnet(cov_cfg);
+  loadModelWeights(path, *covnet);
+  covnet->eval();
+  CovNetConfig cfg = cov_cfg;
+  cfg.head_outputs = kMixComponents * kOutputsPerComponent;
+  CovNet mix(cfg);
+  warmStart(mix, path, "eth");
+  mix->eval();
+  torch::NoGradGuard ng;
+  const Batch b = toBatch(randomSamples(6, 10));
+  const auto c = covnet->infer(b, false);
+  const auto m = mixOf(cfg, mix->inferRaw(b, false), b.base);
+  for (int j = 0; j < kMixComponents; ++j) {
+    EXPECT_TRUE(torch::allclose(m.sx.select(2, j), c.sx, 1e-5, 1e-6)) << j;
+    EXPECT_TRUE(torch::allclose(m.rho.select(2, j), c.rho, 1e-5, 1e-6)) << j;
+  }
+  const auto w = m.log_w.exp();
+  EXPECT_NEAR(w.select(2, 0).mean().item<double>(), 0.026, 0.002);
+  EXPECT_NEAR(w.select(2, 1).mean().item<double>(), 0.858, 0.002);
+  // Component 2 starts on the base mean (zero offsets).
+  EXPECT_TRUE(torch::allclose(m.mean.select(2, 2), b.base, 1e-6, 1e-6));
 }

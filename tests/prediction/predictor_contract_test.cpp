@@ -2,7 +2,9 @@
 // registering them.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
+#include <tuple>
 
 #include "common/test_data.h"
 #include "covnav/core/error.h"
@@ -121,6 +123,72 @@ TEST(PredictorContract, NoRegisteredPredictorSeesTheFuture) {
   }
   EXPECT_GT(checked, 0);
   EXPECT_GT(removals, 0) << "no window had a non-target agent to remove samples from";
+}
+
+TEST(PredictorContract, OnlinePredictorsReadOnlyRevealedOutcomes) {
+  // The online protocol on two synthetic scenes: the true futures of every window whose future
+  // ends after T are moved; the predictions of every window with t0 <= T must not change (only
+  // futures ending at or before t0 may have been revealed to them), and later ones must (the
+  // predictor does adapt to what it is shown, or this test could not fail).
+  const auto ctx = committedModels();
+  auto windows = buildWindows(syntheticScene(2));
+  for (auto w : buildWindows(syntheticScene(3))) {
+    w.scene = "synthetic_b";
+    windows.push_back(std::move(w));
+  }
+  ASSERT_GT(windows.size(), 20u);
+  double t_min = 1e300, t_max = -1e300;
+  for (const auto& w : windows) {
+    t_min = std::min(t_min, w.observation.t0_s);
+    t_max = std::max(t_max, w.observation.t0_s);
+  }
+  const double T = 0.5 * (t_min + t_max);
+  auto moved = windows;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> z(0.0, 3.0);
+  for (auto& w : moved) {
+    if (w.observation.t0_s + w.observation.horizon_steps * w.observation.dt_s <= T + 1e-9) continue;
+    for (auto& f : w.future) {
+      for (auto& p : f.p_world) p += Eigen::Vector2d(z(rng), z(rng));
+    }
+  }
+  using Key = std::tuple<std::string, std::int64_t, std::size_t>;
+  auto run = [&](Predictor& p, const std::vector<Window>& ws) {
+    std::map<Key, covnav::core::PredictedTrajectory> out;
+    EvaluationOptions o;
+    o.progress = false;
+    visitPredictions(p, ws, [&](const Window& w, std::size_t idx, const auto& pred) {
+      out.emplace(Key{w.scene, w.first_frame, idx}, pred);
+    }, o);
+    return out;
+  };
+  auto& registry = PredictorRegistry::instance();
+  int online = 0;
+  for (const auto& name : registry.names()) {
+    if (registry.entry(name).oracle) continue;
+    auto predictor = registry.create(name, ctx);
+    if (!isOnline(*predictor)) continue;
+    ++online;
+    const auto a = run(*predictor, windows), b = run(*predictor, moved);
+    ASSERT_EQ(a.size(), b.size());
+    int later_changed = 0;
+    for (const auto& w : windows) {
+      for (std::size_t idx : w.targets) {
+        const Key key{w.scene, w.first_frame, idx};
+        const bool same = samePrediction({a.at(key)}, {b.at(key)});
+        if (w.observation.t0_s <= T + 1e-9) {
+          EXPECT_TRUE(same) << name << ": window at t0 " << w.observation.t0_s
+                            << " changed although only futures ending after " << T << " moved";
+        } else {
+          later_changed += !same;
+        }
+      }
+    }
+    EXPECT_GT(later_changed, 0) << name << " never adapted to the revealed outcomes";
+    // Offline scoring of an online predictor is refused.
+    EXPECT_THROW(scoreWindows(static_cast<const Predictor&>(*predictor), windows), covnav::Error);
+  }
+  EXPECT_GT(online, 0) << "no online predictor registered";
 }
 
 TEST(PredictorContract, EveryPredictorHandlesShortTracksAndKeepsTheContract) {

@@ -20,6 +20,9 @@ struct PredictorOptions {
   std::string network_backend;
   /// covnet_k: prior samples of the latent code averaged per prediction (0 = its default, 20).
   int samples = 0;
+  /// <base>_conf and <base>_aci: the target miscoverage alpha in (0, 1) (0 = the model file's,
+  /// 1 - 98.89 %). A conformal set needs alpha >= 1 / (n + 1) for n calibration scores.
+  double alpha = 0.0;
   /// Empty when every field is valid, else what is wrong.
   std::string validate() const;
 };

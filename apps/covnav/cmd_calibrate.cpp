@@ -1,0 +1,74 @@
+// `covnav calibrate METHOD --base BASE --split SET`: fits a post-hoc calibration (gsm, conf,
+// aci) on the calibration half of SET's val part and writes models/<base>_<method>_<set>.json.
+#include <iostream>
+#include <memory>
+
+#include "cli_common.h"
+#include "covnav/prediction/calibration.h"
+#include "covnav/prediction/folders.h"
+#include "covnav/prediction/splits.h"
+
+namespace covnav::apps {
+
+namespace {
+
+struct CalibrateArgs {
+  prediction::CalibrateOptions options;
+  std::string data, models;
+  bool no_progress = false;
+};
+
+}  // namespace
+
+void addCalibrateCommand(CLI::App& root, CommandList& commands) {
+  auto args = std::make_shared<CalibrateArgs>();
+  auto command = std::make_shared<std::string>();
+  CLI::App* cmd = root.add_subcommand(
+      "calibrate",
+      "Fit a post-hoc calibration of a predictor on the calibration half of a split's val part");
+  auto& o = args->options;
+  cmd->add_option("method", o.method,
+                  "gsm (Gaussian scale mixture), conf (split conformal) or aci (adaptive "
+                  "conformal inference around <base>_gsm, which must exist)")
+      ->required()
+      ->check(CLI::IsMember(prediction::calibrationMethods()));
+  cmd->add_option("--base", o.base, "registered base predictor (one Gaussian per step)")
+      ->required();
+  std::vector<std::string> sets = prediction::splitNames();
+  sets.push_back("all5");
+  cmd->add_option("--split", o.model_set, "eth|hotel|univ|zara1|zara2|all5")
+      ->required()
+      ->check(CLI::IsMember(sets));
+  cmd->add_option("--data", args->data,
+                  "ETH/UCY root (default: $COVNAV_DATA or ../shared/data/eth_ucy)");
+  cmd->add_option("--models", args->models, "models folder (read and written)");
+  cmd->add_option("--scales", o.scales, "gsm: covariance multipliers of the components")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--alpha", o.alpha, "conf, aci: target miscoverage (default 1 - 98.89 %)")
+      ->check(CLI::Range(1e-6, 0.5));
+  cmd->add_option("--gammas", o.gammas, "aci: candidate step sizes")->check(CLI::Range(1e-6, 0.5));
+  cmd->add_option("--seed", o.seed, "conf: seed of the one-window-per-pedestrian choice");
+  cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");
+  cmd->parse_complete_callback([cmd, command] {
+    std::string s = "covnav calibrate";
+    for (const auto& r : cmd->get_options()) {
+      for (const auto& v : r->results()) {
+        s += " " + (r->get_name().rfind("--", 0) == 0 ? r->get_name() + " " : std::string()) + v;
+      }
+    }
+    *command = s;
+  });
+  commands.push_back({cmd, [args, command]() -> int {
+                        requireRegisteredPredictor(args->options.base);
+                        auto o = args->options;
+                        o.data_root = dataRootFromFlag(args->data);
+                        o.models_dir = prediction::resolveModelsDir(args->models);
+                        o.progress = !args->no_progress;
+                        o.command = *command;
+                        const auto rep = prediction::calibrate(o);
+                        std::cout << rep.summary << "\nwrote " << rep.model_path << "\n";
+                        return 0;
+                      }});
+}
+
+}  // namespace covnav::apps

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "covnav/prediction/calibration_split.h"
+
+namespace covnav::prediction {
+
+/// The post-hoc calibration methods `covnav calibrate` fits (docs/calibration.md):
+/// - gsm: per-step Gaussian scale mixture of the base covariance, weights by maximum likelihood
+///   (per motion class: moving / standing agents);
+/// - conf: split-conformal per-step quantile of the base's Mahalanobis distance, one window per
+///   pedestrian, with the finite-sample correction;
+/// - aci: adaptive conformal inference around `<base>_gsm`, its step size chosen on the
+///   selection half.
+const std::vector<std::string>& calibrationMethods();
+
+/// The sigma floor (m) of every component a calibrated predictor emits.
+inline constexpr double kCalibrationSigmaFloorM = 0.05;
+/// The miscoverage conf and aci target by default: 1 - 98.89 %, the mass of PPEI_3 / HDR_3.
+inline constexpr double kDefaultConformalAlpha = 0.011108996538242;
+
+/// The predictor the planner, the closed loop and the demo use by default, registered also as
+/// `recommended`; chosen on the selection halves (docs/calibration.md, "The recommended
+/// predictor").
+inline constexpr const char* kRecommendedPredictor = "covnet_aci";
+
+/// What one `covnav calibrate METHOD --base BASE --split SET` run does.
+struct CalibrateOptions {
+  std::string method;      ///< gsm | conf | aci
+  std::string base;        ///< registered predictor (one Gaussian per step), e.g. covnet, cv
+  std::string model_set;   ///< eth|hotel|univ|zara1|zara2|all5
+  std::string data_root;   ///< ETH/UCY root
+  std::string models_dir;  ///< where the base's files are read and the result is written
+  /// gsm: covariance multipliers of the components (the default: 1/16 .. 64, ratio 4).
+  std::vector<double> scales = {1.0 / 16, 0.25, 1.0, 4.0, 16.0, 64.0};
+  /// gsm: a motion class keeps its own weights only with at least this many points per step.
+  std::size_t min_class_points = 200;
+  double alpha = kDefaultConformalAlpha;  ///< conf, aci: target miscoverage
+  /// aci: candidate step sizes. Among those whose online coverage of the adapted level on the
+  /// selection half is within 0.5 point of 1 - alpha the lowest online NLL wins, else the one
+  /// closest to the level.
+  std::vector<double> gammas = {0.001, 0.002, 0.005, 0.01, 0.02, 0.05};
+  std::uint64_t val_seed = kValHalfSeed;  ///< the calibration / selection split of val
+  std::uint64_t seed = 1;                 ///< conf: which window of each pedestrian is kept
+  bool progress = true;
+  std::string command;     ///< stored in the file
+  std::string validate() const;
+};
+
+struct CalibrateReport {
+  std::string model_path;
+  std::string summary;  ///< a paragraph for the log and models/README.md
+  double seconds = 0.0;
+};
+
+/// Fits the method on the calibration half of the set's val part (after running the base
+/// predictor from its model files), measures the result on the selection half, and writes
+/// <models_dir>/<base>_<method>_<set>.json atomically. Never reads a test part. Throws
+/// covnav::Error on bad options, a base that is not one Gaussian per step, or missing files.
+CalibrateReport calibrate(const CalibrateOptions& options);
+
+/// <models_dir>/<base>_<method>_<set>.json
+std::string calibrationModelPath(const std::string& models_dir, const std::string& base,
+                                 const std::string& method, const std::string& model_set);
+
+}  // namespace covnav::prediction

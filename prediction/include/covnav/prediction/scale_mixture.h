@@ -1,0 +1,55 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "covnav/core/gaussian_mixture.h"
+
+namespace covnav::prediction {
+
+/// The radial law of a Gaussian scale mixture: covariance multipliers s_j of one base covariance
+/// with weights w_j. Under it the squared base Mahalanobis distance d^2 of a truth has the
+/// survival function sum_j w_j exp(-d^2 / (2 s_j)), a mixture of exponentials in d^2, so only
+/// such laws can be represented (docs/calibration.md).
+struct ScaleMixtureLaw {
+  std::vector<double> scales;   ///< s_j > 0
+  std::vector<double> weights;  ///< w_j >= 0, summing to 1
+  /// P(d^2 <= d2) ignoring the sigma floor.
+  double cdf(double d2) const;
+  /// The d^2 with cdf(d^2) = level (bisection to 1e-12 relative); level in (0, 1).
+  double quantileD2(double level) const;
+  /// Empty when valid, else what is wrong.
+  std::string validate() const;
+};
+
+/// The covariance with its eigenvalues raised to at least floor_m^2 (same eigenvectors): no
+/// standard deviation below floor_m. floor_m = 0 returns the covariance unchanged.
+Eigen::Matrix2d floorCovariance(const Eigen::Matrix2d& cov_m2, double floor_m);
+
+/// The scale mixture of a base Gaussian: components N(mean, floorCovariance(extra_scale * s_j *
+/// Sigma, floor_m)) with the law's weights; components of zero weight are left out.
+core::GaussianMixture2 scaleMixtureOf(const core::Gaussian2& base, const ScaleMixtureLaw& law,
+                                      double floor_m, double extra_scale = 1.0);
+
+/// What fitScaleMixtureWeights reports.
+struct ScaleMixtureFit {
+  std::vector<double> weights;
+  double mean_nll = 0.0;       ///< nats per point at the optimum
+  double base_mean_nll = 0.0;  ///< the base Gaussian's (floored) NLL on the same points
+  int iterations = 0;
+  bool converged = false;
+};
+
+/// Maximum-likelihood weights of fixed scales by EM accelerated with SQUAREM (the
+/// log-likelihood is concave in the weights, so the fixed point is the global optimum):
+/// truths[i] scored under scaleMixtureOf(base[i]). The likelihood uses the floored components,
+/// so the weights are exact ML for the mixture the predictor emits. Converged when no weight
+/// moves by more than `tolerance` or the log-likelihood by more than 1e-13 relative in one
+/// cycle; stops after max_iterations EM steps otherwise.
+/// Throws covnav::Error on empty or mismatched input or invalid scales.
+ScaleMixtureFit fitScaleMixtureWeights(const std::vector<core::Gaussian2>& base,
+                                       const std::vector<Eigen::Vector2d>& truths,
+                                       const std::vector<double>& scales, double floor_m,
+                                       int max_iterations = 2000, double tolerance = 1e-9);
+
+}  // namespace covnav::prediction

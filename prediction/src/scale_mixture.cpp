@@ -1,0 +1,176 @@
+#include "covnav/prediction/scale_mixture.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "covnav/core/error.h"
+
+namespace covnav::prediction {
+
+double ScaleMixtureLaw::cdf(double d2) const {
+  double c = 0.0;
+  for (std::size_t j = 0; j < scales.size(); ++j) c += weights[j] * -std::expm1(-0.5 * d2 / scales[j]);
+  return c;
+}
+
+double ScaleMixtureLaw::quantileD2(double level) const {
+  if (!(level > 0.0 && level < 1.0)) throw Error("ScaleMixtureLaw: level must lie in (0, 1)");
+  double lo = 0.0, hi = 1.0;
+  while (cdf(hi) < level && hi < 1e300) hi *= 2.0;
+  for (int it = 0; it < 200 && hi - lo > 1e-12 * hi; ++it) {
+    const double m = 0.5 * (lo + hi);
+    (cdf(m) < level ? lo : hi) = m;
+  }
+  return 0.5 * (lo + hi);
+}
+
+std::string ScaleMixtureLaw::validate() const {
+  std::ostringstream os;
+  if (scales.empty() || scales.size() != weights.size()) {
+    os << "needs as many weights as scales (got " << scales.size() << " scales, "
+       << weights.size() << " weights)";
+    return os.str();
+  }
+  double sum = 0.0;
+  for (std::size_t j = 0; j < scales.size(); ++j) {
+    if (!(scales[j] > 0.0) || !std::isfinite(scales[j])) os << "scale " << j << " not > 0; ";
+    if (!(weights[j] >= 0.0) || !std::isfinite(weights[j])) os << "weight " << j << " < 0; ";
+    sum += weights[j];
+  }
+  if (std::abs(sum - 1.0) > 1e-6) os << "weights sum to " << sum << ", not 1";
+  return os.str();
+}
+
+Eigen::Matrix2d floorCovariance(const Eigen::Matrix2d& cov, double floor_m) {
+  if (!(floor_m > 0.0)) return cov;
+  const double f2 = floor_m * floor_m;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
+  const Eigen::Vector2d ev = es.eigenvalues();
+  if (ev(0) >= f2) return cov;
+  const Eigen::Vector2d clamped = ev.cwiseMax(f2);
+  Eigen::Matrix2d out = es.eigenvectors() * clamped.asDiagonal() * es.eigenvectors().transpose();
+  out(0, 1) = out(1, 0) = 0.5 * (out(0, 1) + out(1, 0));
+  return out;
+}
+
+core::GaussianMixture2 scaleMixtureOf(const core::Gaussian2& base, const ScaleMixtureLaw& law,
+                                      double floor_m, double extra_scale) {
+  std::vector<core::GaussianMixture2::Component> comps;
+  double sum = 0.0;
+  for (std::size_t j = 0; j < law.scales.size(); ++j) {
+    if (!(law.weights[j] > 0.0)) continue;
+    comps.push_back({law.weights[j],
+                     core::Gaussian2(base.mean(), floorCovariance(extra_scale * law.scales[j] *
+                                                                      base.cov(),
+                                                                  floor_m))});
+    sum += law.weights[j];
+  }
+  if (comps.empty()) throw Error("scaleMixtureOf: the law has no component of positive weight");
+  for (auto& c : comps) c.weight /= sum;
+  return core::GaussianMixture2(std::move(comps));
+}
+
+ScaleMixtureFit fitScaleMixtureWeights(const std::vector<core::Gaussian2>& base,
+                                       const std::vector<Eigen::Vector2d>& truths,
+                                       const std::vector<double>& scales, double floor_m,
+                                       int max_iterations, double tolerance) {
+  if (base.empty() || base.size() != truths.size()) {
+    throw Error("fitScaleMixtureWeights: needs one truth per base Gaussian and at least one");
+  }
+  if (scales.empty()) throw Error("fitScaleMixtureWeights: no scales");
+  for (double s : scales) {
+    if (!(s > 0.0) || !std::isfinite(s)) throw Error("fitScaleMixtureWeights: scales must be > 0");
+  }
+  const std::size_t n = base.size(), K = scales.size();
+  // Component likelihoods relative to each point's best component: lik[i K + j] in (0, 1].
+  std::vector<double> lik(n * K), shift(n);
+  ScaleMixtureFit fit;
+  for (std::size_t i = 0; i < n; ++i) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < K; ++j) {
+      const core::Gaussian2 g(base[i].mean(), floorCovariance(scales[j] * base[i].cov(), floor_m));
+      lik[i * K + j] = g.logPdf(truths[i]);
+      best = std::max(best, lik[i * K + j]);
+    }
+    shift[i] = best;
+    for (std::size_t j = 0; j < K; ++j) lik[i * K + j] = std::exp(lik[i * K + j] - best);
+    fit.base_mean_nll -=
+        core::Gaussian2(base[i].mean(), floorCovariance(base[i].cov(), floor_m)).logPdf(truths[i]);
+  }
+  fit.base_mean_nll /= static_cast<double>(n);
+  // EM on the weights, accelerated by SQUAREM (Varadhan and Roland 2008): two EM steps give
+  // r = w1 - w0 and v = (w2 - w1) - r, the extrapolation w0 - 2 a r + a^2 v with a = -|r| / |v|
+  // is projected onto the simplex and followed by one EM step, kept only if the likelihood
+  // did not fall (else the plain w2). EM never lowers the likelihood, so neither does this.
+  auto em = [&](const std::vector<double>& w, std::vector<double>& out) {
+    std::fill(out.begin(), out.end(), 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      double den = 0.0;
+      for (std::size_t j = 0; j < K; ++j) den += w[j] * lik[i * K + j];
+      for (std::size_t j = 0; j < K; ++j) out[j] += w[j] * lik[i * K + j] / den;
+    }
+    for (auto& x : out) x /= static_cast<double>(n);
+  };
+  auto loglik = [&](const std::vector<double>& w) {
+    double l = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      double den = 0.0;
+      for (std::size_t j = 0; j < K; ++j) den += w[j] * lik[i * K + j];
+      l += std::log(den);
+    }
+    return l;
+  };
+  std::vector<double> w(K, 1.0 / static_cast<double>(K)), w1(K), w2(K), wx(K), w3(K);
+  double l_w = loglik(w);
+  for (fit.iterations = 0; fit.iterations < max_iterations;) {
+    em(w, w1);
+    em(w1, w2);
+    fit.iterations += 2;
+    double rr = 0.0, vv = 0.0;
+    for (std::size_t j = 0; j < K; ++j) {
+      const double r = w1[j] - w[j], v = w2[j] - 2.0 * w1[j] + w[j];
+      rr += r * r;
+      vv += v * v;
+    }
+    std::vector<double>* next = &w2;
+    if (vv > 0.0) {
+      const double a = -std::sqrt(rr / vv);
+      double sum = 0.0;
+      for (std::size_t j = 0; j < K; ++j) {
+        const double r = w1[j] - w[j], v = w2[j] - 2.0 * w1[j] + w[j];
+        wx[j] = std::max(0.0, w[j] - 2.0 * a * r + a * a * v);
+        sum += wx[j];
+      }
+      if (sum > 0.0) {
+        for (auto& x : wx) x /= sum;
+        em(wx, w3);
+        ++fit.iterations;
+        if (loglik(w3) >= loglik(w2)) next = &w3;
+      }
+    }
+    double moved = 0.0;
+    for (std::size_t j = 0; j < K; ++j) moved = std::max(moved, std::abs((*next)[j] - w[j]));
+    w = *next;
+    const double l_next = loglik(w);
+    const bool flat = std::abs(l_next - l_w) <= 1e-13 * (1.0 + std::abs(l_w));
+    l_w = l_next;
+    if (moved < tolerance || flat) {
+      fit.converged = true;
+      break;
+    }
+  }
+  double nll = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double den = 0.0;
+    for (std::size_t j = 0; j < K; ++j) den += w[j] * lik[i * K + j];
+    nll -= std::log(den) + shift[i];
+  }
+  fit.mean_nll = nll / static_cast<double>(n);
+  fit.weights = w;
+  return fit;
+}
+
+}  // namespace covnav::prediction

@@ -1,0 +1,157 @@
+// The post-hoc calibration methods on synthetic data with known answers: split-conformal
+// coverage, the adaptive conformal updater, Gaussian scale mixtures.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <random>
+
+#include "covnav/core/error.h"
+#include "covnav/prediction/conformal.h"
+#include "covnav/prediction/hdr.h"
+#include "covnav/prediction/metrics.h"
+#include "covnav/prediction/scale_mixture.h"
+
+using namespace covnav::prediction;
+using covnav::core::Gaussian2;
+
+TEST(Conformal, QuantileIsTheCorrectedOrderStatistic) {
+  const std::vector<double> s = {5, 1, 4, 2, 3, 9, 8, 7, 6, 10};  // n = 10
+  // ceil(11 * 0.8) = 9: the 9th smallest.
+  EXPECT_EQ(conformalQuantile(s, 0.2), 9.0);
+  // ceil(11 * 0.5) = 6.
+  EXPECT_EQ(conformalQuantile(s, 0.5), 6.0);
+  // alpha = 1 / 11 needs rank 10 (supported); below it the set is the whole plane.
+  EXPECT_EQ(conformalQuantile(s, 1.0 / 11.0), 10.0);
+  EXPECT_TRUE(std::isinf(conformalQuantile(s, 0.05)));
+  EXPECT_NEAR(smallestConformalAlpha(10), 1.0 / 11.0, 1e-15);
+  EXPECT_THROW(conformalQuantile({}, 0.1), covnav::Error);
+  EXPECT_THROW(conformalQuantile(s, 0.0), covnav::Error);
+  EXPECT_THROW(conformalQuantile({1.0, std::nan("")}, 0.1), covnav::Error);
+}
+
+TEST(Conformal, CoverageOnExchangeableDataLiesInTheGuaranteedInterval) {
+  // Scores ~ Exp(1), so the coverage of a quantile q is exactly 1 - exp(-q). Over 500 seeds the
+  // mean coverage must lie in [1 - alpha, 1 - alpha + 1 / (n + 1)] (its expectation is
+  // ceil((n + 1)(1 - alpha)) / (n + 1), mid-interval for these n; standard error ~ 0.002).
+  for (const auto& [n, alpha] : {std::pair<int, double>{24, 0.1}, {49, 0.05}, {199, 0.0111}}) {
+    double sum = 0.0;
+    const int seeds = 500;
+    for (int seed = 0; seed < seeds; ++seed) {
+      std::mt19937_64 rng(1000 + seed);
+      std::exponential_distribution<double> e(1.0);
+      std::vector<double> scores(n);
+      for (auto& x : scores) x = e(rng);
+      const double q = conformalQuantile(scores, alpha);
+      ASSERT_TRUE(std::isfinite(q));
+      sum += 1.0 - std::exp(-q);
+    }
+    const double mean = sum / seeds;
+    EXPECT_GE(mean, 1.0 - alpha) << n << " " << alpha;
+    EXPECT_LE(mean, 1.0 - alpha + 1.0 / (n + 1)) << n << " " << alpha;
+  }
+}
+
+TEST(Aci, NeverLeavesItsBoundAndConvergesAfterAShift) {
+  // Scores ~ Exp(1) for 6000 steps, then Exp(1/3) (three times larger): the set is the
+  // Exp(1) quantile at 1 - alpha_t, so after the shift only a lower alpha_t covers enough.
+  AciOptions o;
+  o.target_miscoverage = 0.1;
+  o.gamma = 0.01;
+  o.steps = 1;
+  AciUpdater aci(o);
+  std::mt19937_64 rng(3);
+  std::exponential_distribution<double> before(1.0), after(1.0 / 3.0);
+  const int T = 20000;
+  int late_misses = 0, late = 0;
+  for (int t = 0; t < T; ++t) {
+    const double a = aci.alpha(0);
+    const double radius = a <= 0.0 ? INFINITY : a >= 1.0 ? 0.0 : -std::log(a);
+    const double score = t < 6000 ? before(rng) : after(rng);
+    const bool covered = score <= radius;
+    aci.update(0, covered);
+    if (t >= 10000) late += 1, late_misses += !covered;
+    // Gibbs and Candes, Prop. 4.1: |misses / t - alpha| <= (max(a1, 1 - a1) + gamma) / (gamma t).
+    const double t1 = t + 1.0;
+    ASSERT_LE(std::abs(aci.misses(0) / t1 - o.target_miscoverage), (0.9 + o.gamma) / (o.gamma * t1))
+        << t;
+  }
+  EXPECT_EQ(aci.updates(0), static_cast<std::size_t>(T));
+  EXPECT_NEAR(static_cast<double>(late_misses) / late, 0.1, 0.01);
+  // The shifted scale is learnt: Exp(1/3) needs radius 3 ln 10, i.e. alpha_t = 10^-3.
+  EXPECT_LT(aci.alpha(0), 0.01);
+  aci.reset();
+  EXPECT_EQ(aci.alpha(0), 0.1);
+  EXPECT_EQ(aci.updates(0), 0u);
+  EXPECT_THROW(aci.update(1, true), covnav::Error);
+  o.gamma = 0.0;
+  EXPECT_THROW(AciUpdater{o}, covnav::Error);
+}
+
+TEST(ScaleMixture, FittedToStudentTRecoversItsCoverageCurve) {
+  // Truths from a bivariate Student t (nu = 3) with the base covariance as its shape: a
+  // continuous scale mixture of the base Gaussian, which the grid of scales approximates.
+  std::mt19937_64 rng(21);
+  std::normal_distribution<double> z(0.0, 1.0);
+  std::chi_squared_distribution<double> chi(3.0);
+  auto draw = [&](int n, std::vector<Gaussian2>& base, std::vector<Eigen::Vector2d>& truth) {
+    for (int i = 0; i < n; ++i) {
+      const auto g = Gaussian2::fromSigmaRho({0.1 * i, 0.0}, 0.3 + 0.001 * (i % 100), 0.7, 0.4);
+      const Eigen::Matrix2d l = g.cov().llt().matrixL();
+      base.push_back(g);
+      truth.push_back(g.mean() + l * Eigen::Vector2d(z(rng), z(rng)) / std::sqrt(chi(rng) / 3.0));
+    }
+  };
+  std::vector<Gaussian2> base, test_base;
+  std::vector<Eigen::Vector2d> truth, test_truth;
+  draw(20000, base, truth);
+  draw(20000, test_base, test_truth);
+  const std::vector<double> scales = {1.0 / 16, 0.25, 1.0, 4.0, 16.0, 64.0, 256.0};
+  const auto fit = fitScaleMixtureWeights(base, truth, scales, 0.0);
+  EXPECT_TRUE(fit.converged);
+  EXPECT_LT(fit.mean_nll, fit.base_mean_nll - 0.1);  // the t is far from the base Gaussian
+  const ScaleMixtureLaw law{scales, fit.weights};
+  EXPECT_TRUE(law.validate().empty());
+  // The coverage curve of the fitted mixture on fresh t samples, against the nominal levels.
+  std::vector<SampleScores> samples;
+  for (std::size_t i = 0; i < test_base.size(); ++i) {
+    covnav::core::PredictedTrajectory p;
+    p.agent_id = static_cast<int>(i);
+    p.steps.push_back(scaleMixtureOf(test_base[i], law, 0.0));
+    samples.push_back(scoreSample(p, {test_truth[i]}));
+  }
+  MetricsOptions mo;
+  mo.bootstrap_replicates = 20;
+  const auto r = computeMetrics(samples, mo);
+  for (std::size_t l = 0; l < r.coverage_levels.size(); ++l) {
+    EXPECT_NEAR(r.coverage[l], r.coverage_levels[l], 0.015) << r.coverage_levels[l];
+  }
+  // The base Gaussian itself misses the t's tails by far.
+  std::size_t inside3 = 0;
+  for (std::size_t i = 0; i < test_base.size(); ++i) {
+    inside3 += test_base[i].mahalanobisSq(test_truth[i]) < 9.0;
+  }
+  EXPECT_LT(static_cast<double>(inside3) / test_base.size(), 0.96);
+  // The quantile inverts the law.
+  for (double level : {0.1, 0.3935, 0.9, 0.9889, 0.999}) {
+    EXPECT_NEAR(law.cdf(law.quantileD2(level)), level, 1e-9);
+  }
+}
+
+TEST(ScaleMixture, FloorKeepsEveryComponentAtFiveCentimetres) {
+  const auto g = Gaussian2::fromSigmaRho({1, 2}, 0.02, 0.5, 0.3);
+  const ScaleMixtureLaw law{{0.0625, 1.0, 16.0}, {0.5, 0.3, 0.2}};
+  const auto m = scaleMixtureOf(g, law, 0.05);
+  ASSERT_EQ(m.size(), 3u);
+  for (const auto& c : m.components()) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(c.gaussian.cov());
+    EXPECT_GE(std::sqrt(es.eigenvalues()(0)), 0.05 - 1e-12);
+    EXPECT_EQ(c.gaussian.mean(), g.mean());
+  }
+  // An unfloored covariance is left as it is.
+  EXPECT_EQ(floorCovariance(16.0 * g.cov(), 0.05), 16.0 * g.cov());
+  // Zero-weight components are dropped.
+  EXPECT_EQ(scaleMixtureOf(g, {{1.0, 4.0}, {1.0, 0.0}}, 0.05).size(), 1u);
+  EXPECT_THROW(fitScaleMixtureWeights({g}, {}, {1.0}, 0.05), covnav::Error);
+}
