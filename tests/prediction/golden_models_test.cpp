@@ -44,6 +44,13 @@ const std::map<std::string, std::vector<std::string>>& predictorsByModel() {
       {"covnet_cv", {"covnet_cv"}},
       {"cv", {"cv"}},
       {"linear", {"linear"}},
+      // Post-hoc calibration files (covnav calibrate): aci is scored under the online protocol.
+      {"covnet_gsm", {"covnet_gsm"}},
+      {"covnet_conf", {"covnet_conf"}},
+      {"covnet_aci", {"covnet_aci"}},
+      {"cv_gsm", {"cv_gsm"}},
+      {"cv_conf", {"cv_conf"}},
+      {"cv_aci", {"cv_aci"}},
   };
   return m;
 }
@@ -111,7 +118,8 @@ bool close(double a, double b) {
 // Every file under models/ is one of the kinds above, so a new model cannot skip the check.
 TEST(GoldenModels, EveryCommittedModelFileIsCovered) {
   const std::regex name(
-      R"(^(goal|sfm_gt|sfm_cv|sfm_transformer|covnet|covnet_cv|cv|linear)_([a-z0-9]+)\.(pt|json)$)");
+      R"(^(goal|sfm_gt|sfm_cv|sfm_transformer|covnet|covnet_cv|covnet_mix|cv|linear|)"
+      R"((covnet|cv)_(gsm|conf|aci))_([a-z0-9]+)\.(pt|json)$)");
   int files = 0;
   for (const auto& e : fs::directory_iterator(COVNAV_TEST_MODELS_DIR)) {
     const std::string f = e.path().filename().string();
@@ -120,8 +128,10 @@ TEST(GoldenModels, EveryCommittedModelFileIsCovered) {
     EXPECT_TRUE(std::regex_match(f, m, name))
         << "models/" << f << " is not covered by the golden test";
     if (!m.empty()) {
+      EXPECT_EQ(predictorsByModel().count(m[1].str()), 1u)
+          << "models/" << f << ": no predictor scores " << m[1].str() << " files";
       const auto splits = modelSplits();
-      EXPECT_NE(std::find(splits.begin(), splits.end(), m[2].str()), splits.end()) << f;
+      EXPECT_NE(std::find(splits.begin(), splits.end(), m[4].str()), splits.end()) << f;
     }
     ++files;
   }
