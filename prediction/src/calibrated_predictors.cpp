@@ -3,6 +3,7 @@
 #include "calibrated_predictors.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include "covnav/core/error.h"
 #include "covnav/prediction/evaluation.h"
@@ -203,6 +204,28 @@ std::unique_ptr<Predictor> makeCalibratedPredictor(const std::string& name,
 
 namespace {
 
+/// Another registered predictor under the name `recommended` (an online one stays online).
+template <typename Base>
+class Renamed final : public Base {
+ public:
+  Renamed(std::string name, std::unique_ptr<Base> inner)
+      : name_(std::move(name)), inner_(std::move(inner)) {}
+  std::string name() const override { return name_; }
+  std::vector<core::PredictedTrajectory> predict(const Observation& o) const override {
+    return inner_->predict(o);
+  }
+  void reset() {
+    if constexpr (std::is_same_v<Base, OnlinePredictor>) inner_->reset();
+  }
+  void reveal(const core::PredictedTrajectory& p, const std::vector<Eigen::Vector2d>& truth) {
+    if constexpr (std::is_same_v<Base, OnlinePredictor>) inner_->reveal(p, truth);
+  }
+
+ private:
+  std::string name_;
+  std::unique_ptr<Base> inner_;
+};
+
 std::unique_ptr<Predictor> buildFromFiles(const std::string& name, const std::string& base,
                                           const std::string& method,
                                           const PredictorConfig& config) {
@@ -244,8 +267,14 @@ void registerCalibratedPredictors(PredictorRegistry& registry) {
   registry.add({"recommended",
                 std::string("the predictor recommended for the planner: ") +
                     kRecommendedPredictor + " (docs/calibration.md)",
-                false, [](const PredictorConfig& config) {
-                  return PredictorRegistry::instance().create(kRecommendedPredictor, config);
+                false, [](const PredictorConfig& config) -> std::unique_ptr<Predictor> {
+                  auto inner = PredictorRegistry::instance().create(kRecommendedPredictor, config);
+                  if (isOnline(*inner)) {
+                    return std::make_unique<Renamed<OnlinePredictor>>(
+                        "recommended", std::unique_ptr<OnlinePredictor>(
+                                           static_cast<OnlinePredictor*>(inner.release())));
+                  }
+                  return std::make_unique<Renamed<Predictor>>("recommended", std::move(inner));
                 }});
   for (const char* base : {"covnet", "cv"}) {
     for (const auto& s : specs) {

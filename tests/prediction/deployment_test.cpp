@@ -2,6 +2,8 @@
 // cv/linear model files, and the resolver of the models folder.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/folders.h"
 #include "covnav/prediction/kinematic_model.h"
+#include "covnav/prediction/calibration.h"
 #include "covnav/prediction/predictor_registry.h"
 
 using namespace covnav::prediction;
@@ -169,6 +172,23 @@ TEST(MakePredictor, OptionsReachThePredictor) {
   const auto w = noisyWindows(5).front();
   const auto a = k1->predict(w.observation), b = k20->predict(w.observation);
   EXPECT_NE(a[0].steps.back().top().cov(), b[0].steps.back().top().cov());
+  // A conformal set at 80 % is smaller than at the file's 98.89 %; below 1 / (n + 1) it is refused.
+  PredictorOptions wide;
+  wide.alpha = 0.2;
+  const auto c20 = makePredictor("covnet_conf", COVNAV_TEST_MODELS_DIR, "all5", wide);
+  const auto c = makePredictor("covnet_conf", COVNAV_TEST_MODELS_DIR, "all5");
+  EXPECT_LT(c20->predict(w.observation)[0].steps.back().top().cov().determinant(),
+            c->predict(w.observation)[0].steps.back().top().cov().determinant());
+  PredictorOptions tiny;
+  tiny.alpha = 1e-4;
+  EXPECT_NE(errorOf([&] { makePredictor("covnet_conf", COVNAV_TEST_MODELS_DIR, "all5", tiny); })
+                .find("below the smallest"),
+            std::string::npos);
+  // The recommended predictor predicts as the one it names.
+  const auto rec = makePredictor("recommended", COVNAV_TEST_MODELS_DIR, "all5");
+  const auto named = makePredictor(kRecommendedPredictor, COVNAV_TEST_MODELS_DIR, "all5");
+  EXPECT_EQ(rec->predict(w.observation)[0].steps.back().top().cov(),
+            named->predict(w.observation)[0].steps.back().top().cov());
 }
 
 TEST(Folders, ModelsFolderPrecedence) {

@@ -25,7 +25,7 @@ inline constexpr double kDefaultConformalAlpha = 0.011108996538242;
 /// The predictor the planner, the closed loop and the demo use by default, registered also as
 /// `recommended`; chosen on the selection halves (docs/calibration.md, "The recommended
 /// predictor").
-inline constexpr const char* kRecommendedPredictor = "covnet_aci";
+inline constexpr const char* kRecommendedPredictor = "covnet_gsm";
 
 /// What one `covnav calibrate METHOD --base BASE --split SET` run does.
 struct CalibrateOptions {
