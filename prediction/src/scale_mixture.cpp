@@ -62,11 +62,14 @@ core::GaussianMixture2 scaleMixtureOf(const core::Gaussian2& base, const ScaleMi
   double sum = 0.0;
   for (std::size_t j = 0; j < law.scales.size(); ++j) {
     if (!(law.weights[j] > 0.0)) continue;
-    comps.push_back({law.weights[j],
-                     core::Gaussian2(base.mean(), floorCovariance(extra_scale * law.scales[j] *
-                                                                      base.cov(),
-                                                                  floor_m))});
+    const Eigen::Matrix2d cov = floorCovariance(extra_scale * law.scales[j] * base.cov(), floor_m);
     sum += law.weights[j];
+    // Small scales floored in both directions give the same component: one, with both weights.
+    if (!comps.empty() && comps.back().gaussian.cov() == cov) {
+      comps.back().weight += law.weights[j];
+      continue;
+    }
+    comps.push_back({law.weights[j], core::Gaussian2(base.mean(), cov)});
   }
   if (comps.empty()) throw Error("scaleMixtureOf: the law has no component of positive weight");
   for (auto& c : comps) c.weight /= sum;

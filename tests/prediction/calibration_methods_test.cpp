@@ -151,7 +151,11 @@ TEST(ScaleMixture, FloorKeepsEveryComponentAtFiveCentimetres) {
   }
   // An unfloored covariance is left as it is.
   EXPECT_EQ(floorCovariance(16.0 * g.cov(), 0.05), 16.0 * g.cov());
-  // Zero-weight components are dropped.
+  // Zero-weight components are dropped; components the floor makes equal are merged.
   EXPECT_EQ(scaleMixtureOf(g, {{1.0, 4.0}, {1.0, 0.0}}, 0.05).size(), 1u);
+  const auto tiny = Gaussian2::fromSigmaRho({0, 0}, 0.01, 0.012, 0.0);
+  const auto merged = scaleMixtureOf(tiny, {{0.0625, 0.25, 64.0}, {0.3, 0.3, 0.4}}, 0.05);
+  ASSERT_EQ(merged.size(), 2u);
+  EXPECT_NEAR(merged.components()[0].weight, 0.6, 1e-12);
   EXPECT_THROW(fitScaleMixtureWeights({g}, {}, {1.0}, 0.05), covnav::Error);
 }

@@ -27,7 +27,8 @@ struct ScaleMixtureLaw {
 Eigen::Matrix2d floorCovariance(const Eigen::Matrix2d& cov_m2, double floor_m);
 
 /// The scale mixture of a base Gaussian: components N(mean, floorCovariance(extra_scale * s_j *
-/// Sigma, floor_m)) with the law's weights; components of zero weight are left out.
+/// Sigma, floor_m)) with the law's weights; components of zero weight are left out, and
+/// consecutive components the floor makes identical are merged into one (same distribution).
 core::GaussianMixture2 scaleMixtureOf(const core::Gaussian2& base, const ScaleMixtureLaw& law,
                                       double floor_m, double extra_scale = 1.0);
 
