@@ -15,8 +15,8 @@
 #include "covnav/core/error.h"
 #include "covnav/prediction/calibration_split.h"
 #include "covnav/prediction/evaluation.h"
-#include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/prediction/folders.h"
+#include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/prediction/prediction_io.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
@@ -68,7 +68,8 @@ std::string fmt(const char* f, double v) {
 /// Mean |coverage - nominal| of the HDR coverage curve, percentage points.
 double coverageError(const pred::MetricsReport& r) {
   double e = 0.0;
-  for (std::size_t i = 0; i < r.coverage.size(); ++i) e += std::abs(r.coverage[i] - r.coverage_levels[i]);
+  for (std::size_t i = 0; i < r.coverage.size(); ++i)
+    e += std::abs(r.coverage[i] - r.coverage_levels[i]);
   return r.coverage.empty() ? 0.0 : 100.0 * e / static_cast<double>(r.coverage.size());
 }
 
@@ -88,9 +89,9 @@ std::string markdownTable(const std::vector<Row>& rows) {
   for (const auto& row : rows) {
     const auto& r = row.report;
     os << "| " << row.predictor << (row.oracle ? " (oracle*)" : "") << " | " << row.split << " | "
-       << pred::agentMotionName(row.agents) << " | " << row.components << " | " << r.samples
-       << " (" << r.pedestrians << ") | " << fmt("%.3f", r.ade) << " [" << fmt("%.2f", r.ci_ade.lo)
-       << ", " << fmt("%.2f", r.ci_ade.hi) << "] | " << fmt("%.3f", r.fde) << " ["
+       << pred::agentMotionName(row.agents) << " | " << row.components << " | " << r.samples << " ("
+       << r.pedestrians << ") | " << fmt("%.3f", r.ade) << " [" << fmt("%.2f", r.ci_ade.lo) << ", "
+       << fmt("%.2f", r.ci_ade.hi) << "] | " << fmt("%.3f", r.fde) << " ["
        << fmt("%.2f", r.ci_fde.lo) << ", " << fmt("%.2f", r.ci_fde.hi) << "] | "
        << percentCell(r.ppei1, r.ppei1_std, pred::kIdealPpei1, r.ci_ppei1) << " | "
        << percentCell(r.ppei3, r.ppei3_std, pred::kIdealPpei3, r.ci_ppei3) << " | "
@@ -121,10 +122,10 @@ nlohmann::json percentVec(const std::vector<double>& v) {
 void addProbes(collision::RiskCalibrationTally& tally, const collision::ProbeRule& rule,
                const pred::Window& w, std::size_t idx, const core::PredictedTrajectory& p) {
   const auto& track = w.observation.agents[idx];
-  const auto motion =
-      pred::detail::estimateMotion(track, pred::KinematicMean::kConstantVelocity);
+  const auto motion = pred::detail::estimateMotion(track, pred::KinematicMean::kConstantVelocity);
   const std::uint64_t cluster = pred::pedestrianKey(w.scene, track.id);
-  const std::uint64_t key = cluster ^ (static_cast<std::uint64_t>(w.first_frame) * 0x9e3779b97f4a7c15ull);
+  const std::uint64_t key =
+      cluster ^ (static_cast<std::uint64_t>(w.first_frame) * 0x9e3779b97f4a7c15ull);
   const auto& truth = w.future[idx].p_world;
   for (std::size_t k = 0; k < p.steps.size() && k < truth.size(); ++k) {
     const double t = p.timeOf(k);
@@ -307,8 +308,13 @@ void writeMahalanobisPlot(const std::string& split, const std::vector<const Row*
 void writeCoveragePlot(const std::string& split, const std::vector<const Row*>& rows,
                        const std::string& dir) {
   LinePanel lin{"HDR coverage", "nominal mass %", "observed %", {}, 0, 100, false};
-  LinePanel tail{"tail: mass outside the HDR", "nominal 1 - level", "observed 1 - coverage",
-                 {}, 1e-3, 1.0, false};
+  LinePanel tail{"tail: mass outside the HDR",
+                 "nominal 1 - level",
+                 "observed 1 - coverage",
+                 {},
+                 1e-3,
+                 1.0,
+                 false};
   tail.x_log = tail.y_log = true;
   for (const Row* r : rows) {
     const auto& rep = r->report;
@@ -470,7 +476,8 @@ int runEvaluate(const EvaluateArgs& args) {
   for (std::size_t si = 0; si < splits.size(); ++si) {
     const auto& split = splits[si];
     const auto windows = windowsOf(root, split, args.part);
-    if (windows.empty()) throw Error("split " + split + ": the " + args.part + " part yields no window");
+    if (windows.empty())
+      throw Error("split " + split + ": the " + args.part + " part yields no window");
     pred::PredictorConfig config;
     config.models_dir = models;
     config.model_set = split;  // leave-one-scene-out: the models trained without this scene

@@ -221,7 +221,7 @@ void RiskCalibrationTally::merge(const RiskCalibrationTally& other) {
 }
 
 std::vector<RiskCalibrationBin> RiskCalibrationTally::bins(int replicates,
-                                                            std::uint64_t seed) const {
+                                                           std::uint64_t seed) const {
   const std::size_t nb = edges_.size() - 1;
   std::vector<RiskCalibrationBin> out(nb);
   std::vector<double> predicted(nb, 0.0);

@@ -2,10 +2,10 @@
 
 #include <memory>
 
+#include "calibrated_predictors.h"
 #include "covnav/prediction/kinematic_model.h"
 #include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/prediction/predictor_registry.h"
-#include "calibrated_predictors.h"
 #include "networks.h"
 #include "sfm_registration.h"
 

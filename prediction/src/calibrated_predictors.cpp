@@ -88,10 +88,10 @@ ConformalPredictor::ConformalPredictor(std::string name, std::unique_ptr<Predict
     const auto& sc = model_.scores[k];
     const double q = conformalQuantile(sc, alpha_);
     if (!std::isfinite(q)) {
-      throw Error(name_ + ": alpha " + std::to_string(alpha_) + " is below the smallest the " +
-                  std::to_string(sc.size()) + " calibration scores of step " +
-                  std::to_string(k + 1) + " support (1 / (n + 1) = " +
-                  std::to_string(smallestConformalAlpha(sc.size())) + ")");
+      throw Error(
+          name_ + ": alpha " + std::to_string(alpha_) + " is below the smallest the " +
+          std::to_string(sc.size()) + " calibration scores of step " + std::to_string(k + 1) +
+          " support (1 / (n + 1) = " + std::to_string(smallestConformalAlpha(sc.size())) + ")");
     }
     radius_.push_back(q);
     scale_.push_back(q * q / (-2.0 * std::log(alpha_)));
@@ -104,8 +104,8 @@ std::vector<core::PredictedTrajectory> ConformalPredictor::predict(const Observa
   for (auto& p : preds) {
     for (std::size_t k = 0; k < p.steps.size(); ++k) {
       const auto& g = singleGaussian(p.steps[k], name_);
-      p.steps[k] = core::GaussianMixture2(core::Gaussian2(
-          g.mean(), floorCovariance(scale_[k] * g.cov(), model_.sigma_floor_m)));
+      p.steps[k] = core::GaussianMixture2(
+          core::Gaussian2(g.mean(), floorCovariance(scale_[k] * g.cov(), model_.sigma_floor_m)));
     }
   }
   return preds;
@@ -231,16 +231,14 @@ std::unique_ptr<Predictor> buildFromFiles(const std::string& name, const std::st
                                           const PredictorConfig& config) {
   auto& registry = PredictorRegistry::instance();
   const auto load = [&](const std::string& m) {
-    return loadCalibrationModel(
-        calibrationModelPath(config.models_dir, base, m, config.model_set), m, base,
-        config.model_set);
+    return loadCalibrationModel(calibrationModelPath(config.models_dir, base, m, config.model_set),
+                                m, base, config.model_set);
   };
   if (method == "aci") {
     auto gsm_model = load("gsm");
     auto gsm = std::make_unique<GsmPredictor>(base + "_gsm", registry.create(base, config),
                                               std::move(gsm_model));
-    return std::make_unique<AciPredictor>(name, std::move(gsm), load("aci"),
-                                          config.options.alpha);
+    return std::make_unique<AciPredictor>(name, std::move(gsm), load("aci"), config.options.alpha);
   }
   return makeCalibratedPredictor(name, registry.create(base, config), load(method),
                                  config.options.alpha);
@@ -265,8 +263,8 @@ void registerCalibratedPredictors(PredictorRegistry& registry) {
        "revealed outcomes"},
   };
   registry.add({"recommended",
-                std::string("the predictor recommended for the planner: ") +
-                    kRecommendedPredictor + " (docs/calibration.md)",
+                std::string("the predictor recommended for the planner: ") + kRecommendedPredictor +
+                    " (docs/calibration.md)",
                 false, [](const PredictorConfig& config) -> std::unique_ptr<Predictor> {
                   auto inner = PredictorRegistry::instance().create(kRecommendedPredictor, config);
                   if (isOnline(*inner)) {

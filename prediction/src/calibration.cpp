@@ -10,9 +10,9 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <tuple>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include "calibrated_predictors.h"
 #include "calibration_model.h"
@@ -91,7 +91,8 @@ std::string CalibrationModel::validate() const {
     }
   }
   if (!(alpha > 0.0 && alpha < 1.0)) return "alpha outside (0, 1)";
-  if (method == "aci" && !(gamma > 0.0 && gamma < 1.0 && min_scale > 0.0 && max_scale > min_scale)) {
+  if (method == "aci" &&
+      !(gamma > 0.0 && gamma < 1.0 && min_scale > 0.0 && max_scale > min_scale)) {
     return "aci: bad gamma or scale bounds";
   }
   return {};
@@ -350,10 +351,12 @@ CalibrateReport calibrate(const CalibrateOptions& o) {
   const auto base = registry.create(o.base, config);
   if (isOracle(*base)) throw Error("calibrate: base '" + o.base + "' is an oracle");
   if (isOnline(*base)) throw Error("calibrate: base '" + o.base + "' adapts online");
-  Half cal = runBase(*base, valHalfWindows(o.data_root, o.model_set, ValHalf::kCalibration, o.val_seed),
-                     o.base + " " + o.model_set + " calibration half", o.progress);
-  Half sel = runBase(*base, valHalfWindows(o.data_root, o.model_set, ValHalf::kSelection, o.val_seed),
-                     o.base + " " + o.model_set + " selection half", o.progress);
+  Half cal =
+      runBase(*base, valHalfWindows(o.data_root, o.model_set, ValHalf::kCalibration, o.val_seed),
+              o.base + " " + o.model_set + " calibration half", o.progress);
+  Half sel =
+      runBase(*base, valHalfWindows(o.data_root, o.model_set, ValHalf::kSelection, o.val_seed),
+              o.base + " " + o.model_set + " selection half", o.progress);
   if (cal.points.empty() || sel.points.empty()) throw Error("calibrate: a val half is empty");
   const int H = static_cast<int>(cal.points.front().steps.size());
 
@@ -396,16 +399,16 @@ CalibrateReport calibrate(const CalibrateOptions& o) {
       json step = {{"step", k + 1}};
       for (int c = 0; c < kMotionClasses; ++c) {
         const bool own = g[c].size() >= o.min_class_points;
-        auto fit = own ? fitScaleMixtureWeights(g[c], y[c], o.scales, kCalibrationSigmaFloorM)
-                       : pooled;
+        auto fit =
+            own ? fitScaleMixtureWeights(g[c], y[c], o.scales, kCalibrationSigmaFloorM) : pooled;
         if (!own && !g[c].empty()) {
           fit.base_mean_nll = 0.0;
           for (std::size_t i = 0; i < g[c].size(); ++i) {
-            fit.base_mean_nll -= core::Gaussian2(g[c][i].mean(),
-                                                 floorCovariance(g[c][i].cov(),
-                                                                 kCalibrationSigmaFloorM))
-                                     .logPdf(y[c][i]) /
-                                 static_cast<double>(g[c].size());
+            fit.base_mean_nll -=
+                core::Gaussian2(g[c][i].mean(),
+                                floorCovariance(g[c][i].cov(), kCalibrationSigmaFloorM))
+                    .logPdf(y[c][i]) /
+                static_cast<double>(g[c].size());
           }
         }
         // Weights below 1e-4 are dropped (the planner pays per component); the rest renormalized.
@@ -414,16 +417,14 @@ CalibrateReport calibrate(const CalibrateOptions& o) {
         for (auto& x : w) kept += (x = x < 1e-4 ? 0.0 : x);
         for (auto& x : w) x /= kept;
         m.weights[c].push_back(w);
-        step[c == 0 ? "moving" : "standing"] = {{"points", g[c].size()},
-                                                {"own_weights", own},
-                                                {"nll", fit.mean_nll},
-                                                {"base_nll", fit.base_mean_nll},
-                                                {"iterations", fit.iterations},
-                                                {"converged", fit.converged}};
+        step[c == 0 ? "moving" : "standing"] = {
+            {"points", g[c].size()},        {"own_weights", own},
+            {"nll", fit.mean_nll},          {"base_nll", fit.base_mean_nll},
+            {"iterations", fit.iterations}, {"converged", fit.converged}};
         if (g[c].empty()) continue;
         nll_base += fit.base_mean_nll * g[c].size();
-        nll_fit += (own ? fit.mean_nll : scaleMixtureNll(g[c], y[c], o.scales, fit.weights)) *
-                   g[c].size();
+        nll_fit +=
+            (own ? fit.mean_nll : scaleMixtureNll(g[c], y[c], o.scales, fit.weights)) * g[c].size();
       }
       fits.push_back(step);
     }
@@ -487,11 +488,11 @@ CalibrateReport calibrate(const CalibrateOptions& o) {
     }
     rep["selection_set_coverage"] = inside / count;
     summary << n << " calibration pedestrians (alpha >= " << num(smallestConformalAlpha(n), "%.4f")
-            << " supported" << (m.alpha > o.alpha ? ", so the requested alpha was raised to it" : "")
-            << "); set coverage at 1 - " << num(m.alpha, "%.4f")
-            << " on the selection half " << pct(inside / count) << " %; HDR1/HDR3 "
-            << pct(r.hdr1) << "/" << pct(r.hdr3) << " %, NLL " << num(base_sel.nll) << " -> "
-            << num(r.nll);
+            << " supported"
+            << (m.alpha > o.alpha ? ", so the requested alpha was raised to it" : "")
+            << "); set coverage at 1 - " << num(m.alpha, "%.4f") << " on the selection half "
+            << pct(inside / count) << " %; HDR1/HDR3 " << pct(r.hdr1) << "/" << pct(r.hdr3)
+            << " %, NLL " << num(base_sel.nll) << " -> " << num(r.nll);
   } else {  // aci
     const auto gsm_model = loadCalibrationModel(
         calibrationModelPath(o.models_dir, o.base, "gsm", o.model_set), "gsm", o.base, o.model_set);
@@ -518,9 +519,8 @@ CalibrateReport calibrate(const CalibrateOptions& o) {
       const auto r = computeMetrics(scores, MetricsOptions{100});
       const double gap = std::abs(level_cov - (1.0 - o.alpha));
       const bool within = gap <= 0.005;
-      tried.push_back({{"gamma", gamma},
-                       {"level_coverage", 100 * level_cov},
-                       {"selection", metricsJson(r)}});
+      tried.push_back(
+          {{"gamma", gamma}, {"level_coverage", 100 * level_cov}, {"selection", metricsJson(r)}});
       const bool better = within ? (!best_within || r.nll < best_nll - 1e-9)
                                  : (!best_within && gap < best_gap - 1e-12);
       if (better) {
@@ -537,8 +537,8 @@ CalibrateReport calibrate(const CalibrateOptions& o) {
     summary << "gamma " << m.gamma << " of " << o.gammas.size()
             << (best_within ? " (lowest online NLL with the adapted level within 0.5 point)"
                             : " (closest to the adapted level)")
-            << "; selection HDR1/HDR3 " << pct(best_r.hdr1) << "/"
-            << pct(best_r.hdr3) << " %, NLL " << num(base_sel.nll) << " -> " << num(best_r.nll);
+            << "; selection HDR1/HDR3 " << pct(best_r.hdr1) << "/" << pct(best_r.hdr3) << " %, NLL "
+            << num(base_sel.nll) << " -> " << num(best_r.nll);
   }
   const std::string path = calibrationModelPath(o.models_dir, o.base, o.method, o.model_set);
   saveCalibrationModel(m, path);

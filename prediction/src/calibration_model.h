@@ -40,7 +40,7 @@ struct CalibrationModel {
   double gamma = 0.005;
   double min_scale = 0.01, max_scale = 100.0;
   nlohmann::json report = nlohmann::json::object();  ///< fit and selection-half figures
-  std::string validate() const;  ///< empty when valid
+  std::string validate() const;                      ///< empty when valid
 };
 
 void saveCalibrationModel(const CalibrationModel& model, const std::string& path);

@@ -12,12 +12,12 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "covnet_mix.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/calibration_split.h"
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
+#include "covnet_mix.h"
 #include "eigen_nn.h"
 #include "networks.h"
 #include "nn_torch.h"
@@ -59,8 +59,9 @@ torch::Tensor mixLoss(CovNet& net, const Batch& b, torch::Generator& gen, int ep
   const Batch r = truncateHistories(rotate(b, angles), 0.15, gen);
   const auto out = net->trainForwardRaw(r, gen);
   const auto& cfg = net->cfg;
-  const auto nll = (1.0 - kCovNetPriorNllWeight) * mixtureNll(mixOf(cfg, out.posterior, r.base), r.fut).sum(1) +
-                   kCovNetPriorNllWeight * mixtureNll(mixOf(cfg, out.prior_mean, r.base), r.fut).sum(1);
+  const auto nll =
+      (1.0 - kCovNetPriorNllWeight) * mixtureNll(mixOf(cfg, out.posterior, r.base), r.fut).sum(1) +
+      kCovNetPriorNllWeight * mixtureNll(mixOf(cfg, out.prior_mean, r.base), r.fut).sum(1);
   const double beta = std::min(1.0, static_cast<double>(epoch + 1) / kCovNetKlWarmupEpochs);
   return (kCovNetAlpha * nll + beta * out.kl).mean();
 }
@@ -122,8 +123,7 @@ namespace {
 
 class CovNetMixPredictor final : public Predictor {
  public:
-  CovNetMixPredictor(const std::string& path, const PredictorConfig& config,
-                     NetworkBackend backend)
+  CovNetMixPredictor(const std::string& path, const PredictorConfig& config, NetworkBackend backend)
       : backend_(backend) {
     const auto meta = readModelMeta(path, kMixModelName, config.model_set);
     try {
@@ -207,20 +207,20 @@ class CovNetMixPredictor final : public Predictor {
 }  // namespace
 
 void registerCovNetMixPredictor(PredictorRegistry& registry) {
-  registry.add({kMixModelName,
-                "CovarianceNet with a 3-component mixture head per step (stays / moves / moves "
-                "elsewhere) around sfm_goal, trained with the mixture NLL (models/covnet_mix_<set>.pt)",
-                false, [](const PredictorConfig& config) -> std::unique_ptr<Predictor> {
-                  const auto path = covnetModelPath(config.models_dir, kMixModelName,
-                                                    config.model_set);
-                  try {
-                    return std::make_unique<CovNetMixPredictor>(
-                        path, config, networkBackendFor(config.options));
-                  } catch (const c10::Error& e) {
-                    throw Error(std::string(kMixModelName) +
-                                ": libtorch failed: " + e.what_without_backtrace());
-                  }
-                }});
+  registry.add(
+      {kMixModelName,
+       "CovarianceNet with a 3-component mixture head per step (stays / moves / moves "
+       "elsewhere) around sfm_goal, trained with the mixture NLL (models/covnet_mix_<set>.pt)",
+       false, [](const PredictorConfig& config) -> std::unique_ptr<Predictor> {
+         const auto path = covnetModelPath(config.models_dir, kMixModelName, config.model_set);
+         try {
+           return std::make_unique<CovNetMixPredictor>(path, config,
+                                                       networkBackendFor(config.options));
+         } catch (const c10::Error& e) {
+           throw Error(std::string(kMixModelName) +
+                       ": libtorch failed: " + e.what_without_backtrace());
+         }
+       }});
 }
 
 TrainReport trainCovNetMix(const TrainOptions& o) {
@@ -284,8 +284,8 @@ TrainReport trainCovNetMix(const TrainOptions& o) {
   const auto res = runTrainLoop(*net, train, batch_loss, validate, lc);
   const std::string path = covnetModelPath(o.models_dir, kMixModelName, o.split);
   nlohmann::json meta =
-      trainedModelMetadata(kMixModelName, o, cfg.dt_s, cfg.obs_len, cfg.pred_len,
-                           cfg.pos_scale_m, nlohmann::json(cfg), train_s.size, val_s.size, res);
+      trainedModelMetadata(kMixModelName, o, cfg.dt_s, cfg.obs_len, cfg.pred_len, cfg.pos_scale_m,
+                           nlohmann::json(cfg), train_s.size, val_s.size, res);
   meta["components"] = {"stays", "moves", "moves elsewhere"};
   meta["warm_start"] = covnet_path.substr(covnet_path.find_last_of('/') + 1);
   meta["warm_start_val_nll"] = warm_val;
@@ -300,9 +300,8 @@ TrainReport trainCovNetMix(const TrainOptions& o) {
   std::snprintf(buf, sizeof buf,
                 "covnet_mix %s: %zu train / %zu val-calibration samples, warm start %.4f, best "
                 "epoch %d of %d, val mixture NLL %.4f, %.0f s%s",
-                o.split.c_str(), train_s.size, val_s.size, warm_val, rep.best_epoch,
-                rep.epochs_run, rep.best_val, rep.seconds,
-                res.resumed ? " (this run, resumed)" : "");
+                o.split.c_str(), train_s.size, val_s.size, warm_val, rep.best_epoch, rep.epochs_run,
+                rep.best_val, rep.seconds, res.resumed ? " (this run, resumed)" : "");
   rep.summary = buf;
   return rep;
 }

@@ -315,8 +315,8 @@ EigenCovNet::Output EigenCovNet::decode(const NnMatrix& e_scene, const NnMatrix&
   return o;
 }
 
-NnMatrix EigenCovNet::decodeHeadBlock(const NnMatrix& e_scene, const NnMatrix& z,
-                                      const float* base, int steps) const {
+NnMatrix EigenCovNet::decodeHeadBlock(const NnMatrix& e_scene, const NnMatrix& z, const float* base,
+                                      int steps) const {
   const Index n = e_scene.cols(), P = steps, H = hidden_;
   const float inv_s = static_cast<float>(1.0 / opt_.pos_scale_m);
   // The decoder's inputs do not depend on its state: [base_{t-1} / s, z] for every step at once,

@@ -121,7 +121,8 @@ void visitPredictions(Predictor& predictor, const std::vector<Window>& windows,
     }
     auto preds = predictWindow(predictor, w);
     for (std::size_t idx : w.targets) visit(w, idx, preds[idx]);
-    pending.push_back({t0 + w.observation.horizon_steps * w.observation.dt_s, &w, std::move(preds)});
+    pending.push_back(
+        {t0 + w.observation.horizon_steps * w.observation.dt_s, &w, std::move(preds)});
     bar.update(++done);
   }
   bar.finish();
@@ -143,7 +144,8 @@ std::vector<SampleScores> score(const std::function<void(const PredictionVisitor
 
 std::vector<SampleScores> scoreWindows(Predictor& predictor, const std::vector<Window>& windows,
                                        const EvaluationOptions& options) {
-  return score([&](const PredictionVisitor& v) { visitPredictions(predictor, windows, v, options); });
+  return score(
+      [&](const PredictionVisitor& v) { visitPredictions(predictor, windows, v, options); });
 }
 
 std::vector<SampleScores> scoreWindows(const Predictor& predictor,

@@ -50,8 +50,8 @@ const GaussLegendre& gaussLegendre(int n) {
 }
 
 struct Component {
-  double w = 0.0;       ///< weight
-  double a = 0.0;       ///< w / (2 pi sqrt det Sigma): the weighted density at the mean
+  double w = 0.0;  ///< weight
+  double a = 0.0;  ///< w / (2 pi sqrt det Sigma): the weighted density at the mean
   Eigen::Vector2d mu;
   Eigen::Matrix2d prec;  ///< Sigma^-1
   Eigen::Matrix2d chol;  ///< L with L L' = Sigma
@@ -204,8 +204,8 @@ double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max
     f = 0.0;
     df = 0.0;
     for (std::size_t i = 0; i < K; ++i) {
-      const double v = terms[i].weight * std::exp(-0.5 * (terms[i].a * r * r -
-                                                          2.0 * terms[i].b * r + terms[i].c));
+      const double v = terms[i].weight *
+                       std::exp(-0.5 * (terms[i].a * r * r - 2.0 * terms[i].b * r + terms[i].c));
       f += v;
       df += v * (terms[i].b - terms[i].a * r);
     }
@@ -220,8 +220,8 @@ double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max
     const double peak = terms[i].b / terms[i].a, width = 1.0 / std::sqrt(terms[i].a);
     if (peak + 3.0 * width <= 0.0 || peak - 3.0 * width >= rho_max) continue;
     // A bump that never reaches 1e-9 t along the ray cannot turn p near t.
-    const double top = terms[i].weight *
-                       std::exp(-0.5 * (terms[i].c - terms[i].b * terms[i].b / terms[i].a));
+    const double top =
+        terms[i].weight * std::exp(-0.5 * (terms[i].c - terms[i].b * terms[i].b / terms[i].a));
     if (top < negligible) continue;
     for (double k : kOffsets) {
       const double r = peak + k * width;

@@ -12,7 +12,8 @@ namespace covnav::prediction {
 
 double ScaleMixtureLaw::cdf(double d2) const {
   double c = 0.0;
-  for (std::size_t j = 0; j < scales.size(); ++j) c += weights[j] * -std::expm1(-0.5 * d2 / scales[j]);
+  for (std::size_t j = 0; j < scales.size(); ++j)
+    c += weights[j] * -std::expm1(-0.5 * d2 / scales[j]);
   return c;
 }
 
@@ -30,8 +31,8 @@ double ScaleMixtureLaw::quantileD2(double level) const {
 std::string ScaleMixtureLaw::validate() const {
   std::ostringstream os;
   if (scales.empty() || scales.size() != weights.size()) {
-    os << "needs as many weights as scales (got " << scales.size() << " scales, "
-       << weights.size() << " weights)";
+    os << "needs as many weights as scales (got " << scales.size() << " scales, " << weights.size()
+       << " weights)";
     return os.str();
   }
   double sum = 0.0;

@@ -143,8 +143,8 @@ RiskCalibrationTally sharedProbeTally(const std::vector<CalibrationSample>& samp
       for (std::size_t k = 0; k < samples[s].truth.size(); ++k) {
         const auto& step = samples[s].prediction.steps[k];
         // The copies repeat the same probes at the same truths.
-        for (const auto& p : probeCentres(step.mean(), 0.4 * (k + 1), s * 1000,
-                                          static_cast<int>(k), rule)) {
+        for (const auto& p :
+             probeCentres(step.mean(), 0.4 * (k + 1), s * 1000, static_cast<int>(k), rule)) {
           tally.add(step, samples[s].truth[k], p, rule.radius_m, s + cluster_offset);
         }
       }

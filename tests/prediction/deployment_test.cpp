@@ -11,10 +11,10 @@
 
 #include "common/test_data.h"
 #include "covnav/core/error.h"
+#include "covnav/prediction/calibration.h"
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/folders.h"
 #include "covnav/prediction/kinematic_model.h"
-#include "covnav/prediction/calibration.h"
 #include "covnav/prediction/predictor_registry.h"
 
 using namespace covnav::prediction;
@@ -181,8 +181,9 @@ TEST(MakePredictor, OptionsReachThePredictor) {
             c->predict(w.observation)[0].steps.back().top().cov().determinant());
   PredictorOptions tiny;
   tiny.alpha = 1e-4;
-  EXPECT_NE(errorOf([&] { makePredictor("covnet_conf", COVNAV_TEST_MODELS_DIR, "all5", tiny); })
-                .find("below the smallest"),
+  EXPECT_NE(errorOf([&] {
+              makePredictor("covnet_conf", COVNAV_TEST_MODELS_DIR, "all5", tiny);
+            }).find("below the smallest"),
             std::string::npos);
   // The recommended predictor predicts as the one it names.
   const auto rec = makePredictor("recommended", COVNAV_TEST_MODELS_DIR, "all5");

@@ -12,9 +12,9 @@
 
 #include "common/test_data.h"
 #include "covariance_net_model.h"
-#include "covnet_mix.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/predictor_registry.h"
+#include "covnet_mix.h"
 #include "eigen_nn.h"
 #include "goal_net_model.h"
 #include "networks.h"
@@ -409,7 +409,7 @@ TEST(EigenNn, MixtureHeadMatchesLibtorchAndItsLossIsTheMixtureLogDensity) {
   torch::NoGradGuard ng;
   const Batch b = toBatch(s);
   const auto raw_ref = net->inferRaw(b, false).contiguous();  // [n, P, 18]
-  const NnMatrix raw = eig.inferPriorMeanHead(s);              // [18, P n]
+  const NnMatrix raw = eig.inferPriorMeanHead(s);             // [18, P n]
   const auto acc = raw_ref.accessor<float, 3>();
   const auto n = static_cast<Eigen::Index>(s.size), P = static_cast<Eigen::Index>(s.P());
   ASSERT_EQ(raw.rows(), cfg.head_outputs);
@@ -437,7 +437,7 @@ TEST(EigenNn, MixtureHeadMatchesLibtorchAndItsLossIsTheMixtureLogDensity) {
       const Eigen::Vector2d base(s.base[(i * P + k) * 2], s.base[(i * P + k) * 2 + 1]);
       const auto mix = mixtureFromRaw(cfg, r, kMixComponents, base, Eigen::Vector2d::Zero());
       ASSERT_EQ(mix.size(), 3u);
-      EXPECT_EQ(mix.components()[0].gaussian.mean(), Eigen::Vector2d::Zero());  // stays
+      EXPECT_EQ(mix.components()[0].gaussian.mean(), Eigen::Vector2d::Zero());      // stays
       EXPECT_NEAR((mix.components()[1].gaussian.mean() - base).norm(), 0.0, 1e-6);  // moves
       const double ref = -mix.logPdf(Eigen::Vector2d(fut[i][k][0], fut[i][k][1]));
       EXPECT_NEAR(nll_acc[i][k], ref, 1e-4 + 1e-4 * std::abs(ref)) << i << " " << k;

@@ -157,9 +157,12 @@ TEST(PredictorContract, OnlinePredictorsReadOnlyRevealedOutcomes) {
     std::map<Key, covnav::core::PredictedTrajectory> out;
     EvaluationOptions o;
     o.progress = false;
-    visitPredictions(p, ws, [&](const Window& w, std::size_t idx, const auto& pred) {
-      out.emplace(Key{w.scene, w.first_frame, idx}, pred);
-    }, o);
+    visitPredictions(
+        p, ws,
+        [&](const Window& w, std::size_t idx, const auto& pred) {
+          out.emplace(Key{w.scene, w.first_frame, idx}, pred);
+        },
+        o);
     return out;
   };
   auto& registry = PredictorRegistry::instance();

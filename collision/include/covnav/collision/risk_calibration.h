@@ -83,7 +83,7 @@ Interval wilsonInterval(std::size_t hits, std::size_t n);
 /// uniform in [0, reach_m] and a uniform, reach_m = reach_base_m + reach_per_s * lead time, from
 /// a generator seeded by (seed, key, step) alone: every predictor meets the same discs.
 struct ProbeRule {
-  double radius_m = 0.6;      ///< R of the probe discs (robot + pedestrian radius)
+  double radius_m = 0.6;  ///< R of the probe discs (robot + pedestrian radius)
   int probes_per_step = 4;
   double reach_base_m = 0.4;  ///< 4 x (0.1 m + 0.25 m/s x lead): four "typical sigmas"
   double reach_per_s = 1.0;

@@ -46,7 +46,7 @@ struct CalibrateOptions {
   std::uint64_t val_seed = kValHalfSeed;  ///< the calibration / selection split of val
   std::uint64_t seed = 1;                 ///< conf: which window of each pedestrian is kept
   bool progress = true;
-  std::string command;     ///< stored in the file
+  std::string command;  ///< stored in the file
   std::string validate() const;
 };
 
