@@ -22,4 +22,16 @@ void requireRegisteredPredictor(const std::string& name) {
   throw UsageError("unknown predictor '" + name + "' (known: " + known + ")");
 }
 
+void recordCommandLine(CLI::App* cmd, const std::string& prefix, std::shared_ptr<std::string> out) {
+  cmd->parse_complete_callback([cmd, prefix, out] {
+    std::string s = prefix;
+    for (const auto& r : cmd->get_options()) {
+      for (const auto& v : r->results()) {
+        s += " " + (r->get_name().rfind("--", 0) == 0 ? r->get_name() + " " : std::string()) + v;
+      }
+    }
+    *out = s;
+  });
+}
+
 }  // namespace covnav::apps

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,10 @@ std::string dataRootFromFlag(const std::string& data_flag);
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// After parsing, `*out` holds the command line as typed after `covnav` (`prefix`, then every
+/// option with its values), for the metadata of the files a command writes.
+void recordCommandLine(CLI::App* cmd, const std::string& prefix, std::shared_ptr<std::string> out);
 
 /// Throws UsageError, listing the registered names, unless `name` is a registered predictor.
 void requireRegisteredPredictor(const std::string& name);

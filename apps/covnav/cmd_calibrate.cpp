@@ -49,15 +49,7 @@ void addCalibrateCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--gammas", o.gammas, "aci: candidate step sizes")->check(CLI::Range(1e-6, 0.5));
   cmd->add_option("--seed", o.seed, "conf: seed of the one-window-per-pedestrian choice");
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");
-  cmd->parse_complete_callback([cmd, command] {
-    std::string s = "covnav calibrate";
-    for (const auto& r : cmd->get_options()) {
-      for (const auto& v : r->results()) {
-        s += " " + (r->get_name().rfind("--", 0) == 0 ? r->get_name() + " " : std::string()) + v;
-      }
-    }
-    *command = s;
-  });
+  recordCommandLine(cmd, "covnav calibrate", command);
   commands.push_back({cmd, [args, command]() -> int {
                         requireRegisteredPredictor(args->options.base);
                         auto o = args->options;

@@ -64,16 +64,7 @@ void addTrainCommand(CLI::App& root, CommandList& commands) {
                   "networks: intra-op threads (results are reproducible for a seed and thread "
                   "count)")
       ->check(CLI::Range(1, 64));
-  cmd->parse_complete_callback([cmd, command] {
-    // The command line as typed after `covnav`, stored in the model's metadata.
-    std::string s = "covnav train";
-    for (const auto& r : cmd->get_options()) {
-      for (const auto& v : r->results()) {
-        s += " " + (r->get_name().rfind("--", 0) == 0 ? r->get_name() + " " : std::string()) + v;
-      }
-    }
-    *command = s;
-  });
+  recordCommandLine(cmd, "covnav train", command);
   commands.push_back({cmd, [args, command]() -> int {
 #ifdef COVNAV_HAVE_TRAIN_SFM
                         if (args->model == "sfm") return runTrainSfm(*args);

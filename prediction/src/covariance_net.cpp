@@ -36,35 +36,19 @@ class CovNetPredictor final : public Predictor {
                   Mode mode, int samples, NetworkBackend backend)
       : name_(std::move(name)), mode_(mode), samples_(samples), backend_(backend) {
     if (mode_ == Mode::kSampled && samples_ < 1) throw Error(name_ + ": needs at least one sample");
-    const auto meta = readModelMeta(path, kCovNetModelName, config.model_set);
-    try {
-      const auto& config = meta.at("config");
-      // The sigma floor always comes from the file, never from a default.
-      if (!config.contains("sigma_floor_m")) throw Error("config has no sigma_floor_m");
-      cfg_ = config.get<CovNetConfig>();
-      if (mode_ == Mode::kCalibrated) {
-        calibration_ = meta.at("calibration").get<std::vector<double>>();
-        if (static_cast<int>(calibration_.size()) != cfg_.pred_len) throw Error("length");
-      }
-    } catch (const std::exception& e) {
-      throw Error(path + ": bad covnet metadata: " + e.what());
-    }
-    net_ = CovNet(cfg_);
-    loadModelWeights(path, *net_);
-    net_->eval();
-    if (backend_ == NetworkBackend::kEigen) {
-      EigenCovNet::Options eo;
-      eo.dt_s = cfg_.dt_s;
-      eo.pos_scale_m = cfg_.pos_scale_m;
-      eo.sigma_floor_m = cfg_.sigma_floor_m;
+    LoadedCovNet m = loadCovNetModel(path, kCovNetModelName, config, backend);
+    cfg_ = m.cfg;
+    net_ = m.net;
+    eigen_ = std::move(m.eigen);
+    base_ = std::move(m.base);
+    if (mode_ == Mode::kCalibrated) {
       try {
-        eigen_ = EigenCovNet(namedWeights(*net_), eo);
-      } catch (const Error& e) {
-        throw Error(path + ": " + e.what());
+        calibration_ = m.meta.at("calibration").get<std::vector<double>>();
+        if (static_cast<int>(calibration_.size()) != cfg_.pred_len) throw Error("length");
+      } catch (const std::exception& e) {
+        throw Error(path + ": bad covnet calibration metadata: " + e.what());
       }
     }
-    base_ = PredictorRegistry::instance().create(cfg_.base, config);
-    if (isOracle(*base_)) throw Error(path + ": base predictor '" + cfg_.base + "' is an oracle");
   }
 
   std::string name() const override { return name_; }
@@ -185,6 +169,38 @@ class CovNetPredictor final : public Predictor {
 };
 
 }  // namespace
+
+LoadedCovNet loadCovNetModel(const std::string& path, const std::string& model_name,
+                             const PredictorConfig& config, NetworkBackend backend) {
+  LoadedCovNet m;
+  m.meta = readModelMeta(path, model_name, config.model_set);
+  try {
+    const auto& c = m.meta.at("config");
+    // The sigma floor always comes from the file, never from a default.
+    if (!c.contains("sigma_floor_m")) throw Error("config has no sigma_floor_m");
+    m.cfg = c.get<CovNetConfig>();
+  } catch (const std::exception& e) {
+    throw Error(path + ": bad " + model_name + " metadata: " + e.what());
+  }
+  m.net = CovNet(m.cfg);
+  loadModelWeights(path, *m.net);
+  m.net->eval();
+  if (backend == NetworkBackend::kEigen) {
+    EigenCovNet::Options eo;
+    eo.dt_s = m.cfg.dt_s;
+    eo.pos_scale_m = m.cfg.pos_scale_m;
+    eo.sigma_floor_m = m.cfg.sigma_floor_m;
+    eo.head_outputs = m.cfg.head_outputs;
+    try {
+      m.eigen = EigenCovNet(namedWeights(*m.net), eo);
+    } catch (const Error& e) {
+      throw Error(path + ": " + e.what());
+    }
+  }
+  m.base = PredictorRegistry::instance().create(m.cfg.base, config);
+  if (isOracle(*m.base)) throw Error(path + ": base predictor '" + m.cfg.base + "' is an oracle");
+  return m;
+}
 
 std::unique_ptr<Predictor> makeCovNetPredictor(const std::string& name, const std::string& path,
                                                const PredictorConfig& config, CovNetMode mode,

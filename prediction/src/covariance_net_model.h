@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "covnav/prediction/predictor_registry.h"
+#include "networks.h"
 #include "nn_torch.h"
 
 namespace covnav::prediction::detail {
@@ -241,5 +243,18 @@ inline torch::Tensor covnetLoss(CovNet& net, const Batch& b, torch::Generator& g
   const double beta = std::min(1.0, static_cast<double>(epoch + 1) / kCovNetKlWarmupEpochs);
   return (kCovNetAlpha * nll + beta * out.kl).mean();
 }
+
+/// A CovarianceNet-family model file loaded for inference: its metadata, config (the sigma
+/// floor from the file), the libtorch network in eval mode, its Eigen twin (backend kEigen
+/// only) and the base predictor of the same model set. Throws covnav::Error naming the file.
+struct LoadedCovNet {
+  nlohmann::json meta;
+  CovNetConfig cfg;
+  CovNet net{nullptr};
+  EigenCovNet eigen;
+  std::unique_ptr<Predictor> base;
+};
+LoadedCovNet loadCovNetModel(const std::string& path, const std::string& model_name,
+                             const PredictorConfig& config, NetworkBackend backend);
 
 }  // namespace covnav::prediction::detail

@@ -125,34 +125,15 @@ class CovNetMixPredictor final : public Predictor {
  public:
   CovNetMixPredictor(const std::string& path, const PredictorConfig& config, NetworkBackend backend)
       : backend_(backend) {
-    const auto meta = readModelMeta(path, kMixModelName, config.model_set);
-    try {
-      const auto& c = meta.at("config");
-      if (!c.contains("sigma_floor_m")) throw Error("config has no sigma_floor_m");
-      cfg_ = c.get<CovNetConfig>();
-      if (cfg_.head_outputs % kOutputsPerComponent != 0 || cfg_.head_outputs < 12) {
-        throw Error("head_outputs " + std::to_string(cfg_.head_outputs));
-      }
-    } catch (const std::exception& e) {
-      throw Error(path + ": bad covnet_mix metadata: " + e.what());
+    LoadedCovNet m = loadCovNetModel(path, kMixModelName, config, backend);
+    cfg_ = m.cfg;
+    if (cfg_.head_outputs % kOutputsPerComponent != 0 || cfg_.head_outputs < 12) {
+      throw Error(path + ": bad covnet_mix metadata: head_outputs " +
+                  std::to_string(cfg_.head_outputs));
     }
-    net_ = CovNet(cfg_);
-    loadModelWeights(path, *net_);
-    net_->eval();
-    if (backend_ == NetworkBackend::kEigen) {
-      EigenCovNet::Options eo;
-      eo.dt_s = cfg_.dt_s;
-      eo.pos_scale_m = cfg_.pos_scale_m;
-      eo.sigma_floor_m = cfg_.sigma_floor_m;
-      eo.head_outputs = cfg_.head_outputs;
-      try {
-        eigen_ = EigenCovNet(namedWeights(*net_), eo);
-      } catch (const Error& e) {
-        throw Error(path + ": " + e.what());
-      }
-    }
-    base_ = PredictorRegistry::instance().create(cfg_.base, config);
-    if (isOracle(*base_)) throw Error(path + ": base predictor '" + cfg_.base + "' is an oracle");
+    net_ = m.net;
+    eigen_ = std::move(m.eigen);
+    base_ = std::move(m.base);
   }
 
   std::string name() const override { return kMixModelName; }
