@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ using CommandList = std::vector<Command>;
 
 void addEvaluateCommand(CLI::App& root, CommandList& commands);
 void addTrainCommand(CLI::App& root, CommandList& commands);
+/// `covnav calibrate`: post-hoc calibration files (apps/covnav/cmd_calibrate.cpp).
+void addCalibrateCommand(CLI::App& root, CommandList& commands);
 /// `covnav predict`: JSON Lines of every agent's predicted distribution for a tracks file.
 void addPredictCommand(CLI::App& root, CommandList& commands);
 void addRiskCommand(CLI::App& root, CommandList& commands);
@@ -59,6 +62,10 @@ std::string dataRootFromFlag(const std::string& data_flag);
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// After parsing, `*out` holds the command line as typed after `covnav` (`prefix`, then every
+/// option with its values), for the metadata of the files a command writes.
+void recordCommandLine(CLI::App* cmd, const std::string& prefix, std::shared_ptr<std::string> out);
 
 /// Throws UsageError, listing the registered names, unless `name` is a registered predictor.
 void requireRegisteredPredictor(const std::string& name);

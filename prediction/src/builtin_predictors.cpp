@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "calibrated_predictors.h"
 #include "covnav/prediction/kinematic_model.h"
 #include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/prediction/predictor_registry.h"
@@ -39,6 +40,8 @@ void registerBuiltinPredictors(PredictorRegistry& registry) {
                 }});
   registerSocialForcePredictors(registry);
   registerCovarianceNetPredictors(registry);
+  registerCovNetMixPredictor(registry);
+  registerCalibratedPredictors(registry);
 }
 
 }  // namespace covnav::prediction::detail

@@ -24,32 +24,6 @@ namespace covnav::prediction::detail {
 
 namespace {
 
-/// Agent-centric base means [N,P,2] of the windows' targets, in samplesFromWindows order.
-std::vector<float> baseForWindows(const Predictor& base, const std::vector<Window>& windows,
-                                  const SampleSet& samples, bool progress,
-                                  const std::string& label) {
-  std::vector<float> out;
-  out.reserve(samples.size * samples.P() * 2);
-  std::size_t n = 0;
-  core::ProgressBar bar(label, windows.size(), progress);
-  for (std::size_t wi = 0; wi < windows.size(); ++wi) {
-    const auto& w = windows[wi];
-    const auto preds = predictWindow(base, w);
-    for (std::size_t idx : w.targets) {
-      const Eigen::Vector2d origin = samples.origin_world.at(n++);
-      for (const auto& step : preds[idx].steps) {
-        const Eigen::Vector2d m = step.top().mean() - origin;
-        out.push_back(static_cast<float>(m.x()));
-        out.push_back(static_cast<float>(m.y()));
-      }
-    }
-    bar.update(wi + 1);
-  }
-  bar.finish();
-  if (n != samples.size) throw Error("baseForWindows: sample order mismatch");
-  return out;
-}
-
 /// The predictor: base means from another registered predictor, covariances from the network.
 /// The network runs on the Eigen path (eigen_nn.h; the default) or on libtorch (the reference).
 /// kSampled on the Eigen path draws its K codes from its own seeded std::mt19937, so they are
@@ -62,35 +36,19 @@ class CovNetPredictor final : public Predictor {
                   Mode mode, int samples, NetworkBackend backend)
       : name_(std::move(name)), mode_(mode), samples_(samples), backend_(backend) {
     if (mode_ == Mode::kSampled && samples_ < 1) throw Error(name_ + ": needs at least one sample");
-    const auto meta = readModelMeta(path, kCovNetModelName, config.model_set);
-    try {
-      const auto& config = meta.at("config");
-      // The sigma floor always comes from the file, never from a default.
-      if (!config.contains("sigma_floor_m")) throw Error("config has no sigma_floor_m");
-      cfg_ = config.get<CovNetConfig>();
-      if (mode_ == Mode::kCalibrated) {
-        calibration_ = meta.at("calibration").get<std::vector<double>>();
-        if (static_cast<int>(calibration_.size()) != cfg_.pred_len) throw Error("length");
-      }
-    } catch (const std::exception& e) {
-      throw Error(path + ": bad covnet metadata: " + e.what());
-    }
-    net_ = CovNet(cfg_);
-    loadModelWeights(path, *net_);
-    net_->eval();
-    if (backend_ == NetworkBackend::kEigen) {
-      EigenCovNet::Options eo;
-      eo.dt_s = cfg_.dt_s;
-      eo.pos_scale_m = cfg_.pos_scale_m;
-      eo.sigma_floor_m = cfg_.sigma_floor_m;
+    LoadedCovNet m = loadCovNetModel(path, kCovNetModelName, config, backend);
+    cfg_ = m.cfg;
+    net_ = m.net;
+    eigen_ = std::move(m.eigen);
+    base_ = std::move(m.base);
+    if (mode_ == Mode::kCalibrated) {
       try {
-        eigen_ = EigenCovNet(namedWeights(*net_), eo);
-      } catch (const Error& e) {
-        throw Error(path + ": " + e.what());
+        calibration_ = m.meta.at("calibration").get<std::vector<double>>();
+        if (static_cast<int>(calibration_.size()) != cfg_.pred_len) throw Error("length");
+      } catch (const std::exception& e) {
+        throw Error(path + ": bad covnet calibration metadata: " + e.what());
       }
     }
-    base_ = PredictorRegistry::instance().create(cfg_.base, config);
-    if (isOracle(*base_)) throw Error(path + ": base predictor '" + cfg_.base + "' is an oracle");
   }
 
   std::string name() const override { return name_; }
@@ -106,14 +64,7 @@ class CovNetPredictor final : public Predictor {
     so.obs_len = cfg_.obs_len;
     so.pred_len = cfg_.pred_len;
     auto samples = samplesFromObservation(obs, so);
-    samples.base.reserve(samples.size * so.pred_len * 2);
-    for (std::size_t i = 0; i < samples.size; ++i) {
-      for (const auto& step : preds[i].steps) {
-        const Eigen::Vector2d m = step.top().mean() - samples.origin_world[i];
-        samples.base.push_back(static_cast<float>(m.x()));
-        samples.base.push_back(static_cast<float>(m.y()));
-      }
-    }
+    setBaseMeans(samples, preds);
     const Moments m =
         backend_ == NetworkBackend::kEigen ? momentsEigen(samples) : momentsLibtorch(samples);
     for (std::size_t i = 0; i < samples.size; ++i) {
@@ -219,6 +170,38 @@ class CovNetPredictor final : public Predictor {
 
 }  // namespace
 
+LoadedCovNet loadCovNetModel(const std::string& path, const std::string& model_name,
+                             const PredictorConfig& config, NetworkBackend backend) {
+  LoadedCovNet m;
+  m.meta = readModelMeta(path, model_name, config.model_set);
+  try {
+    const auto& c = m.meta.at("config");
+    // The sigma floor always comes from the file, never from a default.
+    if (!c.contains("sigma_floor_m")) throw Error("config has no sigma_floor_m");
+    m.cfg = c.get<CovNetConfig>();
+  } catch (const std::exception& e) {
+    throw Error(path + ": bad " + model_name + " metadata: " + e.what());
+  }
+  m.net = CovNet(m.cfg);
+  loadModelWeights(path, *m.net);
+  m.net->eval();
+  if (backend == NetworkBackend::kEigen) {
+    EigenCovNet::Options eo;
+    eo.dt_s = m.cfg.dt_s;
+    eo.pos_scale_m = m.cfg.pos_scale_m;
+    eo.sigma_floor_m = m.cfg.sigma_floor_m;
+    eo.head_outputs = m.cfg.head_outputs;
+    try {
+      m.eigen = EigenCovNet(namedWeights(*m.net), eo);
+    } catch (const Error& e) {
+      throw Error(path + ": " + e.what());
+    }
+  }
+  m.base = PredictorRegistry::instance().create(m.cfg.base, config);
+  if (isOracle(*m.base)) throw Error(path + ": base predictor '" + m.cfg.base + "' is an oracle");
+  return m;
+}
+
 std::unique_ptr<Predictor> makeCovNetPredictor(const std::string& name, const std::string& path,
                                                const PredictorConfig& config, CovNetMode mode,
                                                int samples, NetworkBackend backend) {
@@ -274,8 +257,8 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
   base_config.model_set = o.split;
   const auto base = PredictorRegistry::instance().create(base_name, base_config);
   train_s.base =
-      baseForWindows(*base, train_w, train_s, o.progress, "base " + base_name + " train");
-  val_s.base = baseForWindows(*base, val_w, val_s, o.progress, "base " + base_name + " val");
+      baseMeansForWindows(*base, train_w, train_s, o.progress, "base " + base_name + " train");
+  val_s.base = baseMeansForWindows(*base, val_w, val_s, o.progress, "base " + base_name + " val");
   cfg.pos_scale_m = rmsObservedPosition(train_s);
   CovNet net(cfg);
   const Batch train = toBatch(train_s), val = toBatch(val_s);
