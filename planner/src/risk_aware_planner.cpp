@@ -311,6 +311,14 @@ std::string planStatusName(PlanStatus status) {
   return "unknown";
 }
 
+void restartRandomSeed(std::uint32_t seed) {
+  initOmplOnce(seed == 0 ? 1 : seed);
+  // OMPL 1.5.2 reseeds its seed generator with the given seed even after generators exist (it
+  // then only logs an error, silenced by initOmplOnce): every RNG created afterwards, and so
+  // every plan(), starts from the same state.
+  ompl::RNG::setSeed(seed == 0 ? 1 : seed);
+}
+
 const std::vector<std::string>& RiskAwarePlanner::algorithms() {
   static const std::vector<std::string> names = {"sst", "rrt", "kpiece"};
   return names;

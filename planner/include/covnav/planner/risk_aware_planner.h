@@ -144,6 +144,13 @@ class RiskAwarePlanner final {
   static const std::vector<std::string>& algorithms();
 };
 
+/// Restarts OMPL's process-wide stream of generator seeds at `seed` (0 is taken as 1), so that
+/// the plan() calls that follow draw the same random numbers as after any other restart with
+/// the same seed, whatever ran before in the process. In iteration-budget mode a sequence of
+/// plans (a closed-loop episode) then replays identically, alone or after other episodes. Not
+/// safe while another thread is inside plan().
+void restartRandomSeed(std::uint32_t seed);
+
 /// The objective the planner minimizes, evaluated on a trajectory: risk_weight * risk_joint +
 /// duration + effort_weight * effort + (distance to goal at the end) / v_max. Used for
 /// cost_before_refinement and cost_after.
