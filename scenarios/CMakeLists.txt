@@ -1,12 +1,22 @@
 # covnav::scenarios: the experiment layer above prediction, collision and planner: synthetic
-# crowds, the scenario format (YAML), and later the closed loop and the report writers.
+# crowds, the scenario format (YAML), the closed loop (closed_loop/: runner, episode sets, report
+# and replay writers).
 find_package(yaml-cpp REQUIRED)
 
 covnav_add_library(NAME scenarios SOURCES
+  src/closest_approach.cpp
   src/plan_once.cpp
   src/planner_bench.cpp
   src/scenario.cpp
-  src/synthetic_crowd.cpp)
+  src/synthetic_crowd.cpp
+  src/closed_loop/crowd_motion.cpp
+  src/closed_loop/episode_set.cpp
+  src/closed_loop/evaluation.cpp
+  src/closed_loop/loop_predictors.cpp
+  src/closed_loop/navigation_loop.cpp
+  src/closed_loop/replay.cpp
+  src/closed_loop/results.cpp
+  src/closed_loop/runner.cpp)
 target_link_libraries(covnav_scenarios
   PUBLIC covnav::planner covnav::prediction
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

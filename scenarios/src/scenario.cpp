@@ -416,8 +416,8 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     const YAML::Node p = doc["planner"];
     const Ctx pc = at(root, p, "planner");
     checkKeys(pc, p,
-              {"algorithm", "deadline_ms", "iterations", "refine", "seed", "risk_model", "horizon",
-               "pedestrian_radius", "max_pedestrian_speed"});
+              {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
+               "risk_model", "horizon", "pedestrian_radius", "max_pedestrian_speed"});
     auto& o = s.planner;
     if (p["algorithm"].IsDefined())
       o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);
@@ -492,6 +492,81 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     fail(at(cc, crowd["source"], "source"), "unknown crowd source (known: eth_ucy, synthetic)");
   }
   return s;
+}
+
+namespace {
+
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(10);
+  os << x;
+  return os.str();
+}
+
+std::string pt(const Eigen::Vector2d& p) { return "[" + num(p.x()) + ", " + num(p.y()) + "]"; }
+
+std::string obstacleYaml(const core::Obstacle& o) {
+  if (const auto* c = std::get_if<core::CircleObstacle>(&o))
+    return "circle: {center: " + pt(c->center_m) + ", radius: " + num(c->radius_m) + "}";
+  if (const auto* b = std::get_if<core::BoxObstacle>(&o))
+    return "box: {center: " + pt(b->center_m) + ", half_extents: " + pt(b->half_extents_m) +
+           (b->yaw_rad != 0.0 ? ", yaw: " + num(b->yaw_rad) : std::string()) + "}";
+  if (const auto* g = std::get_if<core::PolygonObstacle>(&o)) {
+    std::string v;
+    for (const auto& p : g->vertices_m) v += (v.empty() ? "" : ", ") + pt(p);
+    return "polygon: {vertices: [" + v + "]}";
+  }
+  const auto& sg = std::get<core::SegmentObstacle>(o);
+  return "segment: {a: " + pt(sg.a_m) + ", b: " + pt(sg.b_m) +
+         ", thickness: " + num(sg.thickness_m) + "}";
+}
+
+}  // namespace
+
+std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
+  std::ostringstream os;
+  std::istringstream lines(comment);
+  for (std::string l; std::getline(lines, l);) os << "# " << l << "\n";
+  os << "covnav_scenario: " << kVersion << "\nname: " << s.name
+     << "\nmap:\n  bounds: {min: " << pt(s.lo_m) << ", max: " << pt(s.hi_m) << "}\n";
+  if (!s.obstacles.empty()) {
+    os << "  obstacles:\n";
+    for (const auto& o : s.obstacles) os << "    - " << obstacleYaml(o) << "\n";
+  }
+  const planner::RobotOptions& r = s.robot;
+  os << "robot: {model: " << planner::robotKindName(r.kind) << ", radius: " << num(r.radius_m)
+     << ", max_speed: " << num(r.max_speed_mps) << ", max_accel: " << num(r.max_accel_mps2)
+     << ", max_yaw_rate: " << num(r.max_yaw_rate_rps) << "}\n";
+  os << "episodes:\n";
+  for (const auto& e : s.episodes) {
+    os << "  - {start: " << pt(e.start_m) << ", goal: " << pt(e.goal_m)
+       << ", time: " << num(e.start_time_s);
+    const double toward = std::atan2(e.goal_m.y() - e.start_m.y(), e.goal_m.x() - e.start_m.x());
+    if (std::abs(e.heading_rad - toward) > 1e-9) os << ", heading: " << num(e.heading_rad);
+    os << "}\n";
+  }
+  os << "delta: " << num(s.planner.delta) << "\npredictor: {name: " << s.predictor;
+  if (!s.model_set.empty()) os << ", model_set: " << s.model_set;
+  const planner::PlannerOptions& p = s.planner;
+  os << "}\nplanner: {algorithm: " << p.algorithm << ", deadline_ms: " << num(p.deadline_ms)
+     << ", cpu_time_budget: " << (p.cpu_time_budget ? "true" : "false")
+     << ", iterations: " << p.iterations << ", refine: " << (p.refine ? "true" : "false")
+     << ", seed: " << p.seed << ", risk_model: " << p.risk.modelName()
+     << ", horizon: " << num(p.horizon_s)
+     << ", pedestrian_radius: " << num(p.risk.pedestrian_radius_m)
+     << ", max_pedestrian_speed: " << num(p.risk.max_pedestrian_speed_mps) << "}\n";
+  const CrowdSource& c = s.crowd;
+  if (c.kind == CrowdSource::Kind::kRecorded) {
+    os << "crowd:\n  source: eth_ucy\n  file: " << c.file << "\n";
+    if (c.first_frame != std::numeric_limits<std::int64_t>::min() ||
+        c.last_frame != std::numeric_limits<std::int64_t>::max())
+      os << "  frames: [" << c.first_frame << ", " << c.last_frame << "]\n";
+    if (c.step_s != recordedStepSeconds(c.file)) os << "  step_s: " << num(c.step_s) << "\n";
+  } else {
+    os << "crowd: {source: synthetic, pattern: " << c.pattern << ", pedestrians: " << c.pedestrians
+       << ", seed: " << c.seed << ", duration: " << num(c.duration_s) << "}\n";
+  }
+  return os.str();
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& known_predictors) {

@@ -8,6 +8,7 @@
 #include "covnav/collision/static_world.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/social_force.h"
+#include "covnav/scenarios/closest_approach.h"
 
 namespace covnav::scenarios {
 
@@ -117,28 +118,6 @@ std::vector<std::vector<Eigen::Vector2d>> sampleCrowd(
   return out;
 }
 
-namespace {
-
-/// Minimum over s in [0, 1] of |d0 + s (d1 - d0)|.
-double segmentMinDistance(const Eigen::Vector2d& d0, const Eigen::Vector2d& d1) {
-  const Eigen::Vector2d e = d1 - d0;
-  const double ee = e.squaredNorm();
-  double s = ee > 0.0 ? std::clamp(-d0.dot(e) / ee, 0.0, 1.0) : 0.0;
-  return (d0 + s * e).norm();
-}
-
-Eigen::Vector2d lerpAt(const std::vector<double>& t, const std::vector<Eigen::Vector2d>& p,
-                       double tq) {
-  if (tq <= t.front()) return p.front();
-  if (tq >= t.back()) return p.back();
-  const auto it = std::upper_bound(t.begin(), t.end(), tq);
-  const std::size_t j = static_cast<std::size_t>(it - t.begin());
-  const double a = (tq - t[j - 1]) / (t[j] - t[j - 1]);
-  return p[j - 1] + a * (p[j] - p[j - 1]);
-}
-
-}  // namespace
-
 bool sampledCollision(const std::vector<double>& t_robot,
                       const std::vector<Eigen::Vector2d>& p_robot,
                       const core::PredictedTrajectory& grid,
@@ -147,26 +126,7 @@ bool sampledCollision(const std::vector<double>& t_robot,
     throw Error("sampledCollision: mismatched sizes");
   std::vector<double> t_ped(sample.size());
   for (std::size_t k = 0; k < sample.size(); ++k) t_ped[k] = grid.t0_s + k * grid.dt_s;
-  const double lo = std::max(t_robot.front(), t_ped.front());
-  const double hi = std::min(t_robot.back(), t_ped.back());
-  if (t_robot.size() == 1) {
-    return t_robot[0] >= t_ped.front() && t_robot[0] <= t_ped.back() &&
-           (p_robot[0] - lerpAt(t_ped, sample, t_robot[0])).norm() <= radius_m;
-  }
-  if (!(hi >= lo)) return false;
-  std::vector<double> breaks = {lo, hi};
-  for (double t : t_robot)
-    if (t > lo && t < hi) breaks.push_back(t);
-  for (double t : t_ped)
-    if (t > lo && t < hi) breaks.push_back(t);
-  std::sort(breaks.begin(), breaks.end());
-  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
-    const double a = breaks[i], b = breaks[i + 1];
-    const Eigen::Vector2d d0 = lerpAt(t_robot, p_robot, a) - lerpAt(t_ped, sample, a);
-    const Eigen::Vector2d d1 = lerpAt(t_robot, p_robot, b) - lerpAt(t_ped, sample, b);
-    if (segmentMinDistance(d0, d1) <= radius_m) return true;
-  }
-  return false;
+  return closestApproach(t_robot, p_robot, t_ped, sample).distance_m <= radius_m;
 }
 
 }  // namespace covnav::scenarios

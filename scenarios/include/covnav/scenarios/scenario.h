@@ -69,6 +69,11 @@ Scenario parseScenario(const std::string& text, const std::string& name,
                        const std::string& base_dir,
                        const std::vector<std::string>& known_predictors = {});
 
+/// The scenario as YAML v1 that parseScenario() reads back to the same values (start and goal as
+/// an `episodes:` list; the goal tolerance and initial speed are not written: defaults on
+/// reading). Each line of `comment` becomes a leading `#` comment line.
+std::string scenarioToYaml(const Scenario& scenario, const std::string& comment = "");
+
 /// The real time step of an ETH/UCY file by the documented rule: 0.6667 s for biwi_eth, else
 /// 0.4 s.
 double recordedStepSeconds(const std::string& file);

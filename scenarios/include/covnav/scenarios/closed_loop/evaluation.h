@@ -1,0 +1,91 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "covnav/scenarios/closed_loop/runner.h"
+#include "covnav/scenarios/scenario.h"
+
+namespace covnav::scenarios {
+
+/// Configuration of runEvaluation() (`covnav run`): which scenarios, predictors, risk models and
+/// deltas, how many episodes, which shard.
+struct EvaluationOptions {
+  std::vector<std::string> scenario_files;
+  /// Loop predictor names (loopPredictorNames()); empty = each scenario's own predictor.
+  std::vector<std::string> predictors;
+  /// "chance" and/or "margin:M"; a margin model, and the `none` predictor, ignore delta and run
+  /// once per episode (delta recorded as null).
+  std::vector<std::string> risk_models = {"chance"};
+  std::vector<double> deltas = {0.05};
+  std::size_t episodes = 0;  ///< the first N of each scenario's episodes; 0 = all
+  std::size_t shard_index = 0, shard_count = 1;  ///< this process runs tasks i % count == index
+  std::string data_root, models_dir;
+  std::string out_dir = "out/closed_loop";
+  PedestrianMotion motion = PedestrianMotion::kReplay;
+  /// Planner budget of every plan: an iteration budget (deterministic, the default) or, when
+  /// iterations is 0, cpu_deadline_ms of the planning thread's CPU time. Latencies are thread
+  /// CPU time either way.
+  std::size_t iterations = 600;
+  double cpu_deadline_ms = 50.0;
+  bool refine = true;
+  /// Ceres iterations of the refinement in iteration-budget mode (the deadline mode sizes them
+  /// to the time left).
+  int refine_iterations = 10;
+  std::uint32_t seed = 1;
+  /// HTML replays: the first episode of each (scenario, predictor, risk model, delta) this shard
+  /// runs, and every collision. 0 disables them.
+  bool replays = true;
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
+};
+
+/// One episode to run.
+struct EvaluationTask {
+  std::size_t scenario = 0;  ///< index into the loaded scenarios
+  std::string predictor;
+  std::string risk_model;
+  double delta = std::numeric_limits<double>::quiet_NaN();  ///< NaN: runs without a delta
+  std::size_t episode = 0;
+};
+
+/// The whole task list in its fixed order (scenario, predictor, risk model, delta, episode), the
+/// same in every shard; shardTasks() then keeps every shard_count-th one.
+std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& options,
+                                            const std::vector<Scenario>& scenarios);
+std::vector<EvaluationTask> shardTasks(const std::vector<EvaluationTask>& tasks,
+                                       std::size_t shard_index, std::size_t shard_count);
+
+/// The episodes file of a shard: OUT/episodes_<index>of<count>.jsonl.
+std::string episodesFileName(std::size_t shard_index, std::size_t shard_count);
+
+/// Progress after each episode: done and total in this shard, the finished result.
+using EvaluationProgress =
+    std::function<void(std::size_t done, std::size_t total, const EpisodeResult& result)>;
+
+/// Runs this shard's tasks one after another (one runner per scenario and method, reused over its
+/// episodes), appending each result as one line to its episodes file as soon as it is done;
+/// tasks already in that file (a run that was stopped) are skipped. Writes replays under
+/// OUT/replays/. Returns this shard's results, including those found in the file. Throws
+/// covnav::Error on invalid options or a scenario, model or data file that cannot be read.
+std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& options,
+                                         const EvaluationProgress& progress = {});
+
+/// What writeReport() wrote (empty where nothing was written).
+struct ReportFiles {
+  std::string markdown, json, plot, margin_plot, index;
+  std::size_t episodes = 0, rows = 0;
+};
+
+/// The report of one or more results folders (the shards of `covnav run`, merged):
+/// OUT/report.md (the tables), the JSON (json_path, default OUT/results.json),
+/// OUT/realized_vs_promised.svg, OUT/margin_sweep.svg (when margin rows exist) and OUT/index.html
+/// linking every replay found in the folders' replays/ subfolders. Throws covnav::Error on a
+/// missing folder or a malformed episodes file.
+ReportFiles writeReport(const std::vector<std::string>& folders, const std::string& out_dir,
+                        const std::string& json_path = "");
+
+}  // namespace covnav::scenarios

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "covnav/core/agent_track.h"
+#include "covnav/core/predicted_trajectory.h"
+#include "covnav/planner/planning_world.h"
+#include "covnav/planner/risk_aware_planner.h"
+#include "covnav/prediction/observation.h"
+#include "covnav/prediction/predictor.h"
+
+namespace covnav::scenarios {
+
+/// Configuration of NavigationLoop. Seconds.
+struct NavigationLoopOptions {
+  planner::PlannerOptions planner;  ///< delta, risk model, robot, budget of every plan
+  double period_s = 0.4;            ///< one cycle: observe, predict, plan; then execute this long
+  double prediction_dt_s = 0.4;     ///< the predictor's grid step (the models' 0.4 s)
+  int history_steps = 8;            ///< observed grid samples per agent (t0 - 2.8 s .. t0)
+  int horizon_steps = 12;           ///< predicted steps (4.8 s)
+  /// A track whose latest sample is older than this is not observed (the tracker has dropped
+  /// it). It should be at least the tracker's own step: 0.4 s for the UCY files and hotel,
+  /// 0.667 s for biwi_eth.
+  double presence_s = 0.4;
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
+};
+
+/// What one cycle of the navigation loop saw and decided.
+struct NavigationCycle {
+  double t_s = 0.0;                                    ///< the cycle's time (plan start, t0)
+  prediction::Observation observation;                 ///< the tracks on the predictor's grid
+  std::vector<core::PredictedTrajectory> predictions;  ///< one per observed agent (none: empty)
+  planner::PlanResult plan;                            ///< from the robot's state at t_s
+  double prediction_ms = 0.0;  ///< predict() on the calling thread's CPU clock
+};
+
+/// A velocity command for a base that takes (v, omega): the plan's state at a time.
+struct VelocityCommand {
+  double v_mps = 0.0;
+  double omega_rps = 0.0;
+};
+
+/// The robot side of a navigation loop, what a robot runs at a fixed rate (docs/embedding.md):
+/// tracks in, predictions, a risk-bounded plan, a command out. Each cycle() takes the tracks a
+/// tracker holds at time t (samples at or before t only; new arrivals are simply new tracks), puts
+/// them on the predictor's grid (prediction::resampleObservation), predicts, and plans from the
+/// robot's state with planner::RiskAwarePlanner. Between cycles the robot executes the plan:
+/// controlAt() gives its control at any time (braking past the plan's end), commandAt() the
+/// matching velocity command. A fallback or infeasible plan is itself a braking trajectory.
+///
+/// Predictors are immutable (prediction::Predictor's contract), so nothing is learnt across
+/// cycles here; an online-adaptive predictor would update from the tracks of past cycles only,
+/// which is all cycle() ever gives it. Not thread-safe: one loop per thread.
+class NavigationLoop final {
+ public:
+  /// The future of agent `id` after time t (an oracle's input; only a simulator knows it).
+  using FutureLookup = std::function<core::AgentTrack(int id, double t_s)>;
+
+  /// `predictor` may be nullptr (plan against static obstacles only); it and `world` must outlive
+  /// the loop. An oracle predictor needs a FutureLookup in every cycle(). Throws covnav::Error
+  /// for invalid options.
+  NavigationLoop(const planner::PlanningWorld& world, const prediction::Predictor* predictor,
+                 NavigationLoopOptions options);
+  NavigationLoop(const NavigationLoop&) = delete;
+  NavigationLoop& operator=(const NavigationLoop&) = delete;
+
+  /// One cycle at robot.t_s. Throws covnav::Error when an oracle gets no future, or from the
+  /// predictor or planner on invalid input; every planning outcome is a PlanResult status.
+  NavigationCycle cycle(const std::vector<core::AgentTrack>& tracks,
+                        const planner::RobotState& robot, const planner::PlanGoal& goal,
+                        const FutureLookup& future = {}) const;
+
+  /// The control at time t_s while executing `plan`: its control over the propagation step that
+  /// contains t_s, full braking before its start or after its end.
+  planner::RobotControl controlAt(const planner::PlanResult& plan, double t_s,
+                                  const planner::RobotState& state) const;
+  /// The velocity command of `plan` at t_s: its state's speed and the yaw rate of its control
+  /// (a unicycle; for the double integrator the speed and the heading change rate).
+  VelocityCommand commandAt(const planner::PlanResult& plan, double t_s) const;
+
+  bool needsFuture() const { return needs_future_; }
+  const NavigationLoopOptions& options() const { return options_; }
+
+ private:
+  const planner::PlanningWorld& world_;
+  const prediction::Predictor* predictor_;
+  NavigationLoopOptions options_;
+  bool needs_future_ = false;
+  planner::RiskAwarePlanner planner_;
+};
+
+}  // namespace covnav::scenarios

@@ -1,0 +1,213 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "covnav/core/predicted_trajectory.h"
+#include "covnav/core/scene.h"
+#include "covnav/planner/risk_aware_planner.h"
+#include "covnav/scenarios/closed_loop/navigation_loop.h"
+#include "covnav/scenarios/scenario.h"
+
+namespace covnav::scenarios {
+
+/// How the pedestrians of a closed-loop episode move.
+enum class PedestrianMotion {
+  /// As recorded (or simulated before the episode): they do not react to the robot, so one that
+  /// walks into a standing robot collides (counted apart, EpisodeResult::collision_robot_stopped).
+  kReplay,
+  /// From their recorded state when the episode starts (or when they appear), moved by the Social
+  /// Force Model (default parameters) toward their last recorded position at their mean
+  /// recorded speed, avoiding each other, the static obstacles and the robot (an SFM agent).
+  kReactive,
+  /// The self-consistency check: each observed pedestrian moves, over each cycle, along one draw
+  /// from the distribution the predictor gave that cycle, as the planner interpolates it
+  /// (planner::CrowdRisk::distributionAt): x(t) = mu(t) + L(t) z with one standard-normal z per
+  /// agent and cycle (the "one shared draw" correlation of `covnav bench risk-bound`) and one
+  /// mixture component per agent and cycle, drawn by weight. Agents not yet observed move as
+  /// recorded; an agent leaves when its recording ends. Needs a predictor (not `none`).
+  kSampled,
+};
+/// "replay", "reactive", "sampled".
+std::string pedestrianMotionName(PedestrianMotion motion);
+/// Parses pedestrianMotionName(); throws covnav::Error naming the known values.
+PedestrianMotion parsePedestrianMotion(const std::string& name);
+
+/// Configuration of ClosedLoopRunner. Seconds, metres.
+struct ClosedLoopOptions {
+  std::string predictor = "cv";  ///< a registered predictor, `oracle` or `none`
+  std::string model_set;         ///< "" = defaultModelSet(scenario) (the scene's split)
+  std::string models_dir;        ///< "" = prediction::resolveModelsDir("")
+  std::string data_root;         ///< the ETH/UCY folder (recorded crowds)
+  /// Every plan's options (delta, risk model, budget, robot). For reproducible results use an
+  /// iteration budget (planner.iterations > 0): a deadline makes results depend on the machine
+  /// and its load. cpu_time_budget makes the latencies thread CPU time.
+  planner::PlannerOptions planner;
+  double replan_period_s = 0.4;  ///< one cycle: observe, predict, plan
+  double control_step_s = 0.1;   ///< the plan's control is applied and checked at this step
+  /// Success: the goal reached within time_limit_factor x (straight-line distance / v_max).
+  double time_limit_factor = 3.0;
+  PedestrianMotion motion = PedestrianMotion::kReplay;
+  double oracle_sigma_m = 0.02;  ///< the `oracle`'s standard deviation
+  /// A collision while the robot is at most this fast counts as a pedestrian walking into the
+  /// (standing) robot.
+  double stopped_speed_mps = 0.05;
+  /// Per-episode seeds (OMPL's stream via planner::restartRandomSeed, the sampled crowd) are
+  /// derived from this, the scenario name and the episode index.
+  std::uint32_t seed = 1;
+  bool record_trace = false;  ///< keep everything a replay needs (EpisodeResult::trace)
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
+};
+
+/// The options a scenario file sets (predictor, model set, planner, robot).
+ClosedLoopOptions closedLoopOptionsFor(const Scenario& scenario);
+
+/// How one episode ended.
+enum class EpisodeStatus {
+  kSuccess,    ///< goal reached within the time limit, no collision
+  kCollision,  ///< with a pedestrian (or, static_collision, a static obstacle): the episode ends
+  kTimeout,    ///< the time limit passed first
+  /// The robot's centre left the map bounds (braking can carry it over the edge, where the
+  /// planner no longer plans): a failure, not a collision.
+  kLeftMap,
+  kError,  ///< the predictor or planner threw (message says what)
+};
+/// "success", "collision", "timeout", "left_map", "error".
+std::string episodeStatusName(EpisodeStatus status);
+EpisodeStatus parseEpisodeStatus(const std::string& name);
+
+/// One cycle of an episode, for latency and promise statistics.
+struct CycleRecord {
+  double t_s = 0.0;
+  std::string status;   ///< planner::planStatusName of the cycle's plan
+  int pedestrians = 0;  ///< observed agents
+  /// The bound over the executed part: the plan's steps that were executed, plus, for braking
+  /// past the end of a plan that stopped short, CrowdRisk::intervalRisk of each control step.
+  double risk_bound = 0.0;
+  double risk_estimate = 0.0;    ///< the largest per-instant disc probability while executing
+  double prediction_ms = 0.0;    ///< predict(), thread CPU time
+  double planning_ms = 0.0;      ///< plan() total on the planner's budget clock
+  double refine_ms = 0.0;        ///< of which refinement
+  std::size_t iterations = 0;    ///< planner iterations run
+  double plan_risk = 0.0;        ///< the whole plan's bound (PlanResult::risk_joint)
+  double plan_duration_s = 0.0;  ///< how far the plan reaches
+};
+
+/// What a replay shows (ClosedLoopOptions::record_trace).
+struct EpisodeTrace {
+  struct Step {
+    double t_s = 0.0;
+    planner::RobotState robot;
+    std::vector<int> ids;                    ///< pedestrians present
+    std::vector<Eigen::Vector2d> positions;  ///< their positions, same order
+  };
+  struct Cycle {
+    double t_s = 0.0;
+    std::string status;
+    double risk_joint = 0.0;            ///< the whole plan's bound
+    std::vector<Eigen::Vector2d> plan;  ///< planned positions
+    std::vector<core::PredictedTrajectory> predictions;
+  };
+  std::vector<Step> steps;  ///< one per control step, from the start
+  std::vector<Cycle> cycles;
+};
+
+/// The outcome of one closed-loop episode. Per-episode figures; the report aggregates them.
+struct EpisodeResult {
+  std::string scenario;
+  bool recorded = false;  ///< the crowd is an ETH/UCY recording (pooled in the report)
+  std::size_t episode = 0;
+  std::string predictor;
+  std::string risk_model = "chance";  ///< planner::CrowdRiskOptions::modelName()
+  /// The bound every plan was made under; NaN where it means nothing (margin model, `none`).
+  double delta = std::numeric_limits<double>::quiet_NaN();
+  bool oracle = false;  ///< the predictor saw the future
+  std::string motion = "replay";
+  EpisodeStatus status = EpisodeStatus::kError;
+  std::string message;
+  double start_time_s = 0.0;
+  double time_limit_s = 0.0;
+  double straight_line_m = 0.0;
+  bool success = false;
+  double time_to_goal_s = std::numeric_limits<double>::quiet_NaN();  ///< successes only
+  bool collision = false;                                            ///< with a pedestrian
+  /// The robot was standing (speed <= stopped_speed_mps) when the pedestrian reached it.
+  bool collision_robot_stopped = false;
+  bool static_collision = false;
+  int collision_agent = -1;
+  double collision_time_s = std::numeric_limits<double>::quiet_NaN();
+  /// Smallest centre distance minus both radii over every pedestrian and instant (continuous
+  /// time); negative at a collision; +infinity when no pedestrian was ever present.
+  double min_clearance_m = std::numeric_limits<double>::infinity();
+  double duration_s = 0.0;     ///< simulated time until the episode ended
+  double path_length_m = 0.0;  ///< driven distance
+  /// RMS jerk: the second difference of the velocity vector at the control step (m/s^3).
+  double jerk_rms_mps3 = 0.0;
+  /// Whether the promise below means anything: the chance risk model with a predictor.
+  bool has_promise = false;
+  /// The promise: Boole's bound over the executed plan segments' risk bounds (each cycle's
+  /// risk_per_step over the part it executed), clamped to 1; an upper bound on P(collision in
+  /// the episode) when the predictions are right.
+  double promised_risk = 0.0;
+  /// The tight side: the largest per-instant disc probability over the executed part (a lower
+  /// bound on the same probability when the predictions are right).
+  double promised_risk_estimate = 0.0;
+  int cycles = 0;
+  int fallback_cycles = 0;  ///< cycles whose plan was braking (fallback, infeasible, timeout)
+  std::vector<CycleRecord> cycle_log;
+  EpisodeTrace trace;  ///< only with record_trace
+
+  double fallbackFraction() const { return cycles > 0 ? double(fallback_cycles) / cycles : 0.0; }
+};
+
+/// Runs closed-loop episodes of one scenario with one predictor and one set of planner options.
+///
+/// Each episode: the robot starts at rest at the episode's start, at its start time on the
+/// crowd's real clock (biwi_eth: 0.667 s per annotation, the others 0.4 s: docs/scenarios.md).
+/// Every replan_period_s the NavigationLoop observes the tracks up to now (new arrivals
+/// included, nothing after now), predicts on the 0.4 s grid and plans from the current state;
+/// the robot then executes that plan's controls for one period, in control steps of
+/// control_step_s (RK4 sub-steps of the planner's integration step, so the executed motion is the
+/// planned one). After each control step the robot (linear between sub-steps) and every
+/// pedestrian (linear between its samples) are checked in continuous time: the closest approach
+/// of each pair of segments, collision when it is below the robot radius plus the pedestrian
+/// radius. The episode ends at the first collision, at the goal (centre within the goal
+/// tolerance), or at the time limit.
+///
+/// Deterministic in iteration-budget mode: each episode restarts OMPL's seed stream and its own
+/// random generator from (seed, scenario, episode), so an episode gives the same result alone,
+/// after other episodes, or in another shard. Not thread-safe (OMPL's seed stream is
+/// process-wide): run parallel episodes in separate processes.
+class ClosedLoopRunner final {
+ public:
+  /// Loads the crowd (recorded files from options.data_root), builds the static world and the
+  /// predictor. Throws covnav::Error for invalid options, an unknown predictor, a missing model
+  /// or data file, `oracle` on a non-replayed crowd, or `sampled` without a predictor.
+  ClosedLoopRunner(Scenario scenario, ClosedLoopOptions options);
+  ~ClosedLoopRunner();
+  ClosedLoopRunner(const ClosedLoopRunner&) = delete;
+  ClosedLoopRunner& operator=(const ClosedLoopRunner&) = delete;
+
+  /// Runs episode `index` of the scenario. Throws covnav::Error for an index out of range;
+  /// predictor and planner failures end the episode with status error.
+  EpisodeResult run(std::size_t index) const;
+
+  const Scenario& scenario() const { return scenario_; }
+  const ClosedLoopOptions& options() const { return options_; }
+  /// The crowd on its real clock, as loaded.
+  const core::Scene& crowd() const { return crowd_; }
+
+ private:
+  Scenario scenario_;
+  ClosedLoopOptions options_;
+  core::Scene crowd_;
+  std::unique_ptr<planner::PlanningWorld> world_;
+  std::unique_ptr<prediction::Predictor> predictor_;
+};
+
+}  // namespace covnav::scenarios

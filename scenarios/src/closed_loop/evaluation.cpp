@@ -1,0 +1,265 @@
+#include "covnav/scenarios/closed_loop/evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "covnav/core/atomic_file.h"
+#include "covnav/core/error.h"
+#include "covnav/scenarios/closed_loop/loop_predictors.h"
+#include "covnav/scenarios/closed_loop/replay.h"
+#include "covnav/scenarios/closed_loop/results.h"
+
+namespace covnav::scenarios {
+
+namespace fs = std::filesystem;
+
+std::string EvaluationOptions::validate() const {
+  std::ostringstream os;
+  if (scenario_files.empty()) {
+    os << "no scenario file given";
+  } else if (shard_count == 0 || shard_index >= shard_count) {
+    os << "shard " << shard_index << "/" << shard_count
+       << " is not a shard (need 0 <= index < count)";
+  } else if (risk_models.empty()) {
+    os << "no risk model given";
+  } else if (deltas.empty()) {
+    os << "no delta given";
+  } else if (iterations == 0 && !(cpu_deadline_ms > 0.0 && cpu_deadline_ms <= 60000.0)) {
+    os << "with no iteration budget the CPU deadline must be in (0, 60000] ms";
+  } else if (refine_iterations < 1 || refine_iterations > 10000) {
+    os << "refine iterations must be in [1, 10000], got " << refine_iterations;
+  } else if (iterations > 100000000) {
+    os << "the iteration budget must be at most 100000000";
+  } else if (out_dir.empty()) {
+    os << "no output folder given";
+  } else {
+    for (double d : deltas)
+      if (!(d > 0.0 && d < 1.0)) {
+        os << "delta must be in (0, 1), got " << d;
+        break;
+      }
+    for (const auto& m : risk_models) {
+      planner::CrowdRiskOptions r;
+      try {
+        r.parseModel(m);
+      } catch (const Error& e) {
+        os << e.what();
+        break;
+      }
+    }
+  }
+  return os.str();
+}
+
+std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& o,
+                                            const std::vector<Scenario>& scenarios) {
+  std::vector<EvaluationTask> out;
+  for (std::size_t si = 0; si < scenarios.size(); ++si) {
+    const Scenario& s = scenarios[si];
+    const std::size_t n =
+        o.episodes == 0 ? s.episodes.size() : std::min(o.episodes, s.episodes.size());
+    const std::vector<std::string> predictors =
+        o.predictors.empty() ? std::vector<std::string>{s.predictor} : o.predictors;
+    for (const auto& p : predictors) {
+      // `none` plans against static obstacles only: no risk model, no delta, one run.
+      const std::vector<std::string> models =
+          p == kNoPredictorName ? std::vector<std::string>{"chance"} : o.risk_models;
+      for (const auto& m : models) {
+        planner::CrowdRiskOptions r;
+        r.parseModel(m);
+        std::vector<double> deltas = o.deltas;
+        if (p == kNoPredictorName || r.kind == planner::RiskModelKind::kMargin)
+          deltas = {std::numeric_limits<double>::quiet_NaN()};
+        for (double d : deltas)
+          for (std::size_t e = 0; e < n; ++e) out.push_back({si, p, r.modelName(), d, e});
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<EvaluationTask> shardTasks(const std::vector<EvaluationTask>& tasks, std::size_t index,
+                                       std::size_t count) {
+  std::vector<EvaluationTask> out;
+  for (std::size_t i = index; i < tasks.size(); i += count) out.push_back(tasks[i]);
+  return out;
+}
+
+std::string episodesFileName(std::size_t index, std::size_t count) {
+  return "episodes_" + std::to_string(index) + "of" + std::to_string(count) + ".jsonl";
+}
+
+namespace {
+
+std::string deltaText(double d) {
+  if (!std::isfinite(d)) return "nodelta";
+  std::ostringstream os;
+  os << d;
+  return os.str();
+}
+
+std::string fileSafe(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
+  return s;
+}
+
+}  // namespace
+
+std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
+                                         const EvaluationProgress& progress) {
+  const std::string problem = o.validate();
+  if (!problem.empty()) throw Error("closed-loop evaluation: " + problem);
+  const auto names = loopPredictorNames();
+  for (const auto& p : o.predictors)
+    if (std::find(names.begin(), names.end(), p) == names.end()) {
+      std::string known;
+      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      throw Error("unknown predictor '" + p.substr(0, 40) + "' (known: " + known + ")");
+    }
+  std::vector<Scenario> scenarios;
+  for (const auto& f : o.scenario_files) scenarios.push_back(loadScenario(f, names));
+  const std::vector<EvaluationTask> mine =
+      shardTasks(evaluationTasks(o, scenarios), o.shard_index, o.shard_count);
+
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec) throw Error("cannot create the output folder " + o.out_dir + ": " + ec.message());
+  const std::string file =
+      (fs::path(o.out_dir) / episodesFileName(o.shard_index, o.shard_count)).string();
+  std::vector<EpisodeResult> results;
+  std::set<std::string> done;
+  if (fs::exists(file)) {
+    std::ifstream in(file);
+    std::string line;
+    std::size_t n = 0;
+    while (std::getline(in, line)) {
+      ++n;
+      if (line.empty()) continue;
+      EpisodeResult r = episodeFromJson(line, file + ":" + std::to_string(n));
+      if (done.insert(episodeKey(r)).second) results.push_back(std::move(r));
+    }
+  }
+  std::ofstream out(file, std::ios::app);
+  if (!out) throw Error("cannot append to " + file);
+  const std::string replay_dir = (fs::path(o.out_dir) / "replays").string();
+  if (o.replays) fs::create_directories(replay_dir, ec);
+
+  std::unique_ptr<ClosedLoopRunner> runner;
+  std::string runner_key;
+  std::set<std::string> replayed_groups;
+  std::size_t count = results.size();
+  for (const EvaluationTask& t : mine) {
+    const Scenario& s = scenarios[t.scenario];
+    EpisodeResult probe;
+    probe.scenario = s.name;
+    probe.episode = t.episode;
+    probe.predictor = t.predictor;
+    probe.risk_model = t.risk_model;
+    probe.delta = t.delta;
+    probe.motion = pedestrianMotionName(o.motion);
+    if (done.count(episodeKey(probe))) continue;
+    const std::string group =
+        s.name + "|" + t.predictor + "|" + t.risk_model + "|" + deltaText(t.delta);
+    if (group != runner_key) {
+      ClosedLoopOptions lo = closedLoopOptionsFor(s);
+      lo.predictor = t.predictor;
+      lo.models_dir = o.models_dir;
+      lo.data_root = o.data_root;
+      lo.planner.risk.parseModel(t.risk_model);
+      if (std::isfinite(t.delta)) lo.planner.delta = t.delta;
+      lo.planner.iterations = o.iterations;
+      lo.planner.deadline_ms = o.cpu_deadline_ms;
+      lo.planner.cpu_time_budget = true;  // latencies (and a deadline) in thread CPU time
+      lo.planner.refine = o.refine;
+      lo.planner.refine_iterations = o.refine_iterations;
+      lo.motion = o.motion;
+      lo.seed = o.seed;
+      lo.record_trace = o.replays;
+      runner.reset();
+      runner = std::make_unique<ClosedLoopRunner>(s, lo);
+      runner_key = group;
+    }
+    EpisodeResult r = runner->run(t.episode);
+    if (o.replays && (replayed_groups.insert(group).second || r.collision)) {
+      const std::string stem = fileSafe(s.name + "_" + t.predictor + "_" + t.risk_model + "_" +
+                                        deltaText(t.delta) + "_ep" + std::to_string(t.episode)) +
+                               (r.collision ? "_collision" : "");
+      writeReplayHtml((fs::path(replay_dir) / (stem + ".html")).string(), s, r);
+      writeEpisodeSvg((fs::path(replay_dir) / (stem + ".svg")).string(), s, r);
+    }
+    r.trace = {};
+    out << episodeToJson(r) << "\n";
+    out.flush();
+    if (!out) throw Error("cannot write to " + file);
+    ++count;
+    if (progress) progress(count, mine.size(), r);
+    results.push_back(std::move(r));
+  }
+  return results;
+}
+
+ReportFiles writeReport(const std::vector<std::string>& folders, const std::string& out_dir,
+                        const std::string& json_path) {
+  const std::vector<EpisodeResult> episodes = readEpisodeFolders(folders);
+  const std::vector<ResultRow> rows = aggregateEpisodes(episodes);
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw Error("cannot create the output folder " + out_dir + ": " + ec.message());
+  ReportFiles f;
+  f.episodes = episodes.size();
+  f.rows = rows.size();
+  f.json = json_path.empty() ? (fs::path(out_dir) / "results.json").string() : json_path;
+  core::writeFileAtomic(f.json, resultsJson(rows) + "\n");
+  f.plot = (fs::path(out_dir) / "realized_vs_promised.svg").string();
+  core::writeFileAtomic(f.plot, realizedVsPromisedSvg(rows));
+  const std::string margin = marginSweepSvg(rows);
+  if (!margin.empty()) {
+    f.margin_plot = (fs::path(out_dir) / "margin_sweep.svg").string();
+    core::writeFileAtomic(f.margin_plot, margin);
+  }
+  std::ostringstream md;
+  md << "# Closed-loop report\n\n"
+     << episodes.size() << " episodes from " << folders.size()
+     << " folder(s). Collision: robot and pedestrian discs overlap at any instant (continuous "
+        "time); \"of which robot standing\": the robot was at most 0.05 m/s at the contact "
+        "(a replayed pedestrian walked into it). Promised: the mean over episodes of the lower "
+        "estimate (largest per-instant probability) and of the union bound over the executed "
+        "plan segments. Intervals: Clopper-Pearson 95 %.\n"
+     << resultsMarkdown(rows) << "\n![realized vs promised](realized_vs_promised.svg)\n";
+  if (!margin.empty()) md << "\n![margin sweep](margin_sweep.svg)\n";
+  f.markdown = (fs::path(out_dir) / "report.md").string();
+  core::writeFileAtomic(f.markdown, md.str());
+  // Index of the replays.
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>covnav closed-loop "
+          "replays</title></head><body style='font-family:sans-serif'>\n<h2>Closed-loop "
+          "replays</h2>\n<p><img src='realized_vs_promised.svg'></p>\n<ul>\n";
+  std::size_t replays = 0;
+  for (const auto& dir : folders) {
+    const fs::path rd = fs::path(dir) / "replays";
+    if (!fs::is_directory(rd, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(rd))
+      if (e.path().extension() == ".html") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& p : files) {
+      const fs::path rel = fs::relative(p, out_dir, ec);
+      html << "<li><a href='" << (ec ? p.string() : rel.string()) << "'>" << p.stem().string()
+           << "</a></li>\n";
+      ++replays;
+    }
+  }
+  html << "</ul>\n<p>" << replays << " replays.</p></body></html>\n";
+  f.index = (fs::path(out_dir) / "index.html").string();
+  core::writeFileAtomic(f.index, html.str());
+  return f;
+}
+
+}  // namespace covnav::scenarios

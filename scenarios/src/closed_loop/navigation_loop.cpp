@@ -1,0 +1,118 @@
+#include "covnav/scenarios/closed_loop/navigation_loop.h"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "covnav/core/error.h"
+#include "covnav/prediction/resampling.h"
+
+namespace covnav::scenarios {
+
+namespace {
+
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+}  // namespace
+
+std::string NavigationLoopOptions::validate() const {
+  std::ostringstream os;
+  const std::string p = planner.validate();
+  if (!p.empty())
+    os << p;
+  else if (!(period_s > 0.0 && period_s <= 10.0))
+    os << "the replanning period must be in (0, 10] s, got " << period_s;
+  else if (!(prediction_dt_s > 0.0 && prediction_dt_s <= 10.0))
+    os << "the prediction step must be in (0, 10] s, got " << prediction_dt_s;
+  else if (history_steps < 1 || history_steps > 100)
+    os << "history steps must be in [1, 100], got " << history_steps;
+  else if (horizon_steps < 1 || horizon_steps > 1000)
+    os << "horizon steps must be in [1, 1000], got " << horizon_steps;
+  else if (!(presence_s > 0.0 && presence_s <= 60.0))
+    os << "the presence window must be in (0, 60] s, got " << presence_s;
+  return os.str();
+}
+
+NavigationLoop::NavigationLoop(const planner::PlanningWorld& world,
+                               const prediction::Predictor* predictor,
+                               NavigationLoopOptions options)
+    : world_(world), predictor_(predictor), options_(std::move(options)) {
+  const std::string problem = options_.validate();
+  if (!problem.empty()) throw Error("navigation loop: " + problem);
+  needs_future_ = dynamic_cast<const prediction::OraclePredictor*>(predictor_) != nullptr;
+}
+
+NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& tracks,
+                                      const planner::RobotState& robot,
+                                      const planner::PlanGoal& goal,
+                                      const FutureLookup& future) const {
+  NavigationCycle out;
+  const double t = robot.t_s;
+  out.t_s = t;
+  // What the tracker holds now: samples up to t of the agents seen within the presence window.
+  std::vector<core::AgentTrack> present;
+  for (const auto& a : tracks) {
+    core::AgentTrack upto = a.until(t);
+    if (upto.empty() || upto.t_s.back() < t - options_.presence_s - 1e-9) continue;
+    present.push_back(std::move(upto));
+  }
+  prediction::GridOptions grid;
+  grid.dt_s = options_.prediction_dt_s;
+  grid.obs_len = options_.history_steps;
+  grid.horizon_steps = options_.horizon_steps;
+  out.observation = prediction::resampleObservation(present, t, grid);
+  if (predictor_ != nullptr && !out.observation.agents.empty()) {
+    const double c0 = threadCpuMs();
+    if (needs_future_) {
+      if (!future) throw Error("navigation loop: the oracle predictor needs the future");
+      std::vector<core::AgentTrack> fut;
+      fut.reserve(out.observation.agents.size());
+      for (const auto& a : out.observation.agents) fut.push_back(future(a.id, t));
+      out.predictions = static_cast<const prediction::OraclePredictor*>(predictor_)
+                            ->predictWithFuture(out.observation, fut);
+    } else {
+      out.predictions = predictor_->predict(out.observation);
+    }
+    out.prediction_ms = threadCpuMs() - c0;
+  }
+  out.plan = planner_.plan(robot, goal, out.predictions, world_, options_.planner);
+  return out;
+}
+
+planner::RobotControl NavigationLoop::controlAt(const planner::PlanResult& plan, double t,
+                                                const planner::RobotState& state) const {
+  const auto& robot = options_.planner.robot;
+  if (plan.trajectory.empty() || plan.controls.empty())
+    return planner::brakingControl(robot, state);
+  const double t0 = plan.trajectory.front().t_s;
+  const double step = options_.planner.propagation_step_s;
+  const double u = (t - t0) / step;
+  if (u < -1e-9) return planner::brakingControl(robot, state);
+  const auto k = static_cast<std::size_t>(std::max(0.0, std::floor(u + 1e-9)));
+  if (k >= plan.controls.size()) return planner::brakingControl(robot, state);
+  return plan.controls[k];
+}
+
+VelocityCommand NavigationLoop::commandAt(const planner::PlanResult& plan, double t) const {
+  VelocityCommand c;
+  if (plan.trajectory.empty()) return c;
+  const auto& traj = plan.trajectory;
+  std::size_t k = 0;
+  while (k + 1 < traj.size() && traj[k + 1].t_s <= t) ++k;
+  c.v_mps = traj[k].speed();
+  if (k + 1 < traj.size()) {
+    const double dt = traj[k + 1].t_s - traj[k].t_s;
+    double dth = traj[k + 1].theta_rad - traj[k].theta_rad;
+    dth = std::atan2(std::sin(dth), std::cos(dth));
+    if (dt > 0.0) c.omega_rps = dth / dt;
+  }
+  return c;
+}
+
+}  // namespace covnav::scenarios

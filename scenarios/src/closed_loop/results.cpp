@@ -1,0 +1,670 @@
+#include "covnav/scenarios/closed_loop/results.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "covnav/core/error.h"
+
+namespace covnav::scenarios {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// ---- one field list per serialised struct --------------------------------------------------
+
+template <class C, class V>
+void cycleFields(C& c, V&& v) {
+  v("t_s", c.t_s);
+  v("status", c.status);
+  v("pedestrians", c.pedestrians);
+  v("risk_bound", c.risk_bound);
+  v("risk_estimate", c.risk_estimate);
+  v("prediction_ms", c.prediction_ms);
+  v("planning_ms", c.planning_ms);
+  v("refine_ms", c.refine_ms);
+  v("iterations", c.iterations);
+  v("plan_risk", c.plan_risk);
+  v("plan_duration_s", c.plan_duration_s);
+}
+
+template <class R, class V>
+void episodeFields(R& r, V&& v) {
+  v("scenario", r.scenario);
+  v("recorded", r.recorded);
+  v("episode", r.episode);
+  v("predictor", r.predictor);
+  v("risk_model", r.risk_model);
+  v("delta", r.delta);
+  v("oracle", r.oracle);
+  v("motion", r.motion);
+  v("status", r.status);
+  v("message", r.message);
+  v("start_time_s", r.start_time_s);
+  v("time_limit_s", r.time_limit_s);
+  v("straight_line_m", r.straight_line_m);
+  v("success", r.success);
+  v("time_to_goal_s", r.time_to_goal_s);
+  v("collision", r.collision);
+  v("collision_robot_stopped", r.collision_robot_stopped);
+  v("static_collision", r.static_collision);
+  v("collision_agent", r.collision_agent);
+  v("collision_time_s", r.collision_time_s);
+  v("min_clearance_m", r.min_clearance_m);
+  v("duration_s", r.duration_s);
+  v("path_length_m", r.path_length_m);
+  v("jerk_rms_mps3", r.jerk_rms_mps3);
+  v("has_promise", r.has_promise);
+  v("promised_risk", r.promised_risk);
+  v("promised_risk_estimate", r.promised_risk_estimate);
+  v("cycles", r.cycles);
+  v("fallback_cycles", r.fallback_cycles);
+  v("cycle_log", r.cycle_log);
+}
+
+struct Writer {
+  json& j;
+  void operator()(const char* k, double x) const {
+    j[k] = std::isfinite(x) ? json(x) : json(nullptr);
+  }
+  void operator()(const char* k, EpisodeStatus x) const { j[k] = episodeStatusName(x); }
+  void operator()(const char* k, const std::vector<CycleRecord>& x) const {
+    json a = json::array();
+    for (const auto& c : x) {
+      json o = json::object();
+      cycleFields(c, Writer{o});
+      a.push_back(std::move(o));
+    }
+    j[k] = std::move(a);
+  }
+  template <class T>
+  void operator()(const char* k, const T& x) const {
+    j[k] = x;
+  }
+};
+
+struct Reader {
+  const json& j;
+  const std::string& where;
+  [[noreturn]] void fail(const char* k, const std::string& what) const {
+    throw Error(where + ": field '" + k + "' " + what);
+  }
+  const json& at(const char* k) const {
+    const auto it = j.find(k);
+    if (it == j.end()) fail(k, "is missing");
+    return *it;
+  }
+  void operator()(const char* k, double& x) const {
+    const json& n = at(k);
+    if (n.is_null()) {
+      // Written for a non-finite value: the only infinite one is an empty clearance.
+      x = std::string(k) == "min_clearance_m" ? std::numeric_limits<double>::infinity()
+                                              : std::numeric_limits<double>::quiet_NaN();
+    } else if (n.is_number()) {
+      x = n.get<double>();
+    } else {
+      fail(k, "is not a number");
+    }
+  }
+  void operator()(const char* k, EpisodeStatus& x) const {
+    const json& n = at(k);
+    if (!n.is_string()) fail(k, "is not a string");
+    try {
+      x = parseEpisodeStatus(n.get<std::string>());
+    } catch (const Error& e) {
+      fail(k, e.what());
+    }
+  }
+  void operator()(const char* k, std::vector<CycleRecord>& x) const {
+    const json& n = at(k);
+    if (!n.is_array()) fail(k, "is not an array");
+    x.clear();
+    for (const auto& o : n) {
+      if (!o.is_object()) fail(k, "holds a non-object");
+      CycleRecord c;
+      cycleFields(c, Reader{o, where});
+      x.push_back(std::move(c));
+    }
+  }
+  void operator()(const char* k, bool& x) const {
+    const json& n = at(k);
+    if (!n.is_boolean()) fail(k, "is not true or false");
+    x = n.get<bool>();
+  }
+  void operator()(const char* k, std::string& x) const {
+    const json& n = at(k);
+    if (!n.is_string()) fail(k, "is not a string");
+    x = n.get<std::string>();
+  }
+  template <class T>
+  void operator()(const char* k, T& x) const {
+    const json& n = at(k);
+    if (!n.is_number_integer()) fail(k, "is not an integer");
+    x = n.get<T>();
+  }
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+LatencySummary summarize(const std::vector<double>& v) {
+  LatencySummary s;
+  if (v.empty()) return s;
+  s.p50_ms = quantile(v, 0.5);
+  s.p95_ms = quantile(v, 0.95);
+  s.max_ms = *std::max_element(v.begin(), v.end());
+  return s;
+}
+
+/// P(X <= k) for X ~ Binomial(n, p).
+double binomialCdf(std::size_t k, std::size_t n, double p) {
+  if (p <= 0.0) return 1.0;
+  if (p >= 1.0) return k >= n ? 1.0 : 0.0;
+  double sum = 0.0;
+  const double lp = std::log(p), lq = std::log1p(-p);
+  for (std::size_t i = 0; i <= k && i <= n; ++i) {
+    const double lc = std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0);
+    sum += std::exp(lc + i * lp + (n - i) * lq);
+  }
+  return std::min(1.0, sum);
+}
+
+Interval meanCi(const std::vector<double>& v, double* mean) {
+  *mean = 0.0;
+  if (v.empty()) return {{0.0, 0.0}};
+  for (double x : v) *mean += x;
+  *mean /= static_cast<double>(v.size());
+  if (v.size() < 2) return {{*mean, *mean}};
+  double ss = 0.0;
+  for (double x : v) ss += (x - *mean) * (x - *mean);
+  const double se = std::sqrt(ss / static_cast<double>(v.size() - 1) / v.size());
+  return {{*mean - 1.96 * se, *mean + 1.96 * se}};
+}
+
+std::string fmtDelta(double d) {
+  if (!std::isfinite(d)) return "-";
+  std::ostringstream os;
+  os << d;
+  return os.str();
+}
+
+using GroupKey = std::tuple<std::string, std::string, std::string, std::string, std::string>;
+
+GroupKey methodKey(const EpisodeResult& e) {
+  return {e.predictor, e.risk_model, fmtDelta(e.delta), e.motion, ""};
+}
+
+}  // namespace
+
+std::string episodeToJson(const EpisodeResult& r) {
+  json j = json::object();
+  episodeFields(r, Writer{j});
+  return j.dump();
+}
+
+EpisodeResult episodeFromJson(const std::string& line, const std::string& where) {
+  json j;
+  try {
+    j = json::parse(line);
+  } catch (const json::exception& e) {
+    throw Error(where + ": not valid JSON: " + e.what());
+  }
+  if (!j.is_object()) throw Error(where + ": expected a JSON object");
+  EpisodeResult r;
+  episodeFields(r, Reader{j, where});
+  return r;
+}
+
+std::string episodeKey(const EpisodeResult& r) {
+  std::ostringstream os;
+  os << r.scenario << "|" << r.episode << "|" << r.predictor << "|" << r.risk_model << "|"
+     << fmtDelta(r.delta) << "|" << r.motion;
+  return os.str();
+}
+
+std::vector<EpisodeResult> readEpisodeFolders(const std::vector<std::string>& folders) {
+  std::vector<EpisodeResult> out;
+  std::set<std::string> seen;
+  for (const auto& dir : folders) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw Error("results folder " + dir + " does not exist");
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      const std::string name = entry.path().filename().string();
+      if (entry.is_regular_file() && name.rfind("episodes", 0) == 0 &&
+          entry.path().extension() == ".jsonl")
+        files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      std::ifstream in(f);
+      if (!in) throw Error("cannot read " + f.string());
+      std::string line;
+      std::size_t n = 0;
+      while (std::getline(in, line)) {
+        ++n;
+        if (line.empty()) continue;
+        EpisodeResult r = episodeFromJson(line, f.string() + ":" + std::to_string(n));
+        if (seen.insert(episodeKey(r)).second) out.push_back(std::move(r));
+      }
+    }
+  }
+  return out;
+}
+
+Interval clopperPearson95(std::size_t k, std::size_t n) {
+  if (n == 0) return {{0.0, 1.0}};
+  const double alpha = 0.05;
+  double lo = 0.0, hi = 1.0;
+  if (k > 0) {
+    // Lower: P(X >= k | p) = alpha / 2.
+    double a = 0.0, b = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      const double m = 0.5 * (a + b);
+      (1.0 - binomialCdf(k - 1, n, m) < alpha / 2 ? a : b) = m;
+    }
+    lo = 0.5 * (a + b);
+  }
+  if (k < n) {
+    // Upper: P(X <= k | p) = alpha / 2.
+    double a = 0.0, b = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      const double m = 0.5 * (a + b);
+      (binomialCdf(k, n, m) > alpha / 2 ? a : b) = m;
+    }
+    hi = 0.5 * (a + b);
+  }
+  return {{lo, hi}};
+}
+
+std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episodes) {
+  // Group by method (predictor, risk model, delta, motion) and scenario; the pooled group
+  // collects the recorded scenarios.
+  std::map<GroupKey, std::vector<const EpisodeResult*>> groups;
+  std::map<GroupKey, std::set<std::string>> pooled_scenes;
+  for (const auto& e : episodes) {
+    GroupKey k = methodKey(e);
+    std::get<4>(k) = e.scenario;
+    groups[k].push_back(&e);
+    if (e.recorded) {
+      GroupKey p = methodKey(e);
+      std::get<4>(p) = kPooledRecorded;
+      groups[p].push_back(&e);
+      pooled_scenes[p].insert(e.scenario);
+    }
+  }
+  for (const auto& [k, scenes] : pooled_scenes)
+    if (scenes.size() < 2) groups.erase(k);
+  // Oracle results for pairing: (scenario, episode, motion, delta) -> time to goal.
+  std::map<std::tuple<std::string, std::size_t, std::string, std::string>, double> oracle_time;
+  std::map<std::tuple<std::string, std::string>, std::set<double>> oracle_deltas;
+  for (const auto& e : episodes) {
+    if (!e.oracle || e.risk_model != "chance" || !e.success) continue;
+    oracle_time[{e.scenario, e.episode, e.motion, fmtDelta(e.delta)}] = e.time_to_goal_s;
+    oracle_deltas[{e.scenario, e.motion}].insert(e.delta);
+  }
+
+  std::vector<ResultRow> rows;
+  for (const auto& [key, list] : groups) {
+    const EpisodeResult& f = *list.front();
+    ResultRow row;
+    row.scenario = std::get<4>(key);
+    row.predictor = f.predictor;
+    row.risk_model = f.risk_model;
+    row.delta = f.delta;
+    row.motion = f.motion;
+    row.oracle = f.oracle;
+    row.has_promise = f.has_promise;
+    row.episodes = list.size();
+    std::vector<double> promised, estimate, ttg, clearance, path, jerk, fallback;
+    std::vector<double> lat_pred, lat_plan, lat_ref, lat_cycle;
+    double paired_t = 0.0, paired_o = 0.0;
+    for (const EpisodeResult* e : list) {
+      row.successes += e->success ? 1 : 0;
+      row.collisions += e->collision ? 1 : 0;
+      row.collisions_robot_stopped += e->collision && e->collision_robot_stopped ? 1 : 0;
+      row.static_collisions += e->static_collision ? 1 : 0;
+      row.timeouts += e->status == EpisodeStatus::kTimeout ? 1 : 0;
+      row.left_map += e->status == EpisodeStatus::kLeftMap ? 1 : 0;
+      row.errors += e->status == EpisodeStatus::kError ? 1 : 0;
+      promised.push_back(e->promised_risk);
+      estimate.push_back(e->promised_risk_estimate);
+      if (e->success) ttg.push_back(e->time_to_goal_s);
+      if (std::isfinite(e->min_clearance_m)) clearance.push_back(e->min_clearance_m);
+      path.push_back(e->path_length_m);
+      jerk.push_back(e->jerk_rms_mps3);
+      fallback.push_back(e->fallbackFraction());
+      row.cycles += e->cycle_log.size();
+      for (const auto& c : e->cycle_log) {
+        lat_pred.push_back(c.prediction_ms);
+        lat_plan.push_back(c.planning_ms);
+        lat_ref.push_back(c.refine_ms);
+        lat_cycle.push_back(c.prediction_ms + c.planning_ms);
+      }
+      if (e->success && !e->oracle) {
+        std::string od = fmtDelta(e->delta);
+        if (!std::isfinite(e->delta)) {
+          const auto it = oracle_deltas.find({e->scenario, e->motion});
+          od = it == oracle_deltas.end() ? "-"
+               : it->second.count(0.05)  ? fmtDelta(0.05)
+                                         : fmtDelta(*it->second.begin());
+        }
+        const auto it = oracle_time.find({e->scenario, e->episode, e->motion, od});
+        if (it != oracle_time.end()) {
+          paired_t += e->time_to_goal_s;
+          paired_o += it->second;
+          ++row.oracle_pairs;
+        }
+      }
+    }
+    const double n = static_cast<double>(row.episodes);
+    row.success_rate = row.successes / n;
+    row.collision_rate = row.collisions / n;
+    row.success_ci95 = clopperPearson95(row.successes, row.episodes);
+    row.collision_ci95 = clopperPearson95(row.collisions, row.episodes);
+    const std::size_t moving = row.collisions - row.collisions_robot_stopped;
+    row.collision_moving_rate = moving / n;
+    row.collision_moving_ci95 = clopperPearson95(moving, row.episodes);
+    row.promised_risk_ci95 = meanCi(promised, &row.mean_promised_risk);
+    double m = 0.0;
+    meanCi(estimate, &row.mean_promised_risk_estimate);
+    if (!ttg.empty()) {
+      meanCi(ttg, &m);
+      row.time_to_goal_s = m;
+    }
+    if (row.oracle_pairs > 0 && paired_o > 0.0) row.time_to_goal_vs_oracle = paired_t / paired_o;
+    if (!clearance.empty()) {
+      meanCi(clearance, &m);
+      row.min_clearance_m = m;
+    }
+    meanCi(path, &row.path_length_m);
+    meanCi(jerk, &row.jerk_rms_mps3);
+    meanCi(fallback, &row.fallback_rate);
+    row.latency_prediction = summarize(lat_pred);
+    row.latency_planning = summarize(lat_plan);
+    row.latency_refinement = summarize(lat_ref);
+    row.latency_cycle = summarize(lat_cycle);
+    rows.push_back(std::move(row));
+  }
+  std::sort(rows.begin(), rows.end(), [](const ResultRow& a, const ResultRow& b) {
+    const bool pa = a.scenario == kPooledRecorded, pb = b.scenario == kPooledRecorded;
+    const double da = std::isfinite(a.delta) ? a.delta : 2.0;
+    const double db = std::isfinite(b.delta) ? b.delta : 2.0;
+    return std::make_tuple(a.predictor, a.risk_model, da, a.motion, !pa, a.scenario) <
+           std::make_tuple(b.predictor, b.risk_model, db, b.motion, !pb, b.scenario);
+  });
+  return rows;
+}
+
+namespace {
+
+json num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json interval(const Interval& i) { return json::array({num(i[0]), num(i[1])}); }
+json latency(const LatencySummary& s) {
+  return {{"p50_ms", s.p50_ms}, {"p95_ms", s.p95_ms}, {"max_ms", s.max_ms}};
+}
+
+}  // namespace
+
+std::string resultsJson(const std::vector<ResultRow>& rows) {
+  json out = json::object();
+  json list = json::array();
+  for (const auto& r : rows) {
+    json o;
+    o["scenario"] = r.scenario;
+    o["predictor"] = r.predictor;
+    o["risk_model"] = r.risk_model;
+    o["delta"] = num(r.delta);
+    o["motion"] = r.motion;
+    o["oracle"] = r.oracle;
+    o["has_promise"] = r.has_promise;
+    o["episodes"] = r.episodes;
+    o["success_rate"] = r.success_rate;
+    o["collision_rate"] = r.collision_rate;
+    o["collision_moving_rate"] = r.collision_moving_rate;
+    o["collisions"] = r.collisions;
+    o["collisions_robot_stopped"] = r.collisions_robot_stopped;
+    o["static_collisions"] = r.static_collisions;
+    o["timeouts"] = r.timeouts;
+    o["left_map"] = r.left_map;
+    o["errors"] = r.errors;
+    o["ci95"] = {{"collision_rate", interval(r.collision_ci95)},
+                 {"collision_moving_rate", interval(r.collision_moving_ci95)},
+                 {"success_rate", interval(r.success_ci95)},
+                 {"mean_promised_risk", interval(r.promised_risk_ci95)}};
+    o["mean_promised_risk"] = r.has_promise ? num(r.mean_promised_risk) : json(nullptr);
+    o["mean_promised_risk_estimate"] =
+        r.has_promise ? num(r.mean_promised_risk_estimate) : json(nullptr);
+    o["time_to_goal_s"] = num(r.time_to_goal_s);
+    o["time_to_goal_vs_oracle"] = num(r.time_to_goal_vs_oracle);
+    o["oracle_pairs"] = r.oracle_pairs;
+    o["min_clearance_m"] = num(r.min_clearance_m);
+    o["path_length_m"] = num(r.path_length_m);
+    o["jerk_rms_mps3"] = num(r.jerk_rms_mps3);
+    o["fallback_rate"] = r.fallback_rate;
+    o["cycles"] = r.cycles;
+    o["latency_p95_ms"] = r.latency_cycle.p95_ms;
+    o["latency_ms"] = {{"prediction", latency(r.latency_prediction)},
+                       {"planning", latency(r.latency_planning)},
+                       {"refinement", latency(r.latency_refinement)},
+                       {"cycle", latency(r.latency_cycle)}};
+    list.push_back(std::move(o));
+  }
+  out["results"] = std::move(list);
+  return out.dump(1);
+}
+
+namespace {
+
+std::string pct(double x, int digits = 1) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << 100.0 * x;
+  return os.str();
+}
+
+std::string fixed(double x, int digits) {
+  if (!std::isfinite(x)) return "-";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << x;
+  return os.str();
+}
+
+std::string method(const ResultRow& r) {
+  std::string m = r.predictor;
+  if (r.risk_model != "chance") m += " + " + r.risk_model;
+  if (r.oracle) m += " (oracle)";
+  if (r.motion != "replay") m += " [" + r.motion + "]";
+  return m;
+}
+
+}  // namespace
+
+std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
+  std::map<double, std::vector<const ResultRow*>> by_delta;
+  for (const auto& r : rows) by_delta[std::isfinite(r.delta) ? r.delta : 2.0].push_back(&r);
+  std::ostringstream os;
+  for (const auto& [d, list] : by_delta) {
+    os << "\n"
+       << (d > 1.0 ? "Without a delta (static-only `none`, mean-plus-margin)"
+                   : "delta = " + fmtDelta(d))
+       << "\n\n| predictor | scenario | episodes | success % (95 % CI) | collision % (95 % CI) | "
+          "of which robot standing | promised % (estimate .. bound) | time to goal s | vs oracle "
+          "| min clearance m | fallback % | cycle p95 ms |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const ResultRow* r : list) {
+      os << "| " << method(*r) << " | " << r->scenario << " | " << r->episodes << " | "
+         << pct(r->success_rate) << " (" << pct(r->success_ci95[0]) << "-"
+         << pct(r->success_ci95[1]) << ") | " << pct(r->collision_rate) << " ("
+         << pct(r->collision_ci95[0]) << "-" << pct(r->collision_ci95[1]) << ") | "
+         << r->collisions_robot_stopped << " | "
+         << (r->has_promise
+                 ? pct(r->mean_promised_risk_estimate, 2) + " .. " + pct(r->mean_promised_risk, 2)
+                 : std::string("-"))
+         << " | " << fixed(r->time_to_goal_s, 1) << " | "
+         << (std::isfinite(r->time_to_goal_vs_oracle) ? fixed(r->time_to_goal_vs_oracle, 3) + " (" +
+                                                            std::to_string(r->oracle_pairs) + ")"
+                                                      : std::string("-"))
+         << " | " << fixed(r->min_clearance_m, 2) << " | " << pct(r->fallback_rate) << " | "
+         << fixed(r->latency_cycle.p95_ms, 1) << " |\n";
+    }
+  }
+  return os.str();
+}
+
+namespace {
+
+const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
+                         "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+
+struct LogAxis {
+  double lo, hi, x0, x1;
+  double at(double v) const {
+    const double c = std::clamp(v, lo, hi);
+    return x0 + (std::log10(c) - std::log10(lo)) / (std::log10(hi) - std::log10(lo)) * (x1 - x0);
+  }
+};
+
+}  // namespace
+
+std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
+  std::vector<const ResultRow*> use;
+  bool any_pooled = false;
+  for (const auto& r : rows) any_pooled |= r.scenario == kPooledRecorded && r.has_promise;
+  for (const auto& r : rows)
+    if (r.has_promise && (!any_pooled || r.scenario == kPooledRecorded)) use.push_back(&r);
+  std::map<double, std::vector<const ResultRow*>> panels;
+  for (const ResultRow* r : use) panels[r->delta].push_back(r);
+  const double w = 420, h = 380, m = 60;
+  const double total_w = std::max<std::size_t>(1, panels.size()) * w;
+  std::ostringstream os;
+  os << std::setprecision(4);
+  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << total_w << "' height='" << h + 40
+     << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
+        "fill='white'/>\n";
+  os << "<text x='10' y='16' font-size='13'>Realized collision rate (95 % CI) against the promise "
+        "(lower estimate .. union bound), per episode"
+     << (any_pooled ? ", ETH/UCY pooled" : "") << "</text>\n";
+  std::map<std::string, int> color_of;
+  int pi = 0;
+  for (const auto& [delta, list] : panels) {
+    const double ox = pi++ * w;
+    const LogAxis ax{1e-4, 1.0, ox + m, ox + w - 20};
+    const LogAxis ay{1e-4, 1.0, h - m + 40, 50};
+    os << "<rect x='" << ax.x0 << "' y='" << ay.x1 << "' width='" << ax.x1 - ax.x0 << "' height='"
+       << ay.x0 - ay.x1 << "' fill='none' stroke='#444'/>\n";
+    for (double v = 1e-4; v <= 1.0 + 1e-12; v *= 10) {
+      os << "<line x1='" << ax.at(v) << "' y1='" << ay.x0 << "' x2='" << ax.at(v) << "' y2='"
+         << ay.x1 << "' stroke='#ddd'/>\n<line x1='" << ax.x0 << "' y1='" << ay.at(v) << "' x2='"
+         << ax.x1 << "' y2='" << ay.at(v) << "' stroke='#ddd'/>\n";
+      os << "<text x='" << ax.at(v) - 10 << "' y='" << ay.x0 + 14 << "'>" << v << "</text>\n";
+      os << "<text x='" << ax.x0 - 40 << "' y='" << ay.at(v) + 4 << "'>" << v << "</text>\n";
+    }
+    // The diagonal: realized = promised.
+    os << "<line x1='" << ax.at(1e-4) << "' y1='" << ay.at(1e-4) << "' x2='" << ax.at(1.0)
+       << "' y2='" << ay.at(1.0) << "' stroke='#888' stroke-dasharray='5,4'/>\n";
+    os << "<text x='" << ax.x0 + 5 << "' y='" << ay.x1 + 14
+       << "' font-size='12'>delta = " << fmtDelta(delta) << "</text>\n";
+    os << "<text x='" << ax.x0 + 60 << "' y='" << ay.x0 + 30 << "'>mean promised risk</text>\n";
+    os << "<text transform='rotate(-90)' x='" << -(ay.x0 + ay.x1) / 2 - 60 << "' y='" << ox + 14
+       << "'>realized collision rate</text>\n";
+    int li = 0;
+    for (const ResultRow* r : list) {
+      const std::string name = method(*r);
+      if (!color_of.count(name)) color_of[name] = static_cast<int>(color_of.size()) % 10;
+      const char* c = kColors[color_of[name]];
+      const double x_lo = ax.at(std::max(1e-4, r->mean_promised_risk_estimate));
+      const double x_hi = ax.at(std::max(1e-4, r->mean_promised_risk));
+      const double y = ay.at(std::max(1e-4, r->collision_rate));
+      const double y_lo = ay.at(std::max(1e-4, r->collision_ci95[0]));
+      const double y_hi = ay.at(std::max(1e-4, r->collision_ci95[1]));
+      os << "<line x1='" << x_lo << "' y1='" << y << "' x2='" << x_hi << "' y2='" << y
+         << "' stroke='" << c << "' stroke-width='3' stroke-opacity='0.6'/>\n";
+      os << "<line x1='" << x_hi << "' y1='" << y_lo << "' x2='" << x_hi << "' y2='" << y_hi
+         << "' stroke='" << c << "' stroke-width='1.5'/>\n";
+      os << "<circle cx='" << x_hi << "' cy='" << y << "' r='4' fill='"
+         << (r->collisions == 0 ? "white" : c) << "' stroke='" << c << "' stroke-width='1.5'/>\n";
+      os << "<text x='" << ax.x1 - 150 << "' y='" << ay.x0 - 10 - 13 * li++ << "' fill='" << c
+         << "'>" << name << " (" << r->episodes << ")</text>\n";
+    }
+  }
+  os << "<text x='10' y='" << h + 32
+     << "'>Open circle: no collision (drawn at the interval's end). Bars: lower estimate to union "
+        "bound (x), Clopper-Pearson 95 % (y).</text>\n</svg>\n";
+  return os.str();
+}
+
+std::string marginSweepSvg(const std::vector<ResultRow>& rows) {
+  std::vector<const ResultRow*> use;
+  bool any_pooled = false;
+  for (const auto& r : rows)
+    any_pooled |= r.scenario == kPooledRecorded && r.risk_model.rfind("margin:", 0) == 0;
+  std::string scene;
+  for (const auto& r : rows) {
+    if (r.risk_model.rfind("margin:", 0) != 0) continue;
+    if (any_pooled ? r.scenario != kPooledRecorded : (!scene.empty() && r.scenario != scene))
+      continue;
+    scene = r.scenario;
+    use.push_back(&r);
+  }
+  if (use.empty()) return {};
+  std::sort(use.begin(), use.end(), [](const ResultRow* a, const ResultRow* b) {
+    return std::stod(a->risk_model.substr(7)) < std::stod(b->risk_model.substr(7));
+  });
+  const double w = 520, h = 340, m = 60;
+  auto X = [&](double margin) { return m + margin / 0.7 * (w - m - 20); };
+  auto Y = [&](double v) { return h - m + (50 - (h - m)) * v; };
+  std::ostringstream os;
+  os << std::setprecision(4);
+  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
+     << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
+        "fill='white'/>\n<text x='10' y='16' font-size='13'>Mean-plus-margin planner ("
+     << use.front()->predictor << " means), " << scene << ": rates against the margin</text>\n";
+  os << "<rect x='" << m << "' y='50' width='" << w - m - 20 << "' height='" << h - m - 50
+     << "' fill='none' stroke='#444'/>\n";
+  for (double v = 0.0; v <= 1.0 + 1e-9; v += 0.2)
+    os << "<text x='" << m - 30 << "' y='" << Y(v) + 4 << "'>" << v << "</text>\n";
+  for (double mg = 0.0; mg <= 0.7 + 1e-9; mg += 0.1)
+    os << "<text x='" << X(mg) - 8 << "' y='" << h - m + 16 << "'>" << mg << "</text>\n";
+  os << "<text x='" << w / 2 - 30 << "' y='" << h - m + 34 << "'>margin (m)</text>\n";
+  const struct {
+    const char* label;
+    const char* color;
+    bool success;
+  } series[] = {{"collision rate", "#d62728", false}, {"success rate", "#2ca02c", true}};
+  int li = 0;
+  for (const auto& s : series) {
+    os << "<polyline fill='none' stroke='" << s.color << "' stroke-width='2' points='";
+    for (const ResultRow* r : use) {
+      const double mg = std::stod(r->risk_model.substr(7));
+      os << X(mg) << "," << Y(s.success ? r->success_rate : r->collision_rate) << " ";
+    }
+    os << "'/>\n";
+    for (const ResultRow* r : use) {
+      const double mg = std::stod(r->risk_model.substr(7));
+      const Interval& ci = s.success ? r->success_ci95 : r->collision_ci95;
+      os << "<line x1='" << X(mg) << "' y1='" << Y(ci[0]) << "' x2='" << X(mg) << "' y2='"
+         << Y(ci[1]) << "' stroke='" << s.color << "'/>\n<circle cx='" << X(mg) << "' cy='"
+         << Y(s.success ? r->success_rate : r->collision_rate) << "' r='3' fill='" << s.color
+         << "'/>\n";
+    }
+    os << "<text x='" << w - 150 << "' y='" << 70 + 14 * li++ << "' fill='" << s.color << "'>"
+       << s.label << "</text>\n";
+  }
+  os << "</svg>\n";
+  return os.str();
+}
+
+}  // namespace covnav::scenarios

@@ -1,0 +1,419 @@
+#include "covnav/scenarios/closed_loop/runner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "covnav/core/error.h"
+#include "covnav/planner/crowd_risk.h"
+#include "covnav/prediction/folders.h"
+#include "covnav/scenarios/closed_loop/loop_predictors.h"
+#include "covnav/scenarios/closest_approach.h"
+#include "covnav/scenarios/plan_once.h"
+#include "crowd_motion.h"
+
+namespace covnav::scenarios {
+
+std::string pedestrianMotionName(PedestrianMotion motion) {
+  switch (motion) {
+    case PedestrianMotion::kReplay:
+      return "replay";
+    case PedestrianMotion::kReactive:
+      return "reactive";
+    case PedestrianMotion::kSampled:
+      return "sampled";
+  }
+  return "?";
+}
+
+PedestrianMotion parsePedestrianMotion(const std::string& name) {
+  for (auto m :
+       {PedestrianMotion::kReplay, PedestrianMotion::kReactive, PedestrianMotion::kSampled})
+    if (pedestrianMotionName(m) == name) return m;
+  throw Error("unknown pedestrian motion '" + name.substr(0, 40) +
+              "' (known: replay, reactive, sampled)");
+}
+
+std::string episodeStatusName(EpisodeStatus status) {
+  switch (status) {
+    case EpisodeStatus::kSuccess:
+      return "success";
+    case EpisodeStatus::kCollision:
+      return "collision";
+    case EpisodeStatus::kTimeout:
+      return "timeout";
+    case EpisodeStatus::kLeftMap:
+      return "left_map";
+    case EpisodeStatus::kError:
+      return "error";
+  }
+  return "?";
+}
+
+EpisodeStatus parseEpisodeStatus(const std::string& name) {
+  for (auto s : {EpisodeStatus::kSuccess, EpisodeStatus::kCollision, EpisodeStatus::kTimeout,
+                 EpisodeStatus::kLeftMap, EpisodeStatus::kError})
+    if (episodeStatusName(s) == name) return s;
+  throw Error("unknown episode status '" + name.substr(0, 40) + "'");
+}
+
+std::string ClosedLoopOptions::validate() const {
+  std::ostringstream os;
+  const std::string p = planner.validate();
+  if (!p.empty())
+    os << p;
+  else if (predictor.empty())
+    os << "no predictor given";
+  else if (!(replan_period_s > 0.0 && replan_period_s <= 10.0))
+    os << "the replanning period must be in (0, 10] s, got " << replan_period_s;
+  else if (!(control_step_s > 0.0 && control_step_s <= replan_period_s))
+    os << "the control step must be in (0, replanning period], got " << control_step_s;
+  else if (!(time_limit_factor >= 1.0 && time_limit_factor <= 100.0))
+    os << "the time limit factor must be in [1, 100], got " << time_limit_factor;
+  else if (!(oracle_sigma_m > 0.0 && oracle_sigma_m <= 1.0))
+    os << "the oracle's sigma must be in (0, 1] m, got " << oracle_sigma_m;
+  else if (!(stopped_speed_mps >= 0.0 && stopped_speed_mps < 1.0))
+    os << "the stopped speed must be in [0, 1) m/s, got " << stopped_speed_mps;
+  return os.str();
+}
+
+ClosedLoopOptions closedLoopOptionsFor(const Scenario& s) {
+  ClosedLoopOptions o;
+  o.predictor = s.predictor;
+  o.model_set = s.model_set;
+  o.planner = s.planner;
+  o.planner.robot = s.robot;
+  return o;
+}
+
+namespace {
+
+/// FNV-1a of the scenario name mixed with the seed and episode index (splitmix64 finaliser):
+/// stable across platforms and runs.
+std::uint64_t episodeSeed(std::uint32_t seed, const std::string& name, std::size_t episode) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : name) h = (h ^ c) * 1099511628211ULL;
+  std::uint64_t z = h ^ (static_cast<std::uint64_t>(seed) << 32) ^ episode;
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+bool braking(planner::PlanStatus s) {
+  return s == planner::PlanStatus::kFallback || s == planner::PlanStatus::kInfeasible ||
+         s == planner::PlanStatus::kTimeout;
+}
+
+}  // namespace
+
+ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, ClosedLoopOptions options)
+    : scenario_(std::move(scenario)), options_(std::move(options)) {
+  const std::string problem = options_.validate();
+  if (!problem.empty()) throw Error("closed loop: " + problem);
+  const bool recorded = scenario_.crowd.kind == CrowdSource::Kind::kRecorded;
+  if (options_.predictor == FuturePredictor::kName && options_.motion != PedestrianMotion::kReplay)
+    throw Error("closed loop: the oracle knows the future of replayed pedestrians only (motion " +
+                pedestrianMotionName(options_.motion) + ")");
+  if (options_.predictor == kNoPredictorName && options_.motion == PedestrianMotion::kSampled)
+    throw Error("closed loop: sampled pedestrians need a predictor to sample from (not 'none')");
+  crowd_ = loadCrowd(scenario_, recorded ? options_.data_root : std::string());
+  world_ =
+      std::make_unique<planner::PlanningWorld>(scenario_.lo_m, scenario_.hi_m, scenario_.obstacles);
+  const std::string set =
+      options_.model_set.empty() ? defaultModelSet(scenario_) : options_.model_set;
+  if (options_.predictor == FuturePredictor::kName)
+    predictor_ = std::make_unique<FuturePredictor>(options_.oracle_sigma_m);
+  else
+    predictor_ = makeLoopPredictor(options_.predictor, options_.models_dir, set);
+}
+
+ClosedLoopRunner::~ClosedLoopRunner() = default;
+
+EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
+  if (index >= scenario_.episodes.size())
+    throw Error("scenario " + scenario_.path + " has " + std::to_string(scenario_.episodes.size()) +
+                " episodes; episode " + std::to_string(index) + " does not exist");
+  const Episode& e = scenario_.episodes[index];
+  const planner::RobotOptions& robot = options_.planner.robot;
+  const std::uint64_t seed = episodeSeed(options_.seed, scenario_.name, index);
+  planner::restartRandomSeed(static_cast<std::uint32_t>(seed >> 33) | 1u);
+  std::mt19937_64 rng(seed);
+
+  EpisodeResult r;
+  r.scenario = scenario_.name;
+  r.recorded = scenario_.crowd.kind == CrowdSource::Kind::kRecorded;
+  r.episode = index;
+  r.predictor = options_.predictor;
+  r.risk_model = options_.planner.risk.modelName();
+  r.oracle = isOracleLoopPredictor(options_.predictor);
+  r.motion = pedestrianMotionName(options_.motion);
+  r.has_promise = options_.planner.risk.kind == planner::RiskModelKind::kChance &&
+                  options_.predictor != kNoPredictorName;
+  if (r.has_promise) r.delta = options_.planner.delta;
+  r.start_time_s = e.start_time_s;
+  r.straight_line_m = (e.goal_m - e.start_m).norm();
+  r.time_limit_s = options_.time_limit_factor * r.straight_line_m / robot.max_speed_mps;
+
+  NavigationLoopOptions lo;
+  lo.planner = options_.planner;
+  lo.period_s = options_.replan_period_s;
+  // A tracker holds an agent for one step of its own rate (biwi_eth: 0.667 s).
+  lo.presence_s = std::max(lo.prediction_dt_s, crowd_.dt_s) + 1e-6;
+  const NavigationLoop loop(*world_, predictor_.get(), lo);
+  auto motion =
+      detail::makeCrowdMotion(options_.motion, crowd_, e.start_time_s, scenario_.obstacles);
+  const NavigationLoop::FutureLookup future = [&motion](int id, double t) {
+    return motion->futureOf(id, t);
+  };
+  // History the tracker keeps: the predictor's window plus the largest gap it interpolates over.
+  const double keep_s = lo.prediction_dt_s * lo.history_steps + 2.5;
+
+  planner::RobotState s;
+  s.x_m = e.start_m.x();
+  s.y_m = e.start_m.y();
+  s.theta_rad = e.heading_rad;
+  s.v_mps = scenario_.initial_speed_mps;
+  s.vx_mps = s.v_mps * std::cos(s.theta_rad);
+  s.vy_mps = s.v_mps * std::sin(s.theta_rad);
+  s.t_s = e.start_time_s;
+  const planner::PlanGoal goal{e.goal_m, scenario_.goal_tolerance_m};
+  const double t_end = e.start_time_s + r.time_limit_s;
+  const double contact_m = robot.radius_m + options_.planner.risk.pedestrian_radius_m;
+  planner::CrowdRiskOptions risk_options = options_.planner.risk;
+  risk_options.robot_radius_m = robot.radius_m;  // as the planner does
+
+  std::vector<Eigen::Vector2d> velocities = {Eigen::Vector2d(s.vx_mps, s.vy_mps)};
+  auto record = [&](const planner::RobotState& st, const std::vector<detail::PedestrianPath>& peds,
+                    double t) {
+    if (!options_.record_trace) return;
+    EpisodeTrace::Step step;
+    step.t_s = t;
+    step.robot = st;
+    for (const auto& p : peds) {
+      if (p.t_s.back() < t - 1e-9) continue;
+      step.ids.push_back(p.id);
+      step.positions.push_back(p.p_m.back());
+    }
+    r.trace.steps.push_back(std::move(step));
+  };
+
+  double union_bound = 0.0;
+  bool ended = false;
+  while (!ended) {
+    const double t = s.t_s;
+    if (t >= t_end - 1e-9) {
+      r.status = EpisodeStatus::kTimeout;
+      r.message = "the goal was not reached within the time limit";
+      break;
+    }
+    NavigationCycle c;
+    try {
+      c = loop.cycle(motion->tracks(t, keep_s), s, goal, future);
+    } catch (const Error& err) {
+      r.status = EpisodeStatus::kError;
+      r.message = err.what();
+      break;
+    }
+    motion->beginCycle(t, c.predictions, risk_options, rng);
+    std::unique_ptr<planner::CrowdRisk> crowd_risk;
+    if (r.has_promise && !c.predictions.empty())
+      crowd_risk = std::make_unique<planner::CrowdRisk>(c.predictions, risk_options);
+    CycleRecord rec;
+    rec.t_s = t;
+    rec.status = planner::planStatusName(c.plan.status);
+    rec.pedestrians = static_cast<int>(c.observation.agents.size());
+    rec.prediction_ms = c.prediction_ms;
+    rec.planning_ms = c.plan.timings.total_ms;
+    rec.refine_ms = c.plan.timings.refine_ms;
+    rec.iterations = c.plan.iterations;
+    rec.plan_risk = c.plan.risk_joint;
+    if (!c.plan.trajectory.empty())
+      rec.plan_duration_s = c.plan.trajectory.back().t_s - c.plan.trajectory.front().t_s;
+    ++r.cycles;
+    if (braking(c.plan.status)) ++r.fallback_cycles;
+    if (options_.record_trace) {
+      EpisodeTrace::Cycle tc;
+      tc.t_s = t;
+      tc.status = rec.status;
+      tc.risk_joint = c.plan.risk_joint;
+      for (const auto& st : c.plan.trajectory) tc.plan.push_back(st.position());
+      tc.predictions = c.predictions;
+      r.trace.cycles.push_back(std::move(tc));
+    }
+
+    // Execute the plan for one period, control step by control step. Past the plan's end (an
+    // approximate plan that stops short) the robot brakes, and that part's risk is bounded here
+    // as the planner bounds its steps (CrowdRisk::intervalRisk), so the promise covers all that
+    // was executed.
+    const double plan_end = c.plan.trajectory.size() > 1 ? c.plan.trajectory.back().t_s
+                                                         : -std::numeric_limits<double>::infinity();
+    double unplanned_bound = 0.0;
+    // The next cycle comes after the period, or sooner when the plan runs out (an approximate
+    // plan that stops short): the robot replans instead of braking blind.
+    const double cycle_end = std::min(
+        {t + options_.replan_period_s, t_end, std::max(plan_end, t + options_.control_step_s)});
+    while (s.t_s < cycle_end - 1e-9 && !ended) {
+      const double tc = s.t_s;
+      const double dt = std::min(options_.control_step_s, cycle_end - tc);
+      const planner::RobotControl u = loop.controlAt(c.plan, tc, s);
+      std::vector<planner::RobotState> samples;
+      const planner::RobotState next =
+          planner::propagate(robot, s, u, dt, options_.planner.integration_step_s, &samples);
+      detail::RobotMotion rm;
+      rm.t_s.push_back(tc);
+      rm.p_m.push_back(s.position());
+      std::vector<double> speeds = {s.speed()};
+      for (const auto& q : samples) {
+        if (q.t_s <= rm.t_s.back() + 1e-12) continue;
+        rm.t_s.push_back(q.t_s);
+        rm.p_m.push_back(q.position());
+        speeds.push_back(q.speed());
+      }
+      rm.v_start_mps = {s.vx_mps, s.vy_mps};
+      const auto peds = motion->advance(tc, tc + dt, rm);
+      if (options_.record_trace && r.trace.steps.empty()) {
+        // The first frame: everyone where the first step starts.
+        EpisodeTrace::Step step;
+        step.t_s = tc;
+        step.robot = s;
+        for (const auto& p : peds) {
+          if (p.t_s.front() > tc + 1e-9) continue;
+          step.ids.push_back(p.id);
+          step.positions.push_back(p.p_m.front());
+        }
+        r.trace.steps.push_back(std::move(step));
+      }
+
+      // Goal, static obstacles and pedestrians over the step, the earliest event first.
+      double t_goal = std::numeric_limits<double>::infinity();
+      double t_static = std::numeric_limits<double>::infinity();
+      double t_left = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < rm.t_s.size(); ++i) {
+        if (!std::isfinite(t_goal) && (rm.p_m[i] - goal.position_m).norm() <= goal.tolerance_m)
+          t_goal = rm.t_s[i];
+        if (!std::isfinite(t_static) && world_->world().inCollision(rm.p_m[i], robot.radius_m))
+          t_static = rm.t_s[i];
+        if (!std::isfinite(t_left) && !world_->inBounds(rm.p_m[i])) t_left = rm.t_s[i];
+      }
+      double t_hit = std::numeric_limits<double>::infinity();
+      int hit_agent = -1;
+      for (const auto& p : peds) {
+        const ClosestApproach ca = closestApproach(rm.t_s, rm.p_m, p.t_s, p.p_m);
+        if (!std::isfinite(ca.distance_m)) continue;
+        r.min_clearance_m = std::min(r.min_clearance_m, ca.distance_m - contact_m);
+        if (ca.distance_m < contact_m) {
+          // The first instant of contact, not the deepest: bisect on the segments.
+          double lo_t = p.t_s.front() > rm.t_s.front() ? p.t_s.front() : rm.t_s.front();
+          double hi_t = ca.t_s;
+          auto gap = [&](double tq) {
+            return (positionAt(rm.t_s, rm.p_m, tq) - positionAt(p.t_s, p.p_m, tq)).norm();
+          };
+          if (gap(lo_t) < contact_m) {
+            hi_t = lo_t;
+          } else {
+            for (int it = 0; it < 40; ++it) {
+              const double mid = 0.5 * (lo_t + hi_t);
+              (gap(mid) < contact_m ? hi_t : lo_t) = mid;
+            }
+          }
+          if (hi_t < t_hit) {
+            t_hit = hi_t;
+            hit_agent = p.id;
+          }
+        }
+      }
+      // Driven distance up to the end of the step (or the event).
+      const double t_stop = std::min({t_goal, t_static, t_hit, t_left, tc + dt});
+      for (std::size_t i = 1; i < rm.t_s.size(); ++i) {
+        if (rm.t_s[i - 1] >= t_stop) break;
+        const double b = std::min(rm.t_s[i], t_stop);
+        r.path_length_m += (positionAt(rm.t_s, rm.p_m, b) - rm.p_m[i - 1]).norm();
+      }
+      if (crowd_risk && tc >= plan_end - 1e-9) {
+        const double t_mid = 0.5 * (tc + t_stop);
+        const Eigen::Vector2d p_mid = positionAt(rm.t_s, rm.p_m, t_mid);
+        double travel = 0.0;
+        for (std::size_t i = 0; i < rm.t_s.size() && rm.t_s[i] <= t_stop + 1e-12; ++i)
+          travel = std::max(travel, (rm.p_m[i] - p_mid).norm());
+        travel = std::max(travel, (positionAt(rm.t_s, rm.p_m, t_stop) - p_mid).norm());
+        unplanned_bound += crowd_risk->intervalRisk(tc, t_stop, p_mid, travel);
+      }
+      if (crowd_risk) {
+        for (std::size_t i = 0; i < rm.t_s.size(); ++i) {
+          if (rm.t_s[i] > t_stop + 1e-12) break;
+          rec.risk_estimate =
+              std::max(rec.risk_estimate, crowd_risk->instantRisk(rm.t_s[i], rm.p_m[i]));
+        }
+      }
+      if (std::isfinite(t_hit) && t_hit <= std::min(t_goal, t_static)) {
+        r.status = EpisodeStatus::kCollision;
+        r.collision = true;
+        r.collision_agent = hit_agent;
+        r.collision_time_s = t_hit;
+        // The robot's speed when the contact began (linear between sub-steps).
+        std::size_t j = 1;
+        while (j + 1 < rm.t_s.size() && rm.t_s[j] < t_hit) ++j;
+        const double span = rm.t_s[j] - rm.t_s[j - 1];
+        const double a = span > 0.0 ? std::clamp((t_hit - rm.t_s[j - 1]) / span, 0.0, 1.0) : 0.0;
+        const double v_hit = speeds[j - 1] + a * (speeds[j] - speeds[j - 1]);
+        r.collision_robot_stopped = v_hit <= options_.stopped_speed_mps;
+        std::ostringstream os;
+        os << "pedestrian " << hit_agent << " at t = " << t_hit << " s (robot "
+           << (r.collision_robot_stopped ? "standing" : "moving") << ", " << v_hit << " m/s)";
+        r.message = os.str();
+        ended = true;
+      } else if (std::isfinite(t_static) && t_static <= t_goal) {
+        r.status = EpisodeStatus::kCollision;
+        r.static_collision = true;
+        r.collision_time_s = t_static;
+        r.message = "static obstacle at t = " + std::to_string(t_static) + " s";
+        ended = true;
+      } else if (std::isfinite(t_left) && t_left < t_goal) {
+        r.status = EpisodeStatus::kLeftMap;
+        r.message = "the robot left the map at t = " + std::to_string(t_left) + " s";
+        ended = true;
+      } else if (std::isfinite(t_goal)) {
+        r.status = EpisodeStatus::kSuccess;
+        r.success = true;
+        r.time_to_goal_s = t_goal - e.start_time_s;
+        r.message = "goal reached";
+        ended = true;
+      }
+      s = next;
+      velocities.emplace_back(s.vx_mps, s.vy_mps);
+      record(s, peds, s.t_s);
+      if (ended) s.t_s = t_stop;
+    }
+    // The promise of what was executed: every plan step that began before execution stopped.
+    if (!c.plan.trajectory.empty()) {
+      const double t0 = c.plan.trajectory.front().t_s;
+      for (std::size_t k = 0; k < c.plan.risk_per_step.size(); ++k) {
+        if (t0 + k * options_.planner.propagation_step_s >= s.t_s - 1e-9) break;
+        rec.risk_bound += c.plan.risk_per_step[k];
+      }
+    }
+    rec.risk_bound += unplanned_bound;
+    if (r.has_promise) {
+      union_bound += rec.risk_bound;
+      r.promised_risk_estimate = std::max(r.promised_risk_estimate, rec.risk_estimate);
+    }
+    r.cycle_log.push_back(rec);
+  }
+  r.promised_risk = std::min(1.0, union_bound);
+  r.duration_s = s.t_s - e.start_time_s;
+  // RMS jerk from the velocity at each control step.
+  double jerk2 = 0.0;
+  int n_jerk = 0;
+  const double h = options_.control_step_s;
+  for (std::size_t i = 2; i < velocities.size(); ++i) {
+    const Eigen::Vector2d j =
+        (velocities[i] - 2.0 * velocities[i - 1] + velocities[i - 2]) / (h * h);
+    jerk2 += j.squaredNorm();
+    ++n_jerk;
+  }
+  r.jerk_rms_mps3 = n_jerk > 0 ? std::sqrt(jerk2 / n_jerk) : 0.0;
+  return r;
+}
+
+}  // namespace covnav::scenarios

@@ -1,0 +1,470 @@
+// Tests of the closed loop: continuous-time contact, the loop predictors, the runner (a short
+// episode, determinism, collision kinds, the sanity gates), results and episode sets.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "common/test_data.h"
+#include "covnav/collision/static_world.h"
+#include "covnav/core/error.h"
+#include "covnav/scenarios/closed_loop/episode_set.h"
+#include "covnav/scenarios/closed_loop/loop_predictors.h"
+#include "covnav/scenarios/closed_loop/results.h"
+#include "covnav/scenarios/closed_loop/runner.h"
+#include "covnav/scenarios/closest_approach.h"
+#include "covnav/scenarios/plan_once.h"
+#include "covnav/scenarios/scenario.h"
+
+#ifndef COVNAV_TEST_SOURCE_ROOT
+#define COVNAV_TEST_SOURCE_ROOT "."
+#endif
+
+namespace covnav::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string modelsDir() { return std::string(COVNAV_TEST_SOURCE_ROOT) + "/models"; }
+
+// ---- contact in continuous time ------------------------------------------------------------
+
+TEST(ClosestApproach, MatchesDenseSamplingOfRandomPaths) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<double> ta = {0.0, 0.3, 0.7, 1.0}, tb = {0.1, 0.5, 1.2};
+    std::vector<Eigen::Vector2d> pa, pb;
+    for (std::size_t i = 0; i < ta.size(); ++i) pa.emplace_back(u(rng), u(rng));
+    for (std::size_t i = 0; i < tb.size(); ++i) pb.emplace_back(u(rng), u(rng));
+    const ClosestApproach ca = closestApproach(ta, pa, tb, pb);
+    // Independent: the distance at 20001 instants of the common span [0.1, 1.0].
+    double best = 1e9;
+    for (int k = 0; k <= 20000; ++k) {
+      const double t = 0.1 + 0.9 * k / 20000.0;
+      best = std::min(best, (positionAt(ta, pa, t) - positionAt(tb, pb, t)).norm());
+    }
+    EXPECT_LE(ca.distance_m, best + 1e-12);
+    EXPECT_NEAR(ca.distance_m, best, 1e-3);
+    EXPECT_GE(ca.t_s, 0.1 - 1e-12);
+    EXPECT_LE(ca.t_s, 1.0 + 1e-12);
+  }
+}
+
+TEST(ClosestApproach, FindsAContactBetweenFrames) {
+  // A pedestrian at 2.5 m/s crosses the standing robot's position between its samples at
+  // t = 0 and t = 0.8 (2 m away at both): sampling at the frames alone misses it.
+  const ClosestApproach ca = closestApproach({0.0, 0.8}, {{0.0, 0.0}, {0.0, 0.0}}, {0.0, 0.8},
+                                             {{-1.0, -0.2}, {1.0, -0.2}});
+  EXPECT_NEAR(ca.distance_m, 0.2, 1e-12);
+  EXPECT_NEAR(ca.t_s, 0.4, 1e-12);
+  // No common time: infinite.
+  EXPECT_FALSE(std::isfinite(
+      closestApproach({0.0, 1.0}, {{0, 0}, {0, 0}}, {2.0, 3.0}, {{0, 0}, {0, 0}}).distance_m));
+}
+
+// ---- loop predictors -----------------------------------------------------------------------
+
+TEST(LoopPredictors, OracleFollowsTheRecordedFutureWithATinyCovariance) {
+  prediction::Observation obs;
+  obs.t0_s = 1.0;
+  core::AgentTrack a;
+  a.id = 7;
+  a.append(0.6, {0.0, 0.0});
+  a.append(1.0, {0.4, 0.0});
+  obs.agents = {a};
+  core::AgentTrack future;
+  future.id = 7;
+  future.append(1.667, {1.0, 0.5});  // another rate than the 0.4 s grid
+  future.append(2.333, {1.6, 1.0});
+  const FuturePredictor oracle(0.02);
+  EXPECT_TRUE(isOracleLoopPredictor("oracle"));
+  const auto p = oracle.predictWithFuture(obs, {future});
+  ASSERT_EQ(p.size(), 1u);
+  ASSERT_EQ(p[0].steps.size(), 12u);
+  // Step 1 at t = 1.4: between (1.0; 0.4, 0) and (1.667; 1.0, 0.5).
+  const double f = 0.4 / 0.667;
+  EXPECT_NEAR(p[0].steps[0].mean().x(), 0.4 + f * 0.6, 1e-9);
+  EXPECT_NEAR(p[0].steps[0].mean().y(), f * 0.5, 1e-9);
+  // After the recording ends (2.333 s): constant velocity of its last segment.
+  const Eigen::Vector2d v = Eigen::Vector2d(0.6, 0.5) / 0.666;
+  EXPECT_NEAR(p[0].steps[11].mean().x(), 1.6 + (5.8 - 2.333) * v.x(), 1e-9);
+  EXPECT_NEAR(p[0].steps[11].components()[0].gaussian.cov()(0, 0), 0.02 * 0.02, 1e-15);
+  EXPECT_THROW(oracle.predict(obs), Error);
+}
+
+TEST(LoopPredictors, NamesAreTheRegistryPlusOracleAndNone) {
+  const auto names = loopPredictorNames();
+  for (const char* n : {"cv", "covnet", "sfm_fp", "oracle", "none"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+  EXPECT_EQ(makeLoopPredictor("none", modelsDir(), "eth"), nullptr);
+  EXPECT_NE(test::errorOf([] { makeLoopPredictor("nope", "", "eth"); }).find("oracle"),
+            std::string::npos);
+}
+
+// ---- the runner ----------------------------------------------------------------------------
+
+/// A 12 m x 10 m hall with a pillar, a synthetic crossing crowd, and episodes across it.
+std::string hall(int pedestrians, const std::string& episodes, std::uint64_t seed = 5) {
+  return "covnav_scenario: 1\nname: hall\nmap:\n  bounds: {min: [-6, -5], max: [6, 5]}\n"
+         "  obstacles:\n    - circle: {center: [3.0, 3.0], radius: 0.5}\n"
+         "episodes:\n" +
+         episodes + "delta: 0.05\npredictor: {name: cv, model_set: all5}\n" +
+         "crowd: {source: synthetic, pattern: crossing, pedestrians: " +
+         std::to_string(pedestrians) + ", seed: " + std::to_string(seed) + ", duration: 120}\n";
+}
+
+/// Quadrant to quadrant across both streams, clear of the streams' entries at the map's edges.
+const char* kEpisodes =
+    "  - {start: [-3.5, -3.0], goal: [2.0, 2.5], time: 10.0}\n"
+    "  - {start: [-3.0, 3.0], goal: [3.0, -3.0], time: 20.0}\n"
+    "  - {start: [3.5, -3.0], goal: [-3.0, 2.5], time: 30.0}\n"
+    "  - {start: [2.0, 3.0], goal: [-3.5, -3.0], time: 40.0}\n"
+    "  - {start: [-3.0, -2.5], goal: [2.0, 3.5], time: 50.0}\n"
+    "  - {start: [-3.5, 2.5], goal: [3.5, -2.5], time: 60.0}\n"
+    "  - {start: [3.5, -2.5], goal: [-3.5, 3.0], time: 70.0}\n"
+    "  - {start: [2.0, 3.5], goal: [-3.0, -3.0], time: 80.0}\n";
+
+ClosedLoopOptions fastOptions(const Scenario& s, const std::string& predictor) {
+  ClosedLoopOptions o = closedLoopOptionsFor(s);
+  o.predictor = predictor;
+  o.models_dir = modelsDir();
+  o.planner.iterations = 200;
+  o.planner.refine_iterations = 5;
+  o.planner.cpu_time_budget = true;
+  return o;
+}
+
+TEST(ClosedLoop, ShortEpisodeOnASyntheticScenario) {
+  const Scenario s = parseScenario(hall(2, kEpisodes), "hall.yaml", ".");
+  ClosedLoopOptions o = fastOptions(s, "cv");
+  o.record_trace = true;
+  const ClosedLoopRunner runner(s, o);
+  const EpisodeResult r = runner.run(0);
+  EXPECT_EQ(r.status, EpisodeStatus::kSuccess) << r.message;
+  const double straight = (s.episodes[0].goal_m - s.episodes[0].start_m).norm();
+  EXPECT_NEAR(r.straight_line_m, straight, 1e-12);
+  EXPECT_NEAR(r.time_limit_s, 3.0 * straight / 1.2, 1e-9);
+  // The robot drove at least the straight line less the goal tolerance, within the speed limit.
+  EXPECT_GE(r.path_length_m, straight - 0.3 - 1e-6);
+  EXPECT_LE(r.path_length_m, 1.2 * r.duration_s + 1e-6);
+  EXPECT_NEAR(r.time_to_goal_s, r.duration_s, 1e-9);
+  // One cycle per 0.4 s.
+  EXPECT_EQ(r.cycles, static_cast<int>(std::ceil(r.duration_s / 0.4 - 1e-9)));
+  EXPECT_EQ(r.cycle_log.size(), static_cast<std::size_t>(r.cycles));
+  EXPECT_TRUE(r.has_promise);
+  EXPECT_LE(r.promised_risk_estimate, r.promised_risk + 1e-12);
+  EXPECT_GT(r.min_clearance_m, 0.0);
+  double bound = 0.0;
+  for (const auto& c : r.cycle_log) {
+    EXPECT_GE(c.planning_ms, 0.0);
+    EXPECT_LE(c.iterations, 201u);
+    bound += c.risk_bound;
+  }
+  EXPECT_NEAR(r.promised_risk, std::min(1.0, bound), 1e-12);
+  // The trace: one frame per 0.1 s control step plus the first.
+  EXPECT_NEAR(static_cast<double>(r.trace.steps.size()), r.duration_s / 0.1 + 1.0, 1.0);
+  EXPECT_EQ(r.trace.cycles.size(), static_cast<std::size_t>(r.cycles));
+  EXPECT_THROW(runner.run(99), Error);
+}
+
+/// Everything of a result but the latencies (which are measured, not replayed).
+std::string withoutTimings(EpisodeResult r) {
+  for (auto& c : r.cycle_log) c.prediction_ms = c.planning_ms = c.refine_ms = 0.0;
+  return episodeToJson(r);
+}
+
+TEST(ClosedLoop, ReplayIsDeterministicWhateverRanBefore) {
+  const Scenario s = parseScenario(hall(12, kEpisodes), "hall.yaml", ".");
+  const ClosedLoopRunner a(s, fastOptions(s, "cv"));
+  const std::string first = withoutTimings(a.run(1));
+  a.run(2);  // other episodes in between change OMPL's process-wide seed stream
+  const ClosedLoopRunner b(s, fastOptions(s, "cv"));
+  b.run(3);
+  EXPECT_EQ(withoutTimings(b.run(1)), first);
+  EXPECT_EQ(withoutTimings(a.run(1)), first);
+}
+
+TEST(ClosedLoop, PedestrianWalkingIntoTheStandingRobotIsCountedApart) {
+  // A recorded file: one walker heading for the robot's start at 1.5 m/s, 0.65 m away (just
+  // clear of contact at 0.6 m) when the episode starts: it reaches the robot before the robot
+  // (at rest, 1 m/s^2) exceeds 0.05 m/s.
+  const fs::path root = fs::temp_directory_path() / "covnav_loop_walk_in";
+  fs::create_directories(root / "corridor" / "test");
+  const double x_start = 0.65 + 1.5 * 2.0;  // at t = 2.0 s it is 0.65 m from the origin
+  std::ofstream(root / "corridor" / "test" / "corridor.txt")
+      << test::walkersToText({{1, {x_start, 0.0}, {-1.5, 0.0}, 0, 12}});
+  const std::string text =
+      "covnav_scenario: 1\nname: walk_in\nmap:\n  bounds: {min: [-6, -5], max: [6, 5]}\n"
+      "episodes:\n  - {start: [0, 0], goal: [0, -4], time: 2.0}\ndelta: 0.05\n"
+      "crowd: {source: eth_ucy, file: corridor/test/corridor.txt}\n";
+  const Scenario s = parseScenario(text, "walk_in.yaml", ".");
+  ClosedLoopOptions o = fastOptions(s, "none");
+  o.data_root = root.string();
+  const EpisodeResult r = ClosedLoopRunner(s, o).run(0);
+  EXPECT_EQ(r.status, EpisodeStatus::kCollision) << r.message;
+  EXPECT_TRUE(r.collision);
+  EXPECT_TRUE(r.collision_robot_stopped) << r.message;
+  EXPECT_EQ(r.collision_agent, 1);
+  // Contact at 0.6 m: 0.05 m to close at 1.5 m/s (plus the robot's own few millimetres).
+  EXPECT_NEAR(r.collision_time_s, 2.0 + 0.05 / 1.5, 0.01);
+  EXPECT_FALSE(r.has_promise);
+  fs::remove_all(root);
+}
+
+/// Collisions over the episodes of a runner.
+int collisions(const ClosedLoopRunner& runner, std::size_t n, double* promised = nullptr,
+               double* estimate = nullptr) {
+  int k = 0;
+  double p = 0.0, e = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const EpisodeResult r = runner.run(i);
+    k += r.collision ? 1 : 0;
+    p += r.promised_risk;
+    e += r.promised_risk_estimate;
+  }
+  if (promised) *promised = p / n;
+  if (estimate) *estimate = e / n;
+  return k;
+}
+
+TEST(ClosedLoop, SanityGatesOracleRarelyCollidesNoneCollidesMost) {
+  // Two crossing streams of 6 pedestrians that do not react to the robot: planning against
+  // static obstacles only drives into them; the true future (tiny covariance) avoids them.
+  // (Denser synthetic crowds make even the oracle collide: pedestrians walk into a robot that
+  // cannot reverse; docs/results.md.)
+  const Scenario s = parseScenario(hall(6, kEpisodes, 9), "hall.yaml", ".");
+  const std::size_t n = s.episodes.size();
+  const int oracle = collisions(ClosedLoopRunner(s, fastOptions(s, "oracle")), n);
+  const int none = collisions(ClosedLoopRunner(s, fastOptions(s, "none")), n);
+  const int cv = collisions(ClosedLoopRunner(s, fastOptions(s, "cv")), n);
+  EXPECT_LE(oracle, 1) << "of " << n;
+  EXPECT_GE(none, static_cast<int>(n) * 3 / 4) << "of " << n;
+  EXPECT_GE(none, cv) << "of " << n;
+}
+
+TEST(ClosedLoop, SelfConsistencySampledPedestriansCollideWithinThePromise) {
+  // Pedestrians move along draws of the very distributions the planner was given (one shared
+  // draw per agent and cycle): the collision frequency must lie between the mean lower estimate
+  // and the mean union bound, up to its 95 % interval. A large delta makes the planner spend its
+  // budget so that collisions are frequent enough to count.
+  std::string eps;
+  for (int k = 0; k < 24; ++k) {
+    const double y = -3.0 + 0.25 * k;
+    eps += "  - {start: [-4.5, " + std::to_string(y) + "], goal: [0.5, " + std::to_string(-y) +
+           "], time: " + std::to_string(10.0 + 3.0 * k) + "}\n";
+  }
+  const Scenario s = parseScenario(hall(24, eps, 4), "hall.yaml", ".");
+  ClosedLoopOptions o = fastOptions(s, "cv");
+  o.motion = PedestrianMotion::kSampled;
+  o.planner.delta = 0.3;
+  o.planner.risk_weight = 1.0;
+  double promised = 0.0, estimate = 0.0;
+  const std::size_t n = s.episodes.size();
+  const int k = collisions(ClosedLoopRunner(s, o), n, &promised, &estimate);
+  const Interval ci = clopperPearson95(static_cast<std::size_t>(k), n);
+  EXPECT_GT(promised, 0.05);  // the test has teeth: the promise is not vacuous
+  EXPECT_LE(ci[0], promised) << k << " of " << n << " collided; promised " << estimate << " .. "
+                             << promised;
+  EXPECT_GE(ci[1], estimate) << k << " of " << n << " collided; promised " << estimate << " .. "
+                             << promised;
+}
+
+TEST(ClosedLoop, InvalidOptionsAreRejected) {
+  const Scenario s = parseScenario(hall(4, kEpisodes), "hall.yaml", ".");
+  ClosedLoopOptions o = fastOptions(s, "cv");
+  o.control_step_s = 0.5;  // longer than the replanning period
+  EXPECT_NE(test::errorOf([&] { ClosedLoopRunner(s, o); }).find("control step"), std::string::npos);
+  o = fastOptions(s, "none");
+  o.motion = PedestrianMotion::kSampled;
+  EXPECT_NE(test::errorOf([&] { ClosedLoopRunner(s, o); }).find("sampled"), std::string::npos);
+  o = fastOptions(s, "oracle");
+  o.motion = PedestrianMotion::kReactive;
+  EXPECT_NE(test::errorOf([&] { ClosedLoopRunner(s, o); }).find("oracle"), std::string::npos);
+}
+
+// ---- results -------------------------------------------------------------------------------
+
+TEST(Results, ClopperPearsonMatchesPublishedValues) {
+  // Standard exact binomial intervals (e.g. R's binom.test).
+  const Interval a = clopperPearson95(0, 50);
+  EXPECT_DOUBLE_EQ(a[0], 0.0);
+  EXPECT_NEAR(a[1], 0.07112, 1e-4);
+  const Interval b = clopperPearson95(5, 100);
+  EXPECT_NEAR(b[0], 0.01643, 1e-4);
+  EXPECT_NEAR(b[1], 0.11284, 1e-4);
+  const Interval c = clopperPearson95(10, 10);
+  EXPECT_NEAR(c[0], 0.69150, 1e-4);
+  EXPECT_DOUBLE_EQ(c[1], 1.0);
+}
+
+EpisodeResult fakeEpisode(const std::string& scenario, std::size_t episode,
+                          const std::string& predictor, bool collision, double ttg) {
+  EpisodeResult r;
+  r.scenario = scenario;
+  r.recorded = scenario != "synthetic";
+  r.episode = episode;
+  r.predictor = predictor;
+  r.oracle = predictor == "oracle";
+  r.delta = 0.05;
+  r.has_promise = true;
+  r.collision = collision;
+  r.success = !collision;
+  r.status = collision ? EpisodeStatus::kCollision : EpisodeStatus::kSuccess;
+  r.time_to_goal_s = collision ? std::numeric_limits<double>::quiet_NaN() : ttg;
+  r.promised_risk = 0.1;
+  r.promised_risk_estimate = 0.01;
+  r.cycles = 2;
+  r.fallback_cycles = 1;
+  r.cycle_log.resize(2);
+  r.cycle_log[0].planning_ms = 10.0;
+  r.cycle_log[1].planning_ms = 30.0;
+  return r;
+}
+
+TEST(Results, EpisodeJsonRoundTripsAndBadLinesNameTheirPlace) {
+  EpisodeResult r = fakeEpisode("eth", 3, "cv", true, 0.0);
+  r.min_clearance_m = std::numeric_limits<double>::infinity();
+  r.message = "pedestrian \"7\"";
+  const EpisodeResult back = episodeFromJson(episodeToJson(r), "x:1");
+  EXPECT_EQ(episodeToJson(back), episodeToJson(r));
+  EXPECT_TRUE(std::isinf(back.min_clearance_m));
+  EXPECT_TRUE(std::isnan(back.time_to_goal_s));
+  EXPECT_NE(
+      test::errorOf([] { episodeFromJson("{\"scenario\": 1}", "f.jsonl:4"); }).find("f.jsonl:4"),
+      std::string::npos);
+}
+
+TEST(Results, AggregatesPoolsRecordedScenesAndPairsWithTheOracle) {
+  std::vector<EpisodeResult> eps;
+  for (std::size_t i = 0; i < 4; ++i) {
+    eps.push_back(fakeEpisode("eth", i, "cv", i == 0, 12.0));
+    eps.push_back(fakeEpisode("hotel", i, "cv", false, 12.0));
+    eps.push_back(fakeEpisode("eth", i, "oracle", false, 10.0));
+    eps.push_back(fakeEpisode("hotel", i, "oracle", false, 10.0));
+    eps.push_back(fakeEpisode("synthetic", i, "cv", false, 5.0));
+  }
+  const auto rows = aggregateEpisodes(eps);
+  const ResultRow* pooled = nullptr;
+  for (const auto& r : rows)
+    if (r.predictor == "cv" && r.scenario == kPooledRecorded) pooled = &r;
+  ASSERT_NE(pooled, nullptr);
+  EXPECT_EQ(pooled->episodes, 8u);  // eth + hotel, not the synthetic scene
+  EXPECT_EQ(pooled->collisions, 1u);
+  EXPECT_DOUBLE_EQ(pooled->collision_rate, 1.0 / 8.0);
+  EXPECT_EQ(pooled->oracle_pairs, 7u);
+  EXPECT_NEAR(pooled->time_to_goal_vs_oracle, 1.2, 1e-12);
+  EXPECT_DOUBLE_EQ(pooled->fallback_rate, 0.5);
+  EXPECT_DOUBLE_EQ(pooled->latency_planning.p50_ms, 10.0);
+  EXPECT_DOUBLE_EQ(pooled->latency_planning.max_ms, 30.0);
+  const std::string json = resultsJson(rows);
+  for (const char* key :
+       {"\"success_rate\"", "\"collision_rate\"", "\"ci95\"", "\"mean_promised_risk\"",
+        "\"mean_promised_risk_estimate\"", "\"time_to_goal_s\"", "\"min_clearance_m\"",
+        "\"fallback_rate\"", "\"latency_p95_ms\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_NE(resultsMarkdown(rows).find("| cv | eth_ucy_pooled | 8 |"), std::string::npos);
+  EXPECT_NE(realizedVsPromisedSvg(rows).find("<svg"), std::string::npos);
+}
+
+// ---- scenario writer and episode sets ------------------------------------------------------
+
+TEST(EpisodeSet, ScenarioYamlRoundTrips) {
+  Scenario s = parseScenario(hall(6, kEpisodes), "hall.yaml", ".");
+  s.planner.iterations = 321;
+  s.planner.risk.parseModel("margin:0.25");
+  const Scenario back =
+      parseScenario(scenarioToYaml(s, "a comment\nover two lines"), "b.yaml", ".");
+  EXPECT_EQ(scenarioToYaml(back), scenarioToYaml(s));
+  ASSERT_EQ(back.episodes.size(), s.episodes.size());
+  EXPECT_EQ(back.episodes[3].goal_m, s.episodes[3].goal_m);
+  EXPECT_EQ(back.planner.iterations, 321u);
+  EXPECT_EQ(back.planner.risk.modelName(), "margin:0.25");
+  EXPECT_EQ(back.obstacles.size(), 1u);
+}
+
+TEST(EpisodeSet, SyntheticSetIsReproducibleAndEveryEpisodeIsValid) {
+  const Scenario base =
+      loadScenario(std::string(COVNAV_TEST_SOURCE_ROOT) + "/scenarios/data/crossing.yaml");
+  EpisodeSetOptions o;
+  o.episodes = 12;
+  o.synthetic_duration_s = 120.0;
+  const EpisodeSet a = generateEpisodeSet(base, "", o);
+  const EpisodeSet b = generateEpisodeSet(base, "", o);
+  EXPECT_EQ(scenarioToYaml(a.scenario), scenarioToYaml(b.scenario));
+  ASSERT_EQ(a.scenario.episodes.size(), 12u);
+  const Scenario back = parseScenario(scenarioToYaml(a.scenario), "g.yaml", ".");  // validates
+  double last = -1.0;
+  for (const auto& e : back.episodes) {
+    const double len = (e.goal_m - e.start_m).norm();
+    EXPECT_GE(len, o.min_length_m - 0.05);
+    EXPECT_LE(len, o.max_length_m + 0.05);
+    EXPECT_GE(e.start_time_s, last);  // sorted by time
+    last = e.start_time_s;
+    EXPECT_LE(e.start_time_s + 3.0 * len / 1.2, 120.0 + 1e-6);
+  }
+  o.seed = 2;
+  EXPECT_NE(scenarioToYaml(generateEpisodeSet(base, "", o).scenario), scenarioToYaml(a.scenario));
+}
+
+TEST(EpisodeSet, RecordedObstaclesAreTheNeverEnteredCells) {
+  // Walkers only use a horizontal band |y| < 1.5 and a vertical band |x| < 1.5 of a 16 x 16 m map:
+  // the four corners become obstacles, no recorded position lies inside one.
+  const fs::path root = fs::temp_directory_path() / "covnav_loop_cells";
+  fs::create_directories(root / "plus" / "test");
+  std::vector<test::Walker> walkers;
+  for (int i = 0; i < 40; ++i) {
+    const double off = -1.2 + 0.06 * i;
+    const std::int64_t first = 10 * (i * 7);
+    if (i % 2 == 0)
+      walkers.push_back({i + 1, {-7.5, off}, {1.2, 0.0}, first, 32});
+    else
+      walkers.push_back({i + 1, {off, -7.5}, {0.0, 1.2}, first, 32});
+  }
+  std::ofstream(root / "plus" / "test" / "plus.txt") << test::walkersToText(walkers);
+  const std::string text =
+      "covnav_scenario: 1\nname: plus\nmap:\n  bounds: {min: [-8, -8], max: [8, 8]}\n"
+      "start: {position: [-6, 0]}\ngoal: {position: [6, 0]}\ndelta: 0.05\n"
+      "crowd: {source: eth_ucy, file: plus/test/plus.txt}\n";
+  const Scenario base = parseScenario(text, "plus.yaml", ".");
+  EpisodeSetOptions o;
+  o.episodes = 5;
+  o.min_encounters = 1;
+  o.min_length_m = 4.0;
+  o.max_length_m = 6.0;
+  o.time_limit_factor = 1.5;
+  const EpisodeSet set = generateEpisodeSet(base, root.string(), o);
+  EXPECT_GT(set.obstacle_cells, 4u * 100u);  // the corners: 4 x (6.5 m)^2 / 0.25 m^2 roughly
+  const collision::StaticWorld world(set.scenario.obstacles);
+  for (const auto& w : walkers)
+    for (int k = 0; k < w.frames; ++k) {
+      const Eigen::Vector2d p = w.p0 + w.v * (0.4 * k);
+      EXPECT_FALSE(world.inCollision(p, 0.0)) << p.transpose();
+    }
+  EXPECT_TRUE(world.inCollision({-6.0, -6.0}, 0.0));
+  EXPECT_TRUE(world.inCollision({6.0, 6.0}, 0.0));
+  EXPECT_EQ(set.scenario.model_set, "all5");  // not an ETH/UCY split name: the default
+  ASSERT_EQ(set.scenario.episodes.size(), 5u);
+  fs::remove_all(root);
+}
+
+TEST(EpisodeSet, ShippedSetsHaveAtLeastAHundredEpisodesAndTheirScenesSplit) {
+  const fs::path dir = fs::path(COVNAV_TEST_SOURCE_ROOT) / "scenarios" / "data" / "closed_loop";
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Scenario s = loadScenario(entry.path().string(), loopPredictorNames());
+    EXPECT_GE(s.episodes.size(), 100u) << entry.path();
+    if (s.crowd.kind == CrowdSource::Kind::kRecorded) {
+      // Scene S is predicted by the split-S models, never all5.
+      EXPECT_EQ(s.model_set, defaultModelSet(s)) << entry.path();
+      EXPECT_NE(s.model_set, "all5") << entry.path();
+    }
+    ++n;
+  }
+  EXPECT_EQ(n, 7);  // eth, hotel, univ, zara1, zara2, crossing, plaza
+}
+
+}  // namespace
+}  // namespace covnav::scenarios
