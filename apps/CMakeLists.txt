@@ -8,6 +8,7 @@ add_executable(covnav_cli
   covnav/cmd_plan.cpp
   covnav/cmd_predict.cpp
   covnav/cmd_risk.cpp
+  covnav/cmd_run.cpp
   covnav/cmd_train.cpp
   covnav/svg_plot.cpp)
 # The Social Force fit lands with its own change; until then `covnav train sfm` is not offered.

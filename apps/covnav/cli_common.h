@@ -22,6 +22,11 @@ void addPredictCommand(CLI::App& root, CommandList& commands);
 void addRiskCommand(CLI::App& root, CommandList& commands);
 /// `covnav plan`: plans once from a scenario (apps/covnav/cmd_plan.cpp).
 void addPlanCommand(CLI::App& root, CommandList& commands);
+/// `covnav run` and `covnav report`: the closed loop and its merged report; `covnav scenarios
+/// generate`: closed-loop episode sets (apps/covnav/cmd_run.cpp).
+void addRunCommand(CLI::App& root, CommandList& commands);
+void addReportCommand(CLI::App& root, CommandList& commands);
+void addScenariosCommand(CLI::App& root, CommandList& commands);
 /// `covnav bench collision`; benchSubcommand() finds or creates the `bench` group that other
 /// benchmarks (`covnav bench predict`, ...) attach to.
 void addBenchCollisionCommand(CLI::App& root, CommandList& commands);

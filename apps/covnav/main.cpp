@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   covnav::apps::addPredictCommand(app, commands);
   covnav::apps::addRiskCommand(app, commands);
   covnav::apps::addPlanCommand(app, commands);
+  covnav::apps::addRunCommand(app, commands);
+  covnav::apps::addReportCommand(app, commands);
+  covnav::apps::addScenariosCommand(app, commands);
   covnav::apps::addBenchCollisionCommand(app, commands);
   covnav::apps::addBenchPredictCommand(app, commands);
   covnav::apps::addBenchPlannerCommand(app, commands);

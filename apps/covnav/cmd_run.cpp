@@ -1,0 +1,420 @@
+// `covnav run`, `covnav report`, `covnav scenarios generate`: the closed loop through crowds
+// (scenarios/closed_loop/). Flags in, one library call out; --jobs starts separate processes.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "cli_common.h"
+#include "covnav/core/atomic_file.h"
+#include "covnav/core/error.h"
+#include "covnav/prediction/folders.h"
+#include "covnav/scenarios/closed_loop/episode_set.h"
+#include "covnav/scenarios/closed_loop/evaluation.h"
+#include "covnav/scenarios/closed_loop/loop_predictors.h"
+#include "covnav/scenarios/closed_loop/results.h"
+
+extern char** environ;
+
+namespace covnav::apps {
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace sc = covnav::scenarios;
+
+struct RunArgs {
+  std::vector<std::string> scenarios, predictors, risk_models, deltas_text;
+  std::size_t episodes = 0;
+  std::string shard = "0/1";
+  int jobs = 1;
+  std::string data, models, out = "out/closed_loop", json, motion = "replay";
+  std::size_t iterations = 600;
+  int refine_iterations = 10;
+  double cpu_deadline_ms = -1.0;
+  bool no_refine = false, no_replays = false, no_progress = false;
+  std::uint32_t seed = 1;
+};
+
+std::pair<std::size_t, std::size_t> parseShard(const std::string& s) {
+  const auto slash = s.find('/');
+  std::size_t i = 0, n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    i = std::stoul(s.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("index");
+    const std::string rest = s.substr(slash + 1);
+    n = std::stoul(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument("count");
+  } catch (const std::exception&) {
+    throw UsageError("--shard expects I/N (0 <= I < N), got '" + s + "'");
+  }
+  if (n == 0 || i >= n || n > 100000)
+    throw UsageError("--shard expects I/N with 0 <= I < N <= 100000, got '" + s + "'");
+  return {i, n};
+}
+
+std::string formatSeconds(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = static_cast<long>(s + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  return buf;
+}
+
+/// The progress line: a bar on a terminal, one line per update otherwise.
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : enabled_(enabled), tty_(isatty(2) != 0) {}
+  void update(std::size_t done, std::size_t total, const std::string& what) {
+    if (!enabled_) return;
+    const double el =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const std::size_t fresh = done - std::min(done, first_done_);
+    const double eta = fresh > 0 ? el / fresh * (total - done) : NAN;
+    const int width = 30;
+    const int fill = total > 0 ? static_cast<int>(width * done / total) : width;
+    std::ostringstream os;
+    os << "[" << std::string(fill, '#') << std::string(width - fill, '.') << "] " << done << "/"
+       << total << " episodes, elapsed " << formatSeconds(el) << ", ETA " << formatSeconds(eta)
+       << (what.empty() ? "" : "  " + what);
+    if (tty_)
+      std::cerr << "\r" << os.str().substr(0, 150) << "\033[K" << std::flush;
+    else
+      std::cerr << os.str() << "\n";
+  }
+  void setStart(std::size_t done) { first_done_ = done; }
+  void finish() {
+    if (enabled_ && tty_) std::cerr << "\n";
+  }
+
+ private:
+  bool enabled_, tty_;
+  std::size_t first_done_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+std::size_t countLines(const std::string& path) {
+  std::ifstream in(path);
+  std::size_t n = 0;
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty()) ++n;
+  return n;
+}
+
+sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
+  sc::EvaluationOptions o;
+  o.scenario_files = a.scenarios;
+  o.predictors = a.predictors;
+  const auto names = sc::loopPredictorNames();
+  for (const auto& p : o.predictors)
+    if (std::find(names.begin(), names.end(), p) == names.end()) {
+      std::string known;
+      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      throw UsageError("unknown predictor '" + p + "' (known: " + known + ")");
+    }
+  if (!a.risk_models.empty()) o.risk_models = a.risk_models;
+  if (!a.deltas_text.empty()) {
+    o.deltas.clear();
+    for (const auto& d : a.deltas_text) {
+      std::size_t used = 0;
+      double v = NAN;
+      try {
+        v = std::stod(d, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != d.size() || !(v > 0.0 && v < 1.0))
+        throw UsageError("--delta must be in (0, 1), got '" + d + "'");
+      o.deltas.push_back(v);
+    }
+  }
+  o.episodes = a.episodes;
+  std::tie(o.shard_index, o.shard_count) = parseShard(a.shard);
+  o.models_dir = prediction::resolveModelsDir(a.models);
+  o.data_root = prediction::findDataRoot(a.data);
+  o.out_dir = a.out;
+  try {
+    o.motion = sc::parsePedestrianMotion(a.motion);
+  } catch (const Error& e) {
+    throw UsageError(std::string("--motion: ") + e.what());
+  }
+  o.iterations = a.iterations;
+  if (a.cpu_deadline_ms != -1.0) {
+    o.cpu_deadline_ms = a.cpu_deadline_ms;
+    o.iterations = 0;
+  }
+  o.refine = !a.no_refine;
+  o.refine_iterations = a.refine_iterations;
+  o.replays = !a.no_replays;
+  o.seed = a.seed;
+  const std::string problem = o.validate();
+  if (!problem.empty()) throw UsageError(problem);
+  return o;
+}
+
+/// Starts `covnav run` for one sub-shard; returns its pid.
+pid_t spawnChild(const RunArgs& a, std::size_t index, std::size_t count, const std::string& log) {
+  std::vector<std::string> argv = {"covnav", "run"};
+  for (const auto& s : a.scenarios) argv.push_back(s);
+  for (const auto& p : a.predictors) argv.insert(argv.end(), {"--predictor", p});
+  for (const auto& m : a.risk_models) argv.insert(argv.end(), {"--risk-model", m});
+  for (const auto& d : a.deltas_text) argv.insert(argv.end(), {"--delta", d});
+  argv.insert(argv.end(),
+              {"--episodes", std::to_string(a.episodes), "--shard",
+               std::to_string(index) + "/" + std::to_string(count), "--jobs", "1", "--out", a.out,
+               "--motion", a.motion, "--seed", std::to_string(a.seed), "--no-progress"});
+  if (!a.data.empty()) argv.insert(argv.end(), {"--data", a.data});
+  if (!a.models.empty()) argv.insert(argv.end(), {"--models", a.models});
+  if (a.cpu_deadline_ms != -1.0) {
+    std::ostringstream os;
+    os << a.cpu_deadline_ms;
+    argv.insert(argv.end(), {"--cpu-deadline-ms", os.str()});
+  } else {
+    argv.insert(argv.end(), {"--iterations", std::to_string(a.iterations), "--refine-iterations",
+                             std::to_string(a.refine_iterations)});
+  }
+  if (a.no_refine) argv.push_back("--no-refine");
+  if (a.no_replays) argv.push_back("--no-replays");
+  std::vector<char*> cargv;
+  for (auto& s : argv) cargv.push_back(s.data());
+  cargv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, cargv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw covnav::Error("cannot start a job process: " + std::string(std::strerror(rc)));
+  return pid;
+}
+
+int runRun(const RunArgs& a) {
+  if (a.jobs < 1 || a.jobs > 64) throw UsageError("--jobs must be in [1, 64]");
+  std::error_code ec;
+  if (!a.json.empty() && fs::is_directory(a.json, ec))
+    throw UsageError("--json " + a.json + " is a folder; give a file name");
+  const sc::EvaluationOptions o = evaluationOptions(a);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::string> files;
+  ProgressBar bar(!a.no_progress);
+  if (a.jobs == 1) {
+    const std::string file =
+        (fs::path(o.out_dir) / sc::episodesFileName(o.shard_index, o.shard_count)).string();
+    bar.setStart(fs::exists(file) ? countLines(file) : 0);
+    sc::runEvaluation(o, [&](std::size_t done, std::size_t total, const sc::EpisodeResult& r) {
+      std::ostringstream what;
+      what << r.scenario << " ep " << r.episode << " " << r.predictor
+           << (r.risk_model == "chance" ? "" : " " + r.risk_model);
+      if (std::isfinite(r.delta)) what << " d=" << r.delta;
+      what << ": " << sc::episodeStatusName(r.status);
+      bar.update(done, total, what.str());
+    });
+    files.push_back(file);
+  } else {
+    // --jobs J: J processes, each the sub-shard I + N j of N J (together exactly shard I/N).
+    fs::create_directories(o.out_dir, ec);
+    if (ec) throw covnav::Error("cannot create " + o.out_dir + ": " + ec.message());
+    std::vector<sc::Scenario> scenarios;
+    for (const auto& f : o.scenario_files)
+      scenarios.push_back(sc::loadScenario(f, sc::loopPredictorNames()));
+    const std::size_t total =
+        sc::shardTasks(sc::evaluationTasks(o, scenarios), o.shard_index, o.shard_count).size();
+    const std::size_t count = o.shard_count * static_cast<std::size_t>(a.jobs);
+    std::vector<pid_t> pids;
+    std::vector<std::string> logs;
+    for (int j = 0; j < a.jobs; ++j) {
+      const std::size_t index = o.shard_index + o.shard_count * static_cast<std::size_t>(j);
+      files.push_back((fs::path(o.out_dir) / sc::episodesFileName(index, count)).string());
+      logs.push_back((fs::path(o.out_dir) /
+                      ("job_" + std::to_string(index) + "of" + std::to_string(count) + ".log"))
+                         .string());
+    }
+    std::size_t before = 0;
+    for (const auto& f : files) before += fs::exists(f) ? countLines(f) : 0;
+    bar.setStart(before);
+    for (int j = 0; j < a.jobs; ++j) {
+      const std::size_t index = o.shard_index + o.shard_count * static_cast<std::size_t>(j);
+      pids.push_back(spawnChild(a, index, count, logs[j]));
+    }
+    std::vector<int> status(pids.size(), -1);
+    std::size_t running = pids.size();
+    while (running > 0) {
+      for (std::size_t j = 0; j < pids.size(); ++j) {
+        if (status[j] >= 0) continue;
+        int st = 0;
+        if (waitpid(pids[j], &st, WNOHANG) == pids[j]) {
+          status[j] = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+          --running;
+        }
+      }
+      std::size_t done = 0;
+      for (const auto& f : files) done += fs::exists(f) ? countLines(f) : 0;
+      bar.update(done, total, std::to_string(running) + " job(s) running");
+      if (running > 0) std::this_thread::sleep_for(std::chrono::seconds(2));
+    }
+    for (std::size_t j = 0; j < pids.size(); ++j)
+      if (status[j] != 0)
+        throw covnav::Error("job " + std::to_string(j) + " failed (exit " +
+                            std::to_string(status[j]) + "); see " + logs[j]);
+  }
+  bar.finish();
+  // This shard's summary.
+  std::vector<sc::EpisodeResult> episodes;
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    std::string line;
+    std::size_t n = 0;
+    while (std::getline(in, line)) {
+      ++n;
+      if (!line.empty()) episodes.push_back(sc::episodeFromJson(line, f + ":" + std::to_string(n)));
+    }
+  }
+  const auto rows = sc::aggregateEpisodes(episodes);
+  const std::string json_path =
+      a.json.empty() ? (fs::path(o.out_dir) / ("results_" + std::to_string(o.shard_index) + "of" +
+                                               std::to_string(o.shard_count) + ".json"))
+                           .string()
+                     : a.json;
+  core::writeFileAtomic(json_path, sc::resultsJson(rows) + "\n");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "covnav run: shard " << a.shard << ": " << episodes.size() << " episodes in "
+            << o.out_dir << " (" << formatSeconds(wall) << " wall this call)\n"
+            << sc::resultsMarkdown(rows) << "wrote " << json_path << "\n";
+  return 0;
+}
+
+struct ReportArgs {
+  std::vector<std::string> folders;
+  std::string out, json;
+};
+
+int runReport(const ReportArgs& a) {
+  const std::string out = a.out.empty() ? a.folders.front() : a.out;
+  const sc::ReportFiles f = sc::writeReport(a.folders, out, a.json);
+  std::ifstream md(f.markdown);
+  std::cout << md.rdbuf() << "\ncovnav report: " << f.episodes << " episodes, " << f.rows
+            << " rows; wrote " << f.markdown << ", " << f.json << ", " << f.plot
+            << (f.margin_plot.empty() ? "" : ", " + f.margin_plot) << ", " << f.index << "\n";
+  return 0;
+}
+
+struct GenerateArgs {
+  std::vector<std::string> templates;
+  std::string out = "scenarios/data/closed_loop", data;
+  sc::EpisodeSetOptions options;
+};
+
+int runGenerate(const GenerateArgs& a) {
+  const std::string problem = a.options.validate();
+  if (!problem.empty()) throw UsageError(problem);
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec) throw covnav::Error("cannot create " + a.out + ": " + ec.message());
+  for (const auto& t : a.templates) {
+    const sc::Scenario base = sc::loadScenario(t, sc::loopPredictorNames());
+    std::string data_root;
+    if (base.crowd.kind == sc::CrowdSource::Kind::kRecorded) {
+      data_root = prediction::findDataRoot(a.data);
+      if (data_root.empty())
+        throw covnav::Error("scenario " + t + " replays " + base.crowd.file +
+                            ": no ETH/UCY data folder found (give --data DIR or set COVNAV_DATA)");
+    }
+    const sc::EpisodeSet set = sc::generateEpisodeSet(base, data_root, a.options);
+    const std::string path = (fs::path(a.out) / fs::path(t).filename()).string();
+    const std::string comment =
+        set.scenario.name + ": closed-loop episode set generated from " +
+        fs::path(t).filename().string() + " by\n  covnav scenarios generate " +
+        fs::path(t).filename().string() + " --episodes " + std::to_string(a.options.episodes) +
+        " --seed " + std::to_string(a.options.seed) + "\n" + set.summary +
+        "Do not edit by hand: regenerate (docs/closed_loop.md).";
+    core::writeFileAtomic(path, sc::scenarioToYaml(set.scenario, comment));
+    sc::loadScenario(path, sc::loopPredictorNames());  // what was written reads back
+    std::cout << "covnav scenarios generate: " << path << ": " << set.scenario.episodes.size()
+              << " episodes, " << set.scenario.obstacles.size() << " obstacles ("
+              << set.obstacle_cells << " never-entered cells), " << set.attempts
+              << " candidates drawn\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& root, CommandList& commands) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* app = root.add_subcommand(
+      "run",
+      "Closed loop: the robot drives every episode of each scenario, replanning every 0.4 s with "
+      "each predictor; appends one JSON line per episode to OUT/episodes_<I>of<N>.jsonl");
+  app->add_option("scenarios", a->scenarios, "scenario YAML files with episodes")->required();
+  app->add_option("--predictor", a->predictors,
+                  "predictor(s): registered ones, oracle, none (default: the scenario's)");
+  app->add_option("--risk-model", a->risk_models,
+                  "chance (default) and/or margin:M (m); margin and none ignore --delta");
+  app->add_option("--delta", a->deltas_text, "risk bound(s) in (0, 1) (default 0.05)");
+  app->add_option("--episodes", a->episodes, "the first N episodes of each scenario (0 = all)");
+  app->add_option("--shard", a->shard, "run shard I of N (I/N, tasks i with i % N == I)");
+  app->add_option("--jobs", a->jobs, "separate processes for this shard (default 1)");
+  app->add_option("--data", a->data, "ETH/UCY data folder");
+  app->add_option("--models", a->models, "trained models folder");
+  app->add_option("--out", a->out, "results folder (default out/closed_loop)");
+  app->add_option("--json", a->json, "summary JSON (default OUT/results_<I>of<N>.json)");
+  app->add_option("--motion", a->motion, "pedestrians: replay (default), reactive, sampled");
+  app->add_option("--iterations", a->iterations,
+                  "planner iteration budget per plan (deterministic; default 600)");
+  app->add_option("--refine-iterations", a->refine_iterations,
+                  "Ceres iterations of the refinement with --iterations (default 10)");
+  app->add_option("--cpu-deadline-ms", a->cpu_deadline_ms,
+                  "plan under a thread-CPU-time deadline instead of the iteration budget");
+  app->add_option("--seed", a->seed, "seed of the per-episode random streams (default 1)");
+  app->add_flag("--no-refine", a->no_refine, "skip the Ceres refinement");
+  app->add_flag("--no-replays", a->no_replays, "write no HTML replays");
+  app->add_flag("--no-progress", a->no_progress, "no progress bar");
+  commands.push_back({app, [a] { return runRun(*a); }});
+}
+
+void addReportCommand(CLI::App& root, CommandList& commands) {
+  auto a = std::make_shared<ReportArgs>();
+  CLI::App* app = root.add_subcommand(
+      "report",
+      "Merge the episodes of `covnav run` folders (shards) into tables, JSON, plots, replay index");
+  app->add_option("folders", a->folders, "results folders of covnav run")->required();
+  app->add_option("--out", a->out, "report folder (default: the first folder)");
+  app->add_option("--json", a->json, "results JSON (default OUT/results.json)");
+  commands.push_back({app, [a] { return runReport(*a); }});
+}
+
+void addScenariosCommand(CLI::App& root, CommandList& commands) {
+  auto a = std::make_shared<GenerateArgs>();
+  CLI::App* group = root.add_subcommand("scenarios", "Scenario files");
+  group->require_subcommand(1);
+  CLI::App* app = group->add_subcommand(
+      "generate",
+      "Closed-loop episode sets from template scenarios: start/goal/time episodes crossing the "
+      "pedestrian flows, obstacles from the never-entered cells");
+  app->add_option("templates", a->templates, "template scenario files (scenarios/data/*.yaml)")
+      ->required();
+  app->add_option("--out", a->out, "output folder (default scenarios/data/closed_loop)");
+  app->add_option("--data", a->data, "ETH/UCY data folder");
+  app->add_option("--episodes", a->options.episodes, "episodes per scenario (default 120)");
+  app->add_option("--seed", a->options.seed, "seed (default 1)");
+  app->add_option("--min-encounters", a->options.min_encounters,
+                  "pedestrians met near the line (default 2)");
+  app->add_option("--cell", a->options.cell_m, "obstacle cell size in m (default 0.5)");
+  commands.push_back({app, [a] { return runGenerate(*a); }});
+}
+
+}  // namespace covnav::apps
