@@ -55,6 +55,11 @@ set_tests_properties(collision.BatchRiskSse2 PROPERTIES ENVIRONMENT COVNAV_ISA=s
 add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:covnav_cli>)
 set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 900)
 
+# A closed-loop HTML replay opened in headless Chromium: every frame renders without script errors.
+add_test(NAME cli.ReplayRendersInChromium
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay_browser_test.sh $<TARGET_FILE:covnav_cli>)
+set_tests_properties(cli.ReplayRendersInChromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # cmake --install and a downstream find_package(covnav) project.
 add_test(NAME install.DownstreamFindPackage
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/downstream)

@@ -81,5 +81,35 @@ else
   echo "FAIL: plan.svg/plan.json missing or two iteration-budget runs differ"; fails=$((fails + 1))
 fi
 
+# Closed loop: an episode set, two shards merged by covnav report, and --jobs 2 giving the same
+# results as the two shards (separate processes, iteration budget).
+expect 0 "plaza.yaml: 3 episodes" -- "$covnav" scenarios generate "$scen/plaza.yaml" --episodes 3 \
+  --out "$tmp/sets"
+[ "$(grep -c -- '- {start:' "$tmp/sets/plaza.yaml")" -eq 3 ] && passes=$((passes + 1)) \
+  || { echo "FAIL: scenarios generate wrote no 3 episodes"; fails=$((fails + 1)); }
+expect 2 "delta" -- "$covnav" run "$tmp/sets/plaza.yaml" --delta 2
+expect 2 "shard" -- "$covnav" run "$tmp/sets/plaza.yaml" --shard 2/2
+expect 2 "unknown predictor 'nope'.*oracle" -- "$covnav" run "$tmp/sets/plaza.yaml" --predictor nope
+expect 2 "motion" -- "$covnav" run "$tmp/sets/plaza.yaml" --motion teleport
+loop=(--predictor cv --predictor none --episodes 2 --iterations 100 --refine-iterations 3 --no-replays)
+for shard in 0/2 1/2; do
+  expect 0 "covnav run: shard $shard" -- "$covnav" run "$tmp/sets/plaza.yaml" "${loop[@]}" \
+    --shard "$shard" --out "$tmp/loop" --no-progress
+done
+expect 0 "covnav run: shard 0/1" -- "$covnav" run "$tmp/sets/plaza.yaml" "${loop[@]}" --jobs 2 \
+  --out "$tmp/loop_jobs" --no-progress
+expect 0 "covnav report: 4 episodes, 2 rows" -- "$covnav" report "$tmp/loop" --out "$tmp/report"
+expect 0 "covnav report: 4 episodes, 2 rows" -- "$covnav" report "$tmp/loop_jobs" --out "$tmp/report_jobs"
+strip() { grep -v -E '_ms"|"p50_ms"|"p95_ms"|"max_ms"' "$1"; }
+if [ -s "$tmp/report/report.md" ] && [ -s "$tmp/report/realized_vs_promised.svg" ] && \
+   grep -q '"collision_rate"' "$tmp/report/results.json" && grep -q '"ci95"' "$tmp/report/results.json" && \
+   diff <(strip "$tmp/report/results.json") <(strip "$tmp/report_jobs/results.json") >/dev/null; then
+  passes=$((passes + 1))
+else
+  echo "FAIL: covnav report files missing, or --jobs 2 results differ from the two shards"
+  fails=$((fails + 1))
+fi
+expect 1 "does not exist" -- "$covnav" report "$tmp/nowhere"
+
 echo "cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]

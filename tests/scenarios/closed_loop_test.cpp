@@ -9,8 +9,10 @@
 #include "common/test_data.h"
 #include "covnav/collision/static_world.h"
 #include "covnav/core/error.h"
+#include "covnav/prediction/predictor_registry.h"
 #include "covnav/scenarios/closed_loop/episode_set.h"
 #include "covnav/scenarios/closed_loop/loop_predictors.h"
+#include "covnav/scenarios/closed_loop/navigation_loop.h"
 #include "covnav/scenarios/closed_loop/results.h"
 #include "covnav/scenarios/closed_loop/runner.h"
 #include "covnav/scenarios/closest_approach.h"
@@ -282,6 +284,45 @@ TEST(ClosedLoop, InvalidOptionsAreRejected) {
   o = fastOptions(s, "oracle");
   o.motion = PedestrianMotion::kReactive;
   EXPECT_NE(test::errorOf([&] { ClosedLoopRunner(s, o); }).find("oracle"), std::string::npos);
+}
+
+TEST(NavigationLoop, EmbeddingExampleDrivesToTheGoal) {
+  // The loop of docs/embedding.md, with a simulated tracker: the synthetic crowd's samples up to
+  // now, and the base's motion integrated by the robot model.
+  const Scenario scenario = parseScenario(hall(2, kEpisodes), "hall.yaml", ".");
+  const core::Scene crowd = loadCrowd(scenario, "");
+  auto tracksUpTo = [&](double now) {
+    std::vector<core::AgentTrack> out;
+    for (const auto& a : crowd.agents)
+      if (!a.until(now).empty()) out.push_back(a.until(now));
+    return out;
+  };
+  // --- as in docs/embedding.md ---
+  const planner::PlanningWorld world(scenario.lo_m, scenario.hi_m, scenario.obstacles);
+  const auto predictor = prediction::makePredictor("cv", modelsDir(), "all5");
+  NavigationLoopOptions options;
+  options.planner.delta = 0.05;
+  options.planner.iterations = 200;  // or deadline_ms = 50 with cpu_time_budget = true
+  const NavigationLoop loop(world, predictor.get(), options);
+  const planner::PlanGoal goal{scenario.episodes[0].goal_m, 0.3};
+  planner::RobotState robot;
+  robot.x_m = scenario.episodes[0].start_m.x();
+  robot.y_m = scenario.episodes[0].start_m.y();
+  robot.theta_rad = scenario.episodes[0].heading_rad;
+  robot.t_s = scenario.episodes[0].start_time_s;
+  bool arrived = false;
+  for (int cycle = 0; cycle < 60 && !arrived; ++cycle) {
+    const NavigationCycle c = loop.cycle(tracksUpTo(robot.t_s), robot, goal);
+    for (int k = 0; k < 4 && !arrived; ++k) {  // 0.1 s control steps until the next cycle
+      const VelocityCommand cmd = loop.commandAt(c.plan, robot.t_s);  // to a (v, omega) base
+      EXPECT_LE(cmd.v_mps, options.planner.robot.max_speed_mps + 1e-9);
+      const planner::RobotControl u = loop.controlAt(c.plan, robot.t_s, robot);  // (a, omega)
+      robot = planner::propagate(options.planner.robot, robot, u, 0.1);
+      arrived = (robot.position() - goal.position_m).norm() <= goal.tolerance_m;
+    }
+  }
+  // --- end of the example ---
+  EXPECT_TRUE(arrived);
 }
 
 // ---- results -------------------------------------------------------------------------------
