@@ -212,6 +212,15 @@ TEST(ClosedLoop, PedestrianWalkingIntoTheStandingRobotIsCountedApart) {
   // Contact at 0.6 m: 0.05 m to close at 1.5 m/s (plus the robot's own few millimetres).
   EXPECT_NEAR(r.collision_time_s, 2.0 + 0.05 / 1.5, 0.01);
   EXPECT_FALSE(r.has_promise);
+  EXPECT_FALSE(r.collision_unobserved);  // it was tracked from the start
+  // A pedestrian whose recording starts (frame 60, t = 2.4 s) right beside the robot, which no
+  // cycle could have observed: counted as unobserved.
+  std::ofstream(root / "corridor" / "test" / "corridor.txt")
+      << test::walkersToText({{2, {0.4, 0.1}, {0.0, 1.0}, 60, 10}});
+  const EpisodeResult u = ClosedLoopRunner(s, o).run(0);
+  EXPECT_TRUE(u.collision) << u.message;
+  EXPECT_TRUE(u.collision_unobserved) << u.message;
+  EXPECT_NEAR(u.collision_time_s, 2.4, 1e-9);
   fs::remove_all(root);
 }
 

@@ -56,6 +56,7 @@ void episodeFields(R& r, V&& v) {
   v("time_to_goal_s", r.time_to_goal_s);
   v("collision", r.collision);
   v("collision_robot_stopped", r.collision_robot_stopped);
+  v("collision_unobserved", r.collision_unobserved);
   v("static_collision", r.static_collision);
   v("collision_agent", r.collision_agent);
   v("collision_time_s", r.collision_time_s);
@@ -336,6 +337,9 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
       row.successes += e->success ? 1 : 0;
       row.collisions += e->collision ? 1 : 0;
       row.collisions_robot_stopped += e->collision && e->collision_robot_stopped ? 1 : 0;
+      row.collisions_unobserved += e->collision && e->collision_unobserved ? 1 : 0;
+      row.collisions_avoidable +=
+          e->collision && !e->collision_robot_stopped && !e->collision_unobserved ? 1 : 0;
       row.static_collisions += e->static_collision ? 1 : 0;
       row.timeouts += e->status == EpisodeStatus::kTimeout ? 1 : 0;
       row.left_map += e->status == EpisodeStatus::kLeftMap ? 1 : 0;
@@ -375,9 +379,8 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
     row.collision_rate = row.collisions / n;
     row.success_ci95 = clopperPearson95(row.successes, row.episodes);
     row.collision_ci95 = clopperPearson95(row.collisions, row.episodes);
-    const std::size_t moving = row.collisions - row.collisions_robot_stopped;
-    row.collision_moving_rate = moving / n;
-    row.collision_moving_ci95 = clopperPearson95(moving, row.episodes);
+    row.collision_avoidable_rate = row.collisions_avoidable / n;
+    row.collision_avoidable_ci95 = clopperPearson95(row.collisions_avoidable, row.episodes);
     row.promised_risk_ci95 = meanCi(promised, &row.mean_promised_risk);
     double m = 0.0;
     meanCi(estimate, &row.mean_promised_risk_estimate);
@@ -434,15 +437,16 @@ std::string resultsJson(const std::vector<ResultRow>& rows) {
     o["episodes"] = r.episodes;
     o["success_rate"] = r.success_rate;
     o["collision_rate"] = r.collision_rate;
-    o["collision_moving_rate"] = r.collision_moving_rate;
+    o["collision_avoidable_rate"] = r.collision_avoidable_rate;
     o["collisions"] = r.collisions;
     o["collisions_robot_stopped"] = r.collisions_robot_stopped;
+    o["collisions_unobserved"] = r.collisions_unobserved;
     o["static_collisions"] = r.static_collisions;
     o["timeouts"] = r.timeouts;
     o["left_map"] = r.left_map;
     o["errors"] = r.errors;
     o["ci95"] = {{"collision_rate", interval(r.collision_ci95)},
-                 {"collision_moving_rate", interval(r.collision_moving_ci95)},
+                 {"collision_avoidable_rate", interval(r.collision_avoidable_ci95)},
                  {"success_rate", interval(r.success_ci95)},
                  {"mean_promised_risk", interval(r.promised_risk_ci95)}};
     o["mean_promised_risk"] = r.has_promise ? num(r.mean_promised_risk) : json(nullptr);
@@ -501,7 +505,7 @@ std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
        << (d > 1.0 ? "Without a delta (static-only `none`, mean-plus-margin)"
                    : "delta = " + fmtDelta(d))
        << "\n\n| predictor | scenario | episodes | success % (95 % CI) | collision % (95 % CI) | "
-          "of which robot standing | promised % (estimate .. bound) | time to goal s | vs oracle "
+          "standing / unseen | promised % (estimate .. bound) | time to goal s | vs oracle "
           "| min clearance m | fallback % | cycle p95 ms |\n"
           "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ResultRow* r : list) {
@@ -509,7 +513,7 @@ std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
          << pct(r->success_rate) << " (" << pct(r->success_ci95[0]) << "-"
          << pct(r->success_ci95[1]) << ") | " << pct(r->collision_rate) << " ("
          << pct(r->collision_ci95[0]) << "-" << pct(r->collision_ci95[1]) << ") | "
-         << r->collisions_robot_stopped << " | "
+         << r->collisions_robot_stopped << " / " << r->collisions_unobserved << " | "
          << (r->has_promise
                  ? pct(r->mean_promised_risk_estimate, 2) + " .. " + pct(r->mean_promised_risk, 2)
                  : std::string("-"))

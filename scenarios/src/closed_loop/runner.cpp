@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "covnav/core/error.h"
@@ -200,6 +201,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
 
   double union_bound = 0.0;
   bool ended = false;
+  std::map<int, double> first_seen;  // when a cycle first observed each agent
   while (!ended) {
     const double t = s.t_s;
     if (t >= t_end - 1e-9) {
@@ -216,6 +218,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
       break;
     }
     motion->beginCycle(t, c.predictions, risk_options, rng);
+    for (const auto& a : c.observation.agents) first_seen.emplace(a.id, t);
     std::unique_ptr<planner::CrowdRisk> crowd_risk;
     if (r.has_promise && !c.predictions.empty())
       crowd_risk = std::make_unique<planner::CrowdRisk>(c.predictions, risk_options);
@@ -358,9 +361,12 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
         const double a = span > 0.0 ? std::clamp((t_hit - rm.t_s[j - 1]) / span, 0.0, 1.0) : 0.0;
         const double v_hit = speeds[j - 1] + a * (speeds[j] - speeds[j - 1]);
         r.collision_robot_stopped = v_hit <= options_.stopped_speed_mps;
+        const auto seen = first_seen.find(hit_agent);
+        r.collision_unobserved = seen == first_seen.end() || seen->second >= t_hit - 1e-9;
         std::ostringstream os;
         os << "pedestrian " << hit_agent << " at t = " << t_hit << " s (robot "
-           << (r.collision_robot_stopped ? "standing" : "moving") << ", " << v_hit << " m/s)";
+           << (r.collision_robot_stopped ? "standing" : "moving") << ", " << v_hit << " m/s"
+           << (r.collision_unobserved ? "; never observed before" : "") << ")";
         r.message = os.str();
         ended = true;
       } else if (std::isfinite(t_static) && t_static <= t_goal) {

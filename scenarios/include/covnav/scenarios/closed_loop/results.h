@@ -45,12 +45,15 @@ struct ResultRow {
   bool oracle = false;
   bool has_promise = false;
   std::size_t episodes = 0, successes = 0, collisions = 0, collisions_robot_stopped = 0;
+  std::size_t collisions_unobserved = 0;  ///< with a pedestrian no cycle had observed
+  /// Neither a walk-in on the standing robot nor an unobserved pedestrian.
+  std::size_t collisions_avoidable = 0;
   std::size_t static_collisions = 0, timeouts = 0, left_map = 0, errors = 0;
   double success_rate = 0.0, collision_rate = 0.0;
   Interval success_ci95{{0.0, 0.0}}, collision_ci95{{0.0, 0.0}};
-  /// Collisions with the robot moving (the pedestrian did not walk into a standing robot).
-  double collision_moving_rate = 0.0;
-  Interval collision_moving_ci95{{0.0, 0.0}};
+  /// The avoidable collisions' rate: the robot moving and the pedestrian observed before.
+  double collision_avoidable_rate = 0.0;
+  Interval collision_avoidable_ci95{{0.0, 0.0}};
   /// Means over episodes of the upper promise (union bound) and of the lower estimate, with
   /// normal 95 % intervals of the mean.
   double mean_promised_risk = 0.0, mean_promised_risk_estimate = 0.0;
