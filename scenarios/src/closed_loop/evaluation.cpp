@@ -228,8 +228,9 @@ ReportFiles writeReport(const std::vector<std::string>& folders, const std::stri
   md << "# Closed-loop report\n\n"
      << episodes.size() << " episodes from " << folders.size()
      << " folder(s). Collision: robot and pedestrian discs overlap at any instant (continuous "
-        "time); \"of which robot standing\": the robot was at most 0.05 m/s at the contact "
-        "(a replayed pedestrian walked into it). Promised: the mean over episodes of the lower "
+        "time); \"standing / unseen\": of those, the robot was at most 0.05 m/s at the contact "
+        "(a replayed pedestrian walked into it) / no earlier cycle had observed the pedestrian. "
+        "Promised: the mean over episodes of the lower "
         "estimate (largest per-instant probability) and of the union bound over the executed "
         "plan segments. Intervals: Clopper-Pearson 95 %.\n"
      << resultsMarkdown(rows) << "\n![realized vs promised](realized_vs_promised.svg)\n";

@@ -489,7 +489,7 @@ std::string fixed(double x, int digits) {
 std::string method(const ResultRow& r) {
   std::string m = r.predictor;
   if (r.risk_model != "chance") m += " + " + r.risk_model;
-  if (r.oracle) m += " (oracle)";
+  if (r.oracle && r.predictor.find("oracle") == std::string::npos) m += " (oracle)";
   if (r.motion != "replay") m += " [" + r.motion + "]";
   return m;
 }
@@ -505,15 +505,17 @@ std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
        << (d > 1.0 ? "Without a delta (static-only `none`, mean-plus-margin)"
                    : "delta = " + fmtDelta(d))
        << "\n\n| predictor | scenario | episodes | success % (95 % CI) | collision % (95 % CI) | "
-          "standing / unseen | promised % (estimate .. bound) | time to goal s | vs oracle "
-          "| min clearance m | fallback % | cycle p95 ms |\n"
-          "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "standing / unseen | avoidable % (95 % CI) | promised % (estimate .. bound) | time to goal s "
+          "| vs oracle | min clearance m | fallback % | cycle p95 ms |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ResultRow* r : list) {
       os << "| " << method(*r) << " | " << r->scenario << " | " << r->episodes << " | "
          << pct(r->success_rate) << " (" << pct(r->success_ci95[0]) << "-"
          << pct(r->success_ci95[1]) << ") | " << pct(r->collision_rate) << " ("
          << pct(r->collision_ci95[0]) << "-" << pct(r->collision_ci95[1]) << ") | "
          << r->collisions_robot_stopped << " / " << r->collisions_unobserved << " | "
+         << pct(r->collision_avoidable_rate) << " (" << pct(r->collision_avoidable_ci95[0]) << "-"
+         << pct(r->collision_avoidable_ci95[1]) << ") | "
          << (r->has_promise
                  ? pct(r->mean_promised_risk_estimate, 2) + " .. " + pct(r->mean_promised_risk, 2)
                  : std::string("-"))
