@@ -208,6 +208,13 @@ int runRun(const RunArgs& a) {
   if (!a.json.empty() && fs::is_directory(a.json, ec))
     throw UsageError("--json " + a.json + " is a folder; give a file name");
   const sc::EvaluationOptions o = evaluationOptions(a);
+  if (o.data_root.empty())
+    for (const auto& f : o.scenario_files)
+      if (sc::loadScenario(f, sc::loopPredictorNames()).crowd.kind ==
+          sc::CrowdSource::Kind::kRecorded)
+        throw covnav::Error("scenario " + f +
+                            " replays an ETH/UCY file: no data folder found (give --data DIR or "
+                            "set COVNAV_DATA)");
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::string> files;
   ProgressBar bar(!a.no_progress);

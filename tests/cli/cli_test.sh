@@ -110,6 +110,13 @@ else
   fails=$((fails + 1))
 fi
 expect 1 "does not exist" -- "$covnav" report "$tmp/nowhere"
+expect 1 "no data folder found.*--data DIR" -- "$covnav" run "$scen/closed_loop/eth.yaml" --episodes 1 \
+  --data "$tmp/none" --out "$tmp/nodata"
+# A run stopped while writing: the unfinished last line is dropped and that episode runs again.
+printf '{"scenario": "plaza", "epis' >> "$tmp/loop/episodes_0of2.jsonl"
+expect 0 "dropping an unfinished last line" -- "$covnav" run "$tmp/sets/plaza.yaml" "${loop[@]}" \
+  --shard 0/2 --out "$tmp/loop" --no-progress
+expect 0 "covnav report: 4 episodes, 2 rows" -- "$covnav" report "$tmp/loop" --out "$tmp/report2"
 
 echo "cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <set>
@@ -136,7 +137,23 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
   std::vector<EpisodeResult> results;
   std::set<std::string> done;
   if (fs::exists(file)) {
-    std::ifstream in(file);
+    std::string text;
+    {
+      std::ifstream in(file, std::ios::binary);
+      std::ostringstream os;
+      os << in.rdbuf();
+      text = os.str();
+    }
+    // A run stopped while writing leaves a last line without its newline: drop it (that episode
+    // runs again) and say so; any other bad line is an error naming file:line.
+    if (!text.empty() && text.back() != '\n') {
+      const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+      std::cerr << "covnav run: " << file << ": dropping an unfinished last line ("
+                << text.size() - keep << " bytes)\n";
+      text.resize(keep);
+      core::writeFileAtomic(file, text);
+    }
+    std::istringstream in(text);
     std::string line;
     std::size_t n = 0;
     while (std::getline(in, line)) {
