@@ -4,36 +4,58 @@
 # Resumable: `covnav run` skips episodes already in a shard's file, so rerunning this script
 # continues where it stopped. Wall times go to results/closed_loop/wall_times.tsv.
 #
-# Usage: scripts/closed_loop_runs.sh [SHARD...]   (default: 0 1 2; shards are 0..5 of 6)
+# Usage: [GROUP=eth_ucy|synthetic|sampled] scripts/closed_loop_runs.sh [SHARD...]
+#   (default GROUP eth_ucy, shards 0 1 2 of 6). synthetic: the crossing and plaza sets;
+#   sampled: the ETH/UCY sets with pedestrians drawn from the predictions (self-consistency).
 # Runs one job at a time under nice (a shared 2-core machine); for a cluster see
 # docs/closed_loop.md (Slurm array, GNU parallel).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 covnav=${COVNAV:-build/bin/covnav}
-out=results/closed_loop/eth_ucy
+group=${GROUP:-eth_ucy}
+out=results/closed_loop/$group
 sets=(scenarios/data/closed_loop/{eth,hotel,univ,zara1,zara2}.yaml)
+[ "$group" = synthetic ] && sets=(scenarios/data/closed_loop/{crossing,plaza}.yaml)
+extra=()
+[ "$group" = sampled ] && extra=(--motion sampled)
 mkdir -p "$out"
 times=results/closed_loop/wall_times.tsv
 [ -s "$times" ] || printf 'method\tshard\tepisodes\twall_s\tfinished_utc\n' > "$times"
 
 # method label, then the covnav run flags
-methods=(
-  "oracle_d0.05|--predictor oracle --delta 0.05"
-  "cv_d0.05|--predictor cv --delta 0.05"
-  "covnet_d0.05|--predictor covnet --delta 0.05"
-  "sfm_fp_d0.05|--predictor sfm_fp --delta 0.05"
-  "none|--predictor none"
-  "cv_margin0.3|--predictor cv --risk-model margin:0.3"
-  "oracle_d0.01|--predictor oracle --delta 0.01"
-  "cv_d0.01|--predictor cv --delta 0.01"
-  "covnet_d0.01|--predictor covnet --delta 0.01"
-  "sfm_fp_d0.01|--predictor sfm_fp --delta 0.01"
-  "cv_margin0.1|--predictor cv --risk-model margin:0.1"
-  "cv_margin0.2|--predictor cv --risk-model margin:0.2"
-  "cv_margin0.4|--predictor cv --risk-model margin:0.4"
-  "cv_margin0.5|--predictor cv --risk-model margin:0.5"
-  "cv_margin0.6|--predictor cv --risk-model margin:0.6"
-)
+if [ "$group" = eth_ucy ]; then
+  methods=(
+    "oracle_d0.05|--predictor oracle --delta 0.05"
+    "cv_d0.05|--predictor cv --delta 0.05"
+    "covnet_d0.05|--predictor covnet --delta 0.05"
+    "sfm_fp_d0.05|--predictor sfm_fp --delta 0.05"
+    "none|--predictor none"
+    "cv_margin0.3|--predictor cv --risk-model margin:0.3"
+    "oracle_d0.01|--predictor oracle --delta 0.01"
+    "cv_d0.01|--predictor cv --delta 0.01"
+    "covnet_d0.01|--predictor covnet --delta 0.01"
+    "sfm_fp_d0.01|--predictor sfm_fp --delta 0.01"
+    "cv_margin0.1|--predictor cv --risk-model margin:0.1"
+    "cv_margin0.2|--predictor cv --risk-model margin:0.2"
+    "cv_margin0.4|--predictor cv --risk-model margin:0.4"
+    "cv_margin0.5|--predictor cv --risk-model margin:0.5"
+    "cv_margin0.6|--predictor cv --risk-model margin:0.6"
+  )
+elif [ "$group" = synthetic ]; then
+  methods=(
+    "oracle_d0.05|--predictor oracle --delta 0.05"
+    "cv_d0.05|--predictor cv --delta 0.05"
+    "covnet_d0.05|--predictor covnet --delta 0.05"
+    "sfm_fp_d0.05|--predictor sfm_fp --delta 0.05"
+    "none|--predictor none"
+  )
+else
+  methods=(
+    "cv_d0.05|--predictor cv --delta 0.05"
+    "covnet_d0.05|--predictor covnet --delta 0.05"
+    "sfm_fp_d0.05|--predictor sfm_fp --delta 0.05"
+  )
+fi
 shards=("$@")
 [ ${#shards[@]} -gt 0 ] || shards=(0 1 2)
 for shard in "${shards[@]}"; do
@@ -41,15 +63,16 @@ for shard in "${shards[@]}"; do
     label=${m%%|*}
     flags=${m#*|}
     file="$out/$label/episodes_${shard}of6.jsonl"
-    if [ -s "$file" ] && [ "$(wc -l < "$file")" -ge 100 ]; then continue; fi
+    want=$(( ${#sets[@]} * 20 ))
+    if [ -s "$file" ] && [ "$(wc -l < "$file")" -ge "$want" ]; then continue; fi
     start=$(date +%s)
     # shellcheck disable=SC2086
-    nice -n 10 "$covnav" run "${sets[@]}" $flags --shard "$shard/6" --jobs 1 --out "$out/$label" \
-      --no-progress > "$out/$label.shard$shard.log" 2>&1
+    nice -n 10 "$covnav" run "${sets[@]}" $flags "${extra[@]}" --shard "$shard/6" --jobs 1 \
+      --out "$out/$label" --no-progress > "$out/$label.shard$shard.log" 2>&1
     rc=$?
     end=$(date +%s)
     n=$( [ -s "$file" ] && wc -l < "$file" || echo 0)
-    printf '%s\t%s\t%s\t%s\t%s\n' "$label" "$shard" "$n" "$((end - start))" \
+    printf '%s\t%s\t%s\t%s\t%s\n' "$group/$label" "$shard" "$n" "$((end - start))" \
       "$(date -u +%FT%TZ)" >> "$times"
     [ $rc -eq 0 ] || echo "closed_loop_runs: $label shard $shard failed (rc $rc), see $out/$label.shard$shard.log" >&2
   done
