@@ -505,7 +505,8 @@ std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
        << (d > 1.0 ? "Without a delta (static-only `none`, mean-plus-margin)"
                    : "delta = " + fmtDelta(d))
        << "\n\n| predictor | scenario | episodes | success % (95 % CI) | collision % (95 % CI) | "
-          "standing / unseen | avoidable % (95 % CI) | promised % (estimate .. bound) | time to goal s "
+          "standing / unseen | avoidable % (95 % CI) | promised % (estimate .. bound) | time to "
+          "goal s "
           "| vs oracle | min clearance m | fallback % | cycle p95 ms |\n"
           "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ResultRow* r : list) {
@@ -557,7 +558,7 @@ std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
   const double total_w = std::max<std::size_t>(1, panels.size()) * w;
   std::ostringstream os;
   os << std::setprecision(4);
-  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << total_w << "' height='" << h + 40
+  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << total_w << "' height='" << h + 44
      << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
         "fill='white'/>\n";
   os << "<text x='10' y='16' font-size='13'>Realized collision rate (95 % CI) against the promise "
@@ -567,11 +568,12 @@ std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
   int pi = 0;
   for (const auto& [delta, list] : panels) {
     const double ox = pi++ * w;
-    const LogAxis ax{1e-4, 1.0, ox + m, ox + w - 20};
-    const LogAxis ay{1e-4, 1.0, h - m + 40, 50};
+    const double floor = 1e-3;
+    const LogAxis ax{floor, 1.0, ox + m, ox + w - 20};
+    const LogAxis ay{floor, 1.0, h - m + 40, 50};
     os << "<rect x='" << ax.x0 << "' y='" << ay.x1 << "' width='" << ax.x1 - ax.x0 << "' height='"
        << ay.x0 - ay.x1 << "' fill='none' stroke='#444'/>\n";
-    for (double v = 1e-4; v <= 1.0 + 1e-12; v *= 10) {
+    for (double v = floor; v <= 1.0 + 1e-12; v *= 10) {
       os << "<line x1='" << ax.at(v) << "' y1='" << ay.x0 << "' x2='" << ax.at(v) << "' y2='"
          << ay.x1 << "' stroke='#ddd'/>\n<line x1='" << ax.x0 << "' y1='" << ay.at(v) << "' x2='"
          << ax.x1 << "' y2='" << ay.at(v) << "' stroke='#ddd'/>\n";
@@ -579,7 +581,7 @@ std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
       os << "<text x='" << ax.x0 - 40 << "' y='" << ay.at(v) + 4 << "'>" << v << "</text>\n";
     }
     // The diagonal: realized = promised.
-    os << "<line x1='" << ax.at(1e-4) << "' y1='" << ay.at(1e-4) << "' x2='" << ax.at(1.0)
+    os << "<line x1='" << ax.at(floor) << "' y1='" << ay.at(floor) << "' x2='" << ax.at(1.0)
        << "' y2='" << ay.at(1.0) << "' stroke='#888' stroke-dasharray='5,4'/>\n";
     os << "<text x='" << ax.x0 + 5 << "' y='" << ay.x1 + 14
        << "' font-size='12'>delta = " << fmtDelta(delta) << "</text>\n";
@@ -591,24 +593,31 @@ std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
       const std::string name = method(*r);
       if (!color_of.count(name)) color_of[name] = static_cast<int>(color_of.size()) % 10;
       const char* c = kColors[color_of[name]];
-      const double x_lo = ax.at(std::max(1e-4, r->mean_promised_risk_estimate));
-      const double x_hi = ax.at(std::max(1e-4, r->mean_promised_risk));
-      const double y = ay.at(std::max(1e-4, r->collision_rate));
-      const double y_lo = ay.at(std::max(1e-4, r->collision_ci95[0]));
-      const double y_hi = ay.at(std::max(1e-4, r->collision_ci95[1]));
+      const double x_lo = ax.at(std::max(floor, r->mean_promised_risk_estimate));
+      const double x_hi = ax.at(std::max(floor, r->mean_promised_risk));
+      const double y = ay.at(std::max(floor, r->collision_rate));
+      const double y_lo = ay.at(std::max(floor, r->collision_ci95[0]));
+      const double y_hi = ay.at(std::max(floor, r->collision_ci95[1]));
+      const double y_av = ay.at(std::max(floor, r->collision_avoidable_rate));
       os << "<line x1='" << x_lo << "' y1='" << y << "' x2='" << x_hi << "' y2='" << y
          << "' stroke='" << c << "' stroke-width='3' stroke-opacity='0.6'/>\n";
       os << "<line x1='" << x_hi << "' y1='" << y_lo << "' x2='" << x_hi << "' y2='" << y_hi
          << "' stroke='" << c << "' stroke-width='1.5'/>\n";
       os << "<circle cx='" << x_hi << "' cy='" << y << "' r='4' fill='"
          << (r->collisions == 0 ? "white" : c) << "' stroke='" << c << "' stroke-width='1.5'/>\n";
+      // The avoidable collisions (robot moving, pedestrian observed before): a diamond.
+      os << "<path d='M" << x_hi << "," << y_av - 5 << " l5,5 l-5,5 l-5,-5 z' fill='white' stroke='"
+         << c << "' stroke-width='1.5'/>\n";
       os << "<text x='" << ax.x1 - 150 << "' y='" << ay.x0 - 10 - 13 * li++ << "' fill='" << c
          << "'>" << name << " (" << r->episodes << ")</text>\n";
     }
   }
-  os << "<text x='10' y='" << h + 32
-     << "'>Open circle: no collision (drawn at the interval's end). Bars: lower estimate to union "
-        "bound (x), Clopper-Pearson 95 % (y).</text>\n</svg>\n";
+  os << "<text x='10' y='" << h + 22
+     << "'>Dot: all collisions (open: none); diamond: avoidable ones (robot moving, pedestrian "
+        "seen "
+        "before).</text>\n<text x='10' y='"
+     << h + 36
+     << "'>Bars: lower estimate to union bound (x), Clopper-Pearson 95 % (y).</text>\n</svg>\n";
   return os.str();
 }
 
@@ -629,7 +638,7 @@ std::string marginSweepSvg(const std::vector<ResultRow>& rows) {
   std::sort(use.begin(), use.end(), [](const ResultRow* a, const ResultRow* b) {
     return std::stod(a->risk_model.substr(7)) < std::stod(b->risk_model.substr(7));
   });
-  const double w = 520, h = 340, m = 60;
+  const double w = 600, h = 340, m = 60;
   auto X = [&](double margin) { return m + margin / 0.7 * (w - m - 20); };
   auto Y = [&](double v) { return h - m + (50 - (h - m)) * v; };
   std::ostringstream os;
@@ -637,7 +646,7 @@ std::string marginSweepSvg(const std::vector<ResultRow>& rows) {
   os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
      << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
         "fill='white'/>\n<text x='10' y='16' font-size='13'>Mean-plus-margin planner ("
-     << use.front()->predictor << " means), " << scene << ": rates against the margin</text>\n";
+     << use.front()->predictor << " means), " << scene << "</text>\n";
   os << "<rect x='" << m << "' y='50' width='" << w - m - 20 << "' height='" << h - m - 50
      << "' fill='none' stroke='#444'/>\n";
   for (double v = 0.0; v <= 1.0 + 1e-9; v += 0.2)
