@@ -18,6 +18,7 @@
 #include "cli_common.h"
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
+#include "covnav/core/progress.h"
 #include "covnav/prediction/folders.h"
 #include "covnav/scenarios/closed_loop/episode_set.h"
 #include "covnav/scenarios/closed_loop/evaluation.h"
@@ -72,38 +73,6 @@ std::string formatSeconds(double s) {
   std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
   return buf;
 }
-
-/// The progress line: a bar on a terminal, one line per update otherwise.
-class ProgressBar {
- public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled), tty_(isatty(2) != 0) {}
-  void update(std::size_t done, std::size_t total, const std::string& what) {
-    if (!enabled_) return;
-    const double el =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const std::size_t fresh = done - std::min(done, first_done_);
-    const double eta = fresh > 0 ? el / fresh * (total - done) : NAN;
-    const int width = 30;
-    const int fill = total > 0 ? static_cast<int>(width * done / total) : width;
-    std::ostringstream os;
-    os << "[" << std::string(fill, '#') << std::string(width - fill, '.') << "] " << done << "/"
-       << total << " episodes, elapsed " << formatSeconds(el) << ", ETA " << formatSeconds(eta)
-       << (what.empty() ? "" : "  " + what);
-    if (tty_)
-      std::cerr << "\r" << os.str().substr(0, 150) << "\033[K" << std::flush;
-    else
-      std::cerr << os.str() << "\n";
-  }
-  void setStart(std::size_t done) { first_done_ = done; }
-  void finish() {
-    if (enabled_ && tty_) std::cerr << "\n";
-  }
-
- private:
-  bool enabled_, tty_;
-  std::size_t first_done_ = 0;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
 
 std::size_t countLines(const std::string& path) {
   std::ifstream in(path);
@@ -216,43 +185,45 @@ int runRun(const RunArgs& a) {
                             " replays an ETH/UCY file: no data folder found (give --data DIR or "
                             "set COVNAV_DATA)");
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::string> files;
-  ProgressBar bar(!a.no_progress);
+  std::vector<sc::Scenario> scenarios;
+  for (const auto& f : o.scenario_files)
+    scenarios.push_back(sc::loadScenario(f, sc::loopPredictorNames()));
+  const std::size_t total =
+      sc::shardTasks(sc::evaluationTasks(o, scenarios), o.shard_index, o.shard_count).size();
+  // This shard's episode files: one, or one per job (sub-shards I + N j of N J: together
+  // exactly shard I/N).
+  const std::size_t count = o.shard_count * static_cast<std::size_t>(a.jobs);
+  std::vector<std::string> files, logs;
+  for (int j = 0; j < a.jobs; ++j) {
+    const std::size_t index = o.shard_index + o.shard_count * static_cast<std::size_t>(j);
+    files.push_back(
+        (fs::path(o.out_dir) / (a.jobs == 1 ? sc::episodesFileName(o.shard_index, o.shard_count)
+                                            : sc::episodesFileName(index, count)))
+            .string());
+    logs.push_back((fs::path(o.out_dir) /
+                    ("job_" + std::to_string(index) + "of" + std::to_string(count) + ".log"))
+                       .string());
+  }
+  auto doneSoFar = [&] {
+    std::size_t n = 0;
+    for (const auto& f : files) n += fs::exists(f) ? countLines(f) : 0;
+    return std::min(n, total);
+  };
+  const std::size_t before = doneSoFar();
+  core::ProgressBar bar("covnav run " + a.shard, total - before, !a.no_progress);
   if (a.jobs == 1) {
-    const std::string file =
-        (fs::path(o.out_dir) / sc::episodesFileName(o.shard_index, o.shard_count)).string();
-    bar.setStart(fs::exists(file) ? countLines(file) : 0);
-    sc::runEvaluation(o, [&](std::size_t done, std::size_t total, const sc::EpisodeResult& r) {
+    sc::runEvaluation(o, [&](std::size_t done, std::size_t, const sc::EpisodeResult& r) {
       std::ostringstream what;
       what << r.scenario << " ep " << r.episode << " " << r.predictor
            << (r.risk_model == "chance" ? "" : " " + r.risk_model);
       if (std::isfinite(r.delta)) what << " d=" << r.delta;
       what << ": " << sc::episodeStatusName(r.status);
-      bar.update(done, total, what.str());
+      bar.update(done - std::min(done, before), what.str());
     });
-    files.push_back(file);
   } else {
-    // --jobs J: J processes, each the sub-shard I + N j of N J (together exactly shard I/N).
     fs::create_directories(o.out_dir, ec);
     if (ec) throw covnav::Error("cannot create " + o.out_dir + ": " + ec.message());
-    std::vector<sc::Scenario> scenarios;
-    for (const auto& f : o.scenario_files)
-      scenarios.push_back(sc::loadScenario(f, sc::loopPredictorNames()));
-    const std::size_t total =
-        sc::shardTasks(sc::evaluationTasks(o, scenarios), o.shard_index, o.shard_count).size();
-    const std::size_t count = o.shard_count * static_cast<std::size_t>(a.jobs);
     std::vector<pid_t> pids;
-    std::vector<std::string> logs;
-    for (int j = 0; j < a.jobs; ++j) {
-      const std::size_t index = o.shard_index + o.shard_count * static_cast<std::size_t>(j);
-      files.push_back((fs::path(o.out_dir) / sc::episodesFileName(index, count)).string());
-      logs.push_back((fs::path(o.out_dir) /
-                      ("job_" + std::to_string(index) + "of" + std::to_string(count) + ".log"))
-                         .string());
-    }
-    std::size_t before = 0;
-    for (const auto& f : files) before += fs::exists(f) ? countLines(f) : 0;
-    bar.setStart(before);
     for (int j = 0; j < a.jobs; ++j) {
       const std::size_t index = o.shard_index + o.shard_count * static_cast<std::size_t>(j);
       pids.push_back(spawnChild(a, index, count, logs[j]));
@@ -268,9 +239,7 @@ int runRun(const RunArgs& a) {
           --running;
         }
       }
-      std::size_t done = 0;
-      for (const auto& f : files) done += fs::exists(f) ? countLines(f) : 0;
-      bar.update(done, total, std::to_string(running) + " job(s) running");
+      bar.update(doneSoFar() - before, std::to_string(running) + " job(s) running");
       if (running > 0) std::this_thread::sleep_for(std::chrono::seconds(2));
     }
     for (std::size_t j = 0; j < pids.size(); ++j)
