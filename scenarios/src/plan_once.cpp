@@ -13,6 +13,7 @@
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/resampling.h"
 #include "covnav/scenarios/synthetic_crowd.h"
+#include "svg_map.h"
 
 namespace covnav::scenarios {
 
@@ -109,15 +110,9 @@ PlanOnceReport planOnce(const Scenario& s, const PlanOnceOptions& o) {
 
 namespace {
 
-struct Frame {
-  Eigen::Vector2d lo, hi;
-  double scale, width, height, chart_height;
-  Eigen::Vector2d px(const Eigen::Vector2d& p) const {
-    return {(p.x() - lo.x()) * scale + 10.0, (hi.y() - p.y()) * scale + 10.0};
-  }
-};
+using detail::MapFrame;
 
-void ellipse(std::ostringstream& os, const Frame& f, const core::Gaussian2& g, double k,
+void ellipse(std::ostringstream& os, const MapFrame& f, const core::Gaussian2& g, double k,
              const char* style) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(g.cov());
   const Eigen::Vector2d ev = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
@@ -129,53 +124,20 @@ void ellipse(std::ostringstream& os, const Frame& f, const core::Gaussian2& g, d
      << ")' " << style << "/>\n";
 }
 
-void polyline(std::ostringstream& os, const Frame& f, const std::vector<Eigen::Vector2d>& pts,
-              const char* style) {
-  if (pts.size() < 2) return;
-  os << "<polyline fill='none' " << style << " points='";
-  for (const auto& p : pts) {
-    const Eigen::Vector2d q = f.px(p);
-    os << q.x() << "," << q.y() << " ";
-  }
-  os << "'/>\n";
-}
-
 }  // namespace
 
 void writePlanSvg(const std::string& path, const Scenario& s, const PlanOnceReport& r) {
-  Frame f;
-  f.lo = s.lo_m;
-  f.hi = s.hi_m;
-  f.scale = std::min(900.0 / (s.hi_m.x() - s.lo_m.x()), 700.0 / (s.hi_m.y() - s.lo_m.y()));
-  f.width = (s.hi_m.x() - s.lo_m.x()) * f.scale + 20.0;
-  f.height = (s.hi_m.y() - s.lo_m.y()) * f.scale + 20.0;
-  f.chart_height = 140.0;
+  const MapFrame f = MapFrame::fit(s.lo_m, s.hi_m);
+  const double chart_height = 140.0;
   std::ostringstream os;
   os.precision(5);
   os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << f.width << "' height='"
-     << f.height + f.chart_height << "' font-family='sans-serif' font-size='12'>\n";
-  os << "<rect x='0' y='0' width='" << f.width << "' height='" << f.height + f.chart_height
+     << f.height + chart_height << "' font-family='sans-serif' font-size='12'>\n";
+  os << "<rect x='0' y='0' width='" << f.width << "' height='" << f.height + chart_height
      << "' fill='white'/>\n";
-  os << "<rect x='10' y='10' width='" << f.width - 20 << "' height='" << f.height - 20
-     << "' fill='#fafafa' stroke='#444'/>\n";
-  for (const auto& o : s.obstacles) {
-    std::vector<Eigen::Vector2d> outline = core::obstacleOutline(o, 24);
-    if (const auto* seg = std::get_if<core::SegmentObstacle>(&o)) {
-      const Eigen::Vector2d a = f.px(seg->a_m), b = f.px(seg->b_m);
-      os << "<line x1='" << a.x() << "' y1='" << a.y() << "' x2='" << b.x() << "' y2='" << b.y()
-         << "' stroke='#555' stroke-width='" << std::max(2.0, seg->thickness_m * f.scale)
-         << "'/>\n";
-      continue;
-    }
-    os << "<polygon fill='#999' stroke='#555' points='";
-    for (const auto& p : outline) {
-      const Eigen::Vector2d q = f.px(p);
-      os << q.x() << "," << q.y() << " ";
-    }
-    os << "'/>\n";
-  }
+  detail::drawMap(os, f, s.obstacles);
   for (const auto& a : r.observation.agents) {
-    polyline(os, f, a.p_world, "stroke='#2a7' stroke-width='2'");
+    detail::drawPolyline(os, f, a.p_world, "stroke='#2a7' stroke-width='2'");
     const Eigen::Vector2d q = f.px(a.p_world.back());
     os << "<circle cx='" << q.x() << "' cy='" << q.y() << "' r='" << 0.3 * f.scale
        << "' fill='#2a7' fill-opacity='0.5'/>\n";
@@ -194,23 +156,23 @@ void writePlanSvg(const std::string& path, const Scenario& s, const PlanOnceRepo
                   "fill='none' stroke='#e80' stroke-opacity='0.5' stroke-dasharray='3,3'");
       }
     }
-    polyline(os, f, means, "stroke='#e80' stroke-width='1.5'");
+    detail::drawPolyline(os, f, means, "stroke='#e80' stroke-width='1.5'");
   }
   auto positions = [](const std::vector<planner::RobotState>& traj) {
     std::vector<Eigen::Vector2d> out;
     for (const auto& st : traj) out.push_back(st.position());
     return out;
   };
-  polyline(os, f, positions(r.result.trajectory_before_refinement),
-           "stroke='#36c' stroke-width='2' stroke-dasharray='6,4'");
-  polyline(os, f, positions(r.result.trajectory), "stroke='#12a' stroke-width='3'");
+  detail::drawPolyline(os, f, positions(r.result.trajectory_before_refinement),
+                       "stroke='#36c' stroke-width='2' stroke-dasharray='6,4'");
+  detail::drawPolyline(os, f, positions(r.result.trajectory), "stroke='#12a' stroke-width='3'");
   const Eigen::Vector2d g = f.px(r.goal.position_m), st = f.px(r.start.position());
   os << "<circle cx='" << g.x() << "' cy='" << g.y() << "' r='" << r.goal.tolerance_m * f.scale
      << "' fill='none' stroke='#c22' stroke-width='2'/>\n";
   os << "<circle cx='" << st.x() << "' cy='" << st.y() << "' r='" << s.robot.radius_m * f.scale
      << "' fill='#12a' fill-opacity='0.6'/>\n";
   // Risk strip chart.
-  const double y0 = f.height + 10.0, h = f.chart_height - 40.0, w = f.width - 80.0;
+  const double y0 = f.height + 10.0, h = chart_height - 40.0, w = f.width - 80.0;
   os << "<text x='10' y='" << y0 + 10 << "'>" << planner::planStatusName(r.result.status)
      << ", risk bound " << r.result.risk_joint << " (delta " << r.result.delta << "), estimate "
      << r.result.risk_estimate << ", " << r.predictions.size() << " pedestrians</text>\n";

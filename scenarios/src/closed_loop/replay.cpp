@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../svg_map.h"
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
 
@@ -241,37 +242,20 @@ void writeEpisodeSvg(const std::string& path, const Scenario& scenario, const Ep
   if (r.trace.steps.empty())
     throw Error("picture of " + r.scenario + " episode " + std::to_string(r.episode) +
                 ": no trace (run with record_trace)");
-  const Eigen::Vector2d lo = scenario.lo_m, hi = scenario.hi_m;
-  const double scale = std::min(900.0 / (hi.x() - lo.x()), 700.0 / (hi.y() - lo.y()));
-  const double w = (hi.x() - lo.x()) * scale + 20, h = (hi.y() - lo.y()) * scale + 20;
-  auto px = [&](const Eigen::Vector2d& p) {
-    return Eigen::Vector2d((p.x() - lo.x()) * scale + 10, (hi.y() - p.y()) * scale + 10);
-  };
+  const detail::MapFrame f = detail::MapFrame::fit(scenario.lo_m, scenario.hi_m);
+  const double scale = f.scale, w = f.width, h = f.height;
+  auto px = [&](const Eigen::Vector2d& p) { return f.px(p); };
   std::ostringstream os;
   os << std::setprecision(5);
   os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h + 30
      << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
-        "fill='white'/>\n<rect x='10' y='10' width='"
-     << w - 20 << "' height='" << h - 20 << "' fill='#fafafa' stroke='#444'/>\n";
-  for (const auto& o : scenario.obstacles) {
-    os << "<polygon fill='#999' points='";
-    for (const auto& p : core::obstacleOutline(o, 24)) {
-      const Eigen::Vector2d q = px(p);
-      os << q.x() << "," << q.y() << " ";
-    }
-    os << "'/>\n";
-  }
+        "fill='white'/>\n";
+  detail::drawMap(os, f, scenario.obstacles);
   std::map<int, std::vector<Eigen::Vector2d>> paths;
   for (const auto& st : r.trace.steps)
     for (std::size_t i = 0; i < st.ids.size(); ++i) paths[st.ids[i]].push_back(st.positions[i]);
-  for (const auto& [id, pts] : paths) {
-    os << "<polyline fill='none' stroke='#2a7' stroke-opacity='0.6' points='";
-    for (const auto& p : pts) {
-      const Eigen::Vector2d q = px(p);
-      os << q.x() << "," << q.y() << " ";
-    }
-    os << "'/>\n";
-  }
+  for (const auto& [id, pts] : paths)
+    detail::drawPolyline(os, f, pts, "stroke='#2a7' stroke-opacity='0.6'");
   const std::size_t n = r.trace.steps.size();
   for (std::size_t i = 1; i < n; ++i) {
     const Eigen::Vector2d a = px(r.trace.steps[i - 1].robot.position());
