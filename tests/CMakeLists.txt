@@ -56,6 +56,11 @@ set_tests_properties(collision.BatchRiskSse2 PROPERTIES ENVIRONMENT COVNAV_ISA=s
 add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:covnav_cli>)
 set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 900)
 
+# A closed-loop HTML replay opened in headless Chromium: every frame renders without script errors.
+add_test(NAME cli.ReplayRendersInChromium
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay_browser_test.sh $<TARGET_FILE:covnav_cli>)
+set_tests_properties(cli.ReplayRendersInChromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # cmake --install and a downstream find_package(covnav) project.
 add_test(NAME install.DownstreamFindPackage
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/downstream)
@@ -69,6 +74,6 @@ covnav_add_test(NAME covnav_planner_tests
 target_include_directories(covnav_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 target_link_libraries(covnav_planner_tests PRIVATE Ceres::ceres)
 covnav_add_test(NAME covnav_scenarios_tests
-  SOURCES scenarios/scenario_test.cpp
+  SOURCES scenarios/scenario_test.cpp scenarios/closed_loop_test.cpp
   LIBS covnav::scenarios)
 target_compile_definitions(covnav_scenarios_tests PRIVATE COVNAV_TEST_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
