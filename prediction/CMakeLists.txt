@@ -3,14 +3,18 @@ covnav_add_library(NAME prediction SOURCES
   src/covariance_net.cpp
   src/dataset.cpp
   src/eigen_nn.cpp
+  src/eigen_social_lstm.cpp
+  src/eigen_trajectron.cpp
   src/evaluation.cpp
   src/folders.cpp
   src/goal_predictor.cpp
   src/goal_transformer.cpp
   src/kinematic_model.cpp
   src/kinematic_predictor.cpp
+  src/learned_baselines.cpp
   src/metrics.cpp
   src/nn_data.cpp
+  src/nn_scene_data.cpp
   src/nn_kernels.cpp
   src/nn_kernels_avx2.cpp
   src/nn_kernels_sse2.cpp
@@ -24,8 +28,10 @@ covnav_add_library(NAME prediction SOURCES
   src/social_force_fp.cpp
   src/social_force_model.cpp
   src/social_force_predictor.cpp
+  src/social_lstm.cpp
   src/splits.cpp
   src/training.cpp
+  src/trajectron.cpp
   src/windows.cpp)
 target_link_libraries(covnav_prediction PUBLIC covnav::core
   PRIVATE Ceres::ceres nlohmann_json::nlohmann_json ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})

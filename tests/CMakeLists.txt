@@ -22,16 +22,18 @@ target_compile_definitions(covnav_prediction_tests PRIVATE COVNAV_TEST_MODELS_DI
 # network headers and libtorch (slow to compile: the only test files that do).
 covnav_add_test(NAME covnav_network_tests
   SOURCES prediction/covariance_net_test.cpp prediction/eigen_nn_test.cpp
-          prediction/nn_kernels_test.cpp
+          prediction/nn_kernels_test.cpp prediction/social_lstm_test.cpp
+          prediction/trajectron_test.cpp
   LIBS covnav::prediction)
 target_include_directories(covnav_network_tests PRIVATE ${PROJECT_SOURCE_DIR}/prediction/src)
-target_compile_definitions(covnav_network_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_definitions(covnav_network_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+  COVNAV_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(covnav_network_tests PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
 # The network kernels again on the SSE2 path chosen through the environment: the kernels
 # themselves, libtorch parity, the golden figures of every committed model and the predictor
 # contract (the default run uses AVX2 + FMA where the CPU has it).
 add_test(NAME prediction.NetworksSse2
-  COMMAND covnav_network_tests --gtest_filter=NnKernels*:EigenNn*)
+  COMMAND covnav_network_tests --gtest_filter=NnKernels*:EigenNn*:SocialLstm.Eigen*:SocialLstm.Golden*:Trajectron.Eigen*:Trajectron.Golden*)
 add_test(NAME prediction.GoldenAndContractSse2
   COMMAND covnav_prediction_tests --gtest_filter=GoldenModels*:PredictorContract*)
 set_tests_properties(prediction.NetworksSse2 prediction.GoldenAndContractSse2 PROPERTIES

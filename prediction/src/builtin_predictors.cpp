@@ -5,6 +5,7 @@
 #include "covnav/prediction/kinematic_model.h"
 #include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/prediction/predictor_registry.h"
+#include "learned_baselines.h"
 #include "networks.h"
 #include "sfm_registration.h"
 
@@ -39,6 +40,7 @@ void registerBuiltinPredictors(PredictorRegistry& registry) {
                 }});
   registerSocialForcePredictors(registry);
   registerCovarianceNetPredictors(registry);
+  registerLearnedBaselinePredictors(registry);
 }
 
 }  // namespace covnav::prediction::detail

@@ -123,6 +123,16 @@ NnLstm NnLstm::from(const NamedWeights& p, const std::string& prefix) {
   return l;
 }
 
+namespace {
+/// The LSTM update from the pre-activations g [4H, n] (gate order i, f, g, o): c and h in place.
+void lstmUpdate(const NnMatrix& g, Index H, NnMatrix& h, Eigen::ArrayXXf& c) {
+  const auto gates = g.array();
+  c = gates.middleRows(H, H).logistic() * c +
+      gates.topRows(H).logistic() * gates.middleRows(2 * H, H).tanh();
+  h = (gates.bottomRows(H).logistic() * c.tanh()).matrix();
+}
+}  // namespace
+
 NnMatrix NnLstm::run(const NnMatrix& x, int steps, NnMatrix* seq) const {
   const Index H = hidden(), n = x.cols() / steps;
   NnMatrix h = NnMatrix::Zero(H, n), g(4 * H, n);
@@ -132,13 +142,31 @@ NnMatrix NnLstm::run(const NnMatrix& x, int steps, NnMatrix* seq) const {
     gemm(w_ih, x.middleCols(t * n, n), g);
     if (t > 0) gemm(w_hh, h, g, true);
     g.colwise() += b;
-    const auto gates = g.array();
-    c = gates.middleRows(H, H).logistic() * c +
-        gates.topRows(H).logistic() * gates.middleRows(2 * H, H).tanh();
-    h = (gates.bottomRows(H).logistic() * c.tanh()).matrix();
+    lstmUpdate(g, H, h, c);
     if (seq) seq->middleCols(t * n, n) = h;
   }
   return h;
+}
+
+NnLstmCell NnLstmCell::from(const NamedWeights& p, const std::string& prefix) {
+  NnLstmCell l;
+  l.w_hh = param(p, prefix + ".weight_hh", -1, -1);
+  const Index h = l.w_hh.cols();
+  requireShape(l.w_hh.rows() == 4 * h, prefix + ".weight_hh is not [4H, H]");
+  l.w_ih = param(p, prefix + ".weight_ih", 4 * h, -1);
+  l.b = vectorParam(p, prefix + ".bias_ih", 4 * h) + vectorParam(p, prefix + ".bias_hh", 4 * h);
+  return l;
+}
+
+void NnLstmCell::step(const NnMatrix& x, NnMatrix& h, NnMatrix& c) const {
+  const Index H = hidden();
+  NnMatrix g(4 * H, x.cols());
+  gemm(w_ih, x, g);
+  gemm(w_hh, h, g, true);
+  g.colwise() += b;
+  Eigen::ArrayXXf ca = c.array();
+  lstmUpdate(g, H, h, ca);
+  c = ca.matrix();
 }
 
 NnGruCell NnGruCell::from(const NamedWeights& p, const std::string& prefix) {

@@ -55,6 +55,16 @@ struct NnLstm {
   NnMatrix run(const NnMatrix& x, int steps, NnMatrix* seq = nullptr) const;
 };
 
+/// torch::nn::LSTMCell, gate order i, f, g, o, both biases.
+struct NnLstmCell {
+  NnMatrix w_ih, w_hh;
+  NnVector b;  ///< b_ih + b_hh
+  static NnLstmCell from(const NamedWeights& p, const std::string& prefix);
+  int hidden() const { return static_cast<int>(w_hh.cols()); }
+  /// One step of n columns: x [in, n]; h, c [H, n] updated in place.
+  void step(const NnMatrix& x, NnMatrix& h, NnMatrix& c) const;
+};
+
 /// torch::nn::GRUCell, gate order r, z, n; n = tanh(W_in x + b_in + r * (W_hn h + b_hn)).
 struct NnGruCell {
   NnMatrix w_ih, w_hh;

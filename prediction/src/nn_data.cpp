@@ -8,9 +8,6 @@
 
 namespace covnav::prediction::detail {
 
-namespace {
-
-/// Positions of a track on the observation grid ending at t0; returns the last valid slot or -1.
 int toGrid(const core::AgentTrack& track, double t0, double dt, int T,
            std::vector<Eigen::Vector2d>& pos, std::vector<float>& mask) {
   pos.assign(T, Eigen::Vector2d::Zero());
@@ -26,6 +23,8 @@ int toGrid(const core::AgentTrack& track, double t0, double dt, int T,
   }
   return last;
 }
+
+namespace {
 
 void appendAgent(SampleSet& s, const Observation& obs, std::size_t self,
                  const std::vector<std::vector<Eigen::Vector2d>>& grid_pos,

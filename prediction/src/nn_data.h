@@ -50,6 +50,12 @@ struct SampleSet {
   SampleSet select(const std::vector<std::size_t>& indices) const;
 };
 
+/// Positions of a track on the grid of T slots ending at t0 (slot k at t0 - (T - 1 - k) dt; a
+/// sample goes to the nearest slot, a later one in the same slot wins): `pos` and `mask` [T].
+/// Returns the last filled slot, or -1 when none is.
+int toGrid(const core::AgentTrack& track, double t0, double dt, int T,
+           std::vector<Eigen::Vector2d>& pos, std::vector<float>& mask);
+
 /// Samples for every agent of an observation (inference). Reads nothing after t0.
 SampleSet samplesFromObservation(const Observation& obs, const SampleOptions& options);
 

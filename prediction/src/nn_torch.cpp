@@ -220,6 +220,18 @@ TrainLoopResult runTrainLoop(
     torch::nn::Module& module, const Batch& train,
     const std::function<torch::Tensor(const Batch&, torch::Generator&, int)>& batch_loss,
     const std::function<double()>& validate, const TrainLoopConfig& cfg) {
+  return runTrainLoop(
+      module, train.size(),
+      [&](const torch::Tensor& idx, torch::Generator& gen, int epoch) {
+        return batch_loss(slice(train, idx), gen, epoch);
+      },
+      validate, cfg);
+}
+
+TrainLoopResult runTrainLoop(
+    torch::nn::Module& module, int64_t n,
+    const std::function<torch::Tensor(const torch::Tensor&, torch::Generator&, int)>& batch_loss,
+    const std::function<double()>& validate, const TrainLoopConfig& cfg) {
   const auto t_start = std::chrono::steady_clock::now();
   torch::optim::Adam opt(module.parameters(),
                          torch::optim::AdamOptions(cfg.lr).weight_decay(cfg.weight_decay));
@@ -265,7 +277,6 @@ TrainLoopResult runTrainLoop(
     }
   };
   set_lr(lr);
-  const int64_t n = train.size();
   const int64_t nb = (n + cfg.batch_size - 1) / cfg.batch_size;
   int epoch = start_epoch;
   for (; epoch < cfg.epochs; ++epoch) {
@@ -283,7 +294,7 @@ TrainLoopResult runTrainLoop(
     double loss_sum = 0.0;
     for (int64_t b = 0; b < nb; ++b) {
       const auto idx = perm.slice(0, b * cfg.batch_size, std::min(n, (b + 1) * cfg.batch_size));
-      const auto loss = batch_loss(slice(train, idx), gen, epoch);
+      const auto loss = batch_loss(idx, gen, epoch);
       opt.zero_grad();
       loss.backward();
       torch::nn::utils::clip_grad_norm_(module.parameters(), 5.0);

@@ -90,6 +90,13 @@ TrainLoopResult runTrainLoop(
     const std::function<torch::Tensor(const Batch&, torch::Generator&, int)>& batch_loss,
     const std::function<double()>& validate, const TrainLoopConfig& config);
 
+/// The same loop over `samples` items of the trainer's own (scenes, groups of scenes):
+/// `batch_loss(indices, generator, epoch)` gets the indices of one mini-batch of items.
+TrainLoopResult runTrainLoop(
+    torch::nn::Module& module, int64_t samples,
+    const std::function<torch::Tensor(const torch::Tensor&, torch::Generator&, int)>& batch_loss,
+    const std::function<double()>& validate, const TrainLoopConfig& config);
+
 /// The loop settings every trainer takes from the command line: seed, resume, progress, the
 /// checkpoint models_dir/checkpoints/<stem>_<split>.ckpt and the label "<stem> <split>".
 TrainLoopConfig trainLoopConfigFor(const TrainOptions& options, const std::string& stem);

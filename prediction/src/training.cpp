@@ -9,6 +9,7 @@
 #include "covnav/core/error.h"
 #include "covnav/prediction/kinematic_model.h"
 #include "covnav/prediction/splits.h"
+#include "learned_baselines.h"
 #include "networks.h"
 #include "nn_torch.h"
 
@@ -51,6 +52,8 @@ const std::vector<TrainerInfo>& trainers() {
       {"covnet_cv", "CovarianceNet around cv"},
       {"cv", "covariance growth of the constant-velocity predictor (maximum likelihood)"},
       {"linear", "covariance growth of the least-squares linear predictor"},
+      {"social_lstm", "Social-LSTM (Alahi et al. 2016)"},
+      {"trajectron", "Trajectron++-style CVAE (Salzmann et al. 2020)"},
   };
   return kTrainers;
 }
@@ -77,6 +80,8 @@ TrainReport trainModel(const TrainOptions& options) {
     if (options.model == "covnet_cv") return detail::trainCovarianceNet(options, "covnet_cv", "cv");
     if (options.model == "cv") return trainKinematic(options, KinematicMean::kConstantVelocity);
     if (options.model == "linear") return trainKinematic(options, KinematicMean::kLinearFit);
+    if (options.model == "social_lstm") return detail::trainSocialLstm(options);
+    if (options.model == "trajectron") return detail::trainTrajectron(options);
   } catch (const c10::Error& e) {
     throw Error("train " + options.model + ": libtorch failed: " + e.what_without_backtrace());
   }

@@ -1,8 +1,10 @@
 #include "common/test_data.h"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 #include <tuple>
 
@@ -25,6 +27,31 @@ std::string errorOf(const std::function<void()>& f) {
     return e.what();
   }
   return "";
+}
+
+std::string modelsWithFallbacks(const std::string& models_dir, const std::string& fallback_dir) {
+  namespace fs = std::filesystem;
+  struct Folder {
+    fs::path path;
+    ~Folder() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static const Folder folder{[&] {
+    const fs::path out =
+        fs::temp_directory_path() / ("covnav_test_models_" + std::to_string(::getpid()));
+    fs::remove_all(out);
+    fs::create_directories(out);
+    for (const auto& src : {fs::path(models_dir), fs::path(fallback_dir)}) {
+      for (const auto& e : fs::directory_iterator(src)) {
+        if (!e.is_regular_file() || fs::exists(out / e.path().filename())) continue;
+        fs::create_symlink(fs::absolute(e.path()), out / e.path().filename());
+      }
+    }
+    return out;
+  }()};
+  return folder.path.string();
 }
 
 std::string walkersToText(const std::vector<Walker>& walkers) {

@@ -31,6 +31,13 @@ struct Walker {
 /// The message of the covnav::Error that f throws, or "" when it throws none.
 std::string errorOf(const std::function<void()>& f);
 
+/// A models folder for tests that build every registered predictor: the files of `models_dir`
+/// plus, for each file of `fallback_dir` (tests/golden/models: the tiny random-weight models of
+/// the learned baselines) that `models_dir` lacks, that file. A network whose trained model is
+/// not committed yet is so still built and checked with its architecture. Made once per process
+/// (in the temporary folder, removed at exit); returns its path.
+std::string modelsWithFallbacks(const std::string& models_dir, const std::string& fallback_dir);
+
 /// Renders walkers to ETH/UCY text (frame step 10, dt 0.4 s), rows sorted by frame.
 std::string walkersToText(const std::vector<Walker>& walkers);
 

@@ -125,7 +125,12 @@ TEST(MakePredictor, BuildsEveryPredictorFromTheCommittedModelsWithoutDataOrOutpu
   for (const auto& name : registry.names()) {
     testing::internal::CaptureStdout();
     testing::internal::CaptureStderr();
-    const auto p = makePredictor(name, COVNAV_TEST_MODELS_DIR, "all5");
+    // (A learned baseline whose all5 model is not committed yet is built from its tiny model.)
+    const auto p = makePredictor(
+        name,
+        covnav::test::modelsWithFallbacks(COVNAV_TEST_MODELS_DIR,
+                                          std::string(COVNAV_TEST_SOURCE_DIR) + "/golden/models"),
+        "all5");
     const std::string out = testing::internal::GetCapturedStdout();
     const std::string err = testing::internal::GetCapturedStderr();
     EXPECT_EQ(out + err, "") << name << " printed while being built";

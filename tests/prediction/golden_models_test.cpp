@@ -44,6 +44,8 @@ const std::map<std::string, std::vector<std::string>>& predictorsByModel() {
       {"covnet_cv", {"covnet_cv"}},
       {"cv", {"cv"}},
       {"linear", {"linear"}},
+      {"social_lstm", {"social_lstm", "social_lstm_sampled"}},
+      {"trajectron", {"trajectron", "trajectron_top"}},
   };
   return m;
 }
@@ -111,7 +113,7 @@ bool close(double a, double b) {
 // Every file under models/ is one of the kinds above, so a new model cannot skip the check.
 TEST(GoldenModels, EveryCommittedModelFileIsCovered) {
   const std::regex name(
-      R"(^(goal|sfm_gt|sfm_cv|sfm_transformer|covnet|covnet_cv|cv|linear)_([a-z0-9]+)\.(pt|json)$)");
+      R"(^(goal|sfm_gt|sfm_cv|sfm_transformer|covnet|covnet_cv|cv|linear|social_lstm|trajectron)_([a-z0-9]+)\.(pt|json)$)");
   int files = 0;
   for (const auto& e : fs::directory_iterator(COVNAV_TEST_MODELS_DIR)) {
     const std::string f = e.path().filename().string();
@@ -148,6 +150,18 @@ TEST(GoldenModels, FiguresMatchTheRecordedOnes) {
     ASSERT_EQ(static_cast<int>(windows.size()), kWindowsPerSplit) << split;
     const PredictorConfig ctx{COVNAV_TEST_MODELS_DIR, split, {}};
     for (const auto& [model, predictors] : predictorsByModel()) {
+      // A model trained for some splits only (the learned baselines land split by split) is
+      // scored where its file is; a split with recorded figures whose file is gone fails.
+      const fs::path stem = fs::path(COVNAV_TEST_MODELS_DIR) / (model + "_" + split);
+      if (!fs::exists(stem.string() + ".pt") && !fs::exists(stem.string() + ".json")) {
+        for (const auto& pred : predictors) {
+          EXPECT_FALSE(!update && golden["figures"].contains(split) &&
+                       golden["figures"][split].contains(pred))
+              << "figures recorded for " << pred << " on " << split << " but models/" << model
+              << "_" << split << " is missing";
+        }
+        continue;
+      }
       for (const auto& pred : predictors) {
         if (pred != "goal") {
           ASSERT_TRUE(PredictorRegistry::instance().contains(pred))

@@ -38,10 +38,13 @@ RecordedScene syntheticScene(unsigned seed) {
   return parseTrajectoryText(text, "synthetic");
 }
 
-/// Every predictor is built from the committed models of one split, as evaluate builds them.
+/// Every predictor is built from the committed models of one split, as evaluate builds them (a
+/// learned baseline whose eth model is not committed yet from its tiny model, see
+/// modelsWithFallbacks: the contract is the architecture's).
 PredictorConfig committedModels() {
   PredictorConfig config;
-  config.models_dir = COVNAV_TEST_MODELS_DIR;
+  config.models_dir = covnav::test::modelsWithFallbacks(
+      COVNAV_TEST_MODELS_DIR, std::string(COVNAV_TEST_SOURCE_DIR) + "/golden/models");
   config.model_set = "eth";
   return config;
 }

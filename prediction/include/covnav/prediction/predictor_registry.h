@@ -12,13 +12,14 @@ namespace covnav::prediction {
 /// Per-predictor deployment options (docs/predictors.md). Every field has a default that gives
 /// the predictor as it is evaluated in docs/results.md.
 struct PredictorOptions {
-  /// Seed of predictors that draw random samples (reserved: today's sampled predictors draw from
-  /// fixed seeds, so predictions are reproducible without it).
+  /// Seed of predictors that draw random samples: social_lstm_sampled's rollouts (0 = 12345);
+  /// covnet_k draws from a fixed seed. Predictions are reproducible for a seed.
   unsigned seed = 0;
   /// Which implementation runs a trained network: "eigen", "libtorch", or "" for
   /// $COVNAV_NN_BACKEND if set, else eigen.
   std::string network_backend;
-  /// covnet_k: prior samples of the latent code averaged per prediction (0 = its default, 20).
+  /// covnet_k: prior samples of the latent code averaged per prediction; social_lstm_sampled:
+  /// sampled rollouts (0 = the default, 20 for both).
   int samples = 0;
   /// Empty when every field is valid, else what is wrong.
   std::string validate() const;
