@@ -6,6 +6,7 @@
 #include "covnav/prediction/kinematic_model.h"
 #include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/prediction/predictor_registry.h"
+#include "learned_baselines.h"
 #include "networks.h"
 #include "sfm_registration.h"
 
@@ -42,6 +43,7 @@ void registerBuiltinPredictors(PredictorRegistry& registry) {
   registerCovarianceNetPredictors(registry);
   registerCovNetMixPredictor(registry);
   registerCalibratedPredictors(registry);
+  registerLearnedBaselinePredictors(registry);
 }
 
 }  // namespace covnav::prediction::detail

@@ -51,6 +51,8 @@ const std::map<std::string, std::vector<std::string>>& predictorsByModel() {
       {"cv_gsm", {"cv_gsm"}},
       {"cv_conf", {"cv_conf"}},
       {"cv_aci", {"cv_aci"}},
+      {"social_lstm", {"social_lstm", "social_lstm_sampled"}},
+      {"trajectron", {"trajectron", "trajectron_top"}},
   };
   return m;
 }
@@ -118,7 +120,7 @@ bool close(double a, double b) {
 // Every file under models/ is one of the kinds above, so a new model cannot skip the check.
 TEST(GoldenModels, EveryCommittedModelFileIsCovered) {
   const std::regex name(
-      R"(^(goal|sfm_gt|sfm_cv|sfm_transformer|covnet|covnet_cv|covnet_mix|cv|linear|)"
+      R"(^(goal|sfm_gt|sfm_cv|sfm_transformer|covnet|covnet_cv|covnet_mix|cv|linear|social_lstm|trajectron|)"
       R"((covnet|cv)_(gsm|conf|aci))_([a-z0-9]+)\.(pt|json)$)");
   int files = 0;
   for (const auto& e : fs::directory_iterator(COVNAV_TEST_MODELS_DIR)) {
@@ -158,6 +160,18 @@ TEST(GoldenModels, FiguresMatchTheRecordedOnes) {
     ASSERT_EQ(static_cast<int>(windows.size()), kWindowsPerSplit) << split;
     const PredictorConfig ctx{COVNAV_TEST_MODELS_DIR, split, {}};
     for (const auto& [model, predictors] : predictorsByModel()) {
+      // A model trained for some splits only (the learned baselines land split by split) is
+      // scored where its file is; a split with recorded figures whose file is gone fails.
+      const fs::path stem = fs::path(COVNAV_TEST_MODELS_DIR) / (model + "_" + split);
+      if (!fs::exists(stem.string() + ".pt") && !fs::exists(stem.string() + ".json")) {
+        for (const auto& pred : predictors) {
+          EXPECT_FALSE(!update && golden["figures"].contains(split) &&
+                       golden["figures"][split].contains(pred))
+              << "figures recorded for " << pred << " on " << split << " but models/" << model
+              << "_" << split << " is missing";
+        }
+        continue;
+      }
       for (const auto& pred : predictors) {
         if (pred != "goal") {
           ASSERT_TRUE(PredictorRegistry::instance().contains(pred))
