@@ -279,7 +279,7 @@ std::string planStatusName(PlanStatus status) {
 }
 
 void restartRandomSeed(std::uint32_t seed) {
-  initOmplOnce(seed == 0 ? 1 : seed);
+  detail::initOmplOnce(seed == 0 ? 1 : seed);
   // OMPL 1.5.2 reseeds its seed generator with the given seed even after generators exist (it
   // then only logs an error, silenced by initOmplOnce): every RNG created afterwards, and so
   // every plan(), starts from the same state.
