@@ -29,6 +29,10 @@ if [ "$group" = eth_ucy ]; then
     "cv_d0.05|--predictor cv --delta 0.05"
     "covnet_d0.05|--predictor covnet --delta 0.05"
     "sfm_fp_d0.05|--predictor sfm_fp --delta 0.05"
+    "covnet_gsm_d0.05|--predictor covnet_gsm --delta 0.05"
+    "covnet_gsm_d0.01|--predictor covnet_gsm --delta 0.01"
+    "covnet_cal_d0.05|--predictor covnet_cal --delta 0.05"
+    "covnet_cal_d0.01|--predictor covnet_cal --delta 0.01"
     "none|--predictor none"
     "cv_margin0.3|--predictor cv --risk-model margin:0.3"
     "oracle_d0.01|--predictor oracle --delta 0.01"
@@ -54,6 +58,7 @@ else
     "cv_d0.05|--predictor cv --delta 0.05"
     "covnet_d0.05|--predictor covnet --delta 0.05"
     "sfm_fp_d0.05|--predictor sfm_fp --delta 0.05"
+    "covnet_gsm_d0.05|--predictor covnet_gsm --delta 0.05"
   )
 fi
 shards=("$@")

@@ -42,6 +42,7 @@ const std::map<std::string, std::vector<std::string>>& predictorsByModel() {
       {"sfm_transformer", {"sfm_goal", "sfm_fp", "sfm_fp_q"}},
       {"covnet", {"covnet", "covnet_k", "covnet_cal"}},
       {"covnet_cv", {"covnet_cv"}},
+      {"covnet_mix", {"covnet_mix"}},
       {"cv", {"cv"}},
       {"linear", {"linear"}},
       // Post-hoc calibration files (covnav calibrate): aci is scored under the online protocol.
