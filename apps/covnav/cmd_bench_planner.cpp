@@ -61,7 +61,8 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
                         std::cout << "deadlines on the " << (opt->cpu_time ? "thread CPU" : "wall")
                                   << " clock; reference (2 s SST + refinement) solved "
                                   << r.reference_solved << " of " << r.reference_runs
-                                  << " scenes; peak RSS " << r.peak_rss_mb << " MB\n";
+                                  << " scenes; peak RSS " << r.peak_rss_mb << " MB (planning added "
+                                  << r.planningPeakGrowthMb() << " MB to the peak)\n";
                         for (const auto& log : r.ompl_logs)
                           std::cout << "OMPL benchmark log: " << log
                                     << " (ompl_benchmark_statistics " << log << " -d out.db)\n";

@@ -59,6 +59,34 @@ std::shared_ptr<ob::RealVectorStateSpace> realSpace(unsigned dim, double lo, dou
   return space;
 }
 
+/// OMPL 1.5.2's SST with its witness leak closed: a witness is built with its own state and
+/// control (Witness(si) allocates both) but SST::freeMemory() only deletes the witness object,
+/// so every plan() leaked about 150 kB at 300 iterations (heaptrack: SST::findClosestWitness), a
+/// replanning robot hundreds of MB an hour. The witnesses' state and control are freed here
+/// before SST deletes them; everything else is SST's.
+class WitnessFreeingSst final : public oc::SST {
+ public:
+  using oc::SST::SST;
+  ~WitnessFreeingSst() override { releaseWitnessMemory(); }
+  void clear() override {
+    releaseWitnessMemory();
+    oc::SST::clear();
+  }
+
+ private:
+  void releaseWitnessMemory() {
+    if (!witnesses_) return;
+    std::vector<Motion*> witnesses;
+    witnesses_->list(witnesses);
+    for (Motion* w : witnesses) {
+      if (w->state_) si_->freeState(w->state_);
+      if (w->control_) siC_->freeControl(w->control_);
+      w->state_ = nullptr;
+      w->control_ = nullptr;
+    }
+  }
+};
+
 }  // namespace
 
 ob::StateSpacePtr makeStateSpace(const Problem& problem) {
@@ -150,7 +178,7 @@ ob::ProblemDefinitionPtr makeProblemDefinition(const oc::SpaceInformationPtr& si
 ob::PlannerPtr makePlanner(const std::string& name, const oc::SpaceInformationPtr& si,
                            const PlannerOptions& opt) {
   if (name == "sst") {
-    auto p = std::make_shared<oc::SST>(si);
+    auto p = std::make_shared<WitnessFreeingSst>(si);
     p->setGoalBias(opt.goal_bias);
     p->setSelectionRadius(0.6);
     p->setPruningRadius(0.2);

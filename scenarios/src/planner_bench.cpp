@@ -39,6 +39,13 @@ std::string PlannerBenchOptions::validate() const {
 
 namespace {
 
+/// The process's peak resident set so far, in MB.
+double peakRssMb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return -1.0;
   std::sort(v.begin(), v.end());
@@ -54,6 +61,7 @@ PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& o, bool progre
   const std::string problem = o.validate();
   if (!problem.empty()) throw Error("planner benchmark: " + problem);
   PlannerBenchReport report;
+  report.start_peak_rss_mb = peakRssMb();
   const std::size_t cells = o.pedestrians.size() * (1 + o.planners.size() * 2);
   core::ProgressBar bar("bench planner", cells * static_cast<std::size_t>(o.runs), progress);
   std::size_t done = 0;
@@ -157,9 +165,7 @@ PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& o, bool progre
     }
   }
   bar.finish();
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  report.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  report.peak_rss_mb = peakRssMb();
   return report;
 }
 
@@ -181,7 +187,8 @@ std::string plannerBenchJson(const PlannerBenchReport& r) {
   nlohmann::json j = {{"cases", cases},
                       {"reference_solved", r.reference_solved},
                       {"reference_runs", r.reference_runs},
-                      {"peak_rss_mb", r.peak_rss_mb}};
+                      {"peak_rss_mb", r.peak_rss_mb},
+                      {"planning_peak_growth_mb", r.planningPeakGrowthMb()}};
   return j.dump(2);
 }
 

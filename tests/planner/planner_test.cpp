@@ -1,6 +1,7 @@
 // Tests of covnav::planner: dynamics, continuous-time risk, chance-constrained planning,
 // refinement, fallback and determinism.
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <cmath>
 #include <iostream>
@@ -407,6 +408,29 @@ TEST_F(PlannerScene, DeterministicInIterationBudgetMode) {
     s = propagate(o.robot, s, a.controls[i], o.propagation_step_s, o.integration_step_s);
     EXPECT_DOUBLE_EQ(s.x_m, a.trajectory[i + 1].x_m);
     EXPECT_DOUBLE_EQ(s.y_m, a.trajectory[i + 1].y_m);
+  }
+}
+
+// A robot replans for hours: repeated plan() calls must not keep memory. OMPL 1.5.2's SST leaked
+// every witness's state and control (about 150 kB per plan at 300 iterations, 2.5 MB over these
+// 17 plans); the heap in use after 20 plans is the same as after 3, within 0.5 MB. About 5 s.
+TEST_F(PlannerScene, RepeatedPlansKeepNoMemory) {
+  const PlanningWorld world({-2.0, -5.0}, {12.0, 5.0}, {});
+  const auto ped = constantVelocity(1, {5.0, 2.0}, {0.0, -0.8}, 0.2);
+  for (const std::string& name : RiskAwarePlanner::algorithms()) {
+    PlannerOptions o = budgetOptions(300);
+    o.algorithm = name;
+    o.refine = false;
+    std::size_t after3 = 0;
+    for (int i = 0; i < 20; ++i) {
+      const PlanResult r =
+          RiskAwarePlanner().plan(RobotState{}, PlanGoal{{10.0, 0.0}, 0.3}, {ped}, world, o);
+      ASSERT_NE(r.status, PlanStatus::kInvalidStart) << name;
+      if (i == 2) after3 = mallinfo2().uordblks;
+    }
+    const std::size_t after20 = mallinfo2().uordblks;
+    EXPECT_LT(static_cast<double>(after20) - static_cast<double>(after3), 0.5e6)
+        << name << ": " << after3 << " bytes in use after 3 plans, " << after20 << " after 20";
   }
 }
 

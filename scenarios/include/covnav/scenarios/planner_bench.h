@@ -45,7 +45,10 @@ struct PlannerBenchCase {
 struct PlannerBenchReport {
   std::vector<PlannerBenchCase> cases;
   int reference_solved = 0, reference_runs = 0;  ///< scenes the 2 s run solved
-  double peak_rss_mb = 0.0;
+  double peak_rss_mb = 0.0;        ///< the whole process's peak resident set (libtorch included)
+  double start_peak_rss_mb = 0.0;  ///< the same before the first scene was planned
+  /// What planning added to the process's peak: peak_rss_mb - start_peak_rss_mb.
+  double planningPeakGrowthMb() const { return peak_rss_mb - start_peak_rss_mb; }
   std::vector<std::string> ompl_logs;  ///< the OMPL benchmark logs written (ompl_log_dir)
 };
 
@@ -53,7 +56,8 @@ struct PlannerBenchReport {
 /// crosses the straight line to the goal), one thread, prediction excluded.
 PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& options, bool progress = true);
 
-/// The report as JSON: {"cases": [...], "reference_solved", "reference_runs", "peak_rss_mb"}.
+/// The report as JSON: {"cases": [...], "reference_solved", "reference_runs", "peak_rss_mb",
+/// "planning_peak_growth_mb"}.
 std::string plannerBenchJson(const PlannerBenchReport& report);
 
 }  // namespace covnav::scenarios
