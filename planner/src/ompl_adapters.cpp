@@ -117,11 +117,13 @@ ob::StateSpacePtr makeStateSpace(const Problem& problem) {
   // Weight 0: the budget and the chain's memory take no part in distances.
   auto budget = std::make_shared<ob::RealVectorStateSpace>(9);
   ob::RealVectorBounds b(9);
-  const double t_lo = problem.t_start - 1.0;
-  const double lows[9] = {0.0, 0.0, t_lo, t_lo, lo.x() - 1.0, lo.y() - 1.0, lo.x() - 1.0,
-                          lo.y() - 1.0, -1.0};
-  const double highs[9] = {kInvalidRisk + 1.0, 1e6, t_hi, t_hi, hi.x() + 1.0, hi.y() + 1.0,
-                           hi.x() + 1.0, hi.y() + 1.0, 1e3};
+  // The chain's memory (the last interval's RiskEvent: two times, two points, a slack) is not
+  // bounded by the map or the plan's times: an unset event is (0, 0, origin, origin, -1), which a
+  // plan starting at t = 5 s or in a map away from the origin must still accept (a start state
+  // out of bounds made every closed-loop plan after the first second invalid).
+  constexpr double kFar = 1e9;
+  const double lows[9] = {0.0, 0.0, -kFar, -kFar, -kFar, -kFar, -kFar, -kFar, -1.0};
+  const double highs[9] = {kInvalidRisk + 1.0, 1e6, kFar, kFar, kFar, kFar, kFar, kFar, 1e3};
   for (int i = 0; i < 9; ++i) {
     b.setLow(i, lows[i]);
     b.setHigh(i, highs[i]);

@@ -434,6 +434,27 @@ TEST_F(PlannerScene, RepeatedPlansKeepNoMemory) {
   }
 }
 
+// A closed loop replans at t = 5 s and later, in maps that need not contain the origin: the
+// planner state's memory of the last interval (unset: time 0 at the origin) must not make such a
+// start state invalid (it did: every closed-loop plan after the first second found nothing).
+TEST_F(PlannerScene, PlansLateInTimeInAMapAwayFromTheOrigin) {
+  const PlanningWorld world({20.0, 20.0}, {40.0, 30.0}, {});
+  RobotState start;
+  start.x_m = 22.0;
+  start.y_m = 25.0;
+  start.t_s = 6.0;
+  for (const std::string& name : RiskAwarePlanner::algorithms()) {
+    PlannerOptions o = budgetOptions(300);
+    o.algorithm = name;
+    o.refine = false;
+    const auto ped = constantVelocity(1, {30.0, 27.0}, {0.0, -0.8}, 0.2, 6.0);
+    const PlanResult r =
+        RiskAwarePlanner().plan(start, PlanGoal{{35.0, 25.0}, 0.3}, {ped}, world, o);
+    EXPECT_TRUE(r.safe()) << name << ": " << planStatusName(r.status) << ", " << r.message;
+    EXPECT_GT(r.iterations, 0u) << name;
+  }
+}
+
 TEST_F(PlannerScene, EachAlgorithmAndTheMarginModelPlan) {
   const auto ped = constantVelocity(1, {5.0, 2.0}, {0.0, -0.8}, 0.2);
   for (const std::string& name : RiskAwarePlanner::algorithms()) {
