@@ -226,17 +226,19 @@ TEST(ClosedLoop, PedestrianWalkingIntoTheStandingRobotIsCountedApart) {
 
 /// Collisions over the episodes of a runner.
 int collisions(const ClosedLoopRunner& runner, std::size_t n, double* promised = nullptr,
-               double* estimate = nullptr) {
-  int k = 0;
+               double* estimate = nullptr, int* avoidable = nullptr) {
+  int k = 0, a = 0;
   double p = 0.0, e = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const EpisodeResult r = runner.run(i);
     k += r.collision ? 1 : 0;
+    a += r.collision && !r.collision_robot_stopped && !r.collision_unobserved ? 1 : 0;
     p += r.promised_risk;
     e += r.promised_risk_estimate;
   }
   if (promised) *promised = p / n;
   if (estimate) *estimate = e / n;
+  if (avoidable) *avoidable = a;
   return k;
 }
 
@@ -247,7 +249,10 @@ TEST(ClosedLoop, SanityGatesOracleRarelyCollidesNoneCollidesMost) {
   // cannot reverse; docs/results.md.)
   const Scenario s = parseScenario(hall(6, kEpisodes, 9), "hall.yaml", ".");
   const std::size_t n = s.episodes.size();
-  const int oracle = collisions(ClosedLoopRunner(s, fastOptions(s, "oracle")), n);
+  // The gate counts the oracle's avoidable collisions: a replayed pedestrian walking into the
+  // stopped robot is counted apart (docs/closed_loop.md).
+  int oracle = 0;
+  collisions(ClosedLoopRunner(s, fastOptions(s, "oracle")), n, nullptr, nullptr, &oracle);
   const int none = collisions(ClosedLoopRunner(s, fastOptions(s, "none")), n);
   const int cv = collisions(ClosedLoopRunner(s, fastOptions(s, "cv")), n);
   EXPECT_LE(oracle, 1) << "of " << n;
