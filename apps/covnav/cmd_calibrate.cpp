@@ -28,8 +28,9 @@ void addCalibrateCommand(CLI::App& root, CommandList& commands) {
       "Fit a post-hoc calibration of a predictor on the calibration half of a split's val part");
   auto& o = args->options;
   cmd->add_option("method", o.method,
-                  "gsm (Gaussian scale mixture), conf (split conformal) or aci (adaptive "
-                  "conformal inference around <base>_gsm, which must exist)")
+                  "gsm (Gaussian scale mixture), conf (split conformal), aci (adaptive "
+                  "conformal inference around <base>_gsm, which must exist) or ogsm (online "
+                  "scale mixture around <base>_gsm)")
       ->required()
       ->check(CLI::IsMember(prediction::calibrationMethods()));
   cmd->add_option("--base", o.base, "registered base predictor (one Gaussian per step)")
@@ -47,6 +48,11 @@ void addCalibrateCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--alpha", o.alpha, "conf, aci: target miscoverage (default 1 - 98.89 %)")
       ->check(CLI::Range(1e-6, 0.5));
   cmd->add_option("--gammas", o.gammas, "aci: candidate step sizes")->check(CLI::Range(1e-6, 0.5));
+  cmd->add_option("--prior-strengths", o.prior_strengths,
+                  "ogsm: candidate Dirichlet prior strengths (pseudo-points)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--forgettings", o.forgettings, "ogsm: candidate forgetting factors in (0, 1]")
+      ->check(CLI::Range(1e-6, 1.0));
   cmd->add_option("--seed", o.seed, "conf: seed of the one-window-per-pedestrian choice");
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");
   recordCommandLine(cmd, "covnav calibrate", command);

@@ -2,6 +2,7 @@
 // conformal sets and adaptive conformal inference around a base predictor.
 #include "calibrated_predictors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -56,19 +57,33 @@ const ScaleMixtureLaw& GsmPredictor::law(int motion_class, int step) const {
 }
 
 std::vector<core::PredictedTrajectory> GsmPredictor::predict(const Observation& obs) const {
-  return predictScaled(obs, {});
+  return assemble(obs, laws_, {}, nullptr);
 }
 
 std::vector<core::PredictedTrajectory> GsmPredictor::predictScaled(
     const Observation& obs, const std::vector<std::vector<double>>& extra) const {
+  return assemble(obs, laws_, extra, nullptr);
+}
+
+std::vector<core::PredictedTrajectory> GsmPredictor::predictWithLaws(
+    const Observation& obs, const ClassStepLaws& laws, std::vector<BaseRecord>* record) const {
+  return assemble(obs, laws, {}, record);
+}
+
+std::vector<core::PredictedTrajectory> GsmPredictor::assemble(
+    const Observation& obs, const ClassStepLaws& laws,
+    const std::vector<std::vector<double>>& extra, std::vector<BaseRecord>* record) const {
   checkHorizon(obs, model_, name_);
   auto preds = base_->predict(obs);
+  if (record) record->assign(preds.size(), {});
   for (std::size_t i = 0; i < preds.size(); ++i) {
     const int c = motionClassOf(obs.agents[i], model_.standing_speed_mps);
+    if (record) (*record)[i].motion_class = c;
     for (int k = 0; k < static_cast<int>(preds[i].steps.size()); ++k) {
       const auto& g = singleGaussian(preds[i].steps[k], name_);
+      if (record) (*record)[i].steps.push_back(g);
       const double s = extra.empty() ? 1.0 : extra[c][k];
-      preds[i].steps[k] = scaleMixtureOf(g, laws_[c][k], model_.sigma_floor_m, s);
+      preds[i].steps[k] = scaleMixtureOf(g, laws.at(c).at(k), model_.sigma_floor_m, s);
     }
   }
   return preds;
@@ -190,6 +205,129 @@ double AciPredictor::alphaOf(int step) const {
   return updater_.alpha(step);
 }
 
+// ---- ogsm -------------------------------------------------------------------------------
+
+namespace {
+OnlineScaleMixtureOptions onlineOptionsOf(const CalibrationModel& m) {
+  OnlineScaleMixtureOptions o;
+  o.prior_strength = m.prior_strength;
+  o.forgetting = m.forgetting;
+  o.uniform_share = m.uniform_share;
+  o.floor_m = m.sigma_floor_m;
+  return o;
+}
+long long microseconds(double t_s) { return std::llround(t_s * 1e6); }
+}  // namespace
+
+OgsmPredictor::OgsmPredictor(std::string name, std::unique_ptr<GsmPredictor> gsm,
+                             CalibrationModel model)
+    : name_(std::move(name)), gsm_(std::move(gsm)), model_(std::move(model)) {
+  if (auto p = model_.validate(); !p.empty()) throw Error(name_ + ": " + p);
+  if (gsm_->model().horizon_steps != model_.horizon_steps ||
+      std::abs(gsm_->model().dt_s - model_.dt_s) > 1e-9) {
+    throw Error(name_ + ": the gsm and ogsm files differ in horizon or dt");
+  }
+  const auto o = onlineOptionsOf(model_);
+  mix_.assign(kMotionClasses, {});
+  for (int c = 0; c < kMotionClasses; ++c) {
+    for (int k = 0; k < model_.horizon_steps; ++k) mix_[c].emplace_back(gsm_->law(c, k), o);
+  }
+}
+
+std::vector<core::PredictedTrajectory> OgsmPredictor::predict(const Observation& obs) const {
+  ClassStepLaws laws(kMotionClasses);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (int c = 0; c < kMotionClasses; ++c) {
+      for (const auto& m : mix_[c]) laws[c].push_back(m.law());
+    }
+  }
+  std::vector<BaseRecord> record;
+  auto preds = gsm_->predictWithLaws(obs, laws, &record);
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (std::size_t i = 0; i < preds.size(); ++i) {
+    const Key key{preds[i].agent_id, microseconds(preds[i].t0_s)};
+    const std::uint64_t seq = ++seq_;
+    held_[key] = Held{seq, std::move(record[i])};
+    order_.emplace_back(key, seq);
+  }
+  // Forget the oldest beyond the bound; drop order entries of predictions already revealed.
+  const auto live = [&](const std::pair<Key, std::uint64_t>& e) {
+    const auto it = held_.find(e.first);
+    return it != held_.end() && it->second.seq == e.second;
+  };
+  while (!order_.empty() && (held_.size() > kMaxPending || !live(order_.front()))) {
+    if (live(order_.front())) held_.erase(order_.front().first);
+    order_.pop_front();
+  }
+  if (order_.size() > 2 * kMaxPending) {
+    std::deque<std::pair<Key, std::uint64_t>> kept;
+    for (const auto& e : order_) {
+      if (live(e)) kept.push_back(e);
+    }
+    order_.swap(kept);
+  }
+  return preds;
+}
+
+void OgsmPredictor::reset() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& cls : mix_) {
+    for (auto& m : cls) m.reset();
+  }
+  held_.clear();
+  order_.clear();
+  absorbed_ = unmatched_ = 0;
+}
+
+void OgsmPredictor::reveal(const core::PredictedTrajectory& prediction,
+                           const std::vector<Eigen::Vector2d>& truth) {
+  for (const auto& y : truth) {
+    if (!y.allFinite()) throw Error(name_ + ": revealed a non-finite true position");
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = held_.find({prediction.agent_id, microseconds(prediction.t0_s)});
+  // The held prediction must be the revealed one (same mean at the first and last step).
+  const auto same = [&](const BaseRecord& b) {
+    if (b.steps.size() != prediction.steps.size() || b.steps.empty()) return false;
+    for (std::size_t k : {std::size_t{0}, b.steps.size() - 1}) {
+      if ((b.steps[k].mean() - prediction.steps[k].top().mean()).norm() > 1e-9) return false;
+    }
+    return true;
+  };
+  if (it == held_.end() || !same(it->second.base)) {
+    ++unmatched_;
+    return;
+  }
+  const BaseRecord& b = it->second.base;
+  const std::size_t n = std::min({truth.size(), b.steps.size(), mix_[b.motion_class].size()});
+  for (std::size_t k = 0; k < n; ++k) {
+    mix_[b.motion_class][k].update(b.steps[k], truth[k]);
+    ++absorbed_;
+  }
+  held_.erase(it);
+}
+
+std::vector<double> OgsmPredictor::weightsOf(int motion_class, int step) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return mix_.at(motion_class).at(step).weights();
+}
+
+std::size_t OgsmPredictor::absorbed() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return absorbed_;
+}
+
+std::size_t OgsmPredictor::unmatched() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return unmatched_;
+}
+
+std::size_t OgsmPredictor::pending() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return held_.size();
+}
+
 // ---- factories --------------------------------------------------------------------------
 
 std::unique_ptr<Predictor> makeCalibratedPredictor(const std::string& name,
@@ -234,10 +372,11 @@ std::unique_ptr<Predictor> buildFromFiles(const std::string& name, const std::st
     return loadCalibrationModel(calibrationModelPath(config.models_dir, base, m, config.model_set),
                                 m, base, config.model_set);
   };
-  if (method == "aci") {
+  if (method == "aci" || method == "ogsm") {
     auto gsm_model = load("gsm");
     auto gsm = std::make_unique<GsmPredictor>(base + "_gsm", registry.create(base, config),
                                               std::move(gsm_model));
+    if (method == "ogsm") return std::make_unique<OgsmPredictor>(name, std::move(gsm), load("ogsm"));
     return std::make_unique<AciPredictor>(name, std::move(gsm), load("aci"), config.options.alpha);
   }
   return makeCalibratedPredictor(name, registry.create(base, config), load(method),
@@ -261,6 +400,9 @@ void registerCalibratedPredictors(PredictorRegistry& registry) {
       {"aci",
        "adaptive conformal inference (Gibbs & Candes 2021) around <base>_gsm, online: adapts to "
        "revealed outcomes"},
+      {"ogsm",
+       "online scale mixture: <base>_gsm weights updated by online EM from revealed outcomes, "
+       "the offline weights as a Dirichlet prior"},
   };
   registry.add({"recommended",
                 std::string("the predictor recommended for the planner: ") + kRecommendedPredictor +

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <random>
@@ -29,7 +30,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const std::vector<std::string>& calibrationMethods() {
-  static const std::vector<std::string> kMethods = {"gsm", "conf", "aci"};
+  static const std::vector<std::string> kMethods = {"gsm", "conf", "aci", "ogsm"};
   return kMethods;
 }
 
@@ -41,7 +42,7 @@ std::string calibrationModelPath(const std::string& models_dir, const std::strin
 std::string CalibrateOptions::validate() const {
   const auto& m = calibrationMethods();
   if (std::find(m.begin(), m.end(), method) == m.end()) {
-    return "unknown method '" + method + "' (expected gsm, conf or aci)";
+    return "unknown method '" + method + "' (expected gsm, conf, aci or ogsm)";
   }
   if (base.empty()) return "no base predictor given";
   if (!isModelSetName(model_set)) return "unknown model set '" + model_set + "'";
@@ -54,6 +55,15 @@ std::string CalibrateOptions::validate() const {
   if (gammas.empty()) return "aci needs at least one gamma";
   for (double g : gammas) {
     if (!(g > 0.0 && g < 1.0)) return "gammas must lie in (0, 1)";
+  }
+  if (prior_strengths.empty() || forgettings.empty()) {
+    return "ogsm needs at least one prior strength and one forgetting factor";
+  }
+  for (double l : prior_strengths) {
+    if (!(l > 0.0) || !std::isfinite(l)) return "prior strengths must be finite and > 0";
+  }
+  for (double r : forgettings) {
+    if (!(r > 0.0 && r <= 1.0)) return "forgetting factors must lie in (0, 1]";
   }
   return {};
 }
@@ -70,7 +80,9 @@ std::string hint(const std::string& method, const std::string& base, const std::
 }  // namespace
 
 std::string CalibrationModel::validate() const {
-  if (method != "gsm" && method != "conf" && method != "aci") return "unknown method " + method;
+  if (method != "gsm" && method != "conf" && method != "aci" && method != "ogsm") {
+    return "unknown method " + method;
+  }
   if (!(dt_s > 0.0) || horizon_steps < 1) return "bad dt or horizon";
   if (!(sigma_floor_m >= 0.05 - 1e-12)) return "sigma floor below 5 cm";
   if (method == "gsm") {
@@ -94,6 +106,13 @@ std::string CalibrationModel::validate() const {
   if (method == "aci" &&
       !(gamma > 0.0 && gamma < 1.0 && min_scale > 0.0 && max_scale > min_scale)) {
     return "aci: bad gamma or scale bounds";
+  }
+  if (method == "ogsm") {
+    OnlineScaleMixtureOptions o;
+    o.prior_strength = prior_strength;
+    o.forgetting = forgetting;
+    o.uniform_share = uniform_share;
+    if (auto p = o.validate(); !p.empty()) return "ogsm: " + p;
   }
   return {};
 }
@@ -122,6 +141,11 @@ void saveCalibrationModel(const CalibrationModel& m, const std::string& path) {
     j["gamma"] = m.gamma;
     j["min_scale"] = m.min_scale;
     j["max_scale"] = m.max_scale;
+  }
+  if (m.method == "ogsm") {
+    j["prior_strength"] = m.prior_strength;
+    j["forgetting"] = m.forgetting;
+    j["uniform_share"] = m.uniform_share;
   }
   j["report"] = m.report;
   core::writeFileAtomic(path, j.dump(1) + "\n");
@@ -173,6 +197,11 @@ CalibrationModel loadCalibrationModel(const std::string& path, const std::string
       m.gamma = j.at("gamma").get<double>();
       m.min_scale = j.at("min_scale").get<double>();
       m.max_scale = j.at("max_scale").get<double>();
+    }
+    if (m.method == "ogsm") {
+      m.prior_strength = j.at("prior_strength").get<double>();
+      m.forgetting = j.at("forgetting").get<double>();
+      m.uniform_share = j.at("uniform_share").get<double>();
     }
     m.report = j.value("report", json::object());
   } catch (const json::exception& e) {
@@ -306,6 +335,70 @@ std::vector<double> levelKs(const std::vector<SampleScores>& scores, int steps) 
   return out;
 }
 
+/// The gsm weights [class][step][scale] fitted on the points `use` accepts (all when empty),
+/// with the per-step fit report and the total base and fitted NLL (nats, summed over points).
+struct GsmFit {
+  std::vector<std::vector<std::vector<double>>> weights;
+  json fits = json::array();
+  double nll_base = 0.0, nll_fit = 0.0;
+};
+
+GsmFit fitGsm(const std::vector<Point>& points, const std::function<bool(const Point&)>& use,
+              int H, const CalibrateOptions& o) {
+  GsmFit out;
+  auto& weights = out.weights;
+  auto& fits = out.fits;
+  double& nll_base = out.nll_base;
+  double& nll_fit = out.nll_fit;
+  weights.assign(kMotionClasses, {});
+  for (int k = 0; k < H; ++k) {
+    std::vector<core::Gaussian2> all_g;
+    std::vector<Eigen::Vector2d> all_y;
+    std::vector<std::vector<core::Gaussian2>> g(kMotionClasses);
+    std::vector<std::vector<Eigen::Vector2d>> y(kMotionClasses);
+    for (const auto& p : points) {
+      if (use && !use(p)) continue;
+      g[p.motion_class].push_back(p.steps[k]);
+      y[p.motion_class].push_back(p.truth[k]);
+      all_g.push_back(p.steps[k]);
+      all_y.push_back(p.truth[k]);
+    }
+    const auto pooled = fitScaleMixtureWeights(all_g, all_y, o.scales, kCalibrationSigmaFloorM);
+    json step = {{"step", k + 1}};
+    for (int c = 0; c < kMotionClasses; ++c) {
+      const bool own = g[c].size() >= o.min_class_points;
+      auto fit =
+          own ? fitScaleMixtureWeights(g[c], y[c], o.scales, kCalibrationSigmaFloorM) : pooled;
+      if (!own && !g[c].empty()) {
+        fit.base_mean_nll = 0.0;
+        for (std::size_t i = 0; i < g[c].size(); ++i) {
+          fit.base_mean_nll -=
+              core::Gaussian2(g[c][i].mean(),
+                              floorCovariance(g[c][i].cov(), kCalibrationSigmaFloorM))
+                  .logPdf(y[c][i]) /
+              static_cast<double>(g[c].size());
+        }
+      }
+      // Weights below 1e-4 are dropped (the planner pays per component); the rest renormalized.
+      std::vector<double> w = fit.weights;
+      double kept = 0.0;
+      for (auto& x : w) kept += (x = x < 1e-4 ? 0.0 : x);
+      for (auto& x : w) x /= kept;
+      weights[c].push_back(w);
+      step[c == 0 ? "moving" : "standing"] = {
+          {"points", g[c].size()},        {"own_weights", own},
+          {"nll", fit.mean_nll},          {"base_nll", fit.base_mean_nll},
+          {"iterations", fit.iterations}, {"converged", fit.converged}};
+      if (g[c].empty()) continue;
+      nll_base += fit.base_mean_nll * g[c].size();
+      nll_fit +=
+          (own ? fit.mean_nll : scaleMixtureNll(g[c], y[c], o.scales, fit.weights)) * g[c].size();
+    }
+    fits.push_back(step);
+  }
+  return out;
+}
+
 MetricsReport scoreOn(Predictor& p, const Half& h, std::vector<SampleScores>* keep = nullptr) {
   EvaluationOptions eo;
   eo.progress = false;
@@ -381,53 +474,10 @@ CalibrateReport calibrate(const CalibrateOptions& o) {
 
   if (o.method == "gsm") {
     m.scales = o.scales;
-    m.weights.assign(kMotionClasses, {});
-    json fits = json::array();
-    double nll_base = 0.0, nll_fit = 0.0;
-    for (int k = 0; k < H; ++k) {
-      std::vector<core::Gaussian2> all_g;
-      std::vector<Eigen::Vector2d> all_y;
-      std::vector<std::vector<core::Gaussian2>> g(kMotionClasses);
-      std::vector<std::vector<Eigen::Vector2d>> y(kMotionClasses);
-      for (const auto& p : cal.points) {
-        g[p.motion_class].push_back(p.steps[k]);
-        y[p.motion_class].push_back(p.truth[k]);
-        all_g.push_back(p.steps[k]);
-        all_y.push_back(p.truth[k]);
-      }
-      const auto pooled = fitScaleMixtureWeights(all_g, all_y, o.scales, kCalibrationSigmaFloorM);
-      json step = {{"step", k + 1}};
-      for (int c = 0; c < kMotionClasses; ++c) {
-        const bool own = g[c].size() >= o.min_class_points;
-        auto fit =
-            own ? fitScaleMixtureWeights(g[c], y[c], o.scales, kCalibrationSigmaFloorM) : pooled;
-        if (!own && !g[c].empty()) {
-          fit.base_mean_nll = 0.0;
-          for (std::size_t i = 0; i < g[c].size(); ++i) {
-            fit.base_mean_nll -=
-                core::Gaussian2(g[c][i].mean(),
-                                floorCovariance(g[c][i].cov(), kCalibrationSigmaFloorM))
-                    .logPdf(y[c][i]) /
-                static_cast<double>(g[c].size());
-          }
-        }
-        // Weights below 1e-4 are dropped (the planner pays per component); the rest renormalized.
-        std::vector<double> w = fit.weights;
-        double kept = 0.0;
-        for (auto& x : w) kept += (x = x < 1e-4 ? 0.0 : x);
-        for (auto& x : w) x /= kept;
-        m.weights[c].push_back(w);
-        step[c == 0 ? "moving" : "standing"] = {
-            {"points", g[c].size()},        {"own_weights", own},
-            {"nll", fit.mean_nll},          {"base_nll", fit.base_mean_nll},
-            {"iterations", fit.iterations}, {"converged", fit.converged}};
-        if (g[c].empty()) continue;
-        nll_base += fit.base_mean_nll * g[c].size();
-        nll_fit +=
-            (own ? fit.mean_nll : scaleMixtureNll(g[c], y[c], o.scales, fit.weights)) * g[c].size();
-      }
-      fits.push_back(step);
-    }
+    const auto fit = fitGsm(cal.points, {}, H, o);
+    m.weights = fit.weights;
+    const json& fits = fit.fits;
+    const double nll_base = fit.nll_base, nll_fit = fit.nll_fit;
     const double n_all = static_cast<double>(cal.points.size() * H);
     rep["fit"] = fits;
     rep["calibration_nll"] = {{"base", nll_base / n_all}, {"gsm", nll_fit / n_all}};
@@ -493,6 +543,129 @@ CalibrateReport calibrate(const CalibrateOptions& o) {
             << "); set coverage at 1 - " << num(m.alpha, "%.4f") << " on the selection half "
             << pct(inside / count) << " %; HDR1/HDR3 " << pct(r.hdr1) << "/" << pct(r.hdr3)
             << " %, NLL " << num(base_sel.nll) << " -> " << num(r.nll);
+  } else if (o.method == "ogsm") {
+    const auto gsm_model = loadCalibrationModel(
+        calibrationModelPath(o.models_dir, o.base, "gsm", o.model_set), "gsm", o.base, o.model_set);
+    // The test walks a scene none of the gsm weights saw: emulate that on the selection half.
+    // Per scene S of the selection half, the prior is the gsm fitted on the calibration half of
+    // the other scenes, and S's selection windows are walked online (visitPredictions).
+    std::vector<std::string> scenes;
+    for (const auto& w : sel.windows) {
+      if (std::find(scenes.begin(), scenes.end(), w.scene) == scenes.end()) {
+        scenes.push_back(w.scene);
+      }
+    }
+    struct Fold {
+      std::string scene;
+      CalibrationModel prior;
+      std::vector<Window> windows;
+    };
+    std::vector<Fold> folds;
+    for (const auto& scene : scenes) {
+      const auto other = [&](const Point& p) { return p.scene != scene; };
+      if (std::none_of(cal.points.begin(), cal.points.end(), other)) continue;
+      Fold f{scene, gsm_model, {}};
+      f.prior.weights = fitGsm(cal.points, other, H, o).weights;
+      for (const auto& w : sel.windows) {
+        if (w.scene == scene) f.windows.push_back(w);
+      }
+      folds.push_back(std::move(f));
+    }
+    if (folds.empty()) throw Error("calibrate ogsm: needs at least two scenes in the val part");
+    // Online NLL of a predictor walked over every fold (nats per target step), and per fold.
+    auto onlineNll = [&](const std::function<std::unique_ptr<Predictor>(const Fold&)>& make,
+                         json* per_scene) {
+      double total = 0.0, count = 0.0;
+      for (const auto& f : folds) {
+        auto p = make(f);
+        double s = 0.0, n = 0.0;
+        EvaluationOptions eo;
+        eo.progress = false;
+        visitPredictions(
+            *p, f.windows,
+            [&](const Window& w, std::size_t idx, const core::PredictedTrajectory& pred) {
+              const auto& y = w.future[idx].p_world;
+              for (std::size_t k = 0; k < pred.steps.size() && k < y.size(); ++k) {
+                s -= pred.steps[k].logPdf(y[k]);
+                n += 1;
+              }
+            },
+            eo);
+        if (per_scene) (*per_scene)[f.scene] = n > 0 ? s / n : 0.0;
+        total += s;
+        count += n;
+      }
+      return count > 0 ? total / count : 0.0;
+    };
+    const auto gsmOf = [&](const Fold& f) {
+      return std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), f.prior);
+    };
+    json static_scenes = json::object();
+    const double static_nll =
+        onlineNll([&](const Fold& f) -> std::unique_ptr<Predictor> { return gsmOf(f); },
+                  &static_scenes);
+    json tried = json::array();
+    double best_nll = std::numeric_limits<double>::infinity();
+    for (double lambda : o.prior_strengths) {
+      for (double rho : o.forgettings) {
+        CalibrationModel trial = m;
+        trial.prior_strength = lambda;
+        trial.forgetting = rho;
+        json per_scene = json::object();
+        const double nll = onlineNll(
+            [&](const Fold& f) -> std::unique_ptr<Predictor> {
+              return std::make_unique<OgsmPredictor>(o.base + "_ogsm", gsmOf(f), trial);
+            },
+            &per_scene);
+        tried.push_back({{"prior_strength", lambda},
+                         {"forgetting", rho},
+                         {"online_nll", nll},
+                         {"online_nll_per_scene", per_scene}});
+        if (nll < best_nll - 1e-9) {
+          best_nll = nll;
+          m.prior_strength = lambda;
+          m.forgetting = rho;
+        }
+      }
+    }
+    rep["held_out_scenes"] = scenes;
+    rep["candidates"] = tried;
+    rep["held_out_gsm_nll"] = {{"nll", static_nll}, {"per_scene", static_scenes}};
+    rep["held_out_ogsm_nll"] = best_nll;
+    // The chosen pair under the held-out protocol: coverage of the static and the online law.
+    auto heldOutScores = [&](bool online) {
+      std::vector<SampleScores> all;
+      for (const auto& f : folds) {
+        EvaluationOptions eo;
+        eo.progress = false;
+        std::unique_ptr<Predictor> p;
+        if (online) {
+          p = std::make_unique<OgsmPredictor>(o.base + "_ogsm", gsmOf(f), m);
+        } else {
+          p = gsmOf(f);
+        }
+        auto sc = scoreWindows(*p, f.windows, eo);
+        all.insert(all.end(), sc.begin(), sc.end());
+      }
+      return computeMetrics(all, MetricsOptions{100});
+    };
+    const auto ho_gsm = heldOutScores(false), ho_ogsm = heldOutScores(true);
+    rep["held_out_gsm"] = metricsJson(ho_gsm);
+    rep["held_out_ogsm"] = metricsJson(ho_ogsm);
+    // The deployed predictor (prior: the gsm of every calibration point) on the selection half.
+    OgsmPredictor deployed(o.base + "_ogsm",
+                           std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), gsm_model),
+                           m);
+    const auto r = scoreOn(deployed, sel);
+    rep["selection"] = metricsJson(r);
+    rep["gsm_command"] = gsm_model.command;
+    summary << "prior strength " << m.prior_strength << ", forgetting " << m.forgetting << " of "
+            << tried.size() << " pairs; held-out scenes (" << folds.size()
+            << ") online NLL gsm " << num(static_nll) << " -> ogsm " << num(best_nll)
+            << ", HDR1/HDR3 " << pct(ho_gsm.hdr1) << "/" << pct(ho_gsm.hdr3) << " -> "
+            << pct(ho_ogsm.hdr1) << "/" << pct(ho_ogsm.hdr3) << " %; selection HDR1/HDR3 "
+            << pct(r.hdr1) << "/" << pct(r.hdr3) << " %, NLL " << num(base_sel.nll) << " -> "
+            << num(r.nll);
   } else {  // aci
     const auto gsm_model = loadCalibrationModel(
         calibrationModelPath(o.models_dir, o.base, "gsm", o.model_set), "gsm", o.base, o.model_set);

@@ -19,7 +19,7 @@ inline constexpr int kMotionClasses = 2;
 
 struct CalibrationModel {
   static constexpr int kFormatVersion = 1;
-  std::string method;  ///< gsm | conf | aci
+  std::string method;  ///< gsm | conf | aci | ogsm
   std::string base;    ///< registry name of the base predictor
   std::string model_set;
   double dt_s = 0.4;
@@ -39,6 +39,9 @@ struct CalibrationModel {
   /// alpha_t >= 1 min_scale).
   double gamma = 0.005;
   double min_scale = 0.01, max_scale = 100.0;
+  /// ogsm: the Dirichlet prior strength (pseudo-points) of the gsm weights, the forgetting
+  /// factor per revealed truth and the uniform share of the prior (OnlineScaleMixtureOptions).
+  double prior_strength = 100.0, forgetting = 1.0, uniform_share = 0.01;
   nlohmann::json report = nlohmann::json::object();  ///< fit and selection-half figures
   std::string validate() const;                      ///< empty when valid
 };

@@ -177,4 +177,66 @@ ScaleMixtureFit fitScaleMixtureWeights(const std::vector<core::Gaussian2>& base,
   return fit;
 }
 
+std::string OnlineScaleMixtureOptions::validate() const {
+  if (!(prior_strength > 0.0) || !std::isfinite(prior_strength)) {
+    return "prior_strength must be finite and > 0";
+  }
+  if (!(forgetting > 0.0 && forgetting <= 1.0)) return "forgetting must lie in (0, 1]";
+  if (!(uniform_share >= 0.0 && uniform_share <= 1.0)) return "uniform_share must lie in [0, 1]";
+  if (!(prune_below >= 0.0 && prune_below < 1.0)) return "prune_below must lie in [0, 1)";
+  if (!(floor_m >= 0.0) || !std::isfinite(floor_m)) return "floor_m must be >= 0";
+  return {};
+}
+
+OnlineScaleMixture::OnlineScaleMixture(ScaleMixtureLaw prior,
+                                       const OnlineScaleMixtureOptions& options)
+    : prior_(std::move(prior)), options_(options) {
+  if (auto p = options_.validate(); !p.empty()) throw Error("OnlineScaleMixture: " + p);
+  if (auto p = prior_.validate(); !p.empty()) throw Error("OnlineScaleMixture: prior " + p);
+  const double J = static_cast<double>(prior_.scales.size());
+  for (double w : prior_.weights) {
+    prior_counts_.push_back(options_.prior_strength *
+                            ((1.0 - options_.uniform_share) * w + options_.uniform_share / J));
+  }
+  reset();
+}
+
+void OnlineScaleMixture::reset() {
+  counts_.assign(prior_counts_.size(), 0.0);
+  total_ = 0.0;
+  refresh();
+}
+
+void OnlineScaleMixture::refresh() {
+  const double den = options_.prior_strength + total_;
+  weights_.resize(counts_.size());
+  for (std::size_t j = 0; j < counts_.size(); ++j) {
+    weights_[j] = (prior_counts_[j] + counts_[j]) / den;
+  }
+  law_.scales = prior_.scales;
+  law_.weights = weights_;
+  double kept = 0.0;
+  for (auto& w : law_.weights) kept += (w = w < options_.prune_below ? 0.0 : w);
+  for (auto& w : law_.weights) w /= kept;
+}
+
+void OnlineScaleMixture::update(const core::Gaussian2& base, const Eigen::Vector2d& truth) {
+  if (!truth.allFinite()) throw Error("OnlineScaleMixture: non-finite truth");
+  const std::size_t J = counts_.size();
+  std::vector<double> r(J);
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < J; ++j) {
+    const core::Gaussian2 g(base.mean(),
+                            floorCovariance(prior_.scales[j] * base.cov(), options_.floor_m));
+    r[j] = std::log(weights_[j]) + g.logPdf(truth);
+    best = std::max(best, r[j]);
+  }
+  double sum = 0.0;
+  for (auto& x : r) sum += (x = std::exp(x - best));
+  const double rho = options_.forgetting;
+  for (std::size_t j = 0; j < J; ++j) counts_[j] = rho * counts_[j] + r[j] / sum;
+  total_ = rho * total_ + 1.0;
+  refresh();
+}
+
 }  // namespace covnav::prediction

@@ -14,7 +14,10 @@ namespace covnav::prediction {
 /// - conf: split-conformal per-step quantile of the base's Mahalanobis distance, one window per
 ///   pedestrian, with the finite-sample correction;
 /// - aci: adaptive conformal inference around `<base>_gsm`, its step size chosen on the
-///   selection half.
+///   selection half;
+/// - ogsm: online scale mixture around `<base>_gsm`, its prior strength and forgetting chosen on
+///   the selection half walked online, scene by scene, each scene's prior fitted on the
+///   calibration half of the other scenes (the scene shift the test faces).
 const std::vector<std::string>& calibrationMethods();
 
 /// The sigma floor (m) of every component a calibrated predictor emits.
@@ -29,7 +32,7 @@ inline constexpr const char* kRecommendedPredictor = "covnet_gsm";
 
 /// What one `covnav calibrate METHOD --base BASE --split SET` run does.
 struct CalibrateOptions {
-  std::string method;      ///< gsm | conf | aci
+  std::string method;      ///< gsm | conf | aci | ogsm
   std::string base;        ///< registered predictor (one Gaussian per step), e.g. covnet, cv
   std::string model_set;   ///< eth|hotel|univ|zara1|zara2|all5
   std::string data_root;   ///< ETH/UCY root
@@ -43,6 +46,10 @@ struct CalibrateOptions {
   /// selection half is within 0.5 point of 1 - alpha the lowest online NLL wins, else the one
   /// closest to the level.
   std::vector<double> gammas = {0.001, 0.002, 0.005, 0.01, 0.02, 0.05};
+  /// ogsm: candidate Dirichlet prior strengths (pseudo-points) and forgetting factors; the pair
+  /// with the lowest online NLL over the held-out scenes of the selection half wins.
+  std::vector<double> prior_strengths = {10, 30, 100, 300, 1000, 3000, 10000};
+  std::vector<double> forgettings = {1.0, 0.999, 0.995};
   std::uint64_t val_seed = kValHalfSeed;  ///< the calibration / selection split of val
   std::uint64_t seed = 1;                 ///< conf: which window of each pedestrian is kept
   bool progress = true;

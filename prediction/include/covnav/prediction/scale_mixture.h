@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "covnav/core/gaussian_mixture.h"
@@ -52,5 +53,54 @@ ScaleMixtureFit fitScaleMixtureWeights(const std::vector<core::Gaussian2>& base,
                                        const std::vector<Eigen::Vector2d>& truths,
                                        const std::vector<double>& scales, double floor_m,
                                        int max_iterations = 2000, double tolerance = 1e-9);
+
+/// Settings of OnlineScaleMixture.
+struct OnlineScaleMixtureOptions {
+  /// Dirichlet prior strength lambda in pseudo-points: the offline weights count as lambda
+  /// revealed truths.
+  double prior_strength = 100.0;
+  /// Per revealed truth, the accumulated soft counts are multiplied by this first (1 = no
+  /// forgetting; rho gives an effective memory of about 1 / (1 - rho) truths).
+  double forgetting = 1.0;
+  /// Share of the prior mean spread uniformly over the scales, so that a scale the offline fit
+  /// left at zero weight can still gain weight online.
+  double uniform_share = 0.01;
+  /// Emitted weights below this are dropped (the planner pays per component), the rest
+  /// renormalized; the online statistics keep them.
+  double prune_below = 1e-4;
+  double floor_m = 0.05;  ///< sigma floor of every component (m)
+  std::string validate() const;  ///< empty when valid, else what is wrong
+};
+
+/// Online EM for the weights of a Gaussian scale mixture with fixed scales (docs/calibration.md,
+/// "Online scale mixture"): each revealed truth y of a base Gaussian N(mu, Sigma) adds its
+/// responsibilities r_j = w_j N(y; mu, floor(s_j Sigma)) / sum_i w_i N(y; mu, floor(s_i Sigma))
+/// under the current weights to soft counts n_j (after multiplying them by the forgetting
+/// factor); the weights are the posterior mean under a Dirichlet(lambda w0') prior,
+/// w_j = (lambda w0'_j + n_j) / (lambda + sum n), w0' = (1 - u) w0 + u / J the offline weights
+/// with the uniform share u. Not thread-safe (OgsmPredictor guards it).
+class OnlineScaleMixture final {
+ public:
+  /// Throws covnav::Error on invalid options or a prior that is not a valid law.
+  OnlineScaleMixture(ScaleMixtureLaw prior, const OnlineScaleMixtureOptions& options);
+  /// The current law with the weights as emitted (pruned and renormalized).
+  const ScaleMixtureLaw& law() const { return law_; }
+  /// The current posterior-mean weights before pruning.
+  const std::vector<double>& weights() const { return weights_; }
+  /// One revealed truth of a base Gaussian.
+  void update(const core::Gaussian2& base, const Eigen::Vector2d& truth);
+  /// The accumulated (discounted) count of revealed truths.
+  double count() const { return total_; }
+  /// Back to the prior.
+  void reset();
+
+ private:
+  void refresh();
+  ScaleMixtureLaw prior_;
+  OnlineScaleMixtureOptions options_;
+  std::vector<double> prior_counts_, counts_, weights_;
+  double total_ = 0.0;
+  ScaleMixtureLaw law_;
+};
 
 }  // namespace covnav::prediction
