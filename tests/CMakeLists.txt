@@ -24,7 +24,7 @@ target_compile_definitions(covnav_prediction_tests PRIVATE COVNAV_TEST_MODELS_DI
 covnav_add_test(NAME covnav_network_tests
   SOURCES prediction/covariance_net_test.cpp prediction/eigen_nn_test.cpp
           prediction/nn_kernels_test.cpp prediction/social_lstm_test.cpp
-          prediction/trajectron_test.cpp
+          prediction/trajectron_test.cpp prediction/online_gsm_test.cpp
   LIBS covnav::prediction)
 target_include_directories(covnav_network_tests PRIVATE ${PROJECT_SOURCE_DIR}/prediction/src)
 target_compile_definitions(covnav_network_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"

@@ -213,6 +213,8 @@ OnlineScaleMixtureOptions onlineOptionsOf(const CalibrationModel& m) {
   o.prior_strength = m.prior_strength;
   o.forgetting = m.forgetting;
   o.uniform_share = m.uniform_share;
+  o.window = m.window;
+  o.em_iterations = m.em_iterations;
   o.floor_m = m.sigma_floor_m;
   return o;
 }

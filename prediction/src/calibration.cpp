@@ -112,6 +112,8 @@ std::string CalibrationModel::validate() const {
     o.prior_strength = prior_strength;
     o.forgetting = forgetting;
     o.uniform_share = uniform_share;
+    o.window = window;
+    o.em_iterations = em_iterations;
     if (auto p = o.validate(); !p.empty()) return "ogsm: " + p;
   }
   return {};
@@ -146,6 +148,8 @@ void saveCalibrationModel(const CalibrationModel& m, const std::string& path) {
     j["prior_strength"] = m.prior_strength;
     j["forgetting"] = m.forgetting;
     j["uniform_share"] = m.uniform_share;
+    j["window"] = m.window;
+    j["em_iterations"] = m.em_iterations;
   }
   j["report"] = m.report;
   core::writeFileAtomic(path, j.dump(1) + "\n");
@@ -202,6 +206,8 @@ CalibrationModel loadCalibrationModel(const std::string& path, const std::string
       m.prior_strength = j.at("prior_strength").get<double>();
       m.forgetting = j.at("forgetting").get<double>();
       m.uniform_share = j.at("uniform_share").get<double>();
+      m.window = j.at("window").get<int>();
+      m.em_iterations = j.at("em_iterations").get<int>();
     }
     m.report = j.value("report", json::object());
   } catch (const json::exception& e) {

@@ -40,8 +40,10 @@ struct CalibrationModel {
   double gamma = 0.005;
   double min_scale = 0.01, max_scale = 100.0;
   /// ogsm: the Dirichlet prior strength (pseudo-points) of the gsm weights, the forgetting
-  /// factor per revealed truth and the uniform share of the prior (OnlineScaleMixtureOptions).
+  /// factor per revealed truth, the uniform share of the prior, the truths kept and the EM
+  /// iterations per update (OnlineScaleMixtureOptions).
   double prior_strength = 100.0, forgetting = 1.0, uniform_share = 0.01;
+  int window = 2000, em_iterations = 1;
   nlohmann::json report = nlohmann::json::object();  ///< fit and selection-half figures
   std::string validate() const;                      ///< empty when valid
 };

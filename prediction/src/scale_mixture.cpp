@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -77,6 +78,49 @@ core::GaussianMixture2 scaleMixtureOf(const core::Gaussian2& base, const ScaleMi
   return core::GaussianMixture2(std::move(comps));
 }
 
+namespace {
+
+/// One SQUAREM cycle (Varadhan and Roland 2008) of an EM map on simplex weights: two EM steps
+/// give r = w1 - w0 and v = (w2 - w1) - r; the extrapolation w0 - 2 a r + a^2 v with
+/// a = -|r| / |v| is projected onto the simplex and followed by one EM step, kept only if the
+/// objective did not fall (else the plain w2). EM never lowers the objective, so neither does
+/// this. Returns the EM steps taken; `w` becomes the new weights.
+int squaremCycle(const std::function<void(const std::vector<double>&, std::vector<double>&)>& em,
+                 const std::function<double(const std::vector<double>&)>& objective,
+                 std::vector<double>& w) {
+  const std::size_t K = w.size();
+  std::vector<double> w1(K), w2(K), wx(K), w3(K);
+  em(w, w1);
+  em(w1, w2);
+  int steps = 2;
+  double rr = 0.0, vv = 0.0;
+  for (std::size_t j = 0; j < K; ++j) {
+    const double r = w1[j] - w[j], v = w2[j] - 2.0 * w1[j] + w[j];
+    rr += r * r;
+    vv += v * v;
+  }
+  std::vector<double>* next = &w2;
+  if (vv > 0.0) {
+    const double a = -std::sqrt(rr / vv);
+    double sum = 0.0;
+    for (std::size_t j = 0; j < K; ++j) {
+      const double r = w1[j] - w[j], v = w2[j] - 2.0 * w1[j] + w[j];
+      wx[j] = std::max(0.0, w[j] - 2.0 * a * r + a * a * v);
+      sum += wx[j];
+    }
+    if (sum > 0.0) {
+      for (auto& x : wx) x /= sum;
+      em(wx, w3);
+      ++steps;
+      if (objective(w3) >= objective(w2)) next = &w3;
+    }
+  }
+  w = *next;
+  return steps;
+}
+
+}  // namespace
+
 ScaleMixtureFit fitScaleMixtureWeights(const std::vector<core::Gaussian2>& base,
                                        const std::vector<Eigen::Vector2d>& truths,
                                        const std::vector<double>& scales, double floor_m,
@@ -105,10 +149,7 @@ ScaleMixtureFit fitScaleMixtureWeights(const std::vector<core::Gaussian2>& base,
         core::Gaussian2(base[i].mean(), floorCovariance(base[i].cov(), floor_m)).logPdf(truths[i]);
   }
   fit.base_mean_nll /= static_cast<double>(n);
-  // EM on the weights, accelerated by SQUAREM (Varadhan and Roland 2008): two EM steps give
-  // r = w1 - w0 and v = (w2 - w1) - r, the extrapolation w0 - 2 a r + a^2 v with a = -|r| / |v|
-  // is projected onto the simplex and followed by one EM step, kept only if the likelihood
-  // did not fall (else the plain w2). EM never lowers the likelihood, so neither does this.
+  // EM on the weights, accelerated by SQUAREM (squaremCycle).
   auto em = [&](const std::vector<double>& w, std::vector<double>& out) {
     std::fill(out.begin(), out.end(), 0.0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -127,37 +168,13 @@ ScaleMixtureFit fitScaleMixtureWeights(const std::vector<core::Gaussian2>& base,
     }
     return l;
   };
-  std::vector<double> w(K, 1.0 / static_cast<double>(K)), w1(K), w2(K), wx(K), w3(K);
+  std::vector<double> w(K, 1.0 / static_cast<double>(K));
   double l_w = loglik(w);
   for (fit.iterations = 0; fit.iterations < max_iterations;) {
-    em(w, w1);
-    em(w1, w2);
-    fit.iterations += 2;
-    double rr = 0.0, vv = 0.0;
-    for (std::size_t j = 0; j < K; ++j) {
-      const double r = w1[j] - w[j], v = w2[j] - 2.0 * w1[j] + w[j];
-      rr += r * r;
-      vv += v * v;
-    }
-    std::vector<double>* next = &w2;
-    if (vv > 0.0) {
-      const double a = -std::sqrt(rr / vv);
-      double sum = 0.0;
-      for (std::size_t j = 0; j < K; ++j) {
-        const double r = w1[j] - w[j], v = w2[j] - 2.0 * w1[j] + w[j];
-        wx[j] = std::max(0.0, w[j] - 2.0 * a * r + a * a * v);
-        sum += wx[j];
-      }
-      if (sum > 0.0) {
-        for (auto& x : wx) x /= sum;
-        em(wx, w3);
-        ++fit.iterations;
-        if (loglik(w3) >= loglik(w2)) next = &w3;
-      }
-    }
+    const std::vector<double> before = w;
+    fit.iterations += squaremCycle(em, loglik, w);
     double moved = 0.0;
-    for (std::size_t j = 0; j < K; ++j) moved = std::max(moved, std::abs((*next)[j] - w[j]));
-    w = *next;
+    for (std::size_t j = 0; j < K; ++j) moved = std::max(moved, std::abs(w[j] - before[j]));
     const double l_next = loglik(w);
     const bool flat = std::abs(l_next - l_w) <= 1e-13 * (1.0 + std::abs(l_w));
     l_w = l_next;
@@ -182,6 +199,8 @@ std::string OnlineScaleMixtureOptions::validate() const {
     return "prior_strength must be finite and > 0";
   }
   if (!(forgetting > 0.0 && forgetting <= 1.0)) return "forgetting must lie in (0, 1]";
+  if (window < 1) return "window must be >= 1";
+  if (em_iterations < 1) return "em_iterations must be >= 1";
   if (!(uniform_share >= 0.0 && uniform_share <= 1.0)) return "uniform_share must lie in [0, 1]";
   if (!(prune_below >= 0.0 && prune_below < 1.0)) return "prune_below must lie in [0, 1)";
   if (!(floor_m >= 0.0) || !std::isfinite(floor_m)) return "floor_m must be >= 0";
@@ -202,17 +221,53 @@ OnlineScaleMixture::OnlineScaleMixture(ScaleMixtureLaw prior,
 }
 
 void OnlineScaleMixture::reset() {
-  counts_.assign(prior_counts_.size(), 0.0);
-  total_ = 0.0;
+  const std::size_t J = prior_counts_.size();
+  lik_.assign(static_cast<std::size_t>(options_.window) * J, 0.0);
+  weight_.assign(options_.window, 0.0);
+  next_ = kept_ = 0;
+  weights_.resize(J);
+  for (std::size_t j = 0; j < J; ++j) weights_[j] = prior_counts_[j] / options_.prior_strength;
   refresh();
 }
 
+double OnlineScaleMixture::count() const {
+  double n = 0.0;
+  for (std::size_t i = 0; i < kept_; ++i) n += weight_[i];
+  return n;
+}
+
+void OnlineScaleMixture::iterate() {
+  const std::size_t J = prior_counts_.size();
+  // The EM map of the log-posterior sum_i v_i log sum_j w_j L_ij + sum_j a_j log w_j.
+  auto em = [&](const std::vector<double>& w, std::vector<double>& out) {
+    std::fill(out.begin(), out.end(), 0.0);
+    double total = 0.0;
+    for (std::size_t i = 0; i < kept_; ++i) {
+      const double* l = &lik_[i * J];
+      double den = 0.0;
+      for (std::size_t j = 0; j < J; ++j) den += w[j] * l[j];
+      if (!(den > 0.0)) continue;
+      const double v = weight_[i] / den;
+      for (std::size_t j = 0; j < J; ++j) out[j] += v * w[j] * l[j];
+      total += weight_[i];
+    }
+    const double norm = options_.prior_strength + total;
+    for (std::size_t j = 0; j < J; ++j) out[j] = (prior_counts_[j] + out[j]) / norm;
+  };
+  auto objective = [&](const std::vector<double>& w) {
+    double f = 0.0;
+    for (std::size_t j = 0; j < J; ++j) f += prior_counts_[j] * std::log(w[j]);
+    for (std::size_t i = 0; i < kept_; ++i) {
+      double den = 0.0;
+      for (std::size_t j = 0; j < J; ++j) den += w[j] * lik_[i * J + j];
+      f += weight_[i] * std::log(den);
+    }
+    return std::isfinite(f) ? f : -std::numeric_limits<double>::infinity();
+  };
+  for (int it = 0; it < options_.em_iterations; ++it) squaremCycle(em, objective, weights_);
+}
+
 void OnlineScaleMixture::refresh() {
-  const double den = options_.prior_strength + total_;
-  weights_.resize(counts_.size());
-  for (std::size_t j = 0; j < counts_.size(); ++j) {
-    weights_[j] = (prior_counts_[j] + counts_[j]) / den;
-  }
   law_.scales = prior_.scales;
   law_.weights = weights_;
   double kept = 0.0;
@@ -222,20 +277,23 @@ void OnlineScaleMixture::refresh() {
 
 void OnlineScaleMixture::update(const core::Gaussian2& base, const Eigen::Vector2d& truth) {
   if (!truth.allFinite()) throw Error("OnlineScaleMixture: non-finite truth");
-  const std::size_t J = counts_.size();
-  std::vector<double> r(J);
+  const std::size_t J = prior_counts_.size();
+  double* l = &lik_[next_ * J];
   double best = -std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < J; ++j) {
     const core::Gaussian2 g(base.mean(),
                             floorCovariance(prior_.scales[j] * base.cov(), options_.floor_m));
-    r[j] = std::log(weights_[j]) + g.logPdf(truth);
-    best = std::max(best, r[j]);
+    l[j] = g.logPdf(truth);
+    best = std::max(best, l[j]);
   }
-  double sum = 0.0;
-  for (auto& x : r) sum += (x = std::exp(x - best));
-  const double rho = options_.forgetting;
-  for (std::size_t j = 0; j < J; ++j) counts_[j] = rho * counts_[j] + r[j] / sum;
-  total_ = rho * total_ + 1.0;
+  for (std::size_t j = 0; j < J; ++j) l[j] = std::exp(l[j] - best);
+  if (options_.forgetting < 1.0) {
+    for (std::size_t i = 0; i < kept_; ++i) weight_[i] *= options_.forgetting;
+  }
+  weight_[next_] = 1.0;
+  next_ = (next_ + 1) % weight_.size();
+  kept_ = std::min(kept_ + 1, weight_.size());
+  iterate();
   refresh();
 }
 

@@ -159,3 +159,89 @@ TEST(ScaleMixture, FloorKeepsEveryComponentAtFiveCentimetres) {
   EXPECT_NEAR(merged.components()[0].weight, 0.6, 1e-12);
   EXPECT_THROW(fitScaleMixtureWeights({g}, {}, {1.0}, 0.05), covnav::Error);
 }
+
+TEST(OnlineScaleMixture, ConvergesToTheTrueRadialLawAfterAShift) {
+  // The prior (the offline fit) says "the base is right" (all weight on scale 1); the revealed
+  // truths come from 0.6 N(0, Sigma / 4) + 0.4 N(0, 16 Sigma), then, after a second shift, from
+  // 0.3 N(0, 4 Sigma) + 0.7 N(0, 64 Sigma). The online weights must reach the true ones, and
+  // the truths' HDR levels under the learned law must be uniform (its coverage curve). About
+  // 1 s (2000 kept truths x 6 scales, one SQUAREM cycle per update).
+  const std::vector<double> scales = {1.0 / 16, 0.25, 1.0, 4.0, 16.0, 64.0};
+  OnlineScaleMixtureOptions o;
+  o.prior_strength = 10.0;
+  o.floor_m = 0.0;
+  const ScaleMixtureLaw prior{scales, {0, 0, 1, 0, 0, 0}};
+  std::mt19937_64 rng(33);
+  std::normal_distribution<double> z(0.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const auto g = Gaussian2::fromSigmaRho({1.0, 2.0}, 0.4, 0.25, 0.3);
+  const Eigen::Matrix2d l = g.cov().llt().matrixL();
+  auto draw = [&](const ScaleMixtureLaw& truth_law) {
+    double c = u01(rng), s = truth_law.scales.back();
+    for (std::size_t j = 0; j < truth_law.scales.size(); ++j) {
+      if ((c -= truth_law.weights[j]) < 0) {
+        s = truth_law.scales[j];
+        break;
+      }
+    }
+    return Eigen::Vector2d(g.mean() + std::sqrt(s) * l * Eigen::Vector2d(z(rng), z(rng)));
+  };
+  auto curveError = [&](const ScaleMixtureLaw& fitted, const ScaleMixtureLaw& truth_law) {
+    // Largest |coverage - level| over the 22 levels, 4000 fresh truths.
+    std::vector<double> levels;
+    for (int i = 0; i < 4000; ++i) {
+      levels.push_back(fitted.cdf(g.mahalanobisSq(draw(truth_law))));
+    }
+    double worst = 0.0;
+    for (double a : MetricsOptions{}.coverage_levels) {
+      double in = 0.0;
+      for (double v : levels) in += v < a;
+      worst = std::max(worst, std::abs(in / levels.size() - a));
+    }
+    return worst;
+  };
+  const ScaleMixtureLaw first{scales, {0, 0.6, 0, 0, 0.4, 0}};
+  const ScaleMixtureLaw second{scales, {0, 0, 0, 0.3, 0, 0.7}};
+  OnlineScaleMixture mix(prior, o);
+  // Before any outcome: the prior mean (1 % spread uniformly).
+  EXPECT_NEAR(mix.weights()[2], 0.99 + 0.01 / 6, 1e-12);
+  EXPECT_GT(curveError(mix.law(), first), 0.15);
+  std::vector<Eigen::Vector2d> fed;
+  for (int i = 0; i < 5000; ++i) {
+    fed.push_back(draw(first));
+    mix.update(g, fed.back());
+  }
+  // Near maximum likelihood on the kept truths: the batch fit (SQUAREM to convergence) of the
+  // last 2000 truths; a prior of 10 pseudo-points moves neighbouring scales (4 times apart,
+  // weakly identified) by a few points.
+  const auto batch = fitScaleMixtureWeights(std::vector<Gaussian2>(o.window, g),
+                                            std::vector<Eigen::Vector2d>(fed.end() - o.window, fed.end()),
+                                            scales, 0.0);
+  for (std::size_t j = 0; j < scales.size(); ++j) {
+    EXPECT_NEAR(mix.weights()[j], batch.weights[j], 0.06) << "scale " << scales[j];
+    EXPECT_NEAR(mix.weights()[j], first.weights[j], 0.07) << "scale " << scales[j];
+  }
+  EXPECT_NEAR(mix.count(), o.window, 1e-9);  // the last 2000 truths are kept
+  EXPECT_LT(curveError(mix.law(), first), 0.03);
+  // After 1000 truths of the second law: without forgetting half the window is still the
+  // first law; with forgetting 0.99 (memory ~100 truths) the second law dominates.
+  o.forgetting = 0.99;
+  OnlineScaleMixture fast(prior, o);
+  for (int i = 0; i < 5000; ++i) fast.update(g, draw(first));
+  for (int i = 0; i < 1000; ++i) {
+    const auto y = draw(second);
+    mix.update(g, y);
+    fast.update(g, y);
+  }
+  const double err_slow = curveError(mix.law(), second), err_fast = curveError(fast.law(), second);
+  std::printf("slow %.4f fast %.4f\n", err_slow, err_fast);
+  EXPECT_LT(err_fast, 0.06);
+  EXPECT_GT(err_slow, 1.5 * err_fast);
+  EXPECT_NEAR(fast.count(), (1.0 - std::pow(0.99, o.window)) / 0.01, 1e-6);
+  fast.reset();
+  EXPECT_EQ(fast.count(), 0.0);
+  EXPECT_NEAR(fast.weights()[2], 0.99 + 0.01 / 6, 1e-12);
+  EXPECT_THROW(fast.update(g, Eigen::Vector2d(std::nan(""), 0.0)), covnav::Error);
+  o.forgetting = 0.0;
+  EXPECT_THROW(OnlineScaleMixture(prior, o), covnav::Error);
+}

@@ -44,13 +44,16 @@ const std::map<std::string, std::vector<std::string>>& predictorsByModel() {
       {"covnet_cv", {"covnet_cv"}},
       {"cv", {"cv"}},
       {"linear", {"linear"}},
-      // Post-hoc calibration files (covnav calibrate): aci is scored under the online protocol.
+      // Post-hoc calibration files (covnav calibrate): aci and ogsm are scored under the online
+      // protocol.
       {"covnet_gsm", {"covnet_gsm"}},
       {"covnet_conf", {"covnet_conf"}},
       {"covnet_aci", {"covnet_aci"}},
       {"cv_gsm", {"cv_gsm"}},
       {"cv_conf", {"cv_conf"}},
       {"cv_aci", {"cv_aci"}},
+      {"covnet_ogsm", {"covnet_ogsm"}},
+      {"cv_ogsm", {"cv_ogsm"}},
       {"social_lstm", {"social_lstm", "social_lstm_sampled"}},
       {"trajectron", {"trajectron", "trajectron_top"}},
   };
@@ -121,7 +124,7 @@ bool close(double a, double b) {
 TEST(GoldenModels, EveryCommittedModelFileIsCovered) {
   const std::regex name(
       R"(^(goal|sfm_gt|sfm_cv|sfm_transformer|covnet|covnet_cv|covnet_mix|cv|linear|social_lstm|trajectron|)"
-      R"((covnet|cv)_(gsm|conf|aci))_([a-z0-9]+)\.(pt|json)$)");
+      R"((covnet|cv)_(gsm|conf|aci|ogsm))_([a-z0-9]+)\.(pt|json)$)");
   int files = 0;
   for (const auto& e : fs::directory_iterator(COVNAV_TEST_MODELS_DIR)) {
     const std::string f = e.path().filename().string();

@@ -48,8 +48,8 @@ struct CalibrateOptions {
   std::vector<double> gammas = {0.001, 0.002, 0.005, 0.01, 0.02, 0.05};
   /// ogsm: candidate Dirichlet prior strengths (pseudo-points) and forgetting factors; the pair
   /// with the lowest online NLL over the held-out scenes of the selection half wins.
-  std::vector<double> prior_strengths = {10, 30, 100, 300, 1000, 3000, 10000};
-  std::vector<double> forgettings = {1.0, 0.999, 0.995};
+  std::vector<double> prior_strengths = {3, 10, 30, 100, 300};
+  std::vector<double> forgettings = {1.0, 0.995, 0.98};
   std::uint64_t val_seed = kValHalfSeed;  ///< the calibration / selection split of val
   std::uint64_t seed = 1;                 ///< conf: which window of each pedestrian is kept
   bool progress = true;

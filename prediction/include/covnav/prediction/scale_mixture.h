@@ -59,47 +59,58 @@ struct OnlineScaleMixtureOptions {
   /// Dirichlet prior strength lambda in pseudo-points: the offline weights count as lambda
   /// revealed truths.
   double prior_strength = 100.0;
-  /// Per revealed truth, the accumulated soft counts are multiplied by this first (1 = no
-  /// forgetting; rho gives an effective memory of about 1 / (1 - rho) truths).
+  /// Per revealed truth, the weight of every earlier one is multiplied by this (1 = none; rho
+  /// gives an effective memory of about 1 / (1 - rho) truths).
   double forgetting = 1.0;
+  /// The most recent truths kept (their component likelihoods, 8 J bytes each); older ones are
+  /// forgotten entirely.
+  int window = 2000;
+  /// SQUAREM-accelerated EM cycles (3 EM steps each) over the kept truths after each update,
+  /// warm-started from the last weights.
+  int em_iterations = 1;
   /// Share of the prior mean spread uniformly over the scales, so that a scale the offline fit
   /// left at zero weight can still gain weight online.
   double uniform_share = 0.01;
   /// Emitted weights below this are dropped (the planner pays per component), the rest
   /// renormalized; the online statistics keep them.
   double prune_below = 1e-4;
-  double floor_m = 0.05;  ///< sigma floor of every component (m)
+  double floor_m = 0.05;         ///< sigma floor of every component (m)
   std::string validate() const;  ///< empty when valid, else what is wrong
 };
 
-/// Online EM for the weights of a Gaussian scale mixture with fixed scales (docs/calibration.md,
-/// "Online scale mixture"): each revealed truth y of a base Gaussian N(mu, Sigma) adds its
-/// responsibilities r_j = w_j N(y; mu, floor(s_j Sigma)) / sum_i w_i N(y; mu, floor(s_i Sigma))
-/// under the current weights to soft counts n_j (after multiplying them by the forgetting
-/// factor); the weights are the posterior mean under a Dirichlet(lambda w0') prior,
-/// w_j = (lambda w0'_j + n_j) / (lambda + sum n), w0' = (1 - u) w0 + u / J the offline weights
-/// with the uniform share u. Not thread-safe (OgsmPredictor guards it).
+/// Online maximum a posteriori weights of a Gaussian scale mixture with fixed scales
+/// (docs/calibration.md, "Online scale mixture"). Each revealed truth y of a base Gaussian
+/// N(mu, Sigma) is kept as its component likelihoods L_j = N(y; mu, floor(s_j Sigma)), with a
+/// weight v that the forgetting factor shrinks at every later truth (at most `window` truths
+/// kept). The weights maximise sum_i v_i log sum_j w_j L_ij + sum_j a_j log w_j with the
+/// pseudo-counts a_j = lambda w0'_j, w0' = (1 - u) w0 + u / J the offline weights w0 with the
+/// uniform share u: EM, w_j = (a_j + sum_i v_i r_ij) / (lambda + sum_i v_i), r_ij the
+/// responsibilities, accelerated by SQUAREM, warm-started and run em_iterations cycles per
+/// truth (so it converges over the updates; the log-posterior is concave in w). Not thread-safe (OgsmPredictor guards it).
 class OnlineScaleMixture final {
  public:
   /// Throws covnav::Error on invalid options or a prior that is not a valid law.
   OnlineScaleMixture(ScaleMixtureLaw prior, const OnlineScaleMixtureOptions& options);
   /// The current law with the weights as emitted (pruned and renormalized).
   const ScaleMixtureLaw& law() const { return law_; }
-  /// The current posterior-mean weights before pruning.
+  /// The current weights before pruning.
   const std::vector<double>& weights() const { return weights_; }
-  /// One revealed truth of a base Gaussian.
+  /// One revealed truth of a base Gaussian. Throws covnav::Error on a non-finite truth.
   void update(const core::Gaussian2& base, const Eigen::Vector2d& truth);
-  /// The accumulated (discounted) count of revealed truths.
-  double count() const { return total_; }
+  /// The total weight of the kept truths (their count without forgetting).
+  double count() const;
   /// Back to the prior.
   void reset();
 
  private:
+  void iterate();
   void refresh();
   ScaleMixtureLaw prior_;
   OnlineScaleMixtureOptions options_;
-  std::vector<double> prior_counts_, counts_, weights_;
-  double total_ = 0.0;
+  std::vector<double> prior_counts_, weights_;
+  std::vector<double> lik_;     ///< ring buffer [window][J], each row scaled to max 1
+  std::vector<double> weight_;  ///< ring buffer [window]: v_i
+  std::size_t next_ = 0, kept_ = 0;
   ScaleMixtureLaw law_;
 };
 

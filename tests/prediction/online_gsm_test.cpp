@@ -1,0 +1,114 @@
+// OgsmPredictor (<base>_ogsm): every revealed outcome is absorbed once, from any thread; the
+// predictions it holds awaiting their outcome stay bounded; an outcome it did not predict is
+// ignored. (Private header: calibrated_predictors.h.)
+#include <gtest/gtest.h>
+
+#include <random>
+#include <thread>
+
+#include "calibrated_predictors.h"
+#include "common/test_data.h"
+#include "covnav/core/error.h"
+#include "covnav/prediction/calibration.h"
+#include "covnav/prediction/predictor_registry.h"
+
+using namespace covnav::prediction;
+using covnav::prediction::detail::CalibrationModel;
+using covnav::prediction::detail::OgsmPredictor;
+
+namespace {
+
+/// Five straight walkers with ids id0.., observed for 8 frames up to t0.
+Observation walkers(double t0_s, int id0) {
+  Observation obs;
+  obs.t0_s = t0_s;
+  for (int a = 0; a < 5; ++a) {
+    covnav::core::AgentTrack track;
+    track.id = id0 + a;
+    for (int f = 0; f < 8; ++f) {
+      const double t = t0_s - 0.4 * (7 - f);
+      track.append(t, {0.3 * a + 1.1 * t, 0.5 * a + 0.2 * t});
+    }
+    obs.agents.push_back(track);
+  }
+  return obs;
+}
+
+std::unique_ptr<OgsmPredictor> makeCvOgsm() {
+  PredictorConfig config;
+  config.models_dir = COVNAV_TEST_MODELS_DIR;
+  config.model_set = "eth";
+  auto gsm_model = detail::loadCalibrationModel(
+      calibrationModelPath(config.models_dir, "cv", "gsm", "eth"), "gsm", "cv", "eth");
+  CalibrationModel om = gsm_model;
+  om.method = "ogsm";
+  om.prior_strength = 50.0;
+  auto gsm = std::make_unique<detail::GsmPredictor>(
+      "cv_gsm", PredictorRegistry::instance().create("cv", config), gsm_model);
+  return std::make_unique<OgsmPredictor>("cv_ogsm", std::move(gsm), om);
+}
+
+std::vector<Eigen::Vector2d> truthOf(const covnav::core::PredictedTrajectory& p,
+                                     std::mt19937_64& rng) {
+  std::normal_distribution<double> z(0.0, 0.3);
+  std::vector<Eigen::Vector2d> y;
+  for (const auto& s : p.steps) y.push_back(s.top().mean() + Eigen::Vector2d(z(rng), z(rng)));
+  return y;
+}
+
+}  // namespace
+
+TEST(OgsmPredictor, AbsorbsEveryOutcomeOnceFromConcurrentThreads) {
+  COVNAV_REQUIRE_FILE(std::string(COVNAV_TEST_MODELS_DIR) + "/cv_gsm_eth.json");
+  auto ogsm = makeCvOgsm();
+  constexpr int kThreads = 4, kRounds = 60;
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&, t] {
+      std::mt19937_64 rng(t);
+      for (int i = 0; i < kRounds; ++i) {
+        const auto preds = ogsm->predict(walkers(3.0 + 0.4 * i, 100 * t));
+        for (const auto& p : preds) ogsm->reveal(p, truthOf(p, rng));
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(ogsm->absorbed(), static_cast<std::size_t>(kThreads * kRounds * 5 * 12));
+  EXPECT_EQ(ogsm->unmatched(), 0u);
+  EXPECT_EQ(ogsm->pending(), 0u);
+  // The truths were 0.3 m off the mean at every step: the early steps' weight moves to the
+  // scales that hold that (wider than cv's first-step covariance), away from the prior.
+  const auto w = ogsm->weightsOf(0, 0);
+  double sum = 0.0;
+  for (double x : w) sum += x;
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  ogsm->reset();
+  EXPECT_EQ(ogsm->absorbed(), 0u);
+  EXPECT_NE(ogsm->weightsOf(0, 0), w);
+}
+
+TEST(OgsmPredictor, HoldsBoundedMemoryAndIgnoresOutcomesItDidNotPredict) {
+  COVNAV_REQUIRE_FILE(std::string(COVNAV_TEST_MODELS_DIR) + "/cv_gsm_eth.json");
+  auto ogsm = makeCvOgsm();
+  std::mt19937_64 rng(7);
+  const auto first = ogsm->predict(walkers(3.0, 0));
+  const int rounds = static_cast<int>(OgsmPredictor::kMaxPending / 5) + 10;
+  std::vector<covnav::core::PredictedTrajectory> last;
+  for (int i = 1; i <= rounds; ++i) last = ogsm->predict(walkers(3.0 + 0.4 * i, 0));
+  EXPECT_EQ(ogsm->pending(), OgsmPredictor::kMaxPending);
+  ogsm->reveal(first[0], truthOf(first[0], rng));  // forgotten: the oldest went first
+  EXPECT_EQ(ogsm->unmatched(), 1u);
+  auto other = last[1];
+  other.steps[0] = covnav::core::GaussianMixture2(
+      covnav::core::Gaussian2(other.steps[0].top().mean() + Eigen::Vector2d(1, 0),
+                              other.steps[0].top().cov()));
+  ogsm->reveal(other, truthOf(other, rng));  // not the prediction it made
+  EXPECT_EQ(ogsm->unmatched(), 2u);
+  EXPECT_EQ(ogsm->absorbed(), 0u);
+  ogsm->reveal(last[0], truthOf(last[0], rng));
+  EXPECT_EQ(ogsm->absorbed(), 12u);
+  EXPECT_EQ(ogsm->pending(), OgsmPredictor::kMaxPending - 1);
+  ogsm->reveal(last[0], truthOf(last[0], rng));  // revealed twice: absorbed once
+  EXPECT_EQ(ogsm->absorbed(), 12u);
+  EXPECT_THROW(ogsm->reveal(last[2], {Eigen::Vector2d(std::nan(""), 0.0)}), covnav::Error);
+}
