@@ -114,10 +114,18 @@ def floor_rows(name, recs):
         dev = max(b - a for b, a in zip(bound, LEVELS))
         at = LEVELS[max(range(len(LEVELS)), key=lambda i: bound[i] - LEVELS[i])]
         within1 = sum(1 for r in rs if r[2] < 0.01) / n
-        step1 = [r for r in rs if r[1] == 0]
-        s1 = sum(1 for r in step1 if r[2] < FLOOR_M) / max(1, len(step1))
+        # Per step: the HDR1 floor bound; the best mean HDR1 over the 12 steps a predictor can
+        # reach when every step is otherwise exactly calibrated: mean_k max(39.35 %, bound_k).
+        per_step = []
+        for k in range(12):
+            sk = [r for r in rs if r[1] == k]
+            if sk:
+                per_step.append(sum(1 for r in sk if r[2] < FLOOR_M) / len(sk))
+        best = sum(max(HDR1, b) for b in per_step) / max(1, len(per_step))
+        steps_txt = " ".join(f"{100 * b:.0f}" for b in per_step)
         out.append(f"| {name} | {cls} | {n} | {100 * within1:.1f} | {100 * bound[0]:.1f} | "
-                   f"{100 * b1:.1f} | {100 * s1:.1f} | {100 * max(0.0, dev):.1f} (at {100 * at:.0f} %) |")
+                   f"{100 * b1:.1f} | {steps_txt} | {100 * best:.1f} | "
+                   f"{100 * max(0.0, dev):.1f} (at {100 * at:.0f} %) |")
     return out
 
 
@@ -153,11 +161,13 @@ def main():
     pooled = [r for v in per.values() for r in v]
     print(f"Sigma floor ({a.base} mean; every truth step): % of truths within 1 cm of the mean; "
           "the coverage no sigma >= 5 cm Gaussian or proportional scale mixture about the mean can "
-          "go below at level 5 % and at HDR_1 (39.35 %); % of first-step (0.4 s) truths within 5 cm; "
-          "the least deviation of the coverage curve 5..99 % above the diagonal that implies.\n")
+          "go below at level 5 % and at HDR_1 (39.35 %), pooled and per step 1..12 (0.4 .. 4.8 s); "
+          "the best mean HDR_1 over the steps with every step otherwise calibrated "
+          "(mean of max(39.35, bound)); the least deviation of the coverage curve 5..99 % above "
+          "the diagonal that the bound implies.\n")
     print("| split | agents | truth steps | within 1 cm % | floor bound at 5 % | floor bound at HDR1 "
-          "| step 1 within 5 cm % | implied curve deviation, points |")
-    print("|---|---|---:|---:|---:|---:|---:|---|")
+          "| HDR1 bound per step % | best mean HDR1 % | implied curve deviation, points |")
+    print("|---|---|---:|---:|---:|---:|---|---:|---|")
     for s, recs in per.items():
         print("\n".join(floor_rows(s, recs)))
     print("\n".join(floor_rows("pooled", pooled)))

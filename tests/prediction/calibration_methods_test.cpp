@@ -224,8 +224,10 @@ TEST(OnlineScaleMixture, ConvergesToTheTrueRadialLawAfterAShift) {
   EXPECT_NEAR(mix.count(), o.window, 1e-9);  // the last 2000 truths are kept
   EXPECT_LT(curveError(mix.law(), first), 0.03);
   // After 1000 truths of the second law: without forgetting half the window is still the
-  // first law; with forgetting 0.99 (memory ~100 truths) the second law dominates.
-  o.forgetting = 0.99;
+  // first law; with forgetting 0.995 (memory ~200 truths, the prior 1 pseudo-point) the
+  // second law dominates.
+  o.forgetting = 0.995;
+  o.prior_strength = 1.0;
   OnlineScaleMixture fast(prior, o);
   for (int i = 0; i < 5000; ++i) fast.update(g, draw(first));
   for (int i = 0; i < 1000; ++i) {
@@ -235,9 +237,9 @@ TEST(OnlineScaleMixture, ConvergesToTheTrueRadialLawAfterAShift) {
   }
   const double err_slow = curveError(mix.law(), second), err_fast = curveError(fast.law(), second);
   std::printf("slow %.4f fast %.4f\n", err_slow, err_fast);
-  EXPECT_LT(err_fast, 0.06);
-  EXPECT_GT(err_slow, 1.5 * err_fast);
-  EXPECT_NEAR(fast.count(), (1.0 - std::pow(0.99, o.window)) / 0.01, 1e-6);
+  EXPECT_LT(err_fast, 0.08);
+  EXPECT_GT(err_slow, 2.0 * err_fast);
+  EXPECT_NEAR(fast.count(), (1.0 - std::pow(0.995, o.window)) / 0.005, 1e-6);
   fast.reset();
   EXPECT_EQ(fast.count(), 0.0);
   EXPECT_NEAR(fast.weights()[2], 0.99 + 0.01 / 6, 1e-12);
