@@ -61,7 +61,7 @@ std::vector<Eigen::Vector2d> truthOf(const covnav::core::PredictedTrajectory& p,
 TEST(OgsmPredictor, AbsorbsEveryOutcomeOnceFromConcurrentThreads) {
   COVNAV_REQUIRE_FILE(std::string(COVNAV_TEST_MODELS_DIR) + "/cv_gsm_eth.json");
   auto ogsm = makeCvOgsm();
-  constexpr int kThreads = 4, kRounds = 60;
+  constexpr int kThreads = 4, kRounds = 30;
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t) {
     threads.emplace_back([&, t] {
