@@ -378,7 +378,8 @@ std::unique_ptr<Predictor> buildFromFiles(const std::string& name, const std::st
     auto gsm_model = load("gsm");
     auto gsm = std::make_unique<GsmPredictor>(base + "_gsm", registry.create(base, config),
                                               std::move(gsm_model));
-    if (method == "ogsm") return std::make_unique<OgsmPredictor>(name, std::move(gsm), load("ogsm"));
+    if (method == "ogsm")
+      return std::make_unique<OgsmPredictor>(name, std::move(gsm), load("ogsm"));
     return std::make_unique<AciPredictor>(name, std::move(gsm), load("aci"), config.options.alpha);
   }
   return makeCalibratedPredictor(name, registry.create(base, config), load(method),

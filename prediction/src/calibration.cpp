@@ -349,8 +349,8 @@ struct GsmFit {
   double nll_base = 0.0, nll_fit = 0.0;
 };
 
-GsmFit fitGsm(const std::vector<Point>& points, const std::function<bool(const Point&)>& use,
-              int H, const CalibrateOptions& o) {
+GsmFit fitGsm(const std::vector<Point>& points, const std::function<bool(const Point&)>& use, int H,
+              const CalibrateOptions& o) {
   GsmFit out;
   auto& weights = out.weights;
   auto& fits = out.fits;
@@ -607,9 +607,8 @@ CalibrateReport calibrate(const CalibrateOptions& o) {
       return std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), f.prior);
     };
     json static_scenes = json::object();
-    const double static_nll =
-        onlineNll([&](const Fold& f) -> std::unique_ptr<Predictor> { return gsmOf(f); },
-                  &static_scenes);
+    const double static_nll = onlineNll(
+        [&](const Fold& f) -> std::unique_ptr<Predictor> { return gsmOf(f); }, &static_scenes);
     json tried = json::array();
     double best_nll = std::numeric_limits<double>::infinity();
     for (double lambda : o.prior_strengths) {
@@ -666,12 +665,11 @@ CalibrateReport calibrate(const CalibrateOptions& o) {
     rep["selection"] = metricsJson(r);
     rep["gsm_command"] = gsm_model.command;
     summary << "prior strength " << m.prior_strength << ", forgetting " << m.forgetting << " of "
-            << tried.size() << " pairs; held-out scenes (" << folds.size()
-            << ") online NLL gsm " << num(static_nll) << " -> ogsm " << num(best_nll)
-            << ", HDR1/HDR3 " << pct(ho_gsm.hdr1) << "/" << pct(ho_gsm.hdr3) << " -> "
-            << pct(ho_ogsm.hdr1) << "/" << pct(ho_ogsm.hdr3) << " %; selection HDR1/HDR3 "
-            << pct(r.hdr1) << "/" << pct(r.hdr3) << " %, NLL " << num(base_sel.nll) << " -> "
-            << num(r.nll);
+            << tried.size() << " pairs; held-out scenes (" << folds.size() << ") online NLL gsm "
+            << num(static_nll) << " -> ogsm " << num(best_nll) << ", HDR1/HDR3 " << pct(ho_gsm.hdr1)
+            << "/" << pct(ho_gsm.hdr3) << " -> " << pct(ho_ogsm.hdr1) << "/" << pct(ho_ogsm.hdr3)
+            << " %; selection HDR1/HDR3 " << pct(r.hdr1) << "/" << pct(r.hdr3) << " %, NLL "
+            << num(base_sel.nll) << " -> " << num(r.nll);
   } else {  // aci
     const auto gsm_model = loadCalibrationModel(
         calibrationModelPath(o.models_dir, o.base, "gsm", o.model_set), "gsm", o.base, o.model_set);

@@ -214,9 +214,9 @@ TEST(OnlineScaleMixture, ConvergesToTheTrueRadialLawAfterAShift) {
   // Near maximum likelihood on the kept truths: the batch fit (SQUAREM to convergence) of the
   // last 2000 truths; a prior of 10 pseudo-points moves neighbouring scales (4 times apart,
   // weakly identified) by a few points.
-  const auto batch = fitScaleMixtureWeights(std::vector<Gaussian2>(o.window, g),
-                                            std::vector<Eigen::Vector2d>(fed.end() - o.window, fed.end()),
-                                            scales, 0.0);
+  const auto batch = fitScaleMixtureWeights(
+      std::vector<Gaussian2>(o.window, g),
+      std::vector<Eigen::Vector2d>(fed.end() - o.window, fed.end()), scales, 0.0);
   for (std::size_t j = 0; j < scales.size(); ++j) {
     EXPECT_NEAR(mix.weights()[j], batch.weights[j], 0.06) << "scale " << scales[j];
     EXPECT_NEAR(mix.weights()[j], first.weights[j], 0.07) << "scale " << scales[j];

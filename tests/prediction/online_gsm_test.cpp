@@ -99,9 +99,8 @@ TEST(OgsmPredictor, HoldsBoundedMemoryAndIgnoresOutcomesItDidNotPredict) {
   ogsm->reveal(first[0], truthOf(first[0], rng));  // forgotten: the oldest went first
   EXPECT_EQ(ogsm->unmatched(), 1u);
   auto other = last[1];
-  other.steps[0] = covnav::core::GaussianMixture2(
-      covnav::core::Gaussian2(other.steps[0].top().mean() + Eigen::Vector2d(1, 0),
-                              other.steps[0].top().cov()));
+  other.steps[0] = covnav::core::GaussianMixture2(covnav::core::Gaussian2(
+      other.steps[0].top().mean() + Eigen::Vector2d(1, 0), other.steps[0].top().cov()));
   ogsm->reveal(other, truthOf(other, rng));  // not the prediction it made
   EXPECT_EQ(ogsm->unmatched(), 2u);
   EXPECT_EQ(ogsm->absorbed(), 0u);

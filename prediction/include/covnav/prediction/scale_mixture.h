@@ -86,7 +86,8 @@ struct OnlineScaleMixtureOptions {
 /// pseudo-counts a_j = lambda w0'_j, w0' = (1 - u) w0 + u / J the offline weights w0 with the
 /// uniform share u: EM, w_j = (a_j + sum_i v_i r_ij) / (lambda + sum_i v_i), r_ij the
 /// responsibilities, accelerated by SQUAREM, warm-started and run em_iterations cycles per
-/// truth (so it converges over the updates; the log-posterior is concave in w). Not thread-safe (OgsmPredictor guards it).
+/// truth (so it converges over the updates; the log-posterior is concave in w). Not thread-safe
+/// (OgsmPredictor guards it).
 class OnlineScaleMixture final {
  public:
   /// Throws covnav::Error on invalid options or a prior that is not a valid law.
