@@ -10,8 +10,7 @@ add_executable(covnav_cli
   covnav/cmd_predict.cpp
   covnav/cmd_risk.cpp
   covnav/cmd_run.cpp
-  covnav/cmd_train.cpp
-  covnav/svg_plot.cpp)
+  covnav/cmd_train.cpp)
 # The Social Force fit lands with its own change; until then `covnav train sfm` is not offered.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/covnav/train_sfm.cpp)
   target_sources(covnav_cli PRIVATE covnav/train_sfm.cpp)

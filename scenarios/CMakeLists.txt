@@ -1,13 +1,17 @@
-# covnav::scenarios: the experiment layer above prediction, collision and planner: synthetic
-# crowds, the scenario format (YAML), the closed loop (closed_loop/: runner, episode sets, report
-# and replay writers).
+# covnav::scenarios: the experiment layer above prediction, collision and planner: the predictor
+# evaluation (split average, risk calibration, tables, JSON and plots), synthetic crowds, the
+# scenario format (YAML), the closed loop (closed_loop/: runner, episode sets, report and replay
+# writers).
 find_package(yaml-cpp REQUIRED)
 
 covnav_add_library(NAME scenarios SOURCES
   src/closest_approach.cpp
   src/plan_once.cpp
   src/planner_bench.cpp
+  src/predictor_evaluation.cpp
+  src/predictor_report.cpp
   src/scenario.cpp
+  src/svg_plot.cpp
   src/synthetic_crowd.cpp
   src/closed_loop/crowd_motion.cpp
   src/closed_loop/episode_set.cpp

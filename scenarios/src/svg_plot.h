@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace covnav::apps {
+namespace covnav::scenarios::detail {
 
 /// A minimal SVG line chart (no dependency): several series over a shared x axis, an optional
 /// dashed reference line, axis ticks and a legend. Enough for the paper-style figures.
@@ -27,4 +27,4 @@ struct LinePanel {
 /// Renders panels side by side into one SVG document.
 std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& title);
 
-}  // namespace covnav::apps
+}  // namespace covnav::scenarios::detail

@@ -7,7 +7,7 @@
 
 #include "covnav/core/error.h"
 
-namespace covnav::apps {
+namespace covnav::scenarios::detail {
 
 namespace {
 const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
@@ -137,4 +137,4 @@ std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& t
   return os.str();
 }
 
-}  // namespace covnav::apps
+}  // namespace covnav::scenarios::detail

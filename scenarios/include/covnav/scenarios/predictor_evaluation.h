@@ -1,0 +1,82 @@
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "covnav/collision/risk_calibration.h"
+#include "covnav/prediction/metrics.h"
+
+namespace covnav::scenarios {
+
+/// Configuration of evaluatePredictors() (`covnav evaluate`): which registered predictors are
+/// scored on which leave-one-scene-out splits (docs/metrics.md), and what else is measured.
+struct PredictorEvaluationOptions {
+  std::vector<std::string> predictors;  ///< registered predictor names
+  /// A split name (eth, hotel, univ, zara1, zara2) or "all": every split, then an "average" row
+  /// per predictor and agent set (prediction::averageReports).
+  std::string split;
+  std::string data_root;   ///< the ETH/UCY folder, resolved (prediction::resolveDataRoot)
+  std::string models_dir;  ///< the models folder, resolved (prediction::resolveModelsDir)
+  /// Also scored, each with the predictors built for the first split.
+  std::vector<std::string> test_files;
+  /// Non-empty: every scored prediction with its truth as JSON Lines to
+  /// <dump_dir>/<predictor>_<split>.jsonl (prediction::predictionJsonLine).
+  std::string dump_dir;
+  int bootstrap = 1000;       ///< replicates of the 95 % cluster-bootstrap intervals, >= 10
+  bool progress = true;       ///< progress bar on stderr
+  std::string part = "test";  ///< test, or the selection / calibration half of the val part
+  /// Also bins the exact collision probability of probe discs against the truth
+  /// (collision::RiskCalibrationTally, docs/collision.md).
+  bool risk_calibration = false;
+  double probe_radius_m = 0.6;  ///< radius of the probe discs
+  int probes_per_step = 4;      ///< probe discs per prediction step
+  /// Called with the path of every file written (dumps, plots); may be empty.
+  std::function<void(const std::string& path)> on_written;
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
+};
+
+/// One row of the evaluation: one predictor on one split (or file, or "average") and agent set.
+struct PredictorEvaluationRow {
+  std::string predictor, split;
+  bool oracle = false;
+  prediction::MetricsReport report;
+  /// With risk_calibration, on the rows of all agents.
+  std::vector<collision::RiskCalibrationBin> risk_calibration{};
+  prediction::AgentMotion agents = prediction::AgentMotion::kAll;
+  std::size_t components = 1;  ///< the most mixture components of one step
+  bool online = false;
+  double dt_s = 0.0;  ///< the step of the scored predictions, s
+};
+
+/// What evaluatePredictors() measured, and on what.
+struct PredictorEvaluation {
+  std::vector<PredictorEvaluationRow> rows;
+  std::string data_root;
+  std::string part;
+  std::string models_split_for_test_files;  ///< the first split: the models the files used
+  bool risk_calibration = false;
+  double probe_radius_m = 0.0;
+};
+
+/// Scores the predictors: per split the windows of its part, a predictor built with that
+/// split's models (model_set = split), all / moving / standing rows; with split "all" the
+/// average rows; then the test files. Throws covnav::Error for invalid options, an unknown
+/// predictor, or a split or file that yields no window.
+PredictorEvaluation evaluatePredictors(const PredictorEvaluationOptions& options);
+
+/// The markdown table of the rows with its legend, then, with risk calibration, the risk
+/// calibration table.
+std::string evaluationTables(const PredictorEvaluation& evaluation);
+
+/// The rows, units and provenance as a JSON document (2-space indent, final newline).
+std::string evaluationJson(const PredictorEvaluation& evaluation);
+
+/// Writes the SVG plots into `dir` (per split: coverage_, ppei_, mahalanobis_; with risk
+/// calibration reliability_); calls `on_written` with each path.
+void writeEvaluationPlots(const PredictorEvaluation& evaluation, const std::string& dir,
+                          const std::function<void(const std::string& path)>& on_written = {});
+
+}  // namespace covnav::scenarios

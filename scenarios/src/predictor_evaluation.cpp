@@ -1,0 +1,217 @@
+// Scoring predictors on the ETH/UCY leave-one-out splits or on other files (`covnav evaluate`):
+// one pass per predictor and window set gives the sample scores, the risk calibration tally of
+// the probe discs and the prediction dump; the split average pools the splits.
+#include "covnav/scenarios/predictor_evaluation.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "covnav/core/atomic_file.h"
+#include "covnav/core/error.h"
+#include "covnav/prediction/calibration_split.h"
+#include "covnav/prediction/evaluation.h"
+#include "covnav/prediction/kinematic_predictor.h"
+#include "covnav/prediction/prediction_io.h"
+#include "covnav/prediction/predictor_registry.h"
+#include "covnav/prediction/splits.h"
+
+namespace covnav::scenarios {
+
+namespace pred = covnav::prediction;
+
+namespace {
+
+/// The three agent sets every table reports.
+constexpr pred::AgentMotion kMotions[] = {pred::AgentMotion::kAll, pred::AgentMotion::kMoving,
+                                          pred::AgentMotion::kStanding};
+
+/// The probes of one target: the predictor-independent rule around the constant-velocity
+/// extrapolation of the observed track (collision::ProbeRule, docs/collision.md).
+void addProbes(collision::RiskCalibrationTally& tally, const collision::ProbeRule& rule,
+               const pred::Window& w, std::size_t idx, const core::PredictedTrajectory& p) {
+  const auto& track = w.observation.agents[idx];
+  const auto motion = pred::detail::estimateMotion(track, pred::KinematicMean::kConstantVelocity);
+  const std::uint64_t cluster = pred::pedestrianKey(w.scene, track.id);
+  const std::uint64_t key =
+      cluster ^ (static_cast<std::uint64_t>(w.first_frame) * 0x9e3779b97f4a7c15ull);
+  const auto& truth = w.future[idx].p_world;
+  for (std::size_t k = 0; k < p.steps.size() && k < truth.size(); ++k) {
+    const double t = p.timeOf(k);
+    for (const auto& c : collision::probeCentres(motion.meanAt(t), t - w.observation.t0_s, key,
+                                                 static_cast<int>(k), rule)) {
+      tally.add(p.steps[k], truth[k], c, rule.radius_m, cluster);
+    }
+  }
+}
+
+/// Everything one predictor gives on one set of windows, from one pass (online predictors walk
+/// the windows under the online protocol, visitPredictions).
+struct Pass {
+  std::vector<pred::SampleScores> scores;
+  collision::RiskCalibrationTally tally;
+  std::size_t components = 1;
+  double dt_s = 0.0;  ///< the step of the predictions
+};
+
+Pass runPass(pred::Predictor& predictor, const std::string& name, const std::string& split,
+             const std::vector<pred::Window>& windows, const PredictorEvaluationOptions& options,
+             const pred::EvaluationOptions& eopts) {
+  Pass pass;
+  collision::ProbeRule rule;
+  rule.radius_m = options.probe_radius_m;
+  rule.probes_per_step = options.probes_per_step;
+  std::ostringstream dump;
+  pred::visitPredictions(
+      predictor, windows,
+      [&](const pred::Window& w, std::size_t idx, const core::PredictedTrajectory& p) {
+        auto s = pred::scoreSample(p, w.future[idx].p_world);
+        s.scene = w.scene;
+        s.first_frame = w.first_frame;
+        s.observed_speed_mps = pred::observedNetSpeed(w.observation.agents[idx]);
+        pass.scores.push_back(std::move(s));
+        if (pass.dt_s == 0.0) pass.dt_s = p.dt_s;
+        for (const auto& step : p.steps) pass.components = std::max(pass.components, step.size());
+        if (options.risk_calibration) addProbes(pass.tally, rule, w, idx, p);
+        if (!options.dump_dir.empty()) {
+          dump << pred::predictionJsonLine(p, {name, w.scene, w.first_frame, &w.future[idx]})
+               << "\n";
+        }
+      },
+      eopts);
+  if (!options.dump_dir.empty()) {
+    std::filesystem::create_directories(options.dump_dir);
+    const std::string path =
+        (std::filesystem::path(options.dump_dir) / (name + "_" + split + ".jsonl")).string();
+    core::writeFileAtomic(path, dump.str());
+    if (options.on_written) options.on_written(path);
+  }
+  return pass;
+}
+
+/// Appends the all / moving / standing rows of one pass.
+void addRows(std::vector<PredictorEvaluationRow>& rows, const std::string& name,
+             const std::string& split, const pred::Predictor& predictor, const Pass& pass,
+             const PredictorEvaluationOptions& options, const pred::MetricsOptions& mopts,
+             std::map<std::pair<std::string, int>, std::vector<PredictorEvaluationRow>>* per) {
+  for (const auto motion : kMotions) {
+    const auto selected = pred::selectAgents(pass.scores, motion);
+    if (selected.empty()) continue;
+    PredictorEvaluationRow row{name, split, pred::isOracle(predictor),
+                               pred::computeMetrics(selected, mopts)};
+    row.agents = motion;
+    row.components = pass.components;
+    row.online = pred::isOnline(predictor);
+    row.dt_s = pass.dt_s;
+    if (options.risk_calibration && motion == pred::AgentMotion::kAll) {
+      row.risk_calibration = pass.tally.bins(options.bootstrap);
+    }
+    if (per) (*per)[{name, static_cast<int>(motion)}].push_back(row);
+    rows.push_back(std::move(row));
+  }
+}
+
+/// The windows a split is scored on: its test part, or a half of its val part.
+std::vector<pred::Window> windowsOf(const std::string& root, const std::string& split,
+                                    const std::string& part) {
+  if (part == "test") return pred::loadSplitWindows(root, split, "test");
+  return pred::valHalfWindows(
+      root, split, part == "selection" ? pred::ValHalf::kSelection : pred::ValHalf::kCalibration);
+}
+
+}  // namespace
+
+std::string PredictorEvaluationOptions::validate() const {
+  if (predictors.empty()) return "no predictor given";
+  if (split != "all" && !pred::isSplitName(split)) return "unknown split '" + split + "'";
+  if (bootstrap < 10) return "bootstrap must be at least 10 replicates";
+  if (part != "test" && part != "selection" && part != "calibration") {
+    return "part must be test, selection or calibration, not '" + part + "'";
+  }
+  if (risk_calibration && !(probe_radius_m > 0.0)) return "the probe radius must be positive";
+  if (risk_calibration && probes_per_step < 1) return "at least one probe per step is needed";
+  return "";
+}
+
+PredictorEvaluation evaluatePredictors(const PredictorEvaluationOptions& options) {
+  if (const std::string why = options.validate(); !why.empty()) {
+    throw Error("predictor evaluation: " + why);
+  }
+  auto& registry = pred::PredictorRegistry::instance();
+  const std::vector<std::string> splits =
+      options.split == "all" ? pred::splitNames() : std::vector<std::string>{options.split};
+  pred::MetricsOptions mopts;
+  mopts.bootstrap_replicates = options.bootstrap;
+  pred::EvaluationOptions eopts;
+  eopts.progress = options.progress;
+
+  PredictorEvaluation out;
+  out.data_root = options.data_root;
+  out.part = options.part;
+  out.models_split_for_test_files = splits.front();
+  out.risk_calibration = options.risk_calibration;
+  out.probe_radius_m = options.probe_radius_m;
+  auto& rows = out.rows;
+  std::map<std::pair<std::string, int>, std::vector<PredictorEvaluationRow>> per_predictor;
+  std::map<std::string, collision::RiskCalibrationTally> pooled;
+  std::map<std::string, std::size_t> components;
+  std::map<std::string, std::unique_ptr<pred::Predictor>> first_split_predictors;
+  for (std::size_t si = 0; si < splits.size(); ++si) {
+    const auto& split = splits[si];
+    const auto windows = windowsOf(options.data_root, split, options.part);
+    if (windows.empty()) {
+      throw Error("split " + split + ": the " + options.part + " part yields no window");
+    }
+    pred::PredictorConfig config;
+    config.models_dir = options.models_dir;
+    config.model_set = split;  // leave-one-scene-out: the models trained without this scene
+    for (const auto& name : options.predictors) {
+      auto predictor = registry.create(name, config);
+      eopts.label = name + " on " + split;
+      const Pass pass = runPass(*predictor, name, split, windows, options, eopts);
+      addRows(rows, name, split, *predictor, pass, options, mopts, &per_predictor);
+      if (options.risk_calibration) pooled[name].merge(pass.tally);
+      components[name] = std::max(components[name], pass.components);
+      if (si == 0) first_split_predictors[name] = std::move(predictor);
+    }
+  }
+  if (options.split == "all") {
+    for (const auto& name : options.predictors) {
+      for (const auto motion : kMotions) {
+        const auto it = per_predictor.find({name, static_cast<int>(motion)});
+        if (it == per_predictor.end() || it->second.size() != splits.size()) continue;
+        std::vector<pred::MetricsReport> reports;
+        for (const auto& r : it->second) reports.push_back(r.report);
+        PredictorEvaluationRow row{name, "average", registry.entry(name).oracle,
+                                   pred::averageReports(reports)};
+        row.agents = motion;
+        row.components = components[name];
+        row.dt_s = it->second.front().dt_s;
+        if (options.risk_calibration && motion == pred::AgentMotion::kAll) {
+          row.risk_calibration = pooled[name].bins(options.bootstrap);
+        }
+        rows.push_back(std::move(row));
+      }
+    }
+  }
+  for (const auto& file : options.test_files) {
+    const auto windows = pred::loadFileWindows(file);
+    if (windows.empty()) {
+      throw Error(file +
+                  ": yields no evaluation window (need 20 consecutive frames with at least "
+                  "two agents present throughout)");
+    }
+    const std::string base = std::filesystem::path(file).stem().string();
+    for (const auto& name : options.predictors) {
+      auto& predictor = *first_split_predictors.at(name);
+      eopts.label = name + " on " + base;
+      const Pass pass = runPass(predictor, name, base, windows, options, eopts);
+      addRows(rows, name, base, predictor, pass, options, mopts, nullptr);
+    }
+  }
+  return out;
+}
+
+}  // namespace covnav::scenarios
