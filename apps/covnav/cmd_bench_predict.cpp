@@ -1,6 +1,7 @@
-// `covnav bench predict`: the single-thread latency of one full scene prediction (goal network,
-// Social Force Model and CovarianceNet, batched over the agents) for synthetic scenes of 1 to 50
-// agents, as p50/p95 milliseconds, a short table and JSON.
+// `covnav bench predict`: the single-thread latency of one full scene prediction (batched over
+// the agents) for synthetic scenes of 1 to 50 agents, as p50/p95 milliseconds, a short table and
+// JSON; with the predictor's own stages (Predictor::stages(): CovarianceNet's goal network, Social
+// Force Model and network) timed alone.
 #include <time.h>
 
 #include <Eigen/Core>
@@ -19,10 +20,7 @@
 #include "cli_common.h"
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
-#include "covnav/prediction/goal_predictor.h"
 #include "covnav/prediction/predictor_registry.h"
-#include "covnav/prediction/social_force_model.h"
-#include "covnav/prediction/social_force_predictor.h"
 #include "covnav/prediction/splits.h"
 #include "covnav/prediction/training.h"
 
@@ -97,23 +95,12 @@ double quantile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
-/// The goals of the scene being timed, computed once (so that the SFM stage is timed alone).
-class GivenGoals final : public pred::GoalPredictor {
- public:
-  explicit GivenGoals(const std::vector<Eigen::Vector2d>* goals) : goals_(goals) {}
-  std::string name() const override { return "given_goals"; }
-  std::vector<Eigen::Vector2d> predictGoals(const pred::Observation&) const override {
-    return *goals_;
-  }
-
- private:
-  const std::vector<Eigen::Vector2d>* goals_;
-};
-
-/// One timed stage: a callable and its per-call wall and thread-CPU times (ms).
+/// One timed callable (the whole predictor or one of its stages) and its per-call wall and
+/// thread-CPU times (ms).
 struct Stage {
   std::string name;
   std::function<std::size_t(const pred::Observation&)> call;  ///< returns its output count
+  std::function<void(const pred::Observation&)> prepare;      ///< once per scene; may be empty
   std::vector<double> wall_ms, cpu_ms;
 };
 
@@ -151,43 +138,28 @@ int runBenchPredict(const BenchPredictArgs& args) {
   config.options.seed = args.seed;
   const auto predictor = registry.create(args.predictor, config);
 
-  // Per-stage times for the predictors built on sfm_goal: the goal network alone, the Social
-  // Force Model (with its growth covariance) toward those goals given, and the whole predictor;
-  // the CovarianceNet stage is the whole minus the other two (medians).
-  const bool on_sfm_goal = args.predictor == "sfm_goal" || args.predictor == "covnet" ||
-                           args.predictor == "covnet_k" || args.predictor == "covnet_cal";
-  const bool stages_on = on_sfm_goal && !args.no_stages;
-  std::unique_ptr<pred::GoalPredictor> goal;
-  std::unique_ptr<pred::Predictor> sfm;
-  std::vector<Eigen::Vector2d> scene_goals;
+  // The predictor's own stages, each timed alone; a stage without a call is the remainder,
+  // p50 of the whole minus the other stages' p50 (medians).
+  const std::vector<pred::PredictorStage> parts =
+      args.no_stages ? std::vector<pred::PredictorStage>{} : predictor->stages();
   std::vector<Stage> stages;
-  if (stages_on) {
-    goal = pred::createGoalPredictor("transformer", config);
-    sfm = std::make_unique<pred::SocialForcePredictor>(
-        "sfm_given_goals",
-        pred::loadSocialForceModel(pred::socialForceModelPath(models, "transformer", args.split),
-                                   args.split, "transformer"),
-        pred::SfmCovariance::kGrowth, std::make_unique<GivenGoals>(&scene_goals));
-    stages.push_back({"goal",
-                      [&goal](const pred::Observation& o) { return goal->predictGoals(o).size(); },
-                      {},
-                      {}});
-    stages.push_back({"sfm",
-                      [&sfm](const pred::Observation& o) {
-                        const auto out = sfm->predict(o);
-                        checkOutput(out, o, "sfm");
-                        return out.size();
-                      },
-                      {},
-                      {}});
+  std::size_t remainder = parts.size();  // index into parts; parts.size() = none
+  std::vector<std::size_t> timed;        // stages[k] times parts[timed[k]]
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (!parts[i].run) {
+      remainder = i;
+      continue;
+    }
+    timed.push_back(i);
+    stages.push_back({parts[i].name, parts[i].run, parts[i].prepare, {}, {}});
   }
-  const bool covnet_stage = stages_on && args.predictor != "sfm_goal";
   stages.push_back({args.predictor,
                     [&predictor, &args](const pred::Observation& o) {
                       const auto out = predictor->predict(o);
                       checkOutput(out, o, args.predictor);
                       return out.size();
                     },
+                    {},
                     {},
                     {}});
   Stage& full = stages.back();
@@ -202,7 +174,9 @@ int runBenchPredict(const BenchPredictArgs& args) {
   std::vector<std::vector<double>> stage_p50(stages.size());
   for (int n : args.agents) {
     const auto scene = syntheticScene(n, args.seed);
-    if (stages_on) scene_goals = goal->predictGoals(scene);
+    for (auto& s : stages) {
+      if (s.prepare) s.prepare(scene);
+    }
     volatile std::size_t sink = 0;
     for (int w = 0; w < kWarmupCalls; ++w) {
       for (auto& s : stages) sink = sink + s.call(scene);
@@ -237,47 +211,46 @@ int runBenchPredict(const BenchPredictArgs& args) {
 
   std::printf("covnav bench predict: %s, split %s, one thread, seed %u, %zu+ calls per size\n",
               args.predictor.c_str(), args.split.c_str(), args.seed, full.wall_ms.size());
-  std::printf("| agents | p50 ms | p95 ms | CPU p50 ms | CPU p95 ms |%s%s\n",
-              stages_on ? " goal p50 ms | sfm p50 ms |" : "",
-              covnet_stage ? " covnet p50 ms |" : "");
-  std::printf("|---:|---:|---:|---:|---:|%s%s\n", stages_on ? "---:|---:|" : "",
-              covnet_stage ? "---:|" : "");
-  std::vector<double> goal_ms, sfm_ms, covnet_ms;
+  // The stage columns in pipeline order: parts[i]'s p50 per scene size.
+  std::vector<std::vector<double>> part_ms(parts.size());
+  std::string header, rule, note;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    header += " " + parts[i].name + " p50 ms |";
+    rule += "---:|";
+    std::string others;
+    for (std::size_t t : timed) others += " - " + parts[t].name;
+    note += (note.empty() ? "" : "; ") + parts[i].name + " = " + parts[i].description +
+            (i == remainder ? " (p50" + others + ")" : "");
+  }
+  if (!note.empty()) note += "; medians of separately timed calls";
+  std::printf("| agents | p50 ms | p95 ms | CPU p50 ms | CPU p95 ms |%s\n", header.c_str());
+  std::printf("|---:|---:|---:|---:|---:|%s\n", rule.c_str());
   for (std::size_t i = 0; i < args.agents.size(); ++i) {
     std::printf("| %d | %.3f | %.3f | %.3f | %.3f |", args.agents[i], p50[i], p95[i], cpu50[i],
                 cpu95[i]);
-    if (stages_on) {
-      goal_ms.push_back(stage_p50[0][i]);
-      sfm_ms.push_back(stage_p50[1][i]);
-      std::printf(" %.3f | %.3f |", goal_ms.back(), sfm_ms.back());
+    double rest = p50[i];
+    for (std::size_t k = 0; k < timed.size(); ++k) {
+      part_ms[timed[k]].push_back(stage_p50[k][i]);
+      rest -= stage_p50[k][i];
     }
-    if (covnet_stage) {
-      covnet_ms.push_back(p50[i] - goal_ms.back() - sfm_ms.back());
-      std::printf(" %.3f |", covnet_ms.back());
-    }
+    if (remainder < parts.size()) part_ms[remainder].push_back(rest);
+    for (const auto& ms : part_ms) std::printf(" %.3f |", ms.back());
     std::printf("\n");
   }
   std::printf(
       "\nWall-clock and thread-CPU milliseconds per predict() call of a synthetic scene "
       "(agents in %.0f x %.0f m at 0.8-1.6 m/s, 8 observed steps, dt %.1f s, %d steps). "
       "Target: p50 <= 2 ms at 20 agents on one thread.%s\n",
-      kAreaM, kAreaM, kDtS, kHorizonSteps,
-      covnet_stage ? " Stages: goal = the goal network alone, sfm = the SFM toward given goals, "
-                     "covnet = p50 - goal - sfm (medians of separately timed calls)."
-                   : "");
+      kAreaM, kAreaM, kDtS, kHorizonSteps, note.empty() ? "" : (" Stages: " + note + ".").c_str());
 
   if (!args.json_out.empty()) {
     j["p50_ms"] = p50;
     j["p95_ms"] = p95;
     j["cpu_p50_ms"] = cpu50;
     j["cpu_p95_ms"] = cpu95;
-    if (stages_on) {
-      j["stage_p50_ms"] = {{"goal", goal_ms}, {"sfm", sfm_ms}};
-      if (!covnet_ms.empty()) j["stage_p50_ms"]["covnet"] = covnet_ms;
-      j["stages_note"] =
-          "goal = the transformer goal predictor alone; sfm = the Social Force Model (growth "
-          "covariance) toward the goals given; covnet = p50 - goal - sfm; medians of separately "
-          "timed calls";
+    if (!parts.empty()) {
+      for (std::size_t i = 0; i < parts.size(); ++i) j["stage_p50_ms"][parts[i].name] = part_ms[i];
+      j["stages_note"] = note;
     }
     j["predictor"] = args.predictor;
     j["split"] = args.split;
@@ -316,7 +289,7 @@ void addBenchPredictCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--agents", args->agents, "scene sizes to time (default 1 5 10 20 50)");
   cmd->add_option("--seed", args->seed, "seed of the synthetic scenes (default 1)");
   cmd->add_flag("--no-stages", args->no_stages,
-                "time only the predictor, not its goal and SFM stages");
+                "time only the predictor, not its stages (Predictor::stages())");
   commands.push_back({cmd, [args] { return runBenchPredict(*args); }});
 }
 

@@ -53,6 +53,13 @@ class CovNetPredictor final : public Predictor {
 
   std::string name() const override { return name_; }
 
+  /// The base predictor's stages, then "covnet": the network, timed as the rest of predict().
+  std::vector<PredictorStage> stages() const override {
+    auto out = base_->stages();
+    if (!out.empty()) out.push_back({"covnet", "the CovarianceNet", {}, {}});
+    return out;
+  }
+
   std::vector<core::PredictedTrajectory> predict(const Observation& obs) const override {
     auto preds = base_->predict(obs);
     if (obs.agents.empty()) return preds;

@@ -138,6 +138,13 @@ class CovNetMixPredictor final : public Predictor {
 
   std::string name() const override { return kMixModelName; }
 
+  /// The base predictor's stages, then "covnet_mix": the network, timed as the rest.
+  std::vector<PredictorStage> stages() const override {
+    auto out = base_->stages();
+    if (!out.empty()) out.push_back({kMixModelName, "the CovarianceNet mixture head", {}, {}});
+    return out;
+  }
+
   std::vector<core::PredictedTrajectory> predict(const Observation& obs) const override {
     auto preds = base_->predict(obs);
     if (obs.agents.empty()) return preds;

@@ -106,6 +106,19 @@ std::vector<core::PredictedTrajectory> SocialForcePredictor::predict(
   return core_.predict(observation, goals);
 }
 
+std::vector<PredictorStage> SocialForcePredictor::stages() const {
+  auto given = std::make_shared<std::vector<Eigen::Vector2d>>();
+  PredictorStage goal{"goal",
+                      "the " + goals_->name() + " goal predictor alone",
+                      [this](const Observation& o) { return goals_->predictGoals(o).size(); },
+                      {}};
+  PredictorStage sfm{
+      "sfm", "the Social Force Model toward the goals given",
+      [this, given](const Observation& o) { return core_.predict(o, *given).size(); },
+      [this, given](const Observation& o) { *given = goals_->predictGoals(o); }};
+  return {std::move(goal), std::move(sfm)};
+}
+
 SocialForceOracle::SocialForceOracle(std::string name, SocialForceModel model,
                                      SfmCovariance covariance,
                                      const std::vector<core::Obstacle>& obstacles)

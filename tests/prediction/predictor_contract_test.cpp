@@ -128,6 +128,41 @@ TEST(PredictorContract, NoRegisteredPredictorSeesTheFuture) {
   EXPECT_GT(removals, 0) << "no window had a non-target agent to remove samples from";
 }
 
+TEST(PredictorContract, StagesRunAloneAndAtMostOneIsTheRemainder) {
+  // Predictor::stages() (`covnav bench predict`): each stage with a call runs on the observation
+  // alone after its prepare and answers for every agent; at most one is the remainder.
+  const auto ctx = committedModels();
+  const auto windows = buildWindows(syntheticScene(1));
+  ASSERT_FALSE(windows.empty());
+  const Observation& obs = windows.front().observation;
+  auto& registry = PredictorRegistry::instance();
+  int staged = 0;
+  for (const auto& name : registry.names()) {
+    if (registry.entry(name).oracle) continue;
+    auto predictor = registry.create(name, ctx);
+    const auto stages = predictor->stages();
+    int remainders = 0;
+    for (const auto& s : stages) {
+      EXPECT_FALSE(s.name.empty()) << name;
+      EXPECT_FALSE(s.description.empty()) << name << " " << s.name;
+      if (s.prepare) s.prepare(obs);
+      if (s.run) {
+        EXPECT_EQ(s.run(obs), obs.agents.size()) << name << " stage " << s.name;
+      } else {
+        ++remainders;
+      }
+    }
+    EXPECT_LE(remainders, 1) << name;
+    staged += !stages.empty();
+  }
+  // CovarianceNet around sfm_goal: the goal network, the SFM toward given goals, the network.
+  std::vector<std::string> covnet;
+  for (const auto& s : registry.create("covnet", ctx)->stages()) covnet.push_back(s.name);
+  EXPECT_EQ(covnet, (std::vector<std::string>{"goal", "sfm", "covnet"}));
+  EXPECT_TRUE(registry.create("cv", ctx)->stages().empty());
+  EXPECT_GT(staged, 1);
+}
+
 TEST(PredictorContract, OnlinePredictorsReadOnlyRevealedOutcomes) {
   // The online protocol on two synthetic scenes: the true futures of every window whose future
   // ends after T are moved; the predictions of every window with t0 <= T must not change (only

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -9,6 +11,18 @@
 #include "covnav/prediction/observation.h"
 
 namespace covnav::prediction {
+
+/// A part of a predictor's predict() that can be timed on its own (`covnav bench predict`).
+struct PredictorStage {
+  std::string name;         ///< short name: "goal", "sfm", "covnet", ...
+  std::string description;  ///< what the stage is, a phrase ("the SFM toward the goals given")
+  /// Runs the stage alone on an observation and returns its output count. Empty for the
+  /// remainder: the whole predict() minus the other stages (the difference of medians).
+  std::function<std::size_t(const Observation&)> run;
+  /// Called once per observation before its timed calls, outside the timing (e.g. it computes
+  /// the goals a later stage is given); may be empty.
+  std::function<void(const Observation&)> prepare;
+};
 
 /// Predicts every observed agent's future as one Gaussian mixture per step.
 /// Contract: predict() returns one PredictedTrajectory per agent of the observation (same order),
@@ -26,6 +40,9 @@ class Predictor {
   virtual std::string name() const = 0;
   /// Predicts from the observation alone.
   virtual std::vector<core::PredictedTrajectory> predict(const Observation& observation) const = 0;
+  /// The parts of predict() that can be timed separately, in pipeline order; none by default.
+  /// The stages refer to this predictor and must not outlive it; they are not thread-safe.
+  virtual std::vector<PredictorStage> stages() const { return {}; }
 };
 
 /// A predictor that is allowed to look at the future (an upper bound for comparison, never a

@@ -52,6 +52,9 @@ class SocialForcePredictor final : public Predictor {
                        const std::vector<core::Obstacle>& obstacles = {});
   std::string name() const override { return name_; }
   std::vector<core::PredictedTrajectory> predict(const Observation& observation) const override;
+  /// "goal": the goal predictor alone; "sfm": the Social Force Model toward the goals given
+  /// (computed in prepare).
+  std::vector<PredictorStage> stages() const override;
   const SocialForceModel& model() const { return core_.model(); }
 
  private:
