@@ -3,11 +3,11 @@
 // hundreds of obstacles. `covnav bench collision` prints the accuracy figures as well.
 #include <benchmark/benchmark.h>
 
-#include <Eigen/Cholesky>
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include "covnav/collision/disc_cases.h"
 #include "covnav/collision/disc_probability.h"
 #include "covnav/collision/distance_field.h"
 #include "covnav/collision/static_world.h"
@@ -17,32 +17,11 @@ namespace {
 namespace col = covnav::collision;
 using covnav::core::Gaussian2;
 
-struct Case {
-  Gaussian2 g;
-  Eigen::Vector2d p;
-  double radius;
-};
+using Case = col::DiscCase;
 
+/// Pedestrian-like cases (collision::typicalDiscCases).
 const std::vector<Case>& cases() {
-  static const std::vector<Case> out = [] {
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    std::vector<Case> v;
-    for (int i = 0; i < 4096; ++i) {
-      const double s_max = 0.1 * std::pow(20.0, u(rng)), s_min = s_max / (1.0 + 9.0 * u(rng));
-      const double th = M_PI * u(rng);
-      Eigen::Matrix2d rot;
-      rot << std::cos(th), -std::sin(th), std::sin(th), std::cos(th);
-      Eigen::Matrix2d cov =
-          rot * Eigen::Vector2d(s_max * s_max, s_min * s_min).asDiagonal() * rot.transpose();
-      cov(1, 0) = cov(0, 1);
-      const double d = 6.0 * u(rng), a = 2.0 * M_PI * u(rng);
-      const Eigen::Matrix2d l = cov.llt().matrixL();
-      v.push_back({Gaussian2({0.0, 0.0}, cov),
-                   l * Eigen::Vector2d(d * std::cos(a), d * std::sin(a)), 0.3 + 0.7 * u(rng)});
-    }
-    return v;
-  }();
+  static const std::vector<Case> out = col::typicalDiscCases(4096, 7);
   return out;
 }
 

@@ -9,6 +9,7 @@ covnav_add_library(NAME collision SOURCES
   src/batch_risk_sse2.cpp
   src/collision_risk.cpp
   src/convex_decomposition.cpp
+  src/disc_cases.cpp
   src/disc_probability.cpp
   src/distance_field.cpp
   src/normal_tail.cpp

@@ -2,7 +2,6 @@
 // fixed seeded set of cases, as JSON and a short table.
 #include <time.h>
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,12 +11,12 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "cli_common.h"
 #include "covnav/collision/batch_risk.h"
+#include "covnav/collision/disc_cases.h"
 #include "covnav/collision/disc_probability.h"
 #include "covnav/core/atomic_file.h"
 
@@ -32,41 +31,13 @@ struct BenchArgs {
   double min_seconds = 1.0;
 };
 
-struct Case {
-  core::Gaussian2 g;
-  Eigen::Vector2d p;
-  double radius;
-};
+using Case = col::DiscCase;
 
 constexpr std::uint64_t kSeed = 20240605;
 constexpr int kCases = 10000;
 
-/// The fixed benchmark set: Mahalanobis distance of p uniform in [0, 6], anisotropy
-/// sigma_max / sigma_min uniform in [1, 10], sigma_max log-uniform in [0.1, 2] m, orientation
-/// uniform, R uniform in [0.3, 1.0] m. std::mt19937_64 with 53-bit uniforms: the same cases on
-/// every platform.
-std::vector<Case> benchCases() {
-  std::mt19937_64 rng(kSeed);
-  auto u = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
-  std::vector<Case> out;
-  out.reserve(kCases);
-  for (int i = 0; i < kCases; ++i) {
-    const double s_max = 0.1 * std::pow(20.0, u());
-    const double s_min = s_max / (1.0 + 9.0 * u());
-    const double theta = M_PI * u();
-    Eigen::Matrix2d rot;
-    rot << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta);
-    Eigen::Matrix2d cov =
-        rot * Eigen::Vector2d(s_max * s_max, s_min * s_min).asDiagonal() * rot.transpose();
-    cov(1, 0) = cov(0, 1);
-    const Eigen::Vector2d mu(10.0 * u(), 10.0 * u());
-    const double d = 6.0 * u(), a = 2.0 * M_PI * u();
-    const Eigen::Matrix2d l = cov.llt().matrixL();
-    const Eigen::Vector2d p = mu + l * Eigen::Vector2d(d * std::cos(a), d * std::sin(a));
-    out.push_back({core::Gaussian2(mu, cov), p, 0.3 + 0.7 * u()});
-  }
-  return out;
-}
+/// The fixed benchmark set: collision::typicalDiscCases(kCases, kSeed).
+std::vector<Case> benchCases() { return col::typicalDiscCases(kCases, kSeed); }
 
 double threadCpuSeconds() {
   timespec ts;

@@ -9,14 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "collision/random_cases.h"
+#include "covnav/collision/disc_cases.h"
 #include "covnav/collision/disc_probability.h"
 #include "covnav/core/error.h"
 
 namespace covnav::collision {
 namespace {
-
-using test::DiscCase;
 
 /// The instruction sets this CPU runs (SSE2 always, AVX2 + FMA where present).
 std::vector<core::Isa> isas() {
@@ -60,7 +58,7 @@ void onEveryIsa(const std::vector<DiscCase>& cases, const Check& check) {
 }
 
 TEST(BatchRisk, MatchesTheReferenceOnPedestrianCasesOnEveryPath) {
-  const auto cases = test::typicalCases(1500, 515);
+  const auto cases = typicalDiscCases(1500, 515);
   onEveryIsa(cases, [&](core::Isa isa, const std::vector<double>& out, const BatchInfo& info) {
     EXPECT_EQ(info.isa, isa);
     EXPECT_GT(info.vector, 1400u);  // the vectorised rule answers nearly all of these
@@ -78,7 +76,7 @@ TEST(BatchRisk, MatchesTheReferenceOnPedestrianCasesOnEveryPath) {
 }
 
 TEST(BatchRisk, MatchesTheReferenceOnExtremeCasesWithFallbacks) {
-  const auto cases = test::extremeCases(1200, 929);
+  const auto cases = extremeDiscCases(1200, 929);
   onEveryIsa(cases, [&](core::Isa, const std::vector<double>& out, const BatchInfo& info) {
     EXPECT_GT(info.vector, 200u);
     EXPECT_GT(info.scalar + info.trivial, 50u);  // flat limits and huge ratios go elsewhere
@@ -94,7 +92,7 @@ TEST(BatchRisk, MatchesTheReferenceOnExtremeCasesWithFallbacks) {
 }
 
 TEST(BatchRisk, BitIdenticalBetweenCallsAndPositionsInTheBatch) {
-  const auto cases = test::typicalCases(400, 77);
+  const auto cases = typicalDiscCases(400, 77);
   const Packed p = pack(cases);
   for (core::Isa isa : isas()) {
     SCOPED_TRACE(core::isaName(isa));
@@ -112,7 +110,7 @@ TEST(BatchRisk, BitIdenticalBetweenCallsAndPositionsInTheBatch) {
 }
 
 TEST(BatchRisk, OneDiscForAllEqualsTheSameDiscPerElement) {
-  const auto cases = test::typicalCases(200, 3);
+  const auto cases = typicalDiscCases(200, 3);
   GaussianBatch g;
   DiscBatch d;
   const Eigen::Vector2d p(4.0, 6.0);
@@ -138,8 +136,8 @@ TEST(BatchRisk, OneDiscForAllEqualsTheSameDiscPerElement) {
 }
 
 TEST(BatchRisk, BoundsMatchTheScalarBoundsForEverySizeOfTail) {
-  auto cases = test::typicalCases(300, 11);
-  const auto extreme = test::extremeCases(300, 12);
+  auto cases = typicalDiscCases(300, 11);
+  const auto extreme = extremeDiscCases(300, 12);
   cases.insert(cases.end(), extreme.begin(), extreme.end());
   for (core::Isa isa : isas()) {
     SCOPED_TRACE(core::isaName(isa));
@@ -163,7 +161,7 @@ TEST(BatchRisk, BoundsMatchTheScalarBoundsForEverySizeOfTail) {
 }
 
 TEST(BatchRisk, ScreeningAnswersWithABoundOnlyBelowTheThreshold) {
-  const auto cases = test::typicalCases(1000, 21);
+  const auto cases = typicalDiscCases(1000, 21);
   const Packed p = pack(cases);
   using Screening = BatchRiskOptions::Screening;
   for (core::Isa isa : isas()) {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <vector>
 
+#include "covnav/collision/disc_cases.h"
 #include "covnav/collision/disc_probability.h"
 #include "polar_reference.h"
-#include "random_cases.h"
 
 using covnav::core::Gaussian2;
 using namespace covnav::collision;
@@ -17,7 +17,7 @@ namespace {
 /// probability from discProbability (checked against the polar reference in
 /// polar_reference_test.cpp), or from the polar reference itself when asked (slow).
 template <typename Bound>
-double minMargin(const std::vector<covnav::test::DiscCase>& cases, Bound bound,
+double minMargin(const std::vector<covnav::collision::DiscCase>& cases, Bound bound,
                  bool polar_reference = false) {
   double worst = 1.0;
   for (const auto& c : cases) {
@@ -32,17 +32,17 @@ double minMargin(const std::vector<covnav::test::DiscCase>& cases, Bound bound,
 
 TEST(HalfPlaneBound, NeverBelowExactOnTypicalAndExtremeCases) {
   // Exact is accurate to ~1e-10, so a margin above -1e-9 means the bound holds.
-  EXPECT_GT(minMargin(covnav::test::typicalCases(5000, 31), halfPlaneBound), -1e-9);
-  EXPECT_GT(minMargin(covnav::test::extremeCases(3000, 32), halfPlaneBound, false), -1e-8);
+  EXPECT_GT(minMargin(covnav::collision::typicalDiscCases(5000, 31), halfPlaneBound), -1e-9);
+  EXPECT_GT(minMargin(covnav::collision::extremeDiscCases(3000, 32), halfPlaneBound, false), -1e-8);
 }
 
 TEST(AnnulusBound, NeverBelowExactOnTypicalAndExtremeCases) {
-  EXPECT_GT(minMargin(covnav::test::typicalCases(5000, 33), annulusBound), -1e-9);
-  EXPECT_GT(minMargin(covnav::test::extremeCases(3000, 34), annulusBound, false), -1e-8);
+  EXPECT_GT(minMargin(covnav::collision::typicalDiscCases(5000, 33), annulusBound), -1e-9);
+  EXPECT_GT(minMargin(covnav::collision::extremeDiscCases(3000, 34), annulusBound, false), -1e-8);
 }
 
 TEST(HalfPlaneBound, MatchesTheClosedFormAndIsExactForAFlatBoundary) {
-  const Gaussian2 g({1.0, 2.0}, covnav::test::rotatedCov(0.8, 0.3, 0.6));
+  const Gaussian2 g({1.0, 2.0}, covnav::collision::rotatedCovariance(0.8, 0.3, 0.6));
   const Eigen::Vector2d p(3.0, 2.5);
   const Eigen::Vector2d n = (p - g.mean()).normalized();
   const double sigma_n = std::sqrt(n.dot(g.cov() * n));
@@ -57,7 +57,7 @@ TEST(HalfPlaneBound, MatchesTheClosedFormAndIsExactForAFlatBoundary) {
 }
 
 TEST(HalfPlaneBound, AtTheMeanUsesTheMajorAxis) {
-  const Gaussian2 g({0.0, 0.0}, covnav::test::rotatedCov(2.0, 0.5, 0.3));
+  const Gaussian2 g({0.0, 0.0}, covnav::collision::rotatedCovariance(2.0, 0.5, 0.3));
   // Phi(R / sigma_max), the tightest direction at the mean (the minor axis would give Phi(1)).
   const double bound = halfPlaneBound(g, {0.0, 0.0}, 0.5);
   EXPECT_NEAR(bound, 0.5 * std::erfc(-0.25 / std::sqrt(2.0)), 1e-12);
@@ -71,7 +71,7 @@ TEST(HalfPlaneBound, AtTheMeanUsesTheMajorAxis) {
 }
 
 TEST(AnnulusBound, MatchesTheChiSquareRingMass) {
-  const Gaussian2 g({0.0, 0.0}, covnav::test::rotatedCov(1.0, 0.5, 0.0));
+  const Gaussian2 g({0.0, 0.0}, covnav::collision::rotatedCovariance(1.0, 0.5, 0.0));
   const Eigen::Vector2d p(3.0, 0.0);  // Mahalanobis distance 3
   const double rho = 0.4 / 0.5;       // R / sqrt(lambda_min)
   const double lo = 3.0 - rho, hi = 3.0 + rho;
@@ -84,7 +84,7 @@ TEST(Bounds, TightnessIsReportedOnTheRiskRange) {
   // Tightness bound / exact for exact P in [1e-4, 0.1]: at least 1, and the half-plane bound is
   // the tighter one on the typical cases (it uses the direction, the annulus only a ring).
   std::vector<double> hp, an;
-  for (const auto& c : covnav::test::typicalCases(4000, 35)) {
+  for (const auto& c : covnav::collision::typicalDiscCases(4000, 35)) {
     const double p = discProbability(c.g, c.p, c.radius);
     if (p < 1e-4 || p > 0.1) continue;
     hp.push_back(halfPlaneBound(c.g, c.p, c.radius) / p);

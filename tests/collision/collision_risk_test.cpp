@@ -4,9 +4,9 @@
 
 #include <string>
 
+#include "covnav/collision/disc_cases.h"
 #include "covnav/collision/disc_probability.h"
 #include "covnav/core/error.h"
-#include "random_cases.h"
 
 using covnav::Error;
 using covnav::core::Gaussian2;
@@ -42,7 +42,7 @@ TEST(CollisionRisk, MethodsAgreeWithTheFreeFunctions) {
   an_o.method = "annulus";
   const auto exact = makeCollisionRisk(exact_o), hp = makeCollisionRisk(hp_o),
              an = makeCollisionRisk(an_o);
-  for (const auto& c : covnav::test::typicalCases(50, 41)) {
+  for (const auto& c : covnav::collision::typicalDiscCases(50, 41)) {
     EXPECT_EQ(exact->probability(c.g, c.p, c.radius), discProbability(c.g, c.p, c.radius));
     EXPECT_EQ(hp->probability(c.g, c.p, c.radius), halfPlaneBound(c.g, c.p, c.radius));
     EXPECT_EQ(an->probability(c.g, c.p, c.radius), annulusBound(c.g, c.p, c.radius));
@@ -55,7 +55,7 @@ TEST(CollisionRisk, MonteCarloMethodIsNearExact) {
   mc_o.mc_samples = 200000;
   mc_o.seed = 3;
   const auto mc = makeCollisionRisk(mc_o);
-  const Gaussian2 g({0.0, 0.0}, covnav::test::rotatedCov(0.7, 0.4, 1.0));
+  const Gaussian2 g({0.0, 0.0}, covnav::collision::rotatedCovariance(0.7, 0.4, 1.0));
   const Eigen::Vector2d p(0.8, 0.3);
   const double exact = discProbability(g, p, 0.6);
   const double se = std::sqrt(exact * (1 - exact) / 200000.0);
@@ -63,8 +63,8 @@ TEST(CollisionRisk, MonteCarloMethodIsNearExact) {
 }
 
 TEST(CollisionRisk, MixtureIsWeightedSumAndBoundsStayBounds) {
-  const Gaussian2 a({0.0, 0.0}, covnav::test::rotatedCov(0.5, 0.2, 0.1));
-  const Gaussian2 b({1.5, 0.5}, covnav::test::rotatedCov(0.9, 0.6, 2.0));
+  const Gaussian2 a({0.0, 0.0}, covnav::collision::rotatedCovariance(0.5, 0.2, 0.1));
+  const Gaussian2 b({1.5, 0.5}, covnav::collision::rotatedCovariance(0.9, 0.6, 2.0));
   const GaussianMixture2 m(std::vector<GaussianMixture2::Component>{{0.25, a}, {0.75, b}});
   CollisionRiskOptions hp_o;
   hp_o.method = "halfplane";

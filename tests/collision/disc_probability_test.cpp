@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "covnav/collision/disc_cases.h"
 #include "covnav/core/error.h"
-#include "random_cases.h"
 
 using covnav::Error;
 using covnav::core::Gaussian2;
@@ -81,7 +81,7 @@ TEST(DiscProbability, OffCentreIsotropicMatchesNoncentralChiSquare) {
 
 TEST(DiscProbability, AgreesWithReferenceQuadratureOnTypicalCases) {
   double worst = 0.0;
-  for (const auto& c : covnav::test::typicalCases(3000, 11)) {
+  for (const auto& c : covnav::collision::typicalDiscCases(3000, 11)) {
     const double exact = discProbability(c.g, c.p, c.radius);
     const double ref = discProbabilityReference(c.g, c.p, c.radius);
     worst = std::max(worst, std::abs(exact - ref));
@@ -92,7 +92,7 @@ TEST(DiscProbability, AgreesWithReferenceQuadratureOnTypicalCases) {
 
 TEST(DiscProbability, AgreesWithReferenceQuadratureOnExtremeCases) {
   double worst = 0.0;
-  for (const auto& c : covnav::test::extremeCases(3000, 12)) {
+  for (const auto& c : covnav::collision::extremeDiscCases(3000, 12)) {
     const double exact = discProbability(c.g, c.p, c.radius);
     const double ref = discProbabilityReference(c.g, c.p, c.radius);
     ASSERT_TRUE(std::isfinite(exact));
@@ -104,7 +104,7 @@ TEST(DiscProbability, AgreesWithReferenceQuadratureOnExtremeCases) {
 }
 
 TEST(DiscProbability, MonteCarloWithinThreeStandardErrors) {
-  const auto cases = covnav::test::typicalCases(12, 5);
+  const auto cases = covnav::collision::typicalDiscCases(12, 5);
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const auto& c = cases[i];
     const double exact = discProbability(c.g, c.p, c.radius);
@@ -153,7 +153,7 @@ TEST(DiscProbability, ExtremeScalesGiveFiniteSensibleValues) {
 }
 
 TEST(DiscProbability, GrowsWithTheRadius) {
-  for (const auto& c : covnav::test::typicalCases(200, 21)) {
+  for (const auto& c : covnav::collision::typicalDiscCases(200, 21)) {
     const double p1 = discProbability(c.g, c.p, c.radius);
     const double p2 = discProbability(c.g, c.p, 1.2 * c.radius);
     EXPECT_GE(p2, p1 - 1e-12);
@@ -183,7 +183,7 @@ TEST(DiscProbability, BadInputNamesTheValue) {
 
 TEST(DiscProbability, MixtureIsTheWeightedSum) {
   const Gaussian2 a = isotropic({0, 0}, 0.5),
-                  b = Gaussian2({2, 1}, covnav::test::rotatedCov(1.0, 0.3, 0.4));
+                  b = Gaussian2({2, 1}, covnav::collision::rotatedCovariance(1.0, 0.3, 0.4));
   const GaussianMixture2 m(std::vector<GaussianMixture2::Component>{{0.3, a}, {0.7, b}});
   const Eigen::Vector2d p(1.0, 0.5);
   EXPECT_NEAR(discProbability(m, p, 0.6),

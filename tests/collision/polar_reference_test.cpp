@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "covnav/collision/disc_cases.h"
 #include "covnav/collision/disc_probability.h"
-#include "random_cases.h"
 
 using covnav::core::Gaussian2;
 using covnav::test::discProbabilityPolar;
@@ -24,7 +24,7 @@ TEST(PolarReference, MatchesTheClosedFormsItCanBeCheckedAgainst) {
     }
   }
   // A flat boundary far from a tiny Gaussian: the half-plane mass Q(d / s_n).
-  const Gaussian2 g({0.0, 0.0}, covnav::test::rotatedCov(0.02, 0.01, 0.7));
+  const Gaussian2 g({0.0, 0.0}, covnav::collision::rotatedCovariance(0.02, 0.01, 0.7));
   const Eigen::Vector2d n(std::cos(0.3), std::sin(0.3));
   const double s_n = std::sqrt(n.dot(g.cov() * n));
   const double R = 200.0;
@@ -35,7 +35,7 @@ TEST(PolarReference, MatchesTheClosedFormsItCanBeCheckedAgainst) {
 
 TEST(PolarReference, AgreesWithTheFastPathOnSeededRotatedAnisotropicCases) {
   // 2000 pedestrian-like cases (random rotation, anisotropy up to 10:1, p within 6 sigma).
-  const auto cases = covnav::test::typicalCases(2000, 71);
+  const auto cases = covnav::collision::typicalDiscCases(2000, 71);
   double worst_fast = 0.0, worst_gk = 0.0;
   int anisotropic = 0;
   for (const auto& c : cases) {

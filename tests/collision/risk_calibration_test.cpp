@@ -5,8 +5,8 @@
 #include <Eigen/Cholesky>
 #include <random>
 
+#include "covnav/collision/disc_cases.h"
 #include "covnav/core/error.h"
-#include "random_cases.h"
 
 using covnav::core::Gaussian2;
 using covnav::core::PredictedTrajectory;
@@ -27,7 +27,7 @@ std::vector<CalibrationSample> syntheticSamples(int n, double scale, std::uint64
     for (int k = 0; k < 12; ++k) {
       const double sd = 0.1 + 0.08 * k;
       const Eigen::Matrix2d cov =
-          covnav::test::rotatedCov(sd, sd * (0.3 + 0.7 * u(rng)), M_PI * u(rng));
+          covnav::collision::rotatedCovariance(sd, sd * (0.3 + 0.7 * u(rng)), M_PI * u(rng));
       const Eigen::Vector2d mean(0.4 * k, 0.1 * k);
       s.prediction.steps.emplace_back(Gaussian2(mean, cov));
       const Eigen::Matrix2d l = cov.llt().matrixL();

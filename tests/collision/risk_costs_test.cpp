@@ -5,9 +5,9 @@
 #include <memory>
 #include <random>
 
+#include "covnav/collision/disc_cases.h"
 #include "covnav/collision/disc_probability.h"
 #include "covnav/collision/normal_tail.h"
-#include "random_cases.h"
 
 using covnav::core::Gaussian2;
 using namespace covnav::collision;
@@ -63,7 +63,7 @@ TEST(RiskCosts, LogNormalTailIsAccurateAndContinuous) {
 }
 
 TEST(RiskCosts, LogHalfPlaneBoundMatchesTheBound) {
-  for (const auto& c : covnav::test::typicalCases(200, 51)) {
+  for (const auto& c : covnav::collision::typicalDiscCases(200, 51)) {
     const double bound = halfPlaneBound(c.g, c.p, c.radius);
     if (bound < 1e-300) continue;
     EXPECT_NEAR(logHalfPlaneBound(c.p.x(), c.p.y(), c.g.mean(), c.g.cov(), c.radius),
@@ -74,7 +74,7 @@ TEST(RiskCosts, LogHalfPlaneBoundMatchesTheBound) {
 TEST(RiskCosts, MahalanobisBarrierJacobianMatchesNumeric) {
   std::mt19937_64 rng(52);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
-  const Gaussian2 ped({0.5, -0.2}, covnav::test::rotatedCov(0.8, 0.3, 0.7));
+  const Gaussian2 ped({0.5, -0.2}, covnav::collision::rotatedCovariance(0.8, 0.3, 0.7));
   const std::unique_ptr<ceres::CostFunction> cost(MahalanobisBarrierCost::Create(ped, 0.6));
   for (int k = 0; k < 100; ++k) expectJacobianMatchesNumeric(*cost, {u(rng), u(rng)}, 1e-6);
 }
@@ -82,7 +82,7 @@ TEST(RiskCosts, MahalanobisBarrierJacobianMatchesNumeric) {
 TEST(RiskCosts, LogRiskJacobianMatchesNumeric) {
   std::mt19937_64 rng(53);
   std::uniform_real_distribution<double> u(-6.0, 6.0);
-  const Gaussian2 ped({0.0, 0.0}, covnav::test::rotatedCov(0.5, 0.2, 1.2));
+  const Gaussian2 ped({0.0, 0.0}, covnav::collision::rotatedCovariance(0.5, 0.2, 1.2));
   const std::unique_ptr<ceres::CostFunction> cost(LogRiskCost::Create(ped, 0.6, 1e-3));
   for (int k = 0; k < 100; ++k) expectJacobianMatchesNumeric(*cost, {u(rng), u(rng)}, 1e-5);
 }
