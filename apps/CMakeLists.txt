@@ -11,11 +11,6 @@ add_executable(covnav_cli
   covnav/cmd_risk.cpp
   covnav/cmd_run.cpp
   covnav/cmd_train.cpp)
-# The Social Force fit lands with its own change; until then `covnav train sfm` is not offered.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/covnav/train_sfm.cpp)
-  target_sources(covnav_cli PRIVATE covnav/train_sfm.cpp)
-  target_compile_definitions(covnav_cli PRIVATE COVNAV_HAVE_TRAIN_SFM=1)
-endif()
 target_link_libraries(covnav_cli PRIVATE covnav::prediction covnav::collision covnav::planner covnav::scenarios nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(covnav_cli PRIVATE -Wall -Wextra)
 target_compile_definitions(covnav_cli PRIVATE COVNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -35,6 +35,7 @@ covnav_add_library(NAME prediction SOURCES
   src/social_force_fp.cpp
   src/social_force_model.cpp
   src/social_force_predictor.cpp
+  src/social_force_training.cpp
   src/social_lstm.cpp
   src/splits.cpp
   src/training.cpp

@@ -56,10 +56,6 @@ struct TrainArgs {
   int threads = 2;  ///< intra-op threads of the network trainers
 };
 
-/// Fits the Social Force Model parameters of one split and writes models/sfm_<goals>_<split>.json
-/// (apps/covnav/train_sfm.cpp).
-int runTrainSfm(const TrainArgs& args);
-
 /// The ETH/UCY folder for a --data value (prediction::resolveDataRoot); its error names the flag.
 std::string dataRootFromFlag(const std::string& data_flag);
 

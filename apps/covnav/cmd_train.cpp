@@ -11,7 +11,7 @@ namespace covnav::apps {
 
 namespace {
 
-int runTrainNetwork(const TrainArgs& args, const std::string& command) {
+int runTrain(const TrainArgs& args, const std::string& command) {
   covnav::prediction::TrainOptions o;
   o.model = args.model;
   o.split = args.split;
@@ -22,6 +22,7 @@ int runTrainNetwork(const TrainArgs& args, const std::string& command) {
   o.resume = args.resume;
   o.progress = !args.no_progress;
   o.threads = args.threads;
+  o.goals = args.goals;
   o.command = command;
   const auto rep = covnav::prediction::trainModel(o);
   std::cout << rep.summary << "\nwrote " << rep.model_path << "\n";
@@ -40,10 +41,6 @@ void addTrainCommand(CLI::App& root, CommandList& commands) {
     models.push_back(t.model);
     help += " " + t.model + " (" + t.description + "),";
   }
-#ifdef COVNAV_HAVE_TRAIN_SFM
-  models.push_back("sfm");
-  help += " sfm (Social Force Model with --goals)";
-#endif
   cmd->add_option("model", args->model, help)->required()->check(CLI::IsMember(models));
   std::vector<std::string> splits = covnav::prediction::splitNames();
   splits.push_back("all5");
@@ -65,12 +62,7 @@ void addTrainCommand(CLI::App& root, CommandList& commands) {
                   "count)")
       ->check(CLI::Range(1, 64));
   recordCommandLine(cmd, "covnav train", command);
-  commands.push_back({cmd, [args, command]() -> int {
-#ifdef COVNAV_HAVE_TRAIN_SFM
-                        if (args->model == "sfm") return runTrainSfm(*args);
-#endif
-                        return runTrainNetwork(*args, *command);
-                      }});
+  commands.push_back({cmd, [args, command] { return runTrain(*args, *command); }});
 }
 
 }  // namespace covnav::apps

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 
 #include "covnav/core/error.h"
 #include "covnav/prediction/kinematic_model.h"
@@ -12,6 +13,7 @@
 #include "learned_baselines.h"
 #include "networks.h"
 #include "nn_torch.h"
+#include "sfm_registration.h"
 
 namespace covnav::prediction {
 
@@ -43,51 +45,77 @@ TrainReport trainKinematic(const TrainOptions& o, KinematicMean mean) {
   return rep;
 }
 
+/// A trainer of the table: what `covnav train` lists, and the function that runs it.
+struct Trainer {
+  TrainerInfo info;
+  std::function<TrainReport(const TrainOptions&)> train;
+};
+
+/// The one table of trainers, in the order the CLI lists them.
+const std::vector<Trainer>& trainerTable() {
+  static const std::vector<Trainer> kTable = {
+      {{"goal", "transformer goal predictor"}, detail::trainGoalTransformer},
+      {{"covnet", "CovarianceNet around sfm_goal"},
+       [](const TrainOptions& o) { return detail::trainCovarianceNet(o, "covnet", "sfm_goal"); }},
+      {{"covnet_cv", "CovarianceNet around cv"},
+       [](const TrainOptions& o) { return detail::trainCovarianceNet(o, "covnet_cv", "cv"); }},
+      {{"covnet_mix", "CovarianceNet with a stays / moves mixture head around sfm_goal"},
+       detail::trainCovNetMix},
+      {{"cv", "covariance growth of the constant-velocity predictor (maximum likelihood)"},
+       [](const TrainOptions& o) { return trainKinematic(o, KinematicMean::kConstantVelocity); }},
+      {{"linear", "covariance growth of the least-squares linear predictor"},
+       [](const TrainOptions& o) { return trainKinematic(o, KinematicMean::kLinearFit); }},
+      {{"sfm",
+        "Social Force Model, its growth covariance and forward-propagation noise, toward gt, cv "
+        "or transformer goals"},
+       detail::trainSocialForce},
+      {{"social_lstm", "Social-LSTM (Alahi et al. 2016)"}, detail::trainSocialLstm},
+      {{"trajectron", "Trajectron++-style CVAE (Salzmann et al. 2020)"}, detail::trainTrajectron},
+  };
+  return kTable;
+}
+
+const Trainer* findTrainer(const std::string& model) {
+  for (const auto& t : trainerTable()) {
+    if (t.info.model == model) return &t;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 const std::vector<TrainerInfo>& trainers() {
-  static const std::vector<TrainerInfo> kTrainers = {
-      {"goal", "transformer goal predictor"},
-      {"covnet", "CovarianceNet around sfm_goal"},
-      {"covnet_cv", "CovarianceNet around cv"},
-      {"covnet_mix", "CovarianceNet with a stays / moves mixture head around sfm_goal"},
-      {"cv", "covariance growth of the constant-velocity predictor (maximum likelihood)"},
-      {"linear", "covariance growth of the least-squares linear predictor"},
-      {"social_lstm", "Social-LSTM (Alahi et al. 2016)"},
-      {"trajectron", "Trajectron++-style CVAE (Salzmann et al. 2020)"},
-  };
-  return kTrainers;
+  static const std::vector<TrainerInfo> kInfo = [] {
+    std::vector<TrainerInfo> out;
+    for (const auto& t : trainerTable()) out.push_back(t.info);
+    return out;
+  }();
+  return kInfo;
 }
 
 std::string TrainOptions::validate() const {
-  const auto& t = trainers();
-  if (std::none_of(t.begin(), t.end(), [&](const TrainerInfo& i) { return i.model == model; })) {
+  if (!findTrainer(model)) {
     std::string known;
-    for (const auto& i : t) known += (known.empty() ? "" : ", ") + i.model;
+    for (const auto& i : trainers()) known += (known.empty() ? "" : ", ") + i.model;
     return "unknown model '" + model + "' (known: " + known + ")";
   }
   if (split != "all5" && !isSplitName(split)) return "unknown split '" + split + "'";
   if (models_dir.empty()) return "no models folder given";
   if (epochs < 0) return "epochs must be >= 0";
   if (threads < 1) return "threads must be >= 1";
+  if (model == "sfm" && goals != "gt" && goals != "cv" && goals != "transformer") {
+    return "sfm goals must be gt, cv or transformer, not '" + goals + "'";
+  }
   return {};
 }
 
 TrainReport trainModel(const TrainOptions& options) {
   if (auto p = options.validate(); !p.empty()) throw Error("train: " + p);
   try {
-    if (options.model == "goal") return detail::trainGoalTransformer(options);
-    if (options.model == "covnet") return detail::trainCovarianceNet(options, "covnet", "sfm_goal");
-    if (options.model == "covnet_cv") return detail::trainCovarianceNet(options, "covnet_cv", "cv");
-    if (options.model == "covnet_mix") return detail::trainCovNetMix(options);
-    if (options.model == "cv") return trainKinematic(options, KinematicMean::kConstantVelocity);
-    if (options.model == "linear") return trainKinematic(options, KinematicMean::kLinearFit);
-    if (options.model == "social_lstm") return detail::trainSocialLstm(options);
-    if (options.model == "trajectron") return detail::trainTrajectron(options);
+    return findTrainer(options.model)->train(options);
   } catch (const c10::Error& e) {
     throw Error("train " + options.model + ": libtorch failed: " + e.what_without_backtrace());
   }
-  throw Error("train: unknown model '" + options.model + "'");
 }
 
 std::string readModelMetadata(const std::string& path, const std::string& model,

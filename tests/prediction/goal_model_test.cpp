@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -157,4 +158,26 @@ TEST(GoalModel, BadModelFilesGiveClearErrors) {
   ASSERT_TRUE(fs::exists(ckpt));
   msg = errorOf([&] { readModelMetadata(ckpt.string(), "goal"); });
   EXPECT_NE(msg.find("no covnav metadata"), std::string::npos) << msg;
+}
+
+TEST(Training, OneTableListsEveryTrainerAndChecksTheSfmGoals) {
+  std::vector<std::string> names;
+  for (const auto& t : trainers()) {
+    names.push_back(t.model);
+    EXPECT_FALSE(t.description.empty()) << t.model;
+  }
+  for (const char* m : {"goal", "covnet", "covnet_cv", "covnet_mix", "cv", "linear", "sfm",
+                        "social_lstm", "trajectron"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), m), names.end()) << m;
+  }
+  TrainOptions o;
+  o.model = "sfm";
+  o.split = "eth";
+  o.models_dir = "/tmp";
+  EXPECT_EQ(o.validate(), "");
+  o.goals = "oracle";
+  EXPECT_NE(o.validate().find("goals"), std::string::npos);
+  o.model = "nomodel";
+  EXPECT_NE(o.validate().find("unknown model 'nomodel'"), std::string::npos);
+  EXPECT_THROW(trainModel(o), covnav::Error);
 }

@@ -7,7 +7,7 @@ namespace covnav::prediction {
 
 /// Options of one training run (`covnav train MODEL`).
 struct TrainOptions {
-  std::string model;       ///< one of trainers() (goal, covnet, covnet_cv, cv, linear)
+  std::string model;       ///< one of trainers() (goal, covnet, cv, sfm, ...)
   std::string split;       ///< eth|hotel|univ|zara1|zara2|all5
   std::string data_root;   ///< ETH/UCY root
   std::string models_dir;  ///< where models/<model>_<split>.pt is written
@@ -16,6 +16,7 @@ struct TrainOptions {
   bool resume = false;  ///< continue from models_dir/checkpoints/<model>_<split>.ckpt
   bool progress = true;
   int threads = 2;      ///< intra-op threads
+  std::string goals = "gt";  ///< sfm only: the goals of the fit (gt, cv or transformer)
   std::string command;  ///< the command line, stored in the model's metadata
   std::string validate() const;
 };
@@ -40,7 +41,7 @@ struct TrainerInfo {
 /// Every trainer of the library (one table; the CLI lists these).
 const std::vector<TrainerInfo>& trainers();
 
-/// Trains a model (a network, or the cv/linear covariance fit) on <data_root>/<split>/train (all
+/// Trains a model (a network, the Social Force Model fit, or the cv/linear covariance fit) on <data_root>/<split>/train (all
 /// five train parts for all5), early-stopped on val, and writes it atomically; the file that was
 /// there stays until the new one is complete. Deterministic for a seed and thread count. Throws
 /// covnav::Error on bad options or data.
