@@ -5,22 +5,16 @@
 
 #include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/prediction/metrics.h"
+#include "covnav/prediction/synthetic_walkers.h"
 
 namespace {
 
+/// prediction::syntheticObservation: agents walking in a 15 x 15 m square, 8 observed steps.
 covnav::prediction::Observation makeCrowd(int agents) {
-  std::mt19937 rng(7);
-  std::normal_distribution<double> n(0.0, 1.0);
-  covnav::prediction::Observation obs;
-  obs.t0_s = 2.8;
-  for (int a = 0; a < agents; ++a) {
-    covnav::core::AgentTrack t;
-    t.id = a;
-    Eigen::Vector2d p(n(rng) * 5, n(rng) * 5), v(n(rng), n(rng));
-    for (int k = 0; k < 8; ++k) t.append(0.4 * k, p + v * 0.4 * k);
-    obs.agents.push_back(t);
-  }
-  return obs;
+  covnav::prediction::SyntheticWalkersOptions o;
+  o.agents = agents;
+  o.seed = 7;
+  return covnav::prediction::syntheticObservation(o, 2.8);
 }
 
 void BM_PredictCv(benchmark::State& state) {

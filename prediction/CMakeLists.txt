@@ -38,6 +38,7 @@ covnav_add_library(NAME prediction SOURCES
   src/social_force_training.cpp
   src/social_lstm.cpp
   src/splits.cpp
+  src/synthetic_walkers.cpp
   src/training.cpp
   src/trajectron.cpp
   src/windows.cpp)

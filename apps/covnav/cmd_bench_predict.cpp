@@ -13,7 +13,6 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -22,6 +21,7 @@
 #include "covnav/core/error.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
+#include "covnav/prediction/synthetic_walkers.h"
 #include "covnav/prediction/training.h"
 
 namespace covnav::apps {
@@ -50,35 +50,14 @@ constexpr int kWarmupCalls = 10;
 
 /// N agents at t0 uniform in a 15 x 15 m square (so that most are each other's neighbours),
 /// walking at 0.8-1.6 m/s in uniform directions, with full 8-step histories (slightly curved,
-/// 1 cm noise). std::mt19937_64 with 53-bit uniforms: the same scene on every platform.
+/// 1 cm noise): prediction::syntheticObservation, the same scene on every platform.
 pred::Observation syntheticScene(int n, unsigned seed) {
-  std::mt19937_64 rng(seed * 1000003ULL + static_cast<unsigned>(n));
-  auto u = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
-  pred::Observation obs;
-  obs.t0_s = 100.0;
-  obs.dt_s = kDtS;
-  obs.horizon_steps = kHorizonSteps;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d p0(kAreaM * u(), kAreaM * u());
-    const double speed_mps = 0.8 + 0.8 * u();
-    const double heading = 2.0 * M_PI * u();
-    const double turn_rad_per_s = 0.2 * (u() - 0.5);
-    core::AgentTrack track;
-    track.id = i;
-    std::vector<Eigen::Vector2d> back(kObsLen);
-    Eigen::Vector2d p = p0;
-    for (int k = kObsLen - 1; k >= 0; --k) {
-      back[k] = p;
-      const double h = heading - turn_rad_per_s * (kObsLen - 1 - k) * kDtS;
-      p -= speed_mps * kDtS * Eigen::Vector2d(std::cos(h), std::sin(h));
-    }
-    for (int k = 0; k < kObsLen; ++k) {
-      const Eigen::Vector2d noise(0.01 * (u() - 0.5), 0.01 * (u() - 0.5));
-      track.append(obs.t0_s - (kObsLen - 1 - k) * kDtS, back[k] + noise);
-    }
-    obs.agents.push_back(std::move(track));
-  }
-  return obs;
+  pred::SyntheticWalkersOptions o;
+  o.agents = n;
+  o.seed = seed * 1000003ULL + static_cast<unsigned>(n);
+  o.area_m = kAreaM;
+  o.dt_s = kDtS;
+  return pred::syntheticObservation(o, 100.0, kObsLen, kHorizonSteps);
 }
 
 double threadCpuSeconds() {

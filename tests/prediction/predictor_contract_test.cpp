@@ -11,33 +11,19 @@
 #include "covnav/prediction/dataset.h"
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/predictor_registry.h"
+#include "covnav/prediction/synthetic_walkers.h"
 
 using namespace covnav::prediction;
 
 namespace {
 
-// Ten walkers on curved, noisy paths, some arriving late and some leaving early.
+// Ten walkers on curved, noisy paths over 40 frames, some arriving late and some leaving early
+// (prediction::syntheticRecording).
 RecordedScene syntheticScene(unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> z(0.0, 1.0);
-  std::string text;
-  std::vector<std::tuple<long, int, double, double>> rows;
-  for (int id = 0; id < 10; ++id) {
-    const long first = 10 * (id % 4);
-    const int frames = 40 - 3 * (id % 3);
-    Eigen::Vector2d p(z(rng) * 3, z(rng) * 3), v(1.0 + 0.2 * z(rng), 0.3 * z(rng));
-    for (int k = 0; k < frames; ++k) {
-      rows.emplace_back(first + 10 * k, id, p.x(), p.y());
-      v += Eigen::Vector2d(0.05 * z(rng), 0.05 * z(rng));
-      p += 0.4 * v + Eigen::Vector2d(0.02 * z(rng), 0.02 * z(rng));
-    }
-  }
-  std::sort(rows.begin(), rows.end());
-  for (const auto& [f, id, x, y] : rows) {
-    text += std::to_string(f) + "\t" + std::to_string(id) + "\t" + std::to_string(x) + "\t" +
-            std::to_string(y) + "\n";
-  }
-  return parseTrajectoryText(text, "synthetic");
+  SyntheticWalkersOptions o;
+  o.agents = 10;
+  o.seed = seed;
+  return syntheticRecording(o, 40);
 }
 
 /// Every predictor is built from the committed models of one split, as evaluate builds them (a
