@@ -2,6 +2,7 @@
 
 #include "covnav/core/error.h"
 #include "covnav/prediction/folders.h"
+#include "covnav/prediction/predictor_errors.h"
 #include "covnav/prediction/predictor_registry.h"
 
 namespace covnav::apps {
@@ -15,11 +16,11 @@ std::string dataRootFromFlag(const std::string& data_flag) {
 }
 
 void requireRegisteredPredictor(const std::string& name) {
-  const auto& registry = covnav::prediction::PredictorRegistry::instance();
-  if (registry.contains(name)) return;
-  std::string known;
-  for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
-  throw UsageError("unknown predictor '" + name + "' (known: " + known + ")");
+  try {
+    (void)covnav::prediction::PredictorRegistry::instance().entry(name);
+  } catch (const covnav::prediction::UnknownPredictorError& e) {
+    throw UsageError(e.what());  // a bad flag value: exit 2 like a parse error
+  }
 }
 
 void recordCommandLine(CLI::App* cmd, const std::string& prefix, std::shared_ptr<std::string> out) {

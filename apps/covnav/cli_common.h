@@ -68,7 +68,8 @@ struct UsageError : std::runtime_error {
 /// option with its values), for the metadata of the files a command writes.
 void recordCommandLine(CLI::App* cmd, const std::string& prefix, std::shared_ptr<std::string> out);
 
-/// Throws UsageError, listing the registered names, unless `name` is a registered predictor.
+/// Throws UsageError with the registry's message (prediction::UnknownPredictorError) unless
+/// `name` is a registered predictor.
 void requireRegisteredPredictor(const std::string& name);
 
 }  // namespace covnav::apps

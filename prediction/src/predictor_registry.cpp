@@ -6,6 +6,7 @@
 #include "builtin_predictors.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/folders.h"
+#include "covnav/prediction/predictor_errors.h"
 
 namespace covnav::prediction {
 
@@ -31,6 +32,17 @@ std::string PredictorConfig::validate() const {
   return options.validate();
 }
 
+namespace {
+std::string unknownMessage(const std::string& name, const std::vector<std::string>& known) {
+  std::string list;
+  for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+  return "unknown predictor '" + name + "' (known: " + list + ")";
+}
+}  // namespace
+
+UnknownPredictorError::UnknownPredictorError(std::string name, std::vector<std::string> known)
+    : Error(unknownMessage(name, known)), name_(std::move(name)), known_(std::move(known)) {}
+
 PredictorRegistry& PredictorRegistry::instance() {
   static PredictorRegistry registry;
   return registry;
@@ -52,9 +64,7 @@ const PredictorRegistry::Entry& PredictorRegistry::entry(const std::string& name
   for (const auto& e : entries_) {
     if (e.name == name) return e;
   }
-  std::string known;
-  for (const auto& e : entries_) known += (known.empty() ? "" : ", ") + e.name;
-  throw Error("unknown predictor '" + name + "' (known: " + known + ")");
+  throw UnknownPredictorError(name, names());
 }
 
 std::unique_ptr<Predictor> PredictorRegistry::create(const std::string& name,

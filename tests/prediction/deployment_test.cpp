@@ -15,6 +15,7 @@
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/folders.h"
 #include "covnav/prediction/kinematic_model.h"
+#include "covnav/prediction/predictor_errors.h"
 #include "covnav/prediction/predictor_registry.h"
 
 using namespace covnav::prediction;
@@ -166,6 +167,14 @@ TEST(MakePredictor, RejectsUnknownSetsAndOptions) {
   EXPECT_FALSE(o.validate().empty());
   EXPECT_NE(errorOf([] { makePredictor("nope"); }).find("unknown predictor 'nope'"),
             std::string::npos);
+  // A typed error, so that a caller (the CLI) can tell a bad name from a bad model file.
+  try {
+    makePredictor("nope");
+    ADD_FAILURE() << "no error for an unknown predictor";
+  } catch (const UnknownPredictorError& e) {
+    EXPECT_EQ(e.name(), "nope");
+    EXPECT_EQ(e.known(), PredictorRegistry::instance().names());
+  }
 }
 
 TEST(MakePredictor, OptionsReachThePredictor) {

@@ -366,7 +366,7 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
   if (missing > 0)
     throw Error("episode set: found only " + std::to_string(s.episodes.size()) + " of " +
                 std::to_string(o.episodes) + " episodes for " + s.name +
-                " (relax --min-encounters or the lengths)");
+                " (relax the minimum number of encounters or the episode lengths)");
   std::stable_sort(s.episodes.begin(), s.episodes.end(), [](const Episode& a, const Episode& b) {
     return a.start_time_s < b.start_time_s;
   });
