@@ -22,6 +22,7 @@
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
+#include "json_fields.h"
 
 namespace covnav::prediction {
 
@@ -59,6 +60,12 @@ std::string CalibrateOptions::validate() const {
 }
 
 namespace detail {
+
+/// The fields every calibration file holds, whatever its method (one list; each method's own
+/// fields are written and read below).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(CalibrationModel, method, base, model_set, dt_s,
+                                                horizon_steps, sigma_floor_m, standing_speed_mps,
+                                                val_seed, command, alpha, report)
 
 namespace {
 constexpr const char* kFormatName = "covnav-calibration";
@@ -100,19 +107,9 @@ std::string CalibrationModel::validate() const {
 
 void saveCalibrationModel(const CalibrationModel& m, const std::string& path) {
   if (auto p = m.validate(); !p.empty()) throw Error(path + ": refusing to save: " + p);
-  json j;
+  json j = m;
   j["format"] = kFormatName;
   j["format_version"] = CalibrationModel::kFormatVersion;
-  j["method"] = m.method;
-  j["base"] = m.base;
-  j["model_set"] = m.model_set;
-  j["dt_s"] = m.dt_s;
-  j["horizon_steps"] = m.horizon_steps;
-  j["sigma_floor_m"] = m.sigma_floor_m;
-  j["standing_speed_mps"] = m.standing_speed_mps;
-  j["val_seed"] = m.val_seed;
-  j["command"] = m.command;
-  j["alpha"] = m.alpha;
   if (m.method == "gsm") {
     j["scales"] = m.scales;
     j["weights"] = {{"moving", m.weights[0]}, {"standing", m.weights[1]}};
@@ -123,7 +120,6 @@ void saveCalibrationModel(const CalibrationModel& m, const std::string& path) {
     j["min_scale"] = m.min_scale;
     j["max_scale"] = m.max_scale;
   }
-  j["report"] = m.report;
   core::writeFileAtomic(path, j.dump(1) + "\n");
 }
 
@@ -156,13 +152,12 @@ CalibrationModel loadCalibrationModel(const std::string& path, const std::string
       throw Error(path + ": holds " + m.method + " of " + m.base + " on " + m.model_set +
                   ", expected " + method + " of " + base + " on " + set + "; " + how);
     }
-    m.dt_s = j.at("dt_s").get<double>();
-    m.horizon_steps = j.at("horizon_steps").get<int>();
-    m.sigma_floor_m = j.at("sigma_floor_m").get<double>();
-    m.standing_speed_mps = j.at("standing_speed_mps").get<double>();
-    m.val_seed = j.at("val_seed").get<std::uint64_t>();
-    m.command = j.value("command", std::string());
-    m.alpha = j.at("alpha").get<double>();
+    try {
+      checkFields(j, json(CalibrationModel{}), path, {"command", "report"});
+    } catch (const Error& e) {
+      throw Error(std::string(e.what()) + "; " + how);
+    }
+    m = j.get<CalibrationModel>();
     if (m.method == "gsm") {
       m.scales = j.at("scales").get<std::vector<double>>();
       m.weights = {j.at("weights").at("moving").get<std::vector<std::vector<double>>>(),
@@ -174,7 +169,6 @@ CalibrationModel loadCalibrationModel(const std::string& path, const std::string
       m.min_scale = j.at("min_scale").get<double>();
       m.max_scale = j.at("max_scale").get<double>();
     }
-    m.report = j.value("report", json::object());
   } catch (const json::exception& e) {
     throw Error(path + ": not a valid calibration file (" + e.what() + "); " + how);
   }

@@ -8,15 +8,9 @@
 
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
+#include "model_json.h"
 
 namespace covnav::prediction {
-
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(GrowthParams, obs_noise_long_m, obs_noise_lat_m,
-                                                vel_noise_long_mps, vel_noise_lat_mps,
-                                                vel_noise_per_speed_long, vel_noise_per_speed_lat,
-                                                accel_psd_long, accel_psd_lat)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(GrowthFitReport, samples, mean_nll, iterations,
-                                                converged, summary)
 
 namespace {
 

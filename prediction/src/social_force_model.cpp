@@ -8,6 +8,7 @@
 
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
+#include "model_json.h"
 
 namespace covnav::prediction {
 
@@ -23,32 +24,6 @@ std::string retrainHint(const std::string& split, const std::string& goals) {
          " --goals " + (goals.empty() ? "gt|cv|transformer" : goals) + "`";
 }
 
-json paramsJson(const SocialForceParams& p) {
-  return {{"relaxation_time_s", p.relaxation_time_s},
-          {"repulsion_mps2", p.repulsion_mps2},
-          {"repulsion_range_m", p.repulsion_range_m},
-          {"anisotropy", p.anisotropy},
-          {"agent_radius_m", p.agent_radius_m},
-          {"obstacle_repulsion_mps2", p.obstacle_repulsion_mps2},
-          {"obstacle_range_m", p.obstacle_range_m},
-          {"max_speed_factor", p.max_speed_factor},
-          {"substeps", p.substeps},
-          {"standing_speed_mps", p.standing_speed_mps},
-          {"goal_softening_m", p.goal_softening_m},
-          {"cutoff_ranges", p.cutoff_ranges}};
-}
-
-json growthJson(const GrowthParams& g) {
-  return {{"obs_noise_long_m", g.obs_noise_long_m},
-          {"obs_noise_lat_m", g.obs_noise_lat_m},
-          {"vel_noise_long_mps", g.vel_noise_long_mps},
-          {"vel_noise_lat_mps", g.vel_noise_lat_mps},
-          {"vel_noise_per_speed_long", g.vel_noise_per_speed_long},
-          {"vel_noise_per_speed_lat", g.vel_noise_per_speed_lat},
-          {"accel_psd_long", g.accel_psd_long},
-          {"accel_psd_lat", g.accel_psd_lat}};
-}
-
 /// Reads a required field, naming the file and the key on a missing or mistyped value.
 template <typename V>
 V field(const json& j, const char* key, const std::string& where) {
@@ -60,6 +35,18 @@ V field(const json& j, const char* key, const std::string& where) {
   } catch (const json::exception&) {
     throw Error(where + ": field '" + key + "' has the wrong type (" +
                 std::string(j.at(key).type_name()) + ")");
+  }
+}
+
+/// An informative section (a fit report): read what is there, the struct's defaults for the
+/// rest; a missing or mistyped section leaves the defaults.
+template <typename T>
+void optionalSection(const json& j, const char* key, T* out) {
+  if (!j.contains(key) || !j.at(key).is_object()) return;
+  try {
+    *out = j.at(key).get<T>();
+  } catch (const json::exception&) {
+    *out = T{};
   }
 }
 
@@ -99,55 +86,14 @@ void saveSocialForceModel(const SocialForceModel& m, const std::string& path) {
   j["obs_len"] = m.obs_len;
   j["pred_len"] = m.pred_len;
   j["training_command"] = m.training_command;
-  j["params"] = paramsJson(m.params);
-  j["growth"] = growthJson(m.growth);
-  auto noise_json = [](const FpNoise& n) {
-    return json{{"obs_noise_m", n.obs_noise_m},
-                {"accel_psd_long", n.accel_psd_long},
-                {"accel_psd_lat", n.accel_psd_lat}};
-  };
-  j["fp_noise"] = noise_json(m.fp_noise);
-  j["fp_q_noise"] = noise_json(m.fp_q_noise);
-  const auto& f = m.fit;
-  j["fit_report"] = {{"windows_available", f.windows_available},
-                     {"windows_used", f.windows_used},
-                     {"targets", f.targets},
-                     {"initial_cost", f.initial_cost},
-                     {"final_cost", f.final_cost},
-                     {"ade_initial_m", f.ade_initial_m},
-                     {"fde_initial_m", f.fde_initial_m},
-                     {"ade_fitted_m", f.ade_fitted_m},
-                     {"fde_fitted_m", f.fde_fitted_m},
-                     {"start_costs", f.start_costs},
-                     {"best_start", f.best_start},
-                     {"iterations", f.iterations},
-                     {"converged", f.converged},
-                     {"seconds", f.seconds},
-                     {"summary", f.summary}};
-  j["growth_fit_report"] = {{"samples", m.growth_fit.samples},
-                            {"mean_nll", m.growth_fit.mean_nll},
-                            {"iterations", m.growth_fit.iterations},
-                            {"converged", m.growth_fit.converged},
-                            {"summary", m.growth_fit.summary}};
-  j["fp_noise_fit_report"] = {{"windows_used", m.fp_fit.windows_used},
-                              {"targets", m.fp_fit.targets},
-                              {"mean_nll_q", m.fp_fit.mean_nll_q},
-                              {"mean_nll_plain", m.fp_fit.mean_nll_plain},
-                              {"plain_ml_obs_noise_m", m.fp_fit.plain_ml_obs_noise_m},
-                              {"mean_nll_plain_ml", m.fp_fit.mean_nll_plain_ml},
-                              {"iterations", m.fp_fit.iterations},
-                              {"converged", m.fp_fit.converged},
-                              {"seconds", m.fp_fit.seconds},
-                              {"summary", m.fp_fit.summary}};
-  j["validation"] = json::array();
-  for (const auto& v : m.validation) {
-    j["validation"].push_back({{"predictor", v.predictor},
-                               {"ade_m", v.ade_m},
-                               {"fde_m", v.fde_m},
-                               {"nll", v.nll},
-                               {"ppei1", v.ppei1},
-                               {"ppei3", v.ppei3}});
-  }
+  j["params"] = m.params;
+  j["growth"] = m.growth;
+  j["fp_noise"] = m.fp_noise;
+  j["fp_q_noise"] = m.fp_q_noise;
+  j["fit_report"] = m.fit;
+  j["growth_fit_report"] = m.growth_fit;
+  j["fp_noise_fit_report"] = m.fp_fit;
+  j["validation"] = m.validation;
   core::writeFileAtomic(path, j.dump(2) + "\n");
 }
 
@@ -157,7 +103,7 @@ SocialForceModel loadSocialForceModel(const std::string& path, const std::string
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     throw Error(path + ": SFM model file not found; " + hint +
-                " (or pass --models DIR pointing at a folder that holds it)");
+                " (or set the models folder to one that holds it)");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the SFM model file");
@@ -196,97 +142,23 @@ SocialForceModel loadSocialForceModel(const std::string& path, const std::string
   m.obs_len = field<int>(j, "obs_len", path);
   m.pred_len = field<int>(j, "pred_len", path);
   m.training_command = field<std::string>(j, "training_command", path);
-  const std::string pw = path + ": params";
-  const json& p = j.contains("params") ? j["params"] : json();
-  m.params.relaxation_time_s = field<double>(p, "relaxation_time_s", pw);
-  m.params.repulsion_mps2 = field<double>(p, "repulsion_mps2", pw);
-  m.params.repulsion_range_m = field<double>(p, "repulsion_range_m", pw);
-  m.params.anisotropy = field<double>(p, "anisotropy", pw);
-  m.params.agent_radius_m = field<double>(p, "agent_radius_m", pw);
-  m.params.obstacle_repulsion_mps2 = field<double>(p, "obstacle_repulsion_mps2", pw);
-  m.params.obstacle_range_m = field<double>(p, "obstacle_range_m", pw);
-  m.params.max_speed_factor = field<double>(p, "max_speed_factor", pw);
-  m.params.substeps = field<int>(p, "substeps", pw);
-  m.params.standing_speed_mps = field<double>(p, "standing_speed_mps", pw);
-  m.params.goal_softening_m = field<double>(p, "goal_softening_m", pw);
-  m.params.cutoff_ranges = field<double>(p, "cutoff_ranges", pw);
-  const std::string gw = path + ": growth";
-  const json& g = j.contains("growth") ? j["growth"] : json();
-  m.growth.obs_noise_long_m = field<double>(g, "obs_noise_long_m", gw);
-  m.growth.obs_noise_lat_m = field<double>(g, "obs_noise_lat_m", gw);
-  m.growth.vel_noise_long_mps = field<double>(g, "vel_noise_long_mps", gw);
-  m.growth.vel_noise_lat_mps = field<double>(g, "vel_noise_lat_mps", gw);
-  m.growth.vel_noise_per_speed_long = field<double>(g, "vel_noise_per_speed_long", gw);
-  m.growth.vel_noise_per_speed_lat = field<double>(g, "vel_noise_per_speed_lat", gw);
-  m.growth.accel_psd_long = field<double>(g, "accel_psd_long", gw);
-  m.growth.accel_psd_lat = field<double>(g, "accel_psd_lat", gw);
-  auto read_noise = [&](const char* key) {
-    const std::string where = path + ": " + key;
-    const json& f = j.contains(key) ? j[key] : json();
-    FpNoise n;
-    n.obs_noise_m = field<double>(f, "obs_noise_m", where);
-    n.accel_psd_long = field<double>(f, "accel_psd_long", where);
-    n.accel_psd_lat = field<double>(f, "accel_psd_lat", where);
-    return n;
-  };
-  m.fp_noise = read_noise("fp_noise");
-  m.fp_q_noise = read_noise("fp_q_noise");
+  m.params = detail::requiredSection<SocialForceParams>(j, "params", path);
+  m.growth = detail::requiredSection<GrowthParams>(j, "growth", path);
+  m.fp_noise = detail::requiredSection<FpNoise>(j, "fp_noise", path);
+  m.fp_q_noise = detail::requiredSection<FpNoise>(j, "fp_q_noise", path);
   // Reports are informative: read what is there, never fail on them.
-  try {
-    if (j.contains("fit_report") && j["fit_report"].is_object()) {
-      const json& r = j["fit_report"];
-      m.fit.windows_available = r.value("windows_available", std::size_t{0});
-      m.fit.windows_used = r.value("windows_used", std::size_t{0});
-      m.fit.targets = r.value("targets", std::size_t{0});
-      m.fit.initial_cost = r.value("initial_cost", 0.0);
-      m.fit.final_cost = r.value("final_cost", 0.0);
-      m.fit.ade_initial_m = r.value("ade_initial_m", 0.0);
-      m.fit.fde_initial_m = r.value("fde_initial_m", 0.0);
-      m.fit.ade_fitted_m = r.value("ade_fitted_m", 0.0);
-      m.fit.fde_fitted_m = r.value("fde_fitted_m", 0.0);
-      m.fit.start_costs = r.value("start_costs", std::vector<double>());
-      m.fit.best_start = r.value("best_start", 0);
-      m.fit.iterations = r.value("iterations", 0);
-      m.fit.converged = r.value("converged", false);
-      m.fit.seconds = r.value("seconds", 0.0);
-      m.fit.summary = r.value("summary", std::string());
-    }
-    if (j.contains("growth_fit_report") && j["growth_fit_report"].is_object()) {
-      const json& r = j["growth_fit_report"];
-      m.growth_fit.samples = r.value("samples", std::size_t{0});
-      m.growth_fit.mean_nll = r.value("mean_nll", 0.0);
-      m.growth_fit.iterations = r.value("iterations", 0);
-      m.growth_fit.converged = r.value("converged", false);
-      m.growth_fit.summary = r.value("summary", std::string());
-    }
-    if (j.contains("fp_noise_fit_report") && j["fp_noise_fit_report"].is_object()) {
-      const json& r = j["fp_noise_fit_report"];
-      m.fp_fit.windows_used = r.value("windows_used", std::size_t{0});
-      m.fp_fit.targets = r.value("targets", std::size_t{0});
-      m.fp_fit.mean_nll_q = r.value("mean_nll_q", 0.0);
-      m.fp_fit.mean_nll_plain = r.value("mean_nll_plain", 0.0);
-      m.fp_fit.plain_ml_obs_noise_m = r.value("plain_ml_obs_noise_m", 0.0);
-      m.fp_fit.mean_nll_plain_ml = r.value("mean_nll_plain_ml", 0.0);
-      m.fp_fit.iterations = r.value("iterations", 0);
-      m.fp_fit.converged = r.value("converged", false);
-      m.fp_fit.seconds = r.value("seconds", 0.0);
-      m.fp_fit.summary = r.value("summary", std::string());
-    }
-    if (j.contains("validation") && j["validation"].is_array()) {
-      for (const auto& v : j["validation"]) {
-        if (!v.is_object()) continue;
-        SfmValidationRow row;
-        row.predictor = v.value("predictor", std::string());
-        row.ade_m = v.value("ade_m", 0.0);
-        row.fde_m = v.value("fde_m", 0.0);
-        row.nll = v.value("nll", 0.0);
-        row.ppei1 = v.value("ppei1", 0.0);
-        row.ppei3 = v.value("ppei3", 0.0);
-        m.validation.push_back(row);
+  optionalSection(j, "fit_report", &m.fit);
+  optionalSection(j, "growth_fit_report", &m.growth_fit);
+  optionalSection(j, "fp_noise_fit_report", &m.fp_fit);
+  if (j.contains("validation") && j["validation"].is_array()) {
+    for (const auto& v : j["validation"]) {
+      if (!v.is_object()) continue;
+      try {
+        m.validation.push_back(v.get<SfmValidationRow>());
+      } catch (const json::exception&) {
+        // A mistyped row is left out.
       }
     }
-  } catch (const json::exception&) {
-    // A mistyped report field leaves the rest of the report at its defaults.
   }
   if (const std::string problem = m.validate(); !problem.empty()) {
     throw Error(path + ": invalid SFM model: " + problem + "; " + hint);
