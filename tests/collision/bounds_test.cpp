@@ -13,12 +13,14 @@ using namespace covnav::collision;
 
 namespace {
 
-/// Smallest bound - exact over the cases (negative means the bound failed somewhere); the exact
-/// probability from discProbability (checked against the polar reference in
-/// polar_reference_test.cpp), or from the polar reference itself when asked (slow).
+/// Smallest bound - exact over the cases (negative means the bound failed somewhere). The exact
+/// probability comes from the polar reference (polar_reference.h), which shares no geometry code
+/// with the collision module, on the pedestrian-like cases; on the extreme cases (anisotropy up
+/// to 1e4) its adaptive quadrature takes about 0.1 s a case, so there it is discProbability
+/// (itself checked against the polar reference in polar_reference_test.cpp).
 template <typename Bound>
 double minMargin(const std::vector<covnav::collision::DiscCase>& cases, Bound bound,
-                 bool polar_reference = false) {
+                 bool polar_reference = true) {
   double worst = 1.0;
   for (const auto& c : cases) {
     const double exact = polar_reference ? covnav::test::discProbabilityPolar(c.g, c.p, c.radius)
@@ -31,13 +33,13 @@ double minMargin(const std::vector<covnav::collision::DiscCase>& cases, Bound bo
 }  // namespace
 
 TEST(HalfPlaneBound, NeverBelowExactOnTypicalAndExtremeCases) {
-  // Exact is accurate to ~1e-10, so a margin above -1e-9 means the bound holds.
-  EXPECT_GT(minMargin(covnav::collision::typicalDiscCases(5000, 31), halfPlaneBound), -1e-9);
+  // The reference is accurate to ~1e-12, so a margin above -1e-9 means the bound holds.
+  EXPECT_GT(minMargin(covnav::collision::typicalDiscCases(250, 31), halfPlaneBound), -1e-9);
   EXPECT_GT(minMargin(covnav::collision::extremeDiscCases(3000, 32), halfPlaneBound, false), -1e-8);
 }
 
 TEST(AnnulusBound, NeverBelowExactOnTypicalAndExtremeCases) {
-  EXPECT_GT(minMargin(covnav::collision::typicalDiscCases(5000, 33), annulusBound), -1e-9);
+  EXPECT_GT(minMargin(covnav::collision::typicalDiscCases(250, 33), annulusBound), -1e-9);
   EXPECT_GT(minMargin(covnav::collision::extremeDiscCases(3000, 34), annulusBound, false), -1e-8);
 }
 
@@ -84,13 +86,13 @@ TEST(Bounds, TightnessIsReportedOnTheRiskRange) {
   // Tightness bound / exact for exact P in [1e-4, 0.1]: at least 1, and the half-plane bound is
   // the tighter one on the typical cases (it uses the direction, the annulus only a ring).
   std::vector<double> hp, an;
-  for (const auto& c : covnav::collision::typicalDiscCases(4000, 35)) {
-    const double p = discProbability(c.g, c.p, c.radius);
+  for (const auto& c : covnav::collision::typicalDiscCases(600, 35)) {
+    const double p = covnav::test::discProbabilityPolar(c.g, c.p, c.radius);
     if (p < 1e-4 || p > 0.1) continue;
     hp.push_back(halfPlaneBound(c.g, c.p, c.radius) / p);
     an.push_back(annulusBound(c.g, c.p, c.radius) / p);
   }
-  ASSERT_GT(hp.size(), 500u);
+  ASSERT_GT(hp.size(), 100u);
   std::sort(hp.begin(), hp.end());
   std::sort(an.begin(), an.end());
   EXPECT_GE(hp.front(), 1.0 - 1e-6);
