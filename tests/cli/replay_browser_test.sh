@@ -2,11 +2,16 @@
 # Opens a closed-loop HTML replay written by `covnav run` in headless Chromium (Debian's
 # chromium; --no-sandbox because CI runs as root) and checks that the page's script drew every
 # frame without a script error (the replay reports it in #status).
-# Usage: replay_browser_test.sh PATH/TO/covnav. Exit 77 (skipped) when chromium is missing.
+# Usage: replay_browser_test.sh PATH/TO/covnav. Exit 77 (skipped) when chromium is missing, except
+# under CI (CI=true or CI=1, as the data tests' runningInCi()), where a missing browser fails.
 set -u
 covnav=$1
 browser=$(command -v chromium || command -v chromium-browser || true)
-if [ -z "$browser" ]; then echo "replay_browser_test: no chromium (scripts/install-deps.sh installs it)"; exit 77; fi
+if [ -z "$browser" ]; then
+  echo "replay_browser_test: no chromium (scripts/install-deps.sh installs it)"
+  if [ "${CI:-}" = true ] || [ "${CI:-}" = 1 ]; then echo "FAIL: CI needs chromium"; exit 1; fi
+  exit 77
+fi
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 scen=$(dirname "$0")/../../scenarios/data
 "$covnav" scenarios generate "$scen/crossing.yaml" --episodes 2 --out "$tmp/sets" >/dev/null || exit 1

@@ -66,7 +66,6 @@ TEST(Metrics, CalibratedGaussianHitsTheIdeals) {
     }
   }
   EXPECT_NEAR(r.nll, closed / static_cast<double>(count), 1e-9);
-  EXPECT_NEAR(r.nll_top, r.nll, 1e-9);
   EXPECT_FALSE(r.mixture);
 }
 
@@ -169,6 +168,36 @@ TEST(Metrics, MixtureUsesItsMeanForDistancesTopComponentForPpeiAndMixtureNll) {
                    .logPdf({0, 0}),
               1e-12);
   EXPECT_LT(s.nll[0], s.nll_top[0]);
+}
+
+TEST(Metrics, MixtureNllAndTopComponentNllFromClosedForms) {
+  // a (weight 0.6, the top component): N((0, 0), I); b (0.4): N((1, 0), diag(4, 0.25)), whose
+  // sqrt(det) is 1, so both densities are exp(-d^2 / 2) / (2 pi) with their Mahalanobis d^2.
+  Eigen::Matrix2d cov_b = Eigen::Vector2d(4.0, 0.25).asDiagonal();
+  const Gaussian2 a({0, 0}, Eigen::Matrix2d::Identity()), b({1, 0}, cov_b);
+  PredictedTrajectory p;
+  p.steps.emplace_back(
+      GaussianMixture2(std::vector<GaussianMixture2::Component>{{0.6, a}, {0.4, b}}));
+  const std::vector<Eigen::Vector2d> truths = {{0.3, 0.2}, {1.0, 0.0}};
+  std::vector<SampleScores> s;
+  double nll = 0.0, nll_top = 0.0;
+  for (const auto& x : truths) {
+    s.push_back(scoreSample(p, {x}));
+    const double d2_a = x.squaredNorm();
+    const double d2_b = (x.x() - 1.0) * (x.x() - 1.0) / 4.0 + x.y() * x.y() / 0.25;
+    const double pdf_a = std::exp(-0.5 * d2_a) / (2 * M_PI);
+    const double pdf_b = std::exp(-0.5 * d2_b) / (2 * M_PI);
+    nll += -std::log(0.6 * pdf_a + 0.4 * pdf_b) / 2.0;
+    nll_top += -std::log(pdf_a) / 2.0;
+  }
+  MetricsOptions o;
+  o.bootstrap_replicates = 20;
+  const auto r = computeMetrics(s, o);
+  EXPECT_TRUE(r.mixture);
+  EXPECT_NEAR(r.nll, nll, 1e-12);
+  EXPECT_NEAR(r.nll_top, nll_top, 1e-12);
+  // The top component alone misses b's mass: about 0.10 nats per point here.
+  EXPECT_GT(r.nll_top - r.nll, 0.05);
 }
 
 TEST(Metrics, AverageOfReports) {
