@@ -56,10 +56,6 @@ struct TrainArgs {
   int threads = 2;  ///< intra-op threads of the network trainers
 };
 
-/// Fits the Social Force Model parameters of one split and writes models/sfm_<goals>_<split>.json
-/// (apps/covnav/train_sfm.cpp).
-int runTrainSfm(const TrainArgs& args);
-
 /// The ETH/UCY folder for a --data value (prediction::resolveDataRoot); its error names the flag.
 std::string dataRootFromFlag(const std::string& data_flag);
 
@@ -72,7 +68,8 @@ struct UsageError : std::runtime_error {
 /// option with its values), for the metadata of the files a command writes.
 void recordCommandLine(CLI::App* cmd, const std::string& prefix, std::shared_ptr<std::string> out);
 
-/// Throws UsageError, listing the registered names, unless `name` is a registered predictor.
+/// Throws UsageError with the registry's message (prediction::UnknownPredictorError) unless
+/// `name` is a registered predictor.
 void requireRegisteredPredictor(const std::string& name);
 
 }  // namespace covnav::apps
