@@ -317,7 +317,7 @@ TEST(NavigationLoop, EmbeddingExampleDrivesToTheGoal) {
   NavigationLoopOptions options;
   options.planner.delta = 0.05;
   options.planner.iterations = 200;  // or deadline_ms = 50 with cpu_time_budget = true
-  const NavigationLoop loop(world, predictor.get(), options);
+  NavigationLoop loop(world, predictor.get(), options);
   const planner::PlanGoal goal{scenario.episodes[0].goal_m, 0.3};
   planner::RobotState robot;
   robot.x_m = scenario.episodes[0].start_m.x();
@@ -340,6 +340,121 @@ TEST(NavigationLoop, EmbeddingExampleDrivesToTheGoal) {
 }
 
 // ---- results -------------------------------------------------------------------------------
+
+namespace {
+
+/// An online predictor that predicts standing still and records what it is shown.
+class RecordingOnlinePredictor final : public prediction::OnlinePredictor {
+ public:
+  struct Reveal {
+    core::PredictedTrajectory prediction;
+    std::vector<Eigen::Vector2d> truth;
+    double shown_at_s;
+  };
+  double now_s = 0.0;  // set by the test before each cycle
+  std::vector<Reveal> reveals;
+  int resets = 0;
+
+  std::string name() const override { return "recording_online"; }
+  std::vector<core::PredictedTrajectory> predict(
+      const prediction::Observation& obs) const override {
+    std::vector<core::PredictedTrajectory> out;
+    for (const auto& a : obs.agents) {
+      core::PredictedTrajectory p;
+      p.agent_id = a.id;
+      p.t0_s = obs.t0_s;
+      p.dt_s = obs.dt_s;
+      for (int k = 0; k < obs.horizon_steps; ++k)
+        p.steps.emplace_back(core::Gaussian2(a.p_world.back(), 0.04 * Eigen::Matrix2d::Identity()));
+      out.push_back(std::move(p));
+    }
+    return out;
+  }
+  void reset() override {
+    reveals.clear();
+    ++resets;
+  }
+  void reveal(const core::PredictedTrajectory& p,
+              const std::vector<Eigen::Vector2d>& truth) override {
+    reveals.push_back({p, truth, now_s});
+  }
+};
+
+}  // namespace
+
+TEST(NavigationLoop, OnlinePredictorIsShownMaturedPredictionsWithObservedTruthOnly) {
+  // Two walkers on the 0.4 s grid: agent 1 walks the whole time, agent 2 is lost at t = 6 s.
+  auto walker = [](int id, double t_end, double y) {
+    core::AgentTrack a;
+    a.id = id;
+    for (double t = 0.0; t <= t_end + 1e-9; t += 0.4) {
+      a.t_s.push_back(t);
+      a.p_world.emplace_back(-4.0 + 0.8 * t, y);
+    }
+    return a;
+  };
+  const std::vector<core::AgentTrack> crowd = {walker(1, 30.0, 3.0), walker(2, 6.0, -3.0)};
+  auto tracksUpTo = [&](double now) {
+    std::vector<core::AgentTrack> out;
+    for (const auto& a : crowd)
+      if (!a.until(now).empty()) out.push_back(a.until(now));
+    return out;
+  };
+  const planner::PlanningWorld world(Eigen::Vector2d(-10, -10), Eigen::Vector2d(10, 10), {});
+  RecordingOnlinePredictor predictor;
+  NavigationLoopOptions options;
+  options.planner.iterations = 50;
+  options.planner.refine_iterations = 1;
+  NavigationLoop loop(world, &predictor, options);
+  const planner::PlanGoal goal{Eigen::Vector2d(5.0, 0.0), 0.3};
+  planner::RobotState robot;
+  robot.x_m = -5.0;
+  int cycles = 0;
+  for (double t = 3.2; t <= 12.0 + 1e-9; t += 0.4, ++cycles) {
+    robot.t_s = t;
+    predictor.now_s = t;
+    loop.cycle(tracksUpTo(t), robot, goal);
+  }
+  EXPECT_EQ(loop.revealedPredictions(), predictor.reveals.size());
+  ASSERT_FALSE(predictor.reveals.empty());
+  int lost_agent_reveals = 0;
+  for (const auto& r : predictor.reveals) {
+    const auto& p = r.prediction;
+    // Shown only once its whole horizon has passed, and every truth was observed by then.
+    EXPECT_GE(r.shown_at_s, p.timeOf(p.steps.size() - 1) - 1e-6);
+    ASSERT_FALSE(r.truth.empty());
+    for (std::size_t k = 0; k < r.truth.size(); ++k) {
+      const double tk = p.timeOf(k);
+      const double y = p.agent_id == 1 ? 3.0 : -3.0;
+      EXPECT_LE(tk, r.shown_at_s + 1e-9);
+      EXPECT_NEAR((r.truth[k] - Eigen::Vector2d(-4.0 + 0.8 * tk, y)).norm(), 0.0, 1e-9);
+    }
+    if (p.agent_id == 2) {
+      ++lost_agent_reveals;
+      // Steps after the agent was lost are not invented.
+      EXPECT_LE(p.timeOf(r.truth.size() - 1), 6.0 + 1e-9);
+    } else {
+      EXPECT_EQ(r.truth.size(), p.steps.size());
+    }
+  }
+  // Agent 1 was predicted at every cycle; those from t0 <= 12 - 4.8 s have matured.
+  const auto matured = static_cast<int>(std::floor((12.0 - 4.8 - 3.2) / 0.4 + 1e-9)) + 1;
+  EXPECT_EQ(static_cast<int>(predictor.reveals.size()) - lost_agent_reveals, matured);
+  // Agent 2 was predicted at t0 = 3.2 .. 6.4 (the tracker holds it 0.4 s after its last sample
+  // at 6.0 s); those with a step observed, t0 <= 5.6 s, are revealed.
+  EXPECT_EQ(lost_agent_reveals, 7);
+}
+
+TEST(ClosedLoop, OnlinePredictorLearnsWithinEachEpisodeOnly) {
+  const Scenario s = parseScenario(hall(2, kEpisodes), "hall.yaml", ".");
+  ClosedLoopOptions o = fastOptions(s, "cv_aci");
+  o.time_limit_factor = 1.5;  // short episodes: the outcome does not matter here
+  const ClosedLoopRunner runner(s, o);
+  const EpisodeResult first = runner.run(1);
+  EXPECT_GT(first.revealed_predictions, 0) << first.message;
+  runner.run(0);  // what episode 0 revealed is forgotten before episode 1 runs again
+  EXPECT_EQ(withoutTimings(runner.run(1)), withoutTimings(first));
+}
 
 TEST(Results, ClopperPearsonMatchesPublishedValues) {
   // Standard exact binomial intervals (e.g. R's binom.test).

@@ -8,6 +8,7 @@
 
 #include "covnav/core/error.h"
 #include "covnav/prediction/resampling.h"
+#include "covnav/scenarios/closest_approach.h"
 
 namespace covnav::scenarios {
 
@@ -48,13 +49,47 @@ NavigationLoop::NavigationLoop(const planner::PlanningWorld& world,
   needs_future_ = dynamic_cast<const prediction::OraclePredictor*>(predictor_) != nullptr;
 }
 
+NavigationLoop::NavigationLoop(const planner::PlanningWorld& world,
+                               prediction::OnlinePredictor* predictor,
+                               NavigationLoopOptions options)
+    : NavigationLoop(world, static_cast<const prediction::Predictor*>(predictor),
+                     std::move(options)) {
+  online_ = predictor;
+}
+
+void NavigationLoop::revealMatured(const std::vector<core::AgentTrack>& tracks, double t_s) {
+  while (!pending_.empty()) {
+    const core::PredictedTrajectory& p = pending_.front();
+    if (p.steps.empty() || p.timeOf(p.steps.size() - 1) > t_s + 1e-6) break;
+    const core::AgentTrack* track = nullptr;
+    for (const auto& a : tracks)
+      if (a.id == p.agent_id) track = &a;
+    std::vector<Eigen::Vector2d> truth;
+    if (track != nullptr && !track->empty()) {
+      for (std::size_t k = 0; k < p.steps.size(); ++k) {
+        const double tk = p.timeOf(k);
+        // Observed samples only: no extrapolation past the last one (an agent lost early).
+        if (tk < track->t_s.front() - 1e-9 || tk > track->t_s.back() + 1e-9 || tk > t_s + 1e-9)
+          break;
+        truth.push_back(positionAt(track->t_s, track->p_world, tk));
+      }
+    }
+    if (!truth.empty()) {
+      online_->reveal(p, truth);
+      ++revealed_;
+    }
+    pending_.pop_front();
+  }
+}
+
 NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& tracks,
                                       const planner::RobotState& robot,
                                       const planner::PlanGoal& goal,
-                                      const FutureLookup& future) const {
+                                      const FutureLookup& future) {
   NavigationCycle out;
   const double t = robot.t_s;
   out.t_s = t;
+  if (online_ != nullptr) revealMatured(tracks, t);
   // What the tracker holds now: samples up to t of the agents seen within the presence window.
   std::vector<core::AgentTrack> present;
   for (const auto& a : tracks) {
@@ -80,6 +115,8 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
       out.predictions = predictor_->predict(out.observation);
     }
     out.prediction_ms = threadCpuMs() - c0;
+    if (online_ != nullptr)
+      pending_.insert(pending_.end(), out.predictions.begin(), out.predictions.end());
   }
   out.plan = planner_.plan(robot, goal, out.predictions, world_, options_.planner);
   return out;

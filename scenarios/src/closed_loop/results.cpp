@@ -69,6 +69,7 @@ void episodeFields(R& r, V&& v) {
   v("promised_risk_estimate", r.promised_risk_estimate);
   v("cycles", r.cycles);
   v("fallback_cycles", r.fallback_cycles);
+  v("revealed_predictions", r.revealed_predictions);
   v("cycle_log", r.cycle_log);
 }
 

@@ -161,7 +161,14 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   lo.period_s = options_.replan_period_s;
   // A tracker holds an agent for one step of its own rate (biwi_eth: 0.667 s).
   lo.presence_s = std::max(lo.prediction_dt_s, crowd_.dt_s) + 1e-6;
-  const NavigationLoop loop(*world_, predictor_.get(), lo);
+  // An online-adaptive predictor starts every episode fresh and learns from what that episode
+  // reveals (so an episode's result does not depend on the episodes run before it).
+  auto* online = dynamic_cast<prediction::OnlinePredictor*>(predictor_.get());
+  if (online != nullptr) online->reset();
+  std::unique_ptr<NavigationLoop> loop_ptr =
+      online != nullptr ? std::make_unique<NavigationLoop>(*world_, online, lo)
+                        : std::make_unique<NavigationLoop>(*world_, predictor_.get(), lo);
+  NavigationLoop& loop = *loop_ptr;
   auto motion =
       detail::makeCrowdMotion(options_.motion, crowd_, e.start_time_s, scenario_.obstacles);
   const NavigationLoop::FutureLookup future = [&motion](int id, double t) {
@@ -234,6 +241,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
     if (!c.plan.trajectory.empty())
       rec.plan_duration_s = c.plan.trajectory.back().t_s - c.plan.trajectory.front().t_s;
     ++r.cycles;
+    r.revealed_predictions = static_cast<int>(loop.revealedPredictions());
     if (braking(c.plan.status)) ++r.fallback_cycles;
     if (options_.record_trace) {
       EpisodeTrace::Cycle tc;

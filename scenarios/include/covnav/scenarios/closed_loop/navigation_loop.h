@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <deque>
 #include <functional>
 #include <string>
 #include <vector>
@@ -51,9 +53,14 @@ struct VelocityCommand {
 /// controlAt() gives its control at any time (braking past the plan's end), commandAt() the
 /// matching velocity command. A fallback or infeasible plan is itself a braking trajectory.
 ///
-/// Predictors are immutable (prediction::Predictor's contract), so nothing is learnt across
-/// cycles here; an online-adaptive predictor would update from the tracks of past cycles only,
-/// which is all cycle() ever gives it. Not thread-safe: one loop per thread.
+/// Predictors are immutable (prediction::Predictor's contract) and nothing is learnt across
+/// cycles, except by an online-adaptive predictor (prediction::OnlinePredictor, e.g.
+/// `<base>_ogsm`, `<base>_aci`) given through the second constructor: at the start of every cycle
+/// the loop reveals to it each earlier cycle's prediction whose whole horizon has passed, with the
+/// truth the tracker has observed since (the agent's samples up to now, interpolated at the
+/// prediction's step times; an agent lost early reveals the steps it was seen for, one never seen
+/// again reveals nothing). Only observed samples are revealed, never a future one. Not
+/// thread-safe: one loop per thread, and one online predictor per loop.
 class NavigationLoop final {
  public:
   /// The future of agent `id` after time t (an oracle's input; only a simulator knows it).
@@ -64,14 +71,20 @@ class NavigationLoop final {
   /// for invalid options.
   NavigationLoop(const planner::PlanningWorld& world, const prediction::Predictor* predictor,
                  NavigationLoopOptions options);
+  /// As above with an online-adaptive predictor, which this loop feeds with revealed outcomes;
+  /// nothing else may reveal to or reset it while the loop runs.
+  NavigationLoop(const planner::PlanningWorld& world, prediction::OnlinePredictor* predictor,
+                 NavigationLoopOptions options);
   NavigationLoop(const NavigationLoop&) = delete;
   NavigationLoop& operator=(const NavigationLoop&) = delete;
 
-  /// One cycle at robot.t_s. Throws covnav::Error when an oracle gets no future, or from the
-  /// predictor or planner on invalid input; every planning outcome is a PlanResult status.
+  /// One cycle at robot.t_s (an online predictor first learns from the matured predictions of
+  /// earlier cycles). Cycles must come in time order. Throws covnav::Error when an oracle gets no
+  /// future, or from the predictor or planner on invalid input; every planning outcome is a
+  /// PlanResult status.
   NavigationCycle cycle(const std::vector<core::AgentTrack>& tracks,
                         const planner::RobotState& robot, const planner::PlanGoal& goal,
-                        const FutureLookup& future = {}) const;
+                        const FutureLookup& future = {});
 
   /// The control at time t_s while executing `plan`: its control over the propagation step that
   /// contains t_s, full braking before its start or after its end.
@@ -82,6 +95,8 @@ class NavigationLoop final {
   VelocityCommand commandAt(const planner::PlanResult& plan, double t_s) const;
 
   bool needsFuture() const { return needs_future_; }
+  /// Predictions revealed to the online predictor so far (0 without one).
+  std::size_t revealedPredictions() const { return revealed_; }
   const NavigationLoopOptions& options() const { return options_; }
 
  private:
@@ -90,6 +105,11 @@ class NavigationLoop final {
   NavigationLoopOptions options_;
   bool needs_future_ = false;
   planner::RiskAwarePlanner planner_;
+  prediction::OnlinePredictor* online_ = nullptr;       ///< the same object as predictor_
+  std::deque<core::PredictedTrajectory> pending_;       ///< predictions awaiting their truth
+  std::size_t revealed_ = 0;
+
+  void revealMatured(const std::vector<core::AgentTrack>& tracks, double t_s);
 };
 
 }  // namespace covnav::scenarios

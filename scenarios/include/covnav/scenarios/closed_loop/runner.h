@@ -162,6 +162,8 @@ struct EpisodeResult {
   double promised_risk_estimate = 0.0;
   int cycles = 0;
   int fallback_cycles = 0;  ///< cycles whose plan was braking (fallback, infeasible, timeout)
+  /// Agent predictions revealed to an online-adaptive predictor in this episode (0 for others).
+  int revealed_predictions = 0;
   std::vector<CycleRecord> cycle_log;
   EpisodeTrace trace;  ///< only with record_trace
 
@@ -181,6 +183,9 @@ struct EpisodeResult {
 /// of each pair of segments, collision when it is below the robot radius plus the pedestrian
 /// radius. The episode ends at the first collision, at the goal (centre within the goal
 /// tolerance), or at the time limit.
+///
+/// An online-adaptive predictor (prediction::OnlinePredictor) is reset at the start of every
+/// episode and learns from the outcomes the loop reveals to it during that episode.
 ///
 /// Deterministic in iteration-budget mode: each episode restarts OMPL's seed stream and its own
 /// random generator from (seed, scenario, episode), so an episode gives the same result alone,
