@@ -4,9 +4,10 @@
 # Resumable: `covnav run` skips episodes already in a shard's file, so rerunning this script
 # continues where it stopped. Wall times go to results/closed_loop/wall_times.tsv.
 #
-# Usage: [GROUP=eth_ucy|synthetic|sampled] scripts/closed_loop_runs.sh [SHARD...]
+# Usage: [GROUP=eth_ucy|synthetic|sampled] [ONLY="label ..."] scripts/closed_loop_runs.sh [SHARD...]
 #   (default GROUP eth_ucy, shards 0 1 2 of 6). synthetic: the crossing and plaza sets;
 #   sampled: the ETH/UCY sets with pedestrians drawn from the predictions (self-consistency).
+#   ONLY: run just these method labels (two disjoint ONLY lists run side by side on two cores).
 # Runs one job at a time under nice (a shared 2-core machine); for a cluster see
 # docs/closed_loop.md (Slurm array, GNU parallel).
 set -uo pipefail
@@ -30,8 +31,11 @@ if [ "$group" = eth_ucy ]; then
     "covnet_d0.05|--predictor covnet --delta 0.05"
     "sfm_fp_d0.05|--predictor sfm_fp --delta 0.05"
     "covnet_gsm_d0.05|--predictor covnet_gsm --delta 0.05"
+    "covnet_ogsm_d0.05|--predictor covnet_ogsm --delta 0.05"
     "covnet_gsm_d0.01|--predictor covnet_gsm --delta 0.01"
     "covnet_cal_d0.05|--predictor covnet_cal --delta 0.05"
+    "social_lstm_d0.05|--predictor social_lstm --delta 0.05"
+    "trajectron_d0.05|--predictor trajectron --delta 0.05"
     "covnet_cal_d0.01|--predictor covnet_cal --delta 0.01"
     "none|--predictor none"
     "cv_margin0.3|--predictor cv --risk-model margin:0.3"
@@ -51,6 +55,7 @@ elif [ "$group" = synthetic ]; then
     "cv_d0.05|--predictor cv --delta 0.05"
     "covnet_d0.05|--predictor covnet --delta 0.05"
     "sfm_fp_d0.05|--predictor sfm_fp --delta 0.05"
+    "covnet_gsm_d0.05|--predictor covnet_gsm --delta 0.05"
     "none|--predictor none"
   )
 else
@@ -67,6 +72,7 @@ for shard in "${shards[@]}"; do
   for m in "${methods[@]}"; do
     label=${m%%|*}
     flags=${m#*|}
+    if [ -n "${ONLY:-}" ] && [[ " $ONLY " != *" $label "* ]]; then continue; fi
     file="$out/$label/episodes_${shard}of6.jsonl"
     want=$(( ${#sets[@]} * 20 ))
     if [ -s "$file" ] && [ "$(wc -l < "$file")" -ge "$want" ]; then continue; fi
