@@ -129,10 +129,11 @@ void visitPredictions(Predictor& predictor, const std::vector<Window>& windows,
 }
 
 namespace {
-std::vector<SampleScores> score(const std::function<void(const PredictionVisitor&)>& run) {
+std::vector<SampleScores> score(const std::function<void(const PredictionVisitor&)>& run,
+                                bool hdr_levels) {
   std::vector<SampleScores> out;
   run([&](const Window& window, std::size_t idx, const core::PredictedTrajectory& pred) {
-    auto s = scoreSample(pred, window.future[idx].p_world);
+    auto s = scoreSample(pred, window.future[idx].p_world, hdr_levels);
     s.scene = window.scene;
     s.first_frame = window.first_frame;
     s.observed_speed_mps = observedNetSpeed(window.observation.agents[idx]);
@@ -145,7 +146,8 @@ std::vector<SampleScores> score(const std::function<void(const PredictionVisitor
 std::vector<SampleScores> scoreWindows(Predictor& predictor, const std::vector<Window>& windows,
                                        const EvaluationOptions& options) {
   return score(
-      [&](const PredictionVisitor& v) { visitPredictions(predictor, windows, v, options); });
+      [&](const PredictionVisitor& v) { visitPredictions(predictor, windows, v, options); },
+      options.hdr_levels);
 }
 
 std::vector<SampleScores> scoreWindows(const Predictor& predictor,
@@ -155,7 +157,8 @@ std::vector<SampleScores> scoreWindows(const Predictor& predictor,
     throw Error("predictor '" + predictor.name() +
                 "' adapts online: score it through the online protocol (a non-const predictor)");
   }
-  return score([&](const PredictionVisitor& v) { visitOffline(predictor, windows, v, options); });
+  return score([&](const PredictionVisitor& v) { visitOffline(predictor, windows, v, options); },
+               options.hdr_levels);
 }
 
 }  // namespace covnav::prediction

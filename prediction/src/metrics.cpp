@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
@@ -38,7 +39,7 @@ std::vector<SampleScores> selectAgents(const std::vector<SampleScores>& samples,
 }
 
 SampleScores scoreSample(const core::PredictedTrajectory& pred,
-                         const std::vector<Eigen::Vector2d>& truth) {
+                         const std::vector<Eigen::Vector2d>& truth, bool hdr_levels) {
   if (pred.steps.size() != truth.size()) {
     throw Error("scoreSample: agent " + std::to_string(pred.agent_id) + " has " +
                 std::to_string(pred.steps.size()) + " predicted steps but " +
@@ -58,7 +59,8 @@ SampleScores scoreSample(const core::PredictedTrajectory& pred,
     const auto& g = mix.top();
     s.mahalanobis[k] = std::sqrt(g.mahalanobisSq(truth[k]));
     s.nll_top[k] = -g.logPdf(truth[k]);
-    s.hdr_level[k] = hdrLevel(mix, truth[k]);
+    s.hdr_level[k] =
+        hdr_levels ? hdrLevel(mix, truth[k]) : std::numeric_limits<double>::quiet_NaN();
     if (mix.size() == 1) {
       s.displacement_m[k] = (truth[k] - g.mean()).norm();
       s.nll[k] = s.nll_top[k];

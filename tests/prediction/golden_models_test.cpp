@@ -98,6 +98,7 @@ nlohmann::json figures(const std::string& predictor, const PredictorConfig& ctx,
   const auto p = PredictorRegistry::instance().create(predictor, ctx);
   EvaluationOptions eo;
   eo.progress = false;
+  eo.hdr_levels = false;  // not among the figures, and most of the time of mixtures
   const auto scores = scoreWindows(*p, windows, eo);
   double disp = 0, maha = 0, nll = 0, sd = 0, fde = 0;
   int n = 0;

@@ -77,6 +77,25 @@ TEST(Metrics, OverconfidentPredictorIsDetected) {
   EXPECT_GT(r.calibration_error, 0.2);
 }
 
+TEST(Metrics, ScoresWithoutHdrLevelsLeaveOnlyThemOut) {
+  PredictedTrajectory p;
+  p.steps.emplace_back(std::vector<GaussianMixture2::Component>{
+      {0.3, Gaussian2({0, 0}, Eigen::Matrix2d::Identity())},
+      {0.7, Gaussian2({1, 0.5}, 0.5 * Eigen::Matrix2d::Identity())}});
+  p.steps.emplace_back(Gaussian2({0, 0}, Eigen::Matrix2d::Identity()));
+  const std::vector<Eigen::Vector2d> truth = {{0.4, 0.2}, {1.5, -0.5}};
+  const SampleScores with = scoreSample(p, truth);
+  const SampleScores without = scoreSample(p, truth, false);
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    EXPECT_TRUE(std::isfinite(with.hdr_level[k]));
+    EXPECT_TRUE(std::isnan(without.hdr_level[k]));
+    EXPECT_EQ(with.displacement_m[k], without.displacement_m[k]);
+    EXPECT_EQ(with.mahalanobis[k], without.mahalanobis[k]);
+    EXPECT_EQ(with.nll[k], without.nll[k]);
+    EXPECT_EQ(with.sqrt_det_m2[k], without.sqrt_det_m2[k]);
+  }
+}
+
 TEST(Metrics, HandComputedCase) {
   // Two samples, two steps, identity covariance at the origin.
   std::vector<SampleScores> s(2);

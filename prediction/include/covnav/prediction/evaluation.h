@@ -26,6 +26,10 @@ bool isOracle(const Predictor& predictor);
 struct EvaluationOptions {
   bool progress = true;  ///< progress bar on stderr
   std::string label;     ///< shown in the progress bar
+  /// Score each step's HDR level (SampleScores::hdr_level). For a mixture of many non-concentric
+  /// components (trajectron: 25) this is most of the scoring time; false leaves it NaN, for
+  /// figures that do not use it.
+  bool hdr_levels = true;
 };
 
 /// Whether a predictor adapts to revealed outcomes (an OnlinePredictor).

@@ -52,10 +52,11 @@ struct SampleScores {
 std::vector<SampleScores> selectAgents(const std::vector<SampleScores>& samples,
                                        AgentMotion motion);
 
-/// Scores one predicted trajectory against the true positions (one per step). Throws
-/// covnav::Error when the lengths differ.
+/// Scores one predicted trajectory against the true positions (one per step); without
+/// `hdr_levels` the HDR levels are left NaN (they are the costly part for many-component
+/// mixtures). Throws covnav::Error when the lengths differ.
 SampleScores scoreSample(const core::PredictedTrajectory& pred,
-                         const std::vector<Eigen::Vector2d>& truth);
+                         const std::vector<Eigen::Vector2d>& truth, bool hdr_levels = true);
 
 struct MetricsOptions {
   int bootstrap_replicates = 1000;
