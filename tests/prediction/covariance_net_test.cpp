@@ -112,7 +112,9 @@ TEST(CovarianceNet, ShortTrainingRecoversKnownHeteroscedasticCovariances) {
   // correlation: sigma_x = (0.05 + 0.04 k) (0.5 + speed), sigma_y = 0.6 sigma_x, rho = 0.4.
   auto make = [](int64_t n, unsigned seed, torch::Tensor* sx_true, torch::Tensor* sy_true) {
     torch::manual_seed(seed);
-    const int64_t T = 8, K = 12, P = 12;
+    // Lone walkers: one masked neighbour slot keeps the attention path in the graph without
+    // encoding twelve empty ones per walker (most of this test's time before).
+    const int64_t T = 8, K = 1, P = 12;
     const auto speed = torch::rand({n}) * 1.5;
     const auto ang = torch::rand({n}) * 2 * M_PI;
     const auto v = torch::stack({torch::cos(ang), torch::sin(ang)}, -1) * speed.unsqueeze(-1);
