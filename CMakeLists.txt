@@ -60,3 +60,6 @@ install(FILES ${PROJECT_BINARY_DIR}/covnavConfig.cmake ${PROJECT_BINARY_DIR}/cov
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/covnav/models
   FILES_MATCHING PATTERN "*.pt" PATTERN "*.json" PATTERN "README.md"
   PATTERN "checkpoints" EXCLUDE)
+# The shipped scenarios (plan-once templates, closed-loop episode sets): `covnav demo` and
+# prediction::resolveScenariosDir find them in share/covnav/scenarios.
+install(DIRECTORY scenarios/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/covnav/scenarios)

@@ -5,6 +5,7 @@ add_executable(covnav_cli
   covnav/cmd_bench_planner.cpp
   covnav/cmd_bench_predict.cpp
   covnav/cmd_calibrate.cpp
+  covnav/cmd_demo.cpp
   covnav/cmd_evaluate.cpp
   covnav/cmd_plan.cpp
   covnav/cmd_predict.cpp

@@ -14,6 +14,7 @@ covnav_add_library(NAME scenarios SOURCES
   src/svg_plot.cpp
   src/synthetic_crowd.cpp
   src/closed_loop/crowd_motion.cpp
+  src/closed_loop/demo.cpp
   src/closed_loop/episode_set.cpp
   src/closed_loop/evaluation.cpp
   src/closed_loop/loop_predictors.cpp

@@ -76,6 +76,6 @@ covnav_add_test(NAME covnav_planner_tests
 target_include_directories(covnav_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 target_link_libraries(covnav_planner_tests PRIVATE Ceres::ceres)
 covnav_add_test(NAME covnav_scenarios_tests
-  SOURCES scenarios/scenario_test.cpp scenarios/closed_loop_test.cpp
+  SOURCES scenarios/scenario_test.cpp scenarios/closed_loop_test.cpp scenarios/demo_test.cpp
   LIBS covnav::scenarios)
 target_compile_definitions(covnav_scenarios_tests PRIVATE COVNAV_TEST_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")

@@ -30,6 +30,8 @@ void addPlanCommand(CLI::App& root, CommandList& commands);
 void addRunCommand(CLI::App& root, CommandList& commands);
 void addReportCommand(CLI::App& root, CommandList& commands);
 void addScenariosCommand(CLI::App& root, CommandList& commands);
+/// `covnav demo`: a few closed-loop episodes with pictures and replays (apps/covnav/cmd_demo.cpp).
+void addDemoCommand(CLI::App& root, CommandList& commands);
 /// `covnav bench collision`; benchSubcommand() finds or creates the `bench` group that other
 /// benchmarks (`covnav bench predict`, ...) attach to.
 void addBenchCollisionCommand(CLI::App& root, CommandList& commands);

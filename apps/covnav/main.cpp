@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
       "risk-bounded planning"};
   app.require_subcommand(1);
   CommandList commands;
+  covnav::apps::addDemoCommand(app, commands);
   covnav::apps::addEvaluateCommand(app, commands);
   covnav::apps::addTrainCommand(app, commands);
   covnav::apps::addCalibrateCommand(app, commands);

@@ -24,11 +24,34 @@ std::string defaultDataRoot() {
       .string();
 }
 
-/// <dir of `file`>/../share/covnav/models when that folder exists, else empty.
-std::string installedModelsBeside(const fs::path& file) {
+/// <dir of `file`>/../share/covnav/<sub> when that folder exists, else empty.
+std::string installedShareBeside(const fs::path& file, const std::string& sub) {
   std::error_code ec;
-  const fs::path dir = file.parent_path() / ".." / "share" / "covnav" / "models";
+  const fs::path dir = file.parent_path() / ".." / "share" / "covnav" / sub;
   return fs::is_directory(dir, ec) ? dir.lexically_normal().string() : std::string();
+}
+
+/// `value`, else $<env>, else the installed package's share/covnav/<share_sub> (found next to the
+/// covnav library, then next to the executable), else <source tree>/<source_sub>.
+std::string resolvePackageFolder(const std::string& value, const char* env,
+                                 const std::string& share_sub, const std::string& source_sub) {
+  if (!value.empty()) return value;
+  if (const char* v = std::getenv(env); v && *v) return v;
+  // The installed layout: <prefix>/lib/libcovnav_prediction.so and <prefix>/share/covnav/...
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&resolveModelsDir), &info) != 0 && info.dli_fname) {
+    std::error_code ec;
+    const fs::path lib = fs::weakly_canonical(fs::path(info.dli_fname), ec);
+    if (!ec) {
+      if (auto dir = installedShareBeside(lib, share_sub); !dir.empty()) return dir;
+    }
+  }
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    if (auto dir = installedShareBeside(exe, share_sub); !dir.empty()) return dir;
+  }
+  return (fs::path(COVNAV_SOURCE_DIR) / source_sub).string();
 }
 
 }  // namespace
@@ -60,23 +83,11 @@ std::string resolveDataRoot(const std::string& value) {
 }
 
 std::string resolveModelsDir(const std::string& value) {
-  if (!value.empty()) return value;
-  if (const char* env = std::getenv("COVNAV_MODELS"); env && *env) return env;
-  // The installed layout: <prefix>/lib/libcovnav_prediction.so and <prefix>/share/covnav/models.
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&resolveModelsDir), &info) != 0 && info.dli_fname) {
-    std::error_code ec;
-    const fs::path lib = fs::weakly_canonical(fs::path(info.dli_fname), ec);
-    if (!ec) {
-      if (auto dir = installedModelsBeside(lib); !dir.empty()) return dir;
-    }
-  }
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    if (auto dir = installedModelsBeside(exe); !dir.empty()) return dir;
-  }
-  return (fs::path(COVNAV_SOURCE_DIR) / "models").string();
+  return resolvePackageFolder(value, "COVNAV_MODELS", "models", "models");
+}
+
+std::string resolveScenariosDir(const std::string& value) {
+  return resolvePackageFolder(value, "COVNAV_SCENARIOS", "scenarios", "scenarios/data");
 }
 
 bool isModelSetName(const std::string& name) { return name == "all5" || isSplitName(name); }

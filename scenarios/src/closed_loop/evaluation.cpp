@@ -96,6 +96,25 @@ std::string episodesFileName(std::size_t index, std::size_t count) {
   return "episodes_" + std::to_string(index) + "of" + std::to_string(count) + ".jsonl";
 }
 
+ClosedLoopOptions taskLoopOptions(const EvaluationOptions& o, const Scenario& s,
+                                  const EvaluationTask& t) {
+  ClosedLoopOptions lo = closedLoopOptionsFor(s);
+  lo.predictor = t.predictor;
+  lo.models_dir = o.models_dir;
+  lo.data_root = o.data_root;
+  lo.planner.risk.parseModel(t.risk_model);
+  if (std::isfinite(t.delta)) lo.planner.delta = t.delta;
+  lo.planner.iterations = o.iterations;
+  lo.planner.deadline_ms = o.cpu_deadline_ms;
+  lo.planner.cpu_time_budget = true;  // latencies (and a deadline) in thread CPU time
+  lo.planner.refine = o.refine;
+  lo.planner.refine_iterations = o.refine_iterations;
+  lo.motion = o.motion;
+  lo.seed = o.seed;
+  lo.record_trace = o.replays;
+  return lo;
+}
+
 namespace {
 
 std::string deltaText(double d) {
@@ -185,20 +204,7 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
     const std::string group =
         s.name + "|" + t.predictor + "|" + t.risk_model + "|" + deltaText(t.delta);
     if (group != runner_key) {
-      ClosedLoopOptions lo = closedLoopOptionsFor(s);
-      lo.predictor = t.predictor;
-      lo.models_dir = o.models_dir;
-      lo.data_root = o.data_root;
-      lo.planner.risk.parseModel(t.risk_model);
-      if (std::isfinite(t.delta)) lo.planner.delta = t.delta;
-      lo.planner.iterations = o.iterations;
-      lo.planner.deadline_ms = o.cpu_deadline_ms;
-      lo.planner.cpu_time_budget = true;  // latencies (and a deadline) in thread CPU time
-      lo.planner.refine = o.refine;
-      lo.planner.refine_iterations = o.refine_iterations;
-      lo.motion = o.motion;
-      lo.seed = o.seed;
-      lo.record_trace = o.replays;
+      const ClosedLoopOptions lo = taskLoopOptions(o, s, t);
       runner.reset();
       runner = std::make_unique<ClosedLoopRunner>(s, lo);
       runner_key = group;

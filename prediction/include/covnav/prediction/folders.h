@@ -17,6 +17,12 @@ std::string findDataRoot(const std::string& value = "");
 /// by the factory that reads it.
 std::string resolveModelsDir(const std::string& value = "");
 
+/// The folder of the shipped scenario files (scenarios/data: plan-once templates, and the
+/// closed-loop episode sets in its closed_loop/ subfolder), found like resolveModelsDir():
+/// `value`, else $COVNAV_SCENARIOS, else the installed share/covnav/scenarios, else the source
+/// tree's scenarios/data. Never throws.
+std::string resolveScenariosDir(const std::string& value = "");
+
 /// True for the model sets a predictor can be built from: all5 (trained on all five training
 /// parts; for deployment) and the five split names (leave-one-scene-out evaluation).
 bool isModelSetName(const std::string& name);

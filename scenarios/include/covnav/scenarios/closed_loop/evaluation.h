@@ -59,6 +59,12 @@ std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& options,
 std::vector<EvaluationTask> shardTasks(const std::vector<EvaluationTask>& tasks,
                                        std::size_t shard_index, std::size_t shard_count);
 
+/// The runner options of one task: the scenario's own (closedLoopOptionsFor) with the task's
+/// predictor, risk model and delta, and the evaluation's folders, planner budget (thread CPU
+/// time), refinement, pedestrian motion, seed and record_trace = options.replays.
+ClosedLoopOptions taskLoopOptions(const EvaluationOptions& options, const Scenario& scenario,
+                                  const EvaluationTask& task);
+
 /// The episodes file of a shard: OUT/episodes_<index>of<count>.jsonl.
 std::string episodesFileName(std::size_t shard_index, std::size_t shard_count);
 
