@@ -1,16 +1,69 @@
 #!/usr/bin/env bash
-# Installs the build tree into a temporary prefix and builds and runs a downstream project that
-# finds it with find_package(covnav). Usage: install_test.sh BUILD_DIR SOURCE_DIR
+# Installs the build tree into a prefix and builds and runs a downstream project that finds it
+# with find_package(covnav), links covnav::planner, covnav::collision and covnav::prediction,
+# loads the installed all5 models and plans once (main.cpp), and the example of docs/embedding.md
+# (embedding_example.cpp, covnav::scenarios' navigation loop). Checks that no libtorch header
+# reaches the downstream project: none in the installed public headers, no torch include path in
+# its compile commands, none in the compiler's list of the headers each program included. Then the installed
+# `covnav demo` runs one short episode from the installed scenarios and models.
+# Usage: install_test.sh BUILD_DIR SOURCE_DIR
+# The work folder is BUILD_DIR/downstream_test (fixed paths, so that the main build's compiler
+# launcher, e.g. ccache, hits on a rerun).
 set -euo pipefail
-build=$1; src=$2
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
-cmake -S "$src" -B "$tmp/down" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$tmp/down" >/dev/null
-out=$(cd "$tmp" && env -u COVNAV_MODELS "$tmp/down/downstream")
+build=$(cd "$1" && pwd); src=$(cd "$2" && pwd)
+work=$build/downstream_test
+rm -rf "$work"; mkdir -p "$work/run"
+prefix=$work/prefix
+fail() { echo "install: FAILED: $*"; echo "install: 0 passed, 1 failed"; exit 1; }
+t0=$(date +%s%N)
+lap() {
+  local ms=$((($(date +%s%N) - t0) / 1000000))
+  printf 'install: %-34s at %d.%d s\n' "$1" $((ms / 1000)) $((ms % 1000 / 100))
+}
+
+cmake --install "$build" --prefix "$prefix" >"$work/install.log" || fail "cmake --install (see $work/install.log)"
+lap "cmake --install"
+for f in covnet_gsm_all5.json covnet_all5.pt goal_all5.pt sfm_transformer_all5.json cv_all5.json; do
+  [[ -f $prefix/share/covnav/models/$f ]] || fail "the installed models lack $f"
+done
+[[ -f $prefix/share/covnav/scenarios/closed_loop/crossing.yaml ]] || fail "scenarios not installed"
+if grep -rlE '#[[:space:]]*include[[:space:]]*[<"](torch|ATen|c10)/' "$prefix/include"; then
+  fail "an installed public header includes libtorch"
+fi
+
+launcher=$(sed -n 's/^CMAKE_CXX_COMPILER_LAUNCHER:[A-Z]*=//p' "$build/CMakeCache.txt")
+cmake -S "$src" -B "$work/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+  ${launcher:+-DCMAKE_CXX_COMPILER_LAUNCHER=$launcher} >"$work/configure.log" \
+  || fail "configure (see $work/configure.log)"
+lap "configure the downstream project"
+if grep -iE 'torch|/ATen|/c10' "$work/build/compile_commands.json"; then
+  fail "a torch path is on the downstream compile line"
+fi
+cmake --build "$work/build" >"$work/build.log" 2>&1 || { cat "$work/build.log"; fail "build"; }
+lap "build it"
+for target in downstream embedding_example; do
+  depfile=$(find "$work/build" -path "*/$target.dir/*" -name '*.cpp.o.d' | head -1)
+  [[ -s $depfile ]] || fail "no dependency file of $target to check the included headers"
+  grep -q 'covnav/planner/risk_aware_planner.h' "$depfile" || fail "$target's depfile lists no covnav header"
+  if grep -iE 'torch|/ATen/|/c10/' "$depfile"; then fail "$target included a libtorch header"; fi
+done
+
+out=$(cd "$work/run" && env -u COVNAV_MODELS -u COVNAV_SCENARIOS "$work/build/downstream") \
+  || { echo "$out"; fail "the downstream program"; }
 echo "$out"
+lap "run it"
 # The installed models are found beside the installed library, not in the source tree.
-grep -qF "models folder $tmp/prefix/share/covnav/models" <<<"$out" \
-  || { echo "install: downstream did not find the installed models"; exit 1; }
-"$tmp/prefix/bin/covnav" --help >/dev/null
+grep -qF "models folder $prefix/share/covnav/models" <<<"$out" \
+  || fail "downstream did not find the installed models"
+# The example of docs/embedding.md against the installed covnav::scenarios.
+(cd "$work/run" && env -u COVNAV_MODELS -u COVNAV_SCENARIOS "$work/build/embedding_example") \
+  || fail "the embedding example"
+lap "run the embedding example"
+demo=$(cd "$work/run" && env -u COVNAV_MODELS -u COVNAV_SCENARIOS "$prefix/bin/covnav" demo \
+  --episodes 1 --predictor cv --iterations 100 --out "$work/run/demo" --no-progress) \
+  || { echo "$demo"; fail "the installed covnav demo"; }
+grep -qF "$prefix/share/covnav/scenarios/closed_loop/crossing.yaml" <<<"$demo" \
+  || { echo "$demo"; fail "the installed covnav demo did not use the installed scenarios"; }
+[[ -s $work/run/demo/crossing_streams_ep0.html ]] || fail "the installed covnav demo wrote no replay"
+lap "run the installed covnav demo"
 echo "install: 1 passed, 0 failed"
