@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The main job: installs the dependencies, builds, and reproduces the paper's Table I with the
-# committed models (CovarianceNet and its baselines) on the five ETH/UCY leave-one-out splits
+# Reproduces the paper's Table I: installs the dependencies, builds, and evaluates the committed
+# models (CovarianceNet and its baselines) on the five ETH/UCY leave-one-out splits
 # (../shared/data/eth_ucy, or $COVNAV_DATA), writing the table to stdout and JSON + plots to out/.
+# (This was scripts/main-job.sh until the main job became `covnav demo`.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
