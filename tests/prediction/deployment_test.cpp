@@ -219,6 +219,22 @@ TEST(Folders, ModelsFolderPrecedence) {
   if (old) setenv("COVNAV_MODELS", saved.c_str(), 1);
 }
 
+TEST(Folders, ScenariosFolderPrecedence) {
+  EXPECT_EQ(resolveScenariosDir("/some/where"), "/some/where");
+  const char* old = std::getenv("COVNAV_SCENARIOS");
+  const std::string saved = old ? old : "";
+  setenv("COVNAV_SCENARIOS", "/from/env", 1);
+  EXPECT_EQ(resolveScenariosDir(""), "/from/env");
+  unsetenv("COVNAV_SCENARIOS");
+  // In the build tree: the source tree's scenarios/data (the installed layout is checked by
+  // install.DownstreamFindPackage).
+  const fs::path dir = resolveScenariosDir("");
+  EXPECT_EQ(fs::weakly_canonical(dir),
+            fs::weakly_canonical(fs::path(COVNAV_TEST_MODELS_DIR) / ".." / "scenarios" / "data"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "closed_loop" / "crossing.yaml"));
+  if (old) setenv("COVNAV_SCENARIOS", saved.c_str(), 1);
+}
+
 TEST(Folders, DataFolderErrorSpeaksOfTheLibrary) {
   const std::string msg = errorOf([] { resolveDataRoot("/nonexistent/covnav-data"); });
   EXPECT_NE(msg.find("set the data folder"), std::string::npos) << msg;
