@@ -134,5 +134,20 @@ expect 0 "dropping an unfinished last line" -- "$covnav" run "$tmp/sets/plaza.ya
   --shard 0/2 --out "$tmp/loop" --no-progress
 expect 0 "covnav report: 4 episodes, 2 rows" -- "$covnav" report "$tmp/loop" --out "$tmp/report2"
 
+# covnav demo: the recommended predictor with the shipped all5 models through the synthetic
+# crossing (one short episode), its picture, replay and summary; bad scenes and missing data.
+expect 0 "demo" -- "$covnav" --help
+expect 2 "unknown demo scene 'mars'" -- "$covnav" demo --scene mars
+expect 2 "episodes" -- "$covnav" demo --episodes 0
+expect 1 "data folder not found.*--data DIR" -- "$covnav" demo --scene eth --data "$tmp/none"
+"$covnav" demo --first-episode 1 --episodes 1 --iterations 150 --out "$tmp/demo" --no-progress > "$tmp/demo.txt" 2>&1
+demo_rc=$?
+[ "$demo_rc" -eq 0 ] && grep -q "predictor recommended = covnet_gsm, models all5 (" "$tmp/demo.txt" && \
+  grep -q "^  realized risk  [01] / 1 episodes" "$tmp/demo.txt" && grep -q "^  promised risk" "$tmp/demo.txt" && \
+  grep -q "^  latency        per cycle" "$tmp/demo.txt" && grep -q "^  clearance" "$tmp/demo.txt" && \
+  [ -s "$tmp/demo/crossing_streams_ep1.svg" ] && grep -q "<script" "$tmp/demo/crossing_streams_ep1.html" && \
+  grep -q '"success_rate"' "$tmp/demo/summary.json" && [ "$(wc -l < "$tmp/demo/episodes.jsonl")" -eq 1 ] \
+  && passes=$((passes + 1)) || { echo "FAIL: covnav demo (exit $demo_rc):"; tail -20 "$tmp/demo.txt"; fails=$((fails + 1)); }
+
 echo "cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
