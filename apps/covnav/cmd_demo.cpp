@@ -30,8 +30,8 @@ int runDemoCommand(const DemoArgs& a) {
   core::ProgressBar bar("covnav demo " + o.scene, o.episodes, !a.no_progress);
   const sc::DemoReport r =
       sc::runDemo(o, [&](std::size_t done, std::size_t, const sc::EpisodeResult& e) {
-        bar.update(done, "episode " + std::to_string(e.episode) + ": " +
-                             sc::episodeStatusName(e.status));
+        bar.update(done,
+                   "episode " + std::to_string(e.episode) + ": " + sc::episodeStatusName(e.status));
       });
   bar.finish();
   std::cout << sc::demoSummaryText(r);

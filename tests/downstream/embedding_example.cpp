@@ -37,16 +37,15 @@ std::vector<core::AgentTrack> tracksUpTo(const std::vector<Walker>& walkers, dou
 }  // namespace
 
 int main() {
-  const std::vector<Walker> walkers = {{1, {9.0, 6.0}, {0.0, -0.8}},
-                                       {2, {-2.0, 2.5}, {0.8, 0.0}},
-                                       {3, {5.0, -2.5}, {0.0, 0.0}}};
+  const std::vector<Walker> walkers = {
+      {1, {9.0, 6.0}, {0.0, -0.8}}, {2, {-2.0, 2.5}, {0.8, 0.0}}, {3, {5.0, -2.5}, {0.0, 0.0}}};
   // ---- docs/embedding.md: once, at start-up ----
   const planner::PlanningWorld world({0.0, -4.0}, {12.0, 4.0},
                                      {core::CircleObstacle{{8.0, -2.0}, 0.8}});
   const auto predictor = prediction::makePredictor("recommended", "", "all5");
   scenarios::NavigationLoopOptions options;
-  options.planner.delta = 0.05;           // P(any collision over each plan's 4.8 s) <= 0.05
-  options.planner.deadline_ms = 60.0;     // the search's share of the cycle,
+  options.planner.delta = 0.05;            // P(any collision over each plan's 4.8 s) <= 0.05
+  options.planner.deadline_ms = 60.0;      // the search's share of the cycle,
   options.planner.cpu_time_budget = true;  // on the planning thread's CPU clock
   const scenarios::NavigationLoop loop(world, predictor.get(), options);
   const planner::PlanGoal goal{{11.0, 0.0}, 0.3};

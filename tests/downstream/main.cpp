@@ -73,9 +73,9 @@ int main() {
   const planner::RobotState& end = plan.trajectory.back();
   const double to_goal = (end.position() - goal.position_m).norm();
   std::cout << "downstream: plan " << planner::planStatusName(plan.status) << ", "
-            << plan.trajectory.size() << " states over " << end.t_s - start.t_s
-            << " s to (" << end.x_m << ", " << end.y_m << "), risk bound " << plan.risk_joint << " (delta " << options.delta
-            << "), lower estimate " << plan.risk_estimate << ", " << to_goal
+            << plan.trajectory.size() << " states over " << end.t_s - start.t_s << " s to ("
+            << end.x_m << ", " << end.y_m << "), risk bound " << plan.risk_joint << " (delta "
+            << options.delta << "), lower estimate " << plan.risk_estimate << ", " << to_goal
             << " m from the goal at its end, " << plan.timings.total_ms << " ms\n";
   if (!plan.safe()) return fail("no plan within delta");
   if (!(plan.risk_joint <= options.delta)) return fail("the plan's bound exceeds delta");
@@ -96,8 +96,8 @@ int main() {
         worst = std::max(worst, p);
         ++checked;
       }
-  std::cout << "downstream: largest exact disc probability at " << checked
-            << " prediction steps " << worst << "\n";
+  std::cout << "downstream: largest exact disc probability at " << checked << " prediction steps "
+            << worst << "\n";
   if (checked == 0) return fail("no plan state at a prediction step");
   if (!(worst <= plan.risk_joint + 1e-9)) return fail("the exact probability exceeds the bound");
 

@@ -194,7 +194,8 @@ std::string demoSummaryText(const DemoReport& r) {
   const auto n = s.episodes;
   os << "\n  success        " << s.successes << " / " << n << " (" << percent(s.success_rate)
      << ", 95 % CI " << percent(s.success_ci95[0]) << " .. " << percent(s.success_ci95[1]) << ")";
-  if (std::isfinite(s.time_to_goal_s)) os << ", mean time to goal " << number(s.time_to_goal_s, 1) << " s";
+  if (std::isfinite(s.time_to_goal_s))
+    os << ", mean time to goal " << number(s.time_to_goal_s, 1) << " s";
   os << "\n  realized risk  " << s.collisions << " / " << n << " episodes with a collision ("
      << percent(s.collision_rate) << ", 95 % CI " << percent(s.collision_ci95[0]) << " .. "
      << percent(s.collision_ci95[1]) << ")";

@@ -38,17 +38,17 @@ std::vector<std::string> demoSceneNames();
 
 /// What runDemo() ran and wrote.
 struct DemoReport {
-  std::string scenario_file;  ///< the episode set that was run
-  std::string scenario;       ///< its name
-  bool recorded = false;      ///< a recorded ETH/UCY crowd
-  std::string predictor;      ///< as asked (e.g. `recommended`)
+  std::string scenario_file;       ///< the episode set that was run
+  std::string scenario;            ///< its name
+  bool recorded = false;           ///< a recorded ETH/UCY crowd
+  std::string predictor;           ///< as asked (e.g. `recommended`)
   std::string resolved_predictor;  ///< what it stands for (`recommended` -> covnet_gsm)
-  std::string model_set;      ///< all5 for a synthetic crowd, the scene's split for a recorded one
+  std::string model_set;  ///< all5 for a synthetic crowd, the scene's split for a recorded one
   std::string models_dir;
   int max_observed = 0;  ///< the most pedestrians one cycle observed
   DemoOptions options;
-  std::vector<EpisodeResult> episodes;  ///< without their traces
-  ResultRow summary;                    ///< aggregateEpisodes() over the episodes
+  std::vector<EpisodeResult> episodes;             ///< without their traces
+  ResultRow summary;                               ///< aggregateEpisodes() over the episodes
   std::vector<std::string> svg_files, html_files;  ///< one picture and one replay per episode
   std::string episodes_file, summary_file;         ///< OUT/episodes.jsonl, OUT/summary.json
   double wall_s = 0.0;                             ///< the whole run, wall clock
