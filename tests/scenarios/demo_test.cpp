@@ -7,6 +7,7 @@
 #include <regex>
 #include <sstream>
 
+#include "common/test_data.h"
 #include "covnav/core/error.h"
 #include "covnav/scenarios/closed_loop/demo.h"
 #include "covnav/scenarios/closed_loop/results.h"
@@ -107,6 +108,25 @@ TEST(Demo, RecordedSceneIsNeverPredictedWithAll5) {
   }
   EXPECT_FALSE(fs::exists(dir + "/out"));
   fs::remove_all(dir);
+}
+
+TEST(Demo, EthRunsThroughTheRecordedCrowdWithTheEthModels) {
+  COVNAV_REQUIRE_SHARED_DATA(data);
+  const std::string out = freshDir("eth");
+  DemoOptions o = quickOptions(out);
+  o.scene = "eth";
+  o.data_root = data;
+  const DemoReport r = runDemo(o);
+  EXPECT_TRUE(r.recorded);
+  EXPECT_EQ(r.scenario, "eth_crossing");
+  EXPECT_EQ(r.model_set, "eth");  // the models trained without the eth scene
+  ASSERT_EQ(r.episodes.size(), 1u);
+  EXPECT_TRUE(r.episodes[0].recorded);
+  EXPECT_GT(r.max_observed, 0);
+  EXPECT_NE(demoSummaryText(r).find("models eth ("), std::string::npos);
+  ASSERT_EQ(r.html_files.size(), 1u);
+  EXPECT_TRUE(fs::exists(r.html_files[0]));
+  fs::remove_all(out);
 }
 
 TEST(Demo, InvalidOptionsAreRejected) {
