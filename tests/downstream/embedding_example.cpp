@@ -47,7 +47,7 @@ int main() {
   options.planner.delta = 0.05;            // P(any collision over each plan's 4.8 s) <= 0.05
   options.planner.deadline_ms = 60.0;      // the search's share of the cycle,
   options.planner.cpu_time_budget = true;  // on the planning thread's CPU clock
-  const scenarios::NavigationLoop loop(world, predictor.get(), options);
+  scenarios::NavigationLoop loop(world, predictor.get(), options);
   const planner::PlanGoal goal{{11.0, 0.0}, 0.3};
   const double budget_ms = 150.0;  // what one cycle (prediction + plan) may take
 
