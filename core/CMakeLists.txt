@@ -1,9 +1,11 @@
 covnav_add_library(NAME core SOURCES
   src/agent_track.cpp
   src/atomic_file.cpp
+  src/closest_name.cpp
   src/gaussian2.cpp
   src/gaussian_mixture.cpp
   src/isa.cpp
+  src/number_text.cpp
   src/obstacles.cpp
   src/progress.cpp)
 target_link_libraries(covnav_core PUBLIC Eigen3::Eigen)

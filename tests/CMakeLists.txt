@@ -7,6 +7,7 @@ target_link_libraries(covnav_test_common PUBLIC covnav::prediction GTest::gtest)
 
 covnav_add_test(NAME covnav_core_tests
   SOURCES core/gaussian_test.cpp core/agent_track_test.cpp core/obstacles_test.cpp core/atomic_file_test.cpp
+          core/number_text_test.cpp
   LIBS covnav::core)
 covnav_add_test(NAME covnav_prediction_tests
   SOURCES prediction/dataset_test.cpp prediction/windows_test.cpp prediction/metrics_test.cpp

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "covnav/core/error.h"
+#include "covnav/core/number_text.h"
 
 namespace covnav::prediction {
 
@@ -27,27 +28,40 @@ namespace {
   throw Error(os.str());
 }
 
-double parseField(const std::string& tok, const std::string& name, std::size_t line,
-                  const char* field) {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(tok.c_str(), &end);
-  if (end == tok.c_str() || *end != '\0' || errno == ERANGE) {
-    fail(name, line, std::string("field '") + field + "' is not a number: '" + tok + "'");
+/// A coordinate (core::parseFiniteNumber), at most kMaxCoordinateM from the origin.
+double parseCoordinate(const std::string& tok, const std::string& name, std::size_t line,
+                       const char* field) {
+  double v = 0.0;
+  if (const auto problem = core::parseFiniteNumber(tok, &v); !problem.empty()) {
+    const std::string f = std::string("field '") + field + "' ";
+    char* end = nullptr;
+    const double loose = std::strtod(tok.c_str(), &end);  // only to tell nan/inf apart
+    if (end == tok.c_str() + tok.size() && !std::isfinite(loose) &&
+        tok.find_first_of("nN") != std::string::npos)
+      fail(name, line, f + "is not finite: " + core::quoteToken(tok));
+    if (problem.find("out of the range") != std::string::npos) fail(name, line, f + problem);
+    fail(name, line, f + "is not a number: " + core::quoteToken(tok));
   }
-  if (!std::isfinite(v)) {
-    fail(name, line, std::string("field '") + field + "' is not finite: '" + tok + "'");
+  if (std::abs(v) > kMaxCoordinateM) {
+    fail(name, line,
+         std::string("field '") + field + "' " + core::quoteToken(tok) + " is beyond " +
+             core::formatBound(kMaxCoordinateM) +
+             " m from the origin (shift the coordinates; larger values lose precision)");
   }
   return v;
 }
 
-std::int64_t toInteger(double v, const std::string& name, std::size_t line, const char* field,
-                       const std::string& tok) {
-  const double r = std::round(v);
-  if (std::abs(v - r) > 1e-6 || std::abs(r) > 9e15) {
-    fail(name, line, std::string("field '") + field + "' is not an integer id: '" + tok + "'");
+/// A frame or pedestrian id: an integer (`780` or `780.0`) in [lo, hi].
+std::int64_t parseId(const std::string& tok, const std::string& name, std::size_t line,
+                     const char* field, std::int64_t lo, std::int64_t hi,
+                     const std::string& hint = "") {
+  std::int64_t v = 0;
+  if (const auto problem = core::parseInteger(tok, lo, hi, &v, true); !problem.empty()) {
+    const std::string f = std::string("field '") + field + "' ";
+    if (problem.find("out of range") != std::string::npos) fail(name, line, f + problem + hint);
+    fail(name, line, f + "is not an integer id: " + core::quoteToken(tok));
   }
-  return static_cast<std::int64_t>(r);
+  return v;
 }
 
 }  // namespace
@@ -68,6 +82,9 @@ RecordedScene parseTrajectoryText(const std::string& text, const std::string& na
   std::string line_text;
   std::size_t line = 0;
   std::size_t rows = 0;
+  // Frame ids whose times stay within kMaxTimeS, where doubles still resolve microseconds.
+  const std::int64_t max_frame = static_cast<std::int64_t>(
+      std::min(9e15, kMaxTimeS / format.dt_s * static_cast<double>(format.frame_step)));
   while (std::getline(in, line_text)) {
     ++line;
     if (!line_text.empty() && line_text.back() == '\r') line_text.pop_back();
@@ -80,19 +97,22 @@ RecordedScene parseTrajectoryText(const std::string& text, const std::string& na
       fail(name, line,
            "expected 4 fields 'frame ped_id x y', found " + std::to_string(toks.size()));
     }
-    const double fv = parseField(toks[0], name, line, "frame");
-    const double iv = parseField(toks[1], name, line, "ped_id");
-    const double x = parseField(toks[2], name, line, "x");
-    const double y = parseField(toks[3], name, line, "y");
-    const std::int64_t frame = toInteger(fv, name, line, "frame", toks[0]);
-    const std::int64_t id64 = toInteger(iv, name, line, "ped_id", toks[1]);
-    if (id64 < std::numeric_limits<int>::min() || id64 > std::numeric_limits<int>::max()) {
-      fail(name, line, "ped_id out of range: '" + toks[1] + "'");
+    for (const auto& t : toks) {
+      if (t.find('\0') != std::string::npos || t.find('\x7f') != std::string::npos)
+        fail(name, line, "a control byte inside " + core::quoteToken(t) + " (not a text file?)");
     }
-    const int id = static_cast<int>(id64);
+    const std::int64_t frame =
+        parseId(toks[0], name, line, "frame", -max_frame, max_frame,
+                " (its time would pass " + core::formatBound(kMaxTimeS) +
+                    " s, where times lose precision; number the frames from 0)");
+    const int id =
+        static_cast<int>(parseId(toks[1], name, line, "ped_id", std::numeric_limits<int>::min(),
+                                 std::numeric_limits<int>::max()));
+    const double x = parseCoordinate(toks[2], name, line, "x");
+    const double y = parseCoordinate(toks[3], name, line, "y");
     if (frame % format.frame_step != 0) {
       fail(name, line,
-           "frame id " + toks[0] + " is off the step grid (not a multiple of " +
+           "frame id " + std::to_string(frame) + " is off the step grid (not a multiple of " +
                std::to_string(format.frame_step) + "); set the dataset's frame step");
     }
     const auto key = std::make_pair(frame, id);

@@ -12,6 +12,7 @@
 
 #include "covnav/collision/static_world.h"
 #include "covnav/core/error.h"
+#include "covnav/core/number_text.h"
 
 namespace covnav::scenarios {
 
@@ -62,16 +63,9 @@ YAML::Node required(const Ctx& c, const YAML::Node& map, const std::string& key)
 
 double number(const Ctx& c, const YAML::Node& n) {
   if (!n.IsScalar()) fail(c, "expected a number");
-  const std::string s = n.Scalar();
-  std::size_t used = 0;
-  double v = std::numeric_limits<double>::quiet_NaN();
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != s.size() || !std::isfinite(v))
-    fail(c, "expected a finite number, got '" + s.substr(0, 40) + "'");
+  double v = 0.0;
+  if (const auto problem = core::parseFiniteNumber(n.Scalar(), &v); !problem.empty())
+    fail(c, "expected a finite number: " + problem);
   return v;
 }
 
@@ -82,13 +76,11 @@ double numberOr(const Ctx& c, const YAML::Node& map, const std::string& key, dou
 }
 
 std::int64_t integer(const Ctx& c, const YAML::Node& n, std::int64_t lo, std::int64_t hi) {
-  const double v = number(c, n);
-  if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
-    std::ostringstream os;
-    os << "expected an integer in [" << lo << ", " << hi << "], got " << n.Scalar().substr(0, 40);
-    fail(c, os.str());
-  }
-  return static_cast<std::int64_t>(v);
+  if (!n.IsScalar()) fail(c, "expected an integer");
+  std::int64_t v = 0;
+  if (const auto problem = core::parseInteger(n.Scalar(), lo, hi, &v, true); !problem.empty())
+    fail(c, "expected an integer: " + problem);
+  return v;
 }
 
 std::string text(const Ctx& c, const YAML::Node& n) {
@@ -219,11 +211,10 @@ std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path) {
     throw Error(image_path.string() + ": not a PGM image (P5 or P2)");
   auto header_int = [&](const char* what, long lo, long hi) {
     const std::string t = token();
-    char* end = nullptr;
-    const long v = std::strtol(t.c_str(), &end, 10);
-    if (t.empty() || *end != '\0' || v < lo || v > hi)
-      throw Error(image_path.string() + ": bad PGM " + what + " '" + t.substr(0, 20) + "'");
-    return v;
+    std::int64_t v = 0;
+    if (const auto problem = core::parseInteger(t, lo, hi, &v); !problem.empty())
+      throw Error(image_path.string() + ": bad PGM " + what + ": " + problem);
+    return static_cast<long>(v);
   };
   const long w = header_int("width", 1, 20000), h = header_int("height", 1, 20000);
   const long maxval = header_int("maxval", 1, 255);
@@ -415,10 +406,10 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
   if (doc["planner"].IsDefined()) {
     const YAML::Node p = doc["planner"];
     const Ctx pc = at(root, p, "planner");
-    checkKeys(pc, p,
-              {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
-               "risk_model", "risk_temporal", "horizon", "pedestrian_radius",
-               "max_pedestrian_speed"});
+    checkKeys(
+        pc, p,
+        {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
+         "risk_model", "risk_temporal", "horizon", "pedestrian_radius", "max_pedestrian_speed"});
     auto& o = s.planner;
     if (p["algorithm"].IsDefined())
       o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);
@@ -434,8 +425,8 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
       o.seed = static_cast<std::uint32_t>(
           integer(at(pc, p["seed"], "seed"), p["seed"], 0, 4294967295LL));
     // Keys parsed by a CrowdRiskOptions method: its error, with the key's file and line.
-    const auto parsed = [&](const char* key, void (planner::CrowdRiskOptions::*parse)(
-                                                 const std::string&)) {
+    const auto parsed = [&](const char* key,
+                            void (planner::CrowdRiskOptions::*parse)(const std::string&)) {
       if (!p[key].IsDefined()) return;
       const Ctx rc = at(pc, p[key], key);
       try {

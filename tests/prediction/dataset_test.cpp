@@ -53,6 +53,32 @@ TEST(Dataset, ErrorsCarryFileLineAndReason) {
   EXPECT_NE(errorOf("10 1 0 0\n10 2 0 0\n").find("only 1 distinct frames"), std::string::npos);
 }
 
+// Inputs that strtod and a loose reader accepted, each refused with its line.
+TEST(Dataset, StrictNumbersNoSilentRepairs) {
+  // A NUL inside a field used to end the number early and be skipped.
+  EXPECT_NE(errorOf(std::string("10 1 0 0\n20 1 1\0"
+                                "5 0\n",
+                                20))
+                .find("f.txt:2: a control byte"),
+            std::string::npos);
+  EXPECT_NE(errorOf("10 1 0x10 0\n20 1 0 0\n").find("f.txt:1: field 'x' is not a number: '0x10'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("10 1 1e400 0\n").find("out of the range of a double"), std::string::npos);
+  // Coordinates whose squares lose precision, frame ids whose times do.
+  EXPECT_NE(errorOf("10 1 1e300 0\n20 1 0 0\n").find("f.txt:1: field 'x' '1e300' is beyond"),
+            std::string::npos);
+  const std::string far = "100000000000000000 1 0 0\n100000000000000010 1 1 0\n";
+  EXPECT_NE(errorOf(far).find("f.txt:1: field 'frame'"), std::string::npos);
+  EXPECT_NE(errorOf(far).find("lose precision"), std::string::npos);
+  // Just inside the time limit still reads.
+  const auto near_limit = parseTrajectoryText("24999999990 1 0 0\n25000000000 1 1 0\n", "near");
+  EXPECT_EQ(near_limit.frames.size(), 2u);
+  EXPECT_NE(errorOf("10 99999999999 0 0\n").find("field 'ped_id' '99999999999' is out of range"),
+            std::string::npos);
+  const std::string huge_token = "10 1 " + std::string(100000, '7') + "x 0\n";
+  EXPECT_LT(errorOf(huge_token).size(), 200u);
+}
+
 TEST(Dataset, MissingFileIsAClearError) {
   EXPECT_THROW(covnav::prediction::readTrajectoryFile("/nonexistent/x.txt"), covnav::Error);
 }
