@@ -8,6 +8,7 @@ add_executable(covnav_cli
   covnav/cmd_evaluate.cpp
   covnav/cmd_plan.cpp
   covnav/cmd_predict.cpp
+  covnav/cmd_predictors.cpp
   covnav/cmd_risk.cpp
   covnav/cmd_run.cpp
   covnav/cmd_train.cpp)

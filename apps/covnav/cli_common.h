@@ -1,6 +1,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -23,6 +24,12 @@ void addCalibrateCommand(CLI::App& root, CommandList& commands);
 /// `covnav predict`: JSON Lines of every agent's predicted distribution for a tracks file.
 void addPredictCommand(CLI::App& root, CommandList& commands);
 void addRiskCommand(CLI::App& root, CommandList& commands);
+/// `covnav predictors`: the registered predictors (apps/covnav/cmd_predictors.cpp).
+void addPredictorsCommand(CLI::App& root, CommandList& commands);
+
+/// The error for a mistyped subcommand: "" when argv names known subcommands all the way down
+/// (or stops at an option), else "unknown command 'evalute'; did you mean 'evaluate'?".
+std::string unknownSubcommandMessage(const CLI::App& root, int argc, const char* const* argv);
 /// `covnav plan`: plans once from a scenario (apps/covnav/cmd_plan.cpp).
 void addPlanCommand(CLI::App& root, CommandList& commands);
 /// `covnav run` and `covnav report`: the closed loop and its merged report; `covnav scenarios
@@ -59,6 +66,11 @@ struct TrainArgs {
 /// The ETH/UCY folder for a --data value (prediction::resolveDataRoot); its error names the flag.
 std::string dataRootFromFlag(const std::string& data_flag);
 
+/// dataRootFromFlag for a scenario that replays an ETH/UCY file: the error also names the
+/// scenario and the replayed file.
+std::string replayDataRootFromFlag(const std::string& data_flag, const std::string& scenario_file,
+                                   const std::string& replayed_file);
+
 /// Thrown by an action for a bad option value found after parsing: exits 2 like a parse error.
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -71,5 +83,42 @@ void recordCommandLine(CLI::App* cmd, const std::string& prefix, std::shared_ptr
 /// Throws UsageError with the registry's message (prediction::UnknownPredictorError) unless
 /// `name` is a registered predictor.
 void requireRegisteredPredictor(const std::string& name);
+
+/// The range of every seed option of every subcommand (seeds are 32-bit in the libraries).
+constexpr std::int64_t kSeedMax = 4294967295;
+
+/// The one range check of the CLI's count, seed and duration options: the value is parsed by
+/// core::parseInteger (decimal only; empty, signs on unsigned counts and overflow rejected) and
+/// must lie in [lo, hi]; the canonical text is handed on to the option. The range shows in
+/// --help. Use with `->transform(...)`; each value of a repeatable option is checked.
+CLI::Validator integerIn(std::int64_t lo, std::int64_t hi);
+
+/// The same for real-valued options (core::parseFiniteNumber; nan/inf/empty rejected); with
+/// `open` the ends are excluded, (lo, hi).
+CLI::Validator numberIn(double lo, double hi, bool open = false);
+
+/// A risk bound delta, in (0, 1): numberIn(0, 1, true).
+CLI::Validator deltaRange();
+
+/// The --help footer of every command that takes a predictor name.
+inline constexpr const char* kPredictorsFooter =
+    "Predictor names: `covnav predictors` lists every registered predictor with its model files.";
+
+/// The longest a benchmark may be asked to time one case (`--min-seconds`), in s.
+constexpr double kMaxBenchSeconds = 3600.0;
+
+/// integerIn(0, kSeedMax): the seed check shared by every subcommand.
+CLI::Validator seedRange();
+
+/// Fails with UsageError naming `flag` unless `path` can be written as a file (not a folder,
+/// its nearest existing parent a writable folder): run before the work starts.
+void requireWritableFile(const std::string& flag, const std::string& path);
+
+/// The same for an output folder (existing and writable, or creatable).
+void requireWritableFolder(const std::string& flag, const std::string& path);
+
+/// Throws UsageError unless `option` was given only together with the option it depends on
+/// (`requires` true): "--samples has no effect without --method mc".
+void requireCombination(const CLI::Option* option, bool needed_is_set, const std::string& needed);
 
 }  // namespace covnav::apps

@@ -325,8 +325,12 @@ void addBenchCollisionCommand(CLI::App& root, CommandList& commands) {
       "seeded cases");
   cmd->add_option("--json", args->json_out, "write the figures as JSON to this file");
   cmd->add_option("--min-seconds", args->min_seconds,
-                  "CPU time spent timing each method (default 1)");
-  commands.push_back({cmd, [args] { return runBenchCollision(*args); }});
+                  "CPU time spent timing each method (default 1)")
+      ->transform(numberIn(0.0, kMaxBenchSeconds));
+  commands.push_back({cmd, [args] {
+                        requireWritableFile("--json", args->json_out);
+                        return runBenchCollision(*args);
+                      }});
 }
 
 }  // namespace covnav::apps

@@ -18,16 +18,15 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
   CLI::App* app = benchSubcommand(root).add_subcommand(
       "planner", "Planner on seeded synthetic crowds: first solution, solved rate, cost, overrun");
   app->add_option("--pedestrians", opt->pedestrians, "pedestrian counts (default 0 5 10 20 30 50)")
-      ->check(CLI::Range(0, 1000));
+      ->transform(integerIn(0, 1000));
   app->add_option("--planners", opt->planners, "planners (default sst rrt kpiece)");
   app->add_option("--runs", opt->runs, "seeded scenes per count (default 10)")
-      ->check(CLI::Range(1, 100000));
+      ->transform(integerIn(1, 100000));
   app->add_option("--deadline-ms", opt->deadline_ms, "deadline (default 50)")
-      ->check(CLI::Range(0.001, 60000.0));
+      ->transform(numberIn(0.001, 60000.0));
   app->add_option("--reference-ms", opt->reference_ms, "long reference run (default 2000)")
-      ->check(CLI::Range(0.001, 600000.0));
-  app->add_option("--delta", opt->delta, "risk bound (default 0.05)")
-      ->check(CLI::Range(1e-9, 1.0 - 1e-9));
+      ->transform(numberIn(0.001, 600000.0));
+  app->add_option("--delta", opt->delta, "risk bound (default 0.05)")->transform(deltaRange());
   app->add_option("--risk-temporal", opt->temporal,
                   "how one agent's risk adds up over time: any (default) or shared-draw");
   app->add_option("--ompl-log", opt->ompl_log_dir,
@@ -38,6 +37,7 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--json", *json, "write the figures as JSON");
   app->add_flag("--no-progress", *no_progress, "no progress bar");
   commands.push_back({app, [opt, json, no_progress] {
+                        requireWritableFile("--json", *json);
                         const std::string problem = opt->validate();
                         if (!problem.empty()) throw UsageError(problem);
                         if (!opt->ompl_log_dir.empty()) {
@@ -83,19 +83,18 @@ void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
       "risk-bound",
       "How loose the planner's continuous-time risk bound is: bound vs Monte Carlo per plan");
   app->add_option("--pedestrians", opt->pedestrians, "pedestrian counts (default 5 10 20)")
-      ->check(CLI::Range(1, 1000));
+      ->transform(integerIn(1, 1000));
   app->add_option("--scenes", opt->scenes, "seeded scenes per count (default 10)")
-      ->check(CLI::Range(1, 10000));
+      ->transform(integerIn(1, 10000));
   app->add_option("--samples", opt->samples, "Monte Carlo crowds per plan (default 20000)")
-      ->check(CLI::Range(100, 10000000));
+      ->transform(integerIn(100, 10000000));
   app->add_option("--iterations", opt->iterations, "planner iterations per plan (default 3000)")
-      ->check(CLI::Range(1, 10000000));
-  app->add_option("--delta", opt->delta, "risk bound (default 0.2)")
-      ->check(CLI::Range(1e-9, 1.0 - 1e-9));
+      ->transform(integerIn(1, 10000000));
+  app->add_option("--delta", opt->delta, "risk bound (default 0.2)")->transform(deltaRange());
   app->add_option("--risk-temporal", opt->temporal,
                   "how one agent's risk adds up over time: any (default) or shared-draw");
   app->add_option("--risk-weight", opt->risk_weight, "objective's risk weight (default 1)")
-      ->check(CLI::Range(0.0, 1e9));
+      ->transform(numberIn(0.0, 1e9));
   app->add_flag("--no-progress", *no_progress, "no progress bar");
   commands.push_back({app, [opt, no_progress] {
                         const std::string problem = opt->validate();
@@ -116,11 +115,10 @@ void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
                           if (planned && r.hits_independent >= 20)
                             ratio_indep.push_back(r.bound / r.mc_independent);
                           std::cout << "| " << r.pedestrians << " | " << r.seed << " | "
-                                    << r.trajectory << " | " << r.status
-                                    << " | " << r.bound << " | " << r.estimate << " | "
-                                    << r.mc_independent << " | " << r.mc_shared << " | "
-                                    << ratio(r.mc_shared) << " | " << ratio(r.mc_independent)
-                                    << " |\n";
+                                    << r.trajectory << " | " << r.status << " | " << r.bound
+                                    << " | " << r.estimate << " | " << r.mc_independent << " | "
+                                    << r.mc_shared << " | " << ratio(r.mc_shared) << " | "
+                                    << ratio(r.mc_independent) << " |\n";
                         }
                         auto summary = [](std::vector<double> v, const char* what) {
                           if (v.empty()) {
@@ -128,9 +126,9 @@ void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
                             return;
                           }
                           std::sort(v.begin(), v.end());
-                          std::cout << what << " (planned rows with >= 20 hits: " << v.size() << "): min "
-                                    << v.front() << ", median " << v[v.size() / 2] << ", max "
-                                    << v.back() << "\n";
+                          std::cout << what << " (planned rows with >= 20 hits: " << v.size()
+                                    << "): min " << v.front() << ", median " << v[v.size() / 2]
+                                    << ", max " << v.back() << "\n";
                         };
                         summary(ratio_shared, "bound / MC, one shared draw per agent");
                         summary(ratio_indep, "bound / MC, independent steps");

@@ -96,13 +96,6 @@ void checkOutput(const std::vector<core::PredictedTrajectory>& out, const pred::
 }
 
 int runBenchPredict(const BenchPredictArgs& args) {
-  if (args.repeats < 1) throw UsageError("--repeats must be >= 1");
-  for (int n : args.agents) {
-    if (n < 1 || n > 1000) throw UsageError("--agents: each count must be in [1, 1000]");
-  }
-  if (!(args.min_seconds >= 0.0 && args.min_seconds <= 3600.0)) {
-    throw UsageError("--min-seconds must be in [0, 3600]");
-  }
   if (args.split != "all5" && !pred::isSplitName(args.split)) {
     throw UsageError("unknown split '" + args.split + "'");
   }
@@ -262,14 +255,22 @@ void addBenchPredictCommand(CLI::App& root, CommandList& commands) {
                   "folder of trained models (default: $COVNAV_MODELS or the repository's models/)");
   cmd->add_option("--split", args->split, "the split whose models are loaded (default all5)");
   cmd->add_option("--predictor", args->predictor, "registered predictor to time (default covnet)");
-  cmd->add_option("--repeats", args->repeats, "timed calls per scene size (default 200)");
+  cmd->add_option("--repeats", args->repeats, "timed calls per scene size (default 200)")
+      ->transform(integerIn(1, 1000000));
   cmd->add_option("--min-seconds", args->min_seconds,
-                  "keep timing each scene size for at least this long (default 0)");
-  cmd->add_option("--agents", args->agents, "scene sizes to time (default 1 5 10 20 50)");
-  cmd->add_option("--seed", args->seed, "seed of the synthetic scenes (default 1)");
+                  "keep timing each scene size for at least this long (default 0)")
+      ->transform(numberIn(0.0, kMaxBenchSeconds));
+  cmd->add_option("--agents", args->agents, "scene sizes to time (default 1 5 10 20 50)")
+      ->transform(integerIn(1, 1000));
+  cmd->add_option("--seed", args->seed, "seed of the synthetic scenes (default 1)")
+      ->transform(seedRange());
   cmd->add_flag("--no-stages", args->no_stages,
                 "time only the predictor, not its stages (Predictor::stages())");
-  commands.push_back({cmd, [args] { return runBenchPredict(*args); }});
+  cmd->footer(kPredictorsFooter);
+  commands.push_back({cmd, [args] {
+                        requireWritableFile("--json", args->json_out);
+                        return runBenchPredict(*args);
+                      }});
 }
 
 }  // namespace covnav::apps

@@ -1,5 +1,6 @@
 // `covnav calibrate METHOD --base BASE --split SET`: fits a post-hoc calibration (gsm, conf,
 // aci) on the calibration half of SET's val part and writes models/<base>_<method>_<set>.json.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -43,21 +44,42 @@ void addCalibrateCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--data", args->data,
                   "ETH/UCY root (default: $COVNAV_DATA or ../shared/data/eth_ucy)");
   cmd->add_option("--models", args->models, "models folder (read and written)");
-  cmd->add_option("--scales", o.scales, "gsm: covariance multipliers of the components")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--alpha", o.alpha, "conf, aci: target miscoverage (default 1 - 98.89 %)")
-      ->check(CLI::Range(1e-6, 0.5));
-  cmd->add_option("--gammas", o.gammas, "aci: candidate step sizes")->check(CLI::Range(1e-6, 0.5));
-  cmd->add_option("--prior-strengths", o.prior_strengths,
-                  "ogsm: candidate Dirichlet prior strengths (pseudo-points)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--forgettings", o.forgettings, "ogsm: candidate forgetting factors in (0, 1]")
-      ->check(CLI::Range(1e-6, 1.0));
-  cmd->add_option("--seed", o.seed, "conf: seed of the one-window-per-pedestrian choice");
+  // Each method's own options, and the methods they act on.
+  const std::vector<std::pair<CLI::Option*, std::vector<std::string>>> method_options = {
+      {cmd->add_option("--scales", o.scales, "gsm: covariance multipliers of the components")
+           ->transform(numberIn(1e-6, 1e6)),
+       {"gsm"}},
+      {cmd->add_option("--alpha", o.alpha, "conf, aci: target miscoverage (default 1 - 98.89 %)")
+           ->transform(numberIn(1e-6, 0.5)),
+       {"conf", "aci"}},
+      {cmd->add_option("--gammas", o.gammas, "aci: candidate step sizes")
+           ->transform(numberIn(1e-6, 0.5)),
+       {"aci"}},
+      {cmd->add_option("--prior-strengths", o.prior_strengths,
+                       "ogsm: candidate Dirichlet prior strengths (pseudo-points)")
+           ->transform(numberIn(1e-6, 1e9)),
+       {"ogsm"}},
+      {cmd->add_option("--forgettings", o.forgettings,
+                       "ogsm: candidate forgetting factors in (0, 1]")
+           ->transform(numberIn(1e-6, 1.0)),
+       {"ogsm"}},
+      {cmd->add_option("--seed", o.seed, "conf: seed of the one-window-per-pedestrian choice")
+           ->transform(seedRange()),
+       {"conf"}}};
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");
+  cmd->footer(kPredictorsFooter);
   recordCommandLine(cmd, "covnav calibrate", command);
-  commands.push_back({cmd, [args, command]() -> int {
+  commands.push_back({cmd, [args, command, method_options]() -> int {
+                        for (const auto& [option, methods] : method_options) {
+                          std::string names;
+                          for (const auto& m : methods) names += (names.empty() ? "" : " or ") + m;
+                          requireCombination(option,
+                                             std::find(methods.begin(), methods.end(),
+                                                       args->options.method) != methods.end(),
+                                             "the method " + names);
+                        }
                         requireRegisteredPredictor(args->options.base);
+                        requireWritableFolder("--models", args->models);
                         auto o = args->options;
                         o.data_root = dataRootFromFlag(args->data);
                         o.models_dir = prediction::resolveModelsDir(args->models);

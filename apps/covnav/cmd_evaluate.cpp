@@ -35,7 +35,9 @@ struct EvaluateArgs {
 
 int runEvaluate(const EvaluateArgs& args) {
   for (const auto& name : args.predictors) requireRegisteredPredictor(name);
-  if (args.bootstrap < 10) throw UsageError("--bootstrap must be at least 10");
+  requireWritableFile("--json", args.json_out);
+  requireWritableFolder("--plot", args.plot_dir);
+  requireWritableFolder("--dump", args.dump_dir);
   scenarios::PredictorEvaluationOptions options;
   options.predictors = args.predictors;
   options.split = args.split;
@@ -87,7 +89,7 @@ void addEvaluateCommand(CLI::App& root, CommandList& commands) {
                   "write every scored prediction with its truth as JSON Lines to "
                   "DIR/<predictor>_<split>.jsonl (schema: docs/predictors.md)");
   cmd->add_option("--bootstrap", args->bootstrap, "bootstrap replicates for the 95% intervals")
-      ->check(CLI::Range(10, 100000));
+      ->transform(integerIn(10, 100000));
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");
   cmd->add_option("--part", args->part,
                   "test (default), or the selection or calibration half of the split's val part "
@@ -96,11 +98,20 @@ void addEvaluateCommand(CLI::App& root, CommandList& commands) {
   cmd->add_flag("--risk-calibration", args->risk_calibration,
                 "also bin the exact collision probability of probe discs against the truth "
                 "(JSON risk_calibration, a table, and reliability_<split>.svg with --plot)");
-  cmd->add_option("--probe-radius", args->probe_radius, "probe disc radius R in m (default 0.6)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--probes", args->probes, "probe discs per prediction step (default 4)")
-      ->check(CLI::Range(1, 1000));
-  commands.push_back({cmd, [args] { return runEvaluate(*args); }});
+  CLI::Option* radius =
+      cmd->add_option("--probe-radius", args->probe_radius,
+                      "with --risk-calibration: probe disc radius R in m (default 0.6)")
+          ->transform(numberIn(0.01, 100.0));
+  CLI::Option* probes =
+      cmd->add_option("--probes", args->probes,
+                      "with --risk-calibration: probe discs per prediction step (default 4)")
+          ->transform(integerIn(1, 1000));
+  cmd->footer(kPredictorsFooter);
+  commands.push_back({cmd, [args, radius, probes] {
+                        requireCombination(radius, args->risk_calibration, "--risk-calibration");
+                        requireCombination(probes, args->risk_calibration, "--risk-calibration");
+                        return runEvaluate(*args);
+                      }});
 }
 
 }  // namespace covnav::apps

@@ -31,16 +31,9 @@ struct PlanArgs {
 int runPlan(const PlanArgs& a) {
   namespace fs = std::filesystem;
   if (!a.predictor.empty()) requireRegisteredPredictor(a.predictor);
-  if (a.time_s != -1.0 && !(a.time_s >= 0.0 && std::isfinite(a.time_s)))
-    throw UsageError("--time must be a finite number of seconds >= 0");
-  if (a.delta != -1.0 && !(a.delta > 0.0 && a.delta < 1.0))
-    throw UsageError("--delta must be in (0, 1)");
-  if (a.deadline_ms != -1.0 && !(a.deadline_ms > 0.0 && a.deadline_ms <= 3.6e6))
-    throw UsageError("--deadline-ms must be in (0, 3600000]");
-  if (a.iterations > 100000000) throw UsageError("--iterations must be at most 100000000");
+  requireWritableFile("--json", a.json);
+  requireWritableFolder("--out", a.out);
   std::error_code ec;
-  if (!a.json.empty() && fs::is_directory(a.json, ec))
-    throw UsageError("--json " + a.json + " is a folder; give a file name");
   const auto names = prediction::PredictorRegistry::instance().names();
   scenarios::Scenario s = scenarios::loadScenario(a.scenario, names);
   if (a.delta > 0.0) s.planner.delta = a.delta;
@@ -69,10 +62,7 @@ int runPlan(const PlanArgs& a) {
   o.model_set = a.model_set;
   o.models_dir = prediction::resolveModelsDir(a.models);
   if (s.crowd.kind == scenarios::CrowdSource::Kind::kRecorded) {
-    o.data_root = prediction::findDataRoot(a.data);
-    if (o.data_root.empty())
-      throw covnav::Error("scenario " + a.scenario + " replays " + s.crowd.file +
-                          ": no ETH/UCY data folder found (give --data DIR or set COVNAV_DATA)");
+    o.data_root = replayDataRootFromFlag(a.data, a.scenario, s.crowd.file);
   }
   const scenarios::PlanOnceReport r = scenarios::planOnce(s, o);
   fs::create_directories(a.out, ec);
@@ -108,8 +98,10 @@ void addPlanCommand(CLI::App& root, CommandList& commands) {
       "plan", "Plan once from a scenario's state at a time; writes plan.svg and plan.json");
   app->add_option("--scenario", args->scenario, "scenario YAML file (docs/scenarios.md)")
       ->required();
-  app->add_option("--time", args->time_s, "plan start time in s (default: the episode's)");
-  app->add_option("--episode", args->episode, "episode index of the scenario (default 0)");
+  app->add_option("--time", args->time_s, "plan start time in s (default: the episode's)")
+      ->transform(numberIn(0.0, 1e9));
+  app->add_option("--episode", args->episode, "episode index of the scenario (default 0)")
+      ->transform(integerIn(0, 1000000));
   app->add_option("--predictor", args->predictor, "predictor name (default: the scenario's)");
   app->add_option("--model-set", args->model_set,
                   "model set (default: the scene's split, all5 for synthetic crowds)");
@@ -117,18 +109,22 @@ void addPlanCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--models", args->models, "trained models folder");
   app->add_option("--out", args->out, "output folder (default out/plan)");
   app->add_option("--json", args->json, "PlanResult JSON file (default OUT/plan.json)");
-  app->add_option("--delta", args->delta, "risk bound in (0, 1) (default: the scenario's)");
+  app->add_option("--delta", args->delta, "risk bound in (0, 1) (default: the scenario's)")
+      ->transform(deltaRange());
   app->add_option("--risk-model", args->risk_model, "chance or margin:M (metres)");
   app->add_option("--risk-temporal", args->risk_temporal,
                   "how one agent's risk adds up over time: any (default; Boole, sound for any "
                   "correlation) or shared-draw (the chain bound under one persistent error per "
                   "agent: tighter, slower)");
   app->add_option("--iterations", args->iterations,
-                  "planner iteration budget (deterministic; default: the deadline)");
-  app->add_option("--deadline-ms", args->deadline_ms, "wall-clock budget in ms");
+                  "planner iteration budget (deterministic; default: the deadline)")
+      ->transform(integerIn(1, 100000000));
+  app->add_option("--deadline-ms", args->deadline_ms, "wall-clock budget in ms")
+      ->transform(numberIn(0.001, 3.6e6));
   app->add_flag("--no-refine", args->no_refine, "skip the Ceres refinement");
   app->add_flag("--cpu-time", args->cpu_time,
                 "count the deadline in the planning thread's CPU time (a shared machine)");
+  app->footer(kPredictorsFooter);
   commands.push_back({app, [args] { return runPlan(*args); }});
 }
 

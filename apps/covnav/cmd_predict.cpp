@@ -39,6 +39,7 @@ int runPredict(const PredictArgs& args) {
     throw UsageError("--model-set '" + args.model_set +
                      "': expected all5, eth, hotel, univ, zara1 or zara2");
   }
+  requireWritableFile("--out", args.out);
   pred::DatasetFormat format;
   format.frame_step = args.frame_step;
   format.dt_s = args.frame_dt;
@@ -83,22 +84,18 @@ void addPredictCommand(CLI::App& root, CommandList& commands) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--t0", args->t0, "prediction time in s (repeatable; default: the last frame)")
-      ->check(CLI::Number);
+      ->transform(numberIn(-1e9, 1e9));
   cmd->add_option("--models", args->models,
                   "folder of trained models (default: $COVNAV_MODELS, the installed "
                   "share/covnav/models, or the repository's models/)");
   cmd->add_option("--model-set", args->model_set, "all5 (default) or a split name");
   cmd->add_option("--frame-step", args->frame_step, "frame ids per frame of the file (default 10)")
-      ->check(CLI::PositiveNumber);
+      ->transform(integerIn(1, 1000000));
   cmd->add_option("--frame-dt", args->frame_dt, "seconds per frame of the file (default 0.4)")
-      ->check(CLI::PositiveNumber);
+      ->transform(numberIn(1e-4, 3600.0));
   cmd->add_option("--out", args->out, "JSON Lines output file")->required();
-  commands.push_back({cmd, [args] {
-                        for (double t : args->t0) {
-                          if (!std::isfinite(t)) throw UsageError("--t0 must be finite");
-                        }
-                        return runPredict(*args);
-                      }});
+  cmd->footer(kPredictorsFooter);
+  commands.push_back({cmd, [args] { return runPredict(*args); }});
 }
 
 }  // namespace covnav::apps

@@ -11,6 +11,7 @@
 #include "cli_common.h"
 #include "covnav/collision/collision_risk.h"
 #include "covnav/core/gaussian2.h"
+#include "covnav/core/number_text.h"
 
 namespace covnav::apps {
 
@@ -24,29 +25,16 @@ struct RiskArgs {
   std::uint64_t seed = 1;
 };
 
-/// Parses "a,b[,c]" into exactly n numbers; a UsageError names the option and the text.
+/// Parses "a,b[,c]" into exactly n numbers (core::parseNumberList); a UsageError names the
+/// option and the text.
 std::vector<double> parseList(const std::string& option, const std::string& text, std::size_t n,
                               const char* shape) {
   std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const char* begin = item.c_str();
-    char* end = nullptr;
-    const double v = std::strtod(begin, &end);
-    while (end && *end == ' ') ++end;
-    if (end == begin || (end && *end != '\0')) {
-      throw UsageError(option + ": '" + item + "' is not a number (expected " + shape + ", got '" +
-                       text + "')");
-    }
-    out.push_back(v);
-  }
+  if (const auto problem = core::parseNumberList(text, &out); !problem.empty())
+    throw UsageError(option + ": " + problem + " (expected " + shape + ")");
   if (out.size() != n) {
     throw UsageError(option + ": expected " + std::to_string(n) + " comma-separated numbers (" +
-                     shape + "), got '" + text + "'");
-  }
-  for (double v : out) {
-    if (!std::isfinite(v)) throw UsageError(option + ": value is not finite in '" + text + "'");
+                     shape + "), got " + core::quoteToken(text));
   }
   return out;
 }
@@ -55,15 +43,10 @@ int runRisk(const RiskArgs& args) {
   const auto mean = parseList("--mean", args.mean, 2, "X,Y");
   const auto cov = parseList("--cov", args.cov, 3, "SXX,SXY,SYY");
   const auto point = parseList("--point", args.point, 2, "PX,PY");
-  if (!(args.radius >= 0.0) || !std::isfinite(args.radius)) {
-    std::ostringstream os;
-    os << "--radius must be a finite number >= 0 m, got " << args.radius;
-    throw UsageError(os.str());
-  }
   Eigen::Matrix2d sigma;
   sigma << cov[0], cov[1], cov[1], cov[2];
   const std::string problem = core::checkSpd(sigma);
-  if (!problem.empty()) throw UsageError("--cov " + args.cov + ": " + problem);
+  if (!problem.empty()) throw UsageError("--cov " + core::quoteToken(args.cov) + ": " + problem);
   collision::CollisionRiskOptions options;
   options.method = args.method;
   options.mc_samples = args.samples;
@@ -89,12 +72,22 @@ void addRiskCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--cov", args->cov, "covariance SXX,SXY,SYY (m^2), symmetric positive definite")
       ->required();
   cmd->add_option("--point", args->point, "robot position PX,PY (m)")->required();
-  cmd->add_option("--radius", args->radius, "R = robot radius + pedestrian radius (m)")->required();
+  cmd->add_option("--radius", args->radius, "R = robot radius + pedestrian radius (m)")
+      ->required()
+      ->transform(numberIn(0.0, 1e6));
   cmd->add_option("--method", args->method,
-                  "exact (default), halfplane or annulus (upper bounds), mc (Monte Carlo)");
-  cmd->add_option("--samples", args->samples, "mc: number of samples (default 1000000)");
-  cmd->add_option("--seed", args->seed, "mc: seed (default 1)");
-  commands.push_back({cmd, [args] { return runRisk(*args); }});
+                  "exact (default), halfplane or annulus (upper bounds), mc (Monte Carlo)")
+      ->check(CLI::IsMember(collision::collisionRiskMethods()));
+  CLI::Option* samples =
+      cmd->add_option("--samples", args->samples, "mc: number of samples (default 1000000)")
+          ->transform(integerIn(1, 100000000));
+  CLI::Option* seed =
+      cmd->add_option("--seed", args->seed, "mc: seed (default 1)")->transform(seedRange());
+  commands.push_back({cmd, [args, samples, seed] {
+                        requireCombination(samples, args->method == "mc", "--method mc");
+                        requireCombination(seed, args->method == "mc", "--method mc");
+                        return runRisk(*args);
+                      }});
 }
 
 }  // namespace covnav::apps

@@ -18,6 +18,7 @@
 #include "cli_common.h"
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
+#include "covnav/core/number_text.h"
 #include "covnav/core/progress.h"
 #include "covnav/prediction/folders.h"
 #include "covnav/scenarios/closed_loop/episode_set.h"
@@ -49,21 +50,12 @@ struct RunArgs {
 
 std::pair<std::size_t, std::size_t> parseShard(const std::string& s) {
   const auto slash = s.find('/');
-  std::size_t i = 0, n = 0;
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    std::size_t used = 0;
-    i = std::stoul(s.substr(0, slash), &used);
-    if (used != slash) throw std::invalid_argument("index");
-    const std::string rest = s.substr(slash + 1);
-    n = std::stoul(rest, &used);
-    if (used != rest.size()) throw std::invalid_argument("count");
-  } catch (const std::exception&) {
-    throw UsageError("--shard expects I/N (0 <= I < N), got '" + s + "'");
-  }
-  if (n == 0 || i >= n || n > 100000)
-    throw UsageError("--shard expects I/N with 0 <= I < N <= 100000, got '" + s + "'");
-  return {i, n};
+  std::int64_t i = 0, n = 0;
+  if (slash == std::string::npos ||
+      !core::parseInteger(std::string_view(s).substr(0, slash), 0, 99999, &i).empty() ||
+      !core::parseInteger(std::string_view(s).substr(slash + 1), 1, 100000, &n).empty() || i >= n)
+    throw UsageError("--shard expects I/N with 0 <= I < N <= 100000, got " + core::quoteToken(s));
+  return {static_cast<std::size_t>(i), static_cast<std::size_t>(n)};
 }
 
 std::string formatSeconds(double s) {
@@ -97,16 +89,10 @@ sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
   if (!a.risk_models.empty()) o.risk_models = a.risk_models;
   if (!a.deltas_text.empty()) {
     o.deltas.clear();
-    for (const auto& d : a.deltas_text) {
-      std::size_t used = 0;
+    for (const auto& d : a.deltas_text) {  // checked by deltaRange() when parsed
       double v = NAN;
-      try {
-        v = std::stod(d, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != d.size() || !(v > 0.0 && v < 1.0))
-        throw UsageError("--delta must be in (0, 1), got '" + d + "'");
+      if (const auto problem = core::parseFiniteNumber(d, &v); !problem.empty())
+        throw UsageError("--delta: " + problem);
       o.deltas.push_back(v);
     }
   }
@@ -152,8 +138,9 @@ pid_t spawnChild(const RunArgs& a, std::size_t index, std::size_t count, const s
     os << a.cpu_deadline_ms;
     argv.insert(argv.end(), {"--cpu-deadline-ms", os.str()});
   } else {
-    argv.insert(argv.end(), {"--iterations", std::to_string(a.iterations), "--refine-iterations",
-                             std::to_string(a.refine_iterations)});
+    argv.insert(argv.end(), {"--iterations", std::to_string(a.iterations)});
+    if (!a.no_refine)
+      argv.insert(argv.end(), {"--refine-iterations", std::to_string(a.refine_iterations)});
   }
   if (a.no_refine) argv.push_back("--no-refine");
   if (a.no_replays) argv.push_back("--no-replays");
@@ -172,18 +159,16 @@ pid_t spawnChild(const RunArgs& a, std::size_t index, std::size_t count, const s
 }
 
 int runRun(const RunArgs& a) {
-  if (a.jobs < 1 || a.jobs > 64) throw UsageError("--jobs must be in [1, 64]");
+  requireWritableFile("--json", a.json);
+  requireWritableFolder("--out", a.out);
   std::error_code ec;
-  if (!a.json.empty() && fs::is_directory(a.json, ec))
-    throw UsageError("--json " + a.json + " is a folder; give a file name");
   const sc::EvaluationOptions o = evaluationOptions(a);
   if (o.data_root.empty())
-    for (const auto& f : o.scenario_files)
-      if (sc::loadScenario(f, sc::loopPredictorNames()).crowd.kind ==
-          sc::CrowdSource::Kind::kRecorded)
-        throw covnav::Error("scenario " + f +
-                            " replays an ETH/UCY file: no data folder found (give --data DIR or "
-                            "set COVNAV_DATA)");
+    for (const auto& f : o.scenario_files) {
+      const auto s = sc::loadScenario(f, sc::loopPredictorNames());
+      if (s.crowd.kind == sc::CrowdSource::Kind::kRecorded)
+        (void)replayDataRootFromFlag(a.data, f, s.crowd.file);  // throws, naming the folder tried
+    }
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<sc::Scenario> scenarios;
   for (const auto& f : o.scenario_files)
@@ -304,10 +289,7 @@ int runGenerate(const GenerateArgs& a) {
     const sc::Scenario base = sc::loadScenario(t, sc::loopPredictorNames());
     std::string data_root;
     if (base.crowd.kind == sc::CrowdSource::Kind::kRecorded) {
-      data_root = prediction::findDataRoot(a.data);
-      if (data_root.empty())
-        throw covnav::Error("scenario " + t + " replays " + base.crowd.file +
-                            ": no ETH/UCY data folder found (give --data DIR or set COVNAV_DATA)");
+      data_root = replayDataRootFromFlag(a.data, t, base.crowd.file);
     }
     const sc::EpisodeSet set = sc::generateEpisodeSet(base, data_root, a.options);
     const std::string path = (fs::path(a.out) / fs::path(t).filename()).string();
@@ -340,26 +322,45 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
                   "predictor(s): registered ones, oracle, none (default: the scenario's)");
   app->add_option("--risk-model", a->risk_models,
                   "chance (default) and/or margin:M (m); margin and none ignore --delta");
-  app->add_option("--delta", a->deltas_text, "risk bound(s) in (0, 1) (default 0.05)");
-  app->add_option("--episodes", a->episodes, "the first N episodes of each scenario (0 = all)");
+  app->add_option("--delta", a->deltas_text, "risk bound(s) in (0, 1) (default 0.05)")
+      ->transform(deltaRange());
+  app->add_option("--episodes", a->episodes, "the first N episodes of each scenario (0 = all)")
+      ->transform(integerIn(0, 1000000));
   app->add_option("--shard", a->shard, "run shard I of N (I/N, tasks i with i % N == I)");
-  app->add_option("--jobs", a->jobs, "separate processes for this shard (default 1)");
+  app->add_option("--jobs", a->jobs, "separate processes for this shard (default 1)")
+      ->transform(integerIn(1, 64));
   app->add_option("--data", a->data, "ETH/UCY data folder");
   app->add_option("--models", a->models, "trained models folder");
   app->add_option("--out", a->out, "results folder (default out/closed_loop)");
   app->add_option("--json", a->json, "summary JSON (default OUT/results_<I>of<N>.json)");
   app->add_option("--motion", a->motion, "pedestrians: replay (default), reactive, sampled");
-  app->add_option("--iterations", a->iterations,
-                  "planner iteration budget per plan (deterministic; default 600)");
-  app->add_option("--refine-iterations", a->refine_iterations,
-                  "Ceres iterations of the refinement with --iterations (default 10)");
-  app->add_option("--cpu-deadline-ms", a->cpu_deadline_ms,
-                  "plan under a thread-CPU-time deadline instead of the iteration budget");
-  app->add_option("--seed", a->seed, "seed of the per-episode random streams (default 1)");
+  CLI::Option* iterations =
+      app->add_option("--iterations", a->iterations,
+                      "planner iteration budget per plan (deterministic; default 600)")
+          ->transform(integerIn(1, 100000000));
+  CLI::Option* refine_iterations =
+      app->add_option("--refine-iterations", a->refine_iterations,
+                      "Ceres iterations of the refinement with --iterations (default 10)")
+          ->transform(integerIn(1, 10000));
+  CLI::Option* deadline =
+      app->add_option("--cpu-deadline-ms", a->cpu_deadline_ms,
+                      "plan under a thread-CPU-time deadline instead of the iteration budget")
+          ->transform(numberIn(0.001, 60000.0));
+  app->add_option("--seed", a->seed, "seed of the per-episode random streams (default 1)")
+      ->transform(seedRange());
   app->add_flag("--no-refine", a->no_refine, "skip the Ceres refinement");
   app->add_flag("--no-replays", a->no_replays, "write no HTML replays");
   app->add_flag("--no-progress", a->no_progress, "no progress bar");
-  commands.push_back({app, [a] { return runRun(*a); }});
+  app->footer(kPredictorsFooter);
+  commands.push_back({app, [a, iterations, refine_iterations, deadline] {
+                        requireCombination(iterations, deadline->count() == 0,
+                                           "an iteration budget (not with --cpu-deadline-ms)");
+                        requireCombination(refine_iterations,
+                                           deadline->count() == 0 && !a->no_refine,
+                                           "the refinement under an iteration budget (not with "
+                                           "--cpu-deadline-ms or --no-refine)");
+                        return runRun(*a);
+                      }});
 }
 
 void addReportCommand(CLI::App& root, CommandList& commands) {
@@ -370,7 +371,11 @@ void addReportCommand(CLI::App& root, CommandList& commands) {
   app->add_option("folders", a->folders, "results folders of covnav run")->required();
   app->add_option("--out", a->out, "report folder (default: the first folder)");
   app->add_option("--json", a->json, "results JSON (default OUT/results.json)");
-  commands.push_back({app, [a] { return runReport(*a); }});
+  commands.push_back({app, [a] {
+                        requireWritableFile("--json", a->json);
+                        requireWritableFolder("--out", a->out);
+                        return runReport(*a);
+                      }});
 }
 
 void addScenariosCommand(CLI::App& root, CommandList& commands) {
@@ -385,12 +390,18 @@ void addScenariosCommand(CLI::App& root, CommandList& commands) {
       ->required();
   app->add_option("--out", a->out, "output folder (default scenarios/data/closed_loop)");
   app->add_option("--data", a->data, "ETH/UCY data folder");
-  app->add_option("--episodes", a->options.episodes, "episodes per scenario (default 120)");
-  app->add_option("--seed", a->options.seed, "seed (default 1)");
+  app->add_option("--episodes", a->options.episodes, "episodes per scenario (default 120)")
+      ->transform(integerIn(1, 100000));
+  app->add_option("--seed", a->options.seed, "seed (default 1)")->transform(seedRange());
   app->add_option("--min-encounters", a->options.min_encounters,
-                  "pedestrians met near the line (default 2)");
-  app->add_option("--cell", a->options.cell_m, "obstacle cell size in m (default 0.5)");
-  commands.push_back({app, [a] { return runGenerate(*a); }});
+                  "pedestrians met near the line (default 2)")
+      ->transform(integerIn(0, 1000));
+  app->add_option("--cell", a->options.cell_m, "obstacle cell size in m (default 0.5)")
+      ->transform(numberIn(0.1, 5.0));
+  commands.push_back({app, [a] {
+                        requireWritableFolder("--out", a->out);
+                        return runGenerate(*a);
+                      }});
 }
 
 }  // namespace covnav::apps

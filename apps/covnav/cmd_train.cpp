@@ -15,8 +15,10 @@ int runTrain(const TrainArgs& args, const std::string& command) {
   covnav::prediction::TrainOptions o;
   o.model = args.model;
   o.split = args.split;
+  requireWritableFolder("--models", args.models);
   o.data_root = dataRootFromFlag(args.data);
   o.models_dir = covnav::prediction::resolveModelsDir(args.models);
+  requireWritableFolder("--models", o.models_dir);
   o.epochs = args.epochs;
   o.seed = args.seed;
   o.resume = args.resume;
@@ -50,19 +52,23 @@ void addTrainCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--data", args->data,
                   "ETH/UCY root (default: $COVNAV_DATA or ../shared/data/eth_ucy)");
   cmd->add_option("--models", args->models, "output folder (default: the repository's models/)");
-  cmd->add_option("--goals", args->goals, "sfm: goals used by the fit (gt|cv|transformer)")
-      ->check(CLI::IsMember({"gt", "cv", "transformer"}));
+  CLI::Option* goals =
+      cmd->add_option("--goals", args->goals, "sfm: goals used by the fit (gt|cv|transformer)")
+          ->check(CLI::IsMember({"gt", "cv", "transformer"}));
   cmd->add_option("--epochs", args->epochs, "epochs (0 = the model's default)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", args->seed, "random seed");
+      ->transform(integerIn(0, 100000));
+  cmd->add_option("--seed", args->seed, "random seed")->transform(seedRange());
   cmd->add_flag("--resume", args->resume, "resume from the last checkpoint");
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");
   cmd->add_option("--threads", args->threads,
                   "networks: intra-op threads (results are reproducible for a seed and thread "
                   "count)")
-      ->check(CLI::Range(1, 64));
+      ->transform(integerIn(1, 64));
   recordCommandLine(cmd, "covnav train", command);
-  commands.push_back({cmd, [args, command] { return runTrain(*args, *command); }});
+  commands.push_back({cmd, [args, command, goals] {
+                        requireCombination(goals, args->model == "sfm", "the sfm model");
+                        return runTrain(*args, *command);
+                      }});
 }
 
 }  // namespace covnav::apps

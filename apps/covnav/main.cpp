@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   covnav::apps::addCalibrateCommand(app, commands);
   covnav::apps::addPredictCommand(app, commands);
   covnav::apps::addRiskCommand(app, commands);
+  covnav::apps::addPredictorsCommand(app, commands);
   covnav::apps::addPlanCommand(app, commands);
   covnav::apps::addRunCommand(app, commands);
   covnav::apps::addReportCommand(app, commands);
@@ -26,6 +27,11 @@ int main(int argc, char** argv) {
   covnav::apps::addBenchPredictCommand(app, commands);
   covnav::apps::addBenchPlannerCommand(app, commands);
   covnav::apps::addBenchRiskBoundCommand(app, commands);
+  if (const auto problem = covnav::apps::unknownSubcommandMessage(app, argc, argv);
+      !problem.empty()) {
+    std::cerr << problem << "\nRun with --help for more information.\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -16,6 +16,7 @@ void writeFileAtomicWith(const std::string& path,
                          const std::function<void(const std::string& tmp_path)>& write) {
   const fs::path target(path);
   std::error_code ec;
+  if (fs::is_directory(target, ec)) throw Error(path + " is a folder; give a file name");
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
   const std::string tmp = path + ".tmp";
   try {
@@ -37,6 +38,45 @@ void writeFileAtomicWith(const std::string& path,
     fs::remove(tmp, ec);
     throw Error(path + ": cannot rename the temporary file into place: " + ec.message());
   }
+}
+
+namespace {
+
+/// The nearest existing ancestor of `p` (or "." for a relative path with none) must be a folder
+/// we may write in.
+std::string ancestorProblem(const fs::path& p) {
+  std::error_code ec;
+  fs::path a = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  while (!a.empty() && !fs::exists(a, ec)) a = a.has_parent_path() ? a.parent_path() : fs::path();
+  if (a.empty()) a = ".";
+  if (!fs::is_directory(a, ec)) return a.string() + " is not a folder";
+  if (::access(a.c_str(), W_OK | X_OK) != 0) return "the folder " + a.string() + " is not writable";
+  return {};
+}
+
+}  // namespace
+
+std::string outputFileProblem(const std::string& path) {
+  if (path.empty()) return "empty path";
+  std::error_code ec;
+  const fs::path p(path);
+  if (fs::is_directory(p, ec)) return path + " is a folder; give a file name";
+  if (fs::exists(p, ec) && ::access(p.c_str(), W_OK) != 0) return path + " is not writable";
+  if (const auto problem = ancestorProblem(p); !problem.empty()) return path + ": " + problem;
+  return {};
+}
+
+std::string outputFolderProblem(const std::string& path) {
+  if (path.empty()) return "empty path";
+  std::error_code ec;
+  const fs::path p(path);
+  if (fs::exists(p, ec)) {
+    if (!fs::is_directory(p, ec)) return path + " exists and is not a folder";
+    if (::access(p.c_str(), W_OK | X_OK) != 0) return "the folder " + path + " is not writable";
+    return {};
+  }
+  if (const auto problem = ancestorProblem(p); !problem.empty()) return path + ": " + problem;
+  return {};
 }
 
 void writeFileAtomic(const std::string& path, const std::string& text) {

@@ -30,15 +30,19 @@ void registerBuiltinPredictors(PredictorRegistry& registry) {
   registry.add({"cv",
                 "constant velocity (last displacement), Kalman-style covariance growth fitted by "
                 "maximum likelihood on the set's train data (models/cv_<set>.json)",
-                false, [](const PredictorConfig& config) {
+                false,
+                [](const PredictorConfig& config) {
                   return makeKinematic(KinematicMean::kConstantVelocity, config);
-                }});
+                },
+                {"cv_<set>.json"}});
   registry.add({"linear",
                 "least-squares line through the observed track ('Linear'), same covariance model "
                 "fitted on train (models/linear_<set>.json)",
-                false, [](const PredictorConfig& config) {
+                false,
+                [](const PredictorConfig& config) {
                   return makeKinematic(KinematicMean::kLinearFit, config);
-                }});
+                },
+                {"linear_<set>.json"}});
   registerSocialForcePredictors(registry);
   registerCovarianceNetPredictors(registry);
   registerCovNetMixPredictor(registry);

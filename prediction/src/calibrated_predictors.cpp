@@ -410,7 +410,8 @@ void registerCalibratedPredictors(PredictorRegistry& registry) {
   registry.add({"recommended",
                 std::string("the predictor recommended for the planner: ") + kRecommendedPredictor +
                     " (docs/calibration.md)",
-                false, [](const PredictorConfig& config) -> std::unique_ptr<Predictor> {
+                false,
+                [](const PredictorConfig& config) -> std::unique_ptr<Predictor> {
                   auto inner = PredictorRegistry::instance().create(kRecommendedPredictor, config);
                   if (isOnline(*inner)) {
                     return std::make_unique<Renamed<OnlinePredictor>>(
@@ -418,15 +419,21 @@ void registerCalibratedPredictors(PredictorRegistry& registry) {
                                            static_cast<OnlinePredictor*>(inner.release())));
                   }
                   return std::make_unique<Renamed<Predictor>>("recommended", std::move(inner));
-                }});
+                },
+                {},
+                kRecommendedPredictor});
   for (const char* base : {"covnet", "cv"}) {
     for (const auto& s : specs) {
       const std::string name = std::string(base) + "_" + s.method;
       const std::string b = base, m = s.method;
-      registry.add({name, std::string(s.what) + " (" + b + " base; models/" + name + "_<set>.json)",
-                    false, [name, b, m](const PredictorConfig& config) {
+      registry.add({name,
+                    std::string(s.what) + " (" + b + " base; models/" + name + "_<set>.json)",
+                    false,
+                    [name, b, m](const PredictorConfig& config) {
                       return buildFromFiles(name, b, m, config);
-                    }});
+                    },
+                    {name + "_<set>.json"},
+                    m == "aci" || m == "ogsm" ? b + "_gsm" : b});
     }
   }
 }

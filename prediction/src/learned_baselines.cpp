@@ -16,7 +16,10 @@ std::string baselineModelPath(const std::string& models_dir, const std::string& 
 void registerLearnedBaselinePredictors(PredictorRegistry& registry) {
   auto social = [&](const std::string& name, bool sampled, const std::string& what) {
     registry.add(
-        {name, what, false, [=](const PredictorConfig& config) {
+        {name,
+         what,
+         false,
+         [=](const PredictorConfig& config) {
            const auto& o = config.options;
            const int samples =
                sampled ? (o.samples > 0 ? o.samples : kSocialLstmDefaultSamples) : 0;
@@ -24,7 +27,8 @@ void registerLearnedBaselinePredictors(PredictorRegistry& registry) {
                name, baselineModelPath(config.models_dir, kSocialLstmModelName, config.model_set),
                config.model_set, samples, o.seed > 0 ? o.seed : kSocialLstmDefaultSeed,
                networkBackendFor(o));
-         }});
+         },
+         {std::string(kSocialLstmModelName) + "_<set>.pt"}});
   };
   social("social_lstm", false,
          "Social-LSTM (Alahi et al. 2016), mean rollout with the one-step Gaussians (as the paper "
@@ -33,11 +37,15 @@ void registerLearnedBaselinePredictors(PredictorRegistry& registry) {
          "Social-LSTM, moment-matched marginal of 20 sampled rollouts (PredictorOptions::samples)");
   auto trajectron = [&](const std::string& name, bool top, const std::string& what) {
     registry.add(
-        {name, what, false, [=](const PredictorConfig& config) {
+        {name,
+         what,
+         false,
+         [=](const PredictorConfig& config) {
            return makeTrajectronPredictor(
                name, baselineModelPath(config.models_dir, kTrajectronModelName, config.model_set),
                config.model_set, top, networkBackendFor(config.options));
-         }});
+         },
+         {std::string(kTrajectronModelName) + "_<set>.pt"}});
   };
   trajectron("trajectron", false,
              "Trajectron++-style CVAE (Salzmann et al. 2020), the mixture over its 25 latent "

@@ -4,7 +4,9 @@
 #include <memory>
 
 #include "builtin_predictors.h"
+#include "covnav/core/closest_name.h"
 #include "covnav/core/error.h"
+#include "covnav/core/number_text.h"
 #include "covnav/prediction/folders.h"
 #include "covnav/prediction/predictor_errors.h"
 
@@ -36,7 +38,10 @@ namespace {
 std::string unknownMessage(const std::string& name, const std::vector<std::string>& known) {
   std::string list;
   for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-  return "unknown predictor '" + name + "' (known: " + list + ")";
+  const std::string nearest = core::closestName(name, known);
+  return "unknown predictor " + core::quoteToken(name) +
+         (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") + " (known: " + list +
+         "; `covnav predictors` describes them)";
 }
 }  // namespace
 
@@ -74,6 +79,18 @@ std::unique_ptr<Predictor> PredictorRegistry::create(const std::string& name,
   PredictorConfig resolved = config;
   resolved.models_dir = resolveModelsDir(config.models_dir);
   return e.factory(resolved);
+}
+
+std::vector<std::string> PredictorRegistry::modelFiles(const std::string& name) const {
+  std::vector<std::string> out;
+  std::string current = name;
+  for (std::size_t depth = 0; !current.empty() && depth < entries_.size(); ++depth) {
+    const Entry& e = entry(current);
+    for (const auto& f : e.model_files)
+      if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+    current = e.base;
+  }
+  return out;
 }
 
 std::vector<std::string> PredictorRegistry::names() const {

@@ -145,11 +145,14 @@ namespace detail {
 void registerSocialForcePredictors(PredictorRegistry& registry) {
   auto add = [&registry](const char* name, const char* goals, SfmCovariance covariance,
                          const char* description) {
+    std::vector<std::string> files = {"sfm_" + std::string(goals) + "_<set>.json"};
+    if (std::string(goals) == "transformer") files.push_back("goal_<set>.pt");
     registry.add({name, description, std::string(goals) == "gt",
                   [name = std::string(name), goals = std::string(goals),
                    covariance](const PredictorConfig& config) {
                     return makeSocialForcePredictor(name, goals, covariance, config);
-                  }});
+                  },
+                  files});
   };
   add("sfm_gtgoal", "gt", SfmCovariance::kGrowth,
       "Social Force Model toward the true endpoint (oracle), Kalman-style growth covariance "

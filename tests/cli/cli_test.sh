@@ -126,13 +126,61 @@ else
   fails=$((fails + 1))
 fi
 expect 1 "does not exist" -- "$covnav" report "$tmp/nowhere"
-expect 1 "no data folder found.*--data DIR" -- "$covnav" run "$scen/closed_loop/eth.yaml" --episodes 1 \
+expect 1 "replays .*data folder not found \(the given folder .*none\).*--data DIR" -- "$covnav" run "$scen/closed_loop/eth.yaml" --episodes 1 \
   --data "$tmp/none" --out "$tmp/nodata"
 # A run stopped while writing: the unfinished last line is dropped and that episode runs again.
 printf '{"scenario": "plaza", "epis' >> "$tmp/loop/episodes_0of2.jsonl"
 expect 0 "dropping an unfinished last line" -- "$covnav" run "$tmp/sets/plaza.yaml" "${loop[@]}" \
   --shard 0/2 --out "$tmp/loop" --no-progress
 expect 0 "covnav report: 4 episodes, 2 rows" -- "$covnav" report "$tmp/loop" --out "$tmp/report2"
+
+# Bad options (docs/input_errors.md): one strict parser and one range check in every subcommand,
+# exit 2 before any work, naming the flag.
+risk=(risk --mean 0,0 --cov 1,0,1 --point 1,0 --radius 0.5)
+expect 2 "--samples: '-1' is out of range \[1, 100000000\]" -- "$covnav" "${risk[@]}" --method mc --samples -1
+expect 2 "--min-seconds: '1e308' is out of range \[0, 3600\]" -- "$covnav" bench collision --min-seconds 1e308
+expect 2 "--min-seconds: '1e308' is out of range \[0, 3600\]" -- "$covnav" bench predict --min-seconds 1e308
+expect 2 "--radius: empty value" -- "$covnav" risk --mean 0,0 --cov 1,0,1 --point 1,0 --radius ''
+expect 2 "--radius: '0x1' is not a number" -- "$covnav" risk --mean 0,0 --cov 1,0,1 --point 1,0 --radius 0x1
+for seeded in "train cv --split eth" "run $tmp/sets/plaza.yaml" "${risk[*]} --method mc"; do
+  read -r -a words <<<"$seeded"
+  expect 2 "--seed: '-1' is out of range \[0, 4294967295\]" -- "$covnav" "${words[@]}" --seed -1
+done
+for mean in 0,0, 0,,0; do
+  expect 2 "--mean: empty item .*\(a leading, trailing or doubled comma\)" -- "$covnav" risk --mean "$mean" \
+    --cov 1,0,1 --point 1,0 --radius 0.5
+done
+expect 2 "--episodes: '1e3' is not an integer" -- "$covnav" scenarios generate "$scen/plaza.yaml" --episodes 1e3
+expect 2 "--t0: '$(printf '9%.0s' {1..32})...' \(404 characters\) is out of the range" -- "$covnav" predict \
+  --predictor cv --tracks "$tmp/good.txt" --out "$tmp/never.jsonl" --t0 "$(printf '9%.0s' {1..400})e400"
+# Options that would do nothing.
+expect 2 "--samples has no effect without --method mc" -- "$covnav" "${risk[@]}" --samples 10
+expect 2 "--probe-radius has no effect without --risk-calibration" -- "$covnav" evaluate --predictor cv \
+  --split eth --data "$tmp/data" --probe-radius 0.5
+expect 2 "--probe-radius: 'nan' is not a number" -- "$covnav" evaluate --predictor cv --split eth \
+  --data "$tmp/data" --risk-calibration --probe-radius nan
+expect 2 "--goals has no effect without the sfm model" -- "$covnav" train goal --split eth --goals cv
+expect 2 "--gammas has no effect without the method aci" -- "$covnav" calibrate gsm --base cv --split eth --gammas 0.01
+expect 2 "--refine-iterations has no effect" -- "$covnav" run "$tmp/sets/plaza.yaml" --no-refine --refine-iterations 3
+# Mistyped commands and names.
+expect 2 "covnav: unknown command 'evalute'; did you mean 'evaluate'\?" -- "$covnav" evalute --predictor cv
+expect 2 "covnav bench: unknown command 'predcit'; did you mean 'predict'\?" -- "$covnav" bench predcit
+expect 2 "unknown predictor 'covent'; did you mean 'covnet'\?.*covnav predictors" -- "$covnav" predict \
+  --predictor covent --tracks "$tmp/good.txt" --out "$tmp/never.jsonl"
+# Output paths checked before the work.
+expect 2 "--json: .* is a folder; give a file name" -- "$covnav" evaluate --predictor cv --split eth \
+  --data "$tmp/data" --json "$tmp" --no-progress
+expect 2 "--models: .*good.txt exists and is not a folder" -- "$covnav" train cv --split eth --data "$tmp/data" \
+  --models "$tmp/good.txt"
+expect 2 "--out: .*p.jsonl: .*good.txt is not a folder" -- "$covnav" predict --predictor cv \
+  --tracks "$tmp/good.txt" --out "$tmp/good.txt/p.jsonl"
+[ ! -e "$tmp/never.jsonl" ] && passes=$((passes + 1)) || { echo "FAIL: a refused command wrote"; fails=$((fails + 1)); }
+# covnav predictors, and --help pointing to it with the ranges.
+expect 0 "covnet$" -- "$covnav" predictors --names
+expect 0 "model files: covnet_<set>.pt, sfm_transformer_<set>.json, goal_<set>.pt" -- "$covnav" predictors
+expect 0 "sfm_gtgoal  \[oracle" -- "$covnav" predictors
+expect 0 "covnav predictors" -- "$covnav" evaluate --help
+expect 0 "in \[1, 64\]" -- "$covnav" train --help
 
 echo "cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -15,4 +15,12 @@ void writeFileAtomicWith(const std::string& path,
 /// The same for text already in memory.
 void writeFileAtomic(const std::string& path, const std::string& text);
 
+/// Why `path` cannot be written as a file ("" when it can, as far as can be told without writing):
+/// it is a folder, or its nearest existing ancestor is not a writable folder. Lets a command
+/// refuse a bad output path before it starts long work.
+std::string outputFileProblem(const std::string& path);
+
+/// The same for an output folder: an existing writable folder, or creatable below one.
+std::string outputFolderProblem(const std::string& path);
+
 }  // namespace covnav::core

@@ -48,6 +48,12 @@ class PredictorRegistry final {
     std::string description;
     bool oracle = false;  ///< the predictor is an OraclePredictor (checked by the tests)
     Factory factory;
+    /// The model files the factory itself reads, as names in the models folder with `<set>`
+    /// for the model set ("covnet_<set>.pt"); checked against the files a factory opens by
+    /// PredictorRegistry tests.
+    std::vector<std::string> model_files = {};
+    /// A registered predictor this one is built around (its files are needed too), or "".
+    std::string base = {};
   };
 
   /// The process-wide registry.
@@ -62,6 +68,8 @@ class PredictorRegistry final {
   const Entry& entry(const std::string& name) const;
   bool contains(const std::string& name) const;
   std::vector<std::string> names() const;
+  /// Every model file `name` needs: its own, then its base's (recursively), without repeats.
+  std::vector<std::string> modelFiles(const std::string& name) const;
 
  private:
   PredictorRegistry();
