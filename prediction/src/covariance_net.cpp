@@ -177,6 +177,47 @@ class CovNetPredictor final : public Predictor {
 
 }  // namespace
 
+std::string covnetVariantBase(const std::string& variant) {
+  return variant == "covnet_cv" ? "cv" : "sfm_goal";
+}
+
+namespace {
+
+/// Every metadata field that changes what the file means, against what its name and covnav's
+/// protocol say: the variant (covnet vs covnet_cv: a file copied under another variant's name),
+/// the base predictor, the sigma floor and the position scale (dt and lengths: readModelMeta).
+void checkCovNetMeta(const std::string& path, const std::string& model_name,
+                     const std::string& model_set, const nlohmann::json& meta,
+                     const CovNetConfig& cfg) {
+  auto bad = [&](const std::string& field, const std::string& what) {
+    throw Error(path + ": metadata field '" + field + "' " + what +
+                " (the file was renamed or trained differently; retrain with covnav train)");
+  };
+  // The variant the file name says: <variant>_<set>.pt.
+  std::string named = std::filesystem::path(path).stem().string();
+  const std::string suffix = "_" + model_set;
+  const bool has_suffix = named.size() > suffix.size() &&
+                          named.compare(named.size() - suffix.size(), suffix.size(), suffix) == 0;
+  named = has_suffix ? named.substr(0, named.size() - suffix.size()) : std::string();
+  std::string variant = model_name;
+  if (meta.contains("variant")) {
+    if (!meta["variant"].is_string()) bad("variant", "is not a string");
+    variant = meta["variant"].get<std::string>();
+  }
+  if (!named.empty() && variant != named)
+    bad("variant", "is '" + variant + "' but the file name says '" + named + "'");
+  if (cfg.base != covnetVariantBase(variant))
+    bad("config.base", "is '" + cfg.base + "', but " + variant + " is trained around '" +
+                           covnetVariantBase(variant) + "'");
+  // dt and the lengths: readModelMeta.
+  if (!(cfg.sigma_floor_m > 0.0 && cfg.sigma_floor_m < 10.0))
+    bad("config.sigma_floor_m", "is " + std::to_string(cfg.sigma_floor_m) + ", not in (0, 10) m");
+  if (!(cfg.pos_scale_m > 0.0 && std::isfinite(cfg.pos_scale_m)))
+    bad("config.pos_scale_m", "is not a positive number");
+}
+
+}  // namespace
+
 LoadedCovNet loadCovNetModel(const std::string& path, const std::string& model_name,
                              const PredictorConfig& config, NetworkBackend backend) {
   LoadedCovNet m;
@@ -189,6 +230,7 @@ LoadedCovNet loadCovNetModel(const std::string& path, const std::string& model_n
   } catch (const std::exception& e) {
     throw Error(path + ": bad " + model_name + " metadata: " + e.what());
   }
+  checkCovNetMeta(path, model_name, config.model_set, m.meta, m.cfg);
   m.net = CovNet(m.cfg);
   loadModelWeights(path, *m.net);
   m.net->eval();
@@ -228,14 +270,19 @@ void registerCovarianceNetPredictors(PredictorRegistry& registry) {
   using Mode = CovNetPredictor::Mode;
   auto add = [&](const std::string& name, const std::string& file, Mode mode, int k,
                  const std::string& what) {
-    registry.add(
-        {name, what, false, [=](const PredictorConfig& config) -> std::unique_ptr<Predictor> {
-           const int samples =
-               mode == Mode::kSampled && config.options.samples > 0 ? config.options.samples : k;
-           return makeCovNetPredictor(name,
-                                      covnetModelPath(config.models_dir, file, config.model_set),
-                                      config, mode, samples, networkBackendFor(config.options));
-         }});
+    registry.add({name,
+                  what,
+                  false,
+                  [=](const PredictorConfig& config) -> std::unique_ptr<Predictor> {
+                    const int samples = mode == Mode::kSampled && config.options.samples > 0
+                                            ? config.options.samples
+                                            : k;
+                    return makeCovNetPredictor(
+                        name, covnetModelPath(config.models_dir, file, config.model_set), config,
+                        mode, samples, networkBackendFor(config.options));
+                  },
+                  {file + "_<set>.pt"},
+                  covnetVariantBase(file)});
   };
   add("covnet", "covnet", Mode::kPriorMean, 1,
       "CovarianceNet around sfm_goal, z at the prior mean (the paper's method)");

@@ -199,7 +199,8 @@ void registerCovNetMixPredictor(PredictorRegistry& registry) {
       {kMixModelName,
        "CovarianceNet with a 3-component mixture head per step (stays / moves / moves "
        "elsewhere) around sfm_goal, trained with the mixture NLL (models/covnet_mix_<set>.pt)",
-       false, [](const PredictorConfig& config) -> std::unique_ptr<Predictor> {
+       false,
+       [](const PredictorConfig& config) -> std::unique_ptr<Predictor> {
          const auto path = covnetModelPath(config.models_dir, kMixModelName, config.model_set);
          try {
            return std::make_unique<CovNetMixPredictor>(path, config,
@@ -208,7 +209,9 @@ void registerCovNetMixPredictor(PredictorRegistry& registry) {
            throw Error(std::string(kMixModelName) +
                        ": libtorch failed: " + e.what_without_backtrace());
          }
-       }});
+       },
+       {std::string(kMixModelName) + "_<set>.pt"},
+       covnetVariantBase(kMixModelName)});
 }
 
 TrainReport trainCovNetMix(const TrainOptions& o) {

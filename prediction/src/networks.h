@@ -31,6 +31,9 @@ TrainReport trainGoalTransformer(const TrainOptions& options);
 /// models_dir/<variant>_<split>.pt (variant covnet or covnet_cv).
 std::string covnetModelPath(const std::string& models_dir, const std::string& variant,
                             const std::string& split);
+/// The registered predictor a CovarianceNet variant is trained around: sfm_goal (covnet,
+/// covnet_mix) or cv (covnet_cv); loading checks a file's config.base against it.
+std::string covnetVariantBase(const std::string& variant);
 /// Trains CovarianceNet around the means of the registered predictor `base_name`.
 TrainReport trainCovarianceNet(const TrainOptions& options, const std::string& variant,
                                const std::string& base_name);

@@ -10,7 +10,9 @@
 
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
+#include "covnav/core/number_text.h"
 #include "covnav/core/progress.h"
+#include "covnav/prediction/resampling.h"
 
 namespace covnav::prediction::detail {
 
@@ -207,6 +209,25 @@ nlohmann::json readModelMeta(const std::string& path, const std::string& model,
   if (!split.empty() && meta.value("split", std::string()) != split) {
     throw Error(path + ": trained for split '" + meta.value("split", std::string("?")) +
                 "', expected '" + split + "'");
+  }
+  // The grid the network was trained on, at the top level and in its config: covnav's protocol.
+  const GridOptions grid;
+  const std::vector<std::pair<std::string, double>> expected = {
+      {"dt_s", grid.dt_s},
+      {"obs_len", static_cast<double>(grid.obs_len)},
+      {"pred_len", static_cast<double>(grid.horizon_steps)}};
+  for (const std::string section : {"", "config"}) {
+    if (!section.empty() && !(meta.contains(section) && meta[section].is_object())) continue;
+    const nlohmann::json& obj = section.empty() ? meta : meta[section];
+    for (const auto& [field, want] : expected) {
+      if (!obj.contains(field)) continue;
+      const std::string name = section.empty() ? field : section + "." + field;
+      if (!obj[field].is_number() || std::abs(obj[field].get<double>() - want) > 1e-9) {
+        throw Error(path + ": metadata field '" + name + "' is " + obj[field].dump().substr(0, 40) +
+                    ", covnav's protocol needs " + core::formatBound(want) +
+                    " (a model for another grid; retrain with covnav train)");
+      }
+    }
   }
   return meta;
 }

@@ -112,7 +112,7 @@ SocialForceModel loadSocialForceModel(const std::string& path, const std::string
   json j;
   try {
     j = json::parse(buffer.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors and number overflow (1e400)
     throw Error(path + ": not a valid SFM model file (truncated or not JSON: " +
                 std::string(e.what()) + "); " + hint);
   }

@@ -56,11 +56,17 @@ std::vector<Window> loadSplitWindows(const std::string& root, const std::string&
 
 std::vector<Window> trainingWindows(const std::string& root, const std::string& model_set,
                                     const std::string& part) {
-  if (model_set != "all5") return loadSplitWindows(root, model_set, part);
   std::vector<Window> all;
-  for (const auto& s : splitNames()) {
+  for (const auto& s : model_set == "all5" ? splitNames() : std::vector<std::string>{model_set}) {
     auto w = loadSplitWindows(root, s, part);
     all.insert(all.end(), std::make_move_iterator(w.begin()), std::make_move_iterator(w.end()));
+  }
+  if (all.empty()) {
+    const WindowOptions w;
+    throw Error((fs::path(root) / (model_set == "all5" ? "*" : model_set) / part).string() +
+                ": no window of " + std::to_string(w.obs_len + w.pred_len) +
+                " frames with at least " + std::to_string(w.min_targets) +
+                " full-length agents in its files, so nothing can be fitted or trained on it");
   }
   return all;
 }

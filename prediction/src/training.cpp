@@ -56,9 +56,13 @@ const std::vector<Trainer>& trainerTable() {
   static const std::vector<Trainer> kTable = {
       {{"goal", "transformer goal predictor"}, detail::trainGoalTransformer},
       {{"covnet", "CovarianceNet around sfm_goal"},
-       [](const TrainOptions& o) { return detail::trainCovarianceNet(o, "covnet", "sfm_goal"); }},
+       [](const TrainOptions& o) {
+         return detail::trainCovarianceNet(o, "covnet", detail::covnetVariantBase("covnet"));
+       }},
       {{"covnet_cv", "CovarianceNet around cv"},
-       [](const TrainOptions& o) { return detail::trainCovarianceNet(o, "covnet_cv", "cv"); }},
+       [](const TrainOptions& o) {
+         return detail::trainCovarianceNet(o, "covnet_cv", detail::covnetVariantBase("covnet_cv"));
+       }},
       {{"covnet_mix", "CovarianceNet with a stays / moves mixture head around sfm_goal"},
        detail::trainCovNetMix},
       {{"cv", "covariance growth of the constant-velocity predictor (maximum likelihood)"},

@@ -227,3 +227,50 @@ TEST(Folders, DataFolderErrorSpeaksOfTheLibrary) {
   EXPECT_TRUE(isModelSetName("zara2"));
   EXPECT_FALSE(isModelSetName("all"));
 }
+
+// The registry's model-file lists (what `covnav predictors` prints) are exact: every predictor
+// builds from a folder holding only its listed files, and fails naming the file when one of its
+// own files is missing.
+TEST(PredictorRegistry, ModelFileListsAreCompleteAndNeeded) {
+  const fs::path all = covnav::test::modelsWithFallbacks(
+      COVNAV_TEST_MODELS_DIR, std::string(COVNAV_TEST_SOURCE_DIR) + "/golden/models");
+  auto& registry = PredictorRegistry::instance();
+  auto concrete = [](std::string f) { return f.replace(f.find("<set>"), 5, "all5"); };
+  EXPECT_EQ(
+      registry.modelFiles("covnet"),
+      (std::vector<std::string>{"covnet_<set>.pt", "sfm_transformer_<set>.json", "goal_<set>.pt"}));
+  EXPECT_EQ(registry.modelFiles("cv_aci"),
+            (std::vector<std::string>{"cv_aci_<set>.json", "cv_gsm_<set>.json", "cv_<set>.json"}));
+  for (const auto& name : registry.names()) {
+    const auto files = registry.modelFiles(name);
+    for (const auto& f : files) ASSERT_NE(f.find("<set>"), std::string::npos) << name << ": " << f;
+    TempDir only;
+    for (const auto& f : files) fs::create_symlink(all / concrete(f), only.path / concrete(f));
+    EXPECT_EQ(errorOf([&] { makePredictor(name, only.path.string(), "all5"); }), "")
+        << name << " needs a file its list lacks";
+    for (const auto& own : registry.entry(name).model_files) {
+      fs::remove(only.path / concrete(own));
+      EXPECT_NE(
+          errorOf([&] { makePredictor(name, only.path.string(), "all5"); }).find(concrete(own)),
+          std::string::npos)
+          << name << " built without " << own;
+      fs::create_symlink(all / concrete(own), only.path / concrete(own));
+    }
+  }
+}
+
+// A model file copied under another variant's name is refused, naming the file and the field.
+TEST(PredictorRegistry, CovarianceNetMetadataMustMatchTheFileName) {
+  const fs::path models = COVNAV_TEST_MODELS_DIR;
+  COVNAV_REQUIRE_FILE((models / "covnet_cv_all5.pt").string());
+  TempDir dir;
+  for (const auto& f : PredictorRegistry::instance().modelFiles("covnet")) {
+    const std::string name = std::string(f).replace(f.find("<set>"), 5, "all5");
+    fs::create_symlink(models / name, dir.path / name);
+  }
+  fs::remove(dir.path / "covnet_all5.pt");
+  fs::copy_file(models / "covnet_cv_all5.pt", dir.path / "covnet_all5.pt");
+  const std::string e = errorOf([&] { makePredictor("covnet", dir.path.string(), "all5"); });
+  EXPECT_NE(e.find("covnet_all5.pt: metadata field 'variant' is 'covnet_cv'"), std::string::npos)
+      << e;
+}
