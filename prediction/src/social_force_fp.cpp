@@ -139,12 +139,10 @@ struct Propagation {
   std::vector<std::vector<std::vector<Eigen::Matrix2d>>> cov;  // [channel][agent][step]
 };
 
-Propagation propagate(const SocialForceParams& params, const SfmScene& scene,
-                      const std::vector<SfmObstacle>& obstacles, double dt_s, int steps,
-                      const std::vector<Channel>& channels) {
-  if (const std::string p = params.validate(); !p.empty()) {
-    throw Error("forward propagation: bad social force parameters: " + p);
-  }
+/// The joint propagation of all agents of `scene` (one interaction group).
+Propagation propagateJoint(const SocialForceParams& params, const SfmScene& scene,
+                           const std::vector<SfmObstacle>& obstacles, double dt_s, int steps,
+                           const std::vector<Channel>& channels) {
   const std::size_t n = scene.agents.size();
   const int dim = static_cast<int>(4 * n);
   Propagation out;
@@ -185,7 +183,96 @@ Propagation propagate(const SocialForceParams& params, const SfmScene& scene,
   return out;
 }
 
+/// Index of the set of `i` (union-find with path halving).
+std::size_t findSet(std::vector<std::size_t>& parent, std::size_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+/// A scene of some agents of `scene`, in their order.
+SfmScene subScene(const SfmScene& scene, const std::vector<std::size_t>& members) {
+  SfmScene s;
+  for (std::size_t i : members) {
+    s.agents.push_back(scene.agents[i]);
+    s.initial.push_back(scene.initial[i]);
+    s.velocity_spacing_s.push_back(scene.velocity_spacing_s[i]);
+    s.extrapolation_s.push_back(scene.extrapolation_s[i]);
+  }
+  return s;
+}
+
+/// Propagates each interaction group alone (interactionGroups) and puts the results back in the
+/// scene's order; refuses a group larger than kMaxForwardPropagationAgents.
+Propagation propagate(const SocialForceParams& params, const SfmScene& scene,
+                      const std::vector<SfmObstacle>& obstacles, double dt_s, int steps,
+                      const std::vector<Channel>& channels) {
+  if (const std::string p = params.validate(); !p.empty()) {
+    throw Error("forward propagation: bad social force parameters: " + p);
+  }
+  const auto groups = interactionGroups(params, scene, obstacles, dt_s, steps);
+  for (const auto& g : groups) {
+    if (g.size() > kMaxForwardPropagationAgents) {
+      throw Error("forward propagation: " + std::to_string(g.size()) + " of the scene's " +
+                  std::to_string(scene.agents.size()) +
+                  " agents interact as one group (chains of neighbours within the SFM cutoff), "
+                  "at most " +
+                  std::to_string(kMaxForwardPropagationAgents) +
+                  " (a group's joint covariance costs up to the cube of its agents); use a "
+                  "growth-covariance predictor such as sfm_goal for denser crowds");
+    }
+  }
+  if (groups.size() == 1) return propagateJoint(params, scene, obstacles, dt_s, steps, channels);
+  Propagation out;
+  out.mean_m.assign(scene.agents.size(), {});
+  out.cov.assign(channels.size(), std::vector<std::vector<Eigen::Matrix2d>>(scene.agents.size()));
+  for (const auto& g : groups) {
+    Propagation part = propagateJoint(params, subScene(scene, g), obstacles, dt_s, steps, channels);
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      out.mean_m[g[k]] = std::move(part.mean_m[k]);
+      for (std::size_t c = 0; c < channels.size(); ++c)
+        out.cov[c][g[k]] = std::move(part.cov[c][k]);
+    }
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::vector<std::size_t>> interactionGroups(const SocialForceParams& params,
+                                                        const SfmScene& scene,
+                                                        const std::vector<SfmObstacle>& obstacles,
+                                                        double dt_s, int steps) {
+  const std::size_t n = scene.agents.size();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
+  const auto c = SfmCoefficients<double>::from(params);
+  const double h = dt_s / params.substeps;
+  std::vector<SfmState<double>> states = scene.initial;
+  // The pairs tested at the start of every sub-step, as the step Jacobian tests them.
+  for (int k = 0; k < steps; ++k) {
+    for (int s = 0; s < params.substeps; ++s) {
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = i + 1; j < n; ++j) {
+          if (findSet(parent, i) == findSet(parent, j)) continue;
+          if (agentsInteract(params, params.repulsion_range_m, states[i].p_m, states[j].p_m))
+            parent[findSet(parent, i)] = findSet(parent, j);
+        }
+      }
+      socialForceSubstep(params, c, scene.agents, obstacles, h, &states);
+    }
+  }
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<std::size_t> group_of_root(n, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t r = findSet(parent, i);
+    if (group_of_root[r] == n) {
+      group_of_root[r] = groups.size();
+      groups.emplace_back();
+    }
+    groups[group_of_root[r]].push_back(i);
+  }
+  return groups;
+}
 
 Eigen::MatrixXd socialForceStepJacobian(const SocialForceParams& params,
                                         const std::vector<SfmAgent>& agents,

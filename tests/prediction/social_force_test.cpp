@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 
+#include "common/test_data.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/social_force.h"
@@ -637,6 +638,93 @@ TEST(ForwardPropagation, CovarianceStaysSpdAndGrows) {
   // The mean is the SFM rollout.
   const auto mean = rolloutSocialForce(params, crowd, {}, 0.4, 12);
   EXPECT_NEAR((crowd_plain.mean_m[2][11] - mean[2][11]).norm(), 0.0, 1e-12);
+}
+
+// Two agents at one position (a duplicated track): the force direction between them is undefined
+// and its derivative was huge, so G's products overflowed to a non-finite covariance. Now the
+// covariance stays finite and positive definite, for plain FP and with Q, and the two agents'
+// predictions are the same.
+TEST(ForwardPropagation, TwoAgentsAtOnePositionStayFinite) {
+  SocialForceParams params;
+  Observation obs;
+  obs.t0_s = 2.8;
+  obs.agents = {straightTrack(0, {0, 0}, {1.2, 0}, 8), straightTrack(1, {0, 0}, {1.2, 0}, 8),
+                straightTrack(2, {3, 0.5}, {-1.0, 0}, 8)};
+  const SfmScene scene = makeSfmScene(params, obs, ConstantVelocityGoal().predictGoals(obs));
+  FpNoise plain, with_q;
+  plain.obs_noise_m = with_q.obs_noise_m = 0.05;
+  with_q.accel_psd_long = 0.3;
+  with_q.accel_psd_lat = 0.1;
+  for (const FpNoise& noise : {plain, with_q}) {
+    const auto fp = forwardPropagateSocialForce(params, scene, {}, 0.4, 12, noise);
+    for (std::size_t i = 0; i < scene.agents.size(); ++i) {
+      for (int k = 0; k < 12; ++k) {
+        EXPECT_TRUE(fp.mean_m[i][k].allFinite()) << i << " " << k;
+        EXPECT_TRUE(isSpd(fp.cov_m2[i][k])) << i << " " << k << "\n" << fp.cov_m2[i][k];
+        EXPECT_LT(fp.cov_m2[i][k].trace(), 100.0) << i << " " << k;
+      }
+    }
+    EXPECT_NEAR((fp.cov_m2[0][11] - fp.cov_m2[1][11]).norm(), 0.0, 1e-9);
+  }
+}
+
+// Agents that never come near each other are propagated as separate groups, exactly as jointly.
+TEST(ForwardPropagation, SeparateGroupsArePropagatedAloneExactly) {
+  SocialForceParams params;
+  FpNoise noise;
+  noise.obs_noise_m = 0.05;
+  noise.accel_psd_long = 0.3;
+  const SfmScene near = crossingScene(params, true);
+  SfmScene both = near;
+  for (std::size_t i = 0; i < near.agents.size(); ++i) {  // the same crowd 1 km away
+    SfmAgent a = near.agents[i];
+    a.goal_m += Eigen::Vector2d(1000, 0);
+    SfmState<double> s = near.initial[i];
+    s.p_m += Eigen::Vector2d(1000, 0);
+    both.agents.push_back(a);
+    both.initial.push_back(s);
+    both.velocity_spacing_s.push_back(near.velocity_spacing_s[i]);
+    both.extrapolation_s.push_back(near.extrapolation_s[i]);
+  }
+  const auto groups = detail::interactionGroups(params, both, {}, 0.4, 12);
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0].size(), near.agents.size());
+  const auto alone = forwardPropagateSocialForce(params, near, {}, 0.4, 12, noise);
+  const auto joint = forwardPropagateSocialForce(params, both, {}, 0.4, 12, noise);
+  for (std::size_t i = 0; i < near.agents.size(); ++i) {
+    const std::size_t far = i + near.agents.size();
+    for (int k = 0; k < 12; ++k) {
+      EXPECT_NEAR((joint.cov_m2[i][k] - alone.cov_m2[i][k]).norm(), 0.0, 1e-12);
+      EXPECT_NEAR((joint.cov_m2[far][k] - alone.cov_m2[i][k]).norm(), 0.0, 1e-9);
+      EXPECT_NEAR((joint.mean_m[far][k] - alone.mean_m[i][k] - Eigen::Vector2d(1000, 0)).norm(),
+                  0.0, 1e-9);
+    }
+  }
+}
+
+// More agents than the limit in one interaction group: a clear error, not minutes of work; as
+// many agents spread out are propagated group by group.
+TEST(ForwardPropagation, RefusesAGroupLargerThanItsLimit) {
+  SocialForceParams params;
+  FpNoise noise;
+  noise.obs_noise_m = 0.05;
+  auto gridScene = [&](double spacing_m) {
+    Observation obs;
+    obs.t0_s = 2.8;
+    const int n = static_cast<int>(kMaxForwardPropagationAgents) + 1;
+    for (int i = 0; i < n; ++i) {
+      obs.agents.push_back(
+          straightTrack(i, {spacing_m * (i % 25), spacing_m * (i / 25)}, {1.0, 0.1}, 8));
+    }
+    return makeSfmScene(params, obs, ConstantVelocityGoal().predictGoals(obs));
+  };
+  const std::string e = covnav::test::errorOf(
+      [&] { forwardPropagateSocialForce(params, gridScene(0.8), {}, 0.4, 12, noise); });
+  EXPECT_NE(e.find("agents interact as one group"), std::string::npos) << e;
+  EXPECT_NE(e.find("at most 500"), std::string::npos) << e;
+  const auto spread = forwardPropagateSocialForce(params, gridScene(100.0), {}, 0.4, 12, noise);
+  EXPECT_EQ(spread.cov_m2.size(), kMaxForwardPropagationAgents + 1);
+  EXPECT_TRUE(isSpd(spread.cov_m2.back().back()));
 }
 
 TEST(ForwardPropagation, PlainFpCollapsesAcrossTheHeadingTowardANearGoal) {

@@ -137,6 +137,11 @@ double value(const T& x) {
 /// Added under square roots of distances so that coincident points have finite derivatives (m^2).
 constexpr double kDistanceEpsSq = 1e-12;
 
+/// Two agents closer than this (m) are one person annotated twice (a duplicated track), not two
+/// people who repel: the direction between them is undefined and its derivative, about 1 / d,
+/// made forward propagation's Jacobian products overflow. They exert no force on each other.
+constexpr double kSamePersonM = 1e-3;
+
 /// The softened distance between two positions, computed on values (the interaction test).
 inline double distanceValue(double dx, double dy) {
   return std::sqrt(dx * dx + dy * dy + kDistanceEpsSq);
@@ -220,7 +225,8 @@ void obstacleDistance(const SfmObstacle& o, const Vec2<T>& p, T* distance_m, Vec
 ///       + sum_o A_o exp((r_i - d_io) / B_o) n_io,
 /// with e_i the softened unit vector to the goal, n_ij the unit vector from j to i, cos phi_ij =
 /// -e_i . n_ij (1 for a neighbour straight ahead), d_io the signed distance to the obstacle and
-/// n_io its outward normal. Pairs beyond the cutoff do not interact. A standing agent's
+/// n_io its outward normal. Pairs beyond the cutoff, or closer than kSamePersonM (one person
+/// annotated twice), do not interact. A standing agent's
 /// acceleration is zero (it does not move).
 template <typename T>
 Vec2<T> socialForceAcceleration(const SocialForceParams& params, const SfmCoefficients<T>& c,
@@ -243,6 +249,7 @@ Vec2<T> socialForceAcceleration(const SocialForceParams& params, const SfmCoeffi
     if (j == i) continue;
     const Eigen::Vector2d p_j(detail::value(states[j].p_m.x()), detail::value(states[j].p_m.y()));
     if (!detail::agentsInteract(params, range, p_i, p_j)) continue;
+    if ((p_i - p_j).squaredNorm() < detail::kSamePersonM * detail::kSamePersonM) continue;
     const Vec2<T> diff = s.p_m - states[j].p_m;
     const T d = sqrt(diff.squaredNorm() + T(detail::kDistanceEpsSq));
     const Vec2<T> n = diff / d;

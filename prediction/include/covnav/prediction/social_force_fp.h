@@ -27,6 +27,9 @@ struct FpPrediction {
   std::vector<std::vector<Eigen::Matrix2d>> cov_m2;  ///< [agent][step], symmetric PSD
 };
 
+/// The most agents of one interaction group that a forward propagation takes.
+inline constexpr std::size_t kMaxForwardPropagationAgents = 500;
+
 /// Covariance Forward-Propagation (the paper's "SFM + FP" baseline): the joint state x of all N
 /// agents (position and velocity each, 4N) follows the SFM transition x_{t+1} = T(x_t) of one
 /// prediction step, and
@@ -39,7 +42,10 @@ struct FpPrediction {
 /// velocity at the start of the step (isotropic, the mean of the two PSDs, below the standing
 /// speed). Cost per step: G is sparse (an agent's column reaches only the agents within the
 /// interaction cutoff), so about N * neighbours Jet force evaluations plus two sparse-dense
-/// products of size 4N.
+/// products of size 4N. Agents that never interact (interactionGroups) are propagated as
+/// separate groups, exactly; within a group the dense joint covariance makes memory grow with
+/// its size squared and time up to its cube, so a group of more than
+/// kMaxForwardPropagationAgents agents is refused with covnav::Error (docs/input_errors.md).
 FpPrediction forwardPropagateSocialForce(const SocialForceParams& params, const SfmScene& scene,
                                          const std::vector<SfmObstacle>& obstacles, double dt_s,
                                          int steps, const FpNoise& noise);
@@ -52,6 +58,16 @@ Eigen::MatrixXd socialForceStepJacobian(const SocialForceParams& params,
                                         const std::vector<SfmAgent>& agents,
                                         const std::vector<SfmObstacle>& obstacles, double dt_s,
                                         std::vector<SfmState<double>>* states);
+
+/// The agents of `scene` in groups that never come within the SFM pair cutoff of an agent of
+/// another group at any sub-step of the mean rollout (chains of neighbours join groups): the
+/// step Jacobian has no entry between groups, so each group's joint covariance is propagated
+/// alone, exactly. Groups in order of their first agent, agents in scene order. Costs N^2 pair
+/// tests per sub-step.
+std::vector<std::vector<std::size_t>> interactionGroups(const SocialForceParams& params,
+                                                        const SfmScene& scene,
+                                                        const std::vector<SfmObstacle>& obstacles,
+                                                        double dt_s, int steps);
 
 /// The initial 4x4 state covariance of agent i for an observation noise of 1 m.
 Eigen::Matrix4d unitInitialCovariance(const SfmScene& scene, std::size_t i);
