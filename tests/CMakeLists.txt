@@ -59,6 +59,11 @@ set_tests_properties(collision.BatchRiskSse2 PROPERTIES ENVIRONMENT COVNAV_ISA=s
 add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:covnav_cli>)
 set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 900)
 
+# The bad-input corpus (tests/data/bad/manifest.tsv): each file's error text, a non-zero exit, no
+# signal, nothing written.
+add_test(NAME cli.BadInput COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:covnav_cli>)
+set_tests_properties(cli.BadInput PROPERTIES TIMEOUT 300)
+
 # A closed-loop HTML replay opened in headless Chromium: every frame renders without script errors.
 add_test(NAME cli.ReplayRendersInChromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay_browser_test.sh $<TARGET_FILE:covnav_cli>)

@@ -241,9 +241,16 @@ TEST(PredictorRegistry, ModelFileListsAreCompleteAndNeeded) {
       (std::vector<std::string>{"covnet_<set>.pt", "sfm_transformer_<set>.json", "goal_<set>.pt"}));
   EXPECT_EQ(registry.modelFiles("cv_aci"),
             (std::vector<std::string>{"cv_aci_<set>.json", "cv_gsm_<set>.json", "cv_<set>.json"}));
+  int checked = 0;
   for (const auto& name : registry.names()) {
     const auto files = registry.modelFiles(name);
-    for (const auto& f : files) ASSERT_NE(f.find("<set>"), std::string::npos) << name << ": " << f;
+    bool all_present = true;
+    for (const auto& f : files) {
+      ASSERT_NE(f.find("<set>"), std::string::npos) << name << ": " << f;
+      all_present = all_present && fs::exists(all / concrete(f));
+    }
+    if (!all_present) continue;  // a model set not committed (the ogsm files have no all5 yet)
+    ++checked;
     TempDir only;
     for (const auto& f : files) fs::create_symlink(all / concrete(f), only.path / concrete(f));
     EXPECT_EQ(errorOf([&] { makePredictor(name, only.path.string(), "all5"); }), "")
@@ -257,6 +264,7 @@ TEST(PredictorRegistry, ModelFileListsAreCompleteAndNeeded) {
       fs::create_symlink(all / concrete(own), only.path / concrete(own));
     }
   }
+  EXPECT_GE(checked, 20);
 }
 
 // A model file copied under another variant's name is refused, naming the file and the field.
