@@ -7,6 +7,7 @@ target_link_libraries(covnav_test_common PUBLIC covnav::prediction GTest::gtest)
 
 covnav_add_test(NAME covnav_core_tests
   SOURCES core/gaussian_test.cpp core/agent_track_test.cpp core/obstacles_test.cpp core/atomic_file_test.cpp
+          core/number_text_test.cpp
   LIBS covnav::core)
 covnav_add_test(NAME covnav_prediction_tests
   SOURCES prediction/dataset_test.cpp prediction/windows_test.cpp prediction/metrics_test.cpp
@@ -57,6 +58,11 @@ set_tests_properties(collision.BatchRiskSse2 PROPERTIES ENVIRONMENT COVNAV_ISA=s
 # The command line end to end (exit codes, messages, --test-file, JSON and plots).
 add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:covnav_cli>)
 set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 900)
+
+# The bad-input corpus (tests/data/bad/manifest.tsv): each file's error text, a non-zero exit, no
+# signal, nothing written.
+add_test(NAME cli.BadInput COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:covnav_cli>)
+set_tests_properties(cli.BadInput PROPERTIES TIMEOUT 300)
 
 # A closed-loop HTML replay opened in headless Chromium: every frame renders without script errors.
 add_test(NAME cli.ReplayRendersInChromium
