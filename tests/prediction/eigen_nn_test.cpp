@@ -234,14 +234,15 @@ TEST(EigenNn, SigmaFloorMustComeFromTheModel) {
 }
 
 TEST(EigenNn, PredictorsGiveTheSameResultsOnBothBackends) {
-  const fs::path sfm_cv = fs::path(COVNAV_TEST_MODELS_DIR) / "sfm_cv_eth.json";
-  COVNAV_REQUIRE_FILE(sfm_cv);
+  const fs::path sfm = fs::path(COVNAV_TEST_MODELS_DIR) / "sfm_transformer_eth.json";
+  COVNAV_REQUIRE_FILE(sfm);
   TempDir dir;
-  fs::copy_file(sfm_cv, dir.path / "sfm_cv_eth.json");
-  // A random CovNet around sfm_cvgoal (no data needed) and a random goal network, as model files.
+  fs::copy_file(sfm, dir.path / "sfm_transformer_eth.json");
+  // A random CovNet around sfm_goal (the base a covnet file must name) with a random goal network
+  // beside it, as model files (no data needed).
   torch::manual_seed(31);
   CovNetConfig cfg = covConfig(64, 32, 16);
-  cfg.base = "sfm_cvgoal";
+  cfg.base = "sfm_goal";
   CovNet net(cfg);
   scaleParameters(*net, 2.0);
   std::vector<double> calibration(cfg.pred_len);
