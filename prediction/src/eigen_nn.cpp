@@ -60,16 +60,25 @@ NnMatrix inAgentBlocks(const SampleSet& s, Index rows, const Block& block) {
 
 /// y = w x, or y += w x with `accumulate`: the run-time dispatched kernel of nn_kernels.h (every
 /// element one sum in a fixed order, so bit-identical between calls on one instruction set).
+/// The kernels of this process's instruction set (core::activeIsa()), chosen at the first call.
+const NnKernels& kernels() {
+  static const NnKernels& k = nnKernels();
+  return k;
+}
+
 void gemm(const Eigen::Ref<const NnMatrix>& w, const Eigen::Ref<const NnMatrix>& x,
           Eigen::Ref<NnMatrix> y, bool accumulate = false) {
-  static const NnKernels& kernels = nnKernels();
-  kernels.gemm(static_cast<int>(w.rows()), static_cast<int>(x.cols()), static_cast<int>(w.cols()),
+  kernels().gemm(static_cast<int>(w.rows()), static_cast<int>(x.cols()), static_cast<int>(w.cols()),
                w.data(), static_cast<int>(w.outerStride()), x.data(),
                static_cast<int>(x.outerStride()), y.data(), static_cast<int>(y.outerStride()),
                accumulate);
 }
 
 float softplus(float x) { return nnSoftplus(x); }
+
+/// x <- tanh(x) or sigmoid(x), elementwise, by the dispatched kernels.
+void tanhInPlace(NnMatrix& x) { kernels().tanh(static_cast<int>(x.size()), x.data()); }
+void sigmoidInPlace(NnMatrix& x) { kernels().sigmoid(static_cast<int>(x.size()), x.data()); }
 
 }  // namespace
 
@@ -104,7 +113,7 @@ NnMlp NnMlp::from(const NamedWeights& p, const std::string& prefix) {
 
 NnMatrix NnMlp::operator()(const NnMatrix& x) const {
   NnMatrix h = l1(x);
-  h = h.array().logistic().matrix();
+  sigmoidInPlace(h);
   return l2(h);
 }
 
@@ -122,26 +131,19 @@ NnLstm NnLstm::from(const NamedWeights& p, const std::string& prefix) {
   return l;
 }
 
-namespace {
-/// The LSTM update from the pre-activations g [4H, n] (gate order i, f, g, o): c and h in place.
-void lstmUpdate(const NnMatrix& g, Index H, NnMatrix& h, Eigen::ArrayXXf& c) {
-  const auto gates = g.array();
-  c = gates.middleRows(H, H).logistic() * c +
-      gates.topRows(H).logistic() * gates.middleRows(2 * H, H).tanh();
-  h = (gates.bottomRows(H).logistic() * c.tanh()).matrix();
-}
-}  // namespace
-
 NnMatrix NnLstm::run(const NnMatrix& x, int steps, NnMatrix* seq) const {
   const Index H = hidden(), n = x.cols() / steps;
-  NnMatrix h = NnMatrix::Zero(H, n), g(4 * H, n);
-  Eigen::ArrayXXf c = Eigen::ArrayXXf::Zero(H, n);
+  NnMatrix h = NnMatrix::Zero(H, n), c = NnMatrix::Zero(H, n);
+  // The input projections of every step in one product; each step then adds W_hh h to its own
+  // columns (the same sums in the same order as one step at a time).
+  NnMatrix g(4 * H, x.cols());
+  gemm(w_ih, x, g);
   if (seq) seq->resize(H, x.cols());
   for (int t = 0; t < steps; ++t) {
-    gemm(w_ih, x.middleCols(t * n, n), g);
-    if (t > 0) gemm(w_hh, h, g, true);
-    g.colwise() += b;
-    lstmUpdate(g, H, h, c);
+    auto gt = g.middleCols(t * n, n);
+    if (t > 0) gemm(w_hh, h, gt, true);
+    kernels().lstm(static_cast<int>(H), static_cast<int>(n), gt.data(), b.data(), h.data(),
+                   c.data());
     if (seq) seq->middleCols(t * n, n) = h;
   }
   return h;
@@ -162,10 +164,8 @@ void NnLstmCell::step(const NnMatrix& x, NnMatrix& h, NnMatrix& c) const {
   NnMatrix g(4 * H, x.cols());
   gemm(w_ih, x, g);
   gemm(w_hh, h, g, true);
-  g.colwise() += b;
-  Eigen::ArrayXXf ca = c.array();
-  lstmUpdate(g, H, h, ca);
-  c = ca.matrix();
+  kernels().lstm(static_cast<int>(H), static_cast<int>(x.cols()), g.data(), b.data(), h.data(),
+                 c.data());
 }
 
 NnGruCell NnGruCell::from(const NamedWeights& p, const std::string& prefix) {
@@ -184,12 +184,13 @@ void NnGruCell::step(const Eigen::Ref<const NnMatrix>& gi, NnMatrix& h) const {
   NnMatrix gh(3 * H, h.cols());
   gemm(w_hh, h, gh);
   gh.colwise() += b_hh;
-  const auto a = gi.array();
-  const auto b = gh.array();
-  const Eigen::ArrayXXf r = (a.topRows(H) + b.topRows(H)).logistic();
-  const Eigen::ArrayXXf z = (a.middleRows(H, H) + b.middleRows(H, H)).logistic();
-  const Eigen::ArrayXXf nn = (a.bottomRows(H) + r * b.bottomRows(H)).tanh();
-  h = ((1.0f - z) * nn + z * h.array()).matrix();
+  if (gi.outerStride() == 3 * H) {
+    kernels().gru(static_cast<int>(H), static_cast<int>(h.cols()), gi.data(), gh.data(), h.data());
+  } else {
+    const NnMatrix dense = gi;
+    kernels().gru(static_cast<int>(H), static_cast<int>(h.cols()), dense.data(), gh.data(),
+                  h.data());
+  }
 }
 
 // ---- CovNet ------------------------------------------------------------------------------------
@@ -299,11 +300,11 @@ NnMatrix EigenCovNet::encodeBlock(const SampleSet& s) const {
     keys.resize(hidden_, C);
     gemm(nb_embed_.w, Eigen::Map<const NnMatrix>(nb_xy.data(), 2, C), keys);
     keys.colwise() += nb_embed_.b;
-    keys = keys.array().tanh();
+    tanhInPlace(keys);
     kp.resize(att_k_.out(), C);
     gemm(att_k_.w, keys, kp);
     for (Index c = 0; c < C; ++c) kp.col(c) += att_k_.b + q.col(t * n + col_agent[c]);
-    kp = kp.array().tanh();
+    tanhInPlace(kp);
     score.noalias() = att_v_.w * kp;
     score.array() += att_v_.b(0);
     for (Index i = 0; i < n; ++i) {
@@ -359,11 +360,12 @@ NnMatrix EigenCovNet::decodeHeadBlock(const NnMatrix& e_scene, const NnMatrix& z
     x.block(2, t * n, z_dim_, n) = z;
   }
   const NnMatrix in = dec_in_(x).cwiseMax(0.0f);
-  NnMatrix h = e_scene, gi(3 * H, n), hs(H, P * n);
+  // The GRU's input projections of every step in one product.
+  NnMatrix h = e_scene, gi(3 * H, P * n), hs(H, P * n);
+  gemm(gru_.w_ih, in, gi);
+  gi.colwise() += gru_.b_ih;
   for (Index t = 0; t < P; ++t) {
-    gemm(gru_.w_ih, in.middleCols(t * n, n), gi);
-    gi.colwise() += gru_.b_ih;
-    gru_.step(gi, h);
+    gru_.step(gi.middleCols(t * n, n), h);
     hs.middleCols(t * n, n) = h;
   }
   return head_(hs);  // [out, P n]

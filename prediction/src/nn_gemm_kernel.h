@@ -77,11 +77,6 @@ struct NnGemm {
     for (; j + 4 <= n; j += 4) columns<4>(m, j, k, a, lda, b, ldb, c, ldc, acc);
     for (; j < n; ++j) columns<1>(m, j, k, a, lda, b, ldb, c, ldc, acc);
   }
-
-  static const NnKernels& table() {
-    static const NnKernels t{&gemm};
-    return t;
-  }
 };
 
 }  // namespace

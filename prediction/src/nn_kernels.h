@@ -18,6 +18,19 @@ struct NnKernels {
   /// alignment or on the call: bit-identical between calls and threads on one instruction set.
   void (*gemm)(int m, int n, int k, const float* a, int lda, const float* b, int ldb, float* c,
                int ldc, bool accumulate);
+  /// x <- exp(x), sigmoid(x) or tanh(x) for `count` contiguous floats (nn_activation_kernel.h
+  /// gives the functions and their accuracy).
+  void (*exp)(int count, float* x);
+  void (*sigmoid)(int count, float* x);
+  void (*tanh)(int count, float* x);
+  /// The LSTM cell update of n columns: g [4H, n] the pre-activations W_ih x + W_hh h without
+  /// bias (gate order i, f, g, o; leading dimension 4H), b [4H] the summed biases, c and h [H, n]
+  /// (leading dimension H): c <- sigmoid(f) c + sigmoid(i) tanh(g), h <- sigmoid(o) tanh(c).
+  void (*lstm)(int H, int n, const float* g, const float* b, float* h, float* c);
+  /// The GRU cell update of n columns: gi = W_ih x + b_ih and gh = W_hh h + b_hh, each [3H, n]
+  /// (gate order r, z, n; leading dimension 3H), h [H, n]: r = sigmoid(gi_r + gh_r),
+  /// z = sigmoid(gi_z + gh_z), u = tanh(gi_n + r gh_n), h <- (1 - z) u + z h.
+  void (*gru)(int H, int n, const float* gi, const float* gh, float* h);
 };
 
 /// The kernels for `isa` (kAuto: core::activeIsa()); throws covnav::Error when the CPU lacks it.

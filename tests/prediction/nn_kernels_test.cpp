@@ -84,5 +84,114 @@ TEST(NnKernels, GemmColumnsDoNotDependOnTheirNeighboursOrTheCall) {
   }
 }
 
+/// Inputs spanning the activations' whole range: a dense grid over [-20, 20], the series/exp
+/// switch of tanh at 1/2, tiny, huge and signed-zero values.
+std::vector<float> activationInputs() {
+  std::vector<float> x;
+  for (int i = -40000; i <= 40000; ++i) x.push_back(static_cast<float>(i) * 5e-4f);
+  for (float v : {0.5f, -0.5f, std::nextafter(0.5f, 0.0f), std::nextafter(0.5f, 1.0f), 1e-30f,
+                  -1e-30f, 1e-7f, -0.0f, 0.0f, 50.0f, -50.0f, 87.0f, -87.0f, 88.0f, -100.0f, 1e30f,
+                  -1e30f})
+    x.push_back(v);
+  return x;
+}
+
+TEST(NnKernels, ActivationsMatchDoublePrecisionAcrossTheirRange) {
+  const auto x = activationInputs();
+  for (core::Isa isa : isas()) {
+    SCOPED_TRACE(core::isaName(isa));
+    const NnKernels& k = nnKernels(isa);
+    auto e = x, sg = x, th = x;
+    k.exp(static_cast<int>(e.size()), e.data());
+    k.sigmoid(static_cast<int>(sg.size()), sg.data());
+    k.tanh(static_cast<int>(th.size()), th.data());
+    double worst_exp = 0, worst_sig = 0, worst_tanh_abs = 0, worst_tanh_rel = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double xi = x[i];
+      if (std::abs(xi) <= 87.0) {
+        const double ref = std::exp(xi);
+        worst_exp = std::max(worst_exp, std::abs(e[i] - ref) / ref);
+      }
+      const double s_ref = 1.0 / (1.0 + std::exp(-xi));
+      if (s_ref > 1e-37) worst_sig = std::max(worst_sig, std::abs(sg[i] - s_ref) / s_ref);
+      const double t_ref = std::tanh(xi);
+      worst_tanh_abs = std::max(worst_tanh_abs, std::abs(th[i] - t_ref));
+      if (t_ref != 0.0)
+        worst_tanh_rel = std::max(worst_tanh_rel, std::abs(th[i] - t_ref) / std::abs(t_ref));
+      EXPECT_EQ(std::signbit(th[i]), std::signbit(x[i])) << x[i];
+      EXPECT_TRUE(th[i] >= -1.0f && th[i] <= 1.0f && sg[i] >= 0.0f && sg[i] <= 1.0f) << x[i];
+    }
+    EXPECT_LT(worst_exp, 4 * 6e-8);  // 4 ulp
+    EXPECT_LT(worst_sig, 4 * 6e-8);
+    EXPECT_LT(worst_tanh_abs, 4e-7);
+    EXPECT_LT(worst_tanh_rel, 1e-6);
+    // Saturation and NaN: exp's range ends, NaN stays NaN.
+    float ends[] = {-200.0f, 200.0f, std::nanf("")};
+    k.exp(3, ends);
+    EXPECT_LT(ends[0], 1e-37f);
+    EXPECT_GT(ends[1], 1e38f);
+    EXPECT_TRUE(std::isnan(ends[2]));
+    float nan3[] = {std::nanf(""), std::nanf("")};
+    k.tanh(1, nan3);
+    k.sigmoid(1, nan3 + 1);
+    EXPECT_TRUE(std::isnan(nan3[0]) && std::isnan(nan3[1]));
+  }
+}
+
+TEST(NnKernels, ActivationsOfAnElementDoNotDependOnItsPositionOrTheCount) {
+  const auto x = activationInputs();
+  for (core::Isa isa : isas()) {
+    SCOPED_TRACE(core::isaName(isa));
+    const NnKernels& k = nnKernels(isa);
+    auto all = x;
+    k.tanh(static_cast<int>(all.size()), all.data());
+    for (std::size_t i = 0; i < 200; ++i) {  // one at a time (the zero-padded tail path)
+      float one = x[i * 397];
+      k.tanh(1, &one);
+      EXPECT_EQ(0, std::memcmp(&one, &all[i * 397], sizeof(float))) << x[i * 397];
+    }
+  }
+}
+
+/// The LSTM and GRU cell updates against double-precision cells, for hidden sizes that fill whole
+/// vectors and sizes that leave tails.
+TEST(NnKernels, LstmAndGruCellUpdatesMatchDoublePrecisionCells) {
+  std::mt19937 rng(7);
+  auto sig = [](double v) { return 1.0 / (1.0 + std::exp(-v)); };
+  for (core::Isa isa : isas()) {
+    SCOPED_TRACE(core::isaName(isa));
+    const NnKernels& k = nnKernels(isa);
+    for (int H : {1, 3, 8, 13, 64}) {
+      const int n = 5;
+      auto g = randomFloats(4 * H * n, rng), b = randomFloats(4 * H, rng);
+      for (auto& v : g) v *= 4.0f;
+      auto c = randomFloats(H * n, rng), h = randomFloats(H * n, rng);
+      const auto c0 = c;
+      k.lstm(H, n, g.data(), b.data(), h.data(), c.data());
+      for (int j = 0; j < n; ++j) {
+        for (int r = 0; r < H; ++r) {
+          auto pre = [&](int gate) { return double(g[j * 4 * H + gate * H + r]) + b[gate * H + r]; };
+          const double cr = sig(pre(1)) * c0[j * H + r] + sig(pre(0)) * std::tanh(pre(2));
+          EXPECT_NEAR(c[j * H + r], cr, 1e-6 * (1 + std::abs(cr))) << H << " " << j << " " << r;
+          EXPECT_NEAR(h[j * H + r], sig(pre(3)) * std::tanh(cr), 1e-6) << H << " " << j << " " << r;
+        }
+      }
+      auto gi = randomFloats(3 * H * n, rng), gh = randomFloats(3 * H * n, rng);
+      auto hg = randomFloats(H * n, rng);
+      const auto h0 = hg;
+      k.gru(H, n, gi.data(), gh.data(), hg.data());
+      for (int j = 0; j < n; ++j) {
+        for (int r = 0; r < H; ++r) {
+          auto a = [&](int gate) { return double(gi[j * 3 * H + gate * H + r]); };
+          auto bb = [&](int gate) { return double(gh[j * 3 * H + gate * H + r]); };
+          const double rr = sig(a(0) + bb(0)), z = sig(a(1) + bb(1));
+          const double u = std::tanh(a(2) + rr * bb(2));
+          EXPECT_NEAR(hg[j * H + r], (1 - z) * u + z * h0[j * H + r], 1e-6) << H << " " << j;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace covnav::prediction::detail
