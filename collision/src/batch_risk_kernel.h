@@ -52,26 +52,24 @@ struct BatchKernel {
   using V = typename S::V;
   static constexpr int kLanes = S::kLanes;
 
-  /// exp(x) for x <= 0, relative error about 1e-16; arguments below -700 give exp(-700) (no
-  /// subnormals; every caller multiplies such a term into something negligible).
+  /// exp(x) for x <= 0 by Cody-Waite reduction and the Taylor series of e^r to r^kDegree on
+  /// |r| <= ln 2 / 2: relative error about 1e-16 with the default degree 10 (truncation below
+  /// 3e-13 relative), below 2.5e-10 with degree 8 (the exact kernel's integrand, where the answer
+  /// needs 1e-9). Arguments below -700 give exp(-700) (no subnormals; every caller multiplies such a
+  /// term into something negligible).
+  template <int kDegree = 10>
   static V expNeg(V x) {
+    static_assert(kDegree >= 2 && kDegree <= 10, "expNeg: degree 2..10");
     x = S::max(x, S::set1(-700.0));
     const V magic = S::set1(kRoundMagic);
     const V k = S::sub(S::fma(x, S::set1(kLog2e), magic), magic);
     V r = S::fnma(k, S::set1(kLn2Hi), x);
     r = S::fnma(k, S::set1(kLn2Lo), r);
-    // Taylor series to r^10 on |r| <= ln 2 / 2: truncation below 3e-13 relative.
-    V p = S::set1(1.0 / 3628800.0);
-    p = S::fma(p, r, S::set1(1.0 / 362880.0));
-    p = S::fma(p, r, S::set1(1.0 / 40320.0));
-    p = S::fma(p, r, S::set1(1.0 / 5040.0));
-    p = S::fma(p, r, S::set1(1.0 / 720.0));
-    p = S::fma(p, r, S::set1(1.0 / 120.0));
-    p = S::fma(p, r, S::set1(1.0 / 24.0));
-    p = S::fma(p, r, S::set1(1.0 / 6.0));
-    p = S::fma(p, r, S::set1(0.5));
-    p = S::fma(p, r, S::set1(1.0));
-    p = S::fma(p, r, S::set1(1.0));
+    static constexpr double kInvFact[11] = {1.0,       1.0,        0.5,         1.0 / 6.0,
+                                            1.0 / 24,  1.0 / 120,  1.0 / 720,   1.0 / 5040,
+                                            1.0 / 40320, 1.0 / 362880, 1.0 / 3628800};
+    V p = S::set1(kInvFact[kDegree]);
+    for (int i = kDegree - 1; i >= 0; --i) p = S::fma(p, r, S::set1(kInvFact[i]));
     return S::mul(p, S::pow2(k));
   }
 
@@ -112,8 +110,9 @@ struct BatchKernel {
   /// M(x) for x >= 0 as a degree 6/7 rational function, relative error below 3e-13 on [0, 9.5]
   /// (coefficients from scripts/fit_mills_rational.py 6 7; all positive, so Horner's rule in x >= 0
   /// does not cancel and Q >= 1 has no pole); x is clamped to 9.5, where callers multiply M by
-  /// phi(x) < 1.3e-20. About a third of the cost of mills() in the exact kernel's inner loop.
-  static V millsRational(V x) {
+  /// phi(x) < 1.3e-20. About a third of the cost of mills() in the exact kernel's inner loop. Returned
+  /// as numerator and denominator, so that the kernel divides once for both tails of a node.
+  static void millsRational(V x, V* num, V* den) {
     static constexpr double kP[7] = {1.2533141373158289983,    1.3910129085261565842,
                                      0.76257399616821582698,   0.25127542496928357626,
                                      0.051880812574232255867,  0.00636452848076708093,
@@ -127,7 +126,8 @@ struct BatchKernel {
                                      0.0063645419652807755532,
                                      0.00036724881317279990955};
     x = S::min(x, S::set1(9.5));
-    return S::div(horner(kP, x), horner(kQ, x));
+    *num = horner(kP, x);
+    *den = horner(kQ, x);
   }
 
   /// sum_i c[i] x^i by Horner's rule (coefficients lowest degree first).
@@ -149,16 +149,26 @@ struct BatchKernel {
 
   // ---- exact probability, one element ----------------------------------------------------------
 
-  /// sin and cos of |x| <= pi / 16 by their Taylor series (truncation below 1e-18).
-  static void smallSinCos(double x, double* s, double* c) {
-    const double x2 = x * x;
-    *s = x * (1.0 + x2 * (-1.0 / 6 +
-                          x2 * (1.0 / 120 + x2 * (-1.0 / 5040 +
-                                                  x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800))))));
-    *c = 1.0 +
-         x2 * (-0.5 + x2 * (1.0 / 24 +
-                            x2 * (-1.0 / 720 +
-                                  x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800 + x2 / 479001600.0)))));
+  /// The inputs of kLanes elements from `first`; past the end, copies of the last element.
+  struct Block {
+    V mx, my, cxx, cxy, cyy, px, py, r;
+  };
+  static V gather(const double* p, std::size_t first, std::size_t stride, std::size_t n) {
+    if (stride == 0) return S::set1(p[0]);
+    if (first + kLanes <= n) return S::load(p + first);
+    alignas(32) double tmp[kLanes];
+    for (int j = 0; j < kLanes; ++j) tmp[j] = p[first + j < n ? first + j : n - 1];
+    return S::load(tmp);
+  }
+  static Block block(const BatchKernelArgs& a, std::size_t i) {
+    return {gather(a.mean_x, i, 1, a.n),
+            gather(a.mean_y, i, 1, a.n),
+            gather(a.cov_xx, i, 1, a.n),
+            gather(a.cov_xy, i, 1, a.n),
+            gather(a.cov_yy, i, 1, a.n),
+            gather(a.disc_x, i, a.disc_stride, a.n),
+            gather(a.disc_y, i, a.disc_stride, a.n),
+            gather(a.radius, i, a.disc_stride, a.n)};
   }
 
   /// One element after its set-up: either a final answer (`value`, NaN where the scalar
@@ -173,75 +183,147 @@ struct BatchKernel {
     int nodes;
   };
 
-  /// The set-up of one element: the whitened geometry, the trivial exits and the node angles. Same
-  /// whitened ellipse-angle integral as the scalar fast path, but one midpoint rule with an a
-  /// priori node count (a multiple of 4) instead of nested doubling, the nodes in vector lanes.
-  static void prepare(double mx, double my, double cxx, double cxy, double cyy, double px,
-                      double py, double radius, Prepared* out, std::uint8_t* path) {
-    out->nodes = 0;
-    out->value = 0.0;
-    *path = kPathTrivial;
-    if (radius == 0.0) return;
-    const double cx = px - mx, cy = py - my;
-    const double s_max = std::sqrt(2.0 * (cxx > cyy ? cxx : cyy));
-    const double acx = std::fabs(cx), acy = std::fabs(cy);
-    if ((acx > acy ? acx : acy) > radius + 40.0 * s_max) return;
-    if (acx + acy < radius - 40.0 * s_max) {
-      out->value = 1.0;
-      return;
+  /// The set-up of kLanes elements at once, element j in lane j (out[j], path[j]; lanes past
+  /// `count` are copies of the last element and are not written): the whitened geometry, the
+  /// trivial exits and the node angles. Same whitened ellipse-angle integral as the scalar fast
+  /// path, but one midpoint rule with an a priori node count (a multiple of 4) instead of nested
+  /// doubling, the nodes in vector lanes. The square roots, divisions, the eigen decomposition and
+  /// the node rotations run across the elements' lanes; only the decisions, the node count and the
+  /// one atan2 of a partial window are per element. No lane reads another's, so an element's
+  /// result does not depend on its neighbours in the batch.
+  static void prepare(const Block& b, std::size_t count, Prepared* out, std::uint8_t* path) {
+    const V zero = S::set1(0.0), one = S::set1(1.0), half = S::set1(0.5);
+    const V cx = S::sub(b.px, b.mx), cy = S::sub(b.py, b.my);
+    const V s_max = S::sqrt(S::mul(S::set1(2.0), S::max(b.cxx, b.cyy)));
+    const V acx = S::abs(cx), acy = S::abs(cy);
+    // eigen2() across lanes: [[a, b], [b, c]] scaled by max(a, c), small eigenvalue det / l1.
+    const V scale = S::max(b.cxx, b.cyy), inv_scale = S::div(one, scale);
+    const V an = S::mul(b.cxx, inv_scale), bn = S::mul(b.cxy, inv_scale),
+            cn = S::mul(b.cyy, inv_scale);
+    const V hd = S::mul(half, S::sub(an, cn));
+    const V rad = S::sqrt(S::fma(hd, hd, S::mul(bn, bn)));
+    const V l1n = S::fma(half, S::add(an, cn), rad);
+    const V detn = S::fnma(bn, bn, S::mul(an, cn));
+    const V l1 = S::mul(l1n, scale);
+    const V l2 = S::mul(S::max(S::div(detn, l1n), zero), scale);
+    const V hd_pos = S::lessEqual(zero, hd);
+    const V vx = S::select(hd_pos, S::add(hd, rad), bn), vy = S::select(hd_pos, bn, S::sub(rad, hd));
+    const V vn = S::sqrt(S::fma(vx, vx, S::mul(vy, vy)));
+    const V vn_pos = S::greater(vn, zero);
+    const V inv_vn = S::div(one, S::select(vn_pos, vn, one));
+    const V ux = S::select(vn_pos, S::mul(vx, inv_vn), one);
+    const V uy = S::select(vn_pos, S::mul(vy, inv_vn), zero);
+    // The whitened ellipse: semi-axes a1, a2, centre (e1, e2); the clipped window's cosines.
+    const V s1 = S::sqrt(l1), s2 = S::sqrt(l2);
+    const V inv_s1 = S::div(one, s1), inv_s2 = S::div(one, s2);
+    const V a1 = S::mul(b.r, inv_s1), a2 = S::mul(b.r, inv_s2);
+    const V ratio = S::mul(a1, S::mul(s2, inv_s1));
+    const V e1 = S::mul(S::fma(ux, cx, S::mul(uy, cy)), inv_s1);
+    const V e2 = S::mul(S::fnma(uy, cx, S::mul(ux, cy)), inv_s2);
+    const V inv_a2 = S::div(s2, b.r);
+    const V c_hi = S::min(S::mul(S::add(e2, S::set1(kBatchClip)), inv_a2), one);
+    const V c_lo = S::max(S::mul(S::sub(e2, S::set1(kBatchClip)), inv_a2), S::set1(-1.0));
+    const V sn_hi = S::sqrt(S::max(S::mul(S::sub(one, c_hi), S::add(one, c_hi)), zero));
+    const V sn_lo = S::sqrt(S::max(S::mul(S::sub(one, c_lo), S::add(one, c_lo)), zero));
+    alignas(32) double l_r[kLanes], l_s[kLanes], l_acx[kLanes], l_acy[kLanes], l_l2[kLanes],
+        l_a1[kLanes], l_a2[kLanes], l_ratio[kLanes], l_e1[kLanes], l_e2[kLanes], l_chi[kLanes],
+        l_clo[kLanes], l_shi[kLanes], l_slo[kLanes], l_span[kLanes], l_nodes[kLanes];
+    S::store(l_r, b.r);
+    S::store(l_s, s_max);
+    S::store(l_acx, acx);
+    S::store(l_acy, acy);
+    S::store(l_l2, l2);
+    S::store(l_a1, a1);
+    S::store(l_a2, a2);
+    S::store(l_ratio, ratio);
+    S::store(l_e1, e1);
+    S::store(l_e2, e2);
+    S::store(l_chi, c_hi);
+    S::store(l_clo, c_lo);
+    S::store(l_shi, sn_hi);
+    S::store(l_slo, sn_lo);
+    for (int j = 0; j < kLanes; ++j) {
+      Prepared& o = out[j];
+      l_span[j] = 0.0;
+      l_nodes[j] = 1.0;
+      if (static_cast<std::size_t>(j) >= count) continue;
+      o.nodes = 0;
+      o.value = 0.0;
+      path[j] = kPathTrivial;
+      const double radius = l_r[j];
+      if (radius == 0.0) continue;
+      if ((l_acx[j] > l_acy[j] ? l_acx[j] : l_acy[j]) > radius + 40.0 * l_s[j]) continue;
+      if (l_acx[j] + l_acy[j] < radius - 40.0 * l_s[j]) {
+        o.value = 1.0;
+        continue;
+      }
+      path[j] = kPathScalar;
+      o.value = NAN;
+      if (!(l_l2[j] > 0.0)) continue;
+      if (l_ratio[j] >= 2e9 || l_a2[j] > kBatchMaxA2) continue;  // flat limit or huge ratio
+      path[j] = kPathTrivial;
+      o.value = 0.0;
+      if (std::fabs(l_e1[j]) > l_a1[j] + 9.0) continue;  // every inner band below Q(9) = 1e-19
+      const double ch = l_chi[j], cl = l_clo[j], sh = l_shi[j], sl = l_slo[j];
+      if (!(ch > cl)) continue;  // the ellipse lies beyond |y| = kBatchClip
+      const double span =
+          ch == 1.0 && cl == -1.0 ? kBatchPi : std::atan2(sl * ch - cl * sh, ch * cl + sh * sl);
+      const double wanted = std::ceil(span * l_a2[j] + kBatchExtraNodes);
+      int nodes = wanted > kBatchMinNodes ? static_cast<int>(wanted) : kBatchMinNodes;
+      nodes = (nodes + 3) / 4 * 4;
+      path[j] = kPathScalar;
+      o.value = NAN;
+      if (nodes > kBatchMaxNodes || !(span > 0.0)) continue;
+      path[j] = kPathVector;
+      o.nodes = nodes;
+      l_span[j] = span;
+      l_nodes[j] = nodes;
     }
-    double l1, l2, ux, uy;
-    eigen2(cxx, cxy, cyy, &l1, &l2, &ux, &uy);
-    *path = kPathScalar;
-    out->value = NAN;
-    if (!(l2 > 0.0)) return;
-    const double s1 = std::sqrt(l1), s2 = std::sqrt(l2);
-    const double inv_s1 = 1.0 / s1, inv_s2 = 1.0 / s2;
-    const double a1 = radius * inv_s1, a2 = radius * inv_s2;
-    if (a1 * (s2 * inv_s1) >= 2e9 || a2 > kBatchMaxA2) return;  // flat limit or huge ratio
-    const double e1 = (ux * cx + uy * cy) * inv_s1, e2 = (ux * cy - uy * cx) * inv_s2;
-    *path = kPathTrivial;
-    out->value = 0.0;
-    if (std::fabs(e1) > a1 + 9.0) return;  // every inner band below Q(9) = 1e-19
-    const double inv_a2 = s2 / radius;
-    const double hi_raw = (e2 + kBatchClip) * inv_a2, lo_raw = (e2 - kBatchClip) * inv_a2;
-    const double c_hi = hi_raw < 1.0 ? hi_raw : 1.0, c_lo = lo_raw > -1.0 ? lo_raw : -1.0;
-    if (!(c_hi > c_lo)) return;  // the ellipse lies beyond |y| = kBatchClip
-    const double sn_hi = std::sqrt((1.0 - c_hi) * (1.0 + c_hi));
-    const double sn_lo = std::sqrt((1.0 - c_lo) * (1.0 + c_lo));
-    const double span = c_hi == 1.0 && c_lo == -1.0
-                            ? kBatchPi
-                            : std::atan2(sn_lo * c_hi - c_lo * sn_hi, c_hi * c_lo + sn_hi * sn_lo);
-    const double wanted = std::ceil(span * a2 + kBatchExtraNodes);
-    int nodes = wanted > kBatchMinNodes ? static_cast<int>(wanted) : kBatchMinNodes;
-    nodes = (nodes + 3) / 4 * 4;
-    *path = kPathScalar;
-    out->value = NAN;
-    if (nodes > kBatchMaxNodes || !(span > 0.0)) return;
-    *path = kPathVector;
-    const double step = span / nodes;
-    // Nodes t_a + (j + 1/2) step, j = 0 .. nodes - 1: rotations of (cos t_a, sin t_a).
-    double sh, ch;
-    smallSinCos(0.5 * step, &sh, &ch);
-    const double cs = 1.0 - 2.0 * sh * sh, ss = 2.0 * sh * ch;  // the rotation by one step
-    out->lane_c[0] = c_hi * ch - sn_hi * sh;
-    out->lane_s[0] = sn_hi * ch + c_hi * sh;
-    double cl = cs, sl = ss;
-    for (int j = 1; j < kLanes; ++j) {
-      out->lane_c[j] = out->lane_c[j - 1] * cs - out->lane_s[j - 1] * ss;
-      out->lane_s[j] = out->lane_s[j - 1] * cs + out->lane_c[j - 1] * ss;
-      const double cn = cl * cs - sl * ss;
-      sl = sl * cs + cl * ss;
-      cl = cn;
+    // Nodes t_a + (k + 1/2) step, k = 0 .. nodes - 1: rotations of (cos t_a, sin t_a), with the
+    // half step's sine and cosine by their Taylor series (|step / 2| <= pi / 16).
+    const V step = S::div(S::load(l_span), S::load(l_nodes));
+    const V x = S::mul(half, step), x2 = S::mul(x, x);
+    V ps = S::set1(-1.0 / 39916800), pc = S::set1(1.0 / 479001600.0);
+    for (double c : {1.0 / 362880, -1.0 / 5040, 1.0 / 120, -1.0 / 6, 1.0}) ps = S::fma(ps, x2, S::set1(c));
+    for (double c : {-1.0 / 3628800, 1.0 / 40320, -1.0 / 720, 1.0 / 24, -0.5, 1.0})
+      pc = S::fma(pc, x2, S::set1(c));
+    const V sh = S::mul(x, ps), chh = pc;
+    const V cs = S::fnma(S::add(sh, sh), sh, one), ss = S::mul(S::add(sh, sh), chh);
+    V lc = S::fnma(sn_hi, sh, S::mul(c_hi, chh));
+    V ls = S::fma(c_hi, sh, S::mul(sn_hi, chh));
+    V rc = cs, rs = ss;  // the rotation by j + 1 steps
+    alignas(32) double v_c[kLanes][kLanes], v_s[kLanes][kLanes];  // [node lane][element]
+    S::store(v_c[0], lc);
+    S::store(v_s[0], ls);
+    for (int k = 1; k < kLanes; ++k) {
+      const V nc = S::fnma(ls, ss, S::mul(lc, cs));
+      ls = S::fma(lc, ss, S::mul(ls, cs));
+      lc = nc;
+      S::store(v_c[k], lc);
+      S::store(v_s[k], ls);
+      const V rn = S::fnma(rs, ss, S::mul(rc, cs));
+      rs = S::fma(rc, ss, S::mul(rs, cs));
+      rc = rn;
     }
-    out->a1 = a1;
-    out->a2 = a2;
-    out->e1 = e1;
-    out->e2 = e2;
-    out->cl = cl;
-    out->sl = sl;
-    out->weight = a2 * step;
-    out->nodes = nodes;
+    alignas(32) double l_cl[kLanes], l_sl[kLanes], l_w[kLanes];
+    S::store(l_cl, rc);
+    S::store(l_sl, rs);
+    S::store(l_w, S::mul(a2, step));
+    for (std::size_t j = 0; j < count; ++j) {
+      Prepared& o = out[j];
+      if (o.nodes <= 0) continue;
+      for (int k = 0; k < kLanes; ++k) {
+        o.lane_c[k] = v_c[k][j];
+        o.lane_s[k] = v_s[k][j];
+      }
+      o.a1 = l_a1[j];
+      o.a2 = l_a2[j];
+      o.e1 = l_e1[j];
+      o.e2 = l_e2[j];
+      o.cl = l_cl[j];
+      o.sl = l_sl[j];
+      o.weight = l_w[j];
+    }
   }
 
   /// The midpoint rule of a prepared element, clamped to [0, 1].
@@ -259,11 +341,16 @@ struct BatchKernel {
       const V h = S::mul(v_a1, st);
       const V lo = S::sub(v_e1, h), hi = S::add(v_e1, h);
       const V hy = S::mul(m_half, S::mul(y, y));
-      const V ey = expNeg(hy);
-      const V ta = S::mul(expNeg(S::fma(m_half, S::mul(lo, lo), hy)), millsRational(S::abs(lo)));
-      const V tb = S::mul(expNeg(S::fma(m_half, S::mul(hi, hi), hy)), millsRational(S::abs(hi)));
+      const V ey = expNeg<8>(hy);
+      V n_lo, d_lo, n_hi, d_hi;
+      millsRational(S::abs(lo), &n_lo, &d_lo);
+      millsRational(S::abs(hi), &n_hi, &d_hi);
+      const V ta = S::mul(expNeg<8>(S::fma(m_half, S::mul(lo, lo), hy)), n_lo);
+      const V tb = S::mul(expNeg<8>(S::fma(m_half, S::mul(hi, hi), hy)), n_hi);
       const V inner = S::sub(S::negSelect(lo, ey, zero), S::negSelect(hi, ey, zero));
-      const V tails = S::sub(S::copySign(ta, lo), S::copySign(tb, hi));
+      // sgn(lo) ta / d_lo - sgn(hi) tb / d_hi over one division (d >= 1, no pole).
+      const V tails = S::div(S::fnma(S::copySign(tb, hi), d_lo, S::mul(S::copySign(ta, lo), d_hi)),
+                             S::mul(d_lo, d_hi));
       const V band = S::fma(inner, S::set1(kBatchInvSqrt2Pi), S::mul(tails, S::set1(kBatchInv2Pi)));
       acc = S::fma(st, band, acc);
       const V cn = S::fnma(s, v_sl, S::mul(c, v_cl));
@@ -288,47 +375,23 @@ struct BatchKernel {
     for (std::size_t first = 0; first < a.n; first += kChunk) {
       const std::size_t count = a.n - first < kChunk ? a.n - first : kChunk;
       std::uint8_t* path = a.path ? a.path + first : scratch;
+      for (std::size_t k = 0; k < count; k += kLanes) {
+        const std::size_t lanes = count - k < kLanes ? count - k : kLanes;
+        prepare(block(a, first + k), lanes, &prepared[k], &path[k]);
+      }
       for (std::size_t k = 0; k < count; ++k) {
         const std::size_t i = first + k;
         if (a.screening != 0 && a.out[i] < a.screen_below) {
-          path[k] = kPathScreened;
-          prepared[k].nodes = -1;
+          path[k] = kPathScreened;  // the bound stays
           continue;
         }
-        const std::size_t d = i * a.disc_stride;
-        prepare(a.mean_x[i], a.mean_y[i], a.cov_xx[i], a.cov_xy[i], a.cov_yy[i], a.disc_x[d],
-                a.disc_y[d], a.radius[d], &prepared[k], &path[k]);
-      }
-      for (std::size_t k = 0; k < count; ++k) {
-        if (prepared[k].nodes < 0) continue;  // screened: the bound stays
-        a.out[first + k] = prepared[k].nodes > 0 ? integrate(prepared[k]) : prepared[k].value;
+        a.out[i] = prepared[k].nodes > 0 ? integrate(prepared[k]) : prepared[k].value;
       }
     }
   }
 
   // ---- bounds, vectorised across elements -------------------------------------------------------
 
-  /// The inputs of kLanes elements from `first`; past the end, copies of the last element.
-  struct Block {
-    V mx, my, cxx, cxy, cyy, px, py, r;
-  };
-  static V gather(const double* p, std::size_t first, std::size_t stride, std::size_t n) {
-    if (stride == 0) return S::set1(p[0]);
-    if (first + kLanes <= n) return S::load(p + first);
-    alignas(32) double tmp[kLanes];
-    for (int j = 0; j < kLanes; ++j) tmp[j] = p[first + j < n ? first + j : n - 1];
-    return S::load(tmp);
-  }
-  static Block block(const BatchKernelArgs& a, std::size_t i) {
-    return {gather(a.mean_x, i, 1, a.n),
-            gather(a.mean_y, i, 1, a.n),
-            gather(a.cov_xx, i, 1, a.n),
-            gather(a.cov_xy, i, 1, a.n),
-            gather(a.cov_yy, i, 1, a.n),
-            gather(a.disc_x, i, a.disc_stride, a.n),
-            gather(a.disc_y, i, a.disc_stride, a.n),
-            gather(a.radius, i, a.disc_stride, a.n)};
-  }
   static void put(const BatchKernelArgs& a, std::size_t i, V v) {
     if (i + kLanes <= a.n) {
       S::store(a.out + i, v);
