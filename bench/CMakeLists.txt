@@ -8,3 +8,7 @@ target_link_libraries(bench_kinematic PRIVATE covnav::prediction benchmark::benc
 # Run: build/bin/bench_collision
 add_executable(bench_collision collision_bench.cpp)
 target_link_libraries(bench_collision PRIVATE covnav::collision benchmark::benchmark)
+
+# The float FMA ceiling of one thread (AVX2 + FMA, AVX-512 where present), for putting bench
+# predict's achieved rate beside the machine's. Run: build/bin/bench_fma_peak
+add_executable(bench_fma_peak fma_peak.cpp)

@@ -63,6 +63,42 @@ class CovNetPredictor final : public Predictor {
   std::vector<core::PredictedTrajectory> predict(const Observation& obs) const override {
     auto preds = base_->predict(obs);
     if (obs.agents.empty()) return preds;
+    auto samples = samplesFromObservation(obs, sampleOptions(obs));
+    setBaseMeans(samples, preds);
+    setCovariances(moments(samples), 0, preds);
+    return preds;
+  }
+
+  /// The base predictor's predictMany(), then the network once over the agents of all scenes
+  /// (every agent's output depends only on its own sample: the same bits as scene by scene). The
+  /// sampled mode draws its codes per call, so it goes scene by scene.
+  std::vector<std::vector<core::PredictedTrajectory>> predictMany(
+      const std::vector<Observation>& scenes) const override {
+    if (backend_ != NetworkBackend::kEigen || mode_ == Mode::kSampled) {
+      return Predictor::predictMany(scenes);
+    }
+    auto preds = base_->predictMany(scenes);
+    SampleSet all;
+    std::vector<Eigen::Index> first;
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      first.push_back(static_cast<Eigen::Index>(all.size));
+      if (scenes[s].agents.empty()) continue;
+      auto one = samplesFromObservation(scenes[s], sampleOptions(scenes[s]));
+      setBaseMeans(one, preds[s]);
+      if (all.size == 0) {
+        all = std::move(one);
+      } else {
+        all.append(one);
+      }
+    }
+    if (all.size == 0) return preds;
+    const Moments m = moments(all);
+    for (std::size_t s = 0; s < scenes.size(); ++s) setCovariances(m, first[s], preds[s]);
+    return preds;
+  }
+
+ private:
+  SampleOptions sampleOptions(const Observation& obs) const {
     if (std::abs(obs.dt_s - cfg_.dt_s) > 1e-9 || obs.horizon_steps != cfg_.pred_len) {
       throw Error(name_ + ": trained for dt " + std::to_string(cfg_.dt_s) + " s and " +
                   std::to_string(cfg_.pred_len) + " steps");
@@ -70,28 +106,33 @@ class CovNetPredictor final : public Predictor {
     SampleOptions so;
     so.obs_len = cfg_.obs_len;
     so.pred_len = cfg_.pred_len;
-    auto samples = samplesFromObservation(obs, so);
-    setBaseMeans(samples, preds);
-    const Moments m =
-        backend_ == NetworkBackend::kEigen ? momentsEigen(samples) : momentsLibtorch(samples);
-    for (std::size_t i = 0; i < samples.size; ++i) {
+    return so;
+  }
+
+  /// Covariance entries [P, n] (column i = agent i), m^2, before calibration.
+  struct Moments {
+    Eigen::ArrayXXd xx, xy, yy;
+  };
+
+  Moments moments(const SampleSet& samples) const {
+    return backend_ == NetworkBackend::kEigen ? momentsEigen(samples) : momentsLibtorch(samples);
+  }
+
+  /// Trajectory i of `preds` keeps its means and gets the covariances of moment column first + i
+  /// (times the calibration factors in the calibrated mode).
+  void setCovariances(const Moments& m, Eigen::Index first,
+                      std::vector<core::PredictedTrajectory>& preds) const {
+    for (std::size_t i = 0; i < preds.size(); ++i) {
       auto& traj = preds[i];
+      const Eigen::Index col = first + static_cast<Eigen::Index>(i);
       for (int k = 0; k < cfg_.pred_len; ++k) {
         const double c = mode_ == Mode::kCalibrated ? calibration_[k] : 1.0;
-        const Eigen::Index col = static_cast<Eigen::Index>(i);
         Eigen::Matrix2d cov;
         cov << c * m.xx(k, col), c * m.xy(k, col), c * m.xy(k, col), c * m.yy(k, col);
         traj.steps[k] = core::GaussianMixture2(core::Gaussian2(traj.steps[k].top().mean(), cov));
       }
     }
-    return preds;
   }
-
- private:
-  /// Covariance entries [P, n] (column i = agent i), m^2, before calibration.
-  struct Moments {
-    Eigen::ArrayXXd xx, xy, yy;
-  };
 
   Moments momentsEigen(const SampleSet& samples) const {
     const int P = cfg_.pred_len;

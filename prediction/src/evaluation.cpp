@@ -21,16 +21,11 @@ bool isOracle(const Predictor& predictor) {
   return dynamic_cast<const OraclePredictor*>(&predictor) != nullptr;
 }
 
-std::vector<core::PredictedTrajectory> predictWindow(const Predictor& predictor,
-                                                     const Window& window) {
-  const Observation& obs = window.observation;
-  obs.validate();
-  std::vector<core::PredictedTrajectory> preds;
-  if (const auto* oracle = dynamic_cast<const OraclePredictor*>(&predictor)) {
-    preds = oracle->predictWithFuture(obs, window.future);
-  } else {
-    preds = predictor.predict(obs);
-  }
+namespace {
+
+/// Throws covnav::Error unless `preds` keeps the Predictor contract for `obs`.
+void checkContract(const Predictor& predictor, const Observation& obs,
+                   const std::vector<core::PredictedTrajectory>& preds) {
   const std::string who = "predictor '" + predictor.name() + "'";
   if (preds.size() != obs.agents.size()) {
     throw Error(who + " returned " + std::to_string(preds.size()) + " trajectories for " +
@@ -49,6 +44,21 @@ std::vector<core::PredictedTrajectory> predictWindow(const Predictor& predictor,
                   std::to_string(p.agent_id));
     }
   }
+}
+
+}  // namespace
+
+std::vector<core::PredictedTrajectory> predictWindow(const Predictor& predictor,
+                                                     const Window& window) {
+  const Observation& obs = window.observation;
+  obs.validate();
+  std::vector<core::PredictedTrajectory> preds;
+  if (const auto* oracle = dynamic_cast<const OraclePredictor*>(&predictor)) {
+    preds = oracle->predictWithFuture(obs, window.future);
+  } else {
+    preds = predictor.predict(obs);
+  }
+  checkContract(predictor, obs, preds);
   return preds;
 }
 
@@ -58,15 +68,43 @@ bool isOnline(const Predictor& predictor) {
 
 namespace {
 
-/// Offline: the windows in order.
+/// Windows per Predictor::predictMany() call of an offline evaluation: enough agents (a few hundred
+/// at ETH/UCY densities) for the networks' batched products, little memory.
+constexpr std::size_t kWindowsPerBatch = 64;
+
+/// Offline: the windows in order, kWindowsPerBatch at a time through predictMany() (oracles, which
+/// need each window's future, one window at a time).
 void visitOffline(const Predictor& predictor, const std::vector<Window>& windows,
                   const PredictionVisitor& visit, const EvaluationOptions& options) {
   core::ProgressBar bar(options.label.empty() ? predictor.name() : options.label, windows.size(),
                         options.progress && windows.size() > 200);
-  for (std::size_t w = 0; w < windows.size(); ++w) {
-    const auto preds = predictWindow(predictor, windows[w]);
-    for (std::size_t idx : windows[w].targets) visit(windows[w], idx, preds[idx]);
-    bar.update(w + 1);
+  const bool oracle = isOracle(predictor);
+  std::vector<Observation> scenes;
+  for (std::size_t w0 = 0; w0 < windows.size(); w0 += kWindowsPerBatch) {
+    const std::size_t w1 = std::min(windows.size(), w0 + kWindowsPerBatch);
+    std::vector<std::vector<core::PredictedTrajectory>> preds;
+    if (oracle) {
+      for (std::size_t w = w0; w < w1; ++w) preds.push_back(predictWindow(predictor, windows[w]));
+    } else {
+      scenes.clear();
+      for (std::size_t w = w0; w < w1; ++w) {
+        windows[w].observation.validate();
+        scenes.push_back(windows[w].observation);
+      }
+      preds = predictor.predictMany(scenes);
+      if (preds.size() != scenes.size()) {
+        throw Error("predictor '" + predictor.name() + "' returned predictions for " +
+                    std::to_string(preds.size()) + " of " + std::to_string(scenes.size()) +
+                    " scenes");
+      }
+      for (std::size_t w = w0; w < w1; ++w) {
+        checkContract(predictor, windows[w].observation, preds[w - w0]);
+      }
+    }
+    for (std::size_t w = w0; w < w1; ++w) {
+      for (std::size_t idx : windows[w].targets) visit(windows[w], idx, preds[w - w0][idx]);
+    }
+    bar.update(w1);
   }
   bar.finish();
 }

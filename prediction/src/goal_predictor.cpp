@@ -6,6 +6,14 @@
 
 namespace covnav::prediction {
 
+std::vector<std::vector<Eigen::Vector2d>> GoalPredictor::predictGoalsMany(
+    const std::vector<Observation>& scenes) const {
+  std::vector<std::vector<Eigen::Vector2d>> out;
+  out.reserve(scenes.size());
+  for (const Observation& scene : scenes) out.push_back(predictGoals(scene));
+  return out;
+}
+
 std::vector<Eigen::Vector2d> ConstantVelocityGoal::predictGoals(
     const Observation& observation) const {
   std::vector<Eigen::Vector2d> goals;

@@ -52,16 +52,52 @@ class TransformerGoal final : public GoalPredictor {
   }
   std::string name() const override { return "transformer_goal"; }
   std::vector<Eigen::Vector2d> predictGoals(const Observation& obs) const override {
-    std::vector<Eigen::Vector2d> out;
-    if (obs.agents.empty()) return out;
-    SampleOptions so;
-    so.obs_len = cfg_.obs_len;
-    so.pred_len = obs.horizon_steps;
+    if (obs.agents.empty()) return {};
+    return goalsOf(samplesFromObservation(obs, sampleOptions(obs)));
+  }
+
+  /// Every scene's agents in one sample set and one pass (each agent's goal depends only on its
+  /// own sample, so the result is the same bits as scene by scene).
+  std::vector<std::vector<Eigen::Vector2d>> predictGoalsMany(
+      const std::vector<Observation>& scenes) const override {
+    if (backend_ != NetworkBackend::kEigen) return GoalPredictor::predictGoalsMany(scenes);
+    SampleSet all;
+    std::vector<std::size_t> first;
+    for (const Observation& obs : scenes) {
+      first.push_back(all.size);
+      if (obs.agents.empty()) continue;
+      const SampleSet one = samplesFromObservation(obs, sampleOptions(obs));
+      if (all.size == 0) {
+        all = one;
+      } else {
+        all.append(one);
+      }
+    }
+    first.push_back(all.size);
+    const auto goals = all.size > 0 ? goalsOf(all) : std::vector<Eigen::Vector2d>{};
+    std::vector<std::vector<Eigen::Vector2d>> out(scenes.size());
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      out[s].assign(goals.begin() + static_cast<std::ptrdiff_t>(first[s]),
+                    goals.begin() + static_cast<std::ptrdiff_t>(first[s + 1]));
+    }
+    return out;
+  }
+
+ private:
+  SampleOptions sampleOptions(const Observation& obs) const {
     if (std::abs(obs.dt_s - cfg_.dt_s) > 1e-9 || obs.horizon_steps != cfg_.pred_len) {
       throw Error("transformer goal predictor was trained for dt " + std::to_string(cfg_.dt_s) +
                   " s and " + std::to_string(cfg_.pred_len) + " steps");
     }
-    const auto samples = samplesFromObservation(obs, so);
+    SampleOptions so;
+    so.obs_len = cfg_.obs_len;
+    so.pred_len = obs.horizon_steps;
+    return so;
+  }
+
+  /// World-frame goals of every sample.
+  std::vector<Eigen::Vector2d> goalsOf(const SampleSet& samples) const {
+    std::vector<Eigen::Vector2d> out;
     out.reserve(samples.size);
     if (backend_ == NetworkBackend::kEigen) {
       const NnMatrix g = eigen_.goals(samples);
@@ -80,7 +116,6 @@ class TransformerGoal final : public GoalPredictor {
     return out;
   }
 
- private:
   NetworkBackend backend_;
   GoalNetConfig cfg_;
   mutable GoalNet net_{nullptr};

@@ -17,6 +17,14 @@ std::vector<core::PredictedTrajectory> OraclePredictor::predict(const Observatio
               "' is an oracle: it needs the true future, which only the evaluation harness gives");
 }
 
+std::vector<std::vector<core::PredictedTrajectory>> Predictor::predictMany(
+    const std::vector<Observation>& scenes) const {
+  std::vector<std::vector<core::PredictedTrajectory>> out;
+  out.reserve(scenes.size());
+  for (const Observation& scene : scenes) out.push_back(predict(scene));
+  return out;
+}
+
 std::string PredictorOptions::validate() const {
   if (!network_backend.empty() && network_backend != "eigen" && network_backend != "libtorch") {
     return "network_backend '" + network_backend + "': expected eigen, libtorch or empty";

@@ -95,15 +95,33 @@ SocialForcePredictor::SocialForcePredictor(std::string name, SocialForceModel mo
   if (!goals_) throw Error("SocialForcePredictor '" + name_ + "': no goal predictor given");
 }
 
-std::vector<core::PredictedTrajectory> SocialForcePredictor::predict(
-    const Observation& observation) const {
-  auto goals = goals_->predictGoals(observation);
+std::vector<core::PredictedTrajectory> SocialForcePredictor::predictToward(
+    const Observation& observation, const std::vector<Eigen::Vector2d>& goals) const {
   if (goals.size() != observation.agents.size()) {
     throw Error("SocialForcePredictor '" + name_ + "': goal predictor '" + goals_->name() +
                 "' returned " + std::to_string(goals.size()) + " goals for " +
                 std::to_string(observation.agents.size()) + " agents");
   }
   return core_.predict(observation, goals);
+}
+
+std::vector<core::PredictedTrajectory> SocialForcePredictor::predict(
+    const Observation& observation) const {
+  return predictToward(observation, goals_->predictGoals(observation));
+}
+
+std::vector<std::vector<core::PredictedTrajectory>> SocialForcePredictor::predictMany(
+    const std::vector<Observation>& scenes) const {
+  const auto goals = goals_->predictGoalsMany(scenes);
+  if (goals.size() != scenes.size()) {
+    throw Error("SocialForcePredictor '" + name_ + "': goal predictor '" + goals_->name() +
+                "' returned goals for " + std::to_string(goals.size()) + " of " +
+                std::to_string(scenes.size()) + " scenes");
+  }
+  std::vector<std::vector<core::PredictedTrajectory>> out;
+  out.reserve(scenes.size());
+  for (std::size_t s = 0; s < scenes.size(); ++s) out.push_back(predictToward(scenes[s], goals[s]));
+  return out;
 }
 
 std::vector<PredictorStage> SocialForcePredictor::stages() const {

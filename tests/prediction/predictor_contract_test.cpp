@@ -114,6 +114,35 @@ TEST(PredictorContract, NoRegisteredPredictorSeesTheFuture) {
   EXPECT_GT(removals, 0) << "no window had a non-target agent to remove samples from";
 }
 
+TEST(PredictorContract, PredictManyGivesEveryScenesPredictionBitForBit) {
+  // Predictor::predictMany() (the batched entry point evaluate uses): scenes of different sizes,
+  // an empty one among them, give exactly what predict() gives scene by scene.
+  const auto ctx = committedModels();
+  std::vector<Observation> scenes;
+  for (unsigned seed : {1u, 2u}) {
+    const auto windows = buildWindows(syntheticScene(seed));
+    for (std::size_t wi = 0; wi < windows.size(); wi += 4) scenes.push_back(windows[wi].observation);
+  }
+  ASSERT_GT(scenes.size(), 4u);
+  Observation empty = scenes.front();
+  empty.agents.clear();
+  scenes.insert(scenes.begin() + 2, empty);
+  auto& registry = PredictorRegistry::instance();
+  int checked = 0;
+  for (const auto& name : registry.names()) {
+    if (registry.entry(name).oracle) continue;
+    auto predictor = registry.create(name, ctx);
+    const auto many = predictor->predictMany(scenes);
+    ASSERT_EQ(many.size(), scenes.size()) << name;
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      EXPECT_TRUE(samePrediction(many[s], predictor->predict(scenes[s])))
+          << name << " scene " << s << " differs between predictMany and predict";
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 5);
+}
+
 TEST(PredictorContract, StagesRunAloneAndAtMostOneIsTheRemainder) {
   // Predictor::stages() (`covnav bench predict`): each stage with a call runs on the observation
   // alone after its prepare and answers for every agent; at most one is the remainder.

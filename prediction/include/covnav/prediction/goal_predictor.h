@@ -23,6 +23,10 @@ class GoalPredictor {
   virtual std::string name() const = 0;
   /// One goal per agent of the observation, same order, world frame (m). Reads nothing after t0.
   virtual std::vector<Eigen::Vector2d> predictGoals(const Observation& observation) const = 0;
+  /// predictGoals() of many scenes: result[s] is bit for bit predictGoals(scenes[s]). The default
+  /// goes scene by scene; the transformer runs all scenes' agents in one batched pass.
+  virtual std::vector<std::vector<Eigen::Vector2d>> predictGoalsMany(
+      const std::vector<Observation>& scenes) const;
 };
 
 /// The constant-velocity goal: the last observed displacement extrapolated to the horizon (an

@@ -40,6 +40,12 @@ class Predictor {
   virtual std::string name() const = 0;
   /// Predicts from the observation alone.
   virtual std::vector<core::PredictedTrajectory> predict(const Observation& observation) const = 0;
+  /// predict() for many scenes at once: result[s] is bit for bit predict(scenes[s]) (the predictor
+  /// contract test checks it for every registered predictor). The default calls predict() scene by
+  /// scene; the network predictors run the agents of all scenes through one batched pass, which
+  /// is several times faster for many small scenes (evaluate() uses it; docs/results.md, issue 13).
+  virtual std::vector<std::vector<core::PredictedTrajectory>> predictMany(
+      const std::vector<Observation>& scenes) const;
   /// The parts of predict() that can be timed separately, in pipeline order; none by default.
   /// The stages refer to this predictor and must not outlive it; they are not thread-safe.
   virtual std::vector<PredictorStage> stages() const { return {}; }

@@ -52,6 +52,9 @@ class SocialForcePredictor final : public Predictor {
                        const std::vector<core::Obstacle>& obstacles = {});
   std::string name() const override { return name_; }
   std::vector<core::PredictedTrajectory> predict(const Observation& observation) const override;
+  /// The goals of all scenes in one predictGoalsMany() call, then the SFM scene by scene.
+  std::vector<std::vector<core::PredictedTrajectory>> predictMany(
+      const std::vector<Observation>& scenes) const override;
   /// "goal": the goal predictor alone; "sfm": the Social Force Model toward the goals given
   /// (computed in prepare).
   std::vector<PredictorStage> stages() const override;
@@ -59,6 +62,10 @@ class SocialForcePredictor final : public Predictor {
 
  private:
   std::string name_;
+  /// core_.predict() after checking one goal per agent.
+  std::vector<core::PredictedTrajectory> predictToward(
+      const Observation& observation, const std::vector<Eigen::Vector2d>& goals) const;
+
   std::unique_ptr<GoalPredictor> goals_;
   detail::SfmCore core_;
 };
