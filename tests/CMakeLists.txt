@@ -76,7 +76,7 @@ set_tests_properties(install.DownstreamFindPackage PROPERTIES TIMEOUT 600)
 
 # The planner: dynamics, continuous-time risk, chance-constrained search, refinement, fallback.
 covnav_add_test(NAME covnav_planner_tests
-  SOURCES planner/planner_test.cpp planner/refinement_test.cpp
+  SOURCES planner/planner_test.cpp planner/refinement_test.cpp planner/plan_property_test.cpp
   LIBS covnav::planner covnav::scenarios)
 # The refinement test reaches the private refinement header and Ceres.
 target_include_directories(covnav_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

@@ -1,0 +1,547 @@
+// Property test of the planner: no plan that claims to be within delta (solved, approximate or the
+// braking fallback) violates its constraints, over seeded random scenes. Every plan is re-checked
+// by code outside the planner's own checking path:
+// - dynamics: the stored controls against the limits of the options, and each step re-integrated
+//   from its state by a separate integrator (closed-form speed, 0.1 ms midpoint quadrature) to the
+//   next stored state;
+// - static collision: the re-integrated path every 1 ms against core::closestPoint (the exact
+//   signed distance of each obstacle, not the FCL collision query the planner uses) and the map
+//   bounds;
+// - joint risk, exact: the largest exact disc probability (collision::discProbability of
+//   collision::interpolatePrediction) of any one pedestrian at any instant of a 10 ms grid over
+//   [start, horizon end]: a lower bound on P(any collision) for any joint law, which must not
+//   exceed the plan's risk_joint (its claimed upper bound) nor delta;
+// - joint risk, Monte Carlo: crowds sampled with one persistent draw per pedestrian
+//   (scenarios::sampleCrowd, kShared) and the exact continuous closest approach to the
+//   re-integrated path; a plan fails when the Wilson lower confidence bound of the collision
+//   frequency at z = 4.75 (one-sided 1e-6 per plan) exceeds risk_joint.
+//
+// CI runs kDefaultScenes scenes; COVNAV_PLAN_PROPERTY_SCENES=N (and COVNAV_PLAN_PROPERTY_FIRST_SEED,
+// COVNAV_PLAN_PROPERTY_MC for the Monte Carlo samples per plan) runs the long version
+// (docs/results.md, "Plan property test").
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "covnav/collision/disc_probability.h"
+#include "covnav/collision/plan_risk.h"
+#include "covnav/core/obstacles.h"
+#include "covnav/planner/risk_aware_planner.h"
+#include "covnav/scenarios/synthetic_crowd.h"
+
+namespace covnav::planner {
+namespace {
+
+constexpr int kDefaultScenes = 40;
+constexpr int kDefaultMonteCarlo = 400;
+constexpr double kWilsonZ = 4.75;  // one-sided 1e-6 per plan
+
+long envInt(const char* name, long fallback) {
+  const char* v = std::getenv(name);
+  if (!v || !*v) return fallback;
+  char* end = nullptr;
+  const long n = std::strtol(v, &end, 10);
+  if (*end != '\0' || n < 0) throw std::runtime_error(std::string(name) + ": not a count: " + v);
+  return n;
+}
+
+/// A random planning problem: a synthetic crowd (scenarios::makeSyntheticCrowd with random
+/// size, density and uncertainty; sometimes two-component mixtures), random static obstacles
+/// clear of start and goal, a random robot, start state and planner options.
+struct RandomScene {
+  std::uint64_t seed = 0;
+  Eigen::Vector2d lo, hi;
+  std::vector<core::Obstacle> obstacles;
+  std::vector<core::PredictedTrajectory> predictions;
+  RobotState start;
+  PlanGoal goal;
+  PlannerOptions options;
+  bool mixtures = false;
+  std::string describe() const {
+    std::ostringstream os;
+    os << "seed " << seed << ": " << predictions.size() << " pedestrians"
+       << (mixtures ? " (mixtures)" : "") << ", " << obstacles.size() << " obstacles, "
+       << robotKindName(options.robot.kind) << ", " << options.algorithm << ", delta "
+       << options.delta << ", " << options.risk.temporalName() << ", "
+       << options.risk.modelName() << (options.refine ? "" : ", no refine") << ", "
+       << options.iterations << " iterations";
+    return os.str();
+  }
+};
+
+core::PredictedTrajectory asMixture(const core::PredictedTrajectory& p, double weight,
+                                    double spread_mps) {
+  core::PredictedTrajectory out = p;
+  for (std::size_t k = 0; k < p.steps.size(); ++k) {
+    const core::Gaussian2& g = p.steps[k].components().front().gaussian;
+    const Eigen::Vector2d step_along =
+        k > 0 ? Eigen::Vector2d(g.mean() - p.steps[k - 1].components().front().gaussian.mean())
+              : Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d along = step_along.norm() > 1e-9 ? step_along.normalized()
+                                                           : Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d across(-along.y(), along.x());
+    const double off = spread_mps * p.timeOf(k) - spread_mps * p.t0_s;
+    out.steps[k] = core::GaussianMixture2(std::vector<core::GaussianMixture2::Component>{
+        {weight, core::Gaussian2(g.mean() + off * across, g.cov())},
+        {1.0 - weight, core::Gaussian2(g.mean() - off * across, g.cov())}});
+  }
+  return out;
+}
+
+RandomScene makeRandomScene(std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto uni = [&](double a, double b) { return a + (b - a) * u(rng); };
+  RandomScene s;
+  s.seed = seed;
+  scenarios::SyntheticCrowdOptions so;
+  so.seed = seed;
+  so.pedestrians = static_cast<int>(std::floor(uni(0.0, 9.0)));
+  so.length_m = uni(5.0, 10.0);
+  so.half_width_m = uni(2.5, 5.0);
+  so.t0_s = uni(-2.0, 20.0);
+  so.sigma0_m = uni(0.05, 0.3);
+  so.sigma_growth_along_mps = uni(0.05, 0.35);
+  so.sigma_growth_across_mps = uni(0.02, 0.2);
+  const auto crowd = scenarios::makeSyntheticCrowd(so);
+  s.lo = crowd.lo_m;
+  s.hi = crowd.hi_m;
+  s.predictions = crowd.predictions;
+  s.mixtures = u(rng) < 0.25;
+  if (s.mixtures) {
+    const double w = uni(0.5, 0.85), spread = uni(0.05, 0.3);
+    for (auto& p : s.predictions) p = asMixture(p, w, spread);
+  }
+  // Options: robot, risk, search.
+  PlannerOptions& o = s.options;
+  o.robot.kind = u(rng) < 0.7 ? RobotKind::kUnicycle : RobotKind::kDoubleIntegrator;
+  o.robot.radius_m = uni(0.2, 0.4);
+  o.robot.max_speed_mps = uni(0.8, 1.5);
+  o.robot.max_accel_mps2 = uni(0.5, 1.5);
+  o.robot.max_yaw_rate_rps = uni(1.0, 2.0);
+  o.risk.robot_radius_m = o.robot.radius_m;
+  o.risk.pedestrian_radius_m = uni(0.2, 0.35);
+  const double kinds = u(rng);
+  if (kinds < 0.08) {
+    o.risk.parseModel("margin:0.3");
+  } else if (kinds < 0.25) {
+    o.risk.temporal = TemporalModel::kSharedDraw;
+  }
+  const double deltas[] = {0.01, 0.02, 0.05, 0.1, 0.2};
+  o.delta = deltas[static_cast<int>(std::floor(uni(0.0, 5.0)))];
+  const char* algorithms[] = {"sst", "sst", "rrt", "kpiece"};
+  o.algorithm = algorithms[static_cast<int>(std::floor(uni(0.0, 4.0)))];
+  o.refine = u(rng) < 0.7;
+  o.refine_iterations = 10;
+  o.iterations = static_cast<std::size_t>(uni(200.0, 1200.0));
+  o.seed = 1;
+  // Start and goal.
+  s.start.x_m = crowd.start_m.x();
+  s.start.y_m = crowd.start_m.y() + uni(-1.0, 1.0);
+  s.start.t_s = so.t0_s + uni(0.0, 0.8);
+  s.start.theta_rad = uni(-0.6, 0.6);
+  const double v0 = uni(0.0, o.robot.max_speed_mps);
+  s.start.v_mps = v0;
+  s.start.vx_mps = v0 * std::cos(s.start.theta_rad);
+  s.start.vy_mps = v0 * std::sin(s.start.theta_rad);
+  s.goal.position_m = crowd.goal_m + Eigen::Vector2d(0.0, uni(-1.0, 1.0));
+  s.goal.tolerance_m = uni(0.2, 0.5);
+  // Static obstacles of every kind, clear of the start and goal discs by at least 0.3 m.
+  const int n_obstacles = static_cast<int>(std::floor(uni(0.0, 5.0)));
+  for (int tries = 0; static_cast<int>(s.obstacles.size()) < n_obstacles && tries < 50; ++tries) {
+    // Half of them near the straight line from start to goal, where the robot passes.
+    const double cy = u(rng) < 0.5 ? uni(-1.5, 1.5) : uni(s.lo.y() + 0.5, s.hi.y() - 0.5);
+    const Eigen::Vector2d c(uni(s.lo.x() + 0.5, s.hi.x() - 0.5), cy);
+    core::Obstacle ob;
+    const double kind = u(rng);
+    if (kind < 0.3) {
+      ob = core::CircleObstacle{c, uni(0.2, 1.0)};
+    } else if (kind < 0.6) {
+      ob = core::BoxObstacle{c, {uni(0.1, 0.8), uni(0.1, 0.8)}, uni(-M_PI, M_PI)};
+    } else if (kind < 0.8) {
+      const double a = uni(-M_PI, M_PI), r = uni(0.3, 0.9);
+      ob = core::PolygonObstacle{{c + r * Eigen::Vector2d(std::cos(a), std::sin(a)),
+                                  c + r * Eigen::Vector2d(std::cos(a + 2.2), std::sin(a + 2.2)),
+                                  c + r * Eigen::Vector2d(std::cos(a + 4.1), std::sin(a + 4.1))}};
+    } else {
+      const double a = uni(-M_PI, M_PI), half = uni(0.3, 1.2);
+      const Eigen::Vector2d d(std::cos(a), std::sin(a));
+      ob = core::SegmentObstacle{c - half * d, c + half * d, uni(0.0, 0.2)};
+    }
+    const double keep = o.robot.radius_m + 0.3;
+    if (core::closestPoint(ob, s.start.position()).signed_distance_m < keep ||
+        core::closestPoint(ob, s.goal.position_m).signed_distance_m < keep)
+      continue;
+    s.obstacles.push_back(ob);
+  }
+  return s;
+}
+
+/// The robot's path as re-integrated by the audit: knots every kKnotS on each step.
+struct DensePath {
+  std::vector<double> t;
+  std::vector<Eigen::Vector2d> p;
+};
+
+/// What the audit found on one plan.
+struct PlanAudit {
+  std::vector<std::string> violations;
+  double min_clearance_m = std::numeric_limits<double>::infinity();
+  double exact_lower = 0.0;  ///< max over instants and pedestrians of the exact disc probability
+  double mc_estimate = 0.0;
+  double mc_lower = 0.0;  ///< Wilson lower bound at kWilsonZ
+  std::size_t mc_samples = 0;
+  double max_step_error_m = 0.0;
+};
+
+double angleDiff(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * M_PI)); }
+
+/// Integrates one step of the model independently of planner::propagate. Unicycle: the speed in
+/// closed form (v0 + a t, stopped at 0 and at v_max), heading theta0 + omega t, position by the
+/// midpoint rule on h; double integrator: semi-implicit Euler on h with the velocity projected
+/// back onto |v| <= v_max. Appends (t, p) every `every` sub-steps (and at the end) to *path.
+RobotState integrateStep(const RobotOptions& robot, const RobotState& s0, const RobotControl& u,
+                         double duration_s, DensePath* path, double h = 1e-4, int every = 10) {
+  const int n = std::max(1, static_cast<int>(std::llround(duration_s / h)));
+  const double dt = duration_s / n;
+  RobotState s = s0;
+  double x = s0.x_m, y = s0.y_m;
+  double vx = s0.vx_mps, vy = s0.vy_mps;
+  auto speedAt = [&](double tau) {
+    return std::clamp(s0.v_mps + u.u0 * tau, 0.0, robot.max_speed_mps);
+  };
+  for (int i = 1; i <= n; ++i) {
+    if (robot.kind == RobotKind::kUnicycle) {
+      const double tm = (i - 0.5) * dt;
+      const double th = s0.theta_rad + u.u1 * tm;
+      x += dt * speedAt(tm) * std::cos(th);
+      y += dt * speedAt(tm) * std::sin(th);
+    } else {
+      const double px = vx, py = vy;
+      vx += u.u0 * dt;
+      vy += u.u1 * dt;
+      const double sp = std::hypot(vx, vy);
+      if (sp > robot.max_speed_mps) {
+        vx *= robot.max_speed_mps / sp;
+        vy *= robot.max_speed_mps / sp;
+      }
+      x += 0.5 * dt * (px + vx);
+      y += 0.5 * dt * (py + vy);
+    }
+    if (path && (i % every == 0 || i == n)) {
+      path->t.push_back(s0.t_s + i * dt);
+      path->p.emplace_back(x, y);
+    }
+  }
+  s.x_m = x;
+  s.y_m = y;
+  s.t_s = s0.t_s + duration_s;
+  if (robot.kind == RobotKind::kUnicycle) {
+    s.theta_rad = s0.theta_rad + u.u1 * duration_s;
+    s.v_mps = speedAt(duration_s);
+    s.vx_mps = s.v_mps * std::cos(s.theta_rad);
+    s.vy_mps = s.v_mps * std::sin(s.theta_rad);
+  } else {
+    s.vx_mps = vx;
+    s.vy_mps = vy;
+    s.v_mps = std::hypot(vx, vy);
+  }
+  return s;
+}
+
+/// Re-checks one plan against its scene (see the file comment). `mc_samples` = 0 skips the Monte
+/// Carlo check.
+PlanAudit auditPlan(const RandomScene& scene, const PlanResult& r, std::size_t mc_samples,
+                    std::uint64_t mc_seed) {
+  PlanAudit a;
+  const PlannerOptions& o = scene.options;
+  const RobotOptions& robot = o.robot;
+  auto fail = [&](const std::string& what) { a.violations.push_back(what); };
+  if (r.trajectory.empty() || r.controls.size() + 1 != r.trajectory.size()) {
+    fail("trajectory/controls sizes " + std::to_string(r.trajectory.size()) + "/" +
+         std::to_string(r.controls.size()));
+    return a;
+  }
+  const RobotState& s0 = r.trajectory.front();
+  if ((s0.position() - scene.start.position()).norm() > 1e-9 ||
+      std::abs(s0.t_s - scene.start.t_s) > 1e-9 ||
+      std::abs(s0.speed() - scene.start.speed()) > 1e-9)
+    fail("the plan does not begin at the start state");
+  // Dynamics and the path.
+  DensePath path;
+  path.t.push_back(s0.t_s);
+  path.p.push_back(s0.position());
+  const double u1_max =
+      robot.kind == RobotKind::kUnicycle ? robot.max_yaw_rate_rps : robot.max_accel_mps2;
+  for (std::size_t i = 0; i < r.controls.size(); ++i) {
+    const RobotState& from = r.trajectory[i];
+    const RobotState& to = r.trajectory[i + 1];
+    const RobotControl& u = r.controls[i];
+    std::ostringstream at;
+    at << "step " << i << " (t " << from.t_s << " s): ";
+    if (!from.finite() || !to.finite()) fail(at.str() + "state not finite");
+    if (!(std::abs(u.u0) <= robot.max_accel_mps2 + 1e-12) || !(std::abs(u.u1) <= u1_max + 1e-12))
+      fail(at.str() + "control (" + std::to_string(u.u0) + ", " + std::to_string(u.u1) +
+           ") beyond the limits");
+    const double dur = to.t_s - from.t_s;
+    if (!(dur > 1e-9 && dur <= o.propagation_step_s * o.max_control_steps + 1e-9)) {
+      fail(at.str() + "step duration " + std::to_string(dur) + " s");
+      return a;
+    }
+    if (!(to.speed() <= robot.max_speed_mps + 1e-9) ||
+        (robot.kind == RobotKind::kUnicycle && !(to.v_mps >= -1e-12)))
+      fail(at.str() + "speed " + std::to_string(to.speed()) + " m/s beyond the limit");
+    const RobotState end = integrateStep(robot, from, u, dur, &path);
+    const double err = (end.position() - to.position()).norm();
+    a.max_step_error_m = std::max(a.max_step_error_m, err);
+    // RK4 on 50 ms sub-steps against the 0.1 ms reference: the speed limit is a kink, which costs
+    // up to a_max h / 6 in speed at a step's end (its effect on position stays below 1 mm).
+    const bool off =
+        err > 2e-3 || std::abs(end.speed() - to.speed()) > 0.02 ||
+        (robot.kind == RobotKind::kUnicycle && angleDiff(end.theta_rad, to.theta_rad) > 1e-6);
+    if (off) {
+      std::ostringstream os;
+      os << at.str() << "the next state is not where the control leads: position off by " << err
+         << " m, speed " << to.speed() << " vs " << end.speed();
+      fail(os.str());
+    }
+  }
+  // Static obstacles and bounds on the dense path (knots every 1 ms: at most 1.5 mm apart).
+  for (std::size_t k = 0; k < path.p.size(); ++k) {
+    const Eigen::Vector2d& p = path.p[k];
+    if ((p.array() < scene.lo.array() - 1e-3).any() || (p.array() > scene.hi.array() + 1e-3).any()) {
+      std::ostringstream os;
+      os << "t " << path.t[k] << " s: centre (" << p.x() << ", " << p.y() << ") outside the map";
+      fail(os.str());
+      break;
+    }
+    for (std::size_t j = 0; j < scene.obstacles.size(); ++j) {
+      const double c = core::closestPoint(scene.obstacles[j], p).signed_distance_m - robot.radius_m;
+      a.min_clearance_m = std::min(a.min_clearance_m, c);
+      if (c < -1e-3) {
+        std::ostringstream os;
+        os << "t " << path.t[k] << " s: the robot overlaps obstacle " << j << " by " << -c << " m";
+        fail(os.str());
+        k = path.p.size();
+        break;
+      }
+    }
+  }
+  // Risk: only probabilistic promises, over [start, horizon end].
+  if (o.risk.kind != RiskModelKind::kChance || scene.predictions.empty()) return a;
+  double t_end = s0.t_s + o.horizon_s;
+  for (const auto& p : scene.predictions) t_end = std::min(t_end, p.timeOf(p.horizon() - 1));
+  const double radius = robot.radius_m + o.risk.pedestrian_radius_m;
+  DensePath window;
+  for (std::size_t k = 0; k < path.t.size(); ++k) {
+    if (path.t[k] > t_end + 1e-12) {
+      // The last knot exactly at t_end (linear between knots 1 ms apart).
+      const double f = (t_end - path.t[k - 1]) / (path.t[k] - path.t[k - 1]);
+      window.t.push_back(t_end);
+      window.p.push_back(path.p[k - 1] + f * (path.p[k] - path.p[k - 1]));
+      break;
+    }
+    window.t.push_back(path.t[k]);
+    window.p.push_back(path.p[k]);
+  }
+  for (std::size_t k = 0; k < window.t.size(); k += 10) {  // every 10 ms
+    for (const auto& pred : scene.predictions) {
+      const double pk = collision::discProbability(
+          collision::interpolatePrediction(pred, window.t[k]), window.p[k], radius);
+      a.exact_lower = std::max(a.exact_lower, pk);
+    }
+  }
+  if (a.exact_lower > r.risk_joint + 1e-9 || a.exact_lower > o.delta + 1e-9) {
+    std::ostringstream os;
+    os << "an instant's exact collision probability " << a.exact_lower
+       << " exceeds the plan's bound " << r.risk_joint << " (delta " << o.delta << ")";
+    fail(os.str());
+  }
+  if (mc_samples == 0) return a;
+  // Monte Carlo: knots every 20 ms for the closest approach (the path's bend between them is
+  // under 0.1 mm).
+  DensePath coarse;
+  for (std::size_t k = 0; k < window.t.size(); k += 20) {
+    coarse.t.push_back(window.t[k]);
+    coarse.p.push_back(window.p[k]);
+  }
+  if (coarse.t.back() != window.t.back()) {
+    coarse.t.push_back(window.t.back());
+    coarse.p.push_back(window.p.back());
+  }
+  std::mt19937_64 rng(mc_seed);
+  std::size_t hits = 0;
+  for (std::size_t n = 0; n < mc_samples; ++n) {
+    const auto crowd =
+        scenarios::sampleCrowd(scene.predictions, scenarios::TemporalCorrelation::kShared, rng);
+    for (std::size_t i = 0; i < crowd.size(); ++i) {
+      if (scenarios::sampledCollision(coarse.t, coarse.p, scene.predictions[i], crowd[i], radius)) {
+        ++hits;
+        break;
+      }
+    }
+  }
+  const double nn = static_cast<double>(mc_samples), z2 = kWilsonZ * kWilsonZ;
+  a.mc_samples = mc_samples;
+  a.mc_estimate = static_cast<double>(hits) / nn;
+  const double ph = a.mc_estimate;
+  a.mc_lower = (ph + z2 / (2 * nn) -
+                kWilsonZ * std::sqrt(ph * (1 - ph) / nn + z2 / (4 * nn * nn))) /
+               (1 + z2 / nn);
+  if (a.mc_lower > r.risk_joint + 1e-12) {
+    std::ostringstream os;
+    os << "Monte Carlo collision frequency " << a.mc_estimate << " (" << hits << "/" << mc_samples
+       << ", Wilson lower bound " << a.mc_lower << ") exceeds the plan's bound " << r.risk_joint;
+    fail(os.str());
+  }
+  return a;
+}
+
+PlanResult planScene(const RandomScene& s) {
+  const PlanningWorld world(s.lo, s.hi, s.obstacles);
+  return RiskAwarePlanner().plan(s.start, s.goal, s.predictions, world, s.options);
+}
+
+bool claimsWithinDelta(const PlanResult& r) {
+  return r.safe() || r.status == PlanStatus::kFallback;
+}
+
+// The audit itself can fail: each kind of broken plan is caught.
+TEST(PlanProperty, AuditCatchesBrokenPlans) {
+  RandomScene s;
+  s.lo = {-2.0, -3.0};
+  s.hi = {12.0, 3.0};
+  s.options.iterations = 800;
+  s.options.delta = 0.05;
+  s.goal.position_m = {10.0, 0.0};
+  s.start.t_s = 0.0;
+  // A pedestrian standing still on the straight line at x = 5.
+  core::PredictedTrajectory ped;
+  ped.agent_id = 1;
+  ped.dt_s = 0.4;
+  for (int k = 1; k <= 12; ++k)
+    ped.steps.emplace_back(core::Gaussian2({5.0, 0.0}, 0.04 * Eigen::Matrix2d::Identity()));
+  s.predictions = {ped};
+  s.obstacles = {core::CircleObstacle{{3.0, -2.0}, 0.5}};
+  // A straight line at full speed: through the pedestrian.
+  PlanResult straight;
+  straight.delta = s.options.delta;
+  RobotState st = s.start;
+  straight.trajectory.push_back(st);
+  for (int i = 0; i < 24; ++i) {
+    const RobotControl u{i < 6 ? 1.0 : 0.0, 0.0};
+    st = propagate(s.options.robot, st, u, 0.2);
+    straight.controls.push_back(u);
+    straight.trajectory.push_back(st);
+  }
+  straight.risk_joint = 0.01;  // a false claim
+  const PlanAudit risky = auditPlan(s, straight, 500, 1);
+  ASSERT_EQ(risky.violations.size(), 2u) << ::testing::PrintToString(risky.violations);
+  EXPECT_NE(risky.violations[0].find("exact collision probability"), std::string::npos);
+  EXPECT_NE(risky.violations[1].find("Monte Carlo"), std::string::npos);
+  EXPECT_GT(risky.exact_lower, 0.9);
+  // The same path with no pedestrian is clean; with an obstacle on it, it is not.
+  s.predictions.clear();
+  EXPECT_TRUE(auditPlan(s, straight, 0, 1).violations.empty());
+  s.obstacles.push_back(core::BoxObstacle{{3.0, 0.35}, {0.2, 0.2}, 0.3});
+  const PlanAudit hit = auditPlan(s, straight, 0, 1);
+  ASSERT_EQ(hit.violations.size(), 1u);
+  EXPECT_NE(hit.violations[0].find("overlaps obstacle 1"), std::string::npos);
+  s.obstacles.pop_back();
+  // A control over the limit, a state the control does not lead to, a speed over the limit.
+  PlanResult bad = straight;
+  bad.controls[3].u1 = 2.0 * s.options.robot.max_yaw_rate_rps;
+  EXPECT_NE(auditPlan(s, bad, 0, 1).violations.at(0).find("beyond the limits"), std::string::npos);
+  bad = straight;
+  bad.trajectory[10].y_m += 0.01;
+  EXPECT_NE(auditPlan(s, bad, 0, 1).violations.at(0).find("not where the control leads"),
+            std::string::npos);
+  bad = straight;
+  bad.trajectory[12].v_mps = bad.trajectory[12].vx_mps = s.options.robot.max_speed_mps + 0.1;
+  EXPECT_NE(auditPlan(s, bad, 0, 1).violations.at(0).find("speed"), std::string::npos);
+  // Leaving the map.
+  s.hi.x() = 4.0;
+  EXPECT_NE(auditPlan(s, straight, 0, 1).violations.at(0).find("outside the map"),
+            std::string::npos);
+}
+
+// The integrator of the audit agrees with the planner's RK4 on smooth controls (below the speed
+// limit) to 1e-6 m: the tolerance of the dynamics check is set by the speed-limit kink alone.
+TEST(PlanProperty, AuditIntegratorMatchesThePlannerAwayFromLimits) {
+  for (RobotKind kind : {RobotKind::kUnicycle, RobotKind::kDoubleIntegrator}) {
+    RobotOptions robot;
+    robot.kind = kind;
+    RobotState s;
+    s.theta_rad = 0.4;
+    s.v_mps = 0.5;
+    s.vx_mps = 0.5 * std::cos(0.4);
+    s.vy_mps = 0.5 * std::sin(0.4);
+    const RobotControl u{0.3, kind == RobotKind::kUnicycle ? 0.9 : -0.2};
+    const RobotState a = propagate(robot, s, u, 1.0, 0.05);
+    const RobotState b = integrateStep(robot, s, u, 1.0, nullptr);
+    EXPECT_LT((a.position() - b.position()).norm(), 1e-6) << robotKindName(kind);
+    EXPECT_NEAR(a.speed(), b.speed(), 1e-9) << robotKindName(kind);
+  }
+}
+
+TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
+  const long scenes = envInt("COVNAV_PLAN_PROPERTY_SCENES", kDefaultScenes);
+  const long first = envInt("COVNAV_PLAN_PROPERTY_FIRST_SEED", 1);
+  const long mc = envInt("COVNAV_PLAN_PROPERTY_MC", kDefaultMonteCarlo);
+  int claimed = 0, solved = 0, approximate = 0, fallback = 0, other = 0, violations = 0;
+  int risk_checked = 0;
+  double worst_exact_ratio = 0.0, worst_mc_ratio = 0.0, min_clearance = 1e9, max_step_err = 0.0;
+  std::size_t mc_hits_total = 0, mc_samples_total = 0;
+  double bound_sum = 0.0;
+  for (long seed = first; seed < first + scenes; ++seed) {
+    const RandomScene scene = makeRandomScene(static_cast<std::uint64_t>(seed));
+    restartRandomSeed(static_cast<std::uint32_t>(seed));
+    const PlanResult r = planScene(scene);
+    if (r.status == PlanStatus::kSolved) ++solved;
+    else if (r.status == PlanStatus::kApproximate) ++approximate;
+    else if (r.status == PlanStatus::kFallback) ++fallback;
+    else ++other;
+    if (!claimsWithinDelta(r)) continue;
+    ++claimed;
+    EXPECT_LE(r.risk_joint, scene.options.delta + 1e-12) << scene.describe();
+    const PlanAudit a = auditPlan(scene, r, static_cast<std::size_t>(mc), seed);
+    for (const auto& v : a.violations) {
+      ++violations;
+      ADD_FAILURE() << scene.describe() << " [" << planStatusName(r.status) << "]: " << v;
+    }
+    min_clearance = std::min(min_clearance, a.min_clearance_m);
+    max_step_err = std::max(max_step_err, a.max_step_error_m);
+    if (scene.options.risk.kind == RiskModelKind::kChance && !scene.predictions.empty()) {
+      ++risk_checked;
+      worst_exact_ratio = std::max(worst_exact_ratio, a.exact_lower / scene.options.delta);
+      worst_mc_ratio = std::max(worst_mc_ratio, a.mc_lower / scene.options.delta);
+      mc_hits_total += static_cast<std::size_t>(std::llround(a.mc_estimate * a.mc_samples));
+      mc_samples_total += a.mc_samples;
+      bound_sum += r.risk_joint * static_cast<double>(a.mc_samples);
+    }
+  }
+  std::cout << "[plan property] scenes " << scenes << " (seeds " << first << ".." << first + scenes - 1
+            << "): solved " << solved << ", approximate " << approximate << ", fallback "
+            << fallback << ", other " << other << "; audited " << claimed << " (risk on "
+            << risk_checked << "), violations " << violations << "; max exact instant / delta "
+            << worst_exact_ratio << ", max MC Wilson lower / delta " << worst_mc_ratio
+            << "; Monte Carlo collisions " << mc_hits_total << " / " << mc_samples_total
+            << " samples against " << bound_sum << " bounded; min static clearance "
+            << min_clearance << " m; max step re-integration error " << max_step_err << " m\n";
+  EXPECT_EQ(violations, 0);
+  // In aggregate: each plan's collision probability is at most its risk_joint, so the total count
+  // of sampled collisions is at most a sum of Bernoullis of mean bound_sum (one-sided, z = 4.75).
+  EXPECT_LE(static_cast<double>(mc_hits_total), bound_sum + kWilsonZ * std::sqrt(bound_sum) + 1.0);
+  // The scenes are solvable in the main: at least half get a plan within delta.
+  EXPECT_GE(2 * (solved + approximate), scenes);
+}
+
+}  // namespace
+}  // namespace covnav::planner
