@@ -11,7 +11,7 @@ PKGS=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   clang-format librsvg2-bin ompl-demos
-  chromium parallel
+  chromium parallel jq
 )
 
 SUDO=""

@@ -59,6 +59,10 @@ set_tests_properties(collision.BatchRiskSse2 PROPERTIES ENVIRONMENT COVNAV_ISA=s
 add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:covnav_cli>)
 set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 900)
 
+# The same seed gives the same JSON (timing fields removed) for evaluate, plan and run.
+add_test(NAME cli.Deterministic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh $<TARGET_FILE:covnav_cli>)
+set_tests_properties(cli.Deterministic PROPERTIES TIMEOUT 600)
+
 # The bad-input corpus (tests/data/bad/manifest.tsv): each file's error text, a non-zero exit, no
 # signal, nothing written.
 add_test(NAME cli.BadInput COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:covnav_cli>)

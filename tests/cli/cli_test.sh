@@ -67,21 +67,18 @@ expect 1 "no agent is observed" -- "$covnav" predict --predictor cv --tracks "$t
 [ -s "$tmp/out.json" ] && grep -q '"per_horizon"' "$tmp/out.json" && [ -s "$tmp/plots/ppei_good.svg" ] \
   && passes=$((passes + 1)) || { echo "FAIL: JSON or plot missing"; fails=$((fails + 1)); }
 
-# covnav plan: a synthetic scenario end to end, deterministic under an iteration budget.
+# covnav plan: a synthetic scenario end to end (determinism: determinism_test.sh).
 scen=$(dirname "$0")/../../scenarios/data
 expect 2 "delta" -- "$covnav" plan --scenario "$scen/plaza.yaml" --delta 2
 expect 2 "risk-model" -- "$covnav" plan --scenario "$scen/plaza.yaml" --risk-model margin:x
 printf 'covnav_scenario: 1\nname: x\nmap: {bounds: {min: [0, 0], max: [1, 1]}}\ndelta: 0.1\n' > "$tmp/bad.yaml"
 expect 1 "bad.yaml:1: needs 'start' and 'goal'" -- "$covnav" plan --scenario "$tmp/bad.yaml"
-for run in a b; do
-  expect '[03]' "covnav plan: plaza" -- "$covnav" plan --scenario "$scen/plaza.yaml" --iterations 300 \
-    --out "$tmp/plan_$run"
-done
-if [ -s "$tmp/plan_a/plan.svg" ] && grep -q '"status"' "$tmp/plan_a/plan.json" && \
-   diff <(grep -v '_ms"' "$tmp/plan_a/plan.json") <(grep -v '_ms"' "$tmp/plan_b/plan.json") >/dev/null; then
+expect '[03]' "covnav plan: plaza" -- "$covnav" plan --scenario "$scen/plaza.yaml" --iterations 300 \
+  --out "$tmp/plan_a"
+if [ -s "$tmp/plan_a/plan.svg" ] && grep -q '"status"' "$tmp/plan_a/plan.json"; then
   passes=$((passes + 1))
 else
-  echo "FAIL: plan.svg/plan.json missing or two iteration-budget runs differ"; fails=$((fails + 1))
+  echo "FAIL: plan.svg/plan.json missing"; fails=$((fails + 1))
 fi
 
 expect 2 "risk-temporal" -- "$covnav" plan --scenario "$scen/plaza.yaml" --risk-temporal sometimes
