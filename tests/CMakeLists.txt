@@ -63,6 +63,11 @@ set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 900)
 add_test(NAME cli.Deterministic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh $<TARGET_FILE:covnav_cli>)
 set_tests_properties(cli.Deterministic PROPERTIES TIMEOUT 600)
 
+# covnav train killed (SIGKILL) in epochs 2 and 3 and resumed: no epoch lost but the interrupted
+# one, the previous model intact until the end, the same model as an uninterrupted training.
+add_test(NAME cli.TrainingSurvivesKill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_kill_test.sh $<TARGET_FILE:covnav_cli>)
+set_tests_properties(cli.TrainingSurvivesKill PROPERTIES TIMEOUT 600)
+
 # The bad-input corpus (tests/data/bad/manifest.tsv): each file's error text, a non-zero exit, no
 # signal, nothing written.
 add_test(NAME cli.BadInput COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:covnav_cli>)

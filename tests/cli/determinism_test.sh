@@ -37,19 +37,11 @@ run() {
   fi
 }
 
-# evaluate: a data root of 14 curved, noisy walkers (awk's seeded generator) as the eth split;
+# evaluate: a data root of 14 curved, noisy walkers (synthetic_walkers.sh) as the eth split;
 # a Gaussian, a calibrated, an online-learning and a sampling predictor, the bootstrap intervals
 # and the risk-calibration probes.
-mkdir -p "$tmp/data/eth/train" "$tmp/data/eth/val" "$tmp/data/eth/test"
-awk 'BEGIN { srand(7)
-  for (id = 1; id <= 14; id++) { x[id] = 16 * rand(); y[id] = 12 * rand(); h[id] = 6.283 * rand()
-    s[id] = 0.8 + 0.6 * rand(); w[id] = 0.6 * (rand() - 0.5); f0[id] = int(20 * rand()) }
-  for (f = 0; f < 70; f++) for (id = 1; id <= 14; id++) {
-    if (f < f0[id] || f > f0[id] + 45) continue
-    h[id] += 0.4 * w[id]; x[id] += 0.4 * s[id] * cos(h[id]); y[id] += 0.4 * s[id] * sin(h[id])
-    printf "%d.0\t%d.0\t%.3f\t%.3f\n", 10 * f, id, x[id] + 0.03 * (rand() - 0.5), y[id] + 0.03 * (rand() - 0.5) } }' \
-  > "$tmp/walk.txt"
-for p in train val test; do cp "$tmp/walk.txt" "$tmp/data/eth/$p/scene.txt"; done
+. "$(dirname "$0")/synthetic_walkers.sh"
+write_walker_root "$tmp/data"
 for r in a b; do
   run "evaluate_$r" -- "$covnav" evaluate --predictor cv --predictor covnet_gsm --predictor covnet_ogsm \
     --predictor social_lstm_sampled --split eth --data "$tmp/data" --bootstrap 200 --risk-calibration \

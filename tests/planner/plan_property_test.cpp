@@ -198,7 +198,8 @@ struct PlanAudit {
   double mc_estimate = 0.0;
   double mc_lower = 0.0;  ///< Wilson lower bound at kWilsonZ
   std::size_t mc_samples = 0;
-  double max_step_error_m = 0.0;
+  double max_smooth_error_m = 0.0;         ///< steps that stay off the speed limits
+  double max_saturated_error_ratio = 0.0;  ///< steps that reach one: error / tolerance
 };
 
 double angleDiff(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * M_PI)); }
@@ -206,9 +207,11 @@ double angleDiff(double a, double b) { return std::abs(std::remainder(a - b, 2.0
 /// Integrates one step of the model independently of planner::propagate. Unicycle: the speed in
 /// closed form (v0 + a t, stopped at 0 and at v_max), heading theta0 + omega t, position by the
 /// midpoint rule on h; double integrator: semi-implicit Euler on h with the velocity projected
-/// back onto |v| <= v_max. Appends (t, p) every `every` sub-steps (and at the end) to *path.
+/// back onto |v| <= v_max. Appends (t, p) every `every` sub-steps (and at the end) to *path. Sets
+/// *saturated (when not null) when the speed reaches a limit (0 or v_max) during the step.
 RobotState integrateStep(const RobotOptions& robot, const RobotState& s0, const RobotControl& u,
-                         double duration_s, DensePath* path, double h = 1e-4, int every = 10) {
+                         double duration_s, DensePath* path, bool* saturated = nullptr,
+                         double h = 1e-4, int every = 10) {
   const int n = std::max(1, static_cast<int>(std::llround(duration_s / h)));
   const double dt = duration_s / n;
   RobotState s = s0;
@@ -217,6 +220,7 @@ RobotState integrateStep(const RobotOptions& robot, const RobotState& s0, const 
   auto speedAt = [&](double tau) {
     return std::clamp(s0.v_mps + u.u0 * tau, 0.0, robot.max_speed_mps);
   };
+  bool limit = false;
   for (int i = 1; i <= n; ++i) {
     if (robot.kind == RobotKind::kUnicycle) {
       const double tm = (i - 0.5) * dt;
@@ -232,6 +236,7 @@ RobotState integrateStep(const RobotOptions& robot, const RobotState& s0, const 
         vx *= robot.max_speed_mps / sp;
         vy *= robot.max_speed_mps / sp;
       }
+      limit = limit || sp >= robot.max_speed_mps - 1e-9;
       x += 0.5 * dt * (px + vx);
       y += 0.5 * dt * (py + vy);
     }
@@ -240,6 +245,12 @@ RobotState integrateStep(const RobotOptions& robot, const RobotState& s0, const 
       path->p.emplace_back(x, y);
     }
   }
+  if (robot.kind == RobotKind::kUnicycle) {
+    const double v_free = s0.v_mps + u.u0 * duration_s;
+    limit = v_free <= 1e-9 || v_free >= robot.max_speed_mps - 1e-9 || s0.v_mps <= 1e-9 ||
+            s0.v_mps >= robot.max_speed_mps - 1e-9;
+  }
+  if (saturated) *saturated = limit;
   s.x_m = x;
   s.y_m = y;
   s.t_s = s0.t_s + duration_s;
@@ -298,18 +309,32 @@ PlanAudit auditPlan(const RandomScene& scene, const PlanResult& r, std::size_t m
     if (!(to.speed() <= robot.max_speed_mps + 1e-9) ||
         (robot.kind == RobotKind::kUnicycle && !(to.v_mps >= -1e-12)))
       fail(at.str() + "speed " + std::to_string(to.speed()) + " m/s beyond the limit");
-    const RobotState end = integrateStep(robot, from, u, dur, &path);
+    bool saturated = false;
+    const RobotState end = integrateStep(robot, from, u, dur, &path, &saturated);
     const double err = (end.position() - to.position()).norm();
-    a.max_step_error_m = std::max(a.max_step_error_m, err);
-    // RK4 on 50 ms sub-steps against the 0.1 ms reference: the speed limit is a kink, which costs
-    // up to a_max h / 6 in speed at a step's end (its effect on position stays below 1 mm).
+    // The planner integrates with RK4 on sub-steps h: on a smooth step its error is far below
+    // 1e-6 m; where the speed reaches a limit the acceleration jumps (by at most a_norm, the
+    // largest |a|), and RK4 across that kink errs by up to about a_norm h^2 / 2 in position and
+    // a_norm h in speed per sub-step (measured: up to 3.9 mm on 0.2 s double-integrator steps
+    // at the speed limit, docs/results.md): the tolerance is that bound summed over the step's
+    // sub-steps.
+    const double h = o.integration_step_s;
+    const double n_sub = std::ceil(dur / h - 1e-9);
+    const double a_norm = robot.kind == RobotKind::kUnicycle ? robot.max_accel_mps2
+                                                             : std::sqrt(2.0) * robot.max_accel_mps2;
+    const double tol_p = saturated ? 0.5 * a_norm * h * h * n_sub : 1e-6;
+    const double tol_v = saturated ? a_norm * h : 1e-6;
+    (saturated ? a.max_saturated_error_ratio : a.max_smooth_error_m) =
+        std::max(saturated ? a.max_saturated_error_ratio : a.max_smooth_error_m,
+                 saturated ? err / tol_p : err);
     const bool off =
-        err > 2e-3 || std::abs(end.speed() - to.speed()) > 0.02 ||
+        err > tol_p || std::abs(end.speed() - to.speed()) > tol_v ||
         (robot.kind == RobotKind::kUnicycle && angleDiff(end.theta_rad, to.theta_rad) > 1e-6);
     if (off) {
       std::ostringstream os;
       os << at.str() << "the next state is not where the control leads: position off by " << err
-         << " m, speed " << to.speed() << " vs " << end.speed();
+         << " m (tolerance " << tol_p << (saturated ? ", at a speed limit" : "") << "), speed "
+         << to.speed() << " vs " << end.speed();
       fail(os.str());
     }
   }
@@ -485,7 +510,9 @@ TEST(PlanProperty, AuditIntegratorMatchesThePlannerAwayFromLimits) {
     s.vy_mps = 0.5 * std::sin(0.4);
     const RobotControl u{0.3, kind == RobotKind::kUnicycle ? 0.9 : -0.2};
     const RobotState a = propagate(robot, s, u, 1.0, 0.05);
-    const RobotState b = integrateStep(robot, s, u, 1.0, nullptr);
+    bool saturated = true;
+    const RobotState b = integrateStep(robot, s, u, 1.0, nullptr, &saturated);
+    EXPECT_FALSE(saturated);
     EXPECT_LT((a.position() - b.position()).norm(), 1e-6) << robotKindName(kind);
     EXPECT_NEAR(a.speed(), b.speed(), 1e-9) << robotKindName(kind);
   }
@@ -497,7 +524,8 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
   const long mc = envInt("COVNAV_PLAN_PROPERTY_MC", kDefaultMonteCarlo);
   int claimed = 0, solved = 0, approximate = 0, fallback = 0, other = 0, violations = 0;
   int risk_checked = 0;
-  double worst_exact_ratio = 0.0, worst_mc_ratio = 0.0, min_clearance = 1e9, max_step_err = 0.0;
+  double worst_exact_ratio = 0.0, worst_mc_ratio = 0.0, min_clearance = 1e9, smooth_err = 0.0;
+  double saturated_ratio = 0.0;
   std::size_t mc_hits_total = 0, mc_samples_total = 0;
   double bound_sum = 0.0;
   for (long seed = first; seed < first + scenes; ++seed) {
@@ -517,7 +545,8 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
       ADD_FAILURE() << scene.describe() << " [" << planStatusName(r.status) << "]: " << v;
     }
     min_clearance = std::min(min_clearance, a.min_clearance_m);
-    max_step_err = std::max(max_step_err, a.max_step_error_m);
+    smooth_err = std::max(smooth_err, a.max_smooth_error_m);
+    saturated_ratio = std::max(saturated_ratio, a.max_saturated_error_ratio);
     if (scene.options.risk.kind == RiskModelKind::kChance && !scene.predictions.empty()) {
       ++risk_checked;
       worst_exact_ratio = std::max(worst_exact_ratio, a.exact_lower / scene.options.delta);
@@ -534,7 +563,9 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
             << worst_exact_ratio << ", max MC Wilson lower / delta " << worst_mc_ratio
             << "; Monte Carlo collisions " << mc_hits_total << " / " << mc_samples_total
             << " samples against " << bound_sum << " bounded; min static clearance "
-            << min_clearance << " m; max step re-integration error " << max_step_err << " m\n";
+            << min_clearance << " m; re-integration: largest error " << smooth_err
+            << " m off the speed limits, largest error / tolerance " << saturated_ratio
+            << " at them\n";
   EXPECT_EQ(violations, 0);
   // In aggregate: each plan's collision probability is at most its risk_joint, so the total count
   // of sampled collisions is at most a sum of Bernoullis of mean bound_sum (one-sided, z = 4.75).
