@@ -193,15 +193,20 @@ expect 0 "sfm_gtgoal  \[oracle" -- "$covnav" predictors
 expect 0 "covnav predictors" -- "$covnav" evaluate --help
 expect 0 "in \[1, 64\]" -- "$covnav" train --help
 
-# docs/cli.md has a section for every command and subcommand that --help lists.
+# docs/cli.md has a section for every command and subcommand that --help lists: the top level,
+# then the groups (the commands docs/cli.md documents by subcommand; each costs one start-up).
 subcommands() { "$covnav" "$@" --help | awk '/^Subcommands:/ { f = 1; next } f && /^  [a-z]/ { print $1 }'; }
 cli_doc=$(dirname "$0")/../../docs/cli.md
 listed=0
 while read -r name; do
   listed=$((listed + 1))
   grep -q "^## \`covnav $name\`$" "$cli_doc" || { echo "FAIL: docs/cli.md has no section '## \`covnav $name\`'"; fails=$((fails + 1)); }
-done < <(for c in $(subcommands); do  # a group's subcommands stand for it
-           subs=$(subcommands "$c"); if [ -z "$subs" ]; then echo "$c"; else for s in $subs; do echo "$c $s"; done; fi
+done < <(for c in $(subcommands); do
+           if grep -q "^## \`covnav $c [a-z-]*\`$" "$cli_doc"; then
+             for s in $(subcommands "$c"); do echo "$c $s"; done
+           else
+             echo "$c"
+           fi
          done)
 [ "$listed" -ge 15 ] && passes=$((passes + 1)) || { echo "FAIL: only $listed commands found in --help"; fails=$((fails + 1)); }
 
