@@ -359,10 +359,21 @@ PlanAudit auditPlan(const RandomScene& scene, const PlanResult& r, std::size_t m
       }
     }
   }
-  // Risk: only probabilistic promises, over [start, horizon end].
-  if (o.risk.kind != RiskModelKind::kChance || scene.predictions.empty()) return a;
+  // The plan's horizon end: the options' horizon cut to where every prediction ends.
   double t_end = s0.t_s + o.horizon_s;
   for (const auto& p : scene.predictions) t_end = std::min(t_end, p.timeOf(p.horizon() - 1));
+  // "solved": the plan ends in the goal region or at the horizon.
+  const RobotState& last = r.trajectory.back();
+  if (r.status == PlanStatus::kSolved &&
+      (last.position() - scene.goal.position_m).norm() > scene.goal.tolerance_m + 1e-9 &&
+      last.t_s < t_end - 1e-9) {
+    std::ostringstream os;
+    os << "solved, but the plan ends at t " << last.t_s << " s (horizon end " << t_end << " s), "
+       << (last.position() - scene.goal.position_m).norm() << " m from the goal";
+    fail(os.str());
+  }
+  // Risk: only probabilistic promises, over [start, horizon end].
+  if (o.risk.kind != RiskModelKind::kChance || scene.predictions.empty()) return a;
   const double radius = robot.radius_m + o.risk.pedestrian_radius_m;
   DensePath window;
   for (std::size_t k = 0; k < path.t.size(); ++k) {
@@ -491,6 +502,12 @@ TEST(PlanProperty, AuditCatchesBrokenPlans) {
   bad = straight;
   bad.trajectory[12].v_mps = bad.trajectory[12].vx_mps = s.options.robot.max_speed_mps + 0.1;
   EXPECT_NE(auditPlan(s, bad, 0, 1).violations.at(0).find("speed"), std::string::npos);
+  // A "solved" plan that stops short of goal and horizon.
+  bad = straight;
+  bad.status = PlanStatus::kSolved;
+  bad.trajectory.resize(10);
+  bad.controls.resize(9);
+  EXPECT_NE(auditPlan(s, bad, 0, 1).violations.at(0).find("solved, but"), std::string::npos);
   // Leaving the map.
   s.hi.x() = 4.0;
   EXPECT_NE(auditPlan(s, straight, 0, 1).violations.at(0).find("outside the map"),
@@ -529,6 +546,7 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
   std::size_t mc_hits_total = 0, mc_samples_total = 0;
   double bound_sum = 0.0;
   for (long seed = first; seed < first + scenes; ++seed) {
+    if ((seed - first) % 250 == 249) std::cerr << "[plan property] seed " << seed << "\n";
     const RandomScene scene = makeRandomScene(static_cast<std::uint64_t>(seed));
     restartRandomSeed(static_cast<std::uint32_t>(seed));
     const PlanResult r = planScene(scene);
