@@ -13,8 +13,11 @@
 //   exceed the plan's risk_joint (its claimed upper bound) nor delta;
 // - joint risk, Monte Carlo: crowds sampled with one persistent draw per pedestrian
 //   (scenarios::sampleCrowd, kShared) and the exact continuous closest approach to the
-//   re-integrated path; a plan fails when the Wilson lower confidence bound of the collision
-//   frequency at z = 4.75 (one-sided 1e-6 per plan) exceeds risk_joint.
+//   re-integrated path; a plan fails when its count of sampled collisions k is implausible under
+//   risk_joint: the Chernoff bound on P(Binomial(n, risk_joint) >= k) below kFalseAlarm. (A
+//   normal-approximation interval such as Wilson's is not valid at such counts: in the first long
+//   run it flagged 1 collision in 1000 samples against a bound of 9.3e-6, which has probability
+//   0.9 %; 100,000 samples of that plan gave 1 collision, as the bound allows.)
 //
 // CI runs kDefaultScenes scenes; COVNAV_PLAN_PROPERTY_SCENES=N (and COVNAV_PLAN_PROPERTY_FIRST_SEED,
 // COVNAV_PLAN_PROPERTY_MC for the Monte Carlo samples per plan) runs the long version
@@ -41,7 +44,15 @@ namespace {
 
 constexpr int kDefaultScenes = 40;
 constexpr int kDefaultMonteCarlo = 400;
-constexpr double kWilsonZ = 4.75;  // one-sided 1e-6 per plan
+constexpr double kFalseAlarm = 1e-6;  // per plan, and for the aggregate over all plans
+
+/// The Chernoff bound on P(X >= k) for X a sum of independent Bernoullis of total mean `mean`:
+/// exp(-mean) (e mean / k)^k for k > mean, else 1. Valid for any n (no normal approximation).
+double chernoffTail(double mean, double k) {
+  if (!(k > mean)) return 1.0;
+  if (mean <= 0.0) return 0.0;
+  return std::exp(-mean + k * (1.0 + std::log(mean / k)));
+}
 
 long envInt(const char* name, long fallback) {
   const char* v = std::getenv(name);
@@ -196,7 +207,7 @@ struct PlanAudit {
   double min_clearance_m = std::numeric_limits<double>::infinity();
   double exact_lower = 0.0;  ///< max over instants and pedestrians of the exact disc probability
   double mc_estimate = 0.0;
-  double mc_lower = 0.0;  ///< Wilson lower bound at kWilsonZ
+  double mc_tail = 1.0;  ///< Chernoff bound on P(this many collisions | risk_joint)
   std::size_t mc_samples = 0;
   double max_smooth_error_m = 0.0;         ///< steps that stay off the speed limits
   double max_saturated_error_ratio = 0.0;  ///< steps that reach one: error / tolerance
@@ -424,17 +435,15 @@ PlanAudit auditPlan(const RandomScene& scene, const PlanResult& r, std::size_t m
       }
     }
   }
-  const double nn = static_cast<double>(mc_samples), z2 = kWilsonZ * kWilsonZ;
+  const double nn = static_cast<double>(mc_samples);
   a.mc_samples = mc_samples;
   a.mc_estimate = static_cast<double>(hits) / nn;
-  const double ph = a.mc_estimate;
-  a.mc_lower = (ph + z2 / (2 * nn) -
-                kWilsonZ * std::sqrt(ph * (1 - ph) / nn + z2 / (4 * nn * nn))) /
-               (1 + z2 / nn);
-  if (a.mc_lower > r.risk_joint + 1e-12) {
+  a.mc_tail = chernoffTail(nn * r.risk_joint, static_cast<double>(hits));
+  if (a.mc_tail < kFalseAlarm) {
     std::ostringstream os;
     os << "Monte Carlo collision frequency " << a.mc_estimate << " (" << hits << "/" << mc_samples
-       << ", Wilson lower bound " << a.mc_lower << ") exceeds the plan's bound " << r.risk_joint;
+       << ", probability at most " << a.mc_tail << " under the bound) exceeds the plan's bound "
+       << r.risk_joint;
     fail(os.str());
   }
   return a;
@@ -541,7 +550,8 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
   const long mc = envInt("COVNAV_PLAN_PROPERTY_MC", kDefaultMonteCarlo);
   int claimed = 0, solved = 0, approximate = 0, fallback = 0, other = 0, violations = 0;
   int risk_checked = 0;
-  double worst_exact_ratio = 0.0, worst_mc_ratio = 0.0, min_clearance = 1e9, smooth_err = 0.0;
+  double worst_exact_ratio = 0.0, min_mc_tail = 1.0, max_mc_ratio = 0.0, min_clearance = 1e9;
+  double smooth_err = 0.0;
   double saturated_ratio = 0.0;
   std::size_t mc_hits_total = 0, mc_samples_total = 0;
   double bound_sum = 0.0;
@@ -568,7 +578,8 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
     if (scene.options.risk.kind == RiskModelKind::kChance && !scene.predictions.empty()) {
       ++risk_checked;
       worst_exact_ratio = std::max(worst_exact_ratio, a.exact_lower / scene.options.delta);
-      worst_mc_ratio = std::max(worst_mc_ratio, a.mc_lower / scene.options.delta);
+      min_mc_tail = std::min(min_mc_tail, a.mc_tail);
+      if (r.risk_joint > 0.0) max_mc_ratio = std::max(max_mc_ratio, a.mc_estimate / r.risk_joint);
       mc_hits_total += static_cast<std::size_t>(std::llround(a.mc_estimate * a.mc_samples));
       mc_samples_total += a.mc_samples;
       bound_sum += r.risk_joint * static_cast<double>(a.mc_samples);
@@ -578,7 +589,8 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
             << "): solved " << solved << ", approximate " << approximate << ", fallback "
             << fallback << ", other " << other << "; audited " << claimed << " (risk on "
             << risk_checked << "), violations " << violations << "; max exact instant / delta "
-            << worst_exact_ratio << ", max MC Wilson lower / delta " << worst_mc_ratio
+            << worst_exact_ratio << ", max MC frequency / risk_joint " << max_mc_ratio
+            << " (smallest Chernoff tail " << min_mc_tail << ")"
             << "; Monte Carlo collisions " << mc_hits_total << " / " << mc_samples_total
             << " samples against " << bound_sum << " bounded; min static clearance "
             << min_clearance << " m; re-integration: largest error " << smooth_err
@@ -586,8 +598,9 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
             << " at them\n";
   EXPECT_EQ(violations, 0);
   // In aggregate: each plan's collision probability is at most its risk_joint, so the total count
-  // of sampled collisions is at most a sum of Bernoullis of mean bound_sum (one-sided, z = 4.75).
-  EXPECT_LE(static_cast<double>(mc_hits_total), bound_sum + kWilsonZ * std::sqrt(bound_sum) + 1.0);
+  // of sampled collisions is dominated by a sum of independent Bernoullis of total mean bound_sum.
+  EXPECT_GE(chernoffTail(bound_sum, static_cast<double>(mc_hits_total)), kFalseAlarm)
+      << mc_hits_total << " sampled collisions against a bounded " << bound_sum;
   // The scenes are solvable in the main: at least half get a plan within delta.
   EXPECT_GE(2 * (solved + approximate), scenes);
 }
