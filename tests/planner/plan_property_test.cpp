@@ -15,13 +15,13 @@
 //   (scenarios::sampleCrowd, kShared) and the exact continuous closest approach to the
 //   re-integrated path; a plan fails when its count of sampled collisions k is implausible under
 //   risk_joint: the Chernoff bound on P(Binomial(n, risk_joint) >= k) below kFalseAlarm. (A
-//   normal-approximation interval such as Wilson's is not valid at such counts: in the first long
+//   normal-approximation interval such as Wilson's is not valid at such counts: in an earlier long
 //   run it flagged 1 collision in 1000 samples against a bound of 9.3e-6, which has probability
 //   0.9 %; 100,000 samples of that plan gave 1 collision, as the bound allows.)
 //
-// CI runs kDefaultScenes scenes; COVNAV_PLAN_PROPERTY_SCENES=N (and COVNAV_PLAN_PROPERTY_FIRST_SEED,
-// COVNAV_PLAN_PROPERTY_MC for the Monte Carlo samples per plan) runs the long version
-// (docs/results.md, "Plan property test").
+// CI runs kDefaultScenes scenes; COVNAV_PLAN_PROPERTY_SCENES=N (and
+// COVNAV_PLAN_PROPERTY_FIRST_SEED, COVNAV_PLAN_PROPERTY_MC for the Monte Carlo samples per plan)
+// runs the long version (docs/results.md, "Plan property test").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -80,9 +80,8 @@ struct RandomScene {
     os << "seed " << seed << ": " << predictions.size() << " pedestrians"
        << (mixtures ? " (mixtures)" : "") << ", " << obstacles.size() << " obstacles, "
        << robotKindName(options.robot.kind) << ", " << options.algorithm << ", delta "
-       << options.delta << ", " << options.risk.temporalName() << ", "
-       << options.risk.modelName() << (options.refine ? "" : ", no refine") << ", "
-       << options.iterations << " iterations";
+       << options.delta << ", " << options.risk.temporalName() << ", " << options.risk.modelName()
+       << (options.refine ? "" : ", no refine") << ", " << options.iterations << " iterations";
     return os.str();
   }
 };
@@ -95,8 +94,8 @@ core::PredictedTrajectory asMixture(const core::PredictedTrajectory& p, double w
     const Eigen::Vector2d step_along =
         k > 0 ? Eigen::Vector2d(g.mean() - p.steps[k - 1].components().front().gaussian.mean())
               : Eigen::Vector2d(1.0, 0.0);
-    const Eigen::Vector2d along = step_along.norm() > 1e-9 ? step_along.normalized()
-                                                           : Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d along =
+        step_along.norm() > 1e-9 ? step_along.normalized() : Eigen::Vector2d(1.0, 0.0);
     const Eigen::Vector2d across(-along.y(), along.x());
     const double off = spread_mps * p.timeOf(k) - spread_mps * p.t0_s;
     out.steps[k] = core::GaussianMixture2(std::vector<core::GaussianMixture2::Component>{
@@ -331,8 +330,9 @@ PlanAudit auditPlan(const RandomScene& scene, const PlanResult& r, std::size_t m
     // sub-steps.
     const double h = o.integration_step_s;
     const double n_sub = std::ceil(dur / h - 1e-9);
-    const double a_norm = robot.kind == RobotKind::kUnicycle ? robot.max_accel_mps2
-                                                             : std::sqrt(2.0) * robot.max_accel_mps2;
+    const double a_norm = robot.kind == RobotKind::kUnicycle
+                              ? robot.max_accel_mps2
+                              : std::sqrt(2.0) * robot.max_accel_mps2;
     const double tol_p = saturated ? 0.5 * a_norm * h * h * n_sub : 1e-6;
     const double tol_v = saturated ? a_norm * h : 1e-6;
     (saturated ? a.max_saturated_error_ratio : a.max_smooth_error_m) =
@@ -352,7 +352,8 @@ PlanAudit auditPlan(const RandomScene& scene, const PlanResult& r, std::size_t m
   // Static obstacles and bounds on the dense path (knots every 1 ms: at most 1.5 mm apart).
   for (std::size_t k = 0; k < path.p.size(); ++k) {
     const Eigen::Vector2d& p = path.p[k];
-    if ((p.array() < scene.lo.array() - 1e-3).any() || (p.array() > scene.hi.array() + 1e-3).any()) {
+    if ((p.array() < scene.lo.array() - 1e-3).any() ||
+        (p.array() > scene.hi.array() + 1e-3).any()) {
       std::ostringstream os;
       os << "t " << path.t[k] << " s: centre (" << p.x() << ", " << p.y() << ") outside the map";
       fail(os.str());
@@ -560,10 +561,14 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
     const RandomScene scene = makeRandomScene(static_cast<std::uint64_t>(seed));
     restartRandomSeed(static_cast<std::uint32_t>(seed));
     const PlanResult r = planScene(scene);
-    if (r.status == PlanStatus::kSolved) ++solved;
-    else if (r.status == PlanStatus::kApproximate) ++approximate;
-    else if (r.status == PlanStatus::kFallback) ++fallback;
-    else ++other;
+    if (r.status == PlanStatus::kSolved)
+      ++solved;
+    else if (r.status == PlanStatus::kApproximate)
+      ++approximate;
+    else if (r.status == PlanStatus::kFallback)
+      ++fallback;
+    else
+      ++other;
     if (!claimsWithinDelta(r)) continue;
     ++claimed;
     EXPECT_LE(r.risk_joint, scene.options.delta + 1e-12) << scene.describe();
@@ -585,12 +590,13 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
       bound_sum += r.risk_joint * static_cast<double>(a.mc_samples);
     }
   }
-  std::cout << "[plan property] scenes " << scenes << " (seeds " << first << ".." << first + scenes - 1
-            << "): solved " << solved << ", approximate " << approximate << ", fallback "
-            << fallback << ", other " << other << "; audited " << claimed << " (risk on "
-            << risk_checked << "), violations " << violations << "; max exact instant / delta "
-            << worst_exact_ratio << ", max MC frequency / risk_joint " << max_mc_ratio
-            << " (smallest Chernoff tail " << min_mc_tail << ")"
+  std::cout << "[plan property] scenes " << scenes << " (seeds " << first << ".."
+            << first + scenes - 1 << "): solved " << solved << ", approximate " << approximate
+            << ", fallback " << fallback << ", other " << other << "; audited " << claimed
+            << " (risk on " << risk_checked << "), violations " << violations
+            << "; max exact instant / delta " << worst_exact_ratio
+            << ", max MC frequency / risk_joint " << max_mc_ratio << " (smallest Chernoff tail "
+            << min_mc_tail << ")"
             << "; Monte Carlo collisions " << mc_hits_total << " / " << mc_samples_total
             << " samples against " << bound_sum << " bounded; min static clearance "
             << min_clearance << " m; re-integration: largest error " << smooth_err
