@@ -59,6 +59,15 @@ set_tests_properties(collision.BatchRiskSse2 PROPERTIES ENVIRONMENT COVNAV_ISA=s
 add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:covnav_cli>)
 set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 900)
 
+# The same seed gives the same JSON (timing fields removed) for evaluate, plan and run.
+add_test(NAME cli.Deterministic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh $<TARGET_FILE:covnav_cli>)
+set_tests_properties(cli.Deterministic PROPERTIES TIMEOUT 600)
+
+# covnav train killed (SIGKILL) in epochs 2 and 3 and resumed: no epoch lost but the interrupted
+# one, the previous model intact until the end, the same model as an uninterrupted training.
+add_test(NAME cli.TrainingSurvivesKill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_kill_test.sh $<TARGET_FILE:covnav_cli>)
+set_tests_properties(cli.TrainingSurvivesKill PROPERTIES TIMEOUT 600)
+
 # The bad-input corpus (tests/data/bad/manifest.tsv): each file's error text, a non-zero exit, no
 # signal, nothing written.
 add_test(NAME cli.BadInput COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:covnav_cli>)
@@ -76,7 +85,7 @@ set_tests_properties(install.DownstreamFindPackage PROPERTIES TIMEOUT 600)
 
 # The planner: dynamics, continuous-time risk, chance-constrained search, refinement, fallback.
 covnav_add_test(NAME covnav_planner_tests
-  SOURCES planner/planner_test.cpp planner/refinement_test.cpp
+  SOURCES planner/planner_test.cpp planner/refinement_test.cpp planner/plan_property_test.cpp
   LIBS covnav::planner covnav::scenarios)
 # The refinement test reaches the private refinement header and Ceres.
 target_include_directories(covnav_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

@@ -67,21 +67,18 @@ expect 1 "no agent is observed" -- "$covnav" predict --predictor cv --tracks "$t
 [ -s "$tmp/out.json" ] && grep -q '"per_horizon"' "$tmp/out.json" && [ -s "$tmp/plots/ppei_good.svg" ] \
   && passes=$((passes + 1)) || { echo "FAIL: JSON or plot missing"; fails=$((fails + 1)); }
 
-# covnav plan: a synthetic scenario end to end, deterministic under an iteration budget.
+# covnav plan: a synthetic scenario end to end (determinism: determinism_test.sh).
 scen=$(dirname "$0")/../../scenarios/data
 expect 2 "delta" -- "$covnav" plan --scenario "$scen/plaza.yaml" --delta 2
 expect 2 "risk-model" -- "$covnav" plan --scenario "$scen/plaza.yaml" --risk-model margin:x
 printf 'covnav_scenario: 1\nname: x\nmap: {bounds: {min: [0, 0], max: [1, 1]}}\ndelta: 0.1\n' > "$tmp/bad.yaml"
 expect 1 "bad.yaml:1: needs 'start' and 'goal'" -- "$covnav" plan --scenario "$tmp/bad.yaml"
-for run in a b; do
-  expect '[03]' "covnav plan: plaza" -- "$covnav" plan --scenario "$scen/plaza.yaml" --iterations 300 \
-    --out "$tmp/plan_$run"
-done
-if [ -s "$tmp/plan_a/plan.svg" ] && grep -q '"status"' "$tmp/plan_a/plan.json" && \
-   diff <(grep -v '_ms"' "$tmp/plan_a/plan.json") <(grep -v '_ms"' "$tmp/plan_b/plan.json") >/dev/null; then
+expect '[03]' "covnav plan: plaza" -- "$covnav" plan --scenario "$scen/plaza.yaml" --iterations 300 \
+  --out "$tmp/plan_a"
+if [ -s "$tmp/plan_a/plan.svg" ] && grep -q '"status"' "$tmp/plan_a/plan.json"; then
   passes=$((passes + 1))
 else
-  echo "FAIL: plan.svg/plan.json missing or two iteration-budget runs differ"; fails=$((fails + 1))
+  echo "FAIL: plan.svg/plan.json missing"; fails=$((fails + 1))
 fi
 
 expect 2 "risk-temporal" -- "$covnav" plan --scenario "$scen/plaza.yaml" --risk-temporal sometimes
@@ -195,6 +192,23 @@ expect 0 "model files: covnet_<set>.pt, sfm_transformer_<set>.json, goal_<set>.p
 expect 0 "sfm_gtgoal  \[oracle" -- "$covnav" predictors
 expect 0 "covnav predictors" -- "$covnav" evaluate --help
 expect 0 "in \[1, 64\]" -- "$covnav" train --help
+
+# docs/cli.md has a section for every command and subcommand that --help lists: the top level,
+# then the groups (the commands docs/cli.md documents by subcommand; each costs one start-up).
+subcommands() { "$covnav" "$@" --help | awk '/^Subcommands:/ { f = 1; next } f && /^  [a-z]/ { print $1 }'; }
+cli_doc=$(dirname "$0")/../../docs/cli.md
+listed=0
+while read -r name; do
+  listed=$((listed + 1))
+  grep -q "^## \`covnav $name\`$" "$cli_doc" || { echo "FAIL: docs/cli.md has no section '## \`covnav $name\`'"; fails=$((fails + 1)); }
+done < <(for c in $(subcommands); do
+           if grep -q "^## \`covnav $c [a-z-]*\`$" "$cli_doc"; then
+             for s in $(subcommands "$c"); do echo "$c $s"; done
+           else
+             echo "$c"
+           fi
+         done)
+[ "$listed" -ge 15 ] && passes=$((passes + 1)) || { echo "FAIL: only $listed commands found in --help"; fails=$((fails + 1)); }
 
 echo "cli: $passes passed, $fails failed"
 [ "$fails" -eq 0 ]
