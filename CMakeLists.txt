@@ -12,6 +12,13 @@ endif()
 option(COVNAV_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(COVNAV_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(BUILD_SHARED_LIBS "Build the covnav libraries as shared libraries" ON)
+# OFF builds only the code that does not link libtorch (core, collision, planner,
+# covnav::prediction_data, covnav::scenario_format) and its tests: the sanitizer and fuzzing
+# build (scripts/sanitize.sh, scripts/fuzz.sh, clang). The CLI and everything torch-linked need ON.
+option(COVNAV_WITH_TORCH "Build the libtorch-linked libraries, the CLI and the benchmarks" ON)
+# libFuzzer targets (tests/fuzz/, clang only): the ETH/UCY reader, the scenario loader and the
+# model-file checks.
+option(COVNAV_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
@@ -27,19 +34,22 @@ include(cmake/CovnavHelpers.cmake)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
-# libtorch (Debian libtorch-dev): used only inside prediction/src (goal predictor, CovarianceNet).
-find_package(Torch REQUIRED)
+if(COVNAV_WITH_TORCH)
+  find_package(CLI11 REQUIRED)
+  # libtorch (Debian libtorch-dev): used only inside prediction/src (goal predictor, CovarianceNet).
+  find_package(Torch REQUIRED)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(prediction)
 add_subdirectory(collision)
 add_subdirectory(planner)
 add_subdirectory(scenarios)
-add_subdirectory(apps)
-
-if(COVNAV_BUILD_BENCH)
-  add_subdirectory(bench)
+if(COVNAV_WITH_TORCH)
+  add_subdirectory(apps)
+  if(COVNAV_BUILD_BENCH)
+    add_subdirectory(bench)
+  endif()
 endif()
 
 if(COVNAV_BUILD_TESTS)

@@ -1,8 +1,14 @@
 # covnav::scenarios: the experiment layer above prediction, collision and planner: the predictor
 # evaluation (split average, risk calibration, tables, JSON and plots), synthetic crowds, the
-# scenario format (YAML), the closed loop (closed_loop/: runner, episode sets, report and replay
+# scenario format (format/: covnav::scenario_format, YAML), the closed loop (closed_loop/: runner, episode sets, report and replay
 # writers).
 find_package(yaml-cpp REQUIRED)
+
+# The scenario format (YAML loader and writer), libtorch-free.
+add_subdirectory(format)
+if(NOT COVNAV_WITH_TORCH)
+  return()
+endif()
 
 covnav_add_library(NAME scenarios SOURCES
   src/closest_approach.cpp
@@ -10,7 +16,6 @@ covnav_add_library(NAME scenarios SOURCES
   src/planner_bench.cpp
   src/predictor_evaluation.cpp
   src/predictor_report.cpp
-  src/scenario.cpp
   src/svg_plot.cpp
   src/synthetic_crowd.cpp
   src/closed_loop/crowd_motion.cpp
@@ -23,5 +28,5 @@ covnav_add_library(NAME scenarios SOURCES
   src/closed_loop/results.cpp
   src/closed_loop/runner.cpp)
 target_link_libraries(covnav_scenarios
-  PUBLIC covnav::planner covnav::prediction
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+  PUBLIC covnav::scenario_format covnav::prediction
+  PRIVATE nlohmann_json::nlohmann_json)

@@ -12,6 +12,7 @@ PKGS=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   clang-format librsvg2-bin ompl-demos
   chromium parallel
+  clang-14 libclang-rt-14-dev
 )
 
 SUDO=""

@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds, and runs the whole test suite with ctest.
+# Installs the dependencies, builds, and runs the whole test suite with ctest; then the sanitizer
+# build of the libtorch-free code (scripts/sanitize.sh: its tests and the fuzz corpora replayed)
+# and a short run of each fuzz target (scripts/fuzz.sh; COVNAV_FUZZ_SECONDS, default 20, 0 skips).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 cd build
 ctest --output-on-failure -j"$(nproc)"
+cd ..
+bash scripts/sanitize.sh
+fuzz_s=${COVNAV_FUZZ_SECONDS:-20}
+if [[ $fuzz_s -gt 0 ]]; then bash scripts/fuzz.sh "$fuzz_s"; fi

@@ -3,19 +3,72 @@ include(GoogleTest)
 
 add_library(covnav_test_common STATIC common/test_data.cpp)
 target_include_directories(covnav_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(covnav_test_common PUBLIC covnav::prediction GTest::gtest)
+target_link_libraries(covnav_test_common PUBLIC covnav::prediction_data GTest::gtest)
 
 covnav_add_test(NAME covnav_core_tests
   SOURCES core/gaussian_test.cpp core/agent_track_test.cpp core/obstacles_test.cpp core/atomic_file_test.cpp
           core/number_text_test.cpp
   LIBS covnav::core)
-covnav_add_test(NAME covnav_prediction_tests
+# The libtorch-free part of prediction (covnav::prediction_data): the reader, windows, splits,
+# metrics and HDR levels, and the model-file checks (a private header of the module).
+covnav_add_test(NAME covnav_prediction_data_tests
   SOURCES prediction/dataset_test.cpp prediction/windows_test.cpp prediction/metrics_test.cpp
-          prediction/kinematic_predictor_test.cpp prediction/predictor_contract_test.cpp
+          prediction/calibration_split_test.cpp prediction/hdr_test.cpp
+          prediction/model_file_checks_test.cpp
+  LIBS covnav::prediction_data)
+target_include_directories(covnav_prediction_data_tests PRIVATE ${PROJECT_SOURCE_DIR}/prediction/data/src)
+target_link_libraries(covnav_prediction_data_tests PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(covnav_prediction_data_tests PRIVATE
+  COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models" COVNAV_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+covnav_add_test(NAME covnav_collision_tests
+  SOURCES collision/disc_probability_test.cpp collision/bounds_test.cpp
+          collision/normal_tail_test.cpp collision/collision_risk_test.cpp
+          collision/plan_risk_test.cpp collision/convex_decomposition_test.cpp
+          collision/static_world_test.cpp collision/distance_field_test.cpp
+          collision/risk_costs_test.cpp collision/risk_calibration_test.cpp
+          collision/batch_risk_test.cpp
+          collision/polar_reference_test.cpp collision/shared_draw_test.cpp
+  LIBS covnav::collision)
+# The batch kernels again on the SSE2 path chosen through the environment (the default run tests
+# every instruction set the CPU has through BatchRiskOptions::isa; this one tests the switch too).
+add_test(NAME collision.BatchRiskSse2
+  COMMAND covnav_collision_tests --gtest_filter=BatchRisk*:Isa*)
+set_tests_properties(collision.BatchRiskSse2 PROPERTIES ENVIRONMENT COVNAV_ISA=sse2 TIMEOUT 900)
+
+# The planner: dynamics, continuous-time risk, chance-constrained search, refinement, fallback.
+# Its tests of synthetic crowds (scenarios::makeSyntheticCrowd, sampleCrowd) and the refinement
+# test need covnav::scenarios (which links prediction); without torch they are left out
+# (COVNAV_TEST_WITHOUT_SCENARIOS).
+if(COVNAV_WITH_TORCH)
+  covnav_add_test(NAME covnav_planner_tests
+    SOURCES planner/planner_test.cpp planner/refinement_test.cpp
+    LIBS covnav::planner covnav::scenarios)
+  # The refinement test reaches the private refinement header and Ceres.
+  target_include_directories(covnav_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+  target_link_libraries(covnav_planner_tests PRIVATE Ceres::ceres)
+else()
+  covnav_add_test(NAME covnav_planner_tests SOURCES planner/planner_test.cpp LIBS covnav::planner)
+  target_compile_definitions(covnav_planner_tests PRIVATE COVNAV_TEST_WITHOUT_SCENARIOS)
+endif()
+# The scenario format (covnav::scenario_format, libtorch-free).
+covnav_add_test(NAME covnav_scenario_format_tests SOURCES scenarios/scenario_test.cpp
+  LIBS covnav::scenario_format)
+target_compile_definitions(covnav_scenario_format_tests PRIVATE COVNAV_TEST_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+
+if(COVNAV_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+if(NOT COVNAV_WITH_TORCH)
+  return()
+endif()
+
+# ---- libtorch-linked: prediction, networks, scenarios, the CLI, the installed package ---------
+covnav_add_test(NAME covnav_prediction_tests
+  SOURCES prediction/kinematic_predictor_test.cpp prediction/predictor_contract_test.cpp
           prediction/shared_data_test.cpp prediction/social_force_test.cpp prediction/goal_model_test.cpp
           prediction/golden_models_test.cpp prediction/deployment_test.cpp
-          prediction/resampling_test.cpp prediction/calibration_split_test.cpp
-          prediction/hdr_test.cpp prediction/calibration_methods_test.cpp
+          prediction/resampling_test.cpp prediction/calibration_methods_test.cpp
   LIBS covnav::prediction)
 target_compile_definitions(covnav_prediction_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   COVNAV_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -40,21 +93,6 @@ add_test(NAME prediction.GoldenAndContractSse2
   COMMAND covnav_prediction_tests --gtest_filter=GoldenModels*:PredictorContract*)
 set_tests_properties(prediction.NetworksSse2 prediction.GoldenAndContractSse2 PROPERTIES
   ENVIRONMENT COVNAV_ISA=sse2 TIMEOUT 900)
-covnav_add_test(NAME covnav_collision_tests
-  SOURCES collision/disc_probability_test.cpp collision/bounds_test.cpp
-          collision/normal_tail_test.cpp collision/collision_risk_test.cpp
-          collision/plan_risk_test.cpp collision/convex_decomposition_test.cpp
-          collision/static_world_test.cpp collision/distance_field_test.cpp
-          collision/risk_costs_test.cpp collision/risk_calibration_test.cpp
-          collision/batch_risk_test.cpp
-          collision/polar_reference_test.cpp collision/shared_draw_test.cpp
-  LIBS covnav::collision)
-# The batch kernels again on the SSE2 path chosen through the environment (the default run tests
-# every instruction set the CPU has through BatchRiskOptions::isa; this one tests the switch too).
-add_test(NAME collision.BatchRiskSse2
-  COMMAND covnav_collision_tests --gtest_filter=BatchRisk*:Isa*)
-set_tests_properties(collision.BatchRiskSse2 PROPERTIES ENVIRONMENT COVNAV_ISA=sse2 TIMEOUT 900)
-
 # The command line end to end (exit codes, messages, --test-file, JSON and plots).
 add_test(NAME cli.EndToEnd COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:covnav_cli>)
 set_tests_properties(cli.EndToEnd PROPERTIES TIMEOUT 900)
@@ -74,14 +112,7 @@ add_test(NAME install.DownstreamFindPackage
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/downstream)
 set_tests_properties(install.DownstreamFindPackage PROPERTIES TIMEOUT 600)
 
-# The planner: dynamics, continuous-time risk, chance-constrained search, refinement, fallback.
-covnav_add_test(NAME covnav_planner_tests
-  SOURCES planner/planner_test.cpp planner/refinement_test.cpp
-  LIBS covnav::planner covnav::scenarios)
-# The refinement test reaches the private refinement header and Ceres.
-target_include_directories(covnav_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
-target_link_libraries(covnav_planner_tests PRIVATE Ceres::ceres)
 covnav_add_test(NAME covnav_scenarios_tests
-  SOURCES scenarios/scenario_test.cpp scenarios/closed_loop_test.cpp scenarios/demo_test.cpp
+  SOURCES scenarios/closed_loop_test.cpp scenarios/demo_test.cpp scenarios/synthetic_crowd_test.cpp
   LIBS covnav::scenarios)
 target_compile_definitions(covnav_scenarios_tests PRIVATE COVNAV_TEST_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")

@@ -10,9 +10,9 @@
 
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
-#include "covnav/core/number_text.h"
 #include "covnav/core/progress.h"
 #include "covnav/prediction/resampling.h"
+#include "model_file_checks.h"
 
 namespace covnav::prediction::detail {
 
@@ -69,8 +69,8 @@ void atomicSave(torch::serialize::OutputArchive& a, const std::string& path) {
 }
 
 torch::serialize::InputArchive openArchive(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw Error(path + ": model file not found");
+  // covnav's own checks (size, zip structure, version record) before libtorch reads the bytes.
+  checkModelArchiveFile(path);
   torch::serialize::InputArchive a;
   try {
     a.load_from(path);
@@ -191,45 +191,7 @@ nlohmann::json readModelMeta(const std::string& path, const std::string& model,
   if (!a.try_read("covnav_meta", v) || !v.isString()) {
     throw Error(path + ": not a covnav model file (no covnav metadata)");
   }
-  nlohmann::json meta;
-  try {
-    meta = nlohmann::json::parse(v.toStringRef());
-  } catch (const std::exception& e) {
-    throw Error(path + ": corrupt model metadata: " + e.what());
-  }
-  const int version = meta.value("format_version", -1);
-  if (version != kModelFormatVersion) {
-    throw Error(path + ": model format version " + std::to_string(version) + ", this build reads " +
-                std::to_string(kModelFormatVersion) + " (retrain with covnav train)");
-  }
-  if (meta.value("model", std::string()) != model) {
-    throw Error(path + ": holds model '" + meta.value("model", std::string("?")) + "', expected '" +
-                model + "'");
-  }
-  if (!split.empty() && meta.value("split", std::string()) != split) {
-    throw Error(path + ": trained for split '" + meta.value("split", std::string("?")) +
-                "', expected '" + split + "'");
-  }
-  // The grid the network was trained on, at the top level and in its config: covnav's protocol.
-  const GridOptions grid;
-  const std::vector<std::pair<std::string, double>> expected = {
-      {"dt_s", grid.dt_s},
-      {"obs_len", static_cast<double>(grid.obs_len)},
-      {"pred_len", static_cast<double>(grid.horizon_steps)}};
-  for (const std::string section : {"", "config"}) {
-    if (!section.empty() && !(meta.contains(section) && meta[section].is_object())) continue;
-    const nlohmann::json& obj = section.empty() ? meta : meta[section];
-    for (const auto& [field, want] : expected) {
-      if (!obj.contains(field)) continue;
-      const std::string name = section.empty() ? field : section + "." + field;
-      if (!obj[field].is_number() || std::abs(obj[field].get<double>() - want) > 1e-9) {
-        throw Error(path + ": metadata field '" + name + "' is " + obj[field].dump().substr(0, 40) +
-                    ", covnav's protocol needs " + core::formatBound(want) +
-                    " (a model for another grid; retrain with covnav train)");
-      }
-    }
-  }
-  return meta;
+  return checkModelMeta(path, v.toStringRef(), model, split);
 }
 
 void loadModelWeights(const std::string& path, torch::nn::Module& module) {

@@ -11,11 +11,10 @@
 
 #include "covnav/prediction/training.h"
 #include "eigen_nn.h"
+#include "model_file_checks.h"  // kModelFormatVersion
 #include "nn_data.h"
 
 namespace covnav::prediction::detail {
-
-constexpr int kModelFormatVersion = 1;
 
 /// A SampleSet as tensors (float32, CPU). Shapes: obs [B,T,2], obs_mask [B,T], nb [B,K,T,2],
 /// nb_mask [B,K,T], fut [B,P,2] (undefined when absent), base [B,P,2] (undefined when absent),

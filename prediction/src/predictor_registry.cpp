@@ -12,11 +12,6 @@
 
 namespace covnav::prediction {
 
-std::vector<core::PredictedTrajectory> OraclePredictor::predict(const Observation&) const {
-  throw Error("predictor '" + name() +
-              "' is an oracle: it needs the true future, which only the evaluation harness gives");
-}
-
 std::string PredictorOptions::validate() const {
   if (!network_backend.empty() && network_backend != "eigen" && network_backend != "libtorch") {
     return "network_backend '" + network_backend + "': expected eigen, libtorch or empty";

@@ -71,14 +71,6 @@ prediction::Observation observeAt(const core::Scene& crowd, double t, double dt,
   return prediction::resampleObservation(present, t, grid);
 }
 
-std::string defaultModelSet(const Scenario& s) {
-  if (s.crowd.kind == CrowdSource::Kind::kSynthetic) return "all5";
-  const std::string first = fs::path(s.crowd.file).begin()->string();
-  for (const char* split : {"eth", "hotel", "univ", "zara1", "zara2"})
-    if (first == split) return split;
-  return "all5";
-}
-
 PlanOnceReport planOnce(const Scenario& s, const PlanOnceOptions& o) {
   if (o.episode >= s.episodes.size())
     throw Error("scenario " + s.path + " has " + std::to_string(s.episodes.size()) +

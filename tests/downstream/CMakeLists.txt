@@ -11,3 +11,6 @@ target_link_libraries(downstream PRIVATE covnav::planner covnav::collision covna
 # The example of docs/embedding.md: the navigation loop of covnav::scenarios.
 add_executable(embedding_example embedding_example.cpp)
 target_link_libraries(embedding_example PRIVATE covnav::scenarios)
+# The libtorch-free targets alone (the reader, windows and scenario loader): loads no libtorch.
+add_executable(data_only data_only.cpp)
+target_link_libraries(data_only PRIVATE covnav::prediction_data covnav::scenario_format)

@@ -2,7 +2,9 @@
 # Installs the build tree into a prefix and builds and runs a downstream project that finds it
 # with find_package(covnav), links covnav::planner, covnav::collision and covnav::prediction,
 # loads the installed all5 models and plans once (main.cpp), and the example of docs/embedding.md
-# (embedding_example.cpp, covnav::scenarios' navigation loop). Checks that no libtorch header
+# (embedding_example.cpp, covnav::scenarios' navigation loop), and data_only.cpp against the
+# libtorch-free targets (covnav::prediction_data, covnav::scenario_format), which must load no
+# libtorch library. Checks that no libtorch header
 # reaches the downstream project: none in the installed public headers, no torch include path in
 # its compile commands, none in the compiler's list of the headers each program included. Then the installed
 # `covnav demo` runs one short episode from the installed scenarios and models.
@@ -41,7 +43,7 @@ if grep -iE 'torch|/ATen|/c10' "$work/build/compile_commands.json"; then
 fi
 cmake --build "$work/build" >"$work/build.log" 2>&1 || { cat "$work/build.log"; fail "build"; }
 lap "build it"
-for target in downstream embedding_example; do
+for target in downstream embedding_example data_only; do
   depfile=$(find "$work/build" -path "*/$target.dir/*" -name '*.cpp.o.d' | head -1)
   [[ -s $depfile ]] || fail "no dependency file of $target to check the included headers"
   grep -q 'covnav/planner/risk_aware_planner.h' "$depfile" || fail "$target's depfile lists no covnav header"
@@ -55,6 +57,12 @@ lap "run it"
 # The installed models are found beside the installed library, not in the source tree.
 grep -qF "models folder $prefix/share/covnav/models" <<<"$out" \
   || fail "downstream did not find the installed models"
+# The libtorch-free targets: the program runs and loads no libtorch library.
+(cd "$work/run" && "$work/build/data_only") || fail "the data_only program"
+if ldd "$work/build/data_only" | grep -E 'libtorch|libc10'; then
+  fail "data_only (covnav::prediction_data, covnav::scenario_format) loads libtorch"
+fi
+lap "run the libtorch-free data_only"
 # The example of docs/embedding.md against the installed covnav::scenarios.
 (cd "$work/run" && env -u COVNAV_MODELS -u COVNAV_SCENARIOS "$work/build/embedding_example") \
   || fail "the embedding example"

@@ -13,7 +13,9 @@
 #include "covnav/planner/crowd_risk.h"
 #include "covnav/planner/risk_aware_planner.h"
 #include "covnav/planner/robot_model.h"
+#ifndef COVNAV_TEST_WITHOUT_SCENARIOS  // the sanitizer build has no covnav::scenarios
 #include "covnav/scenarios/synthetic_crowd.h"
+#endif
 
 namespace covnav::planner {
 namespace {
@@ -149,6 +151,7 @@ TEST(CrowdRisk, IntervalBoundCatchesCollisionBetweenInstants) {
   EXPECT_GT(crowd.intervalRisk(0.4, 1.4, robot, 0.0), 0.999);
 }
 
+#ifndef COVNAV_TEST_WITHOUT_SCENARIOS  // synthetic crowds: covnav::scenarios
 // The shared-draw chain against Boole and Monte Carlo (scenarios::sampleCrowd, one shared draw
 // per agent, continuous closest approach): a robot waiting 0.9 m beside a standing pedestrian
 // and a robot driving past a walker.
@@ -200,6 +203,7 @@ TEST(CrowdRisk, SharedDrawChainHoldsUnderItsModelAndIsTighterThanBoole) {
     EXPECT_LT(bound[1] * 3.0, bound[0]) << c.name;  // and far tighter than Boole here
   }
 }
+#endif  // COVNAV_TEST_WITHOUT_SCENARIOS
 
 class PlannerScene : public ::testing::Test {
  protected:
@@ -228,6 +232,7 @@ TEST_F(PlannerScene, PlansAroundStaticBlockInCorridor) {
   }
 }
 
+#ifndef COVNAV_TEST_WITHOUT_SCENARIOS  // synthetic crowds: covnav::scenarios
 TEST_F(PlannerScene, AvoidsPedestrianOnStraightLineWithinDelta) {
   // A pedestrian walks along the straight line towards the robot.
   const auto ped = constantVelocity(7, {5.0, 0.0}, {-0.6, 0.0}, 0.15);
@@ -270,6 +275,7 @@ TEST_F(PlannerScene, AvoidsPedestrianOnStraightLineWithinDelta) {
   // The plan goes somewhere: either reaches the goal or made progress.
   EXPECT_GT(r.trajectory.back().x_m, 2.0);
 }
+#endif  // COVNAV_TEST_WITHOUT_SCENARIOS
 
 TEST_F(PlannerScene, ImpossibleCaseReturnsBrakingTrajectory) {
   // The robot is boxed in by certain pedestrians on every side within reach.
@@ -331,6 +337,7 @@ TEST_F(PlannerScene, OlderPredictionsUseTheirOwnClock) {
   EXPECT_GE(r.trajectory.front().t_s, 1.0);
 }
 
+#ifndef COVNAV_TEST_WITHOUT_SCENARIOS  // synthetic crowds: covnav::scenarios
 // No solved plan exceeds delta, re-checked independently by collision::evaluatePlanRisk on the
 // plan's states with the continuous-time inflation, over seeded synthetic crowds.
 TEST_F(PlannerScene, NoSolvedPlanExceedsDeltaOverSeededScenes) {
@@ -410,6 +417,7 @@ TEST_F(PlannerScene, DeterministicInIterationBudgetMode) {
     EXPECT_DOUBLE_EQ(s.y_m, a.trajectory[i + 1].y_m);
   }
 }
+#endif  // COVNAV_TEST_WITHOUT_SCENARIOS
 
 // A robot replans for hours: repeated plan() calls must not keep memory. OMPL 1.5.2's SST leaked
 // every witness's state and control (about 150 kB per plan at 300 iterations, 2.5 MB over these

@@ -23,11 +23,6 @@ core::Scene loadCrowd(const Scenario& scenario, const std::string& data_root);
 prediction::Observation observeAt(const core::Scene& crowd, double t_s, double dt_s = 0.4,
                                   int history_steps = 8, int horizon_steps = 12);
 
-/// The model set a scenario uses by default: the scene's own split for a recorded ETH/UCY file
-/// (its models were trained without that scene; all5 never predicts a test scene), all5 for a
-/// synthetic crowd.
-std::string defaultModelSet(const Scenario& scenario);
-
 /// Everything one `covnav plan` produces.
 struct PlanOnceReport {
   prediction::Observation observation;

@@ -573,4 +573,12 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& k
   return parseScenario(body, path, fs::path(path).parent_path().string(), known_predictors);
 }
 
+std::string defaultModelSet(const Scenario& s) {
+  if (s.crowd.kind == CrowdSource::Kind::kSynthetic) return "all5";
+  const std::string first = fs::path(s.crowd.file).begin()->string();
+  for (const char* split : {"eth", "hotel", "univ", "zara1", "zara2"})
+    if (first == split) return split;
+  return "all5";
+}
+
 }  // namespace covnav::scenarios

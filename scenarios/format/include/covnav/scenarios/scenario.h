@@ -74,6 +74,11 @@ Scenario parseScenario(const std::string& text, const std::string& name,
 /// reading). Each line of `comment` becomes a leading `#` comment line.
 std::string scenarioToYaml(const Scenario& scenario, const std::string& comment = "");
 
+/// The model set a scenario uses by default: the scene's own split for a recorded ETH/UCY file
+/// (its models were trained without that scene; all5 never predicts a test scene), all5 for a
+/// synthetic crowd.
+std::string defaultModelSet(const Scenario& scenario);
+
 /// The real time step of an ETH/UCY file by the documented rule: 0.6667 s for biwi_eth, else
 /// 0.4 s.
 double recordedStepSeconds(const std::string& file);
