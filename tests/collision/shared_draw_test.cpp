@@ -13,6 +13,16 @@
 namespace covnav::collision {
 namespace {
 
+/// A point from two draws of `d`, y drawn first: the order in which GCC evaluated the arguments
+/// of `Eigen::Vector2d(d(rng), d(rng))` (unspecified in C++; clang goes left to right), which
+/// these tests' case sets were made with. Spelled out, every compiler draws the same cases.
+template <typename Dist>
+Eigen::Vector2d drawPoint(Dist& d, std::mt19937_64& rng) {
+  const double y = d(rng);
+  const double x = d(rng);
+  return {x, y};
+}
+
 using Real = long double;
 
 // Reference for P(x in D and the same draw outside E_prev) in whitened coordinates: x = mu + L e,
@@ -72,7 +82,7 @@ TEST(SharedDraw, TermWithoutPreviousEventIsTheDiscProbability) {
   int counted = 0;
   for (int i = 0; i < 3000; ++i) {
     const Eigen::Matrix2d cov = randomCov(rng);
-    const Eigen::Vector2d mu(pos(rng), pos(rng)), p(0.0, 0.0);
+    const Eigen::Vector2d mu = drawPoint(pos, rng), p(0.0, 0.0);
     const double r = rad(rng);
     const double exact = discProbability(core::Gaussian2(mu, cov), p, r);
     const double term =
@@ -98,9 +108,9 @@ TEST(SharedDraw, TermMatchesAReference) {
     const Eigen::Matrix2d cov_p = randomCov(rng);
     Eigen::Matrix2d cov = cov_p * grow(rng);
     cov(0, 1) = cov(1, 0) = cov(0, 1) + 0.05 * std::sqrt(cov(0, 0) * cov(1, 1)) * step(rng);
-    const Eigen::Vector2d mu_p(pos(rng), pos(rng));
-    const Eigen::Vector2d mu = mu_p + Eigen::Vector2d(step(rng), step(rng));
-    const Eigen::Vector2d p_prev(step(rng), step(rng)), p(0.0, 0.0);
+    const Eigen::Vector2d mu_p = drawPoint(pos, rng);
+    const Eigen::Vector2d mu = mu_p + drawPoint(step, rng);
+    const Eigen::Vector2d p_prev = drawPoint(step, rng), p(0.0, 0.0);
     const double r_prev = rad(rng), r = rad(rng);
     const double pd = discProbability(core::Gaussian2(mu, cov), p, r);
     const double term = sharedDrawDifference(mu, cov, {p, p, r}, mu_p, cov_p,
@@ -137,8 +147,8 @@ TEST(SharedDraw, CapsuleTermMatchesMonteCarlo) {
   int checked = 0;
   for (int i = 0; i < 60; ++i) {
     const Eigen::Matrix2d cov_p = randomCov(rng), cov = cov_p * 1.05;
-    const Eigen::Vector2d mu_p(pos(rng), pos(rng)), mu = mu_p + Eigen::Vector2d(step(rng), step(rng));
-    const Eigen::Vector2d a1(step(rng), step(rng)), shift(step(rng), step(rng));
+    const Eigen::Vector2d mu_p = drawPoint(pos, rng), mu = mu_p + drawPoint(step, rng);
+    const Eigen::Vector2d a1 = drawPoint(step, rng), shift = drawPoint(step, rng);
     const Capsule prev{a1 - shift, a1, rad(rng)}, now{a1, a1 + shift, rad(rng)};
     const double pa = sharedDrawDifference(mu, cov, now, mu, cov, {now.a_m, now.a_m, -1.0}, 1e-7);
     const double term = sharedDrawDifference(mu, cov, now, mu_p, cov_p, prev, 1e-4 * pa);
