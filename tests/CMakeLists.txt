@@ -80,7 +80,8 @@ covnav_add_test(NAME covnav_network_tests
           prediction/nn_kernels_test.cpp prediction/social_lstm_test.cpp
           prediction/trajectron_test.cpp prediction/online_gsm_test.cpp
   LIBS covnav::prediction)
-target_include_directories(covnav_network_tests PRIVATE ${PROJECT_SOURCE_DIR}/prediction/src)
+target_include_directories(covnav_network_tests PRIVATE ${PROJECT_SOURCE_DIR}/prediction/src
+  ${PROJECT_SOURCE_DIR}/prediction/data/src)
 target_compile_definitions(covnav_network_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   COVNAV_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(covnav_network_tests PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
