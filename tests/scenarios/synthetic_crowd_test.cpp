@@ -1,6 +1,8 @@
-// Tests of the synthetic crowds: simulation, observation at another rate, sampled collisions.
+// Tests of the synthetic crowds: simulation, their observation at another rate (plan once),
+// sampled collisions.
 #include <gtest/gtest.h>
 
+#include "covnav/scenarios/plan_once.h"  // observeAt
 #include "covnav/scenarios/synthetic_crowd.h"
 
 namespace covnav::scenarios {
