@@ -113,8 +113,8 @@ TEST(SharedDraw, TermMatchesAReference) {
     const Eigen::Vector2d p_prev = drawPoint(step, rng), p(0.0, 0.0);
     const double r_prev = rad(rng), r = rad(rng);
     const double pd = discProbability(core::Gaussian2(mu, cov), p, r);
-    const double term = sharedDrawDifference(mu, cov, {p, p, r}, mu_p, cov_p,
-                                             {p_prev, p_prev, r_prev}, 1e-4 * pd);
+    const double term =
+        sharedDrawDifference(mu, cov, {p, p, r}, mu_p, cov_p, {p_prev, p_prev, r_prev}, 1e-4 * pd);
     const double ref =
         static_cast<double>(referenceTerm(mu, cov, mu_p, cov_p, p, r, p_prev, r_prev));
     ASSERT_LE(term, pd * 1.002 + 1e-15) << i;

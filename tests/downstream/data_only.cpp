@@ -17,10 +17,12 @@ int main() {
   const auto windows = covnav::prediction::buildWindows(rec);
   const auto scenario = covnav::scenarios::parseScenario(
       "covnav_scenario: 1\nname: data_only\nmap:\n  bounds: {min: [-5, -5], max: [5, 5]}\n"
-      "start: {position: [-4, 0]}\ngoal: {position: [4, 0]}\n",
+      "start: {position: [-4, 0]}\ngoal: {position: [4, 0]}\ndelta: 0.05\ncrowd: {source: "
+      "synthetic, pattern: plaza, pedestrians: 5}\n",
       "inline.yaml", ".");
   std::cout << "data_only: " << rec.scene.agents.size() << " agents, " << windows.size()
             << " windows, scenario " << scenario.name << " with " << scenario.episodes.size()
             << " episode\n";
-  return rec.scene.agents.size() == 2 && windows.size() == 1 && scenario.episodes.size() == 1 ? 0 : 1;
+  return rec.scene.agents.size() == 2 && windows.size() == 1 && scenario.episodes.size() == 1 ? 0
+                                                                                              : 1;
 }

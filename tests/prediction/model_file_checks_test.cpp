@@ -42,11 +42,13 @@ TEST(ModelFileChecks, TruncatedOrForeignArchivesAreRefusedWithTheFileName) {
         << keep << ": " << msg;
   }
   // A zip header followed by garbage, and a text file.
-  EXPECT_NE(test::errorOf([] { checkModelArchive("g.pt", "PK\x03\x04 garbage garbage garbage"); })
-                .find("g.pt: not a readable"),
+  EXPECT_NE(test::errorOf([] {
+              checkModelArchive("g.pt", "PK\x03\x04 garbage garbage garbage");
+            }).find("g.pt: not a readable"),
             std::string::npos);
-  EXPECT_NE(test::errorOf([] { checkModelArchive("t.pt", "{\"model\": \"covnet\"}"); })
-                .find("no zip header"),
+  EXPECT_NE(test::errorOf([] {
+              checkModelArchive("t.pt", "{\"model\": \"covnet\"}");
+            }).find("no zip header"),
             std::string::npos);
   // A central directory whose entry count is wrong by one.
   std::string wrong = bytes;
@@ -55,8 +57,9 @@ TEST(ModelFileChecks, TruncatedOrForeignArchivesAreRefusedWithTheFileName) {
   wrong[eocd + 10] = static_cast<char>(wrong[eocd + 10] + 1);
   EXPECT_NE(test::errorOf([&] { checkModelArchive("w.pt", wrong); }).find("w.pt"),
             std::string::npos);
-  EXPECT_NE(test::errorOf([&] { checkModelArchiveFile(kModels + "/no_such_model.pt"); })
-                .find("model file not found"),
+  EXPECT_NE(test::errorOf([&] {
+              checkModelArchiveFile(kModels + "/no_such_model.pt");
+            }).find("model file not found"),
             std::string::npos);
 }
 
@@ -89,7 +92,8 @@ TEST(ModelFileChecks, MetadataOfTheWrongShapeGivesCovnavErrors) {
       {R"({"format_version": "1", "model": "covnet"})", "model format version \"1\", this build"},
       {R"({"model": "covnet"})", "model format version -1"},
       {R"({"format_version": 1, "model": 7})", "holds model '7'"},
-      {R"({"format_version": 1, "model": "covnet", "split": ["eth"]})", "trained for split '[\"eth\"]'"},
+      {R"({"format_version": 1, "model": "covnet", "split": ["eth"]})",
+       "trained for split '[\"eth\"]'"},
       {R"({"format_version": 1, "model": "covnet", "split": "eth", "dt_s": "0.4"})",
        "metadata field 'dt_s'"},
   };

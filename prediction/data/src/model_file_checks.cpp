@@ -25,10 +25,10 @@ bool hasSignature(std::string_view bytes, std::uint64_t at, std::uint32_t signat
   return at <= bytes.size() && bytes.size() - at >= 4 && readLe(bytes, at, 4) == signature;
 }
 
-constexpr std::uint32_t kLocalHeader = 0x04034b50;      // PK\3\4
-constexpr std::uint32_t kCentralHeader = 0x02014b50;    // PK\1\2
-constexpr std::uint32_t kEndOfDirectory = 0x06054b50;   // PK\5\6
-constexpr std::uint32_t kZip64Locator = 0x07064b50;     // PK\6\7
+constexpr std::uint32_t kLocalHeader = 0x04034b50;          // PK\3\4
+constexpr std::uint32_t kCentralHeader = 0x02014b50;        // PK\1\2
+constexpr std::uint32_t kEndOfDirectory = 0x06054b50;       // PK\5\6
+constexpr std::uint32_t kZip64Locator = 0x07064b50;         // PK\6\7
 constexpr std::uint32_t kZip64EndOfDirectory = 0x06064b50;  // PK\6\6
 constexpr std::size_t kEndOfDirectorySize = 22, kCentralHeaderSize = 46, kLocalHeaderSize = 30;
 constexpr std::size_t kMaxCommentSize = 0xffff;
@@ -44,10 +44,9 @@ void checkModelArchive(const std::string& path, std::string_view bytes) {
   if (bytes.size() < kEndOfDirectorySize + kLocalHeaderSize) bad("too short");
   // The end-of-central-directory record: the last one within the comment's reach of the end.
   std::size_t eocd = std::string_view::npos;
-  const std::size_t lowest =
-      bytes.size() > kEndOfDirectorySize + kMaxCommentSize
-          ? bytes.size() - kEndOfDirectorySize - kMaxCommentSize
-          : 0;
+  const std::size_t lowest = bytes.size() > kEndOfDirectorySize + kMaxCommentSize
+                                 ? bytes.size() - kEndOfDirectorySize - kMaxCommentSize
+                                 : 0;
   for (std::size_t at = bytes.size() - kEndOfDirectorySize + 1; at-- > lowest;) {
     if (hasSignature(bytes, at, kEndOfDirectory) &&
         at + kEndOfDirectorySize + readLe(bytes, at + 20, 2) == bytes.size()) {
@@ -80,7 +79,8 @@ void checkModelArchive(const std::string& path, std::string_view bytes) {
   }
   if (entries == 0) bad("an empty archive");
   if (entries > kMaxModelArchiveEntries) bad(std::to_string(entries) + " entries");
-  if (dir_offset > dir_end || dir_size != dir_end - dir_offset) bad("central directory out of place");
+  if (dir_offset > dir_end || dir_size != dir_end - dir_offset)
+    bad("central directory out of place");
   bool has_version = false;
   std::uint64_t at = dir_offset;
   for (std::uint64_t i = 0; i < entries; ++i) {
@@ -94,9 +94,8 @@ void checkModelArchive(const std::string& path, std::string_view bytes) {
     if (next > dir_end) bad("central directory entry " + std::to_string(i) + " overruns it");
     if (name_len == 0) bad("an entry without a name");
     // 0xffffffff: the offset is in the zip64 extra field; libtorch's own reader checks it.
-    if (local != 0xffffffff &&
-        (local > dir_offset || dir_offset - local < kLocalHeaderSize ||
-         !hasSignature(bytes, local, kLocalHeader))) {
+    if (local != 0xffffffff && (local > dir_offset || dir_offset - local < kLocalHeaderSize ||
+                                !hasSignature(bytes, local, kLocalHeader))) {
       bad("entry " + std::to_string(i) + " points outside the file");
     }
     const std::string_view name = bytes.substr(at + kCentralHeaderSize, name_len);
@@ -146,9 +145,8 @@ nlohmann::json checkModelMeta(const std::string& path, const std::string& text,
   if (version == meta.end() || !version->is_number() ||
       version->get<double>() != static_cast<double>(kModelFormatVersion)) {
     const std::string found = version == meta.end() ? "-1" : version->dump().substr(0, 40);
-    throw Error(path + ": model format version " + found +
-                ", this build reads " + std::to_string(kModelFormatVersion) +
-                " (retrain with covnav train)");
+    throw Error(path + ": model format version " + found + ", this build reads " +
+                std::to_string(kModelFormatVersion) + " (retrain with covnav train)");
   }
   const auto holds = meta.find("model");
   if (holds == meta.end() || !holds->is_string() || holds->get<std::string>() != model) {
