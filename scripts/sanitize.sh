@@ -29,5 +29,8 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Statistical tests of minutes under the sanitizers (each runs in the gcc build's ctest).
 SLOW='Hdr\.TruthsDrawnFromTheMixtureAreUniformInLevel|Hdr\.GeneralPathIsConvergedAtItsDefaults'
 SLOW+='|PlannerScene\.PlansAroundStaticBlockInCorridor'
+# Monte Carlo checks of arithmetic the other sanitized tests cover (15-35 s each here).
+SLOW+='|Hdr\.ThreeComponentMixtureMatchesMonteCarlo|SharedDraw\.CapsuleTermMatchesMonteCarlo'
+SLOW+='|Metrics\.OverconfidentPredictorIsDetected|Metrics\.CalibratedGaussianHitsTheIdeals'
 cd "$dir"
 ctest --output-on-failure -j"$(nproc)" -E "$SLOW"
