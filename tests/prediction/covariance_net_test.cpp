@@ -2,6 +2,8 @@
 // test on synthetic data with known per-step covariances. Includes the private network header
 // (as Ceres' internal tests do), so this file sees libtorch.
 #include <gtest/gtest.h>
+
+#include <cstdio>
 #include <unistd.h>
 
 #include <ATen/CPUGeneratorImpl.h>
@@ -138,7 +140,7 @@ TEST(CovarianceNet, ShortTrainingRecoversKnownHeteroscedasticCovariances) {
     return b;
   };
   torch::Tensor sx_tr, sy_tr, sx_va, sy_va;
-  const Batch train = make(6000, 11, &sx_tr, &sy_tr);
+  const Batch train = make(4000, 11, &sx_tr, &sy_tr);
   const Batch val = make(1000, 12, &sx_va, &sy_va);
   auto cfg = smallConfig();
   cfg.pos_scale_m = 1.0;
@@ -146,7 +148,7 @@ TEST(CovarianceNet, ShortTrainingRecoversKnownHeteroscedasticCovariances) {
   torch::manual_seed(4);
   CovNet net(cfg);
   TrainLoopConfig lc;
-  lc.epochs = 12;
+  lc.epochs = 8;
   lc.batch_size = 128;
   lc.lr = 3e-3;
   lc.progress = false;
@@ -163,6 +165,7 @@ TEST(CovarianceNet, ShortTrainingRecoversKnownHeteroscedasticCovariances) {
   const double ex = ((c.sx - sx_va).abs() / sx_va).mean().item<double>();
   const double ey = ((c.sy - sy_va).abs() / sy_va).mean().item<double>();
   const double er = (c.rho - 0.4).abs().mean().item<double>();
+  std::printf("short training: sigma_x %.4f, sigma_y %.4f, rho %.4f\n", ex, ey, er);
   EXPECT_LT(ex, 0.15) << "mean relative error of sigma_x";
   EXPECT_LT(ey, 0.15) << "mean relative error of sigma_y";
   EXPECT_LT(er, 0.15) << "mean absolute error of rho";
