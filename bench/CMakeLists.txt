@@ -12,3 +12,8 @@ target_link_libraries(bench_collision PRIVATE covnav::collision benchmark::bench
 # The float FMA ceiling of one thread (AVX2 + FMA, AVX-512 where present), for putting bench
 # predict's achieved rate beside the machine's. Run: build/bin/bench_fma_peak
 add_executable(bench_fma_peak fma_peak.cpp)
+
+# The HDR level of real many-component mixtures (trajectron's 25 per step): CPU time per truth
+# and the error against a finer quadrature. Run: build/bin/bench_hdr [--predictor P --split S]
+add_executable(bench_hdr hdr_bench.cpp)
+target_link_libraries(bench_hdr PRIVATE covnav::prediction)

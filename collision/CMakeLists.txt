@@ -6,6 +6,7 @@ find_package(fcl 0.7 REQUIRED)
 covnav_add_library(NAME collision SOURCES
   src/batch_risk.cpp
   src/batch_risk_avx2.cpp
+  src/batch_risk_avx512.cpp
   src/batch_risk_sse2.cpp
   src/collision_risk.cpp
   src/convex_decomposition.cpp
@@ -23,7 +24,11 @@ target_link_libraries(covnav_collision
 # errno is never read: lets the compiler inline sqrt in the quadrature loops.
 target_compile_options(covnav_collision PRIVATE -fno-math-errno)
 # The batch kernels: one translation unit per instruction set, chosen at run time
-# (core::activeIsa()); only batch_risk_avx2.cpp gets AVX2 + FMA, and batch_risk_kernel.h keeps
+# (core::activeIsa()); only batch_risk_avx2.cpp gets AVX2 + FMA, only batch_risk_avx512.cpp
+# AVX-512, and batch_risk_kernel.h keeps
 # everything those units compile in an anonymous namespace, so nothing built for AVX2 can be
 # linked into the baseline path.
 set_source_files_properties(src/batch_risk_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+# GCC 12 warns falsely about the _mm512_undefined_* values inside its own AVX-512 headers.
+set_source_files_properties(src/batch_risk_avx512.cpp PROPERTIES
+  COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx2;-mfma;-Wno-maybe-uninitialized")

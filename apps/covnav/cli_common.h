@@ -62,7 +62,8 @@ struct TrainArgs {
   unsigned seed = 1;
   bool resume = false;
   bool no_progress = false;
-  int threads = 2;  ///< intra-op threads of the network trainers
+  int threads = 2;           ///< intra-op threads of the network trainers
+  double sigma_floor = 0.0;  ///< covnet, covnet_cv: sigma floor in m (0 = the default 5 cm)
 };
 
 /// The ETH/UCY folder for a --data value (prediction::resolveDataRoot); its error names the flag.

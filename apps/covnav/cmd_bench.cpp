@@ -215,9 +215,10 @@ int runBenchCollision(const BenchArgs& args) {
   const Rate ref_rate = measure(
       cases, [](const Case& c) { return col::discProbabilityReference(c.g, c.p, c.radius); },
       0.2 * args.min_seconds);
-  // The batch API on the active instruction set and, where that is not SSE2 already, on SSE2.
+  // The batch API on the active instruction set and every narrower one the CPU has (AVX2, SSE2).
   const core::Isa isa = core::activeIsa();
   std::vector<core::Isa> isas = {isa};
+  if (isa == core::Isa::kAvx512) isas.push_back(core::Isa::kAvx2);
   if (isa != core::Isa::kSse2) isas.push_back(core::Isa::kSse2);
   std::vector<BatchFigures> batch;
   for (core::Isa i : isas) batch.push_back(batchFigures(cases, ref, i, args.min_seconds));

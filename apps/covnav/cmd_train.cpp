@@ -25,6 +25,7 @@ int runTrain(const TrainArgs& args, const std::string& command) {
   o.progress = !args.no_progress;
   o.threads = args.threads;
   o.goals = args.goals;
+  o.sigma_floor_m = args.sigma_floor;
   o.command = command;
   const auto rep = covnav::prediction::trainModel(o);
   std::cout << rep.summary << "\nwrote " << rep.model_path << "\n";
@@ -55,6 +56,11 @@ void addTrainCommand(CLI::App& root, CommandList& commands) {
   CLI::Option* goals =
       cmd->add_option("--goals", args->goals, "sfm: goals used by the fit (gt|cv|transformer)")
           ->check(CLI::IsMember({"gt", "cv", "transformer"}));
+  CLI::Option* floor =
+      cmd->add_option("--sigma-floor", args->sigma_floor,
+                      "covnet, covnet_cv: sigma floor in m written into the model (default 0.05; "
+                      "for comparing floors, docs/covariance_net.md)")
+          ->transform(numberIn(0.001, 1.0));
   cmd->add_option("--epochs", args->epochs, "epochs (0 = the model's default)")
       ->transform(integerIn(0, 100000));
   cmd->add_option("--seed", args->seed, "random seed")->transform(seedRange());
@@ -65,8 +71,11 @@ void addTrainCommand(CLI::App& root, CommandList& commands) {
                   "count)")
       ->transform(integerIn(1, 64));
   recordCommandLine(cmd, "covnav train", command);
-  commands.push_back({cmd, [args, command, goals] {
+  commands.push_back({cmd, [args, command, goals, floor] {
                         requireCombination(goals, args->model == "sfm", "the sfm model");
+                        requireCombination(floor,
+                                           args->model == "covnet" || args->model == "covnet_cv",
+                                           "the covnet or covnet_cv model");
                         return runTrain(*args, *command);
                       }});
 }

@@ -24,8 +24,14 @@ std::string elementError(const char* who, std::size_t index, const std::string& 
 }
 
 const detail::BatchKernels& kernelsFor(core::Isa isa) {
-  return core::resolveIsa(isa) == core::Isa::kAvx2 ? detail::batchKernelsAvx2()
-                                                   : detail::batchKernelsSse2();
+  switch (core::resolveIsa(isa)) {
+    case core::Isa::kAvx512:
+      return detail::batchKernelsAvx512();
+    case core::Isa::kAvx2:
+      return detail::batchKernelsAvx2();
+    default:
+      return detail::batchKernelsSse2();
+  }
 }
 
 /// Kernel arguments for one disc (stride 0) or one disc per element (stride 1).

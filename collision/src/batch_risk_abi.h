@@ -36,5 +36,6 @@ struct BatchKernels {
 
 const BatchKernels& batchKernelsSse2();
 const BatchKernels& batchKernelsAvx2();
+const BatchKernels& batchKernelsAvx512();
 
 }  // namespace covnav::collision::detail

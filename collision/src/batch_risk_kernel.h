@@ -1,9 +1,9 @@
 #pragma once
 
 // The batch disc-probability and bound kernels, written once over a SIMD traits class S and
-// instantiated by batch_risk_sse2.cpp and batch_risk_avx2.cpp, each compiled with its own
-// instruction-set flags. Everything here has internal linkage (an anonymous namespace) and uses
-// only intrinsics, plain arithmetic and C math functions, so no function compiled for one
+// instantiated by batch_risk_sse2.cpp, batch_risk_avx2.cpp and batch_risk_avx512.cpp, each compiled
+// with its own instruction-set flags. Everything here has internal linkage (an anonymous namespace)
+// and uses only intrinsics, plain arithmetic and C math functions, so no function compiled for one
 // instruction set can be chosen by the linker for the other. Method and error analysis:
 // docs/collision.md ("Batch API").
 //
@@ -51,12 +51,15 @@ template <class S>
 struct BatchKernel {
   using V = typename S::V;
   static constexpr int kLanes = S::kLanes;
+  static constexpr int kAlign = 8 * kLanes < 16 ? 16 : 8 * kLanes;  ///< bytes of one vector
+  /// Node counts are rounded up to a multiple of this (4, or the lane count where it is larger).
+  static constexpr int kNodeRound = kLanes > 4 ? kLanes : 4;
 
   /// exp(x) for x <= 0 by Cody-Waite reduction and the Taylor series of e^r to r^kDegree on
   /// |r| <= ln 2 / 2: relative error about 1e-16 with the default degree 10 (truncation below
   /// 3e-13 relative), below 2.5e-10 with degree 8 (the exact kernel's integrand, where the answer
-  /// needs 1e-9). Arguments below -700 give exp(-700) (no subnormals; every caller multiplies such a
-  /// term into something negligible).
+  /// needs 1e-9). Arguments below -700 give exp(-700) (no subnormals; every caller multiplies such
+  /// a term into something negligible).
   template <int kDegree = 10>
   static V expNeg(V x) {
     static_assert(kDegree >= 2 && kDegree <= 10, "expNeg: degree 2..10");
@@ -65,8 +68,8 @@ struct BatchKernel {
     const V k = S::sub(S::fma(x, S::set1(kLog2e), magic), magic);
     V r = S::fnma(k, S::set1(kLn2Hi), x);
     r = S::fnma(k, S::set1(kLn2Lo), r);
-    static constexpr double kInvFact[11] = {1.0,       1.0,        0.5,         1.0 / 6.0,
-                                            1.0 / 24,  1.0 / 120,  1.0 / 720,   1.0 / 5040,
+    static constexpr double kInvFact[11] = {1.0,         1.0,          0.5,          1.0 / 6.0,
+                                            1.0 / 24,    1.0 / 120,    1.0 / 720,    1.0 / 5040,
                                             1.0 / 40320, 1.0 / 362880, 1.0 / 3628800};
     V p = S::set1(kInvFact[kDegree]);
     for (int i = kDegree - 1; i >= 0; --i) p = S::fma(p, r, S::set1(kInvFact[i]));
@@ -110,8 +113,9 @@ struct BatchKernel {
   /// M(x) for x >= 0 as a degree 6/7 rational function, relative error below 3e-13 on [0, 9.5]
   /// (coefficients from scripts/fit_mills_rational.py 6 7; all positive, so Horner's rule in x >= 0
   /// does not cancel and Q >= 1 has no pole); x is clamped to 9.5, where callers multiply M by
-  /// phi(x) < 1.3e-20. About a third of the cost of mills() in the exact kernel's inner loop. Returned
-  /// as numerator and denominator, so that the kernel divides once for both tails of a node.
+  /// phi(x) < 1.3e-20. About a third of the cost of mills() in the exact kernel's inner loop.
+  /// Returned as numerator and denominator, so that the kernel divides once for both tails of a
+  /// node.
   static void millsRational(V x, V* num, V* den) {
     static constexpr double kP[7] = {1.2533141373158289983,    1.3910129085261565842,
                                      0.76257399616821582698,   0.25127542496928357626,
@@ -156,7 +160,7 @@ struct BatchKernel {
   static V gather(const double* p, std::size_t first, std::size_t stride, std::size_t n) {
     if (stride == 0) return S::set1(p[0]);
     if (first + kLanes <= n) return S::load(p + first);
-    alignas(32) double tmp[kLanes];
+    alignas(kAlign) double tmp[kLanes];
     for (int j = 0; j < kLanes; ++j) tmp[j] = p[first + j < n ? first + j : n - 1];
     return S::load(tmp);
   }
@@ -174,8 +178,8 @@ struct BatchKernel {
   /// One element after its set-up: either a final answer (`value`, NaN where the scalar
   /// discProbability() must answer) or the parameters of its node loop (`nodes` > 0).
   struct Prepared {
-    alignas(32) double lane_c[kLanes];  ///< cos and sin of the first kLanes node angles
-    alignas(32) double lane_s[kLanes];
+    alignas(kAlign) double lane_c[kLanes];  ///< cos and sin of the first kLanes node angles
+    alignas(kAlign) double lane_s[kLanes];
     double a1, a2, e1, e2;
     double cl, sl;  ///< the rotation by kLanes steps
     double weight;  ///< a2 * step: the midpoint weight with the Jacobian's constant factor
@@ -186,11 +190,11 @@ struct BatchKernel {
   /// The set-up of kLanes elements at once, element j in lane j (out[j], path[j]; lanes past
   /// `count` are copies of the last element and are not written): the whitened geometry, the
   /// trivial exits and the node angles. Same whitened ellipse-angle integral as the scalar fast
-  /// path, but one midpoint rule with an a priori node count (a multiple of 4) instead of nested
-  /// doubling, the nodes in vector lanes. The square roots, divisions, the eigen decomposition and
-  /// the node rotations run across the elements' lanes; only the decisions, the node count and the
-  /// one atan2 of a partial window are per element. No lane reads another's, so an element's
-  /// result does not depend on its neighbours in the batch.
+  /// path, but one midpoint rule with an a priori node count (a multiple of 4, of 8 on AVX-512)
+  /// instead of nested doubling, the nodes in vector lanes. The square roots, divisions, the eigen
+  /// decomposition and the node rotations run across the elements' lanes; only the decisions, the
+  /// node count and the one atan2 of a partial window are per element. No lane reads another's, so
+  /// an element's result does not depend on its neighbours in the batch.
   static void prepare(const Block& b, std::size_t count, Prepared* out, std::uint8_t* path) {
     const V zero = S::set1(0.0), one = S::set1(1.0), half = S::set1(0.5);
     const V cx = S::sub(b.px, b.mx), cy = S::sub(b.py, b.my);
@@ -207,7 +211,8 @@ struct BatchKernel {
     const V l1 = S::mul(l1n, scale);
     const V l2 = S::mul(S::max(S::div(detn, l1n), zero), scale);
     const V hd_pos = S::lessEqual(zero, hd);
-    const V vx = S::select(hd_pos, S::add(hd, rad), bn), vy = S::select(hd_pos, bn, S::sub(rad, hd));
+    const V vx = S::select(hd_pos, S::add(hd, rad), bn),
+            vy = S::select(hd_pos, bn, S::sub(rad, hd));
     const V vn = S::sqrt(S::fma(vx, vx, S::mul(vy, vy)));
     const V vn_pos = S::greater(vn, zero);
     const V inv_vn = S::div(one, S::select(vn_pos, vn, one));
@@ -225,7 +230,7 @@ struct BatchKernel {
     const V c_lo = S::max(S::mul(S::sub(e2, S::set1(kBatchClip)), inv_a2), S::set1(-1.0));
     const V sn_hi = S::sqrt(S::max(S::mul(S::sub(one, c_hi), S::add(one, c_hi)), zero));
     const V sn_lo = S::sqrt(S::max(S::mul(S::sub(one, c_lo), S::add(one, c_lo)), zero));
-    alignas(32) double l_r[kLanes], l_s[kLanes], l_acx[kLanes], l_acy[kLanes], l_l2[kLanes],
+    alignas(kAlign) double l_r[kLanes], l_s[kLanes], l_acx[kLanes], l_acy[kLanes], l_l2[kLanes],
         l_a1[kLanes], l_a2[kLanes], l_ratio[kLanes], l_e1[kLanes], l_e2[kLanes], l_chi[kLanes],
         l_clo[kLanes], l_shi[kLanes], l_slo[kLanes], l_span[kLanes], l_nodes[kLanes];
     S::store(l_r, b.r);
@@ -270,7 +275,7 @@ struct BatchKernel {
           ch == 1.0 && cl == -1.0 ? kBatchPi : std::atan2(sl * ch - cl * sh, ch * cl + sh * sl);
       const double wanted = std::ceil(span * l_a2[j] + kBatchExtraNodes);
       int nodes = wanted > kBatchMinNodes ? static_cast<int>(wanted) : kBatchMinNodes;
-      nodes = (nodes + 3) / 4 * 4;
+      nodes = (nodes + kNodeRound - 1) / kNodeRound * kNodeRound;
       path[j] = kPathScalar;
       o.value = NAN;
       if (nodes > kBatchMaxNodes || !(span > 0.0)) continue;
@@ -284,15 +289,16 @@ struct BatchKernel {
     const V step = S::div(S::load(l_span), S::load(l_nodes));
     const V x = S::mul(half, step), x2 = S::mul(x, x);
     V ps = S::set1(-1.0 / 39916800), pc = S::set1(1.0 / 479001600.0);
-    for (double c : {1.0 / 362880, -1.0 / 5040, 1.0 / 120, -1.0 / 6, 1.0}) ps = S::fma(ps, x2, S::set1(c));
+    for (double c : {1.0 / 362880, -1.0 / 5040, 1.0 / 120, -1.0 / 6, 1.0})
+      ps = S::fma(ps, x2, S::set1(c));
     for (double c : {-1.0 / 3628800, 1.0 / 40320, -1.0 / 720, 1.0 / 24, -0.5, 1.0})
       pc = S::fma(pc, x2, S::set1(c));
     const V sh = S::mul(x, ps), chh = pc;
     const V cs = S::fnma(S::add(sh, sh), sh, one), ss = S::mul(S::add(sh, sh), chh);
     V lc = S::fnma(sn_hi, sh, S::mul(c_hi, chh));
     V ls = S::fma(c_hi, sh, S::mul(sn_hi, chh));
-    V rc = cs, rs = ss;  // the rotation by j + 1 steps
-    alignas(32) double v_c[kLanes][kLanes], v_s[kLanes][kLanes];  // [node lane][element]
+    V rc = cs, rs = ss;                                               // the rotation by j + 1 steps
+    alignas(kAlign) double v_c[kLanes][kLanes], v_s[kLanes][kLanes];  // [node lane][element]
     S::store(v_c[0], lc);
     S::store(v_s[0], ls);
     for (int k = 1; k < kLanes; ++k) {
@@ -305,7 +311,7 @@ struct BatchKernel {
       rs = S::fma(rc, ss, S::mul(rs, cs));
       rc = rn;
     }
-    alignas(32) double l_cl[kLanes], l_sl[kLanes], l_w[kLanes];
+    alignas(kAlign) double l_cl[kLanes], l_sl[kLanes], l_w[kLanes];
     S::store(l_cl, rc);
     S::store(l_sl, rs);
     S::store(l_w, S::mul(a2, step));
@@ -357,7 +363,7 @@ struct BatchKernel {
       s = S::fma(c, v_sl, S::mul(s, v_cl));
       c = cn;
     }
-    alignas(32) double lanes[kLanes];
+    alignas(kAlign) double lanes[kLanes];
     S::store(lanes, acc);
     double sum = 0.0;
     for (int j = 0; j < kLanes; ++j) sum += lanes[j];  // fixed order: bit-identical results
@@ -397,7 +403,7 @@ struct BatchKernel {
       S::store(a.out + i, v);
       return;
     }
-    alignas(32) double tmp[kLanes];
+    alignas(kAlign) double tmp[kLanes];
     S::store(tmp, v);
     for (std::size_t j = 0; i + j < a.n; ++j) a.out[i + j] = tmp[j];
   }

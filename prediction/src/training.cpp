@@ -10,10 +10,10 @@
 #include "covnav/core/error.h"
 #include "covnav/prediction/kinematic_model.h"
 #include "covnav/prediction/splits.h"
-#include "learned_baselines.h"
-#include "networks.h"
-#include "nn_torch.h"
-#include "sfm_registration.h"
+#include "networks/learned_baselines.h"
+#include "networks/networks.h"
+#include "networks/nn_torch.h"
+#include "predictors/sfm_registration.h"
 
 namespace covnav::prediction {
 
@@ -109,6 +109,10 @@ std::string TrainOptions::validate() const {
   if (threads < 1) return "threads must be >= 1";
   if (model == "sfm" && goals != "gt" && goals != "cv" && goals != "transformer") {
     return "sfm goals must be gt, cv or transformer, not '" + goals + "'";
+  }
+  if (!(sigma_floor_m >= 0.0 && sigma_floor_m < 10.0)) return "sigma floor must be in [0, 10) m";
+  if (sigma_floor_m > 0.0 && model != "covnet" && model != "covnet_cv") {
+    return "a sigma floor is set only for covnet and covnet_cv, not for '" + model + "'";
   }
   return {};
 }

@@ -236,7 +236,8 @@ core::Scene simulateCrowd(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
     for (std::size_t i = 0; i < walkers.size(); ++i) record(i, t);
     if (k == steps) break;
     scene.agents.clear();
-    for (const auto& w : walkers) scene.agents.push_back({w.id, w.goal, w.speed, w.speed == 0.0});
+    for (const auto& w : walkers)
+      scene.agents.push_back({w.id, w.goal, w.speed, w.speed == 0.0, {}});
     scene.velocity_spacing_s.assign(walkers.size(), o.dt_s);
     scene.extrapolation_s.assign(walkers.size(), 0.0);
     const auto next = prediction::rolloutSocialForce(params, scene, sfm_obstacles, o.dt_s, 1);

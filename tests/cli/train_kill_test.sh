@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Training survives SIGKILL: `covnav train covnet_cv` (the cheapest trainer on the shared resumable
-# loop, prediction/src/nn_torch.cpp runTrainLoop) on a synthetic data root is killed in the middle
+# loop, prediction/src/networks/nn_torch.cpp runTrainLoop) on a synthetic data root is killed in the middle
 # of epoch 2 and again in the middle of epoch 3, resumed each time with --resume, and:
 # - each resume starts at the epoch after the last one the killed run's log reports finished
 #   (at most the interrupted epoch is lost);
@@ -36,9 +36,10 @@ loads() {  # loads FILE_DIR OUT: covnav predict reads the covnet_cv model of the
     --t0 12 --out "$2" > /dev/null 2>&1
 }
 
-# kill_during LOG EPOCH ARGS...: starts the training, waits until LOG reports epoch EPOCH finished,
-# lets the next epoch run for 0.5 s, and kills it with SIGKILL. Sets `finished` to the last epoch
-# the log reports finished.
+# kill_during LOG EPOCH ARGS...: starts the training, waits until LOG reports epoch EPOCH finished
+# (the line comes after the epoch's checkpoint), lets the next epoch run for 0.05 s, and kills it
+# with SIGKILL. Sets `finished` to the last epoch the log reports finished. An epoch of the
+# synthetic data takes about 0.3 s on an idle machine (a 0.5 s wait let it finish there).
 kill_during() {
   local log=$1 epoch=$2; shift 2
   "${train[@]}" "$@" > "$log" 2>&1 &
@@ -49,7 +50,7 @@ kill_during() {
     sleep 0.05; waited=$((waited + 1))
     if [ "$waited" -gt 2400 ]; then fail "no epoch $epoch in 120 s"; break; fi
   done
-  sleep 0.5
+  sleep 0.05
   kill -9 "$pid" 2>/dev/null
   wait "$pid" 2>/dev/null
   pid=""

@@ -16,10 +16,11 @@
 namespace covnav::collision {
 namespace {
 
-/// The instruction sets this CPU runs (SSE2 always, AVX2 + FMA where present).
+/// The instruction sets this CPU runs (SSE2 always, AVX2 + FMA and AVX-512 where present).
 std::vector<core::Isa> isas() {
   std::vector<core::Isa> out = {core::Isa::kSse2};
   if (core::isaSupported(core::Isa::kAvx2)) out.push_back(core::Isa::kAvx2);
+  if (core::isaSupported(core::Isa::kAvx512)) out.push_back(core::Isa::kAvx512);
   return out;
 }
 
@@ -242,9 +243,13 @@ TEST(Isa, FollowsTheEnvironmentVariable) {
     EXPECT_EQ(core::activeIsa(), core::Isa::kSse2);
   } else if (value == "avx2") {
     EXPECT_EQ(core::activeIsa(), core::Isa::kAvx2);
-  } else {
-    EXPECT_EQ(core::activeIsa(),
-              core::isaSupported(core::Isa::kAvx2) ? core::Isa::kAvx2 : core::Isa::kSse2);
+  } else if (value == "avx512") {
+    EXPECT_EQ(core::activeIsa(), core::Isa::kAvx512);
+  } else {  // the widest the CPU has
+    const core::Isa widest = core::isaSupported(core::Isa::kAvx512) ? core::Isa::kAvx512
+                             : core::isaSupported(core::Isa::kAvx2) ? core::Isa::kAvx2
+                                                                    : core::Isa::kSse2;
+    EXPECT_EQ(core::activeIsa(), widest);
   }
   // kAuto in the options runs the active set.
   GaussianBatch g;
@@ -254,6 +259,7 @@ TEST(Isa, FollowsTheEnvironmentVariable) {
   discProbabilityBatch(g, Eigen::Vector2d(0.5, 0.0), 1.0, out, {}, &info);
   EXPECT_EQ(info.isa, core::activeIsa());
   EXPECT_STREQ(core::isaName(core::Isa::kSse2), "sse2");
+  EXPECT_STREQ(core::isaName(core::Isa::kAvx512), "avx512");
   EXPECT_TRUE(core::isaSupported(core::Isa::kSse2));
 }
 

@@ -3,8 +3,8 @@
 // (as Ceres' internal tests do), so this file sees libtorch.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <unistd.h>
+#include <cstdio>
 
 #include <ATen/CPUGeneratorImpl.h>
 
@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <random>
 
-#include "covariance_net_model.h"
+#include "networks/covariance_net_model.h"
 
 using namespace covnav::prediction::detail;
 namespace fs = std::filesystem;

@@ -1,5 +1,5 @@
-// The Eigen inference path (prediction/src/eigen_nn.h) against libtorch: the same networks with
-// random (and, where present, trained) weights on random inputs with masked and padded
+// The Eigen inference path (prediction/src/networks/eigen_nn.h) against libtorch: the same networks
+// with random (and, where present, trained) weights on random inputs with masked and padded
 // neighbours and short histories give the same outputs to 1e-5 relative, and the predictors
 // built on either backend give the same goals and covariances.
 #include <gtest/gtest.h>
@@ -11,15 +11,15 @@
 #include <random>
 
 #include "common/test_data.h"
-#include "covariance_net_model.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/predictor_registry.h"
-#include "covnet_mix.h"
-#include "eigen_nn.h"
-#include "goal_net_model.h"
-#include "networks.h"
+#include "networks/covariance_net_model.h"
+#include "networks/covnet_mix.h"
+#include "networks/eigen_nn.h"
+#include "networks/goal_net_model.h"
+#include "networks/networks.h"
+#include "networks/nn_torch.h"
 #include "nn_test_samples.h"
-#include "nn_torch.h"
 
 using namespace covnav::prediction;
 using namespace covnav::prediction::detail;

@@ -117,6 +117,39 @@ TEST(Hdr, ScaleMixtureAndConcentricPathsAgreeWithTheGeneralOne) {
   }
 }
 
+// 25 heavily overlapping components with geometrically falling weights, the shape of a
+// trajectron prediction (25 categories whose means lie within a standard deviation of each
+// other): the path that merges close radial cuts and thins the nodes of narrow angular pieces
+// against Monte Carlo.
+TEST(Hdr, ManyOverlappingComponentsMatchMonteCarlo) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = 300000;
+  for (int m = 0; m < 3; ++m) {
+    Components c;
+    double w = 1.0, sum = 0.0;
+    for (int j = 0; j < 25; ++j) {
+      const double sx = 0.8 + 0.4 * u(rng), sy = 1.1 + 0.4 * u(rng), rho = 0.2 * u(rng) - 0.1;
+      c.push_back(
+          {w, Gaussian2::fromSigmaRho({3.0 * u(rng) - 1.5, 0.6 * u(rng) - 0.3}, sx, sy, rho)});
+      sum += w;
+      w *= 0.55 + 0.4 * u(rng);
+    }
+    for (auto& k : c) k.weight /= sum;
+    const GaussianMixture2 mix(c);
+    std::vector<double> dens(n);
+    for (int i = 0; i < n; ++i) dens[i] = std::exp(mix.logPdf(sampleFrom(mix, rng)));
+    for (int j = 0; j < 4; ++j) {
+      const Eigen::Vector2d y = sampleFrom(mix, rng);
+      const double t = std::exp(mix.logPdf(y));
+      double above = 0.0;
+      for (double d : dens) above += d > t;
+      const double mc = above / n, se = std::sqrt(mc * (1 - mc) / n) + 1e-6;
+      EXPECT_NEAR(hdrLevel(mix, y), mc, 4.5 * se) << "mixture " << m << " point " << j;
+    }
+  }
+}
+
 TEST(Hdr, ThreeComponentMixtureMatchesMonteCarlo) {
   std::mt19937_64 rng(7);
   const int n = 400000;

@@ -1,6 +1,6 @@
-// The run-time dispatched network kernels (prediction/src/nn_kernels.h) against a double-precision
-// product, on every instruction set this CPU has.
-#include "nn_kernels.h"
+// The run-time dispatched network kernels (prediction/src/networks/nn_kernels.h) against a
+// double-precision product, on every instruction set this CPU has.
+#include "networks/nn_kernels.h"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +15,7 @@ namespace {
 std::vector<core::Isa> isas() {
   std::vector<core::Isa> out = {core::Isa::kSse2};
   if (core::isaSupported(core::Isa::kAvx2)) out.push_back(core::Isa::kAvx2);
+  if (core::isaSupported(core::Isa::kAvx512)) out.push_back(core::Isa::kAvx512);
   return out;
 }
 
@@ -89,9 +90,9 @@ TEST(NnKernels, GemmColumnsDoNotDependOnTheirNeighboursOrTheCall) {
 std::vector<float> activationInputs() {
   std::vector<float> x;
   for (int i = -40000; i <= 40000; ++i) x.push_back(static_cast<float>(i) * 5e-4f);
-  for (float v : {0.5f, -0.5f, std::nextafter(0.5f, 0.0f), std::nextafter(0.5f, 1.0f), 1e-30f,
-                  -1e-30f, 1e-7f, -0.0f, 0.0f, 50.0f, -50.0f, 87.0f, -87.0f, 88.0f, -100.0f, 1e30f,
-                  -1e30f})
+  for (float v :
+       {0.5f, -0.5f, std::nextafter(0.5f, 0.0f), std::nextafter(0.5f, 1.0f), 1e-30f, -1e-30f, 1e-7f,
+        -0.0f, 0.0f, 50.0f, -50.0f, 87.0f, -87.0f, 88.0f, -100.0f, 1e30f, -1e30f})
     x.push_back(v);
   return x;
 }
@@ -170,7 +171,9 @@ TEST(NnKernels, LstmAndGruCellUpdatesMatchDoublePrecisionCells) {
       k.lstm(H, n, g.data(), b.data(), h.data(), c.data());
       for (int j = 0; j < n; ++j) {
         for (int r = 0; r < H; ++r) {
-          auto pre = [&](int gate) { return double(g[j * 4 * H + gate * H + r]) + b[gate * H + r]; };
+          auto pre = [&](int gate) {
+            return double(g[j * 4 * H + gate * H + r]) + b[gate * H + r];
+          };
           const double cr = sig(pre(1)) * c0[j * H + r] + sig(pre(0)) * std::tanh(pre(2));
           EXPECT_NEAR(c[j * H + r], cr, 1e-6 * (1 + std::abs(cr))) << H << " " << j << " " << r;
           EXPECT_NEAR(h[j * H + r], sig(pre(3)) * std::tanh(cr), 1e-6) << H << " " << j << " " << r;
@@ -189,6 +192,63 @@ TEST(NnKernels, LstmAndGruCellUpdatesMatchDoublePrecisionCells) {
           EXPECT_NEAR(hg[j * H + r], (1 - z) * u + z * h0[j * H + r], 1e-6) << H << " " << j;
         }
       }
+    }
+  }
+}
+
+// The AVX-512 unit runs every element through the same operations as the AVX2 unit, only on wider
+// vectors: products, activations and cell updates are bit-identical, so every golden figure and
+// parity tolerance of the AVX2 path holds for it unchanged.
+TEST(NnKernels, Avx512IsBitIdenticalToAvx2) {
+  if (!core::isaSupported(core::Isa::kAvx512)) GTEST_SKIP() << "this CPU has no AVX-512";
+  const NnKernels& k2 = nnKernels(core::Isa::kAvx2);
+  const NnKernels& k5 = nnKernels(core::Isa::kAvx512);
+  std::mt19937 rng(11);
+  auto same = [](const std::vector<float>& x, const std::vector<float>& y) {
+    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0;
+  };
+  for (int m : {1, 7, 8, 15, 16, 17, 31, 32, 33, 48, 64, 100, 256}) {
+    for (int n : {1, 3, 4, 12, 13}) {
+      for (int kk : {1, 5, 16, 33, 64}) {
+        const auto a = randomFloats(static_cast<std::size_t>(m) * kk, rng);
+        const auto b = randomFloats(static_cast<std::size_t>(kk) * n, rng);
+        const auto c0 = randomFloats(static_cast<std::size_t>(m) * n, rng);
+        for (bool acc : {false, true}) {
+          auto c2 = c0, c5 = c0;
+          k2.gemm(m, n, kk, a.data(), m, b.data(), kk, c2.data(), m, acc);
+          k5.gemm(m, n, kk, a.data(), m, b.data(), kk, c5.data(), m, acc);
+          EXPECT_TRUE(same(c2, c5)) << "gemm m " << m << " n " << n << " k " << kk;
+        }
+      }
+    }
+  }
+  for (int count : {1, 7, 16, 17, 40, 1000}) {
+    std::vector<float> x(count);
+    std::uniform_real_distribution<float> wide(-30.0f, 30.0f);
+    for (auto& v : x) v = wide(rng);
+    for (auto f : {&NnKernels::exp, &NnKernels::sigmoid, &NnKernels::tanh}) {
+      auto x2 = x, x5 = x;
+      (k2.*f)(count, x2.data());
+      (k5.*f)(count, x5.data());
+      EXPECT_TRUE(same(x2, x5)) << "activation of " << count;
+    }
+  }
+  for (int H : {5, 16, 24, 32, 64}) {
+    for (int n : {1, 3, 12}) {
+      const auto g = randomFloats(static_cast<std::size_t>(4 * H) * n, rng);
+      const auto bias = randomFloats(4 * H, rng);
+      const auto h0 = randomFloats(static_cast<std::size_t>(H) * n, rng);
+      const auto cell0 = randomFloats(static_cast<std::size_t>(H) * n, rng);
+      auto h2 = h0, h5 = h0, c2 = cell0, c5 = cell0;
+      k2.lstm(H, n, g.data(), bias.data(), h2.data(), c2.data());
+      k5.lstm(H, n, g.data(), bias.data(), h5.data(), c5.data());
+      EXPECT_TRUE(same(h2, h5) && same(c2, c5)) << "lstm H " << H << " n " << n;
+      const auto gi = randomFloats(static_cast<std::size_t>(3 * H) * n, rng);
+      const auto gh = randomFloats(static_cast<std::size_t>(3 * H) * n, rng);
+      auto u2 = h0, u5 = h0;
+      k2.gru(H, n, gi.data(), gh.data(), u2.data());
+      k5.gru(H, n, gi.data(), gh.data(), u5.data());
+      EXPECT_TRUE(same(u2, u5)) << "gru H " << H << " n " << n;
     }
   }
 }

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "covnav/prediction/observation.h"
-#include "nn_data.h"
+#include "networks/nn_data.h"
 
 namespace covnav::prediction::detail {
 

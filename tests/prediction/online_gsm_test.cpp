@@ -6,7 +6,7 @@
 #include <random>
 #include <thread>
 
-#include "calibrated_predictors.h"
+#include "calibration/calibrated_predictors.h"
 #include "common/test_data.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/calibration.h"

@@ -668,6 +668,51 @@ TEST(ForwardPropagation, TwoAgentsAtOnePositionStayFinite) {
   }
 }
 
+// Two tracks a few millimetres apart (one person seen twice, or overlapping bodies) used to give
+// covariances of 100 m^2 (docs/input_errors.md): the direction's Jacobian of a pair that starts
+// within 5 cm is capped at the stiffness of a 5 cm pair, so they stay within a small factor of a
+// pair 5 cm apart (the means never change).
+TEST(ForwardPropagation, NearDuplicateTracksStayBounded) {
+  SocialForceParams params;
+  FpNoise noise;
+  noise.obs_noise_m = 0.05;
+  noise.accel_psd_long = 0.3;
+  noise.accel_psd_lat = 0.1;
+  auto largest = [&](double sep_m, std::vector<std::vector<Eigen::Vector2d>>* means) {
+    Observation obs;
+    obs.t0_s = 2.8;
+    obs.agents = {straightTrack(0, {0, 0}, {1.2, 0}, 8), straightTrack(1, {0, sep_m}, {1.2, 0}, 8),
+                  straightTrack(2, {3, 0.5}, {-1.0, 0}, 8)};
+    const SfmScene scene = makeSfmScene(params, obs, ConstantVelocityGoal().predictGoals(obs));
+    const auto fp = forwardPropagateSocialForce(params, scene, {}, 0.4, 12, noise);
+    if (means) *means = fp.mean_m;
+    double m = 0.0;
+    for (const auto& agent : fp.cov_m2) {
+      for (const auto& c : agent) {
+        EXPECT_TRUE(isSpd(c)) << sep_m << "\n" << c;
+        m = std::max(m, c.cwiseAbs().maxCoeff());
+      }
+    }
+    return m;
+  };
+  std::vector<std::vector<Eigen::Vector2d>> fp_means;
+  const double at_5cm = largest(0.05, nullptr);
+  for (double sep : {0.002, 0.005, 0.01, 0.03}) {
+    const double m = largest(sep, &fp_means);
+    EXPECT_LT(m, 2.0 * at_5cm) << "separation " << sep << " m; 5 cm gives " << at_5cm;
+    // The means are the plain rollout's: only the Jacobian is capped.
+    Observation obs;
+    obs.t0_s = 2.8;
+    obs.agents = {straightTrack(0, {0, 0}, {1.2, 0}, 8), straightTrack(1, {0, sep}, {1.2, 0}, 8),
+                  straightTrack(2, {3, 0.5}, {-1.0, 0}, 8)};
+    const SfmScene scene = makeSfmScene(params, obs, ConstantVelocityGoal().predictGoals(obs));
+    const auto roll = rolloutSocialForce(params, scene, {}, 0.4, 12);
+    for (std::size_t i = 0; i < roll.size(); ++i) {
+      for (int k = 0; k < 12; ++k) EXPECT_NEAR((roll[i][k] - fp_means[i][k]).norm(), 0.0, 1e-12);
+    }
+  }
+}
+
 // Agents that never come near each other are propagated as separate groups, exactly as jointly.
 TEST(ForwardPropagation, SeparateGroupsArePropagatedAloneExactly) {
   SocialForceParams params;

@@ -18,10 +18,10 @@
 
 #include "common/test_data.h"
 #include "covnav/core/atomic_file.h"
-#include "eigen_social_lstm.h"
-#include "learned_baselines.h"
+#include "networks/eigen_social_lstm.h"
+#include "networks/learned_baselines.h"
+#include "networks/social_lstm_model.h"
 #include "nn_test_samples.h"
-#include "social_lstm_model.h"
 
 using namespace covnav::prediction;
 using namespace covnav::prediction::detail;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <deque>
 #include <vector>
 
 #include "covnav/core/error.h"
@@ -41,7 +42,7 @@ struct GaussLegendre {
 };
 
 const GaussLegendre& gaussLegendre(int n) {
-  static thread_local std::vector<std::pair<int, GaussLegendre>> cache;
+  static thread_local std::deque<std::pair<int, GaussLegendre>> cache;  // stable references
   for (const auto& [k, g] : cache) {
     if (k == n) return g;
   }
@@ -192,6 +193,10 @@ std::vector<RayPoint>& rayPoints() {
 struct RayTerm {
   double weight, a, b, c;
 };
+std::vector<RayTerm>& keptTerms() {
+  static thread_local std::vector<RayTerm> v;
+  return v;
+}
 
 /// The mass under N(0, I) (radial law rho exp(-rho^2 / 2)) of {rho >= 0 : p(rho) > t} along one
 /// ray, p(rho) = sum_i weight_i exp(-(a_i rho^2 - 2 b_i rho + c_i) / 2), a sum of 1-D Gaussian
@@ -199,7 +204,23 @@ struct RayTerm {
 /// +- 0.5, 1, 2, 3 widths (where bumps interact, so where p can turn); every sign change of the
 /// derivative is bisected to an extremum, so the pieces between are monotone and hold at most
 /// one crossing each, found by bracketed Newton on log p.
-double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max) {
+double rayMass(const RayTerm* all_terms, std::size_t all_K, double log_t, double rho_max,
+               double merge_widths) {
+  // Only the bumps that reach 1e-12 t somewhere on [0, rho_max] take part: the others together
+  // move p by less than all_K * 1e-12 t, far below the crossing's tolerance. Most components of a
+  // many-component mixture (trajectron: 25) are far from most rays.
+  std::vector<RayTerm>& kept = keptTerms();
+  kept.clear();
+  const double tiny = 1e-12 * std::exp(log_t);
+  for (std::size_t i = 0; i < all_K; ++i) {
+    const RayTerm& q = all_terms[i];
+    const double at = std::clamp(q.b / q.a, 0.0, rho_max);
+    if (q.weight * std::exp(-0.5 * (q.a * at * at - 2.0 * q.b * at + q.c)) >= tiny)
+      kept.push_back(q);
+  }
+  if (kept.empty()) return 0.0;
+  const RayTerm* terms = kept.data();
+  const std::size_t K = kept.size();
   auto eval = [&](double r, double& f, double& df) {
     f = 0.0;
     df = 0.0;
@@ -216,6 +237,7 @@ double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max
   cuts.push_back(0.0);
   cuts.push_back(rho_max);
   const double negligible = 1e-9 * std::exp(log_t);
+  double min_width = rho_max;
   for (std::size_t i = 0; i < K; ++i) {
     const double peak = terms[i].b / terms[i].a, width = 1.0 / std::sqrt(terms[i].a);
     if (peak + 3.0 * width <= 0.0 || peak - 3.0 * width >= rho_max) continue;
@@ -223,12 +245,25 @@ double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max
     const double top =
         terms[i].weight * std::exp(-0.5 * (terms[i].c - terms[i].b * terms[i].b / terms[i].a));
     if (top < negligible) continue;
+    min_width = std::min(min_width, width);
     for (double k : kOffsets) {
       const double r = peak + k * width;
       if (r > 0.0 && r < rho_max) cuts.push_back(r);
     }
   }
   std::sort(cuts.begin(), cuts.end());
+  // Overlapping bumps (a many-component mixture whose components share most of their support)
+  // put their cuts close together: a cut closer than merge_widths of the narrowest bump to the
+  // last one kept adds nothing (p cannot turn twice in so short a stretch), so it is dropped.
+  if (merge_widths > 0.0 && cuts.size() > 2) {
+    const double gap = merge_widths * min_width;
+    std::size_t kept_n = 1;
+    for (std::size_t k = 1; k + 1 < cuts.size(); ++k) {
+      if (cuts[k] - cuts[kept_n - 1] >= gap) cuts[kept_n++] = cuts[k];
+    }
+    cuts[kept_n++] = cuts.back();  // rho_max stays
+    cuts.resize(kept_n);
+  }
   // Monotone pieces: the cut points plus every extremum between two of them.
   std::vector<RayPoint>& pts = rayPoints();
   pts.clear();
@@ -241,17 +276,29 @@ double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max
     double fb, db;
     eval(b, fb, db);
     if ((da > 0.0 && db < 0.0) || (da < 0.0 && db > 0.0)) {
-      double lo = a, hi = b;
-      const bool rising_at_lo = da > 0.0;
-      for (int it = 0; it < 30 && hi - lo > 1e-10 * (1.0 + hi); ++it) {
-        const double m = 0.5 * (lo + hi);
-        double fm, dm;
+      // The extremum: the root of p' in (a, b), by the Illinois variant of regula falsi (a
+      // bracket that always holds the root, superlinear; bisection took 30 evaluations).
+      double lo = a, hi = b, dlo = da, dhi = db, m = 0.5 * (a + b), fm = 0.0, dm = 0.0;
+      int side = 0;
+      for (int it = 0; it < 60; ++it) {
+        double next = (lo * dhi - hi * dlo) / (dhi - dlo);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        const bool done = it > 0 && std::abs(next - m) <= 1e-11 * (1.0 + next);
+        m = next;
         eval(m, fm, dm);
-        ((dm > 0.0) == rising_at_lo ? lo : hi) = m;
+        if (done || dm == 0.0 || hi - lo <= 1e-10 * (1.0 + hi)) break;
+        if ((dm > 0.0) == (dlo > 0.0)) {
+          lo = m;
+          dlo = dm;
+          if (side == -1) dhi *= 0.5;
+          side = -1;
+        } else {
+          hi = m;
+          dhi = dm;
+          if (side == 1) dlo *= 0.5;
+          side = 1;
+        }
       }
-      double fm, dm;
-      const double m = 0.5 * (lo + hi);
-      eval(m, fm, dm);
       pts.push_back({m, fm});
     }
     pts.push_back({b, fb});
@@ -291,7 +338,6 @@ double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max
 
 double generalLevel(const std::vector<Component>& comps, double t, const HdrOptions& o) {
   const std::size_t K = comps.size();
-  const auto& gl = gaussLegendre(std::max(1, o.angle_nodes));
   const double log_t = std::log(t);
   double total = 0.0;
   std::vector<Ellipse> ellipses;
@@ -300,6 +346,9 @@ double generalLevel(const std::vector<Component>& comps, double t, const HdrOpti
   std::vector<double> breaks;
   std::vector<RayTerm> terms(K);
   for (const auto& cj : comps) {
+    // Component j adds w_j P_j(region) <= w_j: below 1e-9 it is skipped (all of them together
+    // move u by less than K * 1e-9).
+    if (cj.w < 1e-9) continue;
     const Eigen::Matrix2d linv = cj.chol.inverse();
     ellipses.clear();
     for (std::size_t i = 0; i < K; ++i) {
@@ -316,10 +365,20 @@ double generalLevel(const std::vector<Component>& comps, double t, const HdrOpti
     for (const auto& el : ellipses) tangentAngles(el, breaks);
     std::sort(breaks.begin(), breaks.end());
     double pj = 0.0;
+    const double base = kTwoPi / pieces;
     for (std::size_t b = 0; b + 1 < breaks.size(); ++b) {
       const double a0 = breaks[b], a1 = breaks[b + 1];
       if (a1 - a0 < 1e-12) continue;
       const double half = 0.5 * (a1 - a0), mid = 0.5 * (a0 + a1);
+      // A piece narrower than a base piece gets proportionally fewer nodes (at least
+      // min_piece_nodes): the tangent breaks of many overlapping components cut the circle into
+      // many small pieces, on each of which the integrand is smooth.
+      int nodes = std::max(1, o.angle_nodes);
+      if (o.min_piece_nodes > 0) {
+        const int scaled = static_cast<int>(std::ceil(nodes * (a1 - a0) / base - 1e-9));
+        nodes = std::clamp(scaled, std::min(o.min_piece_nodes, nodes), nodes);
+      }
+      const GaussLegendre& gl = gaussLegendre(nodes);
       for (std::size_t g = 0; g < gl.x.size(); ++g) {
         const double th = mid + half * gl.x[g];
         const Eigen::Vector2d e(std::cos(th), std::sin(th));
@@ -333,7 +392,7 @@ double generalLevel(const std::vector<Component>& comps, double t, const HdrOpti
           const Eigen::Vector2d me = m[i] * e;
           terms[i] = {comps[i].a, e.dot(me), c[i].dot(me), c[i].dot(m[i] * c[i])};
         }
-        pj += gl.w[g] * half * rayMass(terms.data(), K, log_t, rho_max);
+        pj += gl.w[g] * half * rayMass(terms.data(), K, log_t, rho_max, o.merge_cut_widths);
       }
     }
     total += cj.w * pj / kTwoPi;

@@ -137,7 +137,8 @@ class ReactiveMotion final : public CrowdMotion {
       if (!agents_[i].active) continue;
       idx.push_back(i);
       const Agent& s = agents_[i];
-      scene.agents.push_back({crowd_.agents[i].id, s.goal, s.standing ? 0.0 : s.speed, s.standing});
+      scene.agents.push_back(
+          {crowd_.agents[i].id, s.goal, s.standing ? 0.0 : s.speed, s.standing, {}});
       scene.initial.push_back({s.p, s.v});
     }
     std::vector<PedestrianPath> out;
@@ -146,8 +147,10 @@ class ReactiveMotion final : public CrowdMotion {
     const Eigen::Vector2d rp = robot.p_m.front(), rv = robot.v_start_mps;
     const double rs = rv.norm();
     scene.agents.push_back({std::numeric_limits<int>::min(),
-                            rs > 1e-6 ? Eigen::Vector2d(rp + 100.0 * rv / rs) : rp, rs,
-                            rs <= 1e-6});
+                            rs > 1e-6 ? Eigen::Vector2d(rp + 100.0 * rv / rs) : rp,
+                            rs,
+                            rs <= 1e-6,
+                            {}});
     scene.initial.push_back({rp, rv});
     scene.velocity_spacing_s.assign(scene.agents.size(), t1 - t0);
     scene.extrapolation_s.assign(scene.agents.size(), 0.0);

@@ -12,18 +12,21 @@ enum class Isa {
   kAuto,  ///< the process default: activeIsa()
   kSse2,  ///< the x86-64 baseline, 2 doubles per vector
   kAvx2,  ///< AVX2 + FMA, 4 doubles per vector
+  /// AVX-512 (F and DQ) with FMA, 8 doubles per vector. Where a kernel set has no unit of its own
+  /// for it, that set runs its AVX2 unit (every AVX-512 CPU has AVX2 + FMA).
+  kAvx512,
 };
 
-/// "auto", "sse2" or "avx2".
+/// "auto", "sse2", "avx2" or "avx512".
 const char* isaName(Isa isa);
 
 /// True when this CPU can run kernels built for `isa` (kAuto: always).
 bool isaSupported(Isa isa);
 
 /// The instruction set the kernels use when asked for kAuto, chosen once per process: the value of
-/// the environment variable COVNAV_ISA (sse2, avx2 or auto) when set and not empty, else the widest
-/// the CPU supports (__builtin_cpu_supports). Throws covnav::Error when COVNAV_ISA names an unknown
-/// instruction set or one this CPU lacks (the call after that throws again).
+/// the environment variable COVNAV_ISA (sse2, avx2, avx512 or auto) when set and not empty, else
+/// the widest the CPU supports (__builtin_cpu_supports). Throws covnav::Error when COVNAV_ISA names
+/// an unknown instruction set or one this CPU lacks (the call after that throws again).
 Isa activeIsa();
 
 /// `isa` itself, or activeIsa() for kAuto; throws covnav::Error when this CPU cannot run it.

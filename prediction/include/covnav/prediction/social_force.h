@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -63,6 +64,11 @@ struct SfmAgent {
   double desired_speed_mps = 0.0;  ///< 0 for a standing agent
   /// A standing agent keeps its position with zero velocity and still repels the others.
   bool standing = false;
+  /// The ids of the agents that start within detail::kStiffDirectionM of this one (two tracks
+  /// of one person, or bodies that overlap at t0: makeSfmScene fills it). Forward propagation
+  /// caps the stiffness of the direction between such a pair (detail::pairDirection); no pair of
+  /// the ETH/UCY recordings is that close in any frame.
+  std::vector<int> overlapping_ids;
 };
 
 /// The fitted coefficients in the rollout's scalar type, so that a fit differentiates through
@@ -141,6 +147,36 @@ constexpr double kDistanceEpsSq = 1e-12;
 /// people who repel: the direction between them is undefined and its derivative, about 1 / d,
 /// made forward propagation's Jacobian products overflow. They exert no force on each other.
 constexpr double kSamePersonM = 1e-3;
+
+/// Two agents that start closer than this (m) are an overlapping pair (SfmAgent::overlapping_ids):
+/// forward propagation linearises the direction of their repulsion as if they were at least this
+/// far apart. The derivative of the unit vector n = diff / d is (I - n n^T) / d: for two tracks a
+/// few millimetres apart (one person seen twice, or two bodies that overlap, since agents are
+/// 0.6 m across) it is tens to hundreds of times stiffer than for any pair the recordings hold
+/// (none within 5 cm in any frame), and 48 sub-step Jacobian products turned it into covariances
+/// of 100 m^2, though the direction is not known better than the observation noise (5 cm). The
+/// force itself (the means) is unchanged; only that pair's tangential Jacobian is capped, at
+/// 1 / kStiffDirectionM. Pairs that only come close during the rollout keep the exact Jacobian.
+constexpr double kStiffDirectionM = 0.05;
+
+/// The unit vector diff / d of a pair (d the softened norm of diff). On doubles exactly that; on
+/// Ceres Jets (forward propagation) the same value, with the tangential derivative evaluated at
+/// max(d, kStiffDirectionM) (bit-identical to diff / d at and beyond that distance).
+template <typename T>
+Vec2<T> pairDirection(const Vec2<T>& diff, const T& d) {
+  if constexpr (std::is_arithmetic_v<T>) {
+    return diff / d;
+  } else {
+    if (!(d.a < kStiffDirectionM)) return diff / d;
+    const double n0x = diff.x().a / d.a, n0y = diff.y().a / d.a;
+    const T along = T(n0x) * diff.x() + T(n0y) * diff.y();
+    Vec2<T> n((diff.x() - T(n0x) * along) / T(kStiffDirectionM),
+              (diff.y() - T(n0y) * along) / T(kStiffDirectionM));
+    n.x().a = n0x;
+    n.y().a = n0y;
+    return n;
+  }
+}
 
 /// The softened distance between two positions, computed on values (the interaction test).
 inline double distanceValue(double dx, double dy) {
@@ -252,7 +288,10 @@ Vec2<T> socialForceAcceleration(const SocialForceParams& params, const SfmCoeffi
     if ((p_i - p_j).squaredNorm() < detail::kSamePersonM * detail::kSamePersonM) continue;
     const Vec2<T> diff = s.p_m - states[j].p_m;
     const T d = sqrt(diff.squaredNorm() + T(detail::kDistanceEpsSq));
-    const Vec2<T> n = diff / d;
+    const bool overlapping = !agent.overlapping_ids.empty() &&
+                             std::find(agent.overlapping_ids.begin(), agent.overlapping_ids.end(),
+                                       agents[j].id) != agent.overlapping_ids.end();
+    const Vec2<T> n = overlapping ? detail::pairDirection(diff, d) : Vec2<T>(diff / d);
     const T cos_phi = -e.dot(n);
     const T w = c.anisotropy + (T(1.0) - c.anisotropy) * (T(1.0) + cos_phi) * T(0.5);
     acc += c.repulsion_mps2 * exp((T(r_ij) - d) / c.repulsion_range_m) * w * n;

@@ -15,8 +15,11 @@ struct TrainOptions {
   unsigned seed = 1;
   bool resume = false;  ///< continue from models_dir/checkpoints/<model>_<split>.ckpt
   bool progress = true;
-  int threads = 2;      ///< intra-op threads
+  int threads = 2;           ///< intra-op threads
   std::string goals = "gt";  ///< sfm only: the goals of the fit (gt, cv or transformer)
+  /// covnet and covnet_cv only: the sigma floor in m written into the model file (0 = the
+  /// default, 5 cm; docs/covariance_net.md says why). For comparing floors, not for shipping.
+  double sigma_floor_m = 0.0;
   std::string command;  ///< the command line, stored in the model's metadata
   std::string validate() const;
 };
@@ -41,10 +44,10 @@ struct TrainerInfo {
 /// Every trainer of the library (one table; the CLI lists these).
 const std::vector<TrainerInfo>& trainers();
 
-/// Trains a model (a network, the Social Force Model fit, or the cv/linear covariance fit) on <data_root>/<split>/train (all
-/// five train parts for all5), early-stopped on val, and writes it atomically; the file that was
-/// there stays until the new one is complete. Deterministic for a seed and thread count. Throws
-/// covnav::Error on bad options or data.
+/// Trains a model (a network, the Social Force Model fit, or the cv/linear covariance fit) on
+/// <data_root>/<split>/train (all five train parts for all5), early-stopped on val, and writes it
+/// atomically; the file that was there stays until the new one is complete. Deterministic for a
+/// seed and thread count. Throws covnav::Error on bad options or data.
 TrainReport trainModel(const TrainOptions& options);
 
 /// Reads and checks the metadata of a covnav model file (format version, model name, and the

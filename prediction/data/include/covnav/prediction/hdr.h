@@ -8,8 +8,14 @@ namespace covnav::prediction {
 
 /// Accuracy settings of hdrLevel() for mixtures that are neither one Gaussian nor concentric.
 struct HdrOptions {
-  int angle_pieces = 12;       ///< base pieces of [0, 2 pi) per component (plus tangent breaks)
-  int angle_nodes = 6;         ///< Gauss-Legendre nodes per angular piece
+  int angle_pieces = 12;  ///< base pieces of [0, 2 pi) per component (plus tangent breaks)
+  int angle_nodes = 6;    ///< Gauss-Legendre nodes per angular piece
+  /// Pieces narrower than a base piece (2 pi / angle_pieces) get angle_nodes scaled by their
+  /// width, but at least this many; 0: angle_nodes on every piece.
+  int min_piece_nodes = 2;
+  /// Along a ray, cut points closer than this many widths of the narrowest bump to the previous
+  /// one are merged (many overlapping components put theirs close together); 0: none merged.
+  double merge_cut_widths = 0.25;
   int concentric_angles = 64;  ///< trapezoid nodes of the concentric path (periodic: spectral)
 };
 
@@ -28,7 +34,10 @@ struct HdrOptions {
 /// support ellipse {w_i N_i > p(y) / K} (which together contain the region); along each ray
 /// the density is a sum of 1-D Gaussian bumps in rho, cut at every bump's peak and at every
 /// interior extremum into monotone pieces, each crossing found by bracketed Newton, the radial
-/// mass in closed form. Error against a finer quadrature and Monte Carlo:
+/// mass in closed form. Bumps that stay below 1e-12 p(y) along a whole ray, and components of
+/// weight below 1e-9, are left out (together they move u by less than 1e-7 for 25 components;
+/// most bumps of a many-component mixture are far from most rays, which is what makes it fast:
+/// bench/hdr_bench.cpp). Error against a finer quadrature and Monte Carlo:
 /// tests/prediction/hdr_test.cpp (5e-5 per point on average, under 1e-3 at worst). Thread-safe.
 double hdrLevel(const core::GaussianMixture2& mixture, const Eigen::Vector2d& p_world,
                 const HdrOptions& options = {});
