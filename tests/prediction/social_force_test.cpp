@@ -253,6 +253,45 @@ TEST(SocialForce, TwoAgentsOnACollisionCourseDeflect) {
   EXPECT_LT(with[1][11].x(), -2.0);
 }
 
+// A crowd's pair candidates from the grid (detail::PairCandidates, used by sub-steps from 32
+// agents on) hold every agent within the interaction cutoff, in increasing order, and the
+// accelerations over them are bit-identical to the plain loop over every agent: dense crowds,
+// one agent far away (a wide grid), and a crowd spread over kilometres (the all-pairs fallback).
+TEST(SocialForce, GridPairCandidatesGiveBitIdenticalAccelerations) {
+  SocialForceParams params;
+  const auto c = SfmCoefficients<double>::from(params);
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double side : {6.0, 20.0, 5000.0}) {
+    for (std::size_t n : {40u, 150u}) {
+      std::vector<SfmAgent> agents;
+      std::vector<SfmState<double>> s;
+      for (std::size_t i = 0; i < n; ++i) {
+        agents.push_back(walker(static_cast<int>(i), {side * u(rng), side * u(rng)}, 1.2));
+        s.push_back(state({side * u(rng), side * u(rng)}, {u(rng) - 0.5, u(rng) - 0.5}));
+      }
+      if (side == 20.0) s.back().p_m = Eigen::Vector2d(300.0, -40.0);  // a wide, sparse grid
+      detail::PairCandidates grid;
+      grid.build(params, params.repulsion_range_m, s);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t* cand = grid.of(i);
+        const std::size_t k = grid.count(i);
+        EXPECT_TRUE(std::is_sorted(cand, cand + k));
+        for (std::size_t j = 0; j < n; ++j) {
+          if (detail::agentsInteract(params, params.repulsion_range_m, s[i].p_m, s[j].p_m)) {
+            EXPECT_TRUE(std::binary_search(cand, cand + k, static_cast<std::uint32_t>(j)))
+                << "side " << side << " n " << n << ": agent " << j << " missing for " << i;
+          }
+        }
+        const Eigen::Vector2d plain = socialForceAcceleration(params, c, agents, {}, s, i);
+        const Eigen::Vector2d via = socialForceAcceleration(params, c, agents, {}, s, i, cand, k);
+        EXPECT_EQ(plain.x(), via.x()) << "side " << side << " n " << n << " agent " << i;
+        EXPECT_EQ(plain.y(), via.y()) << "side " << side << " n " << n << " agent " << i;
+      }
+    }
+  }
+}
+
 TEST(SocialForce, NeighbourBehindPushesLessThanAhead) {
   SocialForceParams params;
   const auto c = SfmCoefficients<double>::from(params);

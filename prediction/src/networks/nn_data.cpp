@@ -53,7 +53,10 @@ void appendAgent(SampleSet& s, const Observation& obs, std::size_t self,
     const double d = (grid_pos[j][last[j]] - origin).norm();
     if (d <= s.options.neighbour_radius_m) cand.emplace_back(d, j);
   }
-  std::sort(cand.begin(), cand.end());
+  // Only the K nearest are used: a partial sort gives exactly the first K of the full sort (the
+  // pairs (distance, index) are distinct), in N log K instead of N log N.
+  const std::size_t keep = std::min(cand.size(), static_cast<std::size_t>(std::max(K, 0)));
+  std::partial_sort(cand.begin(), cand.begin() + static_cast<std::ptrdiff_t>(keep), cand.end());
   for (int k = 0; k < K; ++k) {
     const bool present = k < static_cast<int>(cand.size());
     for (int t = 0; t < T; ++t) {

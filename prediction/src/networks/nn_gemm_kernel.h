@@ -5,8 +5,9 @@
 // anonymous namespace) and no standard-library templates, so no function compiled for one
 // instruction set can be chosen by the linker for the other.
 //
-// S provides: V (S::kLanes floats), zero(), load, store, broadcast, madd(a, b, c) = c + a b (fused
-// on AVX2) and the scalar maddScalar(a, b, c) with the same rounding as one lane of madd.
+// S provides: V (S::kLanes floats), kGemmVecs (vectors of rows per register block: 2, or 4 with
+// AVX-512's 32 registers), zero(), load, store, broadcast, madd(a, b, c) = c + a b (fused on
+// AVX2 and AVX-512) and the scalar maddScalar(a, b, c) with the same rounding as one lane of madd.
 
 #include "networks/nn_kernels.h"
 
@@ -18,50 +19,43 @@ struct NnGemm {
   using V = typename S::V;
   static constexpr int kLanes = S::kLanes;
 
-  /// Rows [i, i + 2 kLanes) of columns [j, j + cols), cols <= 4: 2 x cols accumulators in
-  /// registers, one pass over k.
-  template <int kCols>
-  static void block2(int i, int j, int k, const float* a, int lda, const float* b, int ldb,
-                     float* c, int ldc, bool acc) {
-    V r0[kCols], r1[kCols];
+  /// Rows [i, i + kVecs kLanes) of columns [j, j + kCols), kCols <= 4: kVecs x kCols
+  /// accumulators in registers, one pass over k.
+  template <int kVecs, int kCols>
+  static void block(int i, int j, int k, const float* a, int lda, const float* b, int ldb, float* c,
+                    int ldc, bool acc) {
+    V r[kVecs][kCols];
     for (int q = 0; q < kCols; ++q) {
-      r0[q] = acc ? S::load(c + i + (j + q) * ldc) : S::zero();
-      r1[q] = acc ? S::load(c + i + kLanes + (j + q) * ldc) : S::zero();
+      for (int v = 0; v < kVecs; ++v) {
+        r[v][q] = acc ? S::load(c + i + v * kLanes + (j + q) * ldc) : S::zero();
+      }
     }
     for (int p = 0; p < k; ++p) {
-      const V a0 = S::load(a + i + p * lda), a1 = S::load(a + i + kLanes + p * lda);
+      V av[kVecs];
+      for (int v = 0; v < kVecs; ++v) av[v] = S::load(a + i + v * kLanes + p * lda);
       for (int q = 0; q < kCols; ++q) {
         const V bq = S::broadcast(b[p + (j + q) * ldb]);
-        r0[q] = S::madd(a0, bq, r0[q]);
-        r1[q] = S::madd(a1, bq, r1[q]);
+        for (int v = 0; v < kVecs; ++v) r[v][q] = S::madd(av[v], bq, r[v][q]);
       }
     }
     for (int q = 0; q < kCols; ++q) {
-      S::store(c + i + (j + q) * ldc, r0[q]);
-      S::store(c + i + kLanes + (j + q) * ldc, r1[q]);
+      for (int v = 0; v < kVecs; ++v) S::store(c + i + v * kLanes + (j + q) * ldc, r[v][q]);
     }
-  }
-
-  /// Rows [i, i + kLanes) of columns [j, j + cols).
-  template <int kCols>
-  static void block1(int i, int j, int k, const float* a, int lda, const float* b, int ldb,
-                     float* c, int ldc, bool acc) {
-    V r[kCols];
-    for (int q = 0; q < kCols; ++q) r[q] = acc ? S::load(c + i + (j + q) * ldc) : S::zero();
-    for (int p = 0; p < k; ++p) {
-      const V a0 = S::load(a + i + p * lda);
-      for (int q = 0; q < kCols; ++q) r[q] = S::madd(a0, S::broadcast(b[p + (j + q) * ldb]), r[q]);
-    }
-    for (int q = 0; q < kCols; ++q) S::store(c + i + (j + q) * ldc, r[q]);
   }
 
   template <int kCols>
   static void columns(int m, int j, int k, const float* a, int lda, const float* b, int ldb,
                       float* c, int ldc, bool acc) {
     int i = 0;
+    // S::kGemmVecs vectors of rows per block where the registers allow it (AVX-512's 32), then
+    // two, then one: the order of every element's sum over k is the same in all of them.
+    if constexpr (S::kGemmVecs > 2) {
+      for (; i + S::kGemmVecs * kLanes <= m; i += S::kGemmVecs * kLanes)
+        block<S::kGemmVecs, kCols>(i, j, k, a, lda, b, ldb, c, ldc, acc);
+    }
     for (; i + 2 * kLanes <= m; i += 2 * kLanes)
-      block2<kCols>(i, j, k, a, lda, b, ldb, c, ldc, acc);
-    for (; i + kLanes <= m; i += kLanes) block1<kCols>(i, j, k, a, lda, b, ldb, c, ldc, acc);
+      block<2, kCols>(i, j, k, a, lda, b, ldb, c, ldc, acc);
+    for (; i + kLanes <= m; i += kLanes) block<1, kCols>(i, j, k, a, lda, b, ldb, c, ldc, acc);
     for (; i < m; ++i) {  // the last rows one at a time, same rounding as a vector lane
       for (int q = 0; q < kCols; ++q) {
         float s = acc ? c[i + (j + q) * ldc] : 0.0f;

@@ -13,6 +13,7 @@ struct Avx2 {
   using V = __m256;
   using I = __m256i;
   static constexpr int kLanes = 8;
+  static constexpr int kGemmVecs = 2;
   static V zero() { return _mm256_setzero_ps(); }
   static V load(const float* p) { return _mm256_loadu_ps(p); }
   static void store(float* p, V v) { _mm256_storeu_ps(p, v); }

@@ -16,6 +16,7 @@ struct Avx512 {
   using V = __m512;
   using I = __m512i;
   static constexpr int kLanes = 16;
+  static constexpr int kGemmVecs = 4;
   static V zero() { return _mm512_setzero_ps(); }
   static V load(const float* p) { return _mm512_loadu_ps(p); }
   static void store(float* p, V v) { _mm512_storeu_ps(p, v); }

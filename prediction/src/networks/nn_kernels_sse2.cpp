@@ -12,6 +12,7 @@ struct Sse2 {
   using V = __m128;
   using I = __m128i;
   static constexpr int kLanes = 4;
+  static constexpr int kGemmVecs = 2;
   static V zero() { return _mm_setzero_ps(); }
   static V load(const float* p) { return _mm_loadu_ps(p); }
   static void store(float* p, V v) { _mm_storeu_ps(p, v); }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -190,6 +191,93 @@ inline bool agentsInteract(const SocialForceParams& params, double range_m,
   return (d - 2.0 * params.agent_radius_m) / range_m <= params.cutoff_ranges;
 }
 
+/// The crowd size from which a sub-step looks up pair candidates in a grid (PairCandidates)
+/// instead of testing every pair; below it the grid costs more than it saves.
+constexpr std::size_t kGridFromAgents = 32;
+
+/// For every agent, the agents in its own and the 8 surrounding cells of a uniform grid whose
+/// cells are as wide as the interaction reach (2 agent radii + cutoff_ranges ranges), in
+/// increasing index order: a superset of the agents it interacts with (agentsInteract), since a
+/// pair within the reach shares a cell or lies in neighbouring ones. Stored compactly (offsets
+/// into one index array) and reused between calls.
+class PairCandidates {
+ public:
+  template <typename T>
+  void build(const SocialForceParams& params, double range_m, const std::vector<SfmState<T>>& s) {
+    const std::size_t n = s.size();
+    const double reach = 2.0 * params.agent_radius_m + params.cutoff_ranges * range_m;
+    // 1 mm of margin over the reach: the interaction test uses a softened distance, so no pair
+    // it accepts is farther apart than the reach.
+    const double cell = std::max(reach, 0.0) + 1e-3;
+    cx_.resize(n);
+    cy_.resize(n);
+    double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double x = value(s[i].p_m.x()), y = value(s[i].p_m.y());
+      if (i == 0 || x < x0) x0 = x;
+      if (i == 0 || y < y0) y0 = y;
+      if (i == 0 || x > x1) x1 = x;
+      if (i == 0 || y > y1) y1 = y;
+    }
+    // Agents far apart (a sparse crowd over a large area) would make the cell table huge, and a
+    // non-finite position has no cell: then every agent is every agent's candidate (the plain
+    // pair loop, same result).
+    const double cols = (x1 - x0) / cell + 1.0, rows = (y1 - y0) / cell + 1.0;
+    if (!(cell > 0.0) || !std::isfinite(cols) || !std::isfinite(rows) ||
+        cols * rows > 16.0 * static_cast<double>(n) + 1024.0) {
+      all_ = true;
+      all_index_.resize(n);
+      for (std::size_t i = 0; i < n; ++i) all_index_[i] = static_cast<std::uint32_t>(i);
+      return;
+    }
+    long w = 1, h = 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      cx_[i] = static_cast<long>(std::floor((value(s[i].p_m.x()) - x0) / cell));
+      cy_[i] = static_cast<long>(std::floor((value(s[i].p_m.y()) - y0) / cell));
+      w = std::max(w, cx_[i] + 1);
+      h = std::max(h, cy_[i] + 1);
+    }
+    all_ = false;
+    // Counting sort of the agents by cell (increasing index within a cell).
+    const std::size_t cells = static_cast<std::size_t>(w * h);
+    start_.assign(cells + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) ++start_[static_cast<std::size_t>(cy_[i] * w + cx_[i]) + 1];
+    for (std::size_t k = 0; k < cells; ++k) start_[k + 1] += start_[k];
+    by_cell_.resize(n);
+    fill_.assign(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      by_cell_[fill_[static_cast<std::size_t>(cy_[i] * w + cx_[i])]++] =
+          static_cast<std::uint32_t>(i);
+    }
+    offsets_.assign(n + 1, 0);
+    index_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t first = index_.size();
+      for (long gy = std::max(0L, cy_[i] - 1); gy <= std::min(h - 1, cy_[i] + 1); ++gy) {
+        for (long gx = std::max(0L, cx_[i] - 1); gx <= std::min(w - 1, cx_[i] + 1); ++gx) {
+          const std::size_t k = static_cast<std::size_t>(gy * w + gx);
+          index_.insert(index_.end(), by_cell_.begin() + start_[k],
+                        by_cell_.begin() + start_[k + 1]);
+        }
+      }
+      std::sort(index_.begin() + first, index_.end());
+      offsets_[i + 1] = index_.size();
+    }
+  }
+  const std::uint32_t* of(std::size_t i) const {
+    return all_ ? all_index_.data() : index_.data() + offsets_[i];
+  }
+  std::size_t count(std::size_t i) const {
+    return all_ ? all_index_.size() : offsets_[i + 1] - offsets_[i];
+  }
+
+ private:
+  bool all_ = false;
+  std::vector<long> cx_, cy_;
+  std::vector<std::size_t> start_, fill_, offsets_;
+  std::vector<std::uint32_t> by_cell_, index_, all_index_;
+};
+
 /// Point-in-polygon test (even-odd rule) on values.
 bool insideOutline(const std::vector<Eigen::Vector2d>& outline, const Eigen::Vector2d& p);
 
@@ -264,11 +352,18 @@ void obstacleDistance(const SfmObstacle& o, const Vec2<T>& p, T* distance_m, Vec
 /// n_io its outward normal. Pairs beyond the cutoff, or closer than kSamePersonM (one person
 /// annotated twice), do not interact. A standing agent's
 /// acceleration is zero (it does not move).
+///
+/// `candidates`, when given, lists in increasing order the agents j that may interact with i
+/// (a superset of those within the cutoff, e.g. from detail::PairCandidates); the others are
+/// skipped untested. The sum runs over the same j in the same order either way, so the result
+/// is bit-identical.
 template <typename T>
 Vec2<T> socialForceAcceleration(const SocialForceParams& params, const SfmCoefficients<T>& c,
                                 const std::vector<SfmAgent>& agents,
                                 const std::vector<SfmObstacle>& obstacles,
-                                const std::vector<SfmState<T>>& states, std::size_t i) {
+                                const std::vector<SfmState<T>>& states, std::size_t i,
+                                const std::uint32_t* candidates = nullptr,
+                                std::size_t n_candidates = 0) {
   using std::exp;
   using std::sqrt;
   const SfmAgent& agent = agents[i];
@@ -281,7 +376,9 @@ Vec2<T> socialForceAcceleration(const SocialForceParams& params, const SfmCoeffi
   const double r_ij = 2.0 * params.agent_radius_m;
   const double range = detail::value(c.repulsion_range_m);
   const Eigen::Vector2d p_i(detail::value(s.p_m.x()), detail::value(s.p_m.y()));
-  for (std::size_t j = 0; j < states.size(); ++j) {
+  const std::size_t n_pairs = candidates ? n_candidates : states.size();
+  for (std::size_t q = 0; q < n_pairs; ++q) {
+    const std::size_t j = candidates ? candidates[q] : q;
     if (j == i) continue;
     const Eigen::Vector2d p_j(detail::value(states[j].p_m.x()), detail::value(states[j].p_m.y()));
     if (!detail::agentsInteract(params, range, p_i, p_j)) continue;
@@ -330,14 +427,28 @@ void integrateSocialForce(const SocialForceParams& params, const SfmAgent& agent
 
 /// One sub-step of h_s for every agent: all accelerations from the configuration at the start of
 /// the sub-step, then every agent integrated.
+///
+/// From detail::kGridFromAgents agents on, each agent's possible partners come from a uniform
+/// grid of cells as wide as the interaction reach (detail::PairCandidates): the pair tests then
+/// grow with the agents times their neighbours instead of the square of the crowd, with
+/// bit-identical results.
 template <typename T>
 void socialForceSubstep(const SocialForceParams& params, const SfmCoefficients<T>& c,
                         const std::vector<SfmAgent>& agents,
                         const std::vector<SfmObstacle>& obstacles, double h_s,
                         std::vector<SfmState<T>>* states) {
   std::vector<Vec2<T>> acc(states->size());
-  for (std::size_t i = 0; i < states->size(); ++i) {
-    acc[i] = socialForceAcceleration(params, c, agents, obstacles, *states, i);
+  if (states->size() >= detail::kGridFromAgents) {
+    thread_local detail::PairCandidates grid;
+    grid.build(params, detail::value(c.repulsion_range_m), *states);
+    for (std::size_t i = 0; i < states->size(); ++i) {
+      acc[i] = socialForceAcceleration(params, c, agents, obstacles, *states, i, grid.of(i),
+                                       grid.count(i));
+    }
+  } else {
+    for (std::size_t i = 0; i < states->size(); ++i) {
+      acc[i] = socialForceAcceleration(params, c, agents, obstacles, *states, i);
+    }
   }
   for (std::size_t i = 0; i < states->size(); ++i) {
     integrateSocialForce(params, agents[i], acc[i], h_s, &(*states)[i]);
