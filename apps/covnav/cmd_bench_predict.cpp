@@ -39,6 +39,7 @@ struct BenchPredictArgs {
   double min_seconds = 0.0;
   unsigned seed = 1;
   bool no_stages = false;
+  bool fixed_density = false;  ///< the square grows with the agents (20 per 15 x 15 m)
   std::vector<int> agents = {1, 5, 10, 20, 50};
 };
 
@@ -48,14 +49,21 @@ constexpr int kHorizonSteps = 12;
 constexpr double kAreaM = 15.0;
 constexpr int kWarmupCalls = 10;
 
-/// N agents at t0 uniform in a 15 x 15 m square (so that most are each other's neighbours),
-/// walking at 0.8-1.6 m/s in uniform directions, with full 8-step histories (slightly curved,
-/// 1 cm noise): prediction::syntheticObservation, the same scene on every platform.
-pred::Observation syntheticScene(int n, unsigned seed) {
+/// The side of the square of a scene of n agents: 15 m, or with `fixed_density` the side that
+/// keeps 20 agents per 15 x 15 m (at least 15 m).
+double sceneSideM(int n, bool fixed_density) {
+  return fixed_density ? kAreaM * std::sqrt(std::max(1.0, n / 20.0)) : kAreaM;
+}
+
+/// N agents at t0 uniform in a 15 x 15 m square (so that most are each other's neighbours; with
+/// `fixed_density` a square as large as keeps 20 agents per 225 m^2), walking at 0.8-1.6 m/s in
+/// uniform directions, with full 8-step histories (slightly curved, 1 cm noise):
+/// prediction::syntheticObservation, the same scene on every platform.
+pred::Observation syntheticScene(int n, unsigned seed, bool fixed_density) {
   pred::SyntheticWalkersOptions o;
   o.agents = n;
   o.seed = seed * 1000003ULL + static_cast<unsigned>(n);
-  o.area_m = kAreaM;
+  o.area_m = sceneSideM(n, fixed_density);
   o.dt_s = kDtS;
   return pred::syntheticObservation(o, 100.0, kObsLen, kHorizonSteps);
 }
@@ -142,10 +150,11 @@ int runBenchPredict(const BenchPredictArgs& args) {
                args.min_seconds > 0 ? " (or more, to fill --min-seconds)" : "");
   nlohmann::json j;
   j["agents"] = args.agents;
+  j["fixed_density"] = args.fixed_density;
   std::vector<double> p50, p95, cpu50, cpu95;
   std::vector<std::vector<double>> stage_p50(stages.size());
   for (int n : args.agents) {
-    const auto scene = syntheticScene(n, args.seed);
+    const auto scene = syntheticScene(n, args.seed, args.fixed_density);
     for (auto& s : stages) {
       if (s.prepare) s.prepare(scene);
     }
@@ -211,9 +220,11 @@ int runBenchPredict(const BenchPredictArgs& args) {
   }
   std::printf(
       "\nWall-clock and thread-CPU milliseconds per predict() call of a synthetic scene "
-      "(agents in %.0f x %.0f m at 0.8-1.6 m/s, 8 observed steps, dt %.1f s, %d steps). "
-      "Target: p50 <= 2 ms at 20 agents on one thread.%s\n",
-      kAreaM, kAreaM, kDtS, kHorizonSteps, note.empty() ? "" : (" Stages: " + note + ".").c_str());
+      "(agents in %s at 0.8-1.6 m/s, 8 observed steps, dt %.1f s, %d steps). "
+      "Targets (issue 13, one thread, default build): p50 <= 1 ms at 20 agents, <= 5 ms at 100, "
+      "time per agent flat from 10 to 100.%s\n",
+      args.fixed_density ? "a square of 225 m^2 per 20 agents (at least 15 x 15 m)" : "15 x 15 m",
+      kDtS, kHorizonSteps, note.empty() ? "" : (" Stages: " + note + ".").c_str());
 
   if (!args.json_out.empty()) {
     j["p50_ms"] = p50;
@@ -264,6 +275,10 @@ void addBenchPredictCommand(CLI::App& root, CommandList& commands) {
       ->transform(integerIn(1, 1000));
   cmd->add_option("--seed", args->seed, "seed of the synthetic scenes (default 1)")
       ->transform(seedRange());
+  cmd->add_flag("--fixed-density", args->fixed_density,
+                "grow the scene's square with the agents (20 per 15 x 15 m) instead of 15 x 15 m "
+                "for every size: the crowd density of a real scene, so per-agent costs show how "
+                "the predictor scales rather than how the neighbour count grows");
   cmd->add_flag("--no-stages", args->no_stages,
                 "time only the predictor, not its stages (Predictor::stages())");
   cmd->footer(kPredictorsFooter);
