@@ -215,11 +215,13 @@ int runBenchCollision(const BenchArgs& args) {
   const Rate ref_rate = measure(
       cases, [](const Case& c) { return col::discProbabilityReference(c.g, c.p, c.radius); },
       0.2 * args.min_seconds);
-  // The batch API on the active instruction set and every narrower one the CPU has (AVX2, SSE2).
+  // The batch API on the active instruction set first, then every other one the CPU has.
   const core::Isa isa = core::activeIsa();
   std::vector<core::Isa> isas = {isa};
-  if (isa == core::Isa::kAvx512) isas.push_back(core::Isa::kAvx2);
-  if (isa != core::Isa::kSse2) isas.push_back(core::Isa::kSse2);
+  const auto all = core::supportedIsas();
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {
+    if (*it != isa) isas.push_back(*it);
+  }
   std::vector<BatchFigures> batch;
   for (core::Isa i : isas) batch.push_back(batchFigures(cases, ref, i, args.min_seconds));
 

@@ -60,6 +60,14 @@ bool isaSupported(Isa isa) {
 #endif
 }
 
+std::vector<Isa> supportedIsas() {
+  std::vector<Isa> out;
+  for (Isa isa : {Isa::kSse2, Isa::kAvx2, Isa::kAvx512}) {
+    if (isaSupported(isa)) out.push_back(isa);
+  }
+  return out;
+}
+
 Isa activeIsa() {
   static const Isa isa = detectIsa();
   return isa;

@@ -17,12 +17,7 @@ namespace covnav::collision {
 namespace {
 
 /// The instruction sets this CPU runs (SSE2 always, AVX2 + FMA and AVX-512 where present).
-std::vector<core::Isa> isas() {
-  std::vector<core::Isa> out = {core::Isa::kSse2};
-  if (core::isaSupported(core::Isa::kAvx2)) out.push_back(core::Isa::kAvx2);
-  if (core::isaSupported(core::Isa::kAvx512)) out.push_back(core::Isa::kAvx512);
-  return out;
-}
+std::vector<core::Isa> isas() { return core::supportedIsas(); }
 
 struct Packed {
   GaussianBatch g;

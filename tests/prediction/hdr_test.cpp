@@ -51,6 +51,22 @@ Eigen::Vector2d sampleFrom(const GaussianMixture2& m, std::mt19937_64& rng) {
   return m.mean();
 }
 
+/// The HDR levels of `points` truths drawn from `mix` against a Monte Carlo estimate from `n`
+/// samples (within 4.5 standard errors).
+void expectLevelsMatchMonteCarlo(const GaussianMixture2& mix, std::mt19937_64& rng, int n,
+                                 int points, int label) {
+  std::vector<double> dens(n);
+  for (int i = 0; i < n; ++i) dens[i] = std::exp(mix.logPdf(sampleFrom(mix, rng)));
+  for (int j = 0; j < points; ++j) {
+    const Eigen::Vector2d y = sampleFrom(mix, rng);
+    const double t = std::exp(mix.logPdf(y));
+    double above = 0.0;
+    for (double d : dens) above += d > t;
+    const double mc = above / n, se = std::sqrt(mc * (1 - mc) / n) + 1e-6;
+    EXPECT_NEAR(hdrLevel(mix, y), mc, 4.5 * se) << "mixture " << label << " point " << j;
+  }
+}
+
 }  // namespace
 
 TEST(Hdr, SingleGaussianIsTheChiSquareLaw) {
@@ -136,17 +152,7 @@ TEST(Hdr, ManyOverlappingComponentsMatchMonteCarlo) {
       w *= 0.55 + 0.4 * u(rng);
     }
     for (auto& k : c) k.weight /= sum;
-    const GaussianMixture2 mix(c);
-    std::vector<double> dens(n);
-    for (int i = 0; i < n; ++i) dens[i] = std::exp(mix.logPdf(sampleFrom(mix, rng)));
-    for (int j = 0; j < 4; ++j) {
-      const Eigen::Vector2d y = sampleFrom(mix, rng);
-      const double t = std::exp(mix.logPdf(y));
-      double above = 0.0;
-      for (double d : dens) above += d > t;
-      const double mc = above / n, se = std::sqrt(mc * (1 - mc) / n) + 1e-6;
-      EXPECT_NEAR(hdrLevel(mix, y), mc, 4.5 * se) << "mixture " << m << " point " << j;
-    }
+    expectLevelsMatchMonteCarlo(GaussianMixture2(c), rng, n, 4, m);
   }
 }
 
@@ -154,17 +160,7 @@ TEST(Hdr, ThreeComponentMixtureMatchesMonteCarlo) {
   std::mt19937_64 rng(7);
   const int n = 400000;
   for (int m = 0; m < 4; ++m) {
-    const auto mix = randomMixture(rng);
-    std::vector<double> dens(n);
-    for (int i = 0; i < n; ++i) dens[i] = std::exp(mix.logPdf(sampleFrom(mix, rng)));
-    for (int j = 0; j < 3; ++j) {
-      const Eigen::Vector2d y = sampleFrom(mix, rng);
-      const double t = std::exp(mix.logPdf(y));
-      double above = 0.0;
-      for (double d : dens) above += d > t;
-      const double mc = above / n, se = std::sqrt(mc * (1 - mc) / n) + 1e-6;
-      EXPECT_NEAR(hdrLevel(mix, y), mc, 4.5 * se) << "mixture " << m << " point " << j;
-    }
+    expectLevelsMatchMonteCarlo(randomMixture(rng), rng, n, 3, m);
   }
 }
 

@@ -12,12 +12,7 @@
 namespace covnav::prediction::detail {
 namespace {
 
-std::vector<core::Isa> isas() {
-  std::vector<core::Isa> out = {core::Isa::kSse2};
-  if (core::isaSupported(core::Isa::kAvx2)) out.push_back(core::Isa::kAvx2);
-  if (core::isaSupported(core::Isa::kAvx512)) out.push_back(core::Isa::kAvx512);
-  return out;
-}
+std::vector<core::Isa> isas() { return core::supportedIsas(); }
 
 std::vector<float> randomFloats(std::size_t n, std::mt19937& rng) {
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);

@@ -28,6 +28,35 @@ int toGrid(const core::AgentTrack& track, double t0, double dt, int T,
 
 namespace {
 
+/// Every agent of an observation on the T-slot grid ending at t0 (toGrid), for inference and
+/// training alike. An agent whose samples are all older than the grid keeps its last sample in
+/// the oldest slot, so it is still predicted and still a neighbour (a window's agents always
+/// have a sample on the grid, so this never changes a training sample).
+struct ObservationGrid {
+  std::vector<std::vector<Eigen::Vector2d>> pos;
+  std::vector<std::vector<float>> mask;
+  std::vector<int> last;
+};
+
+ObservationGrid observationGrid(const Observation& obs, int T) {
+  const std::size_t n = obs.agents.size();
+  ObservationGrid g;
+  g.pos.resize(n);
+  g.mask.resize(n);
+  g.last.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    g.last[i] = toGrid(obs.agents[i], obs.t0_s, obs.dt_s, T, g.pos[i], g.mask[i]);
+    if (g.last[i] < 0 && !obs.agents[i].empty()) {
+      g.pos[i].assign(T, Eigen::Vector2d::Zero());
+      g.mask[i].assign(T, 0.0f);
+      g.pos[i][0] = obs.agents[i].p_world.back();
+      g.mask[i][0] = 1.0f;
+      g.last[i] = 0;
+    }
+  }
+  return g;
+}
+
 void appendAgent(SampleSet& s, const Observation& obs, std::size_t self,
                  const std::vector<std::vector<Eigen::Vector2d>>& grid_pos,
                  const std::vector<std::vector<float>>& grid_mask, const std::vector<int>& last) {
@@ -113,23 +142,8 @@ SampleSet SampleSet::select(const std::vector<std::size_t>& idx) const {
 SampleSet samplesFromObservation(const Observation& obs, const SampleOptions& options) {
   SampleSet s;
   s.options = options;
-  const int T = options.obs_len;
-  const std::size_t n = obs.agents.size();
-  std::vector<std::vector<Eigen::Vector2d>> pos(n);
-  std::vector<std::vector<float>> mask(n);
-  std::vector<int> last(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    last[i] = toGrid(obs.agents[i], obs.t0_s, obs.dt_s, T, pos[i], mask[i]);
-    if (last[i] < 0) {
-      // Older than the grid: keep its last sample in the oldest slot so it is still predicted.
-      pos[i].assign(T, Eigen::Vector2d::Zero());
-      mask[i].assign(T, 0.0f);
-      pos[i][0] = obs.agents[i].p_world.back();
-      mask[i][0] = 1.0f;
-      last[i] = 0;
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) appendAgent(s, obs, i, pos, mask, last);
+  const ObservationGrid g = observationGrid(obs, options.obs_len);
+  for (std::size_t i = 0; i < obs.agents.size(); ++i) appendAgent(s, obs, i, g.pos, g.mask, g.last);
   return s;
 }
 
@@ -139,19 +153,13 @@ SampleSet samplesFromWindows(const std::vector<Window>& windows, const SampleOpt
   const int T = options.obs_len, P = options.pred_len;
   for (const auto& w : windows) {
     const auto& obs = w.observation;
-    const std::size_t n = obs.agents.size();
-    std::vector<std::vector<Eigen::Vector2d>> pos(n);
-    std::vector<std::vector<float>> mask(n);
-    std::vector<int> last(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      last[i] = toGrid(obs.agents[i], obs.t0_s, obs.dt_s, T, pos[i], mask[i]);
-    }
+    const ObservationGrid g = observationGrid(obs, T);
     for (std::size_t idx : w.targets) {
-      if (last[idx] != T - 1 || static_cast<int>(w.future[idx].size()) != P) {
+      if (g.last[idx] != T - 1 || static_cast<int>(w.future[idx].size()) != P) {
         throw Error("samplesFromWindows: target agent " + std::to_string(obs.agents[idx].id) +
                     " of " + w.scene + " lacks a full observation or future");
       }
-      appendAgent(all, obs, idx, pos, mask, last);
+      appendAgent(all, obs, idx, g.pos, g.mask, g.last);
       const Eigen::Vector2d origin = all.origin_world.back();
       for (int k = 0; k < P; ++k) {
         const Eigen::Vector2d p = w.future[idx].p_world[k] - origin;

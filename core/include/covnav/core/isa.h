@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace covnav::core {
 
@@ -22,6 +23,10 @@ const char* isaName(Isa isa);
 
 /// True when this CPU can run kernels built for `isa` (kAuto: always).
 bool isaSupported(Isa isa);
+
+/// Every instruction set this CPU can run, narrowest first (kSse2 always, then kAvx2 and
+/// kAvx512 where supported): what tests and benches loop over.
+std::vector<Isa> supportedIsas();
 
 /// The instruction set the kernels use when asked for kAuto, chosen once per process: the value of
 /// the environment variable COVNAV_ISA (sse2, avx2, avx512 or auto) when set and not empty, else
