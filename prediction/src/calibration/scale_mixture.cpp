@@ -49,6 +49,12 @@ std::string ScaleMixtureLaw::validate() const {
 Eigen::Matrix2d floorCovariance(const Eigen::Matrix2d& cov, double floor_m) {
   if (!(floor_m > 0.0)) return cov;
   const double f2 = floor_m * floor_m;
+  // Most covariances need no flooring: the smaller eigenvalue in closed form, with a margin far
+  // above its rounding error, decides that without the iterative solver (a scale mixture floors
+  // five covariances per agent and step; the solver was most of its cost).
+  const double a = cov(0, 0), c = cov(1, 1), b = 0.5 * (cov(0, 1) + cov(1, 0));
+  const double mid = 0.5 * (a + c), half = std::hypot(0.5 * (a - c), b);
+  if (mid - half - f2 > 1e-9 * (mid + half)) return cov;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
   const Eigen::Vector2d ev = es.eigenvalues();
   if (ev(0) >= f2) return cov;
