@@ -10,6 +10,7 @@
 #include "cli_common.h"
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
+#include "covnav/core/number_text.h"
 #include "covnav/prediction/dataset.h"
 #include "covnav/prediction/folders.h"
 #include "covnav/prediction/prediction_io.h"
@@ -56,8 +57,8 @@ int runPredict(const PredictArgs& args) {
     if (obs.agents.empty()) {
       const pred::GridOptions grid;
       throw Error(args.tracks + ": no agent is observed in the " +
-                  std::to_string((grid.obs_len - 1) * grid.dt_s) +
-                  " s up to t0 = " + std::to_string(t0) + " s");
+                  core::formatBound((grid.obs_len - 1) * grid.dt_s) + " s up to t0 = " +
+                  core::formatBound(t0) + " s");
     }
     const auto preds = predictor->predict(obs);
     for (const auto& p : preds) {
