@@ -31,4 +31,4 @@ target_compile_options(covnav_collision PRIVATE -fno-math-errno)
 set_source_files_properties(src/batch_risk_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 # GCC 12 warns falsely about the _mm512_undefined_* values inside its own AVX-512 headers.
 set_source_files_properties(src/batch_risk_avx512.cpp PROPERTIES
-  COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx2;-mfma;-Wno-maybe-uninitialized")
+  COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx2;-mfma;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")

@@ -56,7 +56,7 @@ target_compile_definitions(covnav_prediction PRIVATE COVNAV_SOURCE_DIR="${PROJEC
 set_source_files_properties(src/networks/nn_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 # GCC 12 warns falsely about the _mm512_undefined_* values inside its own AVX-512 headers.
 set_source_files_properties(src/networks/nn_kernels_avx512.cpp PROPERTIES
-  COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx2;-mfma;-Wno-maybe-uninitialized")
+  COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx2;-mfma;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
 if(COVNAV_NN_ARCH)
   message(WARNING "COVNAV_NN_ARCH is gone: the network kernels pick AVX2 + FMA or SSE2 at run time "
                   "(set COVNAV_ISA=sse2 to force the baseline); the value is ignored.")
