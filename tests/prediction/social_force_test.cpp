@@ -717,13 +717,16 @@ TEST(ForwardPropagation, NearDuplicateTracksStayBounded) {
   noise.obs_noise_m = 0.05;
   noise.accel_psd_long = 0.3;
   noise.accel_psd_lat = 0.1;
-  auto largest = [&](double sep_m, std::vector<std::vector<Eigen::Vector2d>>* means) {
+  // Agents 0 and 1 side by side sep_m apart, agent 2 crossing.
+  auto sceneAt = [&](double sep_m) {
     Observation obs;
     obs.t0_s = 2.8;
     obs.agents = {straightTrack(0, {0, 0}, {1.2, 0}, 8), straightTrack(1, {0, sep_m}, {1.2, 0}, 8),
                   straightTrack(2, {3, 0.5}, {-1.0, 0}, 8)};
-    const SfmScene scene = makeSfmScene(params, obs, ConstantVelocityGoal().predictGoals(obs));
-    const auto fp = forwardPropagateSocialForce(params, scene, {}, 0.4, 12, noise);
+    return makeSfmScene(params, obs, ConstantVelocityGoal().predictGoals(obs));
+  };
+  auto largest = [&](double sep_m, std::vector<std::vector<Eigen::Vector2d>>* means) {
+    const auto fp = forwardPropagateSocialForce(params, sceneAt(sep_m), {}, 0.4, 12, noise);
     if (means) *means = fp.mean_m;
     double m = 0.0;
     for (const auto& agent : fp.cov_m2) {
@@ -740,12 +743,7 @@ TEST(ForwardPropagation, NearDuplicateTracksStayBounded) {
     const double m = largest(sep, &fp_means);
     EXPECT_LT(m, 2.0 * at_5cm) << "separation " << sep << " m; 5 cm gives " << at_5cm;
     // The means are the plain rollout's: only the Jacobian is capped.
-    Observation obs;
-    obs.t0_s = 2.8;
-    obs.agents = {straightTrack(0, {0, 0}, {1.2, 0}, 8), straightTrack(1, {0, sep}, {1.2, 0}, 8),
-                  straightTrack(2, {3, 0.5}, {-1.0, 0}, 8)};
-    const SfmScene scene = makeSfmScene(params, obs, ConstantVelocityGoal().predictGoals(obs));
-    const auto roll = rolloutSocialForce(params, scene, {}, 0.4, 12);
+    const auto roll = rolloutSocialForce(params, sceneAt(sep), {}, 0.4, 12);
     for (std::size_t i = 0; i < roll.size(); ++i) {
       for (int k = 0; k < 12; ++k) EXPECT_NEAR((roll[i][k] - fp_means[i][k]).norm(), 0.0, 1e-12);
     }
