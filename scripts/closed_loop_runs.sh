@@ -66,6 +66,17 @@ else
     "covnet_gsm_d0.05|--predictor covnet_gsm --delta 0.05"
   )
 fi
+# ONLY must name labels of this group: a mistyped label would otherwise run nothing, silently.
+if [ -n "${ONLY:-}" ]; then
+  known=" "
+  for m in "${methods[@]}"; do known+="${m%%|*} "; done
+  for want_label in $ONLY; do
+    if [[ "$known" != *" $want_label "* ]]; then
+      echo "closed_loop_runs: ONLY names '$want_label', not a method of GROUP=$group (known:$known)" >&2
+      exit 2
+    fi
+  done
+fi
 shards=("$@")
 [ ${#shards[@]} -gt 0 ] || shards=(0 1 2)
 for shard in "${shards[@]}"; do
