@@ -193,34 +193,16 @@ std::vector<RayPoint>& rayPoints() {
 struct RayTerm {
   double weight, a, b, c;
 };
-std::vector<RayTerm>& keptTerms() {
-  static thread_local std::vector<RayTerm> v;
-  return v;
-}
 
 /// The mass under N(0, I) (radial law rho exp(-rho^2 / 2)) of {rho >= 0 : p(rho) > t} along one
 /// ray, p(rho) = sum_i weight_i exp(-(a_i rho^2 - 2 b_i rho + c_i) / 2), a sum of 1-D Gaussian
 /// bumps of widths 1 / sqrt(a_i). The derivative is sampled at 0, rho_max and each bump's peak
-/// +- 0.5, 1, 2, 3 widths (where bumps interact, so where p can turn); every sign change of the
-/// derivative is bisected to an extremum, so the pieces between are monotone and hold at most
-/// one crossing each, found by bracketed Newton on log p.
-double rayMass(const RayTerm* all_terms, std::size_t all_K, double log_t, double rho_max,
+/// +- 0.5, 1, 2, 3 widths (where bumps interact, so where p can turn), cuts closer than
+/// merge_widths of the narrowest bump merged; every sign change of the derivative between cuts is
+/// an extremum found by regula falsi (Illinois), so the pieces between are monotone and hold at
+/// most one crossing each, found by bracketed Newton on log p.
+double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max,
                double merge_widths) {
-  // Only the bumps that reach 1e-12 t somewhere on [0, rho_max] take part: the others together
-  // move p by less than all_K * 1e-12 t, far below the crossing's tolerance. Most components of a
-  // many-component mixture (trajectron: 25) are far from most rays.
-  std::vector<RayTerm>& kept = keptTerms();
-  kept.clear();
-  const double tiny = 1e-12 * std::exp(log_t);
-  for (std::size_t i = 0; i < all_K; ++i) {
-    const RayTerm& q = all_terms[i];
-    const double at = std::clamp(q.b / q.a, 0.0, rho_max);
-    if (q.weight * std::exp(-0.5 * (q.a * at * at - 2.0 * q.b * at + q.c)) >= tiny)
-      kept.push_back(q);
-  }
-  if (kept.empty()) return 0.0;
-  const RayTerm* terms = kept.data();
-  const std::size_t K = kept.size();
   auto eval = [&](double r, double& f, double& df) {
     f = 0.0;
     df = 0.0;

@@ -34,10 +34,10 @@ struct HdrOptions {
 /// support ellipse {w_i N_i > p(y) / K} (which together contain the region); along each ray
 /// the density is a sum of 1-D Gaussian bumps in rho, cut at every bump's peak and at every
 /// interior extremum into monotone pieces, each crossing found by bracketed Newton, the radial
-/// mass in closed form. Bumps that stay below 1e-12 p(y) along a whole ray, and components of
-/// weight below 1e-9, are left out (together they move u by less than 1e-7 for 25 components;
-/// most bumps of a many-component mixture are far from most rays, which is what makes it fast:
-/// bench/hdr_bench.cpp). Error against a finer quadrature and Monte Carlo:
+/// mass in closed form; radial cuts closer than HdrOptions::merge_cut_widths are merged and
+/// narrow angular pieces get fewer nodes (what makes 25 overlapping components affordable:
+/// bench/hdr_bench.cpp); components of weight below 1e-9 are left out (together they move u by
+/// less than 3e-8 for 25 components). Error against a finer quadrature and Monte Carlo:
 /// tests/prediction/hdr_test.cpp (5e-5 per point on average, under 1e-3 at worst). Thread-safe.
 double hdrLevel(const core::GaussianMixture2& mixture, const Eigen::Vector2d& p_world,
                 const HdrOptions& options = {});
