@@ -11,12 +11,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <string>
 #include <vector>
 
+#include "covnav/core/number_text.h"
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/folders.h"
 #include "covnav/prediction/hdr.h"
@@ -33,21 +34,32 @@ int main(int argc, char** argv) {
   using namespace covnav::prediction;
   std::string predictor_name = "trajectron", split = "eth", part = "test", data, models;
   int max_windows = 40;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--predictor")
+  for (int i = 1; i < argc; i += 2) {
+    const std::string k = argv[i];
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "bench_hdr: %s needs a value\n", k.c_str());
+      return 2;
+    }
+    const std::string v = argv[i + 1];
+    if (k == "--predictor") {
       predictor_name = v;
-    else if (k == "--split")
+    } else if (k == "--split") {
       split = v;
-    else if (k == "--part")
+    } else if (k == "--part") {
       part = v;
-    else if (k == "--windows")
-      max_windows = std::max(1, std::atoi(v.c_str()));
-    else if (k == "--data")
+    } else if (k == "--windows") {
+      std::int64_t w = 0;
+      const std::string problem = covnav::core::parseInteger(v, 1, 100000, &w);
+      if (!problem.empty()) {
+        std::fprintf(stderr, "bench_hdr: --windows: %s\n", problem.c_str());
+        return 2;
+      }
+      max_windows = static_cast<int>(w);
+    } else if (k == "--data") {
       data = v;
-    else if (k == "--models")
+    } else if (k == "--models") {
       models = v;
-    else {
+    } else {
       std::fprintf(stderr, "bench_hdr: unknown option %s\n", k.c_str());
       return 2;
     }
