@@ -220,6 +220,7 @@ void readState(const RobotOptions& robot, const ob::State* s, FullState* out) {
   r.t_s = realValues(s, kTime)[0];
   const double* budget = realValues(s, kBudget);
   out->risk = budget[0];
+  out->blocked = out->risk >= kInvalidRisk;
   out->effort = budget[1];
   out->last.t1_s = budget[2];
   out->last.t2_s = budget[3];
@@ -273,8 +274,9 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
   to.last = from.last;
   if (interval_risk) *interval_risk = 0.0;
   if (instant_estimate) *instant_estimate = 0.0;
-  if (from.risk >= kInvalidRisk) {
+  if (from.blocked) {
     to.risk = kInvalidRisk;
+    to.blocked = true;
     return to;
   }
   // Static obstacles and map bounds at every sub-step, the disc inflated by half the largest
@@ -286,6 +288,7 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
     if (!problem.world->inBounds(p) ||
         problem.world->world().inCollision(p, robot.radius_m + gap)) {
       to.risk = kInvalidRisk;
+      to.blocked = true;
       return to;
     }
   }

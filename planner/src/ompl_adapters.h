@@ -36,6 +36,10 @@ struct FullState {
   double risk = 0.0;    ///< risk spent since the plan's start (Boole sum of interval bounds)
   double effort = 0.0;  ///< integral of the normalized squared controls, seconds
   RiskEvent last;       ///< the last checked interval's event (the shared-draw chain's memory)
+  /// A step left the map or touched a static obstacle (risk is then kInvalidRisk). Kept apart
+  /// from the risk so that a rollout whose Boole sum exceeds kInvalidRisk is not taken for one
+  /// that hit a wall; in an OMPL state it is read back from the risk (readState).
+  bool blocked = false;
 };
 
 /// Everything one plan() call shares between the adapters.

@@ -29,14 +29,61 @@ struct Rollout {
   std::vector<RobotControl> controls;
   std::vector<double> risk_per_step;
   double risk_estimate = 0.0;
-  bool valid = true;     // every state within delta, in bounds, clear of obstacles
-  bool reaches = false;  // the last state is in the goal region or at the horizon end
+  bool valid = true;      // every state within delta, in bounds, clear of obstacles
+  bool reaches = false;   // the last state is in the goal region or at the horizon end
+  bool static_ok = true;  // every step in bounds and clear of static obstacles (any risk)
 };
 
 bool reachedGoalOrHorizon(const detail::Problem& problem, const detail::FullState& s) {
   return s.robot.t_s >= problem.t_end - 1e-9 ||
          (s.robot.position() - problem.goal.position_m).norm() <= problem.goal.tolerance_m;
 }
+
+bool staticOk(const detail::FullState& s) { return !s.blocked && s.robot.finite(); }
+
+/// Passive safety against the static map: whether braking at full deceleration from `s` stops
+/// the robot inside the bounds and clear of every static obstacle (checked at every integration
+/// sub-step, the disc inflated by half a sub-step's largest travel, as the planner's steps are).
+/// A plan that ends where this fails leaves the robot in an inevitable collision state: the next
+/// cycle could not avoid the wall, whatever it found.
+bool brakesClear(const detail::Problem& problem, const RobotState& s) {
+  const PlannerOptions& opt = *problem.options;
+  const RobotOptions& robot = opt.robot;
+  const double step = opt.propagation_step_s;
+  const double gap = 0.5 * robot.max_speed_mps * opt.integration_step_s;
+  RobotState x = s;
+  std::vector<RobotState> samples;
+  const int n = static_cast<int>(std::ceil(s.speed() / (robot.max_accel_mps2 * step))) + 1;
+  for (int k = 0; k < n && x.speed() > 1e-6; ++k) {
+    RobotControl u = brakingControl(robot, x);
+    if (robot.kind == RobotKind::kDoubleIntegrator && x.speed() <= robot.max_accel_mps2 * step)
+      u = {-x.vx_mps / step, -x.vy_mps / step};
+    x = propagate(robot, x, u, step, opt.integration_step_s, &samples);
+    for (const RobotState& q : samples) {
+      if (!problem.world->inBounds(q.position()) ||
+          problem.world->world().inCollision(q.position(), robot.radius_m + gap))
+        return false;
+    }
+  }
+  return true;
+}
+
+/// Cuts a rollout after its last state from which braking is clear (brakesClear): what remains
+/// ends where the robot can still stop. Returns false when not even the start qualifies beyond
+/// the start itself (nothing of the rollout is usable).
+bool cutToPassiveSafety(const detail::Problem& problem, Rollout* r) {
+  std::size_t k = r->states.size();
+  while (k > 1 && !brakesClear(problem, r->states[k - 1].robot)) --k;
+  if (k == r->states.size()) return true;
+  if (k <= 1) return false;
+  r->states.resize(k);
+  r->controls.resize(k - 1);
+  r->risk_per_step.resize(k - 1);
+  r->reaches = reachedGoalOrHorizon(problem, r->states.back());
+  // risk_estimate stays the maximum over the longer rollout: an over-estimate, never under.
+  return true;
+}
+
 
 /// Replays controls one propagation step each; stops early when the goal region or the horizon
 /// is reached (the plan ends there).
@@ -57,6 +104,7 @@ Rollout rollout(const detail::Problem& problem, const RobotState& start,
     out.risk_per_step.push_back(r);
     out.risk_estimate = std::max(out.risk_estimate, est);
     if (!detail::stateValid(problem, s)) out.valid = false;
+    if (!staticOk(s)) out.static_ok = false;
     out.reaches = reachedGoalOrHorizon(problem, s);
   }
   return out;
@@ -92,16 +140,22 @@ Rollout brakingRollout(const detail::Problem& problem, const RobotState& start) 
     out.risk_per_step.push_back(r);
     out.risk_estimate = std::max(out.risk_estimate, est);
     if (!detail::stateValid(problem, fs)) out.valid = false;
+    if (!staticOk(fs)) out.static_ok = false;
   }
   out.reaches = true;
   return out;
 }
 
-double rolloutRisk(const Rollout& r) {
+
+/// The Boole sum of a rollout's step bounds, not clamped (it ranks manoeuvres whose bound
+/// exceeds 1).
+double rolloutRiskSum(const Rollout& r) {
   double sum = 0.0;
   for (double x : r.risk_per_step) sum += x;
-  return std::min(1.0, sum);
+  return sum;
 }
+
+double rolloutRisk(const Rollout& r) { return std::min(1.0, rolloutRiskSum(r)); }
 
 std::vector<RobotState> robotStates(const Rollout& r) {
   std::vector<RobotState> out;
@@ -119,6 +173,71 @@ void fillResult(const Rollout& r, const PlanGoal& goal, const PlannerOptions& op
   result->risk_estimate = r.risk_estimate;
   result->cost_after =
       trajectoryCost(result->trajectory, result->controls, result->risk_joint, goal, options);
+}
+
+/// An escape manoeuvre: turns toward the world direction `heading_rad` and drives at `speed_mps`
+/// for `drive_s`, then brakes and stands until the horizon.
+std::vector<RobotControl> escapeControls(const detail::Problem& problem, const RobotState& start,
+                                         double heading_rad, double speed_mps, double drive_s) {
+  const PlannerOptions& opt = *problem.options;
+  const RobotOptions& robot = opt.robot;
+  const double step = opt.propagation_step_s;
+  const int n = std::max(1, static_cast<int>(std::ceil((problem.t_end - start.t_s) / step - 1e-9)));
+  std::vector<RobotControl> out;
+  RobotState s = start;
+  for (int k = 0; k < n; ++k) {
+    const double v_des = (k + 0.5) * step < drive_s ? speed_mps : 0.0;
+    RobotControl u;
+    if (robot.kind == RobotKind::kUnicycle) {
+      const double err = std::remainder(heading_rad - s.theta_rad, 2.0 * M_PI);
+      u.u1 = 2.0 * err;
+      u.u0 = ((std::abs(err) > 1.0 ? 0.3 * v_des : v_des) - s.v_mps) / step;
+    } else {
+      u.u0 = (v_des * std::cos(heading_rad) - s.vx_mps) / step;
+      u.u1 = (v_des * std::sin(heading_rad) - s.vy_mps) / step;
+    }
+    u = clampControl(robot, u);
+    out.push_back(u);
+    s = propagate(robot, s, u, step, opt.integration_step_s);
+  }
+  return out;
+}
+
+/// When nothing within delta exists, not even braking: the manoeuvre of least risk bound (the
+/// unclamped Boole sum, so that bounds over 1 still rank) among
+/// braking and escapes in 12 directions (every 30 degrees from the heading) at full and half
+/// speed, driven for 1.2 s or 2.4 s before braking; only those that stay in bounds and clear of
+/// static obstacles count. Returns false when none does (then braking is returned).
+bool leastRiskEscape(const detail::Problem& problem, const RobotState& start, Rollout* best) {
+  const PlannerOptions& opt = *problem.options;
+  const double heading = opt.robot.kind == RobotKind::kUnicycle
+                             ? start.theta_rad
+                             : (start.speed() > 1e-6 ? std::atan2(start.vy_mps, start.vx_mps) : 0.0);
+  bool found = false;
+  double best_risk = 0.0, best_cost = 0.0;
+  auto consider = [&](const Rollout& r) {
+    if (!r.static_ok || r.states.size() < 2) return;
+    const double risk = rolloutRiskSum(r);
+    const double cost =
+        trajectoryCost(robotStates(r), r.controls, rolloutRisk(r), problem.goal, opt);
+    if (!found || risk < best_risk - 1e-12 || (risk <= best_risk + 1e-12 && cost < best_cost)) {
+      *best = r;
+      best_risk = risk;
+      best_cost = cost;
+      found = true;
+    }
+  };
+  consider(brakingRollout(problem, start));
+  for (int k = 0; k < 12; ++k) {
+    const double dir = heading + k * M_PI / 6.0;
+    for (double f : {1.0, 0.5}) {
+      for (double drive_s : {1.2, 2.4}) {
+        consider(rollout(problem, start,
+                         escapeControls(problem, start, dir, f * opt.robot.max_speed_mps, drive_s)));
+      }
+    }
+  }
+  return found;
 }
 
 /// A goal-directed feedback rollout: heads for `via` until within 1 m of it (or past it along
@@ -184,6 +303,7 @@ bool bestCandidate(const detail::Problem& problem, const RobotState& start, Roll
   bool found = false;
   auto consider = [&](const Rollout& r) {
     if (!r.valid || !r.reaches || r.states.size() < 2) return;
+    if (!brakesClear(problem, r.states.back().robot)) return;
     const double cost =
         trajectoryCost(robotStates(r), r.controls, rolloutRisk(r), problem.goal, opt);
     if (!found || cost < *best_cost) {
@@ -404,7 +524,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
     if (pdef->hasSolution()) {
       const auto* path = pdef->getSolutionPath()->as<oc::PathControl>();
       found = rollout(problem, start, stepControls(*path, options.propagation_step_s));
-      have_path = found.valid && found.states.size() > 1;
+      have_path = found.valid && found.states.size() > 1 && cutToPassiveSafety(problem, &found);
     }
     // The candidate library's best wins when the tree found nothing better (or only an
     // approximate path).
@@ -421,18 +541,33 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
   result.timings.first_solution_ms = problem.first_solution_ms.load();
 
   if (!have_path) {
-    const Rollout brake = brakingRollout(problem, start);
-    fillResult(brake, goal, options, &result);
+    Rollout fallback = brakingRollout(problem, start);
+    bool escape = false;
+    // Braking over delta: the least-risk manoeuvre instead (it may be braking again). Not on a
+    // timeout, nor when the deadline has no time left for its 49 rollouts.
+    const bool escape_time =
+        budget_mode || clock.elapsedMs() + 49.0 * rollout_ms < options.deadline_ms;
+    if (!fallback.valid && result.status != PlanStatus::kTimeout && escape_time) {
+      Rollout least;
+      if (leastRiskEscape(problem, start, &least) &&
+          rolloutRiskSum(least) < rolloutRiskSum(fallback)) {
+        fallback = least;
+        escape = true;
+      }
+    }
+    fillResult(fallback, goal, options, &result);
     result.trajectory_before_refinement = result.trajectory;
     result.cost_before_refinement = result.cost_after;
     if (result.status != PlanStatus::kTimeout) {
-      result.status = brake.valid ? PlanStatus::kFallback : PlanStatus::kInfeasible;
+      result.status = fallback.valid ? PlanStatus::kFallback : PlanStatus::kInfeasible;
     }
     std::ostringstream os;
     os << "no trajectory within delta " << options.delta << " found in "
        << (budget_mode ? std::to_string(result.iterations) + " iterations"
                        : std::to_string(static_cast<int>(options.deadline_ms)) + " ms")
-       << "; braking trajectory returned (risk bound " << result.risk_joint << ")";
+       << (escape ? "; braking is over delta too: the least-risk escape returned (risk bound "
+                  : "; braking trajectory returned (risk bound ")
+       << result.risk_joint << ")";
     result.message = os.str();
     result.timings.total_ms = clock.elapsedMs();
     result.timings.wall_total_ms = wallMs();
@@ -475,7 +610,8 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
         const double cost =
             trajectoryCost(robotStates(again), again.controls, rolloutRisk(again), goal, options);
         const bool as_good_status = again.reaches || !found.reaches;
-        if (again.valid && as_good_status && cost < result.cost_after) {
+        if (again.valid && as_good_status && cost < result.cost_after &&
+            brakesClear(problem, again.states.back().robot)) {
           fillResult(again, goal, options, &result);
           result.refined = true;
           result.status = again.reaches ? PlanStatus::kSolved : PlanStatus::kApproximate;

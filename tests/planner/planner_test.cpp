@@ -297,6 +297,55 @@ TEST_F(PlannerScene, ImpossibleCaseReturnsBrakingTrajectory) {
   EXPECT_FALSE(r.message.empty());
 }
 
+TEST_F(PlannerScene, InfeasibleReturnsTheLeastRiskEscapeNotBlindBraking) {
+  // Wide pedestrians converge from +x onto the robot, which faces -x: nothing stays within
+  // delta, braking in place carries nearly certain contact, driving on (away) carries less.
+  std::vector<core::PredictedTrajectory> peds;
+  for (int i = 0; i < 5; ++i)
+    peds.push_back(constantVelocity(i + 1, {5.2, -1.0 + 0.5 * i}, {-0.6, 0.0}, 0.2));
+  const PlanningWorld world = openWorld();
+  RobotState start;
+  start.x_m = 4.0;
+  start.theta_rad = M_PI;
+  PlanGoal goal{{11.0, 0.0}, 0.3};
+  const PlanResult r = RiskAwarePlanner().plan(start, goal, peds, world, budgetOptions(300));
+  ASSERT_EQ(r.status, PlanStatus::kInfeasible) << r.message;
+  EXPECT_NE(r.message.find("least-risk escape"), std::string::npos) << r.message;
+  EXPECT_LT(r.trajectory.back().x_m, 4.0 - 0.5);  // it moved away from the crowd
+  EXPECT_NEAR(r.trajectory.back().v_mps, 0.0, 1e-9);  // and ends standing
+  for (const auto& st : r.trajectory)
+    EXPECT_FALSE(world.world().inCollision(st.position(), 0.3)) << st.x_m << "," << st.y_m;
+}
+
+TEST_F(PlannerScene, EveryPlanEndsWhereTheRobotCanStillStop) {
+  // A wall across the way to the goal, the robot driving at it at full speed, a plan horizon of
+  // 1 s: the fastest plan would end at speed right before the wall. Every returned plan must end
+  // where full braking stops clear of it (checked here by an independent fine simulation).
+  const std::vector<core::Obstacle> obs = {core::BoxObstacle{{6.0, 0.0}, {0.25, 4.5}, 0.0}};
+  const PlanningWorld world = openWorld(obs);
+  RobotOptions robot;
+  for (double x0 : {2.6, 3.0, 3.4, 3.8}) {
+    RobotState start;
+    start.x_m = x0;
+    start.v_mps = robot.max_speed_mps;
+    start.vx_mps = start.v_mps;
+    PlanGoal goal{{10.0, 0.0}, 0.3};
+    PlannerOptions o = budgetOptions(600);
+    o.horizon_s = 1.0;
+    const PlanResult r = RiskAwarePlanner().plan(start, goal, {}, world, o);
+    ASSERT_GE(r.trajectory.size(), 2u) << r.message;
+    RobotState x = r.trajectory.back();
+    bool clear = true;
+    for (int k = 0; k < 400 && x.v_mps > 1e-9; ++k) {
+      x = propagate(robot, x, brakingControl(robot, x), 0.005, 0.005);
+      clear = clear && !world.world().inCollision(x.position(), robot.radius_m);
+    }
+    EXPECT_TRUE(clear) << "start x " << x0 << ": " << planStatusName(r.status) << ", plan ends at "
+                       << r.trajectory.back().x_m << " m at " << r.trajectory.back().v_mps
+                       << " m/s";
+  }
+}
+
 TEST_F(PlannerScene, InvalidStartIsReported) {
   const PlanningWorld world = openWorld({core::CircleObstacle{{0.0, 0.0}, 1.0}});
   const PlanResult r = RiskAwarePlanner().plan(RobotState{}, PlanGoal{{10.0, 0.0}, 0.3}, {}, world,

@@ -212,7 +212,17 @@ TEST(ClosedLoop, PedestrianWalkingIntoTheStandingRobotIsCountedApart) {
   // Contact at 0.6 m: 0.05 m to close at 1.5 m/s (plus the robot's own few millimetres).
   EXPECT_NEAR(r.collision_time_s, 2.0 + 0.05 / 1.5, 0.01);
   EXPECT_FALSE(r.has_promise);
-  EXPECT_FALSE(r.collision_unobserved);  // it was tracked from the start
+  // Tracked from the first cycle (2.0 s), but 0.03 s before the contact: too late for any plan.
+  EXPECT_TRUE(r.collision_unobserved) << r.message;
+  // One tracked from the first cycle that crosses the driving robot's path about 0.9 s later:
+  // observed in time, the robot moving, an avoidable collision (the `none` planner ignores it).
+  std::ofstream(root / "corridor" / "test" / "corridor.txt")
+      << test::walkersToText({{4, {1.8, -0.72}, {-1.5, 0.0}, 50, 10}});
+  const EpisodeResult seen = ClosedLoopRunner(s, o).run(0);
+  EXPECT_TRUE(seen.collision) << seen.message;
+  EXPECT_GT(seen.collision_time_s, 2.0 + 0.4) << seen.message;
+  EXPECT_FALSE(seen.collision_robot_stopped) << seen.message;
+  EXPECT_FALSE(seen.collision_unobserved) << seen.message;
   // A pedestrian whose recording starts (frame 60, t = 2.4 s) right beside the robot, which no
   // cycle could have observed: counted as unobserved.
   std::ofstream(root / "corridor" / "test" / "corridor.txt")
@@ -221,6 +231,16 @@ TEST(ClosedLoop, PedestrianWalkingIntoTheStandingRobotIsCountedApart) {
   EXPECT_TRUE(u.collision) << u.message;
   EXPECT_TRUE(u.collision_unobserved) << u.message;
   EXPECT_NEAR(u.collision_time_s, 2.4, 1e-9);
+  // One that appears (t = 2.4 s) 0.9 m away and walks in at 1.5 m/s: the cycle at 2.4 s sees it,
+  // but the contact comes about 0.2 s later, before a replanning period has passed: still
+  // unobserved (no plan had a period to react).
+  std::ofstream(root / "corridor" / "test" / "corridor.txt")
+      << test::walkersToText({{3, {0.9, -0.08}, {-1.5, 0.0}, 60, 10}});
+  const EpisodeResult late = ClosedLoopRunner(s, o).run(0);
+  EXPECT_TRUE(late.collision) << late.message;
+  EXPECT_GT(late.collision_time_s, 2.4 + 0.05) << late.message;
+  EXPECT_LT(late.collision_time_s, 2.4 + 0.4) << late.message;
+  EXPECT_TRUE(late.collision_unobserved) << late.message;
   fs::remove_all(root);
 }
 

@@ -57,6 +57,19 @@ TEST(Scenario, ParsesAValidFile) {
   EXPECT_EQ(s.crowd.pedestrians, 5);
 }
 
+TEST(Scenario, PlannerRiskWeightParsesAndRoundTrips) {
+  const Scenario d = parseScenario(kValid, "s.yaml", ".");
+  EXPECT_EQ(scenarioToYaml(d).find("risk_weight"), std::string::npos);  // default: not written
+  const Scenario s = parseScenario(
+      replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nplanner: {risk_weight: 12.5}"), "s.yaml", ".");
+  EXPECT_DOUBLE_EQ(s.planner.risk_weight, 12.5);
+  const Scenario again = parseScenario(scenarioToYaml(s), "again.yaml", ".");
+  EXPECT_DOUBLE_EQ(again.planner.risk_weight, 12.5);
+  EXPECT_NE(errorOf(replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nplanner: {risk_weight: -1}"))
+                .find("risk weight"),
+            std::string::npos);
+}
+
 TEST(Scenario, ErrorsNameFileLineAndKey) {
   // Unknown key at the top level, on line 2.
   EXPECT_NE(errorOf(replaceOnce(kValid, "name: test", "nmae: test")).find("s.yaml:2: 'nmae'"),

@@ -409,7 +409,8 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     checkKeys(
         pc, p,
         {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
-         "risk_model", "risk_temporal", "horizon", "pedestrian_radius", "max_pedestrian_speed"});
+         "risk_model", "risk_temporal", "horizon", "pedestrian_radius", "max_pedestrian_speed",
+         "risk_weight"});
     auto& o = s.planner;
     if (p["algorithm"].IsDefined())
       o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);
@@ -438,6 +439,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     parsed("risk_model", &planner::CrowdRiskOptions::parseModel);
     parsed("risk_temporal", &planner::CrowdRiskOptions::parseTemporal);
     o.horizon_s = numberOr(pc, p, "horizon", o.horizon_s);
+    o.risk_weight = numberOr(pc, p, "risk_weight", o.risk_weight);
     o.risk.pedestrian_radius_m = numberOr(pc, p, "pedestrian_radius", o.risk.pedestrian_radius_m);
     o.risk.max_pedestrian_speed_mps =
         numberOr(pc, p, "max_pedestrian_speed", o.risk.max_pedestrian_speed_mps);
@@ -553,7 +555,10 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
     os << ", risk_temporal: " << p.risk.temporalName();
   os << ", horizon: " << num(p.horizon_s)
      << ", pedestrian_radius: " << num(p.risk.pedestrian_radius_m)
-     << ", max_pedestrian_speed: " << num(p.risk.max_pedestrian_speed_mps) << "}\n";
+     << ", max_pedestrian_speed: " << num(p.risk.max_pedestrian_speed_mps);
+  if (p.risk_weight != planner::PlannerOptions().risk_weight)
+    os << ", risk_weight: " << num(p.risk_weight);
+  os << "}\n";
   const CrowdSource& c = s.crowd;
   if (c.kind == CrowdSource::Kind::kRecorded) {
     os << "crowd:\n  source: eth_ucy\n  file: " << c.file << "\n";

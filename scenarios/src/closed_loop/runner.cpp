@@ -370,11 +370,14 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
         const double v_hit = speeds[j - 1] + a * (speeds[j] - speeds[j - 1]);
         r.collision_robot_stopped = v_hit <= options_.stopped_speed_mps;
         const auto seen = first_seen.find(hit_agent);
-        r.collision_unobserved = seen == first_seen.end() || seen->second >= t_hit - 1e-9;
+        // Seen too late: no cycle observed the pedestrian a full replanning period before the
+        // contact (a recording that starts beside the robot), so no plan could react to it.
+        r.collision_unobserved = seen == first_seen.end() ||
+                                 seen->second > t_hit - options_.replan_period_s + 1e-9;
         std::ostringstream os;
         os << "pedestrian " << hit_agent << " at t = " << t_hit << " s (robot "
            << (r.collision_robot_stopped ? "standing" : "moving") << ", " << v_hit << " m/s"
-           << (r.collision_unobserved ? "; never observed before" : "") << ")";
+           << (r.collision_unobserved ? "; not observed a replanning period before" : "") << ")";
         r.message = os.str();
         ended = true;
       } else if (std::isfinite(t_static) && t_static <= t_goal) {

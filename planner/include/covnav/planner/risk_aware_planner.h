@@ -66,7 +66,9 @@ enum class PlanStatus {
   kSolved,        ///< reaches the goal, or the horizon, with risk_joint <= delta
   kApproximate,   ///< within delta but ends short of both goal and horizon (best progress)
   kTimeout,       ///< the deadline passed before the search could start; braking returned
-  kInfeasible,    ///< no trajectory within delta, and braking is not within delta either
+  /// No trajectory within delta, and braking is not within delta either: the manoeuvre of least
+  /// risk bound among braking and short escapes in 12 directions is returned (risk_joint > delta).
+  kInfeasible,
   kInvalidStart,  ///< the start is outside the map, in a static obstacle or not finite
   kFallback,      ///< no trajectory to goal or horizon found; braking (within delta) returned
 };

@@ -138,8 +138,9 @@ struct EpisodeResult {
   bool collision = false;                                            ///< with a pedestrian
   /// The robot was standing (speed <= stopped_speed_mps) when the pedestrian reached it.
   bool collision_robot_stopped = false;
-  /// No cycle before the contact's time had observed the pedestrian: it appeared (its
-  /// recording started) too close to the robot to be seen in time. Counted apart.
+  /// No cycle had observed the pedestrian a full replanning period before the contact: it
+  /// appeared (its recording started) too close to the robot for any plan to react. Counted
+  /// apart.
   bool collision_unobserved = false;
   bool static_collision = false;
   int collision_agent = -1;
