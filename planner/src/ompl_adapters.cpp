@@ -395,8 +395,16 @@ double GoalOrHorizon::distanceGoal(const ob::State* st) const {
   FullState s;
   readState(problem_.options->robot, st, &s);
   if (s.robot.t_s >= problem_.t_end - 1e-9) return 0.0;
-  return std::max(
+  // Either way out of the problem, in metres: the goal region's distance, or the time still to
+  // survive until the horizon at full speed. Zero exactly on the goal or horizon, as before; an
+  // approximate solution (SST keeps the node of least distance) is then the one that gets
+  // closest to either: the longest-lived plan, not only the one of most progress, since a plan
+  // that ends early leaves the robot where the next cycle may find nothing within delta.
+  const double to_goal = std::max(
       0.0, (s.robot.position() - problem_.goal.position_m).norm() - problem_.goal.tolerance_m);
+  const double to_horizon =
+      problem_.options->robot.max_speed_mps * std::max(0.0, problem_.t_end - s.robot.t_s);
+  return std::min(to_goal, to_horizon);
 }
 
 bool GoalOrHorizon::isSatisfied(const ob::State* st) const { return isSatisfied(st, nullptr); }

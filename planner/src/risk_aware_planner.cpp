@@ -206,9 +206,10 @@ std::vector<RobotControl> escapeControls(const detail::Problem& problem, const R
 /// When nothing within delta exists, not even braking: the manoeuvre of least risk bound (the
 /// unclamped Boole sum, so that bounds over 1 still rank) among
 /// braking and escapes in 12 directions (every 30 degrees from the heading) at full and half
-/// speed, driven for 1.2 s or 2.4 s before braking; only those that stay in bounds and clear of
-/// static obstacles count. Returns false when none does (then braking is returned).
-bool leastRiskEscape(const detail::Problem& problem, const RobotState& start, Rollout* best) {
+/// speed, driven for 1.2 s or 2.4 s before braking, and the previous plan's continuation; only
+/// those that stay in bounds and clear of static obstacles count. Returns false when none does (then braking is returned).
+bool leastRiskEscape(const detail::Problem& problem, const RobotState& start,
+                     const std::vector<RobotControl>& continuation, Rollout* best) {
   const PlannerOptions& opt = *problem.options;
   const double heading = opt.robot.kind == RobotKind::kUnicycle
                              ? start.theta_rad
@@ -228,6 +229,7 @@ bool leastRiskEscape(const detail::Problem& problem, const RobotState& start, Ro
     }
   };
   consider(brakingRollout(problem, start));
+  if (!continuation.empty()) consider(rollout(problem, start, continuation));
   for (int k = 0; k < 12; ++k) {
     const double dir = heading + k * M_PI / 6.0;
     for (double f : {1.0, 0.5}) {
@@ -287,11 +289,43 @@ std::vector<RobotControl> candidateControls(const detail::Problem& problem, cons
   return out;
 }
 
+/// The remainder of the previous plan from start.t_s on, then braking until the horizon; empty
+/// when there is no previous plan or its span does not contain start.t_s.
+std::vector<RobotControl> continuationControls(const detail::Problem& problem,
+                                               const RobotState& start,
+                                               const PlanResult* previous) {
+  if (previous == nullptr || previous->controls.empty() || previous->trajectory.empty())
+    return {};
+  const PlannerOptions& opt = *problem.options;
+  const double step = opt.propagation_step_s;
+  const double since = start.t_s - previous->trajectory.front().t_s;
+  if (!(since >= -1e-9)) return {};
+  const auto k0 = static_cast<std::size_t>(std::max(0.0, std::floor(since / step + 1e-6)));
+  if (k0 >= previous->controls.size()) return {};
+  std::vector<RobotControl> out(previous->controls.begin() + static_cast<std::ptrdiff_t>(k0),
+                                previous->controls.end());
+  const int n = std::max(1, static_cast<int>(std::ceil((problem.t_end - start.t_s) / step - 1e-9)));
+  RobotState s = start;
+  for (int k = 0; k < n; ++k) {
+    if (k >= static_cast<int>(out.size())) {
+      RobotControl u = brakingControl(opt.robot, s);
+      if (opt.robot.kind == RobotKind::kDoubleIntegrator &&
+          s.speed() <= opt.robot.max_accel_mps2 * step)
+        u = {-s.vx_mps / step, -s.vy_mps / step};
+      out.push_back(u);
+    }
+    s = propagate(opt.robot, s, out[static_cast<std::size_t>(k)], step, opt.integration_step_s);
+  }
+  out.resize(static_cast<std::size_t>(n));
+  return out;
+}
+
 /// The best valid rollout among the candidate library: via-points on the start-goal line's
 /// normal at its middle (0, +-1.5 m) times speeds (1, 0.5) x v_max times stopping distances
-/// (none, 1 m, 2.5 m), plus braking: 19 rollouts. Every candidate is checked exactly like the
-/// tree's motions.
-bool bestCandidate(const detail::Problem& problem, const RobotState& start, Rollout* best,
+/// (none, 1 m, 2.5 m), plus braking and the previous plan's continuation: 19 or 20 rollouts.
+/// Every candidate is checked exactly like the tree's motions.
+bool bestCandidate(const detail::Problem& problem, const RobotState& start,
+                   const std::vector<RobotControl>& continuation, Rollout* best,
                    double* best_cost) {
   const PlannerOptions& opt = *problem.options;
   const Eigen::Vector2d goal = problem.goal.position_m;
@@ -324,6 +358,7 @@ bool bestCandidate(const detail::Problem& problem, const RobotState& start, Roll
     }
   }
   consider(brakingRollout(problem, start));
+  if (!continuation.empty()) consider(rollout(problem, start, continuation));
   return found;
 }
 
@@ -433,8 +468,8 @@ double trajectoryCost(const std::vector<RobotState>& trajectory,
 
 PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
                                   const std::vector<core::PredictedTrajectory>& predictions,
-                                  const PlanningWorld& world,
-                                  const PlannerOptions& options_in) const {
+                                  const PlanningWorld& world, const PlannerOptions& options_in,
+                                  const PlanResult* previous) const {
   const detail::BudgetClock clock(options_in.cpu_time_budget);
   const auto wall_start = std::chrono::steady_clock::now();
   auto wallMs = [&] {
@@ -498,6 +533,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
   double candidate_cost = 0.0;
   double rollout_ms = 0.0;
   Rollout candidate;
+  std::vector<RobotControl> continuation;
   if (reachedGoalOrHorizon(problem, start_full)) {
     found = rollout(problem, start, {});
     have_path = true;
@@ -505,9 +541,11 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
     result.status = PlanStatus::kTimeout;
   } else {
     const double candidates_start = clock.elapsedMs();
-    const bool have_candidate = bestCandidate(problem, start, &candidate, &candidate_cost);
-    // One exact rollout's cost, for the refinement's time budget (19 candidates were rolled out).
-    rollout_ms = (clock.elapsedMs() - candidates_start) / 19.0;
+    continuation = continuationControls(problem, start, previous);
+    const bool have_candidate =
+        bestCandidate(problem, start, continuation, &candidate, &candidate_cost);
+    // One exact rollout's cost, for the refinement's time budget (19 or 20 were rolled out).
+    rollout_ms = (clock.elapsedMs() - candidates_start) / (continuation.empty() ? 19.0 : 20.0);
     if (have_candidate && problem.first_solution_ms.load() < 0.0) {
       problem.first_solution_ms.store(clock.elapsedMs());
     }
@@ -544,12 +582,12 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
     Rollout fallback = brakingRollout(problem, start);
     bool escape = false;
     // Braking over delta: the least-risk manoeuvre instead (it may be braking again). Not on a
-    // timeout, nor when the deadline has no time left for its 49 rollouts.
+    // timeout, nor when the deadline has no time left for its 49 or 50 rollouts.
     const bool escape_time =
-        budget_mode || clock.elapsedMs() + 49.0 * rollout_ms < options.deadline_ms;
+        budget_mode || clock.elapsedMs() + 50.0 * rollout_ms < options.deadline_ms;
     if (!fallback.valid && result.status != PlanStatus::kTimeout && escape_time) {
       Rollout least;
-      if (leastRiskEscape(problem, start, &least) &&
+      if (leastRiskEscape(problem, start, continuation, &least) &&
           rolloutRiskSum(least) < rolloutRiskSum(fallback)) {
         fallback = least;
         escape = true;

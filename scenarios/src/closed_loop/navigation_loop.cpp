@@ -118,7 +118,10 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
     if (online_ != nullptr)
       pending_.insert(pending_.end(), out.predictions.begin(), out.predictions.end());
   }
-  out.plan = planner_.plan(robot, goal, out.predictions, world_, options_.planner);
+  out.plan = planner_.plan(robot, goal, out.predictions, world_, options_.planner,
+                          have_last_plan_ ? &last_plan_ : nullptr);
+  last_plan_ = out.plan;
+  have_last_plan_ = true;
   return out;
 }
 

@@ -208,7 +208,8 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
 
   double union_bound = 0.0;
   bool ended = false;
-  std::map<int, double> first_seen;  // when a cycle first observed each agent
+  // When a cycle first observed each agent, and the robot's speed then.
+  std::map<int, std::pair<double, double>> first_seen;
   while (!ended) {
     const double t = s.t_s;
     if (t >= t_end - 1e-9) {
@@ -225,7 +226,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
       break;
     }
     motion->beginCycle(t, c.predictions, risk_options, rng);
-    for (const auto& a : c.observation.agents) first_seen.emplace(a.id, t);
+    for (const auto& a : c.observation.agents) first_seen.emplace(a.id, std::make_pair(t, s.speed()));
     std::unique_ptr<planner::CrowdRisk> crowd_risk;
     if (r.has_promise && !c.predictions.empty())
       crowd_risk = std::make_unique<planner::CrowdRisk>(c.predictions, risk_options);
@@ -370,14 +371,17 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
         const double v_hit = speeds[j - 1] + a * (speeds[j] - speeds[j - 1]);
         r.collision_robot_stopped = v_hit <= options_.stopped_speed_mps;
         const auto seen = first_seen.find(hit_agent);
-        // Seen too late: no cycle observed the pedestrian a full replanning period before the
-        // contact (a recording that starts beside the robot), so no plan could react to it.
-        r.collision_unobserved = seen == first_seen.end() ||
-                                 seen->second > t_hit - options_.replan_period_s + 1e-9;
+        // Seen too late: from the first cycle that observed the pedestrian (a recording that
+        // starts beside the robot), one replanning period of reaction plus full braking from the
+        // robot's speed then would not have stopped the robot before the contact.
+        r.collision_unobserved =
+            seen == first_seen.end() ||
+            t_hit - seen->second.first <
+                options_.replan_period_s + seen->second.second / robot.max_accel_mps2 - 1e-9;
         std::ostringstream os;
         os << "pedestrian " << hit_agent << " at t = " << t_hit << " s (robot "
            << (r.collision_robot_stopped ? "standing" : "moving") << ", " << v_hit << " m/s"
-           << (r.collision_unobserved ? "; not observed a replanning period before" : "") << ")";
+           << (r.collision_unobserved ? "; seen too late to stop for" : "") << ")";
         r.message = os.str();
         ended = true;
       } else if (std::isfinite(t_static) && t_static <= t_goal) {

@@ -142,9 +142,16 @@ class RiskAwarePlanner final {
 
   /// Plans from `start` (its t_s is the plan's start time on the predictions' clock). Throws
   /// covnav::Error only for invalid options or predictions; every planning outcome is a status.
+  ///
+  /// `previous`, when given, is the plan being executed (a receding-horizon loop's last one):
+  /// its controls from start.t_s on, then braking to the horizon, are re-propagated from `start`
+  /// under the new predictions and checked like every candidate, so a plan that still holds is
+  /// never lost to a search that missed it, and, when nothing holds, its remainder is one of the
+  /// least-risk manoeuvres. A plan whose time span does not contain start.t_s is ignored.
   PlanResult plan(const RobotState& start, const PlanGoal& goal,
                   const std::vector<core::PredictedTrajectory>& predictions,
-                  const PlanningWorld& world, const PlannerOptions& options) const;
+                  const PlanningWorld& world, const PlannerOptions& options,
+                  const PlanResult* previous = nullptr) const;
 
   /// The known algorithm names.
   static const std::vector<std::string>& algorithms();

@@ -79,7 +79,8 @@ class NavigationLoop final {
   NavigationLoop& operator=(const NavigationLoop&) = delete;
 
   /// One cycle at robot.t_s (an online predictor first learns from the matured predictions of
-  /// earlier cycles). Cycles must come in time order. Throws covnav::Error when an oracle gets no
+  /// earlier cycles). The last cycle's plan is the planner's warm start (its remainder is one
+  /// candidate: RiskAwarePlanner::plan's `previous`). Cycles must come in time order. Throws covnav::Error when an oracle gets no
   /// future, or from the predictor or planner on invalid input; every planning outcome is a
   /// PlanResult status.
   NavigationCycle cycle(const std::vector<core::AgentTrack>& tracks,
@@ -105,6 +106,8 @@ class NavigationLoop final {
   NavigationLoopOptions options_;
   bool needs_future_ = false;
   planner::RiskAwarePlanner planner_;
+  planner::PlanResult last_plan_;  ///< the plan being executed (warm start of the next cycle)
+  bool have_last_plan_ = false;
   prediction::OnlinePredictor* online_ = nullptr;       ///< the same object as predictor_
   std::deque<core::PredictedTrajectory> pending_;       ///< predictions awaiting their truth
   std::size_t revealed_ = 0;

@@ -138,9 +138,10 @@ struct EpisodeResult {
   bool collision = false;                                            ///< with a pedestrian
   /// The robot was standing (speed <= stopped_speed_mps) when the pedestrian reached it.
   bool collision_robot_stopped = false;
-  /// No cycle had observed the pedestrian a full replanning period before the contact: it
-  /// appeared (its recording started) too close to the robot for any plan to react. Counted
-  /// apart.
+  /// Seen too late to stop for: the first cycle that observed the pedestrian came less than one
+  /// replanning period plus the robot's braking time (its speed then / max deceleration) before
+  /// the contact, or none did. It appeared (its recording started) too close to the robot for
+  /// any plan to stop in time. Counted apart.
   bool collision_unobserved = false;
   bool static_collision = false;
   int collision_agent = -1;
