@@ -8,6 +8,7 @@
 #   (default GROUP eth_ucy, shards 0 1 2 of 6). synthetic: the crossing and plaza sets;
 #   sampled: the ETH/UCY sets with pedestrians drawn from the predictions (self-consistency).
 #   ONLY: run just these method labels (two disjoint ONLY lists run side by side on two cores).
+#   "_sd_" labels plan under the shared-draw chain bound (--risk-temporal shared-draw).
 # Runs one job at a time under nice (a shared 2-core machine); for a cluster see
 # docs/closed_loop.md (Slurm array, GNU parallel).
 set -uo pipefail
@@ -48,6 +49,10 @@ if [ "$group" = eth_ucy ]; then
     "cv_margin0.4|--predictor cv --risk-model margin:0.4"
     "cv_margin0.5|--predictor cv --risk-model margin:0.5"
     "cv_margin0.6|--predictor cv --risk-model margin:0.6"
+    "cv_sd_d0.05|--predictor cv --delta 0.05 --risk-temporal shared-draw"
+    "oracle_sd_d0.05|--predictor oracle --delta 0.05 --risk-temporal shared-draw"
+    "sfm_fp_sd_d0.05|--predictor sfm_fp --delta 0.05 --risk-temporal shared-draw"
+    "covnet_gsm_sd_d0.05|--predictor covnet_gsm --delta 0.05 --risk-temporal shared-draw"
   )
 elif [ "$group" = synthetic ]; then
   methods=(

@@ -37,6 +37,7 @@ namespace sc = covnav::scenarios;
 
 struct RunArgs {
   std::vector<std::string> scenarios, predictors, risk_models, deltas_text;
+  std::string risk_temporal;
   std::size_t episodes = 0;
   std::string shard = "0/1";
   int jobs = 1;
@@ -87,6 +88,12 @@ sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
       throw UsageError("unknown predictor '" + p + "' (known: " + known + ")");
     }
   if (!a.risk_models.empty()) o.risk_models = a.risk_models;
+  if (!a.risk_temporal.empty()) {
+    if (a.risk_temporal != "any" && a.risk_temporal != "shared-draw")
+      throw UsageError("--risk-temporal: unknown temporal model '" + a.risk_temporal.substr(0, 40) +
+                       "' (known: any, shared-draw)");
+    o.risk_temporal = a.risk_temporal;
+  }
   if (!a.deltas_text.empty()) {
     o.deltas.clear();
     for (const auto& d : a.deltas_text) {  // checked by deltaRange() when parsed
@@ -127,6 +134,7 @@ pid_t spawnChild(const RunArgs& a, std::size_t index, std::size_t count, const s
   for (const auto& p : a.predictors) argv.insert(argv.end(), {"--predictor", p});
   for (const auto& m : a.risk_models) argv.insert(argv.end(), {"--risk-model", m});
   for (const auto& d : a.deltas_text) argv.insert(argv.end(), {"--delta", d});
+  if (!a.risk_temporal.empty()) argv.insert(argv.end(), {"--risk-temporal", a.risk_temporal});
   argv.insert(argv.end(),
               {"--episodes", std::to_string(a.episodes), "--shard",
                std::to_string(index) + "/" + std::to_string(count), "--jobs", "1", "--out", a.out,
@@ -324,6 +332,10 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
                   "chance (default) and/or margin:M (m); margin and none ignore --delta");
   app->add_option("--delta", a->deltas_text, "risk bound(s) in (0, 1) (default 0.05)")
       ->transform(deltaRange());
+  app->add_option("--risk-temporal", a->risk_temporal,
+                  "how a chance constraint adds up over time: any (Boole, every correlation) or "
+                  "shared-draw (the chain bound under one persistent error per pedestrian); "
+                  "default: the scenario's");
   app->add_option("--episodes", a->episodes, "the first N episodes of each scenario (0 = all)")
       ->transform(integerIn(0, 1000000));
   app->add_option("--shard", a->shard, "run shard I of N (I/N, tasks i with i % N == I)");

@@ -335,11 +335,11 @@ bool bestCandidate(const detail::Problem& problem, const RobotState& start,
                                      : Eigen::Vector2d(0, 1);
   const Eigen::Vector2d mid = start.position() + 0.5 * line;
   bool found = false;
-  auto consider = [&](const Rollout& r) {
+  auto consider = [&](const Rollout& r, double bonus = 0.0) {
     if (!r.valid || !r.reaches || r.states.size() < 2) return;
     if (!brakesClear(problem, r.states.back().robot)) return;
     const double cost =
-        trajectoryCost(robotStates(r), r.controls, rolloutRisk(r), problem.goal, opt);
+        trajectoryCost(robotStates(r), r.controls, rolloutRisk(r), problem.goal, opt) - bonus;
     if (!found || cost < *best_cost) {
       *best = r;
       *best_cost = cost;
@@ -358,7 +358,8 @@ bool bestCandidate(const detail::Problem& problem, const RobotState& start,
     }
   }
   consider(brakingRollout(problem, start));
-  if (!continuation.empty()) consider(rollout(problem, start, continuation));
+  // The plan being executed keeps its place unless another is cheaper by the commitment.
+  if (!continuation.empty()) consider(rollout(problem, start, continuation), opt.commitment_s);
   return found;
 }
 
@@ -412,6 +413,8 @@ std::string PlannerOptions::validate() const {
     os << "effort weight must be finite and >= 0, got " << effort_weight;
   else if (!(goal_bias >= 0.0 && goal_bias <= 1.0))
     os << "goal bias must be in [0, 1], got " << goal_bias;
+  else if (!(commitment_s >= 0.0 && commitment_s <= 100.0))
+    os << "commitment must be in [0, 100] s, got " << commitment_s;
   return os.str();
 }
 

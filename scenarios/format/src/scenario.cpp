@@ -410,7 +410,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
         pc, p,
         {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
          "risk_model", "risk_temporal", "horizon", "pedestrian_radius", "max_pedestrian_speed",
-         "risk_weight"});
+         "risk_weight", "commitment"});
     auto& o = s.planner;
     if (p["algorithm"].IsDefined())
       o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);
@@ -440,6 +440,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     parsed("risk_temporal", &planner::CrowdRiskOptions::parseTemporal);
     o.horizon_s = numberOr(pc, p, "horizon", o.horizon_s);
     o.risk_weight = numberOr(pc, p, "risk_weight", o.risk_weight);
+    o.commitment_s = numberOr(pc, p, "commitment", o.commitment_s);
     o.risk.pedestrian_radius_m = numberOr(pc, p, "pedestrian_radius", o.risk.pedestrian_radius_m);
     o.risk.max_pedestrian_speed_mps =
         numberOr(pc, p, "max_pedestrian_speed", o.risk.max_pedestrian_speed_mps);
@@ -558,6 +559,8 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
      << ", max_pedestrian_speed: " << num(p.risk.max_pedestrian_speed_mps);
   if (p.risk_weight != planner::PlannerOptions().risk_weight)
     os << ", risk_weight: " << num(p.risk_weight);
+  if (p.commitment_s != planner::PlannerOptions().commitment_s)
+    os << ", commitment: " << num(p.commitment_s);
   os << "}\n";
   const CrowdSource& c = s.crowd;
   if (c.kind == CrowdSource::Kind::kRecorded) {

@@ -39,6 +39,9 @@ std::string EvaluationOptions::validate() const {
     os << "the iteration budget must be at most 100000000";
   } else if (out_dir.empty()) {
     os << "no output folder given";
+  } else if (!risk_temporal.empty() && risk_temporal != "any" && risk_temporal != "shared-draw") {
+    os << "unknown temporal risk model '" << risk_temporal.substr(0, 40)
+       << "' (known: any, shared-draw)";
   } else {
     for (double d : deltas)
       if (!(d > 0.0 && d < 1.0)) {
@@ -103,6 +106,7 @@ ClosedLoopOptions taskLoopOptions(const EvaluationOptions& o, const Scenario& s,
   lo.models_dir = o.models_dir;
   lo.data_root = o.data_root;
   lo.planner.risk.parseModel(t.risk_model);
+  if (!o.risk_temporal.empty()) lo.planner.risk.parseTemporal(o.risk_temporal);
   if (std::isfinite(t.delta)) lo.planner.delta = t.delta;
   lo.planner.iterations = o.iterations;
   lo.planner.deadline_ms = o.cpu_deadline_ms;

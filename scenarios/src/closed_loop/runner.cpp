@@ -147,6 +147,9 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   r.episode = index;
   r.predictor = options_.predictor;
   r.risk_model = options_.planner.risk.modelName();
+  if (options_.planner.risk.kind == planner::RiskModelKind::kChance &&
+      options_.planner.risk.temporal != planner::TemporalModel::kAny)
+    r.risk_model += " " + options_.planner.risk.temporalName();
   r.oracle = isOracleLoopPredictor(options_.predictor);
   r.motion = pedestrianMotionName(options_.motion);
   r.has_promise = options_.planner.risk.kind == planner::RiskModelKind::kChance &&

@@ -54,6 +54,10 @@ struct PlannerOptions {
   double risk_weight = 100.0;        ///< w of the objective, seconds per unit of probability
   double effort_weight = 0.1;        ///< weight of the normalized control effort
   double goal_bias = 0.1;            ///< share of samples drawn in the goal region
+  /// Hysteresis of a receding-horizon loop, seconds of objective (>= 0): the previous plan's
+  /// continuation (plan()'s `previous`) is ranked as if this much cheaper, so the robot switches
+  /// to another plan only when that one is better by more than this.
+  double commitment_s = 0.0;
   /// OMPL's random seed, process-wide: applied once, by the first plan() of the process
   /// (OMPL fixes it when its first generator is created). 0 leaves OMPL's own seed.
   std::uint32_t seed = 1;

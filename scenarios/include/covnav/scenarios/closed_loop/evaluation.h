@@ -21,6 +21,9 @@ struct EvaluationOptions {
   /// once per episode (delta recorded as null).
   std::vector<std::string> risk_models = {"chance"};
   std::vector<double> deltas = {0.05};
+  /// How a chance constraint adds up over time, "any" or "shared-draw" (planner::TemporalModel);
+  /// empty = each scenario's own. Recorded in the episodes' risk_model ("chance shared-draw").
+  std::string risk_temporal;
   std::size_t episodes = 0;  ///< the first N of each scenario's episodes; 0 = all
   std::size_t shard_index = 0, shard_count = 1;  ///< this process runs tasks i % count == index
   std::string data_root, models_dir;
