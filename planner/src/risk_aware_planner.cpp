@@ -590,8 +590,10 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
         budget_mode || clock.elapsedMs() + 50.0 * rollout_ms < options.deadline_ms;
     if (!fallback.valid && result.status != PlanStatus::kTimeout && escape_time) {
       Rollout least;
+      // A braking that hits a wall loses to any manoeuvre clear of it (its risk sum stops
+      // growing where it is blocked, so the sums do not compare).
       if (leastRiskEscape(problem, start, continuation, &least) &&
-          rolloutRiskSum(least) < rolloutRiskSum(fallback)) {
+          (!fallback.static_ok || rolloutRiskSum(least) < rolloutRiskSum(fallback))) {
         fallback = least;
         escape = true;
       }
