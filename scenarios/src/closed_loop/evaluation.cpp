@@ -256,7 +256,9 @@ ReportFiles writeReport(const std::vector<std::string>& folders, const std::stri
      << episodes.size() << " episodes from " << folders.size()
      << " folder(s). Collision: robot and pedestrian discs overlap at any instant (continuous "
         "time); \"standing / unseen\": of those, the robot was at most 0.05 m/s at the contact "
-        "(a replayed pedestrian walked into it) / no earlier cycle had observed the pedestrian. "
+        "(a replayed pedestrian walked into it) / the pedestrian was seen too late to stop for "
+        "(first observed less than a replanning period plus the braking time before the "
+        "contact). "
         "Promised: the mean over episodes of the lower "
         "estimate (largest per-instant probability) and of the union bound over the executed "
         "plan segments. Intervals: Clopper-Pearson 95 %.\n"
