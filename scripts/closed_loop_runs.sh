@@ -4,9 +4,10 @@
 # Resumable: `covnav run` skips episodes already in a shard's file, so rerunning this script
 # continues where it stopped. Wall times go to results/closed_loop/wall_times.tsv.
 #
-# Usage: [GROUP=eth_ucy|synthetic|sampled] [ONLY="label ..."] scripts/closed_loop_runs.sh [SHARD...]
-#   (default GROUP eth_ucy, shards 0 1 2 of 6). synthetic: the crossing and plaza sets;
-#   sampled: the ETH/UCY sets with pedestrians drawn from the predictions (self-consistency).
+# Usage: [GROUP=eth_ucy|synthetic|sampled|reactive] [ONLY="label ..."] scripts/closed_loop_runs.sh
+#   [SHARD...] (default GROUP eth_ucy, shards 0 1 2 of 6). synthetic: the crossing and plaza sets;
+#   sampled: the ETH/UCY sets with pedestrians drawn from the predictions (self-consistency);
+#   reactive: the ETH/UCY sets with pedestrians simulated by the SFM, reacting to the robot.
 #   ONLY: run just these method labels (two disjoint ONLY lists run side by side on two cores).
 #   "_sd_" labels plan under the shared-draw chain bound (--risk-temporal shared-draw).
 # Runs one job at a time under nice (a shared 2-core machine); for a cluster see
@@ -20,6 +21,7 @@ sets=(scenarios/data/closed_loop/{eth,hotel,univ,zara1,zara2}.yaml)
 [ "$group" = synthetic ] && sets=(scenarios/data/closed_loop/{crossing,plaza}.yaml)
 extra=()
 [ "$group" = sampled ] && extra=(--motion sampled)
+[ "$group" = reactive ] && extra=(--motion reactive)
 mkdir -p "$out"
 times=results/closed_loop/wall_times.tsv
 [ -s "$times" ] || printf 'method\tshard\tepisodes\twall_s\tfinished_utc\n' > "$times"
@@ -53,6 +55,45 @@ if [ "$group" = eth_ucy ]; then
     "oracle_sd_d0.05|--predictor oracle --delta 0.05 --risk-temporal shared-draw"
     "sfm_fp_sd_d0.05|--predictor sfm_fp --delta 0.05 --risk-temporal shared-draw"
     "covnet_gsm_sd_d0.05|--predictor covnet_gsm --delta 0.05 --risk-temporal shared-draw"
+    # every other registered predictor (recommended is covnet_gsm; the sfm_*gtgoal oracles need
+    # the true future of the evaluation windows and have no loop form)
+    "linear_d0.05|--predictor linear --delta 0.05"
+    "linear_d0.01|--predictor linear --delta 0.01"
+    "sfm_cvgoal_d0.05|--predictor sfm_cvgoal --delta 0.05"
+    "sfm_cvgoal_d0.01|--predictor sfm_cvgoal --delta 0.01"
+    "sfm_fp_cvgoal_d0.05|--predictor sfm_fp_cvgoal --delta 0.05"
+    "sfm_fp_cvgoal_d0.01|--predictor sfm_fp_cvgoal --delta 0.01"
+    "sfm_fp_q_cvgoal_d0.05|--predictor sfm_fp_q_cvgoal --delta 0.05"
+    "sfm_fp_q_cvgoal_d0.01|--predictor sfm_fp_q_cvgoal --delta 0.01"
+    "sfm_goal_d0.05|--predictor sfm_goal --delta 0.05"
+    "sfm_goal_d0.01|--predictor sfm_goal --delta 0.01"
+    "sfm_fp_q_d0.05|--predictor sfm_fp_q --delta 0.05"
+    "sfm_fp_q_d0.01|--predictor sfm_fp_q --delta 0.01"
+    "covnet_k_d0.05|--predictor covnet_k --delta 0.05"
+    "covnet_k_d0.01|--predictor covnet_k --delta 0.01"
+    "covnet_cv_d0.05|--predictor covnet_cv --delta 0.05"
+    "covnet_cv_d0.01|--predictor covnet_cv --delta 0.01"
+    "covnet_mix_d0.05|--predictor covnet_mix --delta 0.05"
+    "covnet_mix_d0.01|--predictor covnet_mix --delta 0.01"
+    "covnet_conf_d0.05|--predictor covnet_conf --delta 0.05"
+    "covnet_conf_d0.01|--predictor covnet_conf --delta 0.01"
+    "covnet_aci_d0.05|--predictor covnet_aci --delta 0.05"
+    "covnet_aci_d0.01|--predictor covnet_aci --delta 0.01"
+    "cv_gsm_d0.05|--predictor cv_gsm --delta 0.05"
+    "cv_gsm_d0.01|--predictor cv_gsm --delta 0.01"
+    "cv_conf_d0.05|--predictor cv_conf --delta 0.05"
+    "cv_conf_d0.01|--predictor cv_conf --delta 0.01"
+    "cv_aci_d0.05|--predictor cv_aci --delta 0.05"
+    "cv_aci_d0.01|--predictor cv_aci --delta 0.01"
+    "cv_ogsm_d0.05|--predictor cv_ogsm --delta 0.05"
+    "cv_ogsm_d0.01|--predictor cv_ogsm --delta 0.01"
+    "social_lstm_sampled_d0.05|--predictor social_lstm_sampled --delta 0.05"
+    "social_lstm_sampled_d0.01|--predictor social_lstm_sampled --delta 0.01"
+    "trajectron_top_d0.05|--predictor trajectron_top --delta 0.05"
+    "trajectron_top_d0.01|--predictor trajectron_top --delta 0.01"
+    "covnet_ogsm_d0.01|--predictor covnet_ogsm --delta 0.01"
+    "social_lstm_d0.01|--predictor social_lstm --delta 0.01"
+    "trajectron_d0.01|--predictor trajectron --delta 0.01"
   )
 elif [ "$group" = synthetic ]; then
   methods=(
@@ -61,6 +102,13 @@ elif [ "$group" = synthetic ]; then
     "covnet_d0.05|--predictor covnet --delta 0.05"
     "sfm_fp_d0.05|--predictor sfm_fp --delta 0.05"
     "covnet_gsm_d0.05|--predictor covnet_gsm --delta 0.05"
+    "none|--predictor none"
+  )
+elif [ "$group" = reactive ]; then
+  methods=(
+    "cv_d0.05|--predictor cv --delta 0.05"
+    "covnet_gsm_d0.05|--predictor covnet_gsm --delta 0.05"
+    "sfm_fp_d0.05|--predictor sfm_fp --delta 0.05"
     "none|--predictor none"
   )
 else

@@ -615,8 +615,7 @@ std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
   }
   os << "<text x='10' y='" << h + 22
      << "'>Dot: all collisions (open: none); diamond: avoidable ones (robot moving, pedestrian "
-        "seen "
-        "before).</text>\n<text x='10' y='"
+        "seen in time to stop for).</text>\n<text x='10' y='"
      << h + 36
      << "'>Bars: lower estimate to union bound (x), Clopper-Pearson 95 % (y).</text>\n</svg>\n";
   return os.str();
