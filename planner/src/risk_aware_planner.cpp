@@ -34,6 +34,14 @@ struct Rollout {
   bool static_ok = true;  // every step in bounds and clear of static obstacles (any risk)
 };
 
+/// Full braking over one propagation step of `step_s`; a double integrator slow enough to stop
+/// within the step gets the deceleration that stops it exactly there.
+RobotControl stepBrakingControl(const RobotOptions& robot, const RobotState& s, double step_s) {
+  if (robot.kind == RobotKind::kDoubleIntegrator && s.speed() <= robot.max_accel_mps2 * step_s)
+    return {-s.vx_mps / step_s, -s.vy_mps / step_s};
+  return brakingControl(robot, s);
+}
+
 bool reachedGoalOrHorizon(const detail::Problem& problem, const detail::FullState& s) {
   return s.robot.t_s >= problem.t_end - 1e-9 ||
          (s.robot.position() - problem.goal.position_m).norm() <= problem.goal.tolerance_m;
@@ -55,9 +63,7 @@ bool brakesClear(const detail::Problem& problem, const RobotState& s) {
   std::vector<RobotState> samples;
   const int n = static_cast<int>(std::ceil(s.speed() / (robot.max_accel_mps2 * step))) + 1;
   for (int k = 0; k < n && x.speed() > 1e-6; ++k) {
-    RobotControl u = brakingControl(robot, x);
-    if (robot.kind == RobotKind::kDoubleIntegrator && x.speed() <= robot.max_accel_mps2 * step)
-      u = {-x.vx_mps / step, -x.vy_mps / step};
+    const RobotControl u = stepBrakingControl(robot, x, step);
     x = propagate(robot, x, u, step, opt.integration_step_s, &samples);
     for (const RobotState& q : samples) {
       if (!problem.world->inBounds(q.position()) ||
@@ -118,11 +124,7 @@ Rollout brakingRollout(const detail::Problem& problem, const RobotState& start) 
   std::vector<RobotControl> controls;
   RobotState s = start;
   for (int k = 0; k < n; ++k) {
-    RobotControl u = brakingControl(opt.robot, s);
-    if (opt.robot.kind == RobotKind::kDoubleIntegrator &&
-        s.speed() <= opt.robot.max_accel_mps2 * step) {
-      u = {-s.vx_mps / step, -s.vy_mps / step};  // stops exactly within this step
-    }
+    const RobotControl u = stepBrakingControl(opt.robot, s, step);
     controls.push_back(u);
     s = propagate(opt.robot, s, u, step, opt.integration_step_s);
   }
@@ -307,13 +309,7 @@ std::vector<RobotControl> continuationControls(const detail::Problem& problem,
   const int n = std::max(1, static_cast<int>(std::ceil((problem.t_end - start.t_s) / step - 1e-9)));
   RobotState s = start;
   for (int k = 0; k < n; ++k) {
-    if (k >= static_cast<int>(out.size())) {
-      RobotControl u = brakingControl(opt.robot, s);
-      if (opt.robot.kind == RobotKind::kDoubleIntegrator &&
-          s.speed() <= opt.robot.max_accel_mps2 * step)
-        u = {-s.vx_mps / step, -s.vy_mps / step};
-      out.push_back(u);
-    }
+    if (k >= static_cast<int>(out.size())) out.push_back(stepBrakingControl(opt.robot, s, step));
     s = propagate(opt.robot, s, out[static_cast<std::size_t>(k)], step, opt.integration_step_s);
   }
   out.resize(static_cast<std::size_t>(n));
