@@ -51,6 +51,10 @@ if [ "$group" = eth_ucy ]; then
     "cv_margin0.4|--predictor cv --risk-model margin:0.4"
     "cv_margin0.5|--predictor cv --risk-model margin:0.5"
     "cv_margin0.6|--predictor cv --risk-model margin:0.6"
+    # the conformal set constraint (issue 11): alpha 0.02 per agent and grid instant, the
+    # smallest level every split's calibration pedestrians support is 0.0132 (univ)
+    "covnet_conf_set0.02|--predictor covnet_conf --risk-model set:0.02"
+    "cv_conf_set0.02|--predictor cv_conf --risk-model set:0.02"
     "cv_sd_d0.05|--predictor cv --delta 0.05 --risk-temporal shared-draw"
     "oracle_sd_d0.05|--predictor oracle --delta 0.05 --risk-temporal shared-draw"
     "sfm_fp_sd_d0.05|--predictor sfm_fp --delta 0.05 --risk-temporal shared-draw"

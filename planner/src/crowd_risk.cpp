@@ -21,6 +21,52 @@ constexpr double kChainFloor = 1e-6;
 // The chain quadrature's absolute tolerance floor (its error estimate is added to each term).
 constexpr double kChainTolerance = 1e-7;
 std::atomic<std::uint64_t> next_instance_id{1};
+
+// Whether the disc of `radius` about p meets the ellipse {x : (x - mu)' S^-1 (x - mu) <= c2}
+// (S = [sxx sxy; sxy syy] positive definite; a degenerate S is treated as its mean point
+// inflated by the larger axis). The distance from p to the ellipse is found in its principal
+// frame by bisection on the Lagrange multiplier of the nearest point (monotone, 80 halvings:
+// far below a micrometre).
+bool discMeetsEllipse(double mx, double my, double sxx, double sxy, double syy, double c2,
+                      const Eigen::Vector2d& p, double radius) {
+  const double dx = p.x() - mx, dy = p.y() - my;
+  const double d = std::hypot(dx, dy);
+  if (d <= radius) return true;
+  const double half_tr = 0.5 * (sxx + syy);
+  const double root = std::hypot(0.5 * (sxx - syy), sxy);
+  const double l1 = half_tr + root, l2 = std::max(0.0, half_tr - root);
+  const double a = std::sqrt(c2 * std::max(0.0, l1)), b = std::sqrt(c2 * l2);
+  if (d - a > radius) return false;  // beyond the major axis
+  // Principal direction of l1.
+  double ex = 1.0, ey = 0.0;
+  if (root > 0.0) {
+    ex = l1 - syy;
+    ey = sxy;
+    if (std::abs(ex) + std::abs(ey) == 0.0) {
+      ex = sxy;
+      ey = l1 - sxx;
+    }
+    const double n = std::hypot(ex, ey);
+    ex /= n;
+    ey /= n;
+  }
+  const double u = std::abs(ex * dx + ey * dy), v = std::abs(-ey * dx + ex * dy);
+  if (!(b > 0.0)) {
+    // A segment of half-length a along the major axis.
+    return std::hypot(std::max(0.0, u - a), v) <= radius;
+  }
+  if ((u / a) * (u / a) + (v / b) * (v / b) <= 1.0) return true;  // p inside the set
+  const double a2 = a * a, b2 = b * b;
+  double lo = 0.0, hi = std::sqrt(a2 * u * u + b2 * v * v);
+  for (int i = 0; i < 80; ++i) {
+    const double t = 0.5 * (lo + hi);
+    const double fu = a * u / (t + a2), fv = b * v / (t + b2);
+    (fu * fu + fv * fv > 1.0 ? lo : hi) = t;
+  }
+  const double t = 0.5 * (lo + hi);
+  const double x = a2 * u / (t + a2), y = b2 * v / (t + b2);
+  return std::hypot(u - x, v - y) <= radius;
+}
 }  // namespace
 
 RobotInterval chordInterval(double t1_s, double t2_s, const Eigen::Vector2d& p1_m,
@@ -58,7 +104,25 @@ void CrowdRiskOptions::parseModel(const std::string& spec) {
     margin_m = m;
     return;
   }
-  throw Error("unknown risk model '" + spec.substr(0, 40) + "' (known: chance, margin:M)");
+  const std::string set_prefix = "set:";
+  if (spec.rfind(set_prefix, 0) == 0) {
+    const std::string number = spec.substr(set_prefix.size());
+    std::size_t used = 0;
+    double a = std::numeric_limits<double>::quiet_NaN();
+    try {
+      a = std::stod(number, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != number.size() || number.empty() || !(a > 0.0 && a < 1.0))
+      throw Error("risk model '" + spec.substr(0, 40) +
+                  "': the set's miscoverage must be a number in (0, 1) (e.g. set:0.0111)");
+    kind = RiskModelKind::kSet;
+    set_alpha = a;
+    return;
+  }
+  throw Error("unknown risk model '" + spec.substr(0, 40) +
+              "' (known: chance, margin:M, set:A)");
 }
 
 void CrowdRiskOptions::parseTemporal(const std::string& spec) {
@@ -79,7 +143,10 @@ std::string CrowdRiskOptions::temporalName() const {
 std::string CrowdRiskOptions::modelName() const {
   if (kind == RiskModelKind::kChance) return "chance";
   std::ostringstream os;
-  os << "margin:" << margin_m;
+  if (kind == RiskModelKind::kSet)
+    os << "set:" << set_alpha;
+  else
+    os << "margin:" << margin_m;
   return os.str();
 }
 
@@ -93,6 +160,10 @@ std::string CrowdRiskOptions::validate() const {
     os << "max pedestrian speed must be finite and >= 0, got " << max_pedestrian_speed_mps;
   else if (!(margin_m >= 0.0) || !std::isfinite(margin_m))
     os << "margin must be finite and >= 0, got " << margin_m;
+  else if (!(set_alpha > 0.0 && set_alpha < 1.0))
+    os << "set miscoverage must be in (0, 1), got " << set_alpha;
+  else if (kind == RiskModelKind::kSet && temporal != TemporalModel::kAny)
+    os << "the set model combines instants by Boole's bound: temporal model 'any' only";
   else if (!(screen_probability >= 0.0) || !(screen_probability < 1e-3))
     os << "screen probability must be in [0, 1e-3), got " << screen_probability;
   return os.str();
@@ -191,6 +262,13 @@ double CrowdRisk::componentDiscRisk(const Component& c, const Eigen::Vector2d& p
     const double r = radius + options_.margin_m;
     return d2 <= r * r ? 1.0 : 0.0;
   }
+  if (options_.kind == RiskModelKind::kSet) {
+    // A constraint: meeting the set is as bad as a certain collision.
+    return discMeetsEllipse(c.mx, c.my, c.sxx, c.sxy, c.syy, -2.0 * std::log(options_.set_alpha),
+                            p, radius)
+               ? 1.0
+               : 0.0;
+  }
   const double bound = screenBound(c, p, radius);
   if (bound < options_.screen_probability) return bound;
   Eigen::Matrix2d cov;
@@ -200,6 +278,12 @@ double CrowdRisk::componentDiscRisk(const Component& c, const Eigen::Vector2d& p
 
 double CrowdRisk::discRisk(const std::vector<Component>& comps, const Eigen::Vector2d& p,
                            double radius) const {
+  if (options_.kind == RiskModelKind::kSet) {
+    // The union of the components' sets.
+    for (const auto& c : comps)
+      if (componentDiscRisk(c, p, radius) > 0.0) return 1.0;
+    return 0.0;
+  }
   double total = 0.0, weight_sum = 0.0;
   for (const auto& c : comps) weight_sum += c.w;
   for (const auto& c : comps) total += c.w / weight_sum * componentDiscRisk(c, p, radius);
@@ -223,6 +307,19 @@ double CrowdRisk::intervalRisk(double t1_s, double t2_s, const Eigen::Vector2d& 
                         std::max(0.0, robot_travel_m) +
                         options_.max_pedestrian_speed_mps * 0.5 * std::abs(t2_s - t1_s);
   thread_local std::vector<Component> comps;
+  if (options_.kind == RiskModelKind::kSet) {
+    // The set is calibrated at the grid instants only: check the one nearest the midpoint, the
+    // pedestrian's reach inflated to the interval's farther end from it.
+    for (const auto& a : agents_) {
+      const double tk = setInstant(a, tm);
+      const double reach = std::max(std::abs(t1_s - tk), std::abs(t2_s - tk));
+      const double r = options_.robot_radius_m + options_.pedestrian_radius_m +
+                       std::max(0.0, robot_travel_m) + options_.max_pedestrian_speed_mps * reach;
+      componentsAt(a, tk, &comps);
+      if (discRisk(comps, p_mid, r) > 0.0) return 1.0;
+    }
+    return 0.0;
+  }
   double total = 0.0;
   for (const auto& a : agents_) {
     componentsAt(a, tm, &comps);
@@ -390,6 +487,24 @@ double CrowdRisk::intervalRisk(const RobotInterval& iv, const RiskEvent& previou
   }
   if (next.offset.size() == agents_.size() + 1) std::swap(last, next);
   return std::min(total, 1.0);
+}
+
+double CrowdRisk::setInstant(const Agent& a, double t_s) {
+  const double n = static_cast<double>(a.steps.size());
+  const double k = std::clamp(std::round((t_s - a.t0) / a.dt), 1.0, n);
+  return a.t0 + k * a.dt;
+}
+
+double CrowdRisk::setBound(double t1_s, double t2_s) const {
+  if (options_.kind != RiskModelKind::kSet || !(t2_s >= t1_s)) return 0.0;
+  double instants = 0.0;
+  for (const auto& a : agents_) {
+    const double n = static_cast<double>(a.steps.size());
+    const double k1 = std::clamp(std::round((t1_s - a.t0) / a.dt), 1.0, n);
+    const double k2 = std::clamp(std::round((t2_s - a.t0) / a.dt), 1.0, n);
+    instants += k2 - k1 + 1.0;
+  }
+  return std::min(1.0, options_.set_alpha * instants);
 }
 
 double CrowdRisk::instantRisk(double t_s, const Eigen::Vector2d& p_world) const {

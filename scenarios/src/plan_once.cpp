@@ -71,6 +71,12 @@ prediction::Observation observeAt(const core::Scene& crowd, double t, double dt,
   return prediction::resampleObservation(present, t, grid);
 }
 
+prediction::PredictorOptions predictorOptionsFor(const planner::CrowdRiskOptions& risk) {
+  prediction::PredictorOptions o;
+  if (risk.kind == planner::RiskModelKind::kSet) o.alpha = risk.set_alpha;
+  return o;
+}
+
 PlanOnceReport planOnce(const Scenario& s, const PlanOnceOptions& o) {
   if (o.episode >= s.episodes.size())
     throw Error("scenario " + s.path + " has " + std::to_string(s.episodes.size()) +
@@ -83,7 +89,8 @@ PlanOnceReport planOnce(const Scenario& s, const PlanOnceOptions& o) {
   const std::string name = o.predictor.empty() ? s.predictor : o.predictor;
   const std::string set = o.model_set.empty() ? defaultModelSet(s) : o.model_set;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto predictor = prediction::makePredictor(name, o.models_dir, set);
+  const auto predictor =
+      prediction::makePredictor(name, o.models_dir, set, predictorOptionsFor(s.planner.risk));
   if (!r.observation.agents.empty()) r.predictions = predictor->predict(r.observation);
   r.prediction_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -125,6 +125,75 @@ TEST(CrowdRisk, ParsesMarginModel) {
   EXPECT_EQ(o.kind, RiskModelKind::kChance);
 }
 
+TEST(CrowdRisk, ParsesSetModel) {
+  CrowdRiskOptions o;
+  o.parseModel("set:0.02");
+  EXPECT_EQ(o.kind, RiskModelKind::kSet);
+  EXPECT_DOUBLE_EQ(o.set_alpha, 0.02);
+  EXPECT_EQ(o.modelName(), "set:0.02");
+  EXPECT_TRUE(o.validate().empty());
+  for (const char* bad : {"set:", "set:0", "set:1", "set:-0.1", "set:0.1x", "set:nan"})
+    EXPECT_THROW(o.parseModel(bad), Error) << bad;
+  o.parseTemporal("shared-draw");  // the set model adds up instants by Boole only
+  EXPECT_NE(o.validate().find("'any' only"), std::string::npos);
+}
+
+// The set model's test "does the robot disc meet the ellipse {d^2 <= -2 ln alpha}" against a
+// dense sampling of the ellipse and its inside, for random shapes, orientations and points; and
+// its bound: alpha per agent and grid instant.
+TEST(CrowdRisk, SetModelAvoidsTheEllipseExactlyAndBoundsByAlphaPerInstant) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double alpha = 0.01, c = std::sqrt(-2.0 * std::log(alpha));
+  int met = 0, missed = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const double s1 = 0.05 + 0.6 * u(rng), s2 = 0.05 + 0.6 * u(rng), th = M_PI * u(rng);
+    Eigen::Matrix2d rot;
+    rot << std::cos(th), -std::sin(th), std::sin(th), std::cos(th);
+    const Eigen::Matrix2d cov = rot * Eigen::Vector2d(s1 * s1, s2 * s2).asDiagonal() * rot.transpose();
+    core::PredictedTrajectory p;
+    p.agent_id = 1;
+    p.t0_s = 0.0;
+    p.dt_s = 0.4;
+    for (int k = 1; k <= 12; ++k) p.steps.emplace_back(core::Gaussian2({1.0, -0.5}, cov));
+    CrowdRiskOptions o;
+    o.parseModel("set:0.01");
+    o.robot_radius_m = 0.3;
+    o.pedestrian_radius_m = 0.2;
+    const CrowdRisk crowd({p}, o);
+    const Eigen::Vector2d q(1.0 + 6.0 * (u(rng) - 0.5), -0.5 + 6.0 * (u(rng) - 0.5));
+    // Distance from q to the filled ellipse by sampling its boundary (the inside is nearer only
+    // when q is inside).
+    const Eigen::Vector2d local = rot.transpose() * (q - Eigen::Vector2d(1.0, -0.5));
+    const double a = c * s1, b = c * s2;
+    double dist = std::numeric_limits<double>::infinity();
+    if ((local.x() / a) * (local.x() / a) + (local.y() / b) * (local.y() / b) <= 1.0) dist = 0.0;
+    for (int i = 0; i < 8000 && dist > 0.0; ++i) {
+      const double phi = 2.0 * M_PI * i / 8000.0;
+      dist = std::min(dist, (local - Eigen::Vector2d(a * std::cos(phi), b * std::sin(phi))).norm());
+    }
+    if (std::abs(dist - 0.5) < 2e-3) continue;  // too close to call by sampling
+    const double r = crowd.instantRisk(2.0, q);
+    EXPECT_EQ(r, dist <= 0.5 ? 1.0 : 0.0) << "trial " << trial << " dist " << dist;
+    (dist <= 0.5 ? met : missed) += 1;
+    // The interval bound uses the nearest grid instant (2.0) with the reach to the far end.
+    if (dist > 0.5 + 2.0 * 0.25 + 1e-3) EXPECT_EQ(crowd.intervalRisk(1.9, 2.15, q, 0.0), 0.0);
+    if (dist <= 0.5) EXPECT_EQ(crowd.intervalRisk(1.9, 2.15, q, 0.0), 1.0);
+  }
+  EXPECT_GT(met, 50);
+  EXPECT_GT(missed, 50);
+  // Two agents, checked over [0.3, 1.3]: grid instants 0.4, 0.8, 1.2 nearest -> 3 each.
+  CrowdRiskOptions o;
+  o.parseModel("set:0.01");
+  const CrowdRisk two({constantVelocity(1, {0, 0}, {1, 0}, 0.2),
+                       constantVelocity(2, {3, 0}, {-1, 0}, 0.2)},
+                      o);
+  EXPECT_NEAR(two.setBound(0.3, 1.3), 0.01 * 2 * 3, 1e-15);
+  EXPECT_NEAR(two.setBound(0.0, 0.1), 0.01 * 2 * 1, 1e-15);  // the first instant, 0.4
+  CrowdRiskOptions chance;
+  EXPECT_EQ(CrowdRisk({constantVelocity(1, {0, 0}, {1, 0}, 0.2)}, chance).setBound(0.0, 4.8), 0.0);
+}
+
 // A fast pedestrian (1.9 m/s) crosses the robot's position between two checked instants: the
 // instants alone see almost no risk, the continuous-time interval bound sees the collision.
 TEST(CrowdRisk, IntervalBoundCatchesCollisionBetweenInstants) {

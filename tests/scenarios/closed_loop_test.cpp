@@ -171,6 +171,36 @@ TEST(ClosedLoop, ShortEpisodeOnASyntheticScenario) {
   EXPECT_THROW(runner.run(99), Error);
 }
 
+// The set model (risk model set:A) with a conformal predictor: the predictor is built at A (a
+// level below what its 133 calibration pedestrians support is refused), and the promise is A per
+// predicted agent and grid instant the executed span was checked at, not delta.
+TEST(ClosedLoop, SetModelPromisesAlphaPerAgentAndInstant) {
+  const Scenario s = parseScenario(hall(4, kEpisodes), "hall.yaml", ".");
+  ClosedLoopOptions o = fastOptions(s, "cv_conf");
+  o.planner.risk.parseModel("set:0.02");
+  const ClosedLoopRunner runner(s, o);
+  const EpisodeResult r = runner.run(0);
+  EXPECT_NE(r.status, EpisodeStatus::kError) << r.message;
+  EXPECT_EQ(r.risk_model, "set:0.02");
+  EXPECT_TRUE(r.has_promise);
+  EXPECT_TRUE(std::isnan(r.delta));
+  double bound = 0.0;
+  int checked = 0;
+  for (const auto& c : r.cycle_log) {
+    bound += c.risk_bound;
+    // Every predicted agent's set at one grid instant at least, per executed cycle.
+    if (c.pedestrians > 0) {
+      EXPECT_GE(c.risk_bound, 0.02 * c.pedestrians - 1e-12) << c.t_s;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
+  EXPECT_NEAR(r.promised_risk, std::min(1.0, bound), 1e-12);
+  ClosedLoopOptions too_small = o;
+  too_small.planner.risk.parseModel("set:0.001");
+  EXPECT_THROW(ClosedLoopRunner(s, too_small), Error);
+}
+
 /// Everything of a result but the latencies (which are measured, not replayed).
 std::string withoutTimings(EpisodeResult r) {
   for (auto& c : r.cycle_log) c.prediction_ms = c.planning_ms = c.refine_ms = 0.0;

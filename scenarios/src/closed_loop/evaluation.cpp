@@ -78,7 +78,7 @@ std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& o,
         planner::CrowdRiskOptions r;
         r.parseModel(m);
         std::vector<double> deltas = o.deltas;
-        if (p == kNoPredictorName || r.kind == planner::RiskModelKind::kMargin)
+        if (p == kNoPredictorName || r.kind != planner::RiskModelKind::kChance)
           deltas = {std::numeric_limits<double>::quiet_NaN()};
         for (double d : deltas)
           for (std::size_t e = 0; e < n; ++e) out.push_back({si, p, r.modelName(), d, e});

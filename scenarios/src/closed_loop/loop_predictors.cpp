@@ -59,7 +59,8 @@ std::vector<std::string> loopPredictorNames() {
 
 std::unique_ptr<prediction::Predictor> makeLoopPredictor(const std::string& name,
                                                          const std::string& models_dir,
-                                                         const std::string& model_set) {
+                                                         const std::string& model_set,
+                                                         const prediction::PredictorOptions& options) {
   if (name == kNoPredictorName) return nullptr;
   auto& registry = prediction::PredictorRegistry::instance();
   if (name == FuturePredictor::kName && !registry.contains(name))
@@ -69,7 +70,7 @@ std::unique_ptr<prediction::Predictor> makeLoopPredictor(const std::string& name
     for (const auto& n : loopPredictorNames()) known += (known.empty() ? "" : ", ") + n;
     throw Error("unknown predictor '" + name.substr(0, 40) + "' (known here: " + known + ")");
   }
-  return prediction::makePredictor(name, models_dir, model_set);
+  return prediction::makePredictor(name, models_dir, model_set, options);
 }
 
 bool isOracleLoopPredictor(const std::string& name) {

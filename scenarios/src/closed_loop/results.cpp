@@ -503,7 +503,7 @@ std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
   std::ostringstream os;
   for (const auto& [d, list] : by_delta) {
     os << "\n"
-       << (d > 1.0 ? "Without a delta (static-only `none`, mean-plus-margin)"
+       << (d > 1.0 ? "Without a delta (static-only `none`, mean-plus-margin, conformal sets)"
                    : "delta = " + fmtDelta(d))
        << "\n\n| predictor | scenario | episodes | success % (95 % CI) | collision % (95 % CI) | "
           "standing / unseen | avoidable % (95 % CI) | promised % (estimate .. bound) | time to "

@@ -126,7 +126,8 @@ ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, ClosedLoopOptions options)
   if (options_.predictor == FuturePredictor::kName)
     predictor_ = std::make_unique<FuturePredictor>(options_.oracle_sigma_m);
   else
-    predictor_ = makeLoopPredictor(options_.predictor, options_.models_dir, set);
+    predictor_ = makeLoopPredictor(options_.predictor, options_.models_dir, set,
+                                   predictorOptionsFor(options_.planner.risk));
 }
 
 ClosedLoopRunner::~ClosedLoopRunner() = default;
@@ -152,9 +153,11 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
     r.risk_model += " " + options_.planner.risk.temporalName();
   r.oracle = isOracleLoopPredictor(options_.predictor);
   r.motion = pedestrianMotionName(options_.motion);
-  r.has_promise = options_.planner.risk.kind == planner::RiskModelKind::kChance &&
+  // The set model promises alpha per agent and grid instant instead of delta per plan.
+  const bool set_model = options_.planner.risk.kind == planner::RiskModelKind::kSet;
+  r.has_promise = (options_.planner.risk.kind == planner::RiskModelKind::kChance || set_model) &&
                   options_.predictor != kNoPredictorName;
-  if (r.has_promise) r.delta = options_.planner.delta;
+  if (r.has_promise && !set_model) r.delta = options_.planner.delta;
   r.start_time_s = e.start_time_s;
   r.straight_line_m = (e.goal_m - e.start_m).norm();
   r.time_limit_s = options_.time_limit_factor * r.straight_line_m / robot.max_speed_mps;
@@ -418,6 +421,8 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
       }
     }
     rec.risk_bound += unplanned_bound;
+    // The set model: every agent's set at every grid instant the executed span was checked at.
+    if (crowd_risk) rec.risk_bound += crowd_risk->setBound(t, s.t_s);
     if (r.has_promise) {
       union_bound += rec.risk_bound;
       r.promised_risk_estimate = std::max(r.promised_risk_estimate, rec.risk_estimate);

@@ -15,6 +15,11 @@ namespace covnav::planner {
 enum class RiskModelKind {
   kChance,  ///< probabilistic: the exact Gaussian disc probability (chance constraints)
   kMargin,  ///< deterministic: each predicted mean inflated by a fixed margin, covariance ignored
+  /// A set constraint: the robot disc must not meet any agent's prediction set, the ellipse
+  /// {x : (x - mu)' Sigma^-1 (x - mu) <= -2 ln alpha} of each component at the grid instant
+  /// nearest the interval (for `<base>_conf` built at the same alpha, exactly its conformal set).
+  /// The promise is then alpha per agent and grid instant used (Boole), setBound().
+  kSet,
 };
 
 /// How the risks of one agent's successive intervals are combined (see CrowdRisk).
@@ -51,6 +56,8 @@ struct RiskEvent {
 struct CrowdRiskOptions {
   RiskModelKind kind = RiskModelKind::kChance;
   double margin_m = 0.3;             ///< kMargin only: clearance added around each predicted mean
+  /// kSet only: the miscoverage alpha of each agent's set per grid instant, in (0, 1).
+  double set_alpha = 0.0111;
   double robot_radius_m = 0.3;       ///< the robot disc
   double pedestrian_radius_m = 0.3;  ///< the pedestrian disc: R = robot + pedestrian radius
   /// The fastest a pedestrian is assumed to move, used to cover collisions between two checked
@@ -66,9 +73,10 @@ struct CrowdRiskOptions {
   void parseTemporal(const std::string& spec);
   /// "any" or "shared-draw".
   std::string temporalName() const;
-  /// Parses "chance" or "margin:M" (M in metres) into kind and margin_m; throws covnav::Error.
+  /// Parses "chance", "margin:M" (M in metres) or "set:A" (A the miscoverage per agent and grid
+  /// instant, in (0, 1)) into kind, margin_m and set_alpha; throws covnav::Error.
   void parseModel(const std::string& spec);
-  /// "chance" or "margin:M".
+  /// "chance", "margin:M" or "set:A".
   std::string modelName() const;
   /// Empty when usable, else what is wrong.
   std::string validate() const;
@@ -130,6 +138,11 @@ class CrowdRisk final {
   /// when not null (it may alias previous).
   double intervalRisk(const RobotInterval& interval, const RiskEvent& previous,
                       RiskEvent* event) const;
+  /// RiskModelKind::kSet: the bound alpha x (agents) x (grid instants nearest some time in
+  /// [t1_s, t2_s]) on the probability that some agent leaves its set at an instant the intervals
+  /// inside [t1_s, t2_s] were checked at; a plan whose intervals all avoid the sets collides in
+  /// that span with at most this probability (if the sets are calibrated). 0 for other models.
+  double setBound(double t1_s, double t2_s) const;
   /// The disc probability (Boole over agents) at one instant, radius R: no interval inflation.
   /// With the exact method this is a lower bound on the collision probability over any interval
   /// containing t (the per-instant "estimate" of the closed loop).
@@ -156,6 +169,8 @@ class CrowdRisk final {
     double t0 = 0.0, dt = 0.4;
     std::vector<std::vector<Component>> steps;
   };
+  // kSet: the grid instant t0 + k dt (k in 1..steps) nearest t, where agent a's set holds.
+  static double setInstant(const Agent& a, double t_s);
   // Interpolated components of agent a at time t into out (cleared).
   void componentsAt(const Agent& a, double t, std::vector<Component>* out) const;
   double discRisk(const std::vector<Component>& comps, const Eigen::Vector2d& p,

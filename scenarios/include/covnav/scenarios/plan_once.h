@@ -7,6 +7,7 @@
 #include "covnav/core/scene.h"
 #include "covnav/planner/risk_aware_planner.h"
 #include "covnav/prediction/observation.h"
+#include "covnav/prediction/predictor_registry.h"
 #include "covnav/scenarios/scenario.h"
 
 namespace covnav::scenarios {
@@ -45,6 +46,10 @@ struct PlanOnceOptions {
 
 /// Plans once from the scenario's episode at the given time: observation, prediction, plan.
 PlanOnceReport planOnce(const Scenario& scenario, const PlanOnceOptions& options);
+
+/// The predictor options a risk model needs: for the set model (planner::RiskModelKind::kSet)
+/// alpha = its miscoverage, so that a `<base>_conf` predictor emits the set the planner avoids.
+prediction::PredictorOptions predictorOptionsFor(const planner::CrowdRiskOptions& risk);
 
 /// Writes the picture of one plan as SVG: static obstacles, observed tracks, predicted means
 /// with 1- and 3-sigma ellipses of each component, the path before (dashed) and after

@@ -6,6 +6,7 @@
 
 #include "covnav/core/agent_track.h"
 #include "covnav/prediction/predictor.h"
+#include "covnav/prediction/predictor_registry.h"
 
 namespace covnav::scenarios {
 
@@ -37,11 +38,11 @@ constexpr const char* kNoPredictorName = "none";
 std::vector<std::string> loopPredictorNames();
 
 /// Builds a loop predictor by name: nullptr for `none`, a FuturePredictor for `oracle`, else
-/// prediction::makePredictor(name, models_dir, model_set). Throws covnav::Error on an unknown
-/// name (listing loopPredictorNames()) or a missing model file.
-std::unique_ptr<prediction::Predictor> makeLoopPredictor(const std::string& name,
-                                                         const std::string& models_dir,
-                                                         const std::string& model_set);
+/// prediction::makePredictor(name, models_dir, model_set, options). Throws covnav::Error on an
+/// unknown name (listing loopPredictorNames()) or a missing model file.
+std::unique_ptr<prediction::Predictor> makeLoopPredictor(
+    const std::string& name, const std::string& models_dir, const std::string& model_set,
+    const prediction::PredictorOptions& options = {});
 
 /// Whether the named loop predictor sees the future (`oracle`, or a registered oracle).
 bool isOracleLoopPredictor(const std::string& name);
