@@ -82,39 +82,39 @@ RobotInterval chordInterval(double t1_s, double t2_s, const Eigen::Vector2d& p1_
   return iv;
 }
 
+namespace {
+// The number after `prefix` in spec ("margin:0.3" -> 0.3), NaN when the rest is not one whole
+// number.
+double numberAfter(const std::string& spec, const std::string& prefix) {
+  const std::string number = spec.substr(prefix.size());
+  std::size_t used = 0;
+  double x = std::numeric_limits<double>::quiet_NaN();
+  try {
+    x = std::stod(number, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  return used == number.size() && !number.empty() ? x : std::numeric_limits<double>::quiet_NaN();
+}
+}  // namespace
+
 void CrowdRiskOptions::parseModel(const std::string& spec) {
   if (spec == "chance") {
     kind = RiskModelKind::kChance;
     return;
   }
-  const std::string prefix = "margin:";
-  if (spec.rfind(prefix, 0) == 0) {
-    const std::string number = spec.substr(prefix.size());
-    std::size_t used = 0;
-    double m = std::numeric_limits<double>::quiet_NaN();
-    try {
-      m = std::stod(number, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != number.size() || number.empty() || !(m >= 0.0) || !std::isfinite(m) || m > 100.0)
+  if (spec.rfind("margin:", 0) == 0) {
+    const double m = numberAfter(spec, "margin:");
+    if (!(m >= 0.0 && m <= 100.0))
       throw Error("risk model '" + spec.substr(0, 40) +
                   "': the margin must be a number of metres in [0, 100] (e.g. margin:0.3)");
     kind = RiskModelKind::kMargin;
     margin_m = m;
     return;
   }
-  const std::string set_prefix = "set:";
-  if (spec.rfind(set_prefix, 0) == 0) {
-    const std::string number = spec.substr(set_prefix.size());
-    std::size_t used = 0;
-    double a = std::numeric_limits<double>::quiet_NaN();
-    try {
-      a = std::stod(number, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != number.size() || number.empty() || !(a > 0.0 && a < 1.0))
+  if (spec.rfind("set:", 0) == 0) {
+    const double a = numberAfter(spec, "set:");
+    if (!(a > 0.0 && a < 1.0))
       throw Error("risk model '" + spec.substr(0, 40) +
                   "': the set's miscoverage must be a number in (0, 1) (e.g. set:0.0111)");
     kind = RiskModelKind::kSet;

@@ -71,6 +71,12 @@ expect 1 "no agent is observed" -- "$covnav" predict --predictor cv --tracks "$t
 scen=$(dirname "$0")/../../scenarios/data
 expect 2 "delta" -- "$covnav" plan --scenario "$scen/plaza.yaml" --delta 2
 expect 2 "risk-model" -- "$covnav" plan --scenario "$scen/plaza.yaml" --risk-model margin:x
+expect 2 "miscoverage must be a number in" -- "$covnav" plan --scenario "$scen/plaza.yaml" \
+  --risk-model set:1.5
+# The set model builds a conformal predictor at its alpha: a level the calibration data cannot
+# support is refused before planning.
+expect 1 "below the smallest" -- "$covnav" plan --scenario "$scen/plaza.yaml" \
+  --predictor cv_conf --risk-model set:0.0001 --iterations 50 --out "$tmp/plan_set"
 printf 'covnav_scenario: 1\nname: x\nmap: {bounds: {min: [0, 0], max: [1, 1]}}\ndelta: 0.1\n' > "$tmp/bad.yaml"
 expect 1 "bad.yaml:1: needs 'start' and 'goal'" -- "$covnav" plan --scenario "$tmp/bad.yaml"
 expect '[03]' "covnav plan: plaza" -- "$covnav" plan --scenario "$scen/plaza.yaml" --iterations 300 \
