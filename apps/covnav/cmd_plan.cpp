@@ -111,7 +111,8 @@ void addPlanCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--json", args->json, "PlanResult JSON file (default OUT/plan.json)");
   app->add_option("--delta", args->delta, "risk bound in (0, 1) (default: the scenario's)")
       ->transform(deltaRange());
-  app->add_option("--risk-model", args->risk_model, "chance, margin:M (metres) or set:A (miscoverage A per agent and grid instant)");
+  app->add_option("--risk-model", args->risk_model,
+                  "chance, margin:M (metres) or set:A (miscoverage A per agent and grid instant)");
   app->add_option("--risk-temporal", args->risk_temporal,
                   "how one agent's risk adds up over time: any (default; Boole, sound for any "
                   "correlation) or shared-draw (the chain bound under one persistent error per "

@@ -329,9 +329,9 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--predictor", a->predictors,
                   "predictor(s): registered ones, oracle, none (default: the scenario's)");
   app->add_option("--risk-model", a->risk_models,
-                  "chance (default), margin:M (m) and/or set:A (the sets of each agent at miscoverage A per "
-                  "grid instant; a <base>_conf predictor is built at A); margin, set and none "
-                  "ignore --delta");
+                  "chance (default), margin:M (m) and/or set:A (each agent's set at miscoverage "
+                  "A per grid instant; a <base>_conf predictor is built at A); margin, set and "
+                  "none ignore --delta");
   app->add_option("--delta", a->deltas_text, "risk bound(s) in (0, 1) (default 0.05)")
       ->transform(deltaRange());
   app->add_option("--risk-temporal", a->risk_temporal,

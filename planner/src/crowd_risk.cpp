@@ -303,15 +303,12 @@ double CrowdRisk::screenBound(const Component& c, const Eigen::Vector2d& p, doub
 double CrowdRisk::intervalRisk(double t1_s, double t2_s, const Eigen::Vector2d& p_mid,
                                double robot_travel_m) const {
   const double tm = 0.5 * (t1_s + t2_s);
-  const double radius = options_.robot_radius_m + options_.pedestrian_radius_m +
-                        std::max(0.0, robot_travel_m) +
-                        options_.max_pedestrian_speed_mps * 0.5 * std::abs(t2_s - t1_s);
   thread_local std::vector<Component> comps;
   if (options_.kind == RiskModelKind::kSet) {
     // The set is calibrated at the grid instants only: check the one nearest the midpoint, the
     // pedestrian's reach inflated to the interval's farther end from it.
     for (const auto& a : agents_) {
-      const double tk = setInstant(a, tm);
+      const double tk = a.t0 + setStep(a, tm) * a.dt;
       const double reach = std::max(std::abs(t1_s - tk), std::abs(t2_s - tk));
       const double r = options_.robot_radius_m + options_.pedestrian_radius_m +
                        std::max(0.0, robot_travel_m) + options_.max_pedestrian_speed_mps * reach;
@@ -320,6 +317,9 @@ double CrowdRisk::intervalRisk(double t1_s, double t2_s, const Eigen::Vector2d& 
     }
     return 0.0;
   }
+  const double radius = options_.robot_radius_m + options_.pedestrian_radius_m +
+                        std::max(0.0, robot_travel_m) +
+                        options_.max_pedestrian_speed_mps * 0.5 * std::abs(t2_s - t1_s);
   double total = 0.0;
   for (const auto& a : agents_) {
     componentsAt(a, tm, &comps);
@@ -489,21 +489,14 @@ double CrowdRisk::intervalRisk(const RobotInterval& iv, const RiskEvent& previou
   return std::min(total, 1.0);
 }
 
-double CrowdRisk::setInstant(const Agent& a, double t_s) {
-  const double n = static_cast<double>(a.steps.size());
-  const double k = std::clamp(std::round((t_s - a.t0) / a.dt), 1.0, n);
-  return a.t0 + k * a.dt;
+double CrowdRisk::setStep(const Agent& a, double t_s) {
+  return std::clamp(std::round((t_s - a.t0) / a.dt), 1.0, static_cast<double>(a.steps.size()));
 }
 
 double CrowdRisk::setBound(double t1_s, double t2_s) const {
   if (options_.kind != RiskModelKind::kSet || !(t2_s >= t1_s)) return 0.0;
   double instants = 0.0;
-  for (const auto& a : agents_) {
-    const double n = static_cast<double>(a.steps.size());
-    const double k1 = std::clamp(std::round((t1_s - a.t0) / a.dt), 1.0, n);
-    const double k2 = std::clamp(std::round((t2_s - a.t0) / a.dt), 1.0, n);
-    instants += k2 - k1 + 1.0;
-  }
+  for (const auto& a : agents_) instants += setStep(a, t2_s) - setStep(a, t1_s) + 1.0;
   return std::min(1.0, options_.set_alpha * instants);
 }
 

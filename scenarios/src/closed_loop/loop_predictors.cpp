@@ -57,10 +57,9 @@ std::vector<std::string> loopPredictorNames() {
   return names;
 }
 
-std::unique_ptr<prediction::Predictor> makeLoopPredictor(const std::string& name,
-                                                         const std::string& models_dir,
-                                                         const std::string& model_set,
-                                                         const prediction::PredictorOptions& options) {
+std::unique_ptr<prediction::Predictor> makeLoopPredictor(
+    const std::string& name, const std::string& models_dir, const std::string& model_set,
+    const prediction::PredictorOptions& options) {
   if (name == kNoPredictorName) return nullptr;
   auto& registry = prediction::PredictorRegistry::instance();
   if (name == FuturePredictor::kName && !registry.contains(name))

@@ -169,8 +169,9 @@ class CrowdRisk final {
     double t0 = 0.0, dt = 0.4;
     std::vector<std::vector<Component>> steps;
   };
-  // kSet: the grid instant t0 + k dt (k in 1..steps) nearest t, where agent a's set holds.
-  static double setInstant(const Agent& a, double t_s);
+  // kSet: the step k in 1..steps whose grid instant t0 + k dt is nearest t (agent a's set holds
+  // at grid instants only).
+  static double setStep(const Agent& a, double t_s);
   // Interpolated components of agent a at time t into out (cleared).
   void componentsAt(const Agent& a, double t, std::vector<Component>* out) const;
   double discRisk(const std::vector<Component>& comps, const Eigen::Vector2d& p,
