@@ -34,6 +34,8 @@ include(cmake/CovnavHelpers.cmake)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Gzipped episode files (covnav report reads the committed results/closed_loop/*.jsonl.gz).
+find_package(ZLIB REQUIRED)
 if(COVNAV_WITH_TORCH)
   find_package(CLI11 REQUIRED)
   # libtorch (Debian libtorch-dev): used only inside prediction/src (goal predictor, CovarianceNet).

@@ -29,4 +29,4 @@ covnav_add_library(NAME scenarios SOURCES
   src/closed_loop/runner.cpp)
 target_link_libraries(covnav_scenarios
   PUBLIC covnav::scenario_format covnav::prediction
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

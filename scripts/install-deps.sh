@@ -9,7 +9,7 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtorch-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev zlib1g-dev
   clang-format librsvg2-bin ompl-demos
   chromium parallel jq
   clang-14 libclang-rt-14-dev

@@ -124,5 +124,5 @@ set_tests_properties(install.DownstreamFindPackage PROPERTIES TIMEOUT 600)
 
 covnav_add_test(NAME covnav_scenarios_tests
   SOURCES scenarios/closed_loop_test.cpp scenarios/demo_test.cpp scenarios/synthetic_crowd_test.cpp
-  LIBS covnav::scenarios)
+  LIBS covnav::scenarios ZLIB::ZLIB)
 target_compile_definitions(covnav_scenarios_tests PRIVATE COVNAV_TEST_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")

@@ -284,10 +284,15 @@ int runReport(const ReportArgs& a) {
 struct GenerateArgs {
   std::vector<std::string> templates;
   std::string out = "scenarios/data/closed_loop", data;
+  std::string protocol = "crossing", part = "evaluation";
   sc::EpisodeSetOptions options;
 };
 
-int runGenerate(const GenerateArgs& a) {
+int runGenerate(GenerateArgs a) {
+  if (a.part != "evaluation" && a.part != "development")
+    throw UsageError("--part expects evaluation or development, got " + core::quoteToken(a.part));
+  a.options.protocol = sc::parseEpisodeProtocol(a.protocol);
+  a.options.development = a.part == "development";
   const std::string problem = a.options.validate();
   if (!problem.empty()) throw UsageError(problem);
   std::error_code ec;
@@ -300,13 +305,18 @@ int runGenerate(const GenerateArgs& a) {
       data_root = replayDataRootFromFlag(a.data, t, base.crowd.file);
     }
     const sc::EpisodeSet set = sc::generateEpisodeSet(base, data_root, a.options);
-    const std::string path = (fs::path(a.out) / fs::path(t).filename()).string();
+    // eth.yaml -> eth.yaml (crossing), eth_replace.yaml; "_dev" for a development set.
+    const bool replace = a.options.protocol == sc::EpisodeProtocol::kReplace;
+    const std::string file = fs::path(t).stem().string() + (replace ? "_replace" : "") +
+                             (a.options.development ? "_dev" : "") + ".yaml";
+    const std::string path = (fs::path(a.out) / file).string();
     const std::string comment =
         set.scenario.name + ": closed-loop episode set generated from " +
         fs::path(t).filename().string() + " by\n  covnav scenarios generate " +
-        fs::path(t).filename().string() + " --episodes " + std::to_string(a.options.episodes) +
-        " --seed " + std::to_string(a.options.seed) + "\n" + set.summary +
-        "Do not edit by hand: regenerate (docs/closed_loop.md).";
+        fs::path(t).filename().string() + (replace ? " --protocol replace" : "") +
+        (a.options.development ? " --part development" : "") + " --episodes " +
+        std::to_string(a.options.episodes) + " --seed " + std::to_string(a.options.seed) + "\n" +
+        set.summary + "Do not edit by hand: regenerate (docs/closed_loop.md).";
     core::writeFileAtomic(path, sc::scenarioToYaml(set.scenario, comment));
     sc::loadScenario(path, sc::loopPredictorNames());  // what was written reads back
     std::cout << "covnav scenarios generate: " << path << ": " << set.scenario.episodes.size()
@@ -399,7 +409,8 @@ void addScenariosCommand(CLI::App& root, CommandList& commands) {
   CLI::App* app = group->add_subcommand(
       "generate",
       "Closed-loop episode sets from template scenarios: start/goal/time episodes crossing the "
-      "pedestrian flows, obstacles from the never-entered cells");
+      "pedestrian flows (or replacing recorded pedestrians), obstacles from the never-entered "
+      "cells");
   app->add_option("templates", a->templates, "template scenario files (scenarios/data/*.yaml)")
       ->required();
   app->add_option("--out", a->out, "output folder (default scenarios/data/closed_loop)");
@@ -407,6 +418,13 @@ void addScenariosCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--episodes", a->options.episodes, "episodes per scenario (default 120)")
       ->transform(integerIn(1, 100000));
   app->add_option("--seed", a->options.seed, "seed (default 1)")->transform(seedRange());
+  app->add_option("--protocol", a->protocol,
+                  "crossing (default: cross the local flow) or replace (the robot replaces a "
+                  "recorded pedestrian: their first and last positions and first time; written "
+                  "to <template>_replace.yaml)");
+  app->add_option("--part", a->part,
+                  "evaluation (default) or development: the tuning set, named *_dev (crossing: "
+                  "use another --seed; replace: the pedestrians after the evaluation set's)");
   app->add_option("--min-encounters", a->options.min_encounters,
                   "pedestrians met near the line (default 2)")
       ->transform(integerIn(0, 1000));

@@ -1,10 +1,12 @@
 // Tests of the closed loop: continuous-time contact, the loop predictors, the runner (a short
 // episode, determinism, collision kinds, the sanity gates), results and episode sets.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 
 #include "common/test_data.h"
 #include "covnav/collision/static_world.h"
@@ -168,6 +170,31 @@ TEST(ClosedLoop, ShortEpisodeOnASyntheticScenario) {
   // The trace: one frame per 0.1 s control step plus the first.
   EXPECT_NEAR(static_cast<double>(r.trace.steps.size()), r.duration_s / 0.1 + 1.0, 1.0);
   EXPECT_EQ(r.trace.cycles.size(), static_cast<std::size_t>(r.cycles));
+  // The robot's states: the start, then one per control step, the last where the goal was
+  // reached; their polyline is the driven path.
+  ASSERT_EQ(r.robot.size(), r.trace.steps.size());
+  EXPECT_NEAR(r.robot.front().x_m, s.episodes[0].start_m.x(), 1e-12);
+  EXPECT_NEAR(r.robot.front().t_s, s.episodes[0].start_time_s, 1e-12);
+  EXPECT_NEAR(r.robot.back().t_s, s.episodes[0].start_time_s + r.duration_s, 1e-9);
+  const Eigen::Vector2d end(r.robot.back().x_m, r.robot.back().y_m);
+  EXPECT_NEAR((end - s.episodes[0].goal_m).norm(), r.final_distance_m, 1e-9);
+  // Inside the goal disc, at most one integration sub-step (0.05 s at 1.2 m/s) past its edge:
+  // the goal is checked at the sub-steps.
+  EXPECT_LE(r.final_distance_m, 0.3);
+  EXPECT_GE(r.final_distance_m, 0.3 - 1.2 * 0.05);
+  double polyline = 0.0;
+  for (std::size_t i = 1; i < r.robot.size(); ++i) {
+    EXPECT_GT(r.robot[i].t_s, r.robot[i - 1].t_s);
+    EXPECT_LE(r.robot[i].v_mps, 1.2 + 1e-9);
+    polyline += std::hypot(r.robot[i].x_m - r.robot[i - 1].x_m, r.robot[i].y_m - r.robot[i - 1].y_m);
+  }
+  EXPECT_LE(polyline, r.path_length_m + 1e-9);  // chords of the driven arcs
+  EXPECT_GE(polyline, r.path_length_m - 0.01);
+  // Written compactly (millimetres) and read back.
+  const EpisodeResult back = episodeFromJson(episodeToJson(r), "x:1");
+  ASSERT_EQ(back.robot.size(), r.robot.size());
+  EXPECT_NEAR(back.robot.back().x_m, r.robot.back().x_m, 5e-4);
+  EXPECT_NEAR(back.final_distance_m, r.final_distance_m, 1e-12);
   EXPECT_THROW(runner.run(99), Error);
 }
 
@@ -272,6 +299,98 @@ TEST(ClosedLoop, PedestrianWalkingIntoTheStandingRobotIsCountedApart) {
   EXPECT_LT(late.collision_time_s, 2.4 + 0.4) << late.message;
   EXPECT_TRUE(late.collision_unobserved) << late.message;
   fs::remove_all(root);
+}
+
+/// A one-file recorded crowd for the runner tests: `walkers` in ROOT/corridor/test/corridor.txt
+/// and a 12 m x 10 m map with one episode from (0, 0) to `goal` at 2.0 s.
+struct RecordedCorridor {
+  fs::path root;
+  Scenario scenario;
+  RecordedCorridor(const std::string& tag, const std::vector<test::Walker>& walkers,
+                   const std::string& episode = "{start: [0, 0], goal: [0, -4], time: 2.0}") {
+    root = fs::temp_directory_path() / ("covnav_loop_" + tag);
+    fs::create_directories(root / "corridor" / "test");
+    std::ofstream(root / "corridor" / "test" / "corridor.txt") << test::walkersToText(walkers);
+    scenario = parseScenario(
+        "covnav_scenario: 1\nname: " + tag +
+            "\nmap:\n  bounds: {min: [-6, -5], max: [6, 5]}\nepisodes:\n  - " + episode +
+            "\ndelta: 0.05\ncrowd: {source: eth_ucy, file: corridor/test/corridor.txt}\n",
+        tag + ".yaml", ".");
+  }
+  ~RecordedCorridor() { fs::remove_all(root); }
+  EpisodeResult run(const std::string& predictor) const {
+    ClosedLoopOptions o = fastOptions(scenario, predictor);
+    o.data_root = root.string();
+    return ClosedLoopRunner(scenario, o).run(0);
+  }
+};
+
+// A pedestrian whose recording starts at a cycle's first instant (t = 2.4 s) on the robot: the
+// contact ends the episode at that instant, which the cycle's plan covers (its first step) and
+// the lower estimate samples, so the bound is not below the estimate (it was 0 before).
+TEST(ClosedLoop, AContactAtACycleStartIsInThatCyclesBound) {
+  const RecordedCorridor c("cycle_start", {{2, {0.0, -0.45}, {0.0, 0.5}, 60, 10}});
+  const EpisodeResult r = c.run("oracle");
+  ASSERT_TRUE(r.collision) << r.message;
+  EXPECT_NEAR(r.collision_time_s, 2.4, 1e-9);
+  ASSERT_FALSE(r.cycle_log.empty());
+  EXPECT_NEAR(r.cycle_log.back().t_s, 2.4, 1e-9) << "the contact ends the cycle that starts then";
+  EXPECT_GT(r.cycle_log.back().risk_estimate, 0.5);
+  EXPECT_GE(r.cycle_log.back().risk_bound, r.cycle_log.back().risk_estimate - 1e-12);
+  EXPECT_GE(r.promised_risk, r.promised_risk_estimate - 1e-12);
+}
+
+// The goal is reached inside a control step, and a pedestrian walking at the robot from beyond
+// the goal comes within contact distance only after that instant, before the step's end: the
+// episode is a success whose clearance is the one at the goal instant (it was negative before),
+// and the robot's last state is where it reached the goal.
+TEST(ClosedLoop, NothingAfterTheGoalInstantCountsInTheEpisode) {
+  // A goal whose instant falls inside a control step (sub-steps are half a control step).
+  std::string episode;
+  EpisodeResult ref;
+  double step_left = 0.0;
+  for (double y : {-4.0, -4.03, -4.06, -4.09, -4.12}) {
+    episode = "{start: [0, 0], goal: [0, " + std::to_string(y) + "], time: 2.0}";
+    const RecordedCorridor free_run("after_goal", {{9, {5.5, 4.5}, {0.0, 0.0}, 0, 400}}, episode);
+    ref = free_run.run("none");
+    ASSERT_TRUE(ref.success) << ref.message;
+    const double t = ref.robot.back().t_s - 2.0;
+    step_left = 0.1 * std::ceil(t / 0.1 - 1e-9) - t;
+    if (step_left > 0.01) break;
+  }
+  ASSERT_GT(step_left, 0.01) << "no goal instant fell inside a control step";
+  const RobotSample at_goal = ref.robot.back();
+  // Head-on at 1.5 m/s along the robot's heading, 0.62 m (centres) away at the goal instant.
+  const Eigen::Vector2d dir(std::cos(at_goal.theta_rad), std::sin(at_goal.theta_rad));
+  const Eigen::Vector2d p_goal = Eigen::Vector2d(at_goal.x_m, at_goal.y_m) + 0.62 * dir;
+  const double t_first = 0.4 * std::floor(at_goal.t_s / 0.4) - 0.4;
+  const Eigen::Vector2d p0 = p_goal + 1.5 * dir * (at_goal.t_s - t_first);
+  const RecordedCorridor c("after_goal2", {{9, {5.5, 4.5}, {0.0, 0.0}, 0, 400},
+                                           {7, p0, -1.5 * dir, std::lround(t_first * 25.0), 6}},
+                          episode);
+  const EpisodeResult r = c.run("none");
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_NEAR(r.robot.back().t_s, at_goal.t_s, 1e-9);
+  EXPECT_GT(r.min_clearance_m, 0.0);
+  EXPECT_NEAR(r.min_clearance_m, 0.02, 0.005);  // the crowd file holds millimetres
+}
+
+// The replace-a-pedestrian protocol: the replaced pedestrian, who starts where the robot starts,
+// is not in the episode's crowd (with it the robot would be hit at once).
+TEST(ClosedLoop, TheReplacedPedestrianLeavesTheCrowd) {
+  const std::vector<test::Walker> walkers = {{5, {0.0, 0.0}, {0.0, -1.0}, 50, 12},
+                                             {6, {4.0, 4.0}, {0.0, -1.0}, 0, 30}};
+  const RecordedCorridor kept("replace_kept", walkers);
+  EXPECT_TRUE(kept.run("none").collision);
+  const RecordedCorridor replaced("replace_gone", walkers,
+                                  "{start: [0, 0], goal: [0, -4], time: 2.0, replaces: 5}");
+  EXPECT_EQ(replaced.scenario.episodes[0].replaces_agent, 5);
+  const EpisodeResult r = replaced.run("none");
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.replaces_agent, 5);
+  const RecordedCorridor missing("replace_missing", walkers,
+                                 "{start: [0, 0], goal: [0, -4], time: 2.0, replaces: 99}");
+  EXPECT_THROW(missing.run("none"), Error);
 }
 
 /// Collisions over the episodes of a runner.
@@ -538,6 +657,8 @@ EpisodeResult fakeEpisode(const std::string& scenario, std::size_t episode,
   r.cycles = 2;
   r.fallback_cycles = 1;
   r.cycle_log.resize(2);
+  r.cycle_log[0].status = "fallback";
+  r.cycle_log[1].status = "solved";
   r.cycle_log[0].planning_ms = 10.0;
   r.cycle_log[1].planning_ms = 30.0;
   return r;
@@ -586,6 +707,112 @@ TEST(Results, AggregatesPoolsRecordedScenesAndPairsWithTheOracle) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   EXPECT_NE(resultsMarkdown(rows).find("| cv | eth_ucy_pooled | 8 |"), std::string::npos);
   EXPECT_NE(realizedVsPromisedSvg(rows).find("<svg"), std::string::npos);
+}
+
+TEST(Results, PoissonIntervalMatchesPublishedValues) {
+  // Garwood's exact interval (e.g. Ulm 1990, Table 1).
+  const struct {
+    std::size_t k;
+    double lo, hi;
+  } table[] = {{0, 0.0, 3.689}, {1, 0.0253, 5.572}, {5, 1.6235, 11.668}, {10, 4.7954, 18.390}};
+  for (const auto& t : table) {
+    const Interval c = poissonMean95(t.k);
+    EXPECT_NEAR(c[0], t.lo, 1e-3) << t.k;
+    EXPECT_NEAR(c[1], t.hi, 2e-3) << t.k;
+  }
+}
+
+// The collision classes partition the collisions (an unseen pedestrian walking into the standing
+// robot is unseen, not a walk-in); cycle statuses are counted apart; the promise is split at
+// delta: within-delta cycles' bounds against the seen-in-time contacts that began in one.
+TEST(Results, CollisionClassesPartitionAndThePromiseIsSplitAtDelta) {
+  std::vector<EpisodeResult> eps;
+  auto ep = [&](std::size_t i, bool standing, bool unseen, const std::string& last_status) {
+    EpisodeResult r = fakeEpisode("eth", i, "cv", true, 0.0);
+    r.collision_robot_stopped = standing;
+    r.collision_unobserved = unseen;
+    r.cycle_log[0].status = "solved";
+    r.cycle_log[0].t_s = 10.0;
+    r.cycle_log[0].risk_bound = 0.01;
+    r.cycle_log[1].status = last_status;
+    r.cycle_log[1].t_s = 10.4;
+    r.cycle_log[1].risk_bound = last_status == "infeasible" ? 0.9 : 0.02;
+    r.collision_time_s = 10.5;
+    eps.push_back(r);
+  };
+  ep(0, true, true, "solved");        // unseen (and standing): not a walk-in
+  ep(1, true, false, "solved");       // walk-in, within delta
+  ep(2, false, false, "infeasible");  // avoidable, after an over-delta cycle
+  ep(3, false, false, "approximate"); // avoidable, within delta
+  EpisodeResult ok = fakeEpisode("eth", 4, "cv", false, 9.0);
+  ok.cycle_log[0].risk_bound = ok.cycle_log[1].risk_bound = 0.005;
+  eps.push_back(ok);
+  const auto rows = aggregateEpisodes(eps);
+  ASSERT_EQ(rows.size(), 1u);
+  const ResultRow& r = rows[0];
+  EXPECT_EQ(r.collisions, 4u);
+  EXPECT_EQ(r.collisions_unobserved, 1u);
+  EXPECT_EQ(r.collisions_walk_in, 1u);
+  EXPECT_EQ(r.collisions_avoidable, 2u);
+  EXPECT_EQ(r.collisions_robot_stopped, 2u);
+  EXPECT_EQ(r.collisions_unobserved + r.collisions_walk_in + r.collisions_avoidable, r.collisions);
+  // Cycles: 10 in all; 1 infeasible, 1 approximate, 1 fallback (the episode that succeeded).
+  EXPECT_EQ(r.cycles, 10u);
+  EXPECT_DOUBLE_EQ(r.infeasible_rate, 0.1);
+  EXPECT_DOUBLE_EQ(r.approximate_rate, 0.1);
+  EXPECT_DOUBLE_EQ(r.fallback_rate, 0.1);
+  EXPECT_EQ(r.episodes_with_infeasible, 1u);
+  EXPECT_EQ(r.collisions_after_infeasible, 1u);
+  // Within delta: 4 x 0.01 + 3 x 0.02 + 2 x 0.005; over: the escape's 0.9.
+  EXPECT_NEAR(r.within_bound_sum, 0.04 + 0.06 + 0.01, 1e-12);
+  EXPECT_NEAR(r.over_bound_sum, 0.9, 1e-12);
+  EXPECT_EQ(r.within_collisions, 2u);  // the walk-in and the approximate cycle's contact
+  EXPECT_EQ(r.over_collisions, 1u);
+  EXPECT_NEAR(r.within_ratio, 2.0 / 0.11, 1e-9);
+  EXPECT_NEAR(r.within_ratio_ci95[1], poissonMean95(2)[1] / 0.11, 1e-9);
+  const std::string md = resultsMarkdown(rows);
+  EXPECT_NE(md.find("| 1 / 1 |"), std::string::npos) << md;  // walk-in / unseen
+  EXPECT_NE(md.find("per unit promised"), std::string::npos);
+}
+
+TEST(Results, ArrivalColumnsComeFromTheRobotStates) {
+  EpisodeResult t = fakeEpisode("eth", 0, "cv", false, 0.0);
+  t.success = false;
+  t.status = EpisodeStatus::kTimeout;
+  t.straight_line_m = 8.0;
+  t.final_distance_m = 2.0;
+  // 1 s standing, then 1 s at 1 m/s.
+  for (int k = 0; k <= 20; ++k) t.robot.push_back({0.1 * k, 0.0, 0.0, 0.0, k <= 10 ? 0.0 : 1.0});
+  EpisodeResult old = fakeEpisode("eth", 1, "cv", false, 9.0);  // a line without robot states
+  const auto rows = aggregateEpisodes({t, old});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_DOUBLE_EQ(rows[0].timeout_distance_left_m, 2.0);
+  EXPECT_DOUBLE_EQ(rows[0].timeout_line_covered, 0.75);
+  EXPECT_NEAR(rows[0].slow_time_s, 1.0, 1e-9);  // the step from 1.0 to 1.1 s averages 0.5 m/s
+  EXPECT_NEAR(rows[0].progress_per_cycle_m, 6.0 / 2.0, 1e-12);
+  EXPECT_TRUE(std::isnan(timeBelowSpeed(old, 0.1)));
+}
+
+TEST(Results, ReportReadsGzippedEpisodeFiles) {
+  const fs::path dir = fs::temp_directory_path() / "covnav_results_gz";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string a = episodeToJson(fakeEpisode("eth", 0, "cv", true, 0.0));
+  const std::string b = episodeToJson(fakeEpisode("eth", 1, "cv", false, 9.0));
+  gzFile out = gzopen((dir / "episodes_0of2.jsonl.gz").c_str(), "wb");
+  ASSERT_NE(out, nullptr);
+  const std::string text = a + "\n" + b + "\n";
+  ASSERT_EQ(gzwrite(out, text.data(), static_cast<unsigned>(text.size())),
+            static_cast<int>(text.size()));
+  gzclose(out);
+  std::ofstream(dir / "episodes_1of2.jsonl") << episodeToJson(fakeEpisode("eth", 2, "cv", false, 9.0))
+                                            << "\n" << a << "\n";  // a again: counted once
+  const auto eps = readEpisodeFolders({dir.string()});
+  EXPECT_EQ(eps.size(), 3u);
+  std::ofstream(dir / "episodes_2of2.jsonl.gz") << "not gzip and not json\n";
+  EXPECT_NE(test::errorOf([&] { readEpisodeFolders({dir.string()}); }).find("episodes_2of2"),
+            std::string::npos);
+  fs::remove_all(dir);
 }
 
 // ---- scenario writer and episode sets ------------------------------------------------------
@@ -666,6 +893,63 @@ TEST(EpisodeSet, RecordedObstaclesAreTheNeverEnteredCells) {
   EXPECT_TRUE(world.inCollision({6.0, 6.0}, 0.0));
   EXPECT_EQ(set.scenario.model_set, "all5");  // not an ETH/UCY split name: the default
   ASSERT_EQ(set.scenario.episodes.size(), 5u);
+  fs::remove_all(root);
+}
+
+// The replace-a-pedestrian protocol: each episode is a recorded pedestrian's walk (first and
+// last positions, first time), at least 4 m, and the development set shares no pedestrian with
+// the evaluation set.
+TEST(EpisodeSet, ReplaceProtocolDrivesRecordedWalksAndKeepsTheDevelopmentSetApart) {
+  const fs::path root = fs::temp_directory_path() / "covnav_loop_replace";
+  fs::create_directories(root / "hall" / "test");
+  std::vector<test::Walker> walkers;
+  for (int i = 0; i < 30; ++i) {
+    const double y = -4.0 + 0.3 * i;
+    // Even walkers cross 6 m, odd ones only 2.4 m (too short to replace).
+    const double speed = i % 2 == 0 ? 1.0 : 0.4;
+    walkers.push_back({i + 1, {-3.0, y}, {speed, 0.0}, 10 * (7 * i), 16});
+  }
+  walkers.push_back({100, {5.0, 5.0}, {0.0, 0.0}, 0, 300});  // keeps the recording going
+  std::ofstream(root / "hall" / "test" / "hall.txt") << test::walkersToText(walkers);
+  const std::string text =
+      "covnav_scenario: 1\nname: hall_crossing\nmap:\n  bounds: {min: [-6, -6], max: [6, 6]}\n"
+      "start: {position: [-5, 0]}\ngoal: {position: [5, 0]}\ndelta: 0.05\n"
+      "crowd: {source: eth_ucy, file: hall/test/hall.txt}\n";
+  const Scenario base = parseScenario(text, "hall.yaml", ".");
+  EpisodeSetOptions o;
+  o.protocol = EpisodeProtocol::kReplace;
+  o.episodes = 6;
+  o.min_obstacle_cells = 100000;  // no derived obstacles in this small map
+  const EpisodeSet eval = generateEpisodeSet(base, root.string(), o);
+  EXPECT_EQ(eval.scenario.name, "hall_replace");
+  ASSERT_EQ(eval.scenario.episodes.size(), 6u);
+  std::set<int> used;
+  for (const auto& e : eval.scenario.episodes) {
+    ASSERT_GE(e.replaces_agent, 1);
+    ASSERT_LE(e.replaces_agent, 30);
+    const test::Walker& w = walkers[static_cast<std::size_t>(e.replaces_agent - 1)];
+    EXPECT_EQ(e.replaces_agent % 2, 1) << "only the 6 m walks qualify";
+    EXPECT_NEAR((e.start_m - w.p0).norm(), 0.0, 0.006);
+    EXPECT_NEAR((e.goal_m - (w.p0 + w.v * 0.4 * (w.frames - 1))).norm(), 0.0, 0.006);
+    EXPECT_NEAR(e.start_time_s, 0.04 * w.first, 0.006);
+    EXPECT_GE((e.goal_m - e.start_m).norm(), 4.0);
+    used.insert(e.replaces_agent);
+  }
+  EXPECT_EQ(eval.eligible, 15u);
+  o.development = true;
+  const EpisodeSet dev = generateEpisodeSet(base, root.string(), o);
+  EXPECT_EQ(dev.scenario.name, "hall_replace_dev");
+  EXPECT_EQ(dev.scenario.episodes.size(), 6u);
+  for (const auto& e : dev.scenario.episodes) EXPECT_EQ(used.count(e.replaces_agent), 0u);
+  // Reproducible, and what is written reads back with its pedestrians.
+  o.development = false;
+  EXPECT_EQ(scenarioToYaml(generateEpisodeSet(base, root.string(), o).scenario),
+            scenarioToYaml(eval.scenario));
+  const Scenario back = parseScenario(scenarioToYaml(eval.scenario), "r.yaml", ".");
+  EXPECT_EQ(back.episodes[0].replaces_agent, eval.scenario.episodes[0].replaces_agent);
+  o.episodes = 16;  // more than qualify
+  EXPECT_NE(test::errorOf([&] { generateEpisodeSet(base, root.string(), o); }).find("qualify"),
+            std::string::npos);
   fs::remove_all(root);
 }
 

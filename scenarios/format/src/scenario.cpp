@@ -372,13 +372,19 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     for (std::size_t i = 0; i < list.size(); ++i) {
       const YAML::Node n = list[i];
       const Ctx ec = at(lc, n, "[" + std::to_string(i) + "]");
-      checkKeys(ec, n, {"start", "goal", "time", "heading"});
+      checkKeys(ec, n, {"start", "goal", "time", "heading", "replaces"});
       Episode e;
       e.start_m = point(at(ec, n["start"], "start"), required(ec, n, "start"));
       e.goal_m = point(at(ec, n["goal"], "goal"), required(ec, n, "goal"));
       e.start_time_s = numberOr(ec, n, "time", 0.0);
       e.heading_rad = numberOr(
           ec, n, "heading", std::atan2(e.goal_m.y() - e.start_m.y(), e.goal_m.x() - e.start_m.x()));
+      if (n["replaces"].IsDefined()) {
+        const double id = numberOr(ec, n, "replaces", -1.0);
+        if (!(id >= 0.0 && id <= 1e9 && id == std::floor(id)))
+          fail(at(ec, n["replaces"], "replaces"), "must be a recorded agent id (an integer >= 0)");
+        e.replaces_agent = static_cast<int>(id);
+      }
       checkFree(at(ec, n["start"], "start"), e.start_m, "the start");
       checkFree(at(ec, n["goal"], "goal"), e.goal_m, "the goal");
       s.episodes.push_back(e);
@@ -543,6 +549,7 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
        << ", time: " << num(e.start_time_s);
     const double toward = std::atan2(e.goal_m.y() - e.start_m.y(), e.goal_m.x() - e.start_m.x());
     if (std::abs(e.heading_rad - toward) > 1e-9) os << ", heading: " << num(e.heading_rad);
+    if (e.replaces_agent >= 0) os << ", replaces: " << e.replaces_agent;
     os << "}\n";
   }
   os << "delta: " << num(s.planner.delta) << "\npredictor: {name: " << s.predictor;

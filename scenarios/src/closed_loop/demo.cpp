@@ -182,7 +182,7 @@ std::string demoSummaryText(const DemoReport& r) {
      << (r.resolved_predictor != r.predictor ? " = " + r.resolved_predictor : std::string())
      << ", models " << r.model_set << " (" << r.models_dir << "), delta " << r.options.delta
      << " per plan, " << r.options.iterations << " planner iterations per 0.4 s cycle\n\n";
-  os << "  episode  status      time_s  min_clearance_m  promised_risk  (lower)  cycles  braking\n";
+  os << "  episode  status      time_s  min_clearance_m  promised_risk  (lower)  cycles  brk/esc\n";
   for (const auto& e : r.episodes) {
     char line[160];
     std::snprintf(line, sizeof line, "  %7zu  %-10s  %6s  %15s  %13s  %7s  %6d  %7d\n", e.episode,
@@ -200,8 +200,8 @@ std::string demoSummaryText(const DemoReport& r) {
      << percent(s.collision_rate) << ", 95 % CI " << percent(s.collision_ci95[0]) << " .. "
      << percent(s.collision_ci95[1]) << ")";
   if (s.collisions > 0)
-    os << "; " << s.collisions_robot_stopped << " walked into the standing robot, "
-       << s.collisions_unobserved << " by pedestrians not yet observed";
+    os << "; " << s.collisions_unobserved << " with pedestrians seen too late to stop for, "
+       << s.collisions_walk_in << " walked into the standing robot (seen in time)";
   os << "\n  promised risk  per episode, mean " << number(s.mean_promised_risk, 4)
      << " (union bound over the executed plan segments; lower estimate "
      << number(s.mean_promised_risk_estimate, 4) << ")\n"
@@ -210,7 +210,8 @@ std::string demoSummaryText(const DemoReport& r) {
      << "  latency        per cycle, thread CPU, p50 / p95 / max: prediction "
      << latency(s.latency_prediction) << ", planning " << latency(s.latency_planning)
      << ", whole cycle " << latency(s.latency_cycle) << " (" << s.cycles << " cycles)\n"
-     << "  braking        " << percent(s.fallback_rate) << " of cycles (mean over episodes)\n"
+     << "  cycles         " << percent(s.fallback_rate) << " braking within delta (fallback), "
+     << percent(s.infeasible_rate) << " over delta (infeasible: the least-risk escape)\n"
      << "  wall time      " << number(r.wall_s, 1) << " s\n\n";
   for (std::size_t i = 0; i < r.svg_files.size(); ++i)
     os << "  wrote " << r.svg_files[i] << " and " << r.html_files[i] << "\n";

@@ -15,6 +15,16 @@
 
 namespace covnav::scenarios {
 
+std::string episodeProtocolName(EpisodeProtocol protocol) {
+  return protocol == EpisodeProtocol::kReplace ? "replace" : "crossing";
+}
+
+EpisodeProtocol parseEpisodeProtocol(const std::string& name) {
+  for (auto p : {EpisodeProtocol::kCrossing, EpisodeProtocol::kReplace})
+    if (episodeProtocolName(p) == name) return p;
+  throw Error("unknown episode protocol '" + name.substr(0, 40) + "' (known: crossing, replace)");
+}
+
 std::string EpisodeSetOptions::validate() const {
   std::ostringstream os;
   if (episodes == 0 || episodes > 100000)
@@ -35,6 +45,12 @@ std::string EpisodeSetOptions::validate() const {
     os << "the time limit factor must be >= 1 and the history >= 0 s";
   else if (!(synthetic_duration_s > 10.0 && synthetic_duration_s <= 3600.0))
     os << "the synthetic duration must be in (10, 3600] s";
+  else if (!(replace_min_length_m >= 0.5 && replace_min_length_m <= 100.0))
+    os << "the replaced walk's minimum length must be in [0.5, 100] m";
+  else if (!(replace_edge_margin_m >= 0.0 && replace_edge_margin_m <= 10.0))
+    os << "the replace protocol's edge margin must be in [0, 10] m";
+  else if (!(replace_start_clearance_m >= 0.0 && replace_start_clearance_m <= 10.0))
+    os << "the replace protocol's start clearance must be in [0, 10] m";
   return os.str();
 }
 
@@ -265,6 +281,141 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
   };
   out.flow_axis_rad =
       flowAxis(crowd, Eigen::Vector2d::Zero(), std::numeric_limits<double>::infinity());
+  auto mapSummary = [&] {
+    std::ostringstream sm;
+    if (recorded)
+      sm << "Static obstacles: the " << out.obstacle_cells << " cells of " << fmt(o.cell_m, 2)
+         << " m that no pedestrian (a " << fmt(o.body_radius_m, 2)
+         << " m disc along each recorded track) entered in the whole recording, as boxes;\n"
+         << out.free_patches_kept << " never-entered patches of fewer than "
+         << o.min_obstacle_cells << " cells were left free. Predicted with the split-"
+         << s.model_set << " models (trained without this scene).\n";
+    else
+      sm << "Synthetic crowd simulated for " << fmt(o.synthetic_duration_s, 0)
+         << " s; the template's obstacles.\n";
+    return sm.str();
+  };
+  if (o.protocol == EpisodeProtocol::kReplace) {
+    // eth_crossing -> eth_replace
+    const std::string tail = "_crossing";
+    if (s.name.size() > tail.size() &&
+        s.name.compare(s.name.size() - tail.size(), tail.size(), tail) == 0)
+      s.name.resize(s.name.size() - tail.size());
+    s.name += "_replace";
+  }
+  if (o.development) s.name += "_dev";
+  auto cm = [](const Eigen::Vector2d& p) {
+    return Eigen::Vector2d(std::round(p.x() * 100.0) / 100.0, std::round(p.y() * 100.0) / 100.0);
+  };
+
+  if (o.protocol == EpisodeProtocol::kReplace) {
+    // ---- replace a recorded pedestrian ----------------------------------------------------
+    const double v_max = s.robot.max_speed_mps;
+    const double robot_clear = s.robot.radius_m + 0.1;
+    struct Candidate {
+      int id;
+      Episode e;
+    };
+    std::vector<Candidate> eligible;
+    std::size_t short_walk = 0, off_map = 0, blocked = 0, crowded = 0, late = 0;
+    for (const auto& a : crowd.agents) {
+      if (a.size() < 2) {
+        ++short_walk;
+        continue;
+      }
+      ++out.attempts;
+      const Eigen::Vector2d p0 = cm(a.p_world.front()), p1 = cm(a.p_world.back());
+      const double len = (p1 - p0).norm();
+      if (len < o.replace_min_length_m) {
+        ++short_walk;
+        continue;
+      }
+      auto inside = [&](const Eigen::Vector2d& p) {
+        const double in = o.replace_edge_margin_m;
+        return p.x() > s.lo_m.x() + in && p.x() < s.hi_m.x() - in && p.y() > s.lo_m.y() + in &&
+               p.y() < s.hi_m.y() - in;
+      };
+      if (!inside(p0) || !inside(p1)) {
+        ++off_map;
+        continue;
+      }
+      const int ca = componentOf(p0);
+      if (world.inCollision(p0, robot_clear) || world.inCollision(p1, robot_clear) || ca < 0 ||
+          ca != componentOf(p1)) {
+        ++blocked;
+        continue;
+      }
+      const double t0 = std::round(a.t_s.front() * 100.0) / 100.0;
+      if (t0 + o.time_limit_factor * len / v_max > out.crowd_end_s) {
+        ++late;
+        continue;
+      }
+      bool clear = true;
+      for (const auto& b : crowd.agents) {
+        if (b.id == a.id || b.empty() || b.t_s.front() > t0 || b.t_s.back() < t0) continue;
+        if ((positionAt(b.t_s, b.p_world, t0) - p0).norm() < o.replace_start_clearance_m) {
+          clear = false;
+          break;
+        }
+      }
+      if (!clear) {
+        ++crowded;
+        continue;
+      }
+      Candidate c{a.id, {}};
+      c.e.start_m = p0;
+      c.e.goal_m = p1;
+      c.e.heading_rad = std::atan2(p1.y() - p0.y(), p1.x() - p0.x());
+      c.e.start_time_s = t0;
+      c.e.replaces_agent = a.id;
+      eligible.push_back(c);
+    }
+    out.eligible = eligible.size();
+    // A seeded order (Fisher-Yates on the raw generator), then the evaluation set's first
+    // `episodes`, or the development set's next ones.
+    Uniform u{std::mt19937_64(o.seed)};
+    for (std::size_t i = eligible.size(); i > 1; --i) {
+      const auto j = static_cast<std::size_t>(u() * static_cast<double>(i));
+      std::swap(eligible[i - 1], eligible[std::min(j, i - 1)]);
+    }
+    const std::size_t first = o.development ? std::min(o.episodes, eligible.size()) : 0;
+    const std::size_t last = std::min(eligible.size(), first + o.episodes);
+    if (!o.development && last - first < o.episodes)
+      throw Error("episode set: only " + std::to_string(eligible.size()) + " pedestrians of " +
+                  s.name + " qualify for the replace protocol, fewer than the " +
+                  std::to_string(o.episodes) + " episodes asked for");
+    if (last <= first)
+      throw Error("episode set: no pedestrian of " + s.name +
+                  " is left for a development set after the evaluation set's " +
+                  std::to_string(o.episodes));
+    s.episodes.clear();
+    for (std::size_t k = first; k < last; ++k) s.episodes.push_back(eligible[k].e);
+    std::stable_sort(s.episodes.begin(), s.episodes.end(),
+                     [](const Episode& a, const Episode& b) {
+                       return a.start_time_s < b.start_time_s;
+                     });
+    out.scenario = s;
+    std::ostringstream sm;
+    sm << s.episodes.size() << " closed-loop episodes (covnav scenarios generate --protocol replace"
+       << (o.development ? " --part development" : "") << ", seed " << o.seed
+       << "): the robot replaces a recorded pedestrian (start and goal: their first and last "
+          "recorded\npositions, start time: their first time; removed from the crowd). Of "
+       << crowd.agents.size() << " pedestrians " << eligible.size() << " qualify; left out: "
+       << short_walk << " walking less than " << fmt(o.replace_min_length_m, 1) << " m, "
+       << off_map << " with an end within " << fmt(o.replace_edge_margin_m, 1)
+       << " m of the map's edge,\n"
+       << blocked << " with an end in or beside a static obstacle or not connected, " << crowded
+       << " with another pedestrian within " << fmt(o.replace_start_clearance_m, 1)
+       << " m of the start, " << late << " whose time limit (" << fmt(o.time_limit_factor, 1)
+       << " x length / v_max) ends after the recording. "
+       << (o.development ? "The development set: the pedestrians after the evaluation set's " +
+                               std::to_string(o.episodes) + " in the seeded order.\n"
+                         : "The evaluation set: the first " + std::to_string(o.episodes) +
+                               " in the seeded order.\n");
+    sm << mapSummary();
+    out.summary = sm.str();
+    return out;
+  }
 
   // Samples of every pedestrian (time, position), for picking where to cross.
   struct Sample {
@@ -305,10 +456,6 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
     for (double len = u.in(o.min_length_m, o.max_length_m); len >= o.min_length_m - 1e-9;
          len *= 0.9) {
       // Centimetres in the file; the checks see the rounded points.
-      auto cm = [](const Eigen::Vector2d& p) {
-        return Eigen::Vector2d(std::round(p.x() * 100.0) / 100.0,
-                               std::round(p.y() * 100.0) / 100.0);
-      };
       const Eigen::Vector2d a = cm(c - 0.5 * len * d), b = cm(c + 0.5 * len * d);
       auto ok = [&](const Eigen::Vector2d& p) {
         const double in = o.edge_margin_m;
@@ -380,16 +527,7 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
      << " m and meets >= " << o.min_encounters << " pedestrians within " << fmt(o.encounter_m, 1)
      << " m of its line; dominant flow axis " << fmt(out.flow_axis_rad * 180.0 / M_PI, 0)
      << " degrees.\n";
-  if (recorded)
-    sm << "Static obstacles: the " << out.obstacle_cells << " cells of " << fmt(o.cell_m, 2)
-       << " m that no pedestrian (a " << fmt(o.body_radius_m, 2)
-       << " m disc along each recorded track) entered in the whole recording, as boxes;\n"
-       << out.free_patches_kept << " never-entered patches of fewer than " << o.min_obstacle_cells
-       << " cells were left free. Predicted with the split-" << s.model_set
-       << " models (trained without this scene).\n";
-  else
-    sm << "Synthetic crowd simulated for " << fmt(o.synthetic_duration_s, 0)
-       << " s; the template's obstacles.\n";
+  sm << mapSummary();
   out.summary = sm.str();
   return out;
 }

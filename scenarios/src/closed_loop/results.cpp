@@ -11,6 +11,8 @@
 #include <sstream>
 #include <tuple>
 
+#include <zlib.h>
+
 #include "covnav/core/error.h"
 
 namespace covnav::scenarios {
@@ -42,6 +44,7 @@ void episodeFields(R& r, V&& v) {
   v("scenario", r.scenario);
   v("recorded", r.recorded);
   v("episode", r.episode);
+  v("replaces_agent", r.replaces_agent);
   v("predictor", r.predictor);
   v("risk_model", r.risk_model);
   v("delta", r.delta);
@@ -62,6 +65,7 @@ void episodeFields(R& r, V&& v) {
   v("collision_time_s", r.collision_time_s);
   v("min_clearance_m", r.min_clearance_m);
   v("duration_s", r.duration_s);
+  v("final_distance_m", r.final_distance_m);
   v("path_length_m", r.path_length_m);
   v("jerk_rms_mps3", r.jerk_rms_mps3);
   v("has_promise", r.has_promise);
@@ -71,7 +75,19 @@ void episodeFields(R& r, V&& v) {
   v("fallback_cycles", r.fallback_cycles);
   v("revealed_predictions", r.revealed_predictions);
   v("cycle_log", r.cycle_log);
+  v("robot", r.robot);
 }
+
+/// Fields added after episode files were first committed: a missing one keeps its default
+/// (older files are read as they are; their report columns show "-").
+bool optionalField(const char* k) {
+  const std::string name = k;
+  return name == "replaces_agent" || name == "final_distance_m" || name == "robot";
+}
+
+/// Millimetres, milliradians, mm/s, milliseconds: what a robot state needs, and a third of the
+/// characters of full precision.
+double milli(double x) { return std::round(x * 1000.0) / 1000.0; }
 
 struct Writer {
   json& j;
@@ -79,6 +95,14 @@ struct Writer {
     j[k] = std::isfinite(x) ? json(x) : json(nullptr);
   }
   void operator()(const char* k, EpisodeStatus x) const { j[k] = episodeStatusName(x); }
+  void operator()(const char* k, const std::vector<RobotSample>& x) const {
+    // [[t, x, y, theta, v], ...]: compact rows (docs/closed_loop.md).
+    json a = json::array();
+    for (const auto& q : x)
+      a.push_back(json::array(
+          {milli(q.t_s), milli(q.x_m), milli(q.y_m), milli(q.theta_rad), milli(q.v_mps)}));
+    j[k] = std::move(a);
+  }
   void operator()(const char* k, const std::vector<CycleRecord>& x) const {
     json a = json::array();
     for (const auto& c : x) {
@@ -105,7 +129,27 @@ struct Reader {
     if (it == j.end()) fail(k, "is missing");
     return *it;
   }
+  /// False for an optional field that is absent (the value keeps its default).
+  bool present(const char* k) const {
+    if (j.find(k) != j.end()) return true;
+    if (!optionalField(k)) fail(k, "is missing");
+    return false;
+  }
+  void operator()(const char* k, std::vector<RobotSample>& x) const {
+    x.clear();
+    if (!present(k)) return;
+    const json& n = at(k);
+    if (!n.is_array()) fail(k, "is not an array");
+    for (const auto& row : n) {
+      if (!row.is_array() || row.size() != 5) fail(k, "holds a row that is not [t, x, y, theta, v]");
+      for (const auto& v : row)
+        if (!v.is_number()) fail(k, "holds a non-number");
+      x.push_back({row[0].get<double>(), row[1].get<double>(), row[2].get<double>(),
+                   row[3].get<double>(), row[4].get<double>()});
+    }
+  }
   void operator()(const char* k, double& x) const {
+    if (!present(k)) return;
     const json& n = at(k);
     if (n.is_null()) {
       // Written for a non-finite value: the only infinite one is an empty clearance.
@@ -149,11 +193,39 @@ struct Reader {
   }
   template <class T>
   void operator()(const char* k, T& x) const {
+    if (!present(k)) return;
     const json& n = at(k);
     if (!n.is_number_integer()) fail(k, "is not an integer");
     x = n.get<T>();
   }
 };
+
+/// Calls `line(text, number)` for each line of a plain or gzip-compressed text file (zlib reads
+/// both).
+template <class F>
+void forEachLine(const fs::path& file, F&& line) {
+  gzFile in = gzopen(file.c_str(), "rb");
+  if (in == nullptr) throw Error("cannot read " + file.string());
+  std::string text, chunk(1 << 16, '\0');
+  std::size_t n = 0;
+  int got = 0;
+  std::string pending;
+  while ((got = gzread(in, chunk.data(), static_cast<unsigned>(chunk.size()))) > 0) {
+    pending.append(chunk.data(), static_cast<std::size_t>(got));
+    std::size_t start = 0, end;
+    while ((end = pending.find('\n', start)) != std::string::npos) {
+      line(pending.substr(start, end - start), ++n);
+      start = end + 1;
+    }
+    pending.erase(0, start);
+  }
+  int err = Z_OK;
+  const char* what = got < 0 ? gzerror(in, &err) : nullptr;
+  const std::string message = what != nullptr ? what : "";
+  gzclose(in);
+  if (got < 0) throw Error("cannot read " + file.string() + ": " + message);
+  if (!pending.empty()) line(pending, ++n);
+}
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -246,22 +318,18 @@ std::vector<EpisodeResult> readEpisodeFolders(const std::vector<std::string>& fo
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(dir)) {
       const std::string name = entry.path().filename().string();
-      if (entry.is_regular_file() && name.rfind("episodes", 0) == 0 &&
-          entry.path().extension() == ".jsonl")
+      const bool jsonl = name.size() > 6 && name.compare(name.size() - 6, 6, ".jsonl") == 0;
+      const bool gz = name.size() > 9 && name.compare(name.size() - 9, 9, ".jsonl.gz") == 0;
+      if (entry.is_regular_file() && name.rfind("episodes", 0) == 0 && (jsonl || gz))
         files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {
-      std::ifstream in(f);
-      if (!in) throw Error("cannot read " + f.string());
-      std::string line;
-      std::size_t n = 0;
-      while (std::getline(in, line)) {
-        ++n;
-        if (line.empty()) continue;
+      forEachLine(f, [&](const std::string& line, std::size_t n) {
+        if (line.empty()) return;
         EpisodeResult r = episodeFromJson(line, f.string() + ":" + std::to_string(n));
         if (seen.insert(episodeKey(r)).second) out.push_back(std::move(r));
-      }
+      });
     }
   }
   return out;
@@ -290,6 +358,57 @@ Interval clopperPearson95(std::size_t k, std::size_t n) {
     hi = 0.5 * (a + b);
   }
   return {{lo, hi}};
+}
+
+namespace {
+
+/// P(N <= k) for N ~ Poisson(mu).
+double poissonCdf(std::size_t k, double mu) {
+  if (mu <= 0.0) return 1.0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i <= k; ++i)
+    sum += std::exp(static_cast<double>(i) * std::log(mu) - mu - std::lgamma(i + 1.0));
+  return std::min(1.0, sum);
+}
+
+}  // namespace
+
+Interval poissonMean95(std::size_t k) {
+  const double alpha = 0.05;
+  const double top = 10.0 * static_cast<double>(k) + 20.0;
+  double lo = 0.0, hi = 0.0;
+  if (k > 0) {
+    // Lower: P(N >= k | mu) = alpha / 2.
+    double a = 0.0, b = top;
+    for (int it = 0; it < 200; ++it) {
+      const double m = 0.5 * (a + b);
+      (1.0 - poissonCdf(k - 1, m) < alpha / 2 ? a : b) = m;
+    }
+    lo = 0.5 * (a + b);
+  }
+  {
+    // Upper: P(N <= k | mu) = alpha / 2.
+    double a = 0.0, b = top;
+    for (int it = 0; it < 200; ++it) {
+      const double m = 0.5 * (a + b);
+      (poissonCdf(k, m) > alpha / 2 ? a : b) = m;
+    }
+    hi = 0.5 * (a + b);
+  }
+  return {{lo, hi}};
+}
+
+bool withinDeltaStatus(const std::string& status) {
+  return status == "solved" || status == "approximate" || status == "fallback";
+}
+
+double timeBelowSpeed(const EpisodeResult& e, double speed_mps) {
+  if (e.robot.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  double t = 0.0;
+  for (std::size_t i = 1; i < e.robot.size(); ++i)
+    if (0.5 * (e.robot[i - 1].v_mps + e.robot[i].v_mps) < speed_mps)
+      t += e.robot[i].t_s - e.robot[i - 1].t_s;
+  return t;
 }
 
 std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episodes) {
@@ -331,7 +450,9 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
     row.oracle = f.oracle;
     row.has_promise = f.has_promise;
     row.episodes = list.size();
-    std::vector<double> promised, estimate, ttg, clearance, path, jerk, fallback;
+    std::vector<double> promised, estimate, ttg, clearance, path, jerk;
+    std::vector<double> left, covered, slow, progress;
+    std::size_t n_fallback = 0, n_infeasible = 0, n_timeout = 0, n_approximate = 0;
     std::vector<double> lat_pred, lat_plan, lat_ref, lat_cycle;
     double paired_t = 0.0, paired_o = 0.0;
     for (const EpisodeResult* e : list) {
@@ -339,6 +460,8 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
       row.collisions += e->collision ? 1 : 0;
       row.collisions_robot_stopped += e->collision && e->collision_robot_stopped ? 1 : 0;
       row.collisions_unobserved += e->collision && e->collision_unobserved ? 1 : 0;
+      row.collisions_walk_in +=
+          e->collision && e->collision_robot_stopped && !e->collision_unobserved ? 1 : 0;
       row.collisions_avoidable +=
           e->collision && !e->collision_robot_stopped && !e->collision_unobserved ? 1 : 0;
       row.static_collisions += e->static_collision ? 1 : 0;
@@ -351,8 +474,37 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
       if (std::isfinite(e->min_clearance_m)) clearance.push_back(e->min_clearance_m);
       path.push_back(e->path_length_m);
       jerk.push_back(e->jerk_rms_mps3);
-      fallback.push_back(e->fallbackFraction());
       row.cycles += e->cycle_log.size();
+      bool any_infeasible = false, after_infeasible = false;
+      for (const auto& c : e->cycle_log) {
+        n_fallback += c.status == "fallback" ? 1 : 0;
+        n_timeout += c.status == "timeout" ? 1 : 0;
+        n_approximate += c.status == "approximate" ? 1 : 0;
+        if (c.status == "infeasible") {
+          ++n_infeasible;
+          any_infeasible = true;
+          if (e->collision && c.t_s <= e->collision_time_s + 1e-9 &&
+              e->collision_time_s - c.t_s <= 2.0)
+            after_infeasible = true;
+        }
+        (withinDeltaStatus(c.status) ? row.within_bound_sum : row.over_bound_sum) += c.risk_bound;
+      }
+      row.episodes_with_infeasible += any_infeasible ? 1 : 0;
+      row.collisions_after_infeasible += after_infeasible ? 1 : 0;
+      // The episode ends at its first contact, so the contact lies in the last cycle's segment.
+      if (e->collision && !e->collision_unobserved && !e->cycle_log.empty())
+        ++(withinDeltaStatus(e->cycle_log.back().status) ? row.within_collisions
+                                                         : row.over_collisions);
+      if (std::isfinite(e->final_distance_m)) {
+        if (e->status == EpisodeStatus::kTimeout) {
+          left.push_back(e->final_distance_m);
+          if (e->straight_line_m > 0.0) covered.push_back(1.0 - e->final_distance_m / e->straight_line_m);
+        }
+        if (e->cycles > 0)
+          progress.push_back((e->straight_line_m - e->final_distance_m) / e->cycles);
+      }
+      const double slow_s = timeBelowSpeed(*e, 0.1);
+      if (std::isfinite(slow_s)) slow.push_back(slow_s);
       for (const auto& c : e->cycle_log) {
         lat_pred.push_back(c.prediction_ms);
         lat_plan.push_back(c.planning_ms);
@@ -396,7 +548,22 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
     }
     meanCi(path, &row.path_length_m);
     meanCi(jerk, &row.jerk_rms_mps3);
-    meanCi(fallback, &row.fallback_rate);
+    const double nc = std::max<double>(1.0, static_cast<double>(row.cycles));
+    row.fallback_rate = n_fallback / nc;
+    row.infeasible_rate = n_infeasible / nc;
+    row.timeout_cycle_rate = n_timeout / nc;
+    row.approximate_rate = n_approximate / nc;
+    if (row.has_promise && row.within_bound_sum > 0.0) {
+      const Interval c = poissonMean95(row.within_collisions);
+      row.within_ratio = row.within_collisions / row.within_bound_sum;
+      row.within_ratio_ci95 = {{c[0] / row.within_bound_sum, c[1] / row.within_bound_sum}};
+    }
+    if (!left.empty()) {
+      row.timeout_distance_left_m = quantile(left, 0.5);
+      row.timeout_line_covered = quantile(covered, 0.5);
+    }
+    if (!slow.empty()) meanCi(slow, &row.slow_time_s);
+    if (!progress.empty()) meanCi(progress, &row.progress_per_cycle_m);
     row.latency_prediction = summarize(lat_pred);
     row.latency_planning = summarize(lat_plan);
     row.latency_refinement = summarize(lat_ref);
@@ -442,6 +609,8 @@ std::string resultsJson(const std::vector<ResultRow>& rows) {
     o["collisions"] = r.collisions;
     o["collisions_robot_stopped"] = r.collisions_robot_stopped;
     o["collisions_unobserved"] = r.collisions_unobserved;
+    o["collisions_walk_in"] = r.collisions_walk_in;
+    o["collisions_avoidable"] = r.collisions_avoidable;
     o["static_collisions"] = r.static_collisions;
     o["timeouts"] = r.timeouts;
     o["left_map"] = r.left_map;
@@ -460,7 +629,25 @@ std::string resultsJson(const std::vector<ResultRow>& rows) {
     o["path_length_m"] = num(r.path_length_m);
     o["jerk_rms_mps3"] = num(r.jerk_rms_mps3);
     o["fallback_rate"] = r.fallback_rate;
+    o["infeasible_rate"] = r.infeasible_rate;
+    o["timeout_cycle_rate"] = r.timeout_cycle_rate;
+    o["approximate_rate"] = r.approximate_rate;
+    o["episodes_with_infeasible"] = r.episodes_with_infeasible;
+    o["collisions_after_infeasible"] = r.collisions_after_infeasible;
     o["cycles"] = r.cycles;
+    o["promise_within_delta"] =
+        r.has_promise ? json{{"bound_sum", r.within_bound_sum},
+                             {"collisions", r.within_collisions},
+                             {"ratio", num(r.within_ratio)},
+                             {"ratio_ci95", interval(r.within_ratio_ci95)}}
+                      : json(nullptr);
+    o["promise_over_delta"] =
+        r.has_promise ? json{{"bound_sum", r.over_bound_sum}, {"collisions", r.over_collisions}}
+                      : json(nullptr);
+    o["arrival"] = {{"timeout_distance_left_m", num(r.timeout_distance_left_m)},
+                    {"timeout_line_covered", num(r.timeout_line_covered)},
+                    {"slow_time_s", num(r.slow_time_s)},
+                    {"progress_per_cycle_m", num(r.progress_per_cycle_m)}};
     o["latency_p95_ms"] = r.latency_cycle.p95_ms;
     o["latency_ms"] = {{"prediction", latency(r.latency_prediction)},
                        {"planning", latency(r.latency_planning)},
@@ -501,32 +688,60 @@ std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
   std::map<double, std::vector<const ResultRow*>> by_delta;
   for (const auto& r : rows) by_delta[std::isfinite(r.delta) ? r.delta : 2.0].push_back(&r);
   std::ostringstream os;
+  auto ci = [](double x, const Interval& c, int digits = 1) {
+    return pct(x, digits) + " (" + pct(c[0], digits) + "-" + pct(c[1], digits) + ")";
+  };
   for (const auto& [d, list] : by_delta) {
     os << "\n"
        << (d > 1.0 ? "Without a delta (static-only `none`, mean-plus-margin, conformal sets)"
                    : "delta = " + fmtDelta(d))
        << "\n\n| predictor | scenario | episodes | success % (95 % CI) | collision % (95 % CI) | "
-          "standing / unseen | avoidable % (95 % CI) | promised % (estimate .. bound) | time to "
-          "goal s "
-          "| vs oracle | min clearance m | fallback % | cycle p95 ms |\n"
-          "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "walk-in / unseen | avoidable % (95 % CI) | timeouts | time to goal s | vs oracle | "
+          "min clearance m | cycle p95 ms |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ResultRow* r : list) {
       os << "| " << method(*r) << " | " << r->scenario << " | " << r->episodes << " | "
-         << pct(r->success_rate) << " (" << pct(r->success_ci95[0]) << "-"
-         << pct(r->success_ci95[1]) << ") | " << pct(r->collision_rate) << " ("
-         << pct(r->collision_ci95[0]) << "-" << pct(r->collision_ci95[1]) << ") | "
-         << r->collisions_robot_stopped << " / " << r->collisions_unobserved << " | "
-         << pct(r->collision_avoidable_rate) << " (" << pct(r->collision_avoidable_ci95[0]) << "-"
-         << pct(r->collision_avoidable_ci95[1]) << ") | "
-         << (r->has_promise
-                 ? pct(r->mean_promised_risk_estimate, 2) + " .. " + pct(r->mean_promised_risk, 2)
-                 : std::string("-"))
+         << ci(r->success_rate, r->success_ci95) << " | "
+         << ci(r->collision_rate, r->collision_ci95) << " | " << r->collisions_walk_in << " / "
+         << r->collisions_unobserved << " | "
+         << ci(r->collision_avoidable_rate, r->collision_avoidable_ci95) << " | " << r->timeouts
          << " | " << fixed(r->time_to_goal_s, 1) << " | "
          << (std::isfinite(r->time_to_goal_vs_oracle) ? fixed(r->time_to_goal_vs_oracle, 3) + " (" +
                                                             std::to_string(r->oracle_pairs) + ")"
                                                       : std::string("-"))
-         << " | " << fixed(r->min_clearance_m, 2) << " | " << pct(r->fallback_rate) << " | "
-         << fixed(r->latency_cycle.p95_ms, 1) << " |\n";
+         << " | " << fixed(r->min_clearance_m, 2) << " | " << fixed(r->latency_cycle.p95_ms, 1)
+         << " |\n";
+    }
+    os << "\nThe promise on what it covers, and arrival"
+       << (d > 1.0 ? "" : " (delta = " + fmtDelta(d) + ")")
+       << "\n\n| predictor | scenario | within delta: bound sum | seen-in-time collisions | "
+          "per unit promised (95 % CI) | over delta: cycles % | episodes % | collisions <= 2 s "
+          "after | union bound % (estimate .. bound) | braking cycles % | timeouts: distance "
+          "left m | line covered % | below 0.1 m/s s | progress m/cycle |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const ResultRow* r : list) {
+      const double n = std::max<double>(1.0, static_cast<double>(r->episodes));
+      os << "| " << method(*r) << " | " << r->scenario << " | ";
+      if (r->has_promise) {
+        os << fixed(r->within_bound_sum, 3) << " | " << r->within_collisions << " | "
+           << (std::isfinite(r->within_ratio)
+                   ? fixed(r->within_ratio, 2) + " (" + fixed(r->within_ratio_ci95[0], 2) + "-" +
+                         fixed(r->within_ratio_ci95[1], 2) + ")"
+                   : std::string("-"))
+           << " | ";
+      } else {
+        os << "- | - | - | ";
+      }
+      os << pct(r->infeasible_rate, 2) << " | " << pct(r->episodes_with_infeasible / n) << " | "
+         << r->collisions_after_infeasible << " | "
+         << (r->has_promise
+                 ? pct(r->mean_promised_risk_estimate, 2) + " .. " + pct(r->mean_promised_risk, 2)
+                 : std::string("-"))
+         << " | " << pct(r->fallback_rate, 2) << " | " << fixed(r->timeout_distance_left_m, 2)
+         << " | "
+         << (std::isfinite(r->timeout_line_covered) ? pct(r->timeout_line_covered) : "-")
+         << " | " << fixed(r->slow_time_s, 1) << " | " << fixed(r->progress_per_cycle_m, 3)
+         << " |\n";
     }
   }
   return os.str();
@@ -562,14 +777,15 @@ std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
   os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << total_w << "' height='" << h + 44
      << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
         "fill='white'/>\n";
-  os << "<text x='10' y='16' font-size='13'>Realized collision rate (95 % CI) against the promise "
-        "(lower estimate .. union bound), per episode"
+  os << "<text x='10' y='16' font-size='13'>The promise on what it covers: collisions with "
+        "pedestrians seen in time during segments within delta, against their summed bounds, per "
+        "episode"
      << (any_pooled ? ", ETH/UCY pooled" : "") << "</text>\n";
   std::map<std::string, int> color_of;
   int pi = 0;
   for (const auto& [delta, list] : panels) {
     const double ox = pi++ * w;
-    const double floor = 1e-3;
+    const double floor = 1e-4;
     const LogAxis ax{floor, 1.0, ox + m, ox + w - 20};
     const LogAxis ay{floor, 1.0, h - m + 40, 50};
     os << "<rect x='" << ax.x0 << "' y='" << ay.x1 << "' width='" << ax.x1 - ax.x0 << "' height='"
@@ -586,38 +802,36 @@ std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
        << "' y2='" << ay.at(1.0) << "' stroke='#888' stroke-dasharray='5,4'/>\n";
     os << "<text x='" << ax.x0 + 5 << "' y='" << ay.x1 + 14
        << "' font-size='12'>delta = " << fmtDelta(delta) << "</text>\n";
-    os << "<text x='" << ax.x0 + 60 << "' y='" << ay.x0 + 30 << "'>mean promised risk</text>\n";
-    os << "<text transform='rotate(-90)' x='" << -(ay.x0 + ay.x1) / 2 - 60 << "' y='" << ox + 14
-       << "'>realized collision rate</text>\n";
+    os << "<text x='" << ax.x0 + 20 << "' y='" << ay.x0 + 30
+       << "'>promised (summed bound within delta) per episode</text>\n";
+    os << "<text transform='rotate(-90)' x='" << -(ay.x0 + ay.x1) / 2 - 80 << "' y='" << ox + 14
+       << "'>realized collisions within delta per episode</text>\n";
     int li = 0;
     for (const ResultRow* r : list) {
       const std::string name = method(*r);
       if (!color_of.count(name)) color_of[name] = static_cast<int>(color_of.size()) % 10;
       const char* c = kColors[color_of[name]];
-      const double x_lo = ax.at(std::max(floor, r->mean_promised_risk_estimate));
-      const double x_hi = ax.at(std::max(floor, r->mean_promised_risk));
-      const double y = ay.at(std::max(floor, r->collision_rate));
-      const double y_lo = ay.at(std::max(floor, r->collision_ci95[0]));
-      const double y_hi = ay.at(std::max(floor, r->collision_ci95[1]));
-      const double y_av = ay.at(std::max(floor, r->collision_avoidable_rate));
-      os << "<line x1='" << x_lo << "' y1='" << y << "' x2='" << x_hi << "' y2='" << y
-         << "' stroke='" << c << "' stroke-width='3' stroke-opacity='0.6'/>\n";
-      os << "<line x1='" << x_hi << "' y1='" << y_lo << "' x2='" << x_hi << "' y2='" << y_hi
+      const double n = std::max<double>(1.0, static_cast<double>(r->episodes));
+      const Interval ci = poissonMean95(r->within_collisions);
+      const double x = ax.at(std::max(floor, r->within_bound_sum / n));
+      const double y = ay.at(std::max(floor, r->within_collisions / n));
+      const double y_lo = ay.at(std::max(floor, ci[0] / n));
+      const double y_hi = ay.at(std::max(floor, ci[1] / n));
+      os << "<line x1='" << x << "' y1='" << y_lo << "' x2='" << x << "' y2='" << y_hi
          << "' stroke='" << c << "' stroke-width='1.5'/>\n";
-      os << "<circle cx='" << x_hi << "' cy='" << y << "' r='4' fill='"
-         << (r->collisions == 0 ? "white" : c) << "' stroke='" << c << "' stroke-width='1.5'/>\n";
-      // The avoidable collisions (robot moving, pedestrian observed before): a diamond.
-      os << "<path d='M" << x_hi << "," << y_av - 5 << " l5,5 l-5,5 l-5,-5 z' fill='white' stroke='"
-         << c << "' stroke-width='1.5'/>\n";
+      os << "<circle cx='" << x << "' cy='" << y << "' r='4' fill='"
+         << (r->within_collisions == 0 ? "white" : c) << "' stroke='" << c
+         << "' stroke-width='1.5'/>\n";
       os << "<text x='" << ax.x1 - 150 << "' y='" << ay.x0 - 10 - 13 * li++ << "' fill='" << c
          << "'>" << name << " (" << r->episodes << ")</text>\n";
     }
   }
   os << "<text x='10' y='" << h + 22
-     << "'>Dot: all collisions (open: none); diamond: avoidable ones (robot moving, pedestrian "
-        "seen in time to stop for).</text>\n<text x='10' y='"
+     << "'>Dot: collisions with pedestrians seen in time that began in a cycle within delta (open: "
+        "none, drawn at the floor 1e-4).</text>\n<text x='10' y='"
      << h + 36
-     << "'>Bars: lower estimate to union bound (x), Clopper-Pearson 95 % (y).</text>\n</svg>\n";
+     << "'>Bars: exact Poisson 95 % interval of that count, per episode. Over-delta escapes are "
+        "not in it (report.md lists them apart).</text>\n</svg>\n";
   return os.str();
 }
 

@@ -101,6 +101,36 @@ std::uint64_t episodeSeed(std::uint32_t seed, const std::string& name, std::size
   return z ^ (z >> 31);
 }
 
+/// The knots of a point moving linearly between them, cut at time t_cut (the position at
+/// t_cut closes the list); empty when the motion starts after t_cut.
+void cutAt(double t_cut, std::vector<double>* t_s, std::vector<Eigen::Vector2d>* p_m) {
+  if (t_s->empty() || t_s->back() <= t_cut) return;
+  if (t_s->front() > t_cut) {
+    t_s->clear();
+    p_m->clear();
+    return;
+  }
+  const Eigen::Vector2d end = positionAt(*t_s, *p_m, t_cut);
+  std::size_t k = 0;
+  while (k < t_s->size() && (*t_s)[k] < t_cut) ++k;
+  t_s->resize(k);
+  p_m->resize(k);
+  t_s->push_back(t_cut);
+  p_m->push_back(end);
+}
+
+RobotSample sampleOf(const planner::RobotState& s, const planner::RobotOptions& robot) {
+  RobotSample r;
+  r.t_s = s.t_s;
+  r.x_m = s.x_m;
+  r.y_m = s.y_m;
+  r.v_mps = s.speed();
+  r.theta_rad = robot.kind == planner::RobotKind::kUnicycle ? s.theta_rad
+                : r.v_mps > 1e-9                            ? std::atan2(s.vy_mps, s.vx_mps)
+                                                            : 0.0;
+  return r;
+}
+
 bool braking(planner::PlanStatus s) {
   return s == planner::PlanStatus::kFallback || s == planner::PlanStatus::kInfeasible ||
          s == planner::PlanStatus::kTimeout;
@@ -146,6 +176,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   r.scenario = scenario_.name;
   r.recorded = scenario_.crowd.kind == CrowdSource::Kind::kRecorded;
   r.episode = index;
+  r.replaces_agent = e.replaces_agent;
   r.predictor = options_.predictor;
   r.risk_model = options_.planner.risk.modelName();
   if (options_.planner.risk.kind == planner::RiskModelKind::kChance &&
@@ -175,8 +206,22 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
       online != nullptr ? std::make_unique<NavigationLoop>(*world_, online, lo)
                         : std::make_unique<NavigationLoop>(*world_, predictor_.get(), lo);
   NavigationLoop& loop = *loop_ptr;
+  // The replace-a-pedestrian protocol: the replaced pedestrian leaves the crowd.
+  core::Scene replaced_crowd;
+  if (e.replaces_agent >= 0) {
+    replaced_crowd = crowd_;
+    auto& agents = replaced_crowd.agents;
+    const auto it = std::find_if(agents.begin(), agents.end(),
+                                 [&](const core::AgentTrack& a) { return a.id == e.replaces_agent; });
+    if (it == agents.end())
+      throw Error("scenario " + scenario_.path + ", episode " + std::to_string(index) +
+                  ": the replaced pedestrian " + std::to_string(e.replaces_agent) +
+                  " is not in the crowd");
+    agents.erase(it);
+  }
+  const core::Scene& episode_crowd = e.replaces_agent >= 0 ? replaced_crowd : crowd_;
   auto motion =
-      detail::makeCrowdMotion(options_.motion, crowd_, e.start_time_s, scenario_.obstacles);
+      detail::makeCrowdMotion(options_.motion, episode_crowd, e.start_time_s, scenario_.obstacles);
   const NavigationLoop::FutureLookup future = [&motion](int id, double t) {
     return motion->futureOf(id, t);
   };
@@ -198,6 +243,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   risk_options.robot_radius_m = robot.radius_m;  // as the planner does
 
   std::vector<Eigen::Vector2d> velocities = {Eigen::Vector2d(s.vx_mps, s.vy_mps)};
+  r.robot.push_back(sampleOf(s, robot));
   auto record = [&](const planner::RobotState& st, const std::vector<detail::PedestrianPath>& peds,
                     double t) {
     if (!options_.record_trace) return;
@@ -282,11 +328,13 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
       rm.t_s.push_back(tc);
       rm.p_m.push_back(s.position());
       std::vector<double> speeds = {s.speed()};
+      std::vector<planner::RobotState> knots = {s};  // the states at rm's knots
       for (const auto& q : samples) {
         if (q.t_s <= rm.t_s.back() + 1e-12) continue;
         rm.t_s.push_back(q.t_s);
         rm.p_m.push_back(q.position());
         speeds.push_back(q.speed());
+        knots.push_back(q);
       }
       rm.v_start_mps = {s.vx_mps, s.vy_mps};
       const auto peds = motion->advance(tc, tc + dt, rm);
@@ -316,8 +364,18 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
       }
       double t_hit = std::numeric_limits<double>::infinity();
       int hit_agent = -1;
-      for (const auto& p : peds) {
-        const ClosestApproach ca = closestApproach(rm.t_s, rm.p_m, p.t_s, p.p_m);
+      // Pedestrians are compared only up to the step's first other event (the goal reached, a
+      // static contact, the map left): the episode ends there, and what the robot would have met
+      // after it is neither a contact nor a clearance of this episode.
+      const double t_event = std::min({t_goal, t_static, t_left});
+      std::vector<double> robot_t = rm.t_s;
+      std::vector<Eigen::Vector2d> robot_p = rm.p_m;
+      cutAt(t_event, &robot_t, &robot_p);
+      for (const auto& path : peds) {
+        detail::PedestrianPath p = path;
+        cutAt(t_event, &p.t_s, &p.p_m);
+        if (p.t_s.empty() || robot_t.empty()) continue;
+        const ClosestApproach ca = closestApproach(robot_t, robot_p, p.t_s, p.p_m);
         if (!std::isfinite(ca.distance_m)) continue;
         r.min_clearance_m = std::min(r.min_clearance_m, ca.distance_m - contact_m);
         if (ca.distance_m < contact_m) {
@@ -325,7 +383,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
           double lo_t = p.t_s.front() > rm.t_s.front() ? p.t_s.front() : rm.t_s.front();
           double hi_t = ca.t_s;
           auto gap = [&](double tq) {
-            return (positionAt(rm.t_s, rm.p_m, tq) - positionAt(p.t_s, p.p_m, tq)).norm();
+            return (positionAt(robot_t, robot_p, tq) - positionAt(p.t_s, p.p_m, tq)).norm();
           };
           if (gap(lo_t) < contact_m) {
             hi_t = lo_t;
@@ -407,16 +465,44 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
         r.message = "goal reached";
         ended = true;
       }
+      if (ended && t_stop < tc + dt - 1e-12) {
+        // The episode ended inside the step: the robot's state at that instant (linear between
+        // the RK4 sub-steps, as the contact check sees it).
+        std::size_t j = 1;
+        while (j + 1 < rm.t_s.size() && rm.t_s[j] < t_stop) ++j;
+        const planner::RobotState& q0 = knots[j - 1];
+        const planner::RobotState& q1 = knots[std::min(j, knots.size() - 1)];
+        const double span = q1.t_s - q0.t_s;
+        const double a = span > 0.0 ? std::clamp((t_stop - q0.t_s) / span, 0.0, 1.0) : 0.0;
+        planner::RobotState at_end = q0;
+        const Eigen::Vector2d p_end = positionAt(rm.t_s, rm.p_m, t_stop);
+        at_end.x_m = p_end.x();
+        at_end.y_m = p_end.y();
+        at_end.v_mps = q0.v_mps + a * (q1.v_mps - q0.v_mps);
+        at_end.vx_mps = q0.vx_mps + a * (q1.vx_mps - q0.vx_mps);
+        at_end.vy_mps = q0.vy_mps + a * (q1.vy_mps - q0.vy_mps);
+        at_end.theta_rad = q0.theta_rad + a * std::remainder(q1.theta_rad - q0.theta_rad, 2 * M_PI);
+        at_end.t_s = t_stop;
+        r.robot.push_back(sampleOf(at_end, robot));
+      } else {
+        r.robot.push_back(sampleOf(next, robot));
+      }
       s = next;
       velocities.emplace_back(s.vx_mps, s.vy_mps);
       record(s, peds, s.t_s);
-      if (ended) s.t_s = t_stop;
+      if (ended) {
+        s.t_s = t_stop;
+        s.x_m = r.robot.back().x_m;
+        s.y_m = r.robot.back().y_m;
+      }
     }
     // The promise of what was executed: every plan step that began before execution stopped.
     if (!c.plan.trajectory.empty()) {
       const double t0 = c.plan.trajectory.front().t_s;
       for (std::size_t k = 0; k < c.plan.risk_per_step.size(); ++k) {
-        if (t0 + k * options_.planner.propagation_step_s >= s.t_s - 1e-9) break;
+        // The first step always counts: an episode that ends at the cycle's first instant (a
+        // contact there) executed that instant, and the lower estimate samples it.
+        if (k > 0 && t0 + k * options_.planner.propagation_step_s >= s.t_s - 1e-9) break;
         rec.risk_bound += c.plan.risk_per_step[k];
       }
     }
@@ -431,6 +517,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   }
   r.promised_risk = std::min(1.0, union_bound);
   r.duration_s = s.t_s - e.start_time_s;
+  r.final_distance_m = (s.position() - goal.position_m).norm();
   // RMS jerk from the velocity at each control step.
   double jerk2 = 0.0;
   int n_jerk = 0;

@@ -18,6 +18,9 @@ struct Episode {
   Eigen::Vector2d goal_m = Eigen::Vector2d::Zero();
   double heading_rad = 0.0;   ///< initial heading (unicycle); default: towards the goal
   double start_time_s = 0.0;  ///< on the crowd's real-time clock
+  /// The replace-a-pedestrian protocol: the recorded pedestrian (agent id) whose walk the robot
+  /// drives instead; that pedestrian is removed from the crowd for the episode. -1: none.
+  int replaces_agent = -1;
 };
 
 /// Where the pedestrians come from.

@@ -19,9 +19,9 @@ EpisodeResult episodeFromJson(const std::string& line, const std::string& where)
 /// risk model, delta and pedestrian motion.
 std::string episodeKey(const EpisodeResult& result);
 
-/// Reads every `episodes*.jsonl` file in the folders (not recursive), keeping the first result of
-/// each episodeKey(). Throws covnav::Error naming file:line on a malformed line, and when a
-/// folder does not exist.
+/// Reads every `episodes*.jsonl` and `episodes*.jsonl.gz` file in the folders (not recursive),
+/// keeping the first result of each episodeKey(). Throws covnav::Error naming file:line on a
+/// malformed line, and when a folder does not exist.
 std::vector<EpisodeResult> readEpisodeFolders(const std::vector<std::string>& folders);
 
 /// A two-sided 95 % interval.
@@ -29,6 +29,17 @@ using Interval = std::array<double, 2>;
 
 /// The exact (Clopper-Pearson) two-sided 95 % interval of a binomial proportion k / n.
 Interval clopperPearson95(std::size_t k, std::size_t n);
+
+/// The exact (Garwood) two-sided 95 % interval of a Poisson mean from one count k.
+Interval poissonMean95(std::size_t k);
+
+/// Whether a plan status (planner::planStatusName) is a plan within delta: solved,
+/// approximate or fallback.
+bool withinDeltaStatus(const std::string& status);
+
+/// The time an episode's robot spent below `speed_mps` (from EpisodeResult::robot, each control
+/// step counted slow when its mean of the two end speeds is below); NaN without robot states.
+double timeBelowSpeed(const EpisodeResult& episode, double speed_mps);
 
 /// Percentiles of latencies, milliseconds (nearest rank).
 struct LatencySummary {
@@ -45,8 +56,13 @@ struct ResultRow {
   bool oracle = false;
   bool has_promise = false;
   std::size_t episodes = 0, successes = 0, collisions = 0, collisions_robot_stopped = 0;
-  std::size_t collisions_unobserved = 0;  ///< with a pedestrian no cycle had observed
-  /// Neither a walk-in on the standing robot nor an unobserved pedestrian.
+  /// With a pedestrian seen too late to stop for (EpisodeResult::collision_unobserved).
+  std::size_t collisions_unobserved = 0;
+  /// A pedestrian seen in time walked into the standing robot (disjoint from the unseen ones;
+  /// collisions_robot_stopped counts every contact with the robot standing, unseen or not).
+  std::size_t collisions_walk_in = 0;
+  /// Neither a walk-in on the standing robot nor an unseen pedestrian: collisions =
+  /// unobserved + walk_in + avoidable.
   std::size_t collisions_avoidable = 0;
   std::size_t static_collisions = 0, timeouts = 0, left_map = 0, errors = 0;
   double success_rate = 0.0, collision_rate = 0.0;
@@ -66,8 +82,38 @@ struct ResultRow {
   std::size_t oracle_pairs = 0;
   double min_clearance_m = std::numeric_limits<double>::quiet_NaN();  ///< mean of episode minima
   double path_length_m = 0.0, jerk_rms_mps3 = 0.0;
-  double fallback_rate = 0.0;  ///< mean over episodes of the share of braking cycles
   std::size_t cycles = 0;
+  /// Shares of all cycles by plan status (pooled over episodes): `fallback` (braking within
+  /// delta), `infeasible` (nothing within delta: the least-risk escape), `timeout`,
+  /// `approximate` (within delta, short of goal and horizon).
+  double fallback_rate = 0.0, infeasible_rate = 0.0, timeout_cycle_rate = 0.0;
+  double approximate_rate = 0.0;
+  /// Episodes with at least one infeasible cycle, and collisions (every class) that came at
+  /// most 2 s after the start of an infeasible cycle.
+  std::size_t episodes_with_infeasible = 0, collisions_after_infeasible = 0;
+
+  /// The promise tested on what it covers. Within delta: the executed segments of cycles whose
+  /// plan was within delta (solved, approximate, fallback); their summed bounds are an upper
+  /// bound on the expected number of collisions in them (with pedestrians the predictor saw,
+  /// when the predictions are right), set against the collisions with pedestrians seen in time
+  /// that began during such a segment. Over delta: the same sums for the other cycles.
+  double within_bound_sum = 0.0, over_bound_sum = 0.0;
+  std::size_t within_collisions = 0, over_collisions = 0;
+  /// within_collisions / within_bound_sum with its exact (Garwood) Poisson 95 % interval; NaN
+  /// when nothing was promised.
+  double within_ratio = std::numeric_limits<double>::quiet_NaN();
+  Interval within_ratio_ci95{{std::numeric_limits<double>::quiet_NaN(),
+                              std::numeric_limits<double>::quiet_NaN()}};
+
+  /// Arrival, from the robot's states (NaN where the episode files predate them): over the
+  /// timeouts, the median distance left to the goal and the median share of the straight line
+  /// covered (1 - distance left / straight line); over all episodes, the mean time spent below
+  /// 0.1 m/s and the mean progress towards the goal per cycle (straight line - distance left,
+  /// over cycles).
+  double timeout_distance_left_m = std::numeric_limits<double>::quiet_NaN();
+  double timeout_line_covered = std::numeric_limits<double>::quiet_NaN();
+  double slow_time_s = std::numeric_limits<double>::quiet_NaN();
+  double progress_per_cycle_m = std::numeric_limits<double>::quiet_NaN();
   LatencySummary latency_prediction, latency_planning, latency_refinement, latency_cycle;
 };
 
@@ -90,9 +136,10 @@ std::string resultsJson(const std::vector<ResultRow>& rows);
 /// predictor and scenario.
 std::string resultsMarkdown(const std::vector<ResultRow>& rows);
 
-/// The realized collision rate (with its 95 % interval) against the promise (from the lower
-/// estimate to the upper bound) of the pooled rows (or of every row when none is pooled), one
-/// panel per delta, log axes, as SVG. Rows without a promise are left out.
+/// The promise on what it covers, per episode: the collisions with pedestrians seen in time
+/// during executed segments within delta (count / episodes, with its Poisson 95 % interval)
+/// against the mean summed bound of those segments, for the pooled rows (or every row when none
+/// is pooled), one panel per delta, log axes, as SVG. Rows without a promise are left out.
 std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows);
 
 /// The margin sweep as a curve: collision and success rate against the margin (m) for the

@@ -98,6 +98,14 @@ struct CycleRecord {
   double plan_duration_s = 0.0;  ///< how far the plan reaches
 };
 
+/// The robot's state at one instant of an episode (EpisodeResult::robot).
+struct RobotSample {
+  double t_s = 0.0;
+  double x_m = 0.0, y_m = 0.0;
+  double theta_rad = 0.0;  ///< heading (unicycle) or direction of travel (double integrator)
+  double v_mps = 0.0;      ///< speed
+};
+
 /// What a replay shows (ClosedLoopOptions::record_trace).
 struct EpisodeTrace {
   struct Step {
@@ -122,6 +130,9 @@ struct EpisodeResult {
   std::string scenario;
   bool recorded = false;  ///< the crowd is an ETH/UCY recording (pooled in the report)
   std::size_t episode = 0;
+  /// The replace-a-pedestrian protocol: the recorded agent the robot replaced (removed from the
+  /// crowd), -1 for none (Episode::replaces_agent).
+  int replaces_agent = -1;
   std::string predictor;
   std::string risk_model = "chance";  ///< planner::CrowdRiskOptions::modelName()
   /// The bound every plan was made under; NaN where it means nothing (margin model, `none`).
@@ -150,6 +161,9 @@ struct EpisodeResult {
   /// time); negative at a collision; +infinity when no pedestrian was ever present.
   double min_clearance_m = std::numeric_limits<double>::infinity();
   double duration_s = 0.0;     ///< simulated time until the episode ended
+  /// Distance from the robot's centre to the goal when the episode ended (NaN in episode files
+  /// written before it was recorded).
+  double final_distance_m = std::numeric_limits<double>::quiet_NaN();
   double path_length_m = 0.0;  ///< driven distance
   /// RMS jerk: the second difference of the velocity vector at the control step (m/s^3).
   double jerk_rms_mps3 = 0.0;
@@ -163,10 +177,16 @@ struct EpisodeResult {
   /// bound on the same probability when the predictions are right).
   double promised_risk_estimate = 0.0;
   int cycles = 0;
-  int fallback_cycles = 0;  ///< cycles whose plan was braking (fallback, infeasible, timeout)
+  /// Cycles whose plan was not within delta or not a plan to the goal or horizon: fallback
+  /// (braking within delta), infeasible (the least-risk escape, over delta) and timeout together;
+  /// each status apart is in cycle_log.
+  int fallback_cycles = 0;
   /// Agent predictions revealed to an online-adaptive predictor in this episode (0 for others).
   int revealed_predictions = 0;
   std::vector<CycleRecord> cycle_log;
+  /// The robot's state at the start and after every control step (the last entry where the
+  /// episode ended). Empty in episode files written before it was recorded.
+  std::vector<RobotSample> robot;
   EpisodeTrace trace;  ///< only with record_trace
 
   double fallbackFraction() const { return cycles > 0 ? double(fallback_cycles) / cycles : 0.0; }
