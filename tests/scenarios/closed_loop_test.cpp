@@ -967,7 +967,25 @@ TEST(EpisodeSet, ShippedSetsHaveAtLeastAHundredEpisodesAndTheirScenesSplit) {
     }
     ++n;
   }
-  EXPECT_EQ(n, 7);  // eth, hotel, univ, zara1, zara2, crossing, plaza
+  EXPECT_EQ(n, 12);  // eth, hotel, univ, zara1, zara2 (crossing and replace), crossing, plaza
+  // The development sets (tuning): named *_dev, the same scenes; a replace development set
+  // replaces no pedestrian its evaluation set replaces.
+  int dev = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "dev")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Scenario s = loadScenario(entry.path().string(), loopPredictorNames());
+    EXPECT_EQ(s.name.substr(s.name.size() - 4), "_dev") << entry.path();
+    EXPECT_EQ(s.model_set, defaultModelSet(s)) << entry.path();
+    const std::string stem = entry.path().stem().string();
+    const Scenario eval = loadScenario(
+        (dir / (stem.substr(0, stem.size() - 4) + ".yaml")).string(), loopPredictorNames());
+    std::set<int> used;
+    for (const auto& e : eval.episodes) used.insert(e.replaces_agent);
+    for (const auto& e : s.episodes)
+      if (e.replaces_agent >= 0) EXPECT_EQ(used.count(e.replaces_agent), 0u) << entry.path();
+    ++dev;
+  }
+  EXPECT_EQ(dev, 10);
 }
 
 }  // namespace
