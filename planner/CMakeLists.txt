@@ -6,6 +6,7 @@ find_package(ompl REQUIRED)
 
 covnav_add_library(NAME planner SOURCES
   src/crowd_risk.cpp
+  src/goal_distance.cpp
   src/ompl_adapters.cpp
   src/ompl_benchmark.cpp
   src/plan_json.cpp

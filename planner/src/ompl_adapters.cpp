@@ -369,8 +369,7 @@ RiskTimeObjective::RiskTimeObjective(const ob::SpaceInformationPtr& si, const Pr
 }
 
 double RiskTimeObjective::potential(const FullState& s) const {
-  return (s.robot.position() - problem_.goal.position_m).norm() /
-         problem_.options->robot.max_speed_mps;
+  return problem_.toGoal(s.robot.position()) / problem_.options->robot.max_speed_mps;
 }
 
 ob::Cost RiskTimeObjective::stateCost(const ob::State*) const { return ob::Cost(0.0); }
@@ -400,8 +399,10 @@ double GoalOrHorizon::distanceGoal(const ob::State* st) const {
   // approximate solution (SST keeps the node of least distance) is then the one that gets
   // closest to either: the longest-lived plan, not only the one of most progress, since a plan
   // that ends early leaves the robot where the next cycle may find nothing within delta.
-  const double to_goal = std::max(
-      0.0, (s.robot.position() - problem_.goal.position_m).norm() - problem_.goal.tolerance_m);
+  const double to_goal =
+      (s.robot.position() - problem_.goal.position_m).norm() <= problem_.goal.tolerance_m
+          ? 0.0
+          : std::max(1e-9, problem_.toGoal(s.robot.position()) - problem_.goal.tolerance_m);
   const double to_horizon =
       problem_.options->robot.max_speed_mps * std::max(0.0, problem_.t_end - s.robot.t_s);
   return std::min(to_goal, to_horizon);

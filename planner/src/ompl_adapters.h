@@ -21,6 +21,7 @@
 
 #include "budget_clock.h"
 #include "covnav/planner/crowd_risk.h"
+#include "goal_distance.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/planner/risk_aware_planner.h"
 #include "covnav/planner/robot_model.h"
@@ -51,7 +52,14 @@ struct Problem {
   double t_start = 0.0;
   double t_end = 0.0;                  ///< the plan's horizon end
   const BudgetClock* clock = nullptr;  ///< the deadline's clock, started with plan()
+  /// The cost-to-go around the static map; null: the straight-line distance.
+  const GoalDistance* goal_distance = nullptr;
   mutable std::atomic<double> first_solution_ms{-1.0};
+
+  /// The cost-to-go distance from p to the goal point, metres (geodesic with goal_distance).
+  double toGoal(const Eigen::Vector2d& p_m) const {
+    return goal_distance != nullptr ? goal_distance->metres(p_m) : (p_m - goal.position_m).norm();
+  }
 
   /// Points at everything and sets the horizon: [start time, min(start + horizon, the
   /// predictions' end)].
@@ -120,7 +128,8 @@ class ChanceConstraintChecker final : public ompl::base::StateValidityChecker {
 };
 
 /// motionCost(s1, s2) = w (risk2 - risk1) + (t2 - t1) + w_e (effort2 - effort1) + h(s2) - h(s1),
-/// h = distance to the goal / v_max: never negative, since the robot cannot gain more than
+/// h = Problem::toGoal / v_max (the shortest clear path's length, or the straight line): never
+/// negative up to the grid's interpolation (clamped at 0), since the robot cannot gain more than
 /// v_max (t2 - t1) on the goal.
 class RiskTimeObjective final : public ompl::base::OptimizationObjective {
  public:

@@ -23,6 +23,11 @@ namespace covnav::planner {
 
 namespace {
 
+/// The objective of a trajectory whose end is to_go_m (metres) from the goal by the cost-to-go.
+double costWithToGo(const std::vector<RobotState>& trajectory,
+                    const std::vector<RobotControl>& controls, double risk_joint, double to_go_m,
+                    const PlannerOptions& options);
+
 /// A trajectory re-propagated step by step from its controls, with each step's risk.
 struct Rollout {
   std::vector<detail::FullState> states;  // states[0] is the start
@@ -166,15 +171,20 @@ std::vector<RobotState> robotStates(const Rollout& r) {
   return out;
 }
 
-void fillResult(const Rollout& r, const PlanGoal& goal, const PlannerOptions& options,
-                PlanResult* result) {
+/// The objective of a rollout under the problem's cost-to-go.
+double rolloutCost(const detail::Problem& problem, const Rollout& r) {
+  const std::vector<RobotState> states = robotStates(r);
+  return costWithToGo(states, r.controls, rolloutRisk(r), problem.toGoal(states.back().position()),
+                      *problem.options);
+}
+
+void fillResult(const detail::Problem& problem, const Rollout& r, PlanResult* result) {
   result->trajectory = robotStates(r);
   result->controls = r.controls;
   result->risk_per_step = r.risk_per_step;
   result->risk_joint = rolloutRisk(r);
   result->risk_estimate = r.risk_estimate;
-  result->cost_after =
-      trajectoryCost(result->trajectory, result->controls, result->risk_joint, goal, options);
+  result->cost_after = rolloutCost(problem, r);
 }
 
 /// An escape manoeuvre: turns toward the world direction `heading_rad` and drives at `speed_mps`
@@ -221,8 +231,7 @@ bool leastRiskEscape(const detail::Problem& problem, const RobotState& start,
   auto consider = [&](const Rollout& r) {
     if (!r.static_ok || r.states.size() < 2) return;
     const double risk = rolloutRiskSum(r);
-    const double cost =
-        trajectoryCost(robotStates(r), r.controls, rolloutRisk(r), problem.goal, opt);
+    const double cost = rolloutCost(problem, r);
     if (!found || risk < best_risk - 1e-12 || (risk <= best_risk + 1e-12 && cost < best_cost)) {
       *best = r;
       best_risk = risk;
@@ -264,9 +273,14 @@ std::vector<RobotControl> candidateControls(const detail::Problem& problem, cons
     if (!via_done && ((s.position() - via).norm() < 1.0 || (s.position() - via).dot(line) > 0.0)) {
       via_done = true;
     }
-    const Eigen::Vector2d target = via_done ? goal : via;
+    // After the via point: the goal, or with the cost-to-go around the map a point about 2 m
+    // ahead on the shortest clear path to it (the robot follows the path around obstacles).
+    const Eigen::Vector2d target =
+        !via_done                           ? via
+        : problem.goal_distance != nullptr ? problem.goal_distance->lookahead(s.position(), 2.0)
+                                            : goal;
     const Eigen::Vector2d to = target - s.position();
-    const double dist_goal = (goal - s.position()).norm();
+    const double dist_goal = problem.toGoal(s.position());
     // Slow down to stop at the goal.
     const double left = std::max(0.0, std::min(dist_goal, stop_after_m - travelled));
     const double v_des = std::min(speed_mps, std::sqrt(2.0 * robot.max_accel_mps2 * left));
@@ -334,8 +348,7 @@ bool bestCandidate(const detail::Problem& problem, const RobotState& start,
   auto consider = [&](const Rollout& r, double bonus = 0.0) {
     if (!r.valid || !r.reaches || r.states.size() < 2) return;
     if (!brakesClear(problem, r.states.back().robot)) return;
-    const double cost =
-        trajectoryCost(robotStates(r), r.controls, rolloutRisk(r), problem.goal, opt) - bonus;
+    const double cost = rolloutCost(problem, r) - bonus;
     if (!found || cost < *best_cost) {
       *best = r;
       *best_cost = cost;
@@ -445,9 +458,11 @@ const std::vector<std::string>& RiskAwarePlanner::algorithms() {
   return names;
 }
 
-double trajectoryCost(const std::vector<RobotState>& trajectory,
-                      const std::vector<RobotControl>& controls, double risk_joint,
-                      const PlanGoal& goal, const PlannerOptions& options) {
+namespace {
+
+double costWithToGo(const std::vector<RobotState>& trajectory,
+                    const std::vector<RobotControl>& controls, double risk_joint, double to_go_m,
+                    const PlannerOptions& options) {
   if (trajectory.empty()) return 0.0;
   const RobotOptions& robot = options.robot;
   const double u1_max =
@@ -460,9 +475,18 @@ double trajectoryCost(const std::vector<RobotState>& trajectory,
                     u.u1 * u.u1 / (u1_max * u1_max));
   }
   const double duration = trajectory.back().t_s - trajectory.front().t_s;
-  const double to_go = (trajectory.back().position() - goal.position_m).norm();
   return options.risk_weight * risk_joint + duration + options.effort_weight * effort +
-         to_go / robot.max_speed_mps;
+         to_go_m / robot.max_speed_mps;
+}
+
+}  // namespace
+
+double trajectoryCost(const std::vector<RobotState>& trajectory,
+                      const std::vector<RobotControl>& controls, double risk_joint,
+                      const PlanGoal& goal, const PlannerOptions& options) {
+  if (trajectory.empty()) return 0.0;
+  return costWithToGo(trajectory, controls, risk_joint,
+                      (trajectory.back().position() - goal.position_m).norm(), options);
 }
 
 PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
@@ -489,7 +513,16 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
   result.risk_temporal = options.risk.temporalName();
   const CrowdRisk crowd(predictions, options.risk);
 
-  const detail::Problem problem(options, world, crowd, goal, start.t_s, clock);
+  detail::Problem problem(options, world, crowd, goal, start.t_s, clock);
+  if (options.geodesic_cost_to_go) {
+    // Built once per (world, goal) and kept for the plans that follow (a receding-horizon loop
+    // plans to one goal many times).
+    const double clearance = options.robot.radius_m + 0.05;
+    if (!goal_distance_ || !goal_distance_->builtFor(world, goal.position_m, clearance))
+      goal_distance_ =
+          std::make_shared<const detail::GoalDistance>(world, goal.position_m, clearance);
+    problem.goal_distance = goal_distance_.get();
+  }
   if (!start.finite()) {
     result.status = PlanStatus::kInvalidStart;
     result.message = "the start state is not finite";
@@ -566,9 +599,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
     // The candidate library's best wins when the tree found nothing better (or only an
     // approximate path).
     if (have_candidate) {
-      const double tree_cost = have_path ? trajectoryCost(robotStates(found), found.controls,
-                                                          rolloutRisk(found), goal, options)
-                                         : 0.0;
+      const double tree_cost = have_path ? rolloutCost(problem, found) : 0.0;
       if (!have_path || !found.reaches || candidate_cost < tree_cost) {
         found = candidate;
         have_path = true;
@@ -594,7 +625,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
         escape = true;
       }
     }
-    fillResult(fallback, goal, options, &result);
+    fillResult(problem, fallback, &result);
     result.trajectory_before_refinement = result.trajectory;
     result.cost_before_refinement = result.cost_after;
     if (result.status != PlanStatus::kTimeout) {
@@ -613,7 +644,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
     return result;
   }
 
-  fillResult(found, goal, options, &result);
+  fillResult(problem, found, &result);
   result.trajectory_before_refinement = result.trajectory;
   result.cost_before_refinement = result.cost_after;
   result.status = found.reaches ? PlanStatus::kSolved : PlanStatus::kApproximate;
@@ -646,12 +677,11 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
                       found.controls[k].u1 + alpha * (refined[k].u1 - found.controls[k].u1)};
         }
         const Rollout again = rollout(problem, start, trial);
-        const double cost =
-            trajectoryCost(robotStates(again), again.controls, rolloutRisk(again), goal, options);
+        const double cost = rolloutCost(problem, again);
         const bool as_good_status = again.reaches || !found.reaches;
         if (again.valid && as_good_status && cost < result.cost_after &&
             brakesClear(problem, again.states.back().robot)) {
-          fillResult(again, goal, options, &result);
+          fillResult(problem, again, &result);
           result.refined = true;
           result.status = again.reaches ? PlanStatus::kSolved : PlanStatus::kApproximate;
           break;

@@ -933,6 +933,9 @@ TEST(EpisodeSet, ReplaceProtocolDrivesRecordedWalksAndKeepsTheDevelopmentSetApar
     EXPECT_NEAR((e.goal_m - (w.p0 + w.v * 0.4 * (w.frames - 1))).norm(), 0.0, 0.006);
     EXPECT_NEAR(e.start_time_s, 0.04 * w.first, 0.006);
     EXPECT_GE((e.goal_m - e.start_m).norm(), 4.0);
+    // The robot takes over the pedestrian's first velocity.
+    EXPECT_NEAR(e.initial_speed_mps, 1.0, 1e-9);
+    EXPECT_NEAR(e.heading_rad, 0.0, 1e-3);
     used.insert(e.replaces_agent);
   }
   EXPECT_EQ(eval.eligible, 15u);
@@ -947,6 +950,7 @@ TEST(EpisodeSet, ReplaceProtocolDrivesRecordedWalksAndKeepsTheDevelopmentSetApar
             scenarioToYaml(eval.scenario));
   const Scenario back = parseScenario(scenarioToYaml(eval.scenario), "r.yaml", ".");
   EXPECT_EQ(back.episodes[0].replaces_agent, eval.scenario.episodes[0].replaces_agent);
+  EXPECT_EQ(back.episodes[0].initial_speed_mps, eval.scenario.episodes[0].initial_speed_mps);
   o.episodes = 16;  // more than qualify
   EXPECT_NE(test::errorOf([&] { generateEpisodeSet(base, root.string(), o); }).find("qualify"),
             std::string::npos);

@@ -372,7 +372,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     for (std::size_t i = 0; i < list.size(); ++i) {
       const YAML::Node n = list[i];
       const Ctx ec = at(lc, n, "[" + std::to_string(i) + "]");
-      checkKeys(ec, n, {"start", "goal", "time", "heading", "replaces"});
+      checkKeys(ec, n, {"start", "goal", "time", "heading", "replaces", "speed"});
       Episode e;
       e.start_m = point(at(ec, n["start"], "start"), required(ec, n, "start"));
       e.goal_m = point(at(ec, n["goal"], "goal"), required(ec, n, "goal"));
@@ -384,6 +384,11 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
         if (!(id >= 0.0 && id <= 1e9 && id == std::floor(id)))
           fail(at(ec, n["replaces"], "replaces"), "must be a recorded agent id (an integer >= 0)");
         e.replaces_agent = static_cast<int>(id);
+      }
+      if (n["speed"].IsDefined()) {
+        e.initial_speed_mps = numberOr(ec, n, "speed", 0.0);
+        if (!(e.initial_speed_mps >= 0.0 && e.initial_speed_mps <= s.robot.max_speed_mps))
+          fail(at(ec, n["speed"], "speed"), "must be in [0, robot max_speed]");
       }
       checkFree(at(ec, n["start"], "start"), e.start_m, "the start");
       checkFree(at(ec, n["goal"], "goal"), e.goal_m, "the goal");
@@ -416,7 +421,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
         pc, p,
         {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
          "risk_model", "risk_temporal", "horizon", "pedestrian_radius", "max_pedestrian_speed",
-         "risk_weight", "commitment"});
+         "risk_weight", "commitment", "cost_to_go"});
     auto& o = s.planner;
     if (p["algorithm"].IsDefined())
       o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);
@@ -447,6 +452,14 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     o.horizon_s = numberOr(pc, p, "horizon", o.horizon_s);
     o.risk_weight = numberOr(pc, p, "risk_weight", o.risk_weight);
     o.commitment_s = numberOr(pc, p, "commitment", o.commitment_s);
+    if (p["cost_to_go"].IsDefined()) {
+      const Ctx gc = at(pc, p["cost_to_go"], "cost_to_go");
+      const std::string v = text(gc, p["cost_to_go"]);
+      if (v != "geodesic" && v != "straight")
+        fail(gc, "expected geodesic (around the static map) or straight, got '" + v.substr(0, 40) +
+                     "'");
+      o.geodesic_cost_to_go = v == "geodesic";
+    }
     o.risk.pedestrian_radius_m = numberOr(pc, p, "pedestrian_radius", o.risk.pedestrian_radius_m);
     o.risk.max_pedestrian_speed_mps =
         numberOr(pc, p, "max_pedestrian_speed", o.risk.max_pedestrian_speed_mps);
@@ -550,6 +563,7 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
     const double toward = std::atan2(e.goal_m.y() - e.start_m.y(), e.goal_m.x() - e.start_m.x());
     if (std::abs(e.heading_rad - toward) > 1e-9) os << ", heading: " << num(e.heading_rad);
     if (e.replaces_agent >= 0) os << ", replaces: " << e.replaces_agent;
+    if (std::isfinite(e.initial_speed_mps)) os << ", speed: " << num(e.initial_speed_mps);
     os << "}\n";
   }
   os << "delta: " << num(s.planner.delta) << "\npredictor: {name: " << s.predictor;
@@ -568,6 +582,7 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
     os << ", risk_weight: " << num(p.risk_weight);
   if (p.commitment_s != planner::PlannerOptions().commitment_s)
     os << ", commitment: " << num(p.commitment_s);
+  if (!p.geodesic_cost_to_go) os << ", cost_to_go: straight";
   os << "}\n";
   const CrowdSource& c = s.crowd;
   if (c.kind == CrowdSource::Kind::kRecorded) {

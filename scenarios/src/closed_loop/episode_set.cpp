@@ -365,7 +365,14 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
       Candidate c{a.id, {}};
       c.e.start_m = p0;
       c.e.goal_m = p1;
-      c.e.heading_rad = std::atan2(p1.y() - p0.y(), p1.x() - p0.x());
+      // The robot takes over the pedestrian's motion: their first recorded velocity (heading
+      // and speed, capped at the robot's), not a standing start among the people who entered
+      // with them.
+      const Eigen::Vector2d v0 = (a.p_world[1] - a.p_world[0]) / (a.t_s[1] - a.t_s[0]);
+      const bool moving = v0.norm() >= 0.1;
+      c.e.heading_rad = moving ? std::atan2(v0.y(), v0.x()) : std::atan2(p1.y() - p0.y(), p1.x() - p0.x());
+      c.e.heading_rad = std::round(c.e.heading_rad * 1000.0) / 1000.0;
+      c.e.initial_speed_mps = moving ? std::round(std::min(v_max, v0.norm()) * 100.0) / 100.0 : 0.0;
       c.e.start_time_s = t0;
       c.e.replaces_agent = a.id;
       eligible.push_back(c);
@@ -399,7 +406,8 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
     sm << s.episodes.size() << " closed-loop episodes (covnav scenarios generate --protocol replace"
        << (o.development ? " --part development" : "") << ", seed " << o.seed
        << "): the robot replaces a recorded pedestrian (start and goal: their first and last "
-          "recorded\npositions, start time: their first time; removed from the crowd). Of "
+          "recorded\npositions, start time: their first time, initial velocity: their first "
+          "recorded one, capped at the robot's speed; removed from the crowd). Of "
        << crowd.agents.size() << " pedestrians " << eligible.size() << " qualify; left out: "
        << short_walk << " walking less than " << fmt(o.replace_min_length_m, 1) << " m, "
        << off_map << " with an end within " << fmt(o.replace_edge_margin_m, 1)

@@ -232,7 +232,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   s.x_m = e.start_m.x();
   s.y_m = e.start_m.y();
   s.theta_rad = e.heading_rad;
-  s.v_mps = scenario_.initial_speed_mps;
+  s.v_mps = std::isfinite(e.initial_speed_mps) ? e.initial_speed_mps : scenario_.initial_speed_mps;
   s.vx_mps = s.v_mps * std::cos(s.theta_rad);
   s.vy_mps = s.v_mps * std::sin(s.theta_rad);
   s.t_s = e.start_time_s;

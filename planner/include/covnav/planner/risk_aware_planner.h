@@ -13,6 +13,10 @@
 
 namespace covnav::planner {
 
+namespace detail {
+class GoalDistance;
+}
+
 /// Where the robot should go: a disc around a point.
 struct PlanGoal {
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
@@ -58,6 +62,12 @@ struct PlannerOptions {
   /// continuation (plan()'s `previous`) is ranked as if this much cheaper, so the robot switches
   /// to another plan only when that one is better by more than this.
   double commitment_s = 0.0;
+  /// The cost-to-go of the objective and of the candidates: true (default) measures the distance
+  /// to the goal along the shortest path that keeps the robot clear of the static map (a grid
+  /// navigation function, built once per world and goal by each planner instance), and the
+  /// candidates follow that path; false: the straight-line distance (the planner before session
+  /// 11, which orbits goals that lie behind an obstacle).
+  bool geodesic_cost_to_go = true;
   /// OMPL's random seed, process-wide: applied once, by the first plan() of the process
   /// (OMPL fixes it when its first generator is created). 0 leaves OMPL's own seed.
   std::uint32_t seed = 1;
@@ -159,6 +169,10 @@ class RiskAwarePlanner final {
 
   /// The known algorithm names.
   static const std::vector<std::string>& algorithms();
+
+ private:
+  /// The cost-to-go field of the last goal planned to (PlannerOptions::geodesic_cost_to_go).
+  mutable std::shared_ptr<const detail::GoalDistance> goal_distance_;
 };
 
 /// Restarts OMPL's process-wide stream of generator seeds at `seed` (0 is taken as 1), so that
@@ -169,8 +183,9 @@ class RiskAwarePlanner final {
 void restartRandomSeed(std::uint32_t seed);
 
 /// The objective the planner minimizes, evaluated on a trajectory: risk_weight * risk_joint +
-/// duration + effort_weight * effort + (distance to goal at the end) / v_max. Used for
-/// cost_before_refinement and cost_after.
+/// duration + effort_weight * effort + (distance to goal at the end) / v_max, with the
+/// straight-line distance (PlanResult's cost_before_refinement and cost_after use the plan's own
+/// cost-to-go, geodesic by default: PlannerOptions::geodesic_cost_to_go).
 double trajectoryCost(const std::vector<RobotState>& trajectory,
                       const std::vector<RobotControl>& controls, double risk_joint,
                       const PlanGoal& goal, const PlannerOptions& options);

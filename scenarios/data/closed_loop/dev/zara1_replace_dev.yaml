@@ -1,7 +1,7 @@
 # zara1_replace_dev: closed-loop episode set generated from zara1.yaml by
 #   covnav scenarios generate zara1.yaml --protocol replace --part development --episodes 100 --seed 1
 # 4 closed-loop episodes (covnav scenarios generate --protocol replace --part development, seed 1): the robot replaces a recorded pedestrian (start and goal: their first and last recorded
-# positions, start time: their first time; removed from the crowd). Of 148 pedestrians 104 qualify; left out: 1 walking less than 4.0 m, 0 with an end within 0.5 m of the map's edge,
+# positions, start time: their first time, initial velocity: their first recorded one, capped at the robot's speed; removed from the crowd). Of 148 pedestrians 104 qualify; left out: 1 walking less than 4.0 m, 0 with an end within 0.5 m of the map's edge,
 # 25 with an end in or beside a static obstacle or not connected, 12 with another pedestrian within 0.7 m of the start, 6 whose time limit (3.0 x length / v_max) ends after the recording. The development set: the pedestrians after the evaluation set's 100 in the seeded order.
 # Static obstacles: the 550 cells of 0.50 m that no pedestrian (a 0.30 m disc along each recorded track) entered in the whole recording, as boxes;
 # 0 never-entered patches of fewer than 4 cells were left free. Predicted with the split-zara1 models (trained without this scene).
@@ -47,10 +47,10 @@ map:
     - box: {center: [7.9, 13.35], half_extents: [9, 0.25]}
 robot: {model: unicycle, radius: 0.3, max_speed: 1.2, max_accel: 1, max_yaw_rate: 1.5}
 episodes:
-  - {start: [8.71, 4.42], goal: [0.06, 3.17], time: 0, replaces: 5}
-  - {start: [0.27, 8.3], goal: [15.27, 4.62], time: 24.4, replaces: 19}
-  - {start: [0.16, 6.41], goal: [0.15, 2.34], time: 25.2, replaces: 20}
-  - {start: [15, 4.39], goal: [0.09, 5.47], time: 146, replaces: 59}
+  - {start: [8.71, 4.42], goal: [0.06, 3.17], time: 0, heading: -2.996, replaces: 5, speed: 0.89}
+  - {start: [0.27, 8.3], goal: [15.27, 4.62], time: 24.4, heading: -1.2, replaces: 19, speed: 0.54}
+  - {start: [0.16, 6.41], goal: [0.15, 2.34], time: 25.2, heading: -0.54, replaces: 20, speed: 0.8}
+  - {start: [15, 4.39], goal: [0.09, 5.47], time: 146, heading: 2.772, replaces: 59, speed: 1.2}
 delta: 0.05
 predictor: {name: cv, model_set: zara1}
 planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, horizon: 4.8, pedestrian_radius: 0.3, max_pedestrian_speed: 2}

@@ -21,6 +21,9 @@ struct Episode {
   /// The replace-a-pedestrian protocol: the recorded pedestrian (agent id) whose walk the robot
   /// drives instead; that pedestrian is removed from the crowd for the episode. -1: none.
   int replaces_agent = -1;
+  /// The robot's speed at the start along heading_rad (m/s, at most the robot's max_speed); NaN:
+  /// the scenario's initial speed (Scenario::initial_speed_mps, 0 by default).
+  double initial_speed_mps = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Where the pedestrians come from.

@@ -13,7 +13,8 @@ enum class EpisodeProtocol {
   kCrossing,
   /// The protocol of published replay benchmarks: the robot replaces a recorded pedestrian
   /// (start and goal are that pedestrian's first and last recorded positions, start time their
-  /// first time; the pedestrian is removed from the crowd, Episode::replaces_agent).
+  /// first time, the robot's initial heading and speed their first recorded velocity, the speed
+  /// capped at the robot's; the pedestrian is removed from the crowd, Episode::replaces_agent).
   kReplace,
 };
 /// "crossing", "replace".
