@@ -102,6 +102,23 @@ std::int64_t GoalDistance::bestCell(const Eigen::Vector2d& p, double* value) con
         best = cellIndex(i, j);
       }
     }
+  if (best < 0) {
+    // Nearer a wall than the cells' clearance (the robot may be, down to its radius): the
+    // reachable cells within half a metre, so that no hole in the field sits beside a wall.
+    const int reach = static_cast<int>(std::ceil(0.5 / cell_m_));
+    for (int dj = -reach; dj <= reach + 1; ++dj)
+      for (int di = -reach; di <= reach + 1; ++di) {
+        const int i = i0 + di, j = j0 + dj;
+        if (i < 0 || j < 0 || i >= nx_ || j >= ny_) continue;
+        const float v = value_[static_cast<std::size_t>(cellIndex(i, j))];
+        if (!(v < kUnreached)) continue;
+        const double total = v + (p - centre(i, j)).norm();
+        if (total < best_v) {
+          best_v = total;
+          best = cellIndex(i, j);
+        }
+      }
+  }
   if (value != nullptr) *value = best_v;
   return best;
 }

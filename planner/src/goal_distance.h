@@ -14,9 +14,10 @@ namespace covnav::planner::detail {
 /// centres are clear by `clearance_m` (the distance field of the PlanningWorld), with the 16
 /// moves of a knight's and a king's neighbourhood (at most 2.7 % longer than the straight line in
 /// open space). Between cell centres the value is the least of (centre's value + the distance
-/// to that centre) over the 2 x 2 centres around the point, and never below the straight-line
-/// distance; where no centre around a point reaches the goal (an enclosed pocket, or the goal
-/// itself enclosed) it is the straight-line distance, as without a map. Immutable after
+/// to that centre) over the 2 x 2 centres around the point (over the cells within 0.5 m when
+/// none of those reaches the goal: a point nearer a wall than the cells' clearance), and never
+/// below the straight-line distance; where no such cell reaches the goal (an enclosed pocket, or
+/// the goal itself enclosed) it is the straight-line distance, as without a map. Immutable after
 /// construction: shared by every plan to the same goal in the same world.
 class GoalDistance final {
  public:

@@ -517,7 +517,9 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
   if (options.geodesic_cost_to_go) {
     // Built once per (world, goal) and kept for the plans that follow (a receding-horizon loop
     // plans to one goal many times).
-    const double clearance = options.robot.radius_m + 0.05;
+    // The robot's disc with the sub-step inflation of the static check (docs/planner.md).
+    const double clearance =
+        options.robot.radius_m + 0.5 * options.robot.max_speed_mps * options.integration_step_s;
     if (!goal_distance_ || !goal_distance_->builtFor(world, goal.position_m, clearance))
       goal_distance_ =
           std::make_shared<const detail::GoalDistance>(world, goal.position_m, clearance);

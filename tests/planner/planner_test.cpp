@@ -281,6 +281,46 @@ class PlannerScene : public ::testing::Test {
   }
 };
 
+// A receding-horizon loop (plan, execute 0.4 s, plan again from there) towards a goal behind a
+// wall: with the straight-line cost-to-go every 4.8 s plan ends as near the goal as the wall
+// lets it, at the wall, and the robot never leaves that local minimum; with the cost-to-go
+// around the static map (the default) it drives round the wall's end and arrives.
+TEST_F(PlannerScene, ARecedingHorizonLoopReachesAGoalBehindAWall) {
+  const PlanningWorld world = openWorld({core::BoxObstacle{{5.0, 0.0}, {0.2, 3.0}, 0.0}});
+  const PlanGoal goal{{7.0, 0.0}, 0.3};
+  auto drive = [&](bool geodesic, double* closest) {
+    PlannerOptions o = budgetOptions(600);
+    o.refine_iterations = 10;
+    o.geodesic_cost_to_go = geodesic;
+    RiskAwarePlanner planner;
+    RobotState s;
+    s.x_m = 2.0;
+    PlanResult previous;
+    *closest = 1e9;
+    for (int cycle = 0; cycle < 50; ++cycle) {
+      const PlanResult r = planner.plan(s, goal, {}, world, o, cycle > 0 ? &previous : nullptr);
+      EXPECT_TRUE(r.safe()) << r.message;
+      // Execute 0.4 s (two propagation steps) of the plan.
+      const std::size_t k = std::min<std::size_t>(2, r.trajectory.size() - 1);
+      for (std::size_t i = 0; i <= k; ++i) {
+        *closest = std::min(*closest, (r.trajectory[i].position() - goal.position_m).norm());
+        EXPECT_FALSE(world.world().inCollision(r.trajectory[i].position(), o.robot.radius_m));
+      }
+      if (*closest <= goal.tolerance_m) return cycle;
+      s = r.trajectory[k];
+      previous = r;
+    }
+    return -1;
+  };
+  double closest_straight = 0.0, closest_geodesic = 0.0;
+  EXPECT_EQ(drive(false, &closest_straight), -1) << "the straight-line cost-to-go arrived";
+  EXPECT_GT(closest_straight, 1.5);  // it stays at the wall, 2 m and more from the goal
+  const int cycles = drive(true, &closest_geodesic);
+  EXPECT_GT(cycles, 0) << "closest " << closest_geodesic;
+  // Round the wall: about 4.7 m up and 4.7 m down at 1.2 m/s, with turns: under 14 s.
+  EXPECT_LT(cycles, 35);
+}
+
 TEST_F(PlannerScene, PlansAroundStaticBlockInCorridor) {
   // Corridor y in [-2, 2] with a block across its middle leaving a gap at y > 0.8.
   std::vector<core::Obstacle> obs = {

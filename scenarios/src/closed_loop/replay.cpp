@@ -247,23 +247,33 @@ void writeEpisodeSvg(const std::string& path, const Scenario& scenario, const Ep
   auto px = [&](const Eigen::Vector2d& p) { return f.px(p); };
   std::ostringstream os;
   os << std::setprecision(5);
-  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h + 30
-     << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
-        "fill='white'/>\n";
+  // Below the map: the title line, then the robot's speed over time (a strip of 70 px).
+  const double strip = 70.0, strip_top = h + 30.0;
+  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='"
+     << strip_top + strip + 24 << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' "
+        "height='100%' fill='white'/>\n";
   detail::drawMap(os, f, scenario.obstacles);
   std::map<int, std::vector<Eigen::Vector2d>> paths;
   for (const auto& st : r.trace.steps)
     for (std::size_t i = 0; i < st.ids.size(); ++i) paths[st.ids[i]].push_back(st.positions[i]);
   for (const auto& [id, pts] : paths)
     detail::drawPolyline(os, f, pts, "stroke='#2a7' stroke-opacity='0.6'");
+  // The path coloured by the robot's speed: red standing, blue at full speed.
   const std::size_t n = r.trace.steps.size();
+  const double v_max = scenario.robot.max_speed_mps;
+  auto speedColour = [&](double v) {
+    const double a = std::clamp(v / v_max, 0.0, 1.0);
+    std::ostringstream c;
+    c << "rgb(" << static_cast<int>(220 * (1 - a)) << "," << static_cast<int>(60 * a) << ","
+      << static_cast<int>(60 + 195 * a) << ")";
+    return c.str();
+  };
   for (std::size_t i = 1; i < n; ++i) {
     const Eigen::Vector2d a = px(r.trace.steps[i - 1].robot.position());
     const Eigen::Vector2d b = px(r.trace.steps[i].robot.position());
-    const int shade = static_cast<int>(200.0 * i / n);
+    const double v = 0.5 * (r.trace.steps[i - 1].robot.speed() + r.trace.steps[i].robot.speed());
     os << "<line x1='" << a.x() << "' y1='" << a.y() << "' x2='" << b.x() << "' y2='" << b.y()
-       << "' stroke='rgb(" << shade / 3 << "," << shade / 3 << "," << 255 - shade / 2
-       << ")' stroke-width='3'/>\n";
+       << "' stroke='" << speedColour(v) << "' stroke-width='3'/>\n";
   }
   const Episode& e = scenario.episodes.at(r.episode);
   const Eigen::Vector2d s = px(e.start_m), g = px(e.goal_m);
@@ -279,7 +289,21 @@ void writeEpisodeSvg(const std::string& path, const Scenario& scenario, const Ep
        << "' r='12' fill='none' stroke='red' stroke-width='3'/>\n";
   }
   os << "<text x='10' y='" << h + 18 << "'>" << htmlEscape(title(r)) << ", " << paths.size()
-     << " pedestrians, path " << r.path_length_m << " m</text>\n</svg>\n";
+     << " pedestrians, path " << r.path_length_m << " m</text>\n";
+  // The speed strip: v(t) from the start to the episode's end, 0 .. v_max.
+  const double t0 = r.trace.steps.front().t_s;
+  const double span = std::max(1e-6, r.trace.steps.back().t_s - t0);
+  const double x0 = 64.0, x1 = w - 10.0;
+  auto sx = [&](double t) { return x0 + (t - t0) / span * (x1 - x0); };
+  auto sy = [&](double v) { return strip_top + strip - std::clamp(v / v_max, 0.0, 1.0) * strip; };
+  os << "<rect x='" << x0 << "' y='" << strip_top << "' width='" << x1 - x0 << "' height='"
+     << strip << "' fill='none' stroke='#999'/>\n<text x='4' y='" << strip_top + 10 << "'>"
+     << v_max << " m/s</text>\n<text x='4' y='" << strip_top + strip << "'>0</text>\n";
+  os << "<polyline fill='none' stroke='#12a' stroke-width='1.5' points='";
+  for (const auto& st : r.trace.steps) os << sx(st.t_s) << "," << sy(st.robot.speed()) << " ";
+  os << "'/>\n<text x='" << x0 << "' y='" << strip_top + strip + 16
+     << "'>robot speed over the episode's " << span
+     << " s (path colour: red standing, blue at full speed)</text>\n</svg>\n";
   core::writeFileAtomic(path, os.str());
 }
 
