@@ -5,7 +5,8 @@ Usage: scripts/recount_closed_loop.py FOLDER... [--scenes eth,hotel,...] [--json
 
 Reads every episodes*.jsonl and episodes*.jsonl.gz of the folders (each episode counted once, by
 scenario, episode, predictor, risk model, delta and motion, as `covnav report` does) and prints,
-per method (predictor, risk model, delta, motion) pooled over the recorded scenes, the figures of
+per method (predictor, risk model, delta, motion) and protocol (crossing, or replace-a-pedestrian:
+episodes with replaces_agent) pooled over the recorded scenes, the figures of
 report.md that an independent reader should be able to reproduce:
 
   success, collisions and their disjoint classes (unseen: seen too late to stop for; walk-in:
@@ -131,14 +132,15 @@ def main():
         sys.exit("recount: no episodes of recorded scenes in " + ", ".join(a.folders))
     groups = {}
     for e in eps:
-        groups.setdefault((e["predictor"], e["risk_model"], e["delta"], e["motion"]), []).append(e)
+        protocol = "replace" if e.get("replaces_agent", -1) >= 0 else "crossing"
+        groups.setdefault((e["predictor"], e["risk_model"], e["delta"], e["motion"], protocol), []).append(e)
     out = []
     for key in sorted(groups, key=lambda k: tuple(str(x) for x in k)):
         r = row(groups[key])
-        r.update(dict(zip(("predictor", "risk_model", "delta", "motion"), key)))
+        r.update(dict(zip(("predictor", "risk_model", "delta", "motion", "protocol"), key)))
         r["scenes"] = sorted({e["scenario"] for e in groups[key]})
         out.append(r)
-        print(f"{key[0]} {key[1]} delta {key[2]} {key[3]}: {r['episodes']} episodes, success {r['success']}, "
+        print(f"{key[0]} {key[1]} delta {key[2]} {key[3]} {key[4]}: {r['episodes']} episodes, success {r['success']}, "
               f"collisions {r['collisions']} (unseen {r['unseen']}, walk-in {r['walk_in']}, avoidable {r['avoidable']}), "
               f"timeouts {r['timeouts']}; cycles {r['cycles']}: infeasible {r['infeasible_cycles_pct']:.2f} %, "
               f"fallback {r['fallback_cycles_pct']:.2f} %; within delta: bound sum {r['within_bound_sum']:.3f}, "

@@ -706,6 +706,21 @@ TEST(Results, AggregatesPoolsRecordedScenesAndPairsWithTheOracle) {
         "\"fallback_rate\"", "\"latency_p95_ms\""})
     EXPECT_NE(json.find(key), std::string::npos) << key;
   EXPECT_NE(resultsMarkdown(rows).find("| cv | eth_ucy_pooled | 8 |"), std::string::npos);
+  // Replace-a-pedestrian episodes pool apart from the crossing ones.
+  for (std::size_t i = 0; i < 3; ++i) {
+    eps.push_back(fakeEpisode("eth_replace", i, "cv", false, 8.0));
+    eps.push_back(fakeEpisode("hotel_replace", i, "cv", false, 8.0));
+    eps.back().replaces_agent = eps[eps.size() - 2].replaces_agent = static_cast<int>(i) + 1;
+  }
+  const auto split = aggregateEpisodes(eps);
+  std::size_t crossing = 0, replace = 0;
+  for (const auto& r : split) {
+    if (r.predictor != "cv") continue;
+    if (r.scenario == kPooledRecorded) crossing = r.episodes;
+    if (r.scenario == kPooledReplace) replace = r.episodes;
+  }
+  EXPECT_EQ(crossing, 8u);
+  EXPECT_EQ(replace, 6u);
   EXPECT_NE(realizedVsPromisedSvg(rows).find("<svg"), std::string::npos);
 }
 

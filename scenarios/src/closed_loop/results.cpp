@@ -422,7 +422,7 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
     groups[k].push_back(&e);
     if (e.recorded) {
       GroupKey p = methodKey(e);
-      std::get<4>(p) = kPooledRecorded;
+      std::get<4>(p) = e.replaces_agent >= 0 ? kPooledReplace : kPooledRecorded;
       groups[p].push_back(&e);
       pooled_scenes[p].insert(e.scenario);
     }
@@ -571,7 +571,7 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
     rows.push_back(std::move(row));
   }
   std::sort(rows.begin(), rows.end(), [](const ResultRow& a, const ResultRow& b) {
-    const bool pa = a.scenario == kPooledRecorded, pb = b.scenario == kPooledRecorded;
+    const bool pa = isPooled(a.scenario), pb = isPooled(b.scenario);
     const double da = std::isfinite(a.delta) ? a.delta : 2.0;
     const double db = std::isfinite(b.delta) ? b.delta : 2.0;
     return std::make_tuple(a.predictor, a.risk_model, da, a.motion, !pa, a.scenario) <
@@ -765,9 +765,12 @@ struct LogAxis {
 std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
   std::vector<const ResultRow*> use;
   bool any_pooled = false;
-  for (const auto& r : rows) any_pooled |= r.scenario == kPooledRecorded && r.has_promise;
+  for (const auto& r : rows) any_pooled |= isPooled(r.scenario) && r.has_promise;
+  // The set model's bound is alpha per agent and instant, not a chance constraint's: left out.
   for (const auto& r : rows)
-    if (r.has_promise && (!any_pooled || r.scenario == kPooledRecorded)) use.push_back(&r);
+    if (r.has_promise && r.risk_model.rfind("set:", 0) != 0 &&
+        (!any_pooled || isPooled(r.scenario)))
+      use.push_back(&r);
   std::map<double, std::vector<const ResultRow*>> panels;
   for (const ResultRow* r : use) panels[r->delta].push_back(r);
   const double w = 420, h = 380, m = 60;
@@ -777,9 +780,8 @@ std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
   os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << total_w << "' height='" << h + 44
      << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
         "fill='white'/>\n";
-  os << "<text x='10' y='16' font-size='13'>The promise on what it covers: collisions with "
-        "pedestrians seen in time during segments within delta, against their summed bounds, per "
-        "episode"
+  os << "<text x='10' y='16' font-size='13'>Seen-in-time collisions within delta against the "
+        "summed within-delta bound, per episode"
      << (any_pooled ? ", ETH/UCY pooled" : "") << "</text>\n";
   std::map<std::string, int> color_of;
   int pi = 0;
@@ -808,7 +810,7 @@ std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
        << "'>realized collisions within delta per episode</text>\n";
     int li = 0;
     for (const ResultRow* r : list) {
-      const std::string name = method(*r);
+      const std::string name = method(*r) + (r->scenario == kPooledReplace ? " (replace)" : "");
       if (!color_of.count(name)) color_of[name] = static_cast<int>(color_of.size()) % 10;
       const char* c = kColors[color_of[name]];
       const double n = std::max<double>(1.0, static_cast<double>(r->episodes));

@@ -48,7 +48,9 @@ struct LatencySummary {
 
 /// The aggregate of the episodes of one (scenario, predictor, risk model, delta, motion).
 struct ResultRow {
-  std::string scenario;  ///< a scenario name, or kPooledRecorded for the ETH/UCY scenes together
+  /// A scenario name, or kPooledRecorded (kPooledReplace) for the ETH/UCY scenes' crossing
+  /// (replace-a-pedestrian) episodes together.
+  std::string scenario;
   std::string predictor;
   std::string risk_model;
   double delta = std::numeric_limits<double>::quiet_NaN();  ///< NaN: margin model or `none`
@@ -119,10 +121,18 @@ struct ResultRow {
 
 /// The name of the pooled rows of the recorded (ETH/UCY) scenarios.
 constexpr const char* kPooledRecorded = "eth_ucy_pooled";
+/// The pooled rows of the replace-a-pedestrian episodes (EpisodeResult::replaces_agent >= 0),
+/// kept apart from the crossing episodes' kPooledRecorded.
+constexpr const char* kPooledReplace = "eth_ucy_replace_pooled";
+
+/// Whether a row's scenario is one of the pooled names.
+inline bool isPooled(const std::string& scenario) {
+  return scenario == kPooledRecorded || scenario == kPooledReplace;
+}
 
 /// Aggregates episodes into rows: one per (scenario, predictor, risk model, delta, motion), and
-/// one pooled row per (predictor, risk model, delta, motion) over the recorded (ETH/UCY)
-/// scenarios, when two or more of them have results. Rows are sorted by predictor, risk model,
+/// one pooled row per (predictor, risk model, delta, motion) and protocol over the recorded
+/// (ETH/UCY) scenarios, when two or more of them have results. Rows are sorted by predictor, risk model,
 /// delta, motion, then pooled first, then scenario.
 std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episodes);
 
