@@ -43,8 +43,8 @@ GoalDistance::GoalDistance(const PlanningWorld& world, const Eigen::Vector2d& go
       open.push({v, cellIndex(i, j)});
     }
   // King and knight moves.
-  static const int kMoves[16][2] = {{1, 0},  {-1, 0}, {0, 1},  {0, -1}, {1, 1},   {1, -1},
-                                    {-1, 1}, {-1, -1}, {2, 1}, {2, -1}, {-2, 1},  {-2, -1},
+  static const int kMoves[16][2] = {{1, 0},  {-1, 0},  {0, 1},  {0, -1}, {1, 1},  {1, -1},
+                                    {-1, 1}, {-1, -1}, {2, 1},  {2, -1}, {-2, 1}, {-2, -1},
                                     {1, 2},  {1, -2},  {-1, 2}, {-1, -2}};
   while (!open.empty()) {
     const auto [v, id] = open.top();

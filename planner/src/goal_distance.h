@@ -48,8 +48,8 @@ class GoalDistance final {
   double clearance_m_, cell_m_;
   Eigen::Vector2d lo_;
   int nx_ = 0, ny_ = 0;
-  std::vector<float> value_;            ///< metres to the goal; +inf where unreachable
-  std::vector<std::int32_t> parent_;    ///< the next cell towards the goal; -1 at a seed
+  std::vector<float> value_;          ///< metres to the goal; +inf where unreachable
+  std::vector<std::int32_t> parent_;  ///< the next cell towards the goal; -1 at a seed
 };
 
 }  // namespace covnav::planner::detail

@@ -331,18 +331,50 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
     iv.slack_m += gap;
     const double r = problem.risk->intervalRisk(iv, from.last, &to.last);
     to.risk = from.risk + r;
+    // Commit mode: past the committed segment the bounds only enter the cost; the sum is capped
+    // below the blocked marker (a plan whose tail sums to 1.5 is as bad as it gets).
+    if (problem.committing()) to.risk = std::min(to.risk, 0.75 * kInvalidRisk);
     if (interval_risk) *interval_risk = r;
     if (instant_estimate) *instant_estimate = problem.risk->instantRisk(tm, iv.p_mid_m);
   }
   return to;
 }
 
+double brakingRiskFrom(const Problem& problem, const FullState& s) {
+  const PlannerOptions& opt = *problem.options;
+  const double step = opt.propagation_step_s;
+  FullState x = s;
+  x.risk = 0.0;
+  double sum = 0.0;
+  // Until the robot stands (passive safety: a pedestrian who walks into the standing robot is
+  // not a collision the robot caused) or the horizon ends.
+  while (x.robot.t_s < problem.t_end - 1e-9 && x.robot.speed() > 1e-6) {
+    RobotControl u = brakingControl(opt.robot, x.robot);
+    if (opt.robot.kind == RobotKind::kDoubleIntegrator &&
+        x.robot.speed() <= opt.robot.max_accel_mps2 * step)
+      u = {-x.robot.vx_mps / step, -x.robot.vy_mps / step};
+    double r = 0.0;
+    x = stepState(problem, x, u, step, &r);
+    if (x.blocked) return std::numeric_limits<double>::infinity();
+    sum += r;
+  }
+  return sum;
+}
+
 bool stateValid(const Problem& problem, const FullState& s) {
-  if (!(s.risk <= problem.options->delta)) return false;
-  if (!s.robot.finite()) return false;
+  if (s.blocked || !s.robot.finite()) return false;
+  const double t = s.robot.t_s;
+  if (!problem.committing() || t <= problem.t_commit + 1e-9) {
+    if (!(s.risk <= problem.options->delta)) return false;
+  }
   const Eigen::Vector2d p = s.robot.position();
   if (!problem.world->inBounds(p)) return false;
-  return !problem.world->world().inCollision(p, problem.options->robot.radius_m);
+  if (problem.world->world().inCollision(p, problem.options->robot.radius_m)) return false;
+  // Commit mode: from the committed segment's end, braking must keep the whole within delta
+  // (the next cycle then always has a move within budget under these predictions).
+  if (problem.committing() && std::abs(t - problem.t_commit) <= 1e-6 && t < problem.t_end - 1e-9)
+    return s.risk + brakingRiskFrom(problem, s) <= problem.options->delta;
+  return true;
 }
 
 void RiskPropagator::propagate(const ob::State* state, const oc::Control* control, double duration,

@@ -16,6 +16,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <limits>
 #include <chrono>
 #include <memory>
 
@@ -51,6 +53,10 @@ struct Problem {
   PlanGoal goal;
   double t_start = 0.0;
   double t_end = 0.0;                  ///< the plan's horizon end
+  /// PlannerOptions::commit_s > 0: the end of the committed segment (whole propagation steps
+  /// after the start); the chance constraint binds up to it, plus braking from the state there.
+  /// +infinity otherwise (the whole horizon is constrained).
+  double t_commit = std::numeric_limits<double>::infinity();
   const BudgetClock* clock = nullptr;  ///< the deadline's clock, started with plan()
   /// The cost-to-go around the static map; null: the straight-line distance.
   const GoalDistance* goal_distance = nullptr;
@@ -71,7 +77,14 @@ struct Problem {
         goal(g),
         t_start(start_s),
         t_end(std::min(start_s + opt.horizon_s, crowd.horizonEnd())),
-        clock(&c) {}
+        clock(&c) {
+    if (opt.commit_s > 0.0)
+      t_commit = start_s + opt.propagation_step_s *
+                               std::ceil(opt.commit_s / opt.propagation_step_s - 1e-9);
+  }
+  /// Whether risk bounds past the committed segment are capped (commit mode): only the cost
+  /// sees them, and a capped sum stays below the blocked marker kInvalidRisk.
+  bool committing() const { return std::isfinite(t_commit); }
 };
 
 /// Builds the compound state space (unicycle: SE2 + v + t + (risk, effort, last event t, x, y,
@@ -102,8 +115,13 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
                     double duration_s, double* interval_risk = nullptr,
                     double* instant_estimate = nullptr);
 
-/// Whether a state satisfies bounds, static clearance and the chance constraint.
+/// Whether a state satisfies bounds, static clearance and the chance constraint (in commit mode:
+/// risk within delta up to the committed segment's end, and there braking keeps it within delta).
 bool stateValid(const Problem& problem, const FullState& s);
+
+/// Commit mode's contingency: the Boole sum of the bounds of braking at full deceleration from s
+/// until the robot stands (or the horizon ends); +infinity when that touches the static map.
+double brakingRiskFrom(const Problem& problem, const FullState& s);
 
 class RiskPropagator final : public ompl::control::StatePropagator {
  public:

@@ -183,6 +183,19 @@ void fillResult(const detail::Problem& problem, const Rollout& r, PlanResult* re
   result->controls = r.controls;
   result->risk_per_step = r.risk_per_step;
   result->risk_joint = rolloutRisk(r);
+  if (problem.committing()) {
+    // The promise is the committed segment plus braking from its end; the rest is cost.
+    double committed = 0.0;
+    std::size_t k = 0;
+    for (; k < r.risk_per_step.size() && k + 1 < r.states.size(); ++k) {
+      if (r.states[k].robot.t_s >= problem.t_commit - 1e-9) break;
+      committed += r.risk_per_step[k];
+    }
+    const bool at_commit = k < r.states.size() &&
+                           std::abs(r.states[k].robot.t_s - problem.t_commit) <= 1e-6;
+    result->risk_joint = std::min(
+        1.0, committed + (at_commit ? detail::brakingRiskFrom(problem, r.states[k]) : 0.0));
+  }
   result->risk_estimate = r.risk_estimate;
   result->cost_after = rolloutCost(problem, r);
 }
@@ -424,6 +437,8 @@ std::string PlannerOptions::validate() const {
     os << "goal bias must be in [0, 1], got " << goal_bias;
   else if (!(commitment_s >= 0.0 && commitment_s <= 100.0))
     os << "commitment must be in [0, 100] s, got " << commitment_s;
+  else if (!(commit_s >= 0.0 && commit_s <= horizon_s))
+    os << "the committed segment must be in [0, horizon] s, got " << commit_s;
   return os.str();
 }
 

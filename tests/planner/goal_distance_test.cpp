@@ -27,9 +27,9 @@ TEST(GoalDistance, IsTheStraightLineInOpenSpace) {
   }
 }
 
-// A wall from the map edge at y = -5 to y = 3 at x = 0 between p and the goal: the shortest clear path goes
-// round the wall's end at (0, 3) with the clearance: |p - c| + |c - goal| with c the corner
-// inflated by the clearance (an upper bound within a few cm of the exact tangent path).
+// A wall from the map edge at y = -5 to y = 3 at x = 0 between p and the goal: the shortest clear
+// path goes round the wall's end at (0, 3) with the clearance: |p - c| + |c - goal| with c the
+// corner inflated by the clearance (an upper bound within a few cm of the exact tangent path).
 TEST(GoalDistance, GoesRoundAWall) {
   const PlanningWorld world({-5.0, -5.0}, {5.0, 5.0},
                             {core::BoxObstacle{{0.0, -1.0}, {0.1, 4.0}, 0.0}});

@@ -611,5 +611,73 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
   EXPECT_GE(2 * (solved + approximate), scenes);
 }
 
+// Risk bounded where the robot commits (PlannerOptions::commit_s): over seeded crowds, every plan
+// within delta ends its committed segment where a contingency within budget exists: the bounds of
+// the committed steps plus braking at full deceleration from the segment's end (integrated here
+// apart from the planner: closed-form braking steps, CrowdRisk::intervalRisk over each 0.2 s step
+// with the robot's travel from the step's midpoint) stay within delta, and risk_joint, the plan's
+// promise, is at least that sum. So the next cycle, under the same predictions, can always brake
+// within its budget (recursive feasibility).
+TEST(PlanProperty, EveryCommittedSegmentEndsWhereBrakingStaysWithinBudget) {
+  int checked = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    scenarios::SyntheticCrowdOptions so;
+    so.seed = seed;
+    so.pedestrians = 4 + static_cast<int>(seed % 9);
+    const auto crowd = scenarios::makeSyntheticCrowd(so);
+    const PlanningWorld world(crowd.lo_m, crowd.hi_m, {});
+    PlannerOptions o;
+    o.iterations = 300;
+    o.refine_iterations = 5;
+    o.commit_s = 0.4;
+    o.delta = seed % 2 == 0 ? 0.05 : 0.01;
+    o.seed = static_cast<std::uint32_t>(seed);
+    restartRandomSeed(static_cast<std::uint32_t>(seed));
+    RobotState start;
+    start.x_m = crowd.start_m.x();
+    start.y_m = crowd.start_m.y();
+    start.theta_rad =
+        std::atan2(crowd.goal_m.y() - crowd.start_m.y(), crowd.goal_m.x() - crowd.start_m.x());
+    start.v_mps = 0.3 * static_cast<double>(seed % 5);
+    start.t_s = crowd.predictions.empty() ? 0.0 : crowd.predictions.front().t0_s;
+    const PlanResult r =
+        RiskAwarePlanner().plan(start, {crowd.goal_m, 0.3}, crowd.predictions, world, o);
+    if (!r.safe() || r.trajectory.size() < 3) continue;
+    CrowdRiskOptions ro = o.risk;
+    ro.robot_radius_m = o.robot.radius_m;
+    const CrowdRisk risk(crowd.predictions, ro);
+    // The committed segment: the first two 0.2 s steps.
+    const double committed = r.risk_per_step[0] + r.risk_per_step[1];
+    // Braking from the state at 0.4 s, step by step until the robot stands.
+    RobotState x = r.trajectory[2];
+    double braking = 0.0;
+    for (int k = 0; k < 40 && x.speed() > 1e-6; ++k) {
+      std::vector<RobotState> samples;
+      const RobotState next =
+          propagate(o.robot, x, brakingControl(o.robot, x), 0.2, 0.05, &samples);
+      // The midpoint position (linear between sub-steps) and the largest distance from it, plus
+      // half a sub-step's travel at full speed (the planner's sub-step inflation).
+      const double tm = x.t_s + 0.1;
+      std::vector<RobotState> knots = {x};
+      knots.insert(knots.end(), samples.begin(), samples.end());
+      Eigen::Vector2d mid = knots.back().position();
+      for (std::size_t i = 1; i < knots.size(); ++i)
+        if (knots[i].t_s >= tm - 1e-12) {
+          const double a = (tm - knots[i - 1].t_s) / (knots[i].t_s - knots[i - 1].t_s);
+          mid = knots[i - 1].position() + a * (knots[i].position() - knots[i - 1].position());
+          break;
+        }
+      double travel = 0.0;
+      for (const auto& q : knots) travel = std::max(travel, (q.position() - mid).norm());
+      braking += risk.intervalRisk(x.t_s, x.t_s + 0.2, mid, travel + 0.5 * 1.2 * 0.05);
+      x = next;
+    }
+    EXPECT_LE(committed + braking, o.delta + 1e-9) << "seed " << seed;
+    EXPECT_GE(r.risk_joint + 1e-9, std::min(1.0, committed)) << "seed " << seed;
+    ++checked;
+  }
+  EXPECT_GE(checked, 20);
+}
+
 }  // namespace
 }  // namespace covnav::planner

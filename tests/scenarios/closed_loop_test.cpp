@@ -186,7 +186,8 @@ TEST(ClosedLoop, ShortEpisodeOnASyntheticScenario) {
   for (std::size_t i = 1; i < r.robot.size(); ++i) {
     EXPECT_GT(r.robot[i].t_s, r.robot[i - 1].t_s);
     EXPECT_LE(r.robot[i].v_mps, 1.2 + 1e-9);
-    polyline += std::hypot(r.robot[i].x_m - r.robot[i - 1].x_m, r.robot[i].y_m - r.robot[i - 1].y_m);
+    polyline +=
+        std::hypot(r.robot[i].x_m - r.robot[i - 1].x_m, r.robot[i].y_m - r.robot[i - 1].y_m);
   }
   EXPECT_LE(polyline, r.path_length_m + 1e-9);  // chords of the driven arcs
   EXPECT_GE(polyline, r.path_length_m - 0.01);
@@ -365,9 +366,10 @@ TEST(ClosedLoop, NothingAfterTheGoalInstantCountsInTheEpisode) {
   const Eigen::Vector2d p_goal = Eigen::Vector2d(at_goal.x_m, at_goal.y_m) + 0.62 * dir;
   const double t_first = 0.4 * std::floor(at_goal.t_s / 0.4) - 0.4;
   const Eigen::Vector2d p0 = p_goal + 1.5 * dir * (at_goal.t_s - t_first);
-  const RecordedCorridor c("after_goal2", {{9, {5.5, 4.5}, {0.0, 0.0}, 0, 400},
-                                           {7, p0, -1.5 * dir, std::lround(t_first * 25.0), 6}},
-                          episode);
+  const RecordedCorridor c(
+      "after_goal2",
+      {{9, {5.5, 4.5}, {0.0, 0.0}, 0, 400}, {7, p0, -1.5 * dir, std::lround(t_first * 25.0), 6}},
+      episode);
   const EpisodeResult r = c.run("none");
   EXPECT_TRUE(r.success) << r.message;
   EXPECT_NEAR(r.robot.back().t_s, at_goal.t_s, 1e-9);
@@ -755,10 +757,10 @@ TEST(Results, CollisionClassesPartitionAndThePromiseIsSplitAtDelta) {
     r.collision_time_s = 10.5;
     eps.push_back(r);
   };
-  ep(0, true, true, "solved");        // unseen (and standing): not a walk-in
-  ep(1, true, false, "solved");       // walk-in, within delta
-  ep(2, false, false, "infeasible");  // avoidable, after an over-delta cycle
-  ep(3, false, false, "approximate"); // avoidable, within delta
+  ep(0, true, true, "solved");         // unseen (and standing): not a walk-in
+  ep(1, true, false, "solved");        // walk-in, within delta
+  ep(2, false, false, "infeasible");   // avoidable, after an over-delta cycle
+  ep(3, false, false, "approximate");  // avoidable, within delta
   EpisodeResult ok = fakeEpisode("eth", 4, "cv", false, 9.0);
   ok.cycle_log[0].risk_bound = ok.cycle_log[1].risk_bound = 0.005;
   eps.push_back(ok);
@@ -820,8 +822,9 @@ TEST(Results, ReportReadsGzippedEpisodeFiles) {
   ASSERT_EQ(gzwrite(out, text.data(), static_cast<unsigned>(text.size())),
             static_cast<int>(text.size()));
   gzclose(out);
-  std::ofstream(dir / "episodes_1of2.jsonl") << episodeToJson(fakeEpisode("eth", 2, "cv", false, 9.0))
-                                            << "\n" << a << "\n";  // a again: counted once
+  std::ofstream(dir / "episodes_1of2.jsonl")
+      << episodeToJson(fakeEpisode("eth", 2, "cv", false, 9.0)) << "\n"
+      << a << "\n";  // a again: counted once
   const auto eps = readEpisodeFolders({dir.string()});
   EXPECT_EQ(eps.size(), 3u);
   std::ofstream(dir / "episodes_2of2.jsonl.gz") << "not gzip and not json\n";
@@ -996,8 +999,8 @@ TEST(EpisodeSet, ShippedSetsHaveAtLeastAHundredEpisodesAndTheirScenesSplit) {
     EXPECT_EQ(s.name.substr(s.name.size() - 4), "_dev") << entry.path();
     EXPECT_EQ(s.model_set, defaultModelSet(s)) << entry.path();
     const std::string stem = entry.path().stem().string();
-    const Scenario eval = loadScenario(
-        (dir / (stem.substr(0, stem.size() - 4) + ".yaml")).string(), loopPredictorNames());
+    const Scenario eval = loadScenario((dir / (stem.substr(0, stem.size() - 4) + ".yaml")).string(),
+                                       loopPredictorNames());
     std::set<int> used;
     for (const auto& e : eval.episodes) used.insert(e.replaces_agent);
     for (const auto& e : s.episodes)

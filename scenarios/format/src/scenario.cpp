@@ -421,7 +421,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
         pc, p,
         {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
          "risk_model", "risk_temporal", "horizon", "pedestrian_radius", "max_pedestrian_speed",
-         "risk_weight", "commitment", "cost_to_go"});
+         "risk_weight", "commitment", "cost_to_go", "commit"});
     auto& o = s.planner;
     if (p["algorithm"].IsDefined())
       o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);
@@ -452,6 +452,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     o.horizon_s = numberOr(pc, p, "horizon", o.horizon_s);
     o.risk_weight = numberOr(pc, p, "risk_weight", o.risk_weight);
     o.commitment_s = numberOr(pc, p, "commitment", o.commitment_s);
+    o.commit_s = numberOr(pc, p, "commit", o.commit_s);
     if (p["cost_to_go"].IsDefined()) {
       const Ctx gc = at(pc, p["cost_to_go"], "cost_to_go");
       const std::string v = text(gc, p["cost_to_go"]);
@@ -583,6 +584,7 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
   if (p.commitment_s != planner::PlannerOptions().commitment_s)
     os << ", commitment: " << num(p.commitment_s);
   if (!p.geodesic_cost_to_go) os << ", cost_to_go: straight";
+  if (p.commit_s != planner::PlannerOptions().commit_s) os << ", commit: " << num(p.commit_s);
   os << "}\n";
   const CrowdSource& c = s.crowd;
   if (c.kind == CrowdSource::Kind::kRecorded) {

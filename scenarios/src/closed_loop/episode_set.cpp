@@ -287,9 +287,9 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
       sm << "Static obstacles: the " << out.obstacle_cells << " cells of " << fmt(o.cell_m, 2)
          << " m that no pedestrian (a " << fmt(o.body_radius_m, 2)
          << " m disc along each recorded track) entered in the whole recording, as boxes;\n"
-         << out.free_patches_kept << " never-entered patches of fewer than "
-         << o.min_obstacle_cells << " cells were left free. Predicted with the split-"
-         << s.model_set << " models (trained without this scene).\n";
+         << out.free_patches_kept << " never-entered patches of fewer than " << o.min_obstacle_cells
+         << " cells were left free. Predicted with the split-" << s.model_set
+         << " models (trained without this scene).\n";
     else
       sm << "Synthetic crowd simulated for " << fmt(o.synthetic_duration_s, 0)
          << " s; the template's obstacles.\n";
@@ -370,7 +370,8 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
       // with them.
       const Eigen::Vector2d v0 = (a.p_world[1] - a.p_world[0]) / (a.t_s[1] - a.t_s[0]);
       const bool moving = v0.norm() >= 0.1;
-      c.e.heading_rad = moving ? std::atan2(v0.y(), v0.x()) : std::atan2(p1.y() - p0.y(), p1.x() - p0.x());
+      c.e.heading_rad =
+          moving ? std::atan2(v0.y(), v0.x()) : std::atan2(p1.y() - p0.y(), p1.x() - p0.x());
       c.e.heading_rad = std::round(c.e.heading_rad * 1000.0) / 1000.0;
       c.e.initial_speed_mps = moving ? std::round(std::min(v_max, v0.norm()) * 100.0) / 100.0 : 0.0;
       c.e.start_time_s = t0;
@@ -397,10 +398,9 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
                   std::to_string(o.episodes));
     s.episodes.clear();
     for (std::size_t k = first; k < last; ++k) s.episodes.push_back(eligible[k].e);
-    std::stable_sort(s.episodes.begin(), s.episodes.end(),
-                     [](const Episode& a, const Episode& b) {
-                       return a.start_time_s < b.start_time_s;
-                     });
+    std::stable_sort(s.episodes.begin(), s.episodes.end(), [](const Episode& a, const Episode& b) {
+      return a.start_time_s < b.start_time_s;
+    });
     out.scenario = s;
     std::ostringstream sm;
     sm << s.episodes.size() << " closed-loop episodes (covnav scenarios generate --protocol replace"
@@ -408,10 +408,10 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
        << "): the robot replaces a recorded pedestrian (start and goal: their first and last "
           "recorded\npositions, start time: their first time, initial velocity: their first "
           "recorded one, capped at the robot's speed; removed from the crowd). Of "
-       << crowd.agents.size() << " pedestrians " << eligible.size() << " qualify; left out: "
-       << short_walk << " walking less than " << fmt(o.replace_min_length_m, 1) << " m, "
-       << off_map << " with an end within " << fmt(o.replace_edge_margin_m, 1)
-       << " m of the map's edge,\n"
+       << crowd.agents.size() << " pedestrians " << eligible.size()
+       << " qualify; left out: " << short_walk << " walking less than "
+       << fmt(o.replace_min_length_m, 1) << " m, " << off_map << " with an end within "
+       << fmt(o.replace_edge_margin_m, 1) << " m of the map's edge,\n"
        << blocked << " with an end in or beside a static obstacle or not connected, " << crowded
        << " with another pedestrian within " << fmt(o.replace_start_clearance_m, 1)
        << " m of the start, " << late << " whose time limit (" << fmt(o.time_limit_factor, 1)

@@ -250,7 +250,8 @@ void writeEpisodeSvg(const std::string& path, const Scenario& scenario, const Ep
   // Below the map: the title line, then the robot's speed over time (a strip of 70 px).
   const double strip = 70.0, strip_top = h + 30.0;
   os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='"
-     << strip_top + strip + 24 << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' "
+     << strip_top + strip + 24
+     << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' "
         "height='100%' fill='white'/>\n";
   detail::drawMap(os, f, scenario.obstacles);
   std::map<int, std::vector<Eigen::Vector2d>> paths;
@@ -296,9 +297,9 @@ void writeEpisodeSvg(const std::string& path, const Scenario& scenario, const Ep
   const double x0 = 64.0, x1 = w - 10.0;
   auto sx = [&](double t) { return x0 + (t - t0) / span * (x1 - x0); };
   auto sy = [&](double v) { return strip_top + strip - std::clamp(v / v_max, 0.0, 1.0) * strip; };
-  os << "<rect x='" << x0 << "' y='" << strip_top << "' width='" << x1 - x0 << "' height='"
-     << strip << "' fill='none' stroke='#999'/>\n<text x='4' y='" << strip_top + 10 << "'>"
-     << v_max << " m/s</text>\n<text x='4' y='" << strip_top + strip << "'>0</text>\n";
+  os << "<rect x='" << x0 << "' y='" << strip_top << "' width='" << x1 - x0 << "' height='" << strip
+     << "' fill='none' stroke='#999'/>\n<text x='4' y='" << strip_top + 10 << "'>" << v_max
+     << " m/s</text>\n<text x='4' y='" << strip_top + strip << "'>0</text>\n";
   os << "<polyline fill='none' stroke='#12a' stroke-width='1.5' points='";
   for (const auto& st : r.trace.steps) os << sx(st.t_s) << "," << sy(st.robot.speed()) << " ";
   os << "'/>\n<text x='" << x0 << "' y='" << strip_top + strip + 16

@@ -141,7 +141,8 @@ struct Reader {
     const json& n = at(k);
     if (!n.is_array()) fail(k, "is not an array");
     for (const auto& row : n) {
-      if (!row.is_array() || row.size() != 5) fail(k, "holds a row that is not [t, x, y, theta, v]");
+      if (!row.is_array() || row.size() != 5)
+        fail(k, "holds a row that is not [t, x, y, theta, v]");
       for (const auto& v : row)
         if (!v.is_number()) fail(k, "holds a non-number");
       x.push_back({row[0].get<double>(), row[1].get<double>(), row[2].get<double>(),
@@ -498,7 +499,8 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
       if (std::isfinite(e->final_distance_m)) {
         if (e->status == EpisodeStatus::kTimeout) {
           left.push_back(e->final_distance_m);
-          if (e->straight_line_m > 0.0) covered.push_back(1.0 - e->final_distance_m / e->straight_line_m);
+          if (e->straight_line_m > 0.0)
+            covered.push_back(1.0 - e->final_distance_m / e->straight_line_m);
         }
         if (e->cycles > 0)
           progress.push_back((e->straight_line_m - e->final_distance_m) / e->cycles);
@@ -635,12 +637,11 @@ std::string resultsJson(const std::vector<ResultRow>& rows) {
     o["episodes_with_infeasible"] = r.episodes_with_infeasible;
     o["collisions_after_infeasible"] = r.collisions_after_infeasible;
     o["cycles"] = r.cycles;
-    o["promise_within_delta"] =
-        r.has_promise ? json{{"bound_sum", r.within_bound_sum},
-                             {"collisions", r.within_collisions},
-                             {"ratio", num(r.within_ratio)},
-                             {"ratio_ci95", interval(r.within_ratio_ci95)}}
-                      : json(nullptr);
+    o["promise_within_delta"] = r.has_promise ? json{{"bound_sum", r.within_bound_sum},
+                                                     {"collisions", r.within_collisions},
+                                                     {"ratio", num(r.within_ratio)},
+                                                     {"ratio_ci95", interval(r.within_ratio_ci95)}}
+                                              : json(nullptr);
     o["promise_over_delta"] =
         r.has_promise ? json{{"bound_sum", r.over_bound_sum}, {"collisions", r.over_collisions}}
                       : json(nullptr);
@@ -738,8 +739,7 @@ std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
                  ? pct(r->mean_promised_risk_estimate, 2) + " .. " + pct(r->mean_promised_risk, 2)
                  : std::string("-"))
          << " | " << pct(r->fallback_rate, 2) << " | " << fixed(r->timeout_distance_left_m, 2)
-         << " | "
-         << (std::isfinite(r->timeout_line_covered) ? pct(r->timeout_line_covered) : "-")
+         << " | " << (std::isfinite(r->timeout_line_covered) ? pct(r->timeout_line_covered) : "-")
          << " | " << fixed(r->slow_time_s, 1) << " | " << fixed(r->progress_per_cycle_m, 3)
          << " |\n";
     }

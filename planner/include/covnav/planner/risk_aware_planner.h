@@ -68,6 +68,13 @@ struct PlannerOptions {
   /// candidates follow that path; false: the straight-line distance (the planner before session
   /// 11, which orbits goals that lie behind an obstacle).
   bool geodesic_cost_to_go = true;
+  /// Risk bounded where the robot commits (issue 32): when > 0, the chance constraint binds the
+  /// plan's first commit_s seconds (rounded up to whole propagation steps: the segment a
+  /// receding-horizon loop executes before it plans again) plus braking at full deceleration
+  /// from that segment's end until the horizon (the contingency), and risk_joint is that bound;
+  /// the rest of the plan's risk enters only the cost (risk_weight). 0 (default): the whole
+  /// horizon within delta.
+  double commit_s = 0.0;
   /// OMPL's random seed, process-wide: applied once, by the first plan() of the process
   /// (OMPL fixes it when its first generator is created). 0 leaves OMPL's own seed.
   std::uint32_t seed = 1;
@@ -111,7 +118,8 @@ struct PlanResult {
   std::vector<RobotControl> controls;
   /// Continuous-time upper bound of the collision probability over the plan: the sum of
   /// risk_per_step, clamped to 1 (Boole over agents; over time the chain or Boole bound that
-  /// risk_temporal names, see CrowdRisk). Also set for fallback and infeasible results.
+  /// risk_temporal names, see CrowdRisk). Also set for fallback and infeasible results. With
+  /// PlannerOptions::commit_s > 0: the committed segment's steps plus braking from its end.
   double risk_joint = 0.0;
   /// What each propagation interval adds to the bound (with shared-draw: the chain term).
   std::vector<double> risk_per_step;

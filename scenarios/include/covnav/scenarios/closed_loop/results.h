@@ -104,8 +104,8 @@ struct ResultRow {
   /// within_collisions / within_bound_sum with its exact (Garwood) Poisson 95 % interval; NaN
   /// when nothing was promised.
   double within_ratio = std::numeric_limits<double>::quiet_NaN();
-  Interval within_ratio_ci95{{std::numeric_limits<double>::quiet_NaN(),
-                              std::numeric_limits<double>::quiet_NaN()}};
+  Interval within_ratio_ci95{
+      {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()}};
 
   /// Arrival, from the robot's states (NaN where the episode files predate them): over the
   /// timeouts, the median distance left to the goal and the median share of the straight line
@@ -132,8 +132,8 @@ inline bool isPooled(const std::string& scenario) {
 
 /// Aggregates episodes into rows: one per (scenario, predictor, risk model, delta, motion), and
 /// one pooled row per (predictor, risk model, delta, motion) and protocol over the recorded
-/// (ETH/UCY) scenarios, when two or more of them have results. Rows are sorted by predictor, risk model,
-/// delta, motion, then pooled first, then scenario.
+/// (ETH/UCY) scenarios, when two or more of them have results. Rows are sorted by predictor, risk
+/// model, delta, motion, then pooled first, then scenario.
 std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episodes);
 
 /// The rows as JSON: {"results": [{"scenario", "predictor", "delta", "episodes", "success_rate",

@@ -160,7 +160,7 @@ struct EpisodeResult {
   /// Smallest centre distance minus both radii over every pedestrian and instant (continuous
   /// time); negative at a collision; +infinity when no pedestrian was ever present.
   double min_clearance_m = std::numeric_limits<double>::infinity();
-  double duration_s = 0.0;     ///< simulated time until the episode ended
+  double duration_s = 0.0;  ///< simulated time until the episode ended
   /// Distance from the robot's centre to the goal when the episode ended (NaN in episode files
   /// written before it was recorded).
   double final_distance_m = std::numeric_limits<double>::quiet_NaN();
