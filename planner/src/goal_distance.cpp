@@ -86,30 +86,14 @@ Eigen::Vector2d GoalDistance::centre(int i, int j) const {
 }
 
 std::int64_t GoalDistance::bestCell(const Eigen::Vector2d& p, double* value) const {
-  // The 2 x 2 centres around p (its cell and the neighbours on p's side of each centre line).
   const double fx = (p.x() - lo_.x()) / cell_m_ - 0.5, fy = (p.y() - lo_.y()) / cell_m_ - 0.5;
   const int i0 = static_cast<int>(std::floor(fx)), j0 = static_cast<int>(std::floor(fy));
   std::int64_t best = -1;
   double best_v = std::numeric_limits<double>::infinity();
-  for (int dj = 0; dj <= 1; ++dj)
-    for (int di = 0; di <= 1; ++di) {
-      const int i = std::clamp(i0 + di, 0, nx_ - 1), j = std::clamp(j0 + dj, 0, ny_ - 1);
-      const float v = value_[static_cast<std::size_t>(cellIndex(i, j))];
-      if (!(v < kUnreached)) continue;
-      const double total = v + (p - centre(i, j)).norm();
-      if (total < best_v) {
-        best_v = total;
-        best = cellIndex(i, j);
-      }
-    }
-  if (best < 0) {
-    // Nearer a wall than the cells' clearance (the robot may be, down to its radius): the
-    // reachable cells within half a metre, so that no hole in the field sits beside a wall.
-    const int reach = static_cast<int>(std::ceil(0.5 / cell_m_));
-    for (int dj = -reach; dj <= reach + 1; ++dj)
-      for (int di = -reach; di <= reach + 1; ++di) {
-        const int i = i0 + di, j = j0 + dj;
-        if (i < 0 || j < 0 || i >= nx_ || j >= ny_) continue;
+  // The reachable cell of least (value + distance) among i0 + [lo, hi] x j0 + [lo, hi].
+  auto scan = [&](int lo, int hi) {
+    for (int j = std::max(0, j0 + lo); j <= std::min(ny_ - 1, j0 + hi); ++j)
+      for (int i = std::max(0, i0 + lo); i <= std::min(nx_ - 1, i0 + hi); ++i) {
         const float v = value_[static_cast<std::size_t>(cellIndex(i, j))];
         if (!(v < kUnreached)) continue;
         const double total = v + (p - centre(i, j)).norm();
@@ -118,6 +102,14 @@ std::int64_t GoalDistance::bestCell(const Eigen::Vector2d& p, double* value) con
           best = cellIndex(i, j);
         }
       }
+  };
+  // The 2 x 2 centres around p (its cell and the neighbours on p's side of each centre line);
+  // nearer a wall than the cells' clearance (the robot may be, down to its radius), the
+  // reachable cells within half a metre, so that no hole in the field sits beside a wall.
+  scan(0, 1);
+  if (best < 0) {
+    const int reach = static_cast<int>(std::ceil(0.5 / cell_m_));
+    scan(-reach, reach + 1);
   }
   if (value != nullptr) *value = best_v;
   return best;
