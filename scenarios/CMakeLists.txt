@@ -11,7 +11,6 @@ if(NOT COVNAV_WITH_TORCH)
 endif()
 
 covnav_add_library(NAME scenarios SOURCES
-  src/closest_approach.cpp
   src/plan_once.cpp
   src/planner_bench.cpp
   src/predictor_evaluation.cpp
@@ -23,10 +22,9 @@ covnav_add_library(NAME scenarios SOURCES
   src/closed_loop/episode_set.cpp
   src/closed_loop/evaluation.cpp
   src/closed_loop/loop_predictors.cpp
-  src/closed_loop/navigation_loop.cpp
   src/closed_loop/replay.cpp
   src/closed_loop/results.cpp
   src/closed_loop/runner.cpp)
 target_link_libraries(covnav_scenarios
-  PUBLIC covnav::scenario_format covnav::prediction
+  PUBLIC covnav::scenario_format covnav::navigation covnav::prediction
   PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

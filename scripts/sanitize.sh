@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The sanitizer build: AddressSanitizer + UndefinedBehaviorSanitizer (clang-14, libclang-rt-14-dev;
 # UB is fatal: -fno-sanitize-recover=undefined) of the code that does not link libtorch (core,
-# collision, planner, covnav::prediction_data, covnav::scenario_format), its tests and the
+# collision, planner, navigation, covnav::prediction_data, covnav::scenario_format), its tests and the
 # libFuzzer targets of tests/fuzz (their seed corpora replayed), in build-asan/ (-O1, coverage
 # for libFuzzer). The CLI and everything torch-linked stay in the gcc build (scripts/build.sh).
 # Usage: scripts/sanitize.sh [--build-only] [CMAKE_ARGS...]   (scripts/fuzz.sh builds through it;

@@ -7,10 +7,12 @@
 
 #include "covnav/collision/static_world.h"
 #include "covnav/core/error.h"
+#include "covnav/navigation/closest_approach.h"
 #include "covnav/prediction/social_force.h"
-#include "covnav/scenarios/closest_approach.h"
 
 namespace covnav::scenarios {
+
+using navigation::closestApproach;
 
 std::string SyntheticCrowdOptions::validate() const {
   std::ostringstream os;

@@ -1,12 +1,12 @@
 // The example of docs/embedding.md, built against an installed covnav (find_package(covnav),
-// covnav::scenarios) by tests/downstream/install_test.sh: a robot's navigation loop at a fixed
-// rate, tracks in, predictions, a risk-bounded plan, a velocity command out, with the latency
-// budget checked every cycle. A simulated tracker (three pedestrians walking straight) and a
-// simulated base (the robot model integrated) stand in for the robot's own.
+// covnav::navigation and covnav::prediction) by tests/downstream/install_test.sh: a robot's
+// navigation loop at a fixed rate, tracks in, predictions, a risk-bounded plan, a velocity command
+// out, with the latency budget checked every cycle. A simulated tracker (three pedestrians walking
+// straight) and a simulated base (the robot model integrated) stand in for the robot's own.
+#include <covnav/navigation/navigation_loop.h>
 #include <covnav/planner/planning_world.h>
 #include <covnav/planner/risk_aware_planner.h>
 #include <covnav/prediction/predictor_registry.h>
-#include <covnav/scenarios/closed_loop/navigation_loop.h>
 
 #include <algorithm>
 #include <cmath>
@@ -43,11 +43,11 @@ int main() {
   const planner::PlanningWorld world({0.0, -4.0}, {12.0, 4.0},
                                      {core::CircleObstacle{{8.0, -2.0}, 0.8}});
   const auto predictor = prediction::makePredictor("recommended", "", "all5");
-  scenarios::NavigationLoopOptions options;
+  navigation::NavigationLoopOptions options;
   options.planner.delta = 0.05;            // P(any collision over each plan's 4.8 s) <= 0.05
   options.planner.deadline_ms = 60.0;      // the search's share of the cycle,
   options.planner.cpu_time_budget = true;  // on the planning thread's CPU clock
-  scenarios::NavigationLoop loop(world, predictor.get(), options);
+  navigation::NavigationLoop loop(world, predictor.get(), options);
   const planner::PlanGoal goal{{11.0, 0.0}, 0.3};
   const double budget_ms = 150.0;  // what one cycle (prediction + plan) may take
 
@@ -60,7 +60,7 @@ int main() {
   while (!arrived && cycles < 60) {
     // ---- every cycle (0.4 s) ----
     const std::vector<core::AgentTrack> tracks = tracksUpTo(walkers, robot.t_s);
-    const scenarios::NavigationCycle c = loop.cycle(tracks, robot, goal);
+    const navigation::NavigationCycle c = loop.cycle(tracks, robot, goal);
     ++cycles;
     const double cycle_ms = c.prediction_ms + c.plan.timings.total_ms;
     worst_ms = std::max(worst_ms, cycle_ms);
@@ -68,7 +68,7 @@ int main() {
     if (!c.plan.safe()) ++unsafe;             // fallback / infeasible: a braking trajectory
     // ---- between cycles: the control rate (10 Hz) ----
     for (int k = 0; k < 4 && !arrived; ++k) {
-      const scenarios::VelocityCommand cmd = loop.commandAt(c.plan, robot.t_s);  // to the base
+      const navigation::VelocityCommand cmd = loop.commandAt(c.plan, robot.t_s);  // to the base
       if (cmd.v_mps > options.planner.robot.max_speed_mps + 1e-9) {
         std::cerr << "embedding: FAILED: command above the speed limit\n";
         return 1;

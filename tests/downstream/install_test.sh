@@ -2,7 +2,7 @@
 # Installs the build tree into a prefix and builds and runs a downstream project that finds it
 # with find_package(covnav), links covnav::planner, covnav::collision and covnav::prediction,
 # loads the installed all5 models and plans once (main.cpp), and the example of docs/embedding.md
-# (embedding_example.cpp, covnav::scenarios' navigation loop), and data_only.cpp against the
+# (embedding_example.cpp, covnav::navigation's loop), and data_only.cpp against the
 # libtorch-free targets (covnav::prediction_data, covnav::scenario_format), which must load no
 # libtorch library. Checks that no libtorch header
 # reaches the downstream project: none in the installed public headers, no torch include path in
@@ -63,7 +63,7 @@ if ldd "$work/build/data_only" | grep -E 'libtorch|libc10'; then
   fail "data_only (covnav::prediction_data, covnav::scenario_format) loads libtorch"
 fi
 lap "run the libtorch-free data_only"
-# The example of docs/embedding.md against the installed covnav::scenarios.
+# The example of docs/embedding.md against the installed covnav::navigation.
 (cd "$work/run" && env -u COVNAV_MODELS -u COVNAV_SCENARIOS "$work/build/embedding_example") \
   || fail "the embedding example"
 lap "run the embedding example"

@@ -11,13 +11,13 @@
 #include "common/test_data.h"
 #include "covnav/collision/static_world.h"
 #include "covnav/core/error.h"
+#include "covnav/navigation/closest_approach.h"
+#include "covnav/navigation/navigation_loop.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/scenarios/closed_loop/episode_set.h"
 #include "covnav/scenarios/closed_loop/loop_predictors.h"
-#include "covnav/scenarios/closed_loop/navigation_loop.h"
 #include "covnav/scenarios/closed_loop/results.h"
 #include "covnav/scenarios/closed_loop/runner.h"
-#include "covnav/scenarios/closest_approach.h"
 #include "covnav/scenarios/plan_once.h"
 #include "covnav/scenarios/scenario.h"
 
@@ -27,6 +27,14 @@
 
 namespace covnav::scenarios {
 namespace {
+
+using navigation::ClosestApproach;
+using navigation::closestApproach;
+using navigation::NavigationCycle;
+using navigation::NavigationLoop;
+using navigation::NavigationLoopOptions;
+using navigation::positionAt;
+using navigation::VelocityCommand;
 
 namespace fs = std::filesystem;
 

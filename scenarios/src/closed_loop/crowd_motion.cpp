@@ -7,10 +7,12 @@
 #include <map>
 
 #include "covnav/core/error.h"
+#include "covnav/navigation/closest_approach.h"
 #include "covnav/prediction/social_force.h"
-#include "covnav/scenarios/closest_approach.h"
 
 namespace covnav::scenarios::detail {
+
+using navigation::positionAt;
 
 core::AgentTrack CrowdMotion::futureOf(int, double) const {
   throw Error("closed loop: only a replayed crowd knows its future (the oracle needs it)");

@@ -10,10 +10,12 @@
 
 #include "covnav/collision/static_world.h"
 #include "covnav/core/error.h"
-#include "covnav/scenarios/closest_approach.h"
+#include "covnav/navigation/closest_approach.h"
 #include "covnav/scenarios/plan_once.h"
 
 namespace covnav::scenarios {
+
+using navigation::positionAt;
 
 std::string episodeProtocolName(EpisodeProtocol protocol) {
   return protocol == EpisodeProtocol::kReplace ? "replace" : "crossing";

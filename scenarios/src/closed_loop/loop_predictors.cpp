@@ -4,10 +4,12 @@
 #include <cmath>
 
 #include "covnav/core/error.h"
+#include "covnav/navigation/closest_approach.h"
 #include "covnav/prediction/predictor_registry.h"
-#include "covnav/scenarios/closest_approach.h"
 
 namespace covnav::scenarios {
+
+using navigation::positionAt;
 
 FuturePredictor::FuturePredictor(double sigma_m) : sigma_m_(sigma_m) {
   if (!(sigma_m > 0.0 && sigma_m <= 1.0))

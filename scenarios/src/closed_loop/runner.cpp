@@ -6,14 +6,21 @@
 #include <sstream>
 
 #include "covnav/core/error.h"
+#include "covnav/navigation/closest_approach.h"
 #include "covnav/planner/crowd_risk.h"
 #include "covnav/prediction/folders.h"
 #include "covnav/scenarios/closed_loop/loop_predictors.h"
-#include "covnav/scenarios/closest_approach.h"
 #include "covnav/scenarios/plan_once.h"
 #include "crowd_motion.h"
 
 namespace covnav::scenarios {
+
+using navigation::ClosestApproach;
+using navigation::closestApproach;
+using navigation::NavigationCycle;
+using navigation::NavigationLoop;
+using navigation::NavigationLoopOptions;
+using navigation::positionAt;
 
 std::string pedestrianMotionName(PedestrianMotion motion) {
   switch (motion) {
@@ -211,8 +218,9 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   if (e.replaces_agent >= 0) {
     replaced_crowd = crowd_;
     auto& agents = replaced_crowd.agents;
-    const auto it = std::find_if(agents.begin(), agents.end(),
-                                 [&](const core::AgentTrack& a) { return a.id == e.replaces_agent; });
+    const auto it = std::find_if(agents.begin(), agents.end(), [&](const core::AgentTrack& a) {
+      return a.id == e.replaces_agent;
+    });
     if (it == agents.end())
       throw Error("scenario " + scenario_.path + ", episode " + std::to_string(index) +
                   ": the replaced pedestrian " + std::to_string(e.replaces_agent) +
@@ -278,7 +286,8 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
       break;
     }
     motion->beginCycle(t, c.predictions, risk_options, rng);
-    for (const auto& a : c.observation.agents) first_seen.emplace(a.id, std::make_pair(t, s.speed()));
+    for (const auto& a : c.observation.agents)
+      first_seen.emplace(a.id, std::make_pair(t, s.speed()));
     std::unique_ptr<planner::CrowdRisk> crowd_risk;
     if (r.has_promise && !c.predictions.empty())
       crowd_risk = std::make_unique<planner::CrowdRisk>(c.predictions, risk_options);

@@ -9,8 +9,8 @@
 
 #include "covnav/core/predicted_trajectory.h"
 #include "covnav/core/scene.h"
+#include "covnav/navigation/navigation_loop.h"
 #include "covnav/planner/risk_aware_planner.h"
-#include "covnav/scenarios/closed_loop/navigation_loop.h"
 #include "covnav/scenarios/scenario.h"
 
 namespace covnav::scenarios {
@@ -196,7 +196,7 @@ struct EpisodeResult {
 ///
 /// Each episode: the robot starts at rest at the episode's start, at its start time on the
 /// crowd's real clock (biwi_eth: 0.667 s per annotation, the others 0.4 s: docs/scenarios.md).
-/// Every replan_period_s the NavigationLoop observes the tracks up to now (new arrivals
+/// Every replan_period_s the navigation::NavigationLoop observes the tracks up to now (new arrivals
 /// included, nothing after now), predicts on the 0.4 s grid and plans from the current state;
 /// the robot then executes that plan's controls for one period, in control steps of
 /// control_step_s (RK4 sub-steps of the planner's integration step, so the executed motion is the

@@ -13,7 +13,7 @@
 #include "covnav/prediction/observation.h"
 #include "covnav/prediction/predictor.h"
 
-namespace covnav::scenarios {
+namespace covnav::navigation {
 
 /// Configuration of NavigationLoop. Seconds.
 struct NavigationLoopOptions {
@@ -80,9 +80,9 @@ class NavigationLoop final {
 
   /// One cycle at robot.t_s (an online predictor first learns from the matured predictions of
   /// earlier cycles). The last cycle's plan is the planner's warm start (its remainder is one
-  /// candidate: RiskAwarePlanner::plan's `previous`). Cycles must come in time order. Throws covnav::Error when an oracle gets no
-  /// future, or from the predictor or planner on invalid input; every planning outcome is a
-  /// PlanResult status.
+  /// candidate: RiskAwarePlanner::plan's `previous`). Cycles must come in time order. Throws
+  /// covnav::Error when an oracle gets no future, or from the predictor or planner on invalid
+  /// input; every planning outcome is a PlanResult status.
   NavigationCycle cycle(const std::vector<core::AgentTrack>& tracks,
                         const planner::RobotState& robot, const planner::PlanGoal& goal,
                         const FutureLookup& future = {});
@@ -108,11 +108,11 @@ class NavigationLoop final {
   planner::RiskAwarePlanner planner_;
   planner::PlanResult last_plan_;  ///< the plan being executed (warm start of the next cycle)
   bool have_last_plan_ = false;
-  prediction::OnlinePredictor* online_ = nullptr;       ///< the same object as predictor_
-  std::deque<core::PredictedTrajectory> pending_;       ///< predictions awaiting their truth
+  prediction::OnlinePredictor* online_ = nullptr;  ///< the same object as predictor_
+  std::deque<core::PredictedTrajectory> pending_;  ///< predictions awaiting their truth
   std::size_t revealed_ = 0;
 
   void revealMatured(const std::vector<core::AgentTrack>& tracks, double t_s);
 };
 
-}  // namespace covnav::scenarios
+}  // namespace covnav::navigation

@@ -1,10 +1,10 @@
-#include "covnav/scenarios/closest_approach.h"
+#include "covnav/navigation/closest_approach.h"
 
 #include <algorithm>
 
 #include "covnav/core/error.h"
 
-namespace covnav::scenarios {
+namespace covnav::navigation {
 
 Eigen::Vector2d positionAt(const std::vector<double>& t, const std::vector<Eigen::Vector2d>& p,
                            double tq) {
@@ -53,4 +53,4 @@ ClosestApproach closestApproach(const std::vector<double>& t_a,
   return out;
 }
 
-}  // namespace covnav::scenarios
+}  // namespace covnav::navigation

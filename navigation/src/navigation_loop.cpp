@@ -1,4 +1,4 @@
-#include "covnav/scenarios/closed_loop/navigation_loop.h"
+#include "covnav/navigation/navigation_loop.h"
 
 #include <time.h>
 
@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "covnav/core/error.h"
+#include "covnav/navigation/closest_approach.h"
 #include "covnav/prediction/resampling.h"
-#include "covnav/scenarios/closest_approach.h"
 
-namespace covnav::scenarios {
+namespace covnav::navigation {
 
 namespace {
 
@@ -84,8 +84,7 @@ void NavigationLoop::revealMatured(const std::vector<core::AgentTrack>& tracks, 
 
 NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& tracks,
                                       const planner::RobotState& robot,
-                                      const planner::PlanGoal& goal,
-                                      const FutureLookup& future) {
+                                      const planner::PlanGoal& goal, const FutureLookup& future) {
   NavigationCycle out;
   const double t = robot.t_s;
   out.t_s = t;
@@ -119,7 +118,7 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
       pending_.insert(pending_.end(), out.predictions.begin(), out.predictions.end());
   }
   out.plan = planner_.plan(robot, goal, out.predictions, world_, options_.planner,
-                          have_last_plan_ ? &last_plan_ : nullptr);
+                           have_last_plan_ ? &last_plan_ : nullptr);
   last_plan_ = out.plan;
   have_last_plan_ = true;
   return out;
@@ -155,4 +154,4 @@ VelocityCommand NavigationLoop::commandAt(const planner::PlanResult& plan, doubl
   return c;
 }
 
-}  // namespace covnav::scenarios
+}  // namespace covnav::navigation

@@ -4,7 +4,7 @@
 #include <limits>
 #include <vector>
 
-namespace covnav::scenarios {
+namespace covnav::navigation {
 
 /// The closest approach of two moving points.
 struct ClosestApproach {
@@ -26,4 +26,4 @@ ClosestApproach closestApproach(const std::vector<double>& t_a,
 Eigen::Vector2d positionAt(const std::vector<double>& t_s, const std::vector<Eigen::Vector2d>& p_m,
                            double t_query_s);
 
-}  // namespace covnav::scenarios
+}  // namespace covnav::navigation

@@ -1,0 +1,9 @@
+# covnav::navigation: the loop a robot runs (docs/embedding.md): tracks in, the predictor, the
+# risk-aware planner, a command out, with its clock; and the continuous-time closest approach of
+# two moving points. Below the experiment layer (covnav::scenarios uses it); depends on the
+# planner and on the predictor interface of covnav::prediction_data only: no libtorch, no
+# experiment code.
+covnav_add_library(NAME navigation SOURCES
+  src/closest_approach.cpp
+  src/navigation_loop.cpp)
+target_link_libraries(covnav_navigation PUBLIC covnav::planner covnav::prediction_data)
