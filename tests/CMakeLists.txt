@@ -53,6 +53,9 @@ else()
   target_include_directories(covnav_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
   target_compile_definitions(covnav_planner_tests PRIVATE COVNAV_TEST_WITHOUT_SCENARIOS)
 endif()
+# The navigation runtime (libtorch-free: also in the sanitizer build).
+covnav_add_test(NAME covnav_navigation_tests SOURCES navigation/closest_approach_test.cpp
+  LIBS covnav::navigation)
 # The scenario format (covnav::scenario_format, libtorch-free).
 covnav_add_test(NAME covnav_scenario_format_tests SOURCES scenarios/scenario_test.cpp
   LIBS covnav::scenario_format)

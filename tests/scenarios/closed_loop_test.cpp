@@ -1,5 +1,5 @@
-// Tests of the closed loop: continuous-time contact, the loop predictors, the runner (a short
-// episode, determinism, collision kinds, the sanity gates), results and episode sets.
+// Tests of the closed loop: the loop predictors, the runner (a short episode, determinism,
+// collision kinds, the sanity gates), results and episode sets.
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -28,53 +28,14 @@
 namespace covnav::scenarios {
 namespace {
 
-using navigation::ClosestApproach;
-using navigation::closestApproach;
 using navigation::NavigationCycle;
 using navigation::NavigationLoop;
 using navigation::NavigationLoopOptions;
-using navigation::positionAt;
 using navigation::VelocityCommand;
 
 namespace fs = std::filesystem;
 
 std::string modelsDir() { return std::string(COVNAV_TEST_SOURCE_ROOT) + "/models"; }
-
-// ---- contact in continuous time ------------------------------------------------------------
-
-TEST(ClosestApproach, MatchesDenseSamplingOfRandomPaths) {
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-2.0, 2.0);
-  for (int trial = 0; trial < 50; ++trial) {
-    std::vector<double> ta = {0.0, 0.3, 0.7, 1.0}, tb = {0.1, 0.5, 1.2};
-    std::vector<Eigen::Vector2d> pa, pb;
-    for (std::size_t i = 0; i < ta.size(); ++i) pa.emplace_back(u(rng), u(rng));
-    for (std::size_t i = 0; i < tb.size(); ++i) pb.emplace_back(u(rng), u(rng));
-    const ClosestApproach ca = closestApproach(ta, pa, tb, pb);
-    // Independent: the distance at 20001 instants of the common span [0.1, 1.0].
-    double best = 1e9;
-    for (int k = 0; k <= 20000; ++k) {
-      const double t = 0.1 + 0.9 * k / 20000.0;
-      best = std::min(best, (positionAt(ta, pa, t) - positionAt(tb, pb, t)).norm());
-    }
-    EXPECT_LE(ca.distance_m, best + 1e-12);
-    EXPECT_NEAR(ca.distance_m, best, 1e-3);
-    EXPECT_GE(ca.t_s, 0.1 - 1e-12);
-    EXPECT_LE(ca.t_s, 1.0 + 1e-12);
-  }
-}
-
-TEST(ClosestApproach, FindsAContactBetweenFrames) {
-  // A pedestrian at 2.5 m/s crosses the standing robot's position between its samples at
-  // t = 0 and t = 0.8 (2 m away at both): sampling at the frames alone misses it.
-  const ClosestApproach ca = closestApproach({0.0, 0.8}, {{0.0, 0.0}, {0.0, 0.0}}, {0.0, 0.8},
-                                             {{-1.0, -0.2}, {1.0, -0.2}});
-  EXPECT_NEAR(ca.distance_m, 0.2, 1e-12);
-  EXPECT_NEAR(ca.t_s, 0.4, 1e-12);
-  // No common time: infinite.
-  EXPECT_FALSE(std::isfinite(
-      closestApproach({0.0, 1.0}, {{0, 0}, {0, 0}}, {2.0, 3.0}, {{0, 0}, {0, 0}}).distance_m));
-}
 
 // ---- loop predictors -----------------------------------------------------------------------
 
