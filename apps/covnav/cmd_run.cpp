@@ -291,6 +291,8 @@ struct GenerateArgs {
 int runGenerate(GenerateArgs a) {
   if (a.part != "evaluation" && a.part != "development")
     throw UsageError("--part expects evaluation or development, got " + core::quoteToken(a.part));
+  if (a.protocol != "crossing" && a.protocol != "replace")
+    throw UsageError("--protocol expects crossing or replace, got " + core::quoteToken(a.protocol));
   a.options.protocol = sc::parseEpisodeProtocol(a.protocol);
   a.options.development = a.part == "development";
   const std::string problem = a.options.validate();
