@@ -17,3 +17,9 @@ add_executable(bench_fma_peak fma_peak.cpp)
 # and the error against a finer quadrature. Run: build/bin/bench_hdr [--predictor P --split S]
 add_executable(bench_hdr hdr_bench.cpp)
 target_link_libraries(bench_hdr PRIVATE covnav::prediction)
+
+# The planner's cost-to-go field around the static map: build time per goal on the shipped
+# episode sets' maps. Run: build/bin/bench_goal_distance scenarios/data/closed_loop/eth.yaml ...
+add_executable(bench_goal_distance goal_distance_bench.cpp)
+target_link_libraries(bench_goal_distance PRIVATE covnav::planner covnav::scenario_format)
+target_include_directories(bench_goal_distance PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
