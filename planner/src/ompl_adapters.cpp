@@ -196,7 +196,6 @@ ob::PlannerPtr makePlanner(const std::string& name, const oc::SpaceInformationPt
   return p;
 }
 
-
 void readState(const RobotOptions& robot, const ob::State* s, FullState* out) {
   RobotState& r = out->robot;
   if (robot.kind == RobotKind::kUnicycle) {

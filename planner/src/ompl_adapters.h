@@ -16,17 +16,17 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
-#include <chrono>
 #include <memory>
 
 #include "budget_clock.h"
 #include "covnav/planner/crowd_risk.h"
-#include "goal_distance.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/planner/risk_aware_planner.h"
 #include "covnav/planner/robot_model.h"
+#include "goal_distance.h"
 
 namespace covnav::planner::detail {
 
@@ -52,7 +52,7 @@ struct Problem {
   const CrowdRisk* risk = nullptr;
   PlanGoal goal;
   double t_start = 0.0;
-  double t_end = 0.0;                  ///< the plan's horizon end
+  double t_end = 0.0;  ///< the plan's horizon end
   /// PlannerOptions::commit_s > 0: the end of the committed segment (whole propagation steps
   /// after the start); the chance constraint binds up to it, plus braking from the state there.
   /// +infinity otherwise (the whole horizon is constrained).
@@ -79,8 +79,8 @@ struct Problem {
         t_end(std::min(start_s + opt.horizon_s, crowd.horizonEnd())),
         clock(&c) {
     if (opt.commit_s > 0.0)
-      t_commit = start_s + opt.propagation_step_s *
-                               std::ceil(opt.commit_s / opt.propagation_step_s - 1e-9);
+      t_commit = start_s +
+                 opt.propagation_step_s * std::ceil(opt.commit_s / opt.propagation_step_s - 1e-9);
   }
   /// Whether risk bounds past the committed segment are capped (commit mode): only the cost
   /// sees them, and a capped sum stays below the blocked marker kInvalidRisk.
@@ -88,8 +88,8 @@ struct Problem {
 };
 
 /// Builds the compound state space (unicycle: SE2 + v + t + (risk, effort, last event t, x, y,
-/// radius); double integrator: R2 + R2 velocity + t + the same six) with bounds from the map and the horizon, and the
-/// (x, y) default projection KPIECE1 needs.
+/// radius); double integrator: R2 + R2 velocity + t + the same six) with bounds from the map and
+/// the horizon, and the (x, y) default projection KPIECE1 needs.
 ompl::base::StateSpacePtr makeStateSpace(const Problem& problem);
 /// OMPL's seed and log level are process-wide; the seed only takes effect before OMPL's first
 /// generator exists, so the first call's seed is applied, once per process.
@@ -99,8 +99,9 @@ void initOmplOnce(std::uint32_t seed);
 /// controls within the robot's limits, the RiskPropagator and the ChanceConstraintChecker.
 ompl::control::SpaceInformationPtr makeSpaceInformation(const Problem& problem);
 /// The start state, GoalOrHorizon and RiskTimeObjective.
-ompl::base::ProblemDefinitionPtr makeProblemDefinition(
-    const ompl::control::SpaceInformationPtr& si, const Problem& problem, const FullState& start);
+ompl::base::ProblemDefinitionPtr makeProblemDefinition(const ompl::control::SpaceInformationPtr& si,
+                                                       const Problem& problem,
+                                                       const FullState& start);
 /// SST, RRT or KPIECE1 (by PlannerOptions::algorithm name) with covnav's settings.
 ompl::base::PlannerPtr makePlanner(const std::string& name,
                                    const ompl::control::SpaceInformationPtr& si,

@@ -95,7 +95,6 @@ bool cutToPassiveSafety(const detail::Problem& problem, Rollout* r) {
   return true;
 }
 
-
 /// Replays controls one propagation step each; stops early when the goal region or the horizon
 /// is reached (the plan ends there).
 Rollout rollout(const detail::Problem& problem, const RobotState& start,
@@ -153,7 +152,6 @@ Rollout brakingRollout(const detail::Problem& problem, const RobotState& start) 
   return out;
 }
 
-
 /// The Boole sum of a rollout's step bounds, not clamped (it ranks manoeuvres whose bound
 /// exceeds 1).
 double rolloutRiskSum(const Rollout& r) {
@@ -191,8 +189,8 @@ void fillResult(const detail::Problem& problem, const Rollout& r, PlanResult* re
       if (r.states[k].robot.t_s >= problem.t_commit - 1e-9) break;
       committed += r.risk_per_step[k];
     }
-    const bool at_commit = k < r.states.size() &&
-                           std::abs(r.states[k].robot.t_s - problem.t_commit) <= 1e-6;
+    const bool at_commit =
+        k < r.states.size() && std::abs(r.states[k].robot.t_s - problem.t_commit) <= 1e-6;
     result->risk_joint = std::min(
         1.0, committed + (at_commit ? detail::brakingRiskFrom(problem, r.states[k]) : 0.0));
   }
@@ -232,13 +230,15 @@ std::vector<RobotControl> escapeControls(const detail::Problem& problem, const R
 /// unclamped Boole sum, so that bounds over 1 still rank) among
 /// braking and escapes in 12 directions (every 30 degrees from the heading) at full and half
 /// speed, driven for 1.2 s or 2.4 s before braking, and the previous plan's continuation; only
-/// those that stay in bounds and clear of static obstacles count. Returns false when none does (then braking is returned).
+/// those that stay in bounds and clear of static obstacles count. Returns false when none does
+/// (then braking is returned).
 bool leastRiskEscape(const detail::Problem& problem, const RobotState& start,
                      const std::vector<RobotControl>& continuation, Rollout* best) {
   const PlannerOptions& opt = *problem.options;
-  const double heading = opt.robot.kind == RobotKind::kUnicycle
-                             ? start.theta_rad
-                             : (start.speed() > 1e-6 ? std::atan2(start.vy_mps, start.vx_mps) : 0.0);
+  const double heading =
+      opt.robot.kind == RobotKind::kUnicycle
+          ? start.theta_rad
+          : (start.speed() > 1e-6 ? std::atan2(start.vy_mps, start.vx_mps) : 0.0);
   bool found = false;
   double best_risk = 0.0, best_cost = 0.0;
   auto consider = [&](const Rollout& r) {
@@ -258,8 +258,9 @@ bool leastRiskEscape(const detail::Problem& problem, const RobotState& start,
     const double dir = heading + k * M_PI / 6.0;
     for (double f : {1.0, 0.5}) {
       for (double drive_s : {1.2, 2.4}) {
-        consider(rollout(problem, start,
-                         escapeControls(problem, start, dir, f * opt.robot.max_speed_mps, drive_s)));
+        consider(
+            rollout(problem, start,
+                    escapeControls(problem, start, dir, f * opt.robot.max_speed_mps, drive_s)));
       }
     }
   }
@@ -288,10 +289,10 @@ std::vector<RobotControl> candidateControls(const detail::Problem& problem, cons
     }
     // After the via point: the goal, or with the cost-to-go around the map a point about 2 m
     // ahead on the shortest clear path to it (the robot follows the path around obstacles).
-    const Eigen::Vector2d target =
-        !via_done                           ? via
-        : problem.goal_distance != nullptr ? problem.goal_distance->lookahead(s.position(), 2.0)
-                                            : goal;
+    const Eigen::Vector2d target = !via_done ? via
+                                   : problem.goal_distance != nullptr
+                                       ? problem.goal_distance->lookahead(s.position(), 2.0)
+                                       : goal;
     const Eigen::Vector2d to = target - s.position();
     const double dist_goal = problem.toGoal(s.position());
     // Slow down to stop at the goal.
@@ -323,8 +324,7 @@ std::vector<RobotControl> candidateControls(const detail::Problem& problem, cons
 std::vector<RobotControl> continuationControls(const detail::Problem& problem,
                                                const RobotState& start,
                                                const PlanResult* previous) {
-  if (previous == nullptr || previous->controls.empty() || previous->trajectory.empty())
-    return {};
+  if (previous == nullptr || previous->controls.empty() || previous->trajectory.empty()) return {};
   const PlannerOptions& opt = *problem.options;
   const double step = opt.propagation_step_s;
   const double since = start.t_s - previous->trajectory.front().t_s;

@@ -417,11 +417,10 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
   if (doc["planner"].IsDefined()) {
     const YAML::Node p = doc["planner"];
     const Ctx pc = at(root, p, "planner");
-    checkKeys(
-        pc, p,
-        {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
-         "risk_model", "risk_temporal", "horizon", "pedestrian_radius", "max_pedestrian_speed",
-         "risk_weight", "commitment", "cost_to_go", "commit"});
+    checkKeys(pc, p,
+              {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
+               "risk_model", "risk_temporal", "horizon", "pedestrian_radius",
+               "max_pedestrian_speed", "risk_weight", "commitment", "cost_to_go", "commit"});
     auto& o = s.planner;
     if (p["algorithm"].IsDefined())
       o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);

@@ -314,11 +314,7 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
     // ---- replace a recorded pedestrian ----------------------------------------------------
     const double v_max = s.robot.max_speed_mps;
     const double robot_clear = s.robot.radius_m + 0.1;
-    struct Candidate {
-      int id;
-      Episode e;
-    };
-    std::vector<Candidate> eligible;
+    std::vector<Episode> eligible;  // each replaces its Episode::replaces_agent
     std::size_t short_walk = 0, off_map = 0, blocked = 0, crowded = 0, late = 0;
     for (const auto& a : crowd.agents) {
       if (a.size() < 2) {
@@ -364,20 +360,20 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
         ++crowded;
         continue;
       }
-      Candidate c{a.id, {}};
-      c.e.start_m = p0;
-      c.e.goal_m = p1;
+      Episode c;
+      c.start_m = p0;
+      c.goal_m = p1;
       // The robot takes over the pedestrian's motion: their first recorded velocity (heading
       // and speed, capped at the robot's), not a standing start among the people who entered
       // with them.
       const Eigen::Vector2d v0 = (a.p_world[1] - a.p_world[0]) / (a.t_s[1] - a.t_s[0]);
       const bool moving = v0.norm() >= 0.1;
-      c.e.heading_rad =
+      c.heading_rad =
           moving ? std::atan2(v0.y(), v0.x()) : std::atan2(p1.y() - p0.y(), p1.x() - p0.x());
-      c.e.heading_rad = std::round(c.e.heading_rad * 1000.0) / 1000.0;
-      c.e.initial_speed_mps = moving ? std::round(std::min(v_max, v0.norm()) * 100.0) / 100.0 : 0.0;
-      c.e.start_time_s = t0;
-      c.e.replaces_agent = a.id;
+      c.heading_rad = std::round(c.heading_rad * 1000.0) / 1000.0;
+      c.initial_speed_mps = moving ? std::round(std::min(v_max, v0.norm()) * 100.0) / 100.0 : 0.0;
+      c.start_time_s = t0;
+      c.replaces_agent = a.id;
       eligible.push_back(c);
     }
     out.eligible = eligible.size();
@@ -399,7 +395,7 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
                   " is left for a development set after the evaluation set's " +
                   std::to_string(o.episodes));
     s.episodes.clear();
-    for (std::size_t k = first; k < last; ++k) s.episodes.push_back(eligible[k].e);
+    for (std::size_t k = first; k < last; ++k) s.episodes.push_back(eligible[k]);
     std::stable_sort(s.episodes.begin(), s.episodes.end(), [](const Episode& a, const Episode& b) {
       return a.start_time_s < b.start_time_s;
     });

@@ -336,13 +336,11 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
       detail::RobotMotion rm;
       rm.t_s.push_back(tc);
       rm.p_m.push_back(s.position());
-      std::vector<double> speeds = {s.speed()};
       std::vector<planner::RobotState> knots = {s};  // the states at rm's knots
       for (const auto& q : samples) {
         if (q.t_s <= rm.t_s.back() + 1e-12) continue;
         rm.t_s.push_back(q.t_s);
         rm.p_m.push_back(q.position());
-        speeds.push_back(q.speed());
         knots.push_back(q);
       }
       rm.v_start_mps = {s.vx_mps, s.vy_mps};
@@ -441,7 +439,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
         while (j + 1 < rm.t_s.size() && rm.t_s[j] < t_hit) ++j;
         const double span = rm.t_s[j] - rm.t_s[j - 1];
         const double a = span > 0.0 ? std::clamp((t_hit - rm.t_s[j - 1]) / span, 0.0, 1.0) : 0.0;
-        const double v_hit = speeds[j - 1] + a * (speeds[j] - speeds[j - 1]);
+        const double v_hit = knots[j - 1].speed() + a * (knots[j].speed() - knots[j - 1].speed());
         r.collision_robot_stopped = v_hit <= options_.stopped_speed_mps;
         const auto seen = first_seen.find(hit_agent);
         // Seen too late: from the first cycle that observed the pedestrian (a recording that

@@ -84,9 +84,9 @@ struct PlannerOptions {
 
 /// The outcome of one plan() call.
 enum class PlanStatus {
-  kSolved,        ///< reaches the goal, or the horizon, with risk_joint <= delta
-  kApproximate,   ///< within delta but ends short of both goal and horizon (best progress)
-  kTimeout,       ///< the deadline passed before the search could start; braking returned
+  kSolved,       ///< reaches the goal, or the horizon, with risk_joint <= delta
+  kApproximate,  ///< within delta but ends short of both goal and horizon (best progress)
+  kTimeout,      ///< the deadline passed before the search could start; braking returned
   /// No trajectory within delta, and braking is not within delta either: the manoeuvre of least
   /// risk bound among braking and short escapes in 12 directions is returned (risk_joint > delta).
   kInfeasible,
@@ -123,7 +123,7 @@ struct PlanResult {
   double risk_joint = 0.0;
   /// What each propagation interval adds to the bound (with shared-draw: the chain term).
   std::vector<double> risk_per_step;
-  std::string risk_model = "chance";          ///< CrowdRiskOptions::modelName()
+  std::string risk_model = "chance";  ///< CrowdRiskOptions::modelName()
   std::string risk_temporal = "any";  ///< CrowdRiskOptions::temporalName()
   /// The largest per-instant disc probability at the interval midpoints (no inflation): a lower
   /// estimate of the plan's collision probability, next to the upper bound risk_joint.
