@@ -10,6 +10,10 @@
 #   reactive: the ETH/UCY sets with pedestrians simulated by the SFM, reacting to the robot.
 #   ONLY: run just these method labels (two disjoint ONLY lists run side by side on two cores).
 #   "_sd_" labels plan under the shared-draw chain bound (--risk-temporal shared-draw).
+#   Since session 12 the episode sets themselves carry the planner's new defaults (shared-draw,
+#   horizon 2.4 s, risk weight 10; docs/planner.md, "Defaults"): the rows committed before were
+#   made with the sets' earlier planner line (any, 4.8 s, 100: `git show c5eef21:<set>`), and a
+#   row without --risk-temporal now plans under shared-draw.
 # Runs one job at a time under nice (a shared 2-core machine); for a cluster see
 # docs/closed_loop.md (Slurm array, GNU parallel).
 set -uo pipefail

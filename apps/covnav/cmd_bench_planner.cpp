@@ -27,8 +27,9 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--reference-ms", opt->reference_ms, "long reference run (default 2000)")
       ->transform(numberIn(0.001, 600000.0));
   app->add_option("--delta", opt->delta, "risk bound (default 0.05)")->transform(deltaRange());
-  app->add_option("--risk-temporal", opt->temporal,
-                  "how one agent's risk adds up over time: any (default) or shared-draw");
+  app->add_option(
+      "--risk-temporal", opt->temporal,
+      "how one agent's risk adds up over time: shared-draw (default, the planner's) or any");
   app->add_option("--ompl-log", opt->ompl_log_dir,
                   "also run OMPL's own benchmark of the search on each density's first scene and "
                   "write DIR/ompl_<N>_pedestrians.log (ompl_benchmark_statistics reads them)");

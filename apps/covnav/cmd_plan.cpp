@@ -114,9 +114,10 @@ void addPlanCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--risk-model", args->risk_model,
                   "chance, margin:M (metres) or set:A (miscoverage A per agent and grid instant)");
   app->add_option("--risk-temporal", args->risk_temporal,
-                  "how one agent's risk adds up over time: any (default; Boole, sound for any "
+                  "how one agent's risk adds up over time: any (Boole, sound for any "
                   "correlation) or shared-draw (the chain bound under one persistent error per "
-                  "agent: tighter, slower)");
+                  "agent: tighter, slower); default: the scenario's (the planner's default, "
+                  "shared-draw, when it names none)");
   app->add_option("--iterations", args->iterations,
                   "planner iteration budget (deterministic; default: the deadline)")
       ->transform(integerIn(1, 100000000));

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 
@@ -119,10 +119,10 @@ void CrowdRiskOptions::parseModel(const std::string& spec) {
                   "': the set's miscoverage must be a number in (0, 1) (e.g. set:0.0111)");
     kind = RiskModelKind::kSet;
     set_alpha = a;
+    temporal = TemporalModel::kAny;  // the set model combines instants by Boole's bound only
     return;
   }
-  throw Error("unknown risk model '" + spec.substr(0, 40) +
-              "' (known: chance, margin:M, set:A)");
+  throw Error("unknown risk model '" + spec.substr(0, 40) + "' (known: chance, margin:M, set:A)");
 }
 
 void CrowdRiskOptions::parseTemporal(const std::string& spec) {
@@ -134,6 +134,12 @@ void CrowdRiskOptions::parseTemporal(const std::string& spec) {
     throw Error("unknown temporal risk model '" + spec.substr(0, 40) +
                 "' (known: any, shared-draw)");
   }
+}
+
+CrowdRiskOptions plannerRiskDefaults() {
+  CrowdRiskOptions o;
+  o.temporal = TemporalModel::kSharedDraw;
+  return o;
 }
 
 std::string CrowdRiskOptions::temporalName() const {
@@ -264,8 +270,8 @@ double CrowdRisk::componentDiscRisk(const Component& c, const Eigen::Vector2d& p
   }
   if (options_.kind == RiskModelKind::kSet) {
     // A constraint: meeting the set is as bad as a certain collision.
-    return discMeetsEllipse(c.mx, c.my, c.sxx, c.sxy, c.syy, -2.0 * std::log(options_.set_alpha),
-                            p, radius)
+    return discMeetsEllipse(c.mx, c.my, c.sxx, c.sxy, c.syy, -2.0 * std::log(options_.set_alpha), p,
+                            radius)
                ? 1.0
                : 0.0;
   }
@@ -378,8 +384,8 @@ void CrowdRisk::modelEvents(const Agent& a, double t1, double t2, const Eigen::V
     t_kink = a.t0 + k * a.dt;
   thread_local std::vector<Component> ck;
   if (t_kink >= 0.0) componentsAt(a, t_kink, &ck);
-  const bool same = c1.size() == cm.size() && c2.size() == cm.size() &&
-                    (t_kink < 0.0 || ck.size() == cm.size());
+  const bool same =
+      c1.size() == cm.size() && c2.size() == cm.size() && (t_kink < 0.0 || ck.size() == cm.size());
   for (std::size_t i = 0; i < cm.size(); ++i) {
     const Component& m = cm[i];
     const Component& a1 = same ? c1[i] : m;

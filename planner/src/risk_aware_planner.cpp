@@ -229,7 +229,9 @@ std::vector<RobotControl> escapeControls(const detail::Problem& problem, const R
 /// When nothing within delta exists, not even braking: the manoeuvre of least risk bound (the
 /// unclamped Boole sum, so that bounds over 1 still rank) among
 /// braking and escapes in 12 directions (every 30 degrees from the heading) at full and half
-/// speed, driven for 1.2 s or 2.4 s before braking, and the previous plan's continuation; only
+/// speed, driven for a quarter or half of the plan's span before braking (1.2 s or 2.4 s of a
+/// 4.8 s horizon; from full speed the robot then stands by the horizon's end when it is at least
+/// 2 v_max / a_max long), and the previous plan's continuation; only
 /// those that stay in bounds and clear of static obstacles count. Returns false when none does
 /// (then braking is returned).
 bool leastRiskEscape(const detail::Problem& problem, const RobotState& start,
@@ -239,6 +241,7 @@ bool leastRiskEscape(const detail::Problem& problem, const RobotState& start,
       opt.robot.kind == RobotKind::kUnicycle
           ? start.theta_rad
           : (start.speed() > 1e-6 ? std::atan2(start.vy_mps, start.vx_mps) : 0.0);
+  const double span_s = problem.t_end - start.t_s;
   bool found = false;
   double best_risk = 0.0, best_cost = 0.0;
   auto consider = [&](const Rollout& r) {
@@ -257,7 +260,7 @@ bool leastRiskEscape(const detail::Problem& problem, const RobotState& start,
   for (int k = 0; k < 12; ++k) {
     const double dir = heading + k * M_PI / 6.0;
     for (double f : {1.0, 0.5}) {
-      for (double drive_s : {1.2, 2.4}) {
+      for (double drive_s : {0.25 * span_s, 0.5 * span_s}) {
         consider(
             rollout(problem, start,
                     escapeControls(problem, start, dir, f * opt.robot.max_speed_mps, drive_s)));

@@ -466,6 +466,7 @@ TEST(PlanProperty, AuditCatchesBrokenPlans) {
   s.hi = {12.0, 3.0};
   s.options.iterations = 800;
   s.options.delta = 0.05;
+  s.options.horizon_s = 4.8;  // the audit's span: the 24 steps of the straight line below
   s.goal.position_m = {10.0, 0.0};
   s.start.t_s = 0.0;
   // A pedestrian standing still on the straight line at x = 5.

@@ -59,9 +59,12 @@ TEST(Scenario, ParsesAValidFile) {
 
 TEST(Scenario, PlannerRiskWeightParsesAndRoundTrips) {
   const Scenario d = parseScenario(kValid, "s.yaml", ".");
-  EXPECT_EQ(scenarioToYaml(d).find("risk_weight"), std::string::npos);  // default: not written
-  const Scenario s = parseScenario(
-      replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nplanner: {risk_weight: 12.5}"), "s.yaml", ".");
+  EXPECT_DOUBLE_EQ(d.planner.risk_weight, planner::PlannerOptions().risk_weight);
+  // Written always, so that a file keeps its meaning when the default changes (it did: 100 -> 10).
+  EXPECT_NE(scenarioToYaml(d).find("risk_weight: 10"), std::string::npos);
+  const Scenario s =
+      parseScenario(replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nplanner: {risk_weight: 12.5}"),
+                    "s.yaml", ".");
   EXPECT_DOUBLE_EQ(s.planner.risk_weight, 12.5);
   const Scenario again = parseScenario(scenarioToYaml(s), "again.yaml", ".");
   EXPECT_DOUBLE_EQ(again.planner.risk_weight, 12.5);

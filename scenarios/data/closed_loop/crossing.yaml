@@ -136,5 +136,5 @@ episodes:
   - {start: [3.15, 1.84], goal: [3.01, -4.14], time: 572.6}
 delta: 0.05
 predictor: {name: cv, model_set: all5}
-planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, horizon: 4.8, pedestrian_radius: 0.3, max_pedestrian_speed: 2}
+planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, risk_temporal: shared-draw, horizon: 2.4, pedestrian_radius: 0.3, max_pedestrian_speed: 2, risk_weight: 10}
 crowd: {source: synthetic, pattern: crossing, pedestrians: 16, seed: 7, duration: 600}

@@ -168,7 +168,7 @@ episodes:
   - {start: [-2.96, 5.37], goal: [11.12, 4.6], time: 759.33, heading: -0.213, replaces: 334, speed: 0.92}
 delta: 0.05
 predictor: {name: cv, model_set: eth}
-planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, horizon: 4.8, pedestrian_radius: 0.3, max_pedestrian_speed: 2}
+planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, risk_temporal: shared-draw, horizon: 2.4, pedestrian_radius: 0.3, max_pedestrian_speed: 2, risk_weight: 10}
 crowd:
   source: eth_ucy
   file: eth/test/biwi_eth.txt

@@ -135,5 +135,5 @@ episodes:
   - {start: [-2.39, 0.43], goal: [-4.82, 5.4], time: 574.69}
 delta: 0.05
 predictor: {name: cv, model_set: all5}
-planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, horizon: 4.8, pedestrian_radius: 0.3, max_pedestrian_speed: 2}
+planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, risk_temporal: shared-draw, horizon: 2.4, pedestrian_radius: 0.3, max_pedestrian_speed: 2, risk_weight: 10}
 crowd: {source: synthetic, pattern: plaza, pedestrians: 20, seed: 11, duration: 600}

@@ -141,7 +141,7 @@ episodes:
   - {start: [14.95, 10.5], goal: [9.42, 12.43], time: 184.4, heading: 2.934, replaces: 402, speed: 0.63}
 delta: 0.05
 predictor: {name: cv, model_set: univ}
-planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, horizon: 4.8, pedestrian_radius: 0.3, max_pedestrian_speed: 2}
+planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, risk_temporal: shared-draw, horizon: 2.4, pedestrian_radius: 0.3, max_pedestrian_speed: 2, risk_weight: 10}
 crowd:
   source: eth_ucy
   file: univ/test/students003.txt

@@ -168,7 +168,7 @@ episodes:
   - {start: [10.9, 1.67], goal: [12.33, 10], time: 335.28}
 delta: 0.05
 predictor: {name: cv, model_set: zara1}
-planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, horizon: 4.8, pedestrian_radius: 0.3, max_pedestrian_speed: 2}
+planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, risk_temporal: shared-draw, horizon: 2.4, pedestrian_radius: 0.3, max_pedestrian_speed: 2, risk_weight: 10}
 crowd:
   source: eth_ucy
   file: zara1/test/crowds_zara01.txt

@@ -149,7 +149,7 @@ episodes:
   - {start: [8.12, -0.28], goal: [15.09, 4.46], time: 320.4, heading: 0.902, replaces: 138, speed: 0.99}
 delta: 0.05
 predictor: {name: cv, model_set: zara1}
-planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, horizon: 4.8, pedestrian_radius: 0.3, max_pedestrian_speed: 2}
+planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, risk_temporal: shared-draw, horizon: 2.4, pedestrian_radius: 0.3, max_pedestrian_speed: 2, risk_weight: 10}
 crowd:
   source: eth_ucy
   file: zara1/test/crowds_zara01.txt

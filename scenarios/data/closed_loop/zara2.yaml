@@ -171,7 +171,7 @@ episodes:
   - {start: [7.4, 8.05], goal: [8.97, 3.21], time: 394.58}
 delta: 0.05
 predictor: {name: cv, model_set: zara2}
-planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, horizon: 4.8, pedestrian_radius: 0.3, max_pedestrian_speed: 2}
+planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, risk_temporal: shared-draw, horizon: 2.4, pedestrian_radius: 0.3, max_pedestrian_speed: 2, risk_weight: 10}
 crowd:
   source: eth_ucy
   file: zara2/test/crowds_zara02.txt

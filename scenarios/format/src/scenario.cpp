@@ -573,13 +573,12 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
      << ", cpu_time_budget: " << (p.cpu_time_budget ? "true" : "false")
      << ", iterations: " << p.iterations << ", refine: " << (p.refine ? "true" : "false")
      << ", seed: " << p.seed << ", risk_model: " << p.risk.modelName();
-  if (p.risk.temporal != planner::TemporalModel::kAny)
+  if (p.risk.kind == planner::RiskModelKind::kChance)
     os << ", risk_temporal: " << p.risk.temporalName();
   os << ", horizon: " << num(p.horizon_s)
      << ", pedestrian_radius: " << num(p.risk.pedestrian_radius_m)
      << ", max_pedestrian_speed: " << num(p.risk.max_pedestrian_speed_mps);
-  if (p.risk_weight != planner::PlannerOptions().risk_weight)
-    os << ", risk_weight: " << num(p.risk_weight);
+  os << ", risk_weight: " << num(p.risk_weight);
   if (p.commitment_s != planner::PlannerOptions().commitment_s)
     os << ", commitment: " << num(p.commitment_s);
   if (!p.geodesic_cost_to_go) os << ", cost_to_go: straight";

@@ -55,7 +55,7 @@ struct RiskEvent {
 /// Configuration of CrowdRisk. Metres, seconds.
 struct CrowdRiskOptions {
   RiskModelKind kind = RiskModelKind::kChance;
-  double margin_m = 0.3;             ///< kMargin only: clearance added around each predicted mean
+  double margin_m = 0.3;  ///< kMargin only: clearance added around each predicted mean
   /// kSet only: the miscoverage alpha of each agent's set per grid instant, in (0, 1).
   double set_alpha = 0.0111;
   double robot_radius_m = 0.3;       ///< the robot disc
@@ -74,13 +74,19 @@ struct CrowdRiskOptions {
   /// "any" or "shared-draw".
   std::string temporalName() const;
   /// Parses "chance", "margin:M" (M in metres) or "set:A" (A the miscoverage per agent and grid
-  /// instant, in (0, 1)) into kind, margin_m and set_alpha; throws covnav::Error.
+  /// instant, in (0, 1)) into kind, margin_m and set_alpha ("set:A" also sets temporal to kAny,
+  /// the only combination over time it has); throws covnav::Error.
   void parseModel(const std::string& spec);
   /// "chance", "margin:M" or "set:A".
   std::string modelName() const;
   /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
+
+/// The planner's defaults (PlannerOptions::risk): CrowdRiskOptions with the shared-draw chain
+/// over time (TemporalModel::kSharedDraw, docs/planner.md). CrowdRiskOptions{} itself keeps kAny,
+/// the bound that holds for any temporal correlation.
+CrowdRiskOptions plannerRiskDefaults();
 
 /// The planner's view of every predicted pedestrian: the risk a robot disc runs over a time
 /// interval, an upper bound in continuous time.
@@ -96,27 +102,27 @@ struct CrowdRiskOptions {
 ///
 /// Over time, one agent's interval events A_1, A_2, ... are combined in one of two ways
 /// (CrowdRiskOptions::temporal):
-/// - TemporalModel::kAny (the default): the inflated discs above and Boole over intervals, P(A_1) + P(A_2) +
-///   ...: sound whatever the joint law of the agent's positions over time (for pedestrians no
-///   faster than max_pedestrian_speed_mps), and loose by about the number of intervals the robot
-///   spends near the agent: the marginals alone allow nothing better.
-/// - TemporalModel::kSharedDraw (6x tighter, 4x slower; docs/planner.md): under the shared-draw model, x(t) = mu(t) + L(t) e
-///   with L(t) the Cholesky factor of Sigma(t) and one standard normal e per agent for the whole
-///   horizon (a walker who keeps a wrong speed or heading), the model of
+/// - TemporalModel::kAny (CrowdRiskOptions' default; the planner's is kSharedDraw): the inflated
+///   discs above and Boole over intervals, P(A_1) + P(A_2) + ...: sound whatever the joint law
+///   of the agent's positions over time (for pedestrians no faster than
+///   max_pedestrian_speed_mps), and loose by about the number of intervals the robot spends near
+///   the agent: the marginals alone allow nothing better.
+/// - TemporalModel::kSharedDraw (6x tighter, 4x slower; docs/planner.md): under the shared-draw
+///   model, x(t) = mu(t) + L(t) e with L(t) the Cholesky factor of Sigma(t) and one standard normal
+///   e per agent for the whole horizon (a walker who keeps a wrong speed or heading), the model of
 ///   scenarios::sampleCrowd(kShared). The interval event is then a capsule, exact up to small
-///   slacks: with q(t) = r(t) - mu(t) the robot relative to the agent's mean, a collision in
-///   [t1, t2] puts x(tm) within R + h + kappa (max |q| + R + h) / (1 - kappa) of the segment
-///   mu(tm) + [q(t1), q(t2)], where h is the robot's slack from its even-speed chord plus the kink
-///   of the mean at a grid time inside the interval and kappa = max ||(L(t) - L(tm)) L(tm)^-1||
-///   over the ends (the relative change of the covariance factor). No pedestrian speed bound is
-///   needed: the mean motion is known. The union over intervals uses the chain bound
-///   P(A_1 or ... or A_n) <= P(A_1) + sum_k P(A_k and not A_k-1), true for any law, with its terms
-///   computed under the model by collision::sharedDrawDiscDifference (quadrature, its error
-///   estimate included). Mixtures: each component is followed through time by its index
-///   (weights per step); when the component count changes the term is P(A_k). The model holds for
-///   errors that persist over the horizon; errors that decorrelate quickly make it optimistic,
-///   which the risk-bound benchmark measures against independent steps and the closed loop
-///   measures on real crowds.
+///   slacks: with q(t) = r(t) - mu(t) the robot relative to the agent's mean, a collision in [t1,
+///   t2] puts x(tm) within R + h + kappa (max |q| + R + h) / (1 - kappa) of the segment mu(tm) +
+///   [q(t1), q(t2)], where h is the robot's slack from its even-speed chord plus the kink of the
+///   mean at a grid time inside the interval and kappa = max ||(L(t) - L(tm)) L(tm)^-1|| over the
+///   ends (the relative change of the covariance factor). No pedestrian speed bound is needed: the
+///   mean motion is known. The union over intervals uses the chain bound P(A_1 or ... or A_n) <=
+///   P(A_1) + sum_k P(A_k and not A_k-1), true for any law, with its terms computed under the model
+///   by collision::sharedDrawDiscDifference (quadrature, its error estimate included). Mixtures:
+///   each component is followed through time by its index (weights per step); when the component
+///   count changes the term is P(A_k). The model holds for errors that persist over the horizon;
+///   errors that decorrelate quickly make it optimistic, which the risk-bound benchmark measures
+///   against independent steps and the closed loop measures on real crowds.
 ///
 /// Predictions may start before the query time (an older prediction: times are absolute). The
 /// usable window is [max t0, min last step time] over agents (horizonEnd()); queries outside it
@@ -187,7 +193,6 @@ class CrowdRisk final {
   static double screenBound(const Component& c, const Eigen::Vector2d& p, double radius);
   void modelEvents(const Agent& a, double t1, double t2, const Eigen::Vector2d& p1,
                    const Eigen::Vector2d& p2, double slack, std::vector<ModelEvent>* out) const;
-
 
   CrowdRiskOptions options_;
   std::uint64_t id_;  // unique per instance: the key of the per-thread event cache

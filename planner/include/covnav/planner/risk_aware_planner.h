@@ -28,14 +28,17 @@ struct PlanGoal {
 struct PlannerOptions {
   RobotOptions robot;
   /// How predictions become risk (chance constraints, or the mean-plus-margin baseline) and the
-  /// pedestrian radius and speed bound behind the continuous-time guarantee.
-  CrowdRiskOptions risk;
+  /// pedestrian radius and speed bound behind the continuous-time guarantee. Default: chance
+  /// constraints with the shared-draw chain over time (plannerRiskDefaults(); since session 12,
+  /// before it Boole's `any`: docs/planner.md, "Defaults").
+  CrowdRiskOptions risk = plannerRiskDefaults();
   /// The promise: P(any collision with any pedestrian along the plan, over its horizon) <= delta,
   /// in (0, 1). Ignored (no probabilistic promise) by the margin risk model, which rejects any
   /// state whose inflated disc touches a predicted mean.
   double delta = 0.05;
-  /// The plan covers [start, start + horizon_s], cut to where every prediction ends.
-  double horizon_s = 4.8;
+  /// The plan covers [start, start + horizon_s], cut to where every prediction ends. 2.4 s since
+  /// session 12 (4.8 s before; docs/planner.md, "Defaults").
+  double horizon_s = 2.4;
   std::string algorithm = "sst";  ///< sst | rrt | kpiece
   /// Budget for search and refinement together, milliseconds (> 0), on the wall clock or, with
   /// cpu_time_budget, on the planning thread's CPU clock. Ignored when iterations > 0.
@@ -55,9 +58,11 @@ struct PlannerOptions {
   double integration_step_s = 0.05;  ///< RK4 sub-step inside a propagation step
   unsigned min_control_steps = 1;    ///< shortest control duration, in propagation steps
   unsigned max_control_steps = 10;   ///< longest control duration, in propagation steps
-  double risk_weight = 100.0;        ///< w of the objective, seconds per unit of probability
-  double effort_weight = 0.1;        ///< weight of the normalized control effort
-  double goal_bias = 0.1;            ///< share of samples drawn in the goal region
+  /// w of the objective, seconds per unit of probability (10 since session 12, 100 before;
+  /// docs/planner.md, "Defaults").
+  double risk_weight = 10.0;
+  double effort_weight = 0.1;  ///< weight of the normalized control effort
+  double goal_bias = 0.1;      ///< share of samples drawn in the goal region
   /// Hysteresis of a receding-horizon loop, seconds of objective (>= 0): the previous plan's
   /// continuation (plan()'s `previous`) is ranked as if this much cheaper, so the robot switches
   /// to another plan only when that one is better by more than this.

@@ -168,7 +168,7 @@ episodes:
   - {start: [-3.49, 7.54], goal: [12.41, 6.54], time: 759.33, heading: -0.225, replaces: 338, speed: 1.2}
 delta: 0.05
 predictor: {name: cv, model_set: eth}
-planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, horizon: 4.8, pedestrian_radius: 0.3, max_pedestrian_speed: 2}
+planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, risk_temporal: shared-draw, horizon: 2.4, pedestrian_radius: 0.3, max_pedestrian_speed: 2, risk_weight: 10}
 crowd:
   source: eth_ucy
   file: eth/test/biwi_eth.txt

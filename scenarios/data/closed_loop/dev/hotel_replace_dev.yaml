@@ -132,7 +132,7 @@ episodes:
   - {start: [3.63, -5.72], goal: [3.69, -0.87], time: 703.6, heading: 1.59, replaces: 411, speed: 1.2}
 delta: 0.05
 predictor: {name: cv, model_set: hotel}
-planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, horizon: 4.8, pedestrian_radius: 0.3, max_pedestrian_speed: 2}
+planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, risk_temporal: shared-draw, horizon: 2.4, pedestrian_radius: 0.3, max_pedestrian_speed: 2, risk_weight: 10}
 crowd:
   source: eth_ucy
   file: hotel/test/biwi_hotel.txt

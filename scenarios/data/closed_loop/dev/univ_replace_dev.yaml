@@ -141,7 +141,7 @@ episodes:
   - {start: [5.11, 11.82], goal: [10.68, 12.45], time: 200.4, heading: -1.465, replaces: 337, speed: 0.63}
 delta: 0.05
 predictor: {name: cv, model_set: univ}
-planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, horizon: 4.8, pedestrian_radius: 0.3, max_pedestrian_speed: 2}
+planner: {algorithm: sst, deadline_ms: 50, cpu_time_budget: false, iterations: 0, refine: true, seed: 1, risk_model: chance, risk_temporal: shared-draw, horizon: 2.4, pedestrian_radius: 0.3, max_pedestrian_speed: 2, risk_weight: 10}
 crowd:
   source: eth_ucy
   file: univ/test/students003.txt

@@ -16,7 +16,7 @@ struct PlannerBenchOptions {
   /// Deadlines on the planning thread's CPU clock instead of the wall clock (a shared machine).
   bool cpu_time = false;
   /// How one agent's risk adds up over time: "shared-draw" or "any" (planner::TemporalModel).
-  std::string temporal = "any";
+  std::string temporal = "shared-draw";  ///< the planner's default (docs/planner.md)
   /// Non-empty: also run OMPL's own benchmark (planner::writeOmplBenchmarkLog, the search alone,
   /// runs x planners at the deadline) on each density's first scene and write
   /// DIR/ompl_<N>_pedestrians.log for ompl_benchmark_statistics. The folder must exist.

@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""What surrounds the closed loop's losses, from committed episode files and the recordings.
+
+  scripts/loss_diagnostics.py infeasible DIR [--data PATH]
+      for every `infeasible` cycle: the nearest recorded pedestrian's distance from the robot
+      at the cycle's time (0.2 m bins), the robot's speed, the previous cycle's status
+  scripts/loss_diagnostics.py avoidable DIR
+      for every avoidable collision (seen in time, robot moving): the cycles of the 2.5 s before
+      it (time to contact, status, plan risk, executed bound)
+
+DIR holds `covnav run` episode files (.jsonl or .jsonl.gz) of the ETH/UCY crossing or replace
+sets. Stdlib only. --data defaults to $COVNAV_DATA or ../shared/data/eth_ucy.
+"""
+import bisect, collections, glob, gzip, json, math, os, sys
+
+FILES = {'eth': 'eth/test/biwi_eth.txt', 'hotel': 'hotel/test/biwi_hotel.txt',
+         'univ': 'univ/test/students003.txt', 'zara1': 'zara1/test/crowds_zara01.txt',
+         'zara2': 'zara2/test/crowds_zara02.txt'}
+
+
+def episodes(folder):
+    for f in sorted(glob.glob(os.path.join(folder, '*.jsonl*'))):
+        op = gzip.open if f.endswith('.gz') else open
+        with op(f, 'rt') as h:
+            for line in h:
+                yield json.loads(line)
+
+
+def tracks(data, scene, cache={}):
+    if scene not in cache:
+        step = 0.4 * 10 / 6 if scene == 'eth' else 0.4  # biwi_eth: 0.667 s per 10 frames
+        by = collections.defaultdict(list)
+        for line in open(os.path.join(data, FILES[scene])):
+            f, i, x, y = line.split()[:4]
+            by[int(float(i))].append((float(f) / 10 * step, float(x), float(y)))
+        for k in by:
+            by[k].sort()
+        cache[scene] = by
+    return cache[scene]
+
+
+def position(track, t):
+    ts = [p[0] for p in track]
+    if t < ts[0] or t > ts[-1]:
+        return None
+    j = bisect.bisect_left(ts, t)
+    if j == 0:
+        return track[0][1:]
+    a, b = track[j - 1], track[j]
+    f = (t - a[0]) / (b[0] - a[0]) if b[0] > a[0] else 0.0
+    return (a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2]))
+
+
+def infeasible(folder, data):
+    bins, speeds, before, n = collections.Counter(), [], collections.Counter(), 0
+    for e in episodes(folder):
+        scene = e['scenario'].split('_')[0]
+        rob = e.get('robot')
+        if not rob:
+            sys.exit('the episodes carry no robot rows')
+        for k, c in enumerate(e['cycle_log']):
+            if c['status'] != 'infeasible':
+                continue
+            t, x, y, _, v = min(rob, key=lambda r: abs(r[0] - c['t_s']))
+            d = min((math.hypot(p[0] - x, p[1] - y) for i, tr in tracks(data, scene).items()
+                     if i != e.get('replaces_agent', -1) for p in [position(tr, t)] if p),
+                    default=float('inf'))
+            n += 1
+            bins[10 if d >= 2.0 else int(d / 0.2)] += 1
+            speeds.append(v)
+            before[e['cycle_log'][k - 1]['status'] if k > 0 else 'start'] += 1
+    print('infeasible cycles', n)
+    print('nearest pedestrian, 0.2 m bins (10: >= 2 m):', sorted(bins.items()))
+    speeds.sort()
+    if speeds:
+        print('robot speed p25 / p50 / p75:', [speeds[int(q * len(speeds))] for q in (0.25, 0.5, 0.75)])
+    print('previous cycle:', dict(before))
+
+
+def avoidable(folder):
+    for e in episodes(folder):
+        if not e['collision'] or e['collision_unobserved'] or e['collision_robot_stopped']:
+            continue
+        tc = e['collision_time_s']
+        seq = [(round(c['t_s'] - tc, 1), c['status'], round(c['plan_risk'], 2), round(c['risk_bound'], 3))
+               for c in e['cycle_log'] if tc - 2.5 <= c['t_s'] <= tc]
+        print(e['scenario'], e['episode'], 'agent', e['collision_agent'], seq)
+
+
+if __name__ == '__main__':
+    args = sys.argv[1:]
+    data = os.environ.get('COVNAV_DATA', os.path.join(os.path.dirname(__file__), '..', '..', 'shared', 'data', 'eth_ucy'))
+    if '--data' in args:
+        k = args.index('--data')
+        data = args[k + 1]
+        del args[k:k + 2]
+    if len(args) != 2 or args[0] not in ('infeasible', 'avoidable'):
+        sys.exit(__doc__)
+    infeasible(args[1], data) if args[0] == 'infeasible' else avoidable(args[1])
