@@ -5,6 +5,7 @@
 find_package(ompl REQUIRED)
 
 covnav_add_library(NAME planner SOURCES
+  src/appearance_map.cpp
   src/crowd_risk.cpp
   src/goal_distance.cpp
   src/ompl_adapters.cpp

@@ -7,6 +7,13 @@
   scripts/loss_diagnostics.py avoidable DIR
       for every avoidable collision (seen in time, robot moving): the cycles of the 2.5 s before
       it (time to contact, status, plan risk, executed bound)
+  scripts/loss_diagnostics.py appearances DIR [--data PATH]
+      where the pedestrians met too late appeared: the earlier appearances per second within 1 m
+      of their first positions, against a random point of each drive (the recordings before each
+      episode's start only), and how many of those contacts came within 2 s of the start
+  scripts/loss_diagnostics.py latency DIR
+      p50 / p95 / p99 of each cycle's prediction, planning and their sum, ms, as the cycle logs
+      hold them (thread CPU when the files' planner line says cpu_time_budget: true, else wall)
 
 DIR holds `covnav run` episode files (.jsonl or .jsonl.gz) of the ETH/UCY crossing or replace
 sets. Stdlib only. --data defaults to $COVNAV_DATA or ../shared/data/eth_ucy.
@@ -87,6 +94,48 @@ def avoidable(folder):
         print(e['scenario'], e['episode'], 'agent', e['collision_agent'], seq)
 
 
+def rate_before(data, scene, t, x, y, radius=1.0):
+    tr = tracks(data, scene)
+    first = min(v[0][0] for v in tr.values())
+    n = sum(1 for v in tr.values() if v[0][0] < t and math.hypot(v[0][1] - x, v[0][2] - y) <= radius)
+    return n / max(1e-9, t - first)
+
+
+def appearances(folder, data):
+    import random, statistics
+    rng = random.Random(1)
+    unseen, drives, early = [], [], 0
+    for e in episodes(folder):
+        scene = e['scenario'].split('_')[0]
+        t0 = e['start_time_s']
+        if e['collision'] and e['collision_unobserved']:
+            _, bx, by = tracks(data, scene)[e['collision_agent']][0]
+            unseen.append(rate_before(data, scene, t0, bx, by))
+            early += e['collision_time_s'] - t0 <= 2.0
+        if e.get('robot'):
+            r = rng.choice(e['robot'])
+            drives.append(rate_before(data, scene, t0, r[1], r[2]))
+    if unseen:
+        print('unseen contacts', len(unseen), 'median rate at their first positions %.4f /s' % statistics.median(unseen),
+              '; within 2 s of the start:', early)
+    if drives:
+        print('random drive points', len(drives), 'median rate %.4f /s' % statistics.median(drives))
+
+
+def latency(folder):
+    rows = {'prediction': [], 'planning': [], 'cycle': []}
+    for e in episodes(folder):
+        for c in e['cycle_log']:
+            rows['prediction'].append(c['prediction_ms'])
+            rows['planning'].append(c['planning_ms'])
+            rows['cycle'].append(c['prediction_ms'] + c['planning_ms'])
+    for name, xs in rows.items():
+        xs.sort()
+        if xs:
+            q = [xs[min(len(xs) - 1, int(f * len(xs)))] for f in (0.5, 0.95, 0.99)]
+            print('%-10s %d cycles: p50 %.1f  p95 %.1f  p99 %.1f ms' % (name, len(xs), *q))
+
+
 if __name__ == '__main__':
     args = sys.argv[1:]
     data = os.environ.get('COVNAV_DATA', os.path.join(os.path.dirname(__file__), '..', '..', 'shared', 'data', 'eth_ucy'))
@@ -94,6 +143,13 @@ if __name__ == '__main__':
         k = args.index('--data')
         data = args[k + 1]
         del args[k:k + 2]
-    if len(args) != 2 or args[0] not in ('infeasible', 'avoidable'):
+    if len(args) != 2 or args[0] not in ('infeasible', 'avoidable', 'appearances', 'latency'):
         sys.exit(__doc__)
-    infeasible(args[1], data) if args[0] == 'infeasible' else avoidable(args[1])
+    if args[0] == 'infeasible':
+        infeasible(args[1], data)
+    elif args[0] == 'avoidable':
+        avoidable(args[1])
+    elif args[0] == 'latency':
+        latency(args[1])
+    else:
+        appearances(args[1], data)

@@ -42,19 +42,21 @@ set_tests_properties(collision.BatchRiskSse2 PROPERTIES ENVIRONMENT COVNAV_ISA=s
 if(COVNAV_WITH_TORCH)
   covnav_add_test(NAME covnav_planner_tests
     SOURCES planner/planner_test.cpp planner/refinement_test.cpp planner/plan_property_test.cpp
-      planner/goal_distance_test.cpp
+      planner/goal_distance_test.cpp planner/appearance_map_test.cpp
     LIBS covnav::planner covnav::scenarios)
   # The refinement test reaches the private refinement header and Ceres.
   target_include_directories(covnav_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
   target_link_libraries(covnav_planner_tests PRIVATE Ceres::ceres)
 else()
   covnav_add_test(NAME covnav_planner_tests
-    SOURCES planner/planner_test.cpp planner/goal_distance_test.cpp LIBS covnav::planner)
+    SOURCES planner/planner_test.cpp planner/goal_distance_test.cpp
+      planner/appearance_map_test.cpp LIBS covnav::planner)
   target_include_directories(covnav_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
   target_compile_definitions(covnav_planner_tests PRIVATE COVNAV_TEST_WITHOUT_SCENARIOS)
 endif()
 # The navigation runtime (libtorch-free: also in the sanitizer build).
-covnav_add_test(NAME covnav_navigation_tests SOURCES navigation/closest_approach_test.cpp
+covnav_add_test(NAME covnav_navigation_tests
+  SOURCES navigation/closest_approach_test.cpp navigation/navigation_loop_test.cpp
   LIBS covnav::navigation)
 # The scenario format (covnav::scenario_format, libtorch-free).
 covnav_add_test(NAME covnav_scenario_format_tests SOURCES scenarios/scenario_test.cpp

@@ -43,7 +43,10 @@ std::string NavigationLoopOptions::validate() const {
 NavigationLoop::NavigationLoop(const planner::PlanningWorld& world,
                                const prediction::Predictor* predictor,
                                NavigationLoopOptions options)
-    : world_(world), predictor_(predictor), options_(std::move(options)) {
+    : world_(world),
+      predictor_(predictor),
+      options_(std::move(options)),
+      appearances_(world.lo(), world.hi()) {
   const std::string problem = options_.validate();
   if (!problem.empty()) throw Error("navigation loop: " + problem);
   needs_future_ = dynamic_cast<const prediction::OraclePredictor*>(predictor_) != nullptr;
@@ -117,11 +120,37 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
     if (online_ != nullptr)
       pending_.insert(pending_.end(), out.predictions.begin(), out.predictions.end());
   }
+  learnAppearances(present, t);
   out.plan = planner_.plan(robot, goal, out.predictions, world_, options_.planner,
-                           have_last_plan_ ? &last_plan_ : nullptr);
+                           have_last_plan_ ? &last_plan_ : nullptr,
+                           appearances_.empty() ? nullptr : &appearances_);
   last_plan_ = out.plan;
   have_last_plan_ = true;
   return out;
+}
+
+void NavigationLoop::rememberAppearances(const std::vector<Eigen::Vector2d>& points_m,
+                                         double watched_s) {
+  for (const auto& p : points_m) appearances_.add(p);
+  remembered_s_ += std::isfinite(watched_s) ? std::max(0.0, watched_s) : 0.0;
+  appearances_.setWatchedSpan(remembered_s_ +
+                              (have_first_cycle_ ? last_cycle_s_ - first_cycle_s_ : 0.0));
+}
+
+void NavigationLoop::learnAppearances(const std::vector<core::AgentTrack>& present, double t) {
+  // A track the loop has not seen before, in a cycle after the first: it began since the last
+  // cycle (the tracker held no sample of it then), at its first sample. The tracks of the first
+  // cycle began before the loop looked (rememberAppearances tells what was known of them).
+  for (const auto& a : present) {
+    if (!known_ids_.insert(a.id).second) continue;
+    if (have_first_cycle_ && !a.empty()) appearances_.add(a.p_world.front());
+  }
+  if (!have_first_cycle_) {
+    first_cycle_s_ = t;
+    have_first_cycle_ = true;
+  }
+  last_cycle_s_ = t;
+  appearances_.setWatchedSpan(remembered_s_ + (last_cycle_s_ - first_cycle_s_));
 }
 
 planner::RobotControl NavigationLoop::controlAt(const planner::PlanResult& plan, double t,

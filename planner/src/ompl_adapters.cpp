@@ -339,6 +339,19 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
   return to;
 }
 
+double appearanceExposure(const Problem& problem, const RobotState& a, const RobotState& b) {
+  const PlannerOptions& opt = *problem.options;
+  if (problem.appearances == nullptr || !(opt.appearance.weight_s > 0.0)) return 0.0;
+  const double dt = std::min(b.t_s, problem.t_end) - a.t_s;
+  if (!(dt > 0.0)) return 0.0;
+  const double v = std::max(a.speed(), b.speed());
+  // Contact distance, what a walker covers in the reaction time, the robot's braking distance.
+  const double reach = opt.robot.radius_m + opt.risk.pedestrian_radius_m +
+                       opt.appearance.pedestrian_speed_mps * opt.appearance.reaction_s +
+                       0.5 * v * v / opt.robot.max_accel_mps2;
+  return dt * problem.appearances->rate(0.5 * (a.position() + b.position()), reach);
+}
+
 double brakingRiskFrom(const Problem& problem, const FullState& s) {
   const PlannerOptions& opt = *problem.options;
   const double step = opt.propagation_step_s;
@@ -411,8 +424,10 @@ ob::Cost RiskTimeObjective::motionCost(const ob::State* s1, const ob::State* s2)
   readState(robot, s1, &a);
   readState(robot, s2, &b);
   const PlannerOptions& opt = *problem_.options;
-  const double c = opt.risk_weight * (b.risk - a.risk) + (b.robot.t_s - a.robot.t_s) +
-                   opt.effort_weight * (b.effort - a.effort) + potential(b) - potential(a);
+  double c = opt.risk_weight * (b.risk - a.risk) + (b.robot.t_s - a.robot.t_s) +
+             opt.effort_weight * (b.effort - a.effort) + potential(b) - potential(a);
+  if (problem_.appearances != nullptr)
+    c += opt.appearance.weight_s * appearanceExposure(problem_, a.robot, b.robot);
   return ob::Cost(std::max(0.0, c));
 }
 

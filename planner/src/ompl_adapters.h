@@ -22,6 +22,7 @@
 #include <memory>
 
 #include "budget_clock.h"
+#include "covnav/planner/appearance_map.h"
 #include "covnav/planner/crowd_risk.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/planner/risk_aware_planner.h"
@@ -60,6 +61,8 @@ struct Problem {
   const BudgetClock* clock = nullptr;  ///< the deadline's clock, started with plan()
   /// The cost-to-go around the static map; null: the straight-line distance.
   const GoalDistance* goal_distance = nullptr;
+  /// Where people appeared (PlannerOptions::appearance weighs it); null: none known.
+  const AppearanceMap* appearances = nullptr;
   mutable std::atomic<double> first_solution_ms{-1.0};
 
   /// The cost-to-go distance from p to the goal point, metres (geodesic with goal_distance).
@@ -120,6 +123,12 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
 /// risk within delta up to the committed segment's end, and there braking keeps it within delta).
 bool stateValid(const Problem& problem, const FullState& s);
 
+/// The expected number of pedestrians who appear within reach of the robot while it moves from a
+/// to b (AppearanceMap::rate at the midpoint, the reach at the faster end's speed, times the
+/// time between them); 0 without a map or with PlannerOptions::appearance.weight_s == 0. A cost
+/// only, never part of the promise.
+double appearanceExposure(const Problem& problem, const RobotState& a, const RobotState& b);
+
 /// Commit mode's contingency: the Boole sum of the bounds of braking at full deceleration from s
 /// until the robot stands (or the horizon ends); +infinity when that touches the static map.
 double brakingRiskFrom(const Problem& problem, const FullState& s);
@@ -146,7 +155,8 @@ class ChanceConstraintChecker final : public ompl::base::StateValidityChecker {
   const Problem& problem_;
 };
 
-/// motionCost(s1, s2) = w (risk2 - risk1) + (t2 - t1) + w_e (effort2 - effort1) + h(s2) - h(s1),
+/// motionCost(s1, s2) = w (risk2 - risk1) + (t2 - t1) + w_e (effort2 - effort1) + h(s2) - h(s1)
+/// + w_a appearanceExposure(s1, s2),
 /// h = Problem::toGoal / v_max (the shortest clear path's length, or the straight line): never
 /// negative up to the grid's interpolation (clamped at 0), since the robot cannot gain more than
 /// v_max (t2 - t1) on the goal.

@@ -26,7 +26,7 @@ namespace {
 /// The objective of a trajectory whose end is to_go_m (metres) from the goal by the cost-to-go.
 double costWithToGo(const std::vector<RobotState>& trajectory,
                     const std::vector<RobotControl>& controls, double risk_joint, double to_go_m,
-                    const PlannerOptions& options);
+                    const PlannerOptions& options, double exposure = 0.0);
 
 /// A trajectory re-propagated step by step from its controls, with each step's risk.
 struct Rollout {
@@ -172,8 +172,12 @@ std::vector<RobotState> robotStates(const Rollout& r) {
 /// The objective of a rollout under the problem's cost-to-go.
 double rolloutCost(const detail::Problem& problem, const Rollout& r) {
   const std::vector<RobotState> states = robotStates(r);
+  double exposure = 0.0;
+  if (problem.appearances != nullptr)
+    for (std::size_t k = 0; k + 1 < states.size(); ++k)
+      exposure += detail::appearanceExposure(problem, states[k], states[k + 1]);
   return costWithToGo(states, r.controls, rolloutRisk(r), problem.toGoal(states.back().position()),
-                      *problem.options);
+                      *problem.options, exposure);
 }
 
 void fillResult(const detail::Problem& problem, const Rollout& r, PlanResult* result) {
@@ -442,6 +446,8 @@ std::string PlannerOptions::validate() const {
     os << "commitment must be in [0, 100] s, got " << commitment_s;
   else if (!(commit_s >= 0.0 && commit_s <= horizon_s))
     os << "the committed segment must be in [0, horizon] s, got " << commit_s;
+  else if (const std::string a = appearance.validate(); !a.empty())
+    os << a;
   return os.str();
 }
 
@@ -480,7 +486,7 @@ namespace {
 
 double costWithToGo(const std::vector<RobotState>& trajectory,
                     const std::vector<RobotControl>& controls, double risk_joint, double to_go_m,
-                    const PlannerOptions& options) {
+                    const PlannerOptions& options, double exposure) {
   if (trajectory.empty()) return 0.0;
   const RobotOptions& robot = options.robot;
   const double u1_max =
@@ -494,7 +500,7 @@ double costWithToGo(const std::vector<RobotState>& trajectory,
   }
   const double duration = trajectory.back().t_s - trajectory.front().t_s;
   return options.risk_weight * risk_joint + duration + options.effort_weight * effort +
-         to_go_m / robot.max_speed_mps;
+         options.appearance.weight_s * exposure + to_go_m / robot.max_speed_mps;
 }
 
 }  // namespace
@@ -510,7 +516,8 @@ double trajectoryCost(const std::vector<RobotState>& trajectory,
 PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
                                   const std::vector<core::PredictedTrajectory>& predictions,
                                   const PlanningWorld& world, const PlannerOptions& options_in,
-                                  const PlanResult* previous) const {
+                                  const PlanResult* previous,
+                                  const AppearanceMap* appearances) const {
   const detail::BudgetClock clock(options_in.cpu_time_budget);
   const auto wall_start = std::chrono::steady_clock::now();
   auto wallMs = [&] {
@@ -532,6 +539,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
   const CrowdRisk crowd(predictions, options.risk);
 
   detail::Problem problem(options, world, crowd, goal, start.t_s, clock);
+  if (appearances != nullptr && !appearances->empty()) problem.appearances = appearances;
   if (options.geodesic_cost_to_go) {
     // Built once per (world, goal) and kept for the plans that follow (a receding-horizon loop
     // plans to one goal many times).

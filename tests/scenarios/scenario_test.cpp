@@ -73,6 +73,22 @@ TEST(Scenario, PlannerRiskWeightParsesAndRoundTrips) {
             std::string::npos);
 }
 
+TEST(Scenario, PlannerAppearanceWeightParsesAndRoundTrips) {
+  const Scenario d = parseScenario(kValid, "s.yaml", ".");
+  EXPECT_EQ(d.planner.appearance.weight_s, 0.0);
+  EXPECT_EQ(scenarioToYaml(d).find("appearance_weight"), std::string::npos);  // off: not written
+  const Scenario s = parseScenario(
+      replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nplanner: {appearance_weight: 3}"), "s.yaml",
+      ".");
+  EXPECT_DOUBLE_EQ(s.planner.appearance.weight_s, 3.0);
+  EXPECT_DOUBLE_EQ(parseScenario(scenarioToYaml(s), "again.yaml", ".").planner.appearance.weight_s,
+                   3.0);
+  EXPECT_NE(
+      errorOf(replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nplanner: {appearance_weight: -2}"))
+          .find("appearance weight"),
+      std::string::npos);
+}
+
 TEST(Scenario, ErrorsNameFileLineAndKey) {
   // Unknown key at the top level, on line 2.
   EXPECT_NE(errorOf(replaceOnce(kValid, "name: test", "nmae: test")).find("s.yaml:2: 'nmae'"),

@@ -417,10 +417,11 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
   if (doc["planner"].IsDefined()) {
     const YAML::Node p = doc["planner"];
     const Ctx pc = at(root, p, "planner");
-    checkKeys(pc, p,
-              {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
-               "risk_model", "risk_temporal", "horizon", "pedestrian_radius",
-               "max_pedestrian_speed", "risk_weight", "commitment", "cost_to_go", "commit"});
+    checkKeys(
+        pc, p,
+        {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
+         "risk_model", "risk_temporal", "horizon", "pedestrian_radius", "max_pedestrian_speed",
+         "risk_weight", "commitment", "cost_to_go", "commit", "appearance_weight"});
     auto& o = s.planner;
     if (p["algorithm"].IsDefined())
       o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);
@@ -452,6 +453,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     o.risk_weight = numberOr(pc, p, "risk_weight", o.risk_weight);
     o.commitment_s = numberOr(pc, p, "commitment", o.commitment_s);
     o.commit_s = numberOr(pc, p, "commit", o.commit_s);
+    o.appearance.weight_s = numberOr(pc, p, "appearance_weight", o.appearance.weight_s);
     if (p["cost_to_go"].IsDefined()) {
       const Ctx gc = at(pc, p["cost_to_go"], "cost_to_go");
       const std::string v = text(gc, p["cost_to_go"]);
@@ -583,6 +585,8 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
     os << ", commitment: " << num(p.commitment_s);
   if (!p.geodesic_cost_to_go) os << ", cost_to_go: straight";
   if (p.commit_s != planner::PlannerOptions().commit_s) os << ", commit: " << num(p.commit_s);
+  if (p.appearance.weight_s != planner::PlannerOptions().appearance.weight_s)
+    os << ", appearance_weight: " << num(p.appearance.weight_s);
   os << "}\n";
   const CrowdSource& c = s.crowd;
   if (c.kind == CrowdSource::Kind::kRecorded) {

@@ -228,6 +228,18 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
     agents.erase(it);
   }
   const core::Scene& episode_crowd = e.replaces_agent >= 0 ? replaced_crowd : crowd_;
+  // What the robot knew of the place before the drive: where the tracks that began before it
+  // began (the recording's past only), over the time since the recording's first sample.
+  {
+    std::vector<Eigen::Vector2d> births;
+    double first_s = e.start_time_s;
+    for (const auto& a : episode_crowd.agents) {
+      if (a.t_s.empty() || a.t_s.front() >= e.start_time_s) continue;
+      births.push_back(a.p_world.front());
+      first_s = std::min(first_s, a.t_s.front());
+    }
+    loop.rememberAppearances(births, e.start_time_s - first_s);
+  }
   auto motion =
       detail::makeCrowdMotion(options_.motion, episode_crowd, e.start_time_s, scenario_.obstacles);
   const NavigationLoop::FutureLookup future = [&motion](int id, double t) {

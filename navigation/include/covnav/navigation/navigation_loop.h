@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <deque>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,13 @@ class NavigationLoop final {
   /// (a unicycle; for the double integrator the speed and the heading change rate).
   VelocityCommand commandAt(const planner::PlanResult& plan, double t_s) const;
 
+  /// What the robot knew of where people appear in this place before the loop began (the first
+  /// positions of tracks that began while it watched, over watched_s seconds): the planner's
+  /// AppearanceMap, with PlannerOptions::appearance.weight_s > 0. The loop adds by itself every
+  /// track that begins after its first cycle, and the time since that cycle to the span.
+  void rememberAppearances(const std::vector<Eigen::Vector2d>& points_m, double watched_s);
+  const planner::AppearanceMap& appearances() const { return appearances_; }
+
   bool needsFuture() const { return needs_future_; }
   /// Predictions revealed to the online predictor so far (0 without one).
   std::size_t revealedPredictions() const { return revealed_; }
@@ -113,6 +121,12 @@ class NavigationLoop final {
   std::size_t revealed_ = 0;
 
   void revealMatured(const std::vector<core::AgentTrack>& tracks, double t_s);
+  void learnAppearances(const std::vector<core::AgentTrack>& present, double t_s);
+
+  planner::AppearanceMap appearances_;  ///< where people appeared (bounds of the world)
+  std::set<int> known_ids_;             ///< tracks the loop has seen
+  bool have_first_cycle_ = false;
+  double first_cycle_s_ = 0.0, last_cycle_s_ = 0.0, remembered_s_ = 0.0;
 };
 
 }  // namespace covnav::navigation

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "covnav/core/predicted_trajectory.h"
+#include "covnav/planner/appearance_map.h"
 #include "covnav/planner/crowd_risk.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/planner/robot_model.h"
@@ -80,6 +81,9 @@ struct PlannerOptions {
   /// the rest of the plan's risk enters only the cost (risk_weight). 0 (default): the whole
   /// horizon within delta.
   double commit_s = 0.0;
+  /// People who may appear (issue 32, step 5): the cost of the expected number of appearances
+  /// within reach, given an AppearanceMap to plan(); off by default (weight 0).
+  AppearanceOptions appearance;
   /// OMPL's random seed, process-wide: applied once, by the first plan() of the process
   /// (OMPL fixes it when its first generator is created). 0 leaves OMPL's own seed.
   std::uint32_t seed = 1;
@@ -175,10 +179,15 @@ class RiskAwarePlanner final {
   /// under the new predictions and checked like every candidate, so a plan that still holds is
   /// never lost to a search that missed it, and, when nothing holds, its remainder is one of the
   /// least-risk manoeuvres. A plan whose time span does not contain start.t_s is ignored.
+  ///
+  /// `appearances`, when given, is where people appeared in this place so far: with
+  /// PlannerOptions::appearance.weight_s > 0 the cost adds that weight times the expected number
+  /// of appearances within reach along the plan (docs/planner.md, "People who appear").
   PlanResult plan(const RobotState& start, const PlanGoal& goal,
                   const std::vector<core::PredictedTrajectory>& predictions,
                   const PlanningWorld& world, const PlannerOptions& options,
-                  const PlanResult* previous = nullptr) const;
+                  const PlanResult* previous = nullptr,
+                  const AppearanceMap* appearances = nullptr) const;
 
   /// The known algorithm names.
   static const std::vector<std::string>& algorithms();
