@@ -150,7 +150,8 @@ TEST(CrowdRisk, SetModelAvoidsTheEllipseExactlyAndBoundsByAlphaPerInstant) {
     const double s1 = 0.05 + 0.6 * u(rng), s2 = 0.05 + 0.6 * u(rng), th = M_PI * u(rng);
     Eigen::Matrix2d rot;
     rot << std::cos(th), -std::sin(th), std::sin(th), std::cos(th);
-    const Eigen::Matrix2d cov = rot * Eigen::Vector2d(s1 * s1, s2 * s2).asDiagonal() * rot.transpose();
+    const Eigen::Matrix2d cov =
+        rot * Eigen::Vector2d(s1 * s1, s2 * s2).asDiagonal() * rot.transpose();
     core::PredictedTrajectory p;
     p.agent_id = 1;
     p.t0_s = 0.0;
@@ -185,9 +186,8 @@ TEST(CrowdRisk, SetModelAvoidsTheEllipseExactlyAndBoundsByAlphaPerInstant) {
   // Two agents, checked over [0.3, 1.3]: grid instants 0.4, 0.8, 1.2 nearest -> 3 each.
   CrowdRiskOptions o;
   o.parseModel("set:0.01");
-  const CrowdRisk two({constantVelocity(1, {0, 0}, {1, 0}, 0.2),
-                       constantVelocity(2, {3, 0}, {-1, 0}, 0.2)},
-                      o);
+  const CrowdRisk two(
+      {constantVelocity(1, {0, 0}, {1, 0}, 0.2), constantVelocity(2, {3, 0}, {-1, 0}, 0.2)}, o);
   EXPECT_NEAR(two.setBound(0.3, 1.3), 0.01 * 2 * 3, 1e-15);
   EXPECT_NEAR(two.setBound(0.0, 0.1), 0.01 * 2 * 1, 1e-15);  // the first instant, 0.4
   CrowdRiskOptions chance;
@@ -260,7 +260,8 @@ TEST(CrowdRisk, SharedDrawChainHoldsUnderItsModelAndIsTighterThanBoole) {
     int hits = 0;
     const int n = 40000;
     for (int i = 0; i < n; ++i) {
-      const auto crowd = scenarios::sampleCrowd({c.ped}, scenarios::TemporalCorrelation::kShared, rng);
+      const auto crowd =
+          scenarios::sampleCrowd({c.ped}, scenarios::TemporalCorrelation::kShared, rng);
       if (scenarios::sampledCollision(t, p, c.ped, crowd[0], 0.6)) ++hits;
     }
     const double mc = static_cast<double>(hits) / n;
@@ -319,6 +320,56 @@ TEST_F(PlannerScene, ARecedingHorizonLoopReachesAGoalBehindAWall) {
   EXPECT_GT(cycles, 0) << "closest " << closest_geodesic;
   // Round the wall: about 4.7 m up and 4.7 m down at 1.2 m/s, with turns: under 14 s.
   EXPECT_LT(cycles, 35);
+}
+
+// No dithering (issue 32, step 2): a standing pedestrian on the straight way to the goal, the
+// world unchanged from cycle to cycle, a receding-horizon loop with the warm start. Every plan
+// that reaches the pedestrian's x passes on the side the robot finally passes on, and it arrives.
+TEST_F(PlannerScene, AStaticSceneReplannedManyTimesKeepsItsPassingSide) {
+  const PlanningWorld world = openWorld();
+  const PlanGoal goal{{10.0, 0.0}, 0.3};
+  const Eigen::Vector2d person(5.0, 0.0);
+  PlannerOptions o = budgetOptions(600);
+  o.refine_iterations = 10;
+  RiskAwarePlanner planner;
+  RobotState s;
+  PlanResult previous;
+  std::vector<int> planned_sides;
+  int passed_side = 0, cycles = -1;
+  restartRandomSeed(1);
+  for (int cycle = 0; cycle < 60 && cycles < 0; ++cycle) {
+    // The same standing pedestrian, predicted afresh from now.
+    const std::vector<core::PredictedTrajectory> peds = {
+        constantVelocity(1, person, {0.0, 0.0}, 0.1, s.t_s)};
+    const PlanResult r = planner.plan(s, goal, peds, world, o, cycle > 0 ? &previous : nullptr);
+    ASSERT_TRUE(r.safe()) << r.message;
+    // The side this plan passes on: y where it crosses the pedestrian's x, if it gets there.
+    for (std::size_t i = 0; i + 1 < r.trajectory.size() && s.x_m < person.x(); ++i) {
+      const RobotState& a = r.trajectory[i];
+      const RobotState& b = r.trajectory[i + 1];
+      if (a.x_m < person.x() && b.x_m >= person.x()) {
+        const double f = (person.x() - a.x_m) / (b.x_m - a.x_m);
+        planned_sides.push_back(a.y_m + f * (b.y_m - a.y_m) > 0.0 ? 1 : -1);
+        break;
+      }
+    }
+    const std::size_t k = std::min<std::size_t>(2, r.trajectory.size() - 1);
+    for (std::size_t i = 0; i + 1 <= k; ++i) {
+      const RobotState& a = r.trajectory[i];
+      const RobotState& b = r.trajectory[i + 1];
+      if (a.x_m < person.x() && b.x_m >= person.x()) passed_side = a.y_m + b.y_m > 0.0 ? 1 : -1;
+      if ((b.position() - goal.position_m).norm() <= goal.tolerance_m) cycles = cycle;
+    }
+    s = r.trajectory[k];
+    previous = r;
+  }
+  EXPECT_GE(cycles, 0) << "did not arrive";
+  ASSERT_NE(passed_side, 0) << "never passed the pedestrian";
+  ASSERT_GE(planned_sides.size(), 5u);
+  int switched = 0;
+  for (int side : planned_sides) switched += side != passed_side;
+  EXPECT_EQ(switched, 0) << switched << " of " << planned_sides.size()
+                         << " plans passed on the other side";
 }
 
 TEST_F(PlannerScene, PlansAroundStaticBlockInCorridor) {
@@ -420,7 +471,7 @@ TEST_F(PlannerScene, InfeasibleReturnsTheLeastRiskEscapeNotBlindBraking) {
   const PlanResult r = RiskAwarePlanner().plan(start, goal, peds, world, budgetOptions(300));
   ASSERT_EQ(r.status, PlanStatus::kInfeasible) << r.message;
   EXPECT_NE(r.message.find("least-risk escape"), std::string::npos) << r.message;
-  EXPECT_LT(r.trajectory.back().x_m, 4.0 - 0.5);  // it moved away from the crowd
+  EXPECT_LT(r.trajectory.back().x_m, 4.0 - 0.5);      // it moved away from the crowd
   EXPECT_NEAR(r.trajectory.back().v_mps, 0.0, 1e-9);  // and ends standing
   for (const auto& st : r.trajectory)
     EXPECT_FALSE(world.world().inCollision(st.position(), 0.3)) << st.x_m << "," << st.y_m;
@@ -527,8 +578,8 @@ TEST_F(PlannerScene, NoSolvedPlanExceedsDeltaOverSeededScenes) {
       const auto& b = r.trajectory[i + 1];
       const double t2 = std::min(b.t_s, crowd.horizonEnd());
       if (t2 <= a.t_s) continue;
-      total += crowd.intervalRisk(chordInterval(a.t_s, t2, a.position(), b.position()), last,
-                                  &last);
+      total +=
+          crowd.intervalRisk(chordInterval(a.t_s, t2, a.position(), b.position()), last, &last);
     }
     // The planner's own midpoint and travel are at least as conservative as this chord check
     // up to the curvature of one 0.2 s step, so the totals agree closely.
