@@ -17,10 +17,8 @@ namespace covnav::planner {
 
 std::string OmplBenchmarkRequest::validate() const {
   if (algorithms.empty()) return "no algorithms";
-  const auto& known = RiskAwarePlanner::algorithms();
   for (const auto& a : algorithms)
-    if (std::find(known.begin(), known.end(), a) == known.end())
-      return "unknown planner '" + a.substr(0, 40) + "' (known: sst, rrt, kpiece)";
+    if (std::string m = RiskAwarePlanner::unknownAlgorithm(a); !m.empty()) return m;
   if (!(time_limit_s > 0.0 && time_limit_s <= 600.0)) return "time limit must be in (0, 600] s";
   if (runs < 1 || runs > 100000) return "runs must be in [1, 100000]";
   return {};
@@ -54,13 +52,14 @@ void writeOmplBenchmarkLog(const RobotState& start, const PlanGoal& goal,
     setup.setOptimizationObjective(pdef->getOptimizationObjective());
   }
   ompl::tools::Benchmark bench(setup, request.experiment);
-  for (const auto& name : request.algorithms) bench.addPlanner(detail::makePlanner(name, si, options));
-  ompl::tools::Benchmark::Request r(request.time_limit_s, 4096.0, static_cast<unsigned>(request.runs),
-                                    0.05, /*displayProgress=*/false, /*saveConsoleOutput=*/false,
+  for (const auto& name : request.algorithms)
+    bench.addPlanner(detail::makePlanner(name, si, options));
+  ompl::tools::Benchmark::Request r(request.time_limit_s, 4096.0,
+                                    static_cast<unsigned>(request.runs), 0.05,
+                                    /*displayProgress=*/false, /*saveConsoleOutput=*/false,
                                     /*simplify=*/false);
   bench.benchmark(r);
-  if (!bench.saveResultsToFile(path.c_str()))
-    throw Error("OMPL benchmark: cannot write " + path);
+  if (!bench.saveResultsToFile(path.c_str())) throw Error("OMPL benchmark: cannot write " + path);
 }
 
 }  // namespace covnav::planner

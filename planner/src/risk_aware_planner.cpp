@@ -409,7 +409,6 @@ std::string PlannerOptions::validate() const {
   std::ostringstream os;
   const std::string robot_problem = robot.validate();
   const std::string risk_problem = risk.validate();
-  const auto& names = RiskAwarePlanner::algorithms();
   if (!robot_problem.empty())
     os << robot_problem;
   else if (!risk_problem.empty())
@@ -418,8 +417,8 @@ std::string PlannerOptions::validate() const {
     os << "delta must be in (0, 1), got " << delta;
   else if (!(horizon_s > 0.0) || !(horizon_s <= 600.0))
     os << "horizon must be in (0, 600] s, got " << horizon_s;
-  else if (std::find(names.begin(), names.end(), algorithm) == names.end())
-    os << "unknown planner '" << algorithm.substr(0, 40) << "' (known: sst, rrt, kpiece)";
+  else if (!RiskAwarePlanner::unknownAlgorithm(algorithm).empty())
+    os << RiskAwarePlanner::unknownAlgorithm(algorithm);
   else if (iterations == 0 && (!(deadline_ms > 0.0) || !(deadline_ms <= 3.6e6)))
     os << "deadline must be in (0, 3600000] ms, got " << deadline_ms;
   else if (iterations > 100000000)
@@ -480,6 +479,14 @@ void restartRandomSeed(std::uint32_t seed) {
 const std::vector<std::string>& RiskAwarePlanner::algorithms() {
   static const std::vector<std::string> names = {"sst", "rrt", "kpiece"};
   return names;
+}
+
+std::string RiskAwarePlanner::unknownAlgorithm(const std::string& name) {
+  const auto& known = algorithms();
+  if (std::find(known.begin(), known.end(), name) != known.end()) return {};
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  return "unknown planner '" + name.substr(0, 40) + "' (known: " + list + ")";
 }
 
 namespace {

@@ -21,11 +21,8 @@ std::string PlannerBenchOptions::validate() const {
   if (pedestrians.empty()) os << "no pedestrian counts";
   for (int p : pedestrians)
     if (os.tellp() == 0 && (p < 0 || p > 1000)) os << "pedestrian counts must be in [0, 1000]";
-  for (const auto& p : planners) {
-    const auto& known = planner::RiskAwarePlanner::algorithms();
-    if (os.tellp() == 0 && std::find(known.begin(), known.end(), p) == known.end())
-      os << "unknown planner '" << p.substr(0, 40) << "' (known: sst, rrt, kpiece)";
-  }
+  for (const auto& p : planners)
+    if (os.tellp() == 0) os << planner::RiskAwarePlanner::unknownAlgorithm(p);
   if (os.tellp() == 0 && (runs < 1 || runs > 100000)) os << "runs must be in [1, 100000]";
   if (os.tellp() == 0 && !(deadline_ms > 0.0 && deadline_ms <= 60000.0))
     os << "deadline must be in (0, 60000] ms";
@@ -33,7 +30,8 @@ std::string PlannerBenchOptions::validate() const {
     os << "reference time must be in (0, 600000] ms";
   if (os.tellp() == 0 && !(delta > 0.0 && delta < 1.0)) os << "delta must be in (0, 1)";
   if (os.tellp() == 0 && temporal != "any" && temporal != "shared-draw")
-    os << "unknown temporal risk model '" << temporal.substr(0, 40) << "' (known: any, shared-draw)";
+    os << "unknown temporal risk model '" << temporal.substr(0, 40)
+       << "' (known: any, shared-draw)";
   return os.str();
 }
 
@@ -152,8 +150,8 @@ PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& o, bool progre
         while (first_all.size() < static_cast<std::size_t>(o.runs))
           first_all.push_back(std::numeric_limits<double>::infinity());
         std::sort(first_all.begin(), first_all.end());
-        const std::size_t rank = static_cast<std::size_t>(
-            std::ceil(0.95 * static_cast<double>(first_all.size()))) - 1;
+        const std::size_t rank =
+            static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(first_all.size()))) - 1;
         c.first_solution_p95_ms = first_all[std::min(rank, first_all.size() - 1)];
         c.solved_rate = static_cast<double>(solved) / o.runs;
         c.mean_cost = cost_n ? cost_sum / cost_n : 0.0;
@@ -210,7 +208,8 @@ std::string RiskTightnessOptions::validate() const {
   if (os.tellp() == 0 && !(risk_weight >= 0.0 && risk_weight < 1e9))
     os << "risk weight must be in [0, 1e9)";
   if (os.tellp() == 0 && temporal != "any" && temporal != "shared-draw")
-    os << "unknown temporal risk model '" << temporal.substr(0, 40) << "' (known: any, shared-draw)";
+    os << "unknown temporal risk model '" << temporal.substr(0, 40)
+       << "' (known: any, shared-draw)";
   return os.str();
 }
 
@@ -252,8 +251,8 @@ std::vector<RiskTightnessRow> runRiskTightness(const RiskTightnessOptions& o, bo
                                  po.integration_step_s);
           const double gap = 0.5 * po.robot.max_speed_mps * po.integration_step_s;
           straight_risk.push_back(
-              crowd.intervalRisk(planner::chordInterval(a.t_s, std::min(b.t_s, t_end),
-                                                        a.position(), b.position(), gap),
+              crowd.intervalRisk(planner::chordInterval(a.t_s, std::min(b.t_s, t_end), a.position(),
+                                                        b.position(), gap),
                                  last, &last));
           straight.push_back(b);
         }

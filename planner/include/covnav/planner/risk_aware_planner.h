@@ -191,6 +191,9 @@ class RiskAwarePlanner final {
 
   /// The known algorithm names.
   static const std::vector<std::string>& algorithms();
+  /// Empty when `name` is one of algorithms(), else "unknown planner 'NAME' (known: sst, rrt,
+  /// kpiece)": the one message every option check gives.
+  static std::string unknownAlgorithm(const std::string& name);
 
  private:
   /// The cost-to-go field of the last goal planned to (PlannerOptions::geodesic_cost_to_go).
@@ -217,7 +220,7 @@ std::string planResultToJson(const PlanResult& result);
 
 /// What writeOmplBenchmarkLog runs.
 struct OmplBenchmarkRequest {
-  std::vector<std::string> algorithms = {"sst", "rrt", "kpiece"};
+  std::vector<std::string> algorithms = RiskAwarePlanner::algorithms();
   double time_limit_s = 0.05;  ///< per run
   int runs = 10;               ///< per algorithm
   std::string experiment = "covnav";
