@@ -343,8 +343,9 @@ TEST(ClosedLoop, NothingAfterTheGoalInstantCountsInTheEpisode) {
   EXPECT_TRUE(r.success) << r.message;
   EXPECT_NEAR(r.robot.back().t_s, at_goal.t_s, 1e-9);
   EXPECT_GT(r.min_clearance_m, 0.0);
-  // The pedestrian 0.02 m clear at the goal instant counts up to it (the robot's path with the
-  // second walker may differ from the free run's by a centimetre: the plans are its own).
+  // The pedestrian 0.02 m clear at the goal instant counts up to it. The two runs' scenarios have
+  // different names, so their planners draw different random streams (the runner's episodeSeed)
+  // and the paths differ by about a centimetre: the clearance is near 0.02 m, not exactly it.
   EXPECT_LT(r.min_clearance_m, 0.03);
 }
 
