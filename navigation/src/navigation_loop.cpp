@@ -131,20 +131,27 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
 
 void NavigationLoop::rememberAppearances(const std::vector<Eigen::Vector2d>& points_m,
                                          double watched_s) {
-  for (const auto& p : points_m) appearances_.add(p);
-  remembered_s_ += std::isfinite(watched_s) ? std::max(0.0, watched_s) : 0.0;
-  appearances_.setWatchedSpan(remembered_s_ +
-                              (have_first_cycle_ ? last_cycle_s_ - first_cycle_s_ : 0.0));
+  if (!std::isfinite(watched_s) || watched_s < 0.0)
+    throw Error(
+        "navigation loop: the watched span of remembered appearances must be finite and "
+        ">= 0 s");
+  for (const auto& p : points_m)
+    if (!p.allFinite())
+      throw Error("navigation loop: a remembered appearance has a non-finite position");
+  appearances_.add(points_m);
+  remembered_s_ += watched_s;
+  appearances_.setWatchedSpan(remembered_s_ + (last_cycle_s_ - first_cycle_s_));
 }
 
 void NavigationLoop::learnAppearances(const std::vector<core::AgentTrack>& present, double t) {
   // A track the loop has not seen before, in a cycle after the first: it began since the last
   // cycle (the tracker held no sample of it then), at its first sample. The tracks of the first
   // cycle began before the loop looked (rememberAppearances tells what was known of them).
-  for (const auto& a : present) {
-    if (!known_ids_.insert(a.id).second) continue;
-    if (have_first_cycle_ && !a.empty()) appearances_.add(a.p_world.front());
-  }
+  std::vector<Eigen::Vector2d> births;
+  for (const auto& a : present)
+    if (known_ids_.insert(a.id).second && have_first_cycle_ && !a.empty())
+      births.push_back(a.p_world.front());
+  appearances_.add(births);
   if (!have_first_cycle_) {
     first_cycle_s_ = t;
     have_first_cycle_ = true;

@@ -22,21 +22,17 @@ AppearanceMap::AppearanceMap(const Eigen::Vector2d& lo_m, const Eigen::Vector2d&
   counts_.assign(static_cast<std::size_t>(nx_) * ny_, 0.0);
 }
 
-void AppearanceMap::add(const Eigen::Vector2d& p_m) {
-  if (nx_ == 0 || !p_m.allFinite()) return;
-  const int i = static_cast<int>(std::floor((p_m.x() - lo_.x()) / cell_m_));
-  const int j = static_cast<int>(std::floor((p_m.y() - lo_.y()) / cell_m_));
-  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return;
-  counts_[static_cast<std::size_t>(j) * nx_ + i] += 1.0;
-  ++count_;
-  table_ok_ = false;
-}
-
-void AppearanceMap::setWatchedSpan(double seconds) {
-  span_s_ = std::isfinite(seconds) ? std::max(0.0, seconds) : 0.0;
-}
-
-void AppearanceMap::buildTable() const {
+void AppearanceMap::add(const std::vector<Eigen::Vector2d>& points_m) {
+  if (nx_ == 0 || points_m.empty()) return;
+  for (const auto& p : points_m) {
+    if (!p.allFinite()) continue;
+    const int i = static_cast<int>(std::floor((p.x() - lo_.x()) / cell_m_));
+    const int j = static_cast<int>(std::floor((p.y() - lo_.y()) / cell_m_));
+    if (i < 0 || j < 0 || i >= nx_ || j >= ny_) continue;
+    counts_[static_cast<std::size_t>(j) * nx_ + i] += 1.0;
+    ++count_;
+  }
+  // The summed-area table, rebuilt once per call.
   table_.assign(static_cast<std::size_t>(nx_ + 1) * (ny_ + 1), 0.0);
   for (int j = 0; j < ny_; ++j) {
     double row = 0.0;
@@ -46,12 +42,14 @@ void AppearanceMap::buildTable() const {
           table_[static_cast<std::size_t>(j) * (nx_ + 1) + i + 1] + row;
     }
   }
-  table_ok_ = true;
+}
+
+void AppearanceMap::setWatchedSpan(double seconds) {
+  span_s_ = std::isfinite(seconds) ? std::max(0.0, seconds) : 0.0;
 }
 
 double AppearanceMap::rate(const Eigen::Vector2d& p_m, double radius_m) const {
   if (empty() || !p_m.allFinite() || !(radius_m > 0.0)) return 0.0;
-  if (!table_ok_) buildTable();
   // Cells whose centres lie within the square [p - r, p + r]: i0 .. i1 - 1.
   auto first = [&](double x, double lo, int n) {
     return std::clamp(static_cast<int>(std::ceil((x - lo) / cell_m_ - 0.5)), 0, n);

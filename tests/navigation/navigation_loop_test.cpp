@@ -1,6 +1,9 @@
 // The navigation loop's memory of where people appear (NavigationLoop::appearances).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "covnav/core/error.h"
 #include "covnav/navigation/navigation_loop.h"
 
 namespace covnav::navigation {
@@ -36,6 +39,11 @@ TEST(NavigationLoop, LearnsWherePeopleAppearAfterItsFirstCycle) {
   EXPECT_GT(loop.appearances().rate({5.0, 5.0}, 0.5), 0.0);
   EXPECT_EQ(loop.appearances().rate({2.0, 2.0}, 0.5), 0.0);
   EXPECT_GT(loop.appearances().rate({8.0, 8.0}, 0.5), 0.0);
+  // Bad input is an error, not a silent zero.
+  EXPECT_THROW(loop.rememberAppearances({}, std::nan("")), Error);
+  EXPECT_THROW(loop.rememberAppearances({}, -1.0), Error);
+  EXPECT_THROW(loop.rememberAppearances({{std::nan(""), 1.0}}, 1.0), Error);
+  EXPECT_EQ(loop.appearances().appearances(), 2u);
   // Seen again: not a second appearance.
   robot.t_s = 1.8;
   loop.cycle({standing(1, 0.0, 1.8, {2.0, 2.0}), standing(2, 1.3, 1.8, {5.0, 5.0})}, robot, goal);

@@ -15,9 +15,8 @@ TEST(AppearanceMap, RateCountsTheAppearancesNearAPointPerWatchedSecond) {
   AppearanceMap map({0.0, 0.0}, {10.0, 10.0}, 0.5);
   EXPECT_TRUE(map.empty());
   EXPECT_EQ(map.rate({5.0, 5.0}, 1.0), 0.0);
-  for (int k = 0; k < 40; ++k) map.add({2.1, 2.1});  // a door
-  map.add({8.1, 8.1});
-  map.add({-1.0, 3.0});  // outside the bounds: not counted
+  map.add(std::vector<Eigen::Vector2d>(40, Eigen::Vector2d(2.1, 2.1)));  // a door
+  map.add({{8.1, 8.1}, {-1.0, 3.0}});  // the second outside the bounds: not counted
   EXPECT_EQ(map.appearances(), 41u);
   EXPECT_TRUE(map.empty());  // no watched span yet
   map.setWatchedSpan(100.0);
@@ -45,7 +44,7 @@ TEST(AppearanceMap, SummedAreaTableMatchesABruteForceCount) {
   std::vector<Eigen::Vector2d> points;
   for (int k = 0; k < 300; ++k) {
     points.emplace_back(ux(rng), uy(rng));
-    map.add(points.back());
+    map.add({points.back()});  // one by one: the table follows every add
   }
   map.setWatchedSpan(50.0);
   for (int q = 0; q < 200; ++q) {
@@ -67,7 +66,7 @@ TEST(AppearanceMap, SummedAreaTableMatchesABruteForceCount) {
 TEST(AppearanceMap, ThePlannerKeepsAwayFromWherePeopleAppear) {
   const PlanningWorld world({-2.0, -5.0}, {12.0, 5.0}, {});
   AppearanceMap map(world.lo(), world.hi(), 0.5);
-  for (int k = 0; k < 200; ++k) map.add({5.0, 0.1});
+  map.add(std::vector<Eigen::Vector2d>(200, Eigen::Vector2d(5.0, 0.1)));
   map.setWatchedSpan(100.0);
   PlannerOptions o;
   o.iterations = 800;

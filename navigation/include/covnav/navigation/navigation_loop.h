@@ -99,7 +99,8 @@ class NavigationLoop final {
   /// What the robot knew of where people appear in this place before the loop began (the first
   /// positions of tracks that began while it watched, over watched_s seconds): the planner's
   /// AppearanceMap, with PlannerOptions::appearance.weight_s > 0. The loop adds by itself every
-  /// track that begins after its first cycle, and the time since that cycle to the span.
+  /// track that begins after its first cycle, and the time since that cycle to the span. Throws
+  /// covnav::Error for a non-finite or negative watched_s or a non-finite point.
   void rememberAppearances(const std::vector<Eigen::Vector2d>& points_m, double watched_s);
   const planner::AppearanceMap& appearances() const { return appearances_; }
 

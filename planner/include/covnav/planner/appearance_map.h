@@ -17,7 +17,8 @@ namespace covnav::planner {
 /// counts summed over the cells whose centres lie in the square of half-width r about p (a
 /// summed-area table: constant time per query), scaled by pi / 4 (the disc's share of the
 /// square) and divided by the watched span. Points outside the bounds are not counted.
-/// Not thread-safe while add() runs; const queries are.
+/// add() rebuilds the table once per call; const queries only read it (thread-safe while nothing
+/// is added).
 class AppearanceMap final {
  public:
   AppearanceMap() = default;
@@ -25,8 +26,9 @@ class AppearanceMap final {
   /// a cell size outside (0, 10] m.
   AppearanceMap(const Eigen::Vector2d& lo_m, const Eigen::Vector2d& hi_m, double cell_m = 0.5);
 
-  /// One appearance at p (world frame).
-  void add(const Eigen::Vector2d& p_m);
+  /// Appearances at these points (world frame); non-finite points and points outside the
+  /// bounds are not counted.
+  void add(const std::vector<Eigen::Vector2d>& points_m);
   /// The time over which the appearances were collected, seconds (> 0 for any rate).
   void setWatchedSpan(double seconds);
   double watchedSpan() const { return span_s_; }
@@ -40,12 +42,10 @@ class AppearanceMap final {
   Eigen::Vector2d lo_ = Eigen::Vector2d::Zero();
   double cell_m_ = 0.5;
   int nx_ = 0, ny_ = 0;
-  std::vector<double> counts_;         // nx * ny, row-major in y
-  mutable std::vector<double> table_;  // (nx + 1) * (ny + 1) summed-area table
-  mutable bool table_ok_ = false;
+  std::vector<double> counts_;  // nx * ny, row-major in y
+  std::vector<double> table_;   // (nx + 1) * (ny + 1) summed-area table of counts_
   std::size_t count_ = 0;
   double span_s_ = 0.0;
-  void buildTable() const;
 };
 
 /// How the planner weighs the chance of meeting someone it cannot see yet (PlannerOptions).
