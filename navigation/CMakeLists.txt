@@ -5,5 +5,6 @@
 # experiment code.
 covnav_add_library(NAME navigation SOURCES
   src/closest_approach.cpp
-  src/navigation_loop.cpp)
+  src/navigation_loop.cpp
+  src/risk_budget.cpp)
 target_link_libraries(covnav_navigation PUBLIC covnav::planner covnav::prediction_data)

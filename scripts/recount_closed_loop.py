@@ -17,7 +17,10 @@ report.md that an independent reader should be able to reproduce:
   began in such a cycle (the last cycle of a collision episode), with an exact Poisson 95 %
   interval of their ratio; the over-delta cycles (share of cycles, share of episodes with one,
   collisions at most 2 s after one began); and, where episodes carry robot states, where the
-  timeouts ended.
+  timeouts ended. With a risk budget per drive (risk_model "... per-drive", since session 13) the
+  promise is tested per drive instead: the drives whose promise is within the budget (their
+  summed promise against their seen-in-time collisions), the share over budget, and the cycles
+  whose executed bound exceeded their allocation.
 
 It also applies the two accounting repairs that older files need (docs/results.md, "Closed-loop
 truth"): an episode whose contact came at the first instant of a cycle recorded no bound for that
@@ -108,6 +111,18 @@ def row(eps):
     r["within_ratio"] = k / within if within > 0 else float("nan")
     r["within_ratio_ci95"] = [lo / within, hi / within] if within > 0 else [float("nan")] * 2
     r["mean_union_bound_pct"] = 100.0 * sum(e["promised_risk"] for e in eps) / max(1, n)
+    if eps and eps[0].get("risk_budget") is not None:
+        kept = [e for e in eps if e["promised_risk"] <= e["risk_budget"] * (1 + 1e-9)]
+        within = sum(e["promised_risk"] for e in kept)
+        k = sum(1 for e in kept if e["collision"] and not e["collision_unobserved"])
+        lo, hi = poisson95(k)
+        r["within_bound_sum"], r["within_collisions"] = within, k
+        r["over_bound_sum"] = sum(e["promised_risk"] for e in eps if e not in kept)
+        r["within_ratio"] = k / within if within > 0 else float("nan")
+        r["within_ratio_ci95"] = [lo / within, hi / within] if within > 0 else [float("nan")] * 2
+        r["over_budget_pct"] = 100.0 * (n - len(kept)) / max(1, n)
+        r["over_allocation_cycles_pct"] = 100.0 * sum(
+            c["risk_bound"] > c["allocation"] * (1 + 1e-9) for c in cycles) / max(1, len(cycles))
     neg = [e for e in eps if e["success"] and e["min_clearance_m"] is not None and e["min_clearance_m"] < 0]
     r["successes_with_negative_clearance"] = len(neg)
     clear = [e["min_clearance_m"] for e in eps if e["min_clearance_m"] is not None and e not in neg]
@@ -145,7 +160,10 @@ def main():
               f"timeouts {r['timeouts']}; cycles {r['cycles']}: infeasible {r['infeasible_cycles_pct']:.2f} %, "
               f"fallback {r['fallback_cycles_pct']:.2f} %; within delta: bound sum {r['within_bound_sum']:.3f}, "
               f"{r['within_collisions']} seen-in-time collisions, ratio {r['within_ratio']:.2f} "
-              f"[{r['within_ratio_ci95'][0]:.2f}, {r['within_ratio_ci95'][1]:.2f}]")
+              f"[{r['within_ratio_ci95'][0]:.2f}, {r['within_ratio_ci95'][1]:.2f}]"
+              + (f"; per drive (within budget, as above): over budget {r['over_budget_pct']:.1f} % of "
+                 f"episodes, {r['over_allocation_cycles_pct']:.2f} % of cycles over their allocation"
+                 if "over_budget_pct" in r else ""))
     if a.json:
         with open(a.json + ".tmp", "w") as f:
             json.dump(out, f, indent=1)

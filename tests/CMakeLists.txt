@@ -57,6 +57,7 @@ endif()
 # The navigation runtime (libtorch-free: also in the sanitizer build).
 covnav_add_test(NAME covnav_navigation_tests
   SOURCES navigation/closest_approach_test.cpp navigation/navigation_loop_test.cpp
+    navigation/risk_budget_test.cpp
   LIBS covnav::navigation)
 # The scenario format (covnav::scenario_format, libtorch-free).
 covnav_add_test(NAME covnav_scenario_format_tests SOURCES scenarios/scenario_test.cpp

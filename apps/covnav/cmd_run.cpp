@@ -36,7 +36,7 @@ namespace fs = std::filesystem;
 namespace sc = covnav::scenarios;
 
 struct RunArgs {
-  std::vector<std::string> scenarios, predictors, risk_models, deltas_text;
+  std::vector<std::string> scenarios, predictors, risk_models, deltas_text, budgets_text;
   std::string risk_temporal;
   std::size_t episodes = 0;
   std::string shard = "0/1";
@@ -103,6 +103,16 @@ sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
       o.deltas.push_back(v);
     }
   }
+  if (!a.budgets_text.empty()) {
+    // A budget per drive replaces the default delta per plan unless --delta is given too.
+    if (a.deltas_text.empty()) o.deltas.clear();
+    for (const auto& d : a.budgets_text) {  // checked by deltaRange() when parsed
+      double v = NAN;
+      if (const auto problem = core::parseFiniteNumber(d, &v); !problem.empty())
+        throw UsageError("--risk-budget: " + problem);
+      o.risk_budgets.push_back(v);
+    }
+  }
   o.episodes = a.episodes;
   std::tie(o.shard_index, o.shard_count) = parseShard(a.shard);
   o.models_dir = prediction::resolveModelsDir(a.models);
@@ -134,6 +144,7 @@ pid_t spawnChild(const RunArgs& a, std::size_t index, std::size_t count, const s
   for (const auto& p : a.predictors) argv.insert(argv.end(), {"--predictor", p});
   for (const auto& m : a.risk_models) argv.insert(argv.end(), {"--risk-model", m});
   for (const auto& d : a.deltas_text) argv.insert(argv.end(), {"--delta", d});
+  for (const auto& d : a.budgets_text) argv.insert(argv.end(), {"--risk-budget", d});
   if (!a.risk_temporal.empty()) argv.insert(argv.end(), {"--risk-temporal", a.risk_temporal});
   argv.insert(argv.end(),
               {"--episodes", std::to_string(a.episodes), "--shard",
@@ -345,6 +356,11 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
                   "A per grid instant; a <base>_conf predictor is built at A); margin, set and "
                   "none ignore --delta");
   app->add_option("--delta", a->deltas_text, "risk bound(s) in (0, 1) (default 0.05)")
+      ->transform(deltaRange());
+  app->add_option("--risk-budget", a->budgets_text,
+                  "risk budget(s) in (0, 1) of each whole drive, allocated over its cycles (one "
+                  "promise per drive, docs/planner.md); replaces the default --delta unless "
+                  "--delta is given too")
       ->transform(deltaRange());
   app->add_option("--risk-temporal", a->risk_temporal,
                   "how a chance constraint adds up over time: any (Boole, every correlation) or "

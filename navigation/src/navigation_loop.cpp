@@ -37,6 +37,12 @@ std::string NavigationLoopOptions::validate() const {
     os << "horizon steps must be in [1, 1000], got " << horizon_steps;
   else if (!(presence_s > 0.0 && presence_s <= 60.0))
     os << "the presence window must be in (0, 60] s, got " << presence_s;
+  else if (!(risk_budget == 0.0 || (risk_budget > 0.0 && risk_budget < 1.0)))
+    os << "the risk budget per drive must be 0 (off) or in (0, 1), got " << risk_budget;
+  else if (!(budget_pace > 0.0 && budget_pace <= 100.0))
+    os << "the budget pace must be in (0, 100], got " << budget_pace;
+  else if (risk_budget > 0.0 && planner.risk.kind != planner::RiskModelKind::kChance)
+    os << "a risk budget per drive needs the chance risk model, got " << planner.risk.modelName();
   return os.str();
 }
 
@@ -50,6 +56,7 @@ NavigationLoop::NavigationLoop(const planner::PlanningWorld& world,
   const std::string problem = options_.validate();
   if (!problem.empty()) throw Error("navigation loop: " + problem);
   needs_future_ = dynamic_cast<const prediction::OraclePredictor*>(predictor_) != nullptr;
+  if (options_.risk_budget > 0.0) budget_.emplace(options_.risk_budget, options_.budget_pace);
 }
 
 NavigationLoop::NavigationLoop(const planner::PlanningWorld& world,
@@ -121,12 +128,48 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
       pending_.insert(pending_.end(), out.predictions.begin(), out.predictions.end());
   }
   learnAppearances(present, t);
-  out.plan = planner_.plan(robot, goal, out.predictions, world_, options_.planner,
-                           have_last_plan_ ? &last_plan_ : nullptr,
-                           appearances_.empty() ? nullptr : &appearances_);
+  settle(t);
+  const planner::AppearanceMap* seen = appearances_.empty() ? nullptr : &appearances_;
+  const planner::PlanResult* previous = have_last_plan_ ? &last_plan_ : nullptr;
+  if (budget_) {
+    // The least time the drive can still take: the distance to the goal at top speed.
+    const double least_s =
+        std::max(0.0, (robot.position() - goal.position_m).norm() - goal.tolerance_m) /
+        options_.planner.robot.max_speed_mps;
+    out.allocation = budget_->allocation(options_.planner.horizon_s, least_s);
+    planner::PlannerOptions po = options_.planner;
+    po.delta = budget_->plannerDelta(out.allocation);
+    out.plan = planner_.plan(robot, goal, out.predictions, world_, po, previous, seen);
+  } else {
+    out.plan =
+        planner_.plan(robot, goal, out.predictions, world_, options_.planner, previous, seen);
+  }
   last_plan_ = out.plan;
+  last_allocation_ = out.allocation;
   have_last_plan_ = true;
+  settled_ = false;
   return out;
+}
+
+double NavigationLoop::settle(double t_s, double extra_bound) {
+  if (!(std::isfinite(extra_bound) && extra_bound >= 0.0))
+    throw Error("navigation loop: an extra bound to settle must be finite and >= 0");
+  if (!have_last_plan_ || settled_) return 0.0;
+  settled_ = true;
+  double bound = 0.0;
+  const auto& plan = last_plan_;
+  if (!plan.trajectory.empty()) {
+    const double t0 = plan.trajectory.front().t_s;
+    for (std::size_t k = 0; k < plan.risk_per_step.size(); ++k) {
+      // The first step always counts: a drive that ends at the cycle's first instant executed it.
+      if (k > 0 && t0 + k * options_.planner.propagation_step_s >= t_s - 1e-9) break;
+      bound += plan.risk_per_step[k];
+    }
+  }
+  bound += extra_bound;
+  promised_ += bound;
+  if (budget_) budget_->charge(bound, last_allocation_);
+  return bound;
 }
 
 void NavigationLoop::rememberAppearances(const std::vector<Eigen::Vector2d>& points_m,

@@ -15,6 +15,7 @@
 #include "covnav/navigation/navigation_loop.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/scenarios/closed_loop/episode_set.h"
+#include "covnav/scenarios/closed_loop/evaluation.h"
 #include "covnav/scenarios/closed_loop/loop_predictors.h"
 #include "covnav/scenarios/closed_loop/results.h"
 #include "covnav/scenarios/closed_loop/runner.h"
@@ -196,6 +197,62 @@ TEST(ClosedLoop, SetModelPromisesAlphaPerAgentAndInstant) {
   ClosedLoopOptions too_small = o;
   too_small.planner.risk.parseModel("set:0.001");
   EXPECT_THROW(ClosedLoopRunner(s, too_small), Error);
+}
+
+// One promise per drive: the loop allocates the budget over the cycles, each plan is made under its
+// cycle's allocation, and the drive's promise (the executed bounds summed) stays within the budget
+// while every cycle keeps its allocation. The episode records the budget as its delta and its
+// risk model as "... per-drive"; the evaluation's tasks run each budget after the deltas.
+TEST(ClosedLoop, ARiskBudgetPerDriveIsAllocatedOverTheDrive) {
+  const Scenario s = parseScenario(hall(6, kEpisodes), "hall.yaml", ".");
+  ClosedLoopOptions o = fastOptions(s, "cv");
+  o.risk_budget = 0.05;
+  const ClosedLoopRunner runner(s, o);
+  const EpisodeResult r = runner.run(0);
+  EXPECT_NE(r.status, EpisodeStatus::kError) << r.message;
+  EXPECT_EQ(r.risk_model, recordedRiskModel(o));
+  EXPECT_NE(r.risk_model.find(" per-drive"), std::string::npos);
+  EXPECT_DOUBLE_EQ(r.delta, 0.05);
+  EXPECT_DOUBLE_EQ(r.risk_budget, 0.05);
+  double bound = 0.0;
+  bool over = false;
+  for (const auto& c : r.cycle_log) {
+    ASSERT_TRUE(std::isfinite(c.allocation));
+    EXPECT_LE(c.allocation, 0.05 - bound + 1e-12);  // never more than what is left
+    over |= c.risk_bound > c.allocation * (1.0 + 1e-9);
+    bound += c.risk_bound;
+  }
+  EXPECT_NEAR(r.promised_risk, std::min(1.0, bound), 1e-12);
+  if (!over) EXPECT_LE(r.promised_risk, 0.05 * (1.0 + 1e-9));
+  const EpisodeResult back = episodeFromJson(episodeToJson(r), "x:1");
+  EXPECT_DOUBLE_EQ(back.risk_budget, 0.05);
+  EXPECT_DOUBLE_EQ(back.cycle_log.front().allocation, r.cycle_log.front().allocation);
+  // A delta per plan records no budget and no allocation.
+  const EpisodeResult per_plan = ClosedLoopRunner(s, fastOptions(s, "cv")).run(0);
+  EXPECT_TRUE(std::isnan(per_plan.risk_budget));
+  EXPECT_TRUE(std::isnan(per_plan.cycle_log.front().allocation));
+  ClosedLoopOptions bad = o;
+  bad.risk_budget = 1.5;
+  EXPECT_THROW(ClosedLoopRunner(s, bad), Error);
+
+  EvaluationOptions e;
+  e.scenario_files = {"hall.yaml"};
+  e.predictors = {"cv", "none"};
+  e.deltas = {0.05};
+  e.risk_budgets = {0.01, 0.05};
+  e.episodes = 2;
+  EXPECT_EQ(e.validate(), "");
+  const auto tasks = evaluationTasks(e, {s});
+  // cv: 2 episodes at delta 0.05, then at each budget; none: one run per episode.
+  ASSERT_EQ(tasks.size(), 8u);
+  EXPECT_FALSE(tasks[0].per_drive);
+  EXPECT_TRUE(tasks[2].per_drive);
+  EXPECT_DOUBLE_EQ(tasks[2].delta, 0.01);
+  EXPECT_DOUBLE_EQ(taskLoopOptions(e, s, tasks[4]).risk_budget, 0.05);
+  EXPECT_DOUBLE_EQ(taskLoopOptions(e, s, tasks[0]).risk_budget, 0.0);
+  EXPECT_FALSE(tasks[6].per_drive);
+  e.risk_budgets = {1.0};
+  EXPECT_NE(e.validate().find("risk budget"), std::string::npos);
 }
 
 /// Everything of a result but the latencies (which are measured, not replayed).
@@ -762,6 +819,74 @@ TEST(Results, CollisionClassesPartitionAndThePromiseIsSplitAtDelta) {
   const std::string md = resultsMarkdown(rows);
   EXPECT_NE(md.find("| 1 / 1 |"), std::string::npos) << md;  // walk-in / unseen
   EXPECT_NE(md.find("per unit promised"), std::string::npos);
+}
+
+// With a budget per drive the promise is tested on drives: those whose summed executed bounds are
+// within the budget against their seen-in-time collisions; the others are the promise's own
+// failure rate. Cycles over their allocation are counted apart.
+TEST(Results, APerDriveRowTestsThePromiseOnTheDrivesWithinBudget) {
+  std::vector<EpisodeResult> eps;
+  auto ep = [&](std::size_t i, double promised, bool seen_collision, double second_allocation) {
+    EpisodeResult r = fakeEpisode("eth", i, "cv", seen_collision, 9.0);
+    r.risk_model = "chance shared-draw per-drive";
+    r.delta = r.risk_budget = 0.05;
+    r.promised_risk = promised;
+    r.cycle_log[0].risk_bound = 0.5 * promised;
+    r.cycle_log[0].allocation = 0.02;
+    r.cycle_log[1].risk_bound = 0.5 * promised;
+    r.cycle_log[1].allocation = second_allocation;
+    eps.push_back(r);
+  };
+  ep(0, 0.01, true, 0.04);   // within budget, a collision with a pedestrian seen in time
+  ep(1, 0.02, false, 0.04);  // within budget
+  ep(2, 0.30, true, 0.04);   // over budget: both cycles over their allocations
+  ep(3, 0.04, false, 0.01);  // within budget, though its second cycle exceeded its allocation
+  const auto rows = aggregateEpisodes(eps);
+  ASSERT_EQ(rows.size(), 1u);
+  const ResultRow& r = rows[0];
+  EXPECT_TRUE(r.per_drive);
+  EXPECT_EQ(r.over_budget_episodes, 1u);
+  EXPECT_NEAR(r.within_bound_sum, 0.07, 1e-12);
+  EXPECT_NEAR(r.over_bound_sum, 0.30, 1e-12);
+  EXPECT_EQ(r.within_collisions, 1u);
+  EXPECT_EQ(r.over_collisions, 1u);
+  EXPECT_NEAR(r.within_ratio, 1.0 / 0.07, 1e-9);
+  EXPECT_EQ(r.over_allocation_cycles, 3u);  // episode 2's two, episode 3's second
+  EXPECT_NEAR(r.mean_promise_over_allocation, (0.30 + 0.02) / 4.0, 1e-12);
+  EXPECT_NEAR(r.mean_promise_within_allocation, (0.01 + 0.02 + 0.02) / 4.0, 1e-12);
+  const std::string md = resultsMarkdown(rows);
+  EXPECT_NE(md.find("One promise per drive (budget = 0.05)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 25.0 (0.6-80.6) |"), std::string::npos) << md;
+  EXPECT_NE(resultsJson(rows).find("\"over_budget_episodes\": 1"), std::string::npos);
+  // A per-plan row has none of it.
+  const auto plain = aggregateEpisodes({fakeEpisode("eth", 0, "cv", false, 9.0)});
+  EXPECT_FALSE(plain[0].per_drive);
+  EXPECT_EQ(resultsMarkdown(plain).find("One promise per drive"), std::string::npos);
+}
+
+// The time to goal pairs with the oracle under the same chance model (the default is
+// "chance shared-draw" since session 12; it did not pair before).
+TEST(Results, TheOraclePairsUnderTheSameChanceModel) {
+  std::vector<EpisodeResult> eps;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (const char* model : {"chance", "chance shared-draw"}) {
+      eps.push_back(fakeEpisode("eth", i, "cv", false, std::string(model) == "chance" ? 12 : 15));
+      eps.push_back(fakeEpisode("eth", i, "oracle", false, 10.0));
+      eps[eps.size() - 1].risk_model = eps[eps.size() - 2].risk_model = model;
+    }
+  EpisodeResult margin = fakeEpisode("eth", 0, "cv", false, 20.0);
+  margin.risk_model = "margin:0.3";
+  margin.delta = std::numeric_limits<double>::quiet_NaN();
+  eps.push_back(margin);
+  for (const auto& r : aggregateEpisodes(eps)) {
+    if (r.predictor != "cv") continue;
+    if (r.risk_model == "chance") EXPECT_NEAR(r.time_to_goal_vs_oracle, 1.2, 1e-12);
+    if (r.risk_model == "chance shared-draw") {
+      EXPECT_EQ(r.oracle_pairs, 3u);
+      EXPECT_NEAR(r.time_to_goal_vs_oracle, 1.5, 1e-12);
+    }
+    if (r.risk_model == "margin:0.3") EXPECT_NEAR(r.time_to_goal_vs_oracle, 2.0, 1e-12);
+  }
 }
 
 TEST(Results, ArrivalColumnsComeFromTheRobotStates) {

@@ -89,6 +89,23 @@ TEST(Scenario, PlannerAppearanceWeightParsesAndRoundTrips) {
       std::string::npos);
 }
 
+TEST(Scenario, RiskBudgetPerDriveParsesAndRoundTrips) {
+  const Scenario d = parseScenario(kValid, "s.yaml", ".");
+  EXPECT_EQ(d.risk_budget, 0.0);
+  EXPECT_EQ(scenarioToYaml(d).find("risk_budget"), std::string::npos);  // off: not written
+  const Scenario s =
+      parseScenario(replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nrisk_budget: 0.02"),
+                    "s.yaml", ".");
+  EXPECT_DOUBLE_EQ(s.risk_budget, 0.02);
+  EXPECT_DOUBLE_EQ(parseScenario(scenarioToYaml(s), "again.yaml", ".").risk_budget, 0.02);
+  for (const char* bad : {"0", "1", "-0.1", "x"})
+    EXPECT_NE(errorOf(replaceOnce(kValid, "delta: 0.05",
+                                  std::string("delta: 0.05\nrisk_budget: ") + bad))
+                  .find("risk_budget"),
+              std::string::npos)
+        << bad;
+}
+
 TEST(Scenario, ErrorsNameFileLineAndKey) {
   // Unknown key at the top level, on line 2.
   EXPECT_NE(errorOf(replaceOnce(kValid, "name: test", "nmae: test")).find("s.yaml:2: 'nmae'"),

@@ -267,7 +267,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
   if (!doc.IsMap()) fail(root, "a scenario file is a YAML mapping");
   checkKeys(root, doc,
             {"covnav_scenario", "name", "map", "robot", "start", "goal", "episodes", "delta",
-             "predictor", "planner", "crowd"});
+             "risk_budget", "predictor", "planner", "crowd"});
   Scenario s;
   s.path = name;
   {
@@ -402,6 +402,12 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
   s.planner.delta = number(at(root, doc["delta"], "delta"), required(root, doc, "delta"));
   if (!(s.planner.delta > 0.0 && s.planner.delta < 1.0))
     fail(at(root, doc["delta"], "delta"), "delta must be in (0, 1)");
+  if (doc["risk_budget"].IsDefined()) {
+    const Ctx bc = at(root, doc["risk_budget"], "risk_budget");
+    s.risk_budget = number(bc, doc["risk_budget"]);
+    if (!(s.risk_budget > 0.0 && s.risk_budget < 1.0))
+      fail(bc, "risk_budget (the risk of a whole drive) must be in (0, 1)");
+  }
   if (doc["predictor"].IsDefined()) {
     const YAML::Node p = doc["predictor"];
     const Ctx pc = at(root, p, "predictor");
@@ -568,7 +574,9 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
     if (std::isfinite(e.initial_speed_mps)) os << ", speed: " << num(e.initial_speed_mps);
     os << "}\n";
   }
-  os << "delta: " << num(s.planner.delta) << "\npredictor: {name: " << s.predictor;
+  os << "delta: " << num(s.planner.delta) << "\n";
+  if (s.risk_budget > 0.0) os << "risk_budget: " << num(s.risk_budget) << "\n";
+  os << "predictor: {name: " << s.predictor;
   if (!s.model_set.empty()) os << ", model_set: " << s.model_set;
   const planner::PlannerOptions& p = s.planner;
   os << "}\nplanner: {algorithm: " << p.algorithm << ", deadline_ms: " << num(p.deadline_ms)

@@ -29,8 +29,8 @@ std::string EvaluationOptions::validate() const {
        << " is not a shard (need 0 <= index < count)";
   } else if (risk_models.empty()) {
     os << "no risk model given";
-  } else if (deltas.empty()) {
-    os << "no delta given";
+  } else if (deltas.empty() && risk_budgets.empty()) {
+    os << "no delta or risk budget given";
   } else if (iterations == 0 && !(cpu_deadline_ms > 0.0 && cpu_deadline_ms <= 60000.0)) {
     os << "with no iteration budget the CPU deadline must be in (0, 60000] ms";
   } else if (refine_iterations < 1 || refine_iterations > 10000) {
@@ -46,6 +46,11 @@ std::string EvaluationOptions::validate() const {
     for (double d : deltas)
       if (!(d > 0.0 && d < 1.0)) {
         os << "delta must be in (0, 1), got " << d;
+        break;
+      }
+    for (double d : risk_budgets)
+      if (!(d > 0.0 && d < 1.0)) {
+        os << "a risk budget per drive must be in (0, 1), got " << d;
         break;
       }
     for (const auto& m : risk_models) {
@@ -77,11 +82,15 @@ std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& o,
       for (const auto& m : models) {
         planner::CrowdRiskOptions r;
         r.parseModel(m);
-        std::vector<double> deltas = o.deltas;
-        if (p == kNoPredictorName || r.kind != planner::RiskModelKind::kChance)
-          deltas = {std::numeric_limits<double>::quiet_NaN()};
-        for (double d : deltas)
+        if (p == kNoPredictorName || r.kind != planner::RiskModelKind::kChance) {
+          for (std::size_t e = 0; e < n; ++e)
+            out.push_back({si, p, r.modelName(), std::numeric_limits<double>::quiet_NaN(), e});
+          continue;
+        }
+        for (double d : o.deltas)
           for (std::size_t e = 0; e < n; ++e) out.push_back({si, p, r.modelName(), d, e});
+        for (double d : o.risk_budgets)
+          for (std::size_t e = 0; e < n; ++e) out.push_back({si, p, r.modelName(), d, e, true});
       }
     }
   }
@@ -107,7 +116,10 @@ ClosedLoopOptions taskLoopOptions(const EvaluationOptions& o, const Scenario& s,
   lo.data_root = o.data_root;
   lo.planner.risk.parseModel(t.risk_model);
   if (!o.risk_temporal.empty()) lo.planner.risk.parseTemporal(o.risk_temporal);
-  if (std::isfinite(t.delta)) lo.planner.delta = t.delta;
+  if (t.per_drive)
+    lo.risk_budget = t.delta;
+  else if (std::isfinite(t.delta))
+    lo.planner.delta = t.delta;
   lo.planner.iterations = o.iterations;
   lo.planner.deadline_ms = o.cpu_deadline_ms;
   lo.planner.cpu_time_budget = true;  // latencies (and a deadline) in thread CPU time
@@ -121,10 +133,10 @@ ClosedLoopOptions taskLoopOptions(const EvaluationOptions& o, const Scenario& s,
 
 namespace {
 
-std::string deltaText(double d) {
-  if (!std::isfinite(d)) return "nodelta";
+std::string deltaText(const EvaluationTask& t) {
+  if (!std::isfinite(t.delta)) return "nodelta";
   std::ostringstream os;
-  os << d;
+  os << (t.per_drive ? "budget" : "") << t.delta;
   return os.str();
 }
 
@@ -197,18 +209,17 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
   std::size_t count = results.size();
   for (const EvaluationTask& t : mine) {
     const Scenario& s = scenarios[t.scenario];
+    const ClosedLoopOptions lo = taskLoopOptions(o, s, t);
     EpisodeResult probe;
     probe.scenario = s.name;
     probe.episode = t.episode;
     probe.predictor = t.predictor;
-    probe.risk_model = t.risk_model;
+    probe.risk_model = recordedRiskModel(lo);  // as the runner records it
     probe.delta = t.delta;
     probe.motion = pedestrianMotionName(o.motion);
     if (done.count(episodeKey(probe))) continue;
-    const std::string group =
-        s.name + "|" + t.predictor + "|" + t.risk_model + "|" + deltaText(t.delta);
+    const std::string group = s.name + "|" + t.predictor + "|" + t.risk_model + "|" + deltaText(t);
     if (group != runner_key) {
-      const ClosedLoopOptions lo = taskLoopOptions(o, s, t);
       runner.reset();
       runner = std::make_unique<ClosedLoopRunner>(s, lo);
       runner_key = group;
@@ -216,7 +227,7 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
     EpisodeResult r = runner->run(t.episode);
     if (o.replays && (replayed_groups.insert(group).second || r.collision)) {
       const std::string stem = fileSafe(s.name + "_" + t.predictor + "_" + t.risk_model + "_" +
-                                        deltaText(t.delta) + "_ep" + std::to_string(t.episode)) +
+                                        deltaText(t) + "_ep" + std::to_string(t.episode)) +
                                (r.collision ? "_collision" : "");
       writeReplayHtml((fs::path(replay_dir) / (stem + ".html")).string(), s, r);
       writeEpisodeSvg((fs::path(replay_dir) / (stem + ".svg")).string(), s, r);

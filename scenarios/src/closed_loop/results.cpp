@@ -37,6 +37,7 @@ void cycleFields(C& c, V&& v) {
   v("iterations", c.iterations);
   v("plan_risk", c.plan_risk);
   v("plan_duration_s", c.plan_duration_s);
+  v("allocation", c.allocation);
 }
 
 template <class R, class V>
@@ -48,6 +49,7 @@ void episodeFields(R& r, V&& v) {
   v("predictor", r.predictor);
   v("risk_model", r.risk_model);
   v("delta", r.delta);
+  v("risk_budget", r.risk_budget);
   v("oracle", r.oracle);
   v("motion", r.motion);
   v("status", r.status);
@@ -82,7 +84,8 @@ void episodeFields(R& r, V&& v) {
 /// (older files are read as they are; their report columns show "-").
 bool optionalField(const char* k) {
   const std::string name = k;
-  return name == "replaces_agent" || name == "final_distance_m" || name == "robot";
+  return name == "replaces_agent" || name == "final_distance_m" || name == "robot" ||
+         name == "risk_budget" || name == "allocation";
 }
 
 /// Millimetres, milliradians, mm/s, milliseconds: what a robot state needs, and a third of the
@@ -431,12 +434,20 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
   for (const auto& [k, scenes] : pooled_scenes)
     if (scenes.size() < 2) groups.erase(k);
   // Oracle results for pairing: (scenario, episode, motion, delta) -> time to goal.
-  std::map<std::tuple<std::string, std::size_t, std::string, std::string>, double> oracle_time;
+  // Keyed also by the risk model: a chance row pairs with the oracle under the same chance model
+  // ("chance", "chance shared-draw", "... per-drive").
+  std::map<std::tuple<std::string, std::size_t, std::string, std::string, std::string>, double>
+      oracle_time;
   std::map<std::tuple<std::string, std::string>, std::set<double>> oracle_deltas;
+  std::map<std::tuple<std::string, std::string, std::string>, std::set<std::string>> oracle_models;
   for (const auto& e : episodes) {
-    if (!e.oracle || e.risk_model != "chance" || !e.success) continue;
-    oracle_time[{e.scenario, e.episode, e.motion, fmtDelta(e.delta)}] = e.time_to_goal_s;
-    oracle_deltas[{e.scenario, e.motion}].insert(e.delta);
+    if (!e.oracle || e.risk_model.rfind("chance", 0) != 0 || !e.success) continue;
+    oracle_time[{e.scenario, e.episode, e.motion, fmtDelta(e.delta), e.risk_model}] =
+        e.time_to_goal_s;
+    if (e.risk_model.find("per-drive") == std::string::npos) {
+      oracle_deltas[{e.scenario, e.motion}].insert(e.delta);
+      oracle_models[{e.scenario, e.motion, fmtDelta(e.delta)}].insert(e.risk_model);
+    }
   }
 
   std::vector<ResultRow> rows;
@@ -450,6 +461,7 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
     row.motion = f.motion;
     row.oracle = f.oracle;
     row.has_promise = f.has_promise;
+    row.per_drive = f.has_promise && std::isfinite(f.risk_budget);
     row.episodes = list.size();
     std::vector<double> promised, estimate, ttg, clearance, path, jerk;
     std::vector<double> left, covered, slow, progress;
@@ -477,7 +489,13 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
       jerk.push_back(e->jerk_rms_mps3);
       row.cycles += e->cycle_log.size();
       bool any_infeasible = false, after_infeasible = false;
+      double within_allocation = 0.0, over_allocation = 0.0;
       for (const auto& c : e->cycle_log) {
+        if (row.per_drive) {
+          const bool over = !(c.risk_bound <= c.allocation * (1.0 + 1e-9));
+          (over ? over_allocation : within_allocation) += c.risk_bound;
+          row.over_allocation_cycles += over ? 1 : 0;
+        }
         n_fallback += c.status == "fallback" ? 1 : 0;
         n_timeout += c.status == "timeout" ? 1 : 0;
         n_approximate += c.status == "approximate" ? 1 : 0;
@@ -488,12 +506,23 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
               e->collision_time_s - c.t_s <= 2.0)
             after_infeasible = true;
         }
-        (withinDeltaStatus(c.status) ? row.within_bound_sum : row.over_bound_sum) += c.risk_bound;
+        if (!row.per_drive)
+          (withinDeltaStatus(c.status) ? row.within_bound_sum : row.over_bound_sum) += c.risk_bound;
+      }
+      const bool seen_collision = e->collision && !e->collision_unobserved;
+      if (row.per_drive) {
+        // The promise per drive: kept when the drive's summed executed bounds are within budget.
+        const bool kept = e->promised_risk <= e->risk_budget * (1.0 + 1e-9);
+        (kept ? row.within_bound_sum : row.over_bound_sum) += e->promised_risk;
+        (kept ? row.within_collisions : row.over_collisions) += seen_collision ? 1 : 0;
+        row.over_budget_episodes += kept ? 0 : 1;
+        row.mean_promise_within_allocation += within_allocation;
+        row.mean_promise_over_allocation += over_allocation;
       }
       row.episodes_with_infeasible += any_infeasible ? 1 : 0;
       row.collisions_after_infeasible += after_infeasible ? 1 : 0;
       // The episode ends at its first contact, so the contact lies in the last cycle's segment.
-      if (e->collision && !e->collision_unobserved && !e->cycle_log.empty())
+      if (!row.per_drive && seen_collision && !e->cycle_log.empty())
         ++(withinDeltaStatus(e->cycle_log.back().status) ? row.within_collisions
                                                          : row.over_collisions);
       if (std::isfinite(e->final_distance_m)) {
@@ -515,13 +544,20 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
       }
       if (e->success && !e->oracle) {
         std::string od = fmtDelta(e->delta);
-        if (!std::isfinite(e->delta)) {
+        std::string om = e->risk_model;
+        if (!std::isfinite(e->delta) || om.rfind("chance", 0) != 0) {
+          // Without a delta (margin, set, none): the oracle at 0.05 (or its smallest delta),
+          // under the default chance model where it ran, else the first one.
           const auto it = oracle_deltas.find({e->scenario, e->motion});
           od = it == oracle_deltas.end() ? "-"
                : it->second.count(0.05)  ? fmtDelta(0.05)
                                          : fmtDelta(*it->second.begin());
+          const auto m = oracle_models.find({e->scenario, e->motion, od});
+          om = m == oracle_models.end()                ? "-"
+               : m->second.count("chance shared-draw") ? std::string("chance shared-draw")
+                                                       : *m->second.begin();
         }
-        const auto it = oracle_time.find({e->scenario, e->episode, e->motion, od});
+        const auto it = oracle_time.find({e->scenario, e->episode, e->motion, od, om});
         if (it != oracle_time.end()) {
           paired_t += e->time_to_goal_s;
           paired_o += it->second;
@@ -537,6 +573,8 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
     row.collision_avoidable_rate = row.collisions_avoidable / n;
     row.collision_avoidable_ci95 = clopperPearson95(row.collisions_avoidable, row.episodes);
     row.promised_risk_ci95 = meanCi(promised, &row.mean_promised_risk);
+    row.mean_promise_within_allocation /= n;
+    row.mean_promise_over_allocation /= n;
     double m = 0.0;
     meanCi(estimate, &row.mean_promised_risk_estimate);
     if (!ttg.empty()) {
@@ -645,6 +683,16 @@ std::string resultsJson(const std::vector<ResultRow>& rows) {
     o["promise_over_delta"] =
         r.has_promise ? json{{"bound_sum", r.over_bound_sum}, {"collisions", r.over_collisions}}
                       : json(nullptr);
+    o["per_drive"] = r.per_drive;
+    o["promise_per_drive"] =
+        r.per_drive
+            ? json{{"budget", num(r.delta)},
+                   {"over_budget_episodes", r.over_budget_episodes},
+                   {"over_budget_rate", r.over_budget_episodes / std::max(1.0, double(r.episodes))},
+                   {"over_allocation_cycles", r.over_allocation_cycles},
+                   {"mean_within_allocation", r.mean_promise_within_allocation},
+                   {"mean_over_allocation", r.mean_promise_over_allocation}}
+            : json(nullptr);
     o["arrival"] = {{"timeout_distance_left_m", num(r.timeout_distance_left_m)},
                     {"timeout_line_covered", num(r.timeout_line_covered)},
                     {"slow_time_s", num(r.slow_time_s)},
@@ -742,6 +790,23 @@ std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
          << " | " << (std::isfinite(r->timeout_line_covered) ? pct(r->timeout_line_covered) : "-")
          << " | " << fixed(r->slow_time_s, 1) << " | " << fixed(r->progress_per_cycle_m, 3)
          << " |\n";
+    }
+    bool any_per_drive = false;
+    for (const ResultRow* r : list) any_per_drive |= r->per_drive;
+    if (!any_per_drive) continue;
+    os << "\nOne promise per drive (budget = " << fmtDelta(d)
+       << "): the drives within budget (promise at most the budget) hold the promise's test "
+          "above; the others are its own failure\n\n| predictor | scenario | over budget: "
+          "episodes % (95 % CI) | cycles over their allocation % | mean promise: within "
+          "allocations | over them |\n|---|---|---|---|---|---|\n";
+    for (const ResultRow* r : list) {
+      if (!r->per_drive) continue;
+      const Interval c = clopperPearson95(r->over_budget_episodes, r->episodes);
+      os << "| " << method(*r) << " | " << r->scenario << " | "
+         << ci(r->over_budget_episodes / std::max(1.0, double(r->episodes)), c) << " | "
+         << pct(r->over_allocation_cycles / std::max(1.0, double(r->cycles)), 2) << " | "
+         << fixed(r->mean_promise_within_allocation, 4) << " | "
+         << fixed(r->mean_promise_over_allocation, 4) << " |\n";
     }
   }
   return os.str();

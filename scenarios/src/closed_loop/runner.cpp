@@ -67,13 +67,17 @@ EpisodeStatus parseEpisodeStatus(const std::string& name) {
 
 std::string ClosedLoopOptions::validate() const {
   std::ostringstream os;
-  const std::string p = planner.validate();
+  // The planner's, the period's and the budget's rules are the loop's (one rule, one place).
+  NavigationLoopOptions loop;
+  loop.planner = planner;
+  loop.period_s = replan_period_s;
+  loop.risk_budget = risk_budget;
+  loop.budget_pace = budget_pace;
+  const std::string p = loop.validate();
   if (!p.empty())
     os << p;
   else if (predictor.empty())
     os << "no predictor given";
-  else if (!(replan_period_s > 0.0 && replan_period_s <= 10.0))
-    os << "the replanning period must be in (0, 10] s, got " << replan_period_s;
   else if (!(control_step_s > 0.0 && control_step_s <= replan_period_s))
     os << "the control step must be in (0, replanning period], got " << control_step_s;
   else if (!(time_limit_factor >= 1.0 && time_limit_factor <= 100.0))
@@ -91,7 +95,17 @@ ClosedLoopOptions closedLoopOptionsFor(const Scenario& s) {
   o.model_set = s.model_set;
   o.planner = s.planner;
   o.planner.robot = s.robot;
+  o.risk_budget = s.risk_budget;
   return o;
+}
+
+std::string recordedRiskModel(const ClosedLoopOptions& o) {
+  std::string name = o.planner.risk.modelName();
+  if (o.planner.risk.kind == planner::RiskModelKind::kChance &&
+      o.planner.risk.temporal != planner::TemporalModel::kAny)
+    name += " " + o.planner.risk.temporalName();
+  if (o.risk_budget > 0.0) name += " per-drive";
+  return name;
 }
 
 namespace {
@@ -185,10 +199,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   r.episode = index;
   r.replaces_agent = e.replaces_agent;
   r.predictor = options_.predictor;
-  r.risk_model = options_.planner.risk.modelName();
-  if (options_.planner.risk.kind == planner::RiskModelKind::kChance &&
-      options_.planner.risk.temporal != planner::TemporalModel::kAny)
-    r.risk_model += " " + options_.planner.risk.temporalName();
+  r.risk_model = recordedRiskModel(options_);
   r.oracle = isOracleLoopPredictor(options_.predictor);
   r.motion = pedestrianMotionName(options_.motion);
   // The set model promises alpha per agent and grid instant instead of delta per plan.
@@ -196,6 +207,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   r.has_promise = (options_.planner.risk.kind == planner::RiskModelKind::kChance || set_model) &&
                   options_.predictor != kNoPredictorName;
   if (r.has_promise && !set_model) r.delta = options_.planner.delta;
+  if (r.has_promise && options_.risk_budget > 0.0) r.delta = r.risk_budget = options_.risk_budget;
   r.start_time_s = e.start_time_s;
   r.straight_line_m = (e.goal_m - e.start_m).norm();
   r.time_limit_s = options_.time_limit_factor * r.straight_line_m / robot.max_speed_mps;
@@ -203,6 +215,8 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   NavigationLoopOptions lo;
   lo.planner = options_.planner;
   lo.period_s = options_.replan_period_s;
+  lo.risk_budget = options_.risk_budget;
+  lo.budget_pace = options_.budget_pace;
   // A tracker holds an agent for one step of its own rate (biwi_eth: 0.667 s).
   lo.presence_s = std::max(lo.prediction_dt_s, crowd_.dt_s) + 1e-6;
   // An online-adaptive predictor starts every episode fresh and learns from what that episode
@@ -312,6 +326,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
     rec.refine_ms = c.plan.timings.refine_ms;
     rec.iterations = c.plan.iterations;
     rec.plan_risk = c.plan.risk_joint;
+    rec.allocation = c.allocation;
     if (!c.plan.trajectory.empty())
       rec.plan_duration_s = c.plan.trajectory.back().t_s - c.plan.trajectory.front().t_s;
     ++r.cycles;
@@ -515,17 +530,9 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
         s.y_m = r.robot.back().y_m;
       }
     }
-    // The promise of what was executed: every plan step that began before execution stopped.
-    if (!c.plan.trajectory.empty()) {
-      const double t0 = c.plan.trajectory.front().t_s;
-      for (std::size_t k = 0; k < c.plan.risk_per_step.size(); ++k) {
-        // The first step always counts: an episode that ends at the cycle's first instant (a
-        // contact there) executed that instant, and the lower estimate samples it.
-        if (k > 0 && t0 + k * options_.planner.propagation_step_s >= s.t_s - 1e-9) break;
-        rec.risk_bound += c.plan.risk_per_step[k];
-      }
-    }
-    rec.risk_bound += unplanned_bound;
+    // The promise of what was executed (the loop's accounting, which a risk budget spends):
+    // every plan step that began before execution stopped, and the braking past a plan's end.
+    rec.risk_bound = loop.settle(s.t_s, unplanned_bound);
     // The set model: every agent's set at every grid instant the executed span was checked at.
     if (crowd_risk) rec.risk_bound += crowd_risk->setBound(t, s.t_s);
     if (r.has_promise) {

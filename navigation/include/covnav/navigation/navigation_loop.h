@@ -3,12 +3,15 @@
 #include <cstddef>
 #include <deque>
 #include <functional>
+#include <limits>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "covnav/core/agent_track.h"
 #include "covnav/core/predicted_trajectory.h"
+#include "covnav/navigation/risk_budget.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/planner/risk_aware_planner.h"
 #include "covnav/prediction/observation.h"
@@ -27,6 +30,14 @@ struct NavigationLoopOptions {
   /// it). It should be at least the tracker's own step: 0.4 s for the UCY files and hotel,
   /// 0.667 s for biwi_eth.
   double presence_s = 0.4;
+  /// One promise per drive (RiskBudget): > 0 makes this the collision-risk budget of the whole
+  /// drive, in (0, 1), allocated over the cycles; each plan is made under its allocation instead
+  /// of planner.delta. 0: every plan under planner.delta (the per-plan promise). Needs the
+  /// chance risk model.
+  double risk_budget = 0.0;
+  /// The allocation's pace (RiskBudget): 1 spreads the budget over the least time the drive can
+  /// still take; larger spends it sooner.
+  double budget_pace = 1.0;
   /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
@@ -38,6 +49,9 @@ struct NavigationCycle {
   std::vector<core::PredictedTrajectory> predictions;  ///< one per observed agent (none: empty)
   planner::PlanResult plan;                            ///< from the robot's state at t_s
   double prediction_ms = 0.0;  ///< predict() on the calling thread's CPU clock
+  /// With a risk budget: the cycle's allocation (RiskBudget::allocation; the plan's delta is
+  /// RiskBudget::plannerDelta of it). NaN without one.
+  double allocation = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// A velocity command for a base that takes (v, omega): the plan's state at a time.
@@ -88,6 +102,20 @@ class NavigationLoop final {
                         const planner::RobotState& robot, const planner::PlanGoal& goal,
                         const FutureLookup& future = {});
 
+  /// The promise accounting: charges what the robot executed of the last cycle's plan, the
+  /// bounds of its propagation steps that began before t_s (its first step always: the cycle's
+  /// start instant was executed), plus extra_bound (what the caller bounded of motion the plan
+  /// does not cover, e.g. braking past its end). Returns the charge; 0 when there is no plan or
+  /// it was already settled. The next cycle() settles an unsettled plan at its own time, so a
+  /// robot needs to call this only at the end of a drive; a simulator that knows where execution
+  /// stopped calls it after each period. Throws covnav::Error for a negative or non-finite
+  /// extra_bound.
+  double settle(double t_s, double extra_bound = 0.0);
+  /// The drive's promise so far: every charge summed (not clamped).
+  double promised() const { return promised_; }
+  /// The drive's budget ledger; nullptr without NavigationLoopOptions::risk_budget.
+  const RiskBudget* budget() const { return budget_ ? &*budget_ : nullptr; }
+
   /// The control at time t_s while executing `plan`: its control over the propagation step that
   /// contains t_s, full braking before its start or after its end.
   planner::RobotControl controlAt(const planner::PlanResult& plan, double t_s,
@@ -117,6 +145,10 @@ class NavigationLoop final {
   planner::RiskAwarePlanner planner_;
   planner::PlanResult last_plan_;  ///< the plan being executed (warm start of the next cycle)
   bool have_last_plan_ = false;
+  bool settled_ = false;  ///< last_plan_'s execution has been charged
+  double last_allocation_ = std::numeric_limits<double>::quiet_NaN();
+  double promised_ = 0.0;
+  std::optional<RiskBudget> budget_;
   prediction::OnlinePredictor* online_ = nullptr;  ///< the same object as predictor_
   std::deque<core::PredictedTrajectory> pending_;  ///< predictions awaiting their truth
   std::size_t revealed_ = 0;

@@ -57,6 +57,9 @@ struct Scenario {
   double goal_tolerance_m = 0.3;
   double initial_speed_mps = 0.0;
   planner::PlannerOptions planner;  ///< delta, algorithm, deadline, risk model, ...
+  /// `risk_budget`: one promise per drive (navigation::RiskBudget), in (0, 1); 0 (absent): a
+  /// delta per plan.
+  double risk_budget = 0.0;
   std::string predictor = "cv";
   std::string model_set;  ///< empty: the crowd's scene (its split) for recorded, all5 otherwise
   CrowdSource crowd;

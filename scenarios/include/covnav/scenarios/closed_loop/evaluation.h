@@ -21,6 +21,10 @@ struct EvaluationOptions {
   /// once per episode (delta recorded as null).
   std::vector<std::string> risk_models = {"chance"};
   std::vector<double> deltas = {0.05};
+  /// One promise per drive (navigation::RiskBudget): each budget in (0, 1) is a run of every
+  /// chance-model task with that budget for the whole drive instead of a delta per plan (the
+  /// episodes' delta is the budget, their risk model "... per-drive"). Empty: none.
+  std::vector<double> risk_budgets;
   /// How a chance constraint adds up over time, "any" or "shared-draw" (planner::TemporalModel);
   /// empty = each scenario's own. Recorded in the episodes' risk_model ("chance shared-draw").
   std::string risk_temporal;
@@ -53,9 +57,11 @@ struct EvaluationTask {
   std::string risk_model;
   double delta = std::numeric_limits<double>::quiet_NaN();  ///< NaN: runs without a delta
   std::size_t episode = 0;
+  bool per_drive = false;  ///< delta is the drive's risk budget (EvaluationOptions::risk_budgets)
 };
 
-/// The whole task list in its fixed order (scenario, predictor, risk model, delta, episode), the
+/// The whole task list in its fixed order (scenario, predictor, risk model, delta then budget,
+/// episode), the
 /// same in every shard; shardTasks() then keeps every shard_count-th one.
 std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& options,
                                             const std::vector<Scenario>& scenarios);

@@ -57,6 +57,13 @@ struct ResultRow {
   std::string motion;
   bool oracle = false;
   bool has_promise = false;
+  /// A risk budget per drive (EpisodeResult::risk_budget; delta is the budget).
+  bool per_drive = false;
+  /// Per drive: the drives whose promise exceeded the budget (the promise's own failure rate),
+  /// the cycles whose executed bound exceeded their allocation, and the mean over drives of the
+  /// promise's parts within and over the cycles' allocations.
+  std::size_t over_budget_episodes = 0, over_allocation_cycles = 0;
+  double mean_promise_within_allocation = 0.0, mean_promise_over_allocation = 0.0;
   std::size_t episodes = 0, successes = 0, collisions = 0, collisions_robot_stopped = 0;
   /// With a pedestrian seen too late to stop for (EpisodeResult::collision_unobserved).
   std::size_t collisions_unobserved = 0;
@@ -99,6 +106,9 @@ struct ResultRow {
   /// bound on the expected number of collisions in them (with pedestrians the predictor saw,
   /// when the predictions are right), set against the collisions with pedestrians seen in time
   /// that began during such a segment. Over delta: the same sums for the other cycles.
+  ///
+  /// With a risk budget per drive (per_drive): the same sums over drives instead of cycles, a
+  /// drive within budget when its promise (the summed executed bounds) is at most the budget.
   double within_bound_sum = 0.0, over_bound_sum = 0.0;
   std::size_t within_collisions = 0, over_collisions = 0;
   /// within_collisions / within_bound_sum with its exact (Garwood) Poisson 95 % interval; NaN

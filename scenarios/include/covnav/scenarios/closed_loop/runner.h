@@ -47,6 +47,10 @@ struct ClosedLoopOptions {
   /// iteration budget (planner.iterations > 0): a deadline makes results depend on the machine
   /// and its load. cpu_time_budget makes the latencies thread CPU time.
   planner::PlannerOptions planner;
+  /// One promise per drive (navigation::NavigationLoopOptions::risk_budget): > 0, in (0, 1), is
+  /// the risk budget of each drive, allocated over its cycles instead of planner.delta per plan.
+  double risk_budget = 0.0;
+  double budget_pace = 1.0;      ///< navigation::NavigationLoopOptions::budget_pace
   double replan_period_s = 0.4;  ///< one cycle: observe, predict, plan
   double control_step_s = 0.1;   ///< the plan's control is applied and checked at this step
   /// Success: the goal reached within time_limit_factor x (straight-line distance / v_max).
@@ -64,8 +68,13 @@ struct ClosedLoopOptions {
   std::string validate() const;
 };
 
-/// The options a scenario file sets (predictor, model set, planner, robot).
+/// The options a scenario file sets (predictor, model set, planner, robot, risk budget).
 ClosedLoopOptions closedLoopOptionsFor(const Scenario& scenario);
+
+/// The risk model an episode records (EpisodeResult::risk_model): the model's name, the chance
+/// model's temporal model when it is not `any` ("chance shared-draw"), and " per-drive" with a
+/// risk budget.
+std::string recordedRiskModel(const ClosedLoopOptions& options);
 
 /// How one episode ended.
 enum class EpisodeStatus {
@@ -96,6 +105,10 @@ struct CycleRecord {
   std::size_t iterations = 0;    ///< planner iterations run
   double plan_risk = 0.0;        ///< the whole plan's bound (PlanResult::risk_joint)
   double plan_duration_s = 0.0;  ///< how far the plan reaches
+  /// With a risk budget per drive: the cycle's allocation (the plan's delta is this, or the
+  /// floor once the budget is spent); the cycle is over its allocation when risk_bound exceeds
+  /// it. NaN for a delta per plan.
+  double allocation = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The robot's state at one instant of an episode (EpisodeResult::robot).
@@ -136,7 +149,11 @@ struct EpisodeResult {
   std::string predictor;
   std::string risk_model = "chance";  ///< planner::CrowdRiskOptions::modelName()
   /// The bound every plan was made under; NaN where it means nothing (margin model, `none`).
+  /// With a risk budget per drive (risk_model "... per-drive"): the budget.
   double delta = std::numeric_limits<double>::quiet_NaN();
+  /// The drive's risk budget (ClosedLoopOptions::risk_budget); NaN for a delta per plan. The
+  /// drive kept its promise when promised_risk <= risk_budget.
+  double risk_budget = std::numeric_limits<double>::quiet_NaN();
   bool oracle = false;  ///< the predictor saw the future
   std::string motion = "replay";
   EpisodeStatus status = EpisodeStatus::kError;

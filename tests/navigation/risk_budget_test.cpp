@@ -1,0 +1,183 @@
+// One promise per drive: the budget's allocation rule (navigation::RiskBudget) and the loop that
+// spends it (NavigationLoop with NavigationLoopOptions::risk_budget).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "covnav/core/error.h"
+#include "covnav/navigation/navigation_loop.h"
+#include "covnav/navigation/risk_budget.h"
+
+namespace covnav::navigation {
+namespace {
+
+TEST(RiskBudget, SpreadsTheBudgetOverTheLeastTimeTheDriveCanStillTake) {
+  RiskBudget b(0.05);
+  EXPECT_DOUBLE_EQ(b.allocation(2.4, 24.0), 0.05 * 0.1);
+  EXPECT_DOUBLE_EQ(b.allocation(2.4, 1.0), 0.05);  // the last plan may use all that is left
+  EXPECT_DOUBLE_EQ(b.allocation(2.4, std::numeric_limits<double>::infinity()), 0.0);
+  RiskBudget fast(0.05, 2.0);
+  EXPECT_DOUBLE_EQ(fast.allocation(2.4, 24.0), 0.05 * 0.2);
+  b.charge(0.01, 0.02);
+  EXPECT_DOUBLE_EQ(b.left(), 0.04);
+  EXPECT_DOUBLE_EQ(b.allocation(2.4, 4.8), 0.02);
+}
+
+// The property the allocation is built for: whatever the drive (horizons, remaining times,
+// charges at most their allocations), the charges never sum to more than the budget, and no
+// allocation exceeds what is left.
+TEST(RiskBudget, NeverPromisesMoreThanTheBudgetWhenEveryCycleKeepsItsAllocation) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int drive = 0; drive < 2000; ++drive) {
+    const double budget = 0.001 + 0.5 * u(rng);
+    RiskBudget b(budget, 0.25 + 4.0 * u(rng));
+    double remaining = 60.0 * u(rng);
+    const int cycles = 1 + static_cast<int>(200 * u(rng));
+    double sum = 0.0;
+    for (int k = 0; k < cycles; ++k) {
+      const double horizon = 0.4 + 4.4 * u(rng);
+      const double a = b.allocation(horizon, remaining);
+      ASSERT_GE(a, 0.0);
+      ASSERT_LE(a, b.left() + 1e-15);
+      ASSERT_GE(b.plannerDelta(a), a);
+      // Some cycles spend all of their allocation, others part of it or nothing.
+      const double r = u(rng);
+      const double spend = r < 0.3 ? a : (r < 0.5 ? 0.0 : a * u(rng));
+      b.charge(spend, a);
+      sum += spend;
+      remaining = std::max(0.0, remaining - 0.4 * u(rng) * 2.0);
+    }
+    EXPECT_EQ(b.overCycles(), 0u);
+    EXPECT_LE(sum, budget * (1.0 + 1e-9));
+    EXPECT_NEAR(b.spentWithin(), sum, 1e-12);
+    EXPECT_GE(b.left(), 0.0);
+  }
+}
+
+TEST(RiskBudget, AChargeOverItsAllocationIsRecordedApartAndTheFloorRemains) {
+  RiskBudget b(0.05);
+  const double a = b.allocation(2.4, 10.0);
+  b.charge(0.2, a);  // an escape over delta
+  EXPECT_EQ(b.overCycles(), 1u);
+  EXPECT_DOUBLE_EQ(b.spentOver(), 0.2);
+  EXPECT_DOUBLE_EQ(b.spentWithin(), 0.0);
+  EXPECT_DOUBLE_EQ(b.left(), 0.0);
+  EXPECT_DOUBLE_EQ(b.allocation(2.4, 10.0), 0.0);
+  // The planner still gets a delta > 0: the floor.
+  EXPECT_DOUBLE_EQ(b.plannerDelta(0.0), RiskBudget::floorShare() * 0.05);
+  b.charge(0.0, 0.0);  // nothing spent is within any allocation
+  EXPECT_EQ(b.overCycles(), 1u);
+  EXPECT_EQ(b.cycles(), 2u);
+}
+
+TEST(RiskBudget, RejectsWhatIsNotABudget) {
+  EXPECT_THROW(RiskBudget(0.0), Error);
+  EXPECT_THROW(RiskBudget(1.0), Error);
+  EXPECT_THROW(RiskBudget(std::nan("")), Error);
+  EXPECT_THROW(RiskBudget(0.05, 0.0), Error);
+  EXPECT_THROW(RiskBudget(0.05, std::nan("")), Error);
+  RiskBudget b(0.05);
+  EXPECT_THROW(b.allocation(0.0, 1.0), Error);
+  EXPECT_THROW(b.allocation(2.4, -1.0), Error);
+  EXPECT_THROW(b.allocation(2.4, std::nan("")), Error);
+  EXPECT_THROW(b.charge(-1e-3, 0.01), Error);
+  EXPECT_THROW(b.charge(std::nan(""), 0.01), Error);
+  EXPECT_EQ(b.cycles(), 0u);
+}
+
+/// Each agent stays where it was last seen, with a 0.4 m standard deviation.
+class StandingPredictor final : public prediction::Predictor {
+ public:
+  std::string name() const override { return "standing"; }
+  std::vector<core::PredictedTrajectory> predict(const prediction::Observation& o) const override {
+    std::vector<core::PredictedTrajectory> out;
+    for (const auto& a : o.agents) {
+      core::PredictedTrajectory p;
+      p.agent_id = a.id;
+      p.t0_s = o.t0_s;
+      p.dt_s = o.dt_s;
+      for (int k = 0; k < o.horizon_steps; ++k)
+        p.steps.emplace_back(core::Gaussian2::fromSigmaRho(a.p_world.back(), 0.4, 0.4, 0.0));
+      out.push_back(std::move(p));
+    }
+    return out;
+  }
+};
+
+core::AgentTrack standingTrack(int id, double t1, const Eigen::Vector2d& p) {
+  core::AgentTrack a;
+  a.id = id;
+  for (double t = 0.0; t <= t1 + 1e-9; t += 0.4) a.append(t, p);
+  return a;
+}
+
+// The loop spends the budget: each plan is made under its cycle's allocation, what was executed
+// is charged once, and the drive's promise (the charges summed) stays within the budget while no
+// cycle exceeds its allocation.
+TEST(NavigationLoop, SpendsARiskBudgetPerDriveOverItsCycles) {
+  const planner::PlanningWorld world({0.0, 0.0}, {12.0, 6.0}, {});
+  const StandingPredictor predictor;
+  NavigationLoopOptions o;
+  o.planner.iterations = 200;
+  o.planner.refine = false;
+  o.risk_budget = 0.05;
+  NavigationLoop loop(world, &predictor, o);
+  ASSERT_NE(loop.budget(), nullptr);
+  planner::RobotState robot;
+  robot.x_m = 1.0;
+  robot.y_m = 3.0;
+  const planner::PlanGoal goal{{11.0, 3.0}, 0.3};
+  double charged = 0.0, last_allocation = 0.0;
+  for (int k = 0; k < 12; ++k) {
+    robot.t_s = 3.0 + 0.4 * k;
+    // People standing near the line the robot drives: every plan carries some risk.
+    const std::vector<core::AgentTrack> tracks = {standingTrack(1, robot.t_s, {5.0, 3.9}),
+                                                  standingTrack(2, robot.t_s, {8.0, 2.0})};
+    const double left_before = loop.budget()->left();
+    charged = loop.promised();
+    const NavigationCycle c = loop.cycle(tracks, robot, goal);
+    ASSERT_TRUE(std::isfinite(c.allocation));
+    EXPECT_LE(c.allocation, left_before + 1e-15);
+    EXPECT_DOUBLE_EQ(c.plan.delta, loop.budget()->plannerDelta(c.allocation));
+    if (c.plan.safe()) {
+      EXPECT_LE(c.plan.risk_joint, c.plan.delta * (1.0 + 1e-9));
+    }
+    last_allocation = c.allocation;
+    // Drive the plan for one period (its state 0.4 s on) and settle what was executed.
+    const std::size_t i = std::min<std::size_t>(c.plan.trajectory.size() - 1, 4);
+    robot = c.plan.trajectory[i];
+    const double spent = loop.settle(robot.t_s);
+    EXPECT_GE(spent, 0.0);
+    EXPECT_EQ(loop.settle(robot.t_s), 0.0);  // once only
+    EXPECT_NEAR(loop.promised(), charged + spent, 1e-15);
+  }
+  EXPECT_GT(last_allocation, 0.0);
+  EXPECT_GT(loop.promised(), 0.0);
+  EXPECT_EQ(loop.budget()->cycles(), 12u);
+  EXPECT_NEAR(loop.budget()->spent(), loop.promised(), 1e-15);
+  if (loop.budget()->overCycles() == 0) {
+    EXPECT_LE(loop.promised(), 0.05 * (1.0 + 1e-9));
+  }
+  EXPECT_THROW(loop.settle(robot.t_s, -1.0), Error);
+}
+
+TEST(NavigationLoop, ARiskBudgetNeedsTheChanceModelAndABudgetBelowOne) {
+  const planner::PlanningWorld world({0.0, 0.0}, {10.0, 10.0}, {});
+  NavigationLoopOptions o;
+  o.risk_budget = 1.0;
+  EXPECT_NE(o.validate().find("risk budget"), std::string::npos);
+  o.risk_budget = 0.05;
+  o.planner.risk.parseModel("margin:0.3");
+  EXPECT_NE(o.validate().find("chance"), std::string::npos);
+  EXPECT_THROW(NavigationLoop(world, static_cast<const prediction::Predictor*>(nullptr), o), Error);
+  o.planner.risk.parseModel("chance");
+  o.budget_pace = 0.0;
+  EXPECT_NE(o.validate().find("pace"), std::string::npos);
+  o.budget_pace = 1.0;
+  EXPECT_EQ(o.validate(), "");
+}
+
+}  // namespace
+}  // namespace covnav::navigation
