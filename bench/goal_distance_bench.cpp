@@ -1,4 +1,4 @@
-// The planner's cost-to-go field (planner::detail::GoalDistance): build time per goal on the
+// The planner's cost-to-go field (planner::GoalDistance): build time per goal on the
 // shipped closed-loop episode sets' maps, mean and largest over every 10th episode's goal, wall
 // time. Run: build/bin/bench_goal_distance
 // scenarios/data/closed_loop/{eth,hotel,univ,zara1,zara2}.yaml
@@ -9,7 +9,7 @@
 #include "covnav/core/error.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/scenarios/scenario.h"
-#include "goal_distance.h"
+#include "covnav/planner/goal_distance.h"
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
       int n = 0;
       for (std::size_t k = 0; k < s.episodes.size(); k += 10) {
         const auto t0 = std::chrono::steady_clock::now();
-        const covnav::planner::detail::GoalDistance d(world, s.episodes[k].goal_m, clearance);
+        const covnav::planner::GoalDistance d(world, s.episodes[k].goal_m, clearance);
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count();

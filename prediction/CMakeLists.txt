@@ -13,7 +13,6 @@ covnav_add_library(NAME prediction SOURCES
   src/predictors/kinematic_model.cpp
   src/predictors/kinematic_predictor.cpp
   src/predictors/predictor_registry.cpp
-  src/predictors/social_force.cpp
   src/predictors/social_force_fit.cpp
   src/predictors/social_force_fp.cpp
   src/predictors/social_force_model.cpp

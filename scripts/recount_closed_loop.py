@@ -39,6 +39,12 @@ import sys
 WITHIN = {"solved", "approximate", "fallback"}
 
 
+def model(e):
+    """The risk model, and the controller when it is not the planner (a row of its own)."""
+    c = e.get("controller", "planner")
+    return e["risk_model"] if c == "planner" else e["risk_model"] + "|" + c
+
+
 def read(folders):
     seen, out = set(), []
     for d in folders:
@@ -51,7 +57,7 @@ def read(folders):
                     if not line.strip():
                         continue
                     e = json.loads(line)
-                    key = (e["scenario"], e["episode"], e["predictor"], e["risk_model"], e["delta"], e["motion"])
+                    key = (e["scenario"], e["episode"], e["predictor"], model(e), e["delta"], e["motion"])
                     if key not in seen:
                         seen.add(key)
                         out.append(e)
@@ -148,7 +154,7 @@ def main():
     groups = {}
     for e in eps:
         protocol = "replace" if e.get("replaces_agent", -1) >= 0 else "crossing"
-        groups.setdefault((e["predictor"], e["risk_model"], e["delta"], e["motion"], protocol), []).append(e)
+        groups.setdefault((e["predictor"], model(e), e["delta"], e["motion"], protocol), []).append(e)
     out = []
     for key in sorted(groups, key=lambda k: tuple(str(x) for x in k)):
         r = row(groups[key])

@@ -26,6 +26,7 @@ void addPredictCommand(CLI::App& root, CommandList& commands);
 void addRiskCommand(CLI::App& root, CommandList& commands);
 /// `covnav predictors`: the registered predictors (apps/covnav/cmd_predictors.cpp).
 void addPredictorsCommand(CLI::App& root, CommandList& commands);
+void addControllersCommand(CLI::App& root, CommandList& commands);
 
 /// The error for a mistyped subcommand: "" when argv names known subcommands all the way down
 /// (or stops at an option), else "unknown command 'evalute'; did you mean 'evaluate'?".

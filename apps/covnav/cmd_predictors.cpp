@@ -1,10 +1,12 @@
 // `covnav predictors`: every registered predictor with its description, model files and oracle
-// mark (prediction::PredictorRegistry), so that a predictor name is never a guess.
+// mark (prediction::PredictorRegistry), so that a predictor name is never a guess; `covnav
+// controllers`: the same for who drives (navigation::controllerInfos).
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "cli_common.h"
+#include "covnav/navigation/controller.h"
 #include "covnav/prediction/predictor_registry.h"
 
 namespace covnav::apps {
@@ -33,7 +35,34 @@ int runPredictors(bool names_only) {
   return 0;
 }
 
+int runControllers(bool names_only) {
+  for (const auto& c : navigation::controllerInfos()) {
+    if (names_only) {
+      std::cout << c.name << "\n";
+      continue;
+    }
+    std::cout << c.name << "\n    " << c.about << "\n";
+    for (const auto& p : c.params)
+      std::cout << "    " << p.name << ": " << p.value << " (in [" << p.lo << ", " << p.hi
+                << "])\n";
+  }
+  if (!names_only)
+    std::cout << "\n`covnav run --controller NAME` (default planner); parameters in a scenario "
+                 "file's `controller: {name: NAME, <parameter>: value}` (docs/controllers.md).\n";
+  return 0;
+}
+
 }  // namespace
+
+void addControllersCommand(CLI::App& root, CommandList& commands) {
+  auto names_only = std::make_shared<bool>(false);
+  CLI::App* cmd =
+      root.add_subcommand("controllers",
+                          "List the controllers covnav run can drive with: the planner and the "
+                          "controllers people run instead, with their parameters");
+  cmd->add_flag("--names", *names_only, "print the names only, one per line");
+  commands.push_back({cmd, [names_only] { return runControllers(*names_only); }});
+}
 
 void addPredictorsCommand(CLI::App& root, CommandList& commands) {
   auto names_only = std::make_shared<bool>(false);

@@ -20,6 +20,7 @@
 #include "covnav/core/error.h"
 #include "covnav/core/number_text.h"
 #include "covnav/core/progress.h"
+#include "covnav/navigation/controller.h"
 #include "covnav/prediction/folders.h"
 #include "covnav/scenarios/closed_loop/episode_set.h"
 #include "covnav/scenarios/closed_loop/evaluation.h"
@@ -37,6 +38,7 @@ namespace sc = covnav::scenarios;
 
 struct RunArgs {
   std::vector<std::string> scenarios, predictors, risk_models, deltas_text, budgets_text;
+  std::vector<std::string> controllers;
   std::string risk_temporal;
   std::size_t episodes = 0;
   std::string shard = "0/1";
@@ -88,6 +90,10 @@ sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
       throw UsageError("unknown predictor '" + p + "' (known: " + known + ")");
     }
   if (!a.risk_models.empty()) o.risk_models = a.risk_models;
+  o.controllers = a.controllers;
+  for (const auto& c : o.controllers)
+    if (const auto problem = navigation::validateController({c, {}}); !problem.empty())
+      throw UsageError("--controller: " + problem);
   if (!a.risk_temporal.empty()) {
     if (a.risk_temporal != "any" && a.risk_temporal != "shared-draw")
       throw UsageError("--risk-temporal: unknown temporal model '" + a.risk_temporal.substr(0, 40) +
@@ -145,6 +151,7 @@ pid_t spawnChild(const RunArgs& a, std::size_t index, std::size_t count, const s
   for (const auto& m : a.risk_models) argv.insert(argv.end(), {"--risk-model", m});
   for (const auto& d : a.deltas_text) argv.insert(argv.end(), {"--delta", d});
   for (const auto& d : a.budgets_text) argv.insert(argv.end(), {"--risk-budget", d});
+  for (const auto& c : a.controllers) argv.insert(argv.end(), {"--controller", c});
   if (!a.risk_temporal.empty()) argv.insert(argv.end(), {"--risk-temporal", a.risk_temporal});
   argv.insert(argv.end(),
               {"--episodes", std::to_string(a.episodes), "--shard",
@@ -362,6 +369,10 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
                   "promise per drive, docs/planner.md); replaces the default --delta unless "
                   "--delta is given too")
       ->transform(deltaRange());
+  app->add_option("--controller", a->controllers,
+                  "who drives: planner (the risk-aware planner) and/or the controllers of `covnav "
+                  "controllers` (orca, mpc, dwa, ...; no risk model, no delta); default: the "
+                  "scenario's");
   app->add_option("--risk-temporal", a->risk_temporal,
                   "how a chance constraint adds up over time: any (Boole, every correlation) or "
                   "shared-draw (the chain bound under one persistent error per pedestrian); "

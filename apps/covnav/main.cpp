@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   covnav::apps::addPredictCommand(app, commands);
   covnav::apps::addRiskCommand(app, commands);
   covnav::apps::addPredictorsCommand(app, commands);
+  covnav::apps::addControllersCommand(app, commands);
   covnav::apps::addPlanCommand(app, commands);
   covnav::apps::addRunCommand(app, commands);
   covnav::apps::addReportCommand(app, commands);

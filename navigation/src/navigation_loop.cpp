@@ -41,6 +41,10 @@ std::string NavigationLoopOptions::validate() const {
     os << "the risk budget per drive must be 0 (off) or in (0, 1), got " << risk_budget;
   else if (!(budget_pace > 0.0 && budget_pace <= 100.0))
     os << "the budget pace must be in (0, 100], got " << budget_pace;
+  else if (const std::string c = validateController(controller); !c.empty())
+    os << c;
+  else if (risk_budget > 0.0 && controller.name != "planner")
+    os << "a risk budget per drive needs the planner, not the controller " << controller.name;
   else if (risk_budget > 0.0 && planner.risk.kind != planner::RiskModelKind::kChance)
     os << "a risk budget per drive needs the chance risk model, got " << planner.risk.modelName();
   return os.str();
@@ -57,6 +61,8 @@ NavigationLoop::NavigationLoop(const planner::PlanningWorld& world,
   if (!problem.empty()) throw Error("navigation loop: " + problem);
   needs_future_ = dynamic_cast<const prediction::OraclePredictor*>(predictor_) != nullptr;
   if (options_.risk_budget > 0.0) budget_.emplace(options_.risk_budget, options_.budget_pace);
+  if (options_.controller.name != "planner")
+    controller_ = makeController(options_.controller, options_.planner);
 }
 
 NavigationLoop::NavigationLoop(const planner::PlanningWorld& world,
@@ -131,7 +137,19 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
   settle(t);
   const planner::AppearanceMap* seen = appearances_.empty() ? nullptr : &appearances_;
   const planner::PlanResult* previous = have_last_plan_ ? &last_plan_ : nullptr;
-  if (budget_) {
+  if (controller_) {
+    // The robot's disc with the sub-step inflation of the static check, as the planner's.
+    const auto& r = options_.planner.robot;
+    const double clearance =
+        r.radius_m + 0.5 * r.max_speed_mps * options_.planner.integration_step_s;
+    if (!goal_distance_ || !goal_distance_->builtFor(world_, goal.position_m, clearance))
+      goal_distance_ = std::make_unique<planner::GoalDistance>(world_, goal.position_m, clearance);
+    const ControllerInput in{
+        robot, goal, out.observation, out.predictions, world_, *goal_distance_, options_.period_s};
+    const double c0 = threadCpuMs();
+    out.plan = controller_->act(in);
+    out.plan.timings.total_ms = threadCpuMs() - c0;
+  } else if (budget_) {
     // The least time the drive can still take: the distance to the goal at top speed.
     const double least_s =
         std::max(0.0, (robot.position() - goal.position_m).norm() - goal.tolerance_m) /

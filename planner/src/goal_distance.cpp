@@ -1,4 +1,4 @@
-#include "goal_distance.h"
+#include "covnav/planner/goal_distance.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <queue>
 #include <utility>
 
-namespace covnav::planner::detail {
+namespace covnav::planner {
 
 namespace {
 
@@ -160,4 +160,4 @@ bool GoalDistance::builtFor(const PlanningWorld& world, const Eigen::Vector2d& g
   return &world == world_ && goal_m == goal_ && clearance_m == clearance_m_;
 }
 
-}  // namespace covnav::planner::detail
+}  // namespace covnav::planner

@@ -27,7 +27,7 @@
 #include "covnav/planner/planning_world.h"
 #include "covnav/planner/risk_aware_planner.h"
 #include "covnav/planner/robot_model.h"
-#include "goal_distance.h"
+#include "covnav/planner/goal_distance.h"
 
 namespace covnav::planner::detail {
 

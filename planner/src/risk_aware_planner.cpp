@@ -555,7 +555,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
         options.robot.radius_m + 0.5 * options.robot.max_speed_mps * options.integration_step_s;
     if (!goal_distance_ || !goal_distance_->builtFor(world, goal.position_m, clearance))
       goal_distance_ =
-          std::make_shared<const detail::GoalDistance>(world, goal.position_m, clearance);
+          std::make_shared<const GoalDistance>(world, goal.position_m, clearance);
     problem.goal_distance = goal_distance_.get();
   }
   if (!start.finite()) {

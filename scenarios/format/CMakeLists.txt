@@ -5,5 +5,5 @@
 # (scripts/sanitize.sh, scripts/fuzz.sh) cover it.
 covnav_add_library(NAME scenario_format SOURCES src/scenario.cpp)
 target_link_libraries(covnav_scenario_format
-  PUBLIC covnav::planner
+  PUBLIC covnav::planner covnav::navigation
   PRIVATE yaml-cpp)

@@ -1,4 +1,4 @@
-// The planner's cost-to-go around the static map (detail::GoalDistance) against shortest paths
+// The planner's cost-to-go around the static map (GoalDistance) against shortest paths
 // computed independently.
 #include <gtest/gtest.h>
 
@@ -6,9 +6,9 @@
 #include <random>
 
 #include "covnav/planner/planning_world.h"
-#include "goal_distance.h"
+#include "covnav/planner/goal_distance.h"
 
-namespace covnav::planner::detail {
+namespace covnav::planner {
 namespace {
 
 TEST(GoalDistance, IsTheStraightLineInOpenSpace) {
@@ -78,4 +78,4 @@ TEST(GoalDistance, AnEnclosedGoalFallsBackToTheStraightLine) {
 }
 
 }  // namespace
-}  // namespace covnav::planner::detail
+}  // namespace covnav::planner

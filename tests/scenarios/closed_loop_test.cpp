@@ -255,6 +255,51 @@ TEST(ClosedLoop, ARiskBudgetPerDriveIsAllocatedOverTheDrive) {
   EXPECT_NE(e.validate().find("risk budget"), std::string::npos);
 }
 
+// A controller drives the same loop: the same contacts, report columns and files, no promise;
+// its rows stay apart from the planner's, and `covnav run` runs each controller once per
+// predictor and episode.
+TEST(ClosedLoop, AControllerDrivesTheSameLoopWithoutAPromise) {
+  const Scenario s = parseScenario(hall(6, kEpisodes), "hall.yaml", ".");
+  ClosedLoopOptions o = fastOptions(s, "cv");
+  o.controller.name = "mpc";
+  const EpisodeResult r = ClosedLoopRunner(s, o).run(0);
+  EXPECT_NE(r.status, EpisodeStatus::kError) << r.message;
+  EXPECT_EQ(r.controller, "mpc");
+  EXPECT_EQ(r.risk_model, "none");
+  EXPECT_FALSE(r.has_promise);
+  EXPECT_TRUE(std::isnan(r.delta));
+  EXPECT_EQ(r.promised_risk, 0.0);
+  ASSERT_FALSE(r.cycle_log.empty());
+  EXPECT_EQ(r.cycle_log.front().status, "solved");
+  EXPECT_GE(r.cycle_log.front().planning_ms, 0.0);
+  const EpisodeResult back = episodeFromJson(episodeToJson(r), "x:1");
+  EXPECT_EQ(back.controller, "mpc");
+  EpisodeResult planner_row = ClosedLoopRunner(s, fastOptions(s, "cv")).run(0);
+  EXPECT_EQ(planner_row.controller, "planner");
+  EXPECT_NE(episodeKey(planner_row), episodeKey(r));
+  const auto rows = aggregateEpisodes({r, planner_row});
+  ASSERT_EQ(rows.size(), 2u);
+  const std::string md = resultsMarkdown(rows);
+  EXPECT_NE(md.find("| mpc (cv) |"), std::string::npos) << md;
+
+  EvaluationOptions e;
+  e.scenario_files = {"hall.yaml"};
+  e.predictors = {"cv"};
+  e.controllers = {"planner", "orca"};
+  e.risk_models = {"chance", "margin:0.3"};
+  e.episodes = 2;
+  EXPECT_EQ(e.validate(), "");
+  const auto tasks = evaluationTasks(e, {s});
+  ASSERT_EQ(tasks.size(), 6u);  // orca: 2; the planner: 2 per risk model
+  EXPECT_EQ(tasks[0].controller, "orca");
+  EXPECT_EQ(tasks[0].risk_model, "none");
+  EXPECT_TRUE(std::isnan(tasks[0].delta));
+  EXPECT_EQ(taskLoopOptions(e, s, tasks[0]).controller.name, "orca");
+  EXPECT_EQ(tasks[2].controller, "planner");
+  e.controllers = {"pid"};
+  EXPECT_NE(e.validate().find("unknown controller"), std::string::npos);
+}
+
 /// Everything of a result but the latencies (which are measured, not replayed).
 std::string withoutTimings(EpisodeResult r) {
   for (auto& c : r.cycle_log) c.prediction_ms = c.planning_ms = c.refine_ms = 0.0;

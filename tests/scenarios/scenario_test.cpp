@@ -106,6 +106,27 @@ TEST(Scenario, RiskBudgetPerDriveParsesAndRoundTrips) {
         << bad;
 }
 
+TEST(Scenario, ControllerParsesAndRoundTrips) {
+  const Scenario d = parseScenario(kValid, "s.yaml", ".");
+  EXPECT_EQ(d.controller.name, "planner");
+  EXPECT_EQ(scenarioToYaml(d).find("controller"), std::string::npos);  // the planner: not written
+  const Scenario s = parseScenario(
+      replaceOnce(kValid, "delta: 0.05", "delta: 0.05\ncontroller: {name: orca, time_horizon_s: 3}"),
+      "s.yaml", ".");
+  EXPECT_EQ(s.controller.name, "orca");
+  EXPECT_DOUBLE_EQ(s.controller.params.at("time_horizon_s"), 3.0);
+  const Scenario again = parseScenario(scenarioToYaml(s), "again.yaml", ".");
+  EXPECT_EQ(again.controller.name, "orca");
+  EXPECT_DOUBLE_EQ(again.controller.params.at("time_horizon_s"), 3.0);
+  EXPECT_NE(errorOf(replaceOnce(kValid, "delta: 0.05", "delta: 0.05\ncontroller: {name: pid}"))
+                .find("unknown controller 'pid'"),
+            std::string::npos);
+  EXPECT_NE(errorOf(replaceOnce(kValid, "delta: 0.05",
+                                "delta: 0.05\ncontroller: {name: orca, horizon: 3}"))
+                .find("unknown parameter 'horizon'"),
+            std::string::npos);
+}
+
 TEST(Scenario, ErrorsNameFileLineAndKey) {
   // Unknown key at the top level, on line 2.
   EXPECT_NE(errorOf(replaceOnce(kValid, "name: test", "nmae: test")).find("s.yaml:2: 'nmae'"),

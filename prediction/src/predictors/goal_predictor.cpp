@@ -41,4 +41,20 @@ std::unique_ptr<GoalPredictor> createGoalPredictor(const std::string& kind,
   throw Error("unknown goal predictor kind '" + kind + "' (known: cv, transformer)");
 }
 
+std::vector<Eigen::Vector2d> trueEndpointGoals(const Observation& observation,
+                                               const std::vector<core::AgentTrack>& future) {
+  if (future.size() != observation.agents.size()) {
+    throw Error("social force: the future holds " + std::to_string(future.size()) + " tracks for " +
+                std::to_string(observation.agents.size()) + " agents");
+  }
+  std::vector<Eigen::Vector2d> goals = ConstantVelocityGoal().predictGoals(observation);
+  const double t_goal = observation.t0_s + observation.horizon_steps * observation.dt_s;
+  const double tol = 1e-6 * observation.dt_s;
+  for (std::size_t i = 0; i < future.size(); ++i) {
+    const auto& f = future[i];
+    if (!f.empty() && std::abs(f.t_s.back() - t_goal) <= tol) goals[i] = f.p_world.back();
+  }
+  return goals;
+}
+
 }  // namespace covnav::prediction

@@ -267,7 +267,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
   if (!doc.IsMap()) fail(root, "a scenario file is a YAML mapping");
   checkKeys(root, doc,
             {"covnav_scenario", "name", "map", "robot", "start", "goal", "episodes", "delta",
-             "risk_budget", "predictor", "planner", "crowd"});
+             "risk_budget", "controller", "predictor", "planner", "crowd"});
   Scenario s;
   s.path = name;
   {
@@ -407,6 +407,19 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     s.risk_budget = number(bc, doc["risk_budget"]);
     if (!(s.risk_budget > 0.0 && s.risk_budget < 1.0))
       fail(bc, "risk_budget (the risk of a whole drive) must be in (0, 1)");
+  }
+  if (doc["controller"].IsDefined()) {
+    const YAML::Node c = doc["controller"];
+    const Ctx cc = at(root, c, "controller");
+    if (!c.IsMap()) fail(cc, "controller is a mapping {name: N, <parameter>: value, ...}");
+    s.controller.name = text(at(cc, c["name"], "name"), required(cc, c, "name"));
+    for (const auto& kv : c) {
+      const std::string key = kv.first.as<std::string>();
+      if (key == "name") continue;
+      s.controller.params[key] = number(at(cc, kv.second, key.c_str()), kv.second);
+    }
+    const std::string problem = navigation::validateController(s.controller);
+    if (!problem.empty()) fail(cc, problem);
   }
   if (doc["predictor"].IsDefined()) {
     const YAML::Node p = doc["predictor"];
@@ -576,6 +589,11 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
   }
   os << "delta: " << num(s.planner.delta) << "\n";
   if (s.risk_budget > 0.0) os << "risk_budget: " << num(s.risk_budget) << "\n";
+  if (s.controller.name != "planner") {
+    os << "controller: {name: " << s.controller.name;
+    for (const auto& [k, v] : s.controller.params) os << ", " << k << ": " << num(v);
+    os << "}\n";
+  }
   os << "predictor: {name: " << s.predictor;
   if (!s.model_set.empty()) os << ", model_set: " << s.model_set;
   const planner::PlannerOptions& p = s.planner;

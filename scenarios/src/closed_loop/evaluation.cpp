@@ -53,6 +53,11 @@ std::string EvaluationOptions::validate() const {
         os << "a risk budget per drive must be in (0, 1), got " << d;
         break;
       }
+    for (const auto& c : controllers)
+      if (const std::string problem = navigation::validateController({c, {}}); !problem.empty()) {
+        os << problem;
+        break;
+      }
     for (const auto& m : risk_models) {
       planner::CrowdRiskOptions r;
       try {
@@ -75,6 +80,18 @@ std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& o,
         o.episodes == 0 ? s.episodes.size() : std::min(o.episodes, s.episodes.size());
     const std::vector<std::string> predictors =
         o.predictors.empty() ? std::vector<std::string>{s.predictor} : o.predictors;
+    const std::vector<std::string> controllers =
+        o.controllers.empty() ? std::vector<std::string>{s.controller.name} : o.controllers;
+    for (const auto& c : controllers) {
+      if (c == "planner") continue;
+      for (const auto& p : predictors)
+        for (std::size_t e = 0; e < n; ++e) {
+          EvaluationTask t{si, p, "none", std::numeric_limits<double>::quiet_NaN(), e};
+          t.controller = c;
+          out.push_back(t);
+        }
+    }
+    if (std::find(controllers.begin(), controllers.end(), "planner") == controllers.end()) continue;
     for (const auto& p : predictors) {
       // `none` plans against static obstacles only: no risk model, no delta, one run.
       const std::vector<std::string> models =
@@ -112,6 +129,17 @@ ClosedLoopOptions taskLoopOptions(const EvaluationOptions& o, const Scenario& s,
                                   const EvaluationTask& t) {
   ClosedLoopOptions lo = closedLoopOptionsFor(s);
   lo.predictor = t.predictor;
+  if (t.controller != lo.controller.name) lo.controller = {t.controller, {}};
+  if (t.controller != "planner") {
+    // A controller has no risk model or delta: the planner's defaults stay (they are not used).
+    lo.models_dir = o.models_dir;
+    lo.data_root = o.data_root;
+    lo.motion = o.motion;
+    lo.seed = o.seed;
+    lo.record_trace = o.replays;
+    lo.risk_budget = 0.0;
+    return lo;
+  }
   lo.models_dir = o.models_dir;
   lo.data_root = o.data_root;
   lo.planner.risk.parseModel(t.risk_model);
@@ -138,6 +166,10 @@ std::string deltaText(const EvaluationTask& t) {
   std::ostringstream os;
   os << (t.per_drive ? "budget" : "") << t.delta;
   return os.str();
+}
+
+std::string methodText(const EvaluationTask& t) {
+  return t.controller == "planner" ? t.risk_model + "_" + deltaText(t) : t.controller;
 }
 
 std::string fileSafe(std::string s) {
@@ -215,10 +247,11 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
     probe.episode = t.episode;
     probe.predictor = t.predictor;
     probe.risk_model = recordedRiskModel(lo);  // as the runner records it
+    probe.controller = lo.controller.name;
     probe.delta = t.delta;
     probe.motion = pedestrianMotionName(o.motion);
     if (done.count(episodeKey(probe))) continue;
-    const std::string group = s.name + "|" + t.predictor + "|" + t.risk_model + "|" + deltaText(t);
+    const std::string group = s.name + "|" + t.predictor + "|" + methodText(t);
     if (group != runner_key) {
       runner.reset();
       runner = std::make_unique<ClosedLoopRunner>(s, lo);
@@ -226,8 +259,8 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
     }
     EpisodeResult r = runner->run(t.episode);
     if (o.replays && (replayed_groups.insert(group).second || r.collision)) {
-      const std::string stem = fileSafe(s.name + "_" + t.predictor + "_" + t.risk_model + "_" +
-                                        deltaText(t) + "_ep" + std::to_string(t.episode)) +
+      const std::string stem = fileSafe(s.name + "_" + t.predictor + "_" + methodText(t) + "_ep" +
+                                        std::to_string(t.episode)) +
                                (r.collision ? "_collision" : "");
       writeReplayHtml((fs::path(replay_dir) / (stem + ".html")).string(), s, r);
       writeEpisodeSvg((fs::path(replay_dir) / (stem + ".svg")).string(), s, r);

@@ -48,6 +48,7 @@ void episodeFields(R& r, V&& v) {
   v("replaces_agent", r.replaces_agent);
   v("predictor", r.predictor);
   v("risk_model", r.risk_model);
+  v("controller", r.controller);
   v("delta", r.delta);
   v("risk_budget", r.risk_budget);
   v("oracle", r.oracle);
@@ -85,7 +86,7 @@ void episodeFields(R& r, V&& v) {
 bool optionalField(const char* k) {
   const std::string name = k;
   return name == "replaces_agent" || name == "final_distance_m" || name == "robot" ||
-         name == "risk_budget" || name == "allocation";
+         name == "risk_budget" || name == "allocation" || name == "controller";
 }
 
 /// Millimetres, milliradians, mm/s, milliseconds: what a robot state needs, and a third of the
@@ -281,8 +282,13 @@ std::string fmtDelta(double d) {
 
 using GroupKey = std::tuple<std::string, std::string, std::string, std::string, std::string>;
 
+/// The risk model, and the controller when it is not the planner (a row of its own).
+std::string modelAndController(const EpisodeResult& e) {
+  return e.controller == "planner" ? e.risk_model : e.risk_model + "|" + e.controller;
+}
+
 GroupKey methodKey(const EpisodeResult& e) {
-  return {e.predictor, e.risk_model, fmtDelta(e.delta), e.motion, ""};
+  return {e.predictor, modelAndController(e), fmtDelta(e.delta), e.motion, ""};
 }
 
 }  // namespace
@@ -308,7 +314,7 @@ EpisodeResult episodeFromJson(const std::string& line, const std::string& where)
 
 std::string episodeKey(const EpisodeResult& r) {
   std::ostringstream os;
-  os << r.scenario << "|" << r.episode << "|" << r.predictor << "|" << r.risk_model << "|"
+  os << r.scenario << "|" << r.episode << "|" << r.predictor << "|" << modelAndController(r) << "|"
      << fmtDelta(r.delta) << "|" << r.motion;
   return os.str();
 }
@@ -457,6 +463,7 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
     row.scenario = std::get<4>(key);
     row.predictor = f.predictor;
     row.risk_model = f.risk_model;
+    row.controller = f.controller;
     row.delta = f.delta;
     row.motion = f.motion;
     row.oracle = f.oracle;
@@ -638,6 +645,7 @@ std::string resultsJson(const std::vector<ResultRow>& rows) {
     o["scenario"] = r.scenario;
     o["predictor"] = r.predictor;
     o["risk_model"] = r.risk_model;
+    o["controller"] = r.controller;
     o["delta"] = num(r.delta);
     o["motion"] = r.motion;
     o["oracle"] = r.oracle;
@@ -724,6 +732,11 @@ std::string fixed(double x, int digits) {
 }
 
 std::string method(const ResultRow& r) {
+  if (r.controller != "planner") {
+    std::string m = r.controller + " (" + r.predictor + ")";
+    if (r.motion != "replay") m += " [" + r.motion + "]";
+    return m;
+  }
   std::string m = r.predictor;
   if (r.risk_model != "chance") m += " + " + r.risk_model;
   if (r.oracle && r.predictor.find("oracle") == std::string::npos) m += " (oracle)";

@@ -73,6 +73,7 @@ std::string ClosedLoopOptions::validate() const {
   loop.period_s = replan_period_s;
   loop.risk_budget = risk_budget;
   loop.budget_pace = budget_pace;
+  loop.controller = controller;
   const std::string p = loop.validate();
   if (!p.empty())
     os << p;
@@ -96,10 +97,12 @@ ClosedLoopOptions closedLoopOptionsFor(const Scenario& s) {
   o.planner = s.planner;
   o.planner.robot = s.robot;
   o.risk_budget = s.risk_budget;
+  o.controller = s.controller;
   return o;
 }
 
 std::string recordedRiskModel(const ClosedLoopOptions& o) {
+  if (o.controller.name != "planner") return "none";
   std::string name = o.planner.risk.modelName();
   if (o.planner.risk.kind == planner::RiskModelKind::kChance &&
       o.planner.risk.temporal != planner::TemporalModel::kAny)
@@ -204,8 +207,9 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   r.motion = pedestrianMotionName(options_.motion);
   // The set model promises alpha per agent and grid instant instead of delta per plan.
   const bool set_model = options_.planner.risk.kind == planner::RiskModelKind::kSet;
+  r.controller = options_.controller.name;
   r.has_promise = (options_.planner.risk.kind == planner::RiskModelKind::kChance || set_model) &&
-                  options_.predictor != kNoPredictorName;
+                  options_.predictor != kNoPredictorName && r.controller == "planner";
   if (r.has_promise && !set_model) r.delta = options_.planner.delta;
   if (r.has_promise && options_.risk_budget > 0.0) r.delta = r.risk_budget = options_.risk_budget;
   r.start_time_s = e.start_time_s;
@@ -217,6 +221,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   lo.period_s = options_.replan_period_s;
   lo.risk_budget = options_.risk_budget;
   lo.budget_pace = options_.budget_pace;
+  lo.controller = options_.controller;
   // A tracker holds an agent for one step of its own rate (biwi_eth: 0.667 s).
   lo.presence_s = std::max(lo.prediction_dt_s, crowd_.dt_s) + 1e-6;
   // An online-adaptive predictor starts every episode fresh and learns from what that episode

@@ -11,6 +11,7 @@
 
 #include "covnav/core/agent_track.h"
 #include "covnav/core/predicted_trajectory.h"
+#include "covnav/navigation/controller.h"
 #include "covnav/navigation/risk_budget.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/planner/risk_aware_planner.h"
@@ -38,6 +39,11 @@ struct NavigationLoopOptions {
   /// The allocation's pace (RiskBudget): 1 spreads the budget over the least time the drive can
   /// still take; larger spends it sooner.
   double budget_pace = 1.0;
+  /// Who turns the predictions into controls: the risk-aware planner (default) or a controller
+  /// people run instead (docs/controllers.md; makeController), with the same robot, limits and
+  /// propagation step. A controller makes no probabilistic promise (a risk budget needs the
+  /// planner).
+  ControllerSettings controller;
   /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
@@ -93,6 +99,9 @@ class NavigationLoop final {
   NavigationLoop(const NavigationLoop&) = delete;
   NavigationLoop& operator=(const NavigationLoop&) = delete;
 
+  /// The controller in use (nullptr: the planner).
+  const Controller* controller() const { return controller_.get(); }
+
   /// One cycle at robot.t_s (an online predictor first learns from the matured predictions of
   /// earlier cycles). The last cycle's plan is the planner's warm start (its remainder is one
   /// candidate: RiskAwarePlanner::plan's `previous`). Cycles must come in time order. Throws
@@ -143,6 +152,8 @@ class NavigationLoop final {
   NavigationLoopOptions options_;
   bool needs_future_ = false;
   planner::RiskAwarePlanner planner_;
+  std::unique_ptr<Controller> controller_;                ///< null: the planner plans
+  std::unique_ptr<planner::GoalDistance> goal_distance_;  ///< the controller's way to the goal
   planner::PlanResult last_plan_;  ///< the plan being executed (warm start of the next cycle)
   bool have_last_plan_ = false;
   bool settled_ = false;  ///< last_plan_'s execution has been charged

@@ -14,9 +14,7 @@
 
 namespace covnav::planner {
 
-namespace detail {
 class GoalDistance;
-}
 
 /// Where the robot should go: a disc around a point.
 struct PlanGoal {
@@ -197,7 +195,7 @@ class RiskAwarePlanner final {
 
  private:
   /// The cost-to-go field of the last goal planned to (PlannerOptions::geodesic_cost_to_go).
-  mutable std::shared_ptr<const detail::GoalDistance> goal_distance_;
+  mutable std::shared_ptr<const GoalDistance> goal_distance_;
 };
 
 /// Restarts OMPL's process-wide stream of generator seeds at `seed` (0 is taken as 1), so that

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "covnav/core/agent_track.h"
 #include "covnav/prediction/observation.h"
 
 namespace covnav::prediction {
@@ -42,5 +43,10 @@ class ConstantVelocityGoal final : public GoalPredictor {
 /// Throws covnav::Error naming the file when a model is missing or invalid.
 std::unique_ptr<GoalPredictor> createGoalPredictor(const std::string& kind,
                                                    const PredictorConfig& config);
+
+/// Each agent's true position at the horizon t0 + horizon_steps * dt where its future reaches
+/// it, else its constant-velocity goal (ConstantVelocityGoal). Oracle goals: they read the future.
+std::vector<Eigen::Vector2d> trueEndpointGoals(const Observation& observation,
+                                               const std::vector<core::AgentTrack>& future);
 
 }  // namespace covnav::prediction

@@ -8,6 +8,7 @@
 
 #include "covnav/core/obstacles.h"
 #include "covnav/core/scene.h"
+#include "covnav/navigation/controller.h"
 #include "covnav/planner/risk_aware_planner.h"
 
 namespace covnav::scenarios {
@@ -60,6 +61,9 @@ struct Scenario {
   /// `risk_budget`: one promise per drive (navigation::RiskBudget), in (0, 1); 0 (absent): a
   /// delta per plan.
   double risk_budget = 0.0;
+  /// `controller: {name: N, <parameter>: value, ...}`: who drives the closed loop (the planner
+  /// when absent; docs/controllers.md).
+  navigation::ControllerSettings controller;
   std::string predictor = "cv";
   std::string model_set;  ///< empty: the crowd's scene (its split) for recorded, all5 otherwise
   CrowdSource crowd;

@@ -25,6 +25,11 @@ struct EvaluationOptions {
   /// chance-model task with that budget for the whole drive instead of a delta per plan (the
   /// episodes' delta is the budget, their risk model "... per-drive"). Empty: none.
   std::vector<double> risk_budgets;
+  /// Who drives (navigation::controllerInfos()): "planner" runs the risk models, deltas and
+  /// budgets above; a controller runs once per predictor and episode (no risk model, no delta),
+  /// with the scenario's controller parameters when it names the same controller. Empty = each
+  /// scenario's own (the planner when it names none).
+  std::vector<std::string> controllers;
   /// How a chance constraint adds up over time, "any" or "shared-draw" (planner::TemporalModel);
   /// empty = each scenario's own. Recorded in the episodes' risk_model ("chance shared-draw").
   std::string risk_temporal;
@@ -58,10 +63,11 @@ struct EvaluationTask {
   double delta = std::numeric_limits<double>::quiet_NaN();  ///< NaN: runs without a delta
   std::size_t episode = 0;
   bool per_drive = false;  ///< delta is the drive's risk budget (EvaluationOptions::risk_budgets)
+  std::string controller = "planner";
 };
 
-/// The whole task list in its fixed order (scenario, predictor, risk model, delta then budget,
-/// episode), the
+/// The whole task list in its fixed order (scenario, controller, predictor, risk model, delta
+/// then budget, episode), the
 /// same in every shard; shardTasks() then keeps every shard_count-th one.
 std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& options,
                                             const std::vector<Scenario>& scenarios);

@@ -16,7 +16,7 @@ std::string episodeToJson(const EpisodeResult& result);
 EpisodeResult episodeFromJson(const std::string& line, const std::string& where);
 
 /// What identifies an episode's result across shards and reruns: scenario, episode, predictor,
-/// risk model, delta and pedestrian motion.
+/// risk model (and controller, when not the planner), delta and pedestrian motion.
 std::string episodeKey(const EpisodeResult& result);
 
 /// Reads every `episodes*.jsonl` and `episodes*.jsonl.gz` file in the folders (not recursive),
@@ -53,6 +53,7 @@ struct ResultRow {
   std::string scenario;
   std::string predictor;
   std::string risk_model;
+  std::string controller = "planner";  ///< EpisodeResult::controller
   double delta = std::numeric_limits<double>::quiet_NaN();  ///< NaN: margin model or `none`
   std::string motion;
   bool oracle = false;

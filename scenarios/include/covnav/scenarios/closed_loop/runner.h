@@ -51,6 +51,9 @@ struct ClosedLoopOptions {
   /// the risk budget of each drive, allocated over its cycles instead of planner.delta per plan.
   double risk_budget = 0.0;
   double budget_pace = 1.0;      ///< navigation::NavigationLoopOptions::budget_pace
+  /// Who drives: the planner (default) or a controller (navigation::makeController), with the
+  /// same robot and loop. A controller's episodes make no promise.
+  navigation::ControllerSettings controller;
   double replan_period_s = 0.4;  ///< one cycle: observe, predict, plan
   double control_step_s = 0.1;   ///< the plan's control is applied and checked at this step
   /// Success: the goal reached within time_limit_factor x (straight-line distance / v_max).
@@ -73,7 +76,7 @@ ClosedLoopOptions closedLoopOptionsFor(const Scenario& scenario);
 
 /// The risk model an episode records (EpisodeResult::risk_model): the model's name, the chance
 /// model's temporal model when it is not `any` ("chance shared-draw"), and " per-drive" with a
-/// risk budget.
+/// risk budget; "none" for a controller (it has no risk model).
 std::string recordedRiskModel(const ClosedLoopOptions& options);
 
 /// How one episode ended.
@@ -147,7 +150,9 @@ struct EpisodeResult {
   /// crowd), -1 for none (Episode::replaces_agent).
   int replaces_agent = -1;
   std::string predictor;
-  std::string risk_model = "chance";  ///< planner::CrowdRiskOptions::modelName()
+  std::string risk_model = "chance";  ///< planner::CrowdRiskOptions::modelName(); "none": a controller
+  /// Who drove (ClosedLoopOptions::controller): "planner", or a controller's name.
+  std::string controller = "planner";
   /// The bound every plan was made under; NaN where it means nothing (margin model, `none`).
   /// With a risk budget per drive (risk_model "... per-drive"): the budget.
   double delta = std::numeric_limits<double>::quiet_NaN();

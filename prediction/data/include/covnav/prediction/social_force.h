@@ -118,11 +118,6 @@ struct SfmScene {
 SfmScene makeSfmScene(const SocialForceParams& params, const Observation& observation,
                       const std::vector<Eigen::Vector2d>& goals);
 
-/// Each agent's true position at the horizon t0 + horizon_steps * dt where its future reaches
-/// it, else its constant-velocity goal (ConstantVelocityGoal). Oracle goals: they read the future.
-std::vector<Eigen::Vector2d> trueEndpointGoals(const Observation& observation,
-                                               const std::vector<core::AgentTrack>& future);
-
 /// Rolls every agent forward `steps` steps of dt_s (doubles): positions [agent][step], step k at
 /// t0 + (k + 1) * dt_s.
 std::vector<std::vector<Eigen::Vector2d>> rolloutSocialForce(

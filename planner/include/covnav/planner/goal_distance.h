@@ -1,5 +1,6 @@
 #pragma once
-// Private: the planner's cost-to-go around the static map (a navigation function).
+// The planner's cost-to-go around the static map (a navigation function); the controllers of
+// covnav::navigation steer by it too.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -7,7 +8,7 @@
 
 #include "covnav/planner/planning_world.h"
 
-namespace covnav::planner::detail {
+namespace covnav::planner {
 
 /// The length of the shortest path to the goal that keeps the robot's disc clear of the static
 /// obstacles and inside the map: Dijkstra from the goal over a grid of `cell_m` cells whose
@@ -52,4 +53,4 @@ class GoalDistance final {
   std::vector<std::int32_t> parent_;  ///< the next cell towards the goal; -1 at a seed
 };
 
-}  // namespace covnav::planner::detail
+}  // namespace covnav::planner

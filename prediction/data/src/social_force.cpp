@@ -5,7 +5,6 @@
 #include <variant>
 
 #include "covnav/core/error.h"
-#include "covnav/prediction/goal_predictor.h"
 
 namespace covnav::prediction {
 
@@ -132,22 +131,6 @@ SfmScene makeSfmScene(const SocialForceParams& params, const Observation& observ
     }
   }
   return scene;
-}
-
-std::vector<Eigen::Vector2d> trueEndpointGoals(const Observation& observation,
-                                               const std::vector<core::AgentTrack>& future) {
-  if (future.size() != observation.agents.size()) {
-    throw Error("social force: the future holds " + std::to_string(future.size()) + " tracks for " +
-                std::to_string(observation.agents.size()) + " agents");
-  }
-  std::vector<Eigen::Vector2d> goals = ConstantVelocityGoal().predictGoals(observation);
-  const double t_goal = observation.t0_s + observation.horizon_steps * observation.dt_s;
-  const double tol = 1e-6 * observation.dt_s;
-  for (std::size_t i = 0; i < future.size(); ++i) {
-    const auto& f = future[i];
-    if (!f.empty() && std::abs(f.t_s.back() - t_goal) <= tol) goals[i] = f.p_world.back();
-  }
-  return goals;
 }
 
 std::vector<std::vector<Eigen::Vector2d>> rolloutSocialForce(
