@@ -531,4 +531,16 @@ core::GaussianMixture2 CrowdRisk::distributionAt(std::size_t agent, double t_s) 
   return core::GaussianMixture2(std::move(out));
 }
 
+Eigen::Vector2d CrowdRisk::meanAt(std::size_t agent, double t_s) const {
+  thread_local std::vector<Component> comps;
+  componentsAt(agents_.at(agent), t_s, &comps);
+  double w = 0.0, x = 0.0, y = 0.0;
+  for (const auto& c : comps) {
+    w += c.w;
+    x += c.w * c.mx;
+    y += c.w * c.my;
+  }
+  return w > 0.0 ? Eigen::Vector2d(x / w, y / w) : Eigen::Vector2d::Zero();
+}
+
 }  // namespace covnav::planner

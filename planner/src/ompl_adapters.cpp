@@ -352,6 +352,23 @@ double appearanceExposure(const Problem& problem, const RobotState& a, const Rob
   return dt * problem.appearances->rate(0.5 * (a.position() + b.position()), reach);
 }
 
+double proximityExposure(const Problem& problem, const RobotState& a, const RobotState& b) {
+  const PlannerOptions& opt = *problem.options;
+  if (!(opt.proximity.weight_s > 0.0) || problem.risk == nullptr) return 0.0;
+  const double t_end = std::min(b.t_s, problem.t_end);
+  const double dt = t_end - a.t_s;
+  if (!(dt > 0.0)) return 0.0;
+  const double tm = 0.5 * (a.t_s + t_end);
+  const Eigen::Vector2d p = 0.5 * (a.position() + b.position());
+  const double contact = opt.robot.radius_m + opt.risk.pedestrian_radius_m;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < problem.risk->size(); ++i) {
+    const double gap = (p - problem.risk->meanAt(i, tm)).norm() - contact;
+    sum += std::exp(-std::max(0.0, gap) / opt.proximity.range_m);
+  }
+  return dt * sum;
+}
+
 double brakingRiskFrom(const Problem& problem, const FullState& s) {
   const PlannerOptions& opt = *problem.options;
   const double step = opt.propagation_step_s;
@@ -428,6 +445,8 @@ ob::Cost RiskTimeObjective::motionCost(const ob::State* s1, const ob::State* s2)
              opt.effort_weight * (b.effort - a.effort) + potential(b) - potential(a);
   if (problem_.appearances != nullptr)
     c += opt.appearance.weight_s * appearanceExposure(problem_, a.robot, b.robot);
+  if (opt.proximity.weight_s > 0.0)
+    c += opt.proximity.weight_s * proximityExposure(problem_, a.robot, b.robot);
   return ob::Cost(std::max(0.0, c));
 }
 

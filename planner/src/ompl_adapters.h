@@ -24,10 +24,10 @@
 #include "budget_clock.h"
 #include "covnav/planner/appearance_map.h"
 #include "covnav/planner/crowd_risk.h"
+#include "covnav/planner/goal_distance.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/planner/risk_aware_planner.h"
 #include "covnav/planner/robot_model.h"
-#include "covnav/planner/goal_distance.h"
 
 namespace covnav::planner::detail {
 
@@ -128,6 +128,10 @@ bool stateValid(const Problem& problem, const FullState& s);
 /// time between them); 0 without a map or with PlannerOptions::appearance.weight_s == 0. A cost
 /// only, never part of the promise.
 double appearanceExposure(const Problem& problem, const RobotState& a, const RobotState& b);
+/// The proximity integral of a motion from a to b (PlannerOptions::proximity): its duration
+/// within the horizon times the sum over agents of exp(-gap / range) at its midpoint; 0 when the
+/// weight is 0.
+double proximityExposure(const Problem& problem, const RobotState& a, const RobotState& b);
 
 /// Commit mode's contingency: the Boole sum of the bounds of braking at full deceleration from s
 /// until the robot stands (or the horizon ends); +infinity when that touches the static map.

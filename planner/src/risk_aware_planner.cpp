@@ -172,12 +172,16 @@ std::vector<RobotState> robotStates(const Rollout& r) {
 /// The objective of a rollout under the problem's cost-to-go.
 double rolloutCost(const detail::Problem& problem, const Rollout& r) {
   const std::vector<RobotState> states = robotStates(r);
-  double exposure = 0.0;
+  double exposure = 0.0, proximity = 0.0;
   if (problem.appearances != nullptr)
     for (std::size_t k = 0; k + 1 < states.size(); ++k)
       exposure += detail::appearanceExposure(problem, states[k], states[k + 1]);
+  if (problem.options->proximity.weight_s > 0.0)
+    for (std::size_t k = 0; k + 1 < states.size(); ++k)
+      proximity += detail::proximityExposure(problem, states[k], states[k + 1]);
   return costWithToGo(states, r.controls, rolloutRisk(r), problem.toGoal(states.back().position()),
-                      *problem.options, exposure);
+                      *problem.options, exposure) +
+         problem.options->proximity.weight_s * proximity;
 }
 
 void fillResult(const detail::Problem& problem, const Rollout& r, PlanResult* result) {
@@ -326,6 +330,39 @@ std::vector<RobotControl> candidateControls(const detail::Problem& problem, cons
   return out;
 }
 
+/// A constant (speed, yaw rate) arc for PlannerOptions::arc_candidates_s (the speed reached as the
+/// acceleration limit allows), then candidateControls toward the goal at top speed until the
+/// horizon.
+std::vector<RobotControl> arcThenGoalControls(const detail::Problem& problem,
+                                              const RobotState& start, double speed_mps,
+                                              double yaw_rate_rps) {
+  const PlannerOptions& opt = *problem.options;
+  const double step = opt.propagation_step_s;
+  const int n = std::max(1, static_cast<int>(std::ceil((problem.t_end - start.t_s) / step - 1e-9)));
+  const int n_arc =
+      std::min(n, std::max(1, static_cast<int>(std::lround(opt.arc_candidates_s / step))));
+  std::vector<RobotControl> out;
+  RobotState s = start;
+  for (int k = 0; k < n_arc; ++k) {
+    RobotControl u{(speed_mps - s.v_mps) / step, yaw_rate_rps};
+    if (opt.robot.kind == RobotKind::kDoubleIntegrator) {
+      const double heading = std::atan2(s.vy_mps, s.vx_mps) + yaw_rate_rps * step;
+      u = {(speed_mps * std::cos(heading) - s.vx_mps) / step,
+           (speed_mps * std::sin(heading) - s.vy_mps) / step};
+    }
+    u = clampControl(opt.robot, u);
+    out.push_back(u);
+    s = propagate(opt.robot, s, u, step, opt.integration_step_s);
+  }
+  if (n_arc < n) {
+    const std::vector<RobotControl> rest =
+        candidateControls(problem, s, problem.goal.position_m, opt.robot.max_speed_mps, 1e9);
+    out.insert(out.end(), rest.begin(), rest.end());
+  }
+  out.resize(static_cast<std::size_t>(n));
+  return out;
+}
+
 /// The remainder of the previous plan from start.t_s on, then braking until the horizon; empty
 /// when there is no previous plan or its span does not contain start.t_s.
 std::vector<RobotControl> continuationControls(const detail::Problem& problem,
@@ -352,7 +389,8 @@ std::vector<RobotControl> continuationControls(const detail::Problem& problem,
 
 /// The best valid rollout among the candidate library: via-points on the start-goal line's
 /// normal at its middle (0, +-1.5 m) times speeds (1, 0.5) x v_max times stopping distances
-/// (none, 1 m, 2.5 m), plus braking and the previous plan's continuation: 19 or 20 rollouts.
+/// (none, 1 m, 2.5 m), plus braking and the previous plan's continuation: 19 or 20 rollouts;
+/// with PlannerOptions::arc_candidates_s 15 constant (speed, yaw-rate) arcs more.
 /// Every candidate is checked exactly like the tree's motions.
 bool bestCandidate(const detail::Problem& problem, const RobotState& start,
                    const std::vector<RobotControl>& continuation, Rollout* best,
@@ -385,6 +423,11 @@ bool bestCandidate(const detail::Problem& problem, const RobotState& start,
                     candidateControls(problem, start, via, f * opt.robot.max_speed_mps, stop)));
       }
     }
+  }
+  if (opt.arc_candidates_s > 0.0) {
+    for (double v : {0.4, 0.8, 1.2})
+      for (double w : {0.0, 0.6, -0.6, 1.2, -1.2})
+        consider(rollout(problem, start, arcThenGoalControls(problem, start, v, w)));
   }
   consider(brakingRollout(problem, start));
   // The plan being executed keeps its place unless another is cheaper by the commitment.
@@ -445,6 +488,12 @@ std::string PlannerOptions::validate() const {
     os << "commitment must be in [0, 100] s, got " << commitment_s;
   else if (!(commit_s >= 0.0 && commit_s <= horizon_s))
     os << "the committed segment must be in [0, horizon] s, got " << commit_s;
+  else if (!(arc_candidates_s >= 0.0 && arc_candidates_s <= horizon_s))
+    os << "the arc candidates' span must be in [0, horizon] s, got " << arc_candidates_s;
+  else if (!(proximity.weight_s >= 0.0) || !std::isfinite(proximity.weight_s))
+    os << "proximity weight must be finite and >= 0, got " << proximity.weight_s;
+  else if (!(proximity.range_m > 0.0) || !std::isfinite(proximity.range_m))
+    os << "proximity range must be finite and > 0 m, got " << proximity.range_m;
   else if (const std::string a = appearance.validate(); !a.empty())
     os << a;
   return os.str();
@@ -554,8 +603,7 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
     const double clearance =
         options.robot.radius_m + 0.5 * options.robot.max_speed_mps * options.integration_step_s;
     if (!goal_distance_ || !goal_distance_->builtFor(world, goal.position_m, clearance))
-      goal_distance_ =
-          std::make_shared<const GoalDistance>(world, goal.position_m, clearance);
+      goal_distance_ = std::make_shared<const GoalDistance>(world, goal.position_m, clearance);
     problem.goal_distance = goal_distance_.get();
   }
   if (!start.finite()) {
@@ -611,8 +659,11 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
     continuation = continuationControls(problem, start, previous);
     const bool have_candidate =
         bestCandidate(problem, start, continuation, &candidate, &candidate_cost);
-    // One exact rollout's cost, for the refinement's time budget (19 or 20 were rolled out).
-    rollout_ms = (clock.elapsedMs() - candidates_start) / (continuation.empty() ? 19.0 : 20.0);
+    // One exact rollout's cost, for the refinement's time budget (19 or 20 were rolled out, 15
+    // more with the arc candidates).
+    const double rolled =
+        (continuation.empty() ? 19.0 : 20.0) + (options.arc_candidates_s > 0.0 ? 15.0 : 0.0);
+    rollout_ms = (clock.elapsedMs() - candidates_start) / rolled;
     if (have_candidate && problem.first_solution_ms.load() < 0.0) {
       problem.first_solution_ms.store(clock.elapsedMs());
     }

@@ -372,6 +372,69 @@ TEST_F(PlannerScene, AStaticSceneReplannedManyTimesKeepsItsPassingSide) {
                          << " plans passed on the other side";
 }
 
+// The proximity cost (PlannerOptions::proximity, off by default): with a weight the plan past a
+// standing pedestrian on the way keeps farther from its predicted mean than without, and the
+// plan's cost says so (the same scene, the same seed).
+TEST_F(PlannerScene, AProximityCostKeepsThePlanFartherFromThePredictedPeople) {
+  const PlanningWorld world = openWorld();
+  const PlanGoal goal{{10.0, 0.0}, 0.3};
+  const Eigen::Vector2d person(4.0, 0.0);
+  const std::vector<core::PredictedTrajectory> peds = {
+      constantVelocity(1, person, {0.0, 0.0}, 0.02, 0.0)};
+  auto closest = [&](double weight) {
+    PlannerOptions o = budgetOptions(600);
+    o.horizon_s = 4.8;  // the plan reaches past the pedestrian
+    o.proximity.weight_s = weight;
+    restartRandomSeed(1);
+    RiskAwarePlanner planner;
+    const PlanResult r = planner.plan(RobotState{}, goal, peds, world, o);
+    EXPECT_TRUE(r.safe()) << r.message;
+    double d = 1e9;
+    for (const auto& st : r.trajectory) d = std::min(d, (st.position() - person).norm());
+    return d;
+  };
+  const double without = closest(0.0), with = closest(10.0);
+  EXPECT_GT(with, without + 0.1) << without << " " << with;
+  PlannerOptions bad;
+  bad.proximity.range_m = 0.0;
+  EXPECT_NE(bad.validate().find("proximity range"), std::string::npos);
+  bad.proximity.range_m = 0.3;
+  bad.proximity.weight_s = -1.0;
+  EXPECT_NE(bad.validate().find("proximity weight"), std::string::npos);
+}
+
+// The arc candidates (PlannerOptions::arc_candidates_s, off by default) only add choices: on
+// seeded crowds the plan with them costs no more than the plan without (the same search, the
+// same seed; the cheapest of tree and candidates wins), and strictly less somewhere.
+TEST_F(PlannerScene, ArcCandidatesOnlyAddChoices) {
+  const PlanningWorld world = openWorld();
+  const PlanGoal goal{{10.0, 0.0}, 0.3};
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int cheaper = 0;
+  for (int scene = 0; scene < 12; ++scene) {
+    std::vector<core::PredictedTrajectory> peds;
+    for (int i = 0; i < 4; ++i)
+      peds.push_back(constantVelocity(i + 1, {2.0 + 6.0 * u(rng), 4.0 * (u(rng) - 0.5)},
+                                      {0.8 * (u(rng) - 0.5), 1.2 * (u(rng) - 0.5)}, 0.2, 0.0));
+    auto cost = [&](double arcs) {
+      PlannerOptions o = budgetOptions(300);
+      o.arc_candidates_s = arcs;
+      restartRandomSeed(1);
+      RiskAwarePlanner planner;
+      const PlanResult r = planner.plan(RobotState{}, goal, peds, world, o);
+      return r.safe() ? r.cost_after : std::numeric_limits<double>::infinity();
+    };
+    const double without = cost(0.0), with = cost(1.2);
+    EXPECT_LE(with, without + 1e-9) << "scene " << scene;
+    cheaper += with < without - 1e-9;
+  }
+  EXPECT_GT(cheaper, 0);
+  PlannerOptions bad;
+  bad.arc_candidates_s = bad.horizon_s + 1.0;
+  EXPECT_NE(bad.validate().find("arc candidates"), std::string::npos);
+}
+
 TEST_F(PlannerScene, PlansAroundStaticBlockInCorridor) {
   // Corridor y in [-2, 2] with a block across its middle leaving a gap at y > 0.8.
   std::vector<core::Obstacle> obs = {

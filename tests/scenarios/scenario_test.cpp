@@ -93,16 +93,15 @@ TEST(Scenario, RiskBudgetPerDriveParsesAndRoundTrips) {
   const Scenario d = parseScenario(kValid, "s.yaml", ".");
   EXPECT_EQ(d.risk_budget, 0.0);
   EXPECT_EQ(scenarioToYaml(d).find("risk_budget"), std::string::npos);  // off: not written
-  const Scenario s =
-      parseScenario(replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nrisk_budget: 0.02"),
-                    "s.yaml", ".");
+  const Scenario s = parseScenario(
+      replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nrisk_budget: 0.02"), "s.yaml", ".");
   EXPECT_DOUBLE_EQ(s.risk_budget, 0.02);
   EXPECT_DOUBLE_EQ(parseScenario(scenarioToYaml(s), "again.yaml", ".").risk_budget, 0.02);
   for (const char* bad : {"0", "1", "-0.1", "x"})
-    EXPECT_NE(errorOf(replaceOnce(kValid, "delta: 0.05",
-                                  std::string("delta: 0.05\nrisk_budget: ") + bad))
-                  .find("risk_budget"),
-              std::string::npos)
+    EXPECT_NE(
+        errorOf(replaceOnce(kValid, "delta: 0.05", std::string("delta: 0.05\nrisk_budget: ") + bad))
+            .find("risk_budget"),
+        std::string::npos)
         << bad;
 }
 
@@ -110,9 +109,10 @@ TEST(Scenario, ControllerParsesAndRoundTrips) {
   const Scenario d = parseScenario(kValid, "s.yaml", ".");
   EXPECT_EQ(d.controller.name, "planner");
   EXPECT_EQ(scenarioToYaml(d).find("controller"), std::string::npos);  // the planner: not written
-  const Scenario s = parseScenario(
-      replaceOnce(kValid, "delta: 0.05", "delta: 0.05\ncontroller: {name: orca, time_horizon_s: 3}"),
-      "s.yaml", ".");
+  const Scenario s =
+      parseScenario(replaceOnce(kValid, "delta: 0.05",
+                                "delta: 0.05\ncontroller: {name: orca, time_horizon_s: 3}"),
+                    "s.yaml", ".");
   EXPECT_EQ(s.controller.name, "orca");
   EXPECT_DOUBLE_EQ(s.controller.params.at("time_horizon_s"), 3.0);
   const Scenario again = parseScenario(scenarioToYaml(s), "again.yaml", ".");
@@ -125,6 +125,25 @@ TEST(Scenario, ControllerParsesAndRoundTrips) {
                                 "delta: 0.05\ncontroller: {name: orca, horizon: 3}"))
                 .find("unknown parameter 'horizon'"),
             std::string::npos);
+}
+
+TEST(Scenario, PlannerProximityCostParsesAndRoundTrips) {
+  const Scenario d = parseScenario(kValid, "s.yaml", ".");
+  EXPECT_EQ(d.planner.proximity.weight_s, 0.0);
+  EXPECT_EQ(scenarioToYaml(d).find("proximity_weight"), std::string::npos);  // off: not written
+  const Scenario s = parseScenario(
+      replaceOnce(kValid, "delta: 0.05",
+                  "delta: 0.05\nplanner: {proximity_weight: 10, proximity_range: 0.4}"),
+      "s.yaml", ".");
+  EXPECT_DOUBLE_EQ(s.planner.proximity.weight_s, 10.0);
+  EXPECT_DOUBLE_EQ(s.planner.proximity.range_m, 0.4);
+  const Scenario again = parseScenario(scenarioToYaml(s), "again.yaml", ".");
+  EXPECT_DOUBLE_EQ(again.planner.proximity.weight_s, 10.0);
+  EXPECT_DOUBLE_EQ(again.planner.proximity.range_m, 0.4);
+  EXPECT_NE(
+      errorOf(replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nplanner: {proximity_weight: -1}"))
+          .find("proximity weight"),
+      std::string::npos);
 }
 
 TEST(Scenario, ErrorsNameFileLineAndKey) {

@@ -436,11 +436,11 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
   if (doc["planner"].IsDefined()) {
     const YAML::Node p = doc["planner"];
     const Ctx pc = at(root, p, "planner");
-    checkKeys(
-        pc, p,
-        {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
-         "risk_model", "risk_temporal", "horizon", "pedestrian_radius", "max_pedestrian_speed",
-         "risk_weight", "commitment", "cost_to_go", "commit", "appearance_weight"});
+    checkKeys(pc, p,
+              {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
+               "risk_model", "risk_temporal", "horizon", "pedestrian_radius",
+               "max_pedestrian_speed", "risk_weight", "commitment", "cost_to_go", "commit",
+               "appearance_weight", "proximity_weight", "proximity_range", "arc_candidates"});
     auto& o = s.planner;
     if (p["algorithm"].IsDefined())
       o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);
@@ -473,6 +473,9 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     o.commitment_s = numberOr(pc, p, "commitment", o.commitment_s);
     o.commit_s = numberOr(pc, p, "commit", o.commit_s);
     o.appearance.weight_s = numberOr(pc, p, "appearance_weight", o.appearance.weight_s);
+    o.proximity.weight_s = numberOr(pc, p, "proximity_weight", o.proximity.weight_s);
+    o.arc_candidates_s = numberOr(pc, p, "arc_candidates", o.arc_candidates_s);
+    o.proximity.range_m = numberOr(pc, p, "proximity_range", o.proximity.range_m);
     if (p["cost_to_go"].IsDefined()) {
       const Ctx gc = at(pc, p["cost_to_go"], "cost_to_go");
       const std::string v = text(gc, p["cost_to_go"]);
@@ -613,6 +616,11 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
   if (p.commit_s != planner::PlannerOptions().commit_s) os << ", commit: " << num(p.commit_s);
   if (p.appearance.weight_s != planner::PlannerOptions().appearance.weight_s)
     os << ", appearance_weight: " << num(p.appearance.weight_s);
+  if (p.arc_candidates_s != planner::PlannerOptions().arc_candidates_s)
+    os << ", arc_candidates: " << num(p.arc_candidates_s);
+  if (p.proximity.weight_s != planner::PlannerOptions().proximity.weight_s)
+    os << ", proximity_weight: " << num(p.proximity.weight_s)
+       << ", proximity_range: " << num(p.proximity.range_m);
   os << "}\n";
   const CrowdSource& c = s.crowd;
   if (c.kind == CrowdSource::Kind::kRecorded) {

@@ -156,6 +156,9 @@ class CrowdRisk final {
   /// The predicted distribution of agent i at time t (clamped to its window), the same
   /// interpolation as collision::interpolatePrediction.
   core::GaussianMixture2 distributionAt(std::size_t agent, double t_s) const;
+  /// The mean of agent i's predicted distribution at time t (distributionAt's mean, without
+  /// building the mixture).
+  Eigen::Vector2d meanAt(std::size_t agent, double t_s) const;
   /// Number of agents.
   std::size_t size() const { return agents_.size(); }
   /// Agent id of agent i.

@@ -22,6 +22,12 @@ struct PlanGoal {
   double tolerance_m = 0.3;  ///< reached when the robot centre is this close
 };
 
+/// A cost on coming close to the predicted means of the people (PlannerOptions::proximity).
+struct ProximityOptions {
+  double weight_s = 0.0;  ///< seconds of cost per second spent at contact distance of one mean
+  double range_m = 0.3;   ///< the decay length of the cost with the gap
+};
+
 /// Configuration of RiskAwarePlanner::plan(). Defaults are the documented product settings
 /// (docs/planner.md).
 struct PlannerOptions {
@@ -66,6 +72,11 @@ struct PlannerOptions {
   /// continuation (plan()'s `previous`) is ranked as if this much cheaper, so the robot switches
   /// to another plan only when that one is better by more than this.
   double commitment_s = 0.0;
+  /// The local choices of a crossing as candidates (issue 32, step 2; what a sampling MPC
+  /// enumerates): 15 more candidates that hold a constant (speed, yaw rate), speeds 0.4, 0.8,
+  /// 1.2 m/s x yaw rates 0, +-0.6, +-1.2 rad/s, for the first arc_candidates_s seconds, then head
+  /// for the goal as the other candidates do. 0 (default): none.
+  double arc_candidates_s = 0.0;
   /// The cost-to-go of the objective and of the candidates: true (default) measures the distance
   /// to the goal along the shortest path that keeps the robot clear of the static map (a grid
   /// navigation function, built once per world and goal by each planner instance), and the
@@ -82,6 +93,11 @@ struct PlannerOptions {
   /// People who may appear (issue 32, step 5): the cost of the expected number of appearances
   /// within reach, given an AppearanceMap to plan(); off by default (weight 0).
   AppearanceOptions appearance;
+  /// Keeping clear of the predicted people (issue 32; what the sampling MPC's proximity cost
+  /// does): the cost adds proximity.weight_s x the integral over the plan of the sum over agents
+  /// of exp(-gap / range_m), gap the distance from the robot to the agent's predicted mean minus
+  /// both radii (0 inside). Off by default (weight 0).
+  ProximityOptions proximity;
   /// OMPL's random seed, process-wide: applied once, by the first plan() of the process
   /// (OMPL fixes it when its first generator is created). 0 leaves OMPL's own seed.
   std::uint32_t seed = 1;
