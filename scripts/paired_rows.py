@@ -83,7 +83,7 @@ def write_svg(path, dots):
     panels = sorted({(p, m) for p, m, *_ in dots})
     w, h, pad = 420, 360, 50
     out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" font-size="10">'
-           % (w * len(panels), h + 30)]
+           % (w * len(panels), h - 2 * pad + 70)]
     colors = {"planner": "#1f77b4", "orca": "#d62728", "mpc": "#2ca02c", "dwa": "#ff7f0e", "social_force": "#9467bd"}
     for i, (p, m) in enumerate(panels):
         x0 = i * w
@@ -92,9 +92,9 @@ def write_svg(path, dots):
         for t in range(0, 101, 20):
             X = x0 + pad + t / 100.0 * (w - 2 * pad + 20)
             Y = 30 + (h - 2 * pad) * (1 - t / 100.0)
-            out.append('<text x="%.1f" y="%d" text-anchor="middle">%d</text>' % (X, h - pad + 45, t))
+            out.append('<text x="%.1f" y="%d" text-anchor="middle">%d</text>' % (X, 30 + (h - 2 * pad) + 14, t))
             out.append('<text x="%d" y="%.1f" text-anchor="end">%d</text>' % (x0 + pad - 4, Y + 3, t))
-        out.append('<text x="%d" y="%d">collisions %%</text>' % (x0 + w // 2 - 20, h + 25))
+        out.append('<text x="%d" y="%d">collisions %%</text>' % (x0 + w // 2 - 20, 30 + (h - 2 * pad) + 30))
         out.append('<text x="%d" y="%d" transform="rotate(-90 %d %d)">success %%</text>' % (x0 + 12, h // 2, x0 + 12, h // 2))
         k = 0
         for (pp, mm, name, s, c) in dots:
