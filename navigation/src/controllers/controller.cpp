@@ -57,7 +57,9 @@ std::string validateController(const ControllerSettings& settings) {
        << ")";
     return os.str();
   }
-  for (const auto& [key, value] : settings.params) {
+  for (const auto& kv : settings.params) {
+    const std::string& key = kv.first;  // named, not a structured binding: a lambda captures it
+    const double value = kv.second;
     const auto it = std::find_if(spec->params.begin(), spec->params.end(),
                                  [&](const detail::ParamSpec& p) { return p.name == key; });
     if (it == spec->params.end()) {
