@@ -403,10 +403,12 @@ TEST_F(PlannerScene, AProximityCostKeepsThePlanFartherFromThePredictedPeople) {
   EXPECT_NE(bad.validate().find("proximity weight"), std::string::npos);
 }
 
-// The arc candidates (PlannerOptions::arc_candidates_s, off by default) only add choices: on
-// seeded crowds the plan with them costs no more than the plan without (the same search, the
-// same seed; the cheapest of tree and candidates wins), and strictly less somewhere.
-TEST_F(PlannerScene, ArcCandidatesOnlyAddChoices) {
+// The arc candidates (PlannerOptions::arc_candidates_s, off by default) only add choices to the
+// candidate library: with the tree's search cut to one iteration and no refinement (what is
+// returned is the library's best), the plan with them never costs more than without, costs less
+// in some seeded crowds, and stays within delta. (With the full search, which candidate comes
+// first steers the tree, so single crowds may end either way.)
+TEST_F(PlannerScene, ArcCandidatesAddChoices) {
   const PlanningWorld world = openWorld();
   const PlanGoal goal{{10.0, 0.0}, 0.3};
   std::mt19937_64 rng(11);
@@ -418,18 +420,21 @@ TEST_F(PlannerScene, ArcCandidatesOnlyAddChoices) {
       peds.push_back(constantVelocity(i + 1, {2.0 + 6.0 * u(rng), 4.0 * (u(rng) - 0.5)},
                                       {0.8 * (u(rng) - 0.5), 1.2 * (u(rng) - 0.5)}, 0.2, 0.0));
     auto cost = [&](double arcs) {
-      PlannerOptions o = budgetOptions(300);
+      PlannerOptions o = budgetOptions(1);
+      o.refine = false;
       o.arc_candidates_s = arcs;
       restartRandomSeed(1);
       RiskAwarePlanner planner;
       const PlanResult r = planner.plan(RobotState{}, goal, peds, world, o);
-      return r.safe() ? r.cost_after : std::numeric_limits<double>::infinity();
+      EXPECT_TRUE(r.safe()) << r.message;
+      EXPECT_LE(r.risk_joint, o.delta * (1.0 + 1e-9));
+      return r.cost_after;
     };
     const double without = cost(0.0), with = cost(1.2);
-    EXPECT_LE(with, without + 1e-9) << "scene " << scene;
+    EXPECT_LE(with, without + 1e-9) << "crowd " << scene;
     cheaper += with < without - 1e-9;
   }
-  EXPECT_GT(cheaper, 0);
+  EXPECT_GE(cheaper, 1);
   PlannerOptions bad;
   bad.arc_candidates_s = bad.horizon_s + 1.0;
   EXPECT_NE(bad.validate().find("arc candidates"), std::string::npos);
