@@ -7,9 +7,9 @@
 #include <iostream>
 
 #include "covnav/core/error.h"
+#include "covnav/planner/goal_distance.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/scenarios/scenario.h"
-#include "covnav/planner/goal_distance.h"
 
 int main(int argc, char** argv) {
   if (argc < 2) {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "covnav/planner/planning_world.h"
 #include "covnav/planner/goal_distance.h"
+#include "covnav/planner/planning_world.h"
 
 namespace covnav::planner {
 namespace {

@@ -251,6 +251,17 @@ TEST(ClosedLoop, ARiskBudgetPerDriveIsAllocatedOverTheDrive) {
   EXPECT_DOUBLE_EQ(taskLoopOptions(e, s, tasks[4]).risk_budget, 0.05);
   EXPECT_DOUBLE_EQ(taskLoopOptions(e, s, tasks[0]).risk_budget, 0.0);
   EXPECT_FALSE(tasks[6].per_drive);
+  // A scenario that sets its own budget runs it, per drive, beside the deltas; the per-plan
+  // tasks stay per plan.
+  Scenario with_budget = s;
+  with_budget.risk_budget = 0.02;
+  e.risk_budgets.clear();
+  const auto own = evaluationTasks(e, {with_budget});
+  ASSERT_EQ(own.size(), 6u);  // cv: 2 at delta 0.05, 2 at the scenario's budget; none: 2
+  EXPECT_TRUE(own[2].per_drive);
+  EXPECT_DOUBLE_EQ(own[2].delta, 0.02);
+  EXPECT_DOUBLE_EQ(taskLoopOptions(e, with_budget, own[0]).risk_budget, 0.0);
+  EXPECT_DOUBLE_EQ(taskLoopOptions(e, with_budget, own[2]).risk_budget, 0.02);
   e.risk_budgets = {1.0};
   EXPECT_NE(e.validate().find("risk budget"), std::string::npos);
 }

@@ -106,7 +106,10 @@ std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& o,
         }
         for (double d : o.deltas)
           for (std::size_t e = 0; e < n; ++e) out.push_back({si, p, r.modelName(), d, e});
-        for (double d : o.risk_budgets)
+        // Each --risk-budget; without one, the scenario's own risk_budget when it sets one.
+        std::vector<double> budgets = o.risk_budgets;
+        if (budgets.empty() && s.risk_budget > 0.0) budgets = {s.risk_budget};
+        for (double d : budgets)
           for (std::size_t e = 0; e < n; ++e) out.push_back({si, p, r.modelName(), d, e, true});
       }
     }
@@ -130,32 +133,23 @@ ClosedLoopOptions taskLoopOptions(const EvaluationOptions& o, const Scenario& s,
   ClosedLoopOptions lo = closedLoopOptionsFor(s);
   lo.predictor = t.predictor;
   if (t.controller != lo.controller.name) lo.controller = {t.controller, {}};
-  if (t.controller != "planner") {
-    // A controller has no risk model or delta: the planner's defaults stay (they are not used).
-    lo.models_dir = o.models_dir;
-    lo.data_root = o.data_root;
-    lo.motion = o.motion;
-    lo.seed = o.seed;
-    lo.record_trace = o.replays;
-    lo.risk_budget = 0.0;
-    return lo;
-  }
   lo.models_dir = o.models_dir;
   lo.data_root = o.data_root;
+  lo.motion = o.motion;
+  lo.seed = o.seed;
+  lo.record_trace = o.replays;
+  // The task says whether the promise is per drive (its delta the budget) or per plan; a
+  // controller has neither (the planner's fields stay as they are, unused).
+  lo.risk_budget = t.per_drive ? t.delta : 0.0;
+  if (t.controller != "planner") return lo;
   lo.planner.risk.parseModel(t.risk_model);
   if (!o.risk_temporal.empty()) lo.planner.risk.parseTemporal(o.risk_temporal);
-  if (t.per_drive)
-    lo.risk_budget = t.delta;
-  else if (std::isfinite(t.delta))
-    lo.planner.delta = t.delta;
+  if (!t.per_drive && std::isfinite(t.delta)) lo.planner.delta = t.delta;
   lo.planner.iterations = o.iterations;
   lo.planner.deadline_ms = o.cpu_deadline_ms;
   lo.planner.cpu_time_budget = true;  // latencies (and a deadline) in thread CPU time
   lo.planner.refine = o.refine;
   lo.planner.refine_iterations = o.refine_iterations;
-  lo.motion = o.motion;
-  lo.seed = o.seed;
-  lo.record_trace = o.replays;
   return lo;
 }
 

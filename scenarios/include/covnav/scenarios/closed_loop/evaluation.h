@@ -23,7 +23,8 @@ struct EvaluationOptions {
   std::vector<double> deltas = {0.05};
   /// One promise per drive (navigation::RiskBudget): each budget in (0, 1) is a run of every
   /// chance-model task with that budget for the whole drive instead of a delta per plan (the
-  /// episodes' delta is the budget, their risk model "... per-drive"). Empty: none.
+  /// episodes' delta is the budget, their risk model "... per-drive"). Empty: the scenario's own
+  /// risk_budget where it sets one, else none.
   std::vector<double> risk_budgets;
   /// Who drives (navigation::controllerInfos()): "planner" runs the risk models, deltas and
   /// budgets above; a controller runs once per predictor and episode (no risk model, no delta),

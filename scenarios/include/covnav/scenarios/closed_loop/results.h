@@ -53,7 +53,7 @@ struct ResultRow {
   std::string scenario;
   std::string predictor;
   std::string risk_model;
-  std::string controller = "planner";  ///< EpisodeResult::controller
+  std::string controller = "planner";                       ///< EpisodeResult::controller
   double delta = std::numeric_limits<double>::quiet_NaN();  ///< NaN: margin model or `none`
   std::string motion;
   bool oracle = false;

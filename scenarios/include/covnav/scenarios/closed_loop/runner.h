@@ -50,7 +50,7 @@ struct ClosedLoopOptions {
   /// One promise per drive (navigation::NavigationLoopOptions::risk_budget): > 0, in (0, 1), is
   /// the risk budget of each drive, allocated over its cycles instead of planner.delta per plan.
   double risk_budget = 0.0;
-  double budget_pace = 1.0;      ///< navigation::NavigationLoopOptions::budget_pace
+  double budget_pace = 1.0;  ///< navigation::NavigationLoopOptions::budget_pace
   /// Who drives: the planner (default) or a controller (navigation::makeController), with the
   /// same robot and loop. A controller's episodes make no promise.
   navigation::ControllerSettings controller;
@@ -150,7 +150,8 @@ struct EpisodeResult {
   /// crowd), -1 for none (Episode::replaces_agent).
   int replaces_agent = -1;
   std::string predictor;
-  std::string risk_model = "chance";  ///< planner::CrowdRiskOptions::modelName(); "none": a controller
+  std::string risk_model =
+      "chance";  ///< planner::CrowdRiskOptions::modelName(); "none": a controller
   /// Who drove (ClosedLoopOptions::controller): "planner", or a controller's name.
   std::string controller = "planner";
   /// The bound every plan was made under; NaN where it means nothing (margin model, `none`).
