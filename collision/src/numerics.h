@@ -66,7 +66,9 @@ class Rng final {
 template <typename Real>
 class GaussKronrod15 final {
  public:
-  GaussKronrod15(Real tolerance, int max_panels) : tolerance_(tolerance), max_panels_(max_panels) {}
+  /// Stops when the summed error estimate is below max(tolerance, relative * |integral|).
+  GaussKronrod15(Real tolerance, int max_panels, Real relative = Real(0))
+      : tolerance_(tolerance), relative_(relative), max_panels_(max_panels) {}
 
   /// Integral of f over [a, b]; error() is the final summed error estimate.
   template <typename F>
@@ -75,7 +77,8 @@ class GaussKronrod15 final {
     heap.push_back(panel(f, a, b));
     Real total = heap.front().value, error = heap.front().error;
     auto less = [](const Panel& x, const Panel& y) { return x.error < y.error; };
-    while (error > tolerance_ && static_cast<int>(heap.size()) < max_panels_) {
+    while (error > std::max(tolerance_, relative_ * std::abs(total)) &&
+           static_cast<int>(heap.size()) < max_panels_) {
       std::pop_heap(heap.begin(), heap.end(), less);
       const Panel worst = heap.back();
       heap.pop_back();
@@ -141,6 +144,7 @@ class GaussKronrod15 final {
   }
 
   Real tolerance_;
+  Real relative_;
   int max_panels_;
   int evaluations_ = 0;
   Real error_ = 0;

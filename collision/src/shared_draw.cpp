@@ -10,7 +10,9 @@ namespace covnav::collision {
 
 namespace {
 
-double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
+double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+  return u.x() * v.y() - u.y() * v.x();
+}
 
 // The roots t1 <= t2 of |c + t v|^2 = r^2, or false when the line misses the disc.
 bool lineDiscRoots(const Eigen::Vector2d& c, const Eigen::Vector2d& v, double r, double* t1,
@@ -40,7 +42,8 @@ bool lineCapsule(const Eigen::Vector2d& o, const Eigen::Vector2d& v, const Capsu
     const Eigen::Vector2d u = s / len, c = o - k.a_m;
     // Straight part: 0 <= (c + t v).u <= len and |(c + t v) x u| <= r.
     double s_lo = -std::numeric_limits<double>::infinity(), s_hi = -s_lo;
-    auto clip = [&](double p0, double p1, double lower, double upper) {  // lower <= p0 + t p1 <= upper
+    auto clip = [&](double p0, double p1, double lower,
+                    double upper) {  // lower <= p0 + t p1 <= upper
       if (p1 == 0.0) {
         if (p0 < lower || p0 > upper) s_lo = 1.0, s_hi = 0.0;
         return;
@@ -86,9 +89,20 @@ bool cholesky(const Eigen::Matrix2d& c, Eigen::Matrix2d* l) {
 
 }  // namespace
 
-double sharedDrawDifference(const Eigen::Vector2d& mu, const Eigen::Matrix2d& cov,
-                            const Capsule& a, const Eigen::Vector2d& mu_prev,
-                            const Eigen::Matrix2d& cov_prev, const Capsule& b, double tolerance) {
+double sharedDrawDifference(const Eigen::Vector2d& mu, const Eigen::Matrix2d& cov, const Capsule& a,
+                            const Eigen::Vector2d& mu_prev, const Eigen::Matrix2d& cov_prev,
+                            const Capsule& b, double tolerance) {
+  const ScaleComponent one;
+  return sharedDrawDifferenceScaled(mu, cov, a, mu_prev, cov_prev, b, &one, 1, tolerance, 0.0);
+}
+
+double sharedDrawDifferenceScaled(const Eigen::Vector2d& mu, const Eigen::Matrix2d& cov,
+                                  const Capsule& a, const Eigen::Vector2d& mu_prev,
+                                  const Eigen::Matrix2d& cov_prev, const Capsule& b,
+                                  const ScaleComponent* members, std::size_t n, double tolerance,
+                                  double relative_tolerance) {
+  for (std::size_t j = 0; j < n; ++j)
+    if (!(members[j].scale > 0.0) || !std::isfinite(members[j].scale)) return -1.0;
   Eigen::Matrix2d l;
   if (!cholesky(cov, &l)) return -1.0;
   if (!(a.radius_m > 0.0)) return 0.0;
@@ -117,21 +131,27 @@ double sharedDrawDifference(const Eigen::Vector2d& mu, const Eigen::Matrix2d& co
   const double det_s = cov.determinant();
   const double pxx = cov(1, 1) / det_s, pxy = -cov(0, 1) / det_s, pyy = cov(0, 0) / det_s;
   const double norm = 1.0 / (2.0 * M_PI * l(0, 0) * l(1, 1));  // 1 / (2 pi sqrt(det Sigma))
-  // Mass along the ray from mu in direction phi: the part of A not in B.
-  auto ray = [&](double phi) {
-    const Eigen::Vector2d w(std::cos(phi), std::sin(phi));
+  // Mass along the ray from mu in the unit direction w: the part of A not in B, summed over the
+  // members (member j: precision / scale_j, normaliser / scale_j; the same trace on the ray).
+  auto along = [&](const Eigen::Vector2d& w) {
     double t1, t2;
     if (!lineCapsule(mu, w, a, &t1, &t2)) return 0.0;
     t1 = std::max(t1, 0.0);
     if (!(t2 > t1)) return 0.0;
     const double q = pxx * w.x() * w.x() + 2.0 * pxy * w.x() * w.y() + pyy * w.y() * w.y();
-    double mass = rayMass(q, t1, t2);
     double e1, e2;
-    if (!disjoint && lineCapsule(mu_prev, m * w, b, &e1, &e2))
-      mass -= rayMass(q, std::max(t1, e1), std::min(t2, e2));
-    return std::max(0.0, mass) * norm;
+    const bool overlap = !disjoint && lineCapsule(mu_prev, m * w, b, &e1, &e2);
+    double sum = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double qj = q / members[j].scale;
+      double mass = rayMass(qj, t1, t2);
+      if (overlap) mass -= rayMass(qj, std::max(t1, e1), std::min(t2, e2));
+      sum += members[j].weight * (norm / members[j].scale) * std::max(0.0, mass);
+    }
+    return sum;
   };
-  detail::GaussKronrod15<double> gk(0.25 * tolerance, 64);  // up to four integrals
+  auto ray = [&](double phi) { return along(Eigen::Vector2d(std::cos(phi), std::sin(phi))); };
+  detail::GaussKronrod15<double> gk(0.25 * tolerance, 64, relative_tolerance);  // four integrals
   double value = 0.0, error = 0.0;
   if (segmentDistance(mu, a) <= a.radius_m) {
     // mu inside A: every direction, from the direction of A's middle.
@@ -150,12 +170,13 @@ double sharedDrawDifference(const Eigen::Vector2d& mu, const Eigen::Matrix2d& co
     const double delta = std::remainder(std::atan2(d2.y(), d2.x()) - phi1, 2.0 * M_PI);
     const double lo = std::min(-al1, delta - al2), hi = std::max(al1, delta + al2);
     const double centre = phi1 + 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-    // phi = centre + half sin(psi) removes the square-root behaviour at the tangent rays.
+    // One integral over the whole cone (bisected at its centre first when one panel is not
+    // accurate enough), with the two halves' share of the tolerance; phi = centre + half sin(psi)
+    // removes the square-root behaviour at the tangent rays.
+    detail::GaussKronrod15<double> whole(0.5 * tolerance, 64, relative_tolerance);
     auto f = [&](double psi) { return half * std::cos(psi) * ray(centre + half * std::sin(psi)); };
-    value = gk.integrate(f, -0.5 * M_PI, 0.0);
-    error = gk.error();
-    value += gk.integrate(f, 0.0, 0.5 * M_PI);
-    error += gk.error();
+    value = whole.integrate(f, -0.5 * M_PI, 0.5 * M_PI);
+    error = whole.error();
   }
   return std::clamp(value + error, 0.0, 1.0);
 }

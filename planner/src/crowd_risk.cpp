@@ -20,6 +20,9 @@ namespace {
 constexpr double kChainFloor = 1e-6;
 // The chain quadrature's absolute tolerance floor (its error estimate is added to each term).
 constexpr double kChainTolerance = 1e-7;
+// The chain quadrature's tolerance relative to the term itself (until session 14: 1e-3 of the
+// term's screening bound, often many times the term).
+constexpr double kChainRelativeTolerance = 1e-2;
 std::atomic<std::uint64_t> next_instance_id{1};
 
 // Whether the disc of `radius` about p meets the ellipse {x : (x - mu)' S^-1 (x - mu) <= c2}
@@ -367,6 +370,18 @@ double relativeChange(const Chol& t, const Chol& m) {
 
 }  // namespace
 
+double CrowdRisk::scaleOf(const Component& ref, const Component& x, const Component& ref_y,
+                          const Component& y, const Component& ref_z, const Component& z) {
+  if (!(ref.sxx > 0.0)) return -1.0;
+  const double c = x.sxx / ref.sxx;
+  const auto times = [c](const Component& r, const Component& v) {
+    const double tol = 1e-12 * (std::abs(v.sxx) + std::abs(v.syy));
+    return std::abs(v.sxx - c * r.sxx) <= tol && std::abs(v.syy - c * r.syy) <= tol &&
+           std::abs(v.sxy - c * r.sxy) <= tol;
+  };
+  return c > 0.0 && times(ref, x) && times(ref_y, y) && times(ref_z, z) ? c : -1.0;
+}
+
 void CrowdRisk::modelEvents(const Agent& a, double t1, double t2, const Eigen::Vector2d& p1,
                             const Eigen::Vector2d& p2, double slack,
                             std::vector<ModelEvent>* out) const {
@@ -386,6 +401,7 @@ void CrowdRisk::modelEvents(const Agent& a, double t1, double t2, const Eigen::V
   if (t_kink >= 0.0) componentsAt(a, t_kink, &ck);
   const bool same =
       c1.size() == cm.size() && c2.size() == cm.size() && (t_kink < 0.0 || ck.size() == cm.size());
+  double kappa_first = 1.0;
   for (std::size_t i = 0; i < cm.size(); ++i) {
     const Component& m = cm[i];
     const Component& a1 = same ? c1[i] : m;
@@ -397,13 +413,20 @@ void CrowdRisk::modelEvents(const Agent& a, double t1, double t2, const Eigen::V
       const double f = (t_kink - t1) / (t2 - t1);
       h += (Eigen::Vector2d(ck[i].mx, ck[i].my) - (mu1 + f * (mu2 - mu1))).norm();
     }
-    // Relative change of the covariance factor over the interval.
-    const Chol lm = cholesky(m.sxx, m.sxy, m.syy);
+    // Relative change of the covariance factor over the interval. It does not change with the
+    // covariance's scale: a component whose three covariances are the first one's times one
+    // factor (a Gaussian scale mixture's members) takes the first one's value.
     double kappa = 1.0;
-    if (lm.ok && same) {
-      const Chol l1 = cholesky(a1.sxx, a1.sxy, a1.syy), l2 = cholesky(a2.sxx, a2.sxy, a2.syy);
-      if (l1.ok && l2.ok) kappa = std::max(relativeChange(l1, lm), relativeChange(l2, lm));
+    if (i > 0 && same && scaleOf(cm[0], m, c1[0], a1, c2[0], a2) > 0.0) {
+      kappa = kappa_first;
+    } else {
+      const Chol lm = cholesky(m.sxx, m.sxy, m.syy);
+      if (lm.ok && same) {
+        const Chol l1 = cholesky(a1.sxx, a1.sxy, a1.syy), l2 = cholesky(a2.sxx, a2.sxy, a2.syy);
+        if (l1.ok && l2.ok) kappa = std::max(relativeChange(l1, lm), relativeChange(l2, lm));
+      }
     }
+    if (i == 0) kappa_first = kappa;
     if (kappa < 0.5) {
       // x(tm) within R + h + kappa |x(tm) - mu(tm)| of the relative chord, moved to mu(tm).
       const double q_far = std::max(q1.norm(), q2.norm());
@@ -418,6 +441,94 @@ void CrowdRisk::modelEvents(const Agent& a, double t1, double t2, const Eigen::V
       out->push_back({m, {c, c, radius}});
     }
   }
+}
+
+double CrowdRisk::agentChainRisk(const std::vector<ModelEvent>& now, const ModelEvent* before,
+                                 double weight_sum, double screen_probability) {
+  // Screening: for each component the disc about its capsule's middle that holds the capsule,
+  // by the half-plane bound (an upper bound on P(A_k), so also on P(A_k and not A_k-1)); below
+  // kChainFloor the bound itself is used (the quadrature costs microseconds).
+  thread_local std::vector<double> screen;
+  thread_local std::vector<std::size_t> exact;
+  screen.resize(now.size());
+  exact.clear();
+  double total = 0.0;
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    const ModelEvent& e = now[i];
+    const Eigen::Vector2d mid = 0.5 * (e.capsule.a_m + e.capsule.b_m);
+    const double hull = e.capsule.radius_m + 0.5 * (e.capsule.b_m - e.capsule.a_m).norm();
+    screen[i] = screenBound(e.at_mid, mid, hull);
+    if (screen[i] >= std::max(screen_probability, kChainFloor))
+      exact.push_back(i);
+    else
+      total += e.at_mid.w / weight_sum * screen[i];
+  }
+  const collision::Capsule none{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), -1.0};
+  const auto covOf = [](const Component& c) {
+    Eigen::Matrix2d cov;
+    cov << c.sxx, c.sxy, c.sxy, c.syy;
+    return cov;
+  };
+  // The components left for the quadrature, taken in scale families: those that share the first
+  // one's mean, capsule (and, chained, its previous mean and capsule) and whose covariances are
+  // that one's times one scale at both ends (a Gaussian scale mixture) share one quadrature
+  // (collision::sharedDrawDifferenceScaled); the others get their own. A family's term is the
+  // lesser of its weighted screening bounds' sum and its chain value.
+  thread_local std::vector<collision::ScaleComponent> members;
+  thread_local std::vector<std::size_t> family, rest;
+  while (!exact.empty()) {
+    const std::size_t r = exact.front();
+    const ModelEvent& er = now[r];
+    const ModelEvent* br = before ? before + r : nullptr;
+    family.assign(1, r);
+    rest.clear();
+    collision::Capsule a = er.capsule, b = br ? br->capsule : none;
+    const auto close = [](double x, double y) {
+      return std::abs(x - y) <= 1e-12 * (std::abs(x) + std::abs(y));
+    };
+    const auto proportional = [&](const Component& x, const Component& ref, double scale) {
+      return close(x.sxx, scale * ref.sxx) && close(x.syy, scale * ref.syy) &&
+             std::abs(x.sxy - scale * ref.sxy) <= 1e-12 * (std::abs(x.sxx) + std::abs(x.syy));
+    };
+    members.assign(1, {1.0, er.at_mid.w / weight_sum});
+    for (std::size_t k = 1; k < exact.size(); ++k) {
+      const std::size_t j = exact[k];
+      const ModelEvent& ej = now[j];
+      const ModelEvent* bj = before ? before + j : nullptr;
+      const double scale = er.at_mid.sxx > 0.0 ? ej.at_mid.sxx / er.at_mid.sxx : -1.0;
+      bool joins = scale > 0.0 && ej.at_mid.mx == er.at_mid.mx && ej.at_mid.my == er.at_mid.my &&
+                   ej.capsule.a_m == er.capsule.a_m && ej.capsule.b_m == er.capsule.b_m &&
+                   proportional(ej.at_mid, er.at_mid, scale);
+      if (joins && br)
+        joins = bj->at_mid.mx == br->at_mid.mx && bj->at_mid.my == br->at_mid.my &&
+                bj->capsule.a_m == br->capsule.a_m && bj->capsule.b_m == br->capsule.b_m &&
+                proportional(bj->at_mid, br->at_mid, scale);
+      if (!joins) {
+        rest.push_back(j);
+        continue;
+      }
+      family.push_back(j);
+      members.push_back({scale, ej.at_mid.w / weight_sum});
+      // One capsule for the family: the widest now (more of A counts) and the narrowest before
+      // (less of it is taken away), so that the family's value bounds each member's from above.
+      a.radius_m = std::max(a.radius_m, ej.capsule.radius_m);
+      if (br) b.radius_m = std::min(b.radius_m, bj->capsule.radius_m);
+    }
+    double bound = 0.0, weight = 0.0;
+    for (std::size_t k = 0; k < family.size(); ++k) {
+      bound += members[k].weight * screen[family[k]];
+      weight += members[k].weight;
+    }
+    const double exact_value = collision::sharedDrawDifferenceScaled(
+        Eigen::Vector2d(er.at_mid.mx, er.at_mid.my), covOf(er.at_mid), a,
+        br ? Eigen::Vector2d(br->at_mid.mx, br->at_mid.my)
+           : Eigen::Vector2d(er.at_mid.mx, er.at_mid.my),
+        br ? covOf(br->at_mid) : covOf(er.at_mid), b, members.data(), members.size(),
+        kChainTolerance * weight, kChainRelativeTolerance);
+    total += exact_value >= 0.0 ? std::min(bound, exact_value) : bound;
+    exact.swap(rest);
+  }
+  return total;
 }
 
 double CrowdRisk::intervalRisk(const RobotInterval& iv, const RiskEvent& previous_in,
@@ -465,30 +576,9 @@ double CrowdRisk::intervalRisk(const RobotInterval& iv, const RiskEvent& previou
     }
     double weight_sum = 0.0;
     for (const auto& e : now) weight_sum += e.at_mid.w;
-    for (std::size_t i = 0; i < now.size(); ++i) {
-      const ModelEvent& e = now[i];
-      const Eigen::Vector2d mu(e.at_mid.mx, e.at_mid.my);
-      Eigen::Matrix2d cov;
-      cov << e.at_mid.sxx, e.at_mid.sxy, e.at_mid.sxy, e.at_mid.syy;
-      // Screening: the disc about the capsule's middle that holds it, by the half-plane bound
-      // (an upper bound on P(A_k), so also on P(A_k and not A_k-1)).
-      const Eigen::Vector2d mid = 0.5 * (e.capsule.a_m + e.capsule.b_m);
-      const double hull = e.capsule.radius_m + 0.5 * (e.capsule.b_m - e.capsule.a_m).norm();
-      double term = screenBound(e.at_mid, mid, hull);
-      // Below kChainFloor the bound itself is used (the quadrature costs microseconds).
-      if (term >= std::max(options_.screen_probability, kChainFloor)) {
-        const bool chained = chain && before_size == now.size();
-        const ModelEvent* b = chained ? before_begin + i : nullptr;
-        Eigen::Matrix2d cov_b = cov;
-        if (b) cov_b << b->at_mid.sxx, b->at_mid.sxy, b->at_mid.sxy, b->at_mid.syy;
-        const collision::Capsule none{mid, mid, -1.0};
-        const double exact = collision::sharedDrawDifference(
-            mu, cov, e.capsule, b ? Eigen::Vector2d(b->at_mid.mx, b->at_mid.my) : mu, cov_b,
-            b ? b->capsule : none, std::max(1e-3 * term, kChainTolerance));
-        if (exact >= 0.0) term = std::min(term, exact);
-      }
-      total += e.at_mid.w / weight_sum * term;
-    }
+    const bool chained = chain && before_size == now.size();
+    total += agentChainRisk(now, chained ? before_begin : nullptr, weight_sum,
+                            options_.screen_probability);
     if (total >= 1.0) break;
   }
   if (next.offset.size() == agents_.size() + 1) std::swap(last, next);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "covnav/collision/disc_probability.h"
 #include "covnav/collision/shared_draw.h"
@@ -102,7 +103,7 @@ TEST(SharedDraw, TermMatchesAReference) {
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> pos(-2.0, 2.0), step(-0.35, 0.35), rad(0.6, 1.0),
       grow(0.9, 1.15);
-  double worst = 0.0, worst_abs = 0.0;
+  double worst = 0.0, worst_abs = 0.0, worst_coarse = -1.0;
   int counted = 0;
   for (int i = 0; i < 500; ++i) {
     const Eigen::Matrix2d cov_p = randomCov(rng);
@@ -125,7 +126,19 @@ TEST(SharedDraw, TermMatchesAReference) {
     // An upper bound up to the quadrature: never below the reference by more than its error.
     EXPECT_GE(term, ref - 1e-3 * pd) << i;
     worst_abs = std::max(worst_abs, std::abs(term - ref));
+    // At the planner's accuracy (the quadrature stops at 1 % of the term, 1e-7 absolute;
+    // planner/src/crowd_risk.cpp): the error estimate misses some of the kinks where B's trace
+    // on the ray begins or ends, so the term can fall below the reference: by at most 11.2 % of
+    // it here (the rule before session 14, 1e-3 of the disc probability with two panels, by
+    // 11.2 % too).
+    const ScaleComponent one;
+    const double coarse = sharedDrawDifferenceScaled(mu, cov, {p, p, r}, mu_p, cov_p,
+                                                     {p_prev, p_prev, r_prev}, &one, 1, 1e-7, 1e-2);
+    worst_coarse = std::max(worst_coarse, (ref - coarse) / (ref + 1e-7));
+    EXPECT_GE(coarse, ref - 0.15 * ref - 1e-7) << i;
   }
+  std::cout << "[chain] at the planner's accuracy the term is at most " << worst_coarse
+            << " of the reference below it\n";
   std::cout << "[chain] " << counted << " chained cases, largest |term - reference| / P(D) "
             << worst << ", absolute " << worst_abs << "\n";
   EXPECT_GT(counted, 250);
@@ -168,6 +181,70 @@ TEST(SharedDraw, CapsuleTermMatchesMonteCarlo) {
     ++checked;
   }
   EXPECT_GT(checked, 15);
+}
+
+TEST(SharedDraw, AScaleFamilyInOneQuadratureIsTheWeightedSumOfItsMembers) {
+  // A Gaussian scale mixture (covnet_gsm: one mean, covariance multipliers 1/16 .. 64) in one
+  // quadrature against each member's own term and against the independent reference, chained
+  // (the previous event a step behind) and not.
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> pos(-2.0, 2.0), step(-0.35, 0.35), rad(0.6, 1.0),
+      grow(0.9, 1.15), weight(0.05, 1.0);
+  const double multipliers[] = {1.0 / 16, 0.25, 1.0, 4.0, 16.0, 64.0};
+  double worst_sum = 0.0, worst_ref = 0.0;
+  int counted = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Eigen::Matrix2d cov_p = randomCov(rng), cov = cov_p * grow(rng);
+    const Eigen::Vector2d mu_p = drawPoint(pos, rng), mu = mu_p + drawPoint(step, rng);
+    const Eigen::Vector2d p_prev = drawPoint(step, rng), p(0.0, 0.0);
+    const double r_prev = i % 3 == 0 ? -1.0 : rad(rng), r = rad(rng);
+    std::vector<ScaleComponent> members;
+    double wsum = 0.0;
+    for (double m : multipliers)
+      if (i % 2 == 0 || m <= 4.0)
+        members.push_back({m, weight(rng)}), wsum += members.back().weight;
+    for (auto& m : members) m.weight /= wsum;
+    double separate = 0.0, reference = 0.0, pd = 0.0;
+    for (const auto& m : members) {
+      const double pd_m = discProbability(core::Gaussian2(mu, m.scale * cov), p, r);
+      pd += m.weight * pd_m;
+      separate +=
+          m.weight * sharedDrawDifference(mu, m.scale * cov, {p, p, r}, mu_p, m.scale * cov_p,
+                                          {p_prev, p_prev, r_prev}, 1e-6 * pd_m + 1e-12);
+      reference += m.weight * static_cast<double>(referenceTerm(
+                                  mu, m.scale * cov, mu_p, m.scale * cov_p, p, r, p_prev, r_prev));
+    }
+    const double family =
+        sharedDrawDifferenceScaled(mu, cov, {p, p, r}, mu_p, cov_p, {p_prev, p_prev, r_prev},
+                                   members.data(), members.size(), 1e-4 * pd + 1e-12);
+    // The same at the members' own accuracy: the sum itself, not the quadrature, is compared.
+    const double tight =
+        sharedDrawDifferenceScaled(mu, cov, {p, p, r}, mu_p, cov_p, {p_prev, p_prev, r_prev},
+                                   members.data(), members.size(), 1e-7 * pd + 1e-13);
+    ASSERT_GE(family, 0.0) << i;
+    if (pd < 1e-9) continue;
+    ++counted;
+    worst_sum = std::max(worst_sum, std::abs(tight - separate) / pd);
+    worst_ref = std::max(worst_ref, std::abs(family - reference) / pd);
+    // An upper bound up to the quadrature: never below the reference by more than its error.
+    EXPECT_GE(family, reference - 1e-3 * pd) << i;
+  }
+  std::cout << "[chain] " << counted << " scale families, largest |family - sum of members| / "
+            << "P(D) " << worst_sum << ", against the reference " << worst_ref << "\n";
+  EXPECT_GT(counted, 250);
+  EXPECT_LT(worst_sum, 5e-5);  // both include their error estimates (1.4e-5 measured)
+  EXPECT_LT(worst_ref, 5e-3);
+  // One member of scale 1 and weight 1 is sharedDrawDifference itself, bit for bit.
+  const Eigen::Matrix2d cov = randomCov(rng);
+  const ScaleComponent one;
+  const Capsule now{{0.1, 0.2}, {0.3, 0.1}, 0.7}, before{{0.0, 0.25}, {0.1, 0.2}, 0.65};
+  EXPECT_EQ(sharedDrawDifferenceScaled({0.5, 0.4}, cov, now, {0.45, 0.42}, cov * 0.95, before, &one,
+                                       1, 1e-6),
+            sharedDrawDifference({0.5, 0.4}, cov, now, {0.45, 0.42}, cov * 0.95, before, 1e-6));
+  const ScaleComponent bad{0.0, 1.0};
+  EXPECT_EQ(
+      sharedDrawDifferenceScaled({0.5, 0.4}, cov, now, {0.45, 0.42}, cov, before, &bad, 1, 1e-6),
+      -1.0);
 }
 
 }  // namespace

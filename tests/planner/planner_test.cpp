@@ -224,6 +224,78 @@ TEST(CrowdRisk, IntervalBoundCatchesCollisionBetweenInstants) {
 // The shared-draw chain against Boole and Monte Carlo (scenarios::sampleCrowd, one shared draw
 // per agent, continuous closest approach): a robot waiting 0.9 m beside a standing pedestrian
 // and a robot driving past a walker.
+TEST(CrowdRisk, AScaleMixtureAgentCostsTheWeightedSumOfItsMembersChains) {
+  // A Gaussian scale mixture (what covnet_gsm predicts: one mean, covariance multipliers, weights
+  // per step) is summed over its members in one quadrature per interval: its chain bound along a
+  // robot path against the weighted sum of each member's own chain (each member a one-component
+  // agent), for a robot that waits beside the agent and one that passes it.
+  const double multipliers[] = {0.25, 1.0, 4.0, 16.0};
+  const double weights[] = {0.3, 0.45, 0.2, 0.05};
+  const core::PredictedTrajectory base = constantVelocity(1, {2.4, 1.6}, {0.0, -0.4}, 0.12);
+  core::PredictedTrajectory mixture = base;
+  std::vector<core::PredictedTrajectory> members(4, base);
+  for (std::size_t k = 0; k < base.steps.size(); ++k) {
+    const core::Gaussian2 g = base.steps[k].components().front().gaussian;
+    std::vector<core::GaussianMixture2::Component> comps;
+    for (int j = 0; j < 4; ++j) {
+      // Weights that change with the step, as the calibration's per-step weights do.
+      const double w = weights[j] * (1.0 + 0.1 * static_cast<double>(k) * (j == 3 ? 1.0 : 0.0));
+      comps.push_back({w, core::Gaussian2(g.mean(), multipliers[j] * g.cov())});
+      members[j].steps[k] =
+          core::GaussianMixture2(core::Gaussian2(g.mean(), multipliers[j] * g.cov()));
+    }
+    double sum = 0.0;
+    for (const auto& c : comps) sum += c.weight;
+    for (auto& c : comps) c.weight /= sum;
+    mixture.steps[k] = core::GaussianMixture2(std::move(comps));
+  }
+  for (const bool passing : {false, true}) {
+    const Eigen::Vector2d from(0.0, 0.0), to = passing ? Eigen::Vector2d(4.8, 0.0) : from;
+    auto chain = [&](const core::PredictedTrajectory& agent, std::vector<double>* per_step) {
+      CrowdRiskOptions o;
+      o.temporal = TemporalModel::kSharedDraw;
+      const CrowdRisk crowd({agent}, o);
+      RiskEvent last;
+      double total = 0.0;
+      for (int i = 0; i < 24; ++i) {
+        const double t1 = 0.2 * i, t2 = t1 + 0.2;
+        const double r = crowd.intervalRisk(
+            chordInterval(t1, t2, from + (to - from) * (t1 / 4.8), from + (to - from) * (t2 / 4.8)),
+            last, &last);
+        if (per_step) per_step->push_back(r);
+        total += r;
+      }
+      return total;
+    };
+    std::vector<double> mixed;
+    const double whole = chain(mixture, &mixed);
+    double separate = 0.0;
+    std::vector<double> by_step(24, 0.0);
+    for (int j = 0; j < 4; ++j) {
+      std::vector<double> one;
+      chain(members[j], &one);
+      for (int i = 0; i < 24; ++i) {
+        // The member's weight at the interval's midpoint step (weights are linear in time).
+        const double tm = 0.2 * i + 0.1;
+        const core::GaussianMixture2 at = collision::interpolatePrediction(mixture, tm);
+        by_step[i] += at.components()[j].weight * one[i];
+      }
+    }
+    for (int i = 0; i < 24; ++i) {
+      separate += by_step[i];
+      // Each side is computed to 1 % of itself (planner/src/crowd_risk.cpp) and carries its own
+      // quadrature's error estimate.
+      EXPECT_NEAR(mixed[i], by_step[i], 1e-2 * by_step[i] + 1e-12)
+          << (passing ? "passing " : "waiting ") << i;
+    }
+    std::cout << "[chain] scale mixture, robot " << (passing ? "passing" : "waiting") << ": "
+              << whole << " in one quadrature per interval, " << separate
+              << " as the weighted sum of its members' chains\n";
+    EXPECT_NEAR(whole, separate, 1e-2 * separate);
+    EXPECT_GT(whole, 1e-4);
+  }
+}
+
 TEST(CrowdRisk, SharedDrawChainHoldsUnderItsModelAndIsTighterThanBoole) {
   struct Case {
     const char* name;

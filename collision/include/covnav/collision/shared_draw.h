@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 
 namespace covnav::collision {
 
@@ -28,8 +29,31 @@ struct Capsule {
 /// is an upper bound up to that estimate's reliability (measured in tests/collision against an
 /// independent reference and Monte Carlo; docs/planner.md). `tolerance` is absolute.
 /// Thread-safe. Returns -1 when a covariance is not positive definite.
-double sharedDrawDifference(const Eigen::Vector2d& mu, const Eigen::Matrix2d& cov,
-                            const Capsule& a, const Eigen::Vector2d& mu_prev,
-                            const Eigen::Matrix2d& cov_prev, const Capsule& b, double tolerance);
+double sharedDrawDifference(const Eigen::Vector2d& mu, const Eigen::Matrix2d& cov, const Capsule& a,
+                            const Eigen::Vector2d& mu_prev, const Eigen::Matrix2d& cov_prev,
+                            const Capsule& b, double tolerance);
+
+/// One member of a scale family of Gaussians about one mean: covariance scale * cov (and, in
+/// the chain, scale * cov_prev about mu_prev), weighted by weight.
+struct ScaleComponent {
+  double scale = 1.0;   ///< > 0
+  double weight = 1.0;  ///< >= 0
+};
+
+/// sum_j weight_j P_j(A and not B) for the scale family `members` (n of them) of (cov, cov_prev):
+/// member j draws x = mu + sqrt(scale_j) L e (before: mu_prev + sqrt(scale_j) L_prev e). All
+/// members see the same rays (the map from now to before, L_prev L^-1, does not depend on the
+/// scale), so one quadrature over the direction serves the whole family, the radial integral of
+/// each member in closed form: a Gaussian scale mixture (covnet_gsm) costs about one member's
+/// quadrature instead of n. The quadrature stops when its error estimate is below
+/// max(tolerance, relative_tolerance * value) (the weighted sum's), and the returned value
+/// includes that estimate, as sharedDrawDifference's does, which is the case n = 1, scale 1,
+/// weight 1, relative_tolerance 0. Returns -1 when a covariance is not positive definite or a
+/// scale is not > 0.
+double sharedDrawDifferenceScaled(const Eigen::Vector2d& mu, const Eigen::Matrix2d& cov,
+                                  const Capsule& a, const Eigen::Vector2d& mu_prev,
+                                  const Eigen::Matrix2d& cov_prev, const Capsule& b,
+                                  const ScaleComponent* members, std::size_t n, double tolerance,
+                                  double relative_tolerance = 0.0);
 
 }  // namespace covnav::collision

@@ -194,6 +194,14 @@ class CrowdRisk final {
   };
   // The half-plane upper bound on one component's disc probability (1 inside the disc).
   static double screenBound(const Component& c, const Eigen::Vector2d& p, double radius);
+  // The factor c > 0 with x = c ref, y = c ref_y and z = c ref_z (covariances, to 1e-12
+  // relative), or -1 when there is none: members of one Gaussian scale family at three times.
+  static double scaleOf(const Component& ref, const Component& x, const Component& ref_y,
+                        const Component& y, const Component& ref_z, const Component& z);
+  // One agent's chain term over its components' events (weights over weight_sum), `before` its
+  // previous interval's events (as many as now) or null when there is no chain.
+  static double agentChainRisk(const std::vector<ModelEvent>& now, const ModelEvent* before,
+                               double weight_sum, double screen_probability);
   void modelEvents(const Agent& a, double t1, double t2, const Eigen::Vector2d& p1,
                    const Eigen::Vector2d& p2, double slack, std::vector<ModelEvent>* out) const;
 
