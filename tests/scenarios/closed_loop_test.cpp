@@ -516,6 +516,36 @@ TEST(ClosedLoop, SanityGatesOracleRarelyCollidesNoneCollidesMost) {
   EXPECT_GE(none, cv) << "of " << n;
 }
 
+TEST(ClosedLoop, TheOracleArrivesWhereItOnceCurledNearTheGoal) {
+  // Issue 32's two oracle timeouts of the issue-12 rows, every cycle solved at risk 0: eth
+  // episode 36 (7.32 m driven for a 4.99 m line, curling 2 m from a goal just past an obstacle
+  // patch) and zara1 episode 79 (10.2 m for 4.11 m). With the cost-to-go around the static map
+  // and the session-12 defaults the oracle arrives in both, at the evaluation's budget (600
+  // iterations, 10 refinement iterations).
+  COVNAV_REQUIRE_SHARED_DATA(data);
+  for (const auto& [scene, episode] : {std::pair<std::string, std::size_t>{"eth", 36},
+                                       std::pair<std::string, std::size_t>{"zara1", 79}}) {
+    const std::string path =
+        std::string(COVNAV_TEST_SOURCE_ROOT) + "/scenarios/data/closed_loop/" + scene + ".yaml";
+    const Scenario s = loadScenario(path);
+    ASSERT_GT(s.episodes.size(), episode) << path;
+    ClosedLoopOptions o = closedLoopOptionsFor(s);
+    o.predictor = "oracle";
+    o.data_root = data;
+    o.models_dir = modelsDir();
+    o.planner.iterations = 600;
+    o.planner.refine_iterations = 10;
+    o.planner.cpu_time_budget = true;
+    const EpisodeResult r = ClosedLoopRunner(s, o).run(episode);
+    EXPECT_EQ(r.status, EpisodeStatus::kSuccess)
+        << scene << " episode " << episode << ": " << r.message;
+    std::cout << "[oracle] " << scene << " episode " << episode << ": " << r.message << ", "
+              << r.path_length_m << " m driven for a " << r.straight_line_m << " m line\n";
+    // Near the straight line, not around the goal (7.32 and 10.2 m before).
+    EXPECT_LT(r.path_length_m, 1.5 * r.straight_line_m) << scene << " episode " << episode;
+  }
+}
+
 TEST(ClosedLoop, SelfConsistencySampledPedestriansCollideWithinThePromise) {
   // Pedestrians move along draws of the very distributions the planner was given (one shared
   // draw per agent and cycle): the collision frequency must lie between the mean lower estimate
