@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 #include "budget_clock.h"
@@ -240,10 +241,14 @@ std::vector<RobotControl> escapeControls(const detail::Problem& problem, const R
 /// speed, driven for a quarter or half of the plan's span before braking (1.2 s or 2.4 s of a
 /// 4.8 s horizon; from full speed the robot then stands by the horizon's end when it is at least
 /// 2 v_max / a_max long), and the previous plan's continuation; only
-/// those that stay in bounds and clear of static obstacles count. Returns false when none does
-/// (then braking is returned).
+/// those that stay in bounds and clear of static obstacles count. `more` is asked before each
+/// rollout after braking's (a deadline's time left): the previous plan's continuation first,
+/// then the escapes at full speed for a quarter of the span in the 12 directions, then the
+/// others, so that a deadline cut keeps the likeliest ones (with every rollout run, the choice
+/// does not depend on the order). Returns false when none does (then braking is returned).
 bool leastRiskEscape(const detail::Problem& problem, const RobotState& start,
-                     const std::vector<RobotControl>& continuation, Rollout* best) {
+                     const std::vector<RobotControl>& continuation, Rollout* best,
+                     const std::function<bool()>& more) {
   const PlannerOptions& opt = *problem.options;
   const double heading =
       opt.robot.kind == RobotKind::kUnicycle
@@ -264,15 +269,14 @@ bool leastRiskEscape(const detail::Problem& problem, const RobotState& start,
     }
   };
   consider(brakingRollout(problem, start));
-  if (!continuation.empty()) consider(rollout(problem, start, continuation));
-  for (int k = 0; k < 12; ++k) {
-    const double dir = heading + k * M_PI / 6.0;
-    for (double f : {1.0, 0.5}) {
-      for (double drive_s : {0.25 * span_s, 0.5 * span_s}) {
-        consider(
-            rollout(problem, start,
-                    escapeControls(problem, start, dir, f * opt.robot.max_speed_mps, drive_s)));
-      }
+  if (!continuation.empty() && more()) consider(rollout(problem, start, continuation));
+  for (const auto& [f, drive] :
+       {std::pair<double, double>{1.0, 0.25}, {1.0, 0.5}, {0.5, 0.25}, {0.5, 0.5}}) {
+    for (int k = 0; k < 12; ++k) {
+      if (!more()) return found;
+      consider(rollout(problem, start,
+                       escapeControls(problem, start, heading + k * M_PI / 6.0,
+                                      f * opt.robot.max_speed_mps, drive * span_s)));
     }
   }
   return found;
@@ -698,14 +702,16 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
     Rollout fallback = brakingRollout(problem, start);
     bool escape = false;
     // Braking over delta: the least-risk manoeuvre instead (it may be braking again). Not on a
-    // timeout, nor when the deadline has no time left for its 49 or 50 rollouts.
-    const bool escape_time =
-        budget_mode || clock.elapsedMs() + 50.0 * rollout_ms < options.deadline_ms;
-    if (!fallback.valid && result.status != PlanStatus::kTimeout && escape_time) {
+    // timeout; under a deadline, as many of its 48 or 49 rollouts as the time left holds (until
+    // session 14 none unless all fitted: braking into the flow's way).
+    const auto time_for_one = [&] {
+      return budget_mode || clock.elapsedMs() + rollout_ms < options.deadline_ms;
+    };
+    if (!fallback.valid && result.status != PlanStatus::kTimeout) {
       Rollout least;
       // A braking that hits a wall loses to any manoeuvre clear of it (its risk sum stops
       // growing where it is blocked, so the sums do not compare).
-      if (leastRiskEscape(problem, start, continuation, &least) &&
+      if (leastRiskEscape(problem, start, continuation, &least, time_for_one) &&
           (!fallback.static_ok || rolloutRiskSum(least) < rolloutRiskSum(fallback))) {
         fallback = least;
         escape = true;
