@@ -22,7 +22,7 @@ namespace {
 constexpr int kPose = 0;    // SE2 (unicycle) or R2 position (double integrator)
 constexpr int kSpeed = 1;   // R1 speed (unicycle) or R2 velocity (double integrator)
 constexpr int kTime = 2;    // R1 time, seconds
-constexpr int kBudget = 3;  // R9: risk spent, effort spent, the last interval's RiskEvent (7)
+constexpr int kBudget = 3;  // R10: risk spent, effort spent, the last RiskEvent (7), contingency
 
 double* realValues(ob::State* s, int index) {
   return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(index)->values;
@@ -115,16 +115,17 @@ ob::StateSpacePtr makeStateSpace(const Problem& problem) {
                       1e-6;
   space->addSubspace(realSpace(1, problem.t_start, t_hi), 0.5);
   // Weight 0: the budget and the chain's memory take no part in distances.
-  auto budget = std::make_shared<ob::RealVectorStateSpace>(9);
-  ob::RealVectorBounds b(9);
+  auto budget = std::make_shared<ob::RealVectorStateSpace>(10);
+  ob::RealVectorBounds b(10);
   // The chain's memory (the last interval's RiskEvent: two times, two points, a slack) is not
   // bounded by the map or the plan's times: an unset event is (0, 0, origin, origin, -1), which a
   // plan starting at t = 5 s or in a map away from the origin must still accept (a start state
   // out of bounds made every closed-loop plan after the first second invalid).
   constexpr double kFar = 1e9;
-  const double lows[9] = {0.0, 0.0, -kFar, -kFar, -kFar, -kFar, -kFar, -kFar, -1.0};
-  const double highs[9] = {kInvalidRisk + 1.0, 1e6, kFar, kFar, kFar, kFar, kFar, kFar, 1e3};
-  for (int i = 0; i < 9; ++i) {
+  const double lows[10] = {0.0, 0.0, -kFar, -kFar, -kFar, -kFar, -kFar, -kFar, -1.0, 0.0};
+  const double highs[10] = {kInvalidRisk + 1.0, 1e6, kFar, kFar, kFar, kFar, kFar, kFar, 1e3,
+                            kNoContingency};
+  for (int i = 0; i < 10; ++i) {
     b.setLow(i, lows[i]);
     b.setHigh(i, highs[i]);
   }
@@ -226,6 +227,7 @@ void readState(const RobotOptions& robot, const ob::State* s, FullState* out) {
   out->last.p1_m = {budget[4], budget[5]};
   out->last.p2_m = {budget[6], budget[7]};
   out->last.slack_m = budget[8];
+  out->contingency = budget[9];
 }
 
 void writeState(const RobotOptions& robot, const FullState& in, ob::State* s) {
@@ -254,6 +256,7 @@ void writeState(const RobotOptions& robot, const FullState& in, ob::State* s) {
   budget[6] = in.last.p2_m.x();
   budget[7] = in.last.p2_m.y();
   budget[8] = in.last.slack_m;
+  budget[9] = std::min(in.contingency, kNoContingency);
 }
 
 FullState stepState(const Problem& problem, const FullState& from, const RobotControl& u_in,
@@ -271,6 +274,7 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
                                   (u.u1 * u.u1) / (u1_max * u1_max));
   to.risk = from.risk;
   to.last = from.last;
+  to.contingency = from.contingency;
   if (interval_risk) *interval_risk = 0.0;
   if (instant_estimate) *instant_estimate = 0.0;
   if (from.blocked) {
@@ -333,6 +337,11 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
     // Commit mode: past the committed segment the bounds only enter the cost; the sum is capped
     // below the blocked marker (a plan whose tail sums to 1.5 is as bad as it gets).
     if (problem.committing()) to.risk = std::min(to.risk, 0.75 * kInvalidRisk);
+    // At the committed segment's end: the risk so far plus braking from there (the contingency
+    // that stands in for whatever the plan does next; stateValid).
+    if (problem.committing() && std::abs(to.robot.t_s - problem.t_commit) <= 1e-6 &&
+        to.robot.t_s < problem.t_end - 1e-9)
+      to.contingency = std::min(kNoContingency, to.risk + brakingRiskFrom(problem, to));
     if (interval_risk) *interval_risk = r;
     if (instant_estimate) *instant_estimate = problem.risk->instantRisk(tm, iv.p_mid_m);
   }
@@ -399,10 +408,11 @@ bool stateValid(const Problem& problem, const FullState& s) {
   const Eigen::Vector2d p = s.robot.position();
   if (!problem.world->inBounds(p)) return false;
   if (problem.world->world().inCollision(p, problem.options->robot.radius_m)) return false;
-  // Commit mode: from the committed segment's end, braking must keep the whole within delta
-  // (the next cycle then always has a move within budget under these predictions).
-  if (problem.committing() && std::abs(t - problem.t_commit) <= 1e-6 && t < problem.t_end - 1e-9)
-    return s.risk + brakingRiskFrom(problem, s) <= problem.options->delta;
+  // Commit mode, past the committed segment: a contingency within delta from its end, braking
+  // or the rest of this plan (the next cycle then has a move within budget under these
+  // predictions: the braking, or this plan's continuation).
+  if (problem.committing() && t > problem.t_commit + 1e-9)
+    return s.contingency <= problem.options->delta || s.risk <= problem.options->delta;
   return true;
 }
 

@@ -33,6 +33,8 @@ namespace covnav::planner::detail {
 
 /// Risk component value that marks a state as invalid (a static collision inside a step).
 constexpr double kInvalidRisk = 2.0;
+/// FullState::contingency when there is none (above any delta).
+constexpr double kNoContingency = 10.0;
 
 /// A planner state in plain numbers.
 struct FullState {
@@ -40,6 +42,9 @@ struct FullState {
   double risk = 0.0;    ///< risk spent since the plan's start (Boole sum of interval bounds)
   double effort = 0.0;  ///< integral of the normalized squared controls, seconds
   RiskEvent last;       ///< the last checked interval's event (the shared-draw chain's memory)
+  /// Commit mode: the risk up to the committed segment's end plus braking from there, set when a
+  /// step ends there (kNoContingency before, or when braking touches the static map).
+  double contingency = kNoContingency;
   /// A step left the map or touched a static obstacle (risk is then kInvalidRisk). Kept apart
   /// from the risk so that a rollout whose Boole sum exceeds kInvalidRisk is not taken for one
   /// that hit a wall; in an OMPL state it is read back from the risk (readState).
@@ -120,7 +125,8 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
                     double* instant_estimate = nullptr);
 
 /// Whether a state satisfies bounds, static clearance and the chance constraint (in commit mode:
-/// risk within delta up to the committed segment's end, and there braking keeps it within delta).
+/// risk within delta up to the committed segment's end, and past it a contingency within delta
+/// from there: braking (FullState::contingency) or the plan's own rest (its whole risk)).
 bool stateValid(const Problem& problem, const FullState& s);
 
 /// The expected number of pedestrians who appear within reach of the robot while it moves from a

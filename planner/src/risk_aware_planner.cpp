@@ -191,7 +191,8 @@ void fillResult(const detail::Problem& problem, const Rollout& r, PlanResult* re
   result->risk_per_step = r.risk_per_step;
   result->risk_joint = rolloutRisk(r);
   if (problem.committing()) {
-    // The promise is the committed segment plus braking from its end; the rest is cost.
+    // The promise is the committed segment plus a contingency from its end, braking or the
+    // plan's rest, whichever is less; beyond that the plan's risk is cost only.
     double committed = 0.0;
     std::size_t k = 0;
     for (; k < r.risk_per_step.size() && k + 1 < r.states.size(); ++k) {
@@ -200,8 +201,8 @@ void fillResult(const detail::Problem& problem, const Rollout& r, PlanResult* re
     }
     const bool at_commit =
         k < r.states.size() && std::abs(r.states[k].robot.t_s - problem.t_commit) <= 1e-6;
-    result->risk_joint = std::min(
-        1.0, committed + (at_commit ? detail::brakingRiskFrom(problem, r.states[k]) : 0.0));
+    const double braking = at_commit ? r.states[k].contingency : committed;
+    result->risk_joint = std::min({1.0, braking, rolloutRiskSum(r)});
   }
   result->risk_estimate = r.risk_estimate;
   result->cost_after = rolloutCost(problem, r);

@@ -616,11 +616,12 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
 // within delta ends its committed segment where a contingency within budget exists: the bounds of
 // the committed steps plus braking at full deceleration from the segment's end (integrated here
 // apart from the planner: closed-form braking steps, CrowdRisk::intervalRisk over each 0.2 s step
-// with the robot's travel from the step's midpoint) stay within delta, and risk_joint, the plan's
-// promise, is at least that sum. So the next cycle, under the same predictions, can always brake
-// within its budget (recursive feasibility).
-TEST(PlanProperty, EveryCommittedSegmentEndsWhereBrakingStaysWithinBudget) {
-  int checked = 0;
+// with the robot's travel from the step's midpoint) stay within delta, or the plan's own rest
+// does (its whole bound within delta), and risk_joint, the plan's promise, is at least the
+// committed steps' bound. So the next cycle, under the same predictions, can always brake or go
+// on within its budget (recursive feasibility).
+TEST(PlanProperty, EveryCommittedSegmentEndsWhereAContingencyStaysWithinBudget) {
+  int checked = 0, by_braking = 0, by_rest = 0;
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     scenarios::SyntheticCrowdOptions so;
     so.seed = seed;
@@ -673,10 +674,20 @@ TEST(PlanProperty, EveryCommittedSegmentEndsWhereBrakingStaysWithinBudget) {
       braking += risk.intervalRisk(x.t_s, x.t_s + 0.2, mid, travel + 0.5 * 1.2 * 0.05);
       x = next;
     }
-    EXPECT_LE(committed + braking, o.delta + 1e-9) << "seed " << seed;
+    // Or the plan's own rest: its whole bound within delta.
+    double whole = 0.0;
+    for (double q : r.risk_per_step) whole += q;
+    const bool brakes = committed + braking <= o.delta + 1e-9;
+    const bool continues = whole <= o.delta + 1e-9;
+    EXPECT_TRUE(brakes || continues) << "seed " << seed << ": committed " << committed
+                                     << ", braking " << braking << ", whole plan " << whole;
+    by_braking += brakes ? 1 : 0;
+    by_rest += !brakes && continues ? 1 : 0;
     EXPECT_GE(r.risk_joint + 1e-9, std::min(1.0, committed)) << "seed " << seed;
     ++checked;
   }
+  std::cout << "[commit] " << checked << " plans: " << by_braking << " can brake within delta, "
+            << by_rest << " more only continue within it\n";
   EXPECT_GE(checked, 20);
 }
 
