@@ -38,7 +38,15 @@ int runPlan(const PlanArgs& a) {
   scenarios::Scenario s = scenarios::loadScenario(a.scenario, names);
   if (a.delta > 0.0) s.planner.delta = a.delta;
   if (a.iterations > 0) s.planner.iterations = a.iterations;
-  if (a.deadline_ms > 0.0) s.planner.deadline_ms = a.deadline_ms;
+  if (a.deadline_ms > 0.0) {
+    // A deadline on the command line replaces the file's iteration budget (else it would be
+    // ignored: an iteration budget > 0 wins in the planner).
+    s.planner.deadline_ms = a.deadline_ms;
+    s.planner.iterations = 0;
+  }
+  if (a.cpu_time && s.planner.iterations > 0)
+    throw UsageError("--cpu-time has no effect: " + a.scenario +
+                     " plans under an iteration budget (planner.iterations); give --deadline-ms");
   if (a.no_refine) s.planner.refine = false;
   if (a.cpu_time) s.planner.cpu_time_budget = true;
   if (!a.risk_model.empty()) {
@@ -118,16 +126,26 @@ void addPlanCommand(CLI::App& root, CommandList& commands) {
                   "correlation) or shared-draw (the chain bound under one persistent error per "
                   "agent: tighter, slower); default: the scenario's (the planner's default, "
                   "shared-draw, when it names none)");
-  app->add_option("--iterations", args->iterations,
-                  "planner iteration budget (deterministic; default: the deadline)")
-      ->transform(integerIn(1, 100000000));
-  app->add_option("--deadline-ms", args->deadline_ms, "wall-clock budget in ms")
-      ->transform(numberIn(0.001, 3.6e6));
+  CLI::Option* iterations =
+      app->add_option("--iterations", args->iterations,
+                      "planner iteration budget (deterministic; default: the scenario's budget)")
+          ->transform(integerIn(1, 100000000));
+  CLI::Option* deadline =
+      app->add_option("--deadline-ms", args->deadline_ms,
+                      "wall-clock budget in ms (replaces the scenario's iteration budget)")
+          ->transform(numberIn(0.001, 3.6e6));
   app->add_flag("--no-refine", args->no_refine, "skip the Ceres refinement");
-  app->add_flag("--cpu-time", args->cpu_time,
-                "count the deadline in the planning thread's CPU time (a shared machine)");
+  CLI::Option* cpu_time =
+      app->add_flag("--cpu-time", args->cpu_time,
+                    "count the deadline in the planning thread's CPU time (a shared machine)");
   app->footer(kPredictorsFooter);
-  commands.push_back({app, [args] { return runPlan(*args); }});
+  commands.push_back({app, [args, iterations, deadline, cpu_time] {
+                        requireCombination(deadline, iterations->count() == 0,
+                                           "a deadline budget (not with --iterations)");
+                        requireCombination(cpu_time, iterations->count() == 0,
+                                           "a deadline budget (not with --iterations)");
+                        return runPlan(*args);
+                      }});
 }
 
 }  // namespace covnav::apps

@@ -51,12 +51,15 @@ struct RunArgs {
   std::uint32_t seed = 1;
 };
 
+constexpr std::size_t kMaxShards = 100000;
+
 std::pair<std::size_t, std::size_t> parseShard(const std::string& s) {
   const auto slash = s.find('/');
   std::int64_t i = 0, n = 0;
   if (slash == std::string::npos ||
-      !core::parseInteger(std::string_view(s).substr(0, slash), 0, 99999, &i).empty() ||
-      !core::parseInteger(std::string_view(s).substr(slash + 1), 1, 100000, &n).empty() || i >= n)
+      !core::parseInteger(std::string_view(s).substr(0, slash), 0, kMaxShards - 1, &i).empty() ||
+      !core::parseInteger(std::string_view(s).substr(slash + 1), 1, kMaxShards, &n).empty() ||
+      i >= n)
     throw UsageError("--shard expects I/N with 0 <= I < N <= 100000, got " + core::quoteToken(s));
   return {static_cast<std::size_t>(i), static_cast<std::size_t>(n)};
 }
@@ -121,6 +124,13 @@ sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
   }
   o.episodes = a.episodes;
   std::tie(o.shard_index, o.shard_count) = parseShard(a.shard);
+  // --jobs J runs sub-shards of N J: their count must be a shard count too (the children would
+  // refuse it, with the reason only in their logs).
+  if (o.shard_count * static_cast<std::size_t>(a.jobs) > kMaxShards)
+    throw UsageError("--shard " + a.shard + " with --jobs " + std::to_string(a.jobs) +
+                     " makes sub-shards of " +
+                     std::to_string(o.shard_count * static_cast<std::size_t>(a.jobs)) +
+                     ", more than " + std::to_string(kMaxShards) + "; use fewer shards or jobs");
   o.models_dir = prediction::resolveModelsDir(a.models);
   o.data_root = prediction::findDataRoot(a.data);
   o.out_dir = a.out;

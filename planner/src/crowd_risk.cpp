@@ -160,10 +160,13 @@ std::string CrowdRiskOptions::validate() const {
   std::ostringstream os;
   if (!(robot_radius_m >= 0.0) || !std::isfinite(robot_radius_m))
     os << "robot radius must be finite and >= 0, got " << robot_radius_m;
-  else if (!(pedestrian_radius_m >= 0.0) || !std::isfinite(pedestrian_radius_m))
-    os << "pedestrian radius must be finite and >= 0, got " << pedestrian_radius_m;
-  else if (!(max_pedestrian_speed_mps >= 0.0) || !std::isfinite(max_pedestrian_speed_mps))
-    os << "max pedestrian speed must be finite and >= 0, got " << max_pedestrian_speed_mps;
+  else if (!(pedestrian_radius_m >= 0.0) || !(pedestrian_radius_m <= kMaxPedestrianRadiusM))
+    os << "pedestrian radius must be in [0, " << kMaxPedestrianRadiusM << "] m, got "
+       << pedestrian_radius_m;
+  else if (!(max_pedestrian_speed_mps >= 0.0) ||
+           !(max_pedestrian_speed_mps <= kMaxPedestrianSpeedMps))
+    os << "max pedestrian speed must be in [0, " << kMaxPedestrianSpeedMps << "] m/s, got "
+       << max_pedestrian_speed_mps;
   else if (!(margin_m >= 0.0) || !std::isfinite(margin_m))
     os << "margin must be finite and >= 0, got " << margin_m;
   else if (!(set_alpha > 0.0 && set_alpha < 1.0))

@@ -7,17 +7,36 @@
 
 namespace covnav::planner {
 
+std::string PlanningWorld::boundsProblem(const Eigen::Vector2d& lo_m, const Eigen::Vector2d& hi_m,
+                                         double field_resolution_m) {
+  std::ostringstream os;
+  if (!lo_m.allFinite() || !hi_m.allFinite() || !(hi_m.x() > lo_m.x()) || !(hi_m.y() > lo_m.y())) {
+    os << "map bounds must be finite with max > min on both axes, got min (" << lo_m.x() << ", "
+       << lo_m.y() << ") max (" << hi_m.x() << ", " << hi_m.y() << ")";
+    return os.str();
+  }
+  if (!(field_resolution_m > 0.0) || !std::isfinite(field_resolution_m))
+    return "the distance field's resolution must be finite and > 0 m";
+  if ((hi_m - lo_m).prod() > 1e6)
+    return "map bounds cover more than 1 km^2; a planning map is smaller";
+  const Eigen::Vector2d padded = (hi_m - lo_m + Eigen::Vector2d(2.0, 2.0)) / field_resolution_m;
+  const double nodes = (padded.x() + 1.0) * (padded.y() + 1.0);
+  if (padded.x() * padded.y() > kMaxFieldNodes) {
+    os.precision(3);
+    os << "the map's distance field (the bounds plus 1 m, every " << field_resolution_m
+       << " m) would have " << nodes << " grid nodes, more than " << kMaxFieldNodes
+       << "; make the map smaller (a square of at most "
+       << static_cast<long>(std::sqrt(kMaxFieldNodes) * field_resolution_m - 2.0) << " m)";
+    return os.str();
+  }
+  return {};
+}
+
 PlanningWorld::PlanningWorld(const Eigen::Vector2d& lo_m, const Eigen::Vector2d& hi_m,
                              std::vector<core::Obstacle> obstacles, double field_resolution_m)
     : lo_(lo_m), hi_(hi_m) {
-  if (!lo_m.allFinite() || !hi_m.allFinite() || !(hi_m.x() > lo_m.x()) || !(hi_m.y() > lo_m.y())) {
-    std::ostringstream os;
-    os << "map bounds must be finite with max > min on both axes, got min (" << lo_m.x() << ", "
-       << lo_m.y() << ") max (" << hi_m.x() << ", " << hi_m.y() << ")";
-    throw Error(os.str());
-  }
-  const double area = (hi_m - lo_m).prod();
-  if (area > 1e6) throw Error("map bounds cover more than 1 km^2; a planning map is smaller");
+  const std::string problem = boundsProblem(lo_m, hi_m, field_resolution_m);
+  if (!problem.empty()) throw Error(problem);
   world_ = std::make_unique<collision::StaticWorld>(std::move(obstacles));
   const Eigen::Vector2d pad(1.0, 1.0);
   field_ = std::make_unique<collision::DistanceField>(*world_, lo_m - pad, hi_m + pad,

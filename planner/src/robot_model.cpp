@@ -21,14 +21,14 @@ RobotKind parseRobotKind(const std::string& name) {
 
 std::string RobotOptions::validate() const {
   std::ostringstream os;
-  auto positive = [&](double v, const char* what) {
-    if (os.tellp() == 0 && (!(v > 0.0) || !std::isfinite(v)))
-      os << what << " must be finite and > 0, got " << v;
+  auto positive = [&](double v, double hi, const char* what) {
+    if (os.tellp() == 0 && (!(v > 0.0) || !(v <= hi)))
+      os << what << " must be in (0, " << hi << "], got " << v;
   };
-  positive(radius_m, "robot radius");
-  positive(max_speed_mps, "max speed");
-  positive(max_accel_mps2, "max acceleration");
-  positive(max_yaw_rate_rps, "max yaw rate");
+  positive(radius_m, kMaxRadiusM, "robot radius (m)");
+  positive(max_speed_mps, kMaxSpeedMps, "max speed (m/s)");
+  positive(max_accel_mps2, kMaxAccelMps2, "max acceleration (m/s^2)");
+  positive(max_yaw_rate_rps, kMaxYawRateRps, "max yaw rate (rad/s)");
   return os.str();
 }
 

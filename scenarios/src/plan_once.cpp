@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "covnav/core/atomic_file.h"
@@ -54,6 +55,40 @@ core::Scene loadCrowd(const Scenario& s, const std::string& data_root) {
   return out;
 }
 
+void checkEpisodeTimes(const Scenario& s, const core::Scene& crowd, std::size_t episode,
+                       double time_s) {
+  if (s.crowd.kind != CrowdSource::Kind::kRecorded) return;
+  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
+  for (const auto& a : crowd.agents)
+    if (!a.t_s.empty()) {
+      t0 = std::min(t0, a.t_s.front());
+      t1 = std::max(t1, a.t_s.back());
+    }
+  const std::string file = s.crowd.file;
+  if (!(t0 <= t1))
+    throw Error(s.path + ": 'crowd': the recording " + file +
+                " has no pedestrian in its frame window; widen 'frames'");
+  auto text = [](double x) {
+    std::ostringstream os;
+    os.precision(10);
+    os << x;
+    return os.str();
+  };
+  for (std::size_t i = 0; i < s.episodes.size(); ++i) {
+    if (episode < s.episodes.size() && i != episode) continue;
+    const double t = time_s >= 0.0 ? time_s : s.episodes[i].start_time_s;
+    if (t >= t0 - 1e-9 && t <= t1 + 1e-9) continue;
+    const std::string where = time_s >= 0.0 ? s.path + ": the plan time " + text(t) + " s"
+                                            : s.path + ":" + std::to_string(s.episodes[i].line) +
+                                                  ": episode " + std::to_string(i) +
+                                                  "'s start time " + text(t) + " s";
+    throw Error(where + " lies outside the recording " + file + " (" + text(t0) + " .. " +
+                text(t1) +
+                " s on its real clock): the robot would drive through an empty crowd; "
+                "give a time inside it");
+  }
+}
+
 prediction::Observation observeAt(const core::Scene& crowd, double t, double dt, int history,
                                   int horizon) {
   // Present: seen within the last step (a tracker still holds it); then the one resampling rule
@@ -85,6 +120,7 @@ PlanOnceReport planOnce(const Scenario& s, const PlanOnceOptions& o) {
   const double t = o.time_s >= 0.0 ? o.time_s : e.start_time_s;
   PlanOnceReport r;
   const core::Scene crowd = loadCrowd(s, o.data_root);
+  checkEpisodeTimes(s, crowd, o.episode, o.time_s);
   r.observation = observeAt(crowd, t);
   const std::string name = o.predictor.empty() ? s.predictor : o.predictor;
   const std::string set = o.model_set.empty() ? defaultModelSet(s) : o.model_set;

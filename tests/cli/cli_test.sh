@@ -179,6 +179,15 @@ expect 2 "--probe-radius: 'nan' is not a number" -- "$covnav" evaluate --predict
 expect 2 "--goals has no effect without the sfm model" -- "$covnav" train goal --split eth --goals cv
 expect 2 "--gammas has no effect without the method aci" -- "$covnav" calibrate gsm --base cv --split eth --gammas 0.01
 expect 2 "--refine-iterations has no effect" -- "$covnav" run "$tmp/sets/plaza.yaml" --no-refine --refine-iterations 3
+# Conflicting options are refused where parsed (issue 31, class 6).
+expect 2 "--deadline-ms has no effect without a deadline budget \(not with --iterations\)" -- "$covnav" plan \
+  --scenario "$scen/plaza.yaml" --iterations 100 --deadline-ms 5 --out "$tmp/never_plan"
+expect 2 "--cpu-time has no effect without a deadline budget" -- "$covnav" plan \
+  --scenario "$scen/plaza.yaml" --iterations 100 --cpu-time --out "$tmp/never_plan"
+expect 2 "--shard 0/60000 with --jobs 2 makes sub-shards of 120000, more than 100000" -- "$covnav" run \
+  "$tmp/sets/plaza.yaml" --shard 0/60000 --jobs 2 --out "$tmp/never_run"
+[ ! -e "$tmp/never_plan" ] && [ ! -e "$tmp/never_run" ] && passes=$((passes + 1)) \
+  || { echo "FAIL: a refused plan or run wrote"; fails=$((fails + 1)); }
 # Mistyped commands and names.
 expect 2 "covnav: unknown command 'evalute'; did you mean 'evaluate'\?" -- "$covnav" evalute --predictor cv
 expect 2 "covnav bench: unknown command 'predcit'; did you mean 'predict'\?" -- "$covnav" bench predcit

@@ -1128,6 +1128,64 @@ TEST(EpisodeSet, ReplaceProtocolDrivesRecordedWalksAndKeepsTheDevelopmentSetApar
   fs::remove_all(root);
 }
 
+// Issue 31, class 3: an episode that starts outside its recording drove through an empty crowd
+// (1e17 s ended in an internal error shown as 0 % success); refused where the run is set up.
+TEST(ClosedLoop, EpisodeTimesOutsideTheRecordingAreRefused) {
+  const fs::path root = fs::temp_directory_path() / "covnav_loop_times";
+  fs::create_directories(root / "hall" / "test");
+  // Two walkers from frame 100 (4 s) for 20 annotations: the recording spans 4 .. 11.6 s.
+  std::ofstream(root / "hall" / "test" / "hall.txt") << test::walkersToText(
+      {{1, {-3.0, 1.0}, {0.5, 0.0}, 100, 20}, {2, {3.0, -1.0}, {-0.5, 0.0}, 100, 20}});
+  auto scenario = [&](const std::string& time) {
+    return parseScenario(
+        "covnav_scenario: 1\nname: hall\nmap:\n  bounds: {min: [-6, -6], max: [6, 6]}\n"
+        "episodes:\n  - {start: [-5, 0], goal: [5, 0], time: 5}\n"
+        "  - {start: [-5, 2], goal: [5, 2], time: " +
+            time + "}\ndelta: 0.05\ncrowd: {source: eth_ucy, file: hall/test/hall.txt}\n",
+        "hall.yaml", ".");
+  };
+  const Scenario good = scenario("11.6");
+  EXPECT_NO_THROW(checkEpisodeTimes(good, loadCrowd(good, root.string())));
+  for (const char* t : {"3.9", "12", "100000"}) {
+    const Scenario bad = scenario(t);
+    const std::string e =
+        test::errorOf([&] { checkEpisodeTimes(bad, loadCrowd(bad, root.string())); });
+    EXPECT_NE(e.find("hall.yaml:7: episode 1's start time"), std::string::npos) << e;
+    EXPECT_NE(e.find("lies outside the recording hall/test/hall.txt (4 .. 11.6 s"),
+              std::string::npos)
+        << e;
+    // Only episode 0 is fine (`covnav plan --episode 0`); the runner checks them all.
+    EXPECT_NO_THROW(checkEpisodeTimes(bad, loadCrowd(bad, root.string()), 0));
+    ClosedLoopOptions o = closedLoopOptionsFor(bad);
+    o.predictor = "cv";
+    o.models_dir = modelsDir();
+    o.data_root = root.string();
+    EXPECT_NE(test::errorOf([&] { ClosedLoopRunner runner(bad, o); }).find("episode 1's start"),
+              std::string::npos);
+  }
+  // `covnav plan --time` outside the recording.
+  EXPECT_NE(test::errorOf([&] {
+              checkEpisodeTimes(good, loadCrowd(good, root.string()), 0, 20.0);
+            }).find("hall.yaml: the plan time 20 s lies outside the recording"),
+            std::string::npos);
+  fs::remove_all(root);
+}
+
+// Every shipped episode starts inside its recording (the check changes no shipped set).
+TEST(EpisodeSet, ShippedEpisodesStartInsideTheirRecordings) {
+  COVNAV_REQUIRE_SHARED_DATA(data);
+  int n = 0;
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(COVNAV_TEST_SOURCE_ROOT) / "scenarios" / "data")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Scenario s = loadScenario(entry.path().string(), loopPredictorNames());
+    if (s.crowd.kind != CrowdSource::Kind::kRecorded) continue;
+    EXPECT_NO_THROW(checkEpisodeTimes(s, loadCrowd(s, data))) << entry.path();
+    ++n;
+  }
+  EXPECT_EQ(n, 5 + 10 + 10);  // the test scenes, their crossing and replace sets, the dev sets
+}
+
 TEST(EpisodeSet, ShippedSetsHaveAtLeastAHundredEpisodesAndTheirScenesSplit) {
   const fs::path dir = fs::path(COVNAV_TEST_SOURCE_ROOT) / "scenarios" / "data" / "closed_loop";
   int n = 0;

@@ -2,6 +2,7 @@
 // also run by the sanitizer build).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -249,16 +250,207 @@ TEST(Scenario, LoadsOccupancyGrid) {
   fs::remove_all(dir);
 }
 
+// Issue 31, class 1: every cost that grows with the input is bounded before the work, and the
+// error names file, line and key.
+TEST(ScenarioLimits, HugeObstaclesFarFromTheMapAreRefused) {
+  // Finite extents of 1e154 crashed FCL's tree build; an obstacle this far out cannot be met.
+  const std::string far =
+      errorOf(replaceOnce(kValid, "circle: {center: [0, 0], radius: 1.0}",
+                          "box: {center: [1e154, 0], half_extents: [1e154, 1]}"));
+  EXPECT_NE(far.find("s.yaml:6: 'map.obstacles.[0].box': the obstacle spans"), std::string::npos)
+      << far;
+  EXPECT_NE(far.find("clip it to the map"), std::string::npos) << far;
+  for (const char* o : {"circle: {center: [0, 0], radius: 1e9}",
+                        "segment: {a: [-1e7, 0], b: [1e7, 0], thickness: 0.1}",
+                        "polygon: {vertices: [[0, 0], [1e6, 0], [0, 1]]}"})
+    EXPECT_NE(errorOf(replaceOnce(kValid, "circle: {center: [0, 0], radius: 1.0}", o))
+                  .find("beyond the map bounds"),
+              std::string::npos)
+        << o;
+  // An obstacle reaching a little past the map (a wall along its edge) still loads.
+  EXPECT_EQ(errorOf(replaceOnce(kValid, "circle: {center: [0, 0], radius: 1.0}",
+                                "segment: {a: [-12, 4.8], b: [12, 4.8], thickness: 0.2}")),
+            "");
+}
+
+TEST(ScenarioLimits, PolygonVerticesAreBounded) {
+  auto polygon = [](int n) {
+    std::string v;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2.0 * M_PI * i / n;
+      v += (i ? ", [" : "[") + std::to_string(1.0 * std::cos(a)) + ", " +
+           std::to_string(1.0 * std::sin(a)) + "]";
+    }
+    return "polygon: {vertices: [" + v + "]}";
+  };
+  EXPECT_EQ(errorOf(replaceOnce(kValid, "circle: {center: [0, 0], radius: 1.0}", polygon(1000))),
+            "");
+  const std::string e =
+      errorOf(replaceOnce(kValid, "circle: {center: [0, 0], radius: 1.0}", polygon(1001)));
+  EXPECT_NE(
+      e.find("'map.obstacles.[0].polygon.vertices': a polygon of 1001 vertices (at most 1000)"),
+      std::string::npos)
+      << e;
+}
+
+TEST(ScenarioLimits, MapGridAndCrowdCostsAreBounded) {
+  // A 1 km x 1 km map failed deep inside the distance field without naming the file.
+  const std::string big = errorOf(replaceOnce(kValid, "bounds: {min: [-5, -5], max: [5, 5]}",
+                                              "bounds: {min: [0, 0], max: [1000, 1000]}"));
+  EXPECT_NE(big.find("s.yaml:4: 'map.bounds': the map's distance field"), std::string::npos) << big;
+  EXPECT_NE(big.find("grid nodes"), std::string::npos) << big;
+  EXPECT_NE(errorOf(replaceOnce(kValid, "bounds: {min: [-5, -5], max: [5, 5]}",
+                                "bounds: {min: [1e7, -5], max: [1.00001e7, 5]}"))
+                .find("more than 1e6 m from the origin"),
+            std::string::npos);
+  // A synthetic crowd is simulated whole before the first episode.
+  EXPECT_NE(errorOf(replaceOnce(kValid, "pedestrians: 5", "pedestrians: 1000"))
+                .find("'crowd.pedestrians': expected an integer: '1000' is out of range [0, 200]"),
+            std::string::npos);
+  const std::string long_crowd = errorOf(replaceOnce(
+      replaceOnce(kValid, "pedestrians: 5", "pedestrians: 200"), "duration: 20", "duration: 3600"));
+  EXPECT_NE(long_crowd.find("'crowd.duration': 200 pedestrians for 3600 s are more than"),
+            std::string::npos)
+      << long_crowd;
+}
+
+// Class 2: YAML is read strictly.
+TEST(ScenarioYaml, DuplicatedKeysAreErrors) {
+  const std::string top = errorOf(replaceOnce(kValid, "delta: 0.05", "delta: 0.05\ndelta: 0.5"));
+  EXPECT_NE(top.find("s.yaml:10: 'delta': duplicated key (first given on line 9)"),
+            std::string::npos)
+      << top;
+  const std::string nested =
+      errorOf(replaceOnce(kValid, "radius: 1.0}", "radius: 1.0, radius: 2.0}"));
+  EXPECT_NE(nested.find("'map.obstacles.[0].circle.radius': duplicated key"), std::string::npos)
+      << nested;
+  const std::string flow = errorOf(replaceOnce(kValid, "seed: 2,", "seed: 2, seed: 3,"));
+  EXPECT_NE(flow.find("'crowd.seed': duplicated key"), std::string::npos) << flow;
+  EXPECT_EQ(errorOf(replaceOnce(kValid, "tolerance: 0.3}", "tolerance: 0.3, position: [4, 0]}")),
+            "s.yaml:8: 'goal.position': duplicated key (first given on line 8); give each key "
+            "once");
+  // An alias is checked once, and the same key in two mappings is no duplicate.
+  const Scenario aliased = parseScenario(
+      replaceOnce(kValid, "    - circle: {center: [0, 0], radius: 1.0}\n",
+                  "    - &pillar {circle: {center: [0, 0], radius: 1.0}}\n    - *pillar\n"),
+      "s.yaml", ".");
+  EXPECT_EQ(aliased.obstacles.size(), 2u);
+}
+
+/// Writes a 4 x 3 grid (the cells of `pixels`, row by row from the top) and its YAML with
+/// `extra` lines; returns the YAML's path.
+fs::path writeGrid(const fs::path& dir, const unsigned char (&pixels)[12],
+                   const std::string& extra) {
+  fs::create_directories(dir);
+  std::ofstream pgm(dir / "map.pgm", std::ios::binary);
+  pgm << "P5\n4 3\n255\n";
+  pgm.write(reinterpret_cast<const char*>(pixels), 12);
+  std::ofstream yaml(dir / "map.yaml");
+  yaml << "image: map.pgm\nresolution: 0.5\norigin: [-1.0, -1.0, 0.0]\nnegate: 0\n"
+          "occupied_thresh: 0.65\n"
+       << extra;
+  return dir / "map.yaml";
+}
+
+TEST(ScenarioYaml, OccupancyGridModeAndFreeThreshHaveMapServersMeaning) {
+  const fs::path dir = fs::temp_directory_path() / "covnav_grid_mode_test";
+  // Occupied (0), unknown (205: occupancy 0.196) and free (254) cells in the top row.
+  const unsigned char px[12] = {0, 205, 254, 254, 254, 254, 254, 254, 254, 254, 254, 254};
+  auto cells = [&](const std::string& extra) {
+    std::size_t n = 0;
+    for (const auto& o : loadOccupancyGrid(writeGrid(dir, px, extra).string()))
+      n += static_cast<std::size_t>(
+          std::lround(2.0 * std::get<core::BoxObstacle>(o).half_extents_m.x() / 0.5));
+    return n;
+  };
+  auto error = [&](const std::string& extra) -> std::string {
+    try {
+      loadOccupancyGrid(writeGrid(dir, px, extra).string());
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(cells(""), 1u);                     // no free_thresh: not occupied is free
+  EXPECT_EQ(cells("free_thresh: 0.25\n"), 1u);  // 0.196 < free_thresh: free
+  EXPECT_EQ(cells("free_thresh: 0.196\nmode: trinary\n"), 2u);  // unknown: not free
+  EXPECT_EQ(cells("free_thresh: 0.1\n"), 2u);
+  EXPECT_NE(error("mode: scale\n").find("map.yaml:6: 'mode': mode 'scale' is not supported"),
+            std::string::npos);
+  EXPECT_NE(error("mode: raw\n").find("is not supported"), std::string::npos);
+  EXPECT_NE(error("mode: fancy\n").find("unknown mode 'fancy'"), std::string::npos);
+  EXPECT_NE(error("free_thresh: 0.9\n").find("'free_thresh': must be in [0, occupied_thresh]"),
+            std::string::npos);
+  EXPECT_NE(error("resolution: 0.25\n").find("map.yaml:6: 'resolution': duplicated key"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
+
+// Class 3: values that mean nothing physically are refused when the file is read.
+TEST(ScenarioValues, PhysicallyMeaninglessValuesAreRefused) {
+  const std::string robot = "delta: 0.05\nrobot: {max_speed: 1e9}";
+  EXPECT_NE(errorOf(replaceOnce(kValid, "delta: 0.05", robot))
+                .find("'robot': max speed (m/s) must be in (0, 10], got 1e+09"),
+            std::string::npos);
+  for (const char* r : {"radius: 6", "max_accel: 100", "max_yaw_rate: 50"})
+    EXPECT_NE(
+        errorOf(replaceOnce(kValid, "delta: 0.05", std::string("delta: 0.05\nrobot: {") + r + "}"))
+            .find("must be in (0, "),
+        std::string::npos)
+        << r;
+  EXPECT_NE(errorOf(replaceOnce(kValid, "delta: 0.05",
+                                "delta: 0.05\nplanner: {max_pedestrian_speed: 1e6}"))
+                .find("max pedestrian speed must be in [0, 10] m/s"),
+            std::string::npos);
+  EXPECT_NE(
+      errorOf(replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nplanner: {pedestrian_radius: 50}"))
+          .find("pedestrian radius must be in [0, 2] m"),
+      std::string::npos);
+  // Start times: negative, huge, past a synthetic crowd's duration.
+  for (const char* t : {"-1", "1e17"})
+    EXPECT_NE(errorOf(replaceOnce(kValid, "position: [-4, 0]}",
+                                  std::string("position: [-4, 0], time: ") + t + "}"))
+                  .find("s.yaml:7: 'start.time': a start time must be in [0, 1e9] s"),
+              std::string::npos)
+        << t;
+  EXPECT_NE(errorOf(replaceOnce(kValid, "position: [-4, 0]}", "position: [-4, 0], time: 25}"))
+                .find("'start.time': the start time 25 s is not inside the synthetic crowd's "
+                      "duration (20 s)"),
+            std::string::npos);
+  // A frame window bounds the times too.
+  const std::string recorded =
+      replaceOnce(replaceOnce(kValid, "position: [-4, 0]}", "position: [-4, 0], time: 500}"),
+                  "{source: synthetic, pattern: plaza, pedestrians: 5, seed: 2, duration: 20}",
+                  "{source: eth_ucy, file: hotel/test/biwi_hotel.txt, frames: [0, 1000]}");
+  EXPECT_NE(errorOf(recorded).find("outside the frame window's [0, 40] s"), std::string::npos)
+      << errorOf(recorded);
+  // Start equal to the goal, or within its tolerance.
+  EXPECT_NE(
+      errorOf(replaceOnce(kValid, "position: [4, 0], tolerance", "position: [-4, 0.2], tolerance"))
+          .find("s.yaml:8: 'goal.position': the goal lies within the goal tolerance (0.3 m) "
+                "of the start"),
+      std::string::npos);
+  EXPECT_NE(
+      errorOf(replaceOnce(kValid,
+                          "start: {position: [-4, 0]}\ngoal: {position: [4, 0], tolerance: 0.3}\n",
+                          "episodes:\n  - {start: [-4, 2], goal: [4, 2]}\n  - {start: [-4, -2], "
+                          "goal: [-4, -2]}\n"))
+          .find("s.yaml:9: 'episodes.[1].goal': the goal lies within the goal tolerance"),
+      std::string::npos);
+}
+
 TEST(Scenario, ShippedScenariosLoad) {
   int n = 0;
   for (const auto& entry :
-       fs::directory_iterator(fs::path(COVNAV_TEST_SOURCE_ROOT) / "scenarios" / "data")) {
+       fs::recursive_directory_iterator(fs::path(COVNAV_TEST_SOURCE_ROOT) / "scenarios" / "data")) {
     if (entry.path().extension() != ".yaml") continue;
     const Scenario s = loadScenario(entry.path().string());
     EXPECT_FALSE(s.episodes.empty()) << entry.path();
+    for (const auto& e : s.episodes) EXPECT_GT(e.line, 0) << entry.path();
     ++n;
   }
-  EXPECT_GE(n, 7);  // five ETH/UCY test scenes and two synthetic ones
+  // Five ETH/UCY test scenes and two synthetic ones, and the closed-loop sets made from them.
+  EXPECT_GE(n, 29);
 }
 
 }  // namespace

@@ -7,12 +7,15 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
+#include <variant>
 
 #include "covnav/collision/static_world.h"
 #include "covnav/core/error.h"
 #include "covnav/core/number_text.h"
+#include "covnav/planner/planning_world.h"
 
 namespace covnav::scenarios {
 
@@ -22,6 +25,23 @@ namespace {
 
 constexpr int kVersion = 1;
 constexpr std::size_t kMaxFileBytes = 16u << 20;
+// Costs that grow with the input, bounded before any work (docs/scenarios.md, "Limits"): the
+// collision checks of a polygon grow with its vertices squared, the static world with the
+// obstacles, the synthetic crowd's simulation with its pedestrians over its duration.
+constexpr std::size_t kMaxPolygonVertices = 1000;
+constexpr std::size_t kMaxPolygonVerticesInAll = 100000;
+constexpr std::size_t kMaxObstacles = 100000;
+constexpr int kMaxSyntheticPedestrians = 200;
+constexpr double kMaxPedestrianSeconds = 200.0 * 600.0;
+constexpr double kMaxCoordinateM = 1e6;
+constexpr double kMaxTimeS = 1e9;  // as the ETH/UCY reader: doubles still resolve microseconds
+
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(10);
+  os << x;
+  return os.str();
+}
 
 /// Where a node sits, for messages: "file:line: key".
 struct Ctx {
@@ -126,7 +146,11 @@ core::Obstacle obstacle(const Ctx& c, const YAML::Node& n) {
     core::PolygonObstacle o;
     const YAML::Node v = required(bc, body, "vertices");
     const Ctx vc = at(bc, v, "vertices");
-    if (!v.IsSequence() || v.size() > 100000) fail(vc, "expected a list of points");
+    if (!v.IsSequence()) fail(vc, "expected a list of points");
+    if (v.size() > kMaxPolygonVertices)
+      fail(vc, "a polygon of " + std::to_string(v.size()) + " vertices (at most " +
+                   std::to_string(kMaxPolygonVertices) +
+                   "); split it into smaller polygons or simplify its outline");
     for (const auto& p : v) o.vertices_m.push_back(point(vc, p));
     out = o;
   } else if (type == "segment") {
@@ -156,6 +180,80 @@ std::string readFileLimited(const std::string& path, const std::string& what) {
   return os.str();
 }
 
+/// Every mapping in the document, aliases visited once: a key given twice is an error naming
+/// the second occurrence (which value yaml-cpp would use is not the user's to guess).
+void checkNoDuplicateKeys(const std::string& file, const YAML::Node& doc) {
+  std::vector<std::pair<YAML::Node, std::string>> todo = {{doc, ""}};
+  std::set<int> seen;  // positions of the collections already checked (an alias repeats one)
+  while (!todo.empty()) {
+    const auto [node, path] = todo.back();
+    todo.pop_back();
+    if (!node.IsMap() && !node.IsSequence()) continue;
+    if (node.Mark().pos >= 0 && !seen.insert(node.Mark().pos).second) continue;
+    if (node.IsSequence()) {
+      std::size_t i = 0;
+      for (const auto& item : node) todo.push_back({item, path + ".[" + std::to_string(i++) + "]"});
+      continue;
+    }
+    std::map<std::string, int> lines;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+      const int line = kv.first.Mark().line + 1;
+      const std::string full = path.empty() ? key : path + "." + key;
+      if (const auto it = lines.find(key); it != lines.end())
+        fail(Ctx{file, full, line}, "duplicated key (first given on line " +
+                                        std::to_string(it->second) + "); give each key once");
+      lines[key] = line;
+      todo.push_back({kv.second, full});
+    }
+  }
+}
+
+/// The axis-aligned box an obstacle covers.
+void obstacleBox(const core::Obstacle& o, Eigen::Vector2d* lo, Eigen::Vector2d* hi) {
+  if (const auto* c = std::get_if<core::CircleObstacle>(&o)) {
+    *lo = c->center_m.array() - c->radius_m;
+    *hi = c->center_m.array() + c->radius_m;
+  } else if (const auto* b = std::get_if<core::BoxObstacle>(&o)) {
+    const double cs = std::abs(std::cos(b->yaw_rad)), sn = std::abs(std::sin(b->yaw_rad));
+    const Eigen::Vector2d r(cs * b->half_extents_m.x() + sn * b->half_extents_m.y(),
+                            sn * b->half_extents_m.x() + cs * b->half_extents_m.y());
+    *lo = b->center_m - r;
+    *hi = b->center_m + r;
+  } else if (const auto* g = std::get_if<core::PolygonObstacle>(&o)) {
+    *lo = *hi = g->vertices_m.front();
+    for (const auto& v : g->vertices_m) {
+      *lo = lo->cwiseMin(v);
+      *hi = hi->cwiseMax(v);
+    }
+  } else {
+    const auto& sg = std::get<core::SegmentObstacle>(o);
+    *lo = sg.a_m.cwiseMin(sg.b_m).array() - 0.5 * sg.thickness_m;
+    *hi = sg.a_m.cwiseMax(sg.b_m).array() + 0.5 * sg.thickness_m;
+  }
+}
+
+/// Empty when the obstacle lies within the map bounds widened by the map's own size on each
+/// side (an obstacle further out cannot be met, and huge extents break the collision library's
+/// tree), else what to do.
+std::string obstacleReachProblem(const core::Obstacle& o, const Eigen::Vector2d& map_lo,
+                                 const Eigen::Vector2d& map_hi) {
+  Eigen::Vector2d lo, hi;
+  obstacleBox(o, &lo, &hi);
+  const Eigen::Vector2d size = map_hi - map_lo;
+  const Eigen::Vector2d reach_lo = map_lo - size, reach_hi = map_hi + size;
+  if (lo.allFinite() && hi.allFinite() && (lo.array() >= reach_lo.array()).all() &&
+      (hi.array() <= reach_hi.array()).all())
+    return {};
+  std::ostringstream os;
+  os.precision(6);
+  os << "the obstacle spans [" << lo.x() << ", " << hi.x() << "] x [" << lo.y() << ", " << hi.y()
+     << "] m, beyond the map bounds by more than the map's own size (allowed: [" << reach_lo.x()
+     << ", " << reach_hi.x() << "] x [" << reach_lo.y() << ", " << reach_hi.y()
+     << "] m); clip it to the map";
+  return os.str();
+}
+
 }  // namespace
 
 double recordedStepSeconds(const std::string& file) {
@@ -171,8 +269,21 @@ std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path) {
     throw Error(yaml_path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   const Ctx c{yaml_path, "", 1};
+  if (!doc.IsMap()) fail(c, "an occupancy grid file is a YAML mapping (map_server format)");
+  checkNoDuplicateKeys(yaml_path, doc);
   checkKeys(c, doc,
             {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"});
+  // map_server's modes: trinary (its default) is read; scale and raw grade the cells into costs,
+  // which covnav's obstacles cannot hold.
+  if (doc["mode"].IsDefined()) {
+    const Ctx mc = at(c, doc["mode"], "mode");
+    const std::string mode = text(mc, doc["mode"]);
+    if (mode == "scale" || mode == "raw")
+      fail(mc, "mode '" + mode +
+                   "' is not supported (covnav reads occupied and free cells only): use trinary");
+    if (mode != "trinary")
+      fail(mc, "unknown mode '" + mode.substr(0, 40) + "' (map_server knows trinary, scale, raw)");
+  }
   const std::string image = text(at(c, doc["image"], "image"), required(c, doc, "image"));
   const double res = number(at(c, doc["resolution"], "resolution"), required(c, doc, "resolution"));
   if (!(res > 0.0) || res > 100.0)
@@ -188,6 +299,12 @@ std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path) {
   const double occ_thresh = numberOr(c, doc, "occupied_thresh", 0.65);
   if (!(occ_thresh > 0.0 && occ_thresh <= 1.0))
     fail(at(c, doc["occupied_thresh"], "occupied_thresh"), "must be in (0, 1]");
+  // map_server's trinary meaning: occupied above occupied_thresh, free below free_thresh,
+  // unknown in between; covnav treats an unknown cell as an obstacle (it does not plan through
+  // space its map does not know). Without free_thresh every cell that is not occupied is free.
+  const double free_thresh = numberOr(c, doc, "free_thresh", occ_thresh);
+  if (!(free_thresh >= 0.0 && free_thresh <= occ_thresh))
+    fail(at(c, doc["free_thresh"], "free_thresh"), "must be in [0, occupied_thresh]");
   const fs::path image_path = fs::path(yaml_path).parent_path() / image;
   const std::string pgm = readFileLimited(image_path.string(), "occupancy grid image");
   // PGM header: magic, width, height, maxval, with comments.
@@ -236,7 +353,8 @@ std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path) {
       if (i < w) {
         const double v = static_cast<double>(pixels[static_cast<std::size_t>(j * w + i)]) / maxval;
         const double occ = negate ? v : 1.0 - v;
-        occupied = occ > occ_thresh;
+        // Not free: occupied or (with free_thresh below occupied_thresh) unknown.
+        occupied = free_thresh == occ_thresh ? occ > occ_thresh : !(occ < free_thresh);
       }
       if (occupied && run_start < 0) run_start = i;
       if (!occupied && run_start >= 0) {
@@ -247,6 +365,9 @@ std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path) {
         b.center_m = {0.5 * (x0 + x1), y};
         b.half_extents_m = {0.5 * (x1 - x0), 0.5 * res};
         out.push_back(b);
+        if (out.size() > kMaxObstacles)
+          throw Error(yaml_path + ": more than " + std::to_string(kMaxObstacles) +
+                      " runs of occupied cells (each one box obstacle); use a coarser resolution");
         run_start = -1;
       }
     }
@@ -265,6 +386,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
   }
   const Ctx root{name, "", 1};
   if (!doc.IsMap()) fail(root, "a scenario file is a YAML mapping");
+  checkNoDuplicateKeys(name, doc);
   checkKeys(root, doc,
             {"covnav_scenario", "name", "map", "robot", "start", "goal", "episodes", "delta",
              "risk_budget", "controller", "predictor", "planner", "crowd"});
@@ -290,24 +412,52 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     s.hi_m = point(at(bc, b["max"], "max"), required(bc, b, "max"));
     if (!(s.hi_m.x() > s.lo_m.x()) || !(s.hi_m.y() > s.lo_m.y()))
       fail(bc, "max must exceed min on both axes");
-    if ((s.hi_m - s.lo_m).prod() > 1e6) fail(bc, "the map covers more than 1 km^2");
+    if (s.lo_m.cwiseAbs().maxCoeff() > kMaxCoordinateM ||
+        s.hi_m.cwiseAbs().maxCoeff() > kMaxCoordinateM)
+      fail(bc, "a corner lies more than 1e6 m from the origin; give the map in local metres");
+    if (const std::string problem = planner::PlanningWorld::boundsProblem(s.lo_m, s.hi_m);
+        !problem.empty())
+      fail(bc, problem);
   }
+  std::size_t polygon_vertices = 0;
   if (map["obstacles"].IsDefined()) {
     const YAML::Node obs = map["obstacles"];
     const Ctx oc = at(mc, obs, "obstacles");
     if (!obs.IsSequence()) fail(oc, "expected a list of obstacles");
-    if (obs.size() > 100000) fail(oc, "more than 100000 obstacles");
-    for (std::size_t i = 0; i < obs.size(); ++i)
-      s.obstacles.push_back(obstacle(at(oc, obs[i], "[" + std::to_string(i) + "]"), obs[i]));
+    if (obs.size() > kMaxObstacles)
+      fail(oc, "more than " + std::to_string(kMaxObstacles) + " obstacles");
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      const Ctx ic = at(oc, obs[i], "[" + std::to_string(i) + "]");
+      const core::Obstacle o = obstacle(ic, obs[i]);
+      if (const auto* g = std::get_if<core::PolygonObstacle>(&o)) {
+        polygon_vertices += g->vertices_m.size();
+        if (polygon_vertices > kMaxPolygonVerticesInAll)
+          fail(ic, "the polygons have more than " + std::to_string(kMaxPolygonVerticesInAll) +
+                       " vertices in all; simplify their outlines");
+      }
+      if (const std::string problem = obstacleReachProblem(o, s.lo_m, s.hi_m); !problem.empty())
+        fail(at(ic, obs[i].begin()->second, obs[i].begin()->first.Scalar()), problem);
+      s.obstacles.push_back(o);
+    }
   }
   if (map["occupancy_grid"].IsDefined()) {
     const Ctx gc = at(mc, map["occupancy_grid"], "occupancy_grid");
     const std::string grid = text(gc, map["occupancy_grid"]);
     const fs::path p = fs::path(grid).is_absolute() ? fs::path(grid) : fs::path(base_dir) / grid;
+    std::vector<core::Obstacle> cells;
     try {
-      for (auto& o : loadOccupancyGrid(p.string())) s.obstacles.push_back(std::move(o));
+      cells = loadOccupancyGrid(p.string());
     } catch (const Error& e) {
       fail(gc, e.what());
+    }
+    if (s.obstacles.size() + cells.size() > kMaxObstacles)
+      fail(gc, "the grid's " + std::to_string(cells.size()) + " boxes and the " +
+                   std::to_string(s.obstacles.size()) + " listed obstacles are more than " +
+                   std::to_string(kMaxObstacles) + " obstacles");
+    for (auto& o : cells) {
+      if (const std::string problem = obstacleReachProblem(o, s.lo_m, s.hi_m); !problem.empty())
+        fail(gc, "a cell of the grid: " + problem + " (check its origin and resolution)");
+      s.obstacles.push_back(std::move(o));
     }
   }
   collision::StaticWorld world(s.obstacles);
@@ -339,6 +489,19 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     if (world.inCollision(p, s.robot.radius_m))
       fail(c, std::string(what) + " lies inside a static obstacle (with the robot radius)");
   };
+  // A drive has somewhere to go: the goal lies beyond the goal tolerance of the start.
+  auto checkDrive = [&](const Ctx& c, const Episode& e) {
+    if ((e.goal_m - e.start_m).norm() <= s.goal_tolerance_m)
+      fail(c, "the goal lies within the goal tolerance (" + num(s.goal_tolerance_m) +
+                  " m) of the start: there is nothing to drive; move one of them");
+  };
+  // Times on the crowd's clock, checked against the crowd below; here only the range.
+  std::vector<Ctx> time_ctx;
+  auto checkTime = [&](const Ctx& c, const Episode& e) {
+    if (!(e.start_time_s >= 0.0 && e.start_time_s <= kMaxTimeS))
+      fail(c,
+           "a start time must be in [0, 1e9] s on the crowd's clock, got " + num(e.start_time_s));
+  };
   const bool has_start = doc["start"].IsDefined(), has_goal = doc["goal"].IsDefined();
   if (has_start != has_goal) fail(root, "'start' and 'goal' come together");
   if (has_goal) {
@@ -362,6 +525,10 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     e.start_time_s = numberOr(sc, st, "time", 0.0);
     checkFree(at(sc, st["position"], "position"), e.start_m, "the start");
     checkFree(at(gc, g["position"], "position"), e.goal_m, "the goal");
+    checkDrive(at(gc, g["position"], "position"), e);
+    time_ctx.push_back(at(sc, st["time"], "time"));
+    checkTime(time_ctx.back(), e);
+    e.line = time_ctx.back().line;
     s.episodes.push_back(e);
   }
   if (doc["episodes"].IsDefined()) {
@@ -392,6 +559,10 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
       }
       checkFree(at(ec, n["start"], "start"), e.start_m, "the start");
       checkFree(at(ec, n["goal"], "goal"), e.goal_m, "the goal");
+      checkDrive(at(ec, n["goal"], "goal"), e);
+      time_ctx.push_back(n["time"].IsDefined() ? at(ec, n["time"], "time") : ec);
+      checkTime(time_ctx.back(), e);
+      e.line = time_ctx.back().line;
       s.episodes.push_back(e);
     }
   }
@@ -513,6 +684,14 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
       s.crowd.first_frame = integer(fc, f[0], 0, 1000000000LL);
       s.crowd.last_frame = integer(fc, f[1], 0, 1000000000LL);
       if (s.crowd.last_frame < s.crowd.first_frame) fail(fc, "last must not precede first");
+      // Frame ids are 10 per annotation (docs/scenarios.md, "Time").
+      const double t0 = static_cast<double>(s.crowd.first_frame) / 10.0 * s.crowd.step_s;
+      const double t1 = static_cast<double>(s.crowd.last_frame) / 10.0 * s.crowd.step_s;
+      for (std::size_t i = 0; i < s.episodes.size(); ++i)
+        if (!(s.episodes[i].start_time_s >= t0 - 1e-9 && s.episodes[i].start_time_s <= t1 + 1e-9))
+          fail(time_ctx[i], "the start time " + num(s.episodes[i].start_time_s) +
+                                " s is outside the frame window's [" + num(t0) + ", " + num(t1) +
+                                "] s");
     }
   } else if (source == "synthetic") {
     checkKeys(cc, crowd, {"source", "pattern", "pedestrians", "seed", "duration"});
@@ -523,14 +702,27 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
         fail(at(cc, crowd["pattern"], "pattern"), "unknown pattern (known: crossing, plaza)");
     }
     if (crowd["pedestrians"].IsDefined())
-      s.crowd.pedestrians = static_cast<int>(
-          integer(at(cc, crowd["pedestrians"], "pedestrians"), crowd["pedestrians"], 0, 1000));
+      s.crowd.pedestrians =
+          static_cast<int>(integer(at(cc, crowd["pedestrians"], "pedestrians"),
+                                   crowd["pedestrians"], 0, kMaxSyntheticPedestrians));
     if (crowd["seed"].IsDefined())
       s.crowd.seed = static_cast<std::uint64_t>(
           integer(at(cc, crowd["seed"], "seed"), crowd["seed"], 0, 4294967295LL));
     s.crowd.duration_s = numberOr(cc, crowd, "duration", s.crowd.duration_s);
     if (!(s.crowd.duration_s > 0.0 && s.crowd.duration_s <= 3600.0))
       fail(at(cc, crowd["duration"], "duration"), "must be in (0, 3600] s");
+    // The whole crowd is simulated before the first episode: bound its cost.
+    if (s.crowd.pedestrians * s.crowd.duration_s > kMaxPedestrianSeconds)
+      fail(at(cc, crowd["duration"].IsDefined() ? crowd["duration"] : crowd["pedestrians"],
+              crowd["duration"].IsDefined() ? "duration" : "pedestrians"),
+           std::to_string(s.crowd.pedestrians) + " pedestrians for " + num(s.crowd.duration_s) +
+               " s are more than " + num(kMaxPedestrianSeconds) +
+               " pedestrian-seconds to simulate; fewer pedestrians or a shorter duration");
+    for (std::size_t i = 0; i < s.episodes.size(); ++i)
+      if (!(s.episodes[i].start_time_s < s.crowd.duration_s))
+        fail(time_ctx[i], "the start time " + num(s.episodes[i].start_time_s) +
+                              " s is not inside the synthetic crowd's duration (" +
+                              num(s.crowd.duration_s) + " s)");
   } else {
     fail(at(cc, crowd["source"], "source"), "unknown crowd source (known: eth_ucy, synthetic)");
   }
@@ -538,13 +730,6 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
 }
 
 namespace {
-
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(10);
-  os << x;
-  return os.str();
-}
 
 std::string pt(const Eigen::Vector2d& p) { return "[" + num(p.x()) + ", " + num(p.y()) + "]"; }
 

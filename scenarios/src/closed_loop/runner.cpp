@@ -173,6 +173,7 @@ ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, ClosedLoopOptions options)
   if (options_.predictor == kNoPredictorName && options_.motion == PedestrianMotion::kSampled)
     throw Error("closed loop: sampled pedestrians need a predictor to sample from (not 'none')");
   crowd_ = loadCrowd(scenario_, recorded ? options_.data_root : std::string());
+  checkEpisodeTimes(scenario_, crowd_);
   world_ =
       std::make_unique<planner::PlanningWorld>(scenario_.lo_m, scenario_.hi_m, scenario_.obstacles);
   const std::string set =

@@ -54,6 +54,9 @@ struct RiskEvent {
 
 /// Configuration of CrowdRisk. Metres, seconds.
 struct CrowdRiskOptions {
+  /// validate()'s bounds: a pedestrian disc of at most 2 m, at most 10 m/s (a cyclist is 5).
+  static constexpr double kMaxPedestrianRadiusM = 2.0;
+  static constexpr double kMaxPedestrianSpeedMps = 10.0;
   RiskModelKind kind = RiskModelKind::kChance;
   double margin_m = 0.3;  ///< kMargin only: clearance added around each predicted mean
   /// kSet only: the miscoverage alpha of each agent's set per grid instant, in (0, 1).

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "covnav/collision/distance_field.h"
@@ -18,7 +19,18 @@ class PlanningWorld final {
   /// Throws covnav::Error for an empty or inverted box or an invalid obstacle. The distance
   /// field covers the bounds plus 1 m at `field_resolution_m`.
   PlanningWorld(const Eigen::Vector2d& lo_m, const Eigen::Vector2d& hi_m,
-                std::vector<core::Obstacle> obstacles, double field_resolution_m = 0.1);
+                std::vector<core::Obstacle> obstacles,
+                double field_resolution_m = kFieldResolutionM);
+
+  /// The distance field's default resolution.
+  static constexpr double kFieldResolutionM = 0.1;
+  /// The most grid nodes the distance field may have (the constructor's limit).
+  static constexpr double kMaxFieldNodes = 1e8;
+  /// Empty when a world with these bounds can be built, else why not (the constructor's checks
+  /// of the box, read before any work): finite with max > min on both axes, at most 1 km^2, and
+  /// at most kMaxFieldNodes distance-field nodes over the bounds plus 1 m at the resolution.
+  static std::string boundsProblem(const Eigen::Vector2d& lo_m, const Eigen::Vector2d& hi_m,
+                                   double field_resolution_m = kFieldResolutionM);
 
   const Eigen::Vector2d& lo() const { return lo_; }
   const Eigen::Vector2d& hi() const { return hi_; }

@@ -18,8 +18,13 @@ std::string robotKindName(RobotKind kind);
 RobotKind parseRobotKind(const std::string& name);
 
 /// The robot's shape and limits. Defaults: a 0.3 m disc, v <= 1.2 m/s, |a| <= 1.0 m/s^2,
-/// |omega| <= 1.5 rad/s (a small indoor base).
+/// |omega| <= 1.5 rad/s (a small indoor base). validate() bounds each to what a robot among
+/// pedestrians can mean: radius at most kMaxRadiusM, and so on.
 struct RobotOptions {
+  static constexpr double kMaxRadiusM = 5.0;
+  static constexpr double kMaxSpeedMps = 10.0;
+  static constexpr double kMaxAccelMps2 = 20.0;
+  static constexpr double kMaxYawRateRps = 10.0;
   RobotKind kind = RobotKind::kUnicycle;
   double radius_m = 0.3;          ///< the robot is a disc
   double max_speed_mps = 1.2;     ///< |v| (unicycle: 0 <= v <= max, no reversing)

@@ -17,6 +17,15 @@ namespace covnav::scenarios {
 /// are read from data_root; throws covnav::Error naming the file.
 core::Scene loadCrowd(const Scenario& scenario, const std::string& data_root);
 
+/// Throws covnav::Error naming the scenario file, the episode's line and its start time unless
+/// the time lies within the span of the recorded crowd (its first to its last sample; outside
+/// it the robot would drive through an empty crowd), or when a recorded crowd has no sample at
+/// all. A synthetic crowd's span is checked when the file is read. `time_s` >= 0 checks that
+/// time instead of the episodes' (`covnav plan --time`); `episode` < the episode count checks
+/// that episode only.
+void checkEpisodeTimes(const Scenario& scenario, const core::Scene& crowd,
+                       std::size_t episode = static_cast<std::size_t>(-1), double time_s = -1.0);
+
 /// What a predictor may see at time t, from samples at or before t only: every agent seen within
 /// the last dt_s (a tracker still holds it), its track put on the grid t - k dt_s
 /// (k = history_steps - 1 .. 0) by prediction::resampleObservation (linear interpolation inside
@@ -37,9 +46,9 @@ struct PlanOnceReport {
 /// Options of planOnce(); empty strings take the scenario's own values.
 struct PlanOnceOptions {
   std::size_t episode = 0;
-  double time_s = -1.0;   ///< < 0: the episode's start time
-  std::string predictor;  ///< "" = the scenario's
-  std::string model_set;  ///< "" = defaultModelSet()
+  double time_s = -1.0;    ///< < 0: the episode's start time
+  std::string predictor;   ///< "" = the scenario's
+  std::string model_set;   ///< "" = defaultModelSet()
   std::string data_root;   ///< the ETH/UCY folder (recorded crowds only)
   std::string models_dir;  ///< "" = prediction::resolveModelsDir("")
 };

@@ -25,6 +25,9 @@ struct Episode {
   /// The robot's speed at the start along heading_rad (m/s, at most the robot's max_speed); NaN:
   /// the scenario's initial speed (Scenario::initial_speed_mps, 0 by default).
   double initial_speed_mps = std::numeric_limits<double>::quiet_NaN();
+  /// The line of its start time in the scenario file (of the episode where it gives none), for
+  /// messages about the time found when the crowd is loaded; 0: not read from a file.
+  int line = 0;
 };
 
 /// Where the pedestrians come from.
