@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -206,9 +207,7 @@ int runRun(const RunArgs& a) {
         (void)replayDataRootFromFlag(a.data, f, s.crowd.file);  // throws, naming the folder tried
     }
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<sc::Scenario> scenarios;
-  for (const auto& f : o.scenario_files)
-    scenarios.push_back(sc::loadScenario(f, sc::loopPredictorNames()));
+  const std::vector<sc::Scenario> scenarios = sc::loadEvaluationScenarios(o);
   const std::size_t total =
       sc::shardTasks(sc::evaluationTasks(o, scenarios), o.shard_index, o.shard_count).size();
   // This shard's episode files: one, or one per job (sub-shards I + N j of N J: together
@@ -242,8 +241,10 @@ int runRun(const RunArgs& a) {
       bar.update(done - std::min(done, before), what.str());
     });
   } else {
-    fs::create_directories(o.out_dir, ec);
-    if (ec) throw covnav::Error("cannot create " + o.out_dir + ": " + ec.message());
+    // This shard is this process's (its jobs lock their sub-shards), and the folder's settings
+    // are checked here, not only in the jobs' logs.
+    const sc::ShardLock lock(o.out_dir, o.shard_index, o.shard_count);
+    sc::checkRunManifest(o);
     std::vector<pid_t> pids;
     for (int j = 0; j < a.jobs; ++j) {
       const std::size_t index = o.shard_index + o.shard_count * static_cast<std::size_t>(j);
@@ -280,6 +281,16 @@ int runRun(const RunArgs& a) {
       if (!line.empty()) episodes.push_back(sc::episodeFromJson(line, f + ":" + std::to_string(n)));
     }
   }
+  std::size_t errors = 0;
+  for (const auto& e : episodes)
+    if (e.status == sc::EpisodeStatus::kError) {
+      if (errors++ == 0)
+        std::cerr << "covnav run: " << e.scenario << " episode " << e.episode
+                  << " ended in an internal error: " << e.message << "\n";
+    }
+  if (errors > 0)
+    std::cerr << "covnav run: " << errors
+              << " episode(s) ended in an internal error; their rows are marked ERROR\n";
   const auto rows = sc::aggregateEpisodes(episodes);
   const std::string json_path =
       a.json.empty() ? (fs::path(o.out_dir) / ("results_" + std::to_string(o.shard_index) + "of" +
@@ -325,6 +336,22 @@ int runGenerate(GenerateArgs a) {
   a.options.development = a.part == "development";
   const std::string problem = a.options.validate();
   if (!problem.empty()) throw UsageError(problem);
+  // Every output name first: two templates of one file name would write one file, the second
+  // replacing the first.
+  const bool replace = a.options.protocol == sc::EpisodeProtocol::kReplace;
+  auto outputOf = [&](const std::string& t) {
+    // eth.yaml -> eth.yaml (crossing), eth_replace.yaml; "_dev" for a development set.
+    return (fs::path(a.out) / (fs::path(t).stem().string() + (replace ? "_replace" : "") +
+                               (a.options.development ? "_dev" : "") + ".yaml"))
+        .string();
+  };
+  std::map<std::string, std::string> template_of;
+  for (const auto& t : a.templates) {
+    const auto [it, fresh] = template_of.emplace(outputOf(t), t);
+    if (!fresh)
+      throw UsageError("templates " + it->second + " and " + t + " would both be written to " +
+                       it->first + "; generate them into different --out folders");
+  }
   std::error_code ec;
   fs::create_directories(a.out, ec);
   if (ec) throw covnav::Error("cannot create " + a.out + ": " + ec.message());
@@ -335,11 +362,7 @@ int runGenerate(GenerateArgs a) {
       data_root = replayDataRootFromFlag(a.data, t, base.crowd.file);
     }
     const sc::EpisodeSet set = sc::generateEpisodeSet(base, data_root, a.options);
-    // eth.yaml -> eth.yaml (crossing), eth_replace.yaml; "_dev" for a development set.
-    const bool replace = a.options.protocol == sc::EpisodeProtocol::kReplace;
-    const std::string file = fs::path(t).stem().string() + (replace ? "_replace" : "") +
-                             (a.options.development ? "_dev" : "") + ".yaml";
-    const std::string path = (fs::path(a.out) / file).string();
+    const std::string path = outputOf(t);
     const std::string comment =
         set.scenario.name + ": closed-loop episode set generated from " +
         fs::path(t).filename().string() + " by\n  covnav scenarios generate " +

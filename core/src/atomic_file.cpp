@@ -3,8 +3,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "covnav/core/error.h"
 
@@ -18,7 +20,10 @@ void writeFileAtomicWith(const std::string& path,
   std::error_code ec;
   if (fs::is_directory(target, ec)) throw Error(path + " is a folder; give a file name");
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  const std::string tmp = path + ".tmp";
+  // A name of this process and call: two writers of one path never share a temporary file.
+  static std::atomic<unsigned> calls{0};
+  const std::string tmp =
+      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(calls.fetch_add(1));
   try {
     write(tmp);
   } catch (const Error&) {
@@ -35,8 +40,10 @@ void writeFileAtomicWith(const std::string& path,
   ::close(fd);
   fs::rename(tmp, target, ec);
   if (ec) {
-    fs::remove(tmp, ec);
-    throw Error(path + ": cannot rename the temporary file into place: " + ec.message());
+    const std::string why = ec.message();  // before the clean-up overwrites the error code
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw Error(path + ": cannot rename the temporary file into place: " + why);
   }
 }
 

@@ -129,6 +129,25 @@ else
   fails=$((fails + 1))
 fi
 expect 1 "does not exist" -- "$covnav" report "$tmp/nowhere"
+# Runs that would merge or lose (issue 31, class 5): a resume with other settings, a second run
+# of one shard into one folder at once, an empty report, two templates of one output name.
+expect 1 "holds episodes run with other settings .*iterations: 100 in the folder, 50 now" -- \
+  "$covnav" run "$tmp/sets/plaza.yaml" --predictor cv --episodes 2 --iterations 50 --no-replays \
+  --shard 0/2 --out "$tmp/loop" --no-progress
+"$covnav" run "$tmp/sets/plaza.yaml" --predictor cv --iterations 400 --no-replays --out "$tmp/busy" \
+  --no-progress > "$tmp/busy.txt" 2>&1 &
+busy=$!
+for _ in $(seq 50); do [ -s "$tmp/busy/run_manifest.json" ] && break; sleep 0.1; done
+expect 1 "shard 0/1 is being run into this folder by another process" -- "$covnav" run \
+  "$tmp/sets/plaza.yaml" --predictor cv --iterations 400 --no-replays --out "$tmp/busy" --no-progress
+wait "$busy" && [ "$(wc -l < "$tmp/busy/episodes_0of1.jsonl")" -eq 3 ] && passes=$((passes + 1)) \
+  || { echo "FAIL: the locked run did not finish its 3 episodes once:"; tail -3 "$tmp/busy.txt"; fails=$((fails + 1)); }
+mkdir -p "$tmp/empty_results"
+expect 1 "no episodes in" -- "$covnav" report "$tmp/empty_results" --out "$tmp/empty_report"
+expect 2 "would both be written to" -- "$covnav" scenarios generate "$scen/plaza.yaml" "$scen/plaza.yaml" \
+  --episodes 2 --out "$tmp/sets_twice"
+[ ! -e "$tmp/empty_report" ] && [ ! -e "$tmp/sets_twice" ] && passes=$((passes + 1)) \
+  || { echo "FAIL: a refused report or generate wrote"; fails=$((fails + 1)); }
 expect 1 "replays .*data folder not found \(the given folder .*none\).*--data DIR" -- "$covnav" run "$scen/closed_loop/eth.yaml" --episodes 1 \
   --data "$tmp/none" --out "$tmp/nodata"
 # A run stopped while writing: the unfinished last line is dropped and that episode runs again.

@@ -30,7 +30,8 @@ TEST(AtomicFile, WritesAndReplaces) {
   EXPECT_EQ(readAll(p), "first");
   covnav::core::writeFileAtomic(p, "second");
   EXPECT_EQ(readAll(p), "second");
-  EXPECT_FALSE(fs::exists(p + ".tmp"));
+  for (const auto& e : fs::directory_iterator(dir / "sub"))
+    EXPECT_EQ(e.path().filename().string(), "a.txt") << "a temporary file was left behind";
   // A failing writer leaves the previous file untouched.
   EXPECT_THROW(covnav::core::writeFileAtomicWith(
                    p, [](const std::string&) { throw covnav::Error("disk full"); }),
@@ -67,5 +68,54 @@ TEST(AtomicFile, KillMidWriteLeavesACompleteFile) {
     ASSERT_EQ(s.size(), kSize) << "round " << round;
     EXPECT_EQ(s.find_first_not_of(s[0]), std::string::npos) << "mixed versions, round " << round;
   }
+  fs::remove_all(dir);
+}
+
+// Two processes replacing one file at once: each writes its own temporary file (named after
+// its process), so neither fails on the other's rename, and the file is always one whole version.
+TEST(AtomicFile, ConcurrentWritersOfOneFileDoNotCollide) {
+  const auto dir = fs::temp_directory_path() / ("covnav_concurrent_" + std::to_string(getpid()));
+  const std::string p = (dir / "results.json").string();
+  covnav::core::writeFileAtomic(p, std::string(1000, 'a'));
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    try {
+      for (int i = 0; i < 300; ++i) covnav::core::writeFileAtomic(p, std::string(1000, 'c'));
+    } catch (...) {
+      _exit(1);
+    }
+    _exit(0);
+  }
+  for (int i = 0; i < 300; ++i)
+    EXPECT_NO_THROW(covnav::core::writeFileAtomic(p, std::string(1000, 'p')));
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the other writer failed";
+  const std::string s = readAll(p);
+  ASSERT_EQ(s.size(), 1000u);
+  EXPECT_EQ(s.find_first_not_of(s[0]), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// A failed rename reports its own error, not "Success" (the clean-up used to overwrite the
+// error code before the message was made).
+TEST(AtomicFile, AFailedRenameSaysWhy) {
+  const auto dir = fs::temp_directory_path() / ("covnav_rename_" + std::to_string(getpid()));
+  const std::string p = (dir / "out").string();
+  fs::create_directories(dir);
+  try {
+    covnav::core::writeFileAtomicWith(p, [&](const std::string& tmp) {
+      std::ofstream(tmp) << "x";
+      fs::create_directories(fs::path(p) / "inside");  // the target becomes a full folder
+    });
+    FAIL() << "renamed a file over a folder";
+  } catch (const covnav::Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cannot rename the temporary file into place"), std::string::npos) << what;
+    EXPECT_EQ(what.find("Success"), std::string::npos) << what;
+  }
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string(), "out") << "a temporary file was left behind";
   fs::remove_all(dir);
 }

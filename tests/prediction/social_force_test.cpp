@@ -590,7 +590,13 @@ TEST(SocialForceModelFile, SaveReplacesAtomically) {
   m.params.relaxation_time_s = 0.9;
   saveSocialForceModel(m, path);
   EXPECT_EQ(loadSocialForceModel(path, "zara1", "cv").params.relaxation_time_s, 0.9);
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  // The save's own temporary file (named after its process) is gone; the stale one is not its.
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(path).parent_path())) {
+    (void)e;
+    ++files;
+  }
+  EXPECT_EQ(files, 2u);
   // An invalid model is refused before anything is written.
   m.params.repulsion_range_m = -1;
   EXPECT_THROW(saveSocialForceModel(m, path), covnav::Error);

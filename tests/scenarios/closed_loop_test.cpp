@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <set>
 
@@ -739,6 +740,7 @@ EpisodeResult fakeEpisode(const std::string& scenario, std::size_t episode,
   r.success = !collision;
   r.status = collision ? EpisodeStatus::kCollision : EpisodeStatus::kSuccess;
   r.time_to_goal_s = collision ? std::numeric_limits<double>::quiet_NaN() : ttg;
+  r.time_limit_s = 60.0;
   r.promised_risk = 0.1;
   r.promised_risk_estimate = 0.01;
   r.cycles = 2;
@@ -984,6 +986,158 @@ TEST(Results, ReportReadsGzippedEpisodeFiles) {
   EXPECT_NE(test::errorOf([&] { readEpisodeFolders({dir.string()}); }).find("episodes_2of2"),
             std::string::npos);
   fs::remove_all(dir);
+}
+
+// ---- issue 31, class 5: runs that merge or lose ---------------------------------------------
+
+/// A scenario file of `name` in `dir` (a synthetic hall, 2 episodes); returns its path.
+std::string writeHall(const fs::path& dir, const std::string& file, const std::string& name) {
+  fs::create_directories(dir);
+  std::string text = hall(2,
+                          "  - {start: [-3.5, -3.0], goal: [2.0, 2.5], time: 10.0}\n"
+                          "  - {start: [-3.0, 3.0], goal: [3.0, -3.0], time: 20.0}\n");
+  text.replace(text.find("name: hall"), 10, "name: " + name);
+  std::ofstream(dir / file) << text;
+  return (dir / file).string();
+}
+
+TEST(Evaluation, TwoScenarioFilesOfOneNameAreRefused) {
+  const fs::path dir = fs::temp_directory_path() / "covnav_eval_names";
+  EvaluationOptions o;
+  o.scenario_files = {writeHall(dir, "a.yaml", "hall"), writeHall(dir, "b.yaml", "hall")};
+  const std::string e = test::errorOf([&] { loadEvaluationScenarios(o); });
+  EXPECT_NE(e.find("b.yaml: scenario name 'hall' is also the name of"), std::string::npos) << e;
+  o.scenario_files = {o.scenario_files[0], o.scenario_files[0]};  // one file given twice
+  EXPECT_NE(test::errorOf([&] { loadEvaluationScenarios(o); }).find("the same file given twice"),
+            std::string::npos);
+  o.scenario_files = {writeHall(dir, "a.yaml", "hall"), writeHall(dir, "c.yaml", "hall_c")};
+  EXPECT_EQ(loadEvaluationScenarios(o).size(), 2u);
+  // The two files' ids differ although their names would not.
+  EXPECT_NE(scenarioFileId(o.scenario_files[0]), scenarioFileId(o.scenario_files[1]));
+  EXPECT_EQ(scenarioFileId(o.scenario_files[0]).rfind("fnv1a64:", 0), 0u);
+  fs::remove_all(dir);
+}
+
+TEST(Evaluation, ASecondRunOfAShardIntoOneFolderFailsAtOnce) {
+  const fs::path dir = fs::temp_directory_path() / "covnav_eval_lock";
+  fs::remove_all(dir);
+  {
+    const ShardLock first(dir.string(), 0, 1);
+    const std::string e = test::errorOf([&] { ShardLock second(dir.string(), 0, 1); });
+    EXPECT_NE(e.find("shard 0/1 is being run into this folder by another process"),
+              std::string::npos)
+        << e;
+    const ShardLock other_shard(dir.string(), 1, 2);  // shards of one run share a folder
+  }
+  const ShardLock after(dir.string(), 0, 1);  // released with its owner
+  fs::remove_all(dir);
+}
+
+TEST(Evaluation, AResumeWithOtherSettingsIsRefusedNamingTheDifference) {
+  const fs::path dir = fs::temp_directory_path() / "covnav_eval_manifest";
+  fs::remove_all(dir);
+  EvaluationOptions o;
+  o.out_dir = dir.string();
+  checkRunManifest(o);
+  EXPECT_TRUE(fs::exists(dir / "run_manifest.json"));
+  checkRunManifest(o);  // the same settings resume
+  EvaluationOptions other = o;
+  other.seed = 2;
+  other.iterations = 100;
+  const std::string e = test::errorOf([&] { checkRunManifest(other); });
+  EXPECT_NE(e.find("holds episodes run with other settings"), std::string::npos) << e;
+  EXPECT_NE(e.find("iterations: 600 in the folder, 100 now"), std::string::npos) << e;
+  EXPECT_NE(e.find("seed: 1 in the folder, 2 now"), std::string::npos) << e;
+  // What the episodes' keys show (predictors, deltas, episodes) may change on a resume.
+  EvaluationOptions more = o;
+  more.predictors = {"cv", "none"};
+  more.deltas = {0.05, 0.1};
+  more.episodes = 5;
+  EXPECT_NO_THROW(checkRunManifest(more));
+  EXPECT_EQ(buildIdentity(), buildIdentity());
+  EXPECT_EQ(buildIdentity().rfind("fnv1a64:", 0), 0u);
+  fs::remove_all(dir);
+}
+
+TEST(Results, ImpossibleEpisodeLinesAreRefusedNamingTheirPlace) {
+  const EpisodeResult good = fakeEpisode("eth", 0, "cv", false, 12.0);
+  EXPECT_EQ(episodeProblem(good), "");
+  auto problem = [&](const std::function<void(EpisodeResult&)>& change) {
+    EpisodeResult r = good;
+    change(r);
+    return test::errorOf([&] { episodeFromJson(episodeToJson(r), "f.jsonl:7"); });
+  };
+  EXPECT_NE(problem([](EpisodeResult& r) {
+              r.duration_s = -3.0;
+            }).find("f.jsonl:7: field 'duration_s' must be finite and >= 0, got -3"),
+            std::string::npos);
+  EXPECT_NE(problem([](EpisodeResult& r) { r.start_time_s = -1.0; }).find("start_time_s"),
+            std::string::npos);
+  EXPECT_NE(problem([](EpisodeResult& r) {
+              r.time_to_goal_s = 500.0;
+            }).find("a success with time_to_goal_s 500 outside [0, time_limit_s 60 + 1 s]"),
+            std::string::npos);
+  EXPECT_NE(problem([](EpisodeResult& r) {
+              r.status = EpisodeStatus::kTimeout;
+            }).find("field 'success' is true with status 'timeout'"),
+            std::string::npos);
+  EXPECT_NE(problem([](EpisodeResult& r) { r.promised_risk = 2.0; }).find("probabilities"),
+            std::string::npos);
+  EXPECT_NE(problem([](EpisodeResult& r) { r.fallback_cycles = 5; }).find("fallback_cycles"),
+            std::string::npos);
+}
+
+TEST(Results, AnEpisodeThatFailedToRunIsAnErrorInTheTableNotAFailure) {
+  std::vector<EpisodeResult> eps = {fakeEpisode("eth", 0, "cv", false, 12.0),
+                                    fakeEpisode("eth", 1, "cv", false, 12.0)};
+  eps[1].success = false;
+  eps[1].status = EpisodeStatus::kError;
+  eps[1].message = "planner threw";
+  const std::string md = resultsMarkdown(aggregateEpisodes(eps));
+  EXPECT_NE(md.find("| cv | eth | 2 | **ERROR: 1 of 2 episodes failed to run** |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("1 episode(s) ended in an internal error"), std::string::npos);
+  EXPECT_EQ(resultsMarkdown(aggregateEpisodes({eps[0]})).find("ERROR"), std::string::npos);
+}
+
+TEST(Results, ReportKeysEpisodesByScenarioFileAndRefusesWhatWouldMerge) {
+  const fs::path root = fs::temp_directory_path() / "covnav_report_merge";
+  fs::remove_all(root);
+  fs::create_directories(root / "empty");
+  // An empty folder: "no episodes", not an empty report.
+  EXPECT_NE(test::errorOf([&] {
+              writeReport({(root / "empty").string()}, (root / "r").string());
+            }).find("no episodes in"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(root / "r" / "report.md"));
+  // Two files named eth: an episode of each was dropped as a duplicate of the other; now the
+  // report refuses to merge them into one row.
+  EpisodeResult a = fakeEpisode("eth", 0, "cv", false, 12.0), b = a;
+  a.scenario_id = "fnv1a64:0000000000000001";
+  b.scenario_id = "fnv1a64:0000000000000002";
+  EXPECT_NE(episodeKey(a), episodeKey(b));
+  fs::create_directories(root / "one");
+  std::ofstream(root / "one" / "episodes_0of1.jsonl") << episodeToJson(a) << "\n"
+                                                      << episodeToJson(b) << "\n";
+  const std::string e = test::errorOf([&] { readEpisodeFolders({(root / "one").string()}); });
+  EXPECT_NE(e.find("episodes_0of1.jsonl:2: scenario 'eth' is another file"), std::string::npos)
+      << e;
+  // Folders of other settings are not merged.
+  for (const char* f : {"s1", "s2"}) {
+    EvaluationOptions o;
+    o.out_dir = (root / f).string();
+    o.seed = f[1] == '1' ? 1 : 7;
+    checkRunManifest(o);
+    std::ofstream(root / f / "episodes_0of1.jsonl") << episodeToJson(a) << "\n";
+  }
+  EXPECT_NO_THROW(writeReport({(root / "s1").string()}, (root / "r1").string()));
+  const std::string mixed = test::errorOf([&] {
+    writeReport({(root / "s1").string(), (root / "s2").string()}, (root / "r2").string());
+  });
+  EXPECT_NE(mixed.find("the folders were run with other settings: seed: 1 in"), std::string::npos)
+      << mixed;
+  fs::remove_all(root);
 }
 
 // ---- scenario writer and episode sets ------------------------------------------------------

@@ -1,24 +1,202 @@
 #include "covnav/scenarios/closed_loop/evaluation.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
 #include "covnav/core/atomic_file.h"
+
 #include "covnav/core/error.h"
 #include "covnav/scenarios/closed_loop/loop_predictors.h"
 #include "covnav/scenarios/closed_loop/replay.h"
 #include "covnav/scenarios/closed_loop/results.h"
+#include "covnav/scenarios/plan_once.h"
 
 namespace covnav::scenarios {
 
 namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 14695981039346656037ULL) {
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
+std::string hex(std::uint64_t h) {
+  std::ostringstream os;
+  os << std::hex << std::setw(16) << std::setfill('0') << h;
+  return os.str();
+}
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read " + path);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+std::string canonicalOrEmpty(const std::string& path) {
+  if (path.empty()) return {};
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(path, ec);
+  return ec ? path : p.string();
+}
+
+}  // namespace
+
+std::vector<Scenario> loadEvaluationScenarios(const EvaluationOptions& o) {
+  std::vector<Scenario> scenarios;
+  std::map<std::string, std::string> file_of_name;
+  for (const auto& f : o.scenario_files) {
+    scenarios.push_back(loadScenario(f, loopPredictorNames()));
+    const auto [it, fresh] = file_of_name.emplace(scenarios.back().name, f);
+    if (!fresh)
+      throw Error(f + ": scenario name '" + scenarios.back().name + "' is also the name of " +
+                  it->second +
+                  " (the same file given twice, or a copy): a run keys its episodes by name; give "
+                  "each scenario its own name");
+  }
+  if (!o.data_root.empty())
+    for (const auto& s : scenarios)
+      if (s.crowd.kind == CrowdSource::Kind::kRecorded)
+        checkEpisodeTimes(s, loadCrowd(s, o.data_root));
+  return scenarios;
+}
+
+std::string scenarioFileId(const std::string& path) {
+  return "fnv1a64:" + hex(fnv1a(readBytes(path)));
+}
+
+std::string buildIdentity() {
+  static const std::string id = [] {
+    std::uint64_t h = fnv1a(readBytes("/proc/self/exe"));
+    std::ifstream maps("/proc/self/maps");
+    std::set<std::string> libs;
+    for (std::string line; std::getline(maps, line);) {
+      const auto slash = line.find('/');
+      if (slash == std::string::npos) continue;
+      const std::string path = line.substr(slash);
+      if (fs::path(path).filename().string().rfind("libcovnav", 0) == 0) libs.insert(path);
+    }
+    for (const auto& lib : libs) h = fnv1a(readBytes(lib), h);
+    return "fnv1a64:" + hex(h);
+  }();
+  return id;
+}
+
+ShardLock::ShardLock(const std::string& out_dir, std::size_t index, std::size_t count) {
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw Error("cannot create the output folder " + out_dir + ": " + ec.message());
+  const std::string name = ".lock_" + std::to_string(index) + "of" + std::to_string(count);
+  const std::string path = (fs::path(out_dir) / name).string();
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw Error("cannot create the lock file " + path + ": " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK)
+      throw Error(out_dir + ": shard " + std::to_string(index) + "/" + std::to_string(count) +
+                  " is being run into this folder by another process (" + name +
+                  " is locked); wait for it to end, or write to another folder");
+    throw Error("cannot lock " + path + ": " + std::strerror(err));
+  }
+}
+
+ShardLock::~ShardLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+}
+
+std::string runManifestJson(const EvaluationOptions& o) {
+  json j = json::object();
+  j["covnav_run_manifest"] = 1;
+  j["build"] = buildIdentity();
+  j["iterations"] = o.iterations;
+  j["cpu_deadline_ms"] = o.iterations == 0 ? json(o.cpu_deadline_ms) : json(nullptr);
+  j["refine"] = o.refine;
+  j["refine_iterations"] = o.refine && o.iterations > 0 ? json(o.refine_iterations) : json(nullptr);
+  j["seed"] = o.seed;
+  j["models_dir"] = canonicalOrEmpty(o.models_dir);
+  j["data_root"] = canonicalOrEmpty(o.data_root);
+  return j.dump(2);
+}
+
+namespace {
+
+constexpr const char* kManifestName = "run_manifest.json";
+
+/// What differs between two manifests, "" when nothing: "seed: 1 in the folder, 2 now; ...".
+std::string manifestDifference(const json& was, const json& now, const std::string& was_name,
+                               const std::string& now_name) {
+  std::string out;
+  std::set<std::string> keys;
+  for (const auto& [k, v] : was.items()) keys.insert(k);
+  for (const auto& [k, v] : now.items()) keys.insert(k);
+  for (const auto& k : keys) {
+    const json a = was.contains(k) ? was[k] : json(nullptr);
+    const json b = now.contains(k) ? now[k] : json(nullptr);
+    if (a == b) continue;
+    out += (out.empty() ? "" : "; ") + k + ": " + a.dump() + " " + was_name + ", " + b.dump() +
+           " " + now_name;
+    if (k == "build") out += " (another covnav build)";
+  }
+  return out;
+}
+
+json readManifest(const std::string& path) {
+  try {
+    return json::parse(readBytes(path));
+  } catch (const json::exception& e) {
+    throw Error(path + ": not a valid run manifest: " + e.what());
+  }
+}
+
+}  // namespace
+
+void checkRunManifest(const EvaluationOptions& o) {
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec) throw Error("cannot create the output folder " + o.out_dir + ": " + ec.message());
+  const std::string path = (fs::path(o.out_dir) / kManifestName).string();
+  const std::string mine = runManifestJson(o);
+  if (!fs::exists(path, ec)) {
+    // Create it only if no other process did meanwhile: a whole file linked into place.
+    const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+    {
+      std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+      f << mine << "\n";
+      if (!f.flush()) throw Error("cannot write " + tmp);
+    }
+    const int rc = ::link(tmp.c_str(), path.c_str());
+    const int err = errno;
+    fs::remove(tmp, ec);
+    if (rc == 0) return;
+    if (err != EEXIST) throw Error("cannot write " + path + ": " + std::strerror(err));
+  }
+  const std::string diff =
+      manifestDifference(readManifest(path), json::parse(mine), "in the folder", "now");
+  if (!diff.empty())
+    throw Error(o.out_dir + " holds episodes run with other settings (" + path + "): " + diff +
+                "; resume with the folder's settings, or write to another folder");
+}
 
 std::string EvaluationOptions::validate() const {
   std::ostringstream os;
@@ -185,14 +363,15 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
       throw Error("unknown predictor '" + p.substr(0, 40) + "' (known: " + known + ")");
     }
-  std::vector<Scenario> scenarios;
-  for (const auto& f : o.scenario_files) scenarios.push_back(loadScenario(f, names));
+  const std::vector<Scenario> scenarios = loadEvaluationScenarios(o);
+  std::vector<std::string> ids;
+  for (const auto& f : o.scenario_files) ids.push_back(scenarioFileId(f));
   const std::vector<EvaluationTask> mine =
       shardTasks(evaluationTasks(o, scenarios), o.shard_index, o.shard_count);
 
+  const ShardLock lock(o.out_dir, o.shard_index, o.shard_count);
+  checkRunManifest(o);
   std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (ec) throw Error("cannot create the output folder " + o.out_dir + ": " + ec.message());
   const std::string file =
       (fs::path(o.out_dir) / episodesFileName(o.shard_index, o.shard_count)).string();
   std::vector<EpisodeResult> results;
@@ -221,6 +400,10 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
       ++n;
       if (line.empty()) continue;
       EpisodeResult r = episodeFromJson(line, file + ":" + std::to_string(n));
+      // A line from before scenario ids were recorded: the file of its name in this run.
+      if (r.scenario_id.empty())
+        for (std::size_t i = 0; i < scenarios.size(); ++i)
+          if (scenarios[i].name == r.scenario) r.scenario_id = ids[i];
       if (done.insert(episodeKey(r)).second) results.push_back(std::move(r));
     }
   }
@@ -238,6 +421,7 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
     const ClosedLoopOptions lo = taskLoopOptions(o, s, t);
     EpisodeResult probe;
     probe.scenario = s.name;
+    probe.scenario_id = ids[t.scenario];
     probe.episode = t.episode;
     probe.predictor = t.predictor;
     probe.risk_model = recordedRiskModel(lo);  // as the runner records it
@@ -252,6 +436,7 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
       runner_key = group;
     }
     EpisodeResult r = runner->run(t.episode);
+    r.scenario_id = ids[t.scenario];
     if (o.replays && (replayed_groups.insert(group).second || r.collision)) {
       const std::string stem = fileSafe(s.name + "_" + t.predictor + "_" + methodText(t) + "_ep" +
                                         std::to_string(t.episode)) +
@@ -273,6 +458,29 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
 ReportFiles writeReport(const std::vector<std::string>& folders, const std::string& out_dir,
                         const std::string& json_path) {
   const std::vector<EpisodeResult> episodes = readEpisodeFolders(folders);
+  if (episodes.empty()) {
+    std::string list;
+    for (const auto& f : folders) list += (list.empty() ? "" : ", ") + f;
+    throw Error("no episodes in " + list +
+                " (no episodes*.jsonl lines): nothing to report; give the folders of covnav run");
+  }
+  // Episodes of other builds or settings are not merged into one row.
+  std::string first_manifest;
+  json first;
+  for (const auto& dir : folders) {
+    const std::string path = (fs::path(dir) / kManifestName).string();
+    std::error_code exists_ec;
+    if (!fs::exists(path, exists_ec)) continue;
+    const json m = readManifest(path);
+    if (first_manifest.empty()) {
+      first_manifest = path;
+      first = m;
+      continue;
+    }
+    const std::string diff = manifestDifference(first, m, "in " + first_manifest, "in " + path);
+    if (!diff.empty())
+      throw Error("the folders were run with other settings: " + diff + "; report them separately");
+  }
   const std::vector<ResultRow> rows = aggregateEpisodes(episodes);
   std::error_code ec;
   fs::create_directories(out_dir, ec);

@@ -43,6 +43,7 @@ void cycleFields(C& c, V&& v) {
 template <class R, class V>
 void episodeFields(R& r, V&& v) {
   v("scenario", r.scenario);
+  v("scenario_id", r.scenario_id);
   v("recorded", r.recorded);
   v("episode", r.episode);
   v("replaces_agent", r.replaces_agent);
@@ -86,7 +87,8 @@ void episodeFields(R& r, V&& v) {
 bool optionalField(const char* k) {
   const std::string name = k;
   return name == "replaces_agent" || name == "final_distance_m" || name == "robot" ||
-         name == "risk_budget" || name == "allocation" || name == "controller";
+         name == "risk_budget" || name == "allocation" || name == "controller" ||
+         name == "scenario_id";
 }
 
 /// Millimetres, milliradians, mm/s, milliseconds: what a robot state needs, and a third of the
@@ -192,6 +194,7 @@ struct Reader {
     x = n.get<bool>();
   }
   void operator()(const char* k, std::string& x) const {
+    if (!present(k)) return;
     const json& n = at(k);
     if (!n.is_string()) fail(k, "is not a string");
     x = n.get<std::string>();
@@ -309,19 +312,56 @@ EpisodeResult episodeFromJson(const std::string& line, const std::string& where)
   if (!j.is_object()) throw Error(where + ": expected a JSON object");
   EpisodeResult r;
   episodeFields(r, Reader{j, where});
+  if (const std::string problem = episodeProblem(r); !problem.empty())
+    throw Error(where + ": " + problem);
   return r;
+}
+
+std::string episodeProblem(const EpisodeResult& r) {
+  std::ostringstream os;
+  auto nonNegative = [&](const char* k, double x) {
+    if (os.tellp() == 0 && !(x >= 0.0 && std::isfinite(x)))
+      os << "field '" << k << "' must be finite and >= 0, got " << x;
+  };
+  nonNegative("start_time_s", r.start_time_s);
+  nonNegative("time_limit_s", r.time_limit_s);
+  nonNegative("straight_line_m", r.straight_line_m);
+  nonNegative("duration_s", r.duration_s);
+  nonNegative("path_length_m", r.path_length_m);
+  nonNegative("jerk_rms_mps3", r.jerk_rms_mps3);
+  if (os.tellp() != 0) return os.str();
+  if (r.success != (r.status == EpisodeStatus::kSuccess))
+    return "field 'success' is " + std::string(r.success ? "true" : "false") + " with status '" +
+           episodeStatusName(r.status) + "'";
+  // A success is reached within its time limit (up to the step in which the limit passed).
+  if (r.success && !(r.time_to_goal_s >= 0.0 && r.time_to_goal_s <= r.time_limit_s + 1.0)) {
+    os << "a success with time_to_goal_s " << r.time_to_goal_s << " outside [0, time_limit_s "
+       << r.time_limit_s << " + 1 s]";
+    return os.str();
+  }
+  if (!(r.promised_risk >= 0.0 && r.promised_risk <= 1.0) ||
+      !(r.promised_risk_estimate >= 0.0 && r.promised_risk_estimate <= 1.0))
+    return "the promised risk and its estimate must be probabilities in [0, 1]";
+  if (!std::isnan(r.delta) && !(r.delta > 0.0 && r.delta < 1.0))
+    return "field 'delta' must be in (0, 1) or null";
+  if (r.cycles < 0 || r.fallback_cycles < 0 || r.fallback_cycles > r.cycles)
+    return "fields 'cycles' and 'fallback_cycles' need 0 <= fallback_cycles <= cycles";
+  if (std::isnan(r.min_clearance_m)) return "field 'min_clearance_m' is not a number";
+  return {};
 }
 
 std::string episodeKey(const EpisodeResult& r) {
   std::ostringstream os;
-  os << r.scenario << "|" << r.episode << "|" << r.predictor << "|" << modelAndController(r) << "|"
-     << fmtDelta(r.delta) << "|" << r.motion;
+  os << r.scenario_id << "|" << r.scenario << "|" << r.episode << "|" << r.predictor << "|"
+     << modelAndController(r) << "|" << fmtDelta(r.delta) << "|" << r.motion;
   return os.str();
 }
 
 std::vector<EpisodeResult> readEpisodeFolders(const std::vector<std::string>& folders) {
   std::vector<EpisodeResult> out;
   std::set<std::string> seen;
+  // A report row is a scenario name: two different files of one name would merge in it.
+  std::map<std::string, std::pair<std::string, std::string>> file_of_name;  // id, where
   for (const auto& dir : folders) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) throw Error("results folder " + dir + " does not exist");
@@ -337,7 +377,17 @@ std::vector<EpisodeResult> readEpisodeFolders(const std::vector<std::string>& fo
     for (const auto& f : files) {
       forEachLine(f, [&](const std::string& line, std::size_t n) {
         if (line.empty()) return;
-        EpisodeResult r = episodeFromJson(line, f.string() + ":" + std::to_string(n));
+        const std::string where = f.string() + ":" + std::to_string(n);
+        EpisodeResult r = episodeFromJson(line, where);
+        if (!r.scenario_id.empty()) {
+          const auto [it, fresh] =
+              file_of_name.emplace(r.scenario, std::make_pair(r.scenario_id, where));
+          if (!fresh && it->second.first != r.scenario_id)
+            throw Error(where + ": scenario '" + r.scenario + "' is another file (" +
+                        r.scenario_id + ") than at " + it->second.second + " (" + it->second.first +
+                        "): two scenario files of one name would merge in one row; give each "
+                        "its own name, or report them separately");
+        }
         if (seen.insert(episodeKey(r)).second) out.push_back(std::move(r));
       });
     }
@@ -761,11 +811,17 @@ std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
           "walk-in / unseen | avoidable % (95 % CI) | timeouts | time to goal s | vs oracle | "
           "min clearance m | cycle p95 ms |\n"
           "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    std::size_t errors = 0;
     for (const ResultRow* r : list) {
+      errors += r->errors;
+      // An episode that ended in an internal error is no result: the row says so instead of a
+      // success rate that counts it as a failure.
       os << "| " << method(*r) << " | " << r->scenario << " | " << r->episodes << " | "
-         << ci(r->success_rate, r->success_ci95) << " | "
-         << ci(r->collision_rate, r->collision_ci95) << " | " << r->collisions_walk_in << " / "
-         << r->collisions_unobserved << " | "
+         << (r->errors > 0 ? "**ERROR: " + std::to_string(r->errors) + " of " +
+                                 std::to_string(r->episodes) + " episodes failed to run**"
+                           : ci(r->success_rate, r->success_ci95))
+         << " | " << ci(r->collision_rate, r->collision_ci95) << " | " << r->collisions_walk_in
+         << " / " << r->collisions_unobserved << " | "
          << ci(r->collision_avoidable_rate, r->collision_avoidable_ci95) << " | " << r->timeouts
          << " | " << fixed(r->time_to_goal_s, 1) << " | "
          << (std::isfinite(r->time_to_goal_vs_oracle) ? fixed(r->time_to_goal_vs_oracle, 3) + " (" +
@@ -774,6 +830,10 @@ std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
          << " | " << fixed(r->min_clearance_m, 2) << " | " << fixed(r->latency_cycle.p95_ms, 1)
          << " |\n";
     }
+    if (errors > 0)
+      os << "\n**" << errors
+         << " episode(s) ended in an internal error** (status \"error\"; the message of each is "
+            "in its episodes file): the rows marked ERROR are not results.\n";
     os << "\nThe promise on what it covers, and arrival"
        << (d > 1.0 ? "" : " (delta = " + fmtDelta(d) + ")")
        << "\n\n| predictor | scenario | within delta: bound sum | seen-in-time collisions | "

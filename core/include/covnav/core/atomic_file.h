@@ -6,8 +6,9 @@
 namespace covnav::core {
 
 /// Writes a file so that a crash or kill at any moment leaves either the previous file or the
-/// complete new one, never a partial file: `write(tmp_path)` fills `path + ".tmp"`, which is
-/// flushed to disk and renamed over `path`. Creates missing parent folders. Throws covnav::Error
+/// complete new one, never a partial file: `write(tmp_path)` fills `path + ".tmp.<pid>.<n>"` (a
+/// name of this process and call, so concurrent writers never share it), which is flushed to
+/// disk and renamed over `path`. Creates missing parent folders. Throws covnav::Error
 /// naming the file when writing or renaming fails (the previous file is then untouched).
 void writeFileAtomicWith(const std::string& path,
                          const std::function<void(const std::string& tmp_path)>& write);

@@ -56,6 +56,47 @@ struct EvaluationOptions {
   std::string validate() const;
 };
 
+/// The scenarios of a run (loadScenario() with the loop's predictor names), checked together
+/// before any work: two files of one `name` are refused (a run keys its runners and episodes by
+/// name: the second file's episodes never ran, the first's ran twice in their place), and with
+/// options.data_root set every episode of a recorded crowd must start inside its recording
+/// (checkEpisodeTimes()). Throws covnav::Error naming the files.
+std::vector<Scenario> loadEvaluationScenarios(const EvaluationOptions& options);
+
+/// A scenario file's identity in episode records and run manifests: "fnv1a64:" and the FNV-1a
+/// hash of its bytes in hex. Throws covnav::Error when the file cannot be read.
+std::string scenarioFileId(const std::string& path);
+
+/// The identity of this covnav build: the FNV-1a hash of the running executable and of every
+/// covnav library it has loaded, in hex (computed once per process).
+std::string buildIdentity();
+
+/// An exclusive lock on shard `index`/`count` of a results folder (flock on
+/// OUT/.lock_<index>of<count>, released when it is destroyed or the process ends): a second run
+/// of that shard into that folder, concurrent with this one, fails at once instead of running
+/// and writing every task twice. Creates the folder. Throws covnav::Error naming the folder.
+class ShardLock final {
+ public:
+  ShardLock(const std::string& out_dir, std::size_t index, std::size_t count);
+  ~ShardLock();
+  ShardLock(const ShardLock&) = delete;
+  ShardLock& operator=(const ShardLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// The settings of a run that its episodes' keys do not show (the covnav build, the planner
+/// budget and refinement, the seed, the models and data folders), as JSON: what must match for
+/// two runs' episodes to be merged or resumed.
+std::string runManifestJson(const EvaluationOptions& options);
+
+/// The first run into a results folder writes OUT/run_manifest.json (runManifestJson()); every
+/// later one (a resume, another shard) must match it: otherwise throws covnav::Error naming each
+/// setting that differs (old episodes would mix with new ones silently). A folder of episodes
+/// from before manifests were written gets one.
+void checkRunManifest(const EvaluationOptions& options);
+
 /// One episode to run.
 struct EvaluationTask {
   std::size_t scenario = 0;  ///< index into the loaded scenarios
@@ -106,7 +147,9 @@ struct ReportFiles {
 /// OUT/report.md (the tables), the JSON (json_path, default OUT/results.json),
 /// OUT/realized_vs_promised.svg, OUT/margin_sweep.svg (when margin rows exist) and OUT/index.html
 /// linking every replay found in the folders' replays/ subfolders. Throws covnav::Error on a
-/// missing folder or a malformed episodes file.
+/// missing folder, a malformed or impossible episode line, folders without any episode ("no
+/// episodes"), and folders whose run manifests (checkRunManifest()) differ: episodes of other
+/// builds or settings are not merged into one row.
 ReportFiles writeReport(const std::vector<std::string>& folders, const std::string& out_dir,
                         const std::string& json_path = "");
 

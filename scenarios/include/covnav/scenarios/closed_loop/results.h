@@ -12,16 +12,24 @@ namespace covnav::scenarios {
 /// An EpisodeResult (without its trace) as one line of JSON: the episodes files that `covnav run`
 /// appends to and `covnav report` merges. Non-finite numbers are written as null.
 std::string episodeToJson(const EpisodeResult& result);
-/// Parses episodeToJson(); throws covnav::Error naming `where` (file:line) on a bad line.
+/// Parses episodeToJson(); throws covnav::Error naming `where` (file:line) on a bad line, and on
+/// one whose values cannot be (episodeProblem()).
 EpisodeResult episodeFromJson(const std::string& line, const std::string& where);
 
-/// What identifies an episode's result across shards and reruns: scenario, episode, predictor,
-/// risk model (and controller, when not the planner), delta and pedestrian motion.
+/// Empty when an episode's values are possible, else what is not: negative or non-finite times
+/// and lengths, `success` against the status, a success outside [0, its time limit + 1 s], a
+/// promise outside [0, 1], delta outside (0, 1), more fallback cycles than cycles.
+std::string episodeProblem(const EpisodeResult& result);
+
+/// What identifies an episode's result across shards and reruns: the scenario file (its id and
+/// name), episode, predictor, risk model (and controller, when not the planner), delta and
+/// pedestrian motion.
 std::string episodeKey(const EpisodeResult& result);
 
 /// Reads every `episodes*.jsonl` and `episodes*.jsonl.gz` file in the folders (not recursive),
 /// keeping the first result of each episodeKey(). Throws covnav::Error naming file:line on a
-/// malformed line, and when a folder does not exist.
+/// malformed or impossible line, on two different scenario files of one name, and when a
+/// folder does not exist.
 std::vector<EpisodeResult> readEpisodeFolders(const std::vector<std::string>& folders);
 
 /// A two-sided 95 % interval.

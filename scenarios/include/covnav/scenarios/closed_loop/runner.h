@@ -149,6 +149,10 @@ struct EpisodeResult {
   /// The replace-a-pedestrian protocol: the recorded agent the robot replaced (removed from the
   /// crowd), -1 for none (Episode::replaces_agent).
   int replaces_agent = -1;
+  /// The scenario file's identity (scenarioFileId(): a hash of its bytes), set by
+  /// runEvaluation(); empty in episode files written before it was recorded. Two files of one
+  /// `name` are told apart by it.
+  std::string scenario_id;
   std::string predictor;
   std::string risk_model =
       "chance";  ///< planner::CrowdRiskOptions::modelName(); "none": a controller
