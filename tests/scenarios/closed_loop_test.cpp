@@ -1018,6 +1018,39 @@ TEST(Evaluation, TwoScenarioFilesOfOneNameAreRefused) {
   fs::remove_all(dir);
 }
 
+// Issue 31, class 4: the protocol's rule, enforced where a run is set up: all5 (or another
+// split's models) saw a recorded test scene in training; covnav run used them silently.
+TEST(Evaluation, TheAll5ModelsNeverPredictARecordedTestScene) {
+  const fs::path dir = fs::temp_directory_path() / "covnav_eval_all5";
+  fs::create_directories(dir);
+  const std::string text =
+      "covnav_scenario: 1\nname: hotel_all5\nmap:\n  bounds: {min: [-5, -5], max: [5, 5]}\n"
+      "start: {position: [-4, 0]}\ngoal: {position: [4, 0]}\ndelta: 0.05\n"
+      "predictor: {name: cv, model_set: all5}\n"
+      "crowd: {source: eth_ucy, file: hotel/test/biwi_hotel.txt}\n";
+  std::ofstream(dir / "hotel_all5.yaml") << text;
+  const Scenario s = loadScenario((dir / "hotel_all5.yaml").string());
+  EXPECT_NE(modelSetProblem(s).find("a scene of split hotel, and asks for the all5 models"),
+            std::string::npos);
+  EXPECT_NE(modelSetProblem(s, "eth"), "");
+  EXPECT_EQ(modelSetProblem(s, "hotel"), "");
+  // A synthetic crowd takes any set.
+  EXPECT_EQ(modelSetProblem(parseScenario(hall(2, kEpisodes), "hall.yaml", "."), "all5"), "");
+  // covnav run's setup and the runner (the demo's too) refuse it before loading any data.
+  EvaluationOptions o;
+  o.scenario_files = {(dir / "hotel_all5.yaml").string()};
+  EXPECT_NE(test::errorOf([&] { loadEvaluationScenarios(o); }).find("never all5"),
+            std::string::npos);
+  ClosedLoopOptions lo = closedLoopOptionsFor(s);
+  lo.predictor = "cv";
+  EXPECT_NE(test::errorOf([&] { ClosedLoopRunner runner(s, lo); }).find("closed loop: "),
+            std::string::npos);
+  lo.model_set = "hotel";  // its own split: only the data folder is missing now
+  EXPECT_NE(test::errorOf([&] { ClosedLoopRunner runner(s, lo); }).find("set the data folder"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(Evaluation, ASecondRunOfAShardIntoOneFolderFailsAtOnce) {
   const fs::path dir = fs::temp_directory_path() / "covnav_eval_lock";
   fs::remove_all(dir);

@@ -834,4 +834,16 @@ std::string defaultModelSet(const Scenario& s) {
   return "all5";
 }
 
+std::string modelSetProblem(const Scenario& s, const std::string& model_set) {
+  if (s.crowd.kind != CrowdSource::Kind::kRecorded) return {};
+  const std::string own = defaultModelSet(s);
+  const std::string set = !model_set.empty() ? model_set : !s.model_set.empty() ? s.model_set : own;
+  if (own == "all5" || set == own) return {};
+  return s.path + " replays " + s.crowd.file + ", a scene of split " + own + ", and asks for the " +
+         set.substr(0, 40) +
+         " models, which saw it in training: a recorded scene is predicted "
+         "with the models of its own split (" +
+         own + "), never all5";
+}
+
 }  // namespace covnav::scenarios

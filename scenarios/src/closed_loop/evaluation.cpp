@@ -66,6 +66,8 @@ std::vector<Scenario> loadEvaluationScenarios(const EvaluationOptions& o) {
   std::map<std::string, std::string> file_of_name;
   for (const auto& f : o.scenario_files) {
     scenarios.push_back(loadScenario(f, loopPredictorNames()));
+    if (const std::string problem = modelSetProblem(scenarios.back()); !problem.empty())
+      throw Error(problem);
     const auto [it, fresh] = file_of_name.emplace(scenarios.back().name, f);
     if (!fresh)
       throw Error(f + ": scenario name '" + scenarios.back().name + "' is also the name of " +

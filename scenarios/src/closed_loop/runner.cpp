@@ -172,6 +172,10 @@ ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, ClosedLoopOptions options)
                 pedestrianMotionName(options_.motion) + ")");
   if (options_.predictor == kNoPredictorName && options_.motion == PedestrianMotion::kSampled)
     throw Error("closed loop: sampled pedestrians need a predictor to sample from (not 'none')");
+  if (options_.predictor != kNoPredictorName && options_.predictor != FuturePredictor::kName)
+    if (const std::string problem = modelSetProblem(scenario_, options_.model_set);
+        !problem.empty())
+      throw Error("closed loop: " + problem);
   crowd_ = loadCrowd(scenario_, recorded ? options_.data_root : std::string());
   checkEpisodeTimes(scenario_, crowd_);
   world_ =

@@ -95,6 +95,12 @@ std::string scenarioToYaml(const Scenario& scenario, const std::string& comment 
 /// synthetic crowd.
 std::string defaultModelSet(const Scenario& scenario);
 
+/// The protocol's rule for an evaluation (docs/scenarios.md, "Model sets"): empty when
+/// `model_set` ("" = the scenario's default) may predict the scenario's crowd, else why not. A
+/// recorded scene of a split is predicted with that split's models only (trained without it);
+/// all5, or another split's models, saw it in training. Synthetic crowds take any set.
+std::string modelSetProblem(const Scenario& scenario, const std::string& model_set = "");
+
 /// The real time step of an ETH/UCY file by the documented rule: 0.6667 s for biwi_eth, else
 /// 0.4 s.
 double recordedStepSeconds(const std::string& file);
