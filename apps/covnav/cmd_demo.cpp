@@ -53,15 +53,20 @@ void addDemoCommand(CLI::App& root, CommandList& commands) {
                   "episode set: " + scenes +
                       " (crossing, plaza: synthetic, all5 models; the others replay that "
                       "ETH/UCY scene with its split's models; default crossing)");
-  app->add_option("--episodes", a->options.episodes, "episodes to run (default 3)");
+  app->add_option("--episodes", a->options.episodes, "episodes to run (default 3)")
+      ->transform(integerIn(1, static_cast<std::int64_t>(sc::kMaxDemoEpisodes)));
   app->add_option("--first-episode", a->options.first_episode,
-                  "index of the first episode (default 0)");
+                  "index of the first episode (default 0)")
+      ->transform(integerIn(0, 1000000));
   app->add_option("--predictor", a->options.predictor,
                   "loop predictor (default recommended; cv, covnet, oracle, none, ...)");
-  app->add_option("--delta", a->options.delta, "risk bound of every plan (default 0.05)");
+  app->add_option("--delta", a->options.delta, "risk bound of every plan (default 0.05)")
+      ->transform(deltaRange());
   app->add_option("--iterations", a->options.iterations,
-                  "planner iteration budget per plan (default 600)");
-  app->add_option("--seed", a->options.seed, "seed of the per-episode random streams (default 1)");
+                  "planner iteration budget per plan (default 600)")
+      ->transform(integerIn(1, 1000000));
+  app->add_option("--seed", a->options.seed, "seed of the per-episode random streams (default 1)")
+      ->transform(seedRange());
   app->add_option("--data", a->data, "ETH/UCY data folder (recorded scenes)");
   app->add_option("--models", a->options.models_dir, "trained models folder");
   app->add_option("--scenarios", a->options.scenarios_dir,

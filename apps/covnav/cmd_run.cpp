@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -391,25 +392,30 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
   app->add_option("scenarios", a->scenarios, "scenario YAML files with episodes")->required();
   app->add_option("--predictor", a->predictors,
                   "predictor(s): registered ones, oracle, none (default: the scenario's)");
-  app->add_option("--risk-model", a->risk_models,
-                  "chance (default), margin:M (m) and/or set:A (each agent's set at miscoverage "
-                  "A per grid instant; a <base>_conf predictor is built at A); margin, set and "
-                  "none ignore --delta");
-  app->add_option("--delta", a->deltas_text, "risk bound(s) in (0, 1) (default 0.05)")
-      ->transform(deltaRange());
-  app->add_option("--risk-budget", a->budgets_text,
-                  "risk budget(s) in (0, 1) of each whole drive, allocated over its cycles (one "
-                  "promise per drive, docs/planner.md); replaces the default --delta unless "
-                  "--delta is given too")
-      ->transform(deltaRange());
+  CLI::Option* risk_model = app->add_option(
+      "--risk-model", a->risk_models,
+      "chance (default), margin:M (m) and/or set:A (each agent's set at miscoverage "
+      "A per grid instant; a <base>_conf predictor is built at A); margin, set and "
+      "none ignore --delta");
+  CLI::Option* delta =
+      app->add_option("--delta", a->deltas_text, "risk bound(s) in (0, 1) (default 0.05)")
+          ->transform(deltaRange());
+  CLI::Option* budget =
+      app->add_option(
+             "--risk-budget", a->budgets_text,
+             "risk budget(s) in (0, 1) of each whole drive, allocated over its cycles (one "
+             "promise per drive, docs/planner.md); replaces the default --delta unless "
+             "--delta is given too")
+          ->transform(deltaRange());
   app->add_option("--controller", a->controllers,
                   "who drives: planner (the risk-aware planner) and/or the controllers of `covnav "
                   "controllers` (orca, mpc, dwa, ...; no risk model, no delta); default: the "
                   "scenario's");
-  app->add_option("--risk-temporal", a->risk_temporal,
-                  "how a chance constraint adds up over time: any (Boole, every correlation) or "
-                  "shared-draw (the chain bound under one persistent error per pedestrian); "
-                  "default: the scenario's");
+  CLI::Option* temporal = app->add_option(
+      "--risk-temporal", a->risk_temporal,
+      "how a chance constraint adds up over time: any (Boole, every correlation) or "
+      "shared-draw (the chain bound under one persistent error per pedestrian); "
+      "default: the scenario's");
   app->add_option("--episodes", a->episodes, "the first N episodes of each scenario (0 = all)")
       ->transform(integerIn(0, 1000000));
   app->add_option("--shard", a->shard, "run shard I of N (I/N, tasks i with i % N == I)");
@@ -438,15 +444,21 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
   app->add_flag("--no-replays", a->no_replays, "write no HTML replays");
   app->add_flag("--no-progress", a->no_progress, "no progress bar");
   app->footer(kPredictorsFooter);
-  commands.push_back({app, [a, iterations, refine_iterations, deadline] {
-                        requireCombination(iterations, deadline->count() == 0,
-                                           "an iteration budget (not with --cpu-deadline-ms)");
-                        requireCombination(refine_iterations,
-                                           deadline->count() == 0 && !a->no_refine,
-                                           "the refinement under an iteration budget (not with "
-                                           "--cpu-deadline-ms or --no-refine)");
-                        return runRun(*a);
-                      }});
+  commands.push_back(
+      {app, [a, iterations, refine_iterations, deadline, risk_model, delta, budget, temporal] {
+         // With only controllers (no planner) the planner's options do nothing.
+         const bool planner = a->controllers.empty() ||
+                              std::find(a->controllers.begin(), a->controllers.end(), "planner") !=
+                                  a->controllers.end();
+         for (const CLI::Option* o : {risk_model, delta, budget, temporal})
+           requireCombination(o, planner, "the planner (--controller planner)");
+         requireCombination(iterations, deadline->count() == 0,
+                            "an iteration budget (not with --cpu-deadline-ms)");
+         requireCombination(refine_iterations, deadline->count() == 0 && !a->no_refine,
+                            "the refinement under an iteration budget (not with "
+                            "--cpu-deadline-ms or --no-refine)");
+         return runRun(*a);
+       }});
 }
 
 void addReportCommand(CLI::App& root, CommandList& commands) {

@@ -56,7 +56,7 @@ core::Scene loadCrowd(const Scenario& s, const std::string& data_root) {
 }
 
 void checkEpisodeTimes(const Scenario& s, const core::Scene& crowd, std::size_t episode,
-                       double time_s) {
+                       double time_s, double time_limit_factor) {
   if (s.crowd.kind != CrowdSource::Kind::kRecorded) return;
   double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
   for (const auto& a : crowd.agents)
@@ -76,16 +76,21 @@ void checkEpisodeTimes(const Scenario& s, const core::Scene& crowd, std::size_t 
   };
   for (std::size_t i = 0; i < s.episodes.size(); ++i) {
     if (episode < s.episodes.size() && i != episode) continue;
-    const double t = time_s >= 0.0 ? time_s : s.episodes[i].start_time_s;
-    if (t >= t0 - 1e-9 && t <= t1 + 1e-9) continue;
-    const std::string where = time_s >= 0.0 ? s.path + ": the plan time " + text(t) + " s"
-                                            : s.path + ":" + std::to_string(s.episodes[i].line) +
-                                                  ": episode " + std::to_string(i) +
-                                                  "'s start time " + text(t) + " s";
-    throw Error(where + " lies outside the recording " + file + " (" + text(t0) + " .. " +
-                text(t1) +
-                " s on its real clock): the robot would drive through an empty crowd; "
-                "give a time inside it");
+    const Episode& e = s.episodes[i];
+    const double start = time_s >= 0.0 ? time_s : e.start_time_s;
+    // The drive: from its start for its time limit (runner.h: the factor x the straight line at
+    // the robot's top speed).
+    const double end =
+        start + time_limit_factor * (e.goal_m - e.start_m).norm() / s.robot.max_speed_mps;
+    if (start <= t1 + 1e-9 && end >= t0 - 1e-9) continue;
+    const std::string where =
+        (time_s >= 0.0 ? s.path + ": the plan at "
+                       : s.path + ":" + std::to_string(e.line) + ": episode " + std::to_string(i) +
+                             "'s drive from ") +
+        text(start) + " s to its time limit at " + text(end) + " s";
+    throw Error(where + " misses the recording " + file + " (" + text(t0) + " .. " + text(t1) +
+                " s on its real clock): the robot would drive through an empty crowd; give a "
+                "start time within it");
   }
 }
 

@@ -161,6 +161,9 @@ expect 0 "covnav report: 4 episodes, 2 rows" -- "$covnav" report "$tmp/loop" --o
 expect 0 "demo" -- "$covnav" --help
 expect 2 "unknown demo scene 'mars'" -- "$covnav" demo --scene mars
 expect 2 "episodes" -- "$covnav" demo --episodes 0
+expect 2 "--delta: 'nan' is not a number" -- "$covnav" demo --delta nan
+expect 2 "--seed: '-1' is out of range \[0, 4294967295\]" -- "$covnav" demo --seed -1
+expect 2 "--first-episode: '-1' is out of range" -- "$covnav" demo --first-episode -1
 expect 1 "data folder not found.*--data DIR" -- "$covnav" demo --scene eth --data "$tmp/none"
 "$covnav" demo --first-episode 1 --episodes 1 --iterations 150 --out "$tmp/demo" --no-progress > "$tmp/demo.txt" 2>&1
 demo_rc=$?
@@ -199,6 +202,8 @@ expect 2 "--goals has no effect without the sfm model" -- "$covnav" train goal -
 expect 2 "--gammas has no effect without the method aci" -- "$covnav" calibrate gsm --base cv --split eth --gammas 0.01
 expect 2 "--refine-iterations has no effect" -- "$covnav" run "$tmp/sets/plaza.yaml" --no-refine --refine-iterations 3
 # Conflicting options are refused where parsed (issue 31, class 6).
+expect 2 "--delta has no effect without the planner \(--controller planner\)" -- "$covnav" run \
+  "$tmp/sets/plaza.yaml" --controller orca --delta 0.1 --out "$tmp/never_run"
 expect 2 "--deadline-ms has no effect without a deadline budget \(not with --iterations\)" -- "$covnav" plan \
   --scenario "$scen/plaza.yaml" --iterations 100 --deadline-ms 5 --out "$tmp/never_plan"
 expect 2 "--cpu-time has no effect without a deadline budget" -- "$covnav" plan \

@@ -1315,14 +1315,16 @@ TEST(EpisodeSet, ReplaceProtocolDrivesRecordedWalksAndKeepsTheDevelopmentSetApar
   fs::remove_all(root);
 }
 
-// Issue 31, class 3: an episode that starts outside its recording drove through an empty crowd
-// (1e17 s ended in an internal error shown as 0 % success); refused where the run is set up.
+// Issue 31, class 3: an episode whose drive misses its recording drove through an empty crowd
+// (1e17 s ended in an internal error shown as 0 % success); refused where the run is set up. A
+// drive that starts before the first pedestrian appears, or runs past the last, is fine.
 TEST(ClosedLoop, EpisodeTimesOutsideTheRecordingAreRefused) {
   const fs::path root = fs::temp_directory_path() / "covnav_loop_times";
   fs::create_directories(root / "hall" / "test");
   // Two walkers from frame 100 (4 s) for 20 annotations: the recording spans 4 .. 11.6 s.
   std::ofstream(root / "hall" / "test" / "hall.txt") << test::walkersToText(
       {{1, {-3.0, 1.0}, {0.5, 0.0}, 100, 20}, {2, {3.0, -1.0}, {-0.5, 0.0}, 100, 20}});
+  // Episode 1 drives 10 m at 1.2 m/s: its time limit is 3 x 10 / 1.2 = 25 s.
   auto scenario = [&](const std::string& time) {
     return parseScenario(
         "covnav_scenario: 1\nname: hall\nmap:\n  bounds: {min: [-6, -6], max: [6, 6]}\n"
@@ -1331,15 +1333,18 @@ TEST(ClosedLoop, EpisodeTimesOutsideTheRecordingAreRefused) {
             time + "}\ndelta: 0.05\ncrowd: {source: eth_ucy, file: hall/test/hall.txt}\n",
         "hall.yaml", ".");
   };
-  const Scenario good = scenario("11.6");
-  EXPECT_NO_THROW(checkEpisodeTimes(good, loadCrowd(good, root.string())));
-  for (const char* t : {"3.9", "12", "100000"}) {
+  for (const char* t : {"11.6", "0", "2"}) {  // ends in the recording, or starts before it
+    const Scenario good = scenario(t);
+    EXPECT_NO_THROW(checkEpisodeTimes(good, loadCrowd(good, root.string()))) << t;
+  }
+  for (const char* t : {"12", "100000"}) {
     const Scenario bad = scenario(t);
     const std::string e =
         test::errorOf([&] { checkEpisodeTimes(bad, loadCrowd(bad, root.string())); });
-    EXPECT_NE(e.find("hall.yaml:7: episode 1's start time"), std::string::npos) << e;
-    EXPECT_NE(e.find("lies outside the recording hall/test/hall.txt (4 .. 11.6 s"),
+    EXPECT_NE(e.find("hall.yaml:7: episode 1's drive from " + std::string(t) + " s"),
               std::string::npos)
+        << e;
+    EXPECT_NE(e.find("misses the recording hall/test/hall.txt (4 .. 11.6 s"), std::string::npos)
         << e;
     // Only episode 0 is fine (`covnav plan --episode 0`); the runner checks them all.
     EXPECT_NO_THROW(checkEpisodeTimes(bad, loadCrowd(bad, root.string()), 0));
@@ -1347,13 +1352,24 @@ TEST(ClosedLoop, EpisodeTimesOutsideTheRecordingAreRefused) {
     o.predictor = "cv";
     o.models_dir = modelsDir();
     o.data_root = root.string();
-    EXPECT_NE(test::errorOf([&] { ClosedLoopRunner runner(bad, o); }).find("episode 1's start"),
+    EXPECT_NE(test::errorOf([&] { ClosedLoopRunner runner(bad, o); }).find("episode 1's drive"),
               std::string::npos);
   }
+  // A drive whose time limit ends before the recording starts (1 m: 2.5 s).
+  const Scenario early = parseScenario(
+      "covnav_scenario: 1\nname: hall\nmap:\n  bounds: {min: [-6, -6], max: [6, 6]}\n"
+      "start: {position: [-0.5, 0], time: 0.5}\ngoal: {position: [0.5, 0]}\ndelta: 0.05\n"
+      "crowd: {source: eth_ucy, file: hall/test/hall.txt}\n",
+      "early.yaml", ".");
+  EXPECT_NE(test::errorOf([&] {
+              checkEpisodeTimes(early, loadCrowd(early, root.string()));
+            }).find("early.yaml:5: episode 0's drive from 0.5 s to its time limit at 3 s misses"),
+            std::string::npos);
   // `covnav plan --time` outside the recording.
+  const Scenario good = scenario("5");
   EXPECT_NE(test::errorOf([&] {
               checkEpisodeTimes(good, loadCrowd(good, root.string()), 0, 20.0);
-            }).find("hall.yaml: the plan time 20 s lies outside the recording"),
+            }).find("hall.yaml: the plan at 20 s to its time limit at"),
             std::string::npos);
   fs::remove_all(root);
 }

@@ -5,8 +5,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "covnav/core/error.h"
+#include "covnav/planner/planning_world.h"
+#include "covnav/planner/risk_aware_planner.h"
 #include "covnav/scenarios/scenario.h"
 
 #ifndef COVNAV_TEST_SOURCE_ROOT
@@ -451,6 +454,53 @@ TEST(Scenario, ShippedScenariosLoad) {
   }
   // Five ETH/UCY test scenes and two synthetic ones, and the closed-loop sets made from them.
   EXPECT_GE(n, 29);
+}
+
+// The scenario half of the bad-input corpus (tests/data/bad/s_*.yaml) read by the library alone:
+// each is refused with a covnav::Error naming its file, none crashes (this test also runs in the
+// sanitizer build, scripts/sanitize.sh), except the two whose fault shows only where a run is
+// set up (the recording's span, the model set). And every shipped scenario plans once, without
+// a crowd, through the planner.
+TEST(Scenario, TheBadInputCorpusIsRefusedAndShippedScenariosPlan) {
+  const fs::path bad = fs::path(COVNAV_TEST_SOURCE_ROOT) / "tests" / "data" / "bad";
+  const std::set<std::string> refused_later = {"s_time_outside_recording.yaml",
+                                               "s_recorded_all5.yaml"};
+  int refused = 0;
+  for (const auto& entry : fs::directory_iterator(bad)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("s_", 0) != 0 || entry.path().extension() != ".yaml") continue;
+    std::string error;
+    try {
+      loadScenario(entry.path().string(), {"cv", "covnet"});
+    } catch (const Error& e) {
+      error = e.what();
+    }
+    if (refused_later.count(name)) {
+      EXPECT_EQ(error, "") << name;
+      continue;
+    }
+    EXPECT_NE(error, "") << name << " was accepted";
+    EXPECT_TRUE(error.find(name) != std::string::npos || error.find("grids/") != std::string::npos)
+        << name << ": " << error;
+    ++refused;
+  }
+  EXPECT_GE(refused, 35);
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(COVNAV_TEST_SOURCE_ROOT) / "scenarios" / "data")) {
+    if (entry.path().extension() != ".yaml") continue;
+    Scenario s = loadScenario(entry.path().string());
+    s.planner.iterations = 30;
+    s.planner.refine_iterations = 3;
+    const planner::PlanningWorld world(s.lo_m, s.hi_m, s.obstacles);
+    planner::RobotState start;
+    start.x_m = s.episodes[0].start_m.x();
+    start.y_m = s.episodes[0].start_m.y();
+    start.theta_rad = s.episodes[0].heading_rad;
+    start.t_s = s.episodes[0].start_time_s;
+    const planner::PlanResult r = planner::RiskAwarePlanner().plan(
+        start, {s.episodes[0].goal_m, s.goal_tolerance_m}, {}, world, s.planner);
+    EXPECT_FALSE(r.trajectory.empty()) << entry.path();
+  }
 }
 
 }  // namespace

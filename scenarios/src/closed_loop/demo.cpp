@@ -24,9 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The most episodes one demo runs (the full sets are for `covnav run`).
-constexpr std::size_t kMaxDemoEpisodes = 120;
-
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;

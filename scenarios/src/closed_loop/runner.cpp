@@ -177,7 +177,8 @@ ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, ClosedLoopOptions options)
         !problem.empty())
       throw Error("closed loop: " + problem);
   crowd_ = loadCrowd(scenario_, recorded ? options_.data_root : std::string());
-  checkEpisodeTimes(scenario_, crowd_);
+  checkEpisodeTimes(scenario_, crowd_, static_cast<std::size_t>(-1), -1.0,
+                    options_.time_limit_factor);
   world_ =
       std::make_unique<planner::PlanningWorld>(scenario_.lo_m, scenario_.hi_m, scenario_.obstacles);
   const std::string set =

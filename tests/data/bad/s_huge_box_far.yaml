@@ -3,6 +3,7 @@ name: bad
 map:
   bounds: {min: [-7, -7], max: [7, 7]}
   obstacles:
+    - circle: {center: [0, 0], radius: 1.5}
     - box: {center: [1e154, 0], half_extents: [1e154, 1]}
 start: {position: [-6, -5], time: 10.0}
 goal: {position: [6, 5], tolerance: 0.3}

@@ -17,14 +17,16 @@ namespace covnav::scenarios {
 /// are read from data_root; throws covnav::Error naming the file.
 core::Scene loadCrowd(const Scenario& scenario, const std::string& data_root);
 
-/// Throws covnav::Error naming the scenario file, the episode's line and its start time unless
-/// the time lies within the span of the recorded crowd (its first to its last sample; outside
-/// it the robot would drive through an empty crowd), or when a recorded crowd has no sample at
-/// all. A synthetic crowd's span is checked when the file is read. `time_s` >= 0 checks that
-/// time instead of the episodes' (`covnav plan --time`); `episode` < the episode count checks
-/// that episode only.
+/// Throws covnav::Error naming the scenario file, the episode's line and its times unless the
+/// episode's drive, from its start time for its time limit (time_limit_factor x the straight
+/// line at the robot's top speed, as the runner gives it), overlaps the span of the recorded
+/// crowd (its first to its last sample): otherwise the robot drives through an empty crowd.
+/// Also when a recorded crowd has no sample at all. A synthetic crowd's span is checked when
+/// the file is read. `time_s` >= 0 checks a drive from that time instead (`covnav plan --time`);
+/// `episode` < the episode count checks that episode only.
 void checkEpisodeTimes(const Scenario& scenario, const core::Scene& crowd,
-                       std::size_t episode = static_cast<std::size_t>(-1), double time_s = -1.0);
+                       std::size_t episode = static_cast<std::size_t>(-1), double time_s = -1.0,
+                       double time_limit_factor = kTimeLimitFactor);
 
 /// What a predictor may see at time t, from samples at or before t only: every agent seen within
 /// the last dt_s (a tracker still holds it), its track put on the grid t - k dt_s

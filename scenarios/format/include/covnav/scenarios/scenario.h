@@ -13,6 +13,10 @@
 
 namespace covnav::scenarios {
 
+/// A drive's time limit is this factor times its straight line at the robot's top speed (the
+/// closed loop's default, ClosedLoopOptions::time_limit_factor).
+inline constexpr double kTimeLimitFactor = 3.0;
+
 /// One start/goal pair of a scenario, with the time the robot sets off.
 struct Episode {
   Eigen::Vector2d start_m = Eigen::Vector2d::Zero();

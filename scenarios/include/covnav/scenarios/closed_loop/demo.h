@@ -10,6 +10,9 @@
 
 namespace covnav::scenarios {
 
+/// The most episodes one demo runs (the full sets are for `covnav run`).
+inline constexpr std::size_t kMaxDemoEpisodes = 120;
+
 /// Configuration of runDemo() (`covnav demo`): a few closed-loop episodes of one shipped episode
 /// set with the recommended predictor, written as pictures and HTML replays.
 struct DemoOptions {

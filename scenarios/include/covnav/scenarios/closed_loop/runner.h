@@ -57,7 +57,7 @@ struct ClosedLoopOptions {
   double replan_period_s = 0.4;  ///< one cycle: observe, predict, plan
   double control_step_s = 0.1;   ///< the plan's control is applied and checked at this step
   /// Success: the goal reached within time_limit_factor x (straight-line distance / v_max).
-  double time_limit_factor = 3.0;
+  double time_limit_factor = kTimeLimitFactor;
   PedestrianMotion motion = PedestrianMotion::kReplay;
   double oracle_sigma_m = 0.02;  ///< the `oracle`'s standard deviation
   /// A collision while the robot is at most this fast counts as a pedestrian walking into the
