@@ -22,7 +22,7 @@ std::string PlanningWorld::boundsProblem(const Eigen::Vector2d& lo_m, const Eige
   const Eigen::Vector2d padded = (hi_m - lo_m + Eigen::Vector2d(2.0, 2.0)) / field_resolution_m;
   const double nodes = (padded.x() + 1.0) * (padded.y() + 1.0);
   if (padded.x() * padded.y() > kMaxFieldNodes) {
-    os.precision(3);
+    os.precision(5);
     os << "the map's distance field (the bounds plus 1 m, every " << field_resolution_m
        << " m) would have " << nodes << " grid nodes, more than " << kMaxFieldNodes
        << "; make the map smaller (a square of at most "
