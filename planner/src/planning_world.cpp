@@ -7,6 +7,12 @@
 
 namespace covnav::planner {
 
+double PlanningWorld::fieldNodes(const Eigen::Vector2d& lo_m, const Eigen::Vector2d& hi_m,
+                                 double field_resolution_m) {
+  const Eigen::Vector2d padded = (hi_m - lo_m + Eigen::Vector2d(2.0, 2.0)) / field_resolution_m;
+  return (padded.x() + 1.0) * (padded.y() + 1.0);
+}
+
 std::string PlanningWorld::boundsProblem(const Eigen::Vector2d& lo_m, const Eigen::Vector2d& hi_m,
                                          double field_resolution_m) {
   std::ostringstream os;
@@ -20,7 +26,7 @@ std::string PlanningWorld::boundsProblem(const Eigen::Vector2d& lo_m, const Eige
   if ((hi_m - lo_m).prod() > 1e6)
     return "map bounds cover more than 1 km^2; a planning map is smaller";
   const Eigen::Vector2d padded = (hi_m - lo_m + Eigen::Vector2d(2.0, 2.0)) / field_resolution_m;
-  const double nodes = (padded.x() + 1.0) * (padded.y() + 1.0);
+  const double nodes = fieldNodes(lo_m, hi_m, field_resolution_m);
   if (padded.x() * padded.y() > kMaxFieldNodes) {
     os.precision(5);
     os << "the map's distance field (the bounds plus 1 m, every " << field_resolution_m

@@ -294,6 +294,15 @@ TEST(ScenarioLimits, PolygonVerticesAreBounded) {
       e.find("'map.obstacles.[0].polygon.vertices': a polygon of 1001 vertices (at most 1000)"),
       std::string::npos)
       << e;
+  // The distance field's cost grows with the map's nodes times the vertices squared: the same
+  // 1,000-vertex outline on a 200 m map is refused before the field is built.
+  const std::string big = errorOf(replaceOnce(
+      replaceOnce(kValid, "circle: {center: [0, 0], radius: 1.0}", polygon(1000)),
+      "bounds: {min: [-5, -5], max: [5, 5]}", "bounds: {min: [-5, -5], max: [195, 195]}"));
+  EXPECT_NE(big.find("'map.obstacles.[0].polygon': the polygons' outlines cost too much on this "
+                     "map"),
+            std::string::npos)
+      << big;
 }
 
 TEST(ScenarioLimits, MapGridAndCrowdCostsAreBounded) {

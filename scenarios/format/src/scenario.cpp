@@ -31,6 +31,11 @@ constexpr std::size_t kMaxFileBytes = 16u << 20;
 constexpr std::size_t kMaxPolygonVertices = 1000;
 constexpr std::size_t kMaxPolygonVerticesInAll = 100000;
 constexpr std::size_t kMaxObstacles = 100000;
+// The distance field asks each node's nearest polygon for its exact distance, through every
+// convex part of it: measured about 1e-10 s x nodes x vertices^2 (a 1,000-vertex star: 2.5 s on
+// a 14 m map, 165 s for 100 of them). The field's nodes times the polygons' squared vertex counts
+// stay below this, about 10 s before the first plan.
+constexpr double kMaxPolygonFieldWork = 1e11;
 constexpr int kMaxSyntheticPedestrians = 200;
 constexpr double kMaxPedestrianSeconds = 200.0 * 600.0;
 constexpr double kMaxCoordinateM = 1e6;
@@ -420,6 +425,8 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
       fail(bc, problem);
   }
   std::size_t polygon_vertices = 0;
+  double polygon_work = 0.0;  // the field's nodes x the sum of the polygons' vertices squared
+  const double field_nodes = planner::PlanningWorld::fieldNodes(s.lo_m, s.hi_m);
   if (map["obstacles"].IsDefined()) {
     const YAML::Node obs = map["obstacles"];
     const Ctx oc = at(mc, obs, "obstacles");
@@ -434,6 +441,18 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
         if (polygon_vertices > kMaxPolygonVerticesInAll)
           fail(ic, "the polygons have more than " + std::to_string(kMaxPolygonVerticesInAll) +
                        " vertices in all; simplify their outlines");
+        const double n = static_cast<double>(g->vertices_m.size());
+        polygon_work += field_nodes * n * n;
+        if (polygon_work > kMaxPolygonFieldWork) {
+          std::ostringstream os;
+          os.precision(3);
+          os << "the polygons' outlines cost too much on this map: its " << field_nodes
+             << " distance-field nodes times the sum of their vertex counts squared pass "
+             << kMaxPolygonFieldWork
+             << " (about 10 s before the first plan); simplify the outlines (fewer vertices) or "
+                "make the map smaller";
+          fail(at(ic, obs[i].begin()->second, "polygon"), os.str());
+        }
       }
       if (const std::string problem = obstacleReachProblem(o, s.lo_m, s.hi_m); !problem.empty())
         fail(at(ic, obs[i].begin()->second, obs[i].begin()->first.Scalar()), problem);

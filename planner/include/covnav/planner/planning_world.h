@@ -26,6 +26,9 @@ class PlanningWorld final {
   static constexpr double kFieldResolutionM = 0.1;
   /// The most grid nodes the distance field may have (the constructor's limit).
   static constexpr double kMaxFieldNodes = 1e8;
+  /// The distance field's grid nodes over these bounds plus 1 m at the resolution.
+  static double fieldNodes(const Eigen::Vector2d& lo_m, const Eigen::Vector2d& hi_m,
+                           double field_resolution_m = kFieldResolutionM);
   /// Empty when a world with these bounds can be built, else why not (the constructor's checks
   /// of the box, read before any work): finite with max > min on both axes, at most 1 km^2, and
   /// at most kMaxFieldNodes distance-field nodes over the bounds plus 1 m at the resolution.
