@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -51,12 +53,15 @@ struct RunArgs {
   std::uint32_t seed = 1;
 };
 
+constexpr std::size_t kMaxShards = 100000;
+
 std::pair<std::size_t, std::size_t> parseShard(const std::string& s) {
   const auto slash = s.find('/');
   std::int64_t i = 0, n = 0;
   if (slash == std::string::npos ||
-      !core::parseInteger(std::string_view(s).substr(0, slash), 0, 99999, &i).empty() ||
-      !core::parseInteger(std::string_view(s).substr(slash + 1), 1, 100000, &n).empty() || i >= n)
+      !core::parseInteger(std::string_view(s).substr(0, slash), 0, kMaxShards - 1, &i).empty() ||
+      !core::parseInteger(std::string_view(s).substr(slash + 1), 1, kMaxShards, &n).empty() ||
+      i >= n)
     throw UsageError("--shard expects I/N with 0 <= I < N <= 100000, got " + core::quoteToken(s));
   return {static_cast<std::size_t>(i), static_cast<std::size_t>(n)};
 }
@@ -121,6 +126,13 @@ sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
   }
   o.episodes = a.episodes;
   std::tie(o.shard_index, o.shard_count) = parseShard(a.shard);
+  // --jobs J runs sub-shards of N J: their count must be a shard count too (the children would
+  // refuse it, with the reason only in their logs).
+  if (o.shard_count * static_cast<std::size_t>(a.jobs) > kMaxShards)
+    throw UsageError("--shard " + a.shard + " with --jobs " + std::to_string(a.jobs) +
+                     " makes sub-shards of " +
+                     std::to_string(o.shard_count * static_cast<std::size_t>(a.jobs)) +
+                     ", more than " + std::to_string(kMaxShards) + "; use fewer shards or jobs");
   o.models_dir = prediction::resolveModelsDir(a.models);
   o.data_root = prediction::findDataRoot(a.data);
   o.out_dir = a.out;
@@ -196,9 +208,7 @@ int runRun(const RunArgs& a) {
         (void)replayDataRootFromFlag(a.data, f, s.crowd.file);  // throws, naming the folder tried
     }
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<sc::Scenario> scenarios;
-  for (const auto& f : o.scenario_files)
-    scenarios.push_back(sc::loadScenario(f, sc::loopPredictorNames()));
+  const std::vector<sc::Scenario> scenarios = sc::loadEvaluationScenarios(o);
   const std::size_t total =
       sc::shardTasks(sc::evaluationTasks(o, scenarios), o.shard_index, o.shard_count).size();
   // This shard's episode files: one, or one per job (sub-shards I + N j of N J: together
@@ -232,8 +242,10 @@ int runRun(const RunArgs& a) {
       bar.update(done - std::min(done, before), what.str());
     });
   } else {
-    fs::create_directories(o.out_dir, ec);
-    if (ec) throw covnav::Error("cannot create " + o.out_dir + ": " + ec.message());
+    // This shard is this process's (its jobs lock their sub-shards), and the folder's settings
+    // are checked here, not only in the jobs' logs.
+    const sc::ShardLock lock(o.out_dir, o.shard_index, o.shard_count);
+    sc::checkRunManifest(o);
     std::vector<pid_t> pids;
     for (int j = 0; j < a.jobs; ++j) {
       const std::size_t index = o.shard_index + o.shard_count * static_cast<std::size_t>(j);
@@ -270,6 +282,16 @@ int runRun(const RunArgs& a) {
       if (!line.empty()) episodes.push_back(sc::episodeFromJson(line, f + ":" + std::to_string(n)));
     }
   }
+  std::size_t errors = 0;
+  for (const auto& e : episodes)
+    if (e.status == sc::EpisodeStatus::kError) {
+      if (errors++ == 0)
+        std::cerr << "covnav run: " << e.scenario << " episode " << e.episode
+                  << " ended in an internal error: " << e.message << "\n";
+    }
+  if (errors > 0)
+    std::cerr << "covnav run: " << errors
+              << " episode(s) ended in an internal error; their rows are marked ERROR\n";
   const auto rows = sc::aggregateEpisodes(episodes);
   const std::string json_path =
       a.json.empty() ? (fs::path(o.out_dir) / ("results_" + std::to_string(o.shard_index) + "of" +
@@ -315,6 +337,22 @@ int runGenerate(GenerateArgs a) {
   a.options.development = a.part == "development";
   const std::string problem = a.options.validate();
   if (!problem.empty()) throw UsageError(problem);
+  // Every output name first: two templates of one file name would write one file, the second
+  // replacing the first.
+  const bool replace = a.options.protocol == sc::EpisodeProtocol::kReplace;
+  auto outputOf = [&](const std::string& t) {
+    // eth.yaml -> eth.yaml (crossing), eth_replace.yaml; "_dev" for a development set.
+    return (fs::path(a.out) / (fs::path(t).stem().string() + (replace ? "_replace" : "") +
+                               (a.options.development ? "_dev" : "") + ".yaml"))
+        .string();
+  };
+  std::map<std::string, std::string> template_of;
+  for (const auto& t : a.templates) {
+    const auto [it, fresh] = template_of.emplace(outputOf(t), t);
+    if (!fresh)
+      throw UsageError("templates " + it->second + " and " + t + " would both be written to " +
+                       it->first + "; generate them into different --out folders");
+  }
   std::error_code ec;
   fs::create_directories(a.out, ec);
   if (ec) throw covnav::Error("cannot create " + a.out + ": " + ec.message());
@@ -325,11 +363,7 @@ int runGenerate(GenerateArgs a) {
       data_root = replayDataRootFromFlag(a.data, t, base.crowd.file);
     }
     const sc::EpisodeSet set = sc::generateEpisodeSet(base, data_root, a.options);
-    // eth.yaml -> eth.yaml (crossing), eth_replace.yaml; "_dev" for a development set.
-    const bool replace = a.options.protocol == sc::EpisodeProtocol::kReplace;
-    const std::string file = fs::path(t).stem().string() + (replace ? "_replace" : "") +
-                             (a.options.development ? "_dev" : "") + ".yaml";
-    const std::string path = (fs::path(a.out) / file).string();
+    const std::string path = outputOf(t);
     const std::string comment =
         set.scenario.name + ": closed-loop episode set generated from " +
         fs::path(t).filename().string() + " by\n  covnav scenarios generate " +
@@ -358,25 +392,30 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
   app->add_option("scenarios", a->scenarios, "scenario YAML files with episodes")->required();
   app->add_option("--predictor", a->predictors,
                   "predictor(s): registered ones, oracle, none (default: the scenario's)");
-  app->add_option("--risk-model", a->risk_models,
-                  "chance (default), margin:M (m) and/or set:A (each agent's set at miscoverage "
-                  "A per grid instant; a <base>_conf predictor is built at A); margin, set and "
-                  "none ignore --delta");
-  app->add_option("--delta", a->deltas_text, "risk bound(s) in (0, 1) (default 0.05)")
-      ->transform(deltaRange());
-  app->add_option("--risk-budget", a->budgets_text,
-                  "risk budget(s) in (0, 1) of each whole drive, allocated over its cycles (one "
-                  "promise per drive, docs/planner.md); replaces the default --delta unless "
-                  "--delta is given too")
-      ->transform(deltaRange());
+  CLI::Option* risk_model = app->add_option(
+      "--risk-model", a->risk_models,
+      "chance (default), margin:M (m) and/or set:A (each agent's set at miscoverage "
+      "A per grid instant; a <base>_conf predictor is built at A); margin, set and "
+      "none ignore --delta");
+  CLI::Option* delta =
+      app->add_option("--delta", a->deltas_text, "risk bound(s) in (0, 1) (default 0.05)")
+          ->transform(deltaRange());
+  CLI::Option* budget =
+      app->add_option(
+             "--risk-budget", a->budgets_text,
+             "risk budget(s) in (0, 1) of each whole drive, allocated over its cycles (one "
+             "promise per drive, docs/planner.md); replaces the default --delta unless "
+             "--delta is given too")
+          ->transform(deltaRange());
   app->add_option("--controller", a->controllers,
                   "who drives: planner (the risk-aware planner) and/or the controllers of `covnav "
                   "controllers` (orca, mpc, dwa, ...; no risk model, no delta); default: the "
                   "scenario's");
-  app->add_option("--risk-temporal", a->risk_temporal,
-                  "how a chance constraint adds up over time: any (Boole, every correlation) or "
-                  "shared-draw (the chain bound under one persistent error per pedestrian); "
-                  "default: the scenario's");
+  CLI::Option* temporal = app->add_option(
+      "--risk-temporal", a->risk_temporal,
+      "how a chance constraint adds up over time: any (Boole, every correlation) or "
+      "shared-draw (the chain bound under one persistent error per pedestrian); "
+      "default: the scenario's");
   app->add_option("--episodes", a->episodes, "the first N episodes of each scenario (0 = all)")
       ->transform(integerIn(0, 1000000));
   app->add_option("--shard", a->shard, "run shard I of N (I/N, tasks i with i % N == I)");
@@ -405,15 +444,21 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
   app->add_flag("--no-replays", a->no_replays, "write no HTML replays");
   app->add_flag("--no-progress", a->no_progress, "no progress bar");
   app->footer(kPredictorsFooter);
-  commands.push_back({app, [a, iterations, refine_iterations, deadline] {
-                        requireCombination(iterations, deadline->count() == 0,
-                                           "an iteration budget (not with --cpu-deadline-ms)");
-                        requireCombination(refine_iterations,
-                                           deadline->count() == 0 && !a->no_refine,
-                                           "the refinement under an iteration budget (not with "
-                                           "--cpu-deadline-ms or --no-refine)");
-                        return runRun(*a);
-                      }});
+  commands.push_back(
+      {app, [a, iterations, refine_iterations, deadline, risk_model, delta, budget, temporal] {
+         // With only controllers (no planner) the planner's options do nothing.
+         const bool planner = a->controllers.empty() ||
+                              std::find(a->controllers.begin(), a->controllers.end(), "planner") !=
+                                  a->controllers.end();
+         for (const CLI::Option* o : {risk_model, delta, budget, temporal})
+           requireCombination(o, planner, "the planner (--controller planner)");
+         requireCombination(iterations, deadline->count() == 0,
+                            "an iteration budget (not with --cpu-deadline-ms)");
+         requireCombination(refine_iterations, deadline->count() == 0 && !a->no_refine,
+                            "the refinement under an iteration budget (not with "
+                            "--cpu-deadline-ms or --no-refine)");
+         return runRun(*a);
+       }});
 }
 
 void addReportCommand(CLI::App& root, CommandList& commands) {

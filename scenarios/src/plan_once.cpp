@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "covnav/core/atomic_file.h"
@@ -54,6 +55,45 @@ core::Scene loadCrowd(const Scenario& s, const std::string& data_root) {
   return out;
 }
 
+void checkEpisodeTimes(const Scenario& s, const core::Scene& crowd, std::size_t episode,
+                       double time_s, double time_limit_factor) {
+  if (s.crowd.kind != CrowdSource::Kind::kRecorded) return;
+  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
+  for (const auto& a : crowd.agents)
+    if (!a.t_s.empty()) {
+      t0 = std::min(t0, a.t_s.front());
+      t1 = std::max(t1, a.t_s.back());
+    }
+  const std::string file = s.crowd.file;
+  if (!(t0 <= t1))
+    throw Error(s.path + ": 'crowd': the recording " + file +
+                " has no pedestrian in its frame window; widen 'frames'");
+  auto text = [](double x) {
+    std::ostringstream os;
+    os.precision(10);
+    os << x;
+    return os.str();
+  };
+  for (std::size_t i = 0; i < s.episodes.size(); ++i) {
+    if (episode < s.episodes.size() && i != episode) continue;
+    const Episode& e = s.episodes[i];
+    const double start = time_s >= 0.0 ? time_s : e.start_time_s;
+    // The drive: from its start for its time limit (runner.h: the factor x the straight line at
+    // the robot's top speed).
+    const double end =
+        start + time_limit_factor * (e.goal_m - e.start_m).norm() / s.robot.max_speed_mps;
+    if (start <= t1 + 1e-9 && end >= t0 - 1e-9) continue;
+    const std::string where =
+        (time_s >= 0.0 ? s.path + ": the plan at "
+                       : s.path + ":" + std::to_string(e.line) + ": episode " + std::to_string(i) +
+                             "'s drive from ") +
+        text(start) + " s to its time limit at " + text(end) + " s";
+    throw Error(where + " misses the recording " + file + " (" + text(t0) + " .. " + text(t1) +
+                " s on its real clock): the robot would drive through an empty crowd; give a "
+                "start time within it");
+  }
+}
+
 prediction::Observation observeAt(const core::Scene& crowd, double t, double dt, int history,
                                   int horizon) {
   // Present: seen within the last step (a tracker still holds it); then the one resampling rule
@@ -85,6 +125,7 @@ PlanOnceReport planOnce(const Scenario& s, const PlanOnceOptions& o) {
   const double t = o.time_s >= 0.0 ? o.time_s : e.start_time_s;
   PlanOnceReport r;
   const core::Scene crowd = loadCrowd(s, o.data_root);
+  checkEpisodeTimes(s, crowd, o.episode, o.time_s);
   r.observation = observeAt(crowd, t);
   const std::string name = o.predictor.empty() ? s.predictor : o.predictor;
   const std::string set = o.model_set.empty() ? defaultModelSet(s) : o.model_set;

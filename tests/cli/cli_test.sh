@@ -129,6 +129,25 @@ else
   fails=$((fails + 1))
 fi
 expect 1 "does not exist" -- "$covnav" report "$tmp/nowhere"
+# Runs that would merge or lose (issue 31, class 5): a resume with other settings, a second run
+# of one shard into one folder at once, an empty report, two templates of one output name.
+expect 1 "holds episodes run with other settings .*iterations: 100 in the folder, 50 now" -- \
+  "$covnav" run "$tmp/sets/plaza.yaml" --predictor cv --episodes 2 --iterations 50 --no-replays \
+  --shard 0/2 --out "$tmp/loop" --no-progress
+"$covnav" run "$tmp/sets/plaza.yaml" --predictor cv --iterations 400 --no-replays --out "$tmp/busy" \
+  --no-progress > "$tmp/busy.txt" 2>&1 &
+busy=$!
+for _ in $(seq 50); do [ -s "$tmp/busy/run_manifest.json" ] && break; sleep 0.1; done
+expect 1 "shard 0/1 is being run into this folder by another process" -- "$covnav" run \
+  "$tmp/sets/plaza.yaml" --predictor cv --iterations 400 --no-replays --out "$tmp/busy" --no-progress
+wait "$busy" && [ "$(wc -l < "$tmp/busy/episodes_0of1.jsonl")" -eq 3 ] && passes=$((passes + 1)) \
+  || { echo "FAIL: the locked run did not finish its 3 episodes once:"; tail -3 "$tmp/busy.txt"; fails=$((fails + 1)); }
+mkdir -p "$tmp/empty_results"
+expect 1 "no episodes in" -- "$covnav" report "$tmp/empty_results" --out "$tmp/empty_report"
+expect 2 "would both be written to" -- "$covnav" scenarios generate "$scen/plaza.yaml" "$scen/plaza.yaml" \
+  --episodes 2 --out "$tmp/sets_twice"
+[ ! -e "$tmp/empty_report" ] && [ ! -e "$tmp/sets_twice" ] && passes=$((passes + 1)) \
+  || { echo "FAIL: a refused report or generate wrote"; fails=$((fails + 1)); }
 expect 1 "replays .*data folder not found \(the given folder .*none\).*--data DIR" -- "$covnav" run "$scen/closed_loop/eth.yaml" --episodes 1 \
   --data "$tmp/none" --out "$tmp/nodata"
 # A run stopped while writing: the unfinished last line is dropped and that episode runs again.
@@ -142,6 +161,9 @@ expect 0 "covnav report: 4 episodes, 2 rows" -- "$covnav" report "$tmp/loop" --o
 expect 0 "demo" -- "$covnav" --help
 expect 2 "unknown demo scene 'mars'" -- "$covnav" demo --scene mars
 expect 2 "episodes" -- "$covnav" demo --episodes 0
+expect 2 "--delta: 'nan' is not a number" -- "$covnav" demo --delta nan
+expect 2 "--seed: '-1' is out of range \[0, 4294967295\]" -- "$covnav" demo --seed -1
+expect 2 "--first-episode: '-1' is out of range" -- "$covnav" demo --first-episode -1
 expect 1 "data folder not found.*--data DIR" -- "$covnav" demo --scene eth --data "$tmp/none"
 "$covnav" demo --first-episode 1 --episodes 1 --iterations 150 --out "$tmp/demo" --no-progress > "$tmp/demo.txt" 2>&1
 demo_rc=$?
@@ -179,6 +201,17 @@ expect 2 "--probe-radius: 'nan' is not a number" -- "$covnav" evaluate --predict
 expect 2 "--goals has no effect without the sfm model" -- "$covnav" train goal --split eth --goals cv
 expect 2 "--gammas has no effect without the method aci" -- "$covnav" calibrate gsm --base cv --split eth --gammas 0.01
 expect 2 "--refine-iterations has no effect" -- "$covnav" run "$tmp/sets/plaza.yaml" --no-refine --refine-iterations 3
+# Conflicting options are refused where parsed (issue 31, class 6).
+expect 2 "--delta has no effect without the planner \(--controller planner\)" -- "$covnav" run \
+  "$tmp/sets/plaza.yaml" --controller orca --delta 0.1 --out "$tmp/never_run"
+expect 2 "--deadline-ms has no effect without a deadline budget \(not with --iterations\)" -- "$covnav" plan \
+  --scenario "$scen/plaza.yaml" --iterations 100 --deadline-ms 5 --out "$tmp/never_plan"
+expect 2 "--cpu-time has no effect without a deadline budget" -- "$covnav" plan \
+  --scenario "$scen/plaza.yaml" --iterations 100 --cpu-time --out "$tmp/never_plan"
+expect 2 "--shard 0/60000 with --jobs 2 makes sub-shards of 120000, more than 100000" -- "$covnav" run \
+  "$tmp/sets/plaza.yaml" --shard 0/60000 --jobs 2 --out "$tmp/never_run"
+[ ! -e "$tmp/never_plan" ] && [ ! -e "$tmp/never_run" ] && passes=$((passes + 1)) \
+  || { echo "FAIL: a refused plan or run wrote"; fails=$((fails + 1)); }
 # Mistyped commands and names.
 expect 2 "covnav: unknown command 'evalute'; did you mean 'evaluate'\?" -- "$covnav" evalute --predictor cv
 expect 2 "covnav bench: unknown command 'predcit'; did you mean 'predict'\?" -- "$covnav" bench predcit

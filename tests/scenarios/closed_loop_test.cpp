@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <set>
 
@@ -769,6 +770,7 @@ EpisodeResult fakeEpisode(const std::string& scenario, std::size_t episode,
   r.success = !collision;
   r.status = collision ? EpisodeStatus::kCollision : EpisodeStatus::kSuccess;
   r.time_to_goal_s = collision ? std::numeric_limits<double>::quiet_NaN() : ttg;
+  r.time_limit_s = 60.0;
   r.promised_risk = 0.1;
   r.promised_risk_estimate = 0.01;
   r.cycles = 2;
@@ -1016,6 +1018,191 @@ TEST(Results, ReportReadsGzippedEpisodeFiles) {
   fs::remove_all(dir);
 }
 
+// ---- issue 31, class 5: runs that merge or lose ---------------------------------------------
+
+/// A scenario file of `name` in `dir` (a synthetic hall, 2 episodes); returns its path.
+std::string writeHall(const fs::path& dir, const std::string& file, const std::string& name) {
+  fs::create_directories(dir);
+  std::string text = hall(2,
+                          "  - {start: [-3.5, -3.0], goal: [2.0, 2.5], time: 10.0}\n"
+                          "  - {start: [-3.0, 3.0], goal: [3.0, -3.0], time: 20.0}\n");
+  text.replace(text.find("name: hall"), 10, "name: " + name);
+  std::ofstream(dir / file) << text;
+  return (dir / file).string();
+}
+
+TEST(Evaluation, TwoScenarioFilesOfOneNameAreRefused) {
+  const fs::path dir = fs::temp_directory_path() / "covnav_eval_names";
+  EvaluationOptions o;
+  o.scenario_files = {writeHall(dir, "a.yaml", "hall"), writeHall(dir, "b.yaml", "hall")};
+  const std::string e = test::errorOf([&] { loadEvaluationScenarios(o); });
+  EXPECT_NE(e.find("b.yaml: scenario name 'hall' is also the name of"), std::string::npos) << e;
+  o.scenario_files = {o.scenario_files[0], o.scenario_files[0]};  // one file given twice
+  EXPECT_NE(test::errorOf([&] { loadEvaluationScenarios(o); }).find("the same file given twice"),
+            std::string::npos);
+  o.scenario_files = {writeHall(dir, "a.yaml", "hall"), writeHall(dir, "c.yaml", "hall_c")};
+  EXPECT_EQ(loadEvaluationScenarios(o).size(), 2u);
+  // The two files' ids differ although their names would not.
+  EXPECT_NE(scenarioFileId(o.scenario_files[0]), scenarioFileId(o.scenario_files[1]));
+  EXPECT_EQ(scenarioFileId(o.scenario_files[0]).rfind("fnv1a64:", 0), 0u);
+  fs::remove_all(dir);
+}
+
+// Issue 31, class 4: the protocol's rule, enforced where a run is set up: all5 (or another
+// split's models) saw a recorded test scene in training; covnav run used them silently.
+TEST(Evaluation, TheAll5ModelsNeverPredictARecordedTestScene) {
+  const fs::path dir = fs::temp_directory_path() / "covnav_eval_all5";
+  fs::create_directories(dir);
+  const std::string text =
+      "covnav_scenario: 1\nname: hotel_all5\nmap:\n  bounds: {min: [-5, -5], max: [5, 5]}\n"
+      "start: {position: [-4, 0]}\ngoal: {position: [4, 0]}\ndelta: 0.05\n"
+      "predictor: {name: cv, model_set: all5}\n"
+      "crowd: {source: eth_ucy, file: hotel/test/biwi_hotel.txt}\n";
+  std::ofstream(dir / "hotel_all5.yaml") << text;
+  const Scenario s = loadScenario((dir / "hotel_all5.yaml").string());
+  EXPECT_NE(modelSetProblem(s).find("a scene of split hotel, and asks for the all5 models"),
+            std::string::npos);
+  EXPECT_NE(modelSetProblem(s, "eth"), "");
+  EXPECT_EQ(modelSetProblem(s, "hotel"), "");
+  // A synthetic crowd takes any set.
+  EXPECT_EQ(modelSetProblem(parseScenario(hall(2, kEpisodes), "hall.yaml", "."), "all5"), "");
+  // covnav run's setup and the runner (the demo's too) refuse it before loading any data.
+  EvaluationOptions o;
+  o.scenario_files = {(dir / "hotel_all5.yaml").string()};
+  EXPECT_NE(test::errorOf([&] { loadEvaluationScenarios(o); }).find("never all5"),
+            std::string::npos);
+  ClosedLoopOptions lo = closedLoopOptionsFor(s);
+  lo.predictor = "cv";
+  EXPECT_NE(test::errorOf([&] { ClosedLoopRunner runner(s, lo); }).find("closed loop: "),
+            std::string::npos);
+  lo.model_set = "hotel";  // its own split: only the data folder is missing now
+  EXPECT_NE(test::errorOf([&] { ClosedLoopRunner runner(s, lo); }).find("set the data folder"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Evaluation, ASecondRunOfAShardIntoOneFolderFailsAtOnce) {
+  const fs::path dir = fs::temp_directory_path() / "covnav_eval_lock";
+  fs::remove_all(dir);
+  {
+    const ShardLock first(dir.string(), 0, 1);
+    const std::string e = test::errorOf([&] { ShardLock second(dir.string(), 0, 1); });
+    EXPECT_NE(e.find("shard 0/1 is being run into this folder by another process"),
+              std::string::npos)
+        << e;
+    const ShardLock other_shard(dir.string(), 1, 2);  // shards of one run share a folder
+  }
+  const ShardLock after(dir.string(), 0, 1);  // released with its owner
+  fs::remove_all(dir);
+}
+
+TEST(Evaluation, AResumeWithOtherSettingsIsRefusedNamingTheDifference) {
+  const fs::path dir = fs::temp_directory_path() / "covnav_eval_manifest";
+  fs::remove_all(dir);
+  EvaluationOptions o;
+  o.out_dir = dir.string();
+  checkRunManifest(o);
+  EXPECT_TRUE(fs::exists(dir / "run_manifest.json"));
+  checkRunManifest(o);  // the same settings resume
+  EvaluationOptions other = o;
+  other.seed = 2;
+  other.iterations = 100;
+  const std::string e = test::errorOf([&] { checkRunManifest(other); });
+  EXPECT_NE(e.find("holds episodes run with other settings"), std::string::npos) << e;
+  EXPECT_NE(e.find("iterations: 600 in the folder, 100 now"), std::string::npos) << e;
+  EXPECT_NE(e.find("seed: 1 in the folder, 2 now"), std::string::npos) << e;
+  // What the episodes' keys show (predictors, deltas, episodes) may change on a resume.
+  EvaluationOptions more = o;
+  more.predictors = {"cv", "none"};
+  more.deltas = {0.05, 0.1};
+  more.episodes = 5;
+  EXPECT_NO_THROW(checkRunManifest(more));
+  EXPECT_EQ(buildIdentity(), buildIdentity());
+  EXPECT_EQ(buildIdentity().rfind("fnv1a64:", 0), 0u);
+  fs::remove_all(dir);
+}
+
+TEST(Results, ImpossibleEpisodeLinesAreRefusedNamingTheirPlace) {
+  const EpisodeResult good = fakeEpisode("eth", 0, "cv", false, 12.0);
+  EXPECT_EQ(episodeProblem(good), "");
+  auto problem = [&](const std::function<void(EpisodeResult&)>& change) {
+    EpisodeResult r = good;
+    change(r);
+    return test::errorOf([&] { episodeFromJson(episodeToJson(r), "f.jsonl:7"); });
+  };
+  EXPECT_NE(problem([](EpisodeResult& r) {
+              r.duration_s = -3.0;
+            }).find("f.jsonl:7: field 'duration_s' must be finite and >= 0, got -3"),
+            std::string::npos);
+  EXPECT_NE(problem([](EpisodeResult& r) { r.start_time_s = -1.0; }).find("start_time_s"),
+            std::string::npos);
+  EXPECT_NE(problem([](EpisodeResult& r) {
+              r.time_to_goal_s = 500.0;
+            }).find("a success with time_to_goal_s 500 outside [0, time_limit_s 60 + 1 s]"),
+            std::string::npos);
+  EXPECT_NE(problem([](EpisodeResult& r) {
+              r.status = EpisodeStatus::kTimeout;
+            }).find("field 'success' is true with status 'timeout'"),
+            std::string::npos);
+  EXPECT_NE(problem([](EpisodeResult& r) { r.promised_risk = 2.0; }).find("probabilities"),
+            std::string::npos);
+  EXPECT_NE(problem([](EpisodeResult& r) { r.fallback_cycles = 5; }).find("fallback_cycles"),
+            std::string::npos);
+}
+
+TEST(Results, AnEpisodeThatFailedToRunIsAnErrorInTheTableNotAFailure) {
+  std::vector<EpisodeResult> eps = {fakeEpisode("eth", 0, "cv", false, 12.0),
+                                    fakeEpisode("eth", 1, "cv", false, 12.0)};
+  eps[1].success = false;
+  eps[1].status = EpisodeStatus::kError;
+  eps[1].message = "planner threw";
+  const std::string md = resultsMarkdown(aggregateEpisodes(eps));
+  EXPECT_NE(md.find("| cv | eth | 2 | **ERROR: 1 of 2 episodes failed to run** |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("1 episode(s) ended in an internal error"), std::string::npos);
+  EXPECT_EQ(resultsMarkdown(aggregateEpisodes({eps[0]})).find("ERROR"), std::string::npos);
+}
+
+TEST(Results, ReportKeysEpisodesByScenarioFileAndRefusesWhatWouldMerge) {
+  const fs::path root = fs::temp_directory_path() / "covnav_report_merge";
+  fs::remove_all(root);
+  fs::create_directories(root / "empty");
+  // An empty folder: "no episodes", not an empty report.
+  EXPECT_NE(test::errorOf([&] {
+              writeReport({(root / "empty").string()}, (root / "r").string());
+            }).find("no episodes in"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(root / "r" / "report.md"));
+  // Two files named eth: an episode of each was dropped as a duplicate of the other; now the
+  // report refuses to merge them into one row.
+  EpisodeResult a = fakeEpisode("eth", 0, "cv", false, 12.0), b = a;
+  a.scenario_id = "fnv1a64:0000000000000001";
+  b.scenario_id = "fnv1a64:0000000000000002";
+  EXPECT_NE(episodeKey(a), episodeKey(b));
+  fs::create_directories(root / "one");
+  std::ofstream(root / "one" / "episodes_0of1.jsonl") << episodeToJson(a) << "\n"
+                                                      << episodeToJson(b) << "\n";
+  const std::string e = test::errorOf([&] { readEpisodeFolders({(root / "one").string()}); });
+  EXPECT_NE(e.find("episodes_0of1.jsonl:2: scenario 'eth' is another file"), std::string::npos)
+      << e;
+  // Folders of other settings are not merged.
+  for (const char* f : {"s1", "s2"}) {
+    EvaluationOptions o;
+    o.out_dir = (root / f).string();
+    o.seed = f[1] == '1' ? 1 : 7;
+    checkRunManifest(o);
+    std::ofstream(root / f / "episodes_0of1.jsonl") << episodeToJson(a) << "\n";
+  }
+  EXPECT_NO_THROW(writeReport({(root / "s1").string()}, (root / "r1").string()));
+  const std::string mixed = test::errorOf([&] {
+    writeReport({(root / "s1").string(), (root / "s2").string()}, (root / "r2").string());
+  });
+  EXPECT_NE(mixed.find("the folders were run with other settings: seed: 1 in"), std::string::npos)
+      << mixed;
+  fs::remove_all(root);
+}
+
 // ---- scenario writer and episode sets ------------------------------------------------------
 
 TEST(EpisodeSet, ScenarioYamlRoundTrips) {
@@ -1156,6 +1343,80 @@ TEST(EpisodeSet, ReplaceProtocolDrivesRecordedWalksAndKeepsTheDevelopmentSetApar
   EXPECT_NE(test::errorOf([&] { generateEpisodeSet(base, root.string(), o); }).find("qualify"),
             std::string::npos);
   fs::remove_all(root);
+}
+
+// Issue 31, class 3: an episode whose drive misses its recording drove through an empty crowd
+// (1e17 s ended in an internal error shown as 0 % success); refused where the run is set up. A
+// drive that starts before the first pedestrian appears, or runs past the last, is fine.
+TEST(ClosedLoop, EpisodeTimesOutsideTheRecordingAreRefused) {
+  const fs::path root = fs::temp_directory_path() / "covnav_loop_times";
+  fs::create_directories(root / "hall" / "test");
+  // Two walkers from frame 100 (4 s) for 20 annotations: the recording spans 4 .. 11.6 s.
+  std::ofstream(root / "hall" / "test" / "hall.txt") << test::walkersToText(
+      {{1, {-3.0, 1.0}, {0.5, 0.0}, 100, 20}, {2, {3.0, -1.0}, {-0.5, 0.0}, 100, 20}});
+  // Episode 1 drives 10 m at 1.2 m/s: its time limit is 3 x 10 / 1.2 = 25 s.
+  auto scenario = [&](const std::string& time) {
+    return parseScenario(
+        "covnav_scenario: 1\nname: hall\nmap:\n  bounds: {min: [-6, -6], max: [6, 6]}\n"
+        "episodes:\n  - {start: [-5, 0], goal: [5, 0], time: 5}\n"
+        "  - {start: [-5, 2], goal: [5, 2], time: " +
+            time + "}\ndelta: 0.05\ncrowd: {source: eth_ucy, file: hall/test/hall.txt}\n",
+        "hall.yaml", ".");
+  };
+  for (const char* t : {"11.6", "0", "2"}) {  // ends in the recording, or starts before it
+    const Scenario good = scenario(t);
+    EXPECT_NO_THROW(checkEpisodeTimes(good, loadCrowd(good, root.string()))) << t;
+  }
+  for (const char* t : {"12", "100000"}) {
+    const Scenario bad = scenario(t);
+    const std::string e =
+        test::errorOf([&] { checkEpisodeTimes(bad, loadCrowd(bad, root.string())); });
+    EXPECT_NE(e.find("hall.yaml:7: episode 1's drive from " + std::string(t) + " s"),
+              std::string::npos)
+        << e;
+    EXPECT_NE(e.find("misses the recording hall/test/hall.txt (4 .. 11.6 s"), std::string::npos)
+        << e;
+    // Only episode 0 is fine (`covnav plan --episode 0`); the runner checks them all.
+    EXPECT_NO_THROW(checkEpisodeTimes(bad, loadCrowd(bad, root.string()), 0));
+    ClosedLoopOptions o = closedLoopOptionsFor(bad);
+    o.predictor = "cv";
+    o.models_dir = modelsDir();
+    o.data_root = root.string();
+    EXPECT_NE(test::errorOf([&] { ClosedLoopRunner runner(bad, o); }).find("episode 1's drive"),
+              std::string::npos);
+  }
+  // A drive whose time limit ends before the recording starts (1 m: 2.5 s).
+  const Scenario early = parseScenario(
+      "covnav_scenario: 1\nname: hall\nmap:\n  bounds: {min: [-6, -6], max: [6, 6]}\n"
+      "start: {position: [-0.5, 0], time: 0.5}\ngoal: {position: [0.5, 0]}\ndelta: 0.05\n"
+      "crowd: {source: eth_ucy, file: hall/test/hall.txt}\n",
+      "early.yaml", ".");
+  EXPECT_NE(test::errorOf([&] {
+              checkEpisodeTimes(early, loadCrowd(early, root.string()));
+            }).find("early.yaml:5: episode 0's drive from 0.5 s to its time limit at 3 s misses"),
+            std::string::npos);
+  // `covnav plan --time` outside the recording.
+  const Scenario good = scenario("5");
+  EXPECT_NE(test::errorOf([&] {
+              checkEpisodeTimes(good, loadCrowd(good, root.string()), 0, 20.0);
+            }).find("hall.yaml: the plan at 20 s to its time limit at"),
+            std::string::npos);
+  fs::remove_all(root);
+}
+
+// Every shipped episode starts inside its recording (the check changes no shipped set).
+TEST(EpisodeSet, ShippedEpisodesStartInsideTheirRecordings) {
+  COVNAV_REQUIRE_SHARED_DATA(data);
+  int n = 0;
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(COVNAV_TEST_SOURCE_ROOT) / "scenarios" / "data")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Scenario s = loadScenario(entry.path().string(), loopPredictorNames());
+    if (s.crowd.kind != CrowdSource::Kind::kRecorded) continue;
+    EXPECT_NO_THROW(checkEpisodeTimes(s, loadCrowd(s, data))) << entry.path();
+    ++n;
+  }
+  EXPECT_EQ(n, 5 + 10 + 10);  // the test scenes, their crossing and replace sets, the dev sets
 }
 
 TEST(EpisodeSet, ShippedSetsHaveAtLeastAHundredEpisodesAndTheirScenesSplit) {

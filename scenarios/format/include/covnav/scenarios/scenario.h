@@ -13,6 +13,10 @@
 
 namespace covnav::scenarios {
 
+/// A drive's time limit is this factor times its straight line at the robot's top speed (the
+/// closed loop's default, ClosedLoopOptions::time_limit_factor).
+inline constexpr double kTimeLimitFactor = 3.0;
+
 /// One start/goal pair of a scenario, with the time the robot sets off.
 struct Episode {
   Eigen::Vector2d start_m = Eigen::Vector2d::Zero();
@@ -25,6 +29,9 @@ struct Episode {
   /// The robot's speed at the start along heading_rad (m/s, at most the robot's max_speed); NaN:
   /// the scenario's initial speed (Scenario::initial_speed_mps, 0 by default).
   double initial_speed_mps = std::numeric_limits<double>::quiet_NaN();
+  /// The line of its start time in the scenario file (of the episode where it gives none), for
+  /// messages about the time found when the crowd is loaded; 0: not read from a file.
+  int line = 0;
 };
 
 /// Where the pedestrians come from.
@@ -91,6 +98,12 @@ std::string scenarioToYaml(const Scenario& scenario, const std::string& comment 
 /// (its models were trained without that scene; all5 never predicts a test scene), all5 for a
 /// synthetic crowd.
 std::string defaultModelSet(const Scenario& scenario);
+
+/// The protocol's rule for an evaluation (docs/scenarios.md, "Model sets"): empty when
+/// `model_set` ("" = the scenario's default) may predict the scenario's crowd, else why not. A
+/// recorded scene of a split is predicted with that split's models only (trained without it);
+/// all5, or another split's models, saw it in training. Synthetic crowds take any set.
+std::string modelSetProblem(const Scenario& scenario, const std::string& model_set = "");
 
 /// The real time step of an ETH/UCY file by the documented rule: 0.6667 s for biwi_eth, else
 /// 0.4 s.

@@ -57,7 +57,7 @@ struct ClosedLoopOptions {
   double replan_period_s = 0.4;  ///< one cycle: observe, predict, plan
   double control_step_s = 0.1;   ///< the plan's control is applied and checked at this step
   /// Success: the goal reached within time_limit_factor x (straight-line distance / v_max).
-  double time_limit_factor = 3.0;
+  double time_limit_factor = kTimeLimitFactor;
   PedestrianMotion motion = PedestrianMotion::kReplay;
   double oracle_sigma_m = 0.02;  ///< the `oracle`'s standard deviation
   /// A collision while the robot is at most this fast counts as a pedestrian walking into the
@@ -149,6 +149,10 @@ struct EpisodeResult {
   /// The replace-a-pedestrian protocol: the recorded agent the robot replaced (removed from the
   /// crowd), -1 for none (Episode::replaces_agent).
   int replaces_agent = -1;
+  /// The scenario file's identity (scenarioFileId(): a hash of its bytes), set by
+  /// runEvaluation(); empty in episode files written before it was recorded. Two files of one
+  /// `name` are told apart by it.
+  std::string scenario_id;
   std::string predictor;
   std::string risk_model =
       "chance";  ///< planner::CrowdRiskOptions::modelName(); "none": a controller
