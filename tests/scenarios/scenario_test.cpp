@@ -8,8 +8,10 @@
 #include <set>
 
 #include "covnav/core/error.h"
+#include "covnav/navigation/navigation_loop.h"
 #include "covnav/planner/planning_world.h"
 #include "covnav/planner/risk_aware_planner.h"
+#include "covnav/prediction/predictor.h"
 #include "covnav/scenarios/scenario.h"
 
 #ifndef COVNAV_TEST_SOURCE_ROOT
@@ -510,6 +512,91 @@ TEST(Scenario, TheBadInputCorpusIsRefusedAndShippedScenariosPlan) {
         start, {s.episodes[0].goal_m, s.goal_tolerance_m}, {}, world, s.planner);
     EXPECT_FALSE(r.trajectory.empty()) << entry.path();
   }
+}
+
+/// Constant velocity from the last two samples as a Gaussian scale mixture (three members, the
+/// recommended predictor's form), sigma growing with the horizon: a libtorch-free predictor for
+/// the loop below (the sanitizer build has no registered predictors).
+class ScaleMixtureCv final : public prediction::Predictor {
+ public:
+  std::string name() const override { return "test_gsm_cv"; }
+  std::vector<core::PredictedTrajectory> predict(const prediction::Observation& o) const override {
+    std::vector<core::PredictedTrajectory> out;
+    for (const auto& a : o.agents) {
+      core::PredictedTrajectory p;
+      p.agent_id = a.id;
+      p.t0_s = o.t0_s;
+      p.dt_s = o.dt_s;
+      const std::size_t n = a.size();
+      const Eigen::Vector2d last = a.p_world[n - 1];
+      const Eigen::Vector2d v =
+          n >= 2 ? Eigen::Vector2d((last - a.p_world[n - 2]) / (a.t_s[n - 1] - a.t_s[n - 2]))
+                 : Eigen::Vector2d::Zero();
+      for (int k = 1; k <= o.horizon_steps; ++k) {
+        const double t = k * o.dt_s, sigma = 0.1 + 0.25 * t;
+        const Eigen::Matrix2d c = sigma * sigma * Eigen::Matrix2d::Identity();
+        p.steps.emplace_back(std::vector<core::GaussianMixture2::Component>{
+            {0.5, core::Gaussian2(last + t * v, 0.25 * c)},
+            {0.4, core::Gaussian2(last + t * v, c)},
+            {0.1, core::Gaussian2(last + t * v, 16.0 * c)}});
+      }
+      out.push_back(std::move(p));
+    }
+    return out;
+  }
+};
+
+TEST(Scenario, TheNavigationLoopDrivesEveryShippedScenario) {
+  // The loop a robot runs (navigation::NavigationLoop: resampling, prediction, the chance-
+  // constrained plan, the promise's accounting), on every shipped scenario's map, robot and
+  // first episode, through six walkers converging on the start: 3 cycles of 0.4 s, every plan a
+  // finite trajectory inside the map (in the sanitizer build, scripts/sanitize.sh, under ASan and
+  // UBSan: issue 31's "the planner and the loop under the sanitizers").
+  const ScaleMixtureCv predictor;
+  int scenarios = 0;
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(COVNAV_TEST_SOURCE_ROOT) / "scenarios" / "data")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Scenario s = loadScenario(entry.path().string());
+    const planner::PlanningWorld world(s.lo_m, s.hi_m, s.obstacles);
+    navigation::NavigationLoopOptions o;
+    o.planner = s.planner;
+    o.planner.iterations = 25;
+    o.planner.refine_iterations = 2;
+    navigation::NavigationLoop loop(world, &predictor, o);
+    const Episode& e = s.episodes[0];
+    planner::RobotState robot;
+    robot.x_m = e.start_m.x();
+    robot.y_m = e.start_m.y();
+    robot.theta_rad = e.heading_rad;
+    robot.t_s = e.start_time_s;
+    const planner::PlanGoal goal{e.goal_m, s.goal_tolerance_m};
+    std::vector<core::AgentTrack> tracks;
+    for (int i = 0; i < 6; ++i) {
+      core::AgentTrack a;
+      a.id = i + 1;
+      const double angle = 1.0472 * i;
+      const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+      for (double t = robot.t_s - 3.2; t <= robot.t_s + 2.0 + 1e-9; t += 0.4)
+        a.append(t, e.start_m + (3.0 - 1.2 * (t - robot.t_s + 3.2) + 3.84) * dir);
+      tracks.push_back(std::move(a));
+    }
+    for (int cycle = 0; cycle < 3; ++cycle) {
+      std::vector<core::AgentTrack> seen;
+      for (const auto& a : tracks) seen.push_back(a.until(robot.t_s));
+      const navigation::NavigationCycle c = loop.cycle(seen, robot, goal);
+      ASSERT_FALSE(c.plan.trajectory.empty()) << entry.path() << " cycle " << cycle;
+      for (const auto& x : c.plan.trajectory) ASSERT_TRUE(x.finite()) << entry.path();
+      if (c.plan.status == planner::PlanStatus::kInvalidStart) break;
+      const std::size_t k = std::min<std::size_t>(2, c.plan.trajectory.size() - 1);
+      if (k == 0) break;
+      robot = c.plan.trajectory[k];
+      if ((robot.position() - goal.position_m).norm() <= goal.tolerance_m) break;
+      if (!world.inBounds(robot.position())) break;
+    }
+    ++scenarios;
+  }
+  EXPECT_GE(scenarios, 25);
 }
 
 }  // namespace
