@@ -61,12 +61,11 @@ int main() {
     std::printf("bench_fma_peak: this CPU has no AVX2 + FMA\n");
     return 0;
   }
-  const double avx2 = bestGflops(kIterations, kChains * 8 * 2.0,
-                                 [](long n) { sink = runAvx2(n); });
+  const double avx2 = bestGflops(kIterations, kChains * 8 * 2.0, [](long n) { sink = runAvx2(n); });
   std::printf("one thread, float FMA peak, AVX2 + FMA: %.1f GFLOP/s\n", avx2);
   if (__builtin_cpu_supports("avx512f")) {
-    const double avx512 = bestGflops(kIterations, kChains * 16 * 2.0,
-                                     [](long n) { sink = runAvx512(n); });
+    const double avx512 =
+        bestGflops(kIterations, kChains * 16 * 2.0, [](long n) { sink = runAvx512(n); });
     std::printf("one thread, float FMA peak, AVX-512:    %.1f GFLOP/s\n", avx512);
   }
   return 0;

@@ -118,6 +118,10 @@ set_tests_properties(cli.Deterministic PROPERTIES TIMEOUT 600)
 add_test(NAME cli.TrainingSurvivesKill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_kill_test.sh $<TARGET_FILE:covnav_cli>)
 set_tests_properties(cli.TrainingSurvivesKill PROPERTIES TIMEOUT 600)
 
+# Every tracked C++ file as clang-format writes it (scripts/check-format.sh names the ones that
+# are not, with the command that fixes them).
+add_test(NAME format.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+
 # The bad-input corpus (tests/data/bad/manifest.tsv): each file's error text, a non-zero exit, no
 # signal, nothing written.
 add_test(NAME cli.BadInput COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:covnav_cli>)

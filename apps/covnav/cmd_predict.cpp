@@ -57,8 +57,8 @@ int runPredict(const PredictArgs& args) {
     if (obs.agents.empty()) {
       const pred::GridOptions grid;
       throw Error(args.tracks + ": no agent is observed in the " +
-                  core::formatBound((grid.obs_len - 1) * grid.dt_s) + " s up to t0 = " +
-                  core::formatBound(t0) + " s");
+                  core::formatBound((grid.obs_len - 1) * grid.dt_s) +
+                  " s up to t0 = " + core::formatBound(t0) + " s");
     }
     const auto preds = predictor->predict(obs);
     for (const auto& p : preds) {

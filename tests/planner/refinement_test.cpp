@@ -54,8 +54,7 @@ TEST(Refinement, CostJacobiansMatchNumericalDifferences) {
     const auto& num = results.numeric_jacobians[b];
     for (int i = 0; i < user.rows(); ++i)
       for (int j = 0; j < user.cols(); ++j)
-        worst = std::max(worst, std::abs(user(i, j) - num(i, j)) /
-                                    (1e-6 + std::abs(num(i, j))));
+        worst = std::max(worst, std::abs(user(i, j) - num(i, j)) / (1e-6 + std::abs(num(i, j))));
   }
   EXPECT_LT(worst, 1e-4) << results.error_log;
   EXPECT_GT(cost->num_residuals(), 8 * 2);

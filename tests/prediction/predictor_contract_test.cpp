@@ -121,7 +121,8 @@ TEST(PredictorContract, PredictManyGivesEveryScenesPredictionBitForBit) {
   std::vector<Observation> scenes;
   for (unsigned seed : {1u, 2u}) {
     const auto windows = buildWindows(syntheticScene(seed));
-    for (std::size_t wi = 0; wi < windows.size(); wi += 4) scenes.push_back(windows[wi].observation);
+    for (std::size_t wi = 0; wi < windows.size(); wi += 4)
+      scenes.push_back(windows[wi].observation);
   }
   ASSERT_GT(scenes.size(), 4u);
   Observation empty = scenes.front();

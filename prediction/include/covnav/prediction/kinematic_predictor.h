@@ -18,12 +18,12 @@ enum class KinematicMean {
 
 /// Kalman-style covariance growth along (long) and across (lat) the estimated heading:
 ///   var(h) = sigma_obs^2 * g(h) + (sigma_vel^2 + (c_vel * speed)^2) * h^2 + q * h^3 / 3,
-/// h the time since the last observation (s), speed the estimated speed (m/s). g(h) is the estimator's own propagation of
-/// independent observation noise (cv: (1 + h/D)^2 + (h/D)^2 with D the last sample spacing;
-/// linear: 1/n + (t - tbar)^2 / Sxx), sigma_vel the velocity random walk between the estimate and
-/// the future (m/s), c_vel the part of it that grows with speed (dimensionless: walkers change
-/// speed and heading in proportion to their speed, standing people stay put), q the
-/// white-acceleration power spectral density (m^2/s^3). Agents slower than
+/// h the time since the last observation (s), speed the estimated speed (m/s). g(h) is the
+/// estimator's own propagation of independent observation noise (cv: (1 + h/D)^2 + (h/D)^2 with D
+/// the last sample spacing; linear: 1/n + (t - tbar)^2 / Sxx), sigma_vel the velocity random walk
+/// between the estimate and the future (m/s), c_vel the part of it that grows with speed
+/// (dimensionless: walkers change speed and heading in proportion to their speed, standing people
+/// stay put), q the white-acceleration power spectral density (m^2/s^3). Agents slower than
 /// standing_speed_mps get the isotropic mean of the two axes. See docs/baselines.md.
 struct GrowthParams {
   double obs_noise_long_m = 0.05;
@@ -48,8 +48,8 @@ struct KinematicOptions {
 
 /// What the fit reports.
 struct GrowthFitReport {
-  std::size_t samples = 0;   ///< target agents used
-  double mean_nll = 0.0;     ///< per step, nats, at the optimum
+  std::size_t samples = 0;  ///< target agents used
+  double mean_nll = 0.0;    ///< per step, nats, at the optimum
   int iterations = 0;
   bool converged = false;
   std::string summary;
@@ -91,14 +91,14 @@ namespace detail {
 /// The motion estimate of one track at time t0: extrapolated mean at a time, the heading frame and
 /// the noise-propagation factor g. Exposed for tests and for the fit.
 struct KinematicEstimate {
-  Eigen::Vector2d anchor_m;   ///< position at anchor_t_s
+  Eigen::Vector2d anchor_m;  ///< position at anchor_t_s
   double anchor_t_s = 0.0;
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
   bool has_velocity = false;
-  double last_t_s = 0.0;      ///< time of the last observed sample
-  double spacing_s = 0.0;     ///< cv: spacing of the last two samples
-  double t_mean_s = 0.0;      ///< linear: mean observed time
-  double sxx_s2 = 0.0;        ///< linear: sum of squared time deviations
+  double last_t_s = 0.0;   ///< time of the last observed sample
+  double spacing_s = 0.0;  ///< cv: spacing of the last two samples
+  double t_mean_s = 0.0;   ///< linear: mean observed time
+  double sxx_s2 = 0.0;     ///< linear: sum of squared time deviations
   std::size_t n = 0;
   KinematicMean kind = KinematicMean::kConstantVelocity;
 
