@@ -1,6 +1,5 @@
 // `covnav bench collision`: speed and accuracy of the exact disc probability and its bounds on a
 // fixed seeded set of cases, as JSON and a short table.
-#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,6 +18,7 @@
 #include "covnav/collision/disc_cases.h"
 #include "covnav/collision/disc_probability.h"
 #include "covnav/core/atomic_file.h"
+#include "covnav/core/cpu_clock.h"
 
 namespace covnav::apps {
 
@@ -39,11 +39,7 @@ constexpr int kCases = 10000;
 /// The fixed benchmark set: collision::typicalDiscCases(kCases, kSeed).
 std::vector<Case> benchCases() { return col::typicalDiscCases(kCases, kSeed); }
 
-double threadCpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+double threadCpuSeconds() { return 1e-3 * core::threadCpuMs(); }
 
 struct Rate {
   double cpu_per_s = 0.0;   ///< evaluations per second of this thread's CPU time

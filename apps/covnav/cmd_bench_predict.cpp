@@ -2,7 +2,6 @@
 // the agents) for synthetic scenes of 1 to 50 agents, as p50/p95 milliseconds, a short table and
 // JSON; with the predictor's own stages (Predictor::stages(): CovarianceNet's goal network, Social
 // Force Model and network) timed alone.
-#include <time.h>
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -18,6 +17,7 @@
 
 #include "cli_common.h"
 #include "covnav/core/atomic_file.h"
+#include "covnav/core/cpu_clock.h"
 #include "covnav/core/error.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
@@ -68,11 +68,7 @@ pred::Observation syntheticScene(int n, unsigned seed, bool fixed_density) {
   return pred::syntheticObservation(o, 100.0, kObsLen, kHorizonSteps);
 }
 
-double threadCpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+double threadCpuSeconds() { return 1e-3 * core::threadCpuMs(); }
 
 /// The q-quantile (nearest rank) of v.
 double quantile(std::vector<double> v, double q) {

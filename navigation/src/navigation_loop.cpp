@@ -1,26 +1,17 @@
 #include "covnav/navigation/navigation_loop.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "covnav/core/cpu_clock.h"
 #include "covnav/core/error.h"
 #include "covnav/navigation/closest_approach.h"
 #include "covnav/prediction/resampling.h"
 
 namespace covnav::navigation {
 
-namespace {
-
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
-
-}  // namespace
+using core::threadCpuMs;
 
 std::string NavigationLoopOptions::validate() const {
   std::ostringstream os;

@@ -1,9 +1,9 @@
 #pragma once
 // The clock a plan's deadline is measured on (private to the planner).
 
-#include <time.h>
-
 #include <chrono>
+
+#include "covnav/core/cpu_clock.h"
 
 namespace covnav::planner::detail {
 
@@ -18,11 +18,7 @@ class BudgetClock {
 
  private:
   double nowMs() const {
-    if (cpu_) {
-      timespec ts{};
-      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-      return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-    }
+    if (cpu_) return core::threadCpuMs();
     return std::chrono::duration<double, std::milli>(
                std::chrono::steady_clock::now().time_since_epoch())
         .count();
