@@ -135,13 +135,8 @@ PlanOnceReport planOnce(const Scenario& s, const PlanOnceOptions& o) {
   if (!r.observation.agents.empty()) r.predictions = predictor->predict(r.observation);
   r.prediction_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  r.start.x_m = e.start_m.x();
-  r.start.y_m = e.start_m.y();
-  r.start.theta_rad = e.heading_rad;
-  r.start.v_mps = s.initial_speed_mps;
-  r.start.vx_mps = r.start.v_mps * std::cos(r.start.theta_rad);
-  r.start.vy_mps = r.start.v_mps * std::sin(r.start.theta_rad);
-  r.start.t_s = t;
+  // The episode's own initial speed when it sets one (until session 14 always the scenario's).
+  r.start = episodeStartState(s, o.episode, t);
   r.goal = {e.goal_m, s.goal_tolerance_m};
   const planner::PlanningWorld world(s.lo_m, s.hi_m, s.obstacles);
   r.result = planner::RiskAwarePlanner().plan(r.start, r.goal, r.predictions, world, s.planner);

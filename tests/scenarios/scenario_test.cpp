@@ -514,6 +514,36 @@ TEST(Scenario, TheBadInputCorpusIsRefusedAndShippedScenariosPlan) {
   }
 }
 
+TEST(Scenario, AnEpisodeStartsWithItsOwnSpeedElseTheScenarios) {
+  // One start state for the closed loop and plan-once (episodeStartState): the episode's initial
+  // speed along its heading when it sets one (the replace sets), else the scenario's (0 for an
+  // episodes list; `start: {speed: ...}` sets it for a single drive).
+  const Scenario sc = parseScenario(
+      "covnav_scenario: 1\nname: starts\ndelta: 0.05\ncrowd: {source: synthetic, pattern: plaza, "
+      "pedestrians: 5, seed: 2, duration: 20}\nmap: {bounds: {min: [0, 0], max: [10, 10]}}\n"
+      "episodes:\n  - {start: [1, 1], goal: [9, 1], heading: 0.5, speed: 1.1}\n"
+      "  - {start: [2, 2], goal: [2, 9]}\n",
+      "starts.yaml", ".");
+  const planner::RobotState a = episodeStartState(sc, 0, 3.0);
+  EXPECT_DOUBLE_EQ(a.x_m, 1.0);
+  EXPECT_DOUBLE_EQ(a.theta_rad, 0.5);
+  EXPECT_DOUBLE_EQ(a.v_mps, 1.1);
+  EXPECT_NEAR(a.vx_mps, 1.1 * std::cos(0.5), 1e-15);
+  EXPECT_NEAR(a.vy_mps, 1.1 * std::sin(0.5), 1e-15);
+  EXPECT_DOUBLE_EQ(a.t_s, 3.0);
+  const planner::RobotState b = episodeStartState(sc, 1, 0.0);
+  EXPECT_DOUBLE_EQ(b.v_mps, 0.0);
+  EXPECT_DOUBLE_EQ(b.y_m, 2.0);
+  EXPECT_NEAR(b.theta_rad, 0.5 * M_PI, 1e-12);  // towards the goal
+  EXPECT_THROW(episodeStartState(sc, 2, 0.0), Error);
+  const Scenario single = parseScenario(
+      "covnav_scenario: 1\nname: one\ndelta: 0.05\ncrowd: {source: synthetic, pattern: plaza, "
+      "pedestrians: 5, seed: 2, duration: 20}\nmap: {bounds: {min: [0, 0], max: [10, 10]}}\n"
+      "start: {position: [1, 1], speed: 0.7}\ngoal: {position: [9, 1]}\n",
+      "one.yaml", ".");
+  EXPECT_DOUBLE_EQ(episodeStartState(single, 0, 0.0).v_mps, 0.7);
+}
+
 /// Constant velocity from the last two samples as a Gaussian scale mixture (three members, the
 /// recommended predictor's form), sigma growing with the horizon: a libtorch-free predictor for
 /// the loop below (the sanitizer build has no registered predictors).

@@ -845,6 +845,22 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& k
   return parseScenario(body, path, fs::path(path).parent_path().string(), known_predictors);
 }
 
+planner::RobotState episodeStartState(const Scenario& s, std::size_t episode, double t_s) {
+  if (episode >= s.episodes.size())
+    throw Error("scenario " + s.name + ": no episode " + std::to_string(episode) + " (it has " +
+                std::to_string(s.episodes.size()) + ")");
+  const Episode& e = s.episodes[episode];
+  planner::RobotState r;
+  r.x_m = e.start_m.x();
+  r.y_m = e.start_m.y();
+  r.theta_rad = e.heading_rad;
+  r.v_mps = std::isfinite(e.initial_speed_mps) ? e.initial_speed_mps : s.initial_speed_mps;
+  r.vx_mps = r.v_mps * std::cos(r.theta_rad);
+  r.vy_mps = r.v_mps * std::sin(r.theta_rad);
+  r.t_s = t_s;
+  return r;
+}
+
 std::string defaultModelSet(const Scenario& s) {
   if (s.crowd.kind == CrowdSource::Kind::kSynthetic) return "all5";
   const std::string first = fs::path(s.crowd.file).begin()->string();

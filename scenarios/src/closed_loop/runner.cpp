@@ -273,14 +273,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   // History the tracker keeps: the predictor's window plus the largest gap it interpolates over.
   const double keep_s = lo.prediction_dt_s * lo.history_steps + 2.5;
 
-  planner::RobotState s;
-  s.x_m = e.start_m.x();
-  s.y_m = e.start_m.y();
-  s.theta_rad = e.heading_rad;
-  s.v_mps = std::isfinite(e.initial_speed_mps) ? e.initial_speed_mps : scenario_.initial_speed_mps;
-  s.vx_mps = s.v_mps * std::cos(s.theta_rad);
-  s.vy_mps = s.v_mps * std::sin(s.theta_rad);
-  s.t_s = e.start_time_s;
+  planner::RobotState s = episodeStartState(scenario_, index, e.start_time_s);
   const planner::PlanGoal goal{e.goal_m, scenario_.goal_tolerance_m};
   const double t_end = e.start_time_s + r.time_limit_s;
   const double contact_m = robot.radius_m + options_.planner.risk.pedestrian_radius_m;

@@ -94,6 +94,12 @@ Scenario parseScenario(const std::string& text, const std::string& name,
 /// reading). Each line of `comment` becomes a leading `#` comment line.
 std::string scenarioToYaml(const Scenario& scenario, const std::string& comment = "");
 
+/// The robot's state at the start of `episode` (an index into scenario.episodes) at time t_s:
+/// the episode's start point and heading, its own initial speed when it sets one, else the
+/// scenario's, along the heading. Throws covnav::Error for an index out of range. The one start
+/// state of the closed loop and of plan-once.
+planner::RobotState episodeStartState(const Scenario& scenario, std::size_t episode, double t_s);
+
 /// The model set a scenario uses by default: the scene's own split for a recorded ETH/UCY file
 /// (its models were trained without that scene; all5 never predicts a test scene), all5 for a
 /// synthetic crowd.
