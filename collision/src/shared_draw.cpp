@@ -101,8 +101,13 @@ double sharedDrawDifferenceScaled(const Eigen::Vector2d& mu, const Eigen::Matrix
                                   const Eigen::Matrix2d& cov_prev, const Capsule& b,
                                   const ScaleComponent* members, std::size_t n, double tolerance,
                                   double relative_tolerance) {
+  if (n == 0 || members == nullptr || !(relative_tolerance >= 0.0) ||
+      !std::isfinite(relative_tolerance))
+    return -1.0;
   for (std::size_t j = 0; j < n; ++j)
-    if (!(members[j].scale > 0.0) || !std::isfinite(members[j].scale)) return -1.0;
+    if (!(members[j].scale > 0.0) || !std::isfinite(members[j].scale) ||
+        !(members[j].weight >= 0.0) || !std::isfinite(members[j].weight))
+      return -1.0;
   Eigen::Matrix2d l;
   if (!cholesky(cov, &l)) return -1.0;
   if (!(a.radius_m > 0.0)) return 0.0;

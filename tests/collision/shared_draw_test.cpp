@@ -241,6 +241,17 @@ TEST(SharedDraw, AScaleFamilyInOneQuadratureIsTheWeightedSumOfItsMembers) {
   EXPECT_EQ(sharedDrawDifferenceScaled({0.5, 0.4}, cov, now, {0.45, 0.42}, cov * 0.95, before, &one,
                                        1, 1e-6),
             sharedDrawDifference({0.5, 0.4}, cov, now, {0.45, 0.42}, cov * 0.95, before, 1e-6));
+  for (const ScaleComponent& wrong : {ScaleComponent{std::nan(""), 1.0}, ScaleComponent{1.0, -0.1},
+                                      ScaleComponent{1.0, std::nan("")}})
+    EXPECT_EQ(sharedDrawDifferenceScaled({0.5, 0.4}, cov, now, {0.45, 0.42}, cov, before, &wrong, 1,
+                                         1e-6),
+              -1.0);
+  EXPECT_EQ(
+      sharedDrawDifferenceScaled({0.5, 0.4}, cov, now, {0.45, 0.42}, cov, before, &one, 0, 1e-6),
+      -1.0);
+  EXPECT_EQ(sharedDrawDifferenceScaled({0.5, 0.4}, cov, now, {0.45, 0.42}, cov, before, &one, 1,
+                                       1e-6, std::nan("")),
+            -1.0);
   const ScaleComponent bad{0.0, 1.0};
   EXPECT_EQ(
       sharedDrawDifferenceScaled({0.5, 0.4}, cov, now, {0.45, 0.42}, cov, before, &bad, 1, 1e-6),

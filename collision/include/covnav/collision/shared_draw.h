@@ -48,8 +48,9 @@ struct ScaleComponent {
 /// quadrature instead of n. The quadrature stops when its error estimate is below
 /// max(tolerance, relative_tolerance * value) (the weighted sum's), and the returned value
 /// includes that estimate, as sharedDrawDifference's does, which is the case n = 1, scale 1,
-/// weight 1, relative_tolerance 0. Returns -1 when a covariance is not positive definite or a
-/// scale is not > 0.
+/// weight 1, relative_tolerance 0. Returns -1 when a covariance is not positive definite, there
+/// is no member, a scale is not finite and > 0, a weight not finite and >= 0, or the relative
+/// tolerance not finite and >= 0.
 double sharedDrawDifferenceScaled(const Eigen::Vector2d& mu, const Eigen::Matrix2d& cov,
                                   const Capsule& a, const Eigen::Vector2d& mu_prev,
                                   const Eigen::Matrix2d& cov_prev, const Capsule& b,
