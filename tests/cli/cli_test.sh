@@ -134,14 +134,25 @@ expect 1 "does not exist" -- "$covnav" report "$tmp/nowhere"
 expect 1 "holds episodes run with other settings .*iterations: 100 in the folder, 50 now" -- \
   "$covnav" run "$tmp/sets/plaza.yaml" --predictor cv --episodes 2 --iterations 50 --no-replays \
   --shard 0/2 --out "$tmp/loop" --no-progress
-"$covnav" run "$tmp/sets/plaza.yaml" --predictor cv --iterations 400 --no-replays --out "$tmp/busy" \
-  --no-progress > "$tmp/busy.txt" 2>&1 &
-busy=$!
-for _ in $(seq 50); do [ -s "$tmp/busy/run_manifest.json" ] && break; sleep 0.1; done
+# The refusal is checked against a lock held by util-linux's flock, so it cannot race a run that
+# ends early on a fast or a loaded machine; that a running covnav holds the lock is checked next.
+mkdir -p "$tmp/busy"
+flock "$tmp/busy/.lock_0of1" sleep 60 &
+holder=$!
+for _ in $(seq 100); do flock -n -E 75 "$tmp/busy/.lock_0of1" true; [ $? -eq 75 ] && break; sleep 0.1; done
 expect 1 "shard 0/1 is being run into this folder by another process" -- "$covnav" run \
   "$tmp/sets/plaza.yaml" --predictor cv --iterations 400 --no-replays --out "$tmp/busy" --no-progress
-wait "$busy" && [ "$(wc -l < "$tmp/busy/episodes_0of1.jsonl")" -eq 3 ] && passes=$((passes + 1)) \
-  || { echo "FAIL: the locked run did not finish its 3 episodes once:"; tail -3 "$tmp/busy.txt"; fails=$((fails + 1)); }
+kill "$holder" 2>/dev/null; wait "$holder" 2>/dev/null
+[ ! -e "$tmp/busy/episodes_0of1.jsonl" ] && passes=$((passes + 1)) \
+  || { echo "FAIL: the refused run wrote episodes"; fails=$((fails + 1)); }
+"$covnav" run "$tmp/sets/plaza.yaml" --predictor cv --episodes 40 --iterations 400 --no-replays \
+  --out "$tmp/busy2" --no-progress > "$tmp/busy2.txt" 2>&1 &
+busy=$!
+for _ in $(seq 300); do [ -s "$tmp/busy2/run_manifest.json" ] && break; sleep 0.1; done
+flock -n -E 75 "$tmp/busy2/.lock_0of1" true; held=$?
+kill "$busy" 2>/dev/null; wait "$busy" 2>/dev/null
+[ "$held" -eq 75 ] && passes=$((passes + 1)) \
+  || { echo "FAIL: a running covnav run did not hold its shard lock (flock said $held)"; fails=$((fails + 1)); }
 mkdir -p "$tmp/empty_results"
 expect 1 "no episodes in" -- "$covnav" report "$tmp/empty_results" --out "$tmp/empty_report"
 expect 2 "would both be written to" -- "$covnav" scenarios generate "$scen/plaza.yaml" "$scen/plaza.yaml" \
