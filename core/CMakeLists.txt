@@ -8,5 +8,6 @@ covnav_add_library(NAME core SOURCES
   src/isa.cpp
   src/number_text.cpp
   src/obstacles.cpp
-  src/progress.cpp)
+  src/progress.cpp
+  src/quantile.cpp)
 target_link_libraries(covnav_core PUBLIC Eigen3::Eigen)

@@ -7,7 +7,7 @@ target_link_libraries(covnav_test_common PUBLIC covnav::prediction_data GTest::g
 
 covnav_add_test(NAME covnav_core_tests
   SOURCES core/gaussian_test.cpp core/agent_track_test.cpp core/obstacles_test.cpp core/atomic_file_test.cpp
-          core/number_text_test.cpp
+          core/number_text_test.cpp core/quantile_test.cpp
   LIBS covnav::core)
 # The libtorch-free part of prediction (covnav::prediction_data): the reader, windows, splits,
 # metrics and HDR levels, and the model-file checks (a private header of the module).

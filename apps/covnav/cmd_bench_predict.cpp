@@ -19,6 +19,7 @@
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/cpu_clock.h"
 #include "covnav/core/error.h"
+#include "covnav/core/quantile.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
 #include "covnav/prediction/synthetic_walkers.h"
@@ -70,12 +71,9 @@ pred::Observation syntheticScene(int n, unsigned seed, bool fixed_density) {
 
 double threadCpuSeconds() { return 1e-3 * core::threadCpuMs(); }
 
-/// The q-quantile (nearest rank) of v.
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
+/// The q-quantile (nearest rank) of v; NaN (printed "nan") for an empty set.
+double quantile(const std::vector<double>& v, double q) {
+  return v.empty() ? std::nan("") : core::quantile(v, q, core::QuantileRule::kNearestRank);
 }
 
 /// One timed callable (the whole predictor or one of its stages) and its per-call wall and

@@ -11,6 +11,7 @@
 
 #include "covnav/core/error.h"
 #include "covnav/core/progress.h"
+#include "covnav/core/quantile.h"
 #include "covnav/planner/risk_aware_planner.h"
 #include "covnav/scenarios/synthetic_crowd.h"
 
@@ -44,13 +45,9 @@ double peakRssMb() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return -1.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t j = std::min(i + 1, v.size() - 1);
-  return v[i] + (pos - static_cast<double>(i)) * (v[j] - v[i]);
+/// The q-quantile (linear) of v; -1 (the report's "none") for an empty set.
+double percentile(const std::vector<double>& v, double q) {
+  return v.empty() ? -1.0 : core::quantile(v, q, core::QuantileRule::kLinear);
 }
 
 }  // namespace
@@ -149,10 +146,8 @@ PlannerBenchReport runPlannerBenchmark(const PlannerBenchOptions& o, bool progre
         std::vector<double> first_all = first;
         while (first_all.size() < static_cast<std::size_t>(o.runs))
           first_all.push_back(std::numeric_limits<double>::infinity());
-        std::sort(first_all.begin(), first_all.end());
-        const std::size_t rank =
-            static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(first_all.size()))) - 1;
-        c.first_solution_p95_ms = first_all[std::min(rank, first_all.size() - 1)];
+        c.first_solution_p95_ms =
+            core::quantile(std::move(first_all), 0.95, core::QuantileRule::kNearestRank);
         c.solved_rate = static_cast<double>(solved) / o.runs;
         c.mean_cost = cost_n ? cost_sum / cost_n : 0.0;
         c.mean_cost_2s = cost_n ? cost2_sum / cost_n : 0.0;

@@ -11,9 +11,12 @@
 #include <utility>
 
 #include "covnav/core/error.h"
+#include "covnav/core/quantile.h"
 #include "covnav/prediction/hdr.h"
 
 namespace covnav::prediction {
+
+constexpr auto kLinear = core::QuantileRule::kLinear;
 
 std::string agentMotionName(AgentMotion motion) {
   switch (motion) {
@@ -81,16 +84,6 @@ SampleScores scoreSample(const core::PredictedTrajectory& pred,
   return s;
 }
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) throw Error("quantile of an empty set");
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const auto hi = std::min(lo + 1, v.size() - 1);
-  const double frac = pos - static_cast<double>(lo);
-  return v[lo] * (1.0 - frac) + v[hi] * frac;
-}
-
 namespace {
 
 double mean(const std::vector<double>& v) {
@@ -105,7 +98,8 @@ double stddev(const std::vector<double>& v) {
 }
 
 Interval percentileInterval(std::vector<double> values) {
-  return {quantile(values, 0.025), quantile(std::move(values), 0.975)};
+  return {core::quantile(values, 0.025, kLinear),
+          core::quantile(std::move(values), 0.975, kLinear)};
 }
 
 void setIntervals(MetricsReport& r) {
@@ -193,9 +187,9 @@ MetricsReport computeMetrics(const std::vector<SampleScores>& samples,
     ph.ppei3.push_back(in3 / nn);
     ph.hdr1.push_back(hdr1 / nn);
     ph.hdr3.push_back(hdr3 / nn);
-    ph.median_mahalanobis.push_back(quantile(d, 0.5));
-    ph.mahalanobis_q25.push_back(quantile(d, 0.25));
-    ph.mahalanobis_q75.push_back(quantile(d, 0.75));
+    ph.median_mahalanobis.push_back(core::quantile(d, 0.5, kLinear));
+    ph.mahalanobis_q25.push_back(core::quantile(d, 0.25, kLinear));
+    ph.mahalanobis_q75.push_back(core::quantile(d, 0.75, kLinear));
     ph.nll.push_back(mean(nll));
     ph.sharpness.push_back(mean(sd));
   }
@@ -214,7 +208,7 @@ MetricsReport computeMetrics(const std::vector<SampleScores>& samples,
   r.hdr1_std = stddev(ph.hdr1);
   r.hdr3 = mean(ph.hdr3);
   r.hdr3_std = stddev(ph.hdr3);
-  r.median_mahalanobis = quantile(all_d, 0.5);
+  r.median_mahalanobis = core::quantile(all_d, 0.5, kLinear);
   r.nll = mean(all_nll);
   r.nll_top = mean(all_nll_top);
   r.sharpness = mean(all_sd);

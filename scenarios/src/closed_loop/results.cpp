@@ -14,6 +14,7 @@
 #include <zlib.h>
 
 #include "covnav/core/error.h"
+#include "covnav/core/quantile.h"
 
 namespace covnav::scenarios {
 
@@ -235,18 +236,11 @@ void forEachLine(const fs::path& file, F&& line) {
   if (!pending.empty()) line(pending, ++n);
 }
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
-}
-
 LatencySummary summarize(const std::vector<double>& v) {
   LatencySummary s;
   if (v.empty()) return s;
-  s.p50_ms = quantile(v, 0.5);
-  s.p95_ms = quantile(v, 0.95);
+  s.p50_ms = core::quantile(v, 0.5, core::QuantileRule::kNearestRank);
+  s.p95_ms = core::quantile(v, 0.95, core::QuantileRule::kNearestRank);
   s.max_ms = *std::max_element(v.begin(), v.end());
   return s;
 }
@@ -656,8 +650,8 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
       row.within_ratio_ci95 = {{c[0] / row.within_bound_sum, c[1] / row.within_bound_sum}};
     }
     if (!left.empty()) {
-      row.timeout_distance_left_m = quantile(left, 0.5);
-      row.timeout_line_covered = quantile(covered, 0.5);
+      row.timeout_distance_left_m = core::quantile(left, 0.5, core::QuantileRule::kNearestRank);
+      row.timeout_line_covered = core::quantile(covered, 0.5, core::QuantileRule::kNearestRank);
     }
     if (!slow.empty()) meanCi(slow, &row.slow_time_s);
     if (!progress.empty()) meanCi(progress, &row.progress_per_cycle_m);

@@ -122,7 +122,4 @@ MetricsReport computeMetrics(const std::vector<SampleScores>& samples,
 /// intervals come from averaging the splits' bootstrap replicates index by index.
 MetricsReport averageReports(const std::vector<MetricsReport>& reports);
 
-/// The q-quantile (linear interpolation) of the values; the vector is copied.
-double quantile(std::vector<double> values, double q);
-
 }  // namespace covnav::prediction
