@@ -273,15 +273,9 @@ int runRun(const RunArgs& a) {
   bar.finish();
   // This shard's summary.
   std::vector<sc::EpisodeResult> episodes;
-  for (const auto& f : files) {
-    std::ifstream in(f);
-    std::string line;
-    std::size_t n = 0;
-    while (std::getline(in, line)) {
-      ++n;
-      if (!line.empty()) episodes.push_back(sc::episodeFromJson(line, f + ":" + std::to_string(n)));
-    }
-  }
+  for (const auto& f : files)
+    sc::forEachEpisodeInFile(
+        f, [&](sc::EpisodeResult&& e, const std::string&) { episodes.push_back(std::move(e)); });
   std::size_t errors = 0;
   for (const auto& e : episodes)
     if (e.status == sc::EpisodeStatus::kError) {

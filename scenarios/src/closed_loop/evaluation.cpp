@@ -395,19 +395,13 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
       text.resize(keep);
       core::writeFileAtomic(file, text);
     }
-    std::istringstream in(text);
-    std::string line;
-    std::size_t n = 0;
-    while (std::getline(in, line)) {
-      ++n;
-      if (line.empty()) continue;
-      EpisodeResult r = episodeFromJson(line, file + ":" + std::to_string(n));
+    forEachEpisodeInFile(file, [&](EpisodeResult&& r, const std::string&) {
       // A line from before scenario ids were recorded: the file of its name in this run.
       if (r.scenario_id.empty())
         for (std::size_t i = 0; i < scenarios.size(); ++i)
           if (scenarios[i].name == r.scenario) r.scenario_id = ids[i];
       if (done.insert(episodeKey(r)).second) results.push_back(std::move(r));
-    }
+    });
   }
   std::ofstream out(file, std::ios::app);
   if (!out) throw Error("cannot append to " + file);

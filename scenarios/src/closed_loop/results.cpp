@@ -351,6 +351,15 @@ std::string episodeKey(const EpisodeResult& r) {
   return os.str();
 }
 
+void forEachEpisodeInFile(const std::string& file,
+                          const std::function<void(EpisodeResult&&, const std::string&)>& episode) {
+  forEachLine(file, [&](const std::string& line, std::size_t n) {
+    if (line.empty()) return;
+    const std::string where = file + ":" + std::to_string(n);
+    episode(episodeFromJson(line, where), where);
+  });
+}
+
 std::vector<EpisodeResult> readEpisodeFolders(const std::vector<std::string>& folders) {
   std::vector<EpisodeResult> out;
   std::set<std::string> seen;
@@ -369,10 +378,7 @@ std::vector<EpisodeResult> readEpisodeFolders(const std::vector<std::string>& fo
     }
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {
-      forEachLine(f, [&](const std::string& line, std::size_t n) {
-        if (line.empty()) return;
-        const std::string where = f.string() + ":" + std::to_string(n);
-        EpisodeResult r = episodeFromJson(line, where);
+      forEachEpisodeInFile(f.string(), [&](EpisodeResult&& r, const std::string& where) {
         if (!r.scenario_id.empty()) {
           const auto [it, fresh] =
               file_of_name.emplace(r.scenario, std::make_pair(r.scenario_id, where));

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -25,6 +26,13 @@ std::string episodeProblem(const EpisodeResult& result);
 /// name), episode, predictor, risk model (and controller, when not the planner), delta and
 /// pedestrian motion.
 std::string episodeKey(const EpisodeResult& result);
+
+/// Calls `episode(result, where)` for each non-empty line of one episode file, plain JSONL or
+/// gzip-compressed, in file order, where = "file:line". Throws covnav::Error naming file:line on a
+/// malformed or impossible line (episodeFromJson) and when the file cannot be read. The one
+/// reader of episode files (the report, a resumed run, the merge of `covnav run --jobs`).
+void forEachEpisodeInFile(const std::string& file,
+                          const std::function<void(EpisodeResult&&, const std::string&)>& episode);
 
 /// Reads every `episodes*.jsonl` and `episodes*.jsonl.gz` file in the folders (not recursive),
 /// keeping the first result of each episodeKey(). Throws covnav::Error naming file:line on a
