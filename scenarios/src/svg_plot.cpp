@@ -28,6 +28,11 @@ std::string esc(const std::string& s) {
   return o;
 }
 
+const char* seriesColor(const LineSeries& s, std::size_t i) {
+  if (s.color >= 0) return kColors[s.color % 10];
+  return s.dashed ? "black" : kColors[i % 10];
+}
+
 double niceStep(double range) {
   const double raw = range / 5.0;
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
@@ -38,10 +43,15 @@ double niceStep(double range) {
 }
 }  // namespace
 
-std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& title) {
+std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& title,
+                      const std::vector<std::string>& notes) {
   const double pw = 440, ph = 330, ml = 60, mr = 20, mt = 50, mb = 50;
-  const double width = pw * static_cast<double>(std::max<std::size_t>(panels.size(), 1));
-  const double height = ph + 30;
+  // As wide as the panels, and as their title and notes (about 8 and 6.5 px per character).
+  double width = pw * static_cast<double>(std::max<std::size_t>(panels.size(), 1));
+  width = std::max(width, 20 + 8.0 * static_cast<double>(title.size()));
+  for (const auto& note : notes)
+    width = std::max(width, 20 + 6.5 * static_cast<double>(note.size()));
+  const double height = ph + 30 + 15 * static_cast<double>(notes.size()) + (notes.empty() ? 0 : 6);
   std::ostringstream os;
   os.precision(6);
   os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
@@ -59,7 +69,9 @@ std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& t
       return (!panel.x_log || x > 0) && (!panel.y_log || y > 0) && std::isfinite(x) &&
              std::isfinite(y);
     };
-    double x_min = 1e300, x_max = -1e300, y_min = ty(panel.y_min), y_max = ty(panel.y_max);
+    double x_min = panel.x_fixed ? tx(panel.x_min) : 1e300;
+    double x_max = panel.x_fixed ? tx(panel.x_max) : -1e300;
+    double y_min = ty(panel.y_min), y_max = ty(panel.y_max);
     if (panel.y_auto) {
       y_min = 1e300;
       y_max = -1e300;
@@ -67,7 +79,8 @@ std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& t
     for (const auto& s : panel.series) {
       for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
         if (!drawable(s.x[k], s.y[k])) continue;
-        x_min = std::min(x_min, tx(s.x[k])), x_max = std::max(x_max, tx(s.x[k]));
+        if (!panel.x_fixed)
+          x_min = std::min(x_min, tx(s.x[k])), x_max = std::max(x_max, tx(s.x[k]));
         if (panel.y_auto) y_min = std::min(y_min, ty(s.y[k])), y_max = std::max(y_max, ty(s.y[k]));
       }
     }
@@ -109,34 +122,51 @@ std::string renderSvg(const std::vector<LinePanel>& panels, const std::string& t
        << ") rotate(-90)' text-anchor='middle'>" << esc(panel.y_label) << "</text>\n";
     for (std::size_t i = 0; i < panel.series.size(); ++i) {
       const auto& s = panel.series[i];
-      const char* color = s.dashed ? "black" : kColors[i % 10];
-      os << "<polyline fill='none' stroke='" << color << "' stroke-width='1.8'"
-         << (s.dashed ? " stroke-dasharray='6,4'" : "") << " points='";
-      for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
-        if (!drawable(s.x[k], s.y[k])) continue;
-        const double y = std::clamp(ty(s.y[k]), y_min, y_max);
-        os << sx(tx(s.x[k])) << "," << sy(y) << " ";
+      const char* color = seriesColor(s, i);
+      const auto px = [&](std::size_t k) { return sx(std::clamp(tx(s.x[k]), x_min, x_max)); };
+      const auto py = [&](double y) { return sy(std::clamp(ty(y), y_min, y_max)); };
+      if (s.line) {
+        os << "<polyline fill='none' stroke='" << color << "' stroke-width='1.8'"
+           << (s.dashed ? " stroke-dasharray='6,4'" : "") << " points='";
+        for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
+          if (!drawable(s.x[k], s.y[k])) continue;
+          os << px(k) << "," << py(s.y[k]) << " ";
+        }
+        os << "'/>\n";
       }
-      os << "'/>\n";
+      for (std::size_t k = 0; k < s.x.size() && k < s.y_lo.size() && k < s.y_hi.size(); ++k) {
+        if (!drawable(s.x[k], s.y_lo[k]) || !drawable(s.x[k], s.y_hi[k])) continue;
+        os << "<line x1='" << px(k) << "' y1='" << py(s.y_lo[k]) << "' x2='" << px(k) << "' y2='"
+           << py(s.y_hi[k]) << "' stroke='" << color << "' stroke-width='1.5'/>\n";
+      }
       for (std::size_t k = 0; s.markers && k < s.x.size() && k < s.y.size(); ++k) {
         if (!drawable(s.x[k], s.y[k])) continue;
-        os << "<circle cx='" << sx(tx(s.x[k])) << "' cy='"
-           << sy(std::clamp(ty(s.y[k]), y_min, y_max)) << "' r='3' fill='" << color << "'/>\n";
+        const bool open = k < s.hollow.size() && s.hollow[k];
+        os << "<circle cx='" << px(k) << "' cy='" << py(s.y[k]) << "' r='3' fill='"
+           << (open ? "white" : color) << "' stroke='" << color << "' stroke-width='1.5'/>\n";
       }
     }
-    // Legend on top of the lines, on a translucent box.
-    os << "<rect x='" << x1 - 155 << "' y='" << y1 + 3 << "' width='150' height='"
+    // Legend on top of the lines, on a translucent box as wide as its longest label (about 6.5
+    // px per character at font size 12), within the panel.
+    std::size_t longest = 0;
+    for (const auto& s : panel.series) longest = std::max(longest, s.label.size());
+    const double lw = std::min(x1 - x0 - 10, std::max(150.0, 32 + 6.5 * double(longest)));
+    const double lx = x1 - lw - 5;
+    os << "<rect x='" << lx << "' y='" << y1 + 3 << "' width='" << lw << "' height='"
        << 15 * panel.series.size() + 6 << "' fill='white' fill-opacity='0.85' stroke='#ccc'/>\n";
     for (std::size_t i = 0; i < panel.series.size(); ++i) {
       const auto& s = panel.series[i];
-      const char* color = s.dashed ? "black" : kColors[i % 10];
+      const char* color = seriesColor(s, i);
       const double ly = y1 + 14 + 15 * static_cast<double>(i);
-      os << "<line x1='" << x1 - 150 << "' x2='" << x1 - 130 << "' y1='" << ly - 4 << "' y2='"
+      os << "<line x1='" << lx + 5 << "' x2='" << lx + 25 << "' y1='" << ly - 4 << "' y2='"
          << ly - 4 << "' stroke='" << color << "' stroke-width='2'"
-         << (s.dashed ? " stroke-dasharray='6,4'" : "") << "/><text x='" << x1 - 125 << "' y='"
-         << ly << "'>" << esc(s.label) << "</text>\n";
+         << (s.dashed ? " stroke-dasharray='6,4'" : "") << "/><text x='" << lx + 30 << "' y='" << ly
+         << "'>" << esc(s.label) << "</text>\n";
     }
   }
+  for (std::size_t i = 0; i < notes.size(); ++i)
+    os << "<text x='10' y='" << ph + 30 + 15 * static_cast<double>(i) << "'>" << esc(notes[i])
+       << "</text>\n";
   os << "</svg>\n";
   return os.str();
 }

@@ -16,6 +16,8 @@
 #include "covnav/core/error.h"
 #include "covnav/core/quantile.h"
 
+#include "../svg_plot.h"
+
 namespace covnav::scenarios {
 
 namespace fs = std::filesystem;
@@ -885,21 +887,6 @@ std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
   return os.str();
 }
 
-namespace {
-
-const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
-                         "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-
-struct LogAxis {
-  double lo, hi, x0, x1;
-  double at(double v) const {
-    const double c = std::clamp(v, lo, hi);
-    return x0 + (std::log10(c) - std::log10(lo)) / (std::log10(hi) - std::log10(lo)) * (x1 - x0);
-  }
-};
-
-}  // namespace
-
 std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
   std::vector<const ResultRow*> use;
   bool any_pooled = false;
@@ -909,70 +896,51 @@ std::string realizedVsPromisedSvg(const std::vector<ResultRow>& rows) {
     if (r.has_promise && r.risk_model.rfind("set:", 0) != 0 &&
         (!any_pooled || isPooled(r.scenario)))
       use.push_back(&r);
-  std::map<double, std::vector<const ResultRow*>> panels;
-  for (const ResultRow* r : use) panels[r->delta].push_back(r);
-  const double w = 420, h = 380, m = 60;
-  const double total_w = std::max<std::size_t>(1, panels.size()) * w;
-  std::ostringstream os;
-  os << std::setprecision(4);
-  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << total_w << "' height='" << h + 44
-     << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
-        "fill='white'/>\n";
-  os << "<text x='10' y='16' font-size='13'>Seen-in-time collisions within delta against the "
-        "summed within-delta bound, per episode"
-     << (any_pooled ? ", ETH/UCY pooled" : "") << "</text>\n";
-  std::map<std::string, int> color_of;
-  int pi = 0;
-  for (const auto& [delta, list] : panels) {
-    const double ox = pi++ * w;
-    const double floor = 1e-4;
-    const LogAxis ax{floor, 1.0, ox + m, ox + w - 20};
-    const LogAxis ay{floor, 1.0, h - m + 40, 50};
-    os << "<rect x='" << ax.x0 << "' y='" << ay.x1 << "' width='" << ax.x1 - ax.x0 << "' height='"
-       << ay.x0 - ay.x1 << "' fill='none' stroke='#444'/>\n";
-    for (double v = floor; v <= 1.0 + 1e-12; v *= 10) {
-      os << "<line x1='" << ax.at(v) << "' y1='" << ay.x0 << "' x2='" << ax.at(v) << "' y2='"
-         << ay.x1 << "' stroke='#ddd'/>\n<line x1='" << ax.x0 << "' y1='" << ay.at(v) << "' x2='"
-         << ax.x1 << "' y2='" << ay.at(v) << "' stroke='#ddd'/>\n";
-      os << "<text x='" << ax.at(v) - 10 << "' y='" << ay.x0 + 14 << "'>" << v << "</text>\n";
-      os << "<text x='" << ax.x0 - 40 << "' y='" << ay.at(v) + 4 << "'>" << v << "</text>\n";
-    }
-    // The diagonal: realized = promised.
-    os << "<line x1='" << ax.at(floor) << "' y1='" << ay.at(floor) << "' x2='" << ax.at(1.0)
-       << "' y2='" << ay.at(1.0) << "' stroke='#888' stroke-dasharray='5,4'/>\n";
-    os << "<text x='" << ax.x0 + 5 << "' y='" << ay.x1 + 14
-       << "' font-size='12'>delta = " << fmtDelta(delta) << "</text>\n";
-    os << "<text x='" << ax.x0 + 20 << "' y='" << ay.x0 + 30
-       << "'>promised (summed bound within delta) per episode</text>\n";
-    os << "<text transform='rotate(-90)' x='" << -(ay.x0 + ay.x1) / 2 - 80 << "' y='" << ox + 14
-       << "'>realized collisions within delta per episode</text>\n";
-    int li = 0;
+  std::map<double, std::vector<const ResultRow*>> by_delta;
+  for (const ResultRow* r : use) by_delta[r->delta].push_back(r);
+  const double floor = 1e-4;            // a count of 0 is drawn here, as an open circle
+  std::map<std::string, int> color_of;  // one method, one colour in every panel
+  std::vector<detail::LinePanel> panels;
+  for (const auto& [delta, list] : by_delta) {
+    detail::LinePanel panel;
+    panel.title = "delta = " + fmtDelta(delta);
+    panel.x_label = "promised (summed bound within delta) per episode";
+    panel.y_label = "realized collisions within delta per episode";
+    panel.x_log = panel.y_log = panel.x_fixed = true;
+    panel.x_min = panel.y_min = floor;
+    panel.x_max = panel.y_max = 1.0;
+    detail::LineSeries diagonal;
+    diagonal.label = "realized = promised";
+    diagonal.x = diagonal.y = {floor, 1.0};
+    diagonal.dashed = true;
+    panel.series.push_back(diagonal);
     for (const ResultRow* r : list) {
+      detail::LineSeries point;
       const std::string name = method(*r) + (r->scenario == kPooledReplace ? " (replace)" : "");
-      if (!color_of.count(name)) color_of[name] = static_cast<int>(color_of.size()) % 10;
-      const char* c = kColors[color_of[name]];
+      point.label = name + " (" + std::to_string(r->episodes) + ")";
+      point.color = color_of.emplace(name, static_cast<int>(color_of.size()) % 10).first->second;
+      point.line = false;
+      point.markers = true;
       const double n = std::max<double>(1.0, static_cast<double>(r->episodes));
       const Interval ci = poissonMean95(r->within_collisions);
-      const double x = ax.at(std::max(floor, r->within_bound_sum / n));
-      const double y = ay.at(std::max(floor, r->within_collisions / n));
-      const double y_lo = ay.at(std::max(floor, ci[0] / n));
-      const double y_hi = ay.at(std::max(floor, ci[1] / n));
-      os << "<line x1='" << x << "' y1='" << y_lo << "' x2='" << x << "' y2='" << y_hi
-         << "' stroke='" << c << "' stroke-width='1.5'/>\n";
-      os << "<circle cx='" << x << "' cy='" << y << "' r='4' fill='"
-         << (r->within_collisions == 0 ? "white" : c) << "' stroke='" << c
-         << "' stroke-width='1.5'/>\n";
-      os << "<text x='" << ax.x1 - 150 << "' y='" << ay.x0 - 10 - 13 * li++ << "' fill='" << c
-         << "'>" << name << " (" << r->episodes << ")</text>\n";
+      point.x = {std::max(floor, r->within_bound_sum / n)};
+      point.y = {std::max(floor, r->within_collisions / n)};
+      point.y_lo = {std::max(floor, ci[0] / n)};
+      point.y_hi = {std::max(floor, ci[1] / n)};
+      point.hollow = {r->within_collisions == 0};
+      panel.series.push_back(point);
     }
+    panels.push_back(panel);
   }
-  os << "<text x='10' y='" << h + 22
-     << "'>Dot: collisions with pedestrians seen in time that began in a cycle within delta (open: "
-        "none, drawn at the floor 1e-4).</text>\n<text x='10' y='"
-     << h + 36
-     << "'>Bars: exact Poisson 95 % interval of that count, per episode. Over-delta escapes are "
-        "not in it (report.md lists them apart).</text>\n</svg>\n";
-  return os.str();
+  return detail::renderSvg(
+      panels,
+      std::string("Seen-in-time collisions within delta against the summed within-delta bound, "
+                  "per episode") +
+          (any_pooled ? ", ETH/UCY pooled" : ""),
+      {"Dot: collisions with pedestrians seen in time that began in a cycle within delta (open: "
+       "none, drawn at the floor 1e-4).",
+       "Bars: exact Poisson 95 % interval of that count, per episode. Over-delta escapes are not "
+       "in it (report.md lists them apart)."});
 }
 
 std::string marginSweepSvg(const std::vector<ResultRow>& rows) {
@@ -989,51 +957,31 @@ std::string marginSweepSvg(const std::vector<ResultRow>& rows) {
     use.push_back(&r);
   }
   if (use.empty()) return {};
-  std::sort(use.begin(), use.end(), [](const ResultRow* a, const ResultRow* b) {
-    return std::stod(a->risk_model.substr(7)) < std::stod(b->risk_model.substr(7));
-  });
-  const double w = 600, h = 340, m = 60;
-  auto X = [&](double margin) { return m + margin / 0.7 * (w - m - 20); };
-  auto Y = [&](double v) { return h - m + (50 - (h - m)) * v; };
-  std::ostringstream os;
-  os << std::setprecision(4);
-  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
-     << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' "
-        "fill='white'/>\n<text x='10' y='16' font-size='13'>Mean-plus-margin planner ("
-     << use.front()->predictor << " means), " << scene << "</text>\n";
-  os << "<rect x='" << m << "' y='50' width='" << w - m - 20 << "' height='" << h - m - 50
-     << "' fill='none' stroke='#444'/>\n";
-  for (double v = 0.0; v <= 1.0 + 1e-9; v += 0.2)
-    os << "<text x='" << m - 30 << "' y='" << Y(v) + 4 << "'>" << v << "</text>\n";
-  for (double mg = 0.0; mg <= 0.7 + 1e-9; mg += 0.1)
-    os << "<text x='" << X(mg) - 8 << "' y='" << h - m + 16 << "'>" << mg << "</text>\n";
-  os << "<text x='" << w / 2 - 30 << "' y='" << h - m + 34 << "'>margin (m)</text>\n";
-  const struct {
-    const char* label;
-    const char* color;
-    bool success;
-  } series[] = {{"collision rate", "#d62728", false}, {"success rate", "#2ca02c", true}};
-  int li = 0;
-  for (const auto& s : series) {
-    os << "<polyline fill='none' stroke='" << s.color << "' stroke-width='2' points='";
+  const auto marginOf = [](const ResultRow* r) { return std::stod(r->risk_model.substr(7)); };
+  std::sort(use.begin(), use.end(),
+            [&](const ResultRow* a, const ResultRow* b) { return marginOf(a) < marginOf(b); });
+  detail::LinePanel panel;
+  panel.x_label = "margin (m)";
+  panel.y_label = "rate";
+  panel.x_fixed = true;
+  panel.x_min = 0.0;
+  panel.x_max = 0.7;
+  for (const bool success : {false, true}) {
+    detail::LineSeries s;
+    s.label = success ? "success rate" : "collision rate";
+    s.color = success ? 2 : 1;
+    s.markers = true;
     for (const ResultRow* r : use) {
-      const double mg = std::stod(r->risk_model.substr(7));
-      os << X(mg) << "," << Y(s.success ? r->success_rate : r->collision_rate) << " ";
+      const Interval& ci = success ? r->success_ci95 : r->collision_ci95;
+      s.x.push_back(marginOf(r));
+      s.y.push_back(success ? r->success_rate : r->collision_rate);
+      s.y_lo.push_back(ci[0]);
+      s.y_hi.push_back(ci[1]);
     }
-    os << "'/>\n";
-    for (const ResultRow* r : use) {
-      const double mg = std::stod(r->risk_model.substr(7));
-      const Interval& ci = s.success ? r->success_ci95 : r->collision_ci95;
-      os << "<line x1='" << X(mg) << "' y1='" << Y(ci[0]) << "' x2='" << X(mg) << "' y2='"
-         << Y(ci[1]) << "' stroke='" << s.color << "'/>\n<circle cx='" << X(mg) << "' cy='"
-         << Y(s.success ? r->success_rate : r->collision_rate) << "' r='3' fill='" << s.color
-         << "'/>\n";
-    }
-    os << "<text x='" << w - 150 << "' y='" << 70 + 14 * li++ << "' fill='" << s.color << "'>"
-       << s.label << "</text>\n";
+    panel.series.push_back(s);
   }
-  os << "</svg>\n";
-  return os.str();
+  return detail::renderSvg(
+      {panel}, "Mean-plus-margin planner (" + use.front()->predictor + " means), " + scene);
 }
 
 }  // namespace covnav::scenarios
