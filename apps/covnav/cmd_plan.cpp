@@ -7,6 +7,7 @@
 #include "cli_common.h"
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
+#include "covnav/planner/plan_types.h"
 #include "covnav/prediction/folders.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/scenarios/plan_once.h"

@@ -25,8 +25,8 @@
 #include "covnav/planner/appearance_map.h"
 #include "covnav/planner/crowd_risk.h"
 #include "covnav/planner/goal_distance.h"
+#include "covnav/planner/plan_types.h"
 #include "covnav/planner/planning_world.h"
-#include "covnav/planner/risk_aware_planner.h"
 #include "covnav/planner/robot_model.h"
 
 namespace covnav::planner::detail {

@@ -1,6 +1,6 @@
 #include <nlohmann/json.hpp>
 
-#include "covnav/planner/risk_aware_planner.h"
+#include "covnav/planner/plan_types.h"
 
 namespace covnav::planner {
 

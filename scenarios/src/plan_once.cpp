@@ -10,6 +10,7 @@
 
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
+#include "covnav/planner/risk_aware_planner.h"
 #include "covnav/prediction/dataset.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/resampling.h"

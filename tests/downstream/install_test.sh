@@ -46,7 +46,7 @@ lap "build it"
 for target in downstream embedding_example data_only; do
   depfile=$(find "$work/build" -path "*/$target.dir/*" -name '*.cpp.o.d' | head -1)
   [[ -s $depfile ]] || fail "no dependency file of $target to check the included headers"
-  grep -q 'covnav/planner/risk_aware_planner.h' "$depfile" || fail "$target's depfile lists no covnav header"
+  grep -q "$prefix/include/covnav/planner/plan_types.h" "$depfile" || fail "$target's depfile lists no covnav header from the install prefix"
   if grep -iE 'torch|/ATen/|/c10/' "$depfile"; then fail "$target included a libtorch header"; fi
 done
 

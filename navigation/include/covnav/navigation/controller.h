@@ -8,8 +8,8 @@
 
 #include "covnav/core/predicted_trajectory.h"
 #include "covnav/planner/goal_distance.h"
+#include "covnav/planner/plan_types.h"
 #include "covnav/planner/planning_world.h"
-#include "covnav/planner/risk_aware_planner.h"
 #include "covnav/prediction/observation.h"
 
 namespace covnav::navigation {

@@ -5,7 +5,7 @@
 
 #include "covnav/core/predicted_trajectory.h"
 #include "covnav/core/scene.h"
-#include "covnav/planner/risk_aware_planner.h"
+#include "covnav/planner/plan_types.h"
 #include "covnav/prediction/observation.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/scenarios/scenario.h"

@@ -9,7 +9,7 @@
 #include "covnav/core/obstacles.h"
 #include "covnav/core/scene.h"
 #include "covnav/navigation/controller.h"
-#include "covnav/planner/risk_aware_planner.h"
+#include "covnav/planner/plan_types.h"
 
 namespace covnav::scenarios {
 
