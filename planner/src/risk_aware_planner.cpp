@@ -574,6 +574,199 @@ double trajectoryCost(const std::vector<RobotState>& trajectory,
                       (trajectory.back().position() - goal.position_m).norm(), options);
 }
 
+namespace {
+
+/// Throws covnav::Error for options that do not validate and for a goal without a finite
+/// position and a tolerance > 0.
+void checkRequest(const PlannerOptions& options, const PlanGoal& goal) {
+  const std::string problem_text = options.validate();
+  if (!problem_text.empty()) throw Error("planner options: " + problem_text);
+  if (!goal.position_m.allFinite() || !(goal.tolerance_m > 0.0) || !std::isfinite(goal.tolerance_m))
+    throw Error("planner: the goal needs a finite position and a tolerance > 0");
+}
+
+/// The geodesic cost-to-go for (world, goal), built once and kept in *cache for the plans that
+/// follow (a receding-horizon loop plans to one goal many times). Its clearance is the robot's
+/// disc with the sub-step inflation of the static check (docs/planner.md).
+const GoalDistance* cachedGoalDistance(const PlanningWorld& world, const PlanGoal& goal,
+                                       const PlannerOptions& options,
+                                       std::shared_ptr<const GoalDistance>* cache) {
+  const double clearance =
+      options.robot.radius_m + 0.5 * options.robot.max_speed_mps * options.integration_step_s;
+  if (!*cache || !(*cache)->builtFor(world, goal.position_m, clearance))
+    *cache = std::make_shared<const GoalDistance>(world, goal.position_m, clearance);
+  return cache->get();
+}
+
+/// Empty when the robot's disc at the start is inside the map and clear of the static
+/// obstacles, else what is wrong.
+std::string startProblem(const PlanningWorld& world, const RobotState& start, double radius_m) {
+  if (!world.inBounds(start.position())) return "the start is outside the map bounds";
+  if (world.world().inCollision(start.position(), radius_m))
+    return "the start is inside a static obstacle";
+  return {};
+}
+
+/// What plan()'s search step found.
+struct SearchOutcome {
+  Rollout found;
+  bool have_path = false;
+  double rollout_ms = 0.0;  ///< one exact rollout's cost, for the later steps' time budgets
+  std::vector<RobotControl> continuation;  ///< the previous plan's rest from this start
+};
+
+/// The search: the start itself when it already reaches the goal or the horizon; else the
+/// candidate library, then OMPL's planner until the iteration budget or the search's share of
+/// the deadline, the candidates' best winning when the tree found nothing better. Sets the
+/// result's iterations and search time, and kTimeout when set-up used the whole deadline.
+SearchOutcome search(const detail::Problem& problem, ob::Planner& planner,
+                     const ob::ProblemDefinition& pdef, const RobotState& start,
+                     const detail::FullState& start_full, const PlanResult* previous,
+                     PlanResult* result) {
+  const PlannerOptions& options = *problem.options;
+  const detail::BudgetClock& clock = *problem.clock;
+  const bool budget_mode = options.iterations > 0;
+  const double search_deadline_ms =
+      options.deadline_ms * (options.refine ? 1.0 - options.refine_fraction : 1.0);
+  SearchOutcome out;
+  if (reachedGoalOrHorizon(problem, start_full)) {
+    out.found = rollout(problem, start, {});
+    out.have_path = true;
+    return out;
+  }
+  if (!budget_mode && result->timings.setup_ms >= options.deadline_ms) {
+    result->status = PlanStatus::kTimeout;
+    return out;
+  }
+  const double candidates_start = clock.elapsedMs();
+  out.continuation = continuationControls(problem, start, previous);
+  Rollout candidate;
+  double candidate_cost = 0.0;
+  const bool have_candidate =
+      bestCandidate(problem, start, out.continuation, &candidate, &candidate_cost);
+  // One exact rollout's cost, for the refinement's time budget (19 or 20 were rolled out, 15
+  // more with the arc candidates).
+  const double rolled =
+      (out.continuation.empty() ? 19.0 : 20.0) + (options.arc_candidates_s > 0.0 ? 15.0 : 0.0);
+  out.rollout_ms = (clock.elapsedMs() - candidates_start) / rolled;
+  if (have_candidate && problem.first_solution_ms.load() < 0.0) {
+    problem.first_solution_ms.store(clock.elapsedMs());
+  }
+  std::size_t count = 0;
+  const double search_start = clock.elapsedMs();
+  ob::PlannerTerminationCondition ptc([&] {
+    ++count;
+    if (budget_mode) return count > options.iterations;
+    return clock.elapsedMs() >= search_deadline_ms;
+  });
+  planner.solve(ptc);
+  result->iterations = count > 0 ? count - 1 : 0;
+  result->timings.search_ms = clock.elapsedMs() - search_start;
+  if (pdef.hasSolution()) {
+    const auto* path = pdef.getSolutionPath()->as<oc::PathControl>();
+    out.found = rollout(problem, start, stepControls(*path, options.propagation_step_s));
+    out.have_path =
+        out.found.valid && out.found.states.size() > 1 && cutToPassiveSafety(problem, &out.found);
+  }
+  // The candidate library's best wins when the tree found nothing better (or only an
+  // approximate path).
+  if (have_candidate) {
+    const double tree_cost = out.have_path ? rolloutCost(problem, out.found) : 0.0;
+    if (!out.have_path || !out.found.reaches || candidate_cost < tree_cost) {
+      out.found = candidate;
+      out.have_path = true;
+    }
+  }
+  return out;
+}
+
+/// No trajectory within delta: braking, or, when braking is over delta too, the manoeuvre of
+/// least risk (not on a timeout; under a deadline, as many of its 48 or 49 rollouts as the time
+/// left holds: until session 14 none unless all fitted, braking into the flow's way).
+void fallBack(const detail::Problem& problem, const RobotState& start,
+              const SearchOutcome& searched, PlanResult* result) {
+  const PlannerOptions& options = *problem.options;
+  const detail::BudgetClock& clock = *problem.clock;
+  const bool budget_mode = options.iterations > 0;
+  Rollout fallback = brakingRollout(problem, start);
+  bool escape = false;
+  const auto time_for_one = [&] {
+    return budget_mode || clock.elapsedMs() + searched.rollout_ms < options.deadline_ms;
+  };
+  if (!fallback.valid && result->status != PlanStatus::kTimeout) {
+    Rollout least;
+    // A braking that hits a wall loses to any manoeuvre clear of it (its risk sum stops
+    // growing where it is blocked, so the sums do not compare).
+    if (leastRiskEscape(problem, start, searched.continuation, &least, time_for_one) &&
+        (!fallback.static_ok || rolloutRiskSum(least) < rolloutRiskSum(fallback))) {
+      fallback = least;
+      escape = true;
+    }
+  }
+  fillResult(problem, fallback, result);
+  result->trajectory_before_refinement = result->trajectory;
+  result->cost_before_refinement = result->cost_after;
+  if (result->status != PlanStatus::kTimeout) {
+    result->status = fallback.valid ? PlanStatus::kFallback : PlanStatus::kInfeasible;
+  }
+  std::ostringstream os;
+  os << "no trajectory within delta " << options.delta << " found in "
+     << (budget_mode ? std::to_string(result->iterations) + " iterations"
+                     : std::to_string(static_cast<int>(options.deadline_ms)) + " ms")
+     << (escape ? "; braking is over delta too: the least-risk escape returned (risk bound "
+                : "; braking trajectory returned (risk bound ")
+     << result->risk_joint << ")";
+  result->message = os.str();
+}
+
+/// The Ceres refinement of the found controls, within the deadline's rest: backtracking along
+/// the change (the full step, then half and a quarter of it), each re-propagated and re-checked
+/// exactly; the first valid and cheaper one that keeps the status and brakes clear is kept.
+void refine(const detail::Problem& problem, const RobotState& start, const Rollout& found,
+            double rollout_ms, PlanResult* result) {
+  const PlannerOptions& options = *problem.options;
+  const detail::BudgetClock& clock = *problem.clock;
+  const bool budget_mode = options.iterations > 0;
+  const double refine_start = clock.elapsedMs();
+  detail::RefineRequest request;
+  request.options = &options;
+  request.world = problem.world;
+  request.risk = problem.risk;
+  request.goal = problem.goal;
+  request.start = start;
+  request.controls = found.controls;
+  // Keep time for two exact re-checks after Ceres (its time limit is checked only between
+  // iterations, so it also gets a margin of one rollout).
+  const double left_ms = options.deadline_ms - clock.elapsedMs() - 3.0 * rollout_ms - 0.5;
+  request.max_seconds = budget_mode ? 0.0 : std::max(1e-4, left_ms / 1000.0);
+  request.clock = &clock;
+  if (budget_mode || left_ms > 2.0) {
+    const std::vector<RobotControl> refined = detail::refineControls(request);
+    for (double alpha : {1.0, 0.5, 0.25}) {
+      // Each trial is one exact rollout: none that would end past the deadline.
+      if (!budget_mode && clock.elapsedMs() + rollout_ms >= options.deadline_ms) break;
+      std::vector<RobotControl> trial(refined.size());
+      for (std::size_t k = 0; k < refined.size(); ++k) {
+        trial[k] = {found.controls[k].u0 + alpha * (refined[k].u0 - found.controls[k].u0),
+                    found.controls[k].u1 + alpha * (refined[k].u1 - found.controls[k].u1)};
+      }
+      const Rollout again = rollout(problem, start, trial);
+      const double cost = rolloutCost(problem, again);
+      const bool as_good_status = again.reaches || !found.reaches;
+      if (again.valid && as_good_status && cost < result->cost_after &&
+          brakesClear(problem, again.states.back().robot)) {
+        fillResult(problem, again, result);
+        result->refined = true;
+        result->status = again.reaches ? PlanStatus::kSolved : PlanStatus::kApproximate;
+        break;
+      }
+    }
+  }
+  result->timings.refine_ms = clock.elapsedMs() - refine_start;
+}
+
+}  // namespace
+
 PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
                                   const std::vector<core::PredictedTrajectory>& predictions,
                                   const PlanningWorld& world, const PlannerOptions& options_in,
@@ -581,14 +774,13 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
                                   const AppearanceMap* appearances) const {
   const detail::BudgetClock clock(options_in.cpu_time_budget);
   const auto wall_start = std::chrono::steady_clock::now();
-  auto wallMs = [&] {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start)
-        .count();
+  auto finish = [&](PlanResult* r) {
+    r->timings.total_ms = clock.elapsedMs();
+    r->timings.wall_total_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start)
+            .count();
   };
-  const std::string problem_text = options_in.validate();
-  if (!problem_text.empty()) throw Error("planner options: " + problem_text);
-  if (!goal.position_m.allFinite() || !(goal.tolerance_m > 0.0) || !std::isfinite(goal.tolerance_m))
-    throw Error("planner: the goal needs a finite position and a tolerance > 0");
+  checkRequest(options_in, goal);
   PlannerOptions options = options_in;
   options.risk.robot_radius_m = options.robot.radius_m;  // one robot radius everywhere
   detail::initOmplOnce(options.seed);
@@ -601,16 +793,8 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
 
   detail::Problem problem(options, world, crowd, goal, start.t_s, clock);
   if (appearances != nullptr && !appearances->empty()) problem.appearances = appearances;
-  if (options.geodesic_cost_to_go) {
-    // Built once per (world, goal) and kept for the plans that follow (a receding-horizon loop
-    // plans to one goal many times).
-    // The robot's disc with the sub-step inflation of the static check (docs/planner.md).
-    const double clearance =
-        options.robot.radius_m + 0.5 * options.robot.max_speed_mps * options.integration_step_s;
-    if (!goal_distance_ || !goal_distance_->builtFor(world, goal.position_m, clearance))
-      goal_distance_ = std::make_shared<const GoalDistance>(world, goal.position_m, clearance);
-    problem.goal_distance = goal_distance_.get();
-  }
+  if (options.geodesic_cost_to_go)
+    problem.goal_distance = cachedGoalDistance(world, goal, options, &goal_distance_);
   if (!start.finite()) {
     result.status = PlanStatus::kInvalidStart;
     result.message = "the start state is not finite";
@@ -622,24 +806,18 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
        << start.t_s << " s plus one step: predict again from newer observations";
     throw Error(os.str());
   }
-  detail::FullState start_full;
-  start_full.robot = start;
-  if (!world.inBounds(start.position()) ||
-      world.world().inCollision(start.position(), options.robot.radius_m)) {
+  if (const std::string where = startProblem(world, start, options.robot.radius_m);
+      !where.empty()) {
     result.status = PlanStatus::kInvalidStart;
-    result.message = world.inBounds(start.position()) ? "the start is inside a static obstacle"
-                                                      : "the start is outside the map bounds";
+    result.message = where;
     result.trajectory = {start};
     result.trajectory_before_refinement = result.trajectory;
     result.timings.total_ms = clock.elapsedMs();
     return result;
   }
+  detail::FullState start_full;
+  start_full.robot = start;
 
-  const bool budget_mode = options.iterations > 0;
-  const double search_deadline_ms =
-      options.deadline_ms * (options.refine ? 1.0 - options.refine_fraction : 1.0);
-
-  // ---- OMPL set-up ---------------------------------------------------------------------------
   const oc::SpaceInformationPtr si = detail::makeSpaceInformation(problem);
   const ob::ProblemDefinitionPtr pdef = detail::makeProblemDefinition(si, problem, start_full);
   ob::PlannerPtr planner = detail::makePlanner(options.algorithm, si, options);
@@ -647,148 +825,25 @@ PlanResult RiskAwarePlanner::plan(const RobotState& start, const PlanGoal& goal,
   planner->setup();
   result.timings.setup_ms = clock.elapsedMs();
 
-  // ---- search ---------------------------------------------------------------------------------
-  Rollout found;
-  bool have_path = false;
-  double candidate_cost = 0.0;
-  double rollout_ms = 0.0;
-  Rollout candidate;
-  std::vector<RobotControl> continuation;
-  if (reachedGoalOrHorizon(problem, start_full)) {
-    found = rollout(problem, start, {});
-    have_path = true;
-  } else if (!budget_mode && result.timings.setup_ms >= options.deadline_ms) {
-    result.status = PlanStatus::kTimeout;
-  } else {
-    const double candidates_start = clock.elapsedMs();
-    continuation = continuationControls(problem, start, previous);
-    const bool have_candidate =
-        bestCandidate(problem, start, continuation, &candidate, &candidate_cost);
-    // One exact rollout's cost, for the refinement's time budget (19 or 20 were rolled out, 15
-    // more with the arc candidates).
-    const double rolled =
-        (continuation.empty() ? 19.0 : 20.0) + (options.arc_candidates_s > 0.0 ? 15.0 : 0.0);
-    rollout_ms = (clock.elapsedMs() - candidates_start) / rolled;
-    if (have_candidate && problem.first_solution_ms.load() < 0.0) {
-      problem.first_solution_ms.store(clock.elapsedMs());
-    }
-    std::size_t count = 0;
-    const double search_start = clock.elapsedMs();
-    ob::PlannerTerminationCondition ptc([&] {
-      ++count;
-      if (budget_mode) return count > options.iterations;
-      return clock.elapsedMs() >= search_deadline_ms;
-    });
-    planner->solve(ptc);
-    result.iterations = count > 0 ? count - 1 : 0;
-    result.timings.search_ms = clock.elapsedMs() - search_start;
-    if (pdef->hasSolution()) {
-      const auto* path = pdef->getSolutionPath()->as<oc::PathControl>();
-      found = rollout(problem, start, stepControls(*path, options.propagation_step_s));
-      have_path = found.valid && found.states.size() > 1 && cutToPassiveSafety(problem, &found);
-    }
-    // The candidate library's best wins when the tree found nothing better (or only an
-    // approximate path).
-    if (have_candidate) {
-      const double tree_cost = have_path ? rolloutCost(problem, found) : 0.0;
-      if (!have_path || !found.reaches || candidate_cost < tree_cost) {
-        found = candidate;
-        have_path = true;
-      }
-    }
-  }
+  const SearchOutcome searched =
+      search(problem, *planner, *pdef, start, start_full, previous, &result);
   result.timings.first_solution_ms = problem.first_solution_ms.load();
-
-  if (!have_path) {
-    Rollout fallback = brakingRollout(problem, start);
-    bool escape = false;
-    // Braking over delta: the least-risk manoeuvre instead (it may be braking again). Not on a
-    // timeout; under a deadline, as many of its 48 or 49 rollouts as the time left holds (until
-    // session 14 none unless all fitted: braking into the flow's way).
-    const auto time_for_one = [&] {
-      return budget_mode || clock.elapsedMs() + rollout_ms < options.deadline_ms;
-    };
-    if (!fallback.valid && result.status != PlanStatus::kTimeout) {
-      Rollout least;
-      // A braking that hits a wall loses to any manoeuvre clear of it (its risk sum stops
-      // growing where it is blocked, so the sums do not compare).
-      if (leastRiskEscape(problem, start, continuation, &least, time_for_one) &&
-          (!fallback.static_ok || rolloutRiskSum(least) < rolloutRiskSum(fallback))) {
-        fallback = least;
-        escape = true;
-      }
-    }
-    fillResult(problem, fallback, &result);
-    result.trajectory_before_refinement = result.trajectory;
-    result.cost_before_refinement = result.cost_after;
-    if (result.status != PlanStatus::kTimeout) {
-      result.status = fallback.valid ? PlanStatus::kFallback : PlanStatus::kInfeasible;
-    }
-    std::ostringstream os;
-    os << "no trajectory within delta " << options.delta << " found in "
-       << (budget_mode ? std::to_string(result.iterations) + " iterations"
-                       : std::to_string(static_cast<int>(options.deadline_ms)) + " ms")
-       << (escape ? "; braking is over delta too: the least-risk escape returned (risk bound "
-                  : "; braking trajectory returned (risk bound ")
-       << result.risk_joint << ")";
-    result.message = os.str();
-    result.timings.total_ms = clock.elapsedMs();
-    result.timings.wall_total_ms = wallMs();
+  if (!searched.have_path) {
+    fallBack(problem, start, searched, &result);
+    finish(&result);
     return result;
   }
-
-  fillResult(problem, found, &result);
+  fillResult(problem, searched.found, &result);
   result.trajectory_before_refinement = result.trajectory;
   result.cost_before_refinement = result.cost_after;
-  result.status = found.reaches ? PlanStatus::kSolved : PlanStatus::kApproximate;
-
-  // ---- refinement -----------------------------------------------------------------------------
-  if (options.refine && !found.controls.empty()) {
-    const double refine_start = clock.elapsedMs();
-    detail::RefineRequest request;
-    request.options = &options;
-    request.world = &world;
-    request.risk = &crowd;
-    request.goal = goal;
-    request.start = start;
-    request.controls = found.controls;
-    // Keep time for two exact re-checks after Ceres (its time limit is checked only between
-    // iterations, so it also gets a margin of one rollout).
-    const double left_ms = options.deadline_ms - clock.elapsedMs() - 3.0 * rollout_ms - 0.5;
-    request.max_seconds = budget_mode ? 0.0 : std::max(1e-4, left_ms / 1000.0);
-    request.clock = &clock;
-    if (budget_mode || left_ms > 2.0) {
-      const std::vector<RobotControl> refined = detail::refineControls(request);
-      // Backtracking along the change: the full step, then half and a quarter of it, each
-      // re-propagated and re-checked exactly; the first valid and cheaper one is kept.
-      for (double alpha : {1.0, 0.5, 0.25}) {
-        // Each trial is one exact rollout: none that would end past the deadline.
-        if (!budget_mode && clock.elapsedMs() + rollout_ms >= options.deadline_ms) break;
-        std::vector<RobotControl> trial(refined.size());
-        for (std::size_t k = 0; k < refined.size(); ++k) {
-          trial[k] = {found.controls[k].u0 + alpha * (refined[k].u0 - found.controls[k].u0),
-                      found.controls[k].u1 + alpha * (refined[k].u1 - found.controls[k].u1)};
-        }
-        const Rollout again = rollout(problem, start, trial);
-        const double cost = rolloutCost(problem, again);
-        const bool as_good_status = again.reaches || !found.reaches;
-        if (again.valid && as_good_status && cost < result.cost_after &&
-            brakesClear(problem, again.states.back().robot)) {
-          fillResult(problem, again, &result);
-          result.refined = true;
-          result.status = again.reaches ? PlanStatus::kSolved : PlanStatus::kApproximate;
-          break;
-        }
-      }
-    }
-    result.timings.refine_ms = clock.elapsedMs() - refine_start;
-  }
+  result.status = searched.found.reaches ? PlanStatus::kSolved : PlanStatus::kApproximate;
+  if (options.refine && !searched.found.controls.empty())
+    refine(problem, start, searched.found, searched.rollout_ms, &result);
   std::ostringstream os;
   os << planStatusName(result.status) << ": risk bound " << result.risk_joint << " <= delta "
      << options.delta << (result.refined ? ", refined" : "");
   result.message = os.str();
-  result.timings.total_ms = clock.elapsedMs();
-  result.timings.wall_total_ms = wallMs();
+  finish(&result);
   return result;
 }
 
