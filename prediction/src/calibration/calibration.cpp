@@ -429,6 +429,297 @@ double roundUp(double v) {
   return std::ceil(v * e) / e;
 }
 
+/// `gsm`: the scale mixture fitted by EM on the calibration half, scored on the selection half.
+void calibrateGsm(const CalibrateOptions& o, const Half& cal, const Half& sel,
+                  const MetricsReport& base_sel, int H, CalibrationModel* model,
+                  std::ostringstream* summary_out) {
+  CalibrationModel& m = *model;
+  json& rep = m.report;
+  std::ostringstream& summary = *summary_out;
+  m.scales = o.scales;
+  const auto fit = fitGsm(cal.points, {}, H, o);
+  m.weights = fit.weights;
+  const json& fits = fit.fits;
+  const double nll_base = fit.nll_base, nll_fit = fit.nll_fit;
+  const double n_all = static_cast<double>(cal.points.size() * H);
+  rep["fit"] = fits;
+  rep["calibration_nll"] = {{"base", nll_base / n_all}, {"gsm", nll_fit / n_all}};
+  GsmPredictor gsm(o.base + "_gsm", sel.replay(), m);
+  std::vector<SampleScores> sel_scores;
+  const auto r = scoreOn(gsm, sel, &sel_scores);
+  rep["selection"] = metricsJson(r);
+  rep["selection_level_ks"] = levelKs(sel_scores, H);
+  GsmPredictor gsm_cal(o.base + "_gsm", cal.replay(), m);
+  std::vector<SampleScores> cal_scores;
+  scoreOn(gsm_cal, cal, &cal_scores);
+  rep["calibration_level_ks"] = levelKs(cal_scores, H);
+  const auto ks = rep["selection_level_ks"].get<std::vector<double>>();
+  summary << cal.points.size() << " calibration points, " << o.scales.size()
+          << " scales; calibration NLL " << num(nll_base / n_all) << " -> " << num(nll_fit / n_all)
+          << "; selection half HDR1/HDR3 " << pct(base_sel.hdr1) << "/" << pct(base_sel.hdr3)
+          << " -> " << pct(r.hdr1) << "/" << pct(r.hdr3) << " %, NLL " << num(base_sel.nll)
+          << " -> " << num(r.nll) << ", level KS max "
+          << num(*std::max_element(ks.begin(), ks.end()));
+}
+
+/// `conf`: split-conformal radii from one window per calibration pedestrian.
+void calibrateConf(const CalibrateOptions& o, const Half& cal, const Half& sel,
+                   const MetricsReport& base_sel, int H, CalibrationModel* model,
+                   std::ostringstream* summary_out) {
+  CalibrationModel& m = *model;
+  json& rep = m.report;
+  std::ostringstream& summary = *summary_out;
+  // One window per pedestrian (a seeded choice among its windows): scores of distinct
+  // pedestrians are exchangeable with a new pedestrian's; windows sliding with stride 1 are not.
+  std::map<std::pair<std::string, int>, std::vector<std::size_t>> by_ped;
+  for (std::size_t i = 0; i < cal.points.size(); ++i) {
+    by_ped[{cal.points[i].scene, cal.points[i].agent_id}].push_back(i);
+  }
+  std::mt19937_64 rng(o.seed);
+  m.scores.assign(H, {});
+  for (const auto& [key, idx] : by_ped) {
+    std::uniform_int_distribution<std::size_t> pick(0, idx.size() - 1);
+    const Point& p = cal.points[idx[pick(rng)]];
+    for (int k = 0; k < H; ++k) {
+      m.scores[k].push_back(roundUp(std::sqrt(p.steps[k].mahalanobisSq(p.truth[k]))));
+    }
+  }
+  for (auto& s : m.scores) std::sort(s.begin(), s.end());
+  const std::size_t n = by_ped.size();
+  rep["pedestrians"] = n;
+  rep["smallest_alpha"] = smallestConformalAlpha(n);
+  rep["alpha_requested"] = o.alpha;
+  // n scores support alpha >= 1 / (n + 1) only: a smaller request is raised to that, and the
+  // file says so (its set is then at the level 1 - 1 / (n + 1), the most the data allow).
+  m.alpha = std::max(o.alpha, smallestConformalAlpha(n));
+  ConformalPredictor conf(o.base + "_conf", sel.replay(), m, 0);
+  json radii = json::array();
+  for (int k = 0; k < H; ++k) radii.push_back(conf.radius(k));
+  rep["radius"] = radii;
+  const auto r = scoreOn(conf, sel);
+  rep["selection"] = metricsJson(r);
+  // Coverage of the conformal set itself (the ellipse at level 1 - alpha) on the selection
+  // half: all windows, and one window per pedestrian.
+  double inside = 0.0, count = 0.0;
+  for (const auto& p : sel.points) {
+    for (int k = 0; k < H; ++k) {
+      inside += std::sqrt(p.steps[k].mahalanobisSq(p.truth[k])) <= conf.radius(k);
+      count += 1;
+    }
+  }
+  rep["selection_set_coverage"] = inside / count;
+  summary << n << " calibration pedestrians (alpha >= " << num(smallestConformalAlpha(n), "%.4f")
+          << " supported" << (m.alpha > o.alpha ? ", so the requested alpha was raised to it" : "")
+          << "); set coverage at 1 - " << num(m.alpha, "%.4f") << " on the selection half "
+          << pct(inside / count) << " %; HDR1/HDR3 " << pct(r.hdr1) << "/" << pct(r.hdr3)
+          << " %, NLL " << num(base_sel.nll) << " -> " << num(r.nll);
+}
+
+/// One held-out scene of the ogsm selection: its selection windows, and a prior fitted on the
+/// calibration points of the other scenes.
+struct HeldOutFold {
+  std::string scene;
+  CalibrationModel prior;
+  std::vector<Window> windows;
+};
+
+/// The test walks a scene none of the gsm weights saw: emulated on the selection half. Per scene
+/// S of the selection half (in order of appearance, written to *scenes), the prior is the gsm
+/// fitted on the calibration half of the other scenes, and S's selection windows are walked
+/// online. A scene whose calibration half holds no other scene is left out.
+std::vector<HeldOutFold> heldOutFolds(const CalibrateOptions& o, const Half& cal, const Half& sel,
+                                      int H, const CalibrationModel& gsm_model,
+                                      std::vector<std::string>* scenes) {
+  scenes->clear();
+  for (const auto& w : sel.windows) {
+    if (std::find(scenes->begin(), scenes->end(), w.scene) == scenes->end()) {
+      scenes->push_back(w.scene);
+    }
+  }
+  std::vector<HeldOutFold> folds;
+  for (const auto& scene : *scenes) {
+    const auto other = [&](const Point& p) { return p.scene != scene; };
+    if (std::none_of(cal.points.begin(), cal.points.end(), other)) continue;
+    HeldOutFold f{scene, gsm_model, {}};
+    f.prior.weights = fitGsm(cal.points, other, H, o).weights;
+    for (const auto& w : sel.windows) {
+      if (w.scene == scene) f.windows.push_back(w);
+    }
+    folds.push_back(std::move(f));
+  }
+  if (folds.empty()) throw Error("calibrate ogsm: needs at least two scenes in the val part");
+  return folds;
+}
+
+/// The online NLL of a predictor walked over every fold (nats per target step), and per fold
+/// into *per_scene when given.
+double heldOutOnlineNll(const std::vector<HeldOutFold>& folds,
+                        const std::function<std::unique_ptr<Predictor>(const HeldOutFold&)>& make,
+                        json* per_scene) {
+  double total = 0.0, count = 0.0;
+  for (const auto& f : folds) {
+    auto p = make(f);
+    double s = 0.0, n = 0.0;
+    EvaluationOptions eo;
+    eo.progress = false;
+    visitPredictions(
+        *p, f.windows,
+        [&](const Window& w, std::size_t idx, const core::PredictedTrajectory& pred) {
+          const auto& y = w.future[idx].p_world;
+          for (std::size_t k = 0; k < pred.steps.size() && k < y.size(); ++k) {
+            s -= pred.steps[k].logPdf(y[k]);
+            n += 1;
+          }
+        },
+        eo);
+    if (per_scene) (*per_scene)[f.scene] = n > 0 ? s / n : 0.0;
+    total += s;
+    count += n;
+  }
+  return count > 0 ? total / count : 0.0;
+}
+
+/// The metrics of a predictor over every fold's windows pooled (100 bootstrap replicates).
+MetricsReport heldOutMetrics(
+    const std::vector<HeldOutFold>& folds,
+    const std::function<std::unique_ptr<Predictor>(const HeldOutFold&)>& make) {
+  std::vector<SampleScores> all;
+  for (const auto& f : folds) {
+    EvaluationOptions eo;
+    eo.progress = false;
+    auto p = make(f);
+    auto sc = scoreWindows(*p, f.windows, eo);
+    all.insert(all.end(), sc.begin(), sc.end());
+  }
+  return computeMetrics(all, MetricsOptions{100});
+}
+
+/// `ogsm`: the online scale mixture; its prior strength and forgetting chosen by the online NLL
+/// over held-out scenes of the selection half (each with a prior fitted without it).
+void calibrateOgsm(const CalibrateOptions& o, const Half& cal, const Half& sel,
+                   const MetricsReport& base_sel, int H, CalibrationModel* model,
+                   std::ostringstream* summary_out) {
+  CalibrationModel& m = *model;
+  json& rep = m.report;
+  std::ostringstream& summary = *summary_out;
+  const auto gsm_model = loadCalibrationModel(
+      calibrationModelPath(o.models_dir, o.base, "gsm", o.model_set), "gsm", o.base, o.model_set);
+  std::vector<std::string> scenes;
+  const std::vector<HeldOutFold> folds = heldOutFolds(o, cal, sel, H, gsm_model, &scenes);
+  const auto onlineNll =
+      [&](const std::function<std::unique_ptr<Predictor>(const HeldOutFold&)>& make,
+          json* per_scene) { return heldOutOnlineNll(folds, make, per_scene); };
+  const auto gsmOf = [&](const HeldOutFold& f) {
+    return std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), f.prior);
+  };
+  json static_scenes = json::object();
+  const double static_nll = onlineNll(
+      [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> { return gsmOf(f); }, &static_scenes);
+  json tried = json::array();
+  double best_nll = std::numeric_limits<double>::infinity();
+  for (double lambda : o.prior_strengths) {
+    for (double rho : o.forgettings) {
+      CalibrationModel trial = m;
+      trial.prior_strength = lambda;
+      trial.forgetting = rho;
+      json per_scene = json::object();
+      const double nll = onlineNll(
+          [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> {
+            return std::make_unique<OgsmPredictor>(o.base + "_ogsm", gsmOf(f), trial);
+          },
+          &per_scene);
+      tried.push_back({{"prior_strength", lambda},
+                       {"forgetting", rho},
+                       {"online_nll", nll},
+                       {"online_nll_per_scene", per_scene}});
+      if (nll < best_nll - 1e-9) {
+        best_nll = nll;
+        m.prior_strength = lambda;
+        m.forgetting = rho;
+      }
+    }
+  }
+  rep["held_out_scenes"] = scenes;
+  rep["candidates"] = tried;
+  rep["held_out_gsm_nll"] = {{"nll", static_nll}, {"per_scene", static_scenes}};
+  rep["held_out_ogsm_nll"] = best_nll;
+  // The chosen pair under the held-out protocol: coverage of the static and the online law.
+  const auto ho_gsm = heldOutMetrics(
+      folds, [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> { return gsmOf(f); });
+  const auto ho_ogsm =
+      heldOutMetrics(folds, [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> {
+        return std::make_unique<OgsmPredictor>(o.base + "_ogsm", gsmOf(f), m);
+      });
+  rep["held_out_gsm"] = metricsJson(ho_gsm);
+  rep["held_out_ogsm"] = metricsJson(ho_ogsm);
+  // The deployed predictor (prior: the gsm of every calibration point) on the selection half.
+  OgsmPredictor deployed(o.base + "_ogsm",
+                         std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), gsm_model),
+                         m);
+  const auto r = scoreOn(deployed, sel);
+  rep["selection"] = metricsJson(r);
+  rep["gsm_command"] = gsm_model.command;
+  summary << "prior strength " << m.prior_strength << ", forgetting " << m.forgetting << " of "
+          << tried.size() << " pairs; held-out scenes (" << folds.size() << ") online NLL gsm "
+          << num(static_nll) << " -> ogsm " << num(best_nll) << ", HDR1/HDR3 " << pct(ho_gsm.hdr1)
+          << "/" << pct(ho_gsm.hdr3) << " -> " << pct(ho_ogsm.hdr1) << "/" << pct(ho_ogsm.hdr3)
+          << " %; selection HDR1/HDR3 " << pct(r.hdr1) << "/" << pct(r.hdr3) << " %, NLL "
+          << num(base_sel.nll) << " -> " << num(r.nll);
+}
+
+/// `aci`: adaptive conformal inference on the gsm; its step size chosen on the selection half.
+void calibrateAci(const CalibrateOptions& o, const Half& sel, const MetricsReport& base_sel,
+                  CalibrationModel* model, std::ostringstream* summary_out) {
+  CalibrationModel& m = *model;
+  json& rep = m.report;
+  std::ostringstream& summary = *summary_out;
+  const auto gsm_model = loadCalibrationModel(
+      calibrationModelPath(o.models_dir, o.base, "gsm", o.model_set), "gsm", o.base, o.model_set);
+  // The step size: among those whose online HDR_{1 - alpha} coverage on the selection half
+  // is within 0.5 point of 1 - alpha (the level ACI adapts), the lowest online NLL; if none
+  // is, the one closest to the level.
+  m.gamma = o.gammas.front();
+  json tried = json::array();
+  double best_nll = std::numeric_limits<double>::infinity(), best_gap = best_nll;
+  bool best_within = false;
+  MetricsReport best_r;
+  for (double gamma : o.gammas) {
+    CalibrationModel trial = m;
+    trial.gamma = gamma;
+    auto gsm = std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), gsm_model);
+    AciPredictor aci(o.base + "_aci", std::move(gsm), trial, 0);
+    EvaluationOptions eo;
+    eo.progress = false;
+    const auto scores = scoreWindows(aci, sel.windows, eo);
+    MetricsOptions mo;
+    mo.bootstrap_replicates = 100;
+    mo.coverage_levels = {1.0 - o.alpha};
+    const double level_cov = computeMetrics(scores, mo).coverage.front();
+    const auto r = computeMetrics(scores, MetricsOptions{100});
+    const double gap = std::abs(level_cov - (1.0 - o.alpha));
+    const bool within = gap <= 0.005;
+    tried.push_back(
+        {{"gamma", gamma}, {"level_coverage", 100 * level_cov}, {"selection", metricsJson(r)}});
+    const bool better = within ? (!best_within || r.nll < best_nll - 1e-9)
+                               : (!best_within && gap < best_gap - 1e-12);
+    if (better) {
+      best_within = within;
+      best_nll = r.nll;
+      best_gap = gap;
+      best_r = r;
+      m.gamma = gamma;
+    }
+  }
+  rep["gammas"] = tried;
+  rep["selection"] = metricsJson(best_r);
+  rep["gsm_command"] = gsm_model.command;
+  summary << "gamma " << m.gamma << " of " << o.gammas.size()
+          << (best_within ? " (lowest online NLL with the adapted level within 0.5 point)"
+                          : " (closest to the adapted level)")
+          << "; selection HDR1/HDR3 " << pct(best_r.hdr1) << "/" << pct(best_r.hdr3) << " %, NLL "
+          << num(base_sel.nll) << " -> " << num(best_r.nll);
+}
+
 }  // namespace
 
 }  // namespace detail
@@ -472,245 +763,14 @@ CalibrateReport calibrate(const CalibrateOptions& o) {
   auto base_sel = scoreOn(*sel_base, sel);
   rep["selection_base"] = metricsJson(base_sel);
 
-  if (o.method == "gsm") {
-    m.scales = o.scales;
-    const auto fit = fitGsm(cal.points, {}, H, o);
-    m.weights = fit.weights;
-    const json& fits = fit.fits;
-    const double nll_base = fit.nll_base, nll_fit = fit.nll_fit;
-    const double n_all = static_cast<double>(cal.points.size() * H);
-    rep["fit"] = fits;
-    rep["calibration_nll"] = {{"base", nll_base / n_all}, {"gsm", nll_fit / n_all}};
-    GsmPredictor gsm(o.base + "_gsm", sel.replay(), m);
-    std::vector<SampleScores> sel_scores;
-    const auto r = scoreOn(gsm, sel, &sel_scores);
-    rep["selection"] = metricsJson(r);
-    rep["selection_level_ks"] = levelKs(sel_scores, H);
-    GsmPredictor gsm_cal(o.base + "_gsm", cal.replay(), m);
-    std::vector<SampleScores> cal_scores;
-    scoreOn(gsm_cal, cal, &cal_scores);
-    rep["calibration_level_ks"] = levelKs(cal_scores, H);
-    const auto ks = rep["selection_level_ks"].get<std::vector<double>>();
-    summary << cal.points.size() << " calibration points, " << o.scales.size()
-            << " scales; calibration NLL " << num(nll_base / n_all) << " -> "
-            << num(nll_fit / n_all) << "; selection half HDR1/HDR3 " << pct(base_sel.hdr1) << "/"
-            << pct(base_sel.hdr3) << " -> " << pct(r.hdr1) << "/" << pct(r.hdr3) << " %, NLL "
-            << num(base_sel.nll) << " -> " << num(r.nll) << ", level KS max "
-            << num(*std::max_element(ks.begin(), ks.end()));
-  } else if (o.method == "conf") {
-    // One window per pedestrian (a seeded choice among its windows): scores of distinct
-    // pedestrians are exchangeable with a new pedestrian's; windows sliding with stride 1 are not.
-    std::map<std::pair<std::string, int>, std::vector<std::size_t>> by_ped;
-    for (std::size_t i = 0; i < cal.points.size(); ++i) {
-      by_ped[{cal.points[i].scene, cal.points[i].agent_id}].push_back(i);
-    }
-    std::mt19937_64 rng(o.seed);
-    m.scores.assign(H, {});
-    for (const auto& [key, idx] : by_ped) {
-      std::uniform_int_distribution<std::size_t> pick(0, idx.size() - 1);
-      const Point& p = cal.points[idx[pick(rng)]];
-      for (int k = 0; k < H; ++k) {
-        m.scores[k].push_back(roundUp(std::sqrt(p.steps[k].mahalanobisSq(p.truth[k]))));
-      }
-    }
-    for (auto& s : m.scores) std::sort(s.begin(), s.end());
-    const std::size_t n = by_ped.size();
-    rep["pedestrians"] = n;
-    rep["smallest_alpha"] = smallestConformalAlpha(n);
-    rep["alpha_requested"] = o.alpha;
-    // n scores support alpha >= 1 / (n + 1) only: a smaller request is raised to that, and the
-    // file says so (its set is then at the level 1 - 1 / (n + 1), the most the data allow).
-    m.alpha = std::max(o.alpha, smallestConformalAlpha(n));
-    ConformalPredictor conf(o.base + "_conf", sel.replay(), m, 0);
-    json radii = json::array();
-    for (int k = 0; k < H; ++k) radii.push_back(conf.radius(k));
-    rep["radius"] = radii;
-    const auto r = scoreOn(conf, sel);
-    rep["selection"] = metricsJson(r);
-    // Coverage of the conformal set itself (the ellipse at level 1 - alpha) on the selection
-    // half: all windows, and one window per pedestrian.
-    double inside = 0.0, count = 0.0;
-    for (const auto& p : sel.points) {
-      for (int k = 0; k < H; ++k) {
-        inside += std::sqrt(p.steps[k].mahalanobisSq(p.truth[k])) <= conf.radius(k);
-        count += 1;
-      }
-    }
-    rep["selection_set_coverage"] = inside / count;
-    summary << n << " calibration pedestrians (alpha >= " << num(smallestConformalAlpha(n), "%.4f")
-            << " supported"
-            << (m.alpha > o.alpha ? ", so the requested alpha was raised to it" : "")
-            << "); set coverage at 1 - " << num(m.alpha, "%.4f") << " on the selection half "
-            << pct(inside / count) << " %; HDR1/HDR3 " << pct(r.hdr1) << "/" << pct(r.hdr3)
-            << " %, NLL " << num(base_sel.nll) << " -> " << num(r.nll);
-  } else if (o.method == "ogsm") {
-    const auto gsm_model = loadCalibrationModel(
-        calibrationModelPath(o.models_dir, o.base, "gsm", o.model_set), "gsm", o.base, o.model_set);
-    // The test walks a scene none of the gsm weights saw: emulate that on the selection half.
-    // Per scene S of the selection half, the prior is the gsm fitted on the calibration half of
-    // the other scenes, and S's selection windows are walked online (visitPredictions).
-    std::vector<std::string> scenes;
-    for (const auto& w : sel.windows) {
-      if (std::find(scenes.begin(), scenes.end(), w.scene) == scenes.end()) {
-        scenes.push_back(w.scene);
-      }
-    }
-    struct Fold {
-      std::string scene;
-      CalibrationModel prior;
-      std::vector<Window> windows;
-    };
-    std::vector<Fold> folds;
-    for (const auto& scene : scenes) {
-      const auto other = [&](const Point& p) { return p.scene != scene; };
-      if (std::none_of(cal.points.begin(), cal.points.end(), other)) continue;
-      Fold f{scene, gsm_model, {}};
-      f.prior.weights = fitGsm(cal.points, other, H, o).weights;
-      for (const auto& w : sel.windows) {
-        if (w.scene == scene) f.windows.push_back(w);
-      }
-      folds.push_back(std::move(f));
-    }
-    if (folds.empty()) throw Error("calibrate ogsm: needs at least two scenes in the val part");
-    // Online NLL of a predictor walked over every fold (nats per target step), and per fold.
-    auto onlineNll = [&](const std::function<std::unique_ptr<Predictor>(const Fold&)>& make,
-                         json* per_scene) {
-      double total = 0.0, count = 0.0;
-      for (const auto& f : folds) {
-        auto p = make(f);
-        double s = 0.0, n = 0.0;
-        EvaluationOptions eo;
-        eo.progress = false;
-        visitPredictions(
-            *p, f.windows,
-            [&](const Window& w, std::size_t idx, const core::PredictedTrajectory& pred) {
-              const auto& y = w.future[idx].p_world;
-              for (std::size_t k = 0; k < pred.steps.size() && k < y.size(); ++k) {
-                s -= pred.steps[k].logPdf(y[k]);
-                n += 1;
-              }
-            },
-            eo);
-        if (per_scene) (*per_scene)[f.scene] = n > 0 ? s / n : 0.0;
-        total += s;
-        count += n;
-      }
-      return count > 0 ? total / count : 0.0;
-    };
-    const auto gsmOf = [&](const Fold& f) {
-      return std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), f.prior);
-    };
-    json static_scenes = json::object();
-    const double static_nll = onlineNll(
-        [&](const Fold& f) -> std::unique_ptr<Predictor> { return gsmOf(f); }, &static_scenes);
-    json tried = json::array();
-    double best_nll = std::numeric_limits<double>::infinity();
-    for (double lambda : o.prior_strengths) {
-      for (double rho : o.forgettings) {
-        CalibrationModel trial = m;
-        trial.prior_strength = lambda;
-        trial.forgetting = rho;
-        json per_scene = json::object();
-        const double nll = onlineNll(
-            [&](const Fold& f) -> std::unique_ptr<Predictor> {
-              return std::make_unique<OgsmPredictor>(o.base + "_ogsm", gsmOf(f), trial);
-            },
-            &per_scene);
-        tried.push_back({{"prior_strength", lambda},
-                         {"forgetting", rho},
-                         {"online_nll", nll},
-                         {"online_nll_per_scene", per_scene}});
-        if (nll < best_nll - 1e-9) {
-          best_nll = nll;
-          m.prior_strength = lambda;
-          m.forgetting = rho;
-        }
-      }
-    }
-    rep["held_out_scenes"] = scenes;
-    rep["candidates"] = tried;
-    rep["held_out_gsm_nll"] = {{"nll", static_nll}, {"per_scene", static_scenes}};
-    rep["held_out_ogsm_nll"] = best_nll;
-    // The chosen pair under the held-out protocol: coverage of the static and the online law.
-    auto heldOutScores = [&](bool online) {
-      std::vector<SampleScores> all;
-      for (const auto& f : folds) {
-        EvaluationOptions eo;
-        eo.progress = false;
-        std::unique_ptr<Predictor> p;
-        if (online) {
-          p = std::make_unique<OgsmPredictor>(o.base + "_ogsm", gsmOf(f), m);
-        } else {
-          p = gsmOf(f);
-        }
-        auto sc = scoreWindows(*p, f.windows, eo);
-        all.insert(all.end(), sc.begin(), sc.end());
-      }
-      return computeMetrics(all, MetricsOptions{100});
-    };
-    const auto ho_gsm = heldOutScores(false), ho_ogsm = heldOutScores(true);
-    rep["held_out_gsm"] = metricsJson(ho_gsm);
-    rep["held_out_ogsm"] = metricsJson(ho_ogsm);
-    // The deployed predictor (prior: the gsm of every calibration point) on the selection half.
-    OgsmPredictor deployed(o.base + "_ogsm",
-                           std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), gsm_model),
-                           m);
-    const auto r = scoreOn(deployed, sel);
-    rep["selection"] = metricsJson(r);
-    rep["gsm_command"] = gsm_model.command;
-    summary << "prior strength " << m.prior_strength << ", forgetting " << m.forgetting << " of "
-            << tried.size() << " pairs; held-out scenes (" << folds.size() << ") online NLL gsm "
-            << num(static_nll) << " -> ogsm " << num(best_nll) << ", HDR1/HDR3 " << pct(ho_gsm.hdr1)
-            << "/" << pct(ho_gsm.hdr3) << " -> " << pct(ho_ogsm.hdr1) << "/" << pct(ho_ogsm.hdr3)
-            << " %; selection HDR1/HDR3 " << pct(r.hdr1) << "/" << pct(r.hdr3) << " %, NLL "
-            << num(base_sel.nll) << " -> " << num(r.nll);
-  } else {  // aci
-    const auto gsm_model = loadCalibrationModel(
-        calibrationModelPath(o.models_dir, o.base, "gsm", o.model_set), "gsm", o.base, o.model_set);
-    // The step size: among those whose online HDR_{1 - alpha} coverage on the selection half
-    // is within 0.5 point of 1 - alpha (the level ACI adapts), the lowest online NLL; if none
-    // is, the one closest to the level.
-    m.gamma = o.gammas.front();
-    json tried = json::array();
-    double best_nll = std::numeric_limits<double>::infinity(), best_gap = best_nll;
-    bool best_within = false;
-    MetricsReport best_r;
-    for (double gamma : o.gammas) {
-      CalibrationModel trial = m;
-      trial.gamma = gamma;
-      auto gsm = std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), gsm_model);
-      AciPredictor aci(o.base + "_aci", std::move(gsm), trial, 0);
-      EvaluationOptions eo;
-      eo.progress = false;
-      const auto scores = scoreWindows(aci, sel.windows, eo);
-      MetricsOptions mo;
-      mo.bootstrap_replicates = 100;
-      mo.coverage_levels = {1.0 - o.alpha};
-      const double level_cov = computeMetrics(scores, mo).coverage.front();
-      const auto r = computeMetrics(scores, MetricsOptions{100});
-      const double gap = std::abs(level_cov - (1.0 - o.alpha));
-      const bool within = gap <= 0.005;
-      tried.push_back(
-          {{"gamma", gamma}, {"level_coverage", 100 * level_cov}, {"selection", metricsJson(r)}});
-      const bool better = within ? (!best_within || r.nll < best_nll - 1e-9)
-                                 : (!best_within && gap < best_gap - 1e-12);
-      if (better) {
-        best_within = within;
-        best_nll = r.nll;
-        best_gap = gap;
-        best_r = r;
-        m.gamma = gamma;
-      }
-    }
-    rep["gammas"] = tried;
-    rep["selection"] = metricsJson(best_r);
-    rep["gsm_command"] = gsm_model.command;
-    summary << "gamma " << m.gamma << " of " << o.gammas.size()
-            << (best_within ? " (lowest online NLL with the adapted level within 0.5 point)"
-                            : " (closest to the adapted level)")
-            << "; selection HDR1/HDR3 " << pct(best_r.hdr1) << "/" << pct(best_r.hdr3) << " %, NLL "
-            << num(base_sel.nll) << " -> " << num(best_r.nll);
-  }
+  if (o.method == "gsm")
+    calibrateGsm(o, cal, sel, base_sel, H, &m, &summary);
+  else if (o.method == "conf")
+    calibrateConf(o, cal, sel, base_sel, H, &m, &summary);
+  else if (o.method == "ogsm")
+    calibrateOgsm(o, cal, sel, base_sel, H, &m, &summary);
+  else  // aci
+    calibrateAci(o, sel, base_sel, &m, &summary);
   const std::string path = calibrationModelPath(o.models_dir, o.base, o.method, o.model_set);
   saveCalibrationModel(m, path);
   CalibrateReport out;
