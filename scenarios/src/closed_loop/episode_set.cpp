@@ -176,75 +176,62 @@ std::string fmt(double x, int digits = 2) {
   return os.str();
 }
 
-}  // namespace
-
-EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root,
-                              const EpisodeSetOptions& o) {
-  const std::string problem = o.validate();
-  if (!problem.empty()) throw Error("episode set: " + problem);
-  EpisodeSet out;
-  Scenario s = base;
-  const bool recorded = s.crowd.kind == CrowdSource::Kind::kRecorded;
-  if (recorded) {
-    s.crowd.first_frame = std::numeric_limits<std::int64_t>::min();
-    s.crowd.last_frame = std::numeric_limits<std::int64_t>::max();
-  } else {
-    s.crowd.duration_s = o.synthetic_duration_s;
-  }
-  s.model_set = defaultModelSet(s);
-  const core::Scene crowd = loadCrowd(s, recorded ? data_root : std::string());
-  out.crowd_start_s = std::numeric_limits<double>::infinity();
-  out.crowd_end_s = -std::numeric_limits<double>::infinity();
+/// Never-entered patches of the recording (at least o.min_obstacle_cells cells of g) as boxes
+/// added to s's obstacles; counted in out.
+void addNeverEnteredObstacles(const Grid& g, const core::Scene& crowd, const EpisodeSetOptions& o,
+                              Scenario* s, EpisodeSet* out) {
+  // Never-entered cells become obstacles.
+  std::vector<char> visited(static_cast<std::size_t>(g.nx) * g.ny, 0);
   for (const auto& a : crowd.agents) {
-    if (a.empty()) continue;
-    out.crowd_start_s = std::min(out.crowd_start_s, a.t_s.front());
-    out.crowd_end_s = std::max(out.crowd_end_s, a.t_s.back());
+    if (a.size() == 1) markSegment(g, a.p_world[0], a.p_world[0], o.body_radius_m, &visited);
+    for (std::size_t k = 1; k < a.size(); ++k)
+      markSegment(g, a.p_world[k - 1], a.p_world[k], o.body_radius_m, &visited);
   }
-  if (!(out.crowd_end_s > out.crowd_start_s)) throw Error("episode set: the crowd is empty");
-
-  Grid g{s.lo_m, o.cell_m, static_cast<int>(std::ceil((s.hi_m.x() - s.lo_m.x()) / o.cell_m)),
-         static_cast<int>(std::ceil((s.hi_m.y() - s.lo_m.y()) / o.cell_m))};
-  if (recorded) {
-    // Never-entered cells become obstacles.
-    std::vector<char> visited(static_cast<std::size_t>(g.nx) * g.ny, 0);
-    for (const auto& a : crowd.agents) {
-      if (a.size() == 1) markSegment(g, a.p_world[0], a.p_world[0], o.body_radius_m, &visited);
-      for (std::size_t k = 1; k < a.size(); ++k)
-        markSegment(g, a.p_world[k - 1], a.p_world[k], o.body_radius_m, &visited);
-    }
-    std::vector<char> obstacle(visited.size(), 0), seen(visited.size(), 0);
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) {
-        if (visited[g.at(i, j)] || seen[g.at(i, j)]) continue;
-        std::vector<std::size_t> patch;
-        std::deque<std::pair<int, int>> q{{i, j}};
-        seen[g.at(i, j)] = 1;
-        while (!q.empty()) {
-          const auto [ci, cj] = q.front();
-          q.pop_front();
-          patch.push_back(g.at(ci, cj));
-          const int di[] = {1, -1, 0, 0}, dj[] = {0, 0, 1, -1};
-          for (int d = 0; d < 4; ++d) {
-            const int ni = ci + di[d], nj = cj + dj[d];
-            if (ni < 0 || nj < 0 || ni >= g.nx || nj >= g.ny) continue;
-            const std::size_t id = g.at(ni, nj);
-            if (visited[id] || seen[id]) continue;
-            seen[id] = 1;
-            q.push_back({ni, nj});
-          }
-        }
-        if (static_cast<int>(patch.size()) >= o.min_obstacle_cells) {
-          for (std::size_t id : patch) obstacle[id] = 1;
-          out.obstacle_cells += patch.size();
-        } else {
-          ++out.free_patches_kept;
+  std::vector<char> obstacle(visited.size(), 0), seen(visited.size(), 0);
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      if (visited[g.at(i, j)] || seen[g.at(i, j)]) continue;
+      std::vector<std::size_t> patch;
+      std::deque<std::pair<int, int>> q{{i, j}};
+      seen[g.at(i, j)] = 1;
+      while (!q.empty()) {
+        const auto [ci, cj] = q.front();
+        q.pop_front();
+        patch.push_back(g.at(ci, cj));
+        const int di[] = {1, -1, 0, 0}, dj[] = {0, 0, 1, -1};
+        for (int d = 0; d < 4; ++d) {
+          const int ni = ci + di[d], nj = cj + dj[d];
+          if (ni < 0 || nj < 0 || ni >= g.nx || nj >= g.ny) continue;
+          const std::size_t id = g.at(ni, nj);
+          if (visited[id] || seen[id]) continue;
+          seen[id] = 1;
+          q.push_back({ni, nj});
         }
       }
-    for (auto& b : cellsToBoxes(g, obstacle)) s.obstacles.push_back(std::move(b));
+      if (static_cast<int>(patch.size()) >= o.min_obstacle_cells) {
+        for (std::size_t id : patch) obstacle[id] = 1;
+        out->obstacle_cells += patch.size();
+      } else {
+        ++out->free_patches_kept;
+      }
+    }
+  for (auto& b : cellsToBoxes(g, obstacle)) s->obstacles.push_back(std::move(b));
+}
+
+/// The cells where the robot's centre is clear by its radius, labelled by 8-connected component
+/// (-1: not free): a start and a goal must share one.
+struct FreeComponents {
+  Grid g;
+  std::vector<int> label;
+  int of(const Eigen::Vector2d& p) const {
+    int i, j;
+    return g.cellOf(p, &i, &j) ? label[g.at(i, j)] : -1;
   }
-  const collision::StaticWorld world(s.obstacles);
+};
+
+FreeComponents freeComponents(const Grid& g, const Scenario& s,
+                              const collision::StaticWorld& world) {
   const double robot_r = s.robot.radius_m;
-  // Free cells for the robot (centre clear by its radius): connectivity of start and goal.
   std::vector<char> free_cell(static_cast<std::size_t>(g.nx) * g.ny, 0);
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
@@ -253,7 +240,8 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
                           c.y() > s.lo_m.y() + robot_r && c.y() < s.hi_m.y() - robot_r;
       free_cell[g.at(i, j)] = inside && !world.inCollision(c, robot_r) ? 1 : 0;
     }
-  std::vector<int> component(free_cell.size(), -1);
+  FreeComponents out{g, std::vector<int>(free_cell.size(), -1)};
+  std::vector<int>& component = out.label;
   {
     int label = 0;
     for (std::size_t start = 0; start < free_cell.size(); ++start) {
@@ -277,173 +265,203 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
       ++label;
     }
   }
-  auto componentOf = [&](const Eigen::Vector2d& p) {
-    int i, j;
-    return g.cellOf(p, &i, &j) ? component[g.at(i, j)] : -1;
-  };
-  out.flow_axis_rad =
-      flowAxis(crowd, Eigen::Vector2d::Zero(), std::numeric_limits<double>::infinity());
-  auto mapSummary = [&] {
-    std::ostringstream sm;
-    if (recorded)
-      sm << "Static obstacles: the " << out.obstacle_cells << " cells of " << fmt(o.cell_m, 2)
-         << " m that no pedestrian (a " << fmt(o.body_radius_m, 2)
-         << " m disc along each recorded track) entered in the whole recording, as boxes;\n"
-         << out.free_patches_kept << " never-entered patches of fewer than " << o.min_obstacle_cells
-         << " cells were left free. Predicted with the split-" << s.model_set
-         << " models (trained without this scene).\n";
-    else
-      sm << "Synthetic crowd simulated for " << fmt(o.synthetic_duration_s, 0)
-         << " s; the template's obstacles.\n";
-    return sm.str();
-  };
-  if (o.protocol == EpisodeProtocol::kReplace) {
-    // eth_crossing -> eth_replace
-    const std::string tail = "_crossing";
-    if (s.name.size() > tail.size() &&
-        s.name.compare(s.name.size() - tail.size(), tail.size(), tail) == 0)
-      s.name.resize(s.name.size() - tail.size());
-    s.name += "_replace";
-  }
-  if (o.development) s.name += "_dev";
-  auto cm = [](const Eigen::Vector2d& p) {
-    return Eigen::Vector2d(std::round(p.x() * 100.0) / 100.0, std::round(p.y() * 100.0) / 100.0);
-  };
+  return out;
+}
 
-  if (o.protocol == EpisodeProtocol::kReplace) {
-    // ---- replace a recorded pedestrian ----------------------------------------------------
-    const double v_max = s.robot.max_speed_mps;
-    const double robot_clear = s.robot.radius_m + 0.1;
-    std::vector<Episode> eligible;  // each replaces its Episode::replaces_agent
-    std::size_t short_walk = 0, off_map = 0, blocked = 0, crowded = 0, late = 0;
-    for (const auto& a : crowd.agents) {
-      if (a.size() < 2) {
-        ++short_walk;
-        continue;
-      }
-      ++out.attempts;
-      const Eigen::Vector2d p0 = cm(a.p_world.front()), p1 = cm(a.p_world.back());
-      const double len = (p1 - p0).norm();
-      if (len < o.replace_min_length_m) {
-        ++short_walk;
-        continue;
-      }
-      auto inside = [&](const Eigen::Vector2d& p) {
-        const double in = o.replace_edge_margin_m;
-        return p.x() > s.lo_m.x() + in && p.x() < s.hi_m.x() - in && p.y() > s.lo_m.y() + in &&
-               p.y() < s.hi_m.y() - in;
-      };
-      if (!inside(p0) || !inside(p1)) {
-        ++off_map;
-        continue;
-      }
-      const int ca = componentOf(p0);
-      if (world.inCollision(p0, robot_clear) || world.inCollision(p1, robot_clear) || ca < 0 ||
-          ca != componentOf(p1)) {
-        ++blocked;
-        continue;
-      }
-      const double t0 = std::round(a.t_s.front() * 100.0) / 100.0;
-      if (t0 + o.time_limit_factor * len / v_max > out.crowd_end_s) {
-        ++late;
-        continue;
-      }
-      bool clear = true;
-      for (const auto& b : crowd.agents) {
-        if (b.id == a.id || b.empty() || b.t_s.front() > t0 || b.t_s.back() < t0) continue;
-        if ((positionAt(b.t_s, b.p_world, t0) - p0).norm() < o.replace_start_clearance_m) {
-          clear = false;
-          break;
-        }
-      }
-      if (!clear) {
-        ++crowded;
-        continue;
-      }
-      Episode c;
-      c.start_m = p0;
-      c.goal_m = p1;
-      // The robot takes over the pedestrian's motion: their first recorded velocity (heading
-      // and speed, capped at the robot's), not a standing start among the people who entered
-      // with them.
-      const Eigen::Vector2d v0 = (a.p_world[1] - a.p_world[0]) / (a.t_s[1] - a.t_s[0]);
-      const bool moving = v0.norm() >= 0.1;
-      c.heading_rad =
-          moving ? std::atan2(v0.y(), v0.x()) : std::atan2(p1.y() - p0.y(), p1.x() - p0.x());
-      c.heading_rad = std::round(c.heading_rad * 1000.0) / 1000.0;
-      c.initial_speed_mps = moving ? std::round(std::min(v_max, v0.norm()) * 100.0) / 100.0 : 0.0;
-      c.start_time_s = t0;
-      c.replaces_agent = a.id;
-      eligible.push_back(c);
-    }
-    out.eligible = eligible.size();
-    // A seeded order (Fisher-Yates on the raw generator), then the evaluation set's first
-    // `episodes`, or the development set's next ones.
-    Uniform u{std::mt19937_64(o.seed)};
-    for (std::size_t i = eligible.size(); i > 1; --i) {
-      const auto j = static_cast<std::size_t>(u() * static_cast<double>(i));
-      std::swap(eligible[i - 1], eligible[std::min(j, i - 1)]);
-    }
-    const std::size_t first = o.development ? std::min(o.episodes, eligible.size()) : 0;
-    const std::size_t last = std::min(eligible.size(), first + o.episodes);
-    if (!o.development && last - first < o.episodes)
-      throw Error("episode set: only " + std::to_string(eligible.size()) + " pedestrians of " +
-                  s.name + " qualify for the replace protocol, fewer than the " +
-                  std::to_string(o.episodes) + " episodes asked for");
-    if (last <= first)
-      throw Error("episode set: no pedestrian of " + s.name +
-                  " is left for a development set after the evaluation set's " +
-                  std::to_string(o.episodes));
-    s.episodes.clear();
-    for (std::size_t k = first; k < last; ++k) s.episodes.push_back(eligible[k]);
-    std::stable_sort(s.episodes.begin(), s.episodes.end(), [](const Episode& a, const Episode& b) {
-      return a.start_time_s < b.start_time_s;
-    });
-    out.scenario = s;
-    std::ostringstream sm;
-    sm << s.episodes.size() << " closed-loop episodes (covnav scenarios generate --protocol replace"
-       << (o.development ? " --part development" : "") << ", seed " << o.seed
-       << "): the robot replaces a recorded pedestrian (start and goal: their first and last "
-          "recorded\npositions, start time: their first time, initial velocity: their first "
-          "recorded one, capped at the robot's speed; removed from the crowd). Of "
-       << crowd.agents.size() << " pedestrians " << eligible.size()
-       << " qualify; left out: " << short_walk << " walking less than "
-       << fmt(o.replace_min_length_m, 1) << " m, " << off_map << " with an end within "
-       << fmt(o.replace_edge_margin_m, 1) << " m of the map's edge,\n"
-       << blocked << " with an end in or beside a static obstacle or not connected, " << crowded
-       << " with another pedestrian within " << fmt(o.replace_start_clearance_m, 1)
-       << " m of the start, " << late << " whose time limit (" << fmt(o.time_limit_factor, 1)
-       << " x length / v_max) ends after the recording. "
-       << (o.development ? "The development set: the pedestrians after the evaluation set's " +
-                               std::to_string(o.episodes) + " in the seeded order.\n"
-                         : "The evaluation set: the first " + std::to_string(o.episodes) +
-                               " in the seeded order.\n");
-    sm << mapSummary();
-    out.summary = sm.str();
-    return out;
-  }
+/// A point rounded to centimetres, as the episode files hold it.
+Eigen::Vector2d centimetres(const Eigen::Vector2d& p) {
+  return Eigen::Vector2d(std::round(p.x() * 100.0) / 100.0, std::round(p.y() * 100.0) / 100.0);
+}
 
-  // Samples of every pedestrian (time, position), for picking where to cross.
-  struct Sample {
-    double t;
-    Eigen::Vector2d p;
-  };
+/// The summary's lines on the map: the never-entered obstacles, or the synthetic crowd.
+std::string mapSummary(bool recorded, const EpisodeSet& out, const EpisodeSetOptions& o,
+                       const Scenario& s) {
+  std::ostringstream sm;
+  if (recorded)
+    sm << "Static obstacles: the " << out.obstacle_cells << " cells of " << fmt(o.cell_m, 2)
+       << " m that no pedestrian (a " << fmt(o.body_radius_m, 2)
+       << " m disc along each recorded track) entered in the whole recording, as boxes;\n"
+       << out.free_patches_kept << " never-entered patches of fewer than " << o.min_obstacle_cells
+       << " cells were left free. Predicted with the split-" << s.model_set
+       << " models (trained without this scene).\n";
+  else
+    sm << "Synthetic crowd simulated for " << fmt(o.synthetic_duration_s, 0)
+       << " s; the template's obstacles.\n";
+  return sm.str();
+}
+
+/// Why pedestrians do not qualify for the replace protocol, counted.
+struct ReplaceLeftOut {
+  std::size_t short_walk = 0, off_map = 0, blocked = 0, crowded = 0, late = 0;
+};
+
+/// The replace protocol's candidates, one per qualifying recorded pedestrian, in the crowd's
+/// order; *attempts counts the pedestrians with two samples or more.
+std::vector<Episode> replacementCandidates(const core::Scene& crowd, const EpisodeSetOptions& o,
+                                           const Scenario& s, const collision::StaticWorld& world,
+                                           const FreeComponents& components, double crowd_end_s,
+                                           std::size_t* attempts, ReplaceLeftOut* left_out) {
+  const double v_max = s.robot.max_speed_mps;
+  const double robot_clear = s.robot.radius_m + 0.1;
+  std::vector<Episode> eligible;  // each replaces its Episode::replaces_agent
+  for (const auto& a : crowd.agents) {
+    if (a.size() < 2) {
+      ++left_out->short_walk;
+      continue;
+    }
+    ++*attempts;
+    const Eigen::Vector2d p0 = centimetres(a.p_world.front()), p1 = centimetres(a.p_world.back());
+    const double len = (p1 - p0).norm();
+    if (len < o.replace_min_length_m) {
+      ++left_out->short_walk;
+      continue;
+    }
+    auto inside = [&](const Eigen::Vector2d& p) {
+      const double in = o.replace_edge_margin_m;
+      return p.x() > s.lo_m.x() + in && p.x() < s.hi_m.x() - in && p.y() > s.lo_m.y() + in &&
+             p.y() < s.hi_m.y() - in;
+    };
+    if (!inside(p0) || !inside(p1)) {
+      ++left_out->off_map;
+      continue;
+    }
+    const int ca = components.of(p0);
+    if (world.inCollision(p0, robot_clear) || world.inCollision(p1, robot_clear) || ca < 0 ||
+        ca != components.of(p1)) {
+      ++left_out->blocked;
+      continue;
+    }
+    const double t0 = std::round(a.t_s.front() * 100.0) / 100.0;
+    if (t0 + o.time_limit_factor * len / v_max > crowd_end_s) {
+      ++left_out->late;
+      continue;
+    }
+    bool clear = true;
+    for (const auto& b : crowd.agents) {
+      if (b.id == a.id || b.empty() || b.t_s.front() > t0 || b.t_s.back() < t0) continue;
+      if ((positionAt(b.t_s, b.p_world, t0) - p0).norm() < o.replace_start_clearance_m) {
+        clear = false;
+        break;
+      }
+    }
+    if (!clear) {
+      ++left_out->crowded;
+      continue;
+    }
+    Episode c;
+    c.start_m = p0;
+    c.goal_m = p1;
+    // The robot takes over the pedestrian's motion: their first recorded velocity (heading
+    // and speed, capped at the robot's), not a standing start among the people who entered
+    // with them.
+    const Eigen::Vector2d v0 = (a.p_world[1] - a.p_world[0]) / (a.t_s[1] - a.t_s[0]);
+    const bool moving = v0.norm() >= 0.1;
+    c.heading_rad =
+        moving ? std::atan2(v0.y(), v0.x()) : std::atan2(p1.y() - p0.y(), p1.x() - p0.x());
+    c.heading_rad = std::round(c.heading_rad * 1000.0) / 1000.0;
+    c.initial_speed_mps = moving ? std::round(std::min(v_max, v0.norm()) * 100.0) / 100.0 : 0.0;
+    c.start_time_s = t0;
+    c.replaces_agent = a.id;
+    eligible.push_back(c);
+  }
+  return eligible;
+}
+
+/// A seeded order of the candidates (Fisher-Yates on the raw generator), then the evaluation
+/// set's first `episodes`, or the development set's next ones, into s's episodes by start time.
+void takeSeededShare(std::vector<Episode> eligible, const EpisodeSetOptions& o, Scenario* s) {
+  Uniform u{std::mt19937_64(o.seed)};
+  for (std::size_t i = eligible.size(); i > 1; --i) {
+    const auto j = static_cast<std::size_t>(u() * static_cast<double>(i));
+    std::swap(eligible[i - 1], eligible[std::min(j, i - 1)]);
+  }
+  const std::size_t first = o.development ? std::min(o.episodes, eligible.size()) : 0;
+  const std::size_t last = std::min(eligible.size(), first + o.episodes);
+  if (!o.development && last - first < o.episodes)
+    throw Error("episode set: only " + std::to_string(eligible.size()) + " pedestrians of " +
+                s->name + " qualify for the replace protocol, fewer than the " +
+                std::to_string(o.episodes) + " episodes asked for");
+  if (last <= first)
+    throw Error("episode set: no pedestrian of " + s->name +
+                " is left for a development set after the evaluation set's " +
+                std::to_string(o.episodes));
+  s->episodes.clear();
+  for (std::size_t k = first; k < last; ++k) s->episodes.push_back(eligible[k]);
+  std::stable_sort(s->episodes.begin(), s->episodes.end(), [](const Episode& a, const Episode& b) {
+    return a.start_time_s < b.start_time_s;
+  });
+}
+
+/// The replace protocol: the robot replaces a recorded pedestrian (their first and last
+/// positions, start time and first velocity); the eligible ones in a seeded order.
+void replaceEpisodes(const core::Scene& crowd, const EpisodeSetOptions& o,
+                     const collision::StaticWorld& world, const FreeComponents& components,
+                     bool recorded, Scenario* scenario, EpisodeSet* result) {
+  Scenario& s = *scenario;
+  EpisodeSet& out = *result;
+  ReplaceLeftOut left;
+  const std::vector<Episode> eligible =
+      replacementCandidates(crowd, o, s, world, components, out.crowd_end_s, &out.attempts, &left);
+  out.eligible = eligible.size();
+  takeSeededShare(eligible, o, &s);
+  out.scenario = s;
+  std::ostringstream sm;
+  sm << s.episodes.size() << " closed-loop episodes (covnav scenarios generate --protocol replace"
+     << (o.development ? " --part development" : "") << ", seed " << o.seed
+     << "): the robot replaces a recorded pedestrian (start and goal: their first and last "
+        "recorded\npositions, start time: their first time, initial velocity: their first "
+        "recorded one, capped at the robot's speed; removed from the crowd). Of "
+     << crowd.agents.size() << " pedestrians " << eligible.size()
+     << " qualify; left out: " << left.short_walk << " walking less than "
+     << fmt(o.replace_min_length_m, 1) << " m, " << left.off_map << " with an end within "
+     << fmt(o.replace_edge_margin_m, 1) << " m of the map's edge,\n"
+     << left.blocked << " with an end in or beside a static obstacle or not connected, "
+     << left.crowded << " with another pedestrian within " << fmt(o.replace_start_clearance_m, 1)
+     << " m of the start, " << left.late << " whose time limit (" << fmt(o.time_limit_factor, 1)
+     << " x length / v_max) ends after the recording. "
+     << (o.development ? "The development set: the pedestrians after the evaluation set's " +
+                             std::to_string(o.episodes) + " in the seeded order.\n"
+                       : "The evaluation set: the first " + std::to_string(o.episodes) +
+                             " in the seeded order.\n");
+  sm << mapSummary(recorded, out, o, s);
+  out.summary = sm.str();
+}
+
+/// A pedestrian's sample (time, position).
+struct Sample {
+  double t;
+  Eigen::Vector2d p;
+};
+
+/// Every pedestrian's samples by time, for picking where to cross.
+std::vector<Sample> samplesByTime(const core::Scene& crowd) {
   std::vector<Sample> samples;
   for (const auto& a : crowd.agents)
     for (std::size_t k = 0; k < a.size(); ++k) samples.push_back({a.t_s[k], a.p_world[k]});
   std::sort(samples.begin(), samples.end(),
             [](const Sample& a, const Sample& b) { return a.t < b.t; });
+  return samples;
+}
 
-  const double v_max = s.robot.max_speed_mps;
-  const double t_lo = out.crowd_start_s + o.history_s;
-  const double t_hi = out.crowd_end_s - o.time_limit_factor * o.max_length_m / v_max;
-  if (!(t_hi > t_lo))
-    throw Error("episode set: the crowd of " + s.name + " lasts " +
-                fmt(out.crowd_end_s - out.crowd_start_s, 1) +
-                " s, too short for episodes of the time limit");
-  Uniform u{std::mt19937_64(o.seed)};
-  auto tryEpisode = [&](double slot_lo, double slot_hi, Episode* e) {
-    ++out.attempts;
+/// The crossing protocol's draws of one episode, from one seeded generator.
+struct CrossingDraw {
+  const core::Scene& crowd;
+  const EpisodeSetOptions& o;
+  const Scenario& s;
+  const collision::StaticWorld& world;
+  const FreeComponents& components;
+  std::vector<Sample> samples;
+  double flow_axis_rad;
+  std::size_t* attempts;
+  Uniform u;
+
+  /// One try: a start time in [slot_lo, slot_hi), a point where someone walks soon after, a line
+  /// through it across the local flow, shortened until both ends are clear and connected; kept
+  /// when its start is clear and it meets enough pedestrians.
+  bool tryEpisode(double slot_lo, double slot_hi, Episode* e) {
+    const double robot_r = s.robot.radius_m;
+    const double v_max = s.robot.max_speed_mps;
+    ++*attempts;
     const double t = u.in(slot_lo, slot_hi);
     const double t_cross = o.max_length_m / (2.0 * v_max);
     // A pedestrian the robot would meet half-way: seen in [t + 1, t + t_cross + 3].
@@ -455,14 +473,14 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
     const std::size_t pick = static_cast<std::size_t>(u() * static_cast<double>(last - first));
     const Eigen::Vector2d c = (first + static_cast<std::ptrdiff_t>(pick))->p;
     double axis = flowAxis(crowd, c, 2.0);
-    if (!std::isfinite(axis)) axis = out.flow_axis_rad;
+    if (!std::isfinite(axis)) axis = flow_axis_rad;
     const double dir =
         axis + M_PI / 2.0 + o.crossing_jitter_rad * (2.0 * u() - 1.0) + (u() < 0.5 ? 0.0 : M_PI);
     const Eigen::Vector2d d(std::cos(dir), std::sin(dir));
     for (double len = u.in(o.min_length_m, o.max_length_m); len >= o.min_length_m - 1e-9;
          len *= 0.9) {
       // Centimetres in the file; the checks see the rounded points.
-      const Eigen::Vector2d a = cm(c - 0.5 * len * d), b = cm(c + 0.5 * len * d);
+      const Eigen::Vector2d a = centimetres(c - 0.5 * len * d), b = centimetres(c + 0.5 * len * d);
       auto ok = [&](const Eigen::Vector2d& p) {
         const double in = o.edge_margin_m;
         return p.x() > s.lo_m.x() + in && p.x() < s.hi_m.x() - in && p.y() > s.lo_m.y() + in &&
@@ -470,8 +488,8 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
       };
       if (!ok(a) || !ok(b)) continue;
       len = (b - a).norm();
-      const int ca = componentOf(a);
-      if (ca < 0 || ca != componentOf(b)) continue;
+      const int ca = components.of(a);
+      if (ca < 0 || ca != components.of(b)) continue;
       // Clear start; pedestrians met on the way.
       bool clear = true;
       std::set<int> met;
@@ -495,6 +513,34 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
       return true;
     }
     return false;
+  }
+};
+
+/// The crossing protocol: one drive per time slot across the local flow, meeting at least
+/// o.min_encounters pedestrians on its line.
+void crossingEpisodes(const core::Scene& crowd, const EpisodeSetOptions& o,
+                      const collision::StaticWorld& world, const FreeComponents& components,
+                      bool recorded, Scenario* scenario, EpisodeSet* result) {
+  Scenario& s = *scenario;
+  EpisodeSet& out = *result;
+  const double v_max = s.robot.max_speed_mps;
+  const double t_lo = out.crowd_start_s + o.history_s;
+  const double t_hi = out.crowd_end_s - o.time_limit_factor * o.max_length_m / v_max;
+  if (!(t_hi > t_lo))
+    throw Error("episode set: the crowd of " + s.name + " lasts " +
+                fmt(out.crowd_end_s - out.crowd_start_s, 1) +
+                " s, too short for episodes of the time limit");
+  CrossingDraw draw{crowd,
+                    o,
+                    s,
+                    world,
+                    components,
+                    samplesByTime(crowd),
+                    out.flow_axis_rad,
+                    &out.attempts,
+                    Uniform{std::mt19937_64(o.seed)}};
+  const auto tryEpisode = [&](double slot_lo, double slot_hi, Episode* e) {
+    return draw.tryEpisode(slot_lo, slot_hi, e);
   };
   s.episodes.clear();
   const double slot = (t_hi - t_lo) / static_cast<double>(o.episodes);
@@ -533,8 +579,56 @@ EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root
      << " m and meets >= " << o.min_encounters << " pedestrians within " << fmt(o.encounter_m, 1)
      << " m of its line; dominant flow axis " << fmt(out.flow_axis_rad * 180.0 / M_PI, 0)
      << " degrees.\n";
-  sm << mapSummary();
+  sm << mapSummary(recorded, out, o, s);
   out.summary = sm.str();
+}
+
+}  // namespace
+
+EpisodeSet generateEpisodeSet(const Scenario& base, const std::string& data_root,
+                              const EpisodeSetOptions& o) {
+  const std::string problem = o.validate();
+  if (!problem.empty()) throw Error("episode set: " + problem);
+  EpisodeSet out;
+  Scenario s = base;
+  const bool recorded = s.crowd.kind == CrowdSource::Kind::kRecorded;
+  if (recorded) {
+    s.crowd.first_frame = std::numeric_limits<std::int64_t>::min();
+    s.crowd.last_frame = std::numeric_limits<std::int64_t>::max();
+  } else {
+    s.crowd.duration_s = o.synthetic_duration_s;
+  }
+  s.model_set = defaultModelSet(s);
+  const core::Scene crowd = loadCrowd(s, recorded ? data_root : std::string());
+  out.crowd_start_s = std::numeric_limits<double>::infinity();
+  out.crowd_end_s = -std::numeric_limits<double>::infinity();
+  for (const auto& a : crowd.agents) {
+    if (a.empty()) continue;
+    out.crowd_start_s = std::min(out.crowd_start_s, a.t_s.front());
+    out.crowd_end_s = std::max(out.crowd_end_s, a.t_s.back());
+  }
+  if (!(out.crowd_end_s > out.crowd_start_s)) throw Error("episode set: the crowd is empty");
+
+  Grid g{s.lo_m, o.cell_m, static_cast<int>(std::ceil((s.hi_m.x() - s.lo_m.x()) / o.cell_m)),
+         static_cast<int>(std::ceil((s.hi_m.y() - s.lo_m.y()) / o.cell_m))};
+  if (recorded) addNeverEnteredObstacles(g, crowd, o, &s, &out);
+  const collision::StaticWorld world(s.obstacles);
+  const FreeComponents components = freeComponents(g, s, world);
+  out.flow_axis_rad =
+      flowAxis(crowd, Eigen::Vector2d::Zero(), std::numeric_limits<double>::infinity());
+  if (o.protocol == EpisodeProtocol::kReplace) {
+    // eth_crossing -> eth_replace
+    const std::string tail = "_crossing";
+    if (s.name.size() > tail.size() &&
+        s.name.compare(s.name.size() - tail.size(), tail.size(), tail) == 0)
+      s.name.resize(s.name.size() - tail.size());
+    s.name += "_replace";
+  }
+  if (o.development) s.name += "_dev";
+  if (o.protocol == EpisodeProtocol::kReplace)
+    replaceEpisodes(crowd, o, world, components, recorded, &s, &out);
+  else
+    crossingEpisodes(crowd, o, world, components, recorded, &s, &out);
   return out;
 }
 
