@@ -121,6 +121,95 @@ void setIntervals(MetricsReport& r) {
   }
 }
 
+/// The per-horizon figures over the samples (each step's mean over the samples).
+MetricsReport::PerStep perHorizon(const std::vector<SampleScores>& samples, std::size_t h) {
+  const std::size_t n = samples.size();
+  MetricsReport::PerStep ph;
+  for (std::size_t k = 0; k < h; ++k) {
+    std::vector<double> disp(n), d(n), nll(n), sd(n);
+    double in1 = 0, in3 = 0, hdr1 = 0, hdr3 = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& s = samples[i];
+      disp[i] = s.displacement_m[k];
+      d[i] = s.mahalanobis[k];
+      nll[i] = s.nll[k];
+      sd[i] = s.sqrt_det_m2[k];
+      in1 += d[i] < 1.0;
+      in3 += d[i] < 3.0;
+      hdr1 += s.hdr_level[k] < kIdealPpei1;
+      hdr3 += s.hdr_level[k] < kIdealPpei3;
+    }
+    const double nn = static_cast<double>(n);
+    ph.ade.push_back(mean(disp));
+    ph.ppei1.push_back(in1 / nn);
+    ph.ppei3.push_back(in3 / nn);
+    ph.hdr1.push_back(hdr1 / nn);
+    ph.hdr3.push_back(hdr3 / nn);
+    ph.median_mahalanobis.push_back(core::quantile(d, 0.5, kLinear));
+    ph.mahalanobis_q25.push_back(core::quantile(d, 0.25, kLinear));
+    ph.mahalanobis_q75.push_back(core::quantile(d, 0.75, kLinear));
+    ph.nll.push_back(mean(nll));
+    ph.sharpness.push_back(mean(sd));
+  }
+  return ph;
+}
+
+/// The calibration curve: at each level, the share of all steps whose Mahalanobis distance is
+/// within the Gaussian's level radius, and the mean absolute error over the levels.
+void calibrationCurve(const std::vector<double>& all_d, const std::vector<double>& levels,
+                      MetricsReport* r) {
+  double cal_err = 0.0;
+  for (double level : levels) {
+    const double r2 = -2.0 * std::log1p(-level);
+    std::size_t inside = 0;
+    for (double x : all_d) inside += x * x <= r2;
+    const double cov = static_cast<double>(inside) / static_cast<double>(all_d.size());
+    r->calibration_levels.push_back(level);
+    r->calibration_coverage.push_back(cov);
+    cal_err += std::abs(cov - level);
+  }
+  r->calibration_error = levels.empty() ? 0.0 : cal_err / levels.size();
+}
+
+/// Cluster bootstrap over pedestrians: per (scene, agent id) the sums of the per-sample values
+/// (`per`, `width` per sample) and the sample count; a replicate draws clusters with replacement
+/// and divides the drawn sums by the drawn count (the mean over the samples of the drawn
+/// pedestrians). Sets r's pedestrians and replicates.
+void clusterBootstrap(const std::vector<SampleScores>& samples, const std::vector<double>& per,
+                      std::size_t width, const MetricsOptions& options, MetricsReport* r) {
+  const std::size_t n = samples.size();
+  std::map<std::pair<std::string, int>, std::size_t> cluster_of;
+  std::vector<double> cluster_sum;
+  std::vector<double> cluster_n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto key = std::make_pair(samples[i].scene, samples[i].agent_id);
+    const auto [it, added] = cluster_of.emplace(key, cluster_n.size());
+    if (added) {
+      cluster_sum.resize(cluster_sum.size() + width, 0.0);
+      cluster_n.push_back(0);
+    }
+    double* c = &cluster_sum[it->second * width];
+    for (std::size_t m = 0; m < width; ++m) c[m] += per[i * width + m];
+    cluster_n[it->second] += 1;
+  }
+  const std::size_t clusters = cluster_n.size();
+  r->pedestrians = clusters;
+  std::mt19937_64 rng(options.bootstrap_seed);
+  std::uniform_int_distribution<std::size_t> pick(0, clusters - 1);
+  r->replicates.reserve(options.bootstrap_replicates);
+  for (int b = 0; b < options.bootstrap_replicates; ++b) {
+    std::vector<double> acc(width, 0.0);
+    double count = 0;
+    for (std::size_t j = 0; j < clusters; ++j) {
+      const std::size_t c = pick(rng);
+      for (std::size_t m = 0; m < width; ++m) acc[m] += cluster_sum[c * width + m];
+      count += cluster_n[c];
+    }
+    for (auto& a : acc) a /= count;
+    r->replicates.push_back(std::move(acc));
+  }
+}
+
 }  // namespace
 
 MetricsReport computeMetrics(const std::vector<SampleScores>& samples,
@@ -166,33 +255,8 @@ MetricsReport computeMetrics(const std::vector<SampleScores>& samples,
       all_sd.push_back(s.sqrt_det_m2[k]);
     }
   }
-  auto& ph = r.per_horizon;
-  for (std::size_t k = 0; k < h; ++k) {
-    std::vector<double> disp(n), d(n), nll(n), sd(n);
-    double in1 = 0, in3 = 0, hdr1 = 0, hdr3 = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto& s = samples[i];
-      disp[i] = s.displacement_m[k];
-      d[i] = s.mahalanobis[k];
-      nll[i] = s.nll[k];
-      sd[i] = s.sqrt_det_m2[k];
-      in1 += d[i] < 1.0;
-      in3 += d[i] < 3.0;
-      hdr1 += s.hdr_level[k] < kIdealPpei1;
-      hdr3 += s.hdr_level[k] < kIdealPpei3;
-    }
-    const double nn = static_cast<double>(n);
-    ph.ade.push_back(mean(disp));
-    ph.ppei1.push_back(in1 / nn);
-    ph.ppei3.push_back(in3 / nn);
-    ph.hdr1.push_back(hdr1 / nn);
-    ph.hdr3.push_back(hdr3 / nn);
-    ph.median_mahalanobis.push_back(core::quantile(d, 0.5, kLinear));
-    ph.mahalanobis_q25.push_back(core::quantile(d, 0.25, kLinear));
-    ph.mahalanobis_q75.push_back(core::quantile(d, 0.75, kLinear));
-    ph.nll.push_back(mean(nll));
-    ph.sharpness.push_back(mean(sd));
-  }
+  r.per_horizon = perHorizon(samples, h);
+  const auto& ph = r.per_horizon;
   std::vector<double> col(n);
   auto column_mean = [&](std::size_t c) {
     for (std::size_t i = 0; i < n; ++i) col[i] = per[i * width + c];
@@ -212,56 +276,13 @@ MetricsReport computeMetrics(const std::vector<SampleScores>& samples,
   r.nll = mean(all_nll);
   r.nll_top = mean(all_nll_top);
   r.sharpness = mean(all_sd);
-  double cal_err = 0.0;
-  for (double level : options.calibration_levels) {
-    const double r2 = -2.0 * std::log1p(-level);
-    std::size_t inside = 0;
-    for (double x : all_d) inside += x * x <= r2;
-    const double cov = static_cast<double>(inside) / static_cast<double>(all_d.size());
-    r.calibration_levels.push_back(level);
-    r.calibration_coverage.push_back(cov);
-    cal_err += std::abs(cov - level);
-  }
-  r.calibration_error =
-      options.calibration_levels.empty() ? 0.0 : cal_err / options.calibration_levels.size();
+  calibrationCurve(all_d, options.calibration_levels, &r);
   r.coverage_levels = options.coverage_levels;
   for (std::size_t l = 0; l < levels; ++l) {
     r.coverage.push_back(column_mean(MetricsReport::kBootstrapped + l));
   }
 
-  // Cluster bootstrap over pedestrians: per (scene, agent id) the sums of the per-sample values
-  // and the sample count; a replicate draws clusters with replacement and divides the drawn sums
-  // by the drawn count (the mean over the samples of the drawn pedestrians).
-  std::map<std::pair<std::string, int>, std::size_t> cluster_of;
-  std::vector<double> cluster_sum;
-  std::vector<double> cluster_n;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto key = std::make_pair(samples[i].scene, samples[i].agent_id);
-    const auto [it, added] = cluster_of.emplace(key, cluster_n.size());
-    if (added) {
-      cluster_sum.resize(cluster_sum.size() + width, 0.0);
-      cluster_n.push_back(0);
-    }
-    double* c = &cluster_sum[it->second * width];
-    for (std::size_t m = 0; m < width; ++m) c[m] += per[i * width + m];
-    cluster_n[it->second] += 1;
-  }
-  const std::size_t clusters = cluster_n.size();
-  r.pedestrians = clusters;
-  std::mt19937_64 rng(options.bootstrap_seed);
-  std::uniform_int_distribution<std::size_t> pick(0, clusters - 1);
-  r.replicates.reserve(options.bootstrap_replicates);
-  for (int b = 0; b < options.bootstrap_replicates; ++b) {
-    std::vector<double> acc(width, 0.0);
-    double count = 0;
-    for (std::size_t j = 0; j < clusters; ++j) {
-      const std::size_t c = pick(rng);
-      for (std::size_t m = 0; m < width; ++m) acc[m] += cluster_sum[c * width + m];
-      count += cluster_n[c];
-    }
-    for (auto& a : acc) a /= count;
-    r.replicates.push_back(std::move(acc));
-  }
+  clusterBootstrap(samples, per, width, options, &r);
   setIntervals(r);
   return r;
 }
