@@ -11,6 +11,7 @@ if(NOT COVNAV_WITH_TORCH)
 endif()
 
 covnav_add_library(NAME scenarios SOURCES
+  src/collision_bench.cpp
   src/plan_once.cpp
   src/planner_bench.cpp
   src/predictor_evaluation.cpp
