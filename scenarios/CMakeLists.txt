@@ -13,6 +13,7 @@ endif()
 covnav_add_library(NAME scenarios SOURCES
   src/collision_bench.cpp
   src/plan_once.cpp
+  src/predict_bench.cpp
   src/planner_bench.cpp
   src/predictor_evaluation.cpp
   src/predictor_report.cpp
