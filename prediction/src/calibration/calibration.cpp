@@ -429,13 +429,25 @@ double roundUp(double v) {
   return std::ceil(v * e) / e;
 }
 
+/// One calibration method's fit (calibrate()): its options, the two halves, the base's scores on
+/// the selection half and the horizon; it writes the model, its report and the summary line.
+struct MethodFit {
+  const CalibrateOptions& o;
+  const Half& cal;
+  const Half& sel;
+  const MetricsReport& base_sel;
+  int H;
+  CalibrationModel& m;
+  json& rep;
+  std::ostringstream& summary;
+  void gsm();   ///< the scale mixture fitted by EM on the calibration half
+  void conf();  ///< split-conformal radii from one window per calibration pedestrian
+  void ogsm();  ///< the online scale mixture; prior strength and forgetting by held-out NLL
+  void aci();   ///< adaptive conformal inference on the gsm; its step size on the selection half
+};
+
 /// `gsm`: the scale mixture fitted by EM on the calibration half, scored on the selection half.
-void calibrateGsm(const CalibrateOptions& o, const Half& cal, const Half& sel,
-                  const MetricsReport& base_sel, int H, CalibrationModel* model,
-                  std::ostringstream* summary_out) {
-  CalibrationModel& m = *model;
-  json& rep = m.report;
-  std::ostringstream& summary = *summary_out;
+void MethodFit::gsm() {
   m.scales = o.scales;
   const auto fit = fitGsm(cal.points, {}, H, o);
   m.weights = fit.weights;
@@ -463,12 +475,7 @@ void calibrateGsm(const CalibrateOptions& o, const Half& cal, const Half& sel,
 }
 
 /// `conf`: split-conformal radii from one window per calibration pedestrian.
-void calibrateConf(const CalibrateOptions& o, const Half& cal, const Half& sel,
-                   const MetricsReport& base_sel, int H, CalibrationModel* model,
-                   std::ostringstream* summary_out) {
-  CalibrationModel& m = *model;
-  json& rep = m.report;
-  std::ostringstream& summary = *summary_out;
+void MethodFit::conf() {
   // One window per pedestrian (a seeded choice among its windows): scores of distinct
   // pedestrians are exchangeable with a new pedestrian's; windows sliding with stride 1 are not.
   std::map<std::pair<std::string, int>, std::vector<std::size_t>> by_ped;
@@ -596,12 +603,7 @@ MetricsReport heldOutMetrics(
 
 /// `ogsm`: the online scale mixture; its prior strength and forgetting chosen by the online NLL
 /// over held-out scenes of the selection half (each with a prior fitted without it).
-void calibrateOgsm(const CalibrateOptions& o, const Half& cal, const Half& sel,
-                   const MetricsReport& base_sel, int H, CalibrationModel* model,
-                   std::ostringstream* summary_out) {
-  CalibrationModel& m = *model;
-  json& rep = m.report;
-  std::ostringstream& summary = *summary_out;
+void MethodFit::ogsm() {
   const auto gsm_model = loadCalibrationModel(
       calibrationModelPath(o.models_dir, o.base, "gsm", o.model_set), "gsm", o.base, o.model_set);
   std::vector<std::string> scenes;
@@ -668,11 +670,7 @@ void calibrateOgsm(const CalibrateOptions& o, const Half& cal, const Half& sel,
 }
 
 /// `aci`: adaptive conformal inference on the gsm; its step size chosen on the selection half.
-void calibrateAci(const CalibrateOptions& o, const Half& sel, const MetricsReport& base_sel,
-                  CalibrationModel* model, std::ostringstream* summary_out) {
-  CalibrationModel& m = *model;
-  json& rep = m.report;
-  std::ostringstream& summary = *summary_out;
+void MethodFit::aci() {
   const auto gsm_model = loadCalibrationModel(
       calibrationModelPath(o.models_dir, o.base, "gsm", o.model_set), "gsm", o.base, o.model_set);
   // The step size: among those whose online HDR_{1 - alpha} coverage on the selection half
@@ -763,14 +761,15 @@ CalibrateReport calibrate(const CalibrateOptions& o) {
   auto base_sel = scoreOn(*sel_base, sel);
   rep["selection_base"] = metricsJson(base_sel);
 
+  MethodFit fit{o, cal, sel, base_sel, H, m, m.report, summary};
   if (o.method == "gsm")
-    calibrateGsm(o, cal, sel, base_sel, H, &m, &summary);
+    fit.gsm();
   else if (o.method == "conf")
-    calibrateConf(o, cal, sel, base_sel, H, &m, &summary);
+    fit.conf();
   else if (o.method == "ogsm")
-    calibrateOgsm(o, cal, sel, base_sel, H, &m, &summary);
+    fit.ogsm();
   else  // aci
-    calibrateAci(o, sel, base_sel, &m, &summary);
+    fit.aci();
   const std::string path = calibrationModelPath(o.models_dir, o.base, o.method, o.model_set);
   saveCalibrationModel(m, path);
   CalibrateReport out;
