@@ -263,29 +263,17 @@ LoadedCovNet loadCovNetModel(const std::string& path, const std::string& model_n
                              const PredictorConfig& config, NetworkBackend backend) {
   LoadedCovNet m;
   m.meta = readModelMeta(path, model_name, config.model_set);
-  try {
-    const auto& c = m.meta.at("config");
-    // The sigma floor always comes from the file, never from a default.
-    if (!c.contains("sigma_floor_m")) throw Error("config has no sigma_floor_m");
-    m.cfg = c.get<CovNetConfig>();
-  } catch (const std::exception& e) {
-    throw Error(path + ": bad " + model_name + " metadata: " + e.what());
-  }
+  // The sigma floor always comes from the file, never from a default.
+  m.cfg = modelConfig<CovNetConfig>(m.meta, path, model_name, {"sigma_floor_m"});
   checkCovNetMeta(path, model_name, config.model_set, m.meta, m.cfg);
-  m.net = CovNet(m.cfg);
-  loadModelWeights(path, *m.net);
-  m.net->eval();
+  m.net = loadNetwork<CovNet>(path, m.cfg);
   if (backend == NetworkBackend::kEigen) {
     EigenCovNet::Options eo;
     eo.dt_s = m.cfg.dt_s;
     eo.pos_scale_m = m.cfg.pos_scale_m;
     eo.sigma_floor_m = m.cfg.sigma_floor_m;
     eo.head_outputs = m.cfg.head_outputs;
-    try {
-      m.eigen = EigenCovNet(namedWeights(*m.net), eo);
-    } catch (const Error& e) {
-      throw Error(path + ": " + e.what());
-    }
+    m.eigen = eigenTwin<EigenCovNet>(path, *m.net, eo);
   }
   m.base = PredictorRegistry::instance().create(m.cfg.base, config);
   if (isOracle(*m.base)) throw Error(path + ": base predictor '" + m.cfg.base + "' is an oracle");

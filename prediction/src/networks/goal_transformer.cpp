@@ -24,14 +24,8 @@ class TransformerGoal final : public GoalPredictor {
   TransformerGoal(const std::string& path, const std::string& split, NetworkBackend backend)
       : backend_(backend) {
     const auto meta = readModelMeta(path, kModelName, split);
-    try {
-      cfg_ = meta.at("config").get<GoalNetConfig>();
-    } catch (const std::exception& e) {
-      throw Error(path + ": bad goal model config: " + e.what());
-    }
-    net_ = GoalNet(cfg_);
-    loadModelWeights(path, *net_);
-    net_->eval();
+    cfg_ = modelConfig<GoalNetConfig>(meta, path, "goal model");
+    net_ = loadNetwork<GoalNet>(path, cfg_);
     if (backend_ == NetworkBackend::kEigen) {
       // EigenGoalNet implements the post-norm ReLU layer that GoalNet configures.
       const auto& layer_options = net_->encoder->options.encoder_layer()->options;
@@ -43,11 +37,7 @@ class TransformerGoal final : public GoalPredictor {
       eo.dt_s = cfg_.dt_s;
       eo.pos_scale_m = cfg_.pos_scale_m;
       eo.pred_len = cfg_.pred_len;
-      try {
-        eigen_ = EigenGoalNet(namedWeights(*net_), eo);
-      } catch (const Error& e) {
-        throw Error(path + ": " + e.what());
-      }
+      eigen_ = eigenTwin<EigenGoalNet>(path, *net_, eo);
     }
   }
   std::string name() const override { return "transformer_goal"; }

@@ -6,9 +6,11 @@
 #include <torch/torch.h>
 
 #include <functional>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "covnav/core/error.h"
 #include "covnav/prediction/training.h"
 #include "model_file_checks.h"  // kModelFormatVersion
 #include "networks/eigen_nn.h"
@@ -53,6 +55,44 @@ nlohmann::json readModelMeta(const std::string& path, const std::string& model,
 /// Loads the parameters of `path` into `module` (after readModelMeta); throws covnav::Error naming
 /// the file when a tensor is missing or has the wrong shape.
 void loadModelWeights(const std::string& path, torch::nn::Module& module);
+
+/// The "config" object of a model file's metadata (readModelMeta) as Config, after checking that
+/// it holds every key of `required` (values that no default may stand for, such as a sigma
+/// floor); throws covnav::Error "PATH: bad WHAT metadata: ...". With loadNetwork and eigenTwin,
+/// the one way a network predictor loads its file.
+template <class Config>
+Config modelConfig(const nlohmann::json& meta, const std::string& path, const std::string& what,
+                   std::initializer_list<const char*> required = {}) {
+  try {
+    const auto& c = meta.at("config");
+    for (const char* key : required)
+      if (!c.contains(key)) throw Error(std::string("config lacks ") + key);
+    return c.get<Config>();
+  } catch (const std::exception& e) {
+    throw Error(path + ": bad " + what + " metadata: " + e.what());
+  }
+}
+
+/// The network Net built from cfg, with the parameters of `path` (loadModelWeights), in
+/// evaluation mode.
+template <class Net, class Config>
+Net loadNetwork(const std::string& path, const Config& cfg) {
+  Net net(cfg);
+  loadModelWeights(path, *net);
+  net->eval();
+  return net;
+}
+
+/// The Eigen inference twin of a loaded network (Twin(namedWeights(module), options)); its
+/// errors name the file.
+template <class Twin, class Options>
+Twin eigenTwin(const std::string& path, const torch::nn::Module& module, const Options& options) {
+  try {
+    return Twin(namedWeights(module), options);
+  } catch (const Error& e) {
+    throw Error(path + ": " + e.what());
+  }
+}
 
 struct TrainLoopConfig {
   int epochs = 40;

@@ -64,18 +64,9 @@ class SocialLstmPredictor final : public Predictor {
       : name_(std::move(name)), samples_(samples), seed_(seed), backend_(backend) {
     if (samples_ < 0) throw Error(name_ + ": samples must be >= 0");
     const auto meta = readModelMeta(path, kSocialLstmModelName, model_set);
-    try {
-      const auto& c = meta.at("config");
-      if (!c.contains("sigma_floor_m") || !c.contains("step_scale_m")) {
-        throw Error("config lacks sigma_floor_m or step_scale_m");
-      }
-      cfg_ = c.get<SocialLstmConfig>();
-    } catch (const std::exception& e) {
-      throw Error(path + ": bad social_lstm metadata: " + e.what());
-    }
-    net_ = SocialLstm(cfg_);
-    loadModelWeights(path, *net_);
-    net_->eval();
+    cfg_ =
+        modelConfig<SocialLstmConfig>(meta, path, "social_lstm", {"sigma_floor_m", "step_scale_m"});
+    net_ = loadNetwork<SocialLstm>(path, cfg_);
     if (backend_ == NetworkBackend::kEigen) {
       EigenSocialLstm::Options eo;
       eo.obs_len = cfg_.obs_len;
@@ -83,11 +74,7 @@ class SocialLstmPredictor final : public Predictor {
       eo.cell_m = cfg_.cell_m;
       eo.step_scale_m = cfg_.step_scale_m;
       eo.sigma_floor_m = cfg_.sigma_floor_m;
-      try {
-        eigen_ = EigenSocialLstm(namedWeights(*net_), eo);
-      } catch (const Error& e) {
-        throw Error(path + ": " + e.what());
-      }
+      eigen_ = eigenTwin<EigenSocialLstm>(path, *net_, eo);
     }
   }
 

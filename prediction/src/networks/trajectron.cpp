@@ -25,29 +25,16 @@ class TrajectronPredictor final : public Predictor {
                       bool top, NetworkBackend backend)
       : name_(std::move(name)), top_(top), backend_(backend) {
     const auto meta = readModelMeta(path, kTrajectronModelName, model_set);
-    try {
-      const auto& c = meta.at("config");
-      if (!c.contains("sigma_floor_mps") || !c.contains("pos_scale_m")) {
-        throw Error("config lacks sigma_floor_mps or pos_scale_m");
-      }
-      cfg_ = c.get<TrajectronConfig>();
-    } catch (const std::exception& e) {
-      throw Error(path + ": bad trajectron metadata: " + e.what());
-    }
-    net_ = Trajectron(cfg_);
-    loadModelWeights(path, *net_);
-    net_->eval();
+    cfg_ =
+        modelConfig<TrajectronConfig>(meta, path, "trajectron", {"sigma_floor_mps", "pos_scale_m"});
+    net_ = loadNetwork<Trajectron>(path, cfg_);
     if (backend_ == NetworkBackend::kEigen) {
       EigenTrajectron::Options eo;
       eo.dt_s = cfg_.dt_s;
       eo.pos_scale_m = cfg_.pos_scale_m;
       eo.neighbour_radius_m = cfg_.neighbour_radius_m;
       eo.sigma_floor_mps = cfg_.sigma_floor_mps;
-      try {
-        eigen_ = EigenTrajectron(namedWeights(*net_), eo);
-      } catch (const Error& e) {
-        throw Error(path + ": " + e.what());
-      }
+      eigen_ = eigenTwin<EigenTrajectron>(path, *net_, eo);
     }
   }
 
