@@ -19,6 +19,11 @@ option(COVNAV_WITH_TORCH "Build the libtorch-linked libraries, the CLI and the b
 # libFuzzer targets (tests/fuzz/, clang only): the ETH/UCY reader, the scenario loader and the
 # model-file checks.
 option(COVNAV_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+# The Python module (python/, docs/python.md): built when pybind11 and Python 3 are found (Debian's
+# pybind11-dev and python3-dev; the tests need python3-numpy, python3-pytest, python3-matplotlib).
+option(COVNAV_PYTHON "Build the Python module covnav (python/) when pybind11 is found" ON)
+set(COVNAV_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+  "Where the Python package covnav is installed, relative to the prefix")
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
@@ -41,6 +46,22 @@ if(COVNAV_WITH_TORCH)
   # libtorch (Debian libtorch-dev): used only inside prediction/src (goal predictor, CovarianceNet).
   find_package(Torch REQUIRED)
 endif()
+if(COVNAV_PYTHON AND COVNAV_WITH_TORCH)
+  # Debian's interpreter, whose numpy and pytest the packages install (a pyenv python3 on PATH
+  # has neither); -DPython3_EXECUTABLE=... picks another.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python 3 interpreter")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 CONFIG)
+  endif()
+  if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+    message(STATUS "covnav: no Python 3 development files or pybind11 (pybind11-dev, "
+                   "python3-dev): the Python module is not built")
+  endif()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(prediction)
@@ -50,6 +71,9 @@ add_subdirectory(navigation)
 add_subdirectory(scenarios)
 if(COVNAV_WITH_TORCH)
   add_subdirectory(apps)
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  endif()
   if(COVNAV_BUILD_BENCH)
     add_subdirectory(bench)
   endif()

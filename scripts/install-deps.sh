@@ -13,6 +13,7 @@ PKGS=(
   clang-format librsvg2-bin ompl-demos
   chromium parallel jq
   clang-14 libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 SUDO=""

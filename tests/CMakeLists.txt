@@ -141,3 +141,27 @@ covnav_add_test(NAME covnav_scenarios_tests
   SOURCES scenarios/closed_loop_test.cpp scenarios/demo_test.cpp scenarios/synthetic_crowd_test.cpp
   LIBS covnav::scenarios ZLIB::ZLIB)
 target_compile_definitions(covnav_scenarios_tests PRIVATE COVNAV_TEST_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+
+# The Python module (python/, docs/python.md): the pytest suite of tests/python with the
+# interpreter the module was built for, against the CLI and a C++ program making the same calls
+# (tests/python/cpp_reference.cpp), and the examples of examples/python writing their PNGs into
+# the build tree.
+if(TARGET covnav_python)
+  add_executable(covnav_python_reference python/cpp_reference.cpp)
+  target_link_libraries(covnav_python_reference PRIVATE covnav::prediction covnav::planner
+    covnav::collision)
+  set_target_properties(covnav_python_reference PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  set(covnav_python_env
+    PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg
+    COVNAV_CLI=$<TARGET_FILE:covnav_cli>
+    COVNAV_PYTHON_REFERENCE=$<TARGET_FILE:covnav_python_reference>)
+  add_test(NAME python.Bindings
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python.Examples
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/examples_test.sh ${Python3_EXECUTABLE}
+      ${PROJECT_SOURCE_DIR}/examples/python ${PROJECT_BINARY_DIR}/python_examples)
+  set_tests_properties(python.Bindings python.Examples PROPERTIES
+    ENVIRONMENT "${covnav_python_env}" TIMEOUT 300)
+  set_tests_properties(python.Examples PROPERTIES SKIP_RETURN_CODE 77)
+endif()

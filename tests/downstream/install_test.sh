@@ -7,7 +7,8 @@
 # libtorch library. Checks that no libtorch header
 # reaches the downstream project: none in the installed public headers, no torch include path in
 # its compile commands, none in the compiler's list of the headers each program included. Then the installed
-# `covnav demo` runs one short episode from the installed scenarios and models.
+# `covnav demo` runs one short episode from the installed scenarios and models, and the
+# installed Python module imports and predicts.
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR
 # The work folder is BUILD_DIR/downstream_test (fixed paths, so that the main build's compiler
 # launcher, e.g. ccache, hits on a rerun).
@@ -74,4 +75,22 @@ grep -qF "$prefix/share/covnav/scenarios/closed_loop/crossing.yaml" <<<"$demo" \
   || { echo "$demo"; fail "the installed covnav demo did not use the installed scenarios"; }
 [[ -s $work/run/demo/crossing_streams_ep0.html ]] || fail "the installed covnav demo wrote no replay"
 lap "run the installed covnav demo"
+# The Python module (when the build has it, docs/python.md) imports from the prefix alone and
+# finds the installed libraries and models.
+python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+pydir=$(sed -n 's/^COVNAV_PYTHON_INSTALL_DIR:[A-Z]*=//p' "$build/CMakeCache.txt")
+if [[ -n $python && -n $pydir && -f $build/python/covnav/__init__.py ]]; then
+  [[ -d $prefix/$pydir/covnav ]] || fail "the Python package is not installed in $prefix/$pydir"
+  out=$(cd "$work/run" && env -u COVNAV_MODELS PYTHONPATH="$prefix/$pydir" "$python" -c '
+import covnav
+print(covnav.__file__)
+print(covnav.models_dir())
+p = covnav.Predictor("recommended").predict(covnav.synthetic_walkers(agents=3))
+print(len(p), "predictions")
+') || { echo "$out"; fail "import covnav from the prefix"; }
+  grep -qF "$prefix/$pydir/covnav/__init__.py" <<<"$out" || { echo "$out"; fail "covnav imported from elsewhere"; }
+  grep -qF "$prefix/share/covnav/models" <<<"$out" || { echo "$out"; fail "the installed module did not find the installed models"; }
+  grep -qF "3 predictions" <<<"$out" || { echo "$out"; fail "the installed module did not predict"; }
+  lap "import covnav from the prefix"
+fi
 echo "install: 1 passed, 0 failed"

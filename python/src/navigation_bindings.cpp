@@ -1,0 +1,100 @@
+// covnav.NavigationLoop and covnav.NavigationCycle: the robot side of the loop, one cycle per call.
+#include <pybind11/stl.h>
+
+#include <sstream>
+
+#include "arrays.h"
+#include "bindings.h"
+#include "covnav/navigation/navigation_loop.h"
+#include "options.h"
+#include "planner_bindings.h"
+
+namespace covnav::python {
+
+namespace {
+
+std::unique_ptr<navigation::NavigationLoop> makeLoop(const planner::PlanningWorld& world,
+                                                     PyPredictor* predictor,
+                                                     const py::kwargs& kwargs) {
+  navigation::NavigationLoopOptions options = loopOptions(kwargs);
+  if (predictor) {
+    if (auto* online = dynamic_cast<prediction::OnlinePredictor*>(predictor->predictor.get())) {
+      return std::make_unique<navigation::NavigationLoop>(world, online, std::move(options));
+    }
+  }
+  const prediction::Predictor* p = predictor ? predictor->predictor.get() : nullptr;
+  return std::make_unique<navigation::NavigationLoop>(world, p, std::move(options));
+}
+
+}  // namespace
+
+void bindNavigation(py::module_& m) {
+  py::class_<navigation::NavigationCycle>(m, "NavigationCycle",
+                                          "What one NavigationLoop.cycle() saw and decided.")
+      .def_readonly("t_s", &navigation::NavigationCycle::t_s)
+      .def_property_readonly(
+          "predictions",
+          [](const navigation::NavigationCycle& c) { return predictionsDict(c.predictions); })
+      .def_property_readonly(
+          "observed",
+          [](const navigation::NavigationCycle& c) { return c.observation.agents.size(); },
+          "How many agents the predictor saw.")
+      .def_readonly("plan", &navigation::NavigationCycle::plan)
+      .def_readonly("prediction_ms", &navigation::NavigationCycle::prediction_ms)
+      .def_readonly("allocation", &navigation::NavigationCycle::allocation);
+
+  py::class_<navigation::NavigationLoop>(
+      m, "NavigationLoop",
+      "The robot side of the navigation loop (navigation::NavigationLoop, docs/embedding.md): "
+      "tracks in, predictions, a risk-bounded plan, a command out, at the caller's rate. "
+      "NavigationLoopOptions and the planner's options as keyword arguments (docs/python.md). "
+      "predictor None plans against the static map only. One loop per thread.")
+      .def(py::init(&makeLoop), py::arg("world"), py::arg("predictor") = nullptr,
+           py::keep_alive<1, 2>(), py::keep_alive<1, 3>())
+      .def_property_readonly(
+          "options",
+          [](const navigation::NavigationLoop& l) { return loopOptionsDict(l.options()); })
+      .def(
+          "cycle",
+          [](navigation::NavigationLoop& self, const py::object& tracks, const py::object& robot,
+             const py::object& goal, const py::object& goal_tolerance) {
+            const std::vector<core::AgentTrack> agents = toTracks(tracks);
+            const planner::RobotState state = toRobotState(robot, "robot");
+            const planner::PlanGoal g = toGoal(goal, goal_tolerance);
+            py::gil_scoped_release release;
+            return self.cycle(agents, state, g);
+          },
+          py::arg("tracks"), py::arg("robot"), py::arg("goal"), py::kw_only(),
+          py::arg("goal_tolerance") = 0.3,
+          "One cycle at robot's time: tracks as for Predictor.predict (samples at or before "
+          "that time), robot (t_s, x_m, y_m, theta_rad, v_mps), goal (x_m, y_m). Cycles come in "
+          "time order. The GIL is released while it predicts and plans.")
+      .def(
+          "command_at",
+          [](const navigation::NavigationLoop& self, const planner::PlanResult& plan, double t_s) {
+            const navigation::VelocityCommand c = self.commandAt(plan, t_s);
+            return py::make_tuple(c.v_mps, c.omega_rps);
+          },
+          py::arg("plan"), py::arg("t_s"),
+          "The velocity command (v_mps, omega_rps) of plan at time t_s (braking past its end).")
+      .def(
+          "control_at",
+          [](const navigation::NavigationLoop& self, const planner::PlanResult& plan, double t_s,
+             const py::object& state) {
+            const planner::RobotControl u = self.controlAt(plan, t_s, toRobotState(state, "state"));
+            return py::make_tuple(u.u0, u.u1);
+          },
+          py::arg("plan"), py::arg("t_s"), py::arg("state"),
+          "The control (a, omega) or (ax, ay) of plan at t_s from state (t_s, x_m, y_m, "
+          "theta_rad, v_mps): full braking before its start or after its end.")
+      .def("settle", &navigation::NavigationLoop::settle, py::arg("t_s"),
+           py::arg("extra_bound") = 0.0,
+           "Charges what the robot executed of the last plan up to t_s to the promise; returns "
+           "the charge. Call it at the end of a drive.")
+      .def_property_readonly("promised", &navigation::NavigationLoop::promised,
+                             "The drive's promise so far: the sum of the charged bounds.")
+      .def_property_readonly("revealed_predictions",
+                             &navigation::NavigationLoop::revealedPredictions);
+}
+
+}  // namespace covnav::python
