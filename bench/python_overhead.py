@@ -7,6 +7,7 @@ medians and their difference (docs/results.md, "Python bindings (issue 29)").
 """
 
 import argparse
+import json
 import pathlib
 import statistics
 import subprocess
@@ -30,9 +31,16 @@ def median_ms(call, repeats):
     return statistics.median(times)
 
 
-def cpp_median_ms(reference, *args):
+def run_reference(reference, *args):
+    """The C++ side's stdout and its median_ms."""
     out = subprocess.run([reference, *map(str, args)], check=True, capture_output=True, text=True)
-    return float(out.stdout.split("median_ms ")[-1])
+    return out.stdout, float(out.stdout.split("median_ms ")[-1])
+
+
+def without_timings(plan_json):
+    d = json.loads(plan_json)
+    d.pop("timings")
+    return d
 
 
 def main():
@@ -48,7 +56,7 @@ def main():
     rows = covnav.synthetic_walkers(agents=20, t0_s=T0_S)
     predictor.predict(rows, t0=T0_S)  # warm-up
     py = median_ms(lambda: predictor.predict(rows, t0=T0_S), args.repeats)
-    cpp = cpp_median_ms(reference, "predict", "synthetic:20", T0_S, args.predictor, args.repeats)
+    _, cpp = run_reference(reference, "predict", "synthetic:20", T0_S, args.predictor, args.repeats)
     print(f"predict, 20 agents ({args.predictor}): Python {py:.3f} ms, C++ {cpp:.3f} ms, "
           f"overhead {py - cpp:+.3f} ms ({(py - cpp) / cpp:+.1%})")
 
@@ -61,13 +69,15 @@ def main():
         covnav.restart_random_seed(PLAN["seed"])
         return planner.plan(START, GOAL, predictions, world)
 
-    plan()  # warm-up (the planner's cost-to-go field for this goal)
+    first = plan()  # warm-up (the planner's cost-to-go field for this goal)
     py = median_ms(plan, args.plan_repeats)
-    cpp = cpp_median_ms(reference, "plan", "synthetic:10", T0_S, args.predictor,
-                        PLAN["iterations"], PLAN["seed"], *BOUNDS[0], *BOUNDS[1], *START, *GOAL,
-                        args.plan_repeats)
+    out, cpp = run_reference(reference, "plan", "synthetic:10", T0_S, args.predictor,
+                             PLAN["iterations"], PLAN["seed"], *BOUNDS[0], *BOUNDS[1], *START,
+                             *GOAL, args.plan_repeats)
+    same = without_timings(first.to_json()) == without_timings(out[: out.index("\nagents ")])
     print(f"plan, 10 pedestrians ({PLAN['iterations']} iterations): Python {py:.3f} ms, "
-          f"C++ {cpp:.3f} ms, overhead {py - cpp:+.3f} ms ({(py - cpp) / cpp:+.1%})")
+          f"C++ {cpp:.3f} ms, overhead {py - cpp:+.3f} ms ({(py - cpp) / cpp:+.1%}); "
+          f"the same plan on both sides: {same}")
 
 
 if __name__ == "__main__":
