@@ -9,13 +9,10 @@ PNG (docs/python.md).
 import argparse
 import math
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-import covnav  # noqa: E402
+import covnav
+from example_common import plt
 
 PERIOD_S, CONTROL_S = 0.4, 0.1
 CONTACT_M = 0.6  # robot radius + pedestrian radius

@@ -4,28 +4,16 @@ per-step risk to a PNG (docs/python.md).
     PYTHONPATH=build/python /usr/bin/python3 examples/python/plan_crowd.py --out plan.png
 """
 
-import argparse
-import pathlib
-
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-import covnav  # noqa: E402
-from plotting import draw_prediction, draw_tracks  # noqa: E402
+import covnav
+from example_common import draw_prediction, draw_tracks, plt, scene_parser, tracks_file
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--tracks", help="a `frame id x y` file (default: biwi_eth's test file)")
-    parser.add_argument("--t0", type=float, default=400.0, help="plan start time in s")
+    parser = scene_parser(__doc__, "plan_crowd.png", "plan start time in s")
     parser.add_argument("--iterations", type=int, default=300, help="planner iteration budget")
-    parser.add_argument("--out", default="plan_crowd.png")
     args = parser.parse_args()
-    tracks = args.tracks or str(pathlib.Path(covnav.data_root() or ".", "eth/test/biwi_eth.txt"))
 
-    rows = covnav.read_tracks(tracks)
+    rows = covnav.read_tracks(tracks_file(args))
     predictions = covnav.Predictor("recommended").predict(rows, t0=args.t0)
     world = covnav.PlanningWorld([[-8.0, -4.0], [15.0, 14.0]],
                                  [{"circle": {"center": [3.0, 8.5], "radius": 0.6}}])

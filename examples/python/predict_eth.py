@@ -4,28 +4,16 @@ their 1-sigma ellipses to a PNG (docs/python.md).
     PYTHONPATH=build/python /usr/bin/python3 examples/python/predict_eth.py --out predict.png
 """
 
-import argparse
-import pathlib
-
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-import covnav  # noqa: E402
-from plotting import draw_prediction, draw_tracks  # noqa: E402
+import covnav
+from example_common import draw_prediction, draw_tracks, plt, scene_parser, tracks_file
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--tracks", help="a `frame id x y` file (default: biwi_eth's test file)")
-    parser.add_argument("--t0", type=float, default=400.0, help="prediction time in s")
+    parser = scene_parser(__doc__, "predict_eth.png", "prediction time in s")
     parser.add_argument("--predictor", default="recommended")
-    parser.add_argument("--out", default="predict_eth.png")
     args = parser.parse_args()
-    tracks = args.tracks or str(pathlib.Path(covnav.data_root() or ".", "eth/test/biwi_eth.txt"))
 
-    rows = covnav.read_tracks(tracks)
+    rows = covnav.read_tracks(tracks_file(args))
     predictions = covnav.Predictor(args.predictor).predict(rows, t0=args.t0)
     fig, ax = plt.subplots(figsize=(7, 6))
     draw_tracks(ax, rows, args.t0)

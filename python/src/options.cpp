@@ -57,6 +57,20 @@ Field<T> field(const char* name, Member member) {
           [member](const T& t) { return py::cast(member(const_cast<T&>(t))); }};
 }
 
+/// A string keyword read by a C++ parser (which throws covnav::Error for a bad value) and
+/// written back by its name function.
+template <typename T>
+Field<T> parsedField(const char* name, std::function<void(T&, const std::string&)> parse,
+                     std::function<std::string(const T&)> name_of) {
+  return {name,
+          [name, parse](T& t, const py::handle& value) {
+            if (!py::isinstance<py::str>(value))
+              throw py::value_error(std::string(name) + ": expected a string");
+            parse(t, value.cast<std::string>());
+          },
+          [name_of](const T& t) { return py::cast(name_of(t)); }};
+}
+
 #define COVNAV_FIELD(T, V, name, expr) field<T, V>(name, [](T& o) -> V& { return o.expr; })
 
 std::vector<Field<planner::PlannerOptions>> plannerFields() {
@@ -98,27 +112,15 @@ std::vector<Field<planner::PlannerOptions>> plannerFields() {
   };
   // The names the C++ parsers read: "unicycle" | "double_integrator", "chance" | "margin:M" |
   // "set:A", "any" | "shared-draw"; their errors become ValueError with the same message.
-  f.push_back({"robot_kind",
-               [](O& o, const py::handle& v) {
-                 if (!py::isinstance<py::str>(v))
-                   throw py::value_error("robot_kind: expected a string");
-                 o.robot.kind = planner::parseRobotKind(v.cast<std::string>());
-               },
-               [](const O& o) { return py::cast(planner::robotKindName(o.robot.kind)); }});
-  f.push_back({"risk_model",
-               [](O& o, const py::handle& v) {
-                 if (!py::isinstance<py::str>(v))
-                   throw py::value_error("risk_model: expected a string");
-                 o.risk.parseModel(v.cast<std::string>());
-               },
-               [](const O& o) { return py::cast(o.risk.modelName()); }});
-  f.push_back({"risk_temporal",
-               [](O& o, const py::handle& v) {
-                 if (!py::isinstance<py::str>(v))
-                   throw py::value_error("risk_temporal: expected a string");
-                 o.risk.parseTemporal(v.cast<std::string>());
-               },
-               [](const O& o) { return py::cast(o.risk.temporalName()); }});
+  f.push_back(parsedField<O>(
+      "robot_kind", [](O& o, const std::string& v) { o.robot.kind = planner::parseRobotKind(v); },
+      [](const O& o) { return planner::robotKindName(o.robot.kind); }));
+  f.push_back(parsedField<O>(
+      "risk_model", [](O& o, const std::string& v) { o.risk.parseModel(v); },
+      [](const O& o) { return o.risk.modelName(); }));
+  f.push_back(parsedField<O>(
+      "risk_temporal", [](O& o, const std::string& v) { o.risk.parseTemporal(v); },
+      [](const O& o) { return o.risk.temporalName(); }));
   return f;
 }
 
@@ -133,13 +135,9 @@ std::vector<Field<navigation::NavigationLoopOptions>> loopFields() {
       COVNAV_FIELD(O, double, "risk_budget", risk_budget),
       COVNAV_FIELD(O, double, "budget_pace", budget_pace),
   };
-  f.push_back({"controller",
-               [](O& o, const py::handle& v) {
-                 if (!py::isinstance<py::str>(v))
-                   throw py::value_error("controller: expected a string");
-                 o.controller.name = v.cast<std::string>();
-               },
-               [](const O& o) { return py::cast(o.controller.name); }});
+  f.push_back(parsedField<O>(
+      "controller", [](O& o, const std::string& v) { o.controller.name = v; },
+      [](const O& o) { return o.controller.name; }));
   f.push_back({"controller_params",
                [](O& o, const py::handle& v) {
                  if (!py::isinstance<py::dict>(v))

@@ -149,8 +149,9 @@ py::array vectorArray(const std::vector<double>& values) {
   return a;
 }
 
-/// The disc probability or a bound, vectorised with NumPy broadcasting over the leading axes of
-/// mean (..., 2), cov (..., 2, 2), point (..., 2) and radius (...).
+/// The disc probability or a bound (`method`: the Python function's name), vectorised with NumPy
+/// broadcasting over the leading axes of mean (..., 2), cov (..., 2, 2), point (..., 2) and
+/// radius (...).
 py::object discVectorised(const std::string& method, const py::object& mean, const py::object& cov,
                           const py::object& point, const py::object& radius) {
   const DoubleArray mu = toDoubleArray(mean, "mean");
@@ -192,9 +193,9 @@ py::object discVectorised(const std::string& method, const py::object& mean, con
       const core::Gaussian2 g({m[0], m[1]}, c);
       const Eigen::Vector2d at(q[0], q[1]);
       const double R = r_b.data()[i];
-      out.mutable_data()[i] = method == "exact"        ? collision::discProbability(g, at, R)
-                              : method == "half_plane" ? collision::halfPlaneBound(g, at, R)
-                                                       : collision::annulusBound(g, at, R);
+      out.mutable_data()[i] = method == "disc_probability"   ? collision::discProbability(g, at, R)
+                              : method == "half_plane_bound" ? collision::halfPlaneBound(g, at, R)
+                                                             : collision::annulusBound(g, at, R);
     } catch (const covnav::Error& e) {
       throw py::value_error(std::string(e.what()) + " (element " + std::to_string(i) +
                             " of the broadcast arrays, flat index)");
@@ -227,31 +228,30 @@ planner::PlanGoal toGoal(const py::handle& goal, const py::handle& tolerance) {
 }
 
 void bindPlanner(py::module_& m) {
-  m.def(
-      "disc_probability",
-      [](const py::object& mean, const py::object& cov, const py::object& point,
-         const py::object& radius) { return discVectorised("exact", mean, cov, point, radius); },
-      py::arg("mean"), py::arg("cov"), py::arg("point"), py::arg("radius"),
-      "P(|x - point| <= radius) for x ~ N(mean, cov) (collision::discProbability, absolute error "
-      "below 1e-9). mean (..., 2) m, cov (..., 2, 2) m^2, point (..., 2) m, radius (...) m, "
-      "broadcast against each other; returns an array of the broadcast shape (a float for "
-      "scalars).");
-  m.def(
-      "half_plane_bound",
-      [](const py::object& mean, const py::object& cov, const py::object& point,
-         const py::object& radius) {
-        return discVectorised("half_plane", mean, cov, point, radius);
-      },
-      py::arg("mean"), py::arg("cov"), py::arg("point"), py::arg("radius"),
-      "The linearized half-plane upper bound of disc_probability (collision::halfPlaneBound); "
-      "the same arguments.");
-  m.def(
-      "annulus_bound",
-      [](const py::object& mean, const py::object& cov, const py::object& point,
-         const py::object& radius) { return discVectorised("annulus", mean, cov, point, radius); },
-      py::arg("mean"), py::arg("cov"), py::arg("point"), py::arg("radius"),
-      "The Mahalanobis annulus upper bound of disc_probability (collision::annulusBound); the "
-      "same arguments.");
+  // The exact value and the two bounds: one signature, one vectorised loop.
+  const std::vector<std::pair<const char*, const char*>> disc_functions = {
+      {"disc_probability",
+       "P(|x - point| <= radius) for x ~ N(mean, cov) (collision::discProbability, absolute "
+       "error below 1e-9). mean (..., 2) m, cov (..., 2, 2) m^2, point (..., 2) m, radius (...) "
+       "m, broadcast against each other; returns an array of the broadcast shape (a float for "
+       "scalars)."},
+      {"half_plane_bound",
+       "The linearized half-plane upper bound of disc_probability (collision::halfPlaneBound); "
+       "the same arguments."},
+      {"annulus_bound",
+       "The Mahalanobis annulus upper bound of disc_probability (collision::annulusBound); the "
+       "same arguments."},
+  };
+  for (const auto& [name, doc] : disc_functions) {
+    const std::string method = name;
+    m.def(
+        name,
+        [method](const py::object& mean, const py::object& cov, const py::object& point,
+                 const py::object& radius) {
+          return discVectorised(method, mean, cov, point, radius);
+        },
+        py::arg("mean"), py::arg("cov"), py::arg("point"), py::arg("radius"), doc);
+  }
   m.def("restart_random_seed", &planner::restartRandomSeed, py::arg("seed"),
         "Restarts OMPL's process-wide stream of seeds (planner::restartRandomSeed): the plans "
         "that follow, under an iteration budget, replay those after any restart with this seed. "

@@ -57,52 +57,55 @@ std::size_t componentCount(const core::PredictedTrajectory& p) {
   return k;
 }
 
-py::array weightsOf(const core::PredictedTrajectory& p) {
+/// An array over (component k, step t) of the padded mixtures, `tail` more axes per entry:
+/// fill(component, entry) writes a component's values, a missing component gets `pad`.
+template <typename Fill>
+py::array componentArray(const core::PredictedTrajectory& p, const std::vector<py::ssize_t>& tail,
+                         double pad, Fill fill) {
   const auto K = static_cast<py::ssize_t>(componentCount(p));
   const auto T = static_cast<py::ssize_t>(p.steps.size());
-  DoubleArray a = newArray({K, T});
-  auto w = a.mutable_unchecked<2>();
-  for (py::ssize_t t = 0; t < T; ++t) {
-    const auto& c = p.steps[t].components();
-    for (py::ssize_t k = 0; k < K; ++k) {
-      w(k, t) = k < static_cast<py::ssize_t>(c.size()) ? c[k].weight : 0.0;
-    }
-  }
-  return a;
-}
-
-py::array meansOf(const core::PredictedTrajectory& p) {
-  const auto K = static_cast<py::ssize_t>(componentCount(p));
-  const auto T = static_cast<py::ssize_t>(p.steps.size());
-  DoubleArray a = newArray({K, T, 2});
-  auto m = a.mutable_unchecked<3>();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (py::ssize_t t = 0; t < T; ++t) {
-    const auto& c = p.steps[t].components();
-    for (py::ssize_t k = 0; k < K; ++k) {
-      const bool have = k < static_cast<py::ssize_t>(c.size());
-      for (int i = 0; i < 2; ++i) m(k, t, i) = have ? c[k].gaussian.mean()[i] : nan;
-    }
-  }
-  return a;
-}
-
-py::array covariancesOf(const core::PredictedTrajectory& p) {
-  const auto K = static_cast<py::ssize_t>(componentCount(p));
-  const auto T = static_cast<py::ssize_t>(p.steps.size());
-  DoubleArray a = newArray({K, T, 2, 2});
-  auto s = a.mutable_unchecked<4>();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (py::ssize_t t = 0; t < T; ++t) {
-    const auto& c = p.steps[t].components();
-    for (py::ssize_t k = 0; k < K; ++k) {
-      const bool have = k < static_cast<py::ssize_t>(c.size());
-      for (int i = 0; i < 2; ++i) {
-        for (int j = 0; j < 2; ++j) s(k, t, i, j) = have ? c[k].gaussian.cov()(i, j) : nan;
+  std::vector<py::ssize_t> shape = {K, T};
+  shape.insert(shape.end(), tail.begin(), tail.end());
+  py::ssize_t per_entry = 1;
+  for (py::ssize_t n : tail) per_entry *= n;
+  DoubleArray a = newArray(shape);
+  for (py::ssize_t k = 0; k < K; ++k) {
+    for (py::ssize_t t = 0; t < T; ++t) {
+      double* entry = a.mutable_data() + (k * T + t) * per_entry;
+      const auto& c = p.steps[t].components();
+      if (k < static_cast<py::ssize_t>(c.size())) {
+        fill(c[k], entry);
+      } else {
+        std::fill(entry, entry + per_entry, pad);
       }
     }
   }
   return a;
+}
+
+using Component = core::GaussianMixture2::Component;
+
+py::array weightsOf(const core::PredictedTrajectory& p) {
+  return componentArray(p, {}, 0.0, [](const Component& c, double* e) { e[0] = c.weight; });
+}
+
+py::array meansOf(const core::PredictedTrajectory& p) {
+  return componentArray(p, {2}, std::numeric_limits<double>::quiet_NaN(),
+                        [](const Component& c, double* e) {
+                          e[0] = c.gaussian.mean().x();
+                          e[1] = c.gaussian.mean().y();
+                        });
+}
+
+py::array covariancesOf(const core::PredictedTrajectory& p) {
+  return componentArray(p, {2, 2}, std::numeric_limits<double>::quiet_NaN(),
+                        [](const Component& c, double* e) {
+                          const Eigen::Matrix2d& s = c.gaussian.cov();
+                          e[0] = s(0, 0);
+                          e[1] = s(0, 1);
+                          e[2] = s(1, 0);
+                          e[3] = s(1, 1);
+                        });
 }
 
 py::array timesOf(const core::PredictedTrajectory& p) {

@@ -1,7 +1,31 @@
-"""Matplotlib helpers shared by the examples: tracks, predicted means and 1-sigma ellipses."""
+"""What the examples share: their command line, matplotlib without a display, and drawing
+tracks, predicted means and sigma-ellipses."""
 
-import numpy as np
-from matplotlib.patches import Ellipse
+import argparse
+import pathlib
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402,F401  (the examples draw with it)
+import numpy as np  # noqa: E402
+from matplotlib.patches import Ellipse  # noqa: E402
+
+import covnav  # noqa: E402
+
+
+def scene_parser(doc, out, t0_help):
+    """An argument parser with --tracks (default: biwi_eth's test file), --t0 and --out."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
+    parser.add_argument("--tracks", help="a `frame id x y` file (default: biwi_eth's test file)")
+    parser.add_argument("--t0", type=float, default=400.0, help=t0_help)
+    parser.add_argument("--out", default=out, help="the PNG to write")
+    return parser
+
+
+def tracks_file(args):
+    """--tracks, or biwi_eth's test file in the ETH/UCY data folder."""
+    return args.tracks or str(pathlib.Path(covnav.data_root() or ".", "eth/test/biwi_eth.txt"))
 
 
 def draw_prediction(ax, prediction, color, sigma=1.0):
