@@ -1,6 +1,7 @@
 // covnav.NavigationLoop and covnav.NavigationCycle: the robot side of the loop, one cycle per call.
 #include <pybind11/stl.h>
 
+#include <mutex>
 #include <sstream>
 
 #include "arrays.h"
@@ -13,18 +14,37 @@ namespace covnav::python {
 
 namespace {
 
-std::unique_ptr<navigation::NavigationLoop> makeLoop(const planner::PlanningWorld& world,
-                                                     PyPredictor* predictor,
-                                                     const py::kwargs& kwargs) {
-  navigation::NavigationLoopOptions options = loopOptions(kwargs);
-  if (predictor) {
-    if (auto* online = dynamic_cast<prediction::OnlinePredictor*>(predictor->predictor.get())) {
-      return std::make_unique<navigation::NavigationLoop>(world, online, std::move(options));
-    }
+/// covnav.NavigationLoop: the loop, and a lock so that calls from several Python threads (which
+/// run while a cycle has released the GIL) take turns instead of racing on its state. Each
+/// locker releases the GIL first: a thread holding the lock may need the GIL to return.
+struct PyLoop {
+  std::unique_ptr<navigation::NavigationLoop> loop;
+  std::mutex mutex;
+
+  template <typename F>
+  auto locked(F&& f) {
+    py::gil_scoped_release release;
+    const std::lock_guard<std::mutex> lock(mutex);
+    return f(*loop);
   }
-  const prediction::Predictor* p = predictor ? predictor->predictor.get() : nullptr;
-  return std::make_unique<navigation::NavigationLoop>(world, p, std::move(options));
+};
+
+std::unique_ptr<PyLoop> makeLoop(const planner::PlanningWorld& world, PyPredictor* predictor,
+                                 const py::kwargs& kwargs) {
+  navigation::NavigationLoopOptions options = loopOptions(kwargs);
+  auto l = std::make_unique<PyLoop>();
+  auto* online =
+      predictor ? dynamic_cast<prediction::OnlinePredictor*>(predictor->predictor.get()) : nullptr;
+  if (online) {
+    l->loop = std::make_unique<navigation::NavigationLoop>(world, online, std::move(options));
+  } else {
+    const prediction::Predictor* p = predictor ? predictor->predictor.get() : nullptr;
+    l->loop = std::make_unique<navigation::NavigationLoop>(world, p, std::move(options));
+  }
+  return l;
 }
+
+using Loop = navigation::NavigationLoop;
 
 }  // namespace
 
@@ -43,26 +63,24 @@ void bindNavigation(py::module_& m) {
       .def_readonly("prediction_ms", &navigation::NavigationCycle::prediction_ms)
       .def_readonly("allocation", &navigation::NavigationCycle::allocation);
 
-  py::class_<navigation::NavigationLoop>(
+  py::class_<PyLoop>(
       m, "NavigationLoop",
       "The robot side of the navigation loop (navigation::NavigationLoop, docs/embedding.md): "
       "tracks in, predictions, a risk-bounded plan, a command out, at the caller's rate. "
       "NavigationLoopOptions and the planner's options as keyword arguments (docs/python.md). "
-      "predictor None plans against the static map only. One loop per thread.")
+      "predictor None plans against the static map only. Calls from several threads take turns.")
       .def(py::init(&makeLoop), py::arg("world"), py::arg("predictor") = nullptr,
            py::keep_alive<1, 2>(), py::keep_alive<1, 3>())
-      .def_property_readonly(
-          "options",
-          [](const navigation::NavigationLoop& l) { return loopOptionsDict(l.options()); })
+      .def_property_readonly("options",
+                             [](PyLoop& l) { return loopOptionsDict(l.loop->options()); })
       .def(
           "cycle",
-          [](navigation::NavigationLoop& self, const py::object& tracks, const py::object& robot,
+          [](PyLoop& self, const py::object& tracks, const py::object& robot,
              const py::object& goal, const py::object& goal_tolerance) {
             const std::vector<core::AgentTrack> agents = toTracks(tracks);
             const planner::RobotState state = toRobotState(robot, "robot");
             const planner::PlanGoal g = toGoal(goal, goal_tolerance);
-            py::gil_scoped_release release;
-            return self.cycle(agents, state, g);
+            return self.locked([&](Loop& loop) { return loop.cycle(agents, state, g); });
           },
           py::arg("tracks"), py::arg("robot"), py::arg("goal"), py::kw_only(),
           py::arg("goal_tolerance") = 0.3,
@@ -71,30 +89,37 @@ void bindNavigation(py::module_& m) {
           "time order. The GIL is released while it predicts and plans.")
       .def(
           "command_at",
-          [](const navigation::NavigationLoop& self, const planner::PlanResult& plan, double t_s) {
-            const navigation::VelocityCommand c = self.commandAt(plan, t_s);
+          [](PyLoop& self, const planner::PlanResult& plan, double t_s) {
+            const navigation::VelocityCommand c = self.loop->commandAt(plan, t_s);
             return py::make_tuple(c.v_mps, c.omega_rps);
           },
           py::arg("plan"), py::arg("t_s"),
           "The velocity command (v_mps, omega_rps) of plan at time t_s (braking past its end).")
       .def(
           "control_at",
-          [](const navigation::NavigationLoop& self, const planner::PlanResult& plan, double t_s,
-             const py::object& state) {
-            const planner::RobotControl u = self.controlAt(plan, t_s, toRobotState(state, "state"));
+          [](PyLoop& self, const planner::PlanResult& plan, double t_s, const py::object& state) {
+            const planner::RobotControl u =
+                self.loop->controlAt(plan, t_s, toRobotState(state, "state"));
             return py::make_tuple(u.u0, u.u1);
           },
           py::arg("plan"), py::arg("t_s"), py::arg("state"),
           "The control (a, omega) or (ax, ay) of plan at t_s from state (t_s, x_m, y_m, "
           "theta_rad, v_mps): full braking before its start or after its end.")
-      .def("settle", &navigation::NavigationLoop::settle, py::arg("t_s"),
-           py::arg("extra_bound") = 0.0,
-           "Charges what the robot executed of the last plan up to t_s to the promise; returns "
-           "the charge. Call it at the end of a drive.")
-      .def_property_readonly("promised", &navigation::NavigationLoop::promised,
-                             "The drive's promise so far: the sum of the charged bounds.")
-      .def_property_readonly("revealed_predictions",
-                             &navigation::NavigationLoop::revealedPredictions);
+      .def(
+          "settle",
+          [](PyLoop& self, double t_s, double extra_bound) {
+            return self.locked([&](Loop& loop) { return loop.settle(t_s, extra_bound); });
+          },
+          py::arg("t_s"), py::arg("extra_bound") = 0.0,
+          "Charges what the robot executed of the last plan up to t_s to the promise; returns "
+          "the charge. Call it at the end of a drive.")
+      .def_property_readonly(
+          "promised",
+          [](PyLoop& self) { return self.locked([](Loop& loop) { return loop.promised(); }); },
+          "The drive's promise so far: the sum of the charged bounds.")
+      .def_property_readonly("revealed_predictions", [](PyLoop& self) {
+        return self.locked([](Loop& loop) { return loop.revealedPredictions(); });
+      });
 }
 
 }  // namespace covnav::python

@@ -217,10 +217,13 @@ std::vector<core::AgentTrack> toTracks(const py::handle& tracks) {
   if (py::isinstance<py::dict>(tracks)) {
     for (const auto& item : tracks.cast<py::dict>()) {
       const std::string what = "tracks[" + std::string(py::repr(item.first)) + "]";
-      if (!py::isinstance<py::int_>(item.first)) {
+      // Python and NumPy integers (anything with __index__), not bools or floats.
+      if (!PyIndex_Check(item.first.ptr()) || PyBool_Check(item.first.ptr())) {
         throw py::value_error(what + ": agent ids (the keys) must be integers");
       }
-      const int id = agentId(item.first.cast<double>(), what);
+      const auto key = py::reinterpret_steal<py::int_>(PyNumber_Index(item.first.ptr()));
+      if (!key) throw py::error_already_set();
+      const int id = agentId(static_cast<double>(key.cast<long long>()), what);
       const DoubleArray a = finiteArray(item.second, {-1, 3}, what, "(n, 3): t_s, x_m, y_m rows");
       if (a.shape(0) == 0) throw py::value_error(what + ": the track has no sample");
       std::vector<Eigen::Vector3d> rows(static_cast<std::size_t>(a.shape(0)));

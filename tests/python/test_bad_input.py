@@ -27,6 +27,7 @@ def cv():
     (np.array([[1, 0.0, 0.0, 0.0], [1, 0.0, 1.0, 0.0]]), "agent 1 has two samples at t = 0 s"),
     ({1: np.zeros((2, 4))}, r"tracks\[1\]: expected shape \(n, 3\)"),
     ({"a": np.zeros((2, 3))}, r"tracks\['a'\]: agent ids \(the keys\) must be integers"),
+    ({1.0: np.zeros((2, 3))}, r"tracks\[1.0\]: agent ids \(the keys\) must be integers"),
     ({1: np.zeros((0, 3))}, r"tracks\[1\]: the track has no sample"),
 ])
 def test_bad_tracks(cv, tracks, message):

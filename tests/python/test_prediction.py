@@ -53,7 +53,7 @@ def test_dict_tracks_and_shuffled_rows_predict_the_same(eth_file):
     predictor = covnav.Predictor("cv")
     expected = predictor.predict(rows, t0=T0_S)
     shuffled = rows[np.random.default_rng(3).permutation(len(rows))]
-    by_agent = {int(i): rows[rows[:, 0] == i][:, 1:] for i in np.unique(rows[:, 0])}
+    by_agent = {np.int64(i): rows[rows[:, 0] == i][:, 1:] for i in np.unique(rows[:, 0])}
     for tracks in (shuffled, by_agent):
         got = predictor.predict(tracks, t0=T0_S)
         assert set(got) == set(expected)
