@@ -13,6 +13,27 @@
 
 namespace covnav::apps {
 
+CLI::Option* addDataFlag(CLI::App* app, std::string* value) {
+  return app->add_option("--data", *value,
+                         "ETH/UCY data folder (default: $COVNAV_DATA, else "
+                         "../shared/data/eth_ucy beside the repository)");
+}
+
+CLI::Option* addModelsFlag(CLI::App* app, std::string* value, const std::string& use) {
+  return app->add_option("--models", *value,
+                         "trained models folder, " + use +
+                             " (default: $COVNAV_MODELS, the installed share/covnav/models, or "
+                             "the repository's models/)");
+}
+
+CLI::Option* addOutFlag(CLI::App* app, std::string* value, const std::string& what) {
+  return app->add_option("--out", *value, what);
+}
+
+CLI::Option* addJsonFlag(CLI::App* app, std::string* value, const std::string& what) {
+  return app->add_option("--json", *value, what);
+}
+
 std::string dataRootFromFlag(const std::string& data_flag) {
   try {
     return covnav::prediction::resolveDataRoot(data_flag);

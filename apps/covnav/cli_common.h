@@ -67,6 +67,21 @@ struct TrainArgs {
   double sigma_floor = 0.0;  ///< covnet, covnet_cv: sigma floor in m (0 = the default 5 cm)
 };
 
+/// The flags most commands share, one definition each (name, meaning and default), so that
+/// every command spells and documents them alike.
+/// --data DIR: the ETH/UCY folder (default: $COVNAV_DATA, else ../shared/data/eth_ucy beside the
+/// repository; dataRootFromFlag resolves it).
+CLI::Option* addDataFlag(CLI::App* app, std::string* value);
+/// --models DIR: the trained models' folder (default: $COVNAV_MODELS, the installed
+/// share/covnav/models, or the repository's models/); `use` says what the command does with it:
+/// "read", "read and written", "written".
+CLI::Option* addModelsFlag(CLI::App* app, std::string* value, const std::string& use = "read");
+/// --out PATH: what the command writes there and its default, e.g. "results folder (default
+/// out/closed_loop)".
+CLI::Option* addOutFlag(CLI::App* app, std::string* value, const std::string& what);
+/// --json FILE: the same for the command's JSON file.
+CLI::Option* addJsonFlag(CLI::App* app, std::string* value, const std::string& what);
+
 /// The ETH/UCY folder for a --data value (prediction::resolveDataRoot); its error names the flag.
 std::string dataRootFromFlag(const std::string& data_flag);
 

@@ -90,7 +90,7 @@ void addBenchCollisionCommand(CLI::App& root, CommandList& commands) {
       "collision",
       "Speed and accuracy of the exact collision probability and its bounds on 10,000 fixed "
       "seeded cases");
-  cmd->add_option("--json", args->json_out, "write the figures as JSON to this file");
+  addJsonFlag(cmd, &args->json_out, "write the figures as JSON to this file");
   cmd->add_option("--min-seconds", args->min_seconds,
                   "CPU time spent timing each method (default 1)")
       ->transform(numberIn(0.0, kMaxBenchSeconds));

@@ -35,7 +35,7 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
                   "write DIR/ompl_<N>_pedestrians.log (ompl_benchmark_statistics reads them)");
   app->add_flag("--cpu-time", opt->cpu_time,
                 "deadlines on the planning thread's CPU clock (for a shared machine)");
-  app->add_option("--json", *json, "write the figures as JSON");
+  addJsonFlag(app, json.get(), "write the figures as JSON");
   app->add_flag("--no-progress", *no_progress, "no progress bar");
   commands.push_back({app, [opt, json, no_progress] {
                         requireWritableFile("--json", *json);

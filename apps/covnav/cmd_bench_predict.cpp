@@ -69,9 +69,8 @@ void addBenchPredictCommand(CLI::App& root, CommandList& commands) {
       "predict",
       "Single-thread latency (p50/p95) of one full scene prediction for 1, 5, 10, 20 and 50 "
       "synthetic agents");
-  cmd->add_option("--json", args->json_out, "write the figures as JSON to this file");
-  cmd->add_option("--models", args->options.models_dir,
-                  "folder of trained models (default: $COVNAV_MODELS or the repository's models/)");
+  addJsonFlag(cmd, &args->json_out, "write the figures as JSON to this file");
+  addModelsFlag(cmd, &args->options.models_dir);
   cmd->add_option("--split", args->options.split,
                   "the split whose models are loaded (default all5)");
   cmd->add_option("--predictor", args->options.predictor,

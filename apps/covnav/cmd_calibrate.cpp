@@ -41,9 +41,8 @@ void addCalibrateCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--split", o.model_set, "eth|hotel|univ|zara1|zara2|all5")
       ->required()
       ->check(CLI::IsMember(sets));
-  cmd->add_option("--data", args->data,
-                  "ETH/UCY root (default: $COVNAV_DATA or ../shared/data/eth_ucy)");
-  cmd->add_option("--models", args->models, "models folder (read and written)");
+  addDataFlag(cmd, &args->data);
+  addModelsFlag(cmd, &args->models, "read and written");
   // Each method's own options, and the methods they act on.
   const std::vector<std::pair<CLI::Option*, std::vector<std::string>>> method_options = {
       {cmd->add_option("--scales", o.scales, "gsm: covariance multipliers of the components")

@@ -67,11 +67,11 @@ void addDemoCommand(CLI::App& root, CommandList& commands) {
       ->transform(integerIn(1, 1000000));
   app->add_option("--seed", a->options.seed, "seed of the per-episode random streams (default 1)")
       ->transform(seedRange());
-  app->add_option("--data", a->data, "ETH/UCY data folder (recorded scenes)");
-  app->add_option("--models", a->options.models_dir, "trained models folder");
+  addDataFlag(app, &a->data);
+  addModelsFlag(app, &a->options.models_dir);
   app->add_option("--scenarios", a->options.scenarios_dir,
                   "scenario folder holding closed_loop/<scene>.yaml (default: covnav's)");
-  app->add_option("--out", a->options.out_dir, "output folder (default out/demo)");
+  addOutFlag(app, &a->options.out_dir, "output folder (default out/demo)");
   app->add_flag("--no-progress", a->no_progress, "no progress bar");
   commands.push_back({app, [a] { return runDemoCommand(*a); }});
 }

@@ -76,15 +76,14 @@ void addEvaluateCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--split", args->split, "eth|hotel|univ|zara1|zara2|all")
       ->required()
       ->check(CLI::IsMember(split_choices));
-  cmd->add_option("--data", args->data,
-                  "ETH/UCY root (default: $COVNAV_DATA or ../shared/data/eth_ucy of the repo)");
+  addDataFlag(cmd, &args->data);
   cmd->add_option("--test-file", args->test_files,
                   "also evaluate on this file (repeatable), with the first split's models")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--json", args->json_out, "write the rows as JSON to this file");
+  addJsonFlag(cmd, &args->json_out, "write the rows as JSON to this file");
   cmd->add_option("--plot", args->plot_dir,
                   "write per-horizon PPEI and Mahalanobis-distance plots (SVG) to this folder");
-  cmd->add_option("--models", args->models, "folder of trained models (default: models/)");
+  addModelsFlag(cmd, &args->models);
   cmd->add_option("--dump", args->dump_dir,
                   "write every scored prediction with its truth as JSON Lines to "
                   "DIR/<predictor>_<split>.jsonl (schema: docs/predictors.md)");

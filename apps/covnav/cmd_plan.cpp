@@ -114,10 +114,10 @@ void addPlanCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--predictor", args->predictor, "predictor name (default: the scenario's)");
   app->add_option("--model-set", args->model_set,
                   "model set (default: the scene's split, all5 for synthetic crowds)");
-  app->add_option("--data", args->data, "ETH/UCY data folder");
-  app->add_option("--models", args->models, "trained models folder");
-  app->add_option("--out", args->out, "output folder (default out/plan)");
-  app->add_option("--json", args->json, "PlanResult JSON file (default OUT/plan.json)");
+  addDataFlag(app, &args->data);
+  addModelsFlag(app, &args->models);
+  addOutFlag(app, &args->out, "output folder (default out/plan)");
+  addJsonFlag(app, &args->json, "PlanResult JSON file (default OUT/plan.json)");
   app->add_option("--delta", args->delta, "risk bound in (0, 1) (default: the scenario's)")
       ->transform(deltaRange());
   app->add_option("--risk-model", args->risk_model,

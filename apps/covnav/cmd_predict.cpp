@@ -86,15 +86,13 @@ void addPredictCommand(CLI::App& root, CommandList& commands) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--t0", args->t0, "prediction time in s (repeatable; default: the last frame)")
       ->transform(numberIn(-1e9, 1e9));
-  cmd->add_option("--models", args->models,
-                  "folder of trained models (default: $COVNAV_MODELS, the installed "
-                  "share/covnav/models, or the repository's models/)");
+  addModelsFlag(cmd, &args->models);
   cmd->add_option("--model-set", args->model_set, "all5 (default) or a split name");
   cmd->add_option("--frame-step", args->frame_step, "frame ids per frame of the file (default 10)")
       ->transform(integerIn(1, 1000000));
   cmd->add_option("--frame-dt", args->frame_dt, "seconds per frame of the file (default 0.4)")
       ->transform(numberIn(1e-4, 3600.0));
-  cmd->add_option("--out", args->out, "JSON Lines output file")->required();
+  addOutFlag(cmd, &args->out, "JSON Lines output file")->required();
   cmd->footer(kPredictorsFooter);
   commands.push_back({cmd, [args] { return runPredict(*args); }});
 }

@@ -415,10 +415,10 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--shard", a->shard, "run shard I of N (I/N, tasks i with i % N == I)");
   app->add_option("--jobs", a->jobs, "separate processes for this shard (default 1)")
       ->transform(integerIn(1, 64));
-  app->add_option("--data", a->data, "ETH/UCY data folder");
-  app->add_option("--models", a->models, "trained models folder");
-  app->add_option("--out", a->out, "results folder (default out/closed_loop)");
-  app->add_option("--json", a->json, "summary JSON (default OUT/results_<I>of<N>.json)");
+  addDataFlag(app, &a->data);
+  addModelsFlag(app, &a->models);
+  addOutFlag(app, &a->out, "results folder (default out/closed_loop)");
+  addJsonFlag(app, &a->json, "summary JSON (default OUT/results_<I>of<N>.json)");
   app->add_option("--motion", a->motion, "pedestrians: replay (default), reactive, sampled");
   CLI::Option* iterations =
       app->add_option("--iterations", a->iterations,
@@ -461,8 +461,8 @@ void addReportCommand(CLI::App& root, CommandList& commands) {
       "report",
       "Merge the episodes of `covnav run` folders (shards) into tables, JSON, plots, replay index");
   app->add_option("folders", a->folders, "results folders of covnav run")->required();
-  app->add_option("--out", a->out, "report folder (default: the first folder)");
-  app->add_option("--json", a->json, "results JSON (default OUT/results.json)");
+  addOutFlag(app, &a->out, "report folder (default: the first folder)");
+  addJsonFlag(app, &a->json, "results JSON (default OUT/results.json)");
   commands.push_back({app, [a] {
                         requireWritableFile("--json", a->json);
                         requireWritableFolder("--out", a->out);
@@ -481,8 +481,8 @@ void addScenariosCommand(CLI::App& root, CommandList& commands) {
       "cells");
   app->add_option("templates", a->templates, "template scenario files (scenarios/data/*.yaml)")
       ->required();
-  app->add_option("--out", a->out, "output folder (default scenarios/data/closed_loop)");
-  app->add_option("--data", a->data, "ETH/UCY data folder");
+  addOutFlag(app, &a->out, "output folder (default scenarios/data/closed_loop)");
+  addDataFlag(app, &a->data);
   app->add_option("--episodes", a->options.episodes, "episodes per scenario (default 120)")
       ->transform(integerIn(1, 100000));
   app->add_option("--seed", a->options.seed, "seed (default 1)")->transform(seedRange());

@@ -50,9 +50,8 @@ void addTrainCommand(CLI::App& root, CommandList& commands) {
   cmd->add_option("--split", args->split, "eth|hotel|univ|zara1|zara2|all5 (all five train parts)")
       ->required()
       ->check(CLI::IsMember(splits));
-  cmd->add_option("--data", args->data,
-                  "ETH/UCY root (default: $COVNAV_DATA or ../shared/data/eth_ucy)");
-  cmd->add_option("--models", args->models, "output folder (default: the repository's models/)");
+  addDataFlag(cmd, &args->data);
+  addModelsFlag(cmd, &args->models, "written");
   CLI::Option* goals =
       cmd->add_option("--goals", args->goals, "sfm: goals used by the fit (gt|cv|transformer)")
           ->check(CLI::IsMember({"gt", "cv", "transformer"}));
