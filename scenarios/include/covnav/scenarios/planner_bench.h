@@ -3,12 +3,14 @@
 #include <string>
 #include <vector>
 
+#include "covnav/planner/risk_aware_planner.h"
+
 namespace covnav::scenarios {
 
 /// Configuration of runPlannerBenchmark() (`covnav bench planner`).
 struct PlannerBenchOptions {
   std::vector<int> pedestrians = {0, 5, 10, 20, 30, 50};
-  std::vector<std::string> planners = {"sst", "rrt", "kpiece"};
+  std::vector<std::string> planners = planner::RiskAwarePlanner::algorithms();  ///< all
   int runs = 10;                 ///< seeded scenes per pedestrian count
   double deadline_ms = 50.0;     ///< the deadline under test
   double reference_ms = 2000.0;  ///< the long run each scene is solved with for comparison
