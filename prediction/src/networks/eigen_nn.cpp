@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "covnav/core/error.h"
+#include "networks/history_steps.h"
 #include "networks/network_backend.h"
 #include "networks/nn_kernels.h"
 
@@ -245,25 +246,16 @@ NnMatrix EigenCovNet::encodeBlock(const SampleSet& s) const {
   // [acc dt^2 / s, mask] with nn_torch's differences() (zero where an operand is missing).
   NnMatrix pos_in(3, T * n), vel_in(3, T * n), acc_in(3, T * n);
   for (Index i = 0; i < n; ++i) {
-    const float* obs = s.obs.data() + i * T * 2;
-    const float* m = s.obs_mask.data() + i * T;
-    float v_prev[2] = {0.0f, 0.0f};
-    float vm_prev = 0.0f;
-    for (Index t = 0; t < T; ++t) {
-      const Index c = t * n + i;
-      const float vm = t > 0 ? m[t] * m[t - 1] : 0.0f;
-      const float am = t > 0 ? vm * vm_prev : 0.0f;
-      for (int d = 0; d < 2; ++d) {
-        const float v = t > 0 ? (obs[t * 2 + d] - obs[(t - 1) * 2 + d]) / dt * vm : 0.0f;
-        const float a = t > 0 ? (v - v_prev[d]) / dt * am : 0.0f;
-        pos_in(d, c) = obs[t * 2 + d] * inv_s;
-        vel_in(d, c) = v * v_scale;
-        acc_in(d, c) = a * a_scale;
-        v_prev[d] = v;
-      }
-      pos_in(2, c) = vel_in(2, c) = acc_in(2, c) = m[t];
-      vm_prev = vm;
-    }
+    forEachHistoryStep(s.obs.data() + i * T * 2, s.obs_mask.data() + i * T, T, dt,
+                       [&](Index t, const HistoryStep& h) {
+                         const Index c = t * n + i;
+                         for (int d = 0; d < 2; ++d) {
+                           pos_in(d, c) = h.p[d] * inv_s;
+                           vel_in(d, c) = h.v[d] * v_scale;
+                           acc_in(d, c) = h.a[d] * a_scale;
+                         }
+                         pos_in(2, c) = vel_in(2, c) = acc_in(2, c) = h.mask;
+                       });
   }
   NnMatrix pos_seq;
   const NnMatrix h_traj = pos_enc_.run(pos_in, static_cast<int>(T), &pos_seq);

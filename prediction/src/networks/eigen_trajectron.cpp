@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "covnav/core/error.h"
+#include "networks/history_steps.h"
 
 namespace covnav::prediction::detail {
 
@@ -77,22 +78,15 @@ NnMatrix EigenTrajectron::encodeBlock(const SampleSet& s) const {
   for (Index i = 0; i < n; ++i) {
     const float* obs = s.obs.data() + i * T * 2;
     const float* m = s.obs_mask.data() + i * T;
-    float v_prev[2] = {0.0f, 0.0f}, vm_prev = 0.0f;
-    for (Index t = 0; t < T; ++t) {
+    forEachHistoryStep(obs, m, T, dt, [&](Index t, const HistoryStep& h) {
       const Index c = t * n + i;
-      const float vm = t > 0 ? m[t] * m[t - 1] : 0.0f;
-      const float am = t > 0 ? vm * vm_prev : 0.0f;
       for (int d = 0; d < 2; ++d) {
-        const float v = t > 0 ? (obs[t * 2 + d] - obs[(t - 1) * 2 + d]) / dt * vm : 0.0f;
-        const float a = t > 0 ? (v - v_prev[d]) / dt * am : 0.0f;
-        hist_in(d, c) = obs[t * 2 + d] * inv_s;
-        hist_in(2 + d, c) = v * v_scale;
-        hist_in(4 + d, c) = a * a_scale;
-        edge_in(5 + d, c) = v * v_scale;
-        v_prev[d] = v;
+        hist_in(d, c) = h.p[d] * inv_s;
+        hist_in(2 + d, c) = h.v[d] * v_scale;
+        hist_in(4 + d, c) = h.a[d] * a_scale;
+        edge_in(5 + d, c) = h.v[d] * v_scale;
       }
-      hist_in(6, c) = m[t];
-      vm_prev = vm;
+      hist_in(6, c) = h.mask;
       float sum[4] = {0, 0, 0, 0}, count = 0.0f;
       for (Index k = 0; k < K; ++k) {
         const Index idx = (i * K + k) * T + t;
@@ -112,7 +106,7 @@ NnMatrix EigenTrajectron::encodeBlock(const SampleSet& s) const {
       edge_in(2, c) = sum[2] * v_scale;
       edge_in(3, c) = sum[3] * v_scale;
       edge_in(4, c) = count / 4.0f;
-    }
+    });
   }
   NnMatrix e_seq;
   const NnMatrix h_hist = hist_.run(hist_in, static_cast<int>(T));
