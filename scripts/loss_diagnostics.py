@@ -11,6 +11,11 @@
       where the pedestrians met too late appeared: the earlier appearances per second within 1 m
       of their first positions, against a random point of each drive (the recordings before each
       episode's start only), and how many of those contacts came within 2 s of the start
+  scripts/loss_diagnostics.py occupied-goal DIR [--data PATH]
+      per outcome, the drives whose goal a recorded pedestrian (not the replaced one) held within
+      0.6 m (contact distance) for at least half of the last 4 s of the time limit, and within
+      0.3 m (inside the goal disc: no arrival without contact); the goals come from the episode
+      set files under scenarios/data/closed_loop
   scripts/loss_diagnostics.py latency DIR
       p50 / p95 / p99 of each cycle's prediction, planning and their sum, ms, as the cycle logs
       hold them (thread CPU when the files' planner line says cpu_time_budget: true, else wall)
@@ -18,7 +23,7 @@
 DIR holds `covnav run` episode files (.jsonl or .jsonl.gz) of the ETH/UCY crossing or replace
 sets. Stdlib only. --data defaults to $COVNAV_DATA or ../shared/data/eth_ucy.
 """
-import bisect, collections, glob, gzip, json, math, os, sys
+import bisect, collections, glob, gzip, json, math, os, re, sys
 
 FILES = {'eth': 'eth/test/biwi_eth.txt', 'hotel': 'hotel/test/biwi_hotel.txt',
          'univ': 'univ/test/students003.txt', 'zara1': 'zara1/test/crowds_zara01.txt',
@@ -122,6 +127,50 @@ def appearances(folder, data):
         print('random drive points', len(drives), 'median rate %.4f /s' % statistics.median(drives))
 
 
+def set_episodes(scenario):
+    """The episodes (goal, replaced agent) of a shipped episode set, by the scenario's name."""
+    here = os.path.join(os.path.dirname(__file__), '..', 'scenarios', 'data', 'closed_loop')
+    scene, _, rest = scenario.partition('_')
+    dev = rest.endswith('_dev')
+    kind = rest[:-4] if dev else rest
+    name = scene + ('_replace' if kind == 'replace' else '') + ('_dev' if dev else '')
+    path = os.path.join(here, 'dev' if dev else '', name + '.yaml')
+    out = []
+    pat = re.compile(r'\s+- \{start: \[[-\d.]+, [-\d.]+\], goal: \[([-\d.]+), ([-\d.]+)\]'
+                     r'.*?(?:replaces: (\d+))?\}')
+    for line in open(path):
+        m = pat.match(line)
+        if m:
+            out.append(((float(m.group(1)), float(m.group(2))),
+                        int(m.group(3)) if m.group(3) else None))
+    return out
+
+
+def occupied_goal(folder, data, tail_s=4.0):
+    sets, total, held, inside = {}, collections.Counter(), collections.Counter(), collections.Counter()
+    for e in episodes(folder):
+        name = e['scenario']
+        if name not in sets:
+            sets[name] = set_episodes(name)
+        (gx, gy), replaced = sets[name][e['episode']]
+        tr = tracks(data, name.split('_')[0])
+        t1 = e['start_time_s'] + e['time_limit_s']
+        near = {0.6: 0, 0.3: 0}
+        steps = int(tail_s / 0.4) + 1
+        for j in range(steps):
+            t = t1 - tail_s + 0.4 * j
+            d = min((math.hypot(p[0] - gx, p[1] - gy) for i, trk in tr.items() if i != replaced
+                     for p in [position(trk, t)] if p), default=1e9)
+            for r in near:
+                near[r] += d < r
+        total[e['status']] += 1
+        held[e['status']] += near[0.6] >= 0.5 * steps
+        inside[e['status']] += near[0.3] >= 0.5 * steps
+    print('outcome | drives | goal held within 0.6 m | within 0.3 m (half the last %g s)' % tail_s)
+    for st in sorted(total):
+        print('%s | %d | %d | %d' % (st, total[st], held[st], inside[st]))
+
+
 def latency(folder):
     rows = {'prediction': [], 'planning': [], 'cycle': []}
     for e in episodes(folder):
@@ -143,7 +192,7 @@ if __name__ == '__main__':
         k = args.index('--data')
         data = args[k + 1]
         del args[k:k + 2]
-    if len(args) != 2 or args[0] not in ('infeasible', 'avoidable', 'appearances', 'latency'):
+    if len(args) != 2 or args[0] not in ('infeasible', 'avoidable', 'appearances', 'latency', 'occupied-goal'):
         sys.exit(__doc__)
     if args[0] == 'infeasible':
         infeasible(args[1], data)
@@ -151,5 +200,7 @@ if __name__ == '__main__':
         avoidable(args[1])
     elif args[0] == 'latency':
         latency(args[1])
+    elif args[0] == 'occupied-goal':
+        occupied_goal(args[1], data)
     else:
         appearances(args[1], data)
