@@ -64,6 +64,85 @@ std::int64_t parseId(const std::string& tok, const std::string& name, std::size_
   return v;
 }
 
+/// One data row of a trajectory file.
+struct TrajectoryRow {
+  std::int64_t frame;
+  double x, y;
+};
+
+/// The rows of a trajectory file read so far.
+struct TrajectoryRows {
+  std::map<int, std::vector<TrajectoryRow>> by_agent;
+  std::map<std::pair<std::int64_t, int>, std::size_t> seen;  // (frame, id) -> line
+  std::set<std::int64_t> frames;
+  std::size_t rows = 0;
+};
+
+/// The whitespace-separated tokens of one line, a trailing '\r' dropped.
+std::vector<std::string> lineTokens(std::string& line_text) {
+  if (!line_text.empty() && line_text.back() == '\r') line_text.pop_back();
+  std::istringstream ls(line_text);
+  std::vector<std::string> toks;
+  std::string tok;
+  while (ls >> tok) toks.push_back(tok);
+  return toks;
+}
+
+/// Checks one data row 'frame ped_id x y' (line `line` of `name`) and adds it to out.
+void addRow(const std::vector<std::string>& toks, const std::string& name, std::size_t line,
+            const DatasetFormat& format, std::int64_t max_frame, TrajectoryRows& out) {
+  if (toks.size() != 4) {
+    fail(name, line, "expected 4 fields 'frame ped_id x y', found " + std::to_string(toks.size()));
+  }
+  for (const auto& t : toks) {
+    if (t.find('\0') != std::string::npos || t.find('\x7f') != std::string::npos)
+      fail(name, line, "a control byte inside " + core::quoteToken(t) + " (not a text file?)");
+  }
+  const std::int64_t frame =
+      parseId(toks[0], name, line, "frame", -max_frame, max_frame,
+              " (its time would pass " + core::formatBound(kMaxTimeS) +
+                  " s, where times lose precision; number the frames from 0)");
+  const int id =
+      static_cast<int>(parseId(toks[1], name, line, "ped_id", std::numeric_limits<int>::min(),
+                               std::numeric_limits<int>::max()));
+  const double x = parseCoordinate(toks[2], name, line, "x");
+  const double y = parseCoordinate(toks[3], name, line, "y");
+  if (frame % format.frame_step != 0) {
+    fail(name, line,
+         "frame id " + std::to_string(frame) + " is off the step grid (not a multiple of " +
+             std::to_string(format.frame_step) + "); set the dataset's frame step");
+  }
+  const auto key = std::make_pair(frame, id);
+  if (const auto it = out.seen.find(key); it != out.seen.end()) {
+    fail(name, line,
+         "duplicate row for frame " + toks[0] + ", ped_id " + toks[1] + " (first at line " +
+             std::to_string(it->second) + ")");
+  }
+  out.seen.emplace(key, line);
+  out.frames.insert(frame);
+  out.by_agent[id].push_back({frame, x, y});
+  ++out.rows;
+}
+
+/// The recorded scene of the rows read: one track per id, sorted by frame.
+RecordedScene sceneOf(TrajectoryRows& rows, const std::string& name, const DatasetFormat& format) {
+  RecordedScene rec;
+  rec.path = name;
+  rec.format = format;
+  rec.frames.assign(rows.frames.begin(), rows.frames.end());
+  rec.scene.name = name;
+  rec.scene.dt_s = format.dt_s;
+  for (auto& [id, agent_rows] : rows.by_agent) {
+    std::sort(agent_rows.begin(), agent_rows.end(),
+              [](const TrajectoryRow& a, const TrajectoryRow& b) { return a.frame < b.frame; });
+    core::AgentTrack track;
+    track.id = id;
+    for (const auto& r : agent_rows) track.append(rec.timeOf(r.frame), Eigen::Vector2d(r.x, r.y));
+    rec.scene.agents.push_back(std::move(track));
+  }
+  return rec;
+}
+
 }  // namespace
 
 RecordedScene parseTrajectoryText(const std::string& text, const std::string& name,
@@ -71,82 +150,26 @@ RecordedScene parseTrajectoryText(const std::string& text, const std::string& na
   if (const auto problem = format.validate(); !problem.empty()) {
     throw Error(name + ": bad dataset format: " + problem);
   }
-  struct Row {
-    std::int64_t frame;
-    double x, y;
-  };
-  std::map<int, std::vector<Row>> by_agent;
-  std::map<std::pair<std::int64_t, int>, std::size_t> seen;  // (frame, id) -> line
-  std::set<std::int64_t> frames;
+  TrajectoryRows rows;
   std::istringstream in(text);
   std::string line_text;
   std::size_t line = 0;
-  std::size_t rows = 0;
   // Frame ids whose times stay within kMaxTimeS, where doubles still resolve microseconds.
   const std::int64_t max_frame = static_cast<std::int64_t>(
       std::min(9e15, kMaxTimeS / format.dt_s * static_cast<double>(format.frame_step)));
   while (std::getline(in, line_text)) {
     ++line;
-    if (!line_text.empty() && line_text.back() == '\r') line_text.pop_back();
-    std::istringstream ls(line_text);
-    std::vector<std::string> toks;
-    std::string tok;
-    while (ls >> tok) toks.push_back(tok);
+    const std::vector<std::string> toks = lineTokens(line_text);
     if (toks.empty() || toks[0][0] == '#') continue;
-    if (toks.size() != 4) {
-      fail(name, line,
-           "expected 4 fields 'frame ped_id x y', found " + std::to_string(toks.size()));
-    }
-    for (const auto& t : toks) {
-      if (t.find('\0') != std::string::npos || t.find('\x7f') != std::string::npos)
-        fail(name, line, "a control byte inside " + core::quoteToken(t) + " (not a text file?)");
-    }
-    const std::int64_t frame =
-        parseId(toks[0], name, line, "frame", -max_frame, max_frame,
-                " (its time would pass " + core::formatBound(kMaxTimeS) +
-                    " s, where times lose precision; number the frames from 0)");
-    const int id =
-        static_cast<int>(parseId(toks[1], name, line, "ped_id", std::numeric_limits<int>::min(),
-                                 std::numeric_limits<int>::max()));
-    const double x = parseCoordinate(toks[2], name, line, "x");
-    const double y = parseCoordinate(toks[3], name, line, "y");
-    if (frame % format.frame_step != 0) {
-      fail(name, line,
-           "frame id " + std::to_string(frame) + " is off the step grid (not a multiple of " +
-               std::to_string(format.frame_step) + "); set the dataset's frame step");
-    }
-    const auto key = std::make_pair(frame, id);
-    if (const auto it = seen.find(key); it != seen.end()) {
-      fail(name, line,
-           "duplicate row for frame " + toks[0] + ", ped_id " + toks[1] + " (first at line " +
-               std::to_string(it->second) + ")");
-    }
-    seen.emplace(key, line);
-    frames.insert(frame);
-    by_agent[id].push_back({frame, x, y});
-    ++rows;
+    addRow(toks, name, line, format, max_frame, rows);
   }
-  if (rows == 0) fail(name, line, "no data rows (empty file)");
-  if (frames.size() < min_frames) {
+  if (rows.rows == 0) fail(name, line, "no data rows (empty file)");
+  if (rows.frames.size() < min_frames) {
     fail(name, line,
-         "only " + std::to_string(frames.size()) + " distinct frames, need at least " +
+         "only " + std::to_string(rows.frames.size()) + " distinct frames, need at least " +
              std::to_string(min_frames));
   }
-  RecordedScene rec;
-  rec.path = name;
-  rec.format = format;
-  rec.frames.assign(frames.begin(), frames.end());
-  rec.scene.name = name;
-  rec.scene.dt_s = format.dt_s;
-  for (auto& [id, agent_rows] : by_agent) {
-    std::sort(agent_rows.begin(), agent_rows.end(),
-              [](const Row& a, const Row& b) { return a.frame < b.frame; });
-    core::AgentTrack track;
-    track.id = id;
-    for (const auto& r : agent_rows) track.append(rec.timeOf(r.frame), Eigen::Vector2d(r.x, r.y));
-    rec.scene.agents.push_back(std::move(track));
-  }
-  return rec;
+  return sceneOf(rows, name, format);
 }
 
 RecordedScene readTrajectoryFile(const std::string& path, const DatasetFormat& format,

@@ -194,16 +194,13 @@ struct RayTerm {
   double weight, a, b, c;
 };
 
-/// The mass under N(0, I) (radial law rho exp(-rho^2 / 2)) of {rho >= 0 : p(rho) > t} along one
-/// ray, p(rho) = sum_i weight_i exp(-(a_i rho^2 - 2 b_i rho + c_i) / 2), a sum of 1-D Gaussian
-/// bumps of widths 1 / sqrt(a_i). The derivative is sampled at 0, rho_max and each bump's peak
-/// +- 0.5, 1, 2, 3 widths (where bumps interact, so where p can turn), cuts closer than
-/// merge_widths of the narrowest bump merged; every sign change of the derivative between cuts is
-/// an extremum found by regula falsi (Illinois), so the pieces between are monotone and hold at
-/// most one crossing each, found by bracketed Newton on log p.
-double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max,
-               double merge_widths) {
-  auto eval = [&](double r, double& f, double& df) {
+/// The terms of one ray's density p(rho) = sum_i weight_i exp(-(a_i rho^2 - 2 b_i rho + c_i) / 2).
+struct RayProfile {
+  const RayTerm* terms;
+  std::size_t K;
+
+  /// p and its derivative dp / drho at r.
+  void eval(double r, double& f, double& df) const {
     f = 0.0;
     df = 0.0;
     for (std::size_t i = 0; i < K; ++i) {
@@ -212,7 +209,14 @@ double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max
       f += v;
       df += v * (terms[i].b - terms[i].a * r);
     }
-  };
+  }
+};
+
+/// The sorted cut points of [0, rho_max] (each bump's peak +- 0.5, 1, 2, 3 widths), cuts closer
+/// than merge_widths of the narrowest bump merged; in the thread's scratch buffer.
+std::vector<double>& rayCuts(const RayProfile& ray, double log_t, double rho_max,
+                             double merge_widths) {
+  const RayTerm* terms = ray.terms;
   constexpr double kOffsets[] = {-3.0, -2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0, 3.0};
   std::vector<double>& cuts = scratch();
   cuts.clear();
@@ -220,7 +224,7 @@ double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max
   cuts.push_back(rho_max);
   const double negligible = 1e-9 * std::exp(log_t);
   double min_width = rho_max;
-  for (std::size_t i = 0; i < K; ++i) {
+  for (std::size_t i = 0; i < ray.K; ++i) {
     const double peak = terms[i].b / terms[i].a, width = 1.0 / std::sqrt(terms[i].a);
     if (peak + 3.0 * width <= 0.0 || peak - 3.0 * width >= rho_max) continue;
     // A bump that never reaches 1e-9 t along the ray cannot turn p near t.
@@ -246,63 +250,91 @@ double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max
     cuts[kept_n++] = cuts.back();  // rho_max stays
     cuts.resize(kept_n);
   }
-  // Monotone pieces: the cut points plus every extremum between two of them.
+  return cuts;
+}
+
+/// The extremum of p in (a, b), where p' changes sign (da, db): the root of p' by the Illinois
+/// variant of regula falsi (a bracket that always holds the root, superlinear; bisection took 30
+/// evaluations).
+RayPoint rayExtremum(const RayProfile& ray, double a, double b, double da, double db) {
+  double lo = a, hi = b, dlo = da, dhi = db, m = 0.5 * (a + b), fm = 0.0, dm = 0.0;
+  int side = 0;
+  for (int it = 0; it < 60; ++it) {
+    double next = (lo * dhi - hi * dlo) / (dhi - dlo);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const bool done = it > 0 && std::abs(next - m) <= 1e-11 * (1.0 + next);
+    m = next;
+    ray.eval(m, fm, dm);
+    if (done || dm == 0.0 || hi - lo <= 1e-10 * (1.0 + hi)) break;
+    if ((dm > 0.0) == (dlo > 0.0)) {
+      lo = m;
+      dlo = dm;
+      if (side == -1) dhi *= 0.5;
+      side = -1;
+    } else {
+      hi = m;
+      dhi = dm;
+      if (side == 1) dlo *= 0.5;
+      side = 1;
+    }
+  }
+  return {m, fm};
+}
+
+/// Monotone pieces: the cut points plus every extremum between two of them, with p at each; in
+/// the thread's scratch buffer.
+std::vector<RayPoint>& monotonePieces(const RayProfile& ray, const std::vector<double>& cuts) {
   std::vector<RayPoint>& pts = rayPoints();
   pts.clear();
   double fa, da;
-  eval(cuts[0], fa, da);
+  ray.eval(cuts[0], fa, da);
   pts.push_back({cuts[0], fa});
   for (std::size_t k = 1; k < cuts.size(); ++k) {
     const double a = cuts[k - 1], b = cuts[k];
     if (!(b > a)) continue;
     double fb, db;
-    eval(b, fb, db);
+    ray.eval(b, fb, db);
     if ((da > 0.0 && db < 0.0) || (da < 0.0 && db > 0.0)) {
-      // The extremum: the root of p' in (a, b), by the Illinois variant of regula falsi (a
-      // bracket that always holds the root, superlinear; bisection took 30 evaluations).
-      double lo = a, hi = b, dlo = da, dhi = db, m = 0.5 * (a + b), fm = 0.0, dm = 0.0;
-      int side = 0;
-      for (int it = 0; it < 60; ++it) {
-        double next = (lo * dhi - hi * dlo) / (dhi - dlo);
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        const bool done = it > 0 && std::abs(next - m) <= 1e-11 * (1.0 + next);
-        m = next;
-        eval(m, fm, dm);
-        if (done || dm == 0.0 || hi - lo <= 1e-10 * (1.0 + hi)) break;
-        if ((dm > 0.0) == (dlo > 0.0)) {
-          lo = m;
-          dlo = dm;
-          if (side == -1) dhi *= 0.5;
-          side = -1;
-        } else {
-          hi = m;
-          dhi = dm;
-          if (side == 1) dlo *= 0.5;
-          side = 1;
-        }
-      }
-      pts.push_back({m, fm});
+      pts.push_back(rayExtremum(ray, a, b, da, db));
     }
     pts.push_back({b, fb});
     da = db;
   }
+  return pts;
+}
+
+/// The crossing of log p = log_t in the monotone piece (lo, hi), by bracketed Newton on log p;
+/// above_lo says whether p > t at lo.
+double rayCrossing(const RayProfile& ray, double log_t, double lo, double hi, bool above_lo) {
+  double x = 0.5 * (lo + hi);
+  for (int it = 0; it < 60; ++it) {
+    double f, df;
+    ray.eval(x, f, df);
+    const double g = std::log(f) - log_t;
+    ((g > 0.0) == above_lo ? lo : hi) = x;
+    const double step = (f > 0.0 && df != 0.0) ? g / (df / f) : 0.0;
+    double next = x - step;
+    if (!(next > lo && next < hi) || step == 0.0) next = 0.5 * (lo + hi);
+    const bool done = std::abs(next - x) < 1e-12 * (1.0 + x) || hi - lo < 1e-12 * (1.0 + hi);
+    x = next;
+    if (done) break;
+  }
+  return x;
+}
+
+/// The mass under N(0, I) (radial law rho exp(-rho^2 / 2)) of {rho >= 0 : p(rho) > t} along one
+/// ray, p(rho) = sum_i weight_i exp(-(a_i rho^2 - 2 b_i rho + c_i) / 2), a sum of 1-D Gaussian
+/// bumps of widths 1 / sqrt(a_i). The derivative is sampled at 0, rho_max and each bump's peak
+/// +- 0.5, 1, 2, 3 widths (where bumps interact, so where p can turn), cuts closer than
+/// merge_widths of the narrowest bump merged; every sign change of the derivative between cuts is
+/// an extremum found by regula falsi (Illinois), so the pieces between are monotone and hold at
+/// most one crossing each, found by bracketed Newton on log p.
+double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max,
+               double merge_widths) {
+  const RayProfile ray{terms, K};
+  const std::vector<double>& cuts = rayCuts(ray, log_t, rho_max, merge_widths);
+  const std::vector<RayPoint>& pts = monotonePieces(ray, cuts);
   const double t = std::exp(log_t);
-  auto cross = [&](double lo, double hi, bool above_lo) {
-    double x = 0.5 * (lo + hi);
-    for (int it = 0; it < 60; ++it) {
-      double f, df;
-      eval(x, f, df);
-      const double g = std::log(f) - log_t;
-      ((g > 0.0) == above_lo ? lo : hi) = x;
-      const double step = (f > 0.0 && df != 0.0) ? g / (df / f) : 0.0;
-      double next = x - step;
-      if (!(next > lo && next < hi) || step == 0.0) next = 0.5 * (lo + hi);
-      const bool done = std::abs(next - x) < 1e-12 * (1.0 + x) || hi - lo < 1e-12 * (1.0 + hi);
-      x = next;
-      if (done) break;
-    }
-    return x;
-  };
   double mass = 0.0;
   for (std::size_t k = 1; k < pts.size(); ++k) {
     const double a = pts[k - 1].r, b = pts[k].r;
@@ -310,7 +342,7 @@ double rayMass(const RayTerm* terms, std::size_t K, double log_t, double rho_max
     if (!ia && !ib) continue;
     double lo = a, hi = b;
     if (ia != ib) {
-      const double r = cross(a, b, ia);
+      const double r = rayCrossing(ray, log_t, a, b, ia);
       (ia ? hi : lo) = r;
     }
     mass += std::exp(-0.5 * lo * lo) - std::exp(-0.5 * hi * hi);

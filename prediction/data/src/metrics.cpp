@@ -287,81 +287,86 @@ MetricsReport computeMetrics(const std::vector<SampleScores>& samples,
   return r;
 }
 
-MetricsReport averageReports(const std::vector<MetricsReport>& reports) {
-  if (reports.empty()) throw Error("averageReports: nothing to average");
+namespace {
+
+/// The mean over the reports of one scalar field.
+template <typename Getter>
+double meanOver(const std::vector<MetricsReport>& reports, Getter getter) {
   const double m = static_cast<double>(reports.size());
-  MetricsReport a;
-  a.horizon = reports.front().horizon;
+  double s = 0.0;
+  for (const auto& r : reports) s += getter(r);
+  return s / m;
+}
+
+/// The element-wise mean over the reports of one curve (as long as the first report's).
+template <typename Getter>
+std::vector<double> meanCurveOver(const std::vector<MetricsReport>& reports, Getter getter) {
+  const double m = static_cast<double>(reports.size());
+  std::vector<double> out(getter(reports.front()).size(), 0.0);
   for (const auto& r : reports) {
-    if (r.horizon != a.horizon) throw Error("averageReports: reports differ in horizon");
+    const auto& v = getter(r);
+    for (std::size_t i = 0; i < out.size() && i < v.size(); ++i) out[i] += v[i] / m;
   }
-  auto avg = [&](auto getter) {
-    double s = 0.0;
-    for (const auto& r : reports) s += getter(r);
-    return s / m;
-  };
-  auto avg_vec = [&](auto getter) {
-    std::vector<double> out(getter(reports.front()).size(), 0.0);
-    for (const auto& r : reports) {
-      const auto& v = getter(r);
-      for (std::size_t i = 0; i < out.size() && i < v.size(); ++i) out[i] += v[i] / m;
-    }
-    return out;
-  };
+  return out;
+}
+
+/// Sums the counts and averages the scalar metrics of the reports into a.
+void averageScalars(const std::vector<MetricsReport>& reports, MetricsReport& a) {
   for (const auto& r : reports) {
     a.samples += r.samples;
     a.pedestrians += r.pedestrians;
     a.mixture = a.mixture || r.mixture;
   }
-  a.ade = avg([](const MetricsReport& r) { return r.ade; });
-  a.fde = avg([](const MetricsReport& r) { return r.fde; });
-  a.ppei1 = avg([](const MetricsReport& r) { return r.ppei1; });
-  a.ppei3 = avg([](const MetricsReport& r) { return r.ppei3; });
-  a.hdr1 = avg([](const MetricsReport& r) { return r.hdr1; });
-  a.hdr3 = avg([](const MetricsReport& r) { return r.hdr3; });
-  a.median_mahalanobis = avg([](const MetricsReport& r) { return r.median_mahalanobis; });
-  a.nll = avg([](const MetricsReport& r) { return r.nll; });
-  a.nll_top = avg([](const MetricsReport& r) { return r.nll_top; });
-  a.calibration_error = avg([](const MetricsReport& r) { return r.calibration_error; });
-  a.sharpness = avg([](const MetricsReport& r) { return r.sharpness; });
-  auto& ph = a.per_horizon;
-  ph.ade = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.ade; });
-  ph.ppei1 = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.ppei1; });
-  ph.ppei3 = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.ppei3; });
-  ph.hdr1 = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.hdr1; });
-  ph.hdr3 = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.hdr3; });
-  ph.median_mahalanobis = avg_vec(
-      [](const MetricsReport& r) -> const auto& { return r.per_horizon.median_mahalanobis; });
+  a.ade = meanOver(reports, [](const MetricsReport& r) { return r.ade; });
+  a.fde = meanOver(reports, [](const MetricsReport& r) { return r.fde; });
+  a.ppei1 = meanOver(reports, [](const MetricsReport& r) { return r.ppei1; });
+  a.ppei3 = meanOver(reports, [](const MetricsReport& r) { return r.ppei3; });
+  a.hdr1 = meanOver(reports, [](const MetricsReport& r) { return r.hdr1; });
+  a.hdr3 = meanOver(reports, [](const MetricsReport& r) { return r.hdr3; });
+  a.median_mahalanobis =
+      meanOver(reports, [](const MetricsReport& r) { return r.median_mahalanobis; });
+  a.nll = meanOver(reports, [](const MetricsReport& r) { return r.nll; });
+  a.nll_top = meanOver(reports, [](const MetricsReport& r) { return r.nll_top; });
+  a.calibration_error =
+      meanOver(reports, [](const MetricsReport& r) { return r.calibration_error; });
+  a.sharpness = meanOver(reports, [](const MetricsReport& r) { return r.sharpness; });
+}
+
+/// The element-wise mean over the reports of their per-step curves.
+MetricsReport::PerStep averagePerHorizon(const std::vector<MetricsReport>& reports) {
+  MetricsReport::PerStep ph;
+  auto curve = [&](auto getter) { return meanCurveOver(reports, getter); };
+  ph.ade = curve([](const MetricsReport& r) -> const auto& { return r.per_horizon.ade; });
+  ph.ppei1 = curve([](const MetricsReport& r) -> const auto& { return r.per_horizon.ppei1; });
+  ph.ppei3 = curve([](const MetricsReport& r) -> const auto& { return r.per_horizon.ppei3; });
+  ph.hdr1 = curve([](const MetricsReport& r) -> const auto& { return r.per_horizon.hdr1; });
+  ph.hdr3 = curve([](const MetricsReport& r) -> const auto& { return r.per_horizon.hdr3; });
+  ph.median_mahalanobis =
+      curve([](const MetricsReport& r) -> const auto& { return r.per_horizon.median_mahalanobis; });
   ph.mahalanobis_q25 =
-      avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.mahalanobis_q25; });
+      curve([](const MetricsReport& r) -> const auto& { return r.per_horizon.mahalanobis_q25; });
   ph.mahalanobis_q75 =
-      avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.mahalanobis_q75; });
-  ph.nll = avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.nll; });
+      curve([](const MetricsReport& r) -> const auto& { return r.per_horizon.mahalanobis_q75; });
+  ph.nll = curve([](const MetricsReport& r) -> const auto& { return r.per_horizon.nll; });
   ph.sharpness =
-      avg_vec([](const MetricsReport& r) -> const auto& { return r.per_horizon.sharpness; });
-  a.calibration_levels = reports.front().calibration_levels;
-  a.calibration_coverage =
-      avg_vec([](const MetricsReport& r) -> const auto& { return r.calibration_coverage; });
-  a.coverage_levels = reports.front().coverage_levels;
-  for (const auto& r : reports) {
-    if (r.coverage_levels != a.coverage_levels) {
-      throw Error("averageReports: reports differ in coverage levels");
-    }
-  }
-  a.coverage = avg_vec([](const MetricsReport& r) -> const auto& { return r.coverage; });
-  // The spread over steps of the averaged per-step curve.
-  auto stddev_of = [](const std::vector<double>& v) {
-    double mu = 0.0;
-    for (double x : v) mu += x;
-    mu /= static_cast<double>(v.size());
-    double s = 0.0;
-    for (double x : v) s += (x - mu) * (x - mu);
-    return std::sqrt(s / static_cast<double>(v.size()));
-  };
-  a.ppei1_std = stddev_of(ph.ppei1);
-  a.ppei3_std = stddev_of(ph.ppei3);
-  a.hdr1_std = stddev_of(ph.hdr1);
-  a.hdr3_std = stddev_of(ph.hdr3);
+      curve([](const MetricsReport& r) -> const auto& { return r.per_horizon.sharpness; });
+  return ph;
+}
+
+/// The spread over steps of an averaged per-step curve (population standard deviation).
+double curveSpread(const std::vector<double>& v) {
+  double mu = 0.0;
+  for (double x : v) mu += x;
+  mu /= static_cast<double>(v.size());
+  double s = 0.0;
+  for (double x : v) s += (x - mu) * (x - mu);
+  return std::sqrt(s / static_cast<double>(v.size()));
+}
+
+/// The element-wise mean of the reports' bootstrap replicates, as many as the fewest report has.
+std::vector<std::vector<double>> averageReplicates(const std::vector<MetricsReport>& reports) {
+  const double m = static_cast<double>(reports.size());
+  std::vector<std::vector<double>> out;
   std::size_t b = reports.front().replicates.size();
   for (const auto& r : reports) b = std::min(b, r.replicates.size());
   for (std::size_t i = 0; i < b; ++i) {
@@ -371,8 +376,39 @@ MetricsReport averageReports(const std::vector<MetricsReport>& reports) {
         acc[j] += r.replicates[i][j] / m;
       }
     }
-    a.replicates.push_back(std::move(acc));
+    out.push_back(std::move(acc));
   }
+  return out;
+}
+
+}  // namespace
+
+MetricsReport averageReports(const std::vector<MetricsReport>& reports) {
+  if (reports.empty()) throw Error("averageReports: nothing to average");
+  MetricsReport a;
+  a.horizon = reports.front().horizon;
+  for (const auto& r : reports) {
+    if (r.horizon != a.horizon) throw Error("averageReports: reports differ in horizon");
+  }
+  averageScalars(reports, a);
+  auto& ph = a.per_horizon;
+  ph = averagePerHorizon(reports);
+  a.calibration_levels = reports.front().calibration_levels;
+  a.calibration_coverage = meanCurveOver(
+      reports, [](const MetricsReport& r) -> const auto& { return r.calibration_coverage; });
+  a.coverage_levels = reports.front().coverage_levels;
+  for (const auto& r : reports) {
+    if (r.coverage_levels != a.coverage_levels) {
+      throw Error("averageReports: reports differ in coverage levels");
+    }
+  }
+  a.coverage = meanCurveOver(
+      reports, [](const MetricsReport& r) -> const auto& { return r.coverage; });
+  a.ppei1_std = curveSpread(ph.ppei1);
+  a.ppei3_std = curveSpread(ph.ppei3);
+  a.hdr1_std = curveSpread(ph.hdr1);
+  a.hdr3_std = curveSpread(ph.hdr3);
+  a.replicates = averageReplicates(reports);
   setIntervals(a);
   return a;
 }
