@@ -156,21 +156,38 @@ struct Walker {
   double speed;
 };
 
-}  // namespace
-
-core::Scene simulateCrowd(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
-                          const std::vector<core::Obstacle>& obstacles,
-                          const CrowdSimulationOptions& o) {
-  const std::string problem = o.validate();
-  if (!problem.empty()) throw Error("crowd simulation: " + problem);
-  std::mt19937_64 rng(o.seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const Eigen::Vector2d c = 0.5 * (lo + hi), size = hi - lo;
+/// The state of one crowd simulation: the walkers, their social-force scene and the tracks
+/// recorded so far.
+struct CrowdSimulation {
+  const Eigen::Vector2d lo, hi;
+  const CrowdSimulationOptions& o;
+  std::mt19937_64 rng;
+  std::uniform_real_distribution<double> u{0.0, 1.0};
+  const Eigen::Vector2d c, size;
   const double inset = 0.6;  // entries and goals this far inside the map edge
-  collision::StaticWorld world(obstacles);
-  // An entry and a goal: a free point on the edge and one on the opposite (crossing) or any
-  // other (plaza) edge.
-  auto edgePoint = [&](int edge, bool band) {
+  collision::StaticWorld world;
+  const prediction::SocialForceParams params;
+  const std::vector<prediction::SfmObstacle> sfm_obstacles;
+  std::vector<Walker> walkers;
+  prediction::SfmScene scene;
+  int next_id = 1;
+  core::Scene out;
+  std::vector<std::size_t> track_of;  // walker index -> out.agents index
+
+  CrowdSimulation(const Eigen::Vector2d& lo_m, const Eigen::Vector2d& hi_m,
+                  const std::vector<core::Obstacle>& obstacles, const CrowdSimulationOptions& opt)
+      : lo(lo_m),
+        hi(hi_m),
+        o(opt),
+        rng(opt.seed),
+        c(0.5 * (lo_m + hi_m)),
+        size(hi_m - lo_m),
+        world(obstacles),
+        sfm_obstacles(prediction::prepareObstacles(obstacles)) {}
+
+  /// A point inset on the given edge (0: low x, 1: high x, 2: low y, 3: high y), drawn in the
+  /// middle band of the edge when band is set.
+  Eigen::Vector2d edgePoint(int edge, bool band) {
     const double f = band ? 0.5 + 0.4 * (u(rng) - 0.5) : u(rng);
     switch (edge) {
       case 0:
@@ -182,8 +199,11 @@ core::Scene simulateCrowd(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
       default:
         return Eigen::Vector2d(lo.x() + f * size.x(), hi.y() - inset);
     }
-  };
-  auto newWalker = [&](int id, Eigen::Vector2d* p0) {
+  }
+
+  /// A new walker: an entry *p0 and a goal, free points on the edge and one on the opposite
+  /// (crossing) or any other (plaza) edge; a standing walker at the centre after 100 misses.
+  Walker newWalker(int id, Eigen::Vector2d* p0) {
     for (int attempt = 0; attempt < 100; ++attempt) {
       int from, to;
       const bool crossing = o.pattern == "crossing";
@@ -201,28 +221,24 @@ core::Scene simulateCrowd(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
     }
     *p0 = c;
     return Walker{id, c, 0.0};
-  };
-  const prediction::SocialForceParams params;
-  const auto sfm_obstacles = prediction::prepareObstacles(obstacles);
-  std::vector<Walker> walkers;
-  prediction::SfmScene scene;
-  int next_id = 1;
-  for (int i = 0; i < o.pedestrians; ++i) {
-    Eigen::Vector2d p0;
-    Walker w = newWalker(next_id++, &p0);
-    // Start spread along the way so the crowd is in steady state at t = 0.
-    p0 = p0 + u(rng) * (w.goal - p0);
-    walkers.push_back(w);
-    prediction::SfmState<double> s;
-    s.p_m = p0;
-    s.v_mps = w.speed * (w.goal - p0).normalized();
-    scene.initial.push_back(s);
   }
-  core::Scene out;
-  out.name = "synthetic_" + o.pattern;
-  out.dt_s = o.dt_s;
-  std::vector<std::size_t> track_of;  // walker index -> out.agents index
-  auto record = [&](std::size_t i, double t) {
+
+  /// The initial walkers, spread along their ways so the crowd is in steady state at t = 0.
+  void spawnCrowd() {
+    for (int i = 0; i < o.pedestrians; ++i) {
+      Eigen::Vector2d p0;
+      Walker w = newWalker(next_id++, &p0);
+      p0 = p0 + u(rng) * (w.goal - p0);
+      walkers.push_back(w);
+      prediction::SfmState<double> s;
+      s.p_m = p0;
+      s.v_mps = w.speed * (w.goal - p0).normalized();
+      scene.initial.push_back(s);
+    }
+  }
+
+  /// Appends walker i's position at time t to its track (a new track for a new walker).
+  void record(std::size_t i, double t) {
     if (i >= track_of.size()) track_of.resize(i + 1, static_cast<std::size_t>(-1));
     if (track_of[i] == static_cast<std::size_t>(-1)) {
       core::AgentTrack tr;
@@ -231,12 +247,10 @@ core::Scene simulateCrowd(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
       track_of[i] = out.agents.size() - 1;
     }
     out.agents[track_of[i]].append(t, scene.initial[i].p_m);
-  };
-  const int steps = static_cast<int>(std::floor(o.duration_s / o.dt_s + 1e-9));
-  for (int k = 0; k <= steps; ++k) {
-    const double t = k * o.dt_s;
-    for (std::size_t i = 0; i < walkers.size(); ++i) record(i, t);
-    if (k == steps) break;
+  }
+
+  /// One social-force step of every walker; a walker at its goal is replaced by a new one.
+  void step() {
     scene.agents.clear();
     for (const auto& w : walkers)
       scene.agents.push_back({w.id, w.goal, w.speed, w.speed == 0.0, {}});
@@ -257,7 +271,27 @@ core::Scene simulateCrowd(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
       }
     }
   }
-  return out;
+};
+
+}  // namespace
+
+core::Scene simulateCrowd(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                          const std::vector<core::Obstacle>& obstacles,
+                          const CrowdSimulationOptions& o) {
+  const std::string problem = o.validate();
+  if (!problem.empty()) throw Error("crowd simulation: " + problem);
+  CrowdSimulation sim(lo, hi, obstacles, o);
+  sim.spawnCrowd();
+  sim.out.name = "synthetic_" + o.pattern;
+  sim.out.dt_s = o.dt_s;
+  const int steps = static_cast<int>(std::floor(o.duration_s / o.dt_s + 1e-9));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * o.dt_s;
+    for (std::size_t i = 0; i < sim.walkers.size(); ++i) sim.record(i, t);
+    if (k == steps) break;
+    sim.step();
+  }
+  return std::move(sim.out);
 }
 
 }  // namespace covnav::scenarios
