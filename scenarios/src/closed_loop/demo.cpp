@@ -79,15 +79,11 @@ std::string DemoOptions::validate() const {
   return os.str();
 }
 
-DemoReport runDemo(const DemoOptions& o, const DemoProgress& progress) {
-  const std::string problem = o.validate();
-  if (!problem.empty()) throw Error("demo: " + problem);
-  const auto t0 = std::chrono::steady_clock::now();
-  DemoReport r;
-  r.options = o;
-  r.predictor = o.predictor;
-  r.resolved_predictor =
-      o.predictor == "recommended" ? prediction::kRecommendedPredictor : o.predictor;
+namespace {
+
+/// Resolves and loads the demo scene's episode set into r, and checks its model set (a recorded
+/// scene takes its own split's models, a synthetic crowd all5) and episode range.
+Scenario loadDemoScenario(const DemoOptions& o, DemoReport& r) {
   r.scenario_file = (fs::path(prediction::resolveScenariosDir(o.scenarios_dir)) / "closed_loop" /
                      (o.scene + ".yaml"))
                         .string();
@@ -96,7 +92,7 @@ DemoReport runDemo(const DemoOptions& o, const DemoProgress& progress) {
     throw Error("demo: the episode set " + r.scenario_file +
                 " does not exist; set the scenarios folder (or COVNAV_SCENARIOS) to covnav's "
                 "scenarios/data (or an installed share/covnav/scenarios)");
-  const Scenario scenario = loadScenario(r.scenario_file, loopPredictorNames());
+  Scenario scenario = loadScenario(r.scenario_file, loopPredictorNames());
   r.scenario = scenario.name;
   r.recorded = scenario.crowd.kind == CrowdSource::Kind::kRecorded;
   // Deployment models (all5) for a synthetic crowd; for a recorded scene the models of its own
@@ -117,7 +113,12 @@ DemoReport runDemo(const DemoOptions& o, const DemoProgress& progress) {
     throw Error("demo: " + r.scenario_file + " has " + std::to_string(scenario.episodes.size()) +
                 " episodes; episodes " + std::to_string(o.first_episode) + " .. " +
                 std::to_string(o.first_episode + o.episodes - 1) + " do not all exist");
+  return scenario;
+}
 
+/// The closed-loop options of the demo's one task (its predictor under the chance constraint,
+/// replays recorded); sets r.models_dir.
+ClosedLoopOptions demoLoopOptions(const DemoOptions& o, const Scenario& scenario, DemoReport& r) {
   EvaluationOptions eval;
   eval.scenario_files = {r.scenario_file};
   eval.models_dir = prediction::resolveModelsDir(o.models_dir);
@@ -134,10 +135,14 @@ DemoReport runDemo(const DemoOptions& o, const DemoProgress& progress) {
   task.delta = o.delta;
   ClosedLoopOptions loop = taskLoopOptions(eval, scenario, task);
   loop.model_set = r.model_set;
-  const ClosedLoopRunner runner(scenario, loop);
+  return loop;
+}
 
-  fs::create_directories(o.out_dir, ec);
-  if (ec) throw Error("demo: cannot create the output folder " + o.out_dir + ": " + ec.message());
+/// Runs the demo's episodes into r, writing each one's picture and replay; returns their JSON
+/// lines.
+std::string runDemoEpisodes(const DemoOptions& o, const Scenario& scenario,
+                            const ClosedLoopRunner& runner, const DemoProgress& progress,
+                            DemoReport& r) {
   std::ostringstream jsonl;
   for (std::size_t i = 0; i < o.episodes; ++i) {
     const std::size_t index = o.first_episode + i;
@@ -156,13 +161,34 @@ DemoReport runDemo(const DemoOptions& o, const DemoProgress& progress) {
     r.episodes.push_back(std::move(e));
     if (progress) progress(i + 1, o.episodes, r.episodes.back());
   }
+  return jsonl.str();
+}
+
+}  // namespace
+
+DemoReport runDemo(const DemoOptions& o, const DemoProgress& progress) {
+  const std::string problem = o.validate();
+  if (!problem.empty()) throw Error("demo: " + problem);
+  const auto t0 = std::chrono::steady_clock::now();
+  DemoReport r;
+  r.options = o;
+  r.predictor = o.predictor;
+  r.resolved_predictor =
+      o.predictor == "recommended" ? prediction::kRecommendedPredictor : o.predictor;
+  const Scenario scenario = loadDemoScenario(o, r);
+  const ClosedLoopRunner runner(scenario, demoLoopOptions(o, scenario, r));
+
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec) throw Error("demo: cannot create the output folder " + o.out_dir + ": " + ec.message());
+  const std::string jsonl = runDemoEpisodes(o, scenario, runner, progress, r);
   const std::vector<ResultRow> rows = aggregateEpisodes(r.episodes);
   if (rows.size() != 1)
     throw Error("demo: expected one result row for one scenario and predictor, got " +
                 std::to_string(rows.size()));
   r.summary = rows.front();
   r.episodes_file = (fs::path(o.out_dir) / "episodes.jsonl").string();
-  core::writeFileAtomic(r.episodes_file, jsonl.str());
+  core::writeFileAtomic(r.episodes_file, jsonl);
   r.summary_file = (fs::path(o.out_dir) / "summary.json").string();
   core::writeFileAtomic(r.summary_file, resultsJson(rows) + "\n");
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
