@@ -144,6 +144,88 @@ document.getElementById('status').textContent =
   'ok: rendered ' + DATA.steps.length + ' frames, ' + inked + ' inked pixels';
 )JS";
 
+/// The replay's frames: per trace step the time, the robot's position and speed, and the
+/// pedestrians seen.
+json replaySteps(const EpisodeResult& r) {
+  json steps = json::array();
+  for (const auto& st : r.trace.steps) {
+    json f;
+    f["t"] = mm(st.t_s);
+    f["r"] = xy(st.robot.position());
+    f["v"] = mm(st.robot.speed());
+    f["ids"] = st.ids;
+    json ps = json::array();
+    for (const auto& p : st.positions) ps.push_back(xy(p));
+    f["p"] = std::move(ps);
+    steps.push_back(std::move(f));
+  }
+  return steps;
+}
+
+/// One agent's prediction in the replay: per mixture component its means and covariances
+/// (xx, xy, yy) over the steps.
+json replayPrediction(const core::PredictedTrajectory& p) {
+  json agent;
+  agent["id"] = p.agent_id;
+  agent["k"] = json::array();
+  const std::size_t n = p.steps.empty() ? 0 : p.steps.front().size();
+  for (std::size_t k = 0; k < n; ++k) {
+    json comp;
+    comp["m"] = json::array();
+    comp["c"] = json::array();
+    for (const auto& step : p.steps) {
+      const auto& g = step.components()[std::min(k, step.size() - 1)].gaussian;
+      comp["m"].push_back(xy(g.mean()));
+      comp["c"].push_back(json::array({mm(g.cov()(0, 0) * 1e3) / 1e3, mm(g.cov()(0, 1) * 1e3) / 1e3,
+                                       mm(g.cov()(1, 1) * 1e3) / 1e3}));
+    }
+    agent["k"].push_back(std::move(comp));
+  }
+  return agent;
+}
+
+/// The replay's planning cycles: time, status, risk bound, plan and predictions.
+json replayCycles(const EpisodeResult& r) {
+  json cycles = json::array();
+  for (const auto& c : r.trace.cycles) {
+    json o;
+    o["t"] = mm(c.t_s);
+    o["status"] = c.status;
+    o["risk"] = c.risk_joint;
+    json plan = json::array();
+    for (const auto& p : c.plan) plan.push_back(xy(p));
+    o["plan"] = std::move(plan);
+    json preds = json::array();
+    for (const auto& p : c.predictions) preds.push_back(replayPrediction(p));
+    o["preds"] = std::move(preds);
+    cycles.push_back(std::move(o));
+  }
+  return cycles;
+}
+
+/// The replay page: the title, the episode's message, the canvas and the player over DATA = d.
+std::string replayPage(const Scenario& scenario, const EpisodeResult& r, const json& d) {
+  const double aspect =
+      (scenario.hi_m.y() - scenario.lo_m.y()) / (scenario.hi_m.x() - scenario.lo_m.x());
+  const int width = 900;
+  const int height = std::clamp(static_cast<int>(width * aspect), 300, 900);
+  std::ostringstream os;
+  os << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>" << htmlEscape(title(r))
+     << "</title>\n<style>body{font-family:sans-serif;margin:12px}canvas{border:1px solid "
+        "#444}#status{color:#666;font-size:12px}</style></head><body>\n<h3>"
+     << htmlEscape(title(r)) << "</h3>\n<p>" << htmlEscape(r.message) << "; promised risk "
+     << r.promised_risk_estimate << " .. " << r.promised_risk
+     << " (lower estimate .. union bound). Blue: robot and its plan; green: pedestrians; orange: "
+        "predicted means and 1-sigma ellipses.</p>\n<canvas id='view' width='"
+     << width << "' height='" << height
+     << "'></canvas><br>\n<button id='play'>play / pause</button> <input type='range' "
+        "id='slider' min='0' value='0' style='width:70%'> <span id='time'></span>\n<div "
+        "id='status'>loading</div>\n<script>\nconst DATA = "
+     << d.dump() << ";\n"
+     << kPlayer << "</script>\n</body></html>\n";
+  return os.str();
+}
+
 }  // namespace
 
 void writeReplayHtml(const std::string& path, const Scenario& scenario, const EpisodeResult& r) {
@@ -165,51 +247,8 @@ void writeReplayHtml(const std::string& path, const Scenario& scenario, const Ep
   d["robot_radius"] = scenario.robot.radius_m;
   d["pedestrian_radius"] = scenario.planner.risk.pedestrian_radius_m;
   d["step_s"] = r.trace.steps.size() > 1 ? r.trace.steps[1].t_s - r.trace.steps[0].t_s : 0.1;
-  d["steps"] = json::array();
-  for (const auto& st : r.trace.steps) {
-    json f;
-    f["t"] = mm(st.t_s);
-    f["r"] = xy(st.robot.position());
-    f["v"] = mm(st.robot.speed());
-    f["ids"] = st.ids;
-    json ps = json::array();
-    for (const auto& p : st.positions) ps.push_back(xy(p));
-    f["p"] = std::move(ps);
-    d["steps"].push_back(std::move(f));
-  }
-  d["cycles"] = json::array();
-  for (const auto& c : r.trace.cycles) {
-    json o;
-    o["t"] = mm(c.t_s);
-    o["status"] = c.status;
-    o["risk"] = c.risk_joint;
-    json plan = json::array();
-    for (const auto& p : c.plan) plan.push_back(xy(p));
-    o["plan"] = std::move(plan);
-    json preds = json::array();
-    for (const auto& p : c.predictions) {
-      json agent;
-      agent["id"] = p.agent_id;
-      agent["k"] = json::array();
-      const std::size_t n = p.steps.empty() ? 0 : p.steps.front().size();
-      for (std::size_t k = 0; k < n; ++k) {
-        json comp;
-        comp["m"] = json::array();
-        comp["c"] = json::array();
-        for (const auto& step : p.steps) {
-          const auto& g = step.components()[std::min(k, step.size() - 1)].gaussian;
-          comp["m"].push_back(xy(g.mean()));
-          comp["c"].push_back(
-              json::array({mm(g.cov()(0, 0) * 1e3) / 1e3, mm(g.cov()(0, 1) * 1e3) / 1e3,
-                           mm(g.cov()(1, 1) * 1e3) / 1e3}));
-        }
-        agent["k"].push_back(std::move(comp));
-      }
-      preds.push_back(std::move(agent));
-    }
-    o["preds"] = std::move(preds);
-    d["cycles"].push_back(std::move(o));
-  }
+  d["steps"] = replaySteps(r);
+  d["cycles"] = replayCycles(r);
   if (r.collision) {
     // Where the robot was at the contact.
     Eigen::Vector2d p = r.trace.steps.back().robot.position();
@@ -217,25 +256,7 @@ void writeReplayHtml(const std::string& path, const Scenario& scenario, const Ep
       if (st.t_s <= r.collision_time_s + 1e-9) p = st.robot.position();
     d["collision"] = {{"t", r.collision_time_s}, {"p", xy(p)}};
   }
-  const double aspect =
-      (scenario.hi_m.y() - scenario.lo_m.y()) / (scenario.hi_m.x() - scenario.lo_m.x());
-  const int width = 900;
-  const int height = std::clamp(static_cast<int>(width * aspect), 300, 900);
-  std::ostringstream os;
-  os << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>" << htmlEscape(title(r))
-     << "</title>\n<style>body{font-family:sans-serif;margin:12px}canvas{border:1px solid "
-        "#444}#status{color:#666;font-size:12px}</style></head><body>\n<h3>"
-     << htmlEscape(title(r)) << "</h3>\n<p>" << htmlEscape(r.message) << "; promised risk "
-     << r.promised_risk_estimate << " .. " << r.promised_risk
-     << " (lower estimate .. union bound). Blue: robot and its plan; green: pedestrians; orange: "
-        "predicted means and 1-sigma ellipses.</p>\n<canvas id='view' width='"
-     << width << "' height='" << height
-     << "'></canvas><br>\n<button id='play'>play / pause</button> <input type='range' "
-        "id='slider' min='0' value='0' style='width:70%'> <span id='time'></span>\n<div "
-        "id='status'>loading</div>\n<script>\nconst DATA = "
-     << d.dump() << ";\n"
-     << kPlayer << "</script>\n</body></html>\n";
-  core::writeFileAtomic(path, os.str());
+  core::writeFileAtomic(path, replayPage(scenario, r, d));
 }
 
 void writeEpisodeSvg(const std::string& path, const Scenario& scenario, const EpisodeResult& r) {
