@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "covnav/core/cpu_clock.h"
@@ -75,6 +76,98 @@ void checkOutput(const std::vector<core::PredictedTrajectory>& out, const pred::
   }
 }
 
+/// The timed callables of one benchmark: the predictor's own stages, then the whole predictor.
+struct StagePlan {
+  std::vector<Stage> stages;
+  std::size_t remainder;  ///< index into parts of the stage without a call; parts.size() = none
+  std::vector<std::size_t> timed;  ///< stages[k] times parts[timed[k]]
+};
+
+/// The predictor's own stages, each timed alone, and the whole predictor last (its output
+/// checked); a stage without a call is the remainder, p50 of the whole minus the other stages'
+/// p50 (medians).
+StagePlan planStages(const std::vector<pred::PredictorStage>& parts,
+                     const std::unique_ptr<pred::Predictor>& predictor,
+                     const PredictBenchOptions& o) {
+  StagePlan plan;
+  plan.remainder = parts.size();
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (!parts[i].run) {
+      plan.remainder = i;
+      continue;
+    }
+    plan.timed.push_back(i);
+    plan.stages.push_back({parts[i].name, parts[i].run, parts[i].prepare, {}, {}});
+  }
+  plan.stages.push_back({o.predictor,
+                         [&predictor, &o](const pred::Observation& obs) {
+                           const auto out = predictor->predict(obs);
+                           checkOutput(out, obs, o.predictor);
+                           return out.size();
+                         },
+                         {},
+                         {},
+                         {}});
+  return plan;
+}
+
+/// Times every stage on one scene: prepared, warmed up, then o.repeats calls (or more, to fill
+/// o.min_seconds) of each, alternating call by call so that a change of the machine's load
+/// affects all.
+void timeStages(std::vector<Stage>& stages, const pred::Observation& scene,
+                const PredictBenchOptions& o) {
+  for (auto& s : stages) {
+    if (s.prepare) s.prepare(scene);
+  }
+  volatile std::size_t sink = 0;
+  for (int w = 0; w < kWarmupCalls; ++w) {
+    for (auto& s : stages) sink = sink + s.call(scene);
+  }
+  for (auto& s : stages) {
+    s.wall_ms.clear();
+    s.cpu_ms.clear();
+  }
+  const auto start = std::chrono::steady_clock::now();
+  for (int r = 0;; ++r) {
+    const double elapsed_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (r >= o.repeats && elapsed_s >= o.min_seconds) break;
+    for (auto& s : stages) {
+      const double c0 = threadCpuSeconds();
+      const auto w0 = std::chrono::steady_clock::now();
+      sink = sink + s.call(scene);
+      const auto w1 = std::chrono::steady_clock::now();
+      s.cpu_ms.push_back(1e3 * (threadCpuSeconds() - c0));
+      s.wall_ms.push_back(1e3 * std::chrono::duration<double>(w1 - w0).count());
+    }
+  }
+}
+
+/// The stage columns in pipeline order (parts[i]'s p50 per scene size, the remainder by
+/// difference) and the note that says what each stage is.
+void stageColumns(const std::vector<pred::PredictorStage>& parts, const StagePlan& plan,
+                  const std::vector<std::vector<double>>& stage_p50, std::size_t sizes,
+                  PredictBenchReport& report) {
+  report.stage_p50_ms.assign(parts.size(), {});
+  std::string& note = report.stages_note;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    report.stage_names.push_back(parts[i].name);
+    std::string others;
+    for (std::size_t t : plan.timed) others += " - " + parts[t].name;
+    note += (note.empty() ? "" : "; ") + parts[i].name + " = " + parts[i].description +
+            (i == plan.remainder ? " (p50" + others + ")" : "");
+  }
+  if (!note.empty()) note += "; medians of separately timed calls";
+  for (std::size_t i = 0; i < sizes; ++i) {
+    double rest = report.p50_ms[i];
+    for (std::size_t k = 0; k < plan.timed.size(); ++k) {
+      report.stage_p50_ms[plan.timed[k]].push_back(stage_p50[k][i]);
+      rest -= stage_p50[k][i];
+    }
+    if (plan.remainder < parts.size()) report.stage_p50_ms[plan.remainder].push_back(rest);
+  }
+}
+
 }  // namespace
 
 std::string PredictBenchOptions::validate() const {
@@ -104,30 +197,10 @@ PredictBenchReport runPredictBenchmark(const PredictBenchOptions& o, bool progre
   config.options.seed = o.seed;
   const auto predictor = registry.create(o.predictor, config);
 
-  // The predictor's own stages, each timed alone; a stage without a call is the remainder,
-  // p50 of the whole minus the other stages' p50 (medians).
   const std::vector<pred::PredictorStage> parts =
       o.stages ? predictor->stages() : std::vector<pred::PredictorStage>{};
-  std::vector<Stage> stages;
-  std::size_t remainder = parts.size();  // index into parts; parts.size() = none
-  std::vector<std::size_t> timed;        // stages[k] times parts[timed[k]]
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    if (!parts[i].run) {
-      remainder = i;
-      continue;
-    }
-    timed.push_back(i);
-    stages.push_back({parts[i].name, parts[i].run, parts[i].prepare, {}, {}});
-  }
-  stages.push_back({o.predictor,
-                    [&predictor, &o](const pred::Observation& obs) {
-                      const auto out = predictor->predict(obs);
-                      checkOutput(out, obs, o.predictor);
-                      return out.size();
-                    },
-                    {},
-                    {},
-                    {}});
+  StagePlan plan = planStages(parts, predictor, o);
+  std::vector<Stage>& stages = plan.stages;
   Stage& full = stages.back();
 
   if (progress)
@@ -138,32 +211,7 @@ PredictBenchReport runPredictBenchmark(const PredictBenchOptions& o, bool progre
   std::vector<std::vector<double>> stage_p50(stages.size());
   for (int n : o.agents) {
     const auto scene = syntheticScene(n, o.seed, o.fixed_density);
-    for (auto& s : stages) {
-      if (s.prepare) s.prepare(scene);
-    }
-    volatile std::size_t sink = 0;
-    for (int w = 0; w < kWarmupCalls; ++w) {
-      for (auto& s : stages) sink = sink + s.call(scene);
-    }
-    for (auto& s : stages) {
-      s.wall_ms.clear();
-      s.cpu_ms.clear();
-    }
-    // The stages alternate call by call, so that a change of the machine's load affects all.
-    const auto start = std::chrono::steady_clock::now();
-    for (int r = 0;; ++r) {
-      const double elapsed_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (r >= o.repeats && elapsed_s >= o.min_seconds) break;
-      for (auto& s : stages) {
-        const double c0 = threadCpuSeconds();
-        const auto w0 = std::chrono::steady_clock::now();
-        sink = sink + s.call(scene);
-        const auto w1 = std::chrono::steady_clock::now();
-        s.cpu_ms.push_back(1e3 * (threadCpuSeconds() - c0));
-        s.wall_ms.push_back(1e3 * std::chrono::duration<double>(w1 - w0).count());
-      }
-    }
+    timeStages(stages, scene, o);
     report.p50_ms.push_back(quantile(full.wall_ms, 0.5));
     report.p95_ms.push_back(quantile(full.wall_ms, 0.95));
     report.cpu_p50_ms.push_back(quantile(full.cpu_ms, 0.5));
@@ -173,25 +221,7 @@ PredictBenchReport runPredictBenchmark(const PredictBenchOptions& o, bool progre
     }
   }
   report.calls_per_size = full.wall_ms.size();
-  // The stage columns in pipeline order: parts[i]'s p50 per scene size.
-  report.stage_p50_ms.assign(parts.size(), {});
-  std::string& note = report.stages_note;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    report.stage_names.push_back(parts[i].name);
-    std::string others;
-    for (std::size_t t : timed) others += " - " + parts[t].name;
-    note += (note.empty() ? "" : "; ") + parts[i].name + " = " + parts[i].description +
-            (i == remainder ? " (p50" + others + ")" : "");
-  }
-  if (!note.empty()) note += "; medians of separately timed calls";
-  for (std::size_t i = 0; i < o.agents.size(); ++i) {
-    double rest = report.p50_ms[i];
-    for (std::size_t k = 0; k < timed.size(); ++k) {
-      report.stage_p50_ms[timed[k]].push_back(stage_p50[k][i]);
-      rest -= stage_p50[k][i];
-    }
-    if (remainder < parts.size()) report.stage_p50_ms[remainder].push_back(rest);
-  }
+  stageColumns(parts, plan, stage_p50, o.agents.size(), report);
   return report;
 }
 
