@@ -48,9 +48,6 @@ class RolloutCost {
 
   template <typename T>
   bool operator()(T const* const* u, T* residual) const {
-    using std::cos;
-    using std::exp;
-    using std::sin;
     using std::sqrt;
     const PlannerOptions& opt = *request_.options;
     const RobotOptions& robot = opt.robot;
@@ -67,62 +64,19 @@ class RolloutCost {
     s[2] = T(unicycle ? st.theta_rad : st.vx_mps);
     s[3] = T(unicycle ? st.v_mps : st.vy_mps);
     int r = 0;
-    const T k_hinge(8.0);
     std::vector<T> px(n), py(n);
     for (int k = 0; k < n; ++k) {
       const T a = u[k][0], b = u[k][1];
-      auto deriv = [&](const T* x, T* d) {
-        if (unicycle) {
-          d[0] = x[3] * cos(x[2]);
-          d[1] = x[3] * sin(x[2]);
-          d[2] = b;
-          d[3] = a;
-        } else {
-          d[0] = x[2];
-          d[1] = x[3];
-          d[2] = a;
-          d[3] = b;
-        }
-      };
-      for (int i = 0; i < sub; ++i) {
-        T k1[4], k2[4], k3[4], k4[4], tmp[4];
-        deriv(s, k1);
-        for (int j = 0; j < 4; ++j) tmp[j] = s[j] + T(0.5 * h) * k1[j];
-        deriv(tmp, k2);
-        for (int j = 0; j < 4; ++j) tmp[j] = s[j] + T(0.5 * h) * k2[j];
-        deriv(tmp, k3);
-        for (int j = 0; j < 4; ++j) tmp[j] = s[j] + T(h) * k3[j];
-        deriv(tmp, k4);
-        for (int j = 0; j < 4; ++j)
-          s[j] += T(h / 6.0) * (k1[j] + T(2.0) * k2[j] + T(2.0) * k3[j] + k4[j]);
-      }
+      integrateControl(unicycle, a, b, sub, h, s);
       px[k] = s[0];
       py[k] = s[1];
-      // Effort, as in the objective (Ceres minimizes half the sum of squares).
-      residual[r++] = T(sqrt(2.0 * opt.effort_weight * dt)) * a / T(robot.max_accel_mps2);
-      residual[r++] = T(sqrt(2.0 * opt.effort_weight * dt)) * b / T(u1_max);
-      // Speed limits.
-      const T speed = unicycle ? s[3] : sqrt(s[2] * s[2] + s[3] * s[3] + T(1e-12));
-      residual[r++] = T(sqrt(kSpeedHingeWeight)) *
-                      collision::softplus(k_hinge * (speed - T(robot.max_speed_mps))) / k_hinge;
-      residual[r++] =
-          unicycle ? T(sqrt(kSpeedHingeWeight)) * collision::softplus(k_hinge * (-speed)) / k_hinge
-                   : T(0.0);
-      // Static clearance.
-      const T p[2] = {s[0], s[1]};
-      clearance_(p, &residual[r++]);
+      stepResiduals(s, a, b, residual, r);
     }
     for (int k = 1; k < n; ++k) {
       residual[r++] = T(sqrt(kSmoothWeight)) * (u[k][0] - u[k - 1][0]) / T(robot.max_accel_mps2);
       residual[r++] = T(sqrt(kSmoothWeight)) * (u[k][1] - u[k - 1][1]) / T(u1_max);
     }
-    for (const Barrier& bar : barriers_) {
-      const T p[2] = {px[bar.step], py[bar.step]};
-      bar.cost(p, &residual[r++]);
-      const T log_p =
-          collision::logHalfPlaneBound(p[0], p[1], bar.mean, bar.cov, bar.inflated_radius_m);
-      residual[r++] = sqrt(T(bar.risk_scale) * exp(log_p) + T(1e-300));
-    }
+    barrierResiduals(px, py, residual, r);
     // Progress: the cost-to-go at the end, |p_N - goal| / v_max (0.5 r^2 of one residual).
     const T gx = px[n - 1] - T(request_.goal.position_m.x());
     const T gy = py[n - 1] - T(request_.goal.position_m.y());
@@ -131,6 +85,81 @@ class RolloutCost {
   }
 
  private:
+  /// Advances the state s (x, y and theta, v or vx, vy) by one control (a, b): sub classic
+  /// Runge-Kutta steps of h seconds.
+  template <typename T>
+  static void integrateControl(bool unicycle, const T& a, const T& b, int sub, double h, T* s) {
+    using std::cos;
+    using std::sin;
+    auto deriv = [&](const T* x, T* d) {
+      if (unicycle) {
+        d[0] = x[3] * cos(x[2]);
+        d[1] = x[3] * sin(x[2]);
+        d[2] = b;
+        d[3] = a;
+      } else {
+        d[0] = x[2];
+        d[1] = x[3];
+        d[2] = a;
+        d[3] = b;
+      }
+    };
+    for (int i = 0; i < sub; ++i) {
+      T k1[4], k2[4], k3[4], k4[4], tmp[4];
+      deriv(s, k1);
+      for (int j = 0; j < 4; ++j) tmp[j] = s[j] + T(0.5 * h) * k1[j];
+      deriv(tmp, k2);
+      for (int j = 0; j < 4; ++j) tmp[j] = s[j] + T(0.5 * h) * k2[j];
+      deriv(tmp, k3);
+      for (int j = 0; j < 4; ++j) tmp[j] = s[j] + T(h) * k3[j];
+      deriv(tmp, k4);
+      for (int j = 0; j < 4; ++j)
+        s[j] += T(h / 6.0) * (k1[j] + T(2.0) * k2[j] + T(2.0) * k3[j] + k4[j]);
+    }
+  }
+
+  /// The five residuals of one step at r (advanced past them): the effort of control (a, b),
+  /// the speed limits and the static clearance of the state s after it.
+  template <typename T>
+  void stepResiduals(const T* s, const T& a, const T& b, T* residual, int& r) const {
+    using std::sqrt;
+    const PlannerOptions& opt = *request_.options;
+    const RobotOptions& robot = opt.robot;
+    const bool unicycle = robot.kind == RobotKind::kUnicycle;
+    const double dt = opt.propagation_step_s;
+    const double u1_max = unicycle ? robot.max_yaw_rate_rps : robot.max_accel_mps2;
+    const T k_hinge(8.0);
+    // Effort, as in the objective (Ceres minimizes half the sum of squares).
+    residual[r++] = T(sqrt(2.0 * opt.effort_weight * dt)) * a / T(robot.max_accel_mps2);
+    residual[r++] = T(sqrt(2.0 * opt.effort_weight * dt)) * b / T(u1_max);
+    // Speed limits.
+    const T speed = unicycle ? s[3] : sqrt(s[2] * s[2] + s[3] * s[3] + T(1e-12));
+    residual[r++] = T(sqrt(kSpeedHingeWeight)) *
+                    collision::softplus(k_hinge * (speed - T(robot.max_speed_mps))) / k_hinge;
+    residual[r++] =
+        unicycle ? T(sqrt(kSpeedHingeWeight)) * collision::softplus(k_hinge * (-speed)) / k_hinge
+                 : T(0.0);
+    // Static clearance.
+    const T p[2] = {s[0], s[1]};
+    clearance_(p, &residual[r++]);
+  }
+
+  /// The two residuals of each barrier at r (advanced past them): its Mahalanobis barrier and
+  /// its share of the objective's risk term at the barrier's step position.
+  template <typename T>
+  void barrierResiduals(const std::vector<T>& px, const std::vector<T>& py, T* residual,
+                        int& r) const {
+    using std::exp;
+    using std::sqrt;
+    for (const Barrier& bar : barriers_) {
+      const T p[2] = {px[bar.step], py[bar.step]};
+      bar.cost(p, &residual[r++]);
+      const T log_p =
+          collision::logHalfPlaneBound(p[0], p[1], bar.mean, bar.cov, bar.inflated_radius_m);
+      residual[r++] = sqrt(T(bar.risk_scale) * exp(log_p) + T(1e-300));
+    }
+  }
+
   const RefineRequest& request_;
   std::vector<Barrier> barriers_;
   collision::StaticClearanceCost clearance_;
