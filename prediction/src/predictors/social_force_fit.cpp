@@ -225,40 +225,40 @@ std::string SocialForceFitOptions::validate() const {
   return {};
 }
 
-SocialForceFit fitSocialForce(const std::vector<Window>& windows, const GoalPredictor* goals,
-                              const SocialForceFitOptions& options) {
-  if (const std::string p = options.validate(); !p.empty()) {
-    throw Error("fitSocialForce: " + p);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  SocialForceFit fit;
-  fit.params = options.initial;
-  fit.report.windows_available = windows.size();
+namespace {
+
+/// The windows to fit on (at most options.max_windows, evenly spaced), each with at least one
+/// target; counts them into report.
+std::vector<FitWindow> prepareFitWindows(const std::vector<Window>& windows,
+                                         const GoalPredictor* goals,
+                                         const SocialForceFitOptions& options,
+                                         SocialForceFitReport& report) {
+  report.windows_available = windows.size();
   std::vector<FitWindow> prepared;
   for (std::size_t i : evenlySpaced(windows.size(), options.max_windows)) {
     FitWindow f = prepareWindow(options.initial, windows[i], goals);
     if (f.targets.empty()) continue;
-    fit.report.targets += f.targets.size();
+    report.targets += f.targets.size();
     prepared.push_back(std::move(f));
   }
   if (prepared.empty()) throw Error("fitSocialForce: the windows hold no target agent to fit on");
-  fit.report.windows_used = prepared.size();
-  displacementErrors(options.initial, prepared, &fit.report.ade_initial_m,
-                     &fit.report.fde_initial_m);
+  report.windows_used = prepared.size();
+  return prepared;
+}
 
-  std::vector<std::array<double, 4>> starts = {
-      {options.initial.relaxation_time_s, options.initial.repulsion_mps2,
-       options.initial.repulsion_range_m, options.initial.anisotropy}};
-  starts.insert(starts.end(), options.extra_starts.begin(), options.extra_starts.end());
-  auto to_x = [](const std::array<double, 4>& c, double* x) {
-    x[0] = std::log(c[0]);
-    x[1] = std::log(c[1]);
-    x[2] = std::log(c[2]);
-    x[3] = std::log(c[3] / (1.0 - c[3]));
-  };
-  double x[4];
-  to_x(starts[0], x);
-  ceres::Problem problem;
+/// The search vector of parameters c (tau, A, B, lambda): log tau, log A, log B, logit lambda.
+void toSearchVector(const std::array<double, 4>& c, double* x) {
+  x[0] = std::log(c[0]);
+  x[1] = std::log(c[1]);
+  x[2] = std::log(c[2]);
+  x[3] = std::log(c[3] / (1.0 - c[3]));
+}
+
+/// Adds one rollout residual per window on x and the search's physical bounds; returns the
+/// number of target steps (the residuals' count of squared errors).
+std::size_t buildFitProblem(const std::vector<FitWindow>& prepared,
+                            const SocialForceFitOptions& options, double* x,
+                            ceres::Problem& problem) {
   std::size_t residual_steps = 0;
   for (const auto& w : prepared) {
     problem.AddResidualBlock(WindowRolloutCost::Create(&options.initial, &w, options.huber_m),
@@ -275,6 +275,11 @@ SocialForceFit fitSocialForce(const std::vector<Window>& windows, const GoalPred
   problem.SetParameterUpperBound(x, 2, std::log(5.0));
   problem.SetParameterLowerBound(x, 3, -12.0);
   problem.SetParameterUpperBound(x, 3, 12.0);
+  return residual_steps;
+}
+
+/// The fit's solver options (dense QR, silent, the options' iterations and threads).
+ceres::Solver::Options fitSolverOptions(const SocialForceFitOptions& options) {
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = options.max_iterations;
@@ -282,6 +287,60 @@ SocialForceFit fitSocialForce(const std::vector<Window>& windows, const GoalPred
   so.function_tolerance = 1e-7;
   so.parameter_tolerance = 1e-6;
   so.logging_type = ceres::SILENT;
+  return so;
+}
+
+/// Solves from every start in turn and leaves the lowest-cost end in best_x, its figures in
+/// report; per_step turns Ceres costs into mean squared errors per target step.
+void solveFromStarts(const std::vector<std::array<double, 4>>& starts,
+                     const ceres::Solver::Options& so, bool progress, double per_step, double* x,
+                     ceres::Problem& problem, double* best_x, SocialForceFitReport& report) {
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (std::size_t si = 0; si < starts.size(); ++si) {
+    toSearchVector(starts[si], x);
+    if (progress) {
+      std::fprintf(stderr, "sfm fit: start %zu/%zu\n", si + 1, starts.size());
+    }
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    if (si == 0) report.initial_cost = per_step * summary.initial_cost;
+    const double cost = per_step * summary.final_cost;
+    report.start_costs.push_back(cost);
+    if (cost < best_cost) {
+      best_cost = cost;
+      std::copy(x, x + 4, best_x);
+      report.best_start = static_cast<int>(si);
+      report.final_cost = cost;
+      report.iterations = static_cast<int>(summary.iterations.size()) - 1;
+      report.converged = summary.termination_type == ceres::CONVERGENCE;
+      report.summary = summary.BriefReport();
+    }
+  }
+}
+
+}  // namespace
+
+SocialForceFit fitSocialForce(const std::vector<Window>& windows, const GoalPredictor* goals,
+                              const SocialForceFitOptions& options) {
+  if (const std::string p = options.validate(); !p.empty()) {
+    throw Error("fitSocialForce: " + p);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  SocialForceFit fit;
+  fit.params = options.initial;
+  const std::vector<FitWindow> prepared = prepareFitWindows(windows, goals, options, fit.report);
+  displacementErrors(options.initial, prepared, &fit.report.ade_initial_m,
+                     &fit.report.fde_initial_m);
+
+  std::vector<std::array<double, 4>> starts = {
+      {options.initial.relaxation_time_s, options.initial.repulsion_mps2,
+       options.initial.repulsion_range_m, options.initial.anisotropy}};
+  starts.insert(starts.end(), options.extra_starts.begin(), options.extra_starts.end());
+  double x[4];
+  toSearchVector(starts[0], x);
+  ceres::Problem problem;
+  const std::size_t residual_steps = buildFitProblem(prepared, options, x, problem);
+  ceres::Solver::Options so = fitSolverOptions(options);
   ProgressLines progress(x, options.max_iterations);
   if (options.progress) {
     so.callbacks.push_back(&progress);
@@ -289,27 +348,7 @@ SocialForceFit fitSocialForce(const std::vector<Window>& windows, const GoalPred
   }
   const double per_step = 2.0 / static_cast<double>(residual_steps);
   double best_x[4] = {x[0], x[1], x[2], x[3]};
-  double best_cost = std::numeric_limits<double>::infinity();
-  for (std::size_t si = 0; si < starts.size(); ++si) {
-    to_x(starts[si], x);
-    if (options.progress) {
-      std::fprintf(stderr, "sfm fit: start %zu/%zu\n", si + 1, starts.size());
-    }
-    ceres::Solver::Summary summary;
-    ceres::Solve(so, &problem, &summary);
-    if (si == 0) fit.report.initial_cost = per_step * summary.initial_cost;
-    const double cost = per_step * summary.final_cost;
-    fit.report.start_costs.push_back(cost);
-    if (cost < best_cost) {
-      best_cost = cost;
-      std::copy(x, x + 4, best_x);
-      fit.report.best_start = static_cast<int>(si);
-      fit.report.final_cost = cost;
-      fit.report.iterations = static_cast<int>(summary.iterations.size()) - 1;
-      fit.report.converged = summary.termination_type == ceres::CONVERGENCE;
-      fit.report.summary = summary.BriefReport();
-    }
-  }
+  solveFromStarts(starts, so, options.progress, per_step, x, problem, best_x, fit.report);
   fit.params.relaxation_time_s = std::exp(best_x[0]);
   fit.params.repulsion_mps2 = std::exp(best_x[1]);
   fit.params.repulsion_range_m = std::exp(best_x[2]);
