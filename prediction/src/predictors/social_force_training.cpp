@@ -44,6 +44,65 @@ SfmValidationRow validateSfm(const std::string& label, const SocialForceModel& m
   return {label, r.ade, r.fde, r.nll, r.ppei1, r.ppei3};
 }
 
+/// Prints each start's final cost and returns the fit's summary line (its windows, iterations,
+/// parameters and train displacement errors), printed too.
+std::string reportFit(const SocialForceFit& fit) {
+  const auto& p = fit.params;
+  const auto& r = fit.report;
+  for (std::size_t i = 0; i < r.start_costs.size(); ++i) {
+    std::fprintf(stderr, "sfm fit: start %zu final cost %.6f%s\n", i, r.start_costs[i],
+                 static_cast<int>(i) == r.best_start ? " (best)" : "");
+  }
+  char fit_line[512];
+  std::snprintf(fit_line, sizeof fit_line,
+                "sfm fit: %zu of %zu windows, %zu targets, %d iterations (%s), %.1f s: tau %.4f "
+                "s, A %.4f m/s^2, B %.4f m, lambda %.4f; train ADE/FDE %.3f/%.3f m -> %.3f/%.3f m",
+                r.windows_used, r.windows_available, r.targets, r.iterations,
+                r.converged ? "converged" : "not converged", r.seconds, p.relaxation_time_s,
+                p.repulsion_mps2, p.repulsion_range_m, p.anisotropy, r.ade_initial_m,
+                r.fde_initial_m, r.ade_fitted_m, r.fde_fitted_m);
+  std::fprintf(stderr, "%s\n", fit_line);
+  return fit_line;
+}
+
+/// Fits the growth covariance and the forward-propagation noise around the fitted SFM's mean
+/// into model, printing a line for each.
+void fitCovariances(const SocialForceFit& fit, const std::vector<Window>& train,
+                    const GoalPredictor* goals, const SocialForceFitOptions& fo,
+                    SocialForceModel& model) {
+  const auto growth_start = std::chrono::steady_clock::now();
+  model.growth =
+      fitSocialForceGrowth(fit.params, train, goals, fo.growth_max_windows, &model.growth_fit);
+  std::fprintf(stderr, "growth fit: %zu samples, NLL %.4f, %.1f s\n", model.growth_fit.samples,
+               model.growth_fit.mean_nll, secondsSince(growth_start));
+  const auto noise = fitFpNoise(fit.params, train, goals, fo.noise_max_windows);
+  model.fp_noise = noise.plain;
+  model.fp_q_noise = noise.with_q;
+  model.fp_fit = noise.report;
+  std::fprintf(stderr,
+               "fp noise fit: %zu targets, %.1f s: obs noise %.4f m, accel psd %.4f/%.4f m^2/s^3 "
+               "long/lat; NLL FP+Q %.4f, plain FP %.4f (plain FP's own ML obs noise %.4f m, NLL "
+               "%.4f)\n",
+               noise.report.targets, noise.report.seconds, noise.with_q.obs_noise_m,
+               noise.with_q.accel_psd_long, noise.with_q.accel_psd_lat, noise.report.mean_nll_q,
+               noise.report.mean_nll_plain, noise.report.plain_ml_obs_noise_m,
+               noise.report.mean_nll_plain_ml);
+}
+
+/// The training summary: the fit line, then one line per validated predictor.
+std::string trainingSummary(const std::string& fit_line, const SocialForceModel& model) {
+  std::ostringstream summary;
+  summary << fit_line;
+  for (const auto& v : model.validation) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "val %-16s ADE %.3f m  FDE %.3f m  NLL %.3f  PPEI1 %.1f %%  PPEI3 %.1f %%",
+                  v.predictor.c_str(), v.ade_m, v.fde_m, v.nll, 100 * v.ppei1, 100 * v.ppei3);
+    summary << "\n" << line;
+  }
+  return summary.str();
+}
+
 }  // namespace
 
 TrainReport trainSocialForce(const TrainOptions& o) {
@@ -68,21 +127,7 @@ TrainReport trainSocialForce(const TrainOptions& o) {
   fo.progress = o.progress;
   if (o.epochs > 0) fo.max_iterations = o.epochs;
   const auto fit = fitSocialForce(train, goals.get(), fo);
-  const auto& p = fit.params;
-  const auto& r = fit.report;
-  for (std::size_t i = 0; i < r.start_costs.size(); ++i) {
-    std::fprintf(stderr, "sfm fit: start %zu final cost %.6f%s\n", i, r.start_costs[i],
-                 static_cast<int>(i) == r.best_start ? " (best)" : "");
-  }
-  char fit_line[512];
-  std::snprintf(fit_line, sizeof fit_line,
-                "sfm fit: %zu of %zu windows, %zu targets, %d iterations (%s), %.1f s: tau %.4f "
-                "s, A %.4f m/s^2, B %.4f m, lambda %.4f; train ADE/FDE %.3f/%.3f m -> %.3f/%.3f m",
-                r.windows_used, r.windows_available, r.targets, r.iterations,
-                r.converged ? "converged" : "not converged", r.seconds, p.relaxation_time_s,
-                p.repulsion_mps2, p.repulsion_range_m, p.anisotropy, r.ade_initial_m,
-                r.fde_initial_m, r.ade_fitted_m, r.fde_fitted_m);
-  std::fprintf(stderr, "%s\n", fit_line);
+  const std::string fit_line = reportFit(fit);
 
   SocialForceModel model;
   model.goals = o.goals;
@@ -90,23 +135,7 @@ TrainReport trainSocialForce(const TrainOptions& o) {
   model.training_command = o.command;
   model.params = fit.params;
   model.fit = fit.report;
-  const auto growth_start = std::chrono::steady_clock::now();
-  model.growth = fitSocialForceGrowth(fit.params, train, goals.get(), fo.growth_max_windows,
-                                      &model.growth_fit);
-  std::fprintf(stderr, "growth fit: %zu samples, NLL %.4f, %.1f s\n", model.growth_fit.samples,
-               model.growth_fit.mean_nll, secondsSince(growth_start));
-  const auto noise = fitFpNoise(fit.params, train, goals.get(), fo.noise_max_windows);
-  model.fp_noise = noise.plain;
-  model.fp_q_noise = noise.with_q;
-  model.fp_fit = noise.report;
-  std::fprintf(stderr,
-               "fp noise fit: %zu targets, %.1f s: obs noise %.4f m, accel psd %.4f/%.4f m^2/s^3 "
-               "long/lat; NLL FP+Q %.4f, plain FP %.4f (plain FP's own ML obs noise %.4f m, NLL "
-               "%.4f)\n",
-               noise.report.targets, noise.report.seconds, noise.with_q.obs_noise_m,
-               noise.with_q.accel_psd_long, noise.with_q.accel_psd_lat, noise.report.mean_nll_q,
-               noise.report.mean_nll_plain, noise.report.plain_ml_obs_noise_m,
-               noise.report.mean_nll_plain_ml);
+  fitCovariances(fit, train, goals.get(), fo, model);
 
   const std::string prefix = "sfm_" + o.goals;
   model.validation.push_back(
@@ -115,23 +144,14 @@ TrainReport trainSocialForce(const TrainOptions& o) {
                                          config, val, o.progress));
   model.validation.push_back(validateSfm(
       prefix + "_fp_q", model, SfmCovariance::kForwardPropagationQ, config, val, o.progress));
-  std::ostringstream summary;
-  summary << fit_line;
-  for (const auto& v : model.validation) {
-    char line[256];
-    std::snprintf(line, sizeof line,
-                  "val %-16s ADE %.3f m  FDE %.3f m  NLL %.3f  PPEI1 %.1f %%  PPEI3 %.1f %%",
-                  v.predictor.c_str(), v.ade_m, v.fde_m, v.nll, 100 * v.ppei1, 100 * v.ppei3);
-    summary << "\n" << line;
-  }
   TrainReport rep;
   rep.model_path = socialForceModelPath(o.models_dir, o.goals, o.split);
   saveSocialForceModel(model, rep.model_path);
-  rep.epochs_run = r.iterations;
+  rep.epochs_run = fit.report.iterations;
   rep.best_val = model.validation.front().nll;
   rep.val_metric = "val NLL of " + prefix + " (nats per 2-D point)";
   rep.seconds = secondsSince(start);
-  rep.summary = summary.str();
+  rep.summary = trainingSummary(fit_line, model);
   return rep;
 }
 
