@@ -174,6 +174,7 @@ struct CrowdSimulation {
   core::Scene out;
   std::vector<std::size_t> track_of;  // walker index -> out.agents index
 
+  /// A simulation of the map [lo_m, hi_m] with its obstacles, its random stream seeded by opt.seed.
   CrowdSimulation(const Eigen::Vector2d& lo_m, const Eigen::Vector2d& hi_m,
                   const std::vector<core::Obstacle>& obstacles, const CrowdSimulationOptions& opt)
       : lo(lo_m),
