@@ -24,7 +24,8 @@ covnav_add_library(NAME scenarios SOURCES
   src/closed_loop/loop_predictors.cpp
   src/closed_loop/replay.cpp
   src/closed_loop/results.cpp
-  src/closed_loop/runner.cpp)
+  src/closed_loop/runner.cpp
+  src/closed_loop/tracker_model.cpp)
 target_link_libraries(covnav_scenarios
   PUBLIC covnav::scenario_format covnav::navigation covnav::prediction
   PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -58,6 +58,7 @@ endif()
 covnav_add_test(NAME covnav_navigation_tests
   SOURCES navigation/closest_approach_test.cpp navigation/navigation_loop_test.cpp
     navigation/risk_budget_test.cpp navigation/controllers_test.cpp navigation/orca_test.cpp
+    navigation/navigation_faults_test.cpp
   LIBS covnav::navigation)
 # The controllers' tests read their private headers (navigation/src/controllers/).
 target_include_directories(covnav_navigation_tests PRIVATE ${PROJECT_SOURCE_DIR}/navigation/src)

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -51,7 +52,17 @@ struct RunArgs {
   double cpu_deadline_ms = -1.0;
   bool no_refine = false, no_replays = false, no_progress = false;
   std::uint32_t seed = 1;
+  sc::TrackerOptions tracker;  ///< --tracker-*: replaces the scenarios' own when tracker_given
+  bool tracker_given = false;
 };
+
+/// The --tracker-* flags and the fields they set (parsing and the children's command lines).
+const std::pair<const char*, double sc::TrackerOptions::*> kTrackerFlags[] = {
+    {"--tracker-noise", &sc::TrackerOptions::noise_m},
+    {"--tracker-dropout", &sc::TrackerOptions::dropout},
+    {"--tracker-latency-ms", &sc::TrackerOptions::latency_ms},
+    {"--tracker-range", &sc::TrackerOptions::range_m},
+    {"--tracker-ghosts", &sc::TrackerOptions::ghosts_per_s}};
 
 constexpr std::size_t kMaxShards = 100000;
 
@@ -150,6 +161,11 @@ sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
   o.refine_iterations = a.refine_iterations;
   o.replays = !a.no_replays;
   o.seed = a.seed;
+  if (a.tracker_given) {
+    if (const std::string problem = a.tracker.validate(); !problem.empty())
+      throw UsageError("--tracker-*: " + problem);
+    o.tracker = a.tracker;
+  }
   const std::string problem = o.validate();
   if (!problem.empty()) throw UsageError(problem);
   return o;
@@ -182,6 +198,12 @@ pid_t spawnChild(const RunArgs& a, std::size_t index, std::size_t count, const s
   }
   if (a.no_refine) argv.push_back("--no-refine");
   if (a.no_replays) argv.push_back("--no-replays");
+  if (a.tracker_given)
+    for (const auto& [flag, member] : kTrackerFlags) {
+      std::ostringstream os;
+      os << std::setprecision(17) << a.tracker.*member;
+      argv.insert(argv.end(), {flag, os.str()});
+    }
   std::vector<char*> cargv;
   for (auto& s : argv) cargv.push_back(s.data());
   cargv.push_back(nullptr);
@@ -434,25 +456,42 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
           ->transform(numberIn(0.001, 60000.0));
   app->add_option("--seed", a->seed, "seed of the per-episode random streams (default 1)")
       ->transform(seedRange());
+  const char* tracker_help[] = {
+      "tracker: position noise sigma, m (white plus a slowly varying bias; default 0)",
+      "tracker: probability a detection is missed per frame, in [0, 1) (default 0)",
+      "tracker: its output reaches the loop this late, ms (default 0)",
+      "tracker: people farther from the robot are not seen, m (0, the default: all)",
+      "tracker: short false tracks near the robot per second (default 0)"};
+  const double tracker_max[] = {sc::TrackerOptions::kMaxNoiseM, 1.0,
+                                sc::TrackerOptions::kMaxLatencyMs, sc::TrackerOptions::kMaxRangeM,
+                                sc::TrackerOptions::kMaxGhostsPerS};
+  std::vector<CLI::Option*> tracker_options;
+  for (std::size_t i = 0; i < std::size(kTrackerFlags); ++i)
+    tracker_options.push_back(app->add_option(kTrackerFlags[i].first,
+                                              a->tracker.*kTrackerFlags[i].second, tracker_help[i])
+                                  ->transform(numberIn(0.0, tracker_max[i])));
   app->add_flag("--no-refine", a->no_refine, "skip the Ceres refinement");
   app->add_flag("--no-replays", a->no_replays, "write no HTML replays");
   app->add_flag("--no-progress", a->no_progress, "no progress bar");
   app->footer(kPredictorsFooter);
-  commands.push_back(
-      {app, [a, iterations, refine_iterations, deadline, risk_model, delta, budget, temporal] {
-         // With only controllers (no planner) the planner's options do nothing.
-         const bool planner = a->controllers.empty() ||
-                              std::find(a->controllers.begin(), a->controllers.end(), "planner") !=
-                                  a->controllers.end();
-         for (const CLI::Option* o : {risk_model, delta, budget, temporal})
-           requireCombination(o, planner, "the planner (--controller planner)");
-         requireCombination(iterations, deadline->count() == 0,
-                            "an iteration budget (not with --cpu-deadline-ms)");
-         requireCombination(refine_iterations, deadline->count() == 0 && !a->no_refine,
-                            "the refinement under an iteration budget (not with "
-                            "--cpu-deadline-ms or --no-refine)");
-         return runRun(*a);
-       }});
+  commands.push_back({app, [a, iterations, refine_iterations, deadline, risk_model, delta, budget,
+                            temporal, tracker_options] {
+                        for (const CLI::Option* o : tracker_options)
+                          a->tracker_given |= o->count() > 0;
+                        // With only controllers (no planner) the planner's options do nothing.
+                        const bool planner = a->controllers.empty() ||
+                                             std::find(a->controllers.begin(), a->controllers.end(),
+                                                       "planner") != a->controllers.end();
+                        for (const CLI::Option* o : {risk_model, delta, budget, temporal})
+                          requireCombination(o, planner, "the planner (--controller planner)");
+                        requireCombination(iterations, deadline->count() == 0,
+                                           "an iteration budget (not with --cpu-deadline-ms)");
+                        requireCombination(refine_iterations,
+                                           deadline->count() == 0 && !a->no_refine,
+                                           "the refinement under an iteration budget (not with "
+                                           "--cpu-deadline-ms or --no-refine)");
+                        return runRun(*a);
+                      }});
 }
 
 void addReportCommand(CLI::App& root, CommandList& commands) {

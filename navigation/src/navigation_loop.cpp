@@ -38,7 +38,64 @@ std::string NavigationLoopOptions::validate() const {
     os << "a risk budget per drive needs the planner, not the controller " << controller.name;
   else if (risk_budget > 0.0 && planner.risk.kind != planner::RiskModelKind::kChance)
     os << "a risk budget per drive needs the chance risk model, got " << planner.risk.modelName();
+  else if (!(off_map_m >= 0.0 && off_map_m <= kAbsurdM))
+    os << "the off-map margin must be in [0, " << kAbsurdM << "] m, got " << off_map_m;
+  else if (!(cycle_budget_ms >= 0.0 && cycle_budget_ms <= 1e6))
+    os << "the cycle budget must be 0 (off) or in (0, 1e6] ms, got " << cycle_budget_ms;
+  else if (!(continue_s >= 0.0 && continue_s <= 60.0))
+    os << "the continuation window must be in [0, 60] s, got " << continue_s;
   return os.str();
+}
+
+std::string cycleFaultName(CycleFault fault) {
+  switch (fault) {
+    case CycleFault::kBadSample:
+      return "bad_sample";
+    case CycleFault::kOutOfOrder:
+      return "out_of_order";
+    case CycleFault::kFutureSample:
+      return "future_sample";
+    case CycleFault::kDuplicateId:
+      return "duplicate_id";
+    case CycleFault::kOffMap:
+      return "off_map";
+    case CycleFault::kNoTracks:
+      return "no_tracks";
+    case CycleFault::kBadRobotState:
+      return "bad_robot_state";
+    case CycleFault::kBadGoal:
+      return "bad_goal";
+    case CycleFault::kPredictorFailed:
+      return "predictor_failed";
+    case CycleFault::kPlannerFailed:
+      return "planner_failed";
+    case CycleFault::kOverrun:
+      return "overrun";
+  }
+  return "?";
+}
+
+std::string cycleActionName(CycleAction action) {
+  switch (action) {
+    case CycleAction::kPlanned:
+      return "planned";
+    case CycleAction::kContinued:
+      return "continued";
+    case CycleAction::kBraking:
+      return "braking";
+  }
+  return "?";
+}
+
+std::string CycleStatus::names() const {
+  std::string out;
+  for (int i = 0; i < kCycleFaultCount; ++i) {
+    const auto f = static_cast<CycleFault>(1u << i);
+    if (!has(f)) continue;
+    if (!out.empty()) out += ',';
+    out += cycleFaultName(f);
+  }
+  return out.empty() ? "ok" : out;
 }
 
 NavigationLoop::NavigationLoop(const planner::PlanningWorld& world,
@@ -89,43 +146,279 @@ void NavigationLoop::revealMatured(const std::vector<core::AgentTrack>& tracks, 
   }
 }
 
+namespace {
+
+/// Full braking from `robot` over the plan's propagation steps until it stands or the horizon
+/// ends; no trajectory from a state that is not finite. The loop's own plan carries no bound.
+planner::PlanResult brakingPlan(const planner::PlannerOptions& po, const planner::RobotState& robot,
+                                const std::string& message) {
+  planner::PlanResult plan;
+  plan.status =
+      robot.finite() ? planner::PlanStatus::kFallback : planner::PlanStatus::kInvalidStart;
+  plan.message = "the navigation loop brakes: " + message;
+  plan.delta = po.delta;
+  plan.risk_joint = std::numeric_limits<double>::quiet_NaN();
+  plan.risk_estimate = std::numeric_limits<double>::quiet_NaN();
+  plan.risk_model = po.risk.modelName();
+  plan.risk_temporal = po.risk.temporalName();
+  if (robot.finite()) {
+    planner::RobotState s = robot;
+    plan.trajectory.push_back(s);
+    const auto steps = static_cast<int>(std::ceil(po.horizon_s / po.propagation_step_s - 1e-9));
+    for (int k = 0; k < steps && s.speed() > 1e-9; ++k) {
+      const planner::RobotControl u = planner::brakingControl(po.robot, s);
+      s = planner::propagate(po.robot, s, u, po.propagation_step_s, po.integration_step_s);
+      plan.controls.push_back(u);
+      plan.trajectory.push_back(s);
+    }
+  }
+  plan.trajectory_before_refinement = plan.trajectory;
+  return plan;
+}
+
+bool finitePoint(double t, const Eigen::Vector2d& p) {
+  return std::isfinite(t) && p.allFinite() && p.cwiseAbs().maxCoeff() <= kAbsurdM;
+}
+
+}  // namespace
+
+std::vector<core::AgentTrack> NavigationLoop::validTracks(
+    const std::vector<core::AgentTrack>& tracks, double t, CycleStatus* st) const {
+  std::vector<core::AgentTrack> out;
+  out.reserve(tracks.size());
+  std::set<int> ids;
+  for (const auto& a : tracks) {
+    if (!ids.insert(a.id).second) {
+      ++st->duplicate_tracks;
+      continue;
+    }
+    const std::size_t n = std::min(a.t_s.size(), a.p_world.size());
+    st->bad_samples += static_cast<int>(std::max(a.t_s.size(), a.p_world.size()) - n);
+    core::AgentTrack kept;
+    kept.id = a.id;
+    kept.t_s.reserve(n);
+    kept.p_world.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double ti = a.t_s[i];
+      if (!finitePoint(ti, a.p_world[i])) {
+        ++st->bad_samples;
+      } else if (ti > t + 1e-9) {
+        ++st->future_samples;
+      } else if (!kept.empty() && !(ti > kept.t_s.back() + 1e-9)) {
+        ++st->out_of_order_samples;  // AgentTrack's own rule (append)
+      } else {
+        kept.t_s.push_back(ti);
+        kept.p_world.push_back(a.p_world[i]);
+      }
+    }
+    if (kept.empty()) {
+      if (n > 0 || a.t_s.size() != a.p_world.size()) ++st->emptied_tracks;
+      continue;
+    }
+    out.push_back(std::move(kept));
+  }
+  if (st->bad_samples > 0) st->add(CycleFault::kBadSample);
+  if (st->out_of_order_samples > 0) st->add(CycleFault::kOutOfOrder);
+  if (st->future_samples > 0) st->add(CycleFault::kFutureSample);
+  if (st->duplicate_tracks > 0) st->add(CycleFault::kDuplicateId);
+  if (tracks.empty()) st->add(CycleFault::kNoTracks);
+  return out;
+}
+
+std::string NavigationLoop::predictionProblem(
+    const std::vector<core::PredictedTrajectory>& predictions,
+    const prediction::Observation& obs) const {
+  std::ostringstream os;
+  if (predictions.size() != obs.agents.size()) {
+    os << predictions.size() << " predictions for " << obs.agents.size() << " observed agents";
+    return os.str();
+  }
+  std::set<int> ids;
+  for (const auto& a : obs.agents) ids.insert(a.id);
+  for (const auto& p : predictions) {
+    if (ids.erase(p.agent_id) != 1) {
+      os << "a prediction for agent " << p.agent_id << ", not observed or predicted twice";
+      return os.str();
+    }
+    if (p.steps.size() != static_cast<std::size_t>(obs.horizon_steps)) {
+      os << "agent " << p.agent_id << ": " << p.steps.size() << " predicted steps, not "
+         << obs.horizon_steps;
+      return os.str();
+    }
+    if (!(std::isfinite(p.t0_s) && std::abs(p.t0_s - obs.t0_s) <= 1e-6 && std::isfinite(p.dt_s) &&
+          std::abs(p.dt_s - obs.dt_s) <= 1e-9)) {
+      os << "agent " << p.agent_id << ": the prediction's clock (t0 " << p.t0_s << " s, step "
+         << p.dt_s << " s) is not the observation's";
+      return os.str();
+    }
+    for (const auto& step : p.steps)
+      for (const auto& c : step.components())
+        if (!finitePoint(0.0, c.gaussian.mean()) || !c.gaussian.cov().allFinite()) {
+          os << "agent " << p.agent_id << ": a predicted position is not finite";
+          return os.str();
+        }
+  }
+  return {};
+}
+
+void NavigationLoop::withoutPlan(const planner::RobotState& robot, NavigationCycle* out) {
+  const double t = robot.t_s;
+  const bool can_continue = have_last_plan_ && last_plan_.safe() &&
+                            !last_plan_.trajectory.empty() && robot.finite() &&
+                            options_.continue_s > 0.0 &&
+                            t - last_plan_.trajectory.front().t_s <= options_.continue_s + 1e-9 &&
+                            last_plan_.trajectory.back().t_s > t + 1e-9;
+  if (can_continue) {
+    out->status.action = CycleAction::kContinued;
+    out->plan = last_plan_;
+    out->plan.timings = planner::PlanTimings{};  // nothing planned this cycle
+    out->plan.iterations = 0;
+    out->allocation = last_allocation_;
+    settled_ = false;  // charged on from charged_steps_
+  } else {
+    out->status.action = CycleAction::kBraking;
+    out->plan =
+        brakingPlan(options_.planner, robot,
+                    out->status.message.empty() ? out->status.names() : out->status.message);
+    last_plan_ = out->plan;
+    last_allocation_ = budget_ ? 0.0 : out->allocation;
+    have_last_plan_ = true;
+    settled_ = false;
+    charged_steps_ = 0;
+  }
+}
+
+void NavigationLoop::adopt(NavigationCycle* out) {
+  if (out->status.action == CycleAction::kPlanned) {
+    last_plan_ = out->plan;
+    last_allocation_ = out->allocation;
+    have_last_plan_ = true;
+    settled_ = false;
+    charged_steps_ = 0;
+  }
+  for (int i = 0; i < kCycleFaultCount; ++i)
+    if (out->status.has(static_cast<CycleFault>(1u << i))) ++fault_cycles_[i];
+}
+
+std::size_t NavigationLoop::faultCycles(CycleFault fault) const {
+  for (int i = 0; i < kCycleFaultCount; ++i)
+    if (static_cast<unsigned>(fault) == 1u << i) return fault_cycles_[i];
+  return 0;
+}
+
 NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& tracks,
                                       const planner::RobotState& robot,
                                       const planner::PlanGoal& goal, const FutureLookup& future) {
   NavigationCycle out;
   const double t = robot.t_s;
   out.t_s = t;
-  if (online_ != nullptr) revealMatured(tracks, t);
-  // What the tracker holds now: samples up to t of the agents seen within the presence window.
-  std::vector<core::AgentTrack> present;
-  for (const auto& a : tracks) {
-    core::AgentTrack upto = a.until(t);
-    if (upto.empty() || upto.t_s.back() < t - options_.presence_s - 1e-9) continue;
-    present.push_back(std::move(upto));
+  CycleStatus& st = out.status;
+  if (!robot.finite() || (have_first_cycle_ && t < last_cycle_s_ - 1e-9)) {
+    // Nothing is known of where the robot is, or when: brake, and charge the plan it was
+    // executing whole (how much of it ran is not known).
+    st.add(CycleFault::kBadRobotState);
+    std::ostringstream os;
+    if (robot.finite())
+      os << "the robot's time " << t << " s is before the last cycle's " << last_cycle_s_ << " s";
+    else
+      os << "the robot's state is not finite";
+    st.message = os.str();
+    settle(std::numeric_limits<double>::infinity());
+    withoutPlan(robot, &out);
+    adopt(&out);
+    return out;
   }
+  const std::vector<core::AgentTrack> valid = validTracks(tracks, t, &st);
+  if (online_ != nullptr) revealMatured(valid, t);
+  // What the tracker holds now: the agents seen within the presence window, near the map.
+  std::vector<core::AgentTrack> present;
+  const Eigen::Vector2d lo = world_.lo().array() - options_.off_map_m;
+  const Eigen::Vector2d hi = world_.hi().array() + options_.off_map_m;
+  for (const auto& a : valid) {
+    if (a.t_s.back() < t - options_.presence_s - 1e-9) continue;
+    const Eigen::Vector2d& p = a.p_world.back();
+    if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) {
+      ++st.off_map_tracks;
+      continue;
+    }
+    present.push_back(a);
+  }
+  if (st.off_map_tracks > 0) st.add(CycleFault::kOffMap);
   prediction::GridOptions grid;
   grid.dt_s = options_.prediction_dt_s;
   grid.obs_len = options_.history_steps;
   grid.horizon_steps = options_.horizon_steps;
   out.observation = prediction::resampleObservation(present, t, grid);
+  bool can_plan = true;
   if (predictor_ != nullptr && !out.observation.agents.empty()) {
+    if (needs_future_ && !future)
+      throw Error("navigation loop: the oracle predictor needs the future");
     const double c0 = threadCpuMs();
-    if (needs_future_) {
-      if (!future) throw Error("navigation loop: the oracle predictor needs the future");
-      std::vector<core::AgentTrack> fut;
-      fut.reserve(out.observation.agents.size());
-      for (const auto& a : out.observation.agents) fut.push_back(future(a.id, t));
-      out.predictions = static_cast<const prediction::OraclePredictor*>(predictor_)
-                            ->predictWithFuture(out.observation, fut);
-    } else {
-      out.predictions = predictor_->predict(out.observation);
+    try {
+      if (needs_future_) {
+        std::vector<core::AgentTrack> fut;
+        fut.reserve(out.observation.agents.size());
+        for (const auto& a : out.observation.agents) fut.push_back(future(a.id, t));
+        out.predictions = static_cast<const prediction::OraclePredictor*>(predictor_)
+                              ->predictWithFuture(out.observation, fut);
+      } else {
+        out.predictions = predictor_->predict(out.observation);
+      }
+      st.message = predictionProblem(out.predictions, out.observation);
+    } catch (const std::exception& e) {
+      st.message = std::string("the predictor threw: ") + e.what();
     }
     out.prediction_ms = threadCpuMs() - c0;
-    if (online_ != nullptr)
+    if (!st.message.empty()) {
+      st.add(CycleFault::kPredictorFailed);
+      st.message = "prediction: " + st.message;
+      out.predictions.clear();
+      can_plan = false;
+    } else if (online_ != nullptr) {
       pending_.insert(pending_.end(), out.predictions.begin(), out.predictions.end());
+    }
   }
   learnAppearances(present, t);
   settle(t);
+  if (!(goal.position_m.allFinite() && std::isfinite(goal.tolerance_m) && goal.tolerance_m > 0.0)) {
+    st.add(CycleFault::kBadGoal);
+    if (st.message.empty()) st.message = "the goal needs a finite position and a tolerance > 0";
+    can_plan = false;
+  }
+  const double budget_ms = options_.cycle_budget_ms;
+  if (can_plan && budget_ms > 0.0 && out.prediction_ms >= budget_ms) {
+    st.add(CycleFault::kOverrun);
+    std::ostringstream os;
+    os << "the prediction took " << out.prediction_ms << " ms of the cycle's " << budget_ms
+       << " ms";
+    st.message = os.str();
+    can_plan = false;
+  }
+  if (can_plan) {
+    try {
+      planWith(robot, goal, &out);
+    } catch (const std::exception& e) {
+      st.add(CycleFault::kPlannerFailed);
+      st.message =
+          std::string(controller_ ? "the controller" : "the planner") + " threw: " + e.what();
+      can_plan = false;
+    }
+  }
+  if (!can_plan) {
+    withoutPlan(robot, &out);
+  } else if (budget_ms > 0.0 && out.prediction_ms + out.plan.timings.total_ms > budget_ms) {
+    st.add(CycleFault::kOverrun);
+    std::ostringstream os;
+    os << "the cycle took " << out.prediction_ms + out.plan.timings.total_ms << " ms of "
+       << budget_ms << " ms; its plan is used";
+    st.message = os.str();
+  }
+  adopt(&out);
+  return out;
+}
+
+void NavigationLoop::planWith(const planner::RobotState& robot, const planner::PlanGoal& goal,
+                              NavigationCycle* out) {
   const planner::AppearanceMap* seen = appearances_.empty() ? nullptr : &appearances_;
   const planner::PlanResult* previous = have_last_plan_ ? &last_plan_ : nullptr;
   if (controller_) {
@@ -135,29 +428,29 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
         r.radius_m + 0.5 * r.max_speed_mps * options_.planner.integration_step_s;
     if (!goal_distance_ || !goal_distance_->builtFor(world_, goal.position_m, clearance))
       goal_distance_ = std::make_unique<planner::GoalDistance>(world_, goal.position_m, clearance);
-    const ControllerInput in{
-        robot, goal, out.observation, out.predictions, world_, *goal_distance_, options_.period_s};
+    const ControllerInput in{robot,
+                             goal,
+                             out->observation,
+                             out->predictions,
+                             world_,
+                             *goal_distance_,
+                             options_.period_s};
     const double c0 = threadCpuMs();
-    out.plan = controller_->act(in);
-    out.plan.timings.total_ms = threadCpuMs() - c0;
+    out->plan = controller_->act(in);
+    out->plan.timings.total_ms = threadCpuMs() - c0;
   } else if (budget_) {
     // The least time the drive can still take: the distance to the goal at top speed.
     const double least_s =
         std::max(0.0, (robot.position() - goal.position_m).norm() - goal.tolerance_m) /
         options_.planner.robot.max_speed_mps;
-    out.allocation = budget_->allocation(options_.planner.horizon_s, least_s);
+    out->allocation = budget_->allocation(options_.planner.horizon_s, least_s);
     planner::PlannerOptions po = options_.planner;
-    po.delta = budget_->plannerDelta(out.allocation);
-    out.plan = planner_.plan(robot, goal, out.predictions, world_, po, previous, seen);
+    po.delta = budget_->plannerDelta(out->allocation);
+    out->plan = planner_.plan(robot, goal, out->predictions, world_, po, previous, seen);
   } else {
-    out.plan =
-        planner_.plan(robot, goal, out.predictions, world_, options_.planner, previous, seen);
+    out->plan =
+        planner_.plan(robot, goal, out->predictions, world_, options_.planner, previous, seen);
   }
-  last_plan_ = out.plan;
-  last_allocation_ = out.allocation;
-  have_last_plan_ = true;
-  settled_ = false;
-  return out;
 }
 
 double NavigationLoop::settle(double t_s, double extra_bound) {
@@ -169,11 +462,13 @@ double NavigationLoop::settle(double t_s, double extra_bound) {
   const auto& plan = last_plan_;
   if (!plan.trajectory.empty()) {
     const double t0 = plan.trajectory.front().t_s;
-    for (std::size_t k = 0; k < plan.risk_per_step.size(); ++k) {
+    std::size_t k = charged_steps_;
+    for (; k < plan.risk_per_step.size(); ++k) {
       // The first step always counts: a drive that ends at the cycle's first instant executed it.
       if (k > 0 && t0 + k * options_.planner.propagation_step_s >= t_s - 1e-9) break;
       bound += plan.risk_per_step[k];
     }
+    charged_steps_ = k;
   }
   bound += extra_bound;
   promised_ += bound;
@@ -215,7 +510,7 @@ void NavigationLoop::learnAppearances(const std::vector<core::AgentTrack>& prese
 planner::RobotControl NavigationLoop::controlAt(const planner::PlanResult& plan, double t,
                                                 const planner::RobotState& state) const {
   const auto& robot = options_.planner.robot;
-  if (plan.trajectory.empty() || plan.controls.empty())
+  if (plan.trajectory.empty() || plan.controls.empty() || !std::isfinite(t))
     return planner::brakingControl(robot, state);
   const double t0 = plan.trajectory.front().t_s;
   const double step = options_.planner.propagation_step_s;
@@ -228,7 +523,7 @@ planner::RobotControl NavigationLoop::controlAt(const planner::PlanResult& plan,
 
 VelocityCommand NavigationLoop::commandAt(const planner::PlanResult& plan, double t) const {
   VelocityCommand c;
-  if (plan.trajectory.empty()) return c;
+  if (plan.trajectory.empty() || !std::isfinite(t)) return c;
   const auto& traj = plan.trajectory;
   std::size_t k = 0;
   while (k + 1 < traj.size() && traj[k + 1].t_s <= t) ++k;

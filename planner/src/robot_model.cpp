@@ -151,7 +151,7 @@ RobotState propagate(const RobotOptions& robot, const RobotState& state, const R
 RobotControl brakingControl(const RobotOptions& robot, const RobotState& state) {
   if (robot.kind == RobotKind::kUnicycle) return {-robot.max_accel_mps2, 0.0};
   const double speed = state.speed();
-  if (speed < 1e-9) return {0.0, 0.0};
+  if (!(speed >= 1e-9)) return {0.0, 0.0};  // standing, or a velocity that is not finite
   return {-robot.max_accel_mps2 * state.vx_mps / speed,
           -robot.max_accel_mps2 * state.vy_mps / speed};
 }

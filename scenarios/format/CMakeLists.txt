@@ -3,7 +3,7 @@
 # ROS map_server grids. Builds on covnav::planner (the robot and planner options a scenario holds)
 # and yaml-cpp (private); never on prediction or libtorch, so the sanitizer and fuzzing builds
 # (scripts/sanitize.sh, scripts/fuzz.sh) cover it.
-covnav_add_library(NAME scenario_format SOURCES src/scenario.cpp)
+covnav_add_library(NAME scenario_format SOURCES src/scenario.cpp src/tracker_options.cpp)
 target_link_libraries(covnav_scenario_format
   PUBLIC covnav::planner covnav::navigation
   PRIVATE yaml-cpp)

@@ -8,6 +8,7 @@
 #include "covnav/core/error.h"
 #include "covnav/navigation/navigation_loop.h"
 #include "covnav/navigation/risk_budget.h"
+#include "standing_predictor.h"
 
 namespace covnav::navigation {
 namespace {
@@ -87,24 +88,7 @@ TEST(RiskBudget, RejectsWhatIsNotABudget) {
   EXPECT_EQ(b.cycles(), 0u);
 }
 
-/// Each agent stays where it was last seen, with a 0.4 m standard deviation.
-class StandingPredictor final : public prediction::Predictor {
- public:
-  std::string name() const override { return "standing"; }
-  std::vector<core::PredictedTrajectory> predict(const prediction::Observation& o) const override {
-    std::vector<core::PredictedTrajectory> out;
-    for (const auto& a : o.agents) {
-      core::PredictedTrajectory p;
-      p.agent_id = a.id;
-      p.t0_s = o.t0_s;
-      p.dt_s = o.dt_s;
-      for (int k = 0; k < o.horizon_steps; ++k)
-        p.steps.emplace_back(core::Gaussian2::fromSigmaRho(a.p_world.back(), 0.4, 0.4, 0.0));
-      out.push_back(std::move(p));
-    }
-    return out;
-  }
-};
+using test::StandingPredictor;
 
 core::AgentTrack standingTrack(int id, double t1, const Eigen::Vector2d& p) {
   core::AgentTrack a;

@@ -61,6 +61,14 @@ struct Ctx {
   throw Error(os.str());
 }
 
+/// The keys of a scenario's `tracker` mapping and the fields they set (reader and writer).
+const std::pair<const char*, double TrackerOptions::*> kTrackerKeys[] = {
+    {"noise", &TrackerOptions::noise_m},
+    {"dropout", &TrackerOptions::dropout},
+    {"latency_ms", &TrackerOptions::latency_ms},
+    {"range", &TrackerOptions::range_m},
+    {"ghosts", &TrackerOptions::ghosts_per_s}};
+
 Ctx at(const Ctx& parent, const YAML::Node& node, const std::string& key) {
   Ctx c{parent.file, parent.key.empty() ? key : parent.key + "." + key, parent.line};
   if (node.IsDefined() && node.Mark().line >= 0) c.line = node.Mark().line + 1;
@@ -394,7 +402,7 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
   checkNoDuplicateKeys(name, doc);
   checkKeys(root, doc,
             {"covnav_scenario", "name", "map", "robot", "start", "goal", "episodes", "delta",
-             "risk_budget", "controller", "predictor", "planner", "crowd"});
+             "risk_budget", "controller", "tracker", "predictor", "planner", "crowd"});
   Scenario s;
   s.path = name;
   {
@@ -598,6 +606,20 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     if (!(s.risk_budget > 0.0 && s.risk_budget < 1.0))
       fail(bc, "risk_budget (the risk of a whole drive) must be in (0, 1)");
   }
+  if (doc["tracker"].IsDefined()) {
+    const YAML::Node tr = doc["tracker"];
+    const Ctx tc = at(root, tr, "tracker");
+    if (!tr.IsMap())
+      fail(tc, "tracker is a mapping {noise: M, dropout: P, latency_ms: L, range: M, ghosts: R}");
+    checkKeys(tc, tr, {"noise", "dropout", "latency_ms", "range", "ghosts"});
+    for (const auto& [key, member] : kTrackerKeys) {
+      if (!tr[key].IsDefined()) continue;
+      const Ctx fc = at(tc, tr[key], key);
+      TrackerOptions one;  // this field's own rule
+      one.*member = s.tracker.*member = number(fc, tr[key]);
+      if (const std::string problem = one.validate(); !problem.empty()) fail(fc, problem);
+    }
+  }
   if (doc["controller"].IsDefined()) {
     const YAML::Node c = doc["controller"];
     const Ctx cc = at(root, c, "controller");
@@ -796,6 +818,12 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
   }
   os << "delta: " << num(s.planner.delta) << "\n";
   if (s.risk_budget > 0.0) os << "risk_budget: " << num(s.risk_budget) << "\n";
+  if (s.tracker.active()) {
+    os << "tracker: {";
+    for (const auto& [key, member] : kTrackerKeys)
+      os << (key == kTrackerKeys[0].first ? "" : ", ") << key << ": " << num(s.tracker.*member);
+    os << "}\n";
+  }
   if (s.controller.name != "planner") {
     os << "controller: {name: " << s.controller.name;
     for (const auto& [k, v] : s.controller.params) os << ", " << k << ": " << num(v);

@@ -209,6 +209,8 @@ std::string EvaluationOptions::validate() const {
        << " is not a shard (need 0 <= index < count)";
   } else if (risk_models.empty()) {
     os << "no risk model given";
+  } else if (tracker && !tracker->validate().empty()) {
+    os << tracker->validate();
   } else if (deltas.empty() && risk_budgets.empty()) {
     os << "no delta or risk budget given";
   } else if (iterations == 0 && !(cpu_deadline_ms > 0.0 && cpu_deadline_ms <= 60000.0)) {
@@ -316,6 +318,7 @@ ClosedLoopOptions taskLoopOptions(const EvaluationOptions& o, const Scenario& s,
   lo.models_dir = o.models_dir;
   lo.data_root = o.data_root;
   lo.motion = o.motion;
+  if (o.tracker) lo.tracker = *o.tracker;
   lo.seed = o.seed;
   lo.record_trace = o.replays;
   // The task says whether the promise is per drive (its delta the budget) or per plan; a
@@ -424,6 +427,7 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
     probe.controller = lo.controller.name;
     probe.delta = t.delta;
     probe.motion = pedestrianMotionName(o.motion);
+    probe.tracker = lo.tracker.describe();
     if (done.count(episodeKey(probe))) continue;
     const std::string group = s.name + "|" + t.predictor + "|" + methodText(t);
     if (group != runner_key) {

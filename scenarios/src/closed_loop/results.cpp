@@ -55,6 +55,7 @@ void episodeFields(R& r, V&& v) {
   v("risk_budget", r.risk_budget);
   v("oracle", r.oracle);
   v("motion", r.motion);
+  v("tracker", r.tracker);
   v("status", r.status);
   v("message", r.message);
   v("start_time_s", r.start_time_s);
@@ -89,7 +90,7 @@ bool optionalField(const char* k) {
   const std::string name = k;
   return name == "replaces_agent" || name == "final_distance_m" || name == "robot" ||
          name == "risk_budget" || name == "allocation" || name == "controller" ||
-         name == "scenario_id";
+         name == "scenario_id" || name == "tracker";
 }
 
 /// Millimetres, milliradians, mm/s, milliseconds: what a robot state needs, and a third of the
@@ -284,8 +285,13 @@ std::string modelAndController(const EpisodeResult& e) {
   return e.controller == "planner" ? e.risk_model : e.risk_model + "|" + e.controller;
 }
 
+/// The motion, and the tracker when it is not the perfect one (a row of its own).
+std::string motionAndTracker(const EpisodeResult& e) {
+  return e.tracker.empty() ? e.motion : e.motion + ", tracker " + e.tracker;
+}
+
 GroupKey methodKey(const EpisodeResult& e) {
-  return {e.predictor, modelAndController(e), fmtDelta(e.delta), e.motion, ""};
+  return {e.predictor, modelAndController(e), fmtDelta(e.delta), motionAndTracker(e), ""};
 }
 
 }  // namespace
@@ -347,7 +353,7 @@ std::string episodeProblem(const EpisodeResult& r) {
 std::string episodeKey(const EpisodeResult& r) {
   std::ostringstream os;
   os << r.scenario_id << "|" << r.scenario << "|" << r.episode << "|" << r.predictor << "|"
-     << modelAndController(r) << "|" << fmtDelta(r.delta) << "|" << r.motion;
+     << modelAndController(r) << "|" << fmtDelta(r.delta) << "|" << motionAndTracker(r);
   return os.str();
 }
 
@@ -515,7 +521,7 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
     row.risk_model = f.risk_model;
     row.controller = f.controller;
     row.delta = f.delta;
-    row.motion = f.motion;
+    row.motion = motionAndTracker(f);
     row.oracle = f.oracle;
     row.has_promise = f.has_promise;
     row.per_drive = f.has_promise && std::isfinite(f.risk_budget);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "covnav/core/error.h"
@@ -12,6 +13,7 @@
 #include "covnav/scenarios/closed_loop/loop_predictors.h"
 #include "covnav/scenarios/plan_once.h"
 #include "crowd_motion.h"
+#include "tracker_model.h"
 
 namespace covnav::scenarios {
 
@@ -87,6 +89,10 @@ std::string ClosedLoopOptions::validate() const {
     os << "the oracle's sigma must be in (0, 1] m, got " << oracle_sigma_m;
   else if (!(stopped_speed_mps >= 0.0 && stopped_speed_mps < 1.0))
     os << "the stopped speed must be in [0, 1) m/s, got " << stopped_speed_mps;
+  else if (const std::string t = tracker.validate(); !t.empty())
+    os << t;
+  else if (tracker.active() && predictor == FuturePredictor::kName)
+    os << "the oracle sees the future, not a tracker's output: no tracker with it";
   return os.str();
 }
 
@@ -98,6 +104,7 @@ ClosedLoopOptions closedLoopOptionsFor(const Scenario& s) {
   o.planner.robot = s.robot;
   o.risk_budget = s.risk_budget;
   o.controller = s.controller;
+  o.tracker = s.tracker;
   return o;
 }
 
@@ -211,6 +218,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   r.risk_model = recordedRiskModel(options_);
   r.oracle = isOracleLoopPredictor(options_.predictor);
   r.motion = pedestrianMotionName(options_.motion);
+  r.tracker = options_.tracker.describe();
   // The set model promises alpha per agent and grid instant instead of delta per plan.
   const bool set_model = options_.planner.risk.kind == planner::RiskModelKind::kSet;
   r.controller = options_.controller.name;
@@ -230,6 +238,14 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   lo.controller = options_.controller;
   // A tracker holds an agent for one step of its own rate (biwi_eth: 0.667 s).
   lo.presence_s = std::max(lo.prediction_dt_s, crowd_.dt_s) + 1e-6;
+  // Through a tracker: its newest detection is its latency older, and a track is held through
+  // two missed detections.
+  std::optional<detail::TrackerModel> tracker;
+  if (options_.tracker.active()) {
+    tracker.emplace(options_.tracker, seed ^ 0x7472616b6572ULL, crowd_.dt_s);
+    lo.presence_s +=
+        tracker->extraHistoryS() + (options_.tracker.dropout > 0.0 ? 2.0 * crowd_.dt_s : 0.0);
+  }
   // An online-adaptive predictor starts every episode fresh and learns from what that episode
   // reveals (so an episode's result does not depend on the episodes run before it).
   auto* online = dynamic_cast<prediction::OnlinePredictor*>(predictor_.get());
@@ -296,6 +312,18 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
     r.trace.steps.push_back(std::move(step));
   };
 
+  // Where the robot was at a time (the tracker's range), linear between its recorded samples.
+  const detail::TrackerModel::RobotAt robot_at = [&r](double tq) {
+    const auto& q = r.robot;
+    if (tq <= q.front().t_s) return Eigen::Vector2d(q.front().x_m, q.front().y_m);
+    std::size_t j = 1;
+    while (j + 1 < q.size() && q[j].t_s < tq) ++j;
+    if (j >= q.size()) return Eigen::Vector2d(q.back().x_m, q.back().y_m);
+    const double span = q[j].t_s - q[j - 1].t_s;
+    const double a = span > 0.0 ? std::clamp((tq - q[j - 1].t_s) / span, 0.0, 1.0) : 1.0;
+    return Eigen::Vector2d(q[j - 1].x_m + a * (q[j].x_m - q[j - 1].x_m),
+                           q[j - 1].y_m + a * (q[j].y_m - q[j - 1].y_m));
+  };
   double union_bound = 0.0;
   bool ended = false;
   // When a cycle first observed each agent, and the robot's speed then.
@@ -309,7 +337,11 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
     }
     NavigationCycle c;
     try {
-      c = loop.cycle(motion->tracks(t, keep_s), s, goal, future);
+      c = tracker
+              ? loop.cycle(tracker->observe(motion->tracks(t, keep_s + tracker->extraHistoryS()), t,
+                                            robot_at),
+                           s, goal, future)
+              : loop.cycle(motion->tracks(t, keep_s), s, goal, future);
     } catch (const Error& err) {
       r.status = EpisodeStatus::kError;
       r.message = err.what();

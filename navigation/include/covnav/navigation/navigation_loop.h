@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <deque>
 #include <functional>
@@ -44,8 +45,72 @@ struct NavigationLoopOptions {
   /// propagation step. A controller makes no probabilistic promise (a risk budget needs the
   /// planner).
   ControllerSettings controller;
+  /// A track whose latest valid sample lies farther than this outside the map's bounds
+  /// (PlanningWorld::lo, hi) is dropped (CycleFault::kOffMap): a tracker's stray or a frame error.
+  double off_map_m = 50.0;
+  /// > 0: what one cycle (prediction and plan, thread CPU ms) may take. A prediction that takes
+  /// it all leaves nothing for the plan: the cycle does not plan (continues or brakes, as when
+  /// the predictor fails); a plan that ends past it is used (it is the newest) and flagged.
+  /// Either is CycleFault::kOverrun. 0: no budget.
+  double cycle_budget_ms = 0.0;
+  /// A cycle that cannot plan (the predictor or planner failed, or the budget was spent)
+  /// continues the last valid plan (solved or approximate) when that plan began at most this
+  /// long ago and still runs past now; otherwise it brakes. 0: always brake.
+  double continue_s = 0.8;
   /// Empty when usable, else what is wrong.
   std::string validate() const;
+};
+
+/// A fault one cycle survived (docs/embedding.md, "Faults"): CycleStatus::faults holds one bit
+/// per fault that occurred.
+enum class CycleFault : unsigned {
+  kBadSample = 1u << 0,        ///< non-finite or absurd samples (|coordinate| > kAbsurdM), dropped
+  kOutOfOrder = 1u << 1,       ///< samples not after their track's previous sample, dropped
+  kFutureSample = 1u << 2,     ///< samples after the cycle's time (a clock ahead), dropped
+  kDuplicateId = 1u << 3,      ///< tracks repeating an earlier track's id, dropped (the first kept)
+  kOffMap = 1u << 4,           ///< tracks far outside the map (NavigationLoopOptions::off_map_m)
+  kNoTracks = 1u << 5,         ///< the tracker gave no track at all (planned against the map)
+  kBadRobotState = 1u << 6,    ///< the robot's state not finite, or its time ran backwards
+  kBadGoal = 1u << 7,          ///< the goal not finite, or its tolerance not > 0
+  kPredictorFailed = 1u << 8,  ///< predict() threw, or gave non-finite or wrong-sized output
+  kPlannerFailed = 1u << 9,    ///< the planner or controller threw
+  kOverrun = 1u << 10,         ///< the cycle's budget was spent (cycle_budget_ms)
+};
+/// The number of CycleFault values.
+inline constexpr int kCycleFaultCount = 11;
+/// A sample coordinate beyond this (metres) is absurd: dropped as a non-finite one.
+inline constexpr double kAbsurdM = 1e6;
+/// "bad_sample", "out_of_order", "future_sample", "duplicate_id", "off_map", "no_tracks",
+/// "bad_robot_state", "bad_goal", "predictor_failed", "planner_failed", "overrun".
+std::string cycleFaultName(CycleFault fault);
+
+/// What a cycle's plan (and so its command) is.
+enum class CycleAction {
+  kPlanned,    ///< this cycle's plan from the planner or controller
+  kContinued,  ///< the last valid plan, continued (this cycle could not plan)
+  /// A braking trajectory from the robot's state, which carries no bound (risk_joint NaN); with
+  /// a state that is not finite none (commandAt gives zero speed, controlAt full braking).
+  kBraking,
+};
+/// "planned", "continued", "braking".
+std::string cycleActionName(CycleAction action);
+
+/// What one cycle survived and what it dropped, for a robot's log.
+struct CycleStatus {
+  unsigned faults = 0;  ///< CycleFault bits; 0: nothing went wrong
+  CycleAction action = CycleAction::kPlanned;
+  int bad_samples = 0;           ///< non-finite or absurd samples dropped
+  int out_of_order_samples = 0;  ///< samples not after their track's previous kept one
+  int future_samples = 0;        ///< samples after the cycle's time
+  int duplicate_tracks = 0;      ///< tracks dropped for an id an earlier track had
+  int off_map_tracks = 0;        ///< tracks dropped far outside the map
+  int emptied_tracks = 0;        ///< tracks with no valid sample left (dropped with them)
+  std::string message;           ///< what failed (the predictor's or planner's error), or empty
+  bool has(CycleFault fault) const { return (faults & static_cast<unsigned>(fault)) != 0; }
+  void add(CycleFault fault) { faults |= static_cast<unsigned>(fault); }
+  bool ok() const { return faults == 0; }
+  /// The faults' names joined by ',' in CycleFault order; "ok" for none.
+  std::string names() const;
 };
 
 /// What one cycle of the navigation loop saw and decided.
@@ -58,6 +123,7 @@ struct NavigationCycle {
   /// With a risk budget: the cycle's allocation (RiskBudget::allocation; the plan's delta is
   /// RiskBudget::plannerDelta of it). NaN without one.
   double allocation = std::numeric_limits<double>::quiet_NaN();
+  CycleStatus status;  ///< the faults survived and what the plan is
 };
 
 /// A velocity command for a base that takes (v, omega): the plan's state at a time.
@@ -104,9 +170,14 @@ class NavigationLoop final {
 
   /// One cycle at robot.t_s (an online predictor first learns from the matured predictions of
   /// earlier cycles). The last cycle's plan is the planner's warm start (its remainder is one
-  /// candidate: RiskAwarePlanner::plan's `previous`). Cycles must come in time order. Throws
-  /// covnav::Error when an oracle gets no future, or from the predictor or planner on invalid
-  /// input; every planning outcome is a PlanResult status.
+  /// candidate: RiskAwarePlanner::plan's `previous`). Every planning outcome is a PlanResult
+  /// status, and every fault of the input or of the parts a result's CycleStatus
+  /// (docs/embedding.md, "Faults"): bad samples, tracks out of time order, from the future,
+  /// repeated or far off the map are dropped and counted; a robot state that is not finite or
+  /// whose time runs backwards, or a bad goal, gets braking; a predictor or planner that throws
+  /// (any std::exception) or a prediction that is not finite or not one trajectory of the
+  /// horizon per observed agent gets the last valid plan's continuation or braking. Throws
+  /// covnav::Error only for what is the caller's error: an oracle predictor without the future.
   NavigationCycle cycle(const std::vector<core::AgentTrack>& tracks,
                         const planner::RobotState& robot, const planner::PlanGoal& goal,
                         const FutureLookup& future = {});
@@ -144,6 +215,8 @@ class NavigationLoop final {
   bool needsFuture() const { return needs_future_; }
   /// Predictions revealed to the online predictor so far (0 without one).
   std::size_t revealedPredictions() const { return revealed_; }
+  /// The cycles so far that had `fault` (CycleStatus::has).
+  std::size_t faultCycles(CycleFault fault) const;
   const NavigationLoopOptions& options() const { return options_; }
 
  private:
@@ -157,6 +230,9 @@ class NavigationLoop final {
   planner::PlanResult last_plan_;  ///< the plan being executed (warm start of the next cycle)
   bool have_last_plan_ = false;
   bool settled_ = false;  ///< last_plan_'s execution has been charged
+  /// last_plan_'s steps charged so far (a continued plan is charged on from there).
+  std::size_t charged_steps_ = 0;
+  std::array<std::size_t, kCycleFaultCount> fault_cycles_{};
   double last_allocation_ = std::numeric_limits<double>::quiet_NaN();
   double promised_ = 0.0;
   std::optional<RiskBudget> budget_;
@@ -165,6 +241,19 @@ class NavigationLoop final {
   std::size_t revealed_ = 0;
 
   void revealMatured(const std::vector<core::AgentTrack>& tracks, double t_s);
+  /// The valid samples at or before t_s of the valid tracks, counting what was dropped.
+  std::vector<core::AgentTrack> validTracks(const std::vector<core::AgentTrack>& tracks, double t_s,
+                                            CycleStatus* status) const;
+  /// Empty when `predictions` are one finite trajectory of the horizon per observed agent.
+  std::string predictionProblem(const std::vector<core::PredictedTrajectory>& predictions,
+                                const prediction::Observation& observation) const;
+  /// Plans (or runs the controller) for `out`'s predictions into out->plan; may throw.
+  void planWith(const planner::RobotState& robot, const planner::PlanGoal& goal,
+                NavigationCycle* out);
+  /// The cycle that could not plan: the last valid plan's continuation, or braking.
+  void withoutPlan(const planner::RobotState& robot, NavigationCycle* out);
+  /// Makes `out` the plan being executed and counts its faults.
+  void adopt(NavigationCycle* out);
   void learnAppearances(const std::vector<core::AgentTrack>& present, double t_s);
 
   planner::AppearanceMap appearances_;  ///< where people appeared (bounds of the world)

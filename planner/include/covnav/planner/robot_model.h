@@ -71,7 +71,8 @@ RobotState propagate(const RobotOptions& robot, const RobotState& state, const R
                      double duration_s, double substep_s = 0.05,
                      std::vector<RobotState>* samples = nullptr);
 
-/// The braking control from a state: full deceleration along the velocity, no turning.
+/// The braking control from a state: full deceleration along the velocity, no turning (none for
+/// a double integrator standing or with a velocity that is not finite).
 RobotControl brakingControl(const RobotOptions& robot, const RobotState& state);
 
 }  // namespace covnav::planner

@@ -10,6 +10,7 @@
 #include "covnav/core/scene.h"
 #include "covnav/navigation/controller.h"
 #include "covnav/planner/risk_aware_planner.h"
+#include "covnav/scenarios/tracker_options.h"
 
 namespace covnav::scenarios {
 
@@ -71,6 +72,9 @@ struct Scenario {
   /// `controller: {name: N, <parameter>: value, ...}`: who drives the closed loop (the planner
   /// when absent; docs/controllers.md).
   navigation::ControllerSettings controller;
+  /// `tracker: {noise: M, dropout: P, latency_ms: L, range: M, ghosts: R}`: the people tracker
+  /// between the crowd and the closed loop (absent: the perfect tracker).
+  TrackerOptions tracker;
   std::string predictor = "cv";
   std::string model_set;  ///< empty: the crowd's scene (its split) for recorded, all5 otherwise
   CrowdSource crowd;

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,8 @@ struct EvaluationOptions {
   std::string data_root, models_dir;
   std::string out_dir = "out/closed_loop";
   PedestrianMotion motion = PedestrianMotion::kReplay;
+  /// Given: the people tracker of every episode, instead of each scenario's own `tracker`.
+  std::optional<TrackerOptions> tracker;
   /// Planner budget of every plan: an iteration budget (deterministic, the default) or, when
   /// iterations is 0, cpu_deadline_ms of the planning thread's CPU time. Latencies are thread
   /// CPU time either way.

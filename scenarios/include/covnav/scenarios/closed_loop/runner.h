@@ -59,6 +59,9 @@ struct ClosedLoopOptions {
   /// Success: the goal reached within time_limit_factor x (straight-line distance / v_max).
   double time_limit_factor = kTimeLimitFactor;
   PedestrianMotion motion = PedestrianMotion::kReplay;
+  /// The people tracker between the crowd and the loop (off: the replayed positions exactly).
+  /// Collisions are counted against the true positions; the predictor sees the tracker's.
+  TrackerOptions tracker;
   double oracle_sigma_m = 0.02;  ///< the `oracle`'s standard deviation
   /// A collision while the robot is at most this fast counts as a pedestrian walking into the
   /// (standing) robot.
@@ -71,7 +74,8 @@ struct ClosedLoopOptions {
   std::string validate() const;
 };
 
-/// The options a scenario file sets (predictor, model set, planner, robot, risk budget).
+/// The options a scenario file sets (predictor, model set, planner, robot, risk budget,
+/// tracker).
 ClosedLoopOptions closedLoopOptionsFor(const Scenario& scenario);
 
 /// The risk model an episode records (EpisodeResult::risk_model): the model's name, the chance
@@ -166,6 +170,9 @@ struct EpisodeResult {
   double risk_budget = std::numeric_limits<double>::quiet_NaN();
   bool oracle = false;  ///< the predictor saw the future
   std::string motion = "replay";
+  /// The tracker the loop saw the crowd through (TrackerOptions::describe()); "" for the perfect
+  /// tracker (and in episode files written before it was recorded).
+  std::string tracker;
   EpisodeStatus status = EpisodeStatus::kError;
   std::string message;
   double start_time_s = 0.0;
