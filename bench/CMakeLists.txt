@@ -23,3 +23,9 @@ target_link_libraries(bench_hdr PRIVATE covnav::prediction)
 add_executable(bench_goal_distance goal_distance_bench.cpp)
 target_link_libraries(bench_goal_distance PRIVATE covnav::planner covnav::scenario_format)
 target_include_directories(bench_goal_distance PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+
+# The navigation loop's soak: 20,000 cycles over synthetic crowds with every fault class injected
+# at random; prints exceptions, commands over the limits, peak RSS per quarter and the latency.
+# Run: build/bin/bench_soak [--cycles N] [--seed S] [--fault-rate P]
+add_executable(bench_soak soak_bench.cpp)
+target_link_libraries(bench_soak PRIVATE covnav::scenarios)

@@ -148,6 +148,9 @@ void NavigationLoop::revealMatured(const std::vector<core::AgentTrack>& tracks, 
 
 namespace {
 
+/// A track unseen this long is forgotten: seen again, it is a new appearance.
+constexpr double kForgetIdsS = 60.0;
+
 /// Full braking from `robot` over the plan's propagation steps until it stands or the horizon
 /// ends; no trajectory from a state that is not finite. The loop's own plan carries no bound.
 planner::PlanResult brakingPlan(const planner::PlannerOptions& po, const planner::RobotState& robot,
@@ -495,9 +498,13 @@ void NavigationLoop::learnAppearances(const std::vector<core::AgentTrack>& prese
   // cycle (the tracker held no sample of it then), at its first sample. The tracks of the first
   // cycle began before the loop looked (rememberAppearances tells what was known of them).
   std::vector<Eigen::Vector2d> births;
-  for (const auto& a : present)
-    if (known_ids_.insert(a.id).second && have_first_cycle_ && !a.empty())
-      births.push_back(a.p_world.front());
+  for (const auto& a : present) {
+    const auto [it, born] = known_ids_.try_emplace(a.id, t);
+    it->second = t;
+    if (born && have_first_cycle_ && !a.empty()) births.push_back(a.p_world.front());
+  }
+  for (auto it = known_ids_.begin(); it != known_ids_.end();)
+    it = it->second < t - kForgetIdsS ? known_ids_.erase(it) : std::next(it);
   appearances_.add(births);
   if (!have_first_cycle_) {
     first_cycle_s_ = t;

@@ -7,10 +7,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/standing_predictor.h"
 #include "covnav/core/cpu_clock.h"
 #include "covnav/core/error.h"
 #include "covnav/navigation/navigation_loop.h"
-#include "standing_predictor.h"
 
 namespace covnav::navigation {
 namespace {

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <random>
 
+#include "common/standing_predictor.h"
 #include "covnav/core/error.h"
 #include "covnav/navigation/navigation_loop.h"
 #include "covnav/navigation/risk_budget.h"
-#include "standing_predictor.h"
 
 namespace covnav::navigation {
 namespace {

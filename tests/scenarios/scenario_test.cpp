@@ -111,6 +111,40 @@ TEST(Scenario, RiskBudgetPerDriveParsesAndRoundTrips) {
         << bad;
 }
 
+TEST(Scenario, TrackerParsesAndRoundTrips) {
+  const Scenario d = parseScenario(kValid, "s.yaml", ".");
+  EXPECT_FALSE(d.tracker.active());
+  EXPECT_EQ(scenarioToYaml(d).find("tracker"), std::string::npos);  // off: not written
+  const Scenario s = parseScenario(
+      replaceOnce(kValid, "delta: 0.05",
+                  "delta: 0.05\ntracker: {noise: 0.1, dropout: 0.3, latency_ms: 300, range: 6, "
+                  "ghosts: 0.5}"),
+      "s.yaml", ".");
+  EXPECT_DOUBLE_EQ(s.tracker.noise_m, 0.1);
+  EXPECT_DOUBLE_EQ(s.tracker.dropout, 0.3);
+  EXPECT_DOUBLE_EQ(s.tracker.latency_ms, 300.0);
+  EXPECT_DOUBLE_EQ(s.tracker.range_m, 6.0);
+  EXPECT_DOUBLE_EQ(s.tracker.ghosts_per_s, 0.5);
+  const Scenario again = parseScenario(scenarioToYaml(s), "again.yaml", ".");
+  EXPECT_EQ(again.tracker.describe(), s.tracker.describe());
+  EXPECT_EQ(s.tracker.describe(),
+            "noise 0.1 m, dropout 0.3, latency 300 ms, range 6 m, ghosts 0.5/s");
+  // Each key's own rule, with file, line and key.
+  for (const auto& [bad, key] : std::vector<std::pair<std::string, std::string>>{
+           {"{noise: -1}", "'tracker.noise'"},
+           {"{dropout: 1}", "'tracker.dropout'"},
+           {"{latency_ms: 1e9}", "'tracker.latency_ms'"},
+           {"{range: -6}", "'tracker.range'"},
+           {"{ghosts: .inf}", "'tracker.ghosts'"},
+           {"{blur: 1}", "'tracker.blur'"},
+           {"3", "'tracker'"}}) {
+    const std::string e =
+        errorOf(replaceOnce(kValid, "delta: 0.05", "delta: 0.05\ntracker: " + bad));
+    EXPECT_NE(e.find("s.yaml:"), std::string::npos) << bad << ": " << e;
+    EXPECT_NE(e.find(key), std::string::npos) << bad << ": " << e;
+  }
+}
+
 TEST(Scenario, ControllerParsesAndRoundTrips) {
   const Scenario d = parseScenario(kValid, "s.yaml", ".");
   EXPECT_EQ(d.controller.name, "planner");

@@ -211,6 +211,10 @@ std::string EvaluationOptions::validate() const {
     os << "no risk model given";
   } else if (tracker && !tracker->validate().empty()) {
     os << tracker->validate();
+  } else if (tracker && tracker->active() &&
+             std::find(predictors.begin(), predictors.end(), FuturePredictor::kName) !=
+                 predictors.end()) {
+    os << "the oracle sees the future, not a tracker's output: run it without --tracker-*";
   } else if (deltas.empty() && risk_budgets.empty()) {
     os << "no delta or risk budget given";
   } else if (iterations == 0 && !(cpu_deadline_ms > 0.0 && cpu_deadline_ms <= 60000.0)) {

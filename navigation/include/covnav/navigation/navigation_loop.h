@@ -5,6 +5,7 @@
 #include <deque>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -257,7 +258,9 @@ class NavigationLoop final {
   void learnAppearances(const std::vector<core::AgentTrack>& present, double t_s);
 
   planner::AppearanceMap appearances_;  ///< where people appeared (bounds of the world)
-  std::set<int> known_ids_;             ///< tracks the loop has seen
+  /// The tracks the loop has seen, and when last; forgotten after 60 s unseen (a tracker
+  /// that numbers its tracks on and on would make the set grow forever).
+  std::map<int, double> known_ids_;
   bool have_first_cycle_ = false;
   double first_cycle_s_ = 0.0, last_cycle_s_ = 0.0, remembered_s_ = 0.0;
 };

@@ -1,0 +1,364 @@
+#include "covnav/scenarios/soak.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include <unistd.h>
+
+#include "covnav/core/cpu_clock.h"
+#include "covnav/core/error.h"
+#include "covnav/prediction/kinematic_predictor.h"
+#include "covnav/scenarios/synthetic_crowd.h"
+
+namespace covnav::scenarios {
+
+using navigation::CycleFault;
+
+std::string SoakOptions::validate() const {
+  std::ostringstream os;
+  if (cycles < 1 || cycles > 10000000)
+    os << "the soak's cycles must be in [1, 1e7], got " << cycles;
+  else if (!(fault_rate >= 0.0 && fault_rate <= 1.0))
+    os << "the fault rate must be in [0, 1], got " << fault_rate;
+  else if (pedestrians < 0 || pedestrians > 1000)
+    os << "pedestrians must be in [0, 1000], got " << pedestrians;
+  else if (iterations < 1 || iterations > 1000000)
+    os << "iterations must be in [1, 1e6], got " << iterations;
+  else if (!(cycle_budget_ms > 0.0 && overrun_ms > cycle_budget_ms && overrun_ms <= 10000.0))
+    os << "need 0 < cycle budget < overrun <= 10000 ms, got " << cycle_budget_ms << " and "
+       << overrun_ms;
+  return os.str();
+}
+
+navigation::CycleFault expectedCycleFault(SoakFault fault) {
+  switch (fault) {
+    case SoakFault::kBadSample:
+      return CycleFault::kBadSample;
+    case SoakFault::kOutOfOrder:
+      return CycleFault::kOutOfOrder;
+    case SoakFault::kFutureSample:
+      return CycleFault::kFutureSample;
+    case SoakFault::kDuplicateId:
+      return CycleFault::kDuplicateId;
+    case SoakFault::kOffMap:
+      return CycleFault::kOffMap;
+    case SoakFault::kNoTracks:
+      return CycleFault::kNoTracks;
+    case SoakFault::kBadRobotState:
+    case SoakFault::kClockBackwards:
+      return CycleFault::kBadRobotState;
+    case SoakFault::kBadGoal:
+      return CycleFault::kBadGoal;
+    case SoakFault::kPredictorThrows:
+    case SoakFault::kPredictorBadOutput:
+      return CycleFault::kPredictorFailed;
+    case SoakFault::kOverrun:
+      return CycleFault::kOverrun;
+  }
+  return CycleFault::kBadSample;
+}
+
+std::string soakFaultName(SoakFault fault) {
+  switch (fault) {
+    case SoakFault::kClockBackwards:
+      return "clock_backwards";
+    case SoakFault::kPredictorThrows:
+      return "predictor_throws";
+    case SoakFault::kPredictorBadOutput:
+      return "predictor_bad_output";
+    default:
+      return navigation::cycleFaultName(expectedCycleFault(fault));
+  }
+}
+
+std::string SoakReport::text() const {
+  std::ostringstream os;
+  os << "cycles " << cycles << " (" << drives << " drives, " << clean_cycles
+     << " with nothing injected)\n";
+  os << "exceptions escaped " << exceptions << "\n";
+  os << "commands checked " << commands_checked << ", over the limits " << commands_over_limits
+     << "\n";
+  for (int i = 0; i < kSoakFaultCount; ++i)
+    os << "fault " << soakFaultName(static_cast<SoakFault>(i)) << ": injected " << injected[i]
+       << ", not named " << unnamed[i] << "\n";
+  os << "braking cycles " << braking_cycles << ", continued " << continued_cycles << "\n";
+  os << "peak RSS first quarter " << rss_first_quarter_kib << " KiB, last quarter "
+     << rss_last_quarter_kib << " KiB ("
+     << 100.0 * (rss_last_quarter_kib / rss_first_quarter_kib - 1.0) << " %)\n";
+  os << "cycle latency p50 " << latency_p50_ms << " ms, p99 " << latency_p99_ms << " ms, max "
+     << latency_max_ms << " ms (wall clock)\n";
+  return os.str();
+}
+
+namespace {
+
+/// The cv predictor, failing when told to.
+class FaultInjectingPredictor final : public prediction::Predictor {
+ public:
+  enum class Mode { kFine, kThrows, kBadOutput, kSlow };
+  explicit FaultInjectingPredictor(double slow_ms) : slow_ms_(slow_ms) {}
+  std::string name() const override { return "cv_faulty"; }
+  void setMode(Mode mode, int variant) {
+    mode_ = mode;
+    variant_ = variant;
+  }
+  std::vector<core::PredictedTrajectory> predict(const prediction::Observation& o) const override {
+    if (mode_ == Mode::kThrows) {
+      if (variant_ % 2 == 0) throw Error("soak: the predictor failed");
+      throw std::runtime_error("soak: a library below the predictor failed");
+    }
+    if (mode_ == Mode::kSlow) {
+      const double c0 = core::threadCpuMs();
+      volatile double x = 0.0;
+      while (core::threadCpuMs() - c0 < slow_ms_) x = x + 1.0;
+    }
+    auto out = cv_.predict(o);
+    if (mode_ == Mode::kBadOutput && !out.empty()) {
+      switch (variant_ % 3) {
+        case 0:
+          out.pop_back();
+          break;
+        case 1:
+          out.front().t0_s = std::numeric_limits<double>::quiet_NaN();
+          break;
+        default:
+          out.front().steps.pop_back();
+      }
+    }
+    return out;
+  }
+
+ private:
+  prediction::KinematicPredictor cv_{prediction::KinematicOptions{}};
+  double slow_ms_;
+  Mode mode_ = Mode::kFine;
+  int variant_ = 0;
+};
+
+double residentKib() {
+  std::ifstream in("/proc/self/statm");
+  double size = 0.0, resident = 0.0;
+  in >> size >> resident;
+  return resident * static_cast<double>(::sysconf(_SC_PAGESIZE)) / 1024.0;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto k = static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+SoakReport runSoak(const SoakOptions& o) {
+  if (const std::string p = o.validate(); !p.empty()) throw Error("soak: " + p);
+  constexpr double kPeriodS = 0.4, kFrameS = 0.4, kControlS = 0.1;
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  SyntheticCrowdOptions crowd_options;
+  crowd_options.pedestrians = o.pedestrians;
+  SyntheticCrowd crowd = makeSyntheticCrowd(crowd_options);  // the map of every drive
+  const planner::PlanningWorld world(crowd.lo_m, crowd.hi_m, {});
+  FaultInjectingPredictor predictor(o.overrun_ms);
+  navigation::NavigationLoopOptions lo;
+  lo.planner.iterations = o.iterations;
+  lo.planner.refine = false;
+  lo.cycle_budget_ms = o.cycle_budget_ms;
+  navigation::NavigationLoop loop(world, &predictor, lo);
+  const planner::RobotOptions& limits = lo.planner.robot;
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+
+  SoakReport rep;
+  std::vector<double> latency_ms;
+  latency_ms.reserve(o.cycles);
+  std::vector<std::pair<std::size_t, double>> rss;  // (cycle, KiB)
+  planner::RobotState robot;
+  double t = 100.0, drive_t0 = t;
+  int drive_cycles = 0;
+  auto newDrive = [&] {
+    crowd_options.seed = o.seed * 1000003u + rep.drives;
+    crowd_options.t0_s = t;
+    crowd = makeSyntheticCrowd(crowd_options);
+    for (auto& w : crowd.walkers) w.id += static_cast<int>(100000 * (rep.drives % 1000));
+    robot = planner::RobotState{};
+    robot.x_m = crowd.start_m.x();
+    robot.y_m = crowd.start_m.y();
+    robot.t_s = t;
+    drive_t0 = t;
+    drive_cycles = 0;
+    ++rep.drives;
+  };
+  newDrive();
+  for (std::size_t cycle = 0; cycle < o.cycles; ++cycle) {
+    // What a perfect tracker holds: every walker on the map's neighbourhood, last 3.2 s.
+    std::vector<core::AgentTrack> tracks;
+    for (const auto& w : crowd.walkers) {
+      core::AgentTrack a;
+      a.id = w.id;
+      for (int j = 7; j >= 0; --j) {
+        const double tk = t - j * kFrameS;
+        const Eigen::Vector2d p = w.p0_m + (tk - drive_t0) * w.v_mps;
+        if ((p.array() < world.lo().array() - 2.0).any() ||
+            (p.array() > world.hi().array() + 2.0).any())
+          continue;
+        a.t_s.push_back(tk);
+        a.p_world.push_back(p);
+      }
+      if (!a.empty()) tracks.push_back(std::move(a));
+    }
+    // Faults, each at the fault rate.
+    std::array<bool, kSoakFaultCount> inject{};
+    int n_injected = 0;
+    for (int i = 0; i < kSoakFaultCount; ++i) {
+      inject[i] = u(rng) < o.fault_rate;
+      n_injected += inject[i] ? 1 : 0;
+      if (inject[i]) ++rep.injected[i];
+    }
+    auto has = [&](SoakFault f) { return inject[static_cast<int>(f)]; };
+    auto pick = [&](std::size_t min_size) -> core::AgentTrack* {
+      std::vector<core::AgentTrack*> ok;
+      for (auto& a : tracks)
+        if (a.size() >= min_size) ok.push_back(&a);
+      return ok.empty() ? nullptr : ok[static_cast<std::size_t>(u(rng) * ok.size())];
+    };
+    // A fault with nothing to act on (no track of two samples) is not injected.
+    auto drop = [&](SoakFault f) {
+      inject[static_cast<int>(f)] = false;
+      --rep.injected[static_cast<int>(f)];
+      --n_injected;
+    };
+    if (has(SoakFault::kBadSample)) {
+      if (core::AgentTrack* a = pick(1)) {
+        // A NaN or an absurd coordinate, or a time that is not finite.
+        const std::size_t k = static_cast<std::size_t>(u(rng) * a->size());
+        const double r = u(rng);
+        if (r < 0.25)
+          a->p_world[k].x() = kNaN;
+        else if (r < 0.5)
+          a->p_world[k].y() = 1e12;
+        else
+          a->t_s[k] = r < 0.75 ? kNaN : std::numeric_limits<double>::infinity();
+      } else {
+        drop(SoakFault::kBadSample);
+      }
+    }
+    if (has(SoakFault::kOutOfOrder)) {
+      if (core::AgentTrack* a = pick(2)) {
+        const std::size_t k = static_cast<std::size_t>(u(rng) * (a->size() - 1));
+        std::swap(a->t_s[k], a->t_s[k + 1]);
+      } else {
+        drop(SoakFault::kOutOfOrder);
+      }
+    }
+    if (has(SoakFault::kFutureSample)) {
+      if (core::AgentTrack* a = pick(1)) {
+        a->t_s.push_back(t + 0.1 + u(rng));
+        a->p_world.push_back(a->p_world.back());
+      } else {
+        drop(SoakFault::kFutureSample);
+      }
+    }
+    if (has(SoakFault::kDuplicateId)) {
+      if (core::AgentTrack* a = pick(1)) {
+        core::AgentTrack copy = *a;
+        for (auto& p : copy.p_world) p.x() += 1.0;
+        tracks.push_back(std::move(copy));
+      } else {
+        drop(SoakFault::kDuplicateId);
+      }
+    }
+    if (has(SoakFault::kOffMap)) {
+      core::AgentTrack far;
+      far.id = -1;
+      far.t_s = {t - 0.4, t};
+      far.p_world = {{1e4, 1e4}, {1e4 + 0.5, 1e4}};
+      tracks.push_back(std::move(far));
+    }
+    if (has(SoakFault::kNoTracks)) {
+      tracks.clear();
+      // The faults of tracks are then not seen.
+      for (const SoakFault f :
+           {SoakFault::kBadSample, SoakFault::kOutOfOrder, SoakFault::kFutureSample,
+            SoakFault::kDuplicateId, SoakFault::kOffMap})
+        if (has(f)) drop(f);
+    }
+    planner::RobotState seen = robot;
+    if (has(SoakFault::kBadRobotState)) (u(rng) < 0.5 ? seen.x_m : seen.v_mps) = kNaN;
+    // Back before the last valid cycle (within 2 s unless five cycles in a row were bad).
+    if (has(SoakFault::kClockBackwards) && cycle == 0) drop(SoakFault::kClockBackwards);
+    if (has(SoakFault::kClockBackwards)) seen.t_s -= 2.0 + u(rng);
+    planner::PlanGoal goal{crowd.goal_m, 0.3};
+    if (has(SoakFault::kBadGoal)) (u(rng) < 0.5 ? goal.position_m.y() : goal.tolerance_m) = kNaN;
+    const int variant = static_cast<int>(u(rng) * 6);
+    predictor.setMode(has(SoakFault::kPredictorThrows) ? FaultInjectingPredictor::Mode::kThrows
+                      : has(SoakFault::kPredictorBadOutput)
+                          ? FaultInjectingPredictor::Mode::kBadOutput
+                      : has(SoakFault::kOverrun) ? FaultInjectingPredictor::Mode::kSlow
+                                                 : FaultInjectingPredictor::Mode::kFine,
+                      variant);
+    if (n_injected == 0) ++rep.clean_cycles;
+
+    navigation::NavigationCycle c;
+    const auto w0 = std::chrono::steady_clock::now();
+    try {
+      c = loop.cycle(tracks, seen, goal);
+    } catch (...) {
+      ++rep.exceptions;
+    }
+    latency_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count());
+    if (c.status.action == navigation::CycleAction::kBraking) ++rep.braking_cycles;
+    if (c.status.action == navigation::CycleAction::kContinued) ++rep.continued_cycles;
+    if (n_injected == 1) {
+      for (int i = 0; i < kSoakFaultCount; ++i) {
+        if (!inject[i]) continue;
+        const auto f = static_cast<SoakFault>(i);
+        const bool predicts = !c.observation.agents.empty();
+        const bool applies = (f != SoakFault::kPredictorThrows &&
+                              f != SoakFault::kPredictorBadOutput && f != SoakFault::kOverrun) ||
+                             predicts;
+        if (applies && !c.status.has(expectedCycleFault(f))) ++rep.unnamed[i];
+      }
+    }
+
+    // The robot executes the plan for one period, checking every command it gets.
+    for (double dt = 0.0; dt < kPeriodS - 1e-9; dt += kControlS) {
+      const double tc = robot.t_s;
+      const navigation::VelocityCommand cmd = loop.commandAt(c.plan, tc);
+      const planner::RobotControl ctl = loop.controlAt(c.plan, tc, robot);
+      rep.commands_checked += 2;
+      const bool cmd_ok = std::isfinite(cmd.v_mps) && std::isfinite(cmd.omega_rps) &&
+                          cmd.v_mps >= -1e-9 && cmd.v_mps <= limits.max_speed_mps + 1e-9 &&
+                          std::abs(cmd.omega_rps) <= limits.max_yaw_rate_rps + 1e-9;
+      const bool ctl_ok = std::isfinite(ctl.u0) && std::isfinite(ctl.u1) &&
+                          std::abs(ctl.u0) <= limits.max_accel_mps2 + 1e-9 &&
+                          std::abs(ctl.u1) <= limits.max_yaw_rate_rps + 1e-9;
+      rep.commands_over_limits += (cmd_ok ? 0 : 1) + (ctl_ok ? 0 : 1);
+      robot = planner::propagate(limits, robot, ctl, kControlS, lo.planner.integration_step_s);
+    }
+    t = robot.t_s;
+    ++drive_cycles;
+    const bool arrived = (robot.position() - crowd.goal_m).norm() <= 0.3;
+    if (arrived || drive_cycles >= 60 || !world.inBounds(robot.position())) newDrive();
+    if (cycle % 50 == 0 || cycle + 1 == o.cycles) rss.emplace_back(cycle, residentKib());
+    ++rep.cycles;
+  }
+  for (const auto& [k, kib] : rss) {
+    if (k < o.cycles / 4) rep.rss_first_quarter_kib = std::max(rep.rss_first_quarter_kib, kib);
+    if (k >= o.cycles - o.cycles / 4)
+      rep.rss_last_quarter_kib = std::max(rep.rss_last_quarter_kib, kib);
+  }
+  rep.latency_p50_ms = quantile(latency_ms, 0.5);
+  rep.latency_p99_ms = quantile(latency_ms, 0.99);
+  rep.latency_max_ms = *std::max_element(latency_ms.begin(), latency_ms.end());
+  return rep;
+}
+
+}  // namespace covnav::scenarios
