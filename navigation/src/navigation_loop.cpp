@@ -264,12 +264,13 @@ std::string NavigationLoop::predictionProblem(
   return {};
 }
 
-void NavigationLoop::withoutPlan(const planner::RobotState& robot, NavigationCycle* out) {
+void NavigationLoop::withoutPlan(const planner::RobotState& robot, bool may_continue,
+                                 NavigationCycle* out) {
   const double t = robot.t_s;
-  const bool can_continue = have_last_plan_ && last_plan_.safe() &&
-                            !last_plan_.trajectory.empty() && robot.finite() &&
-                            options_.continue_s > 0.0 &&
-                            t - last_plan_.trajectory.front().t_s <= options_.continue_s + 1e-9 &&
+  const double age_s = last_plan_.trajectory.empty() ? 0.0 : t - last_plan_.trajectory.front().t_s;
+  const bool can_continue = may_continue && have_last_plan_ && last_plan_.safe() &&
+                            !last_plan_.trajectory.empty() && options_.continue_s > 0.0 &&
+                            age_s >= -1e-9 && age_s <= options_.continue_s + 1e-9 &&
                             last_plan_.trajectory.back().t_s > t + 1e-9;
   if (can_continue) {
     out->status.action = CycleAction::kContinued;
@@ -327,7 +328,7 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
       os << "the robot's state is not finite";
     st.message = os.str();
     settle(std::numeric_limits<double>::infinity());
-    withoutPlan(robot, &out);
+    withoutPlan(robot, false, &out);
     adopt(&out);
     return out;
   }
@@ -408,7 +409,7 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
     }
   }
   if (!can_plan) {
-    withoutPlan(robot, &out);
+    withoutPlan(robot, true, &out);
   } else if (budget_ms > 0.0 && out.prediction_ms + out.plan.timings.total_ms > budget_ms) {
     st.add(CycleFault::kOverrun);
     std::ostringstream os;

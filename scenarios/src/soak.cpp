@@ -13,6 +13,7 @@
 
 #include "covnav/core/cpu_clock.h"
 #include "covnav/core/error.h"
+#include "covnav/core/quantile.h"
 #include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/scenarios/synthetic_crowd.h"
 
@@ -146,13 +147,6 @@ double residentKib() {
   double size = 0.0, resident = 0.0;
   in >> size >> resident;
   return resident * static_cast<double>(::sysconf(_SC_PAGESIZE)) / 1024.0;
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto k = static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * v.size())));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
 }
 
 }  // namespace
@@ -355,8 +349,8 @@ SoakReport runSoak(const SoakOptions& o) {
     if (k >= o.cycles - o.cycles / 4)
       rep.rss_last_quarter_kib = std::max(rep.rss_last_quarter_kib, kib);
   }
-  rep.latency_p50_ms = quantile(latency_ms, 0.5);
-  rep.latency_p99_ms = quantile(latency_ms, 0.99);
+  rep.latency_p50_ms = core::quantile(latency_ms, 0.5, core::QuantileRule::kNearestRank);
+  rep.latency_p99_ms = core::quantile(latency_ms, 0.99, core::QuantileRule::kNearestRank);
   rep.latency_max_ms = *std::max_element(latency_ms.begin(), latency_ms.end());
   return rep;
 }

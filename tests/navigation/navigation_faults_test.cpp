@@ -260,13 +260,15 @@ TEST_F(NavigationFaults, ContinuesTheLastPlanThenBrakesWhenThePredictorFails) {
     SCOPED_TRACE(static_cast<int>(fault));
     const FaultyPredictor predictor(fault, 1);
     NavigationLoop loop(world_, &predictor, testOptions());  // continue_s 0.8
-    const std::vector<core::AgentTrack> tracks = {walker(1, 5.0, 3.0), walker(2, 9.0, 3.0)};
-    const NavigationCycle first = loop.cycle(tracks, robotAt(3.0), kGoal);
+    auto tracks = [](double t) {
+      return std::vector<core::AgentTrack>{walker(1, 5.0, t), walker(2, 9.0, t)};
+    };
+    const NavigationCycle first = loop.cycle(tracks(3.0), robotAt(3.0), kGoal);
     ASSERT_EQ(first.status.action, CycleAction::kPlanned);
     ASSERT_TRUE(first.plan.safe());
     // 0.4 and 0.8 s after the last valid plan: its continuation.
     for (const double t : {3.4, 3.8}) {
-      const NavigationCycle c = loop.cycle(tracks, robotAt(t), kGoal);
+      const NavigationCycle c = loop.cycle(tracks(t), robotAt(t), kGoal);
       EXPECT_EQ(c.status.names(), "predictor_failed");
       EXPECT_FALSE(c.status.message.empty());
       EXPECT_EQ(c.status.action, CycleAction::kContinued);
@@ -277,7 +279,7 @@ TEST_F(NavigationFaults, ContinuesTheLastPlanThenBrakesWhenThePredictorFails) {
       expectWithinLimits(loop, c, robotAt(t));
     }
     // 1.2 s after it: braking.
-    const NavigationCycle late = loop.cycle(tracks, robotAt(4.2), kGoal);
+    const NavigationCycle late = loop.cycle(tracks(4.2), robotAt(4.2), kGoal);
     EXPECT_EQ(late.status.names(), "predictor_failed");
     EXPECT_EQ(late.status.action, CycleAction::kBraking);
     expectWithinLimits(loop, late, robotAt(4.2));
@@ -305,10 +307,12 @@ TEST_F(NavigationFaults, ChargesAContinuedPlanOnce) {
   const FaultyPredictor predictor(FaultyPredictor::Fault::kThrows, 1);
   NavigationLoop loop(world_, &predictor, testOptions());
   // People near the robot's way: the plan carries risk in its first steps.
-  const std::vector<core::AgentTrack> tracks = {walker(1, 2.5, 3.0), walker(2, 3.5, 3.0)};
-  const NavigationCycle first = loop.cycle(tracks, robotAt(3.0), kGoal);
+  auto tracks = [](double t) {
+    return std::vector<core::AgentTrack>{walker(1, 2.5, t), walker(2, 3.5, t)};
+  };
+  const NavigationCycle first = loop.cycle(tracks(3.0), robotAt(3.0), kGoal);
   ASSERT_TRUE(first.plan.safe());
-  const NavigationCycle c = loop.cycle(tracks, robotAt(3.4), kGoal);
+  const NavigationCycle c = loop.cycle(tracks(3.4), robotAt(3.4), kGoal);
   ASSERT_EQ(c.status.action, CycleAction::kContinued);
   loop.settle(3.8);
   // Steps beginning at 3.0, 3.2, 3.4 and 3.6 s were executed (0.2 s propagation steps).

@@ -329,6 +329,36 @@ TEST(ClosedLoop, ReplayIsDeterministicWhateverRanBefore) {
   EXPECT_EQ(withoutTimings(a.run(1)), first);
 }
 
+// Through a tracker the loop sees fewer, later, noisier people and some that are not there; the
+// episode records the tracker, replays identically, and its collisions are the true crowd's.
+TEST(ClosedLoop, ATrackerChangesWhatTheLoopSeesNotTheCrowd) {
+  const Scenario s = parseScenario(hall(12, kEpisodes), "hall.yaml", ".");
+  const ClosedLoopOptions perfect = fastOptions(s, "cv");
+  ClosedLoopOptions tracked = perfect;
+  tracked.tracker.noise_m = 0.1;
+  tracked.tracker.dropout = 0.3;
+  tracked.tracker.latency_ms = 300.0;
+  tracked.tracker.range_m = 4.0;
+  tracked.tracker.ghosts_per_s = 1.0;
+  const ClosedLoopRunner a(s, perfect), b(s, tracked);
+  const EpisodeResult ra = a.run(1), rb = b.run(1);
+  EXPECT_EQ(ra.tracker, "");
+  EXPECT_EQ(rb.tracker, "noise 0.1 m, dropout 0.3, latency 300 ms, range 4 m, ghosts 1/s");
+  EXPECT_NE(rb.status, EpisodeStatus::kError) << rb.message;
+  EXPECT_EQ(withoutTimings(b.run(1)), withoutTimings(rb));
+  EXPECT_NE(withoutTimings(ra), withoutTimings(rb));
+  // Round trip of the recorded tracker; the report keeps the rows apart.
+  EXPECT_EQ(episodeFromJson(episodeToJson(rb), "x:1").tracker, rb.tracker);
+  const auto rows = aggregateEpisodes({ra, rb});
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_NE(rows[0].motion, rows[1].motion);
+  ClosedLoopOptions oracle = tracked;
+  oracle.predictor = FuturePredictor::kName;
+  EXPECT_NE(oracle.validate().find("not a tracker's output"), std::string::npos);
+  tracked.tracker.dropout = 1.0;
+  EXPECT_NE(tracked.validate().find("dropout"), std::string::npos);
+}
+
 TEST(ClosedLoop, PedestrianWalkingIntoTheStandingRobotIsCountedApart) {
   // A recorded file: one walker heading for the robot's start at 1.5 m/s, 0.65 m away (just
   // clear of contact at 0.6 m) when the episode starts: it reaches the robot before the robot

@@ -251,8 +251,9 @@ class NavigationLoop final {
   /// Plans (or runs the controller) for `out`'s predictions into out->plan; may throw.
   void planWith(const planner::RobotState& robot, const planner::PlanGoal& goal,
                 NavigationCycle* out);
-  /// The cycle that could not plan: the last valid plan's continuation, or braking.
-  void withoutPlan(const planner::RobotState& robot, NavigationCycle* out);
+  /// The cycle that could not plan: the last valid plan's continuation (when may_continue and
+  /// it qualifies), or braking.
+  void withoutPlan(const planner::RobotState& robot, bool may_continue, NavigationCycle* out);
   /// Makes `out` the plan being executed and counts its faults.
   void adopt(NavigationCycle* out);
   void learnAppearances(const std::vector<core::AgentTrack>& present, double t_s);
