@@ -62,7 +62,8 @@ const std::pair<const char*, double sc::TrackerOptions::*> kTrackerFlags[] = {
     {"--tracker-dropout", &sc::TrackerOptions::dropout},
     {"--tracker-latency-ms", &sc::TrackerOptions::latency_ms},
     {"--tracker-range", &sc::TrackerOptions::range_m},
-    {"--tracker-ghosts", &sc::TrackerOptions::ghosts_per_s}};
+    {"--tracker-ghosts", &sc::TrackerOptions::ghosts_per_s},
+    {"--tracker-inflate", &sc::TrackerOptions::inflate_m}};
 
 constexpr std::size_t kMaxShards = 100000;
 
@@ -461,10 +462,12 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
       "tracker: probability a detection is missed per frame, in [0, 1) (default 0)",
       "tracker: its output reaches the loop this late, ms (default 0)",
       "tracker: people farther from the robot are not seen, m (0, the default: all)",
-      "tracker: short false tracks near the robot per second (default 0)"};
-  const double tracker_max[] = {sc::TrackerOptions::kMaxNoiseM, 1.0,
-                                sc::TrackerOptions::kMaxLatencyMs, sc::TrackerOptions::kMaxRangeM,
-                                sc::TrackerOptions::kMaxGhostsPerS};
+      "tracker: short false tracks near the robot per second (default 0)",
+      "the robot inflates every predicted covariance by a tracker noise of this sigma, m "
+      "(default 0)"};
+  const double tracker_max[] = {sc::TrackerOptions::kMaxNoiseM,     1.0,
+                                sc::TrackerOptions::kMaxLatencyMs,  sc::TrackerOptions::kMaxRangeM,
+                                sc::TrackerOptions::kMaxGhostsPerS, sc::TrackerOptions::kMaxNoiseM};
   std::vector<CLI::Option*> tracker_options;
   for (std::size_t i = 0; i < std::size(kTrackerFlags); ++i)
     tracker_options.push_back(app->add_option(kTrackerFlags[i].first,

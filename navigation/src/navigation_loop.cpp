@@ -44,6 +44,8 @@ std::string NavigationLoopOptions::validate() const {
     os << "the cycle budget must be 0 (off) or in (0, 1e6] ms, got " << cycle_budget_ms;
   else if (!(continue_s >= 0.0 && continue_s <= 60.0))
     os << "the continuation window must be in [0, 60] s, got " << continue_s;
+  else if (!(track_noise_m >= 0.0 && track_noise_m <= 10.0))
+    os << "the tracker noise to inflate by must be in [0, 10] m, got " << track_noise_m;
   return os.str();
 }
 
@@ -264,6 +266,21 @@ std::string NavigationLoop::predictionProblem(
   return {};
 }
 
+void NavigationLoop::inflateForTrackNoise(
+    std::vector<core::PredictedTrajectory>* predictions) const {
+  const double s2 = options_.track_noise_m * options_.track_noise_m;
+  for (auto& p : *predictions)
+    for (std::size_t k = 0; k < p.steps.size(); ++k) {
+      const double r = static_cast<double>(k + 1);
+      const Eigen::Matrix2d add =
+          0.5 * s2 * (1.0 + (1.0 + r) * (1.0 + r) + r * r) * Eigen::Matrix2d::Identity();
+      std::vector<core::GaussianMixture2::Component> comps;
+      for (const auto& c : p.steps[k].components())
+        comps.push_back({c.weight, core::Gaussian2(c.gaussian.mean(), c.gaussian.cov() + add)});
+      p.steps[k] = core::GaussianMixture2(std::move(comps));
+    }
+}
+
 void NavigationLoop::withoutPlan(const planner::RobotState& robot, bool may_continue,
                                  NavigationCycle* out) {
   const double t = robot.t_s;
@@ -378,8 +395,10 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
       st.message = "prediction: " + st.message;
       out.predictions.clear();
       can_plan = false;
-    } else if (online_ != nullptr) {
-      pending_.insert(pending_.end(), out.predictions.begin(), out.predictions.end());
+    } else {
+      if (online_ != nullptr)
+        pending_.insert(pending_.end(), out.predictions.begin(), out.predictions.end());
+      if (options_.track_noise_m > 0.0) inflateForTrackNoise(&out.predictions);
     }
   }
   learnAppearances(present, t);

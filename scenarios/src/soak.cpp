@@ -93,7 +93,8 @@ std::string SoakReport::text() const {
      << rss_last_quarter_kib << " KiB ("
      << 100.0 * (rss_last_quarter_kib / rss_first_quarter_kib - 1.0) << " %)\n";
   os << "cycle latency p50 " << latency_p50_ms << " ms, p99 " << latency_p99_ms << " ms, max "
-     << latency_max_ms << " ms (wall clock)\n";
+     << latency_max_ms << " ms (wall clock); p99 of the cycles with nothing injected "
+     << clean_latency_p99_ms << " ms\n";
   return os.str();
 }
 
@@ -170,7 +171,7 @@ SoakReport runSoak(const SoakOptions& o) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
 
   SoakReport rep;
-  std::vector<double> latency_ms;
+  std::vector<double> latency_ms, clean_ms;
   latency_ms.reserve(o.cycles);
   std::vector<std::pair<std::size_t, double>> rss;  // (cycle, KiB)
   planner::RobotState robot;
@@ -308,6 +309,7 @@ SoakReport runSoak(const SoakOptions& o) {
     }
     latency_ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count());
+    if (n_injected == 0) clean_ms.push_back(latency_ms.back());
     if (c.status.action == navigation::CycleAction::kBraking) ++rep.braking_cycles;
     if (c.status.action == navigation::CycleAction::kContinued) ++rep.continued_cycles;
     if (n_injected == 1) {
@@ -352,6 +354,8 @@ SoakReport runSoak(const SoakOptions& o) {
   rep.latency_p50_ms = core::quantile(latency_ms, 0.5, core::QuantileRule::kNearestRank);
   rep.latency_p99_ms = core::quantile(latency_ms, 0.99, core::QuantileRule::kNearestRank);
   rep.latency_max_ms = *std::max_element(latency_ms.begin(), latency_ms.end());
+  if (!clean_ms.empty())
+    rep.clean_latency_p99_ms = core::quantile(clean_ms, 0.99, core::QuantileRule::kNearestRank);
   return rep;
 }
 

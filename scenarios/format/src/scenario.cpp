@@ -63,11 +63,9 @@ struct Ctx {
 
 /// The keys of a scenario's `tracker` mapping and the fields they set (reader and writer).
 const std::pair<const char*, double TrackerOptions::*> kTrackerKeys[] = {
-    {"noise", &TrackerOptions::noise_m},
-    {"dropout", &TrackerOptions::dropout},
-    {"latency_ms", &TrackerOptions::latency_ms},
-    {"range", &TrackerOptions::range_m},
-    {"ghosts", &TrackerOptions::ghosts_per_s}};
+    {"noise", &TrackerOptions::noise_m},         {"dropout", &TrackerOptions::dropout},
+    {"latency_ms", &TrackerOptions::latency_ms}, {"range", &TrackerOptions::range_m},
+    {"ghosts", &TrackerOptions::ghosts_per_s},   {"inflate", &TrackerOptions::inflate_m}};
 
 Ctx at(const Ctx& parent, const YAML::Node& node, const std::string& key) {
   Ctx c{parent.file, parent.key.empty() ? key : parent.key + "." + key, parent.line};
@@ -610,8 +608,10 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     const YAML::Node tr = doc["tracker"];
     const Ctx tc = at(root, tr, "tracker");
     if (!tr.IsMap())
-      fail(tc, "tracker is a mapping {noise: M, dropout: P, latency_ms: L, range: M, ghosts: R}");
-    checkKeys(tc, tr, {"noise", "dropout", "latency_ms", "range", "ghosts"});
+      fail(tc,
+           "tracker is a mapping {noise: M, dropout: P, latency_ms: L, range: M, ghosts: R, "
+           "inflate: M}");
+    checkKeys(tc, tr, {"noise", "dropout", "latency_ms", "range", "ghosts", "inflate"});
     for (const auto& [key, member] : kTrackerKeys) {
       if (!tr[key].IsDefined()) continue;
       const Ctx fc = at(tc, tr[key], key);

@@ -6,7 +6,7 @@ namespace covnav::scenarios {
 
 bool TrackerOptions::active() const {
   return noise_m != 0.0 || dropout != 0.0 || latency_ms != 0.0 || range_m != 0.0 ||
-         ghosts_per_s != 0.0;
+         ghosts_per_s != 0.0 || inflate_m != 0.0;
 }
 
 std::string TrackerOptions::validate() const {
@@ -23,6 +23,9 @@ std::string TrackerOptions::validate() const {
   else if (!(ghosts_per_s >= 0.0 && ghosts_per_s <= kMaxGhostsPerS))
     os << "the tracker's ghosts must be in [0, " << kMaxGhostsPerS << "] per second, got "
        << ghosts_per_s;
+  else if (!(inflate_m >= 0.0 && inflate_m <= kMaxNoiseM))
+    os << "the tracker noise to inflate by must be in [0, " << kMaxNoiseM << "] m, got "
+       << inflate_m;
   return os.str();
 }
 
@@ -38,6 +41,7 @@ std::string TrackerOptions::describe() const {
   part("latency", latency_ms, " ms");
   part("range", range_m, " m");
   part("ghosts", ghosts_per_s, "/s");
+  part("inflated by", inflate_m, " m");
   return os.str();
 }
 

@@ -236,6 +236,7 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   lo.risk_budget = options_.risk_budget;
   lo.budget_pace = options_.budget_pace;
   lo.controller = options_.controller;
+  lo.track_noise_m = options_.tracker.inflate_m;
   // A tracker holds an agent for one step of its own rate (biwi_eth: 0.667 s).
   lo.presence_s = std::max(lo.prediction_dt_s, crowd_.dt_s) + 1e-6;
   // Through a tracker: its newest detection is its latency older, and a track is held through

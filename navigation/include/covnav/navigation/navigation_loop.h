@@ -58,6 +58,11 @@ struct NavigationLoopOptions {
   /// continues the last valid plan (solved or approximate) when that plan began at most this
   /// long ago and still runs past now; otherwise it brakes. 0: always brake.
   double continue_s = 0.8;
+  /// > 0: the tracker's position noise sigma per axis (m) that the predictions do not know of.
+  /// Every predicted step's covariance is inflated by the error such noise carries into an
+  /// extrapolation from two samples prediction_dt_s apart (half the variance a bias, half white):
+  /// sigma^2 (1 + (1 + r)^2 + r^2) / 2 with r = (k + 1) for step k. 0: none.
+  double track_noise_m = 0.0;
   /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
@@ -251,6 +256,8 @@ class NavigationLoop final {
   /// Plans (or runs the controller) for `out`'s predictions into out->plan; may throw.
   void planWith(const planner::RobotState& robot, const planner::PlanGoal& goal,
                 NavigationCycle* out);
+  /// Adds NavigationLoopOptions::track_noise_m's error to every predicted covariance.
+  void inflateForTrackNoise(std::vector<core::PredictedTrajectory>* predictions) const;
   /// The cycle that could not plan: the last valid plan's continuation (when may_continue and
   /// it qualifies), or braking.
   void withoutPlan(const planner::RobotState& robot, bool may_continue, NavigationCycle* out);

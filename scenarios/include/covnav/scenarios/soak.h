@@ -64,6 +64,8 @@ struct SoakReport {
   double rss_first_quarter_kib = 0.0, rss_last_quarter_kib = 0.0;
   /// Wall-clock latency of cycle(), ms.
   double latency_p50_ms = 0.0, latency_p99_ms = 0.0, latency_max_ms = 0.0;
+  /// The p99 over the cycles with nothing injected (no slow prediction among them), ms.
+  double clean_latency_p99_ms = 0.0;
   /// The figures as text, one per line.
   std::string text() const;
 };

@@ -21,6 +21,9 @@ struct TrackerOptions {
   double range_m = 0.0;     ///< people farther than this from the robot are not seen; 0: all
   /// False tracks near the robot (1 to 4 m away, 1.2 s long, walking up to 1 m/s), per second.
   double ghosts_per_s = 0.0;
+  /// What the robot does about the noise: > 0 inflates every predicted covariance by a tracker
+  /// noise of this sigma (navigation::NavigationLoopOptions::track_noise_m). 0: nothing.
+  double inflate_m = 0.0;
   /// True when any of the above is on.
   bool active() const;
   /// Empty when usable, else what is wrong (naming the field's scenario key).
