@@ -95,6 +95,8 @@ std::string SoakReport::text() const {
   os << "cycle latency p50 " << latency_p50_ms << " ms, p99 " << latency_p99_ms << " ms, max "
      << latency_max_ms << " ms (wall clock); p99 of the cycles with nothing injected "
      << clean_latency_p99_ms << " ms\n";
+  os << "cycle thread CPU time p99 " << cpu_latency_p99_ms << " ms; with nothing injected "
+     << clean_cpu_latency_p99_ms << " ms\n";
   return os.str();
 }
 
@@ -171,7 +173,7 @@ SoakReport runSoak(const SoakOptions& o) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
 
   SoakReport rep;
-  std::vector<double> latency_ms, clean_ms;
+  std::vector<double> latency_ms, clean_ms, cpu_ms, clean_cpu_ms;
   latency_ms.reserve(o.cycles);
   std::vector<std::pair<std::size_t, double>> rss;  // (cycle, KiB)
   planner::RobotState robot;
@@ -302,6 +304,7 @@ SoakReport runSoak(const SoakOptions& o) {
 
     navigation::NavigationCycle c;
     const auto w0 = std::chrono::steady_clock::now();
+    const double c0 = core::threadCpuMs();
     try {
       c = loop.cycle(tracks, seen, goal);
     } catch (...) {
@@ -309,7 +312,11 @@ SoakReport runSoak(const SoakOptions& o) {
     }
     latency_ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count());
-    if (n_injected == 0) clean_ms.push_back(latency_ms.back());
+    cpu_ms.push_back(core::threadCpuMs() - c0);
+    if (n_injected == 0) {
+      clean_ms.push_back(latency_ms.back());
+      clean_cpu_ms.push_back(cpu_ms.back());
+    }
     if (c.status.action == navigation::CycleAction::kBraking) ++rep.braking_cycles;
     if (c.status.action == navigation::CycleAction::kContinued) ++rep.continued_cycles;
     if (n_injected == 1) {
@@ -354,8 +361,12 @@ SoakReport runSoak(const SoakOptions& o) {
   rep.latency_p50_ms = core::quantile(latency_ms, 0.5, core::QuantileRule::kNearestRank);
   rep.latency_p99_ms = core::quantile(latency_ms, 0.99, core::QuantileRule::kNearestRank);
   rep.latency_max_ms = *std::max_element(latency_ms.begin(), latency_ms.end());
-  if (!clean_ms.empty())
+  rep.cpu_latency_p99_ms = core::quantile(cpu_ms, 0.99, core::QuantileRule::kNearestRank);
+  if (!clean_ms.empty()) {
     rep.clean_latency_p99_ms = core::quantile(clean_ms, 0.99, core::QuantileRule::kNearestRank);
+    rep.clean_cpu_latency_p99_ms =
+        core::quantile(clean_cpu_ms, 0.99, core::QuantileRule::kNearestRank);
+  }
   return rep;
 }
 

@@ -367,6 +367,29 @@ TEST_F(NavigationFaults, UsesAndFlagsAPlanThatEndsPastTheBudget) {
   expectWithinLimits(loop, c, robotAt(3.0));
 }
 
+// A robot that knows its tracker's noise widens every prediction by what two noisy samples 0.4 s
+// apart carry into an extrapolation r steps ahead: sigma^2 (1 + (1 + r)^2 + r^2) / 2 per axis.
+TEST_F(NavigationFaults, InflatesThePredictionsByTheTrackersNoise) {
+  NavigationLoopOptions o = testOptions();
+  NavigationLoop plain(world_, &predictor_, o);
+  o.track_noise_m = 0.2;
+  NavigationLoop inflated(world_, &predictor_, o);
+  const auto a = plain.cycle({walker(1, 5.0, 3.0)}, robotAt(3.0), kGoal);
+  const auto b = inflated.cycle({walker(1, 5.0, 3.0)}, robotAt(3.0), kGoal);
+  ASSERT_EQ(a.predictions.size(), 1u);
+  ASSERT_EQ(b.predictions.size(), 1u);
+  for (std::size_t k = 0; k < a.predictions[0].steps.size(); ++k) {
+    const double r = k + 1.0;
+    const Eigen::Matrix2d d =
+        b.predictions[0].steps[k].top().cov() - a.predictions[0].steps[k].top().cov();
+    const double want = 0.5 * 0.04 * (1.0 + (1.0 + r) * (1.0 + r) + r * r);
+    EXPECT_NEAR(d(0, 0), want, 1e-12);
+    EXPECT_NEAR(d(1, 1), want, 1e-12);
+    EXPECT_NEAR(d(0, 1), 0.0, 1e-15);
+    EXPECT_EQ(b.predictions[0].steps[k].top().mean(), a.predictions[0].steps[k].top().mean());
+  }
+}
+
 TEST(NavigationLoopOptions, RejectsBadFaultOptions) {
   NavigationLoopOptions o;
   EXPECT_EQ(o.validate(), "");
@@ -378,6 +401,9 @@ TEST(NavigationLoopOptions, RejectsBadFaultOptions) {
   o = {};
   o.continue_s = -0.1;
   EXPECT_NE(o.validate().find("continuation"), std::string::npos);
+  o = {};
+  o.track_noise_m = -0.1;
+  EXPECT_NE(o.validate().find("inflate"), std::string::npos);
 }
 
 }  // namespace

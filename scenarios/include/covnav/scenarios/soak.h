@@ -66,6 +66,8 @@ struct SoakReport {
   double latency_p50_ms = 0.0, latency_p99_ms = 0.0, latency_max_ms = 0.0;
   /// The p99 over the cycles with nothing injected (no slow prediction among them), ms.
   double clean_latency_p99_ms = 0.0;
+  /// The same two p99s on the thread's CPU clock (what a dedicated core gives), ms.
+  double cpu_latency_p99_ms = 0.0, clean_cpu_latency_p99_ms = 0.0;
   /// The figures as text, one per line.
   std::string text() const;
 };
