@@ -88,8 +88,12 @@ def plot(table, out):
              'font-family="sans-serif" font-size="11">', f'<rect width="{w}" height="{h}" fill="white"/>']
     col_w = (w - left - 20) / max(1, len(labels))
 
-    def panel(y0, title, value, ymax, fmt):
+    def panel(y0, title, value, interval, ymax, fmt, ref=None):
         parts.append(f'<text x="{left}" y="{y0 - 8}" font-size="13">{title}</text>')
+        if ref is not None:
+            yr = y0 + panel_h - panel_h * ref / ymax
+            parts.append(f'<line x1="{left}" y1="{yr:.1f}" x2="{w - 20}" y2="{yr:.1f}" '
+                         'stroke="#888" stroke-dasharray="4 3"/>')
         parts.append(f'<line x1="{left}" y1="{y0 + panel_h}" x2="{w - 20}" y2="{y0 + panel_h}" stroke="black"/>')
         parts.append(f'<line x1="{left}" y1="{y0}" x2="{left}" y2="{y0 + panel_h}" stroke="black"/>')
         for t in range(5):
@@ -107,6 +111,12 @@ def plot(table, out):
                     bh = panel_h * min(v, ymax) / ymax
                     parts.append(f'<rect x="{bx:.1f}" y="{y0 + panel_h - bh:.1f}" width="{col_w * 0.3:.1f}" '
                                  f'height="{bh:.1f}" fill="{colours[predictor]}" fill-opacity="0.7"/>')
+                    lo, hi = interval(t[2])
+                    cx = bx + col_w * 0.15
+                    ylo = y0 + panel_h - panel_h * min(lo, ymax) / ymax
+                    yhi = y0 + panel_h - panel_h * min(hi, ymax) / ymax
+                    parts.append(f'<line x1="{cx:.1f}" y1="{ylo:.1f}" x2="{cx:.1f}" y2="{yhi:.1f}" '
+                                 'stroke="#444" stroke-width="1"/>')
                     yb = y0 + panel_h - panel_h * min(vb, ymax) / ymax
                     parts.append(f'<line x1="{bx:.1f}" y1="{yb:.1f}" x2="{bx + col_w * 0.3:.1f}" '
                                  f'y2="{yb:.1f}" stroke="black" stroke-width="2"/>')
@@ -115,10 +125,12 @@ def plot(table, out):
         p = r["promise_within_delta"]
         return p["collisions"] / p["bound_sum"] if p["bound_sum"] > 0 else 0.0
 
-    panel(top, "collisions per 100 episodes (bars: through the tracker; black tick: perfect tracker, "
-          "same episodes)", lambda r: 100 * r["collision_rate"], 50, lambda v: f"{v:.0f}")
-    panel(top + panel_h + gap, "seen-in-time collisions within delta per unit promised (1: the "
-          "promise exactly kept; above 1: broken)", per_unit, 8, lambda v: f"{v:.0f}")
+    panel(top, "collisions per 100 episodes (bars: through the tracker, 95 % interval; black tick: "
+          "perfect tracker, same episodes)", lambda r: 100 * r["collision_rate"],
+          lambda r: [100 * x for x in r["ci95"]["collision_rate"]], 40, lambda v: f"{v:.0f}")
+    panel(top + panel_h + gap, "seen-in-time collisions within delta per unit promised, 95 % "
+          "interval (at most 1: the promise kept)", per_unit,
+          lambda r: r["promise_within_delta"]["ratio_ci95"], 20, lambda v: f"{v:.0f}", ref=1.0)
     y = top + 2 * panel_h + gap + 34
     for j, predictor in enumerate(["recommended", "cv"]):
         parts.append(f'<rect x="{left + 200 * j}" y="{y - 10}" width="12" height="12" fill="{colours[predictor]}"/>')

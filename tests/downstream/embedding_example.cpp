@@ -54,14 +54,22 @@ int main() {
   planner::RobotState robot;  // odometry: x, y, theta, v, t_s = now
   robot.x_m = 1.0;
   robot.t_s = 4.0;
-  int cycles = 0, over_budget = 0, unsafe = 0;
+  int cycles = 0, over_budget = 0, unsafe = 0, faults = 0;
   double worst_ms = 0.0, closest_m = 1e9;
   bool arrived = false;
   while (!arrived && cycles < 60) {
     // ---- every cycle (0.4 s) ----
-    const std::vector<core::AgentTrack> tracks = tracksUpTo(walkers, robot.t_s);
+    std::vector<core::AgentTrack> tracks = tracksUpTo(walkers, robot.t_s);
+    // A tracker's glitch: the loop drops the sample, names the fault and drives on.
+    const bool glitch = cycles == 5 && !tracks.empty();
+    if (glitch) tracks.front().p_world.back().x() = std::nan("");
     const navigation::NavigationCycle c = loop.cycle(tracks, robot, goal);
     ++cycles;
+    if (!c.status.ok()) ++faults;  // a robot logs c.status.names() and c.status.message
+    if (glitch && !c.status.has(navigation::CycleFault::kBadSample)) {
+      std::cerr << "embedding: FAILED: a NaN sample was not named (" << c.status.names() << ")\n";
+      return 1;
+    }
     const double cycle_ms = c.prediction_ms + c.plan.timings.total_ms;
     worst_ms = std::max(worst_ms, cycle_ms);
     if (cycle_ms > budget_ms) ++over_budget;  // a robot would log it, and brake if it persists
@@ -83,7 +91,7 @@ int main() {
   std::cout << "embedding: " << (arrived ? "arrived" : "did not arrive") << " after " << cycles
             << " cycles (" << unsafe << " braking), closest clearance " << closest_m
             << " m, worst cycle " << worst_ms << " ms CPU (" << over_budget << " over the "
-            << budget_ms << " ms budget)\n";
+            << budget_ms << " ms budget), " << faults << " cycle(s) with a fault survived\n";
   if (!arrived) return 1;
   if (closest_m <= 0.0) {
     std::cerr << "embedding: FAILED: the robot touched a pedestrian\n";
