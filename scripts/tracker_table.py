@@ -79,9 +79,10 @@ def main():
 
 
 def plot(table, out):
-    """Two panels per predictor row: collisions per episode (bars: tracker; ticks: perfect) and
-    the within-delta promise: bound sum per episode against seen-in-time collisions per episode."""
-    w, h, left, top, panel_h, gap = 900, 560, 150, 40, 200, 70
+    """Three panels over the tracker points: success, collisions (bars: through the tracker; ticks:
+    the perfect tracker on the same episodes) and the within-delta promise (seen-in-time
+    collisions per unit promised, with its interval; the dashed line at 1)."""
+    w, h, left, top, panel_h, gap = 900, 900, 150, 40, 180, 100
     colours = {"recommended": "#1f77b4", "cv": "#d62728"}
     labels = [l for l in ORDER if any(t[1] == l for t in table)]
     parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" '
@@ -101,7 +102,9 @@ def plot(table, out):
             parts.append(f'<text x="{left - 6}" y="{y + 4}" text-anchor="end">{fmt(ymax * t / 4)}</text>')
         for i, label in enumerate(labels):
             x = left + col_w * (i + 0.5)
-            parts.append(f'<text x="{x}" y="{y0 + panel_h + 14}" text-anchor="middle">{label}</text>')
+            ly = y0 + panel_h + 14
+            parts.append(f'<text x="{x}" y="{ly}" text-anchor="end" '
+                         f'transform="rotate(-30 {x:.1f} {ly})">{label}</text>')
             for j, predictor in enumerate(["recommended", "cv"]):
                 for t in table:
                     if t[0] != predictor or t[1] != label:
@@ -125,13 +128,16 @@ def plot(table, out):
         p = r["promise_within_delta"]
         return p["collisions"] / p["bound_sum"] if p["bound_sum"] > 0 else 0.0
 
-    panel(top, "collisions per 100 episodes (bars: through the tracker, 95 % interval; black tick: "
+    panel(top, "success % (bars: through the tracker, 95 % interval; black tick: perfect tracker, "
+          "same episodes)", lambda r: 100 * r["success_rate"],
+          lambda r: [100 * x for x in r["ci95"]["success_rate"]], 100, lambda v: f"{v:.0f}")
+    panel(top + panel_h + gap, "collisions per 100 episodes (bars: through the tracker, 95 % interval; black tick: "
           "perfect tracker, same episodes)", lambda r: 100 * r["collision_rate"],
           lambda r: [100 * x for x in r["ci95"]["collision_rate"]], 40, lambda v: f"{v:.0f}")
-    panel(top + panel_h + gap, "seen-in-time collisions within delta per unit promised, 95 % "
+    panel(top + 2 * (panel_h + gap), "seen-in-time collisions within delta per unit promised, 95 % "
           "interval (at most 1: the promise kept)", per_unit,
           lambda r: r["promise_within_delta"]["ratio_ci95"], 20, lambda v: f"{v:.0f}", ref=1.0)
-    y = top + 2 * panel_h + gap + 34
+    y = top + 3 * panel_h + 2 * gap + 95
     for j, predictor in enumerate(["recommended", "cv"]):
         parts.append(f'<rect x="{left + 200 * j}" y="{y - 10}" width="12" height="12" fill="{colours[predictor]}"/>')
         parts.append(f'<text x="{left + 200 * j + 18}" y="{y}">{predictor}</text>')
