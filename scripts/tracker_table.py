@@ -22,7 +22,10 @@ ORDER = ["perfect", "noise0.05", "noise0.1", "noise0.2", "noise0.1_inflate0.1",
 
 
 def lines(folder):
-    for f in sorted(glob.glob(folder + "/episodes_*.jsonl*")):
+    """The folder's episode lines: each shard's plain file (a run's) or else its .gz (committed)."""
+    plain = sorted(glob.glob(folder + "/episodes_*.jsonl"))
+    packed = [f for f in sorted(glob.glob(folder + "/episodes_*.jsonl.gz")) if f[:-3] not in plain]
+    for f in plain + packed:
         op = gzip.open if f.endswith(".gz") else open
         with op(f, "rt") as h:
             for line in h:
