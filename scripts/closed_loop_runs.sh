@@ -4,10 +4,11 @@
 # Resumable: `covnav run` skips episodes already in a shard's file, so rerunning this script
 # continues where it stopped. Wall times go to results/closed_loop/wall_times.tsv.
 #
-# Usage: [GROUP=eth_ucy|synthetic|sampled|reactive] [ONLY="label ..."] scripts/closed_loop_runs.sh
+# Usage: [GROUP=eth_ucy|synthetic|sampled|reactive|tracker] [ONLY="label ..."] scripts/closed_loop_runs.sh
 #   [SHARD...] (default GROUP eth_ucy, shards 0 1 2 of 6). synthetic: the crossing and plaza sets;
 #   sampled: the ETH/UCY sets with pedestrians drawn from the predictions (self-consistency);
-#   reactive: the ETH/UCY sets with pedestrians simulated by the SFM, reacting to the robot.
+#   reactive: the ETH/UCY sets with pedestrians simulated by the SFM, reacting to the robot;
+#   tracker: the ETH/UCY sets seen through a tracker model (--tracker-*, docs/closed_loop.md).
 #   ONLY: run just these method labels (two disjoint ONLY lists run side by side on two cores).
 #   "_sd_" labels plan under the shared-draw chain bound (--risk-temporal shared-draw).
 #   Since session 12 the episode sets themselves carry the planner's new defaults (shared-draw,
@@ -118,6 +119,38 @@ elif [ "$group" = reactive ]; then
     "covnet_gsm_d0.05|--predictor covnet_gsm --delta 0.05"
     "sfm_fp_d0.05|--predictor sfm_fp --delta 0.05"
     "none|--predictor none"
+  )
+elif [ "$group" = tracker ]; then
+  # The loop through a tracker (issue 30): the recommended predictor and cv at each setting alone;
+  # "perfect" is no tracker. The committed folders hold shards 0/12 and 6/12 of these (the same
+  # episodes as shard 0 of 6, split over two workers; an episode is the same in any shard).
+  methods=(
+    "perfect_recommended|--predictor recommended --delta 0.05"
+    "perfect_cv|--predictor cv --delta 0.05"
+    "noise0.2_recommended|--predictor recommended --delta 0.05 --tracker-noise 0.2"
+    "noise0.2_cv|--predictor cv --delta 0.05 --tracker-noise 0.2"
+    "dropout0.3_recommended|--predictor recommended --delta 0.05 --tracker-dropout 0.3"
+    "dropout0.3_cv|--predictor cv --delta 0.05 --tracker-dropout 0.3"
+    "latency300_recommended|--predictor recommended --delta 0.05 --tracker-latency-ms 300"
+    "latency300_cv|--predictor cv --delta 0.05 --tracker-latency-ms 300"
+    "range6_recommended|--predictor recommended --delta 0.05 --tracker-range 6"
+    "range6_cv|--predictor cv --delta 0.05 --tracker-range 6"
+    "ghosts1_recommended|--predictor recommended --delta 0.05 --tracker-ghosts 1"
+    "ghosts1_cv|--predictor cv --delta 0.05 --tracker-ghosts 1"
+    "noise0.1_recommended|--predictor recommended --delta 0.05 --tracker-noise 0.1"
+    "noise0.1_cv|--predictor cv --delta 0.05 --tracker-noise 0.1"
+    "noise0.05_recommended|--predictor recommended --delta 0.05 --tracker-noise 0.05"
+    "noise0.05_cv|--predictor cv --delta 0.05 --tracker-noise 0.05"
+    "dropout0.1_recommended|--predictor recommended --delta 0.05 --tracker-dropout 0.1"
+    "dropout0.1_cv|--predictor cv --delta 0.05 --tracker-dropout 0.1"
+    "latency100_recommended|--predictor recommended --delta 0.05 --tracker-latency-ms 100"
+    "latency100_cv|--predictor cv --delta 0.05 --tracker-latency-ms 100"
+    "range10_recommended|--predictor recommended --delta 0.05 --tracker-range 10"
+    "range10_cv|--predictor cv --delta 0.05 --tracker-range 10"
+    "noise0.2_inflate0.2_recommended|--predictor recommended --delta 0.05 --tracker-noise 0.2 --tracker-inflate 0.2"
+    "noise0.2_inflate0.2_cv|--predictor cv --delta 0.05 --tracker-noise 0.2 --tracker-inflate 0.2"
+    "noise0.1_inflate0.1_recommended|--predictor recommended --delta 0.05 --tracker-noise 0.1 --tracker-inflate 0.1"
+    "noise0.1_inflate0.1_cv|--predictor cv --delta 0.05 --tracker-noise 0.1 --tracker-inflate 0.1"
   )
 else
   methods=(

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """The closed loop through a tracker (docs/results.md, "Through a tracker"): from the folders of
-scripts/tracker_runs.sh, one table row per tracker point and predictor (pooled over the five
+`GROUP=tracker scripts/closed_loop_runs.sh`, one table row per tracker point and predictor (pooled over the five
 ETH/UCY crossing sets) and a plot of success, collisions and the promise against what happened.
-Each point is compared with the perfect tracker on the same episodes (the perfect folders hold
-shard 0/6; a point run at 0/12 is compared with their 0/12 half). The figures are `covnav report`'s
+Each point is compared with the perfect tracker on the same episodes (those of the point's
+folder). The figures are `covnav report`'s
 (its results.json), so they mean what docs/closed_loop.md says.
 Usage: scripts/tracker_table.py [COVNAV] > table.md   (writes docs/figures/closed_loop_tracker.svg)
 Standard library only."""
