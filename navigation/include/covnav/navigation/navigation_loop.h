@@ -49,7 +49,9 @@ struct NavigationLoopOptions {
   /// A track whose latest valid sample lies farther than this outside the map's bounds
   /// (PlanningWorld::lo, hi) is dropped (CycleFault::kOffMap): a tracker's stray or a frame error.
   double off_map_m = 50.0;
-  /// > 0: what one cycle (prediction and plan, thread CPU ms) may take. A prediction that takes
+  /// > 0: what one cycle may take, ms: NavigationCycle::prediction_ms (thread CPU) plus the
+  /// plan's timings.total_ms (the planner's budget clock: thread CPU with
+  /// PlannerOptions::cpu_time_budget, else wall). A prediction that takes
   /// it all leaves nothing for the plan: the cycle does not plan (continues or brakes, as when
   /// the predictor fails); a plan that ends past it is used (it is the newest) and flagged.
   /// Either is CycleFault::kOverrun. 0: no budget.
