@@ -67,7 +67,7 @@ void expectWithinLimits(const NavigationLoop& loop, const NavigationCycle& c,
 class NavigationFaults : public ::testing::Test {
  protected:
   const planner::PlanningWorld world_{{0.0, 0.0}, {12.0, 6.0}, {}};
-  const StandingPredictor predictor_;
+  const StandingPredictor predictor_{};
 };
 
 TEST_F(NavigationFaults, CleanInputHasNoFault) {
