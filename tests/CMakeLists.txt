@@ -58,6 +58,7 @@ endif()
 covnav_add_test(NAME covnav_navigation_tests
   SOURCES navigation/closest_approach_test.cpp navigation/navigation_loop_test.cpp
     navigation/risk_budget_test.cpp navigation/controllers_test.cpp navigation/orca_test.cpp
+    navigation/navigation_faults_test.cpp
   LIBS covnav::navigation)
 # The controllers' tests read their private headers (navigation/src/controllers/).
 target_include_directories(covnav_navigation_tests PRIVATE ${PROJECT_SOURCE_DIR}/navigation/src)
@@ -139,7 +140,10 @@ set_tests_properties(install.DownstreamFindPackage PROPERTIES TIMEOUT 600)
 
 covnav_add_test(NAME covnav_scenarios_tests
   SOURCES scenarios/closed_loop_test.cpp scenarios/demo_test.cpp scenarios/synthetic_crowd_test.cpp
+    scenarios/soak_test.cpp scenarios/tracker_model_test.cpp
   LIBS covnav::scenarios ZLIB::ZLIB)
+# The tracker model's test reads its private header (scenarios/src/closed_loop/).
+target_include_directories(covnav_scenarios_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
 target_compile_definitions(covnav_scenarios_tests PRIVATE COVNAV_TEST_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 
 # The Python module (python/, docs/python.md): the pytest suite of tests/python with the
