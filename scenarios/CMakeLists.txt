@@ -18,6 +18,7 @@ covnav_add_library(NAME scenarios SOURCES
   src/predictor_evaluation.cpp
   src/predictor_report.cpp
   src/svg_plot.cpp
+  src/svg_png.cpp
   src/soak.cpp
   src/synthetic_crowd.cpp
   src/closed_loop/crowd_motion.cpp

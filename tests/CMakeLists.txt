@@ -140,6 +140,7 @@ set_tests_properties(install.DownstreamFindPackage PROPERTIES TIMEOUT 600)
 
 covnav_add_test(NAME covnav_scenarios_tests
   SOURCES scenarios/closed_loop_test.cpp scenarios/demo_test.cpp scenarios/synthetic_crowd_test.cpp
+          scenarios/svg_png_test.cpp
     scenarios/soak_test.cpp scenarios/tracker_model_test.cpp
   LIBS covnav::scenarios ZLIB::ZLIB)
 # The tracker model's test reads its private header (scenarios/src/closed_loop/).

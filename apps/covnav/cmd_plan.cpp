@@ -12,6 +12,7 @@
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/scenarios/plan_once.h"
 #include "covnav/scenarios/scenario.h"
+#include "covnav/scenarios/svg_png.h"
 
 namespace covnav::apps {
 
@@ -83,11 +84,8 @@ int runPlan(const PlanArgs& a) {
   core::writeFileAtomic(json_path, json_text + "\n");
   // A PNG beside the SVG where a converter exists.
   std::string png_note;
-  if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {
-    const std::string png = (fs::path(a.out) / "plan.png").string();
-    const std::string cmd = "rsvg-convert -o '" + png + "' '" + svg + "' >/dev/null 2>&1";
-    if (std::system(cmd.c_str()) == 0) png_note = ", " + png;
-  }
+  const std::string png = (fs::path(a.out) / "plan.png").string();
+  if (scenarios::convertSvgToPng(svg, png)) png_note = ", " + png;
   std::cout << "covnav plan: " << s.name << " episode " << a.episode << " at t = " << r.start.t_s
             << " s: " << r.observation.agents.size() << " pedestrians ("
             << (a.predictor.empty() ? s.predictor : a.predictor) << ", " << r.prediction_ms
