@@ -152,49 +152,100 @@ double residentKib() {
   return resident * static_cast<double>(::sysconf(_SC_PAGESIZE)) / 1024.0;
 }
 
-}  // namespace
+/// One soak: the loop, the crowd of the current drive and the robot, driven cycle by cycle with
+/// faults drawn at random (in a fixed order of draws, so a seed gives one run).
+class SoakRun {
+ public:
+  explicit SoakRun(const SoakOptions& o)
+      : o_(o),
+        crowd_(makeSyntheticCrowd(crowdOptions(o))),
+        world_(crowd_.lo_m, crowd_.hi_m, {}),
+        predictor_(o.overrun_ms),
+        lo_(loopOptions(o)),
+        loop_(world_, &predictor_, lo_),
+        rng_(o.seed) {
+    crowd_options_ = crowdOptions(o);
+    latency_ms_.reserve(o.cycles);
+    newDrive();
+  }
 
-SoakReport runSoak(const SoakOptions& o) {
-  if (const std::string p = o.validate(); !p.empty()) throw Error("soak: " + p);
-  constexpr double kPeriodS = 0.4, kFrameS = 0.4, kControlS = 0.1;
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  SyntheticCrowdOptions crowd_options;
-  crowd_options.pedestrians = o.pedestrians;
-  SyntheticCrowd crowd = makeSyntheticCrowd(crowd_options);  // the map of every drive
-  const planner::PlanningWorld world(crowd.lo_m, crowd.hi_m, {});
-  FaultInjectingPredictor predictor(o.overrun_ms);
-  navigation::NavigationLoopOptions lo;
-  lo.planner.iterations = o.iterations;
-  lo.planner.refine = false;
-  lo.cycle_budget_ms = o.cycle_budget_ms;
-  navigation::NavigationLoop loop(world, &predictor, lo);
-  const planner::RobotOptions& limits = lo.planner.robot;
-  std::mt19937_64 rng(o.seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  /// One cycle: the tracks, the faults, the loop's cycle, its check and one period driven.
+  void cycle(std::size_t cycle) {
+    std::vector<core::AgentTrack> tracks = perfectTracks();
+    drawFaults();
+    injectTrackFaults(&tracks);
+    planner::RobotState seen = robot_;
+    planner::PlanGoal goal{crowd_.goal_m, 0.3};
+    injectInputFaults(cycle, &seen, &goal);
+    const navigation::NavigationCycle c = timedCycle(tracks, seen, goal);
+    checkNamed(c);
+    drive(c);
+    t_ = robot_.t_s;
+    ++drive_cycles_;
+    const bool arrived = (robot_.position() - crowd_.goal_m).norm() <= 0.3;
+    if (arrived || drive_cycles_ >= 60 || !world_.inBounds(robot_.position())) newDrive();
+    if (cycle % 50 == 0 || cycle + 1 == o_.cycles) rss_.emplace_back(cycle, residentKib());
+    ++rep_.cycles;
+  }
 
-  SoakReport rep;
-  std::vector<double> latency_ms, clean_ms, cpu_ms, clean_cpu_ms;
-  latency_ms.reserve(o.cycles);
-  std::vector<std::pair<std::size_t, double>> rss;  // (cycle, KiB)
-  planner::RobotState robot;
-  double t = 100.0, drive_t0 = t;
-  int drive_cycles = 0;
-  auto newDrive = [&] {
-    crowd_options.seed = o.seed * 1000003u + rep.drives;
-    crowd_options.t0_s = t;
-    crowd = makeSyntheticCrowd(crowd_options);
-    for (auto& w : crowd.walkers) w.id += static_cast<int>(100000 * (rep.drives % 1000));
-    robot = planner::RobotState{};
-    robot.x_m = crowd.start_m.x();
-    robot.y_m = crowd.start_m.y();
-    robot.t_s = t;
-    drive_t0 = t;
-    drive_cycles = 0;
-    ++rep.drives;
-  };
-  newDrive();
-  for (std::size_t cycle = 0; cycle < o.cycles; ++cycle) {
-    // What a perfect tracker holds: every walker on the map's neighbourhood, last 3.2 s.
+  /// The report: memory by quarter and the latency quantiles.
+  SoakReport finish() {
+    SoakReport& rep = rep_;
+    for (const auto& [k, kib] : rss_) {
+      if (k < o_.cycles / 4) rep.rss_first_quarter_kib = std::max(rep.rss_first_quarter_kib, kib);
+      if (k >= o_.cycles - o_.cycles / 4)
+        rep.rss_last_quarter_kib = std::max(rep.rss_last_quarter_kib, kib);
+    }
+    rep.latency_p50_ms = core::quantile(latency_ms_, 0.5, core::QuantileRule::kNearestRank);
+    rep.latency_p99_ms = core::quantile(latency_ms_, 0.99, core::QuantileRule::kNearestRank);
+    rep.latency_max_ms = *std::max_element(latency_ms_.begin(), latency_ms_.end());
+    rep.cpu_latency_p99_ms = core::quantile(cpu_ms_, 0.99, core::QuantileRule::kNearestRank);
+    if (!clean_ms_.empty()) {
+      rep.clean_latency_p99_ms = core::quantile(clean_ms_, 0.99, core::QuantileRule::kNearestRank);
+      rep.clean_cpu_latency_p99_ms =
+          core::quantile(clean_cpu_ms_, 0.99, core::QuantileRule::kNearestRank);
+    }
+    return rep;
+  }
+
+ private:
+  static constexpr double kPeriodS = 0.4, kFrameS = 0.4, kControlS = 0.1;
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+  static SyntheticCrowdOptions crowdOptions(const SoakOptions& o) {
+    SyntheticCrowdOptions c;
+    c.pedestrians = o.pedestrians;
+    return c;
+  }
+  static navigation::NavigationLoopOptions loopOptions(const SoakOptions& o) {
+    navigation::NavigationLoopOptions lo;
+    lo.planner.iterations = o.iterations;
+    lo.planner.refine = false;
+    lo.cycle_budget_ms = o.cycle_budget_ms;
+    return lo;
+  }
+
+  /// A new drive through a new crowd (its ids apart from the last drives'), from the crowd's
+  /// start at the current time.
+  void newDrive() {
+    crowd_options_.seed = o_.seed * 1000003u + rep_.drives;
+    crowd_options_.t0_s = t_;
+    crowd_ = makeSyntheticCrowd(crowd_options_);
+    for (auto& w : crowd_.walkers) w.id += static_cast<int>(100000 * (rep_.drives % 1000));
+    robot_ = planner::RobotState{};
+    robot_.x_m = crowd_.start_m.x();
+    robot_.y_m = crowd_.start_m.y();
+    robot_.t_s = t_;
+    drive_t0_ = t_;
+    drive_cycles_ = 0;
+    ++rep_.drives;
+  }
+
+  /// What a perfect tracker holds: every walker on the map's neighbourhood, last 3.2 s.
+  std::vector<core::AgentTrack> perfectTracks() const {
+    const double t = t_, drive_t0 = drive_t0_;
+    const auto& crowd = crowd_;
+    const auto& world = world_;
     std::vector<core::AgentTrack> tracks;
     for (const auto& w : crowd.walkers) {
       core::AgentTrack a;
@@ -210,32 +261,43 @@ SoakReport runSoak(const SoakOptions& o) {
       }
       if (!a.empty()) tracks.push_back(std::move(a));
     }
-    // Faults, each at the fault rate.
-    std::array<bool, kSoakFaultCount> inject{};
-    int n_injected = 0;
+    return tracks;
+  }
+
+  /// Draws which faults this cycle injects, each at the fault rate.
+  void drawFaults() {
+    inject_ = {};
+    n_injected_ = 0;
     for (int i = 0; i < kSoakFaultCount; ++i) {
-      inject[i] = u(rng) < o.fault_rate;
-      n_injected += inject[i] ? 1 : 0;
-      if (inject[i]) ++rep.injected[i];
+      inject_[i] = u_(rng_) < o_.fault_rate;
+      n_injected_ += inject_[i] ? 1 : 0;
+      if (inject_[i]) ++rep_.injected[i];
     }
-    auto has = [&](SoakFault f) { return inject[static_cast<int>(f)]; };
-    auto pick = [&](std::size_t min_size) -> core::AgentTrack* {
-      std::vector<core::AgentTrack*> ok;
-      for (auto& a : tracks)
-        if (a.size() >= min_size) ok.push_back(&a);
-      return ok.empty() ? nullptr : ok[static_cast<std::size_t>(u(rng) * ok.size())];
-    };
-    // A fault with nothing to act on (no track of two samples) is not injected.
-    auto drop = [&](SoakFault f) {
-      inject[static_cast<int>(f)] = false;
-      --rep.injected[static_cast<int>(f)];
-      --n_injected;
-    };
+  }
+  bool has(SoakFault f) const { return inject_[static_cast<int>(f)]; }
+  /// A random track of at least min_size samples, or null.
+  core::AgentTrack* pick(std::vector<core::AgentTrack>& tracks, std::size_t min_size) {
+    std::vector<core::AgentTrack*> ok;
+    for (auto& a : tracks)
+      if (a.size() >= min_size) ok.push_back(&a);
+    return ok.empty() ? nullptr : ok[static_cast<std::size_t>(u_(rng_) * ok.size())];
+  }
+  /// A fault with nothing to act on (no track of two samples) is not injected.
+  void drop(SoakFault f) {
+    inject_[static_cast<int>(f)] = false;
+    --rep_.injected[static_cast<int>(f)];
+    --n_injected_;
+  }
+
+  /// The faults of the tracks: bad samples, order, the future, duplicates, off the map, none.
+  void injectTrackFaults(std::vector<core::AgentTrack>* tracks_out) {
+    std::vector<core::AgentTrack>& tracks = *tracks_out;
+    const double t = t_;
     if (has(SoakFault::kBadSample)) {
-      if (core::AgentTrack* a = pick(1)) {
+      if (core::AgentTrack* a = pick(tracks, 1)) {
         // A NaN or an absurd coordinate, or a time that is not finite.
-        const std::size_t k = static_cast<std::size_t>(u(rng) * a->size());
-        const double r = u(rng);
+        const std::size_t k = static_cast<std::size_t>(u_(rng_) * a->size());
+        const double r = u_(rng_);
         if (r < 0.25)
           a->p_world[k].x() = kNaN;
         else if (r < 0.5)
@@ -247,23 +309,23 @@ SoakReport runSoak(const SoakOptions& o) {
       }
     }
     if (has(SoakFault::kOutOfOrder)) {
-      if (core::AgentTrack* a = pick(2)) {
-        const std::size_t k = static_cast<std::size_t>(u(rng) * (a->size() - 1));
+      if (core::AgentTrack* a = pick(tracks, 2)) {
+        const std::size_t k = static_cast<std::size_t>(u_(rng_) * (a->size() - 1));
         std::swap(a->t_s[k], a->t_s[k + 1]);
       } else {
         drop(SoakFault::kOutOfOrder);
       }
     }
     if (has(SoakFault::kFutureSample)) {
-      if (core::AgentTrack* a = pick(1)) {
-        a->t_s.push_back(t + 0.1 + u(rng));
+      if (core::AgentTrack* a = pick(tracks, 1)) {
+        a->t_s.push_back(t + 0.1 + u_(rng_));
         a->p_world.push_back(a->p_world.back());
       } else {
         drop(SoakFault::kFutureSample);
       }
     }
     if (has(SoakFault::kDuplicateId)) {
-      if (core::AgentTrack* a = pick(1)) {
+      if (core::AgentTrack* a = pick(tracks, 1)) {
         core::AgentTrack copy = *a;
         for (auto& p : copy.p_world) p.x() += 1.0;
         tracks.push_back(std::move(copy));
@@ -286,88 +348,111 @@ SoakReport runSoak(const SoakOptions& o) {
             SoakFault::kDuplicateId, SoakFault::kOffMap})
         if (has(f)) drop(f);
     }
-    planner::RobotState seen = robot;
-    if (has(SoakFault::kBadRobotState)) (u(rng) < 0.5 ? seen.x_m : seen.v_mps) = kNaN;
+  }
+
+  /// The faults of the robot's state, its clock, the goal and the predictor.
+  void injectInputFaults(std::size_t cycle, planner::RobotState* seen, planner::PlanGoal* goal) {
+    if (has(SoakFault::kBadRobotState)) (u_(rng_) < 0.5 ? seen->x_m : seen->v_mps) = kNaN;
     // Back before the last valid cycle (within 2 s unless five cycles in a row were bad).
     if (has(SoakFault::kClockBackwards) && cycle == 0) drop(SoakFault::kClockBackwards);
-    if (has(SoakFault::kClockBackwards)) seen.t_s -= 2.0 + u(rng);
-    planner::PlanGoal goal{crowd.goal_m, 0.3};
-    if (has(SoakFault::kBadGoal)) (u(rng) < 0.5 ? goal.position_m.y() : goal.tolerance_m) = kNaN;
-    const int variant = static_cast<int>(u(rng) * 6);
-    predictor.setMode(has(SoakFault::kPredictorThrows) ? FaultInjectingPredictor::Mode::kThrows
-                      : has(SoakFault::kPredictorBadOutput)
-                          ? FaultInjectingPredictor::Mode::kBadOutput
-                      : has(SoakFault::kOverrun) ? FaultInjectingPredictor::Mode::kSlow
-                                                 : FaultInjectingPredictor::Mode::kFine,
-                      variant);
-    if (n_injected == 0) ++rep.clean_cycles;
+    if (has(SoakFault::kClockBackwards)) seen->t_s -= 2.0 + u_(rng_);
+    if (has(SoakFault::kBadGoal))
+      (u_(rng_) < 0.5 ? goal->position_m.y() : goal->tolerance_m) = kNaN;
+    const int variant = static_cast<int>(u_(rng_) * 6);
+    predictor_.setMode(has(SoakFault::kPredictorThrows) ? FaultInjectingPredictor::Mode::kThrows
+                       : has(SoakFault::kPredictorBadOutput)
+                           ? FaultInjectingPredictor::Mode::kBadOutput
+                       : has(SoakFault::kOverrun) ? FaultInjectingPredictor::Mode::kSlow
+                                                  : FaultInjectingPredictor::Mode::kFine,
+                       variant);
+    if (n_injected_ == 0) ++rep_.clean_cycles;
+  }
 
+  /// The loop's cycle, timed on the wall and the thread's CPU clock; an exception is counted.
+  navigation::NavigationCycle timedCycle(const std::vector<core::AgentTrack>& tracks,
+                                         const planner::RobotState& seen,
+                                         const planner::PlanGoal& goal) {
     navigation::NavigationCycle c;
     const auto w0 = std::chrono::steady_clock::now();
     const double c0 = core::threadCpuMs();
     try {
-      c = loop.cycle(tracks, seen, goal);
+      c = loop_.cycle(tracks, seen, goal);
     } catch (...) {
-      ++rep.exceptions;
+      ++rep_.exceptions;
     }
-    latency_ms.push_back(
+    latency_ms_.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count());
-    cpu_ms.push_back(core::threadCpuMs() - c0);
-    if (n_injected == 0) {
-      clean_ms.push_back(latency_ms.back());
-      clean_cpu_ms.push_back(cpu_ms.back());
+    cpu_ms_.push_back(core::threadCpuMs() - c0);
+    if (n_injected_ == 0) {
+      clean_ms_.push_back(latency_ms_.back());
+      clean_cpu_ms_.push_back(cpu_ms_.back());
     }
-    if (c.status.action == navigation::CycleAction::kBraking) ++rep.braking_cycles;
-    if (c.status.action == navigation::CycleAction::kContinued) ++rep.continued_cycles;
-    if (n_injected == 1) {
+    return c;
+  }
+
+  /// Counts the braking and continued cycles, and a single injected fault the status does not
+  /// name.
+  void checkNamed(const navigation::NavigationCycle& c) {
+    if (c.status.action == navigation::CycleAction::kBraking) ++rep_.braking_cycles;
+    if (c.status.action == navigation::CycleAction::kContinued) ++rep_.continued_cycles;
+    if (n_injected_ == 1) {
       for (int i = 0; i < kSoakFaultCount; ++i) {
-        if (!inject[i]) continue;
+        if (!inject_[i]) continue;
         const auto f = static_cast<SoakFault>(i);
         const bool predicts = !c.observation.agents.empty();
         const bool applies = (f != SoakFault::kPredictorThrows &&
                               f != SoakFault::kPredictorBadOutput && f != SoakFault::kOverrun) ||
                              predicts;
-        if (applies && !c.status.has(expectedCycleFault(f))) ++rep.unnamed[i];
+        if (applies && !c.status.has(expectedCycleFault(f))) ++rep_.unnamed[i];
       }
     }
+  }
 
-    // The robot executes the plan for one period, checking every command it gets.
+  /// The robot executes the plan for one period, checking every command it gets.
+  void drive(const navigation::NavigationCycle& c) {
+    const planner::RobotOptions& limits = lo_.planner.robot;
     for (double dt = 0.0; dt < kPeriodS - 1e-9; dt += kControlS) {
-      const double tc = robot.t_s;
-      const navigation::VelocityCommand cmd = loop.commandAt(c.plan, tc);
-      const planner::RobotControl ctl = loop.controlAt(c.plan, tc, robot);
-      rep.commands_checked += 2;
+      const double tc = robot_.t_s;
+      const navigation::VelocityCommand cmd = loop_.commandAt(c.plan, tc);
+      const planner::RobotControl ctl = loop_.controlAt(c.plan, tc, robot_);
+      rep_.commands_checked += 2;
       const bool cmd_ok = std::isfinite(cmd.v_mps) && std::isfinite(cmd.omega_rps) &&
                           cmd.v_mps >= -1e-9 && cmd.v_mps <= limits.max_speed_mps + 1e-9 &&
                           std::abs(cmd.omega_rps) <= limits.max_yaw_rate_rps + 1e-9;
       const bool ctl_ok = std::isfinite(ctl.u0) && std::isfinite(ctl.u1) &&
                           std::abs(ctl.u0) <= limits.max_accel_mps2 + 1e-9 &&
                           std::abs(ctl.u1) <= limits.max_yaw_rate_rps + 1e-9;
-      rep.commands_over_limits += (cmd_ok ? 0 : 1) + (ctl_ok ? 0 : 1);
-      robot = planner::propagate(limits, robot, ctl, kControlS, lo.planner.integration_step_s);
+      rep_.commands_over_limits += (cmd_ok ? 0 : 1) + (ctl_ok ? 0 : 1);
+      robot_ = planner::propagate(limits, robot_, ctl, kControlS, lo_.planner.integration_step_s);
     }
-    t = robot.t_s;
-    ++drive_cycles;
-    const bool arrived = (robot.position() - crowd.goal_m).norm() <= 0.3;
-    if (arrived || drive_cycles >= 60 || !world.inBounds(robot.position())) newDrive();
-    if (cycle % 50 == 0 || cycle + 1 == o.cycles) rss.emplace_back(cycle, residentKib());
-    ++rep.cycles;
   }
-  for (const auto& [k, kib] : rss) {
-    if (k < o.cycles / 4) rep.rss_first_quarter_kib = std::max(rep.rss_first_quarter_kib, kib);
-    if (k >= o.cycles - o.cycles / 4)
-      rep.rss_last_quarter_kib = std::max(rep.rss_last_quarter_kib, kib);
-  }
-  rep.latency_p50_ms = core::quantile(latency_ms, 0.5, core::QuantileRule::kNearestRank);
-  rep.latency_p99_ms = core::quantile(latency_ms, 0.99, core::QuantileRule::kNearestRank);
-  rep.latency_max_ms = *std::max_element(latency_ms.begin(), latency_ms.end());
-  rep.cpu_latency_p99_ms = core::quantile(cpu_ms, 0.99, core::QuantileRule::kNearestRank);
-  if (!clean_ms.empty()) {
-    rep.clean_latency_p99_ms = core::quantile(clean_ms, 0.99, core::QuantileRule::kNearestRank);
-    rep.clean_cpu_latency_p99_ms =
-        core::quantile(clean_cpu_ms, 0.99, core::QuantileRule::kNearestRank);
-  }
-  return rep;
+
+  const SoakOptions& o_;
+  SyntheticCrowdOptions crowd_options_;
+  SyntheticCrowd crowd_;                // the current drive's; its map is every drive's
+  const planner::PlanningWorld world_;  // the map of every drive
+  FaultInjectingPredictor predictor_;
+  navigation::NavigationLoopOptions lo_;
+  navigation::NavigationLoop loop_;
+  std::mt19937_64 rng_;
+  std::uniform_real_distribution<double> u_{0.0, 1.0};
+  SoakReport rep_;
+  std::vector<double> latency_ms_, clean_ms_, cpu_ms_, clean_cpu_ms_;
+  std::vector<std::pair<std::size_t, double>> rss_;  // (cycle, KiB)
+  planner::RobotState robot_;
+  double t_ = 100.0, drive_t0_ = 100.0;
+  int drive_cycles_ = 0;
+  std::array<bool, kSoakFaultCount> inject_{};
+  int n_injected_ = 0;
+};
+
+}  // namespace
+
+SoakReport runSoak(const SoakOptions& o) {
+  if (const std::string p = o.validate(); !p.empty()) throw Error("soak: " + p);
+  SoakRun run(o);
+  for (std::size_t cycle = 0; cycle < o.cycles; ++cycle) run.cycle(cycle);
+  return run.finish();
 }
 
 }  // namespace covnav::scenarios
