@@ -354,13 +354,17 @@ TEST_F(NavigationFaults, DoesNotPlanWhenThePredictionSpentTheBudget) {
 }
 
 TEST_F(NavigationFaults, UsesAndFlagsAPlanThatEndsPastTheBudget) {
+  // The prediction burns 5 ms and fits a budget of 13 ms with room for the resampling around it
+  // (also under the sanitizers); the plan after it, 1500 iterations, does not (some 50 ms).
   const SlowPredictor predictor(5.0);
   NavigationLoopOptions o = testOptions();
-  o.cycle_budget_ms = 5.2;  // the prediction fits; the plan after it does not
+  o.planner.iterations = 1500;
+  o.cycle_budget_ms = 13.0;
   NavigationLoop loop(world_, &predictor, o);
   const NavigationCycle c = loop.cycle({walker(1, 5.0, 3.0)}, robotAt(3.0), kGoal);
-  ASSERT_LT(c.prediction_ms, 5.2);
-  EXPECT_GT(c.prediction_ms + c.plan.timings.total_ms, 5.2);
+  ASSERT_LT(c.prediction_ms, 13.0);
+  EXPECT_GT(c.prediction_ms + c.plan.timings.total_ms, 13.0)
+      << "prediction " << c.prediction_ms << " ms, plan " << c.plan.timings.total_ms << " ms";
   EXPECT_EQ(c.status.names(), "overrun");
   EXPECT_EQ(c.status.action, CycleAction::kPlanned);
   EXPECT_GT(c.plan.iterations, 0u);
