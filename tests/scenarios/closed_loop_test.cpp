@@ -9,6 +9,7 @@
 #include <random>
 #include <set>
 
+#include "common/standing_predictor.h"
 #include "common/test_data.h"
 #include "covnav/collision/static_world.h"
 #include "covnav/core/error.h"
@@ -675,17 +676,9 @@ class RecordingOnlinePredictor final : public prediction::OnlinePredictor {
   std::string name() const override { return "recording_online"; }
   std::vector<core::PredictedTrajectory> predict(
       const prediction::Observation& obs) const override {
-    std::vector<core::PredictedTrajectory> out;
-    for (const auto& a : obs.agents) {
-      core::PredictedTrajectory p;
-      p.agent_id = a.id;
-      p.t0_s = obs.t0_s;
-      p.dt_s = obs.dt_s;
-      for (int k = 0; k < obs.horizon_steps; ++k)
-        p.steps.emplace_back(core::Gaussian2(a.p_world.back(), 0.04 * Eigen::Matrix2d::Identity()));
-      out.push_back(std::move(p));
-    }
-    return out;
+    return test::predictEachAgent(obs, [](const core::AgentTrack& a, int) {
+      return core::Gaussian2(a.p_world.back(), 0.04 * Eigen::Matrix2d::Identity());
+    });
   }
   void reset() override {
     reveals.clear();

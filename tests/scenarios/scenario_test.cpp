@@ -7,6 +7,7 @@
 #include <fstream>
 #include <set>
 
+#include "common/standing_predictor.h"
 #include "covnav/core/error.h"
 #include "covnav/navigation/navigation_loop.h"
 #include "covnav/planner/planning_world.h"
@@ -585,28 +586,19 @@ class ScaleMixtureCv final : public prediction::Predictor {
  public:
   std::string name() const override { return "test_gsm_cv"; }
   std::vector<core::PredictedTrajectory> predict(const prediction::Observation& o) const override {
-    std::vector<core::PredictedTrajectory> out;
-    for (const auto& a : o.agents) {
-      core::PredictedTrajectory p;
-      p.agent_id = a.id;
-      p.t0_s = o.t0_s;
-      p.dt_s = o.dt_s;
+    return test::predictEachAgent(o, [&o](const core::AgentTrack& a, int k) {
       const std::size_t n = a.size();
       const Eigen::Vector2d last = a.p_world[n - 1];
       const Eigen::Vector2d v =
           n >= 2 ? Eigen::Vector2d((last - a.p_world[n - 2]) / (a.t_s[n - 1] - a.t_s[n - 2]))
                  : Eigen::Vector2d::Zero();
-      for (int k = 1; k <= o.horizon_steps; ++k) {
-        const double t = k * o.dt_s, sigma = 0.1 + 0.25 * t;
-        const Eigen::Matrix2d c = sigma * sigma * Eigen::Matrix2d::Identity();
-        p.steps.emplace_back(std::vector<core::GaussianMixture2::Component>{
-            {0.5, core::Gaussian2(last + t * v, 0.25 * c)},
-            {0.4, core::Gaussian2(last + t * v, c)},
-            {0.1, core::Gaussian2(last + t * v, 16.0 * c)}});
-      }
-      out.push_back(std::move(p));
-    }
-    return out;
+      const double t = k * o.dt_s, sigma = 0.1 + 0.25 * t;
+      const Eigen::Matrix2d c = sigma * sigma * Eigen::Matrix2d::Identity();
+      return std::vector<core::GaussianMixture2::Component>{
+          {0.5, core::Gaussian2(last + t * v, 0.25 * c)},
+          {0.4, core::Gaussian2(last + t * v, c)},
+          {0.1, core::Gaussian2(last + t * v, 16.0 * c)}};
+    });
   }
 };
 
