@@ -4,11 +4,15 @@
 # Resumable: `covnav run` skips episodes already in a shard's file, so rerunning this script
 # continues where it stopped. Wall times go to results/closed_loop/wall_times.tsv.
 #
-# Usage: [GROUP=eth_ucy|synthetic|sampled|reactive|tracker] [ONLY="label ..."] scripts/closed_loop_runs.sh
+# Usage: [GROUP=eth_ucy|synthetic|sampled|reactive|tracker|arrival_crossing|arrival_replace]
+#   [ONLY="label ..."] scripts/closed_loop_runs.sh
 #   [SHARD...] (default GROUP eth_ucy, shards 0 1 2 of 6). synthetic: the crossing and plaza sets;
 #   sampled: the ETH/UCY sets with pedestrians drawn from the predictions (self-consistency);
 #   reactive: the ETH/UCY sets with pedestrians simulated by the SFM, reacting to the robot;
 #   tracker: the ETH/UCY sets seen through a tracker model (--tracker-*, docs/closed_loop.md).
+#   arrival_crossing, arrival_replace: issue 32's rows, one promise per drive (--risk-budget), on
+#   the crossing sets (shards of 6: 100 episodes each) and the replace-a-pedestrian sets (shards
+#   of 5: 100 episodes each); the main rows are shards 0 1 2 of either.
 #   ONLY: run just these method labels (two disjoint ONLY lists run side by side on two cores).
 #   "_sd_" labels plan under the shared-draw chain bound (--risk-temporal shared-draw).
 #   Since session 12 the episode sets themselves carry the planner's new defaults (shared-draw,
@@ -24,6 +28,10 @@ group=${GROUP:-eth_ucy}
 out=results/closed_loop/$group
 sets=(scenarios/data/closed_loop/{eth,hotel,univ,zara1,zara2}.yaml)
 [ "$group" = synthetic ] && sets=(scenarios/data/closed_loop/{crossing,plaza}.yaml)
+[ "$group" = arrival_replace ] &&
+  sets=(scenarios/data/closed_loop/{eth,hotel,univ,zara1,zara2}_replace.yaml)
+nshards=6
+[ "$group" = arrival_replace ] && nshards=5
 extra=()
 [ "$group" = sampled ] && extra=(--motion sampled)
 [ "$group" = reactive ] && extra=(--motion reactive)
@@ -104,6 +112,14 @@ if [ "$group" = eth_ucy ]; then
     "social_lstm_d0.01|--predictor social_lstm --delta 0.01"
     "trajectron_d0.01|--predictor trajectron --delta 0.01"
   )
+elif [ "$group" = arrival_crossing ] || [ "$group" = arrival_replace ]; then
+  # Issue 32's main rows: the drive's risk budget D per drive (docs/planner.md, "One promise per
+  # drive"), the predictors of the issue, then the references.
+  methods=(
+    "main|--predictor covnet_gsm --predictor cv --predictor sfm_fp --predictor social_lstm --predictor oracle --risk-budget 0.05 --risk-budget 0.01"
+    "none|--predictor none"
+    "cv_margin|--predictor cv --risk-model margin:0.1 --risk-model margin:0.3 --risk-model margin:0.5"
+  )
 elif [ "$group" = synthetic ]; then
   methods=(
     "oracle_d0.05|--predictor oracle --delta 0.05"
@@ -171,6 +187,14 @@ if [ -n "${ONLY:-}" ]; then
     fi
   done
 fi
+# The rows one method's flags make: predictors x (deltas and budgets) x risk models, at least 1 each.
+rows_of() {
+  local np nd nm
+  np=$(grep -o -- '--predictor ' <<< "$1" | wc -l)
+  nd=$(grep -o -- '--delta \|--risk-budget ' <<< "$1" | wc -l)
+  nm=$(grep -o -- '--risk-model ' <<< "$1" | wc -l)
+  echo $(( (np > 0 ? np : 1) * (nd > 0 ? nd : 1) * (nm > 0 ? nm : 1) ))
+}
 shards=("$@")
 [ ${#shards[@]} -gt 0 ] || shards=(0 1 2)
 for shard in "${shards[@]}"; do
@@ -178,12 +202,12 @@ for shard in "${shards[@]}"; do
     label=${m%%|*}
     flags=${m#*|}
     if [ -n "${ONLY:-}" ] && [[ " $ONLY " != *" $label "* ]]; then continue; fi
-    file="$out/$label/episodes_${shard}of6.jsonl"
-    want=$(( ${#sets[@]} * 20 ))
+    file="$out/$label/episodes_${shard}of${nshards}.jsonl"
+    want=$(( ${#sets[@]} * 20 * $(rows_of "$flags") ))
     if [ -s "$file" ] && [ "$(wc -l < "$file")" -ge "$want" ]; then continue; fi
     start=$(date +%s)
     # shellcheck disable=SC2086
-    nice -n 10 "$covnav" run "${sets[@]}" $flags "${extra[@]}" --shard "$shard/6" --jobs 1 \
+    nice -n 10 "$covnav" run "${sets[@]}" $flags "${extra[@]}" --shard "$shard/$nshards" --jobs 1 \
       --out "$out/$label" --no-progress > "$out/$label.shard$shard.log" 2>&1
     rc=$?
     end=$(date +%s)

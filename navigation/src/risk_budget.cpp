@@ -31,7 +31,10 @@ double RiskBudget::allocation(double horizon_s, double least_remaining_s) const 
   return left() * share;
 }
 
+bool RiskBudget::broken() const { return within_ + over_ > budget_ * (1.0 + 1e-9); }
+
 double RiskBudget::plannerDelta(double allocation) const {
+  if (broken()) return budget_;
   return std::max(allocation, floorShare() * budget_);
 }
 

@@ -14,12 +14,17 @@ namespace covnav::navigation {
 namespace {
 
 TEST(RiskBudget, SpreadsTheBudgetOverTheLeastTimeTheDriveCanStillTake) {
-  RiskBudget b(0.05);
+  RiskBudget b(0.05, 1.0);
   EXPECT_DOUBLE_EQ(b.allocation(2.4, 24.0), 0.05 * 0.1);
   EXPECT_DOUBLE_EQ(b.allocation(2.4, 1.0), 0.05);  // the last plan may use all that is left
   EXPECT_DOUBLE_EQ(b.allocation(2.4, std::numeric_limits<double>::infinity()), 0.0);
   RiskBudget fast(0.05, 2.0);
   EXPECT_DOUBLE_EQ(fast.allocation(2.4, 24.0), 0.05 * 0.2);
+  // The default: all that is left, for any drive shorter than 100 horizons.
+  RiskBudget all(0.05);
+  EXPECT_DOUBLE_EQ(all.pace(), RiskBudget::kDefaultPace);
+  EXPECT_DOUBLE_EQ(all.allocation(2.4, 24.0), 0.05);
+  EXPECT_DOUBLE_EQ(all.allocation(2.4, 480.0), 0.05 * 0.5);
   b.charge(0.01, 0.02);
   EXPECT_DOUBLE_EQ(b.left(), 0.04);
   EXPECT_DOUBLE_EQ(b.allocation(2.4, 4.8), 0.02);
@@ -57,20 +62,31 @@ TEST(RiskBudget, NeverPromisesMoreThanTheBudgetWhenEveryCycleKeepsItsAllocation)
   }
 }
 
-TEST(RiskBudget, AChargeOverItsAllocationIsRecordedApartAndTheFloorRemains) {
+TEST(RiskBudget, AChargeOverItsAllocationIsRecordedApartAndTheBrokenDrivePlansAtDPerPlan) {
   RiskBudget b(0.05);
   const double a = b.allocation(2.4, 10.0);
+  EXPECT_FALSE(b.broken());
   b.charge(0.2, a);  // an escape over delta
+  EXPECT_TRUE(b.broken());
   EXPECT_EQ(b.overCycles(), 1u);
   EXPECT_DOUBLE_EQ(b.spentOver(), 0.2);
   EXPECT_DOUBLE_EQ(b.spentWithin(), 0.0);
   EXPECT_DOUBLE_EQ(b.left(), 0.0);
   EXPECT_DOUBLE_EQ(b.allocation(2.4, 10.0), 0.0);
-  // The planner still gets a delta > 0: the floor.
-  EXPECT_DOUBLE_EQ(b.plannerDelta(0.0), RiskBudget::floorShare() * 0.05);
+  // The promise is broken: the rest of the drive plans at D per plan, not at the floor.
+  EXPECT_DOUBLE_EQ(b.plannerDelta(0.0), 0.05);
   b.charge(0.0, 0.0);  // nothing spent is within any allocation
   EXPECT_EQ(b.overCycles(), 1u);
   EXPECT_EQ(b.cycles(), 2u);
+}
+
+TEST(RiskBudget, ADriveThatSpentItsBudgetWithinItsAllocationsPlansAtTheFloor) {
+  RiskBudget b(0.05);
+  b.charge(0.05, b.allocation(2.4, 1.0));  // the last plan spent all that was left, within it
+  EXPECT_FALSE(b.broken());
+  EXPECT_EQ(b.overCycles(), 0u);
+  EXPECT_DOUBLE_EQ(b.left(), 0.0);
+  EXPECT_DOUBLE_EQ(b.plannerDelta(b.allocation(2.4, 1.0)), RiskBudget::floorShare() * 0.05);
 }
 
 TEST(RiskBudget, RejectsWhatIsNotABudget) {

@@ -236,6 +236,13 @@ TEST(ClosedLoop, ARiskBudgetPerDriveIsAllocatedOverTheDrive) {
   ClosedLoopOptions bad = o;
   bad.risk_budget = 1.5;
   EXPECT_THROW(ClosedLoopRunner(s, bad), Error);
+  // The scenario's pace reaches the loop, and a pace other than the default is a row of its own.
+  Scenario paced = s;
+  paced.risk_budget = 0.05;
+  paced.budget_pace = 1.0;
+  const ClosedLoopOptions po = closedLoopOptionsFor(paced);
+  EXPECT_DOUBLE_EQ(po.budget_pace, 1.0);
+  EXPECT_EQ(recordedRiskModel(po), recordedRiskModel(o) + " pace 1");
 
   EvaluationOptions e;
   e.scenario_files = {"hall.yaml"};

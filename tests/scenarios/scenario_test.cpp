@@ -110,6 +110,20 @@ TEST(Scenario, RiskBudgetPerDriveParsesAndRoundTrips) {
             .find("risk_budget"),
         std::string::npos)
         << bad;
+  // The allocation's pace: the default (all that is left) is not written; another one is.
+  EXPECT_DOUBLE_EQ(d.budget_pace, 100.0);
+  EXPECT_EQ(scenarioToYaml(d).find("budget_pace"), std::string::npos);
+  const Scenario p = parseScenario(
+      replaceOnce(kValid, "delta: 0.05", "delta: 0.05\nrisk_budget: 0.02\nbudget_pace: 1"),
+      "s.yaml", ".");
+  EXPECT_DOUBLE_EQ(p.budget_pace, 1.0);
+  EXPECT_DOUBLE_EQ(parseScenario(scenarioToYaml(p), "again.yaml", ".").budget_pace, 1.0);
+  for (const char* bad : {"0", "101", "x"})
+    EXPECT_NE(
+        errorOf(replaceOnce(kValid, "delta: 0.05", std::string("delta: 0.05\nbudget_pace: ") + bad))
+            .find("budget_pace"),
+        std::string::npos)
+        << bad;
 }
 
 TEST(Scenario, TrackerParsesAndRoundTrips) {

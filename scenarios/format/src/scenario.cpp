@@ -398,9 +398,10 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
   const Ctx root{name, "", 1};
   if (!doc.IsMap()) fail(root, "a scenario file is a YAML mapping");
   checkNoDuplicateKeys(name, doc);
-  checkKeys(root, doc,
-            {"covnav_scenario", "name", "map", "robot", "start", "goal", "episodes", "delta",
-             "risk_budget", "controller", "tracker", "predictor", "planner", "crowd"});
+  checkKeys(
+      root, doc,
+      {"covnav_scenario", "name", "map", "robot", "start", "goal", "episodes", "delta",
+       "risk_budget", "budget_pace", "controller", "tracker", "predictor", "planner", "crowd"});
   Scenario s;
   s.path = name;
   {
@@ -603,6 +604,12 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     s.risk_budget = number(bc, doc["risk_budget"]);
     if (!(s.risk_budget > 0.0 && s.risk_budget < 1.0))
       fail(bc, "risk_budget (the risk of a whole drive) must be in (0, 1)");
+  }
+  if (doc["budget_pace"].IsDefined()) {
+    const Ctx pc = at(root, doc["budget_pace"], "budget_pace");
+    s.budget_pace = number(pc, doc["budget_pace"]);
+    if (!(s.budget_pace > 0.0 && s.budget_pace <= 100.0))
+      fail(pc, "budget_pace (the share of the budget a plan may take) must be in (0, 100]");
   }
   if (doc["tracker"].IsDefined()) {
     const YAML::Node tr = doc["tracker"];
@@ -818,6 +825,7 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
   }
   os << "delta: " << num(s.planner.delta) << "\n";
   if (s.risk_budget > 0.0) os << "risk_budget: " << num(s.risk_budget) << "\n";
+  if (s.budget_pace != 100.0) os << "budget_pace: " << num(s.budget_pace) << "\n";
   if (s.tracker.active()) {
     os << "tracker: {";
     for (const auto& [key, member] : kTrackerKeys)

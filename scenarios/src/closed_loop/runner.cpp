@@ -103,6 +103,7 @@ ClosedLoopOptions closedLoopOptionsFor(const Scenario& s) {
   o.planner = s.planner;
   o.planner.robot = s.robot;
   o.risk_budget = s.risk_budget;
+  o.budget_pace = s.budget_pace;
   o.controller = s.controller;
   o.tracker = s.tracker;
   return o;
@@ -114,7 +115,15 @@ std::string recordedRiskModel(const ClosedLoopOptions& o) {
   if (o.planner.risk.kind == planner::RiskModelKind::kChance &&
       o.planner.risk.temporal != planner::TemporalModel::kAny)
     name += " " + o.planner.risk.temporalName();
-  if (o.risk_budget > 0.0) name += " per-drive";
+  if (o.risk_budget > 0.0) {
+    name += " per-drive";
+    // A pace other than the default is a row of its own (the default spends all that is left).
+    if (o.budget_pace != navigation::RiskBudget::kDefaultPace) {
+      std::ostringstream pace;
+      pace << " pace " << o.budget_pace;
+      name += pace.str();
+    }
+  }
   return name;
 }
 

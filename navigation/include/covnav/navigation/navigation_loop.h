@@ -38,9 +38,9 @@ struct NavigationLoopOptions {
   /// of planner.delta. 0: every plan under planner.delta (the per-plan promise). Needs the
   /// chance risk model.
   double risk_budget = 0.0;
-  /// The allocation's pace (RiskBudget): 1 spreads the budget over the least time the drive can
-  /// still take; larger spends it sooner.
-  double budget_pace = 1.0;
+  /// The allocation's pace (RiskBudget), in (0, 100]: 1 spreads the budget over the least time
+  /// the drive can still take; the default, 100, lets each plan take all that is left.
+  double budget_pace = RiskBudget::kDefaultPace;
   /// Who turns the predictions into controls: the risk-aware planner (default) or a controller
   /// people run instead (docs/controllers.md; makeController), with the same robot, limits and
   /// propagation step. A controller makes no probabilistic promise (a risk budget needs the

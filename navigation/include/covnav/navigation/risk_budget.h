@@ -17,21 +17,29 @@ namespace covnav::navigation {
 /// allocation (an escape over delta) is recorded apart (spentOver()); once nothing is left the
 /// planner gets the floor floorShare() * D, and the drive has broken its promise.
 ///
-/// The rule is sound for any share in (0, 1]; the share H / T_k spreads the budget as if every
-/// plan spent its whole allocation over its horizon and the drive took its least time, so an
-/// early plan cannot spend what the rest of the drive needs. Not thread-safe.
+/// The rule is sound for any share in (0, 1]. With pace 1 the share H / T_k spreads the budget as
+/// if every plan spent its whole allocation over its horizon and the drive took its least time;
+/// the default pace (kDefaultPace) gives every plan all that is left, as only the executed part
+/// of a plan is charged (docs/planner.md measures both). Not thread-safe.
 class RiskBudget final {
  public:
+  /// The default pace: every plan may take all that is left (for a drive whose least remaining
+  /// time is at most 100 horizons), since only what the robot executes of it is charged.
+  static constexpr double kDefaultPace = 100.0;
   /// Throws covnav::Error unless budget is in (0, 1) and pace in (0, 100].
-  explicit RiskBudget(double budget, double pace = 1.0);
+  explicit RiskBudget(double budget, double pace = kDefaultPace);
 
   /// The allocation a_k for a plan of horizon horizon_s when the drive needs at least
   /// least_remaining_s more: in [0, left()]. Throws covnav::Error for a non-positive or
   /// non-finite horizon or a negative or NaN remaining time (infinity is allowed).
   double allocation(double horizon_s, double least_remaining_s) const;
   /// The delta a plan is made under for an allocation: the allocation, or the floor when less
-  /// is left (the planner needs delta > 0).
+  /// is left (the planner needs delta > 0); once the drive is broken(), D per plan.
   double plannerDelta(double allocation) const;
+  /// Whether the charges exceed D: the drive has broken its promise (an escape over its
+  /// allocation), and its later plans are made under delta = D per plan, the promise the
+  /// per-plan loop would have made, instead of the floor.
+  bool broken() const;
   /// Records what a cycle executed (its bound, >= 0) against its allocation. Throws
   /// covnav::Error for a negative or non-finite bound.
   void charge(double bound, double allocation);

@@ -69,6 +69,9 @@ struct Scenario {
   /// `risk_budget`: one promise per drive (navigation::RiskBudget), in (0, 1); 0 (absent): a
   /// delta per plan.
   double risk_budget = 0.0;
+  /// `budget_pace`: navigation::NavigationLoopOptions::budget_pace, in (0, 100] (100 when absent:
+  /// each plan may take all that is left of the budget).
+  double budget_pace = 100.0;
   /// `controller: {name: N, <parameter>: value, ...}`: who drives the closed loop (the planner
   /// when absent; docs/controllers.md).
   navigation::ControllerSettings controller;

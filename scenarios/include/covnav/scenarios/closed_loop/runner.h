@@ -50,7 +50,8 @@ struct ClosedLoopOptions {
   /// One promise per drive (navigation::NavigationLoopOptions::risk_budget): > 0, in (0, 1), is
   /// the risk budget of each drive, allocated over its cycles instead of planner.delta per plan.
   double risk_budget = 0.0;
-  double budget_pace = 1.0;  ///< navigation::NavigationLoopOptions::budget_pace
+  double budget_pace =
+      navigation::RiskBudget::kDefaultPace;  ///< NavigationLoopOptions::budget_pace
   /// Who drives: the planner (default) or a controller (navigation::makeController), with the
   /// same robot and loop. A controller's episodes make no promise.
   navigation::ControllerSettings controller;
