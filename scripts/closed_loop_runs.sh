@@ -4,7 +4,8 @@
 # Resumable: `covnav run` skips episodes already in a shard's file, so rerunning this script
 # continues where it stopped. Wall times go to results/closed_loop/wall_times.tsv.
 #
-# Usage: [GROUP=eth_ucy|synthetic|sampled|reactive|tracker|arrival_crossing|arrival_replace]
+# Usage: [GROUP=eth_ucy|synthetic|sampled|reactive|tracker|arrival_crossing|arrival_replace|
+#   arrival_crossing_reactive|arrival_crossing_sampled|arrival_replace_reactive|...]
 #   [ONLY="label ..."] scripts/closed_loop_runs.sh
 #   [SHARD...] (default GROUP eth_ucy, shards 0 1 2 of 6). synthetic: the crossing and plaza sets;
 #   sampled: the ETH/UCY sets with pedestrians drawn from the predictions (self-consistency);
@@ -12,7 +13,8 @@
 #   tracker: the ETH/UCY sets seen through a tracker model (--tracker-*, docs/closed_loop.md).
 #   arrival_crossing, arrival_replace: issue 32's rows, one promise per drive (--risk-budget), on
 #   the crossing sets (shards of 6: 100 episodes each) and the replace-a-pedestrian sets (shards
-#   of 5: 100 episodes each); the main rows are shards 0 1 2 of either.
+#   of 5: 100 episodes each); the main rows are shards 0 1 2 of either. With the suffix _reactive
+#   or _sampled the pedestrians react to the robot (SFM) or follow draws of the predictions.
 #   ONLY: run just these method labels (two disjoint ONLY lists run side by side on two cores).
 #   "_sd_" labels plan under the shared-draw chain bound (--risk-temporal shared-draw).
 #   Since session 12 the episode sets themselves carry the planner's new defaults (shared-draw,
@@ -28,13 +30,13 @@ group=${GROUP:-eth_ucy}
 out=results/closed_loop/$group
 sets=(scenarios/data/closed_loop/{eth,hotel,univ,zara1,zara2}.yaml)
 [ "$group" = synthetic ] && sets=(scenarios/data/closed_loop/{crossing,plaza}.yaml)
-[ "$group" = arrival_replace ] &&
+[[ "$group" == arrival_replace* ]] &&
   sets=(scenarios/data/closed_loop/{eth,hotel,univ,zara1,zara2}_replace.yaml)
 nshards=6
-[ "$group" = arrival_replace ] && nshards=5
+[[ "$group" == arrival_replace* ]] && nshards=5
 extra=()
-[ "$group" = sampled ] && extra=(--motion sampled)
-[ "$group" = reactive ] && extra=(--motion reactive)
+[[ "$group" == sampled || "$group" == arrival_*_sampled ]] && extra=(--motion sampled)
+[[ "$group" == reactive || "$group" == arrival_*_reactive ]] && extra=(--motion reactive)
 mkdir -p "$out"
 times=results/closed_loop/wall_times.tsv
 [ -s "$times" ] || printf 'method\tshard\tepisodes\twall_s\tfinished_utc\n' > "$times"
@@ -112,6 +114,12 @@ if [ "$group" = eth_ucy ]; then
     "social_lstm_d0.01|--predictor social_lstm --delta 0.01"
     "trajectron_d0.01|--predictor trajectron --delta 0.01"
   )
+elif [[ "$group" == arrival_*_reactive || "$group" == arrival_*_sampled ]]; then
+  # Issue 32's groups of moving pedestrians (100 episodes: shard 0); the oracle replays only.
+  methods=(
+    "main|--predictor covnet_gsm --predictor cv --predictor sfm_fp --predictor social_lstm --risk-budget 0.05 --risk-budget 0.01"
+    "none|--predictor none"
+  )
 elif [ "$group" = arrival_crossing ] || [ "$group" = arrival_replace ]; then
   # Issue 32's main rows: the drive's risk budget D per drive (docs/planner.md, "One promise per
   # drive"), the predictors of the issue, then the references.
@@ -119,6 +127,8 @@ elif [ "$group" = arrival_crossing ] || [ "$group" = arrival_replace ]; then
     "main|--predictor covnet_gsm --predictor cv --predictor sfm_fp --predictor social_lstm --predictor oracle --risk-budget 0.05 --risk-budget 0.01"
     "none|--predictor none"
     "cv_margin|--predictor cv --risk-model margin:0.1 --risk-model margin:0.3 --risk-model margin:0.5"
+    # the other predictors, 100 episodes (shard 0)
+    "others|--predictor covnet --predictor covnet_mix --predictor covnet_ogsm --predictor trajectron --predictor linear --predictor sfm_goal --risk-budget 0.05"
   )
 elif [ "$group" = synthetic ]; then
   methods=(
