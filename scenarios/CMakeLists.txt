@@ -26,6 +26,7 @@ covnav_add_library(NAME scenarios SOURCES
   src/closed_loop/episode_set.cpp
   src/closed_loop/evaluation.cpp
   src/closed_loop/loop_predictors.cpp
+  src/closed_loop/parallel_run.cpp
   src/closed_loop/replay.cpp
   src/closed_loop/results.cpp
   src/closed_loop/runner.cpp

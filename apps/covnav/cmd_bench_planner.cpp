@@ -7,13 +7,28 @@
 
 #include "cli_common.h"
 #include "covnav/core/atomic_file.h"
+#include "covnav/core/error.h"
 #include "covnav/scenarios/planner_bench.h"
 
 namespace covnav::apps {
 
+namespace {
+
+/// --risk-temporal into the planner's options; a bad name is a usage error.
+void parseTemporalFlag(const std::string& name, planner::PlannerOptions* options) {
+  try {
+    options->risk.parseTemporal(name);
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+}
+
+}  // namespace
+
 void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
   auto opt = std::make_shared<scenarios::PlannerBenchOptions>();
   auto json = std::make_shared<std::string>();
+  auto temporal = std::make_shared<std::string>("shared-draw");
   auto no_progress = std::make_shared<bool>(false);
   CLI::App* app = benchSubcommand(root).add_subcommand(
       "planner", "Planner on seeded synthetic crowds: first solution, solved rate, cost, overrun");
@@ -22,23 +37,25 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--planners", opt->planners, "planners (default sst rrt kpiece)");
   app->add_option("--runs", opt->runs, "seeded scenes per count (default 10)")
       ->transform(integerIn(1, 100000));
-  app->add_option("--deadline-ms", opt->deadline_ms, "deadline (default 50)")
+  app->add_option("--deadline-ms", opt->planner.deadline_ms, "deadline (default 50)")
       ->transform(numberIn(0.001, 60000.0));
   app->add_option("--reference-ms", opt->reference_ms, "long reference run (default 2000)")
       ->transform(numberIn(0.001, 600000.0));
-  app->add_option("--delta", opt->delta, "risk bound (default 0.05)")->transform(deltaRange());
+  app->add_option("--delta", opt->planner.delta, "risk bound (default 0.05)")
+      ->transform(deltaRange());
   app->add_option(
-      "--risk-temporal", opt->temporal,
+      "--risk-temporal", *temporal,
       "how one agent's risk adds up over time: shared-draw (default, the planner's) or any");
   app->add_option("--ompl-log", opt->ompl_log_dir,
                   "also run OMPL's own benchmark of the search on each density's first scene and "
                   "write DIR/ompl_<N>_pedestrians.log (ompl_benchmark_statistics reads them)");
-  app->add_flag("--cpu-time", opt->cpu_time,
+  app->add_flag("--cpu-time", opt->planner.cpu_time_budget,
                 "deadlines on the planning thread's CPU clock (for a shared machine)");
   addJsonFlag(app, json.get(), "write the figures as JSON");
   app->add_flag("--no-progress", *no_progress, "no progress bar");
-  commands.push_back({app, [opt, json, no_progress] {
+  commands.push_back({app, [opt, json, temporal, no_progress] {
                         requireWritableFile("--json", *json);
+                        parseTemporalFlag(*temporal, &opt->planner);
                         const std::string problem = opt->validate();
                         if (!problem.empty()) throw UsageError(problem);
                         if (!opt->ompl_log_dir.empty()) {
@@ -59,7 +76,8 @@ void addBenchPlannerCommand(CLI::App& root, CommandList& commands) {
                                     << " | " << c.mean_cost << " | " << c.mean_cost_2s << " | "
                                     << c.overrun_p99_ms << " | " << c.total_p50_ms << " |\n";
                         }
-                        std::cout << "deadlines on the " << (opt->cpu_time ? "thread CPU" : "wall")
+                        std::cout << "deadlines on the "
+                                  << (opt->planner.cpu_time_budget ? "thread CPU" : "wall")
                                   << " clock; reference (2 s SST + refinement) solved "
                                   << r.reference_solved << " of " << r.reference_runs
                                   << " scenes; peak RSS " << r.peak_rss_mb << " MB (planning added "
@@ -79,6 +97,7 @@ namespace covnav::apps {
 
 void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
   auto opt = std::make_shared<scenarios::RiskTightnessOptions>();
+  auto temporal = std::make_shared<std::string>("any");
   auto no_progress = std::make_shared<bool>(false);
   CLI::App* app = benchSubcommand(root).add_subcommand(
       "risk-bound",
@@ -89,15 +108,18 @@ void addBenchRiskBoundCommand(CLI::App& root, CommandList& commands) {
       ->transform(integerIn(1, 10000));
   app->add_option("--samples", opt->samples, "Monte Carlo crowds per plan (default 20000)")
       ->transform(integerIn(100, 10000000));
-  app->add_option("--iterations", opt->iterations, "planner iterations per plan (default 3000)")
+  app->add_option("--iterations", opt->planner.iterations,
+                  "planner iterations per plan (default 3000)")
       ->transform(integerIn(1, 10000000));
-  app->add_option("--delta", opt->delta, "risk bound (default 0.2)")->transform(deltaRange());
-  app->add_option("--risk-temporal", opt->temporal,
+  app->add_option("--delta", opt->planner.delta, "risk bound (default 0.2)")
+      ->transform(deltaRange());
+  app->add_option("--risk-temporal", *temporal,
                   "how one agent's risk adds up over time: any (default) or shared-draw");
-  app->add_option("--risk-weight", opt->risk_weight, "objective's risk weight (default 1)")
+  app->add_option("--risk-weight", opt->planner.risk_weight, "objective's risk weight (default 1)")
       ->transform(numberIn(0.0, 1e9));
   app->add_flag("--no-progress", *no_progress, "no progress bar");
-  commands.push_back({app, [opt, no_progress] {
+  commands.push_back({app, [opt, temporal, no_progress] {
+                        parseTemporalFlag(*temporal, &opt->planner);
                         const std::string problem = opt->validate();
                         if (!problem.empty()) throw UsageError(problem);
                         const auto rows = scenarios::runRiskTightness(*opt, !*no_progress);

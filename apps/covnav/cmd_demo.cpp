@@ -60,9 +60,9 @@ void addDemoCommand(CLI::App& root, CommandList& commands) {
       ->transform(integerIn(0, 1000000));
   app->add_option("--predictor", a->options.predictor,
                   "loop predictor (default recommended; cv, covnet, oracle, none, ...)");
-  app->add_option("--delta", a->options.delta, "risk bound of every plan (default 0.05)")
+  app->add_option("--delta", a->options.planner.delta, "risk bound of every plan (default 0.05)")
       ->transform(deltaRange());
-  app->add_option("--iterations", a->options.iterations,
+  app->add_option("--iterations", a->options.planner.iterations,
                   "planner iteration budget per plan (default 600)")
       ->transform(integerIn(1, 1000000));
   app->add_option("--seed", a->options.seed, "seed of the per-episode random streams (default 1)")

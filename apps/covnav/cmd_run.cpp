@@ -1,36 +1,25 @@
 // `covnav run`, `covnav report`, `covnav scenarios generate`: the closed loop through crowds
-// (scenarios/closed_loop/). Flags in, one library call out; --jobs starts separate processes.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+// (scenarios/closed_loop/). Flags in, one library call out (--jobs: sc::runShard starts the
+// job processes, each `covnav run-job` with its options as JSON).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <map>
-#include <sstream>
-#include <thread>
 
 #include "cli_common.h"
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
 #include "covnav/core/number_text.h"
-#include "covnav/core/progress.h"
 #include "covnav/navigation/controller.h"
 #include "covnav/prediction/folders.h"
 #include "covnav/scenarios/closed_loop/episode_set.h"
 #include "covnav/scenarios/closed_loop/evaluation.h"
 #include "covnav/scenarios/closed_loop/loop_predictors.h"
+#include "covnav/scenarios/closed_loop/parallel_run.h"
 #include "covnav/scenarios/closed_loop/results.h"
-
-extern char** environ;
 
 namespace covnav::apps {
 
@@ -40,23 +29,19 @@ namespace fs = std::filesystem;
 namespace sc = covnav::scenarios;
 
 struct RunArgs {
-  std::vector<std::string> scenarios, predictors, risk_models, deltas_text, budgets_text;
-  std::vector<std::string> controllers;
-  std::string risk_temporal;
-  std::size_t episodes = 0;
+  /// The run: most flags write into it directly; completeRunOptions() adds the rest.
+  sc::EvaluationOptions options;
+  std::vector<std::string> deltas_text, budgets_text;  ///< --delta, --risk-budget as typed
   std::string shard = "0/1";
   int jobs = 1;
-  std::string data, models, out = "out/closed_loop", json, motion = "replay";
-  std::size_t iterations = 600;
-  int refine_iterations = 10;
-  double cpu_deadline_ms = -1.0;
+  std::string data, models, json, motion = "replay";
+  bool deadline_given = false;  ///< --cpu-deadline-ms (in options.planner.deadline_ms)
   bool no_refine = false, no_replays = false, no_progress = false;
-  std::uint32_t seed = 1;
   sc::TrackerOptions tracker;  ///< --tracker-*: replaces the scenarios' own when tracker_given
   bool tracker_given = false;
 };
 
-/// The --tracker-* flags and the fields they set (parsing and the children's command lines).
+/// The --tracker-* flags and the fields they set.
 const std::pair<const char*, double sc::TrackerOptions::*> kTrackerFlags[] = {
     {"--tracker-noise", &sc::TrackerOptions::noise_m},
     {"--tracker-dropout", &sc::TrackerOptions::dropout},
@@ -66,6 +51,9 @@ const std::pair<const char*, double sc::TrackerOptions::*> kTrackerFlags[] = {
     {"--tracker-inflate", &sc::TrackerOptions::inflate_m}};
 
 constexpr std::size_t kMaxShards = 100000;
+
+/// The hidden subcommand a job process of `covnav run --jobs` runs (sc::ShardRunOptions).
+constexpr const char* kJobCommand = "run-job";
 
 std::pair<std::size_t, std::size_t> parseShard(const std::string& s) {
   const auto slash = s.find('/');
@@ -86,19 +74,9 @@ std::string formatSeconds(double s) {
   return buf;
 }
 
-std::size_t countLines(const std::string& path) {
-  std::ifstream in(path);
-  std::size_t n = 0;
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) ++n;
-  return n;
-}
-
-sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
-  sc::EvaluationOptions o;
-  o.scenario_files = a.scenarios;
-  o.predictors = a.predictors;
+/// Completes a.options from the flags that do not write into it, and checks it (UsageError).
+void completeRunOptions(RunArgs& a) {
+  sc::EvaluationOptions& o = a.options;
   const auto names = sc::loopPredictorNames();
   for (const auto& p : o.predictors)
     if (std::find(names.begin(), names.end(), p) == names.end()) {
@@ -106,17 +84,12 @@ sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
       throw UsageError("unknown predictor '" + p + "' (known: " + known + ")");
     }
-  if (!a.risk_models.empty()) o.risk_models = a.risk_models;
-  o.controllers = a.controllers;
   for (const auto& c : o.controllers)
     if (const auto problem = navigation::validateController({c, {}}); !problem.empty())
       throw UsageError("--controller: " + problem);
-  if (!a.risk_temporal.empty()) {
-    if (a.risk_temporal != "any" && a.risk_temporal != "shared-draw")
-      throw UsageError("--risk-temporal: unknown temporal model '" + a.risk_temporal.substr(0, 40) +
-                       "' (known: any, shared-draw)");
-    o.risk_temporal = a.risk_temporal;
-  }
+  if (!o.risk_temporal.empty() && o.risk_temporal != "any" && o.risk_temporal != "shared-draw")
+    throw UsageError("--risk-temporal: unknown temporal model '" + o.risk_temporal.substr(0, 40) +
+                     "' (known: any, shared-draw)");
   if (!a.deltas_text.empty()) {
     o.deltas.clear();
     for (const auto& d : a.deltas_text) {  // checked by deltaRange() when parsed
@@ -136,10 +109,8 @@ sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
       o.risk_budgets.push_back(v);
     }
   }
-  o.episodes = a.episodes;
   std::tie(o.shard_index, o.shard_count) = parseShard(a.shard);
-  // --jobs J runs sub-shards of N J: their count must be a shard count too (the children would
-  // refuse it, with the reason only in their logs).
+  // --jobs J runs sub-shards of N J: their count must be a shard count too.
   if (o.shard_count * static_cast<std::size_t>(a.jobs) > kMaxShards)
     throw UsageError("--shard " + a.shard + " with --jobs " + std::to_string(a.jobs) +
                      " makes sub-shards of " +
@@ -147,21 +118,14 @@ sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
                      ", more than " + std::to_string(kMaxShards) + "; use fewer shards or jobs");
   o.models_dir = prediction::resolveModelsDir(a.models);
   o.data_root = prediction::findDataRoot(a.data);
-  o.out_dir = a.out;
   try {
     o.motion = sc::parsePedestrianMotion(a.motion);
   } catch (const Error& e) {
     throw UsageError(std::string("--motion: ") + e.what());
   }
-  o.iterations = a.iterations;
-  if (a.cpu_deadline_ms != -1.0) {
-    o.cpu_deadline_ms = a.cpu_deadline_ms;
-    o.iterations = 0;
-  }
-  o.refine = !a.no_refine;
-  o.refine_iterations = a.refine_iterations;
+  if (a.deadline_given) o.planner.iterations = 0;  // the deadline instead of the budget
+  o.planner.refine = !a.no_refine;
   o.replays = !a.no_replays;
-  o.seed = a.seed;
   if (a.tracker_given) {
     if (const std::string problem = a.tracker.validate(); !problem.empty())
       throw UsageError("--tracker-*: " + problem);
@@ -169,138 +133,12 @@ sc::EvaluationOptions evaluationOptions(const RunArgs& a) {
   }
   const std::string problem = o.validate();
   if (!problem.empty()) throw UsageError(problem);
-  return o;
 }
 
-/// Starts `covnav run` for one sub-shard; returns its pid.
-pid_t spawnChild(const RunArgs& a, std::size_t index, std::size_t count, const std::string& log) {
-  std::vector<std::string> argv = {"covnav", "run"};
-  for (const auto& s : a.scenarios) argv.push_back(s);
-  for (const auto& p : a.predictors) argv.insert(argv.end(), {"--predictor", p});
-  for (const auto& m : a.risk_models) argv.insert(argv.end(), {"--risk-model", m});
-  for (const auto& d : a.deltas_text) argv.insert(argv.end(), {"--delta", d});
-  for (const auto& d : a.budgets_text) argv.insert(argv.end(), {"--risk-budget", d});
-  for (const auto& c : a.controllers) argv.insert(argv.end(), {"--controller", c});
-  if (!a.risk_temporal.empty()) argv.insert(argv.end(), {"--risk-temporal", a.risk_temporal});
-  argv.insert(argv.end(),
-              {"--episodes", std::to_string(a.episodes), "--shard",
-               std::to_string(index) + "/" + std::to_string(count), "--jobs", "1", "--out", a.out,
-               "--motion", a.motion, "--seed", std::to_string(a.seed), "--no-progress"});
-  if (!a.data.empty()) argv.insert(argv.end(), {"--data", a.data});
-  if (!a.models.empty()) argv.insert(argv.end(), {"--models", a.models});
-  if (a.cpu_deadline_ms != -1.0) {
-    std::ostringstream os;
-    os << a.cpu_deadline_ms;
-    argv.insert(argv.end(), {"--cpu-deadline-ms", os.str()});
-  } else {
-    argv.insert(argv.end(), {"--iterations", std::to_string(a.iterations)});
-    if (!a.no_refine)
-      argv.insert(argv.end(), {"--refine-iterations", std::to_string(a.refine_iterations)});
-  }
-  if (a.no_refine) argv.push_back("--no-refine");
-  if (a.no_replays) argv.push_back("--no-replays");
-  if (a.tracker_given)
-    for (const auto& [flag, member] : kTrackerFlags) {
-      std::ostringstream os;
-      os << std::setprecision(17) << a.tracker.*member;
-      argv.insert(argv.end(), {flag, os.str()});
-    }
-  std::vector<char*> cargv;
-  for (auto& s : argv) cargv.push_back(s.data());
-  cargv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, cargv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw covnav::Error("cannot start a job process: " + std::string(std::strerror(rc)));
-  return pid;
-}
-
-int runRun(const RunArgs& a) {
-  requireWritableFile("--json", a.json);
-  requireWritableFolder("--out", a.out);
-  std::error_code ec;
-  const sc::EvaluationOptions o = evaluationOptions(a);
-  if (o.data_root.empty())
-    for (const auto& f : o.scenario_files) {
-      const auto s = sc::loadScenario(f, sc::loopPredictorNames());
-      if (s.crowd.kind == sc::CrowdSource::Kind::kRecorded)
-        (void)replayDataRootFromFlag(a.data, f, s.crowd.file);  // throws, naming the folder tried
-    }
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<sc::Scenario> scenarios = sc::loadEvaluationScenarios(o);
-  const std::size_t total =
-      sc::shardTasks(sc::evaluationTasks(o, scenarios), o.shard_index, o.shard_count).size();
-  // This shard's episode files: one, or one per job (sub-shards I + N j of N J: together
-  // exactly shard I/N).
-  const std::size_t count = o.shard_count * static_cast<std::size_t>(a.jobs);
-  std::vector<std::string> files, logs;
-  for (int j = 0; j < a.jobs; ++j) {
-    const std::size_t index = o.shard_index + o.shard_count * static_cast<std::size_t>(j);
-    files.push_back(
-        (fs::path(o.out_dir) / (a.jobs == 1 ? sc::episodesFileName(o.shard_index, o.shard_count)
-                                            : sc::episodesFileName(index, count)))
-            .string());
-    logs.push_back((fs::path(o.out_dir) /
-                    ("job_" + std::to_string(index) + "of" + std::to_string(count) + ".log"))
-                       .string());
-  }
-  auto doneSoFar = [&] {
-    std::size_t n = 0;
-    for (const auto& f : files) n += fs::exists(f) ? countLines(f) : 0;
-    return std::min(n, total);
-  };
-  const std::size_t before = doneSoFar();
-  core::ProgressBar bar("covnav run " + a.shard, total - before, !a.no_progress);
-  if (a.jobs == 1) {
-    sc::runEvaluation(o, [&](std::size_t done, std::size_t, const sc::EpisodeResult& r) {
-      std::ostringstream what;
-      what << r.scenario << " ep " << r.episode << " " << r.predictor
-           << (r.risk_model == "chance" ? "" : " " + r.risk_model);
-      if (std::isfinite(r.delta)) what << " d=" << r.delta;
-      what << ": " << sc::episodeStatusName(r.status);
-      bar.update(done - std::min(done, before), what.str());
-    });
-  } else {
-    // This shard is this process's (its jobs lock their sub-shards), and the folder's settings
-    // are checked here, not only in the jobs' logs.
-    const sc::ShardLock lock(o.out_dir, o.shard_index, o.shard_count);
-    sc::checkRunManifest(o);
-    std::vector<pid_t> pids;
-    for (int j = 0; j < a.jobs; ++j) {
-      const std::size_t index = o.shard_index + o.shard_count * static_cast<std::size_t>(j);
-      pids.push_back(spawnChild(a, index, count, logs[j]));
-    }
-    std::vector<int> status(pids.size(), -1);
-    std::size_t running = pids.size();
-    while (running > 0) {
-      for (std::size_t j = 0; j < pids.size(); ++j) {
-        if (status[j] >= 0) continue;
-        int st = 0;
-        if (waitpid(pids[j], &st, WNOHANG) == pids[j]) {
-          status[j] = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-          --running;
-        }
-      }
-      bar.update(doneSoFar() - before, std::to_string(running) + " job(s) running");
-      if (running > 0) std::this_thread::sleep_for(std::chrono::seconds(2));
-    }
-    for (std::size_t j = 0; j < pids.size(); ++j)
-      if (status[j] != 0)
-        throw covnav::Error("job " + std::to_string(j) + " failed (exit " +
-                            std::to_string(status[j]) + "); see " + logs[j]);
-  }
-  bar.finish();
-  // This shard's summary.
-  std::vector<sc::EpisodeResult> episodes;
-  for (const auto& f : files)
-    sc::forEachEpisodeInFile(
-        f, [&](sc::EpisodeResult&& e, const std::string&) { episodes.push_back(std::move(e)); });
+/// Prints a finished shard (`shard` as typed): its internal errors on stderr, then its table.
+int printShard(const std::string& shard, const std::string& out_dir, const sc::ShardRunReport& r) {
   std::size_t errors = 0;
-  for (const auto& e : episodes)
+  for (const auto& e : r.episodes)
     if (e.status == sc::EpisodeStatus::kError) {
       if (errors++ == 0)
         std::cerr << "covnav run: " << e.scenario << " episode " << e.episode
@@ -309,18 +147,39 @@ int runRun(const RunArgs& a) {
   if (errors > 0)
     std::cerr << "covnav run: " << errors
               << " episode(s) ended in an internal error; their rows are marked ERROR\n";
-  const auto rows = sc::aggregateEpisodes(episodes);
-  const std::string json_path =
-      a.json.empty() ? (fs::path(o.out_dir) / ("results_" + std::to_string(o.shard_index) + "of" +
-                                               std::to_string(o.shard_count) + ".json"))
-                           .string()
-                     : a.json;
-  core::writeFileAtomic(json_path, sc::resultsJson(rows) + "\n");
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "covnav run: shard " << a.shard << ": " << episodes.size() << " episodes in "
-            << o.out_dir << " (" << formatSeconds(wall) << " wall this call)\n"
-            << sc::resultsMarkdown(rows) << "wrote " << json_path << "\n";
+  std::cout << "covnav run: shard " << shard << ": " << r.episodes.size() << " episodes in "
+            << out_dir << " (" << formatSeconds(r.wall_s) << " wall this call)\n"
+            << sc::resultsMarkdown(r.rows) << "wrote " << r.json_path << "\n";
   return 0;
+}
+
+int runRun(RunArgs& a) {
+  requireWritableFile("--json", a.json);
+  requireWritableFolder("--out", a.options.out_dir);
+  completeRunOptions(a);
+  const sc::EvaluationOptions& o = a.options;
+  if (o.data_root.empty())
+    for (const auto& f : o.scenario_files) {
+      const auto s = sc::loadScenario(f, sc::loopPredictorNames());
+      if (s.crowd.kind == sc::CrowdSource::Kind::kRecorded)
+        (void)replayDataRootFromFlag(a.data, f, s.crowd.file);  // throws, naming the folder tried
+    }
+  sc::ShardRunOptions run;
+  run.evaluation = o;
+  run.jobs = a.jobs;
+  run.child_args = {"covnav", kJobCommand};
+  run.json_path = a.json;
+  if (!a.no_progress) run.progress_label = "covnav run " + a.shard;
+  return printShard(a.shard, o.out_dir, sc::runShard(run));
+}
+
+/// A job of `covnav run --jobs`: its sub-shard's options as JSON (sc::ShardRunOptions).
+int runJob(const std::string& options_json) {
+  sc::ShardRunOptions run;
+  run.evaluation = sc::evaluationOptionsFromJson(options_json);
+  const sc::EvaluationOptions& o = run.evaluation;
+  return printShard(std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count), o.out_dir,
+                    sc::runShard(run));
 }
 
 struct ReportArgs {
@@ -406,11 +265,12 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
       "run",
       "Closed loop: the robot drives every episode of each scenario, replanning every 0.4 s with "
       "each predictor; appends one JSON line per episode to OUT/episodes_<I>of<N>.jsonl");
-  app->add_option("scenarios", a->scenarios, "scenario YAML files with episodes")->required();
-  app->add_option("--predictor", a->predictors,
+  app->add_option("scenarios", a->options.scenario_files, "scenario YAML files with episodes")
+      ->required();
+  app->add_option("--predictor", a->options.predictors,
                   "predictor(s): registered ones, oracle, none (default: the scenario's)");
   CLI::Option* risk_model = app->add_option(
-      "--risk-model", a->risk_models,
+      "--risk-model", a->options.risk_models,
       "chance (default), margin:M (m) and/or set:A (each agent's set at miscoverage "
       "A per grid instant; a <base>_conf predictor is built at A); margin, set and "
       "none ignore --delta");
@@ -424,38 +284,39 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
              "promise per drive, docs/planner.md); replaces the default --delta unless "
              "--delta is given too")
           ->transform(deltaRange());
-  app->add_option("--controller", a->controllers,
+  app->add_option("--controller", a->options.controllers,
                   "who drives: planner (the risk-aware planner) and/or the controllers of `covnav "
                   "controllers` (orca, mpc, dwa, ...; no risk model, no delta); default: the "
                   "scenario's");
   CLI::Option* temporal = app->add_option(
-      "--risk-temporal", a->risk_temporal,
+      "--risk-temporal", a->options.risk_temporal,
       "how a chance constraint adds up over time: any (Boole, every correlation) or "
       "shared-draw (the chain bound under one persistent error per pedestrian); "
       "default: the scenario's");
-  app->add_option("--episodes", a->episodes, "the first N episodes of each scenario (0 = all)")
+  app->add_option("--episodes", a->options.episodes,
+                  "the first N episodes of each scenario (0 = all)")
       ->transform(integerIn(0, 1000000));
   app->add_option("--shard", a->shard, "run shard I of N (I/N, tasks i with i % N == I)");
   app->add_option("--jobs", a->jobs, "separate processes for this shard (default 1)")
       ->transform(integerIn(1, 64));
   addDataFlag(app, &a->data);
   addModelsFlag(app, &a->models);
-  addOutFlag(app, &a->out, "results folder (default out/closed_loop)");
+  addOutFlag(app, &a->options.out_dir, "results folder (default out/closed_loop)");
   addJsonFlag(app, &a->json, "summary JSON (default OUT/results_<I>of<N>.json)");
   app->add_option("--motion", a->motion, "pedestrians: replay (default), reactive, sampled");
   CLI::Option* iterations =
-      app->add_option("--iterations", a->iterations,
+      app->add_option("--iterations", a->options.planner.iterations,
                       "planner iteration budget per plan (deterministic; default 600)")
           ->transform(integerIn(1, 100000000));
   CLI::Option* refine_iterations =
-      app->add_option("--refine-iterations", a->refine_iterations,
+      app->add_option("--refine-iterations", a->options.planner.refine_iterations,
                       "Ceres iterations of the refinement with --iterations (default 10)")
           ->transform(integerIn(1, 10000));
   CLI::Option* deadline =
-      app->add_option("--cpu-deadline-ms", a->cpu_deadline_ms,
+      app->add_option("--cpu-deadline-ms", a->options.planner.deadline_ms,
                       "plan under a thread-CPU-time deadline instead of the iteration budget")
           ->transform(numberIn(0.001, 60000.0));
-  app->add_option("--seed", a->seed, "seed of the per-episode random streams (default 1)")
+  app->add_option("--seed", a->options.seed, "seed of the per-episode random streams (default 1)")
       ->transform(seedRange());
   const char* tracker_help[] = {
       "tracker: position noise sigma, m (white plus a slowly varying bias; default 0)",
@@ -481,10 +342,12 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
                             temporal, tracker_options] {
                         for (const CLI::Option* o : tracker_options)
                           a->tracker_given |= o->count() > 0;
+                        a->deadline_given = deadline->count() > 0;
                         // With only controllers (no planner) the planner's options do nothing.
-                        const bool planner = a->controllers.empty() ||
-                                             std::find(a->controllers.begin(), a->controllers.end(),
-                                                       "planner") != a->controllers.end();
+                        const auto& controllers = a->options.controllers;
+                        const bool planner =
+                            controllers.empty() || std::find(controllers.begin(), controllers.end(),
+                                                             "planner") != controllers.end();
                         for (const CLI::Option* o : {risk_model, delta, budget, temporal})
                           requireCombination(o, planner, "the planner (--controller planner)");
                         requireCombination(iterations, deadline->count() == 0,
@@ -495,6 +358,12 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
                                            "--cpu-deadline-ms or --no-refine)");
                         return runRun(*a);
                       }});
+  // The job processes of --jobs (sc::runShard): hidden, not for typing.
+  auto job = std::make_shared<std::string>();
+  CLI::App* job_app = root.add_subcommand(kJobCommand, "one job of covnav run --jobs");
+  job_app->group("");
+  job_app->add_option("options", *job, "the job's run options as JSON")->required();
+  commands.push_back({job_app, [job] { return runJob(*job); }});
 }
 
 void addReportCommand(CLI::App& root, CommandList& commands) {

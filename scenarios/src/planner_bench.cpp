@@ -25,14 +25,11 @@ std::string PlannerBenchOptions::validate() const {
   for (const auto& p : planners)
     if (os.tellp() == 0) os << planner::RiskAwarePlanner::unknownAlgorithm(p);
   if (os.tellp() == 0 && (runs < 1 || runs > 100000)) os << "runs must be in [1, 100000]";
-  if (os.tellp() == 0 && !(deadline_ms > 0.0 && deadline_ms <= 60000.0))
-    os << "deadline must be in (0, 60000] ms";
   if (os.tellp() == 0 && !(reference_ms > 0.0 && reference_ms <= 600000.0))
     os << "reference time must be in (0, 600000] ms";
-  if (os.tellp() == 0 && !(delta > 0.0 && delta < 1.0)) os << "delta must be in (0, 1)";
-  if (os.tellp() == 0 && temporal != "any" && temporal != "shared-draw")
-    os << "unknown temporal risk model '" << temporal.substr(0, 40)
-       << "' (known: any, shared-draw)";
+  if (os.tellp() == 0) os << planner.validate();
+  if (os.tellp() == 0 && planner.iterations != 0)
+    os << "the benchmark plans under a deadline: planner iterations must be 0";
   return os.str();
 }
 
@@ -48,15 +45,6 @@ double peakRssMb() {
 /// The q-quantile (linear) of v; -1 (the report's "none") for an empty set.
 double percentile(const std::vector<double>& v, double q) {
   return v.empty() ? -1.0 : core::quantile(v, q, core::QuantileRule::kLinear);
-}
-
-/// The planner options every benchmark run shares: the risk bound and the temporal risk model.
-template <typename Options>
-planner::PlannerOptions benchPlannerOptions(const Options& o) {
-  planner::PlannerOptions po;
-  po.delta = o.delta;
-  po.risk.parseTemporal(o.temporal);
-  return po;
 }
 
 /// The scenes of one density and their reference (o.reference_ms) costs and outcomes.
@@ -77,9 +65,8 @@ DensityScenes referenceScenes(const PlannerBenchOptions& o, int peds, PlannerBen
     d.scenes.push_back(makeSyntheticCrowd(so));
     const auto& sc = d.scenes.back();
     const planner::PlanningWorld world(sc.lo_m, sc.hi_m, sc.obstacles);
-    planner::PlannerOptions po = benchPlannerOptions(o);
+    planner::PlannerOptions po = o.planner;
     po.deadline_ms = o.reference_ms;
-    po.cpu_time_budget = o.cpu_time;
     planner::RobotState start;
     const auto r =
         planner::RiskAwarePlanner().plan(start, {sc.goal_m, 0.3}, sc.predictions, world, po);
@@ -97,10 +84,10 @@ DensityScenes referenceScenes(const PlannerBenchOptions& o, int peds, PlannerBen
 void writeDensityOmplLog(const PlannerBenchOptions& o, int peds, const SyntheticCrowd& sc,
                          PlannerBenchReport& report) {
   const planner::PlanningWorld world(sc.lo_m, sc.hi_m, sc.obstacles);
-  planner::PlannerOptions po = benchPlannerOptions(o);
+  const planner::PlannerOptions& po = o.planner;
   planner::OmplBenchmarkRequest req;
   req.algorithms = o.planners;
-  req.time_limit_s = o.deadline_ms / 1000.0;
+  req.time_limit_s = o.planner.deadline_ms / 1000.0;
   req.runs = o.runs;
   req.experiment = "covnav_" + std::to_string(peds) + "_pedestrians";
   const std::string path = o.ompl_log_dir + "/ompl_" + std::to_string(peds) + "_pedestrians.log";
@@ -125,16 +112,14 @@ PlannerBenchCase benchCase(const PlannerBenchOptions& o, const std::string& name
   for (int run = 0; run < o.runs; ++run) {
     const auto& sc = d.scenes[run];
     const planner::PlanningWorld world(sc.lo_m, sc.hi_m, sc.obstacles);
-    planner::PlannerOptions po = benchPlannerOptions(o);
+    planner::PlannerOptions po = o.planner;
     po.algorithm = name;
     po.refine = refine;
-    po.deadline_ms = o.deadline_ms;
-    po.cpu_time_budget = o.cpu_time;
     planner::RobotState start;
     const auto r =
         planner::RiskAwarePlanner().plan(start, {sc.goal_m, 0.3}, sc.predictions, world, po);
     if (r.timings.first_solution_ms >= 0.0) first.push_back(r.timings.first_solution_ms);
-    overrun.push_back(std::max(0.0, r.timings.total_ms - o.deadline_ms));
+    overrun.push_back(std::max(0.0, r.timings.total_ms - o.planner.deadline_ms));
     total.push_back(r.timings.total_ms);
     if (r.status == planner::PlanStatus::kSolved) {
       ++solved;
@@ -216,6 +201,15 @@ std::string plannerBenchJson(const PlannerBenchReport& r) {
 
 namespace covnav::scenarios {
 
+planner::PlannerOptions riskTightnessPlannerDefaults() {
+  planner::PlannerOptions p;
+  p.iterations = 3000;
+  p.delta = 0.2;
+  p.risk_weight = 1.0;
+  p.risk.temporal = planner::TemporalModel::kAny;
+  return p;
+}
+
 std::string RiskTightnessOptions::validate() const {
   std::ostringstream os;
   if (pedestrians.empty()) os << "no pedestrian counts";
@@ -224,14 +218,11 @@ std::string RiskTightnessOptions::validate() const {
   if (os.tellp() == 0 && (scenes < 1 || scenes > 10000)) os << "scenes must be in [1, 10000]";
   if (os.tellp() == 0 && (samples < 100 || samples > 10000000))
     os << "samples must be in [100, 10000000]";
-  if (os.tellp() == 0 && (iterations < 1 || iterations > 10000000))
+  // The benchmark's own bounds (an iteration budget, a finite weight), then the planner's rules.
+  if (os.tellp() == 0 && (planner.iterations < 1 || planner.iterations > 10000000))
     os << "iterations must be in [1, 10000000]";
-  if (os.tellp() == 0 && !(delta > 0.0 && delta < 1.0)) os << "delta must be in (0, 1)";
-  if (os.tellp() == 0 && !(risk_weight >= 0.0 && risk_weight < 1e9))
-    os << "risk weight must be in [0, 1e9)";
-  if (os.tellp() == 0 && temporal != "any" && temporal != "shared-draw")
-    os << "unknown temporal risk model '" << temporal.substr(0, 40)
-       << "' (known: any, shared-draw)";
+  if (os.tellp() == 0 && !(planner.risk_weight < 1e9)) os << "risk weight must be in [0, 1e9)";
+  if (os.tellp() == 0) os << planner.validate();
   return os.str();
 }
 
@@ -327,9 +318,7 @@ std::vector<RiskTightnessRow> runRiskTightness(const RiskTightnessOptions& o, bo
       so.seed = static_cast<std::uint64_t>(500000 + 1000 * peds + seed);
       const auto sc = makeSyntheticCrowd(so);
       const planner::PlanningWorld world(sc.lo_m, sc.hi_m, sc.obstacles);
-      planner::PlannerOptions po = benchPlannerOptions(o);
-      po.iterations = o.iterations;
-      po.risk_weight = o.risk_weight;
+      const planner::PlannerOptions& po = o.planner;
       const auto r = planner::RiskAwarePlanner().plan(planner::RobotState{}, {sc.goal_m, 0.3},
                                                       sc.predictions, world, po);
       bar.update(++done);

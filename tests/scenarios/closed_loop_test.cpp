@@ -1129,7 +1129,7 @@ TEST(Evaluation, AResumeWithOtherSettingsIsRefusedNamingTheDifference) {
   checkRunManifest(o);  // the same settings resume
   EvaluationOptions other = o;
   other.seed = 2;
-  other.iterations = 100;
+  other.planner.iterations = 100;
   const std::string e = test::errorOf([&] { checkRunManifest(other); });
   EXPECT_NE(e.find("holds episodes run with other settings"), std::string::npos) << e;
   EXPECT_NE(e.find("iterations: 600 in the folder, 100 now"), std::string::npos) << e;
@@ -1143,6 +1143,135 @@ TEST(Evaluation, AResumeWithOtherSettingsIsRefusedNamingTheDifference) {
   EXPECT_EQ(buildIdentity(), buildIdentity());
   EXPECT_EQ(buildIdentity().rfind("fnv1a64:", 0), 0u);
   fs::remove_all(dir);
+}
+
+// The one serializer of a run's options (the job processes of `covnav run --jobs`): every field,
+// each set to a value other than its default, reads back as written.
+TEST(Evaluation, OptionsSurviveTheirJsonBothWays) {
+  EvaluationOptions o;
+  o.scenario_files = {"a.yaml", "dir/b c.yaml"};
+  o.predictors = {"cv", "none"};
+  o.risk_models = {"chance", "margin:0.3"};
+  o.deltas = {0.1, 1.0 / 3.0};
+  o.risk_budgets = {0.2, 0.07};
+  o.controllers = {"planner", "orca"};
+  o.risk_temporal = "any";
+  o.episodes = 7;
+  o.shard_index = 3;
+  o.shard_count = 24;
+  o.data_root = "/data/eth_ucy";
+  o.models_dir = "/models";
+  o.out_dir = "/tmp/out \"quoted\"";
+  o.motion = PedestrianMotion::kReactive;
+  TrackerOptions t;
+  t.noise_m = 0.1;
+  t.dropout = 0.25;
+  t.latency_ms = 120.0;
+  t.range_m = 8.5;
+  t.ghosts_per_s = 0.3;
+  t.inflate_m = 1.0 / 7.0;
+  o.tracker = t;
+  o.planner.iterations = 0;
+  o.planner.deadline_ms = 12.345678901234;
+  o.planner.cpu_time_budget = false;
+  o.planner.refine = false;
+  o.planner.refine_iterations = 7;
+  o.seed = 4000000000u;
+  o.replays = false;
+  // Every one differs from the defaults (else the test would not see a field that is dropped).
+  const EvaluationOptions d;
+  EXPECT_NE(o.planner.iterations, d.planner.iterations);
+  EXPECT_NE(o.planner.deadline_ms, d.planner.deadline_ms);
+  EXPECT_NE(o.planner.cpu_time_budget, d.planner.cpu_time_budget);
+  EXPECT_NE(o.planner.refine, d.planner.refine);
+  EXPECT_NE(o.planner.refine_iterations, d.planner.refine_iterations);
+  EXPECT_NE(o.risk_models, d.risk_models);
+  EXPECT_NE(o.deltas, d.deltas);
+  EXPECT_NE(o.out_dir, d.out_dir);
+  EXPECT_NE(o.motion, d.motion);
+  EXPECT_NE(o.seed, d.seed);
+
+  const EvaluationOptions back = evaluationOptionsFromJson(evaluationOptionsToJson(o));
+  EXPECT_EQ(back.scenario_files, o.scenario_files);
+  EXPECT_EQ(back.predictors, o.predictors);
+  EXPECT_EQ(back.risk_models, o.risk_models);
+  EXPECT_EQ(back.deltas, o.deltas);  // exactly: the JSON keeps every bit of a double
+  EXPECT_EQ(back.risk_budgets, o.risk_budgets);
+  EXPECT_EQ(back.controllers, o.controllers);
+  EXPECT_EQ(back.risk_temporal, o.risk_temporal);
+  EXPECT_EQ(back.episodes, o.episodes);
+  EXPECT_EQ(back.shard_index, o.shard_index);
+  EXPECT_EQ(back.shard_count, o.shard_count);
+  EXPECT_EQ(back.data_root, o.data_root);
+  EXPECT_EQ(back.models_dir, o.models_dir);
+  EXPECT_EQ(back.out_dir, o.out_dir);
+  EXPECT_EQ(back.motion, o.motion);
+  ASSERT_TRUE(back.tracker.has_value());
+  EXPECT_EQ(back.tracker->noise_m, t.noise_m);
+  EXPECT_EQ(back.tracker->dropout, t.dropout);
+  EXPECT_EQ(back.tracker->latency_ms, t.latency_ms);
+  EXPECT_EQ(back.tracker->range_m, t.range_m);
+  EXPECT_EQ(back.tracker->ghosts_per_s, t.ghosts_per_s);
+  EXPECT_EQ(back.tracker->inflate_m, t.inflate_m);
+  EXPECT_EQ(back.planner.iterations, o.planner.iterations);
+  EXPECT_EQ(back.planner.deadline_ms, o.planner.deadline_ms);
+  EXPECT_EQ(back.planner.cpu_time_budget, o.planner.cpu_time_budget);
+  EXPECT_EQ(back.planner.refine, o.planner.refine);
+  EXPECT_EQ(back.planner.refine_iterations, o.planner.refine_iterations);
+  EXPECT_EQ(back.seed, o.seed);
+  EXPECT_EQ(back.replays, o.replays);
+  // The other way: the JSON of what was read is the JSON that was written.
+  EXPECT_EQ(evaluationOptionsToJson(back), evaluationOptionsToJson(o));
+  // The defaults (no tracker) too.
+  const EvaluationOptions plain = evaluationOptionsFromJson(evaluationOptionsToJson(d));
+  EXPECT_FALSE(plain.tracker.has_value());
+  EXPECT_EQ(evaluationOptionsToJson(plain), evaluationOptionsToJson(d));
+  // A missing or mistyped field is named.
+  EXPECT_NE(test::errorOf([] {
+              evaluationOptionsFromJson("{\"seed\": 1}");
+            }).find("field 'scenario_files'"),
+            std::string::npos);
+  std::string text = evaluationOptionsToJson(d);
+  text.replace(text.find("\"seed\":1"), 8, "\"seed\":\"1\"");
+  EXPECT_NE(test::errorOf([&] { evaluationOptionsFromJson(text); }).find("field 'seed'"),
+            std::string::npos);
+  EXPECT_NE(test::errorOf([] { evaluationOptionsFromJson("[1"); }).find("not valid JSON"),
+            std::string::npos);
+}
+
+// The planner budget of `covnav run` and `covnav demo` reaches each plan whole, over the
+// scenario's own planner options.
+TEST(Evaluation, ThePlannerBudgetReachesEveryTaskOverTheScenarios) {
+  const Scenario s = parseScenario(hall(2, kEpisodes), "hall.yaml", ".");
+  EvaluationOptions o;
+  EXPECT_EQ(o.planner.iterations, 600u);
+  EXPECT_EQ(o.planner.refine_iterations, 10);
+  EXPECT_TRUE(o.planner.cpu_time_budget);
+  o.planner.iterations = 0;
+  o.planner.deadline_ms = 20.0;
+  o.planner.refine = false;
+  o.planner.refine_iterations = 3;
+  o.planner.horizon_s = 99.0;  // not the budget's: the scenario's stays
+  EvaluationTask task;
+  task.predictor = "cv";
+  task.risk_model = "chance";
+  task.delta = 0.01;
+  const ClosedLoopOptions lo = taskLoopOptions(o, s, task);
+  EXPECT_EQ(lo.planner.iterations, 0u);
+  EXPECT_EQ(lo.planner.deadline_ms, 20.0);
+  EXPECT_TRUE(lo.planner.cpu_time_budget);
+  EXPECT_FALSE(lo.planner.refine);
+  EXPECT_EQ(lo.planner.refine_iterations, 3);
+  EXPECT_EQ(lo.planner.delta, 0.01);
+  EXPECT_EQ(lo.planner.horizon_s, s.planner.horizon_s);
+  // One rule per check: the sweep's deltas and the budget under PlannerOptions::validate().
+  o.deltas = {0.05, 1.5};
+  o.scenario_files = {"hall.yaml"};
+  EXPECT_NE(o.validate().find("delta must be in (0, 1), got 1.5"), std::string::npos)
+      << o.validate();
+  o.deltas = {0.05};
+  o.planner.deadline_ms = -1.0;
+  EXPECT_NE(o.validate().find("deadline must be in"), std::string::npos) << o.validate();
 }
 
 TEST(Results, ImpossibleEpisodeLinesAreRefusedNamingTheirPlace) {

@@ -34,7 +34,7 @@ DemoOptions quickOptions(const std::string& out) {
   o.models_dir = std::string(COVNAV_TEST_SOURCE_ROOT) + "/models";
   o.predictor = "cv";  // fast; the default (recommended) is run by cli_test.sh
   o.episodes = 1;
-  o.iterations = 100;
+  o.planner.iterations = 100;
   o.out_dir = out;
   return o;
 }
@@ -141,7 +141,7 @@ TEST(Demo, InvalidOptionsAreRejected) {
   o.predictor = "nope";
   EXPECT_NE(o.validate().find("unknown predictor 'nope'"), std::string::npos);
   o = quickOptions(o.out_dir);
-  o.delta = 1.0;
+  o.planner.delta = 1.0;
   EXPECT_FALSE(o.validate().empty());
   o = quickOptions(o.out_dir);
   o.first_episode = 119;

@@ -62,12 +62,11 @@ std::string DemoOptions::validate() const {
     os << "unknown demo scene '" << scene.substr(0, 40) << "' (known: " << joined(scenes) << ")";
   } else if (episodes < 1 || episodes > kMaxDemoEpisodes) {
     os << "the demo runs 1 to " << kMaxDemoEpisodes << " episodes, got " << episodes;
-  } else if (!(delta > 0.0 && delta < 1.0)) {
-    os << "delta must be in (0, 1), got " << delta;
-  } else if (iterations < 1 || iterations > 1000000) {
-    os << "planner iterations must be in [1, 1000000], got " << iterations;
-  } else if (refine_iterations < 1 || refine_iterations > 10000) {
-    os << "refine iterations must be in [1, 10000], got " << refine_iterations;
+  } else if (const std::string problem = planner.validate(); !problem.empty()) {
+    os << problem;
+  } else if (planner.iterations < 1 || planner.iterations > 1000000) {
+    // The demo's own rule: a quick run under an iteration budget.
+    os << "planner iterations must be in [1, 1000000], got " << planner.iterations;
   } else if (out_dir.empty()) {
     os << "no output folder given";
   } else {
@@ -123,8 +122,7 @@ ClosedLoopOptions demoLoopOptions(const DemoOptions& o, const Scenario& scenario
   eval.scenario_files = {r.scenario_file};
   eval.models_dir = prediction::resolveModelsDir(o.models_dir);
   eval.data_root = r.recorded ? prediction::resolveDataRoot(o.data_root) : std::string();
-  eval.iterations = o.iterations;
-  eval.refine_iterations = o.refine_iterations;
+  eval.planner = o.planner;
   eval.seed = o.seed;
   eval.replays = true;  // record the traces the pictures and replays are drawn from
   eval.out_dir = o.out_dir;
@@ -132,7 +130,7 @@ ClosedLoopOptions demoLoopOptions(const DemoOptions& o, const Scenario& scenario
   EvaluationTask task;
   task.predictor = o.predictor;
   task.risk_model = "chance";
-  task.delta = o.delta;
+  task.delta = o.planner.delta;
   ClosedLoopOptions loop = taskLoopOptions(eval, scenario, task);
   loop.model_set = r.model_set;
   return loop;
@@ -203,8 +201,8 @@ std::string demoSummaryText(const DemoReport& r) {
      << ")\n"
      << "  predictor " << r.predictor
      << (r.resolved_predictor != r.predictor ? " = " + r.resolved_predictor : std::string())
-     << ", models " << r.model_set << " (" << r.models_dir << "), delta " << r.options.delta
-     << " per plan, " << r.options.iterations << " planner iterations per 0.4 s cycle\n\n";
+     << ", models " << r.model_set << " (" << r.models_dir << "), delta " << r.options.planner.delta
+     << " per plan, " << r.options.planner.iterations << " planner iterations per 0.4 s cycle\n\n";
   os << "  episode  status      time_s  min_clearance_m  promised_risk  (lower)  cycles  brk/esc\n";
   for (const auto& e : r.episodes) {
     char line[160];

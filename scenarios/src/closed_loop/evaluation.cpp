@@ -127,14 +127,111 @@ ShardLock::~ShardLock() {
   if (fd_ >= 0) ::close(fd_);  // closing releases the lock
 }
 
+namespace {
+
+/// The fields of TrackerOptions in the options' JSON.
+const std::pair<const char*, double TrackerOptions::*> kTrackerFields[] = {
+    {"noise_m", &TrackerOptions::noise_m},           {"dropout", &TrackerOptions::dropout},
+    {"latency_ms", &TrackerOptions::latency_ms},     {"range_m", &TrackerOptions::range_m},
+    {"ghosts_per_s", &TrackerOptions::ghosts_per_s}, {"inflate_m", &TrackerOptions::inflate_m}};
+
+/// j[key] as a T; throws covnav::Error naming the key when it is missing or of another type.
+template <typename T>
+void readField(const json& j, const char* key, T* out) {
+  try {
+    *out = j.at(key).get<T>();
+  } catch (const json::exception& e) {
+    throw Error(std::string("run options: field '") + key + "': " + e.what());
+  }
+}
+
+}  // namespace
+
+std::string evaluationOptionsToJson(const EvaluationOptions& o) {
+  json tracker = nullptr;
+  if (o.tracker) {
+    tracker = json::object();
+    for (const auto& [key, member] : kTrackerFields) tracker[key] = (*o.tracker).*member;
+  }
+  const planner::PlannerOptions& p = o.planner;
+  const json j = {{"scenario_files", o.scenario_files},
+                  {"predictors", o.predictors},
+                  {"risk_models", o.risk_models},
+                  {"deltas", o.deltas},
+                  {"risk_budgets", o.risk_budgets},
+                  {"controllers", o.controllers},
+                  {"risk_temporal", o.risk_temporal},
+                  {"episodes", o.episodes},
+                  {"shard_index", o.shard_index},
+                  {"shard_count", o.shard_count},
+                  {"data_root", o.data_root},
+                  {"models_dir", o.models_dir},
+                  {"out_dir", o.out_dir},
+                  {"motion", pedestrianMotionName(o.motion)},
+                  {"tracker", tracker},
+                  {"planner",
+                   {{"iterations", p.iterations},
+                    {"deadline_ms", p.deadline_ms},
+                    {"cpu_time_budget", p.cpu_time_budget},
+                    {"refine", p.refine},
+                    {"refine_iterations", p.refine_iterations}}},
+                  {"seed", o.seed},
+                  {"replays", o.replays}};
+  return j.dump();
+}
+
+EvaluationOptions evaluationOptionsFromJson(const std::string& text) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw Error(std::string("run options: not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw Error("run options: not a JSON object");
+  EvaluationOptions o;
+  readField(j, "scenario_files", &o.scenario_files);
+  readField(j, "predictors", &o.predictors);
+  readField(j, "risk_models", &o.risk_models);
+  readField(j, "deltas", &o.deltas);
+  readField(j, "risk_budgets", &o.risk_budgets);
+  readField(j, "controllers", &o.controllers);
+  readField(j, "risk_temporal", &o.risk_temporal);
+  readField(j, "episodes", &o.episodes);
+  readField(j, "shard_index", &o.shard_index);
+  readField(j, "shard_count", &o.shard_count);
+  readField(j, "data_root", &o.data_root);
+  readField(j, "models_dir", &o.models_dir);
+  readField(j, "out_dir", &o.out_dir);
+  std::string motion;
+  readField(j, "motion", &motion);
+  o.motion = parsePedestrianMotion(motion);
+  if (!j.contains("tracker")) throw Error("run options: field 'tracker' is missing");
+  if (!j["tracker"].is_null()) {
+    TrackerOptions t;
+    for (const auto& [key, member] : kTrackerFields) readField(j["tracker"], key, &(t.*member));
+    o.tracker = t;
+  }
+  if (!j.contains("planner")) throw Error("run options: field 'planner' is missing");
+  const json& p = j["planner"];
+  readField(p, "iterations", &o.planner.iterations);
+  readField(p, "deadline_ms", &o.planner.deadline_ms);
+  readField(p, "cpu_time_budget", &o.planner.cpu_time_budget);
+  readField(p, "refine", &o.planner.refine);
+  readField(p, "refine_iterations", &o.planner.refine_iterations);
+  readField(j, "seed", &o.seed);
+  readField(j, "replays", &o.replays);
+  return o;
+}
+
 std::string runManifestJson(const EvaluationOptions& o) {
   json j = json::object();
   j["covnav_run_manifest"] = 1;
   j["build"] = buildIdentity();
-  j["iterations"] = o.iterations;
-  j["cpu_deadline_ms"] = o.iterations == 0 ? json(o.cpu_deadline_ms) : json(nullptr);
-  j["refine"] = o.refine;
-  j["refine_iterations"] = o.refine && o.iterations > 0 ? json(o.refine_iterations) : json(nullptr);
+  const planner::PlannerOptions& p = o.planner;
+  j["iterations"] = p.iterations;
+  j["cpu_deadline_ms"] = p.iterations == 0 ? json(p.deadline_ms) : json(nullptr);
+  j["refine"] = p.refine;
+  j["refine_iterations"] = p.refine && p.iterations > 0 ? json(p.refine_iterations) : json(nullptr);
   j["seed"] = o.seed;
   j["models_dir"] = canonicalOrEmpty(o.models_dir);
   j["data_root"] = canonicalOrEmpty(o.data_root);
@@ -200,6 +297,22 @@ void checkRunManifest(const EvaluationOptions& o) {
                 "; resume with the folder's settings, or write to another folder");
 }
 
+planner::PlannerOptions evaluationPlannerDefaults() {
+  planner::PlannerOptions p;
+  p.iterations = 600;
+  p.refine_iterations = 10;
+  p.cpu_time_budget = true;  // latencies (and a deadline) in thread CPU time
+  return p;
+}
+
+void applyEvaluationBudget(const planner::PlannerOptions& budget, planner::PlannerOptions* plan) {
+  plan->iterations = budget.iterations;
+  plan->deadline_ms = budget.deadline_ms;
+  plan->cpu_time_budget = budget.cpu_time_budget;
+  plan->refine = budget.refine;
+  plan->refine_iterations = budget.refine_iterations;
+}
+
 std::string EvaluationOptions::validate() const {
   std::ostringstream os;
   if (scenario_files.empty()) {
@@ -217,23 +330,22 @@ std::string EvaluationOptions::validate() const {
     os << "the oracle sees the future, not a tracker's output: run it without --tracker-*";
   } else if (deltas.empty() && risk_budgets.empty()) {
     os << "no delta or risk budget given";
-  } else if (iterations == 0 && !(cpu_deadline_ms > 0.0 && cpu_deadline_ms <= 60000.0)) {
-    os << "with no iteration budget the CPU deadline must be in (0, 60000] ms";
-  } else if (refine_iterations < 1 || refine_iterations > 10000) {
-    os << "refine iterations must be in [1, 10000], got " << refine_iterations;
-  } else if (iterations > 100000000) {
-    os << "the iteration budget must be at most 100000000";
+  } else if (const std::string budget = planner.validate(); !budget.empty()) {
+    os << budget;
   } else if (out_dir.empty()) {
     os << "no output folder given";
   } else if (!risk_temporal.empty() && risk_temporal != "any" && risk_temporal != "shared-draw") {
     os << "unknown temporal risk model '" << risk_temporal.substr(0, 40)
        << "' (known: any, shared-draw)";
   } else {
-    for (double d : deltas)
-      if (!(d > 0.0 && d < 1.0)) {
-        os << "delta must be in (0, 1), got " << d;
+    for (double d : deltas) {  // each delta of the sweep under the planner's rule
+      planner::PlannerOptions p = planner;
+      p.delta = d;
+      if (const std::string problem = p.validate(); !problem.empty()) {
+        os << problem;
         break;
       }
+    }
     for (double d : risk_budgets)
       if (!(d > 0.0 && d < 1.0)) {
         os << "a risk budget per drive must be in (0, 1), got " << d;
@@ -332,11 +444,7 @@ ClosedLoopOptions taskLoopOptions(const EvaluationOptions& o, const Scenario& s,
   lo.planner.risk.parseModel(t.risk_model);
   if (!o.risk_temporal.empty()) lo.planner.risk.parseTemporal(o.risk_temporal);
   if (!t.per_drive && std::isfinite(t.delta)) lo.planner.delta = t.delta;
-  lo.planner.iterations = o.iterations;
-  lo.planner.deadline_ms = o.cpu_deadline_ms;
-  lo.planner.cpu_time_budget = true;  // latencies (and a deadline) in thread CPU time
-  lo.planner.refine = o.refine;
-  lo.planner.refine_iterations = o.refine_iterations;
+  applyEvaluationBudget(o.planner, &lo.planner);
   return lo;
 }
 

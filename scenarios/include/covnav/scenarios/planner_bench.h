@@ -11,14 +11,13 @@ namespace covnav::scenarios {
 struct PlannerBenchOptions {
   std::vector<int> pedestrians = {0, 5, 10, 20, 30, 50};
   std::vector<std::string> planners = planner::RiskAwarePlanner::algorithms();  ///< all
-  int runs = 10;                 ///< seeded scenes per pedestrian count
-  double deadline_ms = 50.0;     ///< the deadline under test
+  int runs = 10;  ///< seeded scenes per pedestrian count
+  /// Every plan's options (the planner's defaults): delta, the deadline under test deadline_ms
+  /// (iterations 0), on the planning thread's CPU clock with cpu_time_budget (a shared machine)
+  /// instead of the wall clock, and how one agent's risk adds up over time (risk.temporal). Each
+  /// case sets algorithm and refine; the reference runs deadline_ms = reference_ms.
+  planner::PlannerOptions planner;
   double reference_ms = 2000.0;  ///< the long run each scene is solved with for comparison
-  double delta = 0.05;
-  /// Deadlines on the planning thread's CPU clock instead of the wall clock (a shared machine).
-  bool cpu_time = false;
-  /// How one agent's risk adds up over time: "shared-draw" or "any" (planner::TemporalModel).
-  std::string temporal = "shared-draw";  ///< the planner's default (docs/planner.md)
   /// Non-empty: also run OMPL's own benchmark (planner::writeOmplBenchmarkLog, the search alone,
   /// runs x planners at the deadline) on each density's first scene and write
   /// DIR/ompl_<N>_pedestrians.log for ompl_benchmark_statistics. The folder must exist.
@@ -66,19 +65,22 @@ std::string plannerBenchJson(const PlannerBenchReport& report);
 
 namespace covnav::scenarios {
 
+/// The planner options of `covnav bench risk-bound`: 3000 iterations per plan (deterministic),
+/// delta 0.2, risk weight 1 and Boole's `any` over time. A large delta and a small risk weight
+/// make the planner spend its risk budget, so the plans carry probabilities that a Monte Carlo
+/// estimate resolves (a plan that keeps its risk at 1e-4 says nothing about the bound's
+/// looseness with 1e4 samples).
+planner::PlannerOptions riskTightnessPlannerDefaults();
+
 /// Configuration of runRiskTightness() (`covnav bench risk-bound`).
 struct RiskTightnessOptions {
   std::vector<int> pedestrians = {5, 10, 20};
-  int scenes = 10;                ///< seeded scenes per count
-  int samples = 20000;            ///< Monte Carlo crowds per plan and correlation model
-  std::size_t iterations = 3000;  ///< planner budget per plan (deterministic)
-  /// A large delta and a small risk weight make the planner spend its risk budget, so the plans
-  /// carry probabilities that a Monte Carlo estimate resolves (a plan that keeps its risk at
-  /// 1e-4 says nothing about the bound's looseness with 1e4 samples).
-  double delta = 0.2;
-  double risk_weight = 1.0;
-  /// How one agent's risk adds up over time: "shared-draw" or "any" (planner::TemporalModel).
-  std::string temporal = "any";
+  int scenes = 10;      ///< seeded scenes per count
+  int samples = 20000;  ///< Monte Carlo crowds per plan and correlation model
+  /// Every plan's options: riskTightnessPlannerDefaults(); its iterations (an iteration budget,
+  /// deterministic), delta, risk_weight and risk.temporal are the benchmark's flags.
+  planner::PlannerOptions planner = riskTightnessPlannerDefaults();
+  /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "covnav/planner/plan_types.h"
+#include "covnav/scenarios/closed_loop/evaluation.h"
 #include "covnav/scenarios/closed_loop/results.h"
 #include "covnav/scenarios/closed_loop/runner.h"
 
@@ -26,10 +28,10 @@ struct DemoOptions {
   std::string predictor = "recommended";  ///< a loop predictor (loopPredictorNames())
   std::size_t first_episode = 0;          ///< the episodes run: first_episode .. + episodes - 1
   std::size_t episodes = 3;
-  double delta = 0.05;  ///< every plan's bound on P(any collision over its horizon)
-  /// Planner iterations per cycle (an iteration budget: the same result on any machine).
-  std::size_t iterations = 600;
-  int refine_iterations = 10;
+  /// Every plan's options over the scenario's (as EvaluationOptions::planner: the budget; an
+  /// iteration budget, the same result on any machine), and planner.delta, every plan's bound on
+  /// P(any collision over its horizon).
+  planner::PlannerOptions planner = evaluationPlannerDefaults();
   std::uint32_t seed = 1;
   std::string out_dir = "out/demo";
   /// Empty when usable, else what is wrong.

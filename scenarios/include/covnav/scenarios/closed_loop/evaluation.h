@@ -7,10 +7,20 @@
 #include <string>
 #include <vector>
 
+#include "covnav/planner/plan_types.h"
 #include "covnav/scenarios/closed_loop/runner.h"
 #include "covnav/scenarios/scenario.h"
 
 namespace covnav::scenarios {
+
+/// The planner budget of `covnav run` and `covnav demo` (EvaluationOptions::planner): 600 planner
+/// iterations per plan (deterministic), 10 Ceres iterations of the refinement, timings in thread
+/// CPU time; the other fields are planner::PlannerOptions' own defaults.
+planner::PlannerOptions evaluationPlannerDefaults();
+
+/// The fields of a run's planner budget (EvaluationOptions::planner) set on one plan's options:
+/// iterations, deadline_ms, cpu_time_budget, refine and refine_iterations.
+void applyEvaluationBudget(const planner::PlannerOptions& budget, planner::PlannerOptions* plan);
 
 /// Configuration of runEvaluation() (`covnav run`): which scenarios, predictors, risk models and
 /// deltas, how many episodes, which shard.
@@ -42,15 +52,12 @@ struct EvaluationOptions {
   PedestrianMotion motion = PedestrianMotion::kReplay;
   /// Given: the people tracker of every episode, instead of each scenario's own `tracker`.
   std::optional<TrackerOptions> tracker;
-  /// Planner budget of every plan: an iteration budget (deterministic, the default) or, when
-  /// iterations is 0, cpu_deadline_ms of the planning thread's CPU time. Latencies are thread
-  /// CPU time either way.
-  std::size_t iterations = 600;
-  double cpu_deadline_ms = 50.0;
-  bool refine = true;
-  /// Ceres iterations of the refinement in iteration-budget mode (the deadline mode sizes them
-  /// to the time left).
-  int refine_iterations = 10;
+  /// The planner budget of every plan (evaluationPlannerDefaults()): its iterations (> 0, an
+  /// iteration budget, deterministic) or, when iterations is 0, deadline_ms of the planning
+  /// thread's CPU time, and refine, refine_iterations and cpu_time_budget replace each scenario's
+  /// own (applyEvaluationBudget()). The rest of every plan's options is the scenario file's, with
+  /// the task's risk model and delta (the sweep above) and risk_temporal.
+  planner::PlannerOptions planner = evaluationPlannerDefaults();
   std::uint32_t seed = 1;
   /// HTML replays: the first episode of each (scenario, predictor, risk model, delta) this shard
   /// runs, and every collision. 0 disables them.
@@ -93,6 +100,14 @@ class ShardLock final {
 /// budget and refinement, the seed, the models and data folders), as JSON: what must match for
 /// two runs' episodes to be merged or resumed.
 std::string runManifestJson(const EvaluationOptions& options);
+
+/// The options as one JSON object (every field; the planner's those of its budget,
+/// applyEvaluationBudget()), for the processes of a run with several jobs
+/// (runShard()); evaluationOptionsFromJson() reads it back to the same options.
+std::string evaluationOptionsToJson(const EvaluationOptions& options);
+/// The options evaluationOptionsToJson() wrote. Throws covnav::Error on malformed JSON or a
+/// missing or mistyped field, naming it.
+EvaluationOptions evaluationOptionsFromJson(const std::string& text);
 
 /// The first run into a results folder writes OUT/run_manifest.json (runManifestJson()); every
 /// later one (a resume, another shard) must match it: otherwise throws covnav::Error naming each
