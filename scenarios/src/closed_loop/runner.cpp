@@ -199,21 +199,179 @@ ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, ClosedLoopOptions options)
 
 ClosedLoopRunner::~ClosedLoopRunner() = default;
 
-EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
-  if (index >= scenario_.episodes.size())
-    throw Error("scenario " + scenario_.path + " has " + std::to_string(scenario_.episodes.size()) +
-                " episodes; episode " + std::to_string(index) + " does not exist");
-  const Episode& e = scenario_.episodes[index];
-  const planner::RobotOptions& robot = options_.planner.robot;
-  const std::uint64_t seed = episodeSeed(options_.seed, scenario_.name, index);
-  planner::restartRandomSeed(static_cast<std::uint32_t>(seed >> 33) | 1u);
-  std::mt19937_64 rng(seed);
+namespace {
 
-  EpisodeResult r;
+/// One control step of the robot: its path (the RK4 sub-steps, linear between them), the states
+/// at that path's knots and the state at the step's end.
+struct StepMotion {
+  detail::RobotMotion rm;
+  std::vector<planner::RobotState> knots;  ///< the states at rm's knots
+  planner::RobotState next;
+};
+
+StepMotion propagateStep(const planner::RobotOptions& robot, const planner::RobotState& s,
+                         const planner::RobotControl& u, double dt, double integration_step_s) {
+  StepMotion m;
+  std::vector<planner::RobotState> samples;
+  m.next = planner::propagate(robot, s, u, dt, integration_step_s, &samples);
+  m.rm.t_s.push_back(s.t_s);
+  m.rm.p_m.push_back(s.position());
+  m.knots = {s};
+  for (const auto& q : samples) {
+    if (q.t_s <= m.rm.t_s.back() + 1e-12) continue;
+    m.rm.t_s.push_back(q.t_s);
+    m.rm.p_m.push_back(q.position());
+    m.knots.push_back(q);
+  }
+  m.rm.v_start_mps = {s.vx_mps, s.vy_mps};
+  return m;
+}
+
+/// The first instant of contact (not the deepest) of a robot path and a pedestrian path whose
+/// closest approach, at ca_t_s, is below contact_m: bisection on the segments from t0_s.
+double firstContact(const std::vector<double>& robot_t, const std::vector<Eigen::Vector2d>& robot_p,
+                    const detail::PedestrianPath& p, double t0_s, double ca_t_s, double contact_m) {
+  double lo_t = p.t_s.front() > t0_s ? p.t_s.front() : t0_s;
+  double hi_t = ca_t_s;
+  auto gap = [&](double tq) {
+    return (positionAt(robot_t, robot_p, tq) - positionAt(p.t_s, p.p_m, tq)).norm();
+  };
+  if (gap(lo_t) < contact_m) return lo_t;
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (lo_t + hi_t);
+    (gap(mid) < contact_m ? hi_t : lo_t) = mid;
+  }
+  return hi_t;
+}
+
+/// The robot's state at t_stop inside a step (linear between the RK4 sub-steps, as the contact
+/// check sees it).
+planner::RobotState stateInsideStep(const StepMotion& m, double t_stop) {
+  const auto& rm = m.rm;
+  std::size_t j = 1;
+  while (j + 1 < rm.t_s.size() && rm.t_s[j] < t_stop) ++j;
+  const planner::RobotState& q0 = m.knots[j - 1];
+  const planner::RobotState& q1 = m.knots[std::min(j, m.knots.size() - 1)];
+  const double span = q1.t_s - q0.t_s;
+  const double a = span > 0.0 ? std::clamp((t_stop - q0.t_s) / span, 0.0, 1.0) : 0.0;
+  planner::RobotState at_end = q0;
+  const Eigen::Vector2d p_end = positionAt(rm.t_s, rm.p_m, t_stop);
+  at_end.x_m = p_end.x();
+  at_end.y_m = p_end.y();
+  at_end.v_mps = q0.v_mps + a * (q1.v_mps - q0.v_mps);
+  at_end.vx_mps = q0.vx_mps + a * (q1.vx_mps - q0.vx_mps);
+  at_end.vy_mps = q0.vy_mps + a * (q1.vy_mps - q0.vy_mps);
+  at_end.theta_rad = q0.theta_rad + a * std::remainder(q1.theta_rad - q0.theta_rad, 2 * M_PI);
+  at_end.t_s = t_stop;
+  return at_end;
+}
+
+/// The earliest events of one control step: the goal reached, a static contact, the map left,
+/// a pedestrian's first contact (infinity: none), and where the step stops.
+struct StepEvents {
+  double t_goal = std::numeric_limits<double>::infinity();
+  double t_static = std::numeric_limits<double>::infinity();
+  double t_left = std::numeric_limits<double>::infinity();
+  double t_hit = std::numeric_limits<double>::infinity();
+  int hit_agent = -1;
+  double t_stop = 0.0;  ///< the first event, else the step's end
+};
+
+/// One closed-loop episode (ClosedLoopRunner::run), driven cycle by cycle: each cycle observes,
+/// predicts and plans (NavigationLoop), then executes its plan control step by control step
+/// with the checks of the runner's contract.
+class EpisodeDrive final {
+ public:
+  EpisodeDrive(const Scenario& scenario, const ClosedLoopOptions& options, const core::Scene& crowd,
+               const planner::PlanningWorld& world, prediction::Predictor* predictor,
+               std::size_t index);
+  EpisodeResult drive();
+
+ private:
+  void startResult();
+  NavigationLoopOptions loopOptions();
+  void makeLoop(prediction::Predictor* predictor, const NavigationLoopOptions& lo);
+  void prepareCrowd();
+  bool cycleOnce();
+  CycleRecord cycleRecord(const NavigationCycle& c, double t);
+  void traceCycle(const NavigationCycle& c, const CycleRecord& rec, double t);
+  void step(const NavigationCycle& c, const planner::CrowdRisk* crowd_risk, double plan_end,
+            double cycle_end, CycleRecord& rec, double& unplanned_bound);
+  void traceFirstFrame(const std::vector<detail::PedestrianPath>& peds, double tc);
+  StepEvents stepEvents(const detail::RobotMotion& rm,
+                        const std::vector<detail::PedestrianPath>& peds, double tc, double dt);
+  void stepRisk(const detail::RobotMotion& rm, const planner::CrowdRisk* crowd_risk, double tc,
+                double t_stop, double plan_end, CycleRecord& rec, double& unplanned_bound) const;
+  void endAtEvent(const StepMotion& m, const StepEvents& ev);
+  void finish();
+  void record(const planner::RobotState& st, const std::vector<detail::PedestrianPath>& peds,
+              double t);
+  Eigen::Vector2d robotAt(double tq) const;
+
+  const Scenario& scenario_;
+  const ClosedLoopOptions& options_;
+  const core::Scene& crowd_;
+  const planner::PlanningWorld& world_;
+  const std::size_t index_;
+  const Episode& e_;
+  const planner::RobotOptions& robot_;
+  const std::uint64_t seed_;
+  std::mt19937_64 rng_;
+  EpisodeResult r_;
+  std::optional<detail::TrackerModel> tracker_;
+  std::unique_ptr<NavigationLoop> loop_;
+  core::Scene replaced_crowd_;
+  std::unique_ptr<detail::CrowdMotion> motion_;
+  NavigationLoop::FutureLookup future_;
+  double keep_s_ = 0.0;  ///< history the tracker keeps
+  planner::RobotState s_;
+  planner::PlanGoal goal_;
+  double t_end_ = 0.0;
+  double contact_m_ = 0.0;
+  planner::CrowdRiskOptions risk_options_;
+  std::vector<Eigen::Vector2d> velocities_;
+  double union_bound_ = 0.0;
+  bool ended_ = false;
+  /// When a cycle first observed each agent, and the robot's speed then.
+  std::map<int, std::pair<double, double>> first_seen_;
+};
+
+EpisodeDrive::EpisodeDrive(const Scenario& scenario, const ClosedLoopOptions& options,
+                           const core::Scene& crowd, const planner::PlanningWorld& world,
+                           prediction::Predictor* predictor, std::size_t index)
+    : scenario_(scenario),
+      options_(options),
+      crowd_(crowd),
+      world_(world),
+      index_(index),
+      e_(scenario.episodes[index]),
+      robot_(options.planner.robot),
+      seed_(episodeSeed(options.seed, scenario.name, index)) {
+  planner::restartRandomSeed(static_cast<std::uint32_t>(seed_ >> 33) | 1u);
+  rng_.seed(seed_);
+  startResult();
+  const NavigationLoopOptions lo = loopOptions();
+  makeLoop(predictor, lo);
+  prepareCrowd();
+  // History the tracker keeps: the predictor's window plus the largest gap it interpolates over.
+  keep_s_ = lo.prediction_dt_s * lo.history_steps + 2.5;
+  s_ = episodeStartState(scenario_, index_, e_.start_time_s);
+  goal_ = {e_.goal_m, scenario_.goal_tolerance_m};
+  t_end_ = e_.start_time_s + r_.time_limit_s;
+  contact_m_ = robot_.radius_m + options_.planner.risk.pedestrian_radius_m;
+  risk_options_ = options_.planner.risk;
+  risk_options_.robot_radius_m = robot_.radius_m;  // as the planner does
+  velocities_ = {Eigen::Vector2d(s_.vx_mps, s_.vy_mps)};
+  r_.robot.push_back(sampleOf(s_, robot_));
+}
+
+/// The episode's fields known before it runs.
+void EpisodeDrive::startResult() {
+  EpisodeResult& r = r_;
   r.scenario = scenario_.name;
   r.recorded = scenario_.crowd.kind == CrowdSource::Kind::kRecorded;
-  r.episode = index;
-  r.replaces_agent = e.replaces_agent;
+  r.episode = index_;
+  r.replaces_agent = e_.replaces_agent;
   r.predictor = options_.predictor;
   r.risk_model = recordedRiskModel(options_);
   r.oracle = isOracleLoopPredictor(options_.predictor);
@@ -226,10 +384,13 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
                   options_.predictor != kNoPredictorName && r.controller == "planner";
   if (r.has_promise && !set_model) r.delta = options_.planner.delta;
   if (r.has_promise && options_.risk_budget > 0.0) r.delta = r.risk_budget = options_.risk_budget;
-  r.start_time_s = e.start_time_s;
-  r.straight_line_m = (e.goal_m - e.start_m).norm();
-  r.time_limit_s = options_.time_limit_factor * r.straight_line_m / robot.max_speed_mps;
+  r.start_time_s = e_.start_time_s;
+  r.straight_line_m = (e_.goal_m - e_.start_m).norm();
+  r.time_limit_s = options_.time_limit_factor * r.straight_line_m / robot_.max_speed_mps;
+}
 
+/// The loop's options; makes the tracker (which holds tracks longer).
+NavigationLoopOptions EpisodeDrive::loopOptions() {
   NavigationLoopOptions lo;
   lo.planner = options_.planner;
   lo.period_s = options_.replan_period_s;
@@ -241,358 +402,364 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   lo.presence_s = std::max(lo.prediction_dt_s, crowd_.dt_s) + 1e-6;
   // Through a tracker: its newest detection is its latency older, and a track is held through
   // two missed detections.
-  std::optional<detail::TrackerModel> tracker;
   if (options_.tracker.active()) {
-    tracker.emplace(options_.tracker, seed ^ 0x7472616b6572ULL, crowd_.dt_s);
+    tracker_.emplace(options_.tracker, seed_ ^ 0x7472616b6572ULL, crowd_.dt_s);
     lo.presence_s +=
-        tracker->extraHistoryS() + (options_.tracker.dropout > 0.0 ? 2.0 * crowd_.dt_s : 0.0);
+        tracker_->extraHistoryS() + (options_.tracker.dropout > 0.0 ? 2.0 * crowd_.dt_s : 0.0);
   }
+  return lo;
+}
+
+void EpisodeDrive::makeLoop(prediction::Predictor* predictor, const NavigationLoopOptions& lo) {
   // An online-adaptive predictor starts every episode fresh and learns from what that episode
   // reveals (so an episode's result does not depend on the episodes run before it).
-  auto* online = dynamic_cast<prediction::OnlinePredictor*>(predictor_.get());
+  auto* online = dynamic_cast<prediction::OnlinePredictor*>(predictor);
   if (online != nullptr) online->reset();
-  std::unique_ptr<NavigationLoop> loop_ptr =
-      online != nullptr ? std::make_unique<NavigationLoop>(*world_, online, lo)
-                        : std::make_unique<NavigationLoop>(*world_, predictor_.get(), lo);
-  NavigationLoop& loop = *loop_ptr;
+  loop_ = online != nullptr ? std::make_unique<NavigationLoop>(world_, online, lo)
+                            : std::make_unique<NavigationLoop>(world_, predictor, lo);
+}
+
+/// The episode's crowd (without a replaced pedestrian), what the robot knew of the place before
+/// the drive, and the crowd's motion.
+void EpisodeDrive::prepareCrowd() {
   // The replace-a-pedestrian protocol: the replaced pedestrian leaves the crowd.
-  core::Scene replaced_crowd;
-  if (e.replaces_agent >= 0) {
-    replaced_crowd = crowd_;
-    auto& agents = replaced_crowd.agents;
+  if (e_.replaces_agent >= 0) {
+    replaced_crowd_ = crowd_;
+    auto& agents = replaced_crowd_.agents;
     const auto it = std::find_if(agents.begin(), agents.end(), [&](const core::AgentTrack& a) {
-      return a.id == e.replaces_agent;
+      return a.id == e_.replaces_agent;
     });
     if (it == agents.end())
-      throw Error("scenario " + scenario_.path + ", episode " + std::to_string(index) +
-                  ": the replaced pedestrian " + std::to_string(e.replaces_agent) +
+      throw Error("scenario " + scenario_.path + ", episode " + std::to_string(index_) +
+                  ": the replaced pedestrian " + std::to_string(e_.replaces_agent) +
                   " is not in the crowd");
     agents.erase(it);
   }
-  const core::Scene& episode_crowd = e.replaces_agent >= 0 ? replaced_crowd : crowd_;
+  const core::Scene& episode_crowd = e_.replaces_agent >= 0 ? replaced_crowd_ : crowd_;
   // What the robot knew of the place before the drive: where the tracks that began before it
   // began (the recording's past only), over the time since the recording's first sample.
-  {
-    std::vector<Eigen::Vector2d> births;
-    double first_s = e.start_time_s;
-    for (const auto& a : episode_crowd.agents) {
-      if (a.t_s.empty() || a.t_s.front() >= e.start_time_s) continue;
-      births.push_back(a.p_world.front());
-      first_s = std::min(first_s, a.t_s.front());
-    }
-    loop.rememberAppearances(births, e.start_time_s - first_s);
+  std::vector<Eigen::Vector2d> births;
+  double first_s = e_.start_time_s;
+  for (const auto& a : episode_crowd.agents) {
+    if (a.t_s.empty() || a.t_s.front() >= e_.start_time_s) continue;
+    births.push_back(a.p_world.front());
+    first_s = std::min(first_s, a.t_s.front());
   }
-  auto motion =
-      detail::makeCrowdMotion(options_.motion, episode_crowd, e.start_time_s, scenario_.obstacles);
-  const NavigationLoop::FutureLookup future = [&motion](int id, double t) {
-    return motion->futureOf(id, t);
-  };
-  // History the tracker keeps: the predictor's window plus the largest gap it interpolates over.
-  const double keep_s = lo.prediction_dt_s * lo.history_steps + 2.5;
+  loop_->rememberAppearances(births, e_.start_time_s - first_s);
+  motion_ =
+      detail::makeCrowdMotion(options_.motion, episode_crowd, e_.start_time_s, scenario_.obstacles);
+  detail::CrowdMotion* motion = motion_.get();
+  future_ = [motion](int id, double t) { return motion->futureOf(id, t); };
+}
 
-  planner::RobotState s = episodeStartState(scenario_, index, e.start_time_s);
-  const planner::PlanGoal goal{e.goal_m, scenario_.goal_tolerance_m};
-  const double t_end = e.start_time_s + r.time_limit_s;
-  const double contact_m = robot.radius_m + options_.planner.risk.pedestrian_radius_m;
-  planner::CrowdRiskOptions risk_options = options_.planner.risk;
-  risk_options.robot_radius_m = robot.radius_m;  // as the planner does
+EpisodeResult EpisodeDrive::drive() {
+  while (!ended_)
+    if (!cycleOnce()) break;
+  finish();
+  return std::move(r_);
+}
 
-  std::vector<Eigen::Vector2d> velocities = {Eigen::Vector2d(s.vx_mps, s.vy_mps)};
-  r.robot.push_back(sampleOf(s, robot));
-  auto record = [&](const planner::RobotState& st, const std::vector<detail::PedestrianPath>& peds,
-                    double t) {
-    if (!options_.record_trace) return;
-    EpisodeTrace::Step step;
-    step.t_s = t;
-    step.robot = st;
-    for (const auto& p : peds) {
-      if (p.t_s.back() < t - 1e-9) continue;
-      step.ids.push_back(p.id);
-      step.positions.push_back(p.p_m.back());
+/// One cycle: observe, predict, plan, then execute the plan for one period. False when the
+/// episode ended before the cycle's plan (the time limit, an error).
+bool EpisodeDrive::cycleOnce() {
+  const double t = s_.t_s;
+  if (t >= t_end_ - 1e-9) {
+    r_.status = EpisodeStatus::kTimeout;
+    r_.message = "the goal was not reached within the time limit";
+    return false;
+  }
+  NavigationCycle c;
+  try {
+    const detail::TrackerModel::RobotAt robot_at = [this](double tq) { return robotAt(tq); };
+    c = tracker_ ? loop_->cycle(
+                       tracker_->observe(motion_->tracks(t, keep_s_ + tracker_->extraHistoryS()), t,
+                                         robot_at),
+                       s_, goal_, future_)
+                 : loop_->cycle(motion_->tracks(t, keep_s_), s_, goal_, future_);
+  } catch (const Error& err) {
+    r_.status = EpisodeStatus::kError;
+    r_.message = err.what();
+    return false;
+  }
+  motion_->beginCycle(t, c.predictions, risk_options_, rng_);
+  for (const auto& a : c.observation.agents)
+    first_seen_.emplace(a.id, std::make_pair(t, s_.speed()));
+  std::unique_ptr<planner::CrowdRisk> crowd_risk;
+  if (r_.has_promise && !c.predictions.empty())
+    crowd_risk = std::make_unique<planner::CrowdRisk>(c.predictions, risk_options_);
+  CycleRecord rec = cycleRecord(c, t);
+  traceCycle(c, rec, t);
+
+  // Execute the plan for one period, control step by control step. Past the plan's end (an
+  // approximate plan that stops short) the robot brakes, and that part's risk is bounded here
+  // as the planner bounds its steps (CrowdRisk::intervalRisk), so the promise covers all that
+  // was executed.
+  const double plan_end = c.plan.trajectory.size() > 1 ? c.plan.trajectory.back().t_s
+                                                       : -std::numeric_limits<double>::infinity();
+  double unplanned_bound = 0.0;
+  // The next cycle comes after the period, or sooner when the plan runs out (an approximate
+  // plan that stops short): the robot replans instead of braking blind.
+  const double cycle_end = std::min(
+      {t + options_.replan_period_s, t_end_, std::max(plan_end, t + options_.control_step_s)});
+  while (s_.t_s < cycle_end - 1e-9 && !ended_)
+    step(c, crowd_risk.get(), plan_end, cycle_end, rec, unplanned_bound);
+  // The promise of what was executed (the loop's accounting, which a risk budget spends):
+  // every plan step that began before execution stopped, and the braking past a plan's end.
+  rec.risk_bound = loop_->settle(s_.t_s, unplanned_bound);
+  // The set model: every agent's set at every grid instant the executed span was checked at.
+  if (crowd_risk) rec.risk_bound += crowd_risk->setBound(t, s_.t_s);
+  if (r_.has_promise) {
+    union_bound_ += rec.risk_bound;
+    r_.promised_risk_estimate = std::max(r_.promised_risk_estimate, rec.risk_estimate);
+  }
+  r_.cycle_log.push_back(rec);
+  return true;
+}
+
+/// The cycle's record before execution; counts the cycle.
+CycleRecord EpisodeDrive::cycleRecord(const NavigationCycle& c, double t) {
+  CycleRecord rec;
+  rec.t_s = t;
+  rec.status = planner::planStatusName(c.plan.status);
+  rec.pedestrians = static_cast<int>(c.observation.agents.size());
+  rec.prediction_ms = c.prediction_ms;
+  rec.planning_ms = c.plan.timings.total_ms;
+  rec.refine_ms = c.plan.timings.refine_ms;
+  rec.iterations = c.plan.iterations;
+  rec.plan_risk = c.plan.risk_joint;
+  rec.allocation = c.allocation;
+  if (!c.plan.trajectory.empty())
+    rec.plan_duration_s = c.plan.trajectory.back().t_s - c.plan.trajectory.front().t_s;
+  ++r_.cycles;
+  r_.revealed_predictions = static_cast<int>(loop_->revealedPredictions());
+  if (braking(c.plan.status)) ++r_.fallback_cycles;
+  return rec;
+}
+
+void EpisodeDrive::traceCycle(const NavigationCycle& c, const CycleRecord& rec, double t) {
+  if (!options_.record_trace) return;
+  EpisodeTrace::Cycle tc;
+  tc.t_s = t;
+  tc.status = rec.status;
+  tc.risk_joint = c.plan.risk_joint;
+  for (const auto& st : c.plan.trajectory) tc.plan.push_back(st.position());
+  tc.predictions = c.predictions;
+  r_.trace.cycles.push_back(std::move(tc));
+}
+
+/// One control step of the cycle's plan: the robot and the crowd move, then the step's events,
+/// distance, risk and the episode's end if one came.
+void EpisodeDrive::step(const NavigationCycle& c, const planner::CrowdRisk* crowd_risk,
+                        double plan_end, double cycle_end, CycleRecord& rec,
+                        double& unplanned_bound) {
+  const double tc = s_.t_s;
+  const double dt = std::min(options_.control_step_s, cycle_end - tc);
+  const planner::RobotControl u = loop_->controlAt(c.plan, tc, s_);
+  const StepMotion m = propagateStep(robot_, s_, u, dt, options_.planner.integration_step_s);
+  const detail::RobotMotion& rm = m.rm;
+  const auto peds = motion_->advance(tc, tc + dt, rm);
+  if (options_.record_trace && r_.trace.steps.empty()) traceFirstFrame(peds, tc);
+  const StepEvents ev = stepEvents(rm, peds, tc, dt);
+  // Driven distance up to the end of the step (or the event).
+  for (std::size_t i = 1; i < rm.t_s.size(); ++i) {
+    if (rm.t_s[i - 1] >= ev.t_stop) break;
+    const double b = std::min(rm.t_s[i], ev.t_stop);
+    r_.path_length_m += (positionAt(rm.t_s, rm.p_m, b) - rm.p_m[i - 1]).norm();
+  }
+  stepRisk(rm, crowd_risk, tc, ev.t_stop, plan_end, rec, unplanned_bound);
+  endAtEvent(m, ev);
+  if (ended_ && ev.t_stop < tc + dt - 1e-12) {
+    // The episode ended inside the step: the robot's state at that instant.
+    r_.robot.push_back(sampleOf(stateInsideStep(m, ev.t_stop), robot_));
+  } else {
+    r_.robot.push_back(sampleOf(m.next, robot_));
+  }
+  s_ = m.next;
+  velocities_.emplace_back(s_.vx_mps, s_.vy_mps);
+  record(s_, peds, s_.t_s);
+  if (ended_) {
+    s_.t_s = ev.t_stop;
+    s_.x_m = r_.robot.back().x_m;
+    s_.y_m = r_.robot.back().y_m;
+  }
+}
+
+/// The replay's first frame: everyone where the first step starts.
+void EpisodeDrive::traceFirstFrame(const std::vector<detail::PedestrianPath>& peds, double tc) {
+  EpisodeTrace::Step step;
+  step.t_s = tc;
+  step.robot = s_;
+  for (const auto& p : peds) {
+    if (p.t_s.front() > tc + 1e-9) continue;
+    step.ids.push_back(p.id);
+    step.positions.push_back(p.p_m.front());
+  }
+  r_.trace.steps.push_back(std::move(step));
+}
+
+/// Goal, static obstacles and pedestrians over the step, the earliest event first; updates the
+/// clearance.
+StepEvents EpisodeDrive::stepEvents(const detail::RobotMotion& rm,
+                                    const std::vector<detail::PedestrianPath>& peds, double tc,
+                                    double dt) {
+  StepEvents ev;
+  for (std::size_t i = 0; i < rm.t_s.size(); ++i) {
+    if (!std::isfinite(ev.t_goal) && (rm.p_m[i] - goal_.position_m).norm() <= goal_.tolerance_m)
+      ev.t_goal = rm.t_s[i];
+    if (!std::isfinite(ev.t_static) && world_.world().inCollision(rm.p_m[i], robot_.radius_m))
+      ev.t_static = rm.t_s[i];
+    if (!std::isfinite(ev.t_left) && !world_.inBounds(rm.p_m[i])) ev.t_left = rm.t_s[i];
+  }
+  // Pedestrians are compared only up to the step's first other event (the goal reached, a
+  // static contact, the map left): the episode ends there, and what the robot would have met
+  // after it is neither a contact nor a clearance of this episode.
+  const double t_event = std::min({ev.t_goal, ev.t_static, ev.t_left});
+  std::vector<double> robot_t = rm.t_s;
+  std::vector<Eigen::Vector2d> robot_p = rm.p_m;
+  cutAt(t_event, &robot_t, &robot_p);
+  for (const auto& path : peds) {
+    detail::PedestrianPath p = path;
+    cutAt(t_event, &p.t_s, &p.p_m);
+    if (p.t_s.empty() || robot_t.empty()) continue;
+    const ClosestApproach ca = closestApproach(robot_t, robot_p, p.t_s, p.p_m);
+    if (!std::isfinite(ca.distance_m)) continue;
+    r_.min_clearance_m = std::min(r_.min_clearance_m, ca.distance_m - contact_m_);
+    if (ca.distance_m < contact_m_) {
+      const double hit = firstContact(robot_t, robot_p, p, rm.t_s.front(), ca.t_s, contact_m_);
+      if (hit < ev.t_hit) {
+        ev.t_hit = hit;
+        ev.hit_agent = p.id;
+      }
     }
-    r.trace.steps.push_back(std::move(step));
-  };
+  }
+  ev.t_stop = std::min({ev.t_goal, ev.t_static, ev.t_hit, ev.t_left, tc + dt});
+  return ev;
+}
 
-  // Where the robot was at a time (the tracker's range), linear between its recorded samples.
-  const detail::TrackerModel::RobotAt robot_at = [&r](double tq) {
-    const auto& q = r.robot;
-    if (tq <= q.front().t_s) return Eigen::Vector2d(q.front().x_m, q.front().y_m);
+/// The step's risk: the bound of braking past the plan's end, the largest instant estimate.
+void EpisodeDrive::stepRisk(const detail::RobotMotion& rm, const planner::CrowdRisk* crowd_risk,
+                            double tc, double t_stop, double plan_end, CycleRecord& rec,
+                            double& unplanned_bound) const {
+  if (crowd_risk == nullptr) return;
+  if (tc >= plan_end - 1e-9) {
+    const double t_mid = 0.5 * (tc + t_stop);
+    const Eigen::Vector2d p_mid = positionAt(rm.t_s, rm.p_m, t_mid);
+    double travel = 0.0;
+    for (std::size_t i = 0; i < rm.t_s.size() && rm.t_s[i] <= t_stop + 1e-12; ++i)
+      travel = std::max(travel, (rm.p_m[i] - p_mid).norm());
+    travel = std::max(travel, (positionAt(rm.t_s, rm.p_m, t_stop) - p_mid).norm());
+    unplanned_bound += crowd_risk->intervalRisk(tc, t_stop, p_mid, travel);
+  }
+  for (std::size_t i = 0; i < rm.t_s.size(); ++i) {
+    if (rm.t_s[i] > t_stop + 1e-12) break;
+    rec.risk_estimate = std::max(rec.risk_estimate, crowd_risk->instantRisk(rm.t_s[i], rm.p_m[i]));
+  }
+}
+
+/// Ends the episode at the step's first event, if one came: a pedestrian contact, a static one,
+/// the map left, the goal.
+void EpisodeDrive::endAtEvent(const StepMotion& m, const StepEvents& ev) {
+  const auto& rm = m.rm;
+  EpisodeResult& r = r_;
+  if (std::isfinite(ev.t_hit) && ev.t_hit <= std::min(ev.t_goal, ev.t_static)) {
+    const double t_hit = ev.t_hit;
+    r.status = EpisodeStatus::kCollision;
+    r.collision = true;
+    r.collision_agent = ev.hit_agent;
+    r.collision_time_s = t_hit;
+    // The robot's speed when the contact began (linear between sub-steps).
     std::size_t j = 1;
-    while (j + 1 < q.size() && q[j].t_s < tq) ++j;
-    if (j >= q.size()) return Eigen::Vector2d(q.back().x_m, q.back().y_m);
-    const double span = q[j].t_s - q[j - 1].t_s;
-    const double a = span > 0.0 ? std::clamp((tq - q[j - 1].t_s) / span, 0.0, 1.0) : 1.0;
-    return Eigen::Vector2d(q[j - 1].x_m + a * (q[j].x_m - q[j - 1].x_m),
-                           q[j - 1].y_m + a * (q[j].y_m - q[j - 1].y_m));
-  };
-  double union_bound = 0.0;
-  bool ended = false;
-  // When a cycle first observed each agent, and the robot's speed then.
-  std::map<int, std::pair<double, double>> first_seen;
-  while (!ended) {
-    const double t = s.t_s;
-    if (t >= t_end - 1e-9) {
-      r.status = EpisodeStatus::kTimeout;
-      r.message = "the goal was not reached within the time limit";
-      break;
-    }
-    NavigationCycle c;
-    try {
-      c = tracker
-              ? loop.cycle(tracker->observe(motion->tracks(t, keep_s + tracker->extraHistoryS()), t,
-                                            robot_at),
-                           s, goal, future)
-              : loop.cycle(motion->tracks(t, keep_s), s, goal, future);
-    } catch (const Error& err) {
-      r.status = EpisodeStatus::kError;
-      r.message = err.what();
-      break;
-    }
-    motion->beginCycle(t, c.predictions, risk_options, rng);
-    for (const auto& a : c.observation.agents)
-      first_seen.emplace(a.id, std::make_pair(t, s.speed()));
-    std::unique_ptr<planner::CrowdRisk> crowd_risk;
-    if (r.has_promise && !c.predictions.empty())
-      crowd_risk = std::make_unique<planner::CrowdRisk>(c.predictions, risk_options);
-    CycleRecord rec;
-    rec.t_s = t;
-    rec.status = planner::planStatusName(c.plan.status);
-    rec.pedestrians = static_cast<int>(c.observation.agents.size());
-    rec.prediction_ms = c.prediction_ms;
-    rec.planning_ms = c.plan.timings.total_ms;
-    rec.refine_ms = c.plan.timings.refine_ms;
-    rec.iterations = c.plan.iterations;
-    rec.plan_risk = c.plan.risk_joint;
-    rec.allocation = c.allocation;
-    if (!c.plan.trajectory.empty())
-      rec.plan_duration_s = c.plan.trajectory.back().t_s - c.plan.trajectory.front().t_s;
-    ++r.cycles;
-    r.revealed_predictions = static_cast<int>(loop.revealedPredictions());
-    if (braking(c.plan.status)) ++r.fallback_cycles;
-    if (options_.record_trace) {
-      EpisodeTrace::Cycle tc;
-      tc.t_s = t;
-      tc.status = rec.status;
-      tc.risk_joint = c.plan.risk_joint;
-      for (const auto& st : c.plan.trajectory) tc.plan.push_back(st.position());
-      tc.predictions = c.predictions;
-      r.trace.cycles.push_back(std::move(tc));
-    }
-
-    // Execute the plan for one period, control step by control step. Past the plan's end (an
-    // approximate plan that stops short) the robot brakes, and that part's risk is bounded here
-    // as the planner bounds its steps (CrowdRisk::intervalRisk), so the promise covers all that
-    // was executed.
-    const double plan_end = c.plan.trajectory.size() > 1 ? c.plan.trajectory.back().t_s
-                                                         : -std::numeric_limits<double>::infinity();
-    double unplanned_bound = 0.0;
-    // The next cycle comes after the period, or sooner when the plan runs out (an approximate
-    // plan that stops short): the robot replans instead of braking blind.
-    const double cycle_end = std::min(
-        {t + options_.replan_period_s, t_end, std::max(plan_end, t + options_.control_step_s)});
-    while (s.t_s < cycle_end - 1e-9 && !ended) {
-      const double tc = s.t_s;
-      const double dt = std::min(options_.control_step_s, cycle_end - tc);
-      const planner::RobotControl u = loop.controlAt(c.plan, tc, s);
-      std::vector<planner::RobotState> samples;
-      const planner::RobotState next =
-          planner::propagate(robot, s, u, dt, options_.planner.integration_step_s, &samples);
-      detail::RobotMotion rm;
-      rm.t_s.push_back(tc);
-      rm.p_m.push_back(s.position());
-      std::vector<planner::RobotState> knots = {s};  // the states at rm's knots
-      for (const auto& q : samples) {
-        if (q.t_s <= rm.t_s.back() + 1e-12) continue;
-        rm.t_s.push_back(q.t_s);
-        rm.p_m.push_back(q.position());
-        knots.push_back(q);
-      }
-      rm.v_start_mps = {s.vx_mps, s.vy_mps};
-      const auto peds = motion->advance(tc, tc + dt, rm);
-      if (options_.record_trace && r.trace.steps.empty()) {
-        // The first frame: everyone where the first step starts.
-        EpisodeTrace::Step step;
-        step.t_s = tc;
-        step.robot = s;
-        for (const auto& p : peds) {
-          if (p.t_s.front() > tc + 1e-9) continue;
-          step.ids.push_back(p.id);
-          step.positions.push_back(p.p_m.front());
-        }
-        r.trace.steps.push_back(std::move(step));
-      }
-
-      // Goal, static obstacles and pedestrians over the step, the earliest event first.
-      double t_goal = std::numeric_limits<double>::infinity();
-      double t_static = std::numeric_limits<double>::infinity();
-      double t_left = std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0; i < rm.t_s.size(); ++i) {
-        if (!std::isfinite(t_goal) && (rm.p_m[i] - goal.position_m).norm() <= goal.tolerance_m)
-          t_goal = rm.t_s[i];
-        if (!std::isfinite(t_static) && world_->world().inCollision(rm.p_m[i], robot.radius_m))
-          t_static = rm.t_s[i];
-        if (!std::isfinite(t_left) && !world_->inBounds(rm.p_m[i])) t_left = rm.t_s[i];
-      }
-      double t_hit = std::numeric_limits<double>::infinity();
-      int hit_agent = -1;
-      // Pedestrians are compared only up to the step's first other event (the goal reached, a
-      // static contact, the map left): the episode ends there, and what the robot would have met
-      // after it is neither a contact nor a clearance of this episode.
-      const double t_event = std::min({t_goal, t_static, t_left});
-      std::vector<double> robot_t = rm.t_s;
-      std::vector<Eigen::Vector2d> robot_p = rm.p_m;
-      cutAt(t_event, &robot_t, &robot_p);
-      for (const auto& path : peds) {
-        detail::PedestrianPath p = path;
-        cutAt(t_event, &p.t_s, &p.p_m);
-        if (p.t_s.empty() || robot_t.empty()) continue;
-        const ClosestApproach ca = closestApproach(robot_t, robot_p, p.t_s, p.p_m);
-        if (!std::isfinite(ca.distance_m)) continue;
-        r.min_clearance_m = std::min(r.min_clearance_m, ca.distance_m - contact_m);
-        if (ca.distance_m < contact_m) {
-          // The first instant of contact, not the deepest: bisect on the segments.
-          double lo_t = p.t_s.front() > rm.t_s.front() ? p.t_s.front() : rm.t_s.front();
-          double hi_t = ca.t_s;
-          auto gap = [&](double tq) {
-            return (positionAt(robot_t, robot_p, tq) - positionAt(p.t_s, p.p_m, tq)).norm();
-          };
-          if (gap(lo_t) < contact_m) {
-            hi_t = lo_t;
-          } else {
-            for (int it = 0; it < 40; ++it) {
-              const double mid = 0.5 * (lo_t + hi_t);
-              (gap(mid) < contact_m ? hi_t : lo_t) = mid;
-            }
-          }
-          if (hi_t < t_hit) {
-            t_hit = hi_t;
-            hit_agent = p.id;
-          }
-        }
-      }
-      // Driven distance up to the end of the step (or the event).
-      const double t_stop = std::min({t_goal, t_static, t_hit, t_left, tc + dt});
-      for (std::size_t i = 1; i < rm.t_s.size(); ++i) {
-        if (rm.t_s[i - 1] >= t_stop) break;
-        const double b = std::min(rm.t_s[i], t_stop);
-        r.path_length_m += (positionAt(rm.t_s, rm.p_m, b) - rm.p_m[i - 1]).norm();
-      }
-      if (crowd_risk && tc >= plan_end - 1e-9) {
-        const double t_mid = 0.5 * (tc + t_stop);
-        const Eigen::Vector2d p_mid = positionAt(rm.t_s, rm.p_m, t_mid);
-        double travel = 0.0;
-        for (std::size_t i = 0; i < rm.t_s.size() && rm.t_s[i] <= t_stop + 1e-12; ++i)
-          travel = std::max(travel, (rm.p_m[i] - p_mid).norm());
-        travel = std::max(travel, (positionAt(rm.t_s, rm.p_m, t_stop) - p_mid).norm());
-        unplanned_bound += crowd_risk->intervalRisk(tc, t_stop, p_mid, travel);
-      }
-      if (crowd_risk) {
-        for (std::size_t i = 0; i < rm.t_s.size(); ++i) {
-          if (rm.t_s[i] > t_stop + 1e-12) break;
-          rec.risk_estimate =
-              std::max(rec.risk_estimate, crowd_risk->instantRisk(rm.t_s[i], rm.p_m[i]));
-        }
-      }
-      if (std::isfinite(t_hit) && t_hit <= std::min(t_goal, t_static)) {
-        r.status = EpisodeStatus::kCollision;
-        r.collision = true;
-        r.collision_agent = hit_agent;
-        r.collision_time_s = t_hit;
-        // The robot's speed when the contact began (linear between sub-steps).
-        std::size_t j = 1;
-        while (j + 1 < rm.t_s.size() && rm.t_s[j] < t_hit) ++j;
-        const double span = rm.t_s[j] - rm.t_s[j - 1];
-        const double a = span > 0.0 ? std::clamp((t_hit - rm.t_s[j - 1]) / span, 0.0, 1.0) : 0.0;
-        const double v_hit = knots[j - 1].speed() + a * (knots[j].speed() - knots[j - 1].speed());
-        r.collision_robot_stopped = v_hit <= options_.stopped_speed_mps;
-        const auto seen = first_seen.find(hit_agent);
-        // Seen too late: from the first cycle that observed the pedestrian (a recording that
-        // starts beside the robot), one replanning period of reaction plus full braking from the
-        // robot's speed then would not have stopped the robot before the contact.
-        r.collision_unobserved =
-            seen == first_seen.end() ||
-            t_hit - seen->second.first <
-                options_.replan_period_s + seen->second.second / robot.max_accel_mps2 - 1e-9;
-        std::ostringstream os;
-        os << "pedestrian " << hit_agent << " at t = " << t_hit << " s (robot "
-           << (r.collision_robot_stopped ? "standing" : "moving") << ", " << v_hit << " m/s"
-           << (r.collision_unobserved ? "; seen too late to stop for" : "") << ")";
-        r.message = os.str();
-        ended = true;
-      } else if (std::isfinite(t_static) && t_static <= t_goal) {
-        r.status = EpisodeStatus::kCollision;
-        r.static_collision = true;
-        r.collision_time_s = t_static;
-        r.message = "static obstacle at t = " + std::to_string(t_static) + " s";
-        ended = true;
-      } else if (std::isfinite(t_left) && t_left < t_goal) {
-        r.status = EpisodeStatus::kLeftMap;
-        r.message = "the robot left the map at t = " + std::to_string(t_left) + " s";
-        ended = true;
-      } else if (std::isfinite(t_goal)) {
-        r.status = EpisodeStatus::kSuccess;
-        r.success = true;
-        r.time_to_goal_s = t_goal - e.start_time_s;
-        r.message = "goal reached";
-        ended = true;
-      }
-      if (ended && t_stop < tc + dt - 1e-12) {
-        // The episode ended inside the step: the robot's state at that instant (linear between
-        // the RK4 sub-steps, as the contact check sees it).
-        std::size_t j = 1;
-        while (j + 1 < rm.t_s.size() && rm.t_s[j] < t_stop) ++j;
-        const planner::RobotState& q0 = knots[j - 1];
-        const planner::RobotState& q1 = knots[std::min(j, knots.size() - 1)];
-        const double span = q1.t_s - q0.t_s;
-        const double a = span > 0.0 ? std::clamp((t_stop - q0.t_s) / span, 0.0, 1.0) : 0.0;
-        planner::RobotState at_end = q0;
-        const Eigen::Vector2d p_end = positionAt(rm.t_s, rm.p_m, t_stop);
-        at_end.x_m = p_end.x();
-        at_end.y_m = p_end.y();
-        at_end.v_mps = q0.v_mps + a * (q1.v_mps - q0.v_mps);
-        at_end.vx_mps = q0.vx_mps + a * (q1.vx_mps - q0.vx_mps);
-        at_end.vy_mps = q0.vy_mps + a * (q1.vy_mps - q0.vy_mps);
-        at_end.theta_rad = q0.theta_rad + a * std::remainder(q1.theta_rad - q0.theta_rad, 2 * M_PI);
-        at_end.t_s = t_stop;
-        r.robot.push_back(sampleOf(at_end, robot));
-      } else {
-        r.robot.push_back(sampleOf(next, robot));
-      }
-      s = next;
-      velocities.emplace_back(s.vx_mps, s.vy_mps);
-      record(s, peds, s.t_s);
-      if (ended) {
-        s.t_s = t_stop;
-        s.x_m = r.robot.back().x_m;
-        s.y_m = r.robot.back().y_m;
-      }
-    }
-    // The promise of what was executed (the loop's accounting, which a risk budget spends):
-    // every plan step that began before execution stopped, and the braking past a plan's end.
-    rec.risk_bound = loop.settle(s.t_s, unplanned_bound);
-    // The set model: every agent's set at every grid instant the executed span was checked at.
-    if (crowd_risk) rec.risk_bound += crowd_risk->setBound(t, s.t_s);
-    if (r.has_promise) {
-      union_bound += rec.risk_bound;
-      r.promised_risk_estimate = std::max(r.promised_risk_estimate, rec.risk_estimate);
-    }
-    r.cycle_log.push_back(rec);
+    while (j + 1 < rm.t_s.size() && rm.t_s[j] < t_hit) ++j;
+    const double span = rm.t_s[j] - rm.t_s[j - 1];
+    const double a = span > 0.0 ? std::clamp((t_hit - rm.t_s[j - 1]) / span, 0.0, 1.0) : 0.0;
+    const double v_hit = m.knots[j - 1].speed() + a * (m.knots[j].speed() - m.knots[j - 1].speed());
+    r.collision_robot_stopped = v_hit <= options_.stopped_speed_mps;
+    const auto seen = first_seen_.find(ev.hit_agent);
+    // Seen too late: from the first cycle that observed the pedestrian (a recording that
+    // starts beside the robot), one replanning period of reaction plus full braking from the
+    // robot's speed then would not have stopped the robot before the contact.
+    r.collision_unobserved =
+        seen == first_seen_.end() ||
+        t_hit - seen->second.first <
+            options_.replan_period_s + seen->second.second / robot_.max_accel_mps2 - 1e-9;
+    std::ostringstream os;
+    os << "pedestrian " << ev.hit_agent << " at t = " << t_hit << " s (robot "
+       << (r.collision_robot_stopped ? "standing" : "moving") << ", " << v_hit << " m/s"
+       << (r.collision_unobserved ? "; seen too late to stop for" : "") << ")";
+    r.message = os.str();
+    ended_ = true;
+  } else if (std::isfinite(ev.t_static) && ev.t_static <= ev.t_goal) {
+    r.status = EpisodeStatus::kCollision;
+    r.static_collision = true;
+    r.collision_time_s = ev.t_static;
+    r.message = "static obstacle at t = " + std::to_string(ev.t_static) + " s";
+    ended_ = true;
+  } else if (std::isfinite(ev.t_left) && ev.t_left < ev.t_goal) {
+    r.status = EpisodeStatus::kLeftMap;
+    r.message = "the robot left the map at t = " + std::to_string(ev.t_left) + " s";
+    ended_ = true;
+  } else if (std::isfinite(ev.t_goal)) {
+    r.status = EpisodeStatus::kSuccess;
+    r.success = true;
+    r.time_to_goal_s = ev.t_goal - e_.start_time_s;
+    r.message = "goal reached";
+    ended_ = true;
   }
-  r.promised_risk = std::min(1.0, union_bound);
-  r.duration_s = s.t_s - e.start_time_s;
-  r.final_distance_m = (s.position() - goal.position_m).norm();
+}
+
+/// The episode's totals: the promise, duration, distance left and RMS jerk.
+void EpisodeDrive::finish() {
+  r_.promised_risk = std::min(1.0, union_bound_);
+  r_.duration_s = s_.t_s - e_.start_time_s;
+  r_.final_distance_m = (s_.position() - goal_.position_m).norm();
   // RMS jerk from the velocity at each control step.
   double jerk2 = 0.0;
   int n_jerk = 0;
   const double h = options_.control_step_s;
-  for (std::size_t i = 2; i < velocities.size(); ++i) {
+  for (std::size_t i = 2; i < velocities_.size(); ++i) {
     const Eigen::Vector2d j =
-        (velocities[i] - 2.0 * velocities[i - 1] + velocities[i - 2]) / (h * h);
+        (velocities_[i] - 2.0 * velocities_[i - 1] + velocities_[i - 2]) / (h * h);
     jerk2 += j.squaredNorm();
     ++n_jerk;
   }
-  r.jerk_rms_mps3 = n_jerk > 0 ? std::sqrt(jerk2 / n_jerk) : 0.0;
-  return r;
+  r_.jerk_rms_mps3 = n_jerk > 0 ? std::sqrt(jerk2 / n_jerk) : 0.0;
+}
+
+/// A replay's frame after a control step (ClosedLoopOptions::record_trace).
+void EpisodeDrive::record(const planner::RobotState& st,
+                          const std::vector<detail::PedestrianPath>& peds, double t) {
+  if (!options_.record_trace) return;
+  EpisodeTrace::Step step;
+  step.t_s = t;
+  step.robot = st;
+  for (const auto& p : peds) {
+    if (p.t_s.back() < t - 1e-9) continue;
+    step.ids.push_back(p.id);
+    step.positions.push_back(p.p_m.back());
+  }
+  r_.trace.steps.push_back(std::move(step));
+}
+
+/// Where the robot was at a time (the tracker's range), linear between its recorded samples.
+Eigen::Vector2d EpisodeDrive::robotAt(double tq) const {
+  const auto& q = r_.robot;
+  if (tq <= q.front().t_s) return Eigen::Vector2d(q.front().x_m, q.front().y_m);
+  std::size_t j = 1;
+  while (j + 1 < q.size() && q[j].t_s < tq) ++j;
+  if (j >= q.size()) return Eigen::Vector2d(q.back().x_m, q.back().y_m);
+  const double span = q[j].t_s - q[j - 1].t_s;
+  const double a = span > 0.0 ? std::clamp((tq - q[j - 1].t_s) / span, 0.0, 1.0) : 1.0;
+  return Eigen::Vector2d(q[j - 1].x_m + a * (q[j].x_m - q[j - 1].x_m),
+                         q[j - 1].y_m + a * (q[j].y_m - q[j - 1].y_m));
+}
+
+}  // namespace
+
+EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
+  if (index >= scenario_.episodes.size())
+    throw Error("scenario " + scenario_.path + " has " + std::to_string(scenario_.episodes.size()) +
+                " episodes; episode " + std::to_string(index) + " does not exist");
+  return EpisodeDrive(scenario_, options_, crowd_, *world_, predictor_.get(), index).drive();
 }
 
 }  // namespace covnav::scenarios
