@@ -257,6 +257,61 @@ int runGenerate(GenerateArgs a) {
   return 0;
 }
 
+/// The options of `covnav run` whose use depends on others, checked after parsing.
+struct RunFlags {
+  const CLI::Option *iterations, *refine_iterations, *deadline, *risk_model, *delta, *budget,
+      *temporal;
+  std::vector<CLI::Option*> tracker;
+};
+
+/// Notes which flags were given in `a` and refuses those without the option they need.
+void checkRunFlags(const RunFlags& f, RunArgs& a) {
+  for (const CLI::Option* o : f.tracker) a.tracker_given |= o->count() > 0;
+  a.deadline_given = f.deadline->count() > 0;
+  // With only controllers (no planner) the planner's options do nothing.
+  const auto& controllers = a.options.controllers;
+  const bool planner = controllers.empty() || std::find(controllers.begin(), controllers.end(),
+                                                        "planner") != controllers.end();
+  for (const CLI::Option* o : {f.risk_model, f.delta, f.budget, f.temporal})
+    requireCombination(o, planner, "the planner (--controller planner)");
+  requireCombination(f.iterations, f.deadline->count() == 0,
+                     "an iteration budget (not with --cpu-deadline-ms)");
+  requireCombination(f.refine_iterations, f.deadline->count() == 0 && !a.no_refine,
+                     "the refinement under an iteration budget (not with "
+                     "--cpu-deadline-ms or --no-refine)");
+}
+
+/// The --tracker-* flags (kTrackerFlags), writing into *tracker; returns their options.
+std::vector<CLI::Option*> addTrackerFlags(CLI::App* app, sc::TrackerOptions* tracker) {
+  const char* tracker_help[] = {
+      "tracker: position noise sigma, m (white plus a slowly varying bias; default 0)",
+      "tracker: probability a detection is missed per frame, in [0, 1) (default 0)",
+      "tracker: its output reaches the loop this late, ms (default 0)",
+      "tracker: people farther from the robot are not seen, m (0, the default: all)",
+      "tracker: short false tracks near the robot per second (default 0)",
+      "the robot inflates every predicted covariance by a tracker noise of this sigma, m "
+      "(default 0)"};
+  const double tracker_max[] = {sc::TrackerOptions::kMaxNoiseM,     1.0,
+                                sc::TrackerOptions::kMaxLatencyMs,  sc::TrackerOptions::kMaxRangeM,
+                                sc::TrackerOptions::kMaxGhostsPerS, sc::TrackerOptions::kMaxNoiseM};
+  std::vector<CLI::Option*> tracker_options;
+  for (std::size_t i = 0; i < std::size(kTrackerFlags); ++i)
+    tracker_options.push_back(
+        app->add_option(kTrackerFlags[i].first, tracker->*kTrackerFlags[i].second, tracker_help[i])
+            ->transform(numberIn(0.0, tracker_max[i])));
+  return tracker_options;
+}
+
+/// `covnav run-job JSON`, the job processes of `covnav run --jobs` (sc::runShard): hidden from
+/// --help, not for typing.
+void addRunJobCommand(CLI::App& root, CommandList& commands) {
+  auto job = std::make_shared<std::string>();
+  CLI::App* app = root.add_subcommand(kJobCommand, "one job of covnav run --jobs");
+  app->group("");
+  app->add_option("options", *job, "the job's run options as JSON")->required();
+  commands.push_back({app, [job] { return runJob(*job); }});
+}
+
 }  // namespace
 
 void addRunCommand(CLI::App& root, CommandList& commands) {
@@ -318,52 +373,18 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
           ->transform(numberIn(0.001, 60000.0));
   app->add_option("--seed", a->options.seed, "seed of the per-episode random streams (default 1)")
       ->transform(seedRange());
-  const char* tracker_help[] = {
-      "tracker: position noise sigma, m (white plus a slowly varying bias; default 0)",
-      "tracker: probability a detection is missed per frame, in [0, 1) (default 0)",
-      "tracker: its output reaches the loop this late, ms (default 0)",
-      "tracker: people farther from the robot are not seen, m (0, the default: all)",
-      "tracker: short false tracks near the robot per second (default 0)",
-      "the robot inflates every predicted covariance by a tracker noise of this sigma, m "
-      "(default 0)"};
-  const double tracker_max[] = {sc::TrackerOptions::kMaxNoiseM,     1.0,
-                                sc::TrackerOptions::kMaxLatencyMs,  sc::TrackerOptions::kMaxRangeM,
-                                sc::TrackerOptions::kMaxGhostsPerS, sc::TrackerOptions::kMaxNoiseM};
-  std::vector<CLI::Option*> tracker_options;
-  for (std::size_t i = 0; i < std::size(kTrackerFlags); ++i)
-    tracker_options.push_back(app->add_option(kTrackerFlags[i].first,
-                                              a->tracker.*kTrackerFlags[i].second, tracker_help[i])
-                                  ->transform(numberIn(0.0, tracker_max[i])));
+  const std::vector<CLI::Option*> tracker_options = addTrackerFlags(app, &a->tracker);
   app->add_flag("--no-refine", a->no_refine, "skip the Ceres refinement");
   app->add_flag("--no-replays", a->no_replays, "write no HTML replays");
   app->add_flag("--no-progress", a->no_progress, "no progress bar");
   app->footer(kPredictorsFooter);
-  commands.push_back({app, [a, iterations, refine_iterations, deadline, risk_model, delta, budget,
-                            temporal, tracker_options] {
-                        for (const CLI::Option* o : tracker_options)
-                          a->tracker_given |= o->count() > 0;
-                        a->deadline_given = deadline->count() > 0;
-                        // With only controllers (no planner) the planner's options do nothing.
-                        const auto& controllers = a->options.controllers;
-                        const bool planner =
-                            controllers.empty() || std::find(controllers.begin(), controllers.end(),
-                                                             "planner") != controllers.end();
-                        for (const CLI::Option* o : {risk_model, delta, budget, temporal})
-                          requireCombination(o, planner, "the planner (--controller planner)");
-                        requireCombination(iterations, deadline->count() == 0,
-                                           "an iteration budget (not with --cpu-deadline-ms)");
-                        requireCombination(refine_iterations,
-                                           deadline->count() == 0 && !a->no_refine,
-                                           "the refinement under an iteration budget (not with "
-                                           "--cpu-deadline-ms or --no-refine)");
+  const RunFlags flags{iterations, refine_iterations, deadline,       risk_model, delta,
+                       budget,     temporal,          tracker_options};
+  commands.push_back({app, [a, flags] {
+                        checkRunFlags(flags, *a);
                         return runRun(*a);
                       }});
-  // The job processes of --jobs (sc::runShard): hidden, not for typing.
-  auto job = std::make_shared<std::string>();
-  CLI::App* job_app = root.add_subcommand(kJobCommand, "one job of covnav run --jobs");
-  job_app->group("");
-  job_app->add_option("options", *job, "the job's run options as JSON")->required();
-  commands.push_back({job_app, [job] { return runJob(*job); }});
+  addRunJobCommand(root, commands);
 }
 
 void addReportCommand(CLI::App& root, CommandList& commands) {
