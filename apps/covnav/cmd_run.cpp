@@ -339,6 +339,11 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
              "promise per drive, docs/planner.md); replaces the default --delta unless "
              "--delta is given too")
           ->transform(deltaRange());
+  app->add_option("--budget-pace", a->options.budget_pace,
+                  "with --risk-budget: the share of what is left each plan may take, pace x its "
+                  "horizon over the least remaining drive, in (0, 100] (default: the scenario's, "
+                  "else 100: all that is left; docs/planner.md)")
+      ->check(CLI::Range(1e-9, 100.0));
   app->add_option("--controller", a->options.controllers,
                   "who drives: planner (the risk-aware planner) and/or the controllers of `covnav "
                   "controllers` (orca, mpc, dwa, ...; no risk model, no delta); default: the "

@@ -271,6 +271,15 @@ TEST(ClosedLoop, ARiskBudgetPerDriveIsAllocatedOverTheDrive) {
   EXPECT_DOUBLE_EQ(own[2].delta, 0.02);
   EXPECT_DOUBLE_EQ(taskLoopOptions(e, with_budget, own[0]).risk_budget, 0.0);
   EXPECT_DOUBLE_EQ(taskLoopOptions(e, with_budget, own[2]).risk_budget, 0.02);
+  // The pace: the scenario's (the default, all that is left) unless the run gives one.
+  EXPECT_DOUBLE_EQ(taskLoopOptions(e, with_budget, own[2]).budget_pace,
+                   navigation::RiskBudget::kDefaultPace);
+  e.budget_pace = 1.0;
+  EXPECT_DOUBLE_EQ(taskLoopOptions(e, with_budget, own[2]).budget_pace, 1.0);
+  EXPECT_EQ(e.validate(), "");
+  e.budget_pace = 101.0;
+  EXPECT_NE(e.validate().find("pace"), std::string::npos);
+  e.budget_pace = 0.0;
   e.risk_budgets = {1.0};
   EXPECT_NE(e.validate().find("risk budget"), std::string::npos);
 }
@@ -1161,6 +1170,7 @@ TEST(Evaluation, OptionsSurviveTheirJsonBothWays) {
   o.risk_models = {"chance", "margin:0.3"};
   o.deltas = {0.1, 1.0 / 3.0};
   o.risk_budgets = {0.2, 0.07};
+  o.budget_pace = 2.5;
   o.controllers = {"planner", "orca"};
   o.risk_temporal = "any";
   o.episodes = 7;
@@ -1206,6 +1216,7 @@ TEST(Evaluation, OptionsSurviveTheirJsonBothWays) {
   EXPECT_EQ(back.risk_budgets, o.risk_budgets);
   EXPECT_EQ(back.controllers, o.controllers);
   EXPECT_EQ(back.risk_temporal, o.risk_temporal);
+  EXPECT_DOUBLE_EQ(back.budget_pace, o.budget_pace);
   EXPECT_EQ(back.episodes, o.episodes);
   EXPECT_EQ(back.shard_index, o.shard_index);
   EXPECT_EQ(back.shard_count, o.shard_count);

@@ -159,6 +159,7 @@ std::string evaluationOptionsToJson(const EvaluationOptions& o) {
                   {"risk_models", o.risk_models},
                   {"deltas", o.deltas},
                   {"risk_budgets", o.risk_budgets},
+                  {"budget_pace", o.budget_pace},
                   {"controllers", o.controllers},
                   {"risk_temporal", o.risk_temporal},
                   {"episodes", o.episodes},
@@ -196,6 +197,7 @@ EvaluationOptions evaluationOptionsFromJson(const std::string& text) {
   readField(j, "risk_budgets", &o.risk_budgets);
   readField(j, "controllers", &o.controllers);
   readField(j, "risk_temporal", &o.risk_temporal);
+  readField(j, "budget_pace", &o.budget_pace);
   readField(j, "episodes", &o.episodes);
   readField(j, "shard_index", &o.shard_index);
   readField(j, "shard_count", &o.shard_count);
@@ -328,6 +330,8 @@ std::string EvaluationOptions::validate() const {
              std::find(predictors.begin(), predictors.end(), FuturePredictor::kName) !=
                  predictors.end()) {
     os << "the oracle sees the future, not a tracker's output: run it without --tracker-*";
+  } else if (!(budget_pace == 0.0 || (budget_pace > 0.0 && budget_pace <= 100.0))) {
+    os << "the budget pace must be 0 (the scenario's) or in (0, 100], got " << budget_pace;
   } else if (deltas.empty() && risk_budgets.empty()) {
     os << "no delta or risk budget given";
   } else if (const std::string budget = planner.validate(); !budget.empty()) {
@@ -440,6 +444,7 @@ ClosedLoopOptions taskLoopOptions(const EvaluationOptions& o, const Scenario& s,
   // The task says whether the promise is per drive (its delta the budget) or per plan; a
   // controller has neither (the planner's fields stay as they are, unused).
   lo.risk_budget = t.per_drive ? t.delta : 0.0;
+  if (o.budget_pace > 0.0) lo.budget_pace = o.budget_pace;
   if (t.controller != "planner") return lo;
   lo.planner.risk.parseModel(t.risk_model);
   if (!o.risk_temporal.empty()) lo.planner.risk.parseTemporal(o.risk_temporal);

@@ -37,6 +37,9 @@ struct EvaluationOptions {
   /// episodes' delta is the budget, their risk model "... per-drive"). Empty: the scenario's own
   /// risk_budget where it sets one, else none.
   std::vector<double> risk_budgets;
+  /// The budget's allocation pace (navigation::NavigationLoopOptions::budget_pace) of every
+  /// per-drive task, in (0, 100]; 0 = each scenario's own (`budget_pace`, 100 when absent).
+  double budget_pace = 0.0;
   /// Who drives (navigation::controllerInfos()): "planner" runs the risk models, deltas and
   /// budgets above; a controller runs once per predictor and episode (no risk model, no delta),
   /// with the scenario's controller parameters when it names the same controller. Empty = each
