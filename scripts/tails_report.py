@@ -4,7 +4,9 @@
 Usage: scripts/tails_report.py EVAL.json [--reference covnet] [--recommended NAME]
 Prints: the HDR table against the targets, moving / standing agents, the coverage curve of the
 five-split average, the pooled and per-split reliability of disc-hit probabilities, and the
-target check of the recommended predictor. Reads only the JSON (no build needed).
+target check of the recommended predictor; where the JSON has them (issue 28), the HDR, NLL and
+the reliability tables again per horizon group (steps 1-3, 4-6, 7-12). Reads only the JSON (no
+build needed).
 """
 import argparse
 import json
@@ -73,20 +75,33 @@ def curve_table(j, preds, split="average"):
     return "\n".join(out)
 
 
-def risk_bins(r):
-    return [b for b in r.get("risk_calibration", []) if b["probes"] and b["p_lo"] >= RISK_LO - 1e-12
+def risk_of(r, group=None):
+    """The row's reliability bins: all steps, or one horizon group's (None when absent)."""
+    if group is None:
+        return r.get("risk_calibration")
+    return r.get("by_horizon", {}).get(group, {}).get("risk_calibration")
+
+
+def risk_bins(r, group=None):
+    return [b for b in (risk_of(r, group) or []) if b["probes"] and b["p_lo"] >= RISK_LO - 1e-12
             and b["p_hi"] <= RISK_HI + 1e-12]
 
 
-def risk_table(j, preds):
+def pooled_split(j):
+    """The pooled row's split: "average" with --split all, else the one split."""
+    rows = rows_of(j)
+    return "average" if any(r["split"] == "average" for r in rows) else rows[0]["split"]
+
+
+def risk_table(j, preds, group=None):
     rows = rows_of(j)
     out = ["| predictor | P bin | probes (peds) | expected hits | hits | observed/predicted [95% CI] | in [0.8, 1.25] |",
            "|---|---|---:|---:|---:|---|---|"]
     for p in preds:
-        r = find(rows, p, "average")
-        if r is None or "risk_calibration" not in r:
+        r = find(rows, p, pooled_split(j))
+        if r is None or risk_of(r, group) is None:
             continue
-        for b in risk_bins(r):
+        for b in risk_bins(r, group):
             ok = 0.8 <= b["ratio"] <= 1.25
             ci = b["ci95"]["ratio"]
             out.append(f"| {p} | [{b['p_lo']:g}, {b['p_hi']:g}) | {b['probes']} ({b['pedestrians']}) | "
@@ -95,19 +110,64 @@ def risk_table(j, preds):
     return "\n".join(out)
 
 
-def split_risk_check(j, p):
-    """Per split: bins with >= 30 expected hits whose interval covers 1."""
+def pooled_count(j, p, group=None):
+    """Pooled bins in [0.001, 0.1] whose ratio lies in [0.8, 1.25], as "k of n"."""
+    r = find(rows_of(j), p, pooled_split(j))
+    if r is None or risk_of(r, group) is None:
+        return "-"
+    bins = risk_bins(r, group)
+    ok = [b for b in bins if b["ratio"] is not None and 0.8 <= b["ratio"] <= 1.25]
+    return f"{len(ok)} of {len(bins)}"
+
+
+def split_risk_check(j, p, group=None):
+    """Per split: bins with >= 30 expected hits whose interval covers 1, "k of n (per split)"."""
     rows = rows_of(j)
-    res = []
+    res, covered, total = [], 0, 0
     for split in SPLITS[:-1]:
         r = find(rows, p, split)
-        if r is None or "risk_calibration" not in r:
+        if r is None or risk_of(r, group) is None:
             continue
-        bins = [b for b in risk_bins(r) if b["expected_hits"] >= 30]
+        bins = [b for b in risk_bins(r, group) if b["expected_hits"] >= 30]
         cov = [b for b in bins if b["ci95"]["ratio"][0] <= 1.0 <= b["ci95"]["ratio"][1]]
         bad = [f"[{b['p_lo']:g},{b['p_hi']:g}) {b['ratio']:.2f}" for b in bins if b not in cov]
         res.append(f"{split}: {len(cov)}/{len(bins)}" + (f" (misses {', '.join(bad)})" if bad else ""))
-    return "; ".join(res)
+        covered, total = covered + len(cov), total + len(bins)
+    return f"{covered} of {total}" + (" (" + "; ".join(res) + ")" if res else "")
+
+
+def groups_of(j):
+    """The horizon groups the JSON reports, in order (empty before issue 28)."""
+    for r in j["rows"]:
+        if "by_horizon" in r:
+            return list(r["by_horizon"].keys())
+    return []
+
+
+def horizon_table(j, preds, ref):
+    """HDR_1, HDR_3 and NLL per horizon group (means of the groups' per-step figures)."""
+    groups = groups_of(j)
+    rows = rows_of(j)
+    head = "| predictor | split | " + " | ".join(
+        f"{g} HDR1 / HDR3 % | {g} NLL (- {ref})" for g in groups) + " |"
+    out = [head, "|---|---|" + "---|---:|" * len(groups)]
+    for split in SPLITS:
+        r0 = find(rows, ref, split)
+        for p in preds:
+            r = find(rows, p, split)
+            if r is None or "by_horizon" not in r:
+                continue
+            cells = []
+            for g in groups:
+                e = r["by_horizon"].get(g)
+                e0 = r0["by_horizon"].get(g) if r0 and "by_horizon" in r0 else None
+                if e is None:
+                    cells += ["-", "-"]
+                    continue
+                dn = f" ({e['nll'] - e0['nll']:+.3f})" if e0 else ""
+                cells += [f"{e['hdr1']:.1f} / {e['hdr3']:.1f}", f"{e['nll']:.3f}{dn}"]
+            out.append(f"| {p} | {split} | " + " | ".join(cells) + " |")
+    return "\n".join(out)
 
 
 def target_check(j, p, ref):
@@ -150,12 +210,19 @@ def main():
         print(hdr_table(j, preds, a.reference, agents))
     print("\n## HDR coverage curve, five-split average or the one split (observed % at each nominal level %)\n")
     print(curve_table(j, preds))
+    groups = groups_of(j)
+    if groups:
+        print("\n## HDR and NLL by horizon group (all agents; means of the groups' steps)\n")
+        print(horizon_table(j, preds, a.reference))
     if any("risk_calibration" in r for r in j["rows"]):
-        print("\n## Disc-hit reliability, pooled over the five splits (P in [0.001, 0.1])\n")
-        print(risk_table(j, preds))
-        print("\nPer split, bins with >= 30 expected hits whose 95 % interval covers 1:\n")
-        for p in preds:
-            print(f"- {p}: {split_risk_check(j, p)}")
+        for group in [None] + groups:
+            steps = "all steps" if group is None else group.replace("_", " ", 1).replace("_", "-")
+            print(f"\n## Disc-hit reliability, {steps}, pooled over the splits run (P in [0.001, 0.1])\n")
+            print(risk_table(j, preds, group))
+            print(f"\nPooled bins with ratio in [0.8, 1.25] and, per split, bins with >= 30 expected "
+                  f"hits whose 95 % interval covers 1 ({steps}):\n")
+            for p in preds:
+                print(f"- {p}: pooled {pooled_count(j, p, group)}; per split {split_risk_check(j, p, group)}")
     if a.recommended:
         print(f"\n## Targets: {a.recommended}\n")
         print(target_check(j, a.recommended, a.reference))

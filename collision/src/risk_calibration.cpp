@@ -192,18 +192,24 @@ RiskCalibrationTally::RiskCalibrationTally(std::vector<double> bin_edges)
   if (auto p = check.validate(); !p.empty()) throw Error("RiskCalibrationTally: " + p);
 }
 
-void RiskCalibrationTally::add(const core::GaussianMixture2& mixture, const Eigen::Vector2d& truth,
-                               const Eigen::Vector2d& centre, double radius_m,
-                               std::uint64_t cluster) {
+double RiskCalibrationTally::add(const core::GaussianMixture2& mixture,
+                                 const Eigen::Vector2d& truth, const Eigen::Vector2d& centre,
+                                 double radius_m, std::uint64_t cluster) {
   if (!truth.allFinite() || !centre.allFinite()) {
     throw Error("RiskCalibrationTally: non-finite truth or probe centre");
   }
   const double p = discProbability(mixture, centre, radius_m);
+  addProbability(p, (truth - centre).squaredNorm() <= radius_m * radius_m, cluster);
+  return p;
+}
+
+void RiskCalibrationTally::addProbability(double p, bool hit, std::uint64_t cluster) {
+  if (std::isnan(p)) throw Error("RiskCalibrationTally: the probability is NaN");
   auto& cells = cells_[cluster];
   if (cells.empty()) cells.resize(edges_.size() - 1);
   Cell& c = cells[binOf(edges_, p)];
   c.probes += 1;
-  c.hits += (truth - centre).squaredNorm() <= radius_m * radius_m;
+  c.hits += hit;
   c.predicted += p;
 }
 

@@ -30,8 +30,11 @@ constexpr pred::AgentMotion kMotions[] = {pred::AgentMotion::kAll, pred::AgentMo
 
 /// The probes of one target: the predictor-independent rule around the constant-velocity
 /// extrapolation of the observed track (collision::ProbeRule, docs/collision.md).
-void addProbes(collision::RiskCalibrationTally& tally, const collision::ProbeRule& rule,
-               const pred::Window& w, std::size_t idx, const core::PredictedTrajectory& p) {
+/// Each probe is tallied in `tally` and in the tally of its step's horizon group.
+void addProbes(collision::RiskCalibrationTally& tally,
+               std::vector<collision::RiskCalibrationTally>& by_horizon,
+               const collision::ProbeRule& rule, const pred::Window& w, std::size_t idx,
+               const core::PredictedTrajectory& p) {
   const auto& track = w.observation.agents[idx];
   const auto motion = pred::detail::estimateMotion(track, pred::KinematicMean::kConstantVelocity);
   const std::uint64_t cluster = pred::pedestrianKey(w.scene, track.id);
@@ -40,9 +43,12 @@ void addProbes(collision::RiskCalibrationTally& tally, const collision::ProbeRul
   const auto& truth = w.future[idx].p_world;
   for (std::size_t k = 0; k < p.steps.size() && k < truth.size(); ++k) {
     const double t = p.timeOf(k);
+    auto& group = by_horizon[horizonGroupOf(static_cast<int>(k) + 1)];
     for (const auto& c : collision::probeCentres(motion.meanAt(t), t - w.observation.t0_s, key,
                                                  static_cast<int>(k), rule)) {
-      tally.add(p.steps[k], truth[k], c, rule.radius_m, cluster);
+      const double prob = tally.add(p.steps[k], truth[k], c, rule.radius_m, cluster);
+      group.addProbability(prob, (truth[k] - c).squaredNorm() <= rule.radius_m * rule.radius_m,
+                           cluster);
     }
   }
 }
@@ -52,6 +58,8 @@ void addProbes(collision::RiskCalibrationTally& tally, const collision::ProbeRul
 struct Pass {
   std::vector<pred::SampleScores> scores;
   collision::RiskCalibrationTally tally;
+  std::vector<collision::RiskCalibrationTally> by_horizon =
+      std::vector<collision::RiskCalibrationTally>(horizonGroups().size());
   std::size_t components = 1;
   double dt_s = 0.0;  ///< the step of the predictions
 };
@@ -74,7 +82,7 @@ Pass runPass(pred::Predictor& predictor, const std::string& name, const std::str
         pass.scores.push_back(std::move(s));
         if (pass.dt_s == 0.0) pass.dt_s = p.dt_s;
         for (const auto& step : p.steps) pass.components = std::max(pass.components, step.size());
-        if (options.risk_calibration) addProbes(pass.tally, rule, w, idx, p);
+        if (options.risk_calibration) addProbes(pass.tally, pass.by_horizon, rule, w, idx, p);
         if (!options.dump_dir.empty()) {
           dump << pred::predictionJsonLine(p, {name, w.scene, w.first_frame, &w.future[idx]})
                << "\n";
@@ -107,6 +115,9 @@ void addRows(std::vector<PredictorEvaluationRow>& rows, const std::string& name,
     row.dt_s = pass.dt_s;
     if (options.risk_calibration && motion == pred::AgentMotion::kAll) {
       row.risk_calibration = pass.tally.bins(options.bootstrap);
+      for (const auto& t : pass.by_horizon) {
+        row.risk_calibration_by_horizon.push_back(t.bins(options.bootstrap));
+      }
     }
     if (per) (*per)[{name, static_cast<int>(motion)}].push_back(row);
     rows.push_back(std::move(row));
@@ -122,6 +133,21 @@ std::vector<pred::Window> windowsOf(const std::string& root, const std::string& 
 }
 
 }  // namespace
+
+const std::vector<HorizonGroup>& horizonGroups() {
+  static const std::vector<HorizonGroup> groups = {
+      {"steps_1_3", 1, 3}, {"steps_4_6", 4, 6}, {"steps_7_12", 7, 12}};
+  return groups;
+}
+
+std::size_t horizonGroupOf(int step) {
+  if (step < 1) throw Error("horizonGroupOf: steps count from 1");
+  const auto& g = horizonGroups();
+  for (std::size_t i = 0; i + 1 < g.size(); ++i) {
+    if (step <= g[i].last_step) return i;
+  }
+  return g.size() - 1;
+}
 
 std::string PredictorEvaluationOptions::validate() const {
   if (predictors.empty()) return "no predictor given";
@@ -156,6 +182,7 @@ PredictorEvaluation evaluatePredictors(const PredictorEvaluationOptions& options
   auto& rows = out.rows;
   std::map<std::pair<std::string, int>, std::vector<PredictorEvaluationRow>> per_predictor;
   std::map<std::string, collision::RiskCalibrationTally> pooled;
+  std::map<std::string, std::vector<collision::RiskCalibrationTally>> pooled_by_horizon;
   std::map<std::string, std::size_t> components;
   std::map<std::string, std::unique_ptr<pred::Predictor>> first_split_predictors;
   for (std::size_t si = 0; si < splits.size(); ++si) {
@@ -172,7 +199,12 @@ PredictorEvaluation evaluatePredictors(const PredictorEvaluationOptions& options
       eopts.label = name + " on " + split;
       const Pass pass = runPass(*predictor, name, split, windows, options, eopts);
       addRows(rows, name, split, *predictor, pass, options, mopts, &per_predictor);
-      if (options.risk_calibration) pooled[name].merge(pass.tally);
+      if (options.risk_calibration) {
+        pooled[name].merge(pass.tally);
+        auto& ph = pooled_by_horizon[name];
+        ph.resize(horizonGroups().size());
+        for (std::size_t g = 0; g < ph.size(); ++g) ph[g].merge(pass.by_horizon[g]);
+      }
       components[name] = std::max(components[name], pass.components);
       if (si == 0) first_split_predictors[name] = std::move(predictor);
     }
@@ -191,6 +223,9 @@ PredictorEvaluation evaluatePredictors(const PredictorEvaluationOptions& options
         row.dt_s = it->second.front().dt_s;
         if (options.risk_calibration && motion == pred::AgentMotion::kAll) {
           row.risk_calibration = pooled[name].bins(options.bootstrap);
+          for (const auto& t : pooled_by_horizon[name]) {
+            row.risk_calibration_by_horizon.push_back(t.bins(options.bootstrap));
+          }
         }
         rows.push_back(std::move(row));
       }

@@ -1,5 +1,6 @@
 // The writers of a predictor evaluation (`covnav evaluate`): the markdown tables, the JSON
 // document and the SVG plots; the time axis of the plots is the rows' own step.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -78,9 +79,9 @@ nlohmann::json percentVec(const std::vector<double>& v) {
   return j;
 }
 
-nlohmann::json riskCalibrationJson(const Row& row) {
+nlohmann::json riskCalibrationJson(const std::vector<collision::RiskCalibrationBin>& bins) {
   nlohmann::json out = nlohmann::json::array();
-  for (const auto& b : row.risk_calibration) {  // NaN (empty bin) is written as null
+  for (const auto& b : bins) {  // NaN (empty bin) is written as null
     out.push_back({{"p_lo", b.p_lo},
                    {"p_hi", b.p_hi},
                    {"probes", b.probes},
@@ -102,18 +103,29 @@ std::string riskCalibrationTable(const std::vector<Row>& rows, double probe_radi
   std::ostringstream os;
   os << "\nRisk calibration (the same probe discs of radius " << probe_radius
      << " m for every predictor, around the constant-velocity extrapolation; ideal "
-        "observed/predicted = 1; the interval resamples pedestrians):\n\n"
-     << "| predictor | split | P bin | probes (pedestrians) | predicted | expected hits | hits | "
-        "observed/predicted [95% CI] |\n|---|---|---|---:|---:|---:|---:|---|\n";
-  for (const auto& row : rows) {
-    if (row.agents != pred::AgentMotion::kAll) continue;
-    for (const auto& b : row.risk_calibration) {
+        "observed/predicted = 1; the interval resamples pedestrians; steps: all, or one horizon "
+        "group):\n\n"
+     << "| predictor | split | steps | P bin | probes (pedestrians) | predicted | expected hits | "
+        "hits | observed/predicted [95% CI] |\n|---|---|---|---|---:|---:|---:|---:|---|\n";
+  const auto table = [&](const Row& row, const std::string& steps,
+                         const std::vector<collision::RiskCalibrationBin>& bins) {
+    for (const auto& b : bins) {
       if (b.probes == 0) continue;
       os << "| " << row.predictor << " | " << (row.split == "average" ? "pooled" : row.split)
-         << " | [" << b.p_lo << ", " << b.p_hi << ") | " << b.probes << " (" << b.pedestrians
-         << ") | " << fmt("%.4g", b.predicted) << " | " << fmt("%.1f", b.expected_hits) << " | "
-         << b.hits << " | " << fmt("%.3g", b.ratio) << " [" << fmt("%.3g", b.ci95_ratio_cluster.lo)
-         << ", " << fmt("%.3g", b.ci95_ratio_cluster.hi) << "] |\n";
+         << " | " << steps << " | [" << b.p_lo << ", " << b.p_hi << ") | " << b.probes << " ("
+         << b.pedestrians << ") | " << fmt("%.4g", b.predicted) << " | "
+         << fmt("%.1f", b.expected_hits) << " | " << b.hits << " | " << fmt("%.3g", b.ratio) << " ["
+         << fmt("%.3g", b.ci95_ratio_cluster.lo) << ", " << fmt("%.3g", b.ci95_ratio_cluster.hi)
+         << "] |\n";
+    }
+  };
+  for (const auto& row : rows) {
+    if (row.agents != pred::AgentMotion::kAll) continue;
+    table(row, "all", row.risk_calibration);
+    const auto& groups = horizonGroups();
+    for (std::size_t g = 0; g < row.risk_calibration_by_horizon.size() && g < groups.size(); ++g) {
+      table(row, std::to_string(groups[g].first_step) + "-" + std::to_string(groups[g].last_step),
+            row.risk_calibration_by_horizon[g]);
     }
   }
   return os.str();
@@ -129,27 +141,33 @@ void writeReliabilityPlots(const std::vector<Row>& rows, const std::string& dir,
       by_split[r.split == "average" ? "pooled" : r.split].push_back(&r);
     }
   }
+  const auto& groups = horizonGroups();
   for (const auto& [split, split_rows] : by_split) {
-    LinePanel panel;
-    panel.title = "Reliability of the exact collision probability";
-    panel.x_label = "predicted P";
-    panel.y_label = "observed frequency";
-    panel.y_min = 1e-4;
-    panel.x_log = panel.y_log = true;
-    for (const Row* r : split_rows) {
-      LineSeries s{r->predictor + (r->oracle ? "*" : ""), {}, {}, false, true};
-      for (const auto& b : r->risk_calibration) {
-        if (b.probes == 0) continue;
-        s.x.push_back(b.predicted);
-        s.y.push_back(b.observed);
+    // All steps (group -1), then each horizon group: reliability_<split>[_<group>].svg.
+    for (int g = -1; g < static_cast<int>(groups.size()); ++g) {
+      LinePanel panel;
+      panel.title = "Reliability of the exact collision probability";
+      panel.x_label = "predicted P";
+      panel.y_label = "observed frequency";
+      panel.y_min = 1e-4;
+      panel.x_log = panel.y_log = true;
+      for (const Row* r : split_rows) {
+        if (g >= static_cast<int>(r->risk_calibration_by_horizon.size())) continue;
+        LineSeries s{r->predictor + (r->oracle ? "*" : ""), {}, {}, false, true};
+        for (const auto& b : g < 0 ? r->risk_calibration : r->risk_calibration_by_horizon[g]) {
+          if (b.probes == 0) continue;
+          s.x.push_back(b.predicted);
+          s.y.push_back(b.observed);
+        }
+        panel.series.push_back(std::move(s));
       }
-      panel.series.push_back(std::move(s));
+      panel.series.push_back({"ideal", {1e-4, 1.0}, {1e-4, 1.0}, true, false});
+      const std::string suffix = g < 0 ? "" : "_" + groups[g].name;
+      const std::string path =
+          (std::filesystem::path(dir) / ("reliability_" + split + suffix + ".svg")).string();
+      core::writeFileAtomic(path, renderSvg({panel}, "Risk calibration: " + split + suffix));
+      if (on_written) on_written(path);
     }
-    panel.series.push_back({"ideal", {1e-4, 1.0}, {1e-4, 1.0}, true, false});
-    const std::string path =
-        (std::filesystem::path(dir) / ("reliability_" + split + ".svg")).string();
-    core::writeFileAtomic(path, renderSvg({panel}, "Risk calibration: " + split));
-    if (on_written) on_written(path);
   }
 }
 
@@ -207,7 +225,34 @@ nlohmann::json rowJson(const Row& row) {
                       {"mahalanobis_q75", ph.mahalanobis_q75},
                       {"nll", ph.nll},
                       {"sharpness", ph.sharpness}};
-  if (!row.risk_calibration.empty()) j["risk_calibration"] = riskCalibrationJson(row);
+  // The horizon groups: HDR and NLL as the mean of their steps' figures, and the risk
+  // calibration of their probes.
+  const auto& groups = horizonGroups();
+  nlohmann::json by_horizon = nlohmann::json::object();
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto& hg = groups[g];
+    const int last = std::min({hg.last_step, static_cast<int>(ph.hdr1.size()),
+                               static_cast<int>(ph.hdr3.size()), static_cast<int>(ph.nll.size())});
+    if (hg.first_step > last) continue;
+    double hdr1 = 0.0, hdr3 = 0.0, nll = 0.0;
+    for (int k = hg.first_step; k <= last; ++k) {
+      hdr1 += ph.hdr1.at(k - 1);
+      hdr3 += ph.hdr3.at(k - 1);
+      nll += ph.nll.at(k - 1);
+    }
+    const double n = last - hg.first_step + 1;
+    nlohmann::json e = {{"steps", {hg.first_step, last}},
+                        {"hdr1", 100 * hdr1 / n},
+                        {"hdr3", 100 * hdr3 / n},
+                        {"nll", nll / n}};
+    if (g < row.risk_calibration_by_horizon.size()) {
+      e["risk_calibration"] = riskCalibrationJson(row.risk_calibration_by_horizon[g]);
+    }
+    by_horizon[hg.name] = std::move(e);
+  }
+  j["by_horizon"] = std::move(by_horizon);
+  if (!row.risk_calibration.empty())
+    j["risk_calibration"] = riskCalibrationJson(row.risk_calibration);
   return j;
 }
 

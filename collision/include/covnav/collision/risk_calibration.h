@@ -105,8 +105,12 @@ class RiskCalibrationTally final {
   explicit RiskCalibrationTally(std::vector<double> bin_edges = RiskCalibrationOptions{}.bin_edges);
   /// One probe disc: the exact collision probability of `mixture` with the disc (centre,
   /// radius_m), whether `truth` lies in it, and the pedestrian (cluster) it belongs to.
-  void add(const core::GaussianMixture2& mixture, const Eigen::Vector2d& truth,
-           const Eigen::Vector2d& centre, double radius_m, std::uint64_t cluster);
+  /// Returns that probability.
+  double add(const core::GaussianMixture2& mixture, const Eigen::Vector2d& truth,
+             const Eigen::Vector2d& centre, double radius_m, std::uint64_t cluster);
+  /// One probe whose predicted probability `p` and hit are already known (e.g. the same probe
+  /// tallied again in a subset, binned as add() bins it). Throws covnav::Error for a NaN p.
+  void addProbability(double p, bool hit, std::uint64_t cluster);
   /// Adds another tally's probes (same edges; its clusters are taken as distinct from this
   /// one's only if their keys differ). Throws covnav::Error when the edges differ.
   void merge(const RiskCalibrationTally& other);

@@ -38,6 +38,21 @@ struct PredictorEvaluationOptions {
   std::string validate() const;
 };
 
+/// A group of prediction steps (1-based, inclusive) that the risk calibration and the HDR
+/// figures also report apart: the planner commits to the first steps (the next replanning
+/// period and its contingency), so their reliability matters most.
+struct HorizonGroup {
+  std::string name;  ///< e.g. "steps_1_3"
+  int first_step = 1, last_step = 1;
+};
+
+/// Steps 1-3 (0.4-1.2 s at dt 0.4 s), 4-6 and 7-12; the last group also takes any step beyond
+/// 12, so the groups partition the steps of every prediction.
+const std::vector<HorizonGroup>& horizonGroups();
+
+/// The index into horizonGroups() of a 1-based step (>= 1).
+std::size_t horizonGroupOf(int step);
+
 /// One row of the evaluation: one predictor on one split (or file, or "average") and agent set.
 struct PredictorEvaluationRow {
   std::string predictor, split;
@@ -45,6 +60,9 @@ struct PredictorEvaluationRow {
   prediction::MetricsReport report;
   /// With risk_calibration, on the rows of all agents.
   std::vector<collision::RiskCalibrationBin> risk_calibration{};
+  /// With risk_calibration, on the rows of all agents: the same probes per horizon group
+  /// (horizonGroups() order); their probes and hits add up to risk_calibration's.
+  std::vector<std::vector<collision::RiskCalibrationBin>> risk_calibration_by_horizon{};
   prediction::AgentMotion agents = prediction::AgentMotion::kAll;
   std::size_t components = 1;  ///< the most mixture components of one step
   bool online = false;
