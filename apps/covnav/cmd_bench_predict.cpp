@@ -25,12 +25,17 @@ struct BenchPredictArgs {
 
 void printPredictBench(const scenarios::PredictBenchReport& r) {
   const scenarios::PredictBenchOptions& o = r.options;
-  std::printf("covnav bench predict: %s, split %s, one thread, seed %u, %zu+ calls per size\n",
-              o.predictor.c_str(), o.split.c_str(), o.seed, r.calls_per_size);
+  std::printf("covnav bench predict: %s, split %s, one thread, seed %u, %zu+ calls per size%s\n",
+              o.predictor.c_str(), o.split.c_str(), o.seed, r.calls_per_size,
+              o.reveal ? ", online predictors timed per cycle (predict + reveal)" : "");
   std::string header, rule;
   for (const auto& name : r.stage_names) {
     header += " " + name + " p50 ms |";
     rule += "---:|";
+  }
+  for (const auto& name : o.compare) {
+    header += " " + name + " p50 ms | " + name + " CPU p50 ms |";
+    rule += "---:|---:|";
   }
   std::printf("| agents | p50 ms | p95 ms | CPU p50 ms | CPU p95 ms |%s\n", header.c_str());
   std::printf("|---:|---:|---:|---:|---:|%s\n", rule.c_str());
@@ -38,6 +43,8 @@ void printPredictBench(const scenarios::PredictBenchReport& r) {
     std::printf("| %d | %.3f | %.3f | %.3f | %.3f |", o.agents[i], r.p50_ms[i], r.p95_ms[i],
                 r.cpu_p50_ms[i], r.cpu_p95_ms[i]);
     for (const auto& ms : r.stage_p50_ms) std::printf(" %.3f |", ms[i]);
+    for (std::size_t c = 0; c < r.compare_p50_ms.size(); ++c)
+      std::printf(" %.3f | %.3f |", r.compare_p50_ms[c][i], r.compare_cpu_p50_ms[c][i]);
     std::printf("\n");
   }
   std::printf(
@@ -51,6 +58,7 @@ void printPredictBench(const scenarios::PredictBenchReport& r) {
 
 int runBenchPredict(BenchPredictArgs args) {
   requireRegisteredPredictor(args.options.predictor);
+  for (const auto& c : args.options.compare) requireRegisteredPredictor(c);
   args.options.stages = !args.no_stages;
   if (const std::string p = args.options.validate(); !p.empty()) throw UsageError(p);
   const scenarios::PredictBenchReport r = scenarios::runPredictBenchmark(args.options);
@@ -90,6 +98,14 @@ void addBenchPredictCommand(CLI::App& root, CommandList& commands) {
                 "the predictor scales rather than how the neighbour count grows");
   cmd->add_flag("--no-stages", args->no_stages,
                 "time only the predictor, not its stages (Predictor::stages())");
+  cmd->add_flag("--reveal", args->options.reveal,
+                "an online predictor's timed call is a whole cycle: predict(), then reveal() of "
+                "every agent's outcome (truths drawn once per scene, 1.5 sigma around the top "
+                "mean), so the cost of learning from outcomes is timed too");
+  cmd->add_option("--compare", args->options.compare,
+                  "more predictors timed in the same run, call by call in turn with --predictor "
+                  "(their p50 columns follow; with --reveal the same cycle for online ones)")
+      ->expected(1, -1);
   cmd->footer(kPredictorsFooter);
   commands.push_back({cmd, [args] {
                         requireWritableFile("--json", args->json_out);

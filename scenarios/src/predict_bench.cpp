@@ -1,5 +1,6 @@
 #include "covnav/scenarios/predict_bench.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <chrono>
@@ -8,10 +9,12 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "covnav/core/cpu_clock.h"
 #include "covnav/core/error.h"
 #include "covnav/core/quantile.h"
+#include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
 #include "covnav/prediction/synthetic_walkers.h"
@@ -76,12 +79,52 @@ void checkOutput(const std::vector<core::PredictedTrajectory>& out, const pred::
   }
 }
 
-/// The timed callables of one benchmark: the predictor's own stages, then the whole predictor.
+/// The timed callables of one benchmark: the predictor's own stages, the whole predictor, then
+/// the predictors it is compared with.
 struct StagePlan {
   std::vector<Stage> stages;
   std::size_t remainder;  ///< index into parts of the stage without a call; parts.size() = none
   std::vector<std::size_t> timed;  ///< stages[k] times parts[timed[k]]
+  std::size_t full = 0;            ///< stages[full] is the whole predictor
 };
+
+/// The whole predictor as a timed callable (its output checked). With `reveal` and an online
+/// predictor one call is a cycle: predict(), then reveal() of each agent's outcome, the truths
+/// drawn once per scene (prepare) around the first prediction's top means, 1.5 sigma per axis.
+Stage wholeStage(const std::string& name, pred::Predictor& predictor, bool reveal, unsigned seed) {
+  auto* online = reveal ? dynamic_cast<pred::OnlinePredictor*>(&predictor) : nullptr;
+  auto truths = std::make_shared<std::vector<std::vector<Eigen::Vector2d>>>();
+  Stage s{name,
+          [&predictor, online, truths, name](const pred::Observation& obs) {
+            const auto out = predictor.predict(obs);
+            checkOutput(out, obs, name);
+            if (online) {
+              for (std::size_t i = 0; i < out.size() && i < truths->size(); ++i)
+                online->reveal(out[i], (*truths)[i]);
+            }
+            return out.size();
+          },
+          {},
+          {},
+          {}};
+  if (online) {
+    s.prepare = [&predictor, online, truths, seed](const pred::Observation& obs) {
+      std::mt19937 rng(seed);
+      std::normal_distribution<double> z(0.0, 1.5);
+      const auto out = predictor.predict(obs);
+      truths->assign(out.size(), {});
+      for (std::size_t i = 0; i < out.size(); ++i) {
+        for (const auto& step : out[i].steps) {
+          const auto& g = step.top();
+          const Eigen::Matrix2d l = g.cov().llt().matrixL();
+          (*truths)[i].push_back(g.mean() + l * Eigen::Vector2d(z(rng), z(rng)));
+        }
+        online->reveal(out[i], (*truths)[i]);
+      }
+    };
+  }
+  return s;
+}
 
 /// The predictor's own stages, each timed alone, and the whole predictor last (its output
 /// checked); a stage without a call is the remainder, p50 of the whole minus the other stages'
@@ -99,15 +142,8 @@ StagePlan planStages(const std::vector<pred::PredictorStage>& parts,
     plan.timed.push_back(i);
     plan.stages.push_back({parts[i].name, parts[i].run, parts[i].prepare, {}, {}});
   }
-  plan.stages.push_back({o.predictor,
-                         [&predictor, &o](const pred::Observation& obs) {
-                           const auto out = predictor->predict(obs);
-                           checkOutput(out, obs, o.predictor);
-                           return out.size();
-                         },
-                         {},
-                         {},
-                         {}});
+  plan.full = plan.stages.size();
+  plan.stages.push_back(wholeStage(o.predictor, *predictor, o.reveal, o.seed));
   return plan;
 }
 
@@ -177,6 +213,10 @@ std::string PredictBenchOptions::validate() const {
   if (repeats < 1) return "repeats must be >= 1";
   if (!(min_seconds >= 0.0)) return "min_seconds must be >= 0";
   if (agents.empty()) return "no scene size";
+  for (const auto& c : compare) {
+    if (!pred::PredictorRegistry::instance().contains(c))
+      return "unknown predictor '" + c + "' to compare with";
+  }
   for (int n : agents)
     if (n < 1) return "a scene size must be >= 1";
   return {};
@@ -200,8 +240,15 @@ PredictBenchReport runPredictBenchmark(const PredictBenchOptions& o, bool progre
   const std::vector<pred::PredictorStage> parts =
       o.stages ? predictor->stages() : std::vector<pred::PredictorStage>{};
   StagePlan plan = planStages(parts, predictor, o);
+  std::vector<std::unique_ptr<pred::Predictor>> others;
+  for (const auto& name : o.compare) {
+    others.push_back(registry.create(name, config));
+    plan.stages.push_back(wholeStage(name, *others.back(), o.reveal, o.seed));
+  }
   std::vector<Stage>& stages = plan.stages;
-  Stage& full = stages.back();
+  const Stage& full = stages[plan.full];
+  report.compare_p50_ms.assign(o.compare.size(), {});
+  report.compare_cpu_p50_ms.assign(o.compare.size(), {});
 
   if (progress)
     std::fprintf(stderr,
@@ -218,6 +265,11 @@ PredictBenchReport runPredictBenchmark(const PredictBenchOptions& o, bool progre
     report.cpu_p95_ms.push_back(quantile(full.cpu_ms, 0.95));
     for (std::size_t i = 0; i < stages.size(); ++i) {
       stage_p50[i].push_back(quantile(stages[i].wall_ms, 0.5));
+    }
+    for (std::size_t c = 0; c < o.compare.size(); ++c) {
+      const Stage& s = stages[plan.full + 1 + c];
+      report.compare_p50_ms[c].push_back(quantile(s.wall_ms, 0.5));
+      report.compare_cpu_p50_ms[c].push_back(quantile(s.cpu_ms, 0.5));
     }
   }
   report.calls_per_size = full.wall_ms.size();
@@ -239,6 +291,11 @@ std::string predictBenchJson(const PredictBenchReport& r) {
     j["stages_note"] = r.stages_note;
   }
   j["predictor"] = r.options.predictor;
+  j["reveal"] = r.options.reveal;
+  for (std::size_t c = 0; c < r.options.compare.size() && c < r.compare_p50_ms.size(); ++c) {
+    j["compare"][r.options.compare[c]] = {{"p50_ms", r.compare_p50_ms[c]},
+                                          {"cpu_p50_ms", r.compare_cpu_p50_ms[c]}};
+  }
   j["split"] = r.options.split;
   j["models"] = r.models_dir;
   j["seed"] = r.options.seed;

@@ -222,17 +222,28 @@ long long microseconds(double t_s) { return std::llround(t_s * 1e6); }
 }  // namespace
 
 OgsmPredictor::OgsmPredictor(std::string name, std::unique_ptr<GsmPredictor> gsm,
-                             CalibrationModel model)
-    : name_(std::move(name)), gsm_(std::move(gsm)), model_(std::move(model)) {
+                             CalibrationModel model, bool incremental)
+    : name_(std::move(name)),
+      gsm_(std::move(gsm)),
+      model_(std::move(model)),
+      incremental_(incremental) {
   if (auto p = model_.validate(); !p.empty()) throw Error(name_ + ": " + p);
   if (gsm_->model().horizon_steps != model_.horizon_steps ||
       std::abs(gsm_->model().dt_s - model_.dt_s) > 1e-9) {
     throw Error(name_ + ": the gsm and ogsm files differ in horizon or dt");
   }
   const auto o = onlineOptionsOf(model_);
-  mix_.assign(kMotionClasses, {});
+  if (incremental_)
+    inc_.assign(kMotionClasses, {});
+  else
+    mix_.assign(kMotionClasses, {});
   for (int c = 0; c < kMotionClasses; ++c) {
-    for (int k = 0; k < model_.horizon_steps; ++k) mix_[c].emplace_back(gsm_->law(c, k), o);
+    for (int k = 0; k < model_.horizon_steps; ++k) {
+      if (incremental_)
+        inc_[c].emplace_back(gsm_->law(c, k), o);
+      else
+        mix_[c].emplace_back(gsm_->law(c, k), o);
+    }
   }
 }
 
@@ -241,7 +252,11 @@ std::vector<core::PredictedTrajectory> OgsmPredictor::predict(const Observation&
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (int c = 0; c < kMotionClasses; ++c) {
-      for (const auto& m : mix_[c]) laws[c].push_back(m.law());
+      if (incremental_) {
+        for (const auto& m : inc_[c]) laws[c].push_back(m.law());
+      } else {
+        for (const auto& m : mix_[c]) laws[c].push_back(m.law());
+      }
     }
   }
   std::vector<BaseRecord> record;
@@ -277,6 +292,9 @@ void OgsmPredictor::reset() {
   for (auto& cls : mix_) {
     for (auto& m : cls) m.reset();
   }
+  for (auto& cls : inc_) {
+    for (auto& m : cls) m.reset();
+  }
   held_.clear();
   order_.clear();
   absorbed_ = unmatched_ = 0;
@@ -302,9 +320,13 @@ void OgsmPredictor::reveal(const core::PredictedTrajectory& prediction,
     return;
   }
   const BaseRecord& b = it->second.base;
-  const std::size_t n = std::min({truth.size(), b.steps.size(), mix_[b.motion_class].size()});
+  const std::size_t n =
+      std::min({truth.size(), b.steps.size(), static_cast<std::size_t>(model_.horizon_steps)});
   for (std::size_t k = 0; k < n; ++k) {
-    mix_[b.motion_class][k].update(b.steps[k], truth[k]);
+    if (incremental_)
+      inc_[b.motion_class][k].update(b.steps[k], truth[k]);
+    else
+      mix_[b.motion_class][k].update(b.steps[k], truth[k]);
     ++absorbed_;
   }
   held_.erase(it);
@@ -312,6 +334,7 @@ void OgsmPredictor::reveal(const core::PredictedTrajectory& prediction,
 
 std::vector<double> OgsmPredictor::weightsOf(int motion_class, int step) const {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (incremental_) return inc_.at(motion_class).at(step).weights();
   return mix_.at(motion_class).at(step).weights();
 }
 
@@ -374,12 +397,15 @@ std::unique_ptr<Predictor> buildFromFiles(const std::string& name, const std::st
     return loadCalibrationModel(calibrationModelPath(config.models_dir, base, m, config.model_set),
                                 m, base, config.model_set);
   };
-  if (method == "aci" || method == "ogsm") {
+  if (method == "aci" || method == "ogsm" || method == "igsm") {
     auto gsm_model = load("gsm");
     auto gsm = std::make_unique<GsmPredictor>(base + "_gsm", registry.create(base, config),
                                               std::move(gsm_model));
     if (method == "ogsm")
       return std::make_unique<OgsmPredictor>(name, std::move(gsm), load("ogsm"));
+    // igsm: ogsm's model file (prior strength, forgetting, window), the incremental updater.
+    if (method == "igsm")
+      return std::make_unique<OgsmPredictor>(name, std::move(gsm), load("ogsm"), true);
     return std::make_unique<AciPredictor>(name, std::move(gsm), load("aci"), config.options.alpha);
   }
   return makeCalibratedPredictor(name, registry.create(base, config), load(method),
@@ -406,6 +432,9 @@ void registerCalibratedPredictors(PredictorRegistry& registry) {
       {"ogsm",
        "online scale mixture: <base>_gsm weights updated by online EM from revealed outcomes, "
        "the offline weights as a Dirichlet prior"},
+      {"igsm",
+       "incremental online scale mixture: <base>_ogsm's model updated by incremental EM on "
+       "running sufficient statistics, O(J) per revealed outcome"},
   };
   registry.add({"recommended",
                 std::string("the predictor recommended for the planner: ") + kRecommendedPredictor +
@@ -426,14 +455,15 @@ void registerCalibratedPredictors(PredictorRegistry& registry) {
     for (const auto& s : specs) {
       const std::string name = std::string(base) + "_" + s.method;
       const std::string b = base, m = s.method;
+      const std::string file = (m == "igsm" ? b + "_ogsm" : name) + "_<set>.json";
       registry.add({name,
-                    std::string(s.what) + " (" + b + " base; models/" + name + "_<set>.json)",
+                    std::string(s.what) + " (" + b + " base; models/" + file + ")",
                     false,
                     [name, b, m](const PredictorConfig& config) {
                       return buildFromFiles(name, b, m, config);
                     },
-                    {name + "_<set>.json"},
-                    m == "aci" || m == "ogsm" ? b + "_gsm" : b});
+                    {file},
+                    m == "aci" || m == "ogsm" || m == "igsm" ? b + "_gsm" : b});
     }
   }
 }

@@ -114,10 +114,14 @@ class AciPredictor final : public OnlinePredictor {
 /// keyed by (agent id, t0), until that prediction is revealed; at most kMaxPending of them, the
 /// oldest forgotten first (an outcome whose prediction it no longer holds, or never made, is
 /// ignored and counted in unmatched()). predict() and reveal() may run concurrently (one mutex).
+/// With `incremental` (<base>_igsm, issue 28) the weights come from IncrementalScaleMixture (the
+/// same model and settings, O(J) per revealed truth) instead of OnlineScaleMixture's SQUAREM
+/// cycle over the whole window.
 class OgsmPredictor final : public OnlinePredictor {
  public:
   static constexpr std::size_t kMaxPending = 16384;
-  OgsmPredictor(std::string name, std::unique_ptr<GsmPredictor> gsm, CalibrationModel model);
+  OgsmPredictor(std::string name, std::unique_ptr<GsmPredictor> gsm, CalibrationModel model,
+                bool incremental = false);
   std::string name() const override { return name_; }
   std::vector<core::PredictedTrajectory> predict(const Observation& observation) const override;
   void reset() override;
@@ -141,7 +145,9 @@ class OgsmPredictor final : public OnlinePredictor {
   std::unique_ptr<GsmPredictor> gsm_;
   CalibrationModel model_;
   mutable std::mutex mutex_;
-  std::vector<std::vector<OnlineScaleMixture>> mix_;  ///< [class][step]
+  bool incremental_ = false;
+  std::vector<std::vector<OnlineScaleMixture>> mix_;       ///< [class][step], !incremental_
+  std::vector<std::vector<IncrementalScaleMixture>> inc_;  ///< [class][step], incremental_
   mutable std::map<Key, Held> held_;
   mutable std::deque<std::pair<Key, std::uint64_t>> order_;  ///< insertion order
   mutable std::uint64_t seq_ = 0;
@@ -153,7 +159,7 @@ std::unique_ptr<Predictor> makeCalibratedPredictor(const std::string& name,
                                                    std::unique_ptr<Predictor> base,
                                                    const CalibrationModel& model, double alpha);
 
-/// Registers <base>_gsm, _conf, _aci, _ogsm for covnet and cv, and `recommended`.
+/// Registers <base>_gsm, _conf, _aci, _ogsm, _igsm for covnet and cv, and `recommended`.
 void registerCalibratedPredictors(PredictorRegistry& registry);
 
 }  // namespace detail

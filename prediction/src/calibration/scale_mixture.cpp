@@ -207,6 +207,7 @@ std::string OnlineScaleMixtureOptions::validate() const {
   if (!(forgetting > 0.0 && forgetting <= 1.0)) return "forgetting must lie in (0, 1]";
   if (window < 1) return "window must be >= 1";
   if (em_iterations < 1) return "em_iterations must be >= 1";
+  if (revisits < 0) return "revisits must be >= 0";
   if (!(uniform_share >= 0.0 && uniform_share <= 1.0)) return "uniform_share must lie in [0, 1]";
   if (!(prune_below >= 0.0 && prune_below < 1.0)) return "prune_below must lie in [0, 1)";
   if (!(floor_m >= 0.0) || !std::isfinite(floor_m)) return "floor_m must be >= 0";
@@ -301,6 +302,215 @@ void OnlineScaleMixture::update(const core::Gaussian2& base, const Eigen::Vector
   kept_ = std::min(kept_ + 1, weight_.size());
   iterate();
   refresh();
+}
+
+// ---- IncrementalScaleMixture ------------------------------------------------------------
+
+namespace {
+
+/// The share of the forgetting weight held by the kept truths that update() revisits.
+constexpr double kRevisitMass = 0.99;
+
+/// r_j = w_j l_j / sum_k w_k l_k; the weights themselves when no component explains the truth.
+void responsibilities(const std::vector<double>& w, const double* l, double* r) {
+  const std::size_t J = w.size();
+  double den = 0.0;
+  for (std::size_t j = 0; j < J; ++j) den += w[j] * l[j];
+  if (!(den > 0.0) || !std::isfinite(den)) {
+    for (std::size_t j = 0; j < J; ++j) r[j] = w[j];
+    return;
+  }
+  const double inv = 1.0 / den;
+  for (std::size_t j = 0; j < J; ++j) r[j] = w[j] * l[j] * inv;
+}
+
+}  // namespace
+
+IncrementalScaleMixture::IncrementalScaleMixture(ScaleMixtureLaw prior,
+                                                 const OnlineScaleMixtureOptions& options)
+    : prior_(std::move(prior)), options_(options) {
+  if (auto p = options_.validate(); !p.empty()) throw Error("IncrementalScaleMixture: " + p);
+  if (auto p = prior_.validate(); !p.empty()) throw Error("IncrementalScaleMixture: prior " + p);
+  const double J = static_cast<double>(prior_.scales.size());
+  for (double w : prior_.weights) {
+    prior_counts_.push_back(options_.prior_strength *
+                            ((1.0 - options_.uniform_share) * w + options_.uniform_share / J));
+  }
+  for (double sj : prior_.scales) {
+    log_scales_.push_back(std::log(sj));
+    inv_scales_.push_back(1.0 / sj);
+  }
+  const std::size_t W = static_cast<std::size_t>(options_.window);
+  decay_.resize(W + 1);
+  for (std::size_t a = 0; a <= W; ++a) decay_[a] = std::pow(options_.forgetting, a);
+  recent_ = W;
+  if (options_.forgetting < 1.0) {
+    const double m = std::ceil(std::log(1.0 - kRevisitMass) / std::log(options_.forgetting));
+    recent_ = std::clamp<std::size_t>(static_cast<std::size_t>(m), 1, W);
+  }
+  reset();
+}
+
+void IncrementalScaleMixture::reset() {
+  const std::size_t J = prior_counts_.size(), W = static_cast<std::size_t>(options_.window);
+  lik_.assign(W * J, 0.0);
+  resp_.assign(W * J, 0.0);
+  sums_.assign(J, 0.0);
+  count_ = 0.0;
+  next_ = kept_ = cursor_ = 0;
+  absorbed_ = 0;
+  weights_.resize(J);
+  for (std::size_t j = 0; j < J; ++j) weights_[j] = prior_counts_[j] / options_.prior_strength;
+  refresh();
+}
+
+std::size_t IncrementalScaleMixture::slotOfAge(std::size_t age) const {
+  const std::size_t W = static_cast<std::size_t>(options_.window);
+  return (next_ + W - 1 - age) % W;
+}
+
+void IncrementalScaleMixture::mStep() {
+  // w_j = (a_j + S_j) / (lambda + N), normalised (sum_j r_ij = 1 makes the sum lambda + N up to
+  // rounding; S_j cannot fall below 0 but for rounding).
+  const std::size_t J = prior_counts_.size();
+  double sum = 0.0;
+  for (std::size_t j = 0; j < J; ++j) {
+    sum += (weights_[j] = prior_counts_[j] + std::max(0.0, sums_[j]));
+  }
+  const double inv = 1.0 / sum;
+  for (auto& w : weights_) w *= inv;
+}
+
+void IncrementalScaleMixture::refresh() {
+  mStep();
+  if (law_.scales.size() != prior_.scales.size()) law_.scales = prior_.scales;
+  law_.weights = weights_;
+  double kept = 0.0;
+  for (auto& w : law_.weights) kept += (w = w < options_.prune_below ? 0.0 : w);
+  for (auto& w : law_.weights) w /= kept;
+}
+
+void IncrementalScaleMixture::revisit(std::size_t age) {
+  const std::size_t J = prior_counts_.size();
+  const std::size_t slot = slotOfAge(age);
+  double* r = &resp_[slot * J];
+  double fresh[64];
+  std::vector<double> big;
+  double* rn = fresh;
+  if (J > 64) {
+    big.resize(J);
+    rn = big.data();
+  }
+  responsibilities(weights_, &lik_[slot * J], rn);
+  const double v = decay_[age];
+  for (std::size_t j = 0; j < J; ++j) {
+    sums_[j] += v * (rn[j] - r[j]);
+    r[j] = rn[j];
+  }
+}
+
+void IncrementalScaleMixture::recomputeSums() {
+  const std::size_t J = prior_counts_.size();
+  std::fill(sums_.begin(), sums_.end(), 0.0);
+  count_ = 0.0;
+  for (std::size_t age = 0; age < kept_; ++age) {
+    const double v = decay_[age];
+    const double* r = &resp_[slotOfAge(age) * J];
+    for (std::size_t j = 0; j < J; ++j) sums_[j] += v * r[j];
+    count_ += v;
+  }
+}
+
+void IncrementalScaleMixture::update(const core::Gaussian2& base, const Eigen::Vector2d& truth) {
+  if (!truth.allFinite()) throw Error("IncrementalScaleMixture: non-finite truth");
+  const std::size_t J = prior_counts_.size(), W = static_cast<std::size_t>(options_.window);
+  // The older truths' weights shrink by rho; the oldest leaves a full window.
+  const double rho = options_.forgetting;
+  if (rho < 1.0) {
+    for (auto& s : sums_) s *= rho;
+    count_ *= rho;
+  }
+  if (kept_ == W) {
+    const double v = decay_[W];  // its age once the new truth is in
+    const double* r = &resp_[next_ * J];
+    for (std::size_t j = 0; j < J; ++j) sums_[j] -= v * r[j];
+    count_ -= v;
+    --kept_;
+  }
+  // The new truth's component likelihoods, relative to the largest, in the base's eigenframe:
+  // floor(s_j Sigma) has the eigenvalues max(s_j lambda, floor^2) on Sigma's eigenvectors
+  // (floorCovariance), so one 2x2 eigen decomposition in closed form serves every scale.
+  double* l = &lik_[next_ * J];
+  const Eigen::Vector2d d = truth - base.mean();
+  const Eigen::Matrix2d& c = base.cov();
+  const double a = c(0, 0), b = 0.5 * (c(0, 1) + c(1, 0)), e = c(1, 1);
+  const double h = 0.5 * (a - e);  // no overflow at covariances of people (m^2)
+  const double mid = 0.5 * (a + e), half = std::sqrt(h * h + b * b);
+  const double hi = mid + half, lo = std::max(0.0, mid - half);
+  // The eigenvector of hi: (b, hi - a) or (hi - e, b), whichever is longer (both when b = 0
+  // and a = e: any direction).
+  Eigen::Vector2d v1(b, hi - a);
+  const Eigen::Vector2d alt(hi - e, b);
+  if (alt.squaredNorm() > v1.squaredNorm()) v1 = alt;
+  if (!(v1.squaredNorm() > 0.0)) v1 = Eigen::Vector2d(1.0, 0.0);
+  v1.normalize();
+  const double u1 = v1.dot(d), u2 = v1.x() * d.y() - v1.y() * d.x();
+  const double f2 = options_.floor_m * options_.floor_m;
+  constexpr double kLog2Pi = 1.8378770664093454836;
+  const double log_hi = std::log(hi), log_lo = std::log(lo), log_f2 = std::log(f2);
+  // The squared whitened coordinates of the base (q / s_j when not floored) and of the floor.
+  const double q1 = u1 * u1 / hi, q2 = u2 * u2 / lo, q1f = u1 * u1 / f2, q2f = u2 * u2 / f2;
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < J; ++j) {
+    const double sj = prior_.scales[j];
+    const bool floor1 = !(sj * hi > f2), floor2 = !(sj * lo > f2);
+    const double log_det =
+        (floor1 ? log_f2 : log_scales_[j] + log_hi) + (floor2 ? log_f2 : log_scales_[j] + log_lo);
+    const double quad = (floor1 ? q1f : q1 * inv_scales_[j]) + (floor2 ? q2f : q2 * inv_scales_[j]);
+    double lp = -kLog2Pi - 0.5 * log_det - 0.5 * quad;
+    if (!std::isfinite(lp)) {  // a degenerate base without a floor
+      lp = core::Gaussian2(base.mean(), floorCovariance(sj * c, options_.floor_m)).logPdf(truth);
+    }
+    l[j] = lp;
+    best = std::max(best, lp);
+  }
+  for (std::size_t j = 0; j < J; ++j) l[j] = std::exp(l[j] - best);
+  double* r = &resp_[next_ * J];
+  responsibilities(weights_, l, r);
+  for (std::size_t j = 0; j < J; ++j) sums_[j] += r[j];
+  count_ += 1.0;
+  next_ = (next_ + 1) % W;
+  ++kept_;
+  ++absorbed_;
+  if (absorbed_ % W == 0) recomputeSums();
+  mStep();
+  // The incremental E-step: a few recent truths rescored under the current weights; then the
+  // M-step and the emitted law.
+  const std::size_t recent = std::min(kept_, recent_);
+  if (recent >= 2) {
+    for (int q = 0; q < options_.revisits; ++q) revisit(1 + cursor_++ % (recent - 1));
+  }
+  refresh();
+}
+
+void IncrementalScaleMixture::sweep(int n) {
+  for (int q = 0; q < n && kept_ > 0; ++q) {
+    revisit(cursor_++ % kept_);
+    mStep();
+  }
+  refresh();
+}
+
+std::vector<IncrementalScaleMixture::Kept> IncrementalScaleMixture::kept() const {
+  const std::size_t J = prior_counts_.size();
+  std::vector<Kept> out;
+  for (std::size_t age = kept_; age-- > 0;) {
+    const std::size_t slot = slotOfAge(age);
+    out.push_back({decay_[age],
+                   std::vector<double>(lik_.begin() + slot * J, lik_.begin() + (slot + 1) * J),
+                   std::vector<double>(resp_.begin() + slot * J, resp_.begin() + (slot + 1) * J)});
+  }
+  return out;
 }
 
 }  // namespace covnav::prediction

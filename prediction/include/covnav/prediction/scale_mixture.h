@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -74,7 +75,10 @@ struct OnlineScaleMixtureOptions {
   /// Emitted weights below this are dropped (the planner pays per component), the rest
   /// renormalized; the online statistics keep them.
   double prune_below = 1e-4;
-  double floor_m = 0.05;         ///< sigma floor of every component (m)
+  double floor_m = 0.05;  ///< sigma floor of every component (m)
+  /// IncrementalScaleMixture only: kept truths whose responsibilities are recomputed under the
+  /// current weights after each new truth (the incremental E-step, O(J) each).
+  int revisits = 2;
   std::string validate() const;  ///< empty when valid, else what is wrong
 };
 
@@ -112,6 +116,66 @@ class OnlineScaleMixture final {
   std::vector<double> lik_;     ///< ring buffer [window][J], each row scaled to max 1
   std::vector<double> weight_;  ///< ring buffer [window]: v_i
   std::size_t next_ = 0, kept_ = 0;
+  ScaleMixtureLaw law_;
+};
+
+/// The online MAP weights of OnlineScaleMixture's model (the same prior, forgetting and
+/// window) at O(J) cost per revealed truth, J the number of scales: incremental EM (Neal and
+/// Hinton 1998) on sufficient statistics. Each kept truth i holds its component likelihoods L_ij
+/// and its responsibilities r_ij, computed under the weights when it was last visited; the
+/// running sums S_j = sum_i v_i r_ij and N = sum_i v_i (v_i = rho^age) give the weights
+/// w_j = (a_j + S_j) / (lambda + N), the M-step, in O(J). A new truth is scored under the current
+/// weights and added (the older ones' v shrink by rho: S and N are multiplied by rho); then
+/// `revisits` kept truths, in turn among the most recent ones that hold 99 % of the forgetting
+/// weight (all kept ones with rho = 1), get their responsibilities recomputed under the current
+/// weights and S corrected by v_i (r_new - r_old). No pass over the kept truths per update: S and
+/// N are recomputed from the kept responsibilities once every `window` updates (amortised O(J)),
+/// so rounding cannot accumulate. Revisiting all kept truths repeatedly (sweep()) is incremental
+/// EM on fixed data, which converges to the MAP weights (the log-posterior is concave in w).
+/// Not thread-safe (OgsmPredictor guards it). docs/calibration.md, section 6.
+class IncrementalScaleMixture final {
+ public:
+  /// Throws covnav::Error on invalid options or a prior that is not a valid law.
+  IncrementalScaleMixture(ScaleMixtureLaw prior, const OnlineScaleMixtureOptions& options);
+  /// The current law with the weights as emitted (pruned and renormalized).
+  const ScaleMixtureLaw& law() const { return law_; }
+  /// The current weights before pruning: (a_j + S_j) / (lambda + N).
+  const std::vector<double>& weights() const { return weights_; }
+  /// One revealed truth of a base Gaussian, O(J (1 + revisits)). Throws covnav::Error on a
+  /// non-finite truth.
+  void update(const core::Gaussian2& base, const Eigen::Vector2d& truth);
+  /// `n` more revisits without a new truth (cycling over every kept truth whatever rho):
+  /// refinement on fixed data, for tests and offline use; the predictor never calls it.
+  void sweep(int n);
+  /// The running sums S_j.
+  const std::vector<double>& responsibilitySums() const { return sums_; }
+  /// The running sum N of the kept truths' weights (their count without forgetting).
+  double count() const { return count_; }
+  /// One kept truth: its forgetting weight v = rho^age, its component likelihoods (relative to
+  /// the largest, so in (0, 1]) and its stored responsibilities.
+  struct Kept {
+    double weight = 0.0;
+    std::vector<double> likelihoods, responsibilities;
+  };
+  /// The kept truths, oldest first (a copy: O(window J)).
+  std::vector<Kept> kept() const;
+  /// Back to the prior.
+  void reset();
+
+ private:
+  std::size_t slotOfAge(std::size_t age) const;
+  void revisit(std::size_t age);
+  void recomputeSums();
+  void mStep();    ///< weights_ from the sums
+  void refresh();  ///< mStep() and the emitted law
+  ScaleMixtureLaw prior_;
+  OnlineScaleMixtureOptions options_;
+  std::vector<double> prior_counts_, log_scales_, inv_scales_, weights_, sums_;
+  double count_ = 0.0;
+  std::vector<double> lik_, resp_;  ///< ring buffers [window][J]
+  std::vector<double> decay_;       ///< rho^age for age 0 .. window
+  std::size_t next_ = 0, kept_ = 0, recent_ = 1, cursor_ = 0;
+  std::uint64_t absorbed_ = 0;
   ScaleMixtureLaw law_;
 };
 

@@ -17,6 +17,13 @@ struct PredictBenchOptions {
   /// The scene's square grows with the agents (20 per 15 x 15 m) instead of 15 x 15 m.
   bool fixed_density = false;
   std::vector<int> agents = {1, 5, 10, 20, 50};
+  /// An online predictor's timed call is one whole cycle: predict(), then reveal() of every
+  /// agent's outcome (a truth drawn once per scene around the prediction's top mean, 1.5 sigma per
+  /// axis), so the cost of learning from outcomes is in the time. No effect on other predictors.
+  bool reveal = false;
+  /// More registered predictors timed in the same run, call by call in turn with `predictor`
+  /// (and its stages), so that a change of the machine's load affects all alike.
+  std::vector<std::string> compare;
   /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
@@ -31,6 +38,8 @@ struct PredictBenchReport {
   std::vector<std::string> stage_names;
   std::vector<std::vector<double>> stage_p50_ms;
   std::string stages_note;  ///< what each stage is ("" without stages)
+  /// options.compare's predictors: wall and thread-CPU p50 per scene size, [predictor][size].
+  std::vector<std::vector<double>> compare_p50_ms, compare_cpu_p50_ms;
   std::size_t calls_per_size = 0;
 };
 
