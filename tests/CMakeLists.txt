@@ -141,8 +141,8 @@ set_tests_properties(install.DownstreamFindPackage PROPERTIES TIMEOUT 600)
 covnav_add_test(NAME covnav_scenarios_tests
   SOURCES scenarios/closed_loop_test.cpp scenarios/demo_test.cpp scenarios/synthetic_crowd_test.cpp
           scenarios/svg_png_test.cpp
-    scenarios/soak_test.cpp scenarios/tracker_model_test.cpp
-  LIBS covnav::scenarios ZLIB::ZLIB)
+    scenarios/soak_test.cpp scenarios/tracker_model_test.cpp scenarios/predictor_evaluation_test.cpp
+  LIBS covnav::scenarios ZLIB::ZLIB nlohmann_json::nlohmann_json)
 # The tracker model's test reads its private header (scenarios/src/closed_loop/).
 target_include_directories(covnav_scenarios_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
 target_compile_definitions(covnav_scenarios_tests PRIVATE COVNAV_TEST_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")

@@ -4,8 +4,10 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "covnav/core/error.h"
 #include "covnav/prediction/conformal.h"
@@ -160,7 +162,13 @@ TEST(ScaleMixture, FloorKeepsEveryComponentAtFiveCentimetres) {
   EXPECT_THROW(fitScaleMixtureWeights({g}, {}, {1.0}, 0.05), covnav::Error);
 }
 
-TEST(OnlineScaleMixture, ConvergesToTheTrueRadialLawAfterAShift) {
+namespace {
+
+/// The shift test of both online updaters (OnlineScaleMixture, IncrementalScaleMixture). With
+/// `batch_without_forgetting` the updater must also be near the batch fit of the kept truths
+/// after 5000 truths without forgetting (rho = 1).
+template <typename Mix>
+void convergesAfterAShift(bool batch_without_forgetting) {
   // The prior (the offline fit) says "the base is right" (all weight on scale 1); the revealed
   // truths come from 0.6 N(0, Sigma / 4) + 0.4 N(0, 16 Sigma), then, after a second shift, from
   // 0.3 N(0, 4 Sigma) + 0.7 N(0, 64 Sigma). The online weights must reach the true ones, and
@@ -202,7 +210,7 @@ TEST(OnlineScaleMixture, ConvergesToTheTrueRadialLawAfterAShift) {
   };
   const ScaleMixtureLaw first{scales, {0, 0.6, 0, 0, 0.4, 0}};
   const ScaleMixtureLaw second{scales, {0, 0, 0, 0.3, 0, 0.7}};
-  OnlineScaleMixture mix(prior, o);
+  Mix mix(prior, o);
   // Before any outcome: the prior mean (1 % spread uniformly).
   EXPECT_NEAR(mix.weights()[2], 0.99 + 0.01 / 6, 1e-12);
   EXPECT_GT(curveError(mix.law(), first), 0.15);
@@ -217,18 +225,23 @@ TEST(OnlineScaleMixture, ConvergesToTheTrueRadialLawAfterAShift) {
   const auto batch = fitScaleMixtureWeights(
       std::vector<Gaussian2>(o.window, g),
       std::vector<Eigen::Vector2d>(fed.end() - o.window, fed.end()), scales, 0.0);
-  for (std::size_t j = 0; j < scales.size(); ++j) {
-    EXPECT_NEAR(mix.weights()[j], batch.weights[j], 0.06) << "scale " << scales[j];
-    EXPECT_NEAR(mix.weights()[j], first.weights[j], 0.07) << "scale " << scales[j];
+  if (batch_without_forgetting) {
+    for (std::size_t j = 0; j < scales.size(); ++j) {
+      EXPECT_NEAR(mix.weights()[j], batch.weights[j], 0.06) << "scale " << scales[j];
+      EXPECT_NEAR(mix.weights()[j], first.weights[j], 0.07) << "scale " << scales[j];
+    }
+    EXPECT_LT(curveError(mix.law(), first), 0.03);
+  } else {
+    // Closer to the truth than the prior was, at least.
+    EXPECT_LT(curveError(mix.law(), first), 0.1);
   }
   EXPECT_NEAR(mix.count(), o.window, 1e-9);  // the last 2000 truths are kept
-  EXPECT_LT(curveError(mix.law(), first), 0.03);
   // After 1000 truths of the second law: without forgetting half the window is still the
   // first law; with forgetting 0.995 (memory ~200 truths, the prior 1 pseudo-point) the
   // second law dominates.
   o.forgetting = 0.995;
   o.prior_strength = 1.0;
-  OnlineScaleMixture fast(prior, o);
+  Mix fast(prior, o);
   for (int i = 0; i < 5000; ++i) fast.update(g, draw(first));
   for (int i = 0; i < 1000; ++i) {
     const auto y = draw(second);
@@ -245,5 +258,139 @@ TEST(OnlineScaleMixture, ConvergesToTheTrueRadialLawAfterAShift) {
   EXPECT_NEAR(fast.weights()[2], 0.99 + 0.01 / 6, 1e-12);
   EXPECT_THROW(fast.update(g, Eigen::Vector2d(std::nan(""), 0.0)), covnav::Error);
   o.forgetting = 0.0;
-  EXPECT_THROW(OnlineScaleMixture(prior, o), covnav::Error);
+  EXPECT_THROW(Mix(prior, o), covnav::Error);
+}
+
+}  // namespace
+
+TEST(OnlineScaleMixture, ConvergesToTheTrueRadialLawAfterAShift) {
+  convergesAfterAShift<OnlineScaleMixture>(true);
+}
+
+TEST(IncrementalScaleMixture, ConvergesToTheTrueRadialLawAfterAShift) {
+  // The same truths and checks with the O(J) updater of <base>_igsm (issue 28), but for the
+  // batch fit without forgetting: with rho = 1 each of the 2000 kept truths is revisited once
+  // per 1000 updates (2 revisits each), about 5 EM sweeps in 5000 truths, so its weights are
+  // still far from the batch optimum there (measured: curve error 0.065 against ogsm's < 0.03;
+  // docs/calibration.md, section 6). With the forgetting the models use (0.98, 0.995) the
+  // revisits cycle over the most recent truths and the shift checks hold.
+  convergesAfterAShift<IncrementalScaleMixture>(false);
+}
+
+namespace {
+
+/// Random base Gaussians (sigmas 2 cm to 1 m, so the 5 cm floor bites on the small scales) and
+/// truths drawn from a scale mixture of each, for the incremental updater's tests.
+struct Outcomes {
+  std::vector<Gaussian2> base;
+  std::vector<Eigen::Vector2d> truths;
+};
+
+Outcomes drawOutcomes(int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> z(0.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const double scales[] = {0.25, 1.0, 16.0};
+  const double weights[] = {0.3, 0.5, 0.2};
+  Outcomes o;
+  for (int i = 0; i < n; ++i) {
+    const double sx = 0.02 * std::pow(50.0, u01(rng)), sy = 0.02 * std::pow(50.0, u01(rng));
+    const auto g = Gaussian2::fromSigmaRho({z(rng), z(rng)}, sx, sy, 0.8 * (2 * u01(rng) - 1));
+    double c = u01(rng), s = scales[2];
+    for (int j = 0; j < 3; ++j) {
+      if ((c -= weights[j]) < 0) {
+        s = scales[j];
+        break;
+      }
+    }
+    const Eigen::Matrix2d l = g.cov().llt().matrixL();
+    o.base.push_back(g);
+    o.truths.push_back(g.mean() + std::sqrt(s) * l * Eigen::Vector2d(z(rng), z(rng)));
+  }
+  return o;
+}
+
+}  // namespace
+
+TEST(IncrementalScaleMixture, StatisticsEqualTheBatchSumsOverTheKeptOutcomes) {
+  // The running sums S_j and N, updated in O(J) per outcome (forgetting, window evictions,
+  // revisits, the periodic recomputation), against the same sums computed in one batch over the
+  // kept outcomes: v_i = rho^age, the likelihoods recomputed independently (core::Gaussian2 of
+  // the floored scaled covariance), responsibilities summing to 1, and the weights the M-step
+  // of the sums. Checked before, at and after the window fills and over many windows.
+  const std::vector<double> scales = {1.0 / 16, 0.25, 1.0, 4.0, 16.0, 64.0};
+  OnlineScaleMixtureOptions o;
+  o.prior_strength = 10.0;
+  o.forgetting = 0.995;
+  o.window = 300;
+  o.floor_m = 0.05;
+  const ScaleMixtureLaw prior{scales, {0.05, 0.2, 0.5, 0.2, 0.05, 0.0}};
+  const Outcomes data = drawOutcomes(2100, 7);
+  IncrementalScaleMixture mix(prior, o);
+  const std::set<int> checks = {1, 2, 150, 299, 300, 301, 599, 600, 1000, 2100};
+  int checked = 0;
+  for (int n = 1; n <= static_cast<int>(data.truths.size()); ++n) {
+    mix.update(data.base[n - 1], data.truths[n - 1]);
+    if (!checks.count(n)) continue;
+    const auto kept = mix.kept();
+    ASSERT_EQ(kept.size(), static_cast<std::size_t>(std::min(n, o.window)));
+    std::vector<double> sums(scales.size(), 0.0);
+    double count = 0.0;
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      const std::size_t age = kept.size() - 1 - i;
+      const int idx = n - 1 - static_cast<int>(age);
+      EXPECT_NEAR(kept[i].weight, std::pow(o.forgetting, age), 1e-12);
+      std::vector<double> logl;
+      for (double s : scales) {
+        const Gaussian2 c(data.base[idx].mean(),
+                          floorCovariance(s * data.base[idx].cov(), o.floor_m));
+        logl.push_back(c.logPdf(data.truths[idx]));
+      }
+      const double best = *std::max_element(logl.begin(), logl.end());
+      double rsum = 0.0;
+      for (std::size_t j = 0; j < scales.size(); ++j) {
+        EXPECT_NEAR(kept[i].likelihoods[j], std::exp(logl[j] - best), 1e-9) << "n " << n;
+        EXPECT_GE(kept[i].responsibilities[j], 0.0);
+        rsum += kept[i].responsibilities[j];
+        sums[j] += kept[i].weight * kept[i].responsibilities[j];
+      }
+      EXPECT_NEAR(rsum, 1.0, 1e-12);
+      count += kept[i].weight;
+    }
+    EXPECT_NEAR(mix.count(), count, 1e-9) << "n " << n;
+    const double lambda = o.prior_strength, J = static_cast<double>(scales.size());
+    for (std::size_t j = 0; j < scales.size(); ++j) {
+      EXPECT_NEAR(mix.responsibilitySums()[j], sums[j], 1e-9) << "n " << n << " scale " << j;
+      const double a = lambda * ((1 - o.uniform_share) * prior.weights[j] + o.uniform_share / J);
+      EXPECT_NEAR(mix.weights()[j], (a + sums[j]) / (lambda + count), 1e-9) << "n " << n;
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(checks.size()));
+  mix.reset();
+  EXPECT_EQ(mix.count(), 0.0);
+  EXPECT_TRUE(mix.kept().empty());
+  EXPECT_THROW(mix.update(data.base[0], Eigen::Vector2d(std::nan(""), 0.0)), covnav::Error);
+}
+
+TEST(IncrementalScaleMixture, SweepsReachTheBatchMaximumLikelihoodWeights) {
+  // Incremental EM on fixed outcomes (no forgetting, a negligible prior): revisiting every kept
+  // outcome until the weights stop moving gives fitScaleMixtureWeights' maximum-likelihood
+  // weights of the same outcomes (floored components included).
+  const std::vector<double> scales = {1.0 / 16, 0.25, 1.0, 4.0, 16.0, 64.0};
+  OnlineScaleMixtureOptions o;
+  o.prior_strength = 1e-9;
+  o.window = 400;
+  o.floor_m = 0.05;
+  o.uniform_share = 1.0;
+  const Outcomes data = drawOutcomes(400, 11);
+  IncrementalScaleMixture mix({scales, std::vector<double>(6, 1.0 / 6)}, o);
+  for (std::size_t i = 0; i < data.truths.size(); ++i) mix.update(data.base[i], data.truths[i]);
+  mix.sweep(400 * 3000);
+  const auto batch =
+      fitScaleMixtureWeights(data.base, data.truths, scales, o.floor_m, 100000, 1e-13);
+  ASSERT_TRUE(batch.converged);
+  for (std::size_t j = 0; j < scales.size(); ++j) {
+    EXPECT_NEAR(mix.weights()[j], batch.weights[j], 1e-6) << "scale " << scales[j];
+  }
 }

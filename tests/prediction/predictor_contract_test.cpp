@@ -4,6 +4,7 @@
 
 #include <map>
 #include <random>
+#include <set>
 #include <tuple>
 
 #include "common/test_data.h"
@@ -221,11 +222,13 @@ TEST(PredictorContract, OnlinePredictorsReadOnlyRevealedOutcomes) {
   };
   auto& registry = PredictorRegistry::instance();
   int online = 0;
+  std::set<std::string> checked;
   for (const auto& name : registry.names()) {
     if (registry.entry(name).oracle) continue;
     auto predictor = registry.create(name, ctx);
     if (!isOnline(*predictor)) continue;
     ++online;
+    checked.insert(name);
     const auto a = run(*predictor, windows), b = run(*predictor, moved);
     ASSERT_EQ(a.size(), b.size());
     int later_changed = 0;
@@ -246,6 +249,11 @@ TEST(PredictorContract, OnlinePredictorsReadOnlyRevealedOutcomes) {
     EXPECT_THROW(scoreWindows(static_cast<const Predictor&>(*predictor), windows), covnav::Error);
   }
   EXPECT_GT(online, 0) << "no online predictor registered";
+  // Every online updater is among them: ACI, the SQUAREM-window ogsm and the incremental igsm.
+  for (const char* name :
+       {"cv_aci", "covnet_aci", "cv_ogsm", "covnet_ogsm", "cv_igsm", "covnet_igsm"}) {
+    EXPECT_EQ(checked.count(name), 1u) << name << " was not checked";
+  }
 }
 
 TEST(PredictorContract, EveryPredictorHandlesShortTracksAndKeepsTheContract) {
