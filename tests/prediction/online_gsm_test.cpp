@@ -11,6 +11,7 @@
 #include "covnav/core/error.h"
 #include "covnav/prediction/calibration.h"
 #include "covnav/prediction/predictor_registry.h"
+#include "covnav/prediction/scale_mixture.h"
 
 using namespace covnav::prediction;
 using covnav::prediction::detail::CalibrationModel;
@@ -34,7 +35,7 @@ Observation walkers(double t0_s, int id0) {
   return obs;
 }
 
-std::unique_ptr<OgsmPredictor> makeCvOgsm() {
+std::unique_ptr<OgsmPredictor> makeCvOgsm(bool incremental = false) {
   PredictorConfig config;
   config.models_dir = COVNAV_TEST_MODELS_DIR;
   config.model_set = "eth";
@@ -45,7 +46,8 @@ std::unique_ptr<OgsmPredictor> makeCvOgsm() {
   om.prior_strength = 50.0;
   auto gsm = std::make_unique<detail::GsmPredictor>(
       "cv_gsm", PredictorRegistry::instance().create("cv", config), gsm_model);
-  return std::make_unique<OgsmPredictor>("cv_ogsm", std::move(gsm), om);
+  return std::make_unique<OgsmPredictor>(incremental ? "cv_igsm" : "cv_ogsm", std::move(gsm), om,
+                                         incremental);
 }
 
 std::vector<Eigen::Vector2d> truthOf(const covnav::core::PredictedTrajectory& p,
@@ -58,9 +60,11 @@ std::vector<Eigen::Vector2d> truthOf(const covnav::core::PredictedTrajectory& p,
 
 }  // namespace
 
-TEST(OgsmPredictor, AbsorbsEveryOutcomeOnceFromConcurrentThreads) {
+class OgsmBothUpdaters : public ::testing::TestWithParam<bool> {};
+
+TEST_P(OgsmBothUpdaters, AbsorbsEveryOutcomeOnceFromConcurrentThreads) {
   COVNAV_REQUIRE_FILE(std::string(COVNAV_TEST_MODELS_DIR) + "/cv_gsm_eth.json");
-  auto ogsm = makeCvOgsm();
+  auto ogsm = makeCvOgsm(GetParam());
   constexpr int kThreads = 4, kRounds = 30;
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t) {
@@ -85,6 +89,60 @@ TEST(OgsmPredictor, AbsorbsEveryOutcomeOnceFromConcurrentThreads) {
   ogsm->reset();
   EXPECT_EQ(ogsm->absorbed(), 0u);
   EXPECT_NE(ogsm->weightsOf(0, 0), w);
+}
+
+INSTANTIATE_TEST_SUITE_P(OgsmPredictor, OgsmBothUpdaters, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "igsm" : "ogsm"; });
+
+TEST(OgsmPredictor, IncrementalUpdaterLearnsOnlyFromRevealedOutcomes) {
+  // <base>_igsm: predictions made before any outcome is revealed use the prior law whatever
+  // they observe; once outcomes are revealed its weights are exactly those of an
+  // IncrementalScaleMixture fed the same base Gaussians and truths, and nothing else.
+  COVNAV_REQUIRE_FILE(std::string(COVNAV_TEST_MODELS_DIR) + "/cv_gsm_eth.json");
+  auto igsm = makeCvOgsm(true);
+  const auto w0 = igsm->weightsOf(0, 0);
+  const auto first = igsm->predict(walkers(3.0, 0));
+  const auto second = igsm->predict(walkers(3.4, 10));  // nothing revealed: the same law
+  EXPECT_EQ(igsm->weightsOf(0, 0), w0);
+  EXPECT_EQ(igsm->absorbed(), 0u);
+  ASSERT_EQ(first[0].steps[0].size(), second[0].steps[0].size());
+  for (std::size_t c = 0; c < first[0].steps[0].size(); ++c) {
+    EXPECT_EQ(first[0].steps[0].components()[c].weight, second[0].steps[0].components()[c].weight);
+  }
+  std::mt19937_64 rng(3);
+  std::vector<std::vector<Eigen::Vector2d>> truths;
+  for (const auto& p : first) truths.push_back(truthOf(p, rng));
+  for (std::size_t i = 0; i < first.size(); ++i) igsm->reveal(first[i], truths[i]);
+  EXPECT_EQ(igsm->absorbed(), first.size() * 12);
+  EXPECT_NE(igsm->weightsOf(0, 0), w0);
+  // The same updater fed directly with cv's Gaussians (the base of cv_gsm) and the truths, per
+  // step in reveal order (the walkers move: motion class 0), with the gsm law as the prior.
+  PredictorConfig config;
+  config.models_dir = COVNAV_TEST_MODELS_DIR;
+  config.model_set = "eth";
+  const auto gsm_model = detail::loadCalibrationModel(
+      calibrationModelPath(config.models_dir, "cv", "gsm", "eth"), "gsm", "cv", "eth");
+  const detail::GsmPredictor gsm("cv_gsm", PredictorRegistry::instance().create("cv", config),
+                                 gsm_model);
+  const auto base = PredictorRegistry::instance().create("cv", config)->predict(walkers(3.0, 0));
+  OnlineScaleMixtureOptions o;
+  o.prior_strength = 50.0;
+  o.forgetting = gsm_model.forgetting;
+  o.window = gsm_model.window;
+  o.uniform_share = gsm_model.uniform_share;
+  o.em_iterations = gsm_model.em_iterations;
+  o.floor_m = gsm_model.sigma_floor_m;
+  for (int k = 0; k < 12; ++k) {
+    IncrementalScaleMixture direct(gsm.law(0, k), o);
+    for (std::size_t i = 0; i < base.size(); ++i)
+      direct.update(base[i].steps[k].top(), truths[i][k]);
+    const auto w = igsm->weightsOf(0, k);
+    for (std::size_t j = 0; j < w.size(); ++j) EXPECT_NEAR(w[j], direct.weights()[j], 1e-15) << k;
+  }
+  // The second batch is still pending; an outcome revealed again is not absorbed twice.
+  EXPECT_EQ(igsm->pending(), second.size());
+  igsm->reveal(first[0], truths[0]);
+  EXPECT_EQ(igsm->unmatched(), 1u);
 }
 
 TEST(OgsmPredictor, HoldsBoundedMemoryAndIgnoresOutcomesItDidNotPredict) {
