@@ -92,8 +92,10 @@ void addEvaluateCommand(CLI::App& root, CommandList& commands) {
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar on stderr");
   cmd->add_option("--part", args->part,
                   "test (default), or the selection or calibration half of the split's val part "
-                  "(docs/calibration.md)")
-      ->check(CLI::IsMember({"test", "selection", "calibration"}));
+                  "(docs/calibration.md), or nested: each training scene's selection half scored "
+                  "by predictors whose calibration was refitted without it (issue 28; the base "
+                  "and its _gsm, _ogsm, _igsm only)")
+      ->check(CLI::IsMember({"test", "selection", "calibration", "nested"}));
   cmd->add_flag("--risk-calibration", args->risk_calibration,
                 "also bin the exact collision probability of probe discs against the truth "
                 "(JSON risk_calibration, a table, and reliability_<split>.svg with --plot)");

@@ -11,6 +11,7 @@
 
 #include "covnav/core/atomic_file.h"
 #include "covnav/core/error.h"
+#include "covnav/prediction/calibration.h"
 #include "covnav/prediction/calibration_split.h"
 #include "covnav/prediction/evaluation.h"
 #include "covnav/prediction/kinematic_predictor.h"
@@ -99,6 +100,28 @@ Pass runPass(pred::Predictor& predictor, const std::string& name, const std::str
   return pass;
 }
 
+/// Adds another pass of the same predictor on other windows (a nested fold) to `into`.
+void mergePass(Pass& into, Pass&& other) {
+  into.scores.insert(into.scores.end(), std::make_move_iterator(other.scores.begin()),
+                     std::make_move_iterator(other.scores.end()));
+  into.tally.merge(other.tally);
+  for (std::size_t g = 0; g < into.by_horizon.size(); ++g)
+    into.by_horizon[g].merge(other.by_horizon[g]);
+  into.components = std::max(into.components, other.components);
+  if (into.dt_s == 0.0) into.dt_s = other.dt_s;
+}
+
+/// The base of the nested selection's predictors: the name without _gsm, _ogsm or _igsm.
+std::string nestedBase(const std::string& name) {
+  for (const char* suffix : {"_gsm", "_ogsm", "_igsm"}) {
+    const std::string s = suffix;
+    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) {
+      return name.substr(0, name.size() - s.size());
+    }
+  }
+  return name;
+}
+
 /// Appends the all / moving / standing rows of one pass.
 void addRows(std::vector<PredictorEvaluationRow>& rows, const std::string& name,
              const std::string& split, const pred::Predictor& predictor, const Pass& pass,
@@ -153,8 +176,20 @@ std::string PredictorEvaluationOptions::validate() const {
   if (predictors.empty()) return "no predictor given";
   if (split != "all" && !pred::isSplitName(split)) return "unknown split '" + split + "'";
   if (bootstrap < 10) return "bootstrap must be at least 10 replicates";
-  if (part != "test" && part != "selection" && part != "calibration") {
-    return "part must be test, selection or calibration, not '" + part + "'";
+  if (part != "test" && part != "selection" && part != "calibration" && part != "nested") {
+    return "part must be test, selection, calibration or nested, not '" + part + "'";
+  }
+  if (part == "nested") {
+    if (!test_files.empty() || !dump_dir.empty()) {
+      return "the nested part takes neither test files nor a dump folder";
+    }
+    const std::string base = nestedBase(predictors.front());
+    for (const auto& p : predictors) {
+      if (nestedBase(p) != base) {
+        return "the nested part needs one base for every predictor ('" + p + "' is not " + base +
+               " or " + base + "_gsm, _ogsm, _igsm)";
+      }
+    }
   }
   if (risk_calibration && !(probe_radius_m > 0.0)) return "the probe radius must be positive";
   if (risk_calibration && probes_per_step < 1) return "at least one probe per step is needed";
@@ -187,6 +222,37 @@ PredictorEvaluation evaluatePredictors(const PredictorEvaluationOptions& options
   std::map<std::string, std::unique_ptr<pred::Predictor>> first_split_predictors;
   for (std::size_t si = 0; si < splits.size(); ++si) {
     const auto& split = splits[si];
+    if (options.part == "nested") {
+      // Each training scene held out in turn: its selection half scored by predictors whose
+      // calibration never saw it; the folds' samples and probes pooled into the split's rows.
+      pred::NestedSelectionOptions no;
+      no.data_root = options.data_root;
+      no.models_dir = options.models_dir;
+      no.split = split;
+      no.base = nestedBase(options.predictors.front());
+      no.predictors = options.predictors;
+      no.progress = options.progress;
+      auto folds = pred::nestedSelectionFolds(no);
+      for (std::size_t pi = 0; pi < options.predictors.size(); ++pi) {
+        const auto& name = options.predictors[pi];
+        Pass merged;
+        for (auto& fold : folds) {
+          eopts.label = name + " on " + split + " without " + fold.held_out;
+          mergePass(merged,
+                    runPass(*fold.predictors[pi], name, split, fold.windows, options, eopts));
+        }
+        addRows(rows, name, split, *folds.front().predictors[pi], merged, options, mopts,
+                &per_predictor);
+        if (options.risk_calibration) {
+          pooled[name].merge(merged.tally);
+          auto& ph = pooled_by_horizon[name];
+          ph.resize(horizonGroups().size());
+          for (std::size_t g = 0; g < ph.size(); ++g) ph[g].merge(merged.by_horizon[g]);
+        }
+        components[name] = std::max(components[name], merged.components);
+      }
+      continue;
+    }
     const auto windows = windowsOf(options.data_root, split, options.part);
     if (windows.empty()) {
       throw Error("split " + split + ": the " + options.part + " part yields no window");

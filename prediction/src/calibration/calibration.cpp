@@ -722,6 +722,67 @@ void MethodFit::aci() {
 
 }  // namespace detail
 
+std::vector<NestedSelectionFold> nestedSelectionFolds(const NestedSelectionOptions& o) {
+  using namespace detail;
+  if (!isSplitName(o.split)) throw Error("nested selection: unknown split '" + o.split + "'");
+  const std::string& b = o.base;
+  for (const auto& name : o.predictors) {
+    if (name != b && name != b + "_gsm" && name != b + "_ogsm" && name != b + "_igsm") {
+      throw Error("nested selection: '" + name + "' is not " + b + ", " + b + "_gsm, " + b +
+                  "_ogsm or " + b + "_igsm (the methods refitted per held-out scene so far)");
+    }
+  }
+  auto& registry = PredictorRegistry::instance();
+  PredictorConfig config;
+  config.models_dir = o.models_dir;
+  config.model_set = o.split;
+  const auto base = registry.create(b, config);
+  if (isOracle(*base) || isOnline(*base)) {
+    throw Error("nested selection: base '" + b + "' is an oracle or online");
+  }
+  // The val part only: both halves of the split's val files (never its test part).
+  const Half cal =
+      runBase(*base, valHalfWindows(o.data_root, o.split, ValHalf::kCalibration, o.fit.val_seed),
+              b + " " + o.split + " calibration half", o.progress);
+  const Half sel =
+      runBase(*base, valHalfWindows(o.data_root, o.split, ValHalf::kSelection, o.fit.val_seed),
+              b + " " + o.split + " selection half", o.progress);
+  if (cal.points.empty() || sel.points.empty())
+    throw Error("nested selection: a val half is empty");
+  const int H = static_cast<int>(cal.points.front().steps.size());
+  // The gsm file gives the format (dt, horizon, scales); its weights are replaced per fold.
+  const auto gsm_model = loadCalibrationModel(calibrationModelPath(o.models_dir, b, "gsm", o.split),
+                                              "gsm", b, o.split);
+  const bool online = std::any_of(o.predictors.begin(), o.predictors.end(), [&](const auto& n) {
+    return n == b + "_ogsm" || n == b + "_igsm";
+  });
+  const CalibrationModel ogsm_model =
+      online ? loadCalibrationModel(calibrationModelPath(o.models_dir, b, "ogsm", o.split), "ogsm",
+                                    b, o.split)
+             : CalibrationModel{};
+  CalibrateOptions fit = o.fit;
+  fit.scales = gsm_model.scales;
+  std::vector<std::string> scenes;
+  const std::vector<HeldOutFold> held = heldOutFolds(fit, cal, sel, H, gsm_model, &scenes);
+  std::vector<NestedSelectionFold> out;
+  for (const auto& f : held) {
+    NestedSelectionFold fold{f.scene, f.windows, {}};
+    for (const auto& name : o.predictors) {
+      auto gsm = std::make_unique<GsmPredictor>(b + "_gsm", sel.replay(), f.prior);
+      if (name == b) {
+        fold.predictors.push_back(sel.replay());
+      } else if (name == b + "_gsm") {
+        fold.predictors.push_back(std::move(gsm));
+      } else {
+        fold.predictors.push_back(
+            std::make_unique<OgsmPredictor>(name, std::move(gsm), ogsm_model, name == b + "_igsm"));
+      }
+    }
+    out.push_back(std::move(fold));
+  }
+  return out;
+}
+
 CalibrateReport calibrate(const CalibrateOptions& o) {
   using namespace detail;
   if (auto p = o.validate(); !p.empty()) throw Error("calibrate: " + p);

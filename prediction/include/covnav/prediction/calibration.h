@@ -1,10 +1,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "covnav/prediction/calibration_split.h"
+#include "covnav/prediction/predictor.h"
+#include "covnav/prediction/windows.h"
 
 namespace covnav::prediction {
 
@@ -68,6 +71,35 @@ struct CalibrateReport {
 /// <models_dir>/<base>_<method>_<set>.json atomically. Never reads a test part. Throws
 /// covnav::Error on bad options, a base that is not one Gaussian per step, or missing files.
 CalibrateReport calibrate(const CalibrateOptions& options);
+
+/// What nestedSelectionFolds() builds (issue 28, the nested leave-one-scene-out selection).
+struct NestedSelectionOptions {
+  std::string data_root;        ///< ETH/UCY root
+  std::string models_dir;       ///< the base's model files and the ogsm files (lambda, rho)
+  std::string split;            ///< eth|hotel|univ|zara1|zara2: its val part only is read
+  std::string base = "covnet";  ///< one Gaussian per step
+  /// Registered names: the base itself, <base>_gsm, <base>_ogsm, <base>_igsm.
+  std::vector<std::string> predictors;
+  CalibrateOptions fit;  ///< scales and min_class_points of the gsm fits, val_seed
+  bool progress = false;
+};
+
+/// One held-out training scene: its selection-half windows and, per requested predictor (in
+/// options.predictors order), one built with every calibration fitted without that scene.
+struct NestedSelectionFold {
+  std::string held_out;  ///< the scene (val file stem) held out
+  std::vector<Window> windows;
+  std::vector<std::unique_ptr<Predictor>> predictors;
+};
+
+/// The nested leave-one-scene-out selection (docs/calibration.md, "Still open for issue 28"):
+/// for each scene X of the split's val part (the val cut of one training file), the gsm weights
+/// are refitted on the calibration half of the other scenes and the predictors are built around
+/// them (ogsm and igsm with that gsm as their prior and the model file's lambda and rho); X's
+/// selection-half windows are what they are scored on. Reads the val part only, never the
+/// split's test part. Throws covnav::Error on an unsupported predictor name or a val part with
+/// fewer than two scenes.
+std::vector<NestedSelectionFold> nestedSelectionFolds(const NestedSelectionOptions& options);
 
 /// <models_dir>/<base>_<method>_<set>.json
 std::string calibrationModelPath(const std::string& models_dir, const std::string& base,
