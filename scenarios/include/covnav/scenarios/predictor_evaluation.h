@@ -24,9 +24,13 @@ struct PredictorEvaluationOptions {
   /// Non-empty: every scored prediction with its truth as JSON Lines to
   /// <dump_dir>/<predictor>_<split>.jsonl (prediction::predictionJsonLine).
   std::string dump_dir;
-  int bootstrap = 1000;       ///< replicates of the 95 % cluster-bootstrap intervals, >= 10
-  bool progress = true;       ///< progress bar on stderr
-  std::string part = "test";  ///< test, or the selection / calibration half of the val part
+  int bootstrap = 1000;  ///< replicates of the 95 % cluster-bootstrap intervals, >= 10
+  bool progress = true;  ///< progress bar on stderr
+  /// test, the selection / calibration half of the val part, or nested: each val scene's
+  /// selection half scored by predictors whose calibration was refitted without that scene
+  /// (prediction::nestedSelectionFolds; one base and its _gsm, _ogsm, _igsm; no test files or
+  /// dumps).
+  std::string part = "test";
   /// Also bins the exact collision probability of probe discs against the truth
   /// (collision::RiskCalibrationTally, docs/collision.md).
   bool risk_calibration = false;
