@@ -14,6 +14,11 @@ covnav_add_library(NAME planner SOURCES
   src/planning_world.cpp
   src/refinement.cpp
   src/risk_aware_planner.cpp
+  src/risk_models/chance_any.cpp
+  src/risk_models/chance_shared_draw.cpp
+  src/risk_models/margin.cpp
+  src/risk_models/registry.cpp
+  src/risk_models/set.cpp
   src/robot_model.cpp)
 target_link_libraries(covnav_planner
   PUBLIC covnav::collision

@@ -42,7 +42,7 @@ set_tests_properties(collision.BatchRiskSse2 PROPERTIES ENVIRONMENT COVNAV_ISA=s
 if(COVNAV_WITH_TORCH)
   covnav_add_test(NAME covnav_planner_tests
     SOURCES planner/planner_test.cpp planner/refinement_test.cpp planner/plan_property_test.cpp
-      planner/goal_distance_test.cpp planner/appearance_map_test.cpp
+      planner/goal_distance_test.cpp planner/appearance_map_test.cpp planner/risk_model_test.cpp
     LIBS covnav::planner covnav::scenarios)
   # The refinement test reaches the private refinement header and Ceres.
   target_include_directories(covnav_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
@@ -50,7 +50,7 @@ if(COVNAV_WITH_TORCH)
 else()
   covnav_add_test(NAME covnav_planner_tests
     SOURCES planner/planner_test.cpp planner/goal_distance_test.cpp
-      planner/appearance_map_test.cpp LIBS covnav::planner)
+      planner/appearance_map_test.cpp planner/risk_model_test.cpp LIBS covnav::planner)
   target_include_directories(covnav_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
   target_compile_definitions(covnav_planner_tests PRIVATE COVNAV_TEST_WITHOUT_SCENARIOS)
 endif()

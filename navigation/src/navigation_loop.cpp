@@ -36,7 +36,8 @@ std::string NavigationLoopOptions::validate() const {
     os << c;
   else if (risk_budget > 0.0 && controller.name != "planner")
     os << "a risk budget per drive needs the planner, not the controller " << controller.name;
-  else if (risk_budget > 0.0 && planner.risk.kind != planner::RiskModelKind::kChance)
+  else if (risk_budget > 0.0 &&
+           planner::makeRiskModel(planner.risk)->promise() != planner::RiskPromise::kPerPlan)
     os << "a risk budget per drive needs the chance risk model, got " << planner.risk.modelName();
   else if (!(off_map_m >= 0.0 && off_map_m <= kAbsurdM))
     os << "the off-map margin must be in [0, " << kAbsurdM << "] m, got " << off_map_m;

@@ -114,7 +114,8 @@ prediction::Observation observeAt(const core::Scene& crowd, double t, double dt,
 
 prediction::PredictorOptions predictorOptionsFor(const planner::CrowdRiskOptions& risk) {
   prediction::PredictorOptions o;
-  if (risk.kind == planner::RiskModelKind::kSet) o.alpha = risk.set_alpha;
+  if (const double alpha = planner::makeRiskModel(risk)->predictorAlpha(); alpha > 0.0)
+    o.alpha = alpha;
   return o;
 }
 

@@ -836,7 +836,7 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
      << ", cpu_time_budget: " << (p.cpu_time_budget ? "true" : "false")
      << ", iterations: " << p.iterations << ", refine: " << (p.refine ? "true" : "false")
      << ", seed: " << p.seed << ", risk_model: " << p.risk.modelName();
-  if (p.risk.kind == planner::RiskModelKind::kChance)
+  if (planner::makeRiskModel(p.risk)->usesTemporalModel())
     os << ", risk_temporal: " << p.risk.temporalName();
   os << ", horizon: " << num(p.horizon_s)
      << ", pedestrian_radius: " << num(p.risk.pedestrian_radius_m)

@@ -285,7 +285,9 @@ std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& o,
       for (const auto& m : models) {
         planner::CrowdRiskOptions r;
         r.parseModel(m);
-        if (p == kNoPredictorName || r.kind != planner::RiskModelKind::kChance) {
+        // Only a promise per plan is swept over deltas (and risk budgets).
+        if (p == kNoPredictorName ||
+            planner::makeRiskModel(r)->promise() != planner::RiskPromise::kPerPlan) {
           for (std::size_t e = 0; e < n; ++e)
             out.push_back({si, p, r.modelName(), std::numeric_limits<double>::quiet_NaN(), e});
           continue;

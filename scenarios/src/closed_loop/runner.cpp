@@ -111,7 +111,7 @@ ClosedLoopOptions closedLoopOptionsFor(const Scenario& s) {
 std::string recordedRiskModel(const ClosedLoopOptions& o) {
   if (o.controller.name != "planner") return "none";
   std::string name = o.planner.risk.modelName();
-  if (o.planner.risk.kind == planner::RiskModelKind::kChance &&
+  if (planner::makeRiskModel(o.planner.risk)->usesTemporalModel() &&
       o.planner.risk.temporal != planner::TemporalModel::kAny)
     name += " " + o.planner.risk.temporalName();
   if (o.risk_budget > 0.0) name += " per-drive";
@@ -220,11 +220,11 @@ EpisodeResult ClosedLoopRunner::run(std::size_t index) const {
   r.motion = pedestrianMotionName(options_.motion);
   r.tracker = options_.tracker.describe();
   // The set model promises alpha per agent and grid instant instead of delta per plan.
-  const bool set_model = options_.planner.risk.kind == planner::RiskModelKind::kSet;
+  const planner::RiskPromise promise = planner::makeRiskModel(options_.planner.risk)->promise();
   r.controller = options_.controller.name;
-  r.has_promise = (options_.planner.risk.kind == planner::RiskModelKind::kChance || set_model) &&
+  r.has_promise = promise != planner::RiskPromise::kNone &&
                   options_.predictor != kNoPredictorName && r.controller == "planner";
-  if (r.has_promise && !set_model) r.delta = options_.planner.delta;
+  if (r.has_promise && promise == planner::RiskPromise::kPerPlan) r.delta = options_.planner.delta;
   if (r.has_promise && options_.risk_budget > 0.0) r.delta = r.risk_budget = options_.risk_budget;
   r.start_time_s = e.start_time_s;
   r.straight_line_m = (e.goal_m - e.start_m).norm();

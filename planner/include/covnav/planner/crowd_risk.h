@@ -1,63 +1,25 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "covnav/collision/shared_draw.h"
 #include "covnav/core/gaussian_mixture.h"
 #include "covnav/core/predicted_trajectory.h"
+#include "covnav/planner/risk_model.h"
 
 namespace covnav::planner {
-
-/// How the planner turns predictions into risk.
-enum class RiskModelKind {
-  kChance,  ///< probabilistic: the exact Gaussian disc probability (chance constraints)
-  kMargin,  ///< deterministic: each predicted mean inflated by a fixed margin, covariance ignored
-  /// A set constraint: the robot disc must not meet any agent's prediction set, the ellipse
-  /// {x : (x - mu)' Sigma^-1 (x - mu) <= -2 ln alpha} of each component at the grid instant
-  /// nearest the interval (for `<base>_conf` built at the same alpha, exactly its conformal set).
-  /// The promise is then alpha per agent and grid instant used (Boole), setBound().
-  kSet,
-};
-
-/// How the risks of one agent's successive intervals are combined (see CrowdRisk).
-enum class TemporalModel {
-  kAny,         ///< Boole's bound over intervals: holds for any temporal correlation
-  kSharedDraw,  ///< the chain bound under one shared draw per agent: tighter, model-dependent
-};
-
-/// The robot over one checked interval [t1_s, t2_s]: what the risk of the interval needs.
-struct RobotInterval {
-  double t1_s = 0.0, t2_s = 0.0;
-  Eigen::Vector2d p1_m = Eigen::Vector2d::Zero();     ///< position at t1
-  Eigen::Vector2d p2_m = Eigen::Vector2d::Zero();     ///< position at t2
-  Eigen::Vector2d p_mid_m = Eigen::Vector2d::Zero();  ///< position at the midpoint time
-  double travel_m = 0.0;  ///< the largest distance from p_mid over the interval
-  double slack_m = 0.0;   ///< the largest distance from the chord p1 -> p2 traversed at even speed
-};
-
-/// The interval of a robot moving at even speed from p1 (at t1) to p2 (at t2), strayed from that
-/// chord by at most slack_m.
-RobotInterval chordInterval(double t1_s, double t2_s, const Eigen::Vector2d& p1_m,
-                            const Eigen::Vector2d& p2_m, double slack_m = 0.0);
-
-/// What the shared-draw chain remembers of the previous interval (slack_m < 0: none, the plan's
-/// first interval).
-struct RiskEvent {
-  double t1_s = 0.0, t2_s = 0.0;
-  Eigen::Vector2d p1_m = Eigen::Vector2d::Zero(), p2_m = Eigen::Vector2d::Zero();
-  double slack_m = -1.0;
-  bool valid() const { return slack_m >= 0.0; }
-};
 
 /// Configuration of CrowdRisk. Metres, seconds.
 struct CrowdRiskOptions {
   /// validate()'s bounds: a pedestrian disc of at most 2 m, at most 10 m/s (a cyclist is 5).
   static constexpr double kMaxPedestrianRadiusM = 2.0;
   static constexpr double kMaxPedestrianSpeedMps = 10.0;
+  /// The model (RiskModel, made by the registry: makeRiskModel). parseModel() sets it.
   RiskModelKind kind = RiskModelKind::kChance;
+  /// kRegistered only: the spec of a registered model that has no field here ("NAME:PARAMS").
+  std::string model_spec;
   double margin_m = 0.3;  ///< kMargin only: clearance added around each predicted mean
   /// kSet only: the miscoverage alpha of each agent's set per grid instant, in (0, 1).
   double set_alpha = 0.0111;
@@ -76,11 +38,13 @@ struct CrowdRiskOptions {
   void parseTemporal(const std::string& spec);
   /// "any" or "shared-draw".
   std::string temporalName() const;
-  /// Parses "chance", "margin:M" (M in metres) or "set:A" (A the miscoverage per agent and grid
-  /// instant, in (0, 1)) into kind, margin_m and set_alpha ("set:A" also sets temporal to kAny,
-  /// the only combination over time it has); throws covnav::Error.
+  /// Parses a spec of the risk-model registry (knownRiskModels()): "chance", "margin:M" (M in
+  /// metres) or "set:A" (A the miscoverage per agent and grid instant, in (0, 1)) into kind,
+  /// margin_m and set_alpha ("set:A" also sets temporal to kAny, the only combination over time it
+  /// has), or another registered model's spec into kind = kRegistered and model_spec; throws
+  /// covnav::Error.
   void parseModel(const std::string& spec);
-  /// "chance", "margin:M" or "set:A".
+  /// The model's spec: "chance", "margin:M", "set:A" or a registered model's (RiskModel::name()).
   std::string modelName() const;
   /// Empty when usable, else what is wrong.
   std::string validate() const;
@@ -92,7 +56,9 @@ struct CrowdRiskOptions {
 CrowdRiskOptions plannerRiskDefaults();
 
 /// The planner's view of every predicted pedestrian: the risk a robot disc runs over a time
-/// interval, an upper bound in continuous time.
+/// interval, an upper bound in continuous time. CrowdRisk holds the predictions; the risk model
+/// options name (RiskModel, planner/src/risk_models/) does the model-specific math, asked once
+/// per query. What follows describes the chance models; margin and set are in RiskModelKind.
 ///
 /// Between two checked instants t1 < t2 a collision at some t in [t1, t2] means
 /// |r(t) - x(t)| <= R for robot r and pedestrian x. With tm the midpoint, |r(t) - r(tm)| <=
@@ -163,54 +129,21 @@ class CrowdRisk final {
   /// building the mixture).
   Eigen::Vector2d meanAt(std::size_t agent, double t_s) const;
   /// Number of agents.
-  std::size_t size() const { return agents_.size(); }
+  std::size_t size() const { return crowd_.agents.size(); }
   /// Agent id of agent i.
-  int agentId(std::size_t i) const { return agents_[i].id; }
+  int agentId(std::size_t i) const { return crowd_.agents[i].id; }
   /// The last time every agent's prediction covers (+infinity without agents).
   double horizonEnd() const { return horizon_end_s_; }
   /// The first time every agent's prediction covers (-infinity without agents).
   double horizonStart() const { return horizon_start_s_; }
   const CrowdRiskOptions& options() const { return options_; }
+  /// The model options() name, which answers every query above but the predictions' own.
+  const RiskModel& model() const { return *model_; }
 
  private:
-  struct Component {
-    double w, mx, my, sxx, sxy, syy;
-  };
-  struct Agent {
-    int id = -1;
-    double t0 = 0.0, dt = 0.4;
-    std::vector<std::vector<Component>> steps;
-  };
-  // kSet: the step k in 1..steps whose grid instant t0 + k dt is nearest t (agent a's set holds
-  // at grid instants only).
-  static double setStep(const Agent& a, double t_s);
-  // Interpolated components of agent a at time t into out (cleared).
-  void componentsAt(const Agent& a, double t, std::vector<Component>* out) const;
-  double discRisk(const std::vector<Component>& comps, const Eigen::Vector2d& p,
-                  double radius) const;
-  // One component's disc probability (the half-plane bound below the screening level).
-  double componentDiscRisk(const Component& c, const Eigen::Vector2d& p, double radius) const;
-  // The shared-draw interval event of every component of agent a: x(tm) in disc(centre, radius).
-  struct ModelEvent {
-    Component at_mid;
-    collision::Capsule capsule;
-  };
-  // The half-plane upper bound on one component's disc probability (1 inside the disc).
-  static double screenBound(const Component& c, const Eigen::Vector2d& p, double radius);
-  // The factor c > 0 with x = c ref, y = c ref_y and z = c ref_z (covariances, to 1e-12
-  // relative), or -1 when there is none: members of one Gaussian scale family at three times.
-  static double scaleOf(const Component& ref, const Component& x, const Component& ref_y,
-                        const Component& y, const Component& ref_z, const Component& z);
-  // One agent's chain term over its components' events (weights over weight_sum), `before` its
-  // previous interval's events (as many as now) or null when there is no chain.
-  static double agentChainRisk(const std::vector<ModelEvent>& now, const ModelEvent* before,
-                               double weight_sum, double screen_probability);
-  void modelEvents(const Agent& a, double t1, double t2, const Eigen::Vector2d& p1,
-                   const Eigen::Vector2d& p2, double slack, std::vector<ModelEvent>* out) const;
-
   CrowdRiskOptions options_;
-  std::uint64_t id_;  // unique per instance: the key of the per-thread event cache
-  std::vector<Agent> agents_;
+  CrowdPredictions crowd_;                  // the agents' predictions and this instance's id
+  std::unique_ptr<const RiskModel> model_;  // options_' model: the model-specific math
   double horizon_start_s_, horizon_end_s_;
 };
 

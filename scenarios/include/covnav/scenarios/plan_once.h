@@ -58,8 +58,9 @@ struct PlanOnceOptions {
 /// Plans once from the scenario's episode at the given time: observation, prediction, plan.
 PlanOnceReport planOnce(const Scenario& scenario, const PlanOnceOptions& options);
 
-/// The predictor options a risk model needs: for the set model (planner::RiskModelKind::kSet)
-/// alpha = its miscoverage, so that a `<base>_conf` predictor emits the set the planner avoids.
+/// The predictor options a risk model needs: for a model whose predictor must build sets at a
+/// miscoverage (planner::RiskModel::predictorAlpha(), the set model) alpha = that miscoverage, so
+/// that a `<base>_conf` predictor emits the set the planner avoids.
 prediction::PredictorOptions predictorOptionsFor(const planner::CrowdRiskOptions& risk);
 
 /// Writes the picture of one plan as SVG: static obstacles, observed tracks, predicted means
