@@ -25,6 +25,11 @@ RobotInterval chordInterval(double t1_s, double t2_s, const Eigen::Vector2d& p1_
   return iv;
 }
 
+std::vector<RiskComponent>& threadComponents() {
+  thread_local std::vector<RiskComponent> comps;
+  return comps;
+}
+
 namespace {
 // The temporal models by name (CrowdRiskOptions::temporal).
 struct TemporalName {

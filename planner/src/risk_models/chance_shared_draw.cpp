@@ -96,12 +96,40 @@ class SharedDrawChanceModel final : public RiskModel {
     RiskComponent at_mid;
     collision::Capsule capsule;
   };
+  // What the chain remembers of the previous call on this thread: the previous interval's events
+  // are usually the ones it computed (a rollout checks its intervals in order), keyed by
+  // instance and event.
+  struct Cache {
+    std::uint64_t owner = 0;
+    RiskEvent event;
+    std::vector<std::size_t> offset;  // agent a's events: [offset[a], offset[a + 1])
+    std::vector<ModelEvent> events;
+  };
+  // Every per-thread buffer of one intervalRisk() call, found once per call (one thread-local
+  // look-up instead of one per buffer and helper).
+  struct Scratch {
+    Cache last, next;
+    std::vector<ModelEvent> now, computed;
+    std::vector<RiskComponent> c1, c2, cm, ck;  // modelEvents()
+    std::vector<double> screen;                 // agentChainRisk()
+    std::vector<std::size_t> exact, family, rest;
+    std::vector<collision::ScaleComponent> members;
+  };
   void modelEvents(const AgentPrediction& a, double t1, double t2, const Eigen::Vector2d& p1,
-                   const Eigen::Vector2d& p2, double slack, std::vector<ModelEvent>* out) const;
+                   const Eigen::Vector2d& p2, double slack, std::vector<ModelEvent>* out,
+                   Scratch& scratch) const;
   // One agent's chain term over its components' events (weights over weight_sum), `before` its
   // previous interval's events (as many as now) or null when there is no chain.
   static double agentChainRisk(const std::vector<ModelEvent>& now, const ModelEvent* before,
-                               double weight_sum, double screen_probability);
+                               double weight_sum, double screen_probability, Scratch& scratch);
+
+  // The calling thread's buffers. Not inlined: the one thread-local look-up of a call then
+  // stays one (GCC would otherwise specialise the helpers on the buffers' address and repeat the
+  // look-up at each use inside them).
+  __attribute__((noinline)) static Scratch& threadScratch() {
+    thread_local Scratch scratch;
+    return scratch;
+  }
 
   detail::ChanceDisc disc_;
   double contact_radius_m_, max_pedestrian_speed_mps_, screen_probability_;
@@ -109,8 +137,9 @@ class SharedDrawChanceModel final : public RiskModel {
 
 void SharedDrawChanceModel::modelEvents(const AgentPrediction& a, double t1, double t2,
                                         const Eigen::Vector2d& p1, const Eigen::Vector2d& p2,
-                                        double slack, std::vector<ModelEvent>* out) const {
-  thread_local std::vector<RiskComponent> c1, c2, cm;
+                                        double slack, std::vector<ModelEvent>* out,
+                                        Scratch& scratch) const {
+  std::vector<RiskComponent>&c1 = scratch.c1, &c2 = scratch.c2, &cm = scratch.cm;
   const double tm = 0.5 * (t1 + t2);
   a.componentsAt(t1, &c1);
   a.componentsAt(t2, &c2);
@@ -122,7 +151,7 @@ void SharedDrawChanceModel::modelEvents(const AgentPrediction& a, double t1, dou
   const double k = std::ceil((t1 - a.t0_s) / a.dt_s + 1e-9);
   if (k >= 0.0 && a.t0_s + k * a.dt_s < t2 - 1e-9 && k <= static_cast<double>(a.steps.size()))
     t_kink = a.t0_s + k * a.dt_s;
-  thread_local std::vector<RiskComponent> ck;
+  std::vector<RiskComponent>& ck = scratch.ck;
   if (t_kink >= 0.0) a.componentsAt(t_kink, &ck);
   const bool same =
       c1.size() == cm.size() && c2.size() == cm.size() && (t_kink < 0.0 || ck.size() == cm.size());
@@ -170,12 +199,12 @@ void SharedDrawChanceModel::modelEvents(const AgentPrediction& a, double t1, dou
 
 double SharedDrawChanceModel::agentChainRisk(const std::vector<ModelEvent>& now,
                                              const ModelEvent* before, double weight_sum,
-                                             double screen_probability) {
+                                             double screen_probability, Scratch& scratch) {
   // Screening: for each component the disc about its capsule's middle that holds the capsule,
   // by the half-plane bound (an upper bound on P(A_k), so also on P(A_k and not A_k-1)); below
   // kChainFloor the bound itself is used (the quadrature costs microseconds).
-  thread_local std::vector<double> screen;
-  thread_local std::vector<std::size_t> exact;
+  std::vector<double>& screen = scratch.screen;
+  std::vector<std::size_t>& exact = scratch.exact;
   screen.resize(now.size());
   exact.clear();
   double total = 0.0;
@@ -200,8 +229,8 @@ double SharedDrawChanceModel::agentChainRisk(const std::vector<ModelEvent>& now,
   // that one's times one scale at both ends (a Gaussian scale mixture) share one quadrature
   // (collision::sharedDrawDifferenceScaled); the others get their own. A family's term is the
   // lesser of its weighted screening bounds' sum and its chain value.
-  thread_local std::vector<collision::ScaleComponent> members;
-  thread_local std::vector<std::size_t> family, rest;
+  std::vector<collision::ScaleComponent>& members = scratch.members;
+  std::vector<std::size_t>&family = scratch.family, &rest = scratch.rest;
   while (!exact.empty()) {
     const std::size_t r = exact.front();
     const ModelEvent& er = now[r];
@@ -261,13 +290,8 @@ double SharedDrawChanceModel::intervalRisk(const CrowdPredictions& crowd, const 
                                            const RiskEvent& previous) const {
   // The previous interval's events are usually the ones the last call on this thread computed
   // (a rollout checks its intervals in order): kept per thread, keyed by instance and event.
-  struct Cache {
-    std::uint64_t owner = 0;
-    RiskEvent event;
-    std::vector<std::size_t> offset;  // agent a's events: [offset[a], offset[a + 1])
-    std::vector<ModelEvent> events;
-  };
-  thread_local Cache last, next;
+  Scratch& scratch = threadScratch();
+  Cache &last = scratch.last, &next = scratch.next;
   const auto same = [](const RiskEvent& x, const RiskEvent& y) {
     return x.t1_s == y.t1_s && x.t2_s == y.t2_s && x.p1_m == y.p1_m && x.p2_m == y.p2_m &&
            x.slack_m == y.slack_m;
@@ -278,11 +302,11 @@ double SharedDrawChanceModel::intervalRisk(const CrowdPredictions& crowd, const 
   next.event = RiskEvent{iv.t1_s, iv.t2_s, iv.p1_m, iv.p2_m, std::max(0.0, iv.slack_m)};
   next.offset.assign(1, 0);
   next.events.clear();
-  thread_local std::vector<ModelEvent> now, computed;
+  std::vector<ModelEvent>&now = scratch.now, &computed = scratch.computed;
   double total = 0.0;
   for (std::size_t ai = 0; ai < crowd.agents.size(); ++ai) {
     const AgentPrediction& a = crowd.agents[ai];
-    modelEvents(a, iv.t1_s, iv.t2_s, iv.p1_m, iv.p2_m, iv.slack_m, &now);
+    modelEvents(a, iv.t1_s, iv.t2_s, iv.p1_m, iv.p2_m, iv.slack_m, &now, scratch);
     next.events.insert(next.events.end(), now.begin(), now.end());
     next.offset.push_back(next.events.size());
     const ModelEvent* before_begin = nullptr;
@@ -292,14 +316,15 @@ double SharedDrawChanceModel::intervalRisk(const CrowdPredictions& crowd, const 
       before_size = last.offset[ai + 1] - last.offset[ai];
     } else if (chain) {
       modelEvents(a, previous.t1_s, previous.t2_s, previous.p1_m, previous.p2_m, previous.slack_m,
-                  &computed);
+                  &computed, scratch);
       before_begin = computed.data();
       before_size = computed.size();
     }
     double weight_sum = 0.0;
     for (const auto& e : now) weight_sum += e.at_mid.w;
     const bool chained = chain && before_size == now.size();
-    total += agentChainRisk(now, chained ? before_begin : nullptr, weight_sum, screen_probability_);
+    total += agentChainRisk(now, chained ? before_begin : nullptr, weight_sum, screen_probability_,
+                            scratch);
     if (total >= 1.0) break;
   }
   if (next.offset.size() == crowd.agents.size() + 1) std::swap(last, next);

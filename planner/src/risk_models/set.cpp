@@ -87,7 +87,7 @@ class SetModel final : public RiskModel {
     // The set is calibrated at the grid instants only: check the one nearest the midpoint, the
     // pedestrian's reach inflated to the interval's farther end from it.
     const double tm = 0.5 * (t1_s + t2_s);
-    thread_local std::vector<RiskComponent> comps;
+    std::vector<RiskComponent>& comps = threadComponents();
     for (const auto& a : crowd.agents) {
       const double tk = a.t0_s + setStep(a, tm) * a.dt_s;
       const double reach = std::max(std::abs(t1_s - tk), std::abs(t2_s - tk));

@@ -163,6 +163,12 @@ std::unique_ptr<const RiskModel> makeRiskModel(const CrowdRiskOptions& options);
 /// The registered specs' usages, "chance, margin:M, set:A" and any added.
 std::string knownRiskModels();
 
+/// The calling thread's component buffer for one query: the building blocks below fill it with
+/// AgentPrediction::componentsAt, found once per query (a function of the library, so that one
+/// thread-local look-up serves the whole query) and not reallocated once grown. Not for nested use
+/// within one query.
+std::vector<RiskComponent>& threadComponents();
+
 /// The weighted disc risk of a mixture, sum_i w_i / sum w * component_risk(c_i): the combination
 /// over components of a model that treats a mixture as its mixing law.
 template <typename ComponentRisk>
@@ -183,7 +189,7 @@ double booleIntervalBound(const CrowdPredictions& crowd, double contact_radius_m
                           const Eigen::Vector2d& p_mid, double robot_travel_m,
                           const DiscRisk& disc_risk) {
   const double tm = 0.5 * (t1_s + t2_s);
-  thread_local std::vector<RiskComponent> comps;
+  std::vector<RiskComponent>& comps = threadComponents();
   const double radius = contact_radius_m + std::max(0.0, robot_travel_m) +
                         max_pedestrian_speed_mps * 0.5 * std::abs(t2_s - t1_s);
   double total = 0.0;
@@ -200,7 +206,7 @@ double booleIntervalBound(const CrowdPredictions& crowd, double contact_radius_m
 template <typename DiscRisk>
 double booleInstantRisk(const CrowdPredictions& crowd, double contact_radius_m, double t_s,
                         const Eigen::Vector2d& p_world, const DiscRisk& disc_risk) {
-  thread_local std::vector<RiskComponent> comps;
+  std::vector<RiskComponent>& comps = threadComponents();
   double total = 0.0;
   for (const auto& a : crowd.agents) {
     a.componentsAt(t_s, &comps);
