@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "covnav/scenarios/closed_loop/runner.h"
+#include "covnav/scenarios/closed_loop/episode_result.h"
 
 namespace covnav::scenarios {
 
