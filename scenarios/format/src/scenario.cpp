@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <variant>
@@ -386,56 +387,84 @@ std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path) {
   return out;
 }
 
-Scenario parseScenario(const std::string& text_in, const std::string& name,
-                       const std::string& base_dir,
-                       const std::vector<std::string>& known_predictors) {
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(text_in);
-  } catch (const YAML::Exception& e) {
-    throw Error(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+namespace {
+
+/// One scenario file being read: each step reads one part of the document into `s`, in the order
+/// the errors are reported (the map before the robot, the robot before the episodes, ...).
+class ScenarioReader {
+ public:
+  ScenarioReader(const YAML::Node& doc, const std::string& name, const std::string& base_dir,
+                 const std::vector<std::string>& known_predictors)
+      : doc_(doc), root_{name, "", 1}, base_dir_(base_dir), known_predictors_(known_predictors) {}
+
+  Scenario read() {
+    readHeader();
+    readMap();
+    world_ = std::make_unique<collision::StaticWorld>(s_.obstacles);
+    readRobot();
+    readEpisodes();
+    readPromise();
+    readTracker();
+    readController();
+    readPredictor();
+    readPlanner();
+    readCrowd();
+    return std::move(s_);
   }
-  const Ctx root{name, "", 1};
-  if (!doc.IsMap()) fail(root, "a scenario file is a YAML mapping");
-  checkNoDuplicateKeys(name, doc);
-  checkKeys(
-      root, doc,
-      {"covnav_scenario", "name", "map", "robot", "start", "goal", "episodes", "delta",
-       "risk_budget", "budget_pace", "controller", "tracker", "predictor", "planner", "crowd"});
-  Scenario s;
-  s.path = name;
-  {
-    const YAML::Node v = required(root, doc, "covnav_scenario");
-    const Ctx vc = at(root, v, "covnav_scenario");
+
+ private:
+  const YAML::Node& doc_;
+  const Ctx root_;
+  const std::string& base_dir_;
+  const std::vector<std::string>& known_predictors_;
+  Scenario s_;
+  std::unique_ptr<collision::StaticWorld> world_;  // the map's obstacles, once read
+  std::vector<Ctx> time_ctx_;                      // where each episode's start time is written
+
+  void readHeader() {
+    if (!doc_.IsMap()) fail(root_, "a scenario file is a YAML mapping");
+    checkNoDuplicateKeys(root_.file, doc_);
+    checkKeys(
+        root_, doc_,
+        {"covnav_scenario", "name", "map", "robot", "start", "goal", "episodes", "delta",
+         "risk_budget", "budget_pace", "controller", "tracker", "predictor", "planner", "crowd"});
+    s_.path = root_.file;
+    const YAML::Node v = required(root_, doc_, "covnav_scenario");
+    const Ctx vc = at(root_, v, "covnav_scenario");
     if (integer(vc, v, 0, 1000) != kVersion)
       fail(vc, "unsupported scenario version (this covnav reads version 1)");
+    s_.name = text(at(root_, doc_["name"], "name"), required(root_, doc_, "name"));
   }
-  s.name = text(at(root, doc["name"], "name"), required(root, doc, "name"));
 
-  // ---- map ----
-  const YAML::Node map = required(root, doc, "map");
-  const Ctx mc = at(root, map, "map");
-  checkKeys(mc, map, {"bounds", "obstacles", "occupancy_grid"});
-  {
+  void readMap() {
+    const YAML::Node map = required(root_, doc_, "map");
+    const Ctx mc = at(root_, map, "map");
+    checkKeys(mc, map, {"bounds", "obstacles", "occupancy_grid"});
+    readBounds(mc, map);
+    if (map["obstacles"].IsDefined()) readObstacles(mc, map["obstacles"]);
+    if (map["occupancy_grid"].IsDefined()) readOccupancyGrid(mc, map["occupancy_grid"]);
+  }
+
+  void readBounds(const Ctx& mc, const YAML::Node& map) {
     const YAML::Node b = required(mc, map, "bounds");
     const Ctx bc = at(mc, b, "bounds");
     checkKeys(bc, b, {"min", "max"});
-    s.lo_m = point(at(bc, b["min"], "min"), required(bc, b, "min"));
-    s.hi_m = point(at(bc, b["max"], "max"), required(bc, b, "max"));
-    if (!(s.hi_m.x() > s.lo_m.x()) || !(s.hi_m.y() > s.lo_m.y()))
+    s_.lo_m = point(at(bc, b["min"], "min"), required(bc, b, "min"));
+    s_.hi_m = point(at(bc, b["max"], "max"), required(bc, b, "max"));
+    if (!(s_.hi_m.x() > s_.lo_m.x()) || !(s_.hi_m.y() > s_.lo_m.y()))
       fail(bc, "max must exceed min on both axes");
-    if (s.lo_m.cwiseAbs().maxCoeff() > kMaxCoordinateM ||
-        s.hi_m.cwiseAbs().maxCoeff() > kMaxCoordinateM)
+    if (s_.lo_m.cwiseAbs().maxCoeff() > kMaxCoordinateM ||
+        s_.hi_m.cwiseAbs().maxCoeff() > kMaxCoordinateM)
       fail(bc, "a corner lies more than 1e6 m from the origin; give the map in local metres");
-    if (const std::string problem = planner::PlanningWorld::boundsProblem(s.lo_m, s.hi_m);
+    if (const std::string problem = planner::PlanningWorld::boundsProblem(s_.lo_m, s_.hi_m);
         !problem.empty())
       fail(bc, problem);
   }
-  std::size_t polygon_vertices = 0;
-  double polygon_work = 0.0;  // the field's nodes x the sum of the polygons' vertices squared
-  const double field_nodes = planner::PlanningWorld::fieldNodes(s.lo_m, s.hi_m);
-  if (map["obstacles"].IsDefined()) {
-    const YAML::Node obs = map["obstacles"];
+
+  void readObstacles(const Ctx& mc, const YAML::Node& obs) {
+    std::size_t polygon_vertices = 0;
+    double polygon_work = 0.0;  // the field's nodes x the sum of the polygons' vertices squared
+    const double field_nodes = planner::PlanningWorld::fieldNodes(s_.lo_m, s_.hi_m);
     const Ctx oc = at(mc, obs, "obstacles");
     if (!obs.IsSequence()) fail(oc, "expected a list of obstacles");
     if (obs.size() > kMaxObstacles)
@@ -461,105 +490,117 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
           fail(at(ic, obs[i].begin()->second, "polygon"), os.str());
         }
       }
-      if (const std::string problem = obstacleReachProblem(o, s.lo_m, s.hi_m); !problem.empty())
+      if (const std::string problem = obstacleReachProblem(o, s_.lo_m, s_.hi_m); !problem.empty())
         fail(at(ic, obs[i].begin()->second, obs[i].begin()->first.Scalar()), problem);
-      s.obstacles.push_back(o);
+      s_.obstacles.push_back(o);
     }
   }
-  if (map["occupancy_grid"].IsDefined()) {
-    const Ctx gc = at(mc, map["occupancy_grid"], "occupancy_grid");
-    const std::string grid = text(gc, map["occupancy_grid"]);
-    const fs::path p = fs::path(grid).is_absolute() ? fs::path(grid) : fs::path(base_dir) / grid;
+
+  void readOccupancyGrid(const Ctx& mc, const YAML::Node& node) {
+    const Ctx gc = at(mc, node, "occupancy_grid");
+    const std::string grid = text(gc, node);
+    const fs::path p = fs::path(grid).is_absolute() ? fs::path(grid) : fs::path(base_dir_) / grid;
     std::vector<core::Obstacle> cells;
     try {
       cells = loadOccupancyGrid(p.string());
     } catch (const Error& e) {
       fail(gc, e.what());
     }
-    if (s.obstacles.size() + cells.size() > kMaxObstacles)
+    if (s_.obstacles.size() + cells.size() > kMaxObstacles)
       fail(gc, "the grid's " + std::to_string(cells.size()) + " boxes and the " +
-                   std::to_string(s.obstacles.size()) + " listed obstacles are more than " +
+                   std::to_string(s_.obstacles.size()) + " listed obstacles are more than " +
                    std::to_string(kMaxObstacles) + " obstacles");
     for (auto& o : cells) {
-      if (const std::string problem = obstacleReachProblem(o, s.lo_m, s.hi_m); !problem.empty())
+      if (const std::string problem = obstacleReachProblem(o, s_.lo_m, s_.hi_m); !problem.empty())
         fail(gc, "a cell of the grid: " + problem + " (check its origin and resolution)");
-      s.obstacles.push_back(std::move(o));
+      s_.obstacles.push_back(std::move(o));
     }
   }
-  collision::StaticWorld world(s.obstacles);
 
-  // ---- robot ----
-  if (doc["robot"].IsDefined()) {
-    const YAML::Node r = doc["robot"];
-    const Ctx rc = at(root, r, "robot");
+  void readRobot() {
+    if (!doc_["robot"].IsDefined()) return;
+    const YAML::Node r = doc_["robot"];
+    const Ctx rc = at(root_, r, "robot");
     checkKeys(rc, r, {"model", "radius", "max_speed", "max_accel", "max_yaw_rate"});
     if (r["model"].IsDefined()) {
       try {
-        s.robot.kind = planner::parseRobotKind(text(at(rc, r["model"], "model"), r["model"]));
+        s_.robot.kind = planner::parseRobotKind(text(at(rc, r["model"], "model"), r["model"]));
       } catch (const Error& e) {
         fail(at(rc, r["model"], "model"), e.what());
       }
     }
-    s.robot.radius_m = numberOr(rc, r, "radius", s.robot.radius_m);
-    s.robot.max_speed_mps = numberOr(rc, r, "max_speed", s.robot.max_speed_mps);
-    s.robot.max_accel_mps2 = numberOr(rc, r, "max_accel", s.robot.max_accel_mps2);
-    s.robot.max_yaw_rate_rps = numberOr(rc, r, "max_yaw_rate", s.robot.max_yaw_rate_rps);
-    const std::string problem = s.robot.validate();
+    s_.robot.radius_m = numberOr(rc, r, "radius", s_.robot.radius_m);
+    s_.robot.max_speed_mps = numberOr(rc, r, "max_speed", s_.robot.max_speed_mps);
+    s_.robot.max_accel_mps2 = numberOr(rc, r, "max_accel", s_.robot.max_accel_mps2);
+    s_.robot.max_yaw_rate_rps = numberOr(rc, r, "max_yaw_rate", s_.robot.max_yaw_rate_rps);
+    const std::string problem = s_.robot.validate();
     if (!problem.empty()) fail(rc, problem);
   }
 
-  // ---- start, goal, episodes ----
-  auto checkFree = [&](const Ctx& c, const Eigen::Vector2d& p, const char* what) {
-    if (p.x() < s.lo_m.x() || p.x() > s.hi_m.x() || p.y() < s.lo_m.y() || p.y() > s.hi_m.y())
+  void checkFree(const Ctx& c, const Eigen::Vector2d& p, const char* what) const {
+    if (p.x() < s_.lo_m.x() || p.x() > s_.hi_m.x() || p.y() < s_.lo_m.y() || p.y() > s_.hi_m.y())
       fail(c, std::string(what) + " lies outside the map bounds");
-    if (world.inCollision(p, s.robot.radius_m))
+    if (world_->inCollision(p, s_.robot.radius_m))
       fail(c, std::string(what) + " lies inside a static obstacle (with the robot radius)");
-  };
+  }
+
   // A drive has somewhere to go: the goal lies beyond the goal tolerance of the start.
-  auto checkDrive = [&](const Ctx& c, const Episode& e) {
-    if ((e.goal_m - e.start_m).norm() <= s.goal_tolerance_m)
-      fail(c, "the goal lies within the goal tolerance (" + num(s.goal_tolerance_m) +
+  void checkDrive(const Ctx& c, const Episode& e) const {
+    if ((e.goal_m - e.start_m).norm() <= s_.goal_tolerance_m)
+      fail(c, "the goal lies within the goal tolerance (" + num(s_.goal_tolerance_m) +
                   " m) of the start: there is nothing to drive; move one of them");
-  };
-  // Times on the crowd's clock, checked against the crowd below; here only the range.
-  std::vector<Ctx> time_ctx;
-  auto checkTime = [&](const Ctx& c, const Episode& e) {
+  }
+
+  // Times on the crowd's clock, checked against the crowd in readCrowd(); here only the range.
+  static void checkTime(const Ctx& c, const Episode& e) {
     if (!(e.start_time_s >= 0.0 && e.start_time_s <= kMaxTimeS))
       fail(c,
            "a start time must be in [0, 1e9] s on the crowd's clock, got " + num(e.start_time_s));
-  };
-  const bool has_start = doc["start"].IsDefined(), has_goal = doc["goal"].IsDefined();
-  if (has_start != has_goal) fail(root, "'start' and 'goal' come together");
-  if (has_goal) {
-    const YAML::Node g = doc["goal"];
-    const Ctx gc = at(root, g, "goal");
+  }
+
+  // The episode's start time, written at `c`: checked and remembered for readCrowd().
+  void addEpisode(Episode e, const Ctx& c) {
+    time_ctx_.push_back(c);
+    checkTime(c, e);
+    e.line = c.line;
+    s_.episodes.push_back(e);
+  }
+
+  void readEpisodes() {
+    const bool has_start = doc_["start"].IsDefined(), has_goal = doc_["goal"].IsDefined();
+    if (has_start != has_goal) fail(root_, "'start' and 'goal' come together");
+    if (has_goal) readSingleEpisode();
+    if (doc_["episodes"].IsDefined()) readEpisodeList(doc_["episodes"]);
+    if (s_.episodes.empty()) fail(root_, "needs 'start' and 'goal', or a list 'episodes'");
+  }
+
+  void readSingleEpisode() {
+    const YAML::Node g = doc_["goal"];
+    const Ctx gc = at(root_, g, "goal");
     checkKeys(gc, g, {"position", "tolerance"});
-    s.goal_tolerance_m = numberOr(gc, g, "tolerance", s.goal_tolerance_m);
-    if (!(s.goal_tolerance_m > 0.0 && s.goal_tolerance_m <= 100.0))
+    s_.goal_tolerance_m = numberOr(gc, g, "tolerance", s_.goal_tolerance_m);
+    if (!(s_.goal_tolerance_m > 0.0 && s_.goal_tolerance_m <= 100.0))
       fail(at(gc, g["tolerance"], "tolerance"), "must be in (0, 100] m");
-    const YAML::Node st = doc["start"];
-    const Ctx sc = at(root, st, "start");
+    const YAML::Node st = doc_["start"];
+    const Ctx sc = at(root_, st, "start");
     checkKeys(sc, st, {"position", "heading", "speed", "time"});
     Episode e;
     e.start_m = point(at(sc, st["position"], "position"), required(sc, st, "position"));
     e.goal_m = point(at(gc, g["position"], "position"), required(gc, g, "position"));
     e.heading_rad = numberOr(
         sc, st, "heading", std::atan2(e.goal_m.y() - e.start_m.y(), e.goal_m.x() - e.start_m.x()));
-    s.initial_speed_mps = numberOr(sc, st, "speed", 0.0);
-    if (!(s.initial_speed_mps >= 0.0 && s.initial_speed_mps <= s.robot.max_speed_mps))
+    s_.initial_speed_mps = numberOr(sc, st, "speed", 0.0);
+    if (!(s_.initial_speed_mps >= 0.0 && s_.initial_speed_mps <= s_.robot.max_speed_mps))
       fail(at(sc, st["speed"], "speed"), "must be in [0, robot max_speed]");
     e.start_time_s = numberOr(sc, st, "time", 0.0);
     checkFree(at(sc, st["position"], "position"), e.start_m, "the start");
     checkFree(at(gc, g["position"], "position"), e.goal_m, "the goal");
     checkDrive(at(gc, g["position"], "position"), e);
-    time_ctx.push_back(at(sc, st["time"], "time"));
-    checkTime(time_ctx.back(), e);
-    e.line = time_ctx.back().line;
-    s.episodes.push_back(e);
+    addEpisode(e, at(sc, st["time"], "time"));
   }
-  if (doc["episodes"].IsDefined()) {
-    const YAML::Node list = doc["episodes"];
-    const Ctx lc = at(root, list, "episodes");
+
+  void readEpisodeList(const YAML::Node& list) {
+    const Ctx lc = at(root_, list, "episodes");
     if (!list.IsSequence() || list.size() == 0) fail(lc, "expected a non-empty list of episodes");
     if (list.size() > 1000000) fail(lc, "more than a million episodes");
     for (std::size_t i = 0; i < list.size(); ++i) {
@@ -580,40 +621,40 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
       }
       if (n["speed"].IsDefined()) {
         e.initial_speed_mps = numberOr(ec, n, "speed", 0.0);
-        if (!(e.initial_speed_mps >= 0.0 && e.initial_speed_mps <= s.robot.max_speed_mps))
+        if (!(e.initial_speed_mps >= 0.0 && e.initial_speed_mps <= s_.robot.max_speed_mps))
           fail(at(ec, n["speed"], "speed"), "must be in [0, robot max_speed]");
       }
       checkFree(at(ec, n["start"], "start"), e.start_m, "the start");
       checkFree(at(ec, n["goal"], "goal"), e.goal_m, "the goal");
       checkDrive(at(ec, n["goal"], "goal"), e);
-      time_ctx.push_back(n["time"].IsDefined() ? at(ec, n["time"], "time") : ec);
-      checkTime(time_ctx.back(), e);
-      e.line = time_ctx.back().line;
-      s.episodes.push_back(e);
+      addEpisode(e, n["time"].IsDefined() ? at(ec, n["time"], "time") : ec);
     }
   }
-  if (s.episodes.empty()) fail(root, "needs 'start' and 'goal', or a list 'episodes'");
 
-  // ---- delta, predictor, planner ----
-  s.planner.robot = s.robot;
-  s.planner.delta = number(at(root, doc["delta"], "delta"), required(root, doc, "delta"));
-  if (!(s.planner.delta > 0.0 && s.planner.delta < 1.0))
-    fail(at(root, doc["delta"], "delta"), "delta must be in (0, 1)");
-  if (doc["risk_budget"].IsDefined()) {
-    const Ctx bc = at(root, doc["risk_budget"], "risk_budget");
-    s.risk_budget = number(bc, doc["risk_budget"]);
-    if (!(s.risk_budget > 0.0 && s.risk_budget < 1.0))
-      fail(bc, "risk_budget (the risk of a whole drive) must be in (0, 1)");
+  // delta per plan, and the drive's budget with its pace.
+  void readPromise() {
+    s_.planner.robot = s_.robot;
+    s_.planner.delta = number(at(root_, doc_["delta"], "delta"), required(root_, doc_, "delta"));
+    if (!(s_.planner.delta > 0.0 && s_.planner.delta < 1.0))
+      fail(at(root_, doc_["delta"], "delta"), "delta must be in (0, 1)");
+    if (doc_["risk_budget"].IsDefined()) {
+      const Ctx bc = at(root_, doc_["risk_budget"], "risk_budget");
+      s_.risk_budget = number(bc, doc_["risk_budget"]);
+      if (!(s_.risk_budget > 0.0 && s_.risk_budget < 1.0))
+        fail(bc, "risk_budget (the risk of a whole drive) must be in (0, 1)");
+    }
+    if (doc_["budget_pace"].IsDefined()) {
+      const Ctx pc = at(root_, doc_["budget_pace"], "budget_pace");
+      s_.budget_pace = number(pc, doc_["budget_pace"]);
+      if (!(s_.budget_pace > 0.0 && s_.budget_pace <= 100.0))
+        fail(pc, "budget_pace (the share of the budget a plan may take) must be in (0, 100]");
+    }
   }
-  if (doc["budget_pace"].IsDefined()) {
-    const Ctx pc = at(root, doc["budget_pace"], "budget_pace");
-    s.budget_pace = number(pc, doc["budget_pace"]);
-    if (!(s.budget_pace > 0.0 && s.budget_pace <= 100.0))
-      fail(pc, "budget_pace (the share of the budget a plan may take) must be in (0, 100]");
-  }
-  if (doc["tracker"].IsDefined()) {
-    const YAML::Node tr = doc["tracker"];
-    const Ctx tc = at(root, tr, "tracker");
+
+  void readTracker() {
+    if (!doc_["tracker"].IsDefined()) return;
+    const YAML::Node tr = doc_["tracker"];
+    const Ctx tc = at(root_, tr, "tracker");
     if (!tr.IsMap())
       fail(tc,
            "tracker is a mapping {noise: M, dropout: P, latency_ms: L, range: M, ghosts: R, "
@@ -623,57 +664,51 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
       if (!tr[key].IsDefined()) continue;
       const Ctx fc = at(tc, tr[key], key);
       TrackerOptions one;  // this field's own rule
-      one.*member = s.tracker.*member = number(fc, tr[key]);
+      one.*member = s_.tracker.*member = number(fc, tr[key]);
       if (const std::string problem = one.validate(); !problem.empty()) fail(fc, problem);
     }
   }
-  if (doc["controller"].IsDefined()) {
-    const YAML::Node c = doc["controller"];
-    const Ctx cc = at(root, c, "controller");
+
+  void readController() {
+    if (!doc_["controller"].IsDefined()) return;
+    const YAML::Node c = doc_["controller"];
+    const Ctx cc = at(root_, c, "controller");
     if (!c.IsMap()) fail(cc, "controller is a mapping {name: N, <parameter>: value, ...}");
-    s.controller.name = text(at(cc, c["name"], "name"), required(cc, c, "name"));
+    s_.controller.name = text(at(cc, c["name"], "name"), required(cc, c, "name"));
     for (const auto& kv : c) {
       const std::string key = kv.first.as<std::string>();
       if (key == "name") continue;
-      s.controller.params[key] = number(at(cc, kv.second, key.c_str()), kv.second);
+      s_.controller.params[key] = number(at(cc, kv.second, key.c_str()), kv.second);
     }
-    const std::string problem = navigation::validateController(s.controller);
+    const std::string problem = navigation::validateController(s_.controller);
     if (!problem.empty()) fail(cc, problem);
   }
-  if (doc["predictor"].IsDefined()) {
-    const YAML::Node p = doc["predictor"];
-    const Ctx pc = at(root, p, "predictor");
+
+  void readPredictor() {
+    if (!doc_["predictor"].IsDefined()) return;
+    const YAML::Node p = doc_["predictor"];
+    const Ctx pc = at(root_, p, "predictor");
     checkKeys(pc, p, {"name", "model_set"});
-    s.predictor = text(at(pc, p["name"], "name"), required(pc, p, "name"));
+    s_.predictor = text(at(pc, p["name"], "name"), required(pc, p, "name"));
     if (p["model_set"].IsDefined())
-      s.model_set = text(at(pc, p["model_set"], "model_set"), p["model_set"]);
-    if (!known_predictors.empty() && std::find(known_predictors.begin(), known_predictors.end(),
-                                               s.predictor) == known_predictors.end())
+      s_.model_set = text(at(pc, p["model_set"], "model_set"), p["model_set"]);
+    if (!known_predictors_.empty() && std::find(known_predictors_.begin(), known_predictors_.end(),
+                                                s_.predictor) == known_predictors_.end())
       fail(at(pc, p["name"], "name"),
-           "unknown predictor '" + s.predictor.substr(0, 40) + "' (covnav predictors lists them)");
+           "unknown predictor '" + s_.predictor.substr(0, 40) + "' (covnav predictors lists them)");
   }
-  if (doc["planner"].IsDefined()) {
-    const YAML::Node p = doc["planner"];
-    const Ctx pc = at(root, p, "planner");
+
+  void readPlanner() {
+    if (!doc_["planner"].IsDefined()) return;
+    const YAML::Node p = doc_["planner"];
+    const Ctx pc = at(root_, p, "planner");
     checkKeys(pc, p,
               {"algorithm", "deadline_ms", "cpu_time_budget", "iterations", "refine", "seed",
                "risk_model", "risk_temporal", "horizon", "pedestrian_radius",
                "max_pedestrian_speed", "risk_weight", "commitment", "cost_to_go", "commit",
                "appearance_weight", "proximity_weight", "proximity_range", "arc_candidates"});
-    auto& o = s.planner;
-    if (p["algorithm"].IsDefined())
-      o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);
-    o.deadline_ms = numberOr(pc, p, "deadline_ms", o.deadline_ms);
-    if (p["iterations"].IsDefined())
-      o.iterations = static_cast<std::size_t>(
-          integer(at(pc, p["iterations"], "iterations"), p["iterations"], 0, 100000000));
-    if (p["refine"].IsDefined()) o.refine = boolean(at(pc, p["refine"], "refine"), p["refine"]);
-    if (p["cpu_time_budget"].IsDefined())
-      o.cpu_time_budget =
-          boolean(at(pc, p["cpu_time_budget"], "cpu_time_budget"), p["cpu_time_budget"]);
-    if (p["seed"].IsDefined())
-      o.seed = static_cast<std::uint32_t>(
-          integer(at(pc, p["seed"], "seed"), p["seed"], 0, 4294967295LL));
+    readPlannerSearch(pc, p);
+    auto& o = s_.planner;
     // Keys parsed by a CrowdRiskOptions method: its error, with the key's file and line.
     const auto parsed = [&](const char* key,
                             void (planner::CrowdRiskOptions::*parse)(const std::string&)) {
@@ -710,71 +745,111 @@ Scenario parseScenario(const std::string& text_in, const std::string& name,
     if (!problem.empty()) fail(pc, problem);
   }
 
-  // ---- crowd ----
-  const YAML::Node crowd = required(root, doc, "crowd");
-  const Ctx cc = at(root, crowd, "crowd");
-  if (!crowd.IsMap()) fail(cc, "expected a mapping");
-  const std::string source = text(at(cc, crowd["source"], "source"), required(cc, crowd, "source"));
-  if (source == "eth_ucy") {
-    checkKeys(cc, crowd, {"source", "file", "frames", "step_s"});
-    s.crowd.kind = CrowdSource::Kind::kRecorded;
-    s.crowd.file = text(at(cc, crowd["file"], "file"), required(cc, crowd, "file"));
-    if (s.crowd.file.find("..") != std::string::npos || fs::path(s.crowd.file).is_absolute())
-      fail(at(cc, crowd["file"], "file"), "must be a path inside the data folder (no '..')");
-    s.crowd.step_s = recordedStepSeconds(s.crowd.file);
-    s.crowd.step_s = numberOr(cc, crowd, "step_s", s.crowd.step_s);
-    if (!(s.crowd.step_s > 0.0 && s.crowd.step_s <= 10.0))
-      fail(at(cc, crowd["step_s"], "step_s"), "must be in (0, 10] s");
-    if (crowd["frames"].IsDefined()) {
-      const YAML::Node f = crowd["frames"];
-      const Ctx fc = at(cc, f, "frames");
-      if (!f.IsSequence() || f.size() != 2) fail(fc, "expected [first, last]");
-      s.crowd.first_frame = integer(fc, f[0], 0, 1000000000LL);
-      s.crowd.last_frame = integer(fc, f[1], 0, 1000000000LL);
-      if (s.crowd.last_frame < s.crowd.first_frame) fail(fc, "last must not precede first");
-      // Frame ids are 10 per annotation (docs/scenarios.md, "Time").
-      const double t0 = static_cast<double>(s.crowd.first_frame) / 10.0 * s.crowd.step_s;
-      const double t1 = static_cast<double>(s.crowd.last_frame) / 10.0 * s.crowd.step_s;
-      for (std::size_t i = 0; i < s.episodes.size(); ++i)
-        if (!(s.episodes[i].start_time_s >= t0 - 1e-9 && s.episodes[i].start_time_s <= t1 + 1e-9))
-          fail(time_ctx[i], "the start time " + num(s.episodes[i].start_time_s) +
-                                " s is outside the frame window's [" + num(t0) + ", " + num(t1) +
-                                "] s");
+  // The search's keys: algorithm, budget, refinement and seed.
+  void readPlannerSearch(const Ctx& pc, const YAML::Node& p) {
+    auto& o = s_.planner;
+    if (p["algorithm"].IsDefined())
+      o.algorithm = text(at(pc, p["algorithm"], "algorithm"), p["algorithm"]);
+    o.deadline_ms = numberOr(pc, p, "deadline_ms", o.deadline_ms);
+    if (p["iterations"].IsDefined())
+      o.iterations = static_cast<std::size_t>(
+          integer(at(pc, p["iterations"], "iterations"), p["iterations"], 0, 100000000));
+    if (p["refine"].IsDefined()) o.refine = boolean(at(pc, p["refine"], "refine"), p["refine"]);
+    if (p["cpu_time_budget"].IsDefined())
+      o.cpu_time_budget =
+          boolean(at(pc, p["cpu_time_budget"], "cpu_time_budget"), p["cpu_time_budget"]);
+    if (p["seed"].IsDefined())
+      o.seed = static_cast<std::uint32_t>(
+          integer(at(pc, p["seed"], "seed"), p["seed"], 0, 4294967295LL));
+  }
+
+  void readCrowd() {
+    const YAML::Node crowd = required(root_, doc_, "crowd");
+    const Ctx cc = at(root_, crowd, "crowd");
+    if (!crowd.IsMap()) fail(cc, "expected a mapping");
+    const std::string source =
+        text(at(cc, crowd["source"], "source"), required(cc, crowd, "source"));
+    if (source == "eth_ucy") {
+      readRecordedCrowd(cc, crowd);
+    } else if (source == "synthetic") {
+      readSyntheticCrowd(cc, crowd);
+    } else {
+      fail(at(cc, crowd["source"], "source"), "unknown crowd source (known: eth_ucy, synthetic)");
     }
-  } else if (source == "synthetic") {
+  }
+
+  void readRecordedCrowd(const Ctx& cc, const YAML::Node& crowd) {
+    checkKeys(cc, crowd, {"source", "file", "frames", "step_s"});
+    s_.crowd.kind = CrowdSource::Kind::kRecorded;
+    s_.crowd.file = text(at(cc, crowd["file"], "file"), required(cc, crowd, "file"));
+    if (s_.crowd.file.find("..") != std::string::npos || fs::path(s_.crowd.file).is_absolute())
+      fail(at(cc, crowd["file"], "file"), "must be a path inside the data folder (no '..')");
+    s_.crowd.step_s = recordedStepSeconds(s_.crowd.file);
+    s_.crowd.step_s = numberOr(cc, crowd, "step_s", s_.crowd.step_s);
+    if (!(s_.crowd.step_s > 0.0 && s_.crowd.step_s <= 10.0))
+      fail(at(cc, crowd["step_s"], "step_s"), "must be in (0, 10] s");
+    if (!crowd["frames"].IsDefined()) return;
+    const YAML::Node f = crowd["frames"];
+    const Ctx fc = at(cc, f, "frames");
+    if (!f.IsSequence() || f.size() != 2) fail(fc, "expected [first, last]");
+    s_.crowd.first_frame = integer(fc, f[0], 0, 1000000000LL);
+    s_.crowd.last_frame = integer(fc, f[1], 0, 1000000000LL);
+    if (s_.crowd.last_frame < s_.crowd.first_frame) fail(fc, "last must not precede first");
+    // Frame ids are 10 per annotation (docs/scenarios.md, "Time").
+    const double t0 = static_cast<double>(s_.crowd.first_frame) / 10.0 * s_.crowd.step_s;
+    const double t1 = static_cast<double>(s_.crowd.last_frame) / 10.0 * s_.crowd.step_s;
+    for (std::size_t i = 0; i < s_.episodes.size(); ++i)
+      if (!(s_.episodes[i].start_time_s >= t0 - 1e-9 && s_.episodes[i].start_time_s <= t1 + 1e-9))
+        fail(time_ctx_[i], "the start time " + num(s_.episodes[i].start_time_s) +
+                               " s is outside the frame window's [" + num(t0) + ", " + num(t1) +
+                               "] s");
+  }
+
+  void readSyntheticCrowd(const Ctx& cc, const YAML::Node& crowd) {
     checkKeys(cc, crowd, {"source", "pattern", "pedestrians", "seed", "duration"});
-    s.crowd.kind = CrowdSource::Kind::kSynthetic;
+    s_.crowd.kind = CrowdSource::Kind::kSynthetic;
     if (crowd["pattern"].IsDefined()) {
-      s.crowd.pattern = text(at(cc, crowd["pattern"], "pattern"), crowd["pattern"]);
-      if (s.crowd.pattern != "crossing" && s.crowd.pattern != "plaza")
+      s_.crowd.pattern = text(at(cc, crowd["pattern"], "pattern"), crowd["pattern"]);
+      if (s_.crowd.pattern != "crossing" && s_.crowd.pattern != "plaza")
         fail(at(cc, crowd["pattern"], "pattern"), "unknown pattern (known: crossing, plaza)");
     }
     if (crowd["pedestrians"].IsDefined())
-      s.crowd.pedestrians =
+      s_.crowd.pedestrians =
           static_cast<int>(integer(at(cc, crowd["pedestrians"], "pedestrians"),
                                    crowd["pedestrians"], 0, kMaxSyntheticPedestrians));
     if (crowd["seed"].IsDefined())
-      s.crowd.seed = static_cast<std::uint64_t>(
+      s_.crowd.seed = static_cast<std::uint64_t>(
           integer(at(cc, crowd["seed"], "seed"), crowd["seed"], 0, 4294967295LL));
-    s.crowd.duration_s = numberOr(cc, crowd, "duration", s.crowd.duration_s);
-    if (!(s.crowd.duration_s > 0.0 && s.crowd.duration_s <= 3600.0))
+    s_.crowd.duration_s = numberOr(cc, crowd, "duration", s_.crowd.duration_s);
+    if (!(s_.crowd.duration_s > 0.0 && s_.crowd.duration_s <= 3600.0))
       fail(at(cc, crowd["duration"], "duration"), "must be in (0, 3600] s");
     // The whole crowd is simulated before the first episode: bound its cost.
-    if (s.crowd.pedestrians * s.crowd.duration_s > kMaxPedestrianSeconds)
+    if (s_.crowd.pedestrians * s_.crowd.duration_s > kMaxPedestrianSeconds)
       fail(at(cc, crowd["duration"].IsDefined() ? crowd["duration"] : crowd["pedestrians"],
               crowd["duration"].IsDefined() ? "duration" : "pedestrians"),
-           std::to_string(s.crowd.pedestrians) + " pedestrians for " + num(s.crowd.duration_s) +
+           std::to_string(s_.crowd.pedestrians) + " pedestrians for " + num(s_.crowd.duration_s) +
                " s are more than " + num(kMaxPedestrianSeconds) +
                " pedestrian-seconds to simulate; fewer pedestrians or a shorter duration");
-    for (std::size_t i = 0; i < s.episodes.size(); ++i)
-      if (!(s.episodes[i].start_time_s < s.crowd.duration_s))
-        fail(time_ctx[i], "the start time " + num(s.episodes[i].start_time_s) +
-                              " s is not inside the synthetic crowd's duration (" +
-                              num(s.crowd.duration_s) + " s)");
-  } else {
-    fail(at(cc, crowd["source"], "source"), "unknown crowd source (known: eth_ucy, synthetic)");
+    for (std::size_t i = 0; i < s_.episodes.size(); ++i)
+      if (!(s_.episodes[i].start_time_s < s_.crowd.duration_s))
+        fail(time_ctx_[i], "the start time " + num(s_.episodes[i].start_time_s) +
+                               " s is not inside the synthetic crowd's duration (" +
+                               num(s_.crowd.duration_s) + " s)");
   }
-  return s;
+};
+
+}  // namespace
+
+Scenario parseScenario(const std::string& text_in, const std::string& name,
+                       const std::string& base_dir,
+                       const std::vector<std::string>& known_predictors) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(text_in);
+  } catch (const YAML::Exception& e) {
+    throw Error(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  return ScenarioReader(doc, name, base_dir, known_predictors).read();
 }
 
 namespace {
