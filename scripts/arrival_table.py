@@ -12,7 +12,9 @@ and paired with the oracle row of the same protocol, motion and delta on the epi
 completed (median ratio of the times), and the promise: for a per-drive row the share of drives
 over budget and, of the drives within budget, the promised sum against their collisions with
 pedestrians seen in time (the exact Poisson 95 % interval of the ratio); for a per-plan row the
-same over the cycles within delta. Only the standard library is used.
+same over the cycles within delta; and for a per-drive row, after how many of its episodes (in
+the order of the sets) the promise is broken with 95 % confidence for good. Only the standard
+library is used.
 """
 import argparse
 import math
@@ -20,7 +22,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from recount_closed_loop import median, model, read, row  # noqa: E402
+from recount_closed_loop import median, model, poisson95, read, row  # noqa: E402
 
 V_MAX = 1.2  # the robot's top speed in the shipped episode sets (m/s)
 
@@ -33,6 +35,22 @@ def wilson(k, n):
     c = (p + z * z / (2 * n)) / (1 + z * z / n)
     h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
     return 100 * (c - h), 100 * (c + h)
+
+
+def resolved_at(eps):
+    """Per-drive rows: the fewest episodes, taken in the order of the sets (episode index, then
+    scene), after which the within-budget ratio's 95 % interval lies above 1 (the promise is
+    broken with 95 % confidence) and stays so; None if it never does."""
+    if not eps or eps[0].get("risk_budget") is None:
+        return None
+    promised, k, first = 0.0, 0, None
+    for n, e in enumerate(sorted(eps, key=lambda e: (e["episode"], e["scenario"])), 1):
+        if e["promised_risk"] <= e["risk_budget"] * (1 + 1e-9):
+            promised += e["promised_risk"]
+            k += bool(e["collision"] and not e["collision_unobserved"])
+        above = k > 0 and promised > 0 and poisson95(k)[0] / promised > 1.0
+        first = (first or n) if above else None
+    return first
 
 
 def key_of(e):
@@ -54,8 +72,8 @@ def main():
     lines = ["| protocol | motion | predictor | risk model | delta or D | episodes | success % (95 % CI) "
              "| timeouts % | collisions % (unseen / walk-in / avoidable) | infeasible % of cycles "
              "| time to goal / straight line at v_max | / the oracle's (pairs) | over budget % of drives "
-             "| within: promised sum, seen-in-time collisions, ratio (95 % CI) |",
-             "|" + "---|" * 14]
+             "| within: promised sum, seen-in-time collisions, ratio (95 % CI) | broken (95 %) from episode |",
+             "|" + "---|" * 15]
     for k in sorted(groups, key=lambda k: tuple(str(x) for x in k)):
         g = groups[k]
         r = row(g)
@@ -75,11 +93,12 @@ def main():
         over = "%.1f" % r["over_budget_pct"] if "over_budget_pct" in r else "-"
         lines.append(
             "| %s | %s | %s | %s | %s | %d | %.1f (%.1f-%.1f) | %.1f | %.1f (%.1f / %.1f / %.1f) | %.2f | %.2f | %s | %s "
-            "| %.3f, %d, %.2f (%.2f-%.2f) |" % (
+            "| %.3f, %d, %.2f (%.2f-%.2f) | %s |" % (
                 k[0], k[1], k[2], k[3], delta, n, pct(r["success"]), lo, hi, pct(r["timeouts"]),
                 pct(r["collisions"]), pct(r["unseen"]), pct(r["walk_in"]), pct(r["avoidable"]),
                 r["infeasible_cycles_pct"], t_line, vs, over, r["within_bound_sum"], r["within_collisions"],
-                r["within_ratio"], r["within_ratio_ci95"][0], r["within_ratio_ci95"][1]))
+                r["within_ratio"], r["within_ratio_ci95"][0], r["within_ratio_ci95"][1],
+                "-" if resolved_at(g) is None else str(resolved_at(g))))
     text = "\n".join(lines) + "\n"
     print(text, end="")
     if a.markdown:
