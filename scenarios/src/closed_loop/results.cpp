@@ -479,10 +479,14 @@ double timeBelowSpeed(const EpisodeResult& e, double speed_mps) {
   return t;
 }
 
-std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episodes) {
-  // Group by method (predictor, risk model, delta, motion) and scenario; the pooled group
-  // collects the recorded scenarios.
-  std::map<GroupKey, std::vector<const EpisodeResult*>> groups;
+namespace {
+
+using EpisodeGroups = std::map<GroupKey, std::vector<const EpisodeResult*>>;
+
+/// Groups by method (predictor, risk model, delta, motion) and scenario; the pooled groups
+/// collect the recorded scenarios (crossing and replace apart), kept where two or more pool.
+EpisodeGroups groupEpisodes(const std::vector<EpisodeResult>& episodes) {
+  EpisodeGroups groups;
   std::map<GroupKey, std::set<std::string>> pooled_scenes;
   for (const auto& e : episodes) {
     GroupKey k = methodKey(e);
@@ -497,139 +501,185 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
   }
   for (const auto& [k, scenes] : pooled_scenes)
     if (scenes.size() < 2) groups.erase(k);
-  // Oracle results for pairing: (scenario, episode, motion, delta) -> time to goal.
-  // Keyed also by the risk model: a chance row pairs with the oracle under the same chance model
-  // ("chance", "chance shared-draw", "... per-drive").
-  std::map<std::tuple<std::string, std::size_t, std::string, std::string, std::string>, double>
-      oracle_time;
-  std::map<std::tuple<std::string, std::string>, std::set<double>> oracle_deltas;
-  std::map<std::tuple<std::string, std::string, std::string>, std::set<std::string>> oracle_models;
-  for (const auto& e : episodes) {
-    if (!e.oracle || e.risk_model.rfind("chance", 0) != 0 || !e.success) continue;
-    oracle_time[{e.scenario, e.episode, e.motion, fmtDelta(e.delta), e.risk_model}] =
-        e.time_to_goal_s;
-    if (e.risk_model.find("per-drive") == std::string::npos) {
-      oracle_deltas[{e.scenario, e.motion}].insert(e.delta);
-      oracle_models[{e.scenario, e.motion, fmtDelta(e.delta)}].insert(e.risk_model);
+  return groups;
+}
+
+/// The oracle's times to goal, for pairing a row's successes with the oracle's on the same
+/// episodes: keyed by (scenario, episode, motion, delta) and the risk model, so a chance row
+/// pairs with the oracle under the same chance model ("chance", "chance shared-draw", "...
+/// per-drive").
+class OraclePairs {
+ public:
+  explicit OraclePairs(const std::vector<EpisodeResult>& episodes) {
+    for (const auto& e : episodes) {
+      if (!e.oracle || e.risk_model.rfind("chance", 0) != 0 || !e.success) continue;
+      time_[{e.scenario, e.episode, e.motion, fmtDelta(e.delta), e.risk_model}] = e.time_to_goal_s;
+      if (e.risk_model.find("per-drive") == std::string::npos) {
+        deltas_[{e.scenario, e.motion}].insert(e.delta);
+        models_[{e.scenario, e.motion, fmtDelta(e.delta)}].insert(e.risk_model);
+      }
     }
   }
 
-  std::vector<ResultRow> rows;
-  for (const auto& [key, list] : groups) {
-    const EpisodeResult& f = *list.front();
-    ResultRow row;
-    row.scenario = std::get<4>(key);
-    row.predictor = f.predictor;
-    row.risk_model = f.risk_model;
-    row.controller = f.controller;
-    row.delta = f.delta;
-    row.motion = motionAndTracker(f);
-    row.oracle = f.oracle;
-    row.has_promise = f.has_promise;
-    row.per_drive = f.has_promise && std::isfinite(f.risk_budget);
-    row.episodes = list.size();
-    std::vector<double> promised, estimate, ttg, clearance, path, jerk;
-    std::vector<double> left, covered, slow, progress;
-    std::size_t n_fallback = 0, n_infeasible = 0, n_timeout = 0, n_approximate = 0;
-    std::vector<double> lat_pred, lat_plan, lat_ref, lat_cycle;
-    double paired_t = 0.0, paired_o = 0.0;
-    for (const EpisodeResult* e : list) {
-      row.successes += e->success ? 1 : 0;
-      row.collisions += e->collision ? 1 : 0;
-      row.collisions_robot_stopped += e->collision && e->collision_robot_stopped ? 1 : 0;
-      row.collisions_unobserved += e->collision && e->collision_unobserved ? 1 : 0;
-      row.collisions_walk_in +=
-          e->collision && e->collision_robot_stopped && !e->collision_unobserved ? 1 : 0;
-      row.collisions_avoidable +=
-          e->collision && !e->collision_robot_stopped && !e->collision_unobserved ? 1 : 0;
-      row.static_collisions += e->static_collision ? 1 : 0;
-      row.timeouts += e->status == EpisodeStatus::kTimeout ? 1 : 0;
-      row.left_map += e->status == EpisodeStatus::kLeftMap ? 1 : 0;
-      row.errors += e->status == EpisodeStatus::kError ? 1 : 0;
-      promised.push_back(e->promised_risk);
-      estimate.push_back(e->promised_risk_estimate);
-      if (e->success) ttg.push_back(e->time_to_goal_s);
-      if (std::isfinite(e->min_clearance_m)) clearance.push_back(e->min_clearance_m);
-      path.push_back(e->path_length_m);
-      jerk.push_back(e->jerk_rms_mps3);
-      row.cycles += e->cycle_log.size();
-      bool any_infeasible = false, after_infeasible = false;
-      double within_allocation = 0.0, over_allocation = 0.0;
-      for (const auto& c : e->cycle_log) {
-        if (row.per_drive) {
-          const bool over = !(c.risk_bound <= c.allocation * (1.0 + 1e-9));
-          (over ? over_allocation : within_allocation) += c.risk_bound;
-          row.over_allocation_cycles += over ? 1 : 0;
-        }
-        n_fallback += c.status == "fallback" ? 1 : 0;
-        n_timeout += c.status == "timeout" ? 1 : 0;
-        n_approximate += c.status == "approximate" ? 1 : 0;
-        if (c.status == "infeasible") {
-          ++n_infeasible;
-          any_infeasible = true;
-          if (e->collision && c.t_s <= e->collision_time_s + 1e-9 &&
-              e->collision_time_s - c.t_s <= 2.0)
-            after_infeasible = true;
-        }
-        if (!row.per_drive)
-          (withinDeltaStatus(c.status) ? row.within_bound_sum : row.over_bound_sum) += c.risk_bound;
-      }
-      const bool seen_collision = e->collision && !e->collision_unobserved;
-      if (row.per_drive) {
-        // The promise per drive: kept when the drive's summed executed bounds are within budget.
-        const bool kept = e->promised_risk <= e->risk_budget * (1.0 + 1e-9);
-        (kept ? row.within_bound_sum : row.over_bound_sum) += e->promised_risk;
-        (kept ? row.within_collisions : row.over_collisions) += seen_collision ? 1 : 0;
-        row.over_budget_episodes += kept ? 0 : 1;
-        row.mean_promise_within_allocation += within_allocation;
-        row.mean_promise_over_allocation += over_allocation;
-      }
-      row.episodes_with_infeasible += any_infeasible ? 1 : 0;
-      row.collisions_after_infeasible += after_infeasible ? 1 : 0;
-      // The episode ends at its first contact, so the contact lies in the last cycle's segment.
-      if (!row.per_drive && seen_collision && !e->cycle_log.empty())
-        ++(withinDeltaStatus(e->cycle_log.back().status) ? row.within_collisions
-                                                         : row.over_collisions);
-      if (std::isfinite(e->final_distance_m)) {
-        if (e->status == EpisodeStatus::kTimeout) {
-          left.push_back(e->final_distance_m);
-          if (e->straight_line_m > 0.0)
-            covered.push_back(1.0 - e->final_distance_m / e->straight_line_m);
-        }
-        if (e->cycles > 0)
-          progress.push_back((e->straight_line_m - e->final_distance_m) / e->cycles);
-      }
-      const double slow_s = timeBelowSpeed(*e, 0.1);
-      if (std::isfinite(slow_s)) slow.push_back(slow_s);
-      for (const auto& c : e->cycle_log) {
-        lat_pred.push_back(c.prediction_ms);
-        lat_plan.push_back(c.planning_ms);
-        lat_ref.push_back(c.refine_ms);
-        lat_cycle.push_back(c.prediction_ms + c.planning_ms);
-      }
-      if (e->success && !e->oracle) {
-        std::string od = fmtDelta(e->delta);
-        std::string om = e->risk_model;
-        if (!std::isfinite(e->delta) || om.rfind("chance", 0) != 0) {
-          // Without a delta (margin, set, none): the oracle at 0.05 (or its smallest delta),
-          // under the default chance model where it ran, else the first one.
-          const auto it = oracle_deltas.find({e->scenario, e->motion});
-          od = it == oracle_deltas.end() ? "-"
-               : it->second.count(0.05)  ? fmtDelta(0.05)
-                                         : fmtDelta(*it->second.begin());
-          const auto m = oracle_models.find({e->scenario, e->motion, od});
-          om = m == oracle_models.end()                ? "-"
-               : m->second.count("chance shared-draw") ? std::string("chance shared-draw")
-                                                       : *m->second.begin();
-        }
-        const auto it = oracle_time.find({e->scenario, e->episode, e->motion, od, om});
-        if (it != oracle_time.end()) {
-          paired_t += e->time_to_goal_s;
-          paired_o += it->second;
-          ++row.oracle_pairs;
-        }
+  /// The oracle's time on a non-oracle success's episode, or nullptr.
+  const double* timeFor(const EpisodeResult& e) const {
+    std::string od = fmtDelta(e.delta);
+    std::string om = e.risk_model;
+    if (!std::isfinite(e.delta) || om.rfind("chance", 0) != 0) {
+      // Without a delta (margin, set, none): the oracle at 0.05 (or its smallest delta), under
+      // the default chance model where it ran, else the first one.
+      const auto it = deltas_.find({e.scenario, e.motion});
+      od = it == deltas_.end()      ? "-"
+           : it->second.count(0.05) ? fmtDelta(0.05)
+                                    : fmtDelta(*it->second.begin());
+      const auto m = models_.find({e.scenario, e.motion, od});
+      om = m == models_.end()                      ? "-"
+           : m->second.count("chance shared-draw") ? std::string("chance shared-draw")
+                                                   : *m->second.begin();
+    }
+    const auto it = time_.find({e.scenario, e.episode, e.motion, od, om});
+    return it == time_.end() ? nullptr : &it->second;
+  }
+
+ private:
+  std::map<std::tuple<std::string, std::size_t, std::string, std::string, std::string>, double>
+      time_;
+  std::map<std::tuple<std::string, std::string>, std::set<double>> deltas_;
+  std::map<std::tuple<std::string, std::string, std::string>, std::set<std::string>> models_;
+};
+
+/// One row's figures, episode by episode in the group's order (the sums keep that order).
+class RowTally {
+ public:
+  RowTally(ResultRow* row, const OraclePairs& oracle) : row_(*row), oracle_(oracle) {}
+
+  void add(const EpisodeResult& e) {
+    addOutcome(e);
+    addCycles(e);
+    addWhereItEnded(e);
+    for (const auto& c : e.cycle_log) {
+      lat_pred_.push_back(c.prediction_ms);
+      lat_plan_.push_back(c.planning_ms);
+      lat_ref_.push_back(c.refine_ms);
+      lat_cycle_.push_back(c.prediction_ms + c.planning_ms);
+    }
+    if (e.success && !e.oracle) {
+      if (const double* t = oracle_.timeFor(e)) {
+        paired_t_ += e.time_to_goal_s;
+        paired_o_ += *t;
+        ++row_.oracle_pairs;
       }
     }
+  }
+
+  void finish() {
+    finishRates();
+    finishMeans();
+    ResultRow& row = row_;
+    if (row.has_promise && row.within_bound_sum > 0.0) {
+      const Interval c = poissonMean95(row.within_collisions);
+      row.within_ratio = row.within_collisions / row.within_bound_sum;
+      row.within_ratio_ci95 = {{c[0] / row.within_bound_sum, c[1] / row.within_bound_sum}};
+    }
+    if (!left_.empty()) {
+      row.timeout_distance_left_m = core::quantile(left_, 0.5, core::QuantileRule::kNearestRank);
+      row.timeout_line_covered = core::quantile(covered_, 0.5, core::QuantileRule::kNearestRank);
+    }
+    row.latency_prediction = summarize(lat_pred_);
+    row.latency_planning = summarize(lat_plan_);
+    row.latency_refinement = summarize(lat_ref_);
+    row.latency_cycle = summarize(lat_cycle_);
+  }
+
+ private:
+  ResultRow& row_;
+  const OraclePairs& oracle_;
+  std::vector<double> promised_, estimate_, ttg_, clearance_, path_, jerk_;
+  std::vector<double> left_, covered_, slow_, progress_;
+  std::size_t n_fallback_ = 0, n_infeasible_ = 0, n_timeout_ = 0, n_approximate_ = 0;
+  std::vector<double> lat_pred_, lat_plan_, lat_ref_, lat_cycle_;
+  double paired_t_ = 0.0, paired_o_ = 0.0;
+
+  void addOutcome(const EpisodeResult& e) {
+    ResultRow& row = row_;
+    row.successes += e.success ? 1 : 0;
+    row.collisions += e.collision ? 1 : 0;
+    row.collisions_robot_stopped += e.collision && e.collision_robot_stopped ? 1 : 0;
+    row.collisions_unobserved += e.collision && e.collision_unobserved ? 1 : 0;
+    row.collisions_walk_in +=
+        e.collision && e.collision_robot_stopped && !e.collision_unobserved ? 1 : 0;
+    row.collisions_avoidable +=
+        e.collision && !e.collision_robot_stopped && !e.collision_unobserved ? 1 : 0;
+    row.static_collisions += e.static_collision ? 1 : 0;
+    row.timeouts += e.status == EpisodeStatus::kTimeout ? 1 : 0;
+    row.left_map += e.status == EpisodeStatus::kLeftMap ? 1 : 0;
+    row.errors += e.status == EpisodeStatus::kError ? 1 : 0;
+    promised_.push_back(e.promised_risk);
+    estimate_.push_back(e.promised_risk_estimate);
+    if (e.success) ttg_.push_back(e.time_to_goal_s);
+    if (std::isfinite(e.min_clearance_m)) clearance_.push_back(e.min_clearance_m);
+    path_.push_back(e.path_length_m);
+    jerk_.push_back(e.jerk_rms_mps3);
+  }
+
+  // The cycles' statuses and bounds, and the promise: per cycle within delta, or per drive.
+  void addCycles(const EpisodeResult& e) {
+    ResultRow& row = row_;
+    row.cycles += e.cycle_log.size();
+    bool any_infeasible = false, after_infeasible = false;
+    double within_allocation = 0.0, over_allocation = 0.0;
+    for (const auto& c : e.cycle_log) {
+      if (row.per_drive) {
+        const bool over = !(c.risk_bound <= c.allocation * (1.0 + 1e-9));
+        (over ? over_allocation : within_allocation) += c.risk_bound;
+        row.over_allocation_cycles += over ? 1 : 0;
+      }
+      n_fallback_ += c.status == "fallback" ? 1 : 0;
+      n_timeout_ += c.status == "timeout" ? 1 : 0;
+      n_approximate_ += c.status == "approximate" ? 1 : 0;
+      if (c.status == "infeasible") {
+        ++n_infeasible_;
+        any_infeasible = true;
+        if (e.collision && c.t_s <= e.collision_time_s + 1e-9 && e.collision_time_s - c.t_s <= 2.0)
+          after_infeasible = true;
+      }
+      if (!row.per_drive)
+        (withinDeltaStatus(c.status) ? row.within_bound_sum : row.over_bound_sum) += c.risk_bound;
+    }
+    const bool seen_collision = e.collision && !e.collision_unobserved;
+    if (row.per_drive) {
+      // The promise per drive: kept when the drive's summed executed bounds are within budget.
+      const bool kept = e.promised_risk <= e.risk_budget * (1.0 + 1e-9);
+      (kept ? row.within_bound_sum : row.over_bound_sum) += e.promised_risk;
+      (kept ? row.within_collisions : row.over_collisions) += seen_collision ? 1 : 0;
+      row.over_budget_episodes += kept ? 0 : 1;
+      row.mean_promise_within_allocation += within_allocation;
+      row.mean_promise_over_allocation += over_allocation;
+    }
+    row.episodes_with_infeasible += any_infeasible ? 1 : 0;
+    row.collisions_after_infeasible += after_infeasible ? 1 : 0;
+    // The episode ends at its first contact, so the contact lies in the last cycle's segment.
+    if (!row.per_drive && seen_collision && !e.cycle_log.empty())
+      ++(withinDeltaStatus(e.cycle_log.back().status) ? row.within_collisions
+                                                      : row.over_collisions);
+  }
+
+  // Where a timed-out drive ended, the progress per cycle and the time spent nearly standing.
+  void addWhereItEnded(const EpisodeResult& e) {
+    if (std::isfinite(e.final_distance_m)) {
+      if (e.status == EpisodeStatus::kTimeout) {
+        left_.push_back(e.final_distance_m);
+        if (e.straight_line_m > 0.0)
+          covered_.push_back(1.0 - e.final_distance_m / e.straight_line_m);
+      }
+      if (e.cycles > 0) progress_.push_back((e.straight_line_m - e.final_distance_m) / e.cycles);
+    }
+    const double slow_s = timeBelowSpeed(e, 0.1);
+    if (std::isfinite(slow_s)) slow_.push_back(slow_s);
+  }
+
+  void finishRates() {
+    ResultRow& row = row_;
     const double n = static_cast<double>(row.episodes);
     row.success_rate = row.successes / n;
     row.collision_rate = row.collisions / n;
@@ -637,42 +687,63 @@ std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episo
     row.collision_ci95 = clopperPearson95(row.collisions, row.episodes);
     row.collision_avoidable_rate = row.collisions_avoidable / n;
     row.collision_avoidable_ci95 = clopperPearson95(row.collisions_avoidable, row.episodes);
-    row.promised_risk_ci95 = meanCi(promised, &row.mean_promised_risk);
+    row.promised_risk_ci95 = meanCi(promised_, &row.mean_promised_risk);
     row.mean_promise_within_allocation /= n;
     row.mean_promise_over_allocation /= n;
+    const double nc = std::max<double>(1.0, static_cast<double>(row.cycles));
+    row.fallback_rate = n_fallback_ / nc;
+    row.infeasible_rate = n_infeasible_ / nc;
+    row.timeout_cycle_rate = n_timeout_ / nc;
+    row.approximate_rate = n_approximate_ / nc;
+  }
+
+  void finishMeans() {
+    ResultRow& row = row_;
     double m = 0.0;
-    meanCi(estimate, &row.mean_promised_risk_estimate);
-    if (!ttg.empty()) {
-      meanCi(ttg, &m);
+    meanCi(estimate_, &row.mean_promised_risk_estimate);
+    if (!ttg_.empty()) {
+      meanCi(ttg_, &m);
       row.time_to_goal_s = m;
     }
-    if (row.oracle_pairs > 0 && paired_o > 0.0) row.time_to_goal_vs_oracle = paired_t / paired_o;
-    if (!clearance.empty()) {
-      meanCi(clearance, &m);
+    if (row.oracle_pairs > 0 && paired_o_ > 0.0) row.time_to_goal_vs_oracle = paired_t_ / paired_o_;
+    if (!clearance_.empty()) {
+      meanCi(clearance_, &m);
       row.min_clearance_m = m;
     }
-    meanCi(path, &row.path_length_m);
-    meanCi(jerk, &row.jerk_rms_mps3);
-    const double nc = std::max<double>(1.0, static_cast<double>(row.cycles));
-    row.fallback_rate = n_fallback / nc;
-    row.infeasible_rate = n_infeasible / nc;
-    row.timeout_cycle_rate = n_timeout / nc;
-    row.approximate_rate = n_approximate / nc;
-    if (row.has_promise && row.within_bound_sum > 0.0) {
-      const Interval c = poissonMean95(row.within_collisions);
-      row.within_ratio = row.within_collisions / row.within_bound_sum;
-      row.within_ratio_ci95 = {{c[0] / row.within_bound_sum, c[1] / row.within_bound_sum}};
-    }
-    if (!left.empty()) {
-      row.timeout_distance_left_m = core::quantile(left, 0.5, core::QuantileRule::kNearestRank);
-      row.timeout_line_covered = core::quantile(covered, 0.5, core::QuantileRule::kNearestRank);
-    }
-    if (!slow.empty()) meanCi(slow, &row.slow_time_s);
-    if (!progress.empty()) meanCi(progress, &row.progress_per_cycle_m);
-    row.latency_prediction = summarize(lat_pred);
-    row.latency_planning = summarize(lat_plan);
-    row.latency_refinement = summarize(lat_ref);
-    row.latency_cycle = summarize(lat_cycle);
+    meanCi(path_, &row.path_length_m);
+    meanCi(jerk_, &row.jerk_rms_mps3);
+    if (!slow_.empty()) meanCi(slow_, &row.slow_time_s);
+    if (!progress_.empty()) meanCi(progress_, &row.progress_per_cycle_m);
+  }
+};
+
+/// A row's identity from its first episode.
+ResultRow rowHeader(const GroupKey& key, const EpisodeResult& f, std::size_t episodes) {
+  ResultRow row;
+  row.scenario = std::get<4>(key);
+  row.predictor = f.predictor;
+  row.risk_model = f.risk_model;
+  row.controller = f.controller;
+  row.delta = f.delta;
+  row.motion = motionAndTracker(f);
+  row.oracle = f.oracle;
+  row.has_promise = f.has_promise;
+  row.per_drive = f.has_promise && std::isfinite(f.risk_budget);
+  row.episodes = episodes;
+  return row;
+}
+
+}  // namespace
+
+std::vector<ResultRow> aggregateEpisodes(const std::vector<EpisodeResult>& episodes) {
+  const EpisodeGroups groups = groupEpisodes(episodes);
+  const OraclePairs oracle(episodes);
+  std::vector<ResultRow> rows;
+  for (const auto& [key, list] : groups) {
+    ResultRow row = rowHeader(key, *list.front(), list.size());
+    RowTally tally(&row, oracle);
+    for (const EpisodeResult* e : list) tally.add(*e);
+    tally.finish();
     rows.push_back(std::move(row));
   }
   std::sort(rows.begin(), rows.end(), [](const ResultRow& a, const ResultRow& b) {
