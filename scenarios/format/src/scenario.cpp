@@ -900,7 +900,8 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
   }
   os << "delta: " << num(s.planner.delta) << "\n";
   if (s.risk_budget > 0.0) os << "risk_budget: " << num(s.risk_budget) << "\n";
-  if (s.budget_pace != 100.0) os << "budget_pace: " << num(s.budget_pace) << "\n";
+  if (s.budget_pace != navigation::RiskBudget::kDefaultPace)
+    os << "budget_pace: " << num(s.budget_pace) << "\n";
   if (s.tracker.active()) {
     os << "tracker: {";
     for (const auto& [key, member] : kTrackerKeys)

@@ -9,6 +9,7 @@
 #include "covnav/core/obstacles.h"
 #include "covnav/core/scene.h"
 #include "covnav/navigation/controller.h"
+#include "covnav/navigation/risk_budget.h"
 #include "covnav/planner/plan_types.h"
 #include "covnav/scenarios/tracker_options.h"
 
@@ -71,7 +72,7 @@ struct Scenario {
   double risk_budget = 0.0;
   /// `budget_pace`: navigation::NavigationLoopOptions::budget_pace, in (0, 100] (100 when absent:
   /// each plan may take all that is left of the budget).
-  double budget_pace = 100.0;
+  double budget_pace = navigation::RiskBudget::kDefaultPace;
   /// `controller: {name: N, <parameter>: value, ...}`: who drives the closed loop (the planner
   /// when absent; docs/controllers.md).
   navigation::ControllerSettings controller;
