@@ -127,6 +127,8 @@ elif [ "$group" = arrival_crossing ] || [ "$group" = arrival_replace ]; then
     "main|--predictor covnet_gsm --predictor cv --predictor sfm_fp --predictor social_lstm --predictor oracle --risk-budget 0.05 --risk-budget 0.01"
     "none|--predictor none"
     "cv_margin|--predictor cv --risk-model margin:0.1 --risk-model margin:0.3 --risk-model margin:0.5"
+    # issue 28's online scale mixture (incremental updater), both budgets, shards 0 1 2
+    "igsm|--predictor covnet_igsm --risk-budget 0.05 --risk-budget 0.01"
     # the other predictors, 100 episodes (shard 0)
     "others|--predictor covnet --predictor covnet_mix --predictor covnet_ogsm --predictor trajectron --predictor linear --predictor sfm_goal --risk-budget 0.05"
   )
