@@ -2,6 +2,8 @@
 // root whose test file would make the reader throw, and the folds built from it all the same.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -40,15 +42,36 @@ TEST(NestedSelection, NeverReadsTheTestSceneAndHoldsEachTrainingSceneOut) {
   o.base = "cv";
   o.predictors = {"cv", "cv_gsm", "cv_igsm"};
   const auto folds = nestedSelectionFolds(o);
-  ASSERT_GE(folds.size(), 2u);
+  // One fold per training scene of eth (the four other benchmark scenes); the training-only
+  // files (crowds_zara03, uni_examples) are never held out.
+  const std::set<std::string> training_scenes = {"hotel", "univ", "zara1", "zara2"};
+  ASSERT_EQ(folds.size(), training_scenes.size());
   std::set<std::string> held;
   for (const auto& f : folds) {
     EXPECT_TRUE(held.insert(f.held_out).second) << f.held_out << " held out twice";
-    EXPECT_EQ(val_scenes.count(f.held_out), 1u) << f.held_out;
+    EXPECT_EQ(training_scenes.count(f.held_out), 1u) << f.held_out;
     ASSERT_EQ(f.predictors.size(), 3u);
+    ASSERT_EQ(f.online_params.size(), 3u);
     ASSERT_FALSE(f.windows.empty());
-    for (const auto& w : f.windows) EXPECT_EQ(w.scene, f.held_out);
+    std::set<std::string> files;
+    for (const auto& w : f.windows) {
+      EXPECT_EQ(benchmarkSceneOf(w.scene), f.held_out) << w.scene;
+      files.insert(w.scene);
+    }
+    if (f.held_out == "univ") EXPECT_EQ(files.size(), 2u);  // students001 and students003
+    // The online row's prior strength and forgetting come from the grid; the others have none.
+    EXPECT_TRUE(std::isnan(f.online_params[0].prior_strength));
+    EXPECT_TRUE(std::isnan(f.online_params[1].forgetting));
+    const auto& grid = o.fit.prior_strengths;
+    EXPECT_NE(std::find(grid.begin(), grid.end(), f.online_params[2].prior_strength), grid.end());
   }
+  // Per file (session 16's folds): one fold per val file.
+  NestedSelectionOptions by_file = o;
+  by_file.by_file = true;
+  by_file.online_params_per_fold = false;
+  const auto file_folds = nestedSelectionFolds(by_file);
+  EXPECT_EQ(file_folds.size(), val_scenes.size());
+  for (const auto& f : file_folds) EXPECT_EQ(val_scenes.count(f.held_out), 1u) << f.held_out;
   // The folds' gsm differ (each fitted without its scene): their first predictions do.
   const auto a = folds[0].predictors[1]->predict(folds[0].windows[0].observation);
   const auto b = folds[1].predictors[1]->predict(folds[0].windows[0].observation);

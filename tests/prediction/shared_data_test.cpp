@@ -64,3 +64,25 @@ TEST(SharedData, NoTrainOrValFileComesFromTheSplitsTestScene) {
     }
   }
 }
+
+// benchmarkSceneOf (the nested selection's folds): each split's test files are of that scene, its
+// val files of the four others (each present) or training-only ones.
+TEST(SharedData, EachSplitsValPartHoldsItsFourTrainingScenes) {
+  COVNAV_REQUIRE_SHARED_DATA(root);
+  namespace fs = std::filesystem;
+  for (const auto& split : splitNames()) {
+    for (const auto& f : splitFiles(root, split, "test")) {
+      EXPECT_EQ(benchmarkSceneOf(fs::path(f).stem()), split) << f;
+    }
+    std::set<std::string> scenes;
+    for (const auto& f : splitFiles(root, split, "val")) {
+      const std::string scene = benchmarkSceneOf(fs::path(f).stem());
+      EXPECT_NE(scene, split) << f;
+      if (!scene.empty()) scenes.insert(scene);
+    }
+    EXPECT_EQ(scenes.size(), 4u) << split;
+    for (const auto& s : scenes) EXPECT_TRUE(isSplitName(s)) << split << ": " << s;
+  }
+  EXPECT_EQ(benchmarkSceneOf("crowds_zara03_val"), "");
+  EXPECT_EQ(benchmarkSceneOf("my_lab_val"), "my_lab_val");
+}

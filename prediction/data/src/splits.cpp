@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <utility>
 
 #include "covnav/core/error.h"
 
@@ -17,6 +18,18 @@ const std::vector<std::string>& splitNames() {
 bool isSplitName(const std::string& name) {
   const auto& n = splitNames();
   return std::find(n.begin(), n.end(), name) != n.end();
+}
+
+std::string benchmarkSceneOf(const std::string& stem) {
+  // The data README's test scenes, and the two training-only files.
+  static const std::vector<std::pair<std::string, std::string>> kPrefixes = {
+      {"biwi_eth", "eth"},     {"biwi_hotel", "hotel"},    {"students001", "univ"},
+      {"students003", "univ"}, {"crowds_zara01", "zara1"}, {"crowds_zara02", "zara2"},
+      {"crowds_zara03", ""},   {"uni_examples", ""}};
+  for (const auto& [prefix, scene] : kPrefixes) {
+    if (stem.compare(0, prefix.size(), prefix) == 0) return scene;
+  }
+  return stem;
 }
 
 std::vector<std::string> splitFiles(const std::string& root, const std::string& split,

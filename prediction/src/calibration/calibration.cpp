@@ -530,27 +530,39 @@ struct HeldOutFold {
   std::vector<Window> windows;
 };
 
-/// The test walks a scene none of the gsm weights saw: emulated on the selection half. Per scene
-/// S of the selection half (in order of appearance, written to *scenes), the prior is the gsm
-/// fitted on the calibration half of the other scenes, and S's selection windows are walked
-/// online. A scene whose calibration half holds no other scene is left out.
+/// Which unit of the val part a fold holds out, from a point's or window's scene (its file stem);
+/// "" marks files never held out (always in the fits). Empty: every file is a unit of its own.
+using SceneKey = std::function<std::string(const std::string&)>;
+
+/// The test walks a scene none of the gsm weights saw: emulated on the selection half. Per unit
+/// S of the selection half (in order of appearance, written to *scenes; `key` groups files into
+/// units), the prior is the gsm fitted on the calibration half of the other units, and S's
+/// selection windows are walked online. A unit whose calibration half holds no other unit is left
+/// out. With `excluded`, that unit is neither held out nor in any fit (the inner folds of a
+/// nested fold that holds it out).
 std::vector<HeldOutFold> heldOutFolds(const CalibrateOptions& o, const Half& cal, const Half& sel,
                                       int H, const CalibrationModel& gsm_model,
-                                      std::vector<std::string>* scenes) {
+                                      std::vector<std::string>* scenes, const SceneKey& key = {},
+                                      const std::string* excluded = nullptr) {
+  const auto unit = [&](const std::string& scene) { return key ? key(scene) : scene; };
+  const auto isExcluded = [&](const std::string& u) { return excluded && u == *excluded; };
   scenes->clear();
   for (const auto& w : sel.windows) {
-    if (std::find(scenes->begin(), scenes->end(), w.scene) == scenes->end()) {
-      scenes->push_back(w.scene);
-    }
+    const std::string u = unit(w.scene);
+    if (u.empty() || isExcluded(u)) continue;
+    if (std::find(scenes->begin(), scenes->end(), u) == scenes->end()) scenes->push_back(u);
   }
   std::vector<HeldOutFold> folds;
   for (const auto& scene : *scenes) {
-    const auto other = [&](const Point& p) { return p.scene != scene; };
+    const auto other = [&](const Point& p) {
+      const std::string u = unit(p.scene);
+      return u != scene && !isExcluded(u);
+    };
     if (std::none_of(cal.points.begin(), cal.points.end(), other)) continue;
     HeldOutFold f{scene, gsm_model, {}};
     f.prior.weights = fitGsm(cal.points, other, H, o).weights;
     for (const auto& w : sel.windows) {
-      if (w.scene == scene) f.windows.push_back(w);
+      if (unit(w.scene) == scene) f.windows.push_back(w);
     }
     folds.push_back(std::move(f));
   }
@@ -601,6 +613,43 @@ MetricsReport heldOutMetrics(
   return computeMetrics(all, MetricsOptions{100});
 }
 
+/// The online scale mixture's prior strength and forgetting of the lowest online NLL over the
+/// folds (the first of equals, prior strengths outer, forgettings inner), each fold's prior its
+/// gsm; every pair's NLL, overall and per fold, appended to *tried when given.
+struct OnlinePair {
+  double prior_strength = 0.0, forgetting = 1.0, nll = 0.0;
+};
+OnlinePair bestOnlinePair(const CalibrateOptions& o, const std::vector<HeldOutFold>& folds,
+                          const Half& sel, const CalibrationModel& model, const std::string& name,
+                          bool incremental, json* tried) {
+  OnlinePair best;
+  best.nll = std::numeric_limits<double>::infinity();
+  for (double lambda : o.prior_strengths) {
+    for (double rho : o.forgettings) {
+      CalibrationModel trial = model;
+      trial.prior_strength = lambda;
+      trial.forgetting = rho;
+      json per_scene = json::object();
+      const double nll = heldOutOnlineNll(
+          folds,
+          [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> {
+            return std::make_unique<OgsmPredictor>(
+                name, std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), f.prior), trial,
+                incremental);
+          },
+          tried ? &per_scene : nullptr);
+      if (tried) {
+        tried->push_back({{"prior_strength", lambda},
+                          {"forgetting", rho},
+                          {"online_nll", nll},
+                          {"online_nll_per_scene", per_scene}});
+      }
+      if (nll < best.nll - 1e-9) best = {lambda, rho, nll};
+    }
+  }
+  return best;
+}
+
 /// `ogsm`: the online scale mixture; its prior strength and forgetting chosen by the online NLL
 /// over held-out scenes of the selection half (each with a prior fitted without it).
 void MethodFit::ogsm() {
@@ -608,39 +657,18 @@ void MethodFit::ogsm() {
       calibrationModelPath(o.models_dir, o.base, "gsm", o.model_set), "gsm", o.base, o.model_set);
   std::vector<std::string> scenes;
   const std::vector<HeldOutFold> folds = heldOutFolds(o, cal, sel, H, gsm_model, &scenes);
-  const auto onlineNll =
-      [&](const std::function<std::unique_ptr<Predictor>(const HeldOutFold&)>& make,
-          json* per_scene) { return heldOutOnlineNll(folds, make, per_scene); };
   const auto gsmOf = [&](const HeldOutFold& f) {
     return std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), f.prior);
   };
   json static_scenes = json::object();
-  const double static_nll = onlineNll(
-      [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> { return gsmOf(f); }, &static_scenes);
+  const double static_nll = heldOutOnlineNll(
+      folds, [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> { return gsmOf(f); },
+      &static_scenes);
   json tried = json::array();
-  double best_nll = std::numeric_limits<double>::infinity();
-  for (double lambda : o.prior_strengths) {
-    for (double rho : o.forgettings) {
-      CalibrationModel trial = m;
-      trial.prior_strength = lambda;
-      trial.forgetting = rho;
-      json per_scene = json::object();
-      const double nll = onlineNll(
-          [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> {
-            return std::make_unique<OgsmPredictor>(o.base + "_ogsm", gsmOf(f), trial);
-          },
-          &per_scene);
-      tried.push_back({{"prior_strength", lambda},
-                       {"forgetting", rho},
-                       {"online_nll", nll},
-                       {"online_nll_per_scene", per_scene}});
-      if (nll < best_nll - 1e-9) {
-        best_nll = nll;
-        m.prior_strength = lambda;
-        m.forgetting = rho;
-      }
-    }
-  }
+  const OnlinePair best = bestOnlinePair(o, folds, sel, m, o.base + "_ogsm", false, &tried);
+  const double best_nll = best.nll;
+  m.prior_strength = best.prior_strength;
+  m.forgetting = best.forgetting;
   rep["held_out_scenes"] = scenes;
   rep["candidates"] = tried;
   rep["held_out_gsm_nll"] = {{"nll", static_nll}, {"per_scene", static_scenes}};
@@ -762,20 +790,40 @@ std::vector<NestedSelectionFold> nestedSelectionFolds(const NestedSelectionOptio
              : CalibrationModel{};
   CalibrateOptions fit = o.fit;
   fit.scales = gsm_model.scales;
+  fit.base = b;
+  const SceneKey key = o.by_file ? SceneKey{} : SceneKey{benchmarkSceneOf};
   std::vector<std::string> scenes;
-  const std::vector<HeldOutFold> held = heldOutFolds(fit, cal, sel, H, gsm_model, &scenes);
+  const std::vector<HeldOutFold> held = heldOutFolds(fit, cal, sel, H, gsm_model, &scenes, key);
   std::vector<NestedSelectionFold> out;
   for (const auto& f : held) {
-    NestedSelectionFold fold{f.scene, f.windows, {}};
+    NestedSelectionFold fold{f.scene, f.windows, {}, {}};
+    // The online rows' prior strength and forgetting chosen inside the fold: over the inner
+    // folds of the other units (each prior fitted without X and without its own unit).
+    std::vector<HeldOutFold> inner;
+    if (online && o.online_params_per_fold) {
+      std::vector<std::string> inner_scenes;
+      inner = heldOutFolds(fit, cal, sel, H, gsm_model, &inner_scenes, key, &f.scene);
+    }
     for (const auto& name : o.predictors) {
       auto gsm = std::make_unique<GsmPredictor>(b + "_gsm", sel.replay(), f.prior);
       if (name == b) {
         fold.predictors.push_back(sel.replay());
+        fold.online_params.emplace_back();
       } else if (name == b + "_gsm") {
         fold.predictors.push_back(std::move(gsm));
+        fold.online_params.emplace_back();
       } else {
+        const bool incremental = name == b + "_igsm";
+        CalibrationModel model = ogsm_model;
+        if (!inner.empty()) {
+          const OnlinePair p =
+              bestOnlinePair(fit, inner, sel, ogsm_model, name, incremental, nullptr);
+          model.prior_strength = p.prior_strength;
+          model.forgetting = p.forgetting;
+        }
+        fold.online_params.push_back({model.prior_strength, model.forgetting});
         fold.predictors.push_back(
-            std::make_unique<OgsmPredictor>(name, std::move(gsm), ogsm_model, name == b + "_igsm"));
+            std::make_unique<OgsmPredictor>(name, std::move(gsm), model, incremental));
       }
     }
     out.push_back(std::move(fold));

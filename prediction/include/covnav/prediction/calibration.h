@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,25 +81,41 @@ struct NestedSelectionOptions {
   std::string base = "covnet";  ///< one Gaussian per step
   /// Registered names: the base itself, <base>_gsm, <base>_ogsm, <base>_igsm.
   std::vector<std::string> predictors;
-  CalibrateOptions fit;  ///< scales and min_class_points of the gsm fits, val_seed
+  CalibrateOptions fit;  ///< scales and min_class_points of the gsm fits, val_seed; the grid of
+                         ///< prior strengths and forgettings the online rows choose from
+  /// The unit held out: false (default) the benchmark scene of each val file
+  /// (benchmarkSceneOf: the split's four training scenes; crowds_zara03 and uni_examples are
+  /// never held out and are in every fit); true each val file alone (session 16's folds).
+  bool by_file = false;
+  /// The online rows' prior strength and forgetting: true (default) chosen inside each fold
+  /// as `covnav calibrate ogsm` chooses them, on the other units only; false the model file's.
+  bool online_params_per_fold = true;
   bool progress = false;
+};
+
+/// An online row's prior strength and forgetting (NaN for the other rows).
+struct OnlineParams {
+  double prior_strength = std::numeric_limits<double>::quiet_NaN();
+  double forgetting = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One held-out training scene: its selection-half windows and, per requested predictor (in
 /// options.predictors order), one built with every calibration fitted without that scene.
 struct NestedSelectionFold {
-  std::string held_out;  ///< the scene (val file stem) held out
+  std::string held_out;  ///< the unit held out: a benchmark scene, or a val file stem (by_file)
   std::vector<Window> windows;
   std::vector<std::unique_ptr<Predictor>> predictors;
+  std::vector<OnlineParams> online_params;  ///< per predictor, what its online updater uses
 };
 
-/// The nested leave-one-scene-out selection (docs/calibration.md, "Still open for issue 28"):
-/// for each scene X of the split's val part (the val cut of one training file), the gsm weights
-/// are refitted on the calibration half of the other scenes and the predictors are built around
-/// them (ogsm and igsm with that gsm as their prior and the model file's lambda and rho); X's
+/// The nested leave-one-scene-out selection (docs/calibration.md, "The selection rule"): for
+/// each unit X of the split's val part (a benchmark scene, or a val file with by_file), the gsm
+/// weights are refitted on the calibration half of the other units and the predictors are built
+/// around them (ogsm and igsm with that gsm as their prior, and the prior strength and
+/// forgetting chosen on the other units' held-out walks, or the model file's); X's
 /// selection-half windows are what they are scored on. Reads the val part only, never the
 /// split's test part. Throws covnav::Error on an unsupported predictor name or a val part with
-/// fewer than two scenes.
+/// fewer than two units (three with per-fold online parameters).
 std::vector<NestedSelectionFold> nestedSelectionFolds(const NestedSelectionOptions& options);
 
 /// <models_dir>/<base>_<method>_<set>.json

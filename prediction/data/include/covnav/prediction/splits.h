@@ -14,6 +14,13 @@ const std::vector<std::string>& splitNames();
 /// True for eth, hotel, univ, zara1, zara2.
 bool isSplitName(const std::string& name);
 
+/// The benchmark scene (a split name) a trajectory file of the ETH/UCY layout belongs to, by its
+/// file stem: biwi_eth* -> eth, biwi_hotel* -> hotel, students001* and students003* -> univ,
+/// crowds_zara01* -> zara1, crowds_zara02* -> zara2. "" for the two files no split tests on
+/// (crowds_zara03*, uni_examples*: training data of every split); any other stem is a scene of
+/// its own (returned unchanged).
+std::string benchmarkSceneOf(const std::string& file_stem);
+
 /// The trajectory files of <root>/<split>/<part> (part: train, val or test), sorted by name.
 /// Throws covnav::Error when the folder is missing or holds no .txt file.
 std::vector<std::string> splitFiles(const std::string& root, const std::string& split,
