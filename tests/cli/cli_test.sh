@@ -178,7 +178,7 @@ expect 2 "--first-episode: '-1' is out of range" -- "$covnav" demo --first-episo
 expect 1 "data folder not found.*--data DIR" -- "$covnav" demo --scene eth --data "$tmp/none"
 "$covnav" demo --first-episode 1 --episodes 1 --iterations 150 --out "$tmp/demo" --no-progress > "$tmp/demo.txt" 2>&1
 demo_rc=$?
-[ "$demo_rc" -eq 0 ] && grep -q "predictor recommended = covnet_gsm, models all5 (" "$tmp/demo.txt" && \
+[ "$demo_rc" -eq 0 ] && grep -q "predictor recommended = covnet_igsm, models all5 (" "$tmp/demo.txt" && \
   grep -q "^  realized risk  [01] / 1 episodes" "$tmp/demo.txt" && grep -q "^  promised risk" "$tmp/demo.txt" && \
   grep -q "^  latency        per cycle" "$tmp/demo.txt" && grep -q "^  clearance" "$tmp/demo.txt" && \
   [ -s "$tmp/demo/crossing_streams_ep1.svg" ] && grep -q "<script" "$tmp/demo/crossing_streams_ep1.html" && \

@@ -30,9 +30,9 @@ inline constexpr double kCalibrationSigmaFloorM = 0.05;
 inline constexpr double kDefaultConformalAlpha = 0.011108996538242;
 
 /// The predictor the planner, the closed loop and the demo use by default, registered also as
-/// `recommended`; chosen on the selection halves (docs/calibration.md, "The recommended
-/// predictor").
-inline constexpr const char* kRecommendedPredictor = "covnet_gsm";
+/// `recommended`: covnet_igsm, chosen by the nested leave-one-scene-out rule (docs/calibration.md,
+/// "The selection rule"; session 11 to 16: covnet_gsm, chosen on the selection halves).
+inline constexpr const char* kRecommendedPredictor = "covnet_igsm";
 
 /// What one `covnav calibrate METHOD --base BASE --split SET` run does.
 struct CalibrateOptions {
