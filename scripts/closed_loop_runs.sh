@@ -224,8 +224,12 @@ for shard in "${shards[@]}"; do
     rc=$?
     end=$(date +%s)
     n=$( [ -s "$file" ] && wc -l < "$file" || echo 0)
-    printf '%s\t%s\t%s\t%s\t%s\n' "$group/$label" "$shard" "$n" "$((end - start))" \
-      "$(date -u +%FT%TZ)" >> "$times"
-    [ $rc -eq 0 ] || echo "closed_loop_runs: $label shard $shard failed (rc $rc), see $out/$label.shard$shard.log" >&2
+    # Only a finished shard has a wall time (a refused lock or a killed run is not one).
+    if [ $rc -eq 0 ]; then
+      printf '%s\t%s\t%s\t%s\t%s\n' "$group/$label" "$shard" "$n" "$((end - start))" \
+        "$(date -u +%FT%TZ)" >> "$times"
+    else
+      echo "closed_loop_runs: $label shard $shard failed (rc $rc), see $out/$label.shard$shard.log" >&2
+    fi
   done
 done
