@@ -141,11 +141,28 @@ void NavigationLoop::revealMatured(const std::vector<core::AgentTrack>& tracks, 
         truth.push_back(positionAt(track->t_s, track->p_world, tk));
       }
     }
-    if (!truth.empty()) {
+    const bool complete = truth.size() == p.steps.size();
+    if (!truth.empty() && (complete || !options_.reveal_complete_only)) {
       online_->reveal(p, truth);
       ++revealed_;
     }
     pending_.pop_front();
+  }
+}
+
+void NavigationLoop::holdForReveal(const std::vector<core::PredictedTrajectory>& predictions,
+                                   const prediction::Observation& observation) {
+  for (const auto& p : predictions) {
+    if (options_.reveal_complete_only) {
+      // A full history ending now: the resampled track holds history_steps samples up to t0.
+      const core::AgentTrack* a = nullptr;
+      for (const auto& o : observation.agents)
+        if (o.id == p.agent_id) a = &o;
+      if (a == nullptr || static_cast<int>(a->t_s.size()) < options_.history_steps ||
+          a->t_s.back() < observation.t0_s - 1e-6)
+        continue;
+    }
+    pending_.push_back(p);
   }
 }
 
@@ -397,8 +414,7 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
       out.predictions.clear();
       can_plan = false;
     } else {
-      if (online_ != nullptr)
-        pending_.insert(pending_.end(), out.predictions.begin(), out.predictions.end());
+      if (online_ != nullptr) holdForReveal(out.predictions, out.observation);
       if (options_.track_noise_m > 0.0) inflateForTrackNoise(&out.predictions);
     }
   }

@@ -708,18 +708,23 @@ class RecordingOnlinePredictor final : public prediction::OnlinePredictor {
 
 }  // namespace
 
-TEST(NavigationLoop, OnlinePredictorIsShownMaturedPredictionsWithObservedTruthOnly) {
-  // Two walkers on the 0.4 s grid: agent 1 walks the whole time, agent 2 is lost at t = 6 s.
-  auto walker = [](int id, double t_end, double y) {
+namespace {
+
+/// Three walkers on the 0.4 s grid, driven by a loop with a recording online predictor from
+/// t = 3.2 to 12 s: agent 1 walks the whole time, agent 2 is lost at t = 6 s, agent 3 appears
+/// at t = 4 s. Returns what was revealed.
+std::vector<RecordingOnlinePredictor::Reveal> revealsOfThreeWalkers(bool complete_only) {
+  auto walker = [](int id, double t_begin, double t_end, double y) {
     core::AgentTrack a;
     a.id = id;
-    for (double t = 0.0; t <= t_end + 1e-9; t += 0.4) {
+    for (double t = t_begin; t <= t_end + 1e-9; t += 0.4) {
       a.t_s.push_back(t);
       a.p_world.emplace_back(-4.0 + 0.8 * t, y);
     }
     return a;
   };
-  const std::vector<core::AgentTrack> crowd = {walker(1, 30.0, 3.0), walker(2, 6.0, -3.0)};
+  const std::vector<core::AgentTrack> crowd = {walker(1, 0.0, 30.0, 3.0), walker(2, 0.0, 6.0, -3.0),
+                                               walker(3, 4.0, 30.0, 6.0)};
   auto tracksUpTo = [&](double now) {
     std::vector<core::AgentTrack> out;
     for (const auto& a : crowd)
@@ -731,44 +736,65 @@ TEST(NavigationLoop, OnlinePredictorIsShownMaturedPredictionsWithObservedTruthOn
   NavigationLoopOptions options;
   options.planner.iterations = 50;
   options.planner.refine_iterations = 1;
+  options.reveal_complete_only = complete_only;
   NavigationLoop loop(world, &predictor, options);
   const planner::PlanGoal goal{Eigen::Vector2d(5.0, 0.0), 0.3};
   planner::RobotState robot;
   robot.x_m = -5.0;
-  int cycles = 0;
-  for (double t = 3.2; t <= 12.0 + 1e-9; t += 0.4, ++cycles) {
+  for (double t = 3.2; t <= 12.0 + 1e-9; t += 0.4) {
     robot.t_s = t;
     predictor.now_s = t;
     loop.cycle(tracksUpTo(t), robot, goal);
   }
   EXPECT_EQ(loop.revealedPredictions(), predictor.reveals.size());
-  ASSERT_FALSE(predictor.reveals.empty());
-  int lost_agent_reveals = 0;
   for (const auto& r : predictor.reveals) {
     const auto& p = r.prediction;
     // Shown only once its whole horizon has passed, and every truth was observed by then.
     EXPECT_GE(r.shown_at_s, p.timeOf(p.steps.size() - 1) - 1e-6);
-    ASSERT_FALSE(r.truth.empty());
+    EXPECT_FALSE(r.truth.empty());
     for (std::size_t k = 0; k < r.truth.size(); ++k) {
       const double tk = p.timeOf(k);
-      const double y = p.agent_id == 1 ? 3.0 : -3.0;
+      const double y = p.agent_id == 1 ? 3.0 : p.agent_id == 2 ? -3.0 : 6.0;
       EXPECT_LE(tk, r.shown_at_s + 1e-9);
       EXPECT_NEAR((r.truth[k] - Eigen::Vector2d(-4.0 + 0.8 * tk, y)).norm(), 0.0, 1e-9);
     }
-    if (p.agent_id == 2) {
-      ++lost_agent_reveals;
-      // Steps after the agent was lost are not invented.
-      EXPECT_LE(p.timeOf(r.truth.size() - 1), 6.0 + 1e-9);
+  }
+  return predictor.reveals;
+}
+
+int revealsOf(const std::vector<RecordingOnlinePredictor::Reveal>& reveals, int id) {
+  return static_cast<int>(std::count_if(
+      reveals.begin(), reveals.end(), [&](const auto& r) { return r.prediction.agent_id == id; }));
+}
+
+}  // namespace
+
+TEST(NavigationLoop, OnlinePredictorIsShownMaturedPredictionsWithObservedTruthOnly) {
+  // Agent 1 was predicted at every cycle; those from t0 <= 12 - 4.8 s have matured.
+  const int matured = static_cast<int>(std::floor((12.0 - 4.8 - 3.2) / 0.4 + 1e-9)) + 1;
+  // The default: only predictions from a full history (8 samples up to t0) whose every step was
+  // observed, as the evaluation's windows are.
+  const auto complete = revealsOfThreeWalkers(true);
+  for (const auto& r : complete) EXPECT_EQ(r.truth.size(), r.prediction.steps.size());
+  EXPECT_EQ(revealsOf(complete, 1), matured);
+  EXPECT_EQ(revealsOf(complete, 2), 0);  // lost at 6 s: no prediction of it saw 12 steps
+  // Agent 3 has 8 samples from t0 = 6.8 s on; t0 = 6.8 and 7.2 s have matured by 12 s.
+  EXPECT_EQ(revealsOf(complete, 3), 2);
+  // Every matured prediction, with the steps its agent was seen for.
+  const auto all = revealsOfThreeWalkers(false);
+  EXPECT_EQ(revealsOf(all, 1), matured);
+  // Agent 2 was predicted at t0 = 3.2 .. 6.4 (the tracker holds it 0.4 s after its last sample
+  // at 6.0 s); those with a step observed, t0 <= 5.6 s, are revealed, never past 6 s.
+  EXPECT_EQ(revealsOf(all, 2), 7);
+  for (const auto& r : all) {
+    if (r.prediction.agent_id == 2) {
+      EXPECT_LE(r.prediction.timeOf(r.truth.size() - 1), 6.0 + 1e-9);
     } else {
-      EXPECT_EQ(r.truth.size(), p.steps.size());
+      EXPECT_EQ(r.truth.size(), r.prediction.steps.size());
     }
   }
-  // Agent 1 was predicted at every cycle; those from t0 <= 12 - 4.8 s have matured.
-  const auto matured = static_cast<int>(std::floor((12.0 - 4.8 - 3.2) / 0.4 + 1e-9)) + 1;
-  EXPECT_EQ(static_cast<int>(predictor.reveals.size()) - lost_agent_reveals, matured);
-  // Agent 2 was predicted at t0 = 3.2 .. 6.4 (the tracker holds it 0.4 s after its last sample
-  // at 6.0 s); those with a step observed, t0 <= 5.6 s, are revealed.
-  EXPECT_EQ(lost_agent_reveals, 7);
+  // Agent 3 from its first sample: t0 = 4.0 .. 7.2 s.
+  EXPECT_EQ(revealsOf(all, 3), 9);
 }
 
 TEST(ClosedLoop, OnlinePredictorLearnsWithinEachEpisodeOnly) {

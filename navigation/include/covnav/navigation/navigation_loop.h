@@ -65,6 +65,12 @@ struct NavigationLoopOptions {
   /// extrapolation from two samples prediction_dt_s apart (half the variance a bias, half white):
   /// sigma^2 (1 + (1 + r)^2 + r^2) / 2 with r = (k + 1) for step k. 0: none.
   double track_noise_m = 0.0;
+  /// An online-adaptive predictor learns from the outcomes of the predictions like those it
+  /// was calibrated on: true (default) reveals only a prediction made from a full history
+  /// (history_steps samples ending at t0) whose every step was observed, as the evaluation's
+  /// windows are; false reveals every matured prediction, with the steps its agent was seen for
+  /// (session 16's loop: the updater also learned from agents just seen and agents lost early).
+  bool reveal_complete_only = true;
   /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
@@ -154,7 +160,9 @@ struct VelocityCommand {
 /// the loop reveals to it each earlier cycle's prediction whose whole horizon has passed, with the
 /// truth the tracker has observed since (the agent's samples up to now, interpolated at the
 /// prediction's step times; an agent lost early reveals the steps it was seen for, one never seen
-/// again reveals nothing). Only observed samples are revealed, never a future one. Not
+/// again reveals nothing; with NavigationLoopOptions::reveal_complete_only, the default, only
+/// predictions from a full history whose every step was observed are revealed). Only observed
+/// samples are revealed, never a future one. Not
 /// thread-safe: one loop per thread, and one online predictor per loop.
 class NavigationLoop final {
  public:
@@ -249,6 +257,10 @@ class NavigationLoop final {
   std::size_t revealed_ = 0;
 
   void revealMatured(const std::vector<core::AgentTrack>& tracks, double t_s);
+  /// Keeps this cycle's predictions until their horizon has passed (those reveal_complete_only
+  /// admits: a full history ending at the observation's t0).
+  void holdForReveal(const std::vector<core::PredictedTrajectory>& predictions,
+                     const prediction::Observation& observation);
   /// The valid samples at or before t_s of the valid tracks, counting what was dropped.
   std::vector<core::AgentTrack> validTracks(const std::vector<core::AgentTrack>& tracks, double t_s,
                                             CycleStatus* status) const;
