@@ -211,6 +211,138 @@ TrainLoopResult runTrainLoop(
       validate, cfg);
 }
 
+namespace {
+
+/// The loop's state between epochs: what a checkpoint records beside the weights.
+struct LoopState {
+  double best = std::numeric_limits<double>::infinity();
+  double lr = 0.0;
+  int bad = 0, lr_bad = 0, start_epoch = 0;
+  std::map<std::string, torch::Tensor> best_state;
+};
+
+/// Sets the learning rate of every parameter group of `opt`.
+void setLearningRate(torch::optim::Adam& opt, double lr) {
+  for (auto& g : opt.param_groups()) {
+    static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
+  }
+}
+
+/// Restores the module, the best weights, the optimizer and the loop state from the
+/// checkpoint at cfg.checkpoint_path; the next epoch to run goes to s.start_epoch.
+void resumeFromCheckpoint(torch::nn::Module& module, torch::optim::Adam& opt,
+                          const TrainLoopConfig& cfg, LoopState& s, TrainLoopResult& res) {
+  auto a = openArchive(cfg.checkpoint_path);
+  c10::IValue sv;
+  if (!a.try_read("loop_state", sv) || !sv.isString()) {
+    throw Error(cfg.checkpoint_path + ": not a covnav training checkpoint");
+  }
+  const auto st = nlohmann::json::parse(sv.toStringRef());
+  torch::serialize::InputArchive ma, ba, oa;
+  a.read("model", ma);
+  a.read("best", ba);
+  a.read("optim", oa);
+  readState(ma, module, cfg.checkpoint_path);
+  {
+    // Best weights: load through the module, then restore the current ones.
+    const auto current = cloneState(module);
+    readState(ba, module, cfg.checkpoint_path);
+    s.best_state = cloneState(module);
+    assignState(module, current);
+  }
+  opt.load(oa);
+  s.start_epoch = st.at("epoch").get<int>() + 1;
+  s.best = st.at("best_val").get<double>();
+  res.best_epoch = st.at("best_epoch").get<int>();
+  s.bad = st.at("bad").get<int>();
+  s.lr_bad = st.at("lr_bad").get<int>();
+  s.lr = st.at("lr").get<double>();
+  res.resumed = true;
+  std::fprintf(stderr, "%s: resumed from %s at epoch %d (best val %.4f)\n", cfg.label.c_str(),
+               cfg.checkpoint_path.c_str(), s.start_epoch + 1, s.best);
+}
+
+/// One epoch of Adam steps over the mini-batches of `perm` (gradients clipped at norm 5), the
+/// running mean loss on `bar`; returns the sum of the batch losses.
+double trainEpoch(
+    torch::nn::Module& module, torch::optim::Adam& opt, const torch::Tensor& perm, int64_t n,
+    int64_t nb, int64_t batch_size,
+    const std::function<torch::Tensor(const torch::Tensor&, torch::Generator&, int)>& batch_loss,
+    torch::Generator& gen, int epoch, core::ProgressBar& bar) {
+  module.train();
+  double loss_sum = 0.0;
+  for (int64_t b = 0; b < nb; ++b) {
+    const auto idx = perm.slice(0, b * batch_size, std::min(n, (b + 1) * batch_size));
+    const auto loss = batch_loss(idx, gen, epoch);
+    opt.zero_grad();
+    loss.backward();
+    torch::nn::utils::clip_grad_norm_(module.parameters(), 5.0);
+    opt.step();
+    loss_sum += loss.item<double>();
+    char st[96];
+    std::snprintf(st, sizeof st, "loss %.4f", loss_sum / static_cast<double>(b + 1));
+    bar.update(static_cast<std::size_t>(b + 1), st);
+  }
+  return loss_sum;
+}
+
+/// The validation metric with the module in eval mode and no gradients; it must be finite.
+double validateEpoch(torch::nn::Module& module, const std::function<double()>& validate,
+                     const std::string& label) {
+  module.eval();
+  double val;
+  {
+    torch::NoGradGuard ng;
+    val = validate();
+  }
+  if (!std::isfinite(val)) throw Error(label + ": validation metric is not finite");
+  return val;
+}
+
+/// After epoch `epoch`'s validation: keeps the weights of a new best, else counts the epoch
+/// toward early stopping and halves the learning rate after cfg.lr_patience such epochs.
+void recordValidation(double val, int epoch, torch::nn::Module& module, torch::optim::Adam& opt,
+                      const TrainLoopConfig& cfg, LoopState& s, TrainLoopResult& res) {
+  if (val < s.best - 1e-6) {
+    s.best = val;
+    res.best_epoch = epoch;
+    s.best_state = cloneState(module);
+    s.bad = 0;
+    s.lr_bad = 0;
+  } else {
+    ++s.bad;
+    if (++s.lr_bad >= cfg.lr_patience) {
+      s.lr *= 0.5;
+      setLearningRate(opt, s.lr);
+      s.lr_bad = 0;
+    }
+  }
+}
+
+/// Writes the checkpoint after epoch `epoch` atomically: model, best model, optimizer, loop
+/// state.
+void saveCheckpoint(torch::nn::Module& module, torch::optim::Adam& opt, const LoopState& s,
+                    int best_epoch, int epoch, const std::string& path) {
+  torch::serialize::OutputArchive a, ma, ba, oa;
+  writeState(ma, module);
+  {
+    const auto current = cloneState(module);
+    assignState(module, s.best_state);
+    writeState(ba, module);
+    assignState(module, current);
+  }
+  opt.save(oa);
+  a.write("model", ma);
+  a.write("best", ba);
+  a.write("optim", oa);
+  nlohmann::json st_json = {{"epoch", epoch}, {"best_val", s.best}, {"best_epoch", best_epoch},
+                            {"bad", s.bad},   {"lr_bad", s.lr_bad}, {"lr", s.lr}};
+  a.write("loop_state", c10::IValue(st_json.dump()));
+  atomicSave(a, path);
+}
+
+}  // namespace
+
 TrainLoopResult runTrainLoop(
     torch::nn::Module& module, int64_t n,
     const std::function<torch::Tensor(const torch::Tensor&, torch::Generator&, int)>& batch_loss,
@@ -219,126 +351,46 @@ TrainLoopResult runTrainLoop(
   torch::optim::Adam opt(module.parameters(),
                          torch::optim::AdamOptions(cfg.lr).weight_decay(cfg.weight_decay));
   TrainLoopResult res;
-  double best = std::numeric_limits<double>::infinity();
-  double lr = cfg.lr;
-  int bad = 0, lr_bad = 0, start_epoch = 0;
-  auto best_state = cloneState(module);
+  LoopState s;
+  s.lr = cfg.lr;
+  s.best_state = cloneState(module);
   std::error_code ec;
   if (cfg.resume && !cfg.checkpoint_path.empty() && fs::is_regular_file(cfg.checkpoint_path, ec)) {
-    auto a = openArchive(cfg.checkpoint_path);
-    c10::IValue sv;
-    if (!a.try_read("loop_state", sv) || !sv.isString()) {
-      throw Error(cfg.checkpoint_path + ": not a covnav training checkpoint");
-    }
-    const auto st = nlohmann::json::parse(sv.toStringRef());
-    torch::serialize::InputArchive ma, ba, oa;
-    a.read("model", ma);
-    a.read("best", ba);
-    a.read("optim", oa);
-    readState(ma, module, cfg.checkpoint_path);
-    {
-      // Best weights: load through the module, then restore the current ones.
-      const auto current = cloneState(module);
-      readState(ba, module, cfg.checkpoint_path);
-      best_state = cloneState(module);
-      assignState(module, current);
-    }
-    opt.load(oa);
-    start_epoch = st.at("epoch").get<int>() + 1;
-    best = st.at("best_val").get<double>();
-    res.best_epoch = st.at("best_epoch").get<int>();
-    bad = st.at("bad").get<int>();
-    lr_bad = st.at("lr_bad").get<int>();
-    lr = st.at("lr").get<double>();
-    res.resumed = true;
-    std::fprintf(stderr, "%s: resumed from %s at epoch %d (best val %.4f)\n", cfg.label.c_str(),
-                 cfg.checkpoint_path.c_str(), start_epoch + 1, best);
+    resumeFromCheckpoint(module, opt, cfg, s, res);
   }
-  auto set_lr = [&](double new_lr) {
-    for (auto& g : opt.param_groups()) {
-      static_cast<torch::optim::AdamOptions&>(g.options()).lr(new_lr);
-    }
-  };
-  set_lr(lr);
+  setLearningRate(opt, s.lr);
   const int64_t nb = (n + cfg.batch_size - 1) / cfg.batch_size;
-  int epoch = start_epoch;
+  int epoch = s.start_epoch;
   for (; epoch < cfg.epochs; ++epoch) {
-    if (bad >= cfg.patience) {
+    if (s.bad >= cfg.patience) {
       res.early_stopped = true;
       break;
     }
     torch::manual_seed(cfg.seed * 1000003ull + epoch);
     auto gen = at::make_generator<at::CPUGeneratorImpl>(cfg.seed * 7919ull + epoch);
     const auto perm = torch::randperm(n, gen);
-    module.train();
     char label[160];
     std::snprintf(label, sizeof label, "%s epoch %d/%d", cfg.label.c_str(), epoch + 1, cfg.epochs);
     core::ProgressBar bar(label, static_cast<std::size_t>(nb), cfg.progress);
-    double loss_sum = 0.0;
-    for (int64_t b = 0; b < nb; ++b) {
-      const auto idx = perm.slice(0, b * cfg.batch_size, std::min(n, (b + 1) * cfg.batch_size));
-      const auto loss = batch_loss(idx, gen, epoch);
-      opt.zero_grad();
-      loss.backward();
-      torch::nn::utils::clip_grad_norm_(module.parameters(), 5.0);
-      opt.step();
-      loss_sum += loss.item<double>();
-      char st[96];
-      std::snprintf(st, sizeof st, "loss %.4f", loss_sum / static_cast<double>(b + 1));
-      bar.update(static_cast<std::size_t>(b + 1), st);
-    }
-    module.eval();
-    double val;
-    {
-      torch::NoGradGuard ng;
-      val = validate();
-    }
-    if (!std::isfinite(val)) throw Error(cfg.label + ": validation metric is not finite");
-    if (val < best - 1e-6) {
-      best = val;
-      res.best_epoch = epoch;
-      best_state = cloneState(module);
-      bad = 0;
-      lr_bad = 0;
-    } else {
-      ++bad;
-      if (++lr_bad >= cfg.lr_patience) {
-        lr *= 0.5;
-        set_lr(lr);
-        lr_bad = 0;
-      }
-    }
+    const double loss_sum =
+        trainEpoch(module, opt, perm, n, nb, cfg.batch_size, batch_loss, gen, epoch, bar);
+    const double val = validateEpoch(module, validate, cfg.label);
+    recordValidation(val, epoch, module, opt, cfg, s, res);
     char st[160];
     std::snprintf(st, sizeof st, "loss %.4f val %.4f best %.4f (epoch %d) lr %.2g",
-                  loss_sum / static_cast<double>(nb), val, best, res.best_epoch + 1, lr);
+                  loss_sum / static_cast<double>(nb), val, s.best, res.best_epoch + 1, s.lr);
     bar.finish(st);
     if (!cfg.checkpoint_path.empty()) {
-      torch::serialize::OutputArchive a, ma, ba, oa;
-      writeState(ma, module);
-      {
-        const auto current = cloneState(module);
-        assignState(module, best_state);
-        writeState(ba, module);
-        assignState(module, current);
-      }
-      opt.save(oa);
-      a.write("model", ma);
-      a.write("best", ba);
-      a.write("optim", oa);
-      nlohmann::json st_json = {
-          {"epoch", epoch}, {"best_val", best}, {"best_epoch", res.best_epoch},
-          {"bad", bad},     {"lr_bad", lr_bad}, {"lr", lr}};
-      a.write("loop_state", c10::IValue(st_json.dump()));
-      atomicSave(a, cfg.checkpoint_path);
+      saveCheckpoint(module, opt, s, res.best_epoch, epoch, cfg.checkpoint_path);
     }
     // The epoch's line comes after its checkpoint is in place: a run killed after the line
     // resumes after this epoch.
     if (!cfg.progress) std::fprintf(stderr, "%s: %s\n", label, st);
   }
-  assignState(module, best_state);
+  assignState(module, s.best_state);
   module.eval();
   res.epochs_run = epoch;
-  res.best_val = best;
+  res.best_val = s.best;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return res;
 }
