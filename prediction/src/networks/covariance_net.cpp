@@ -323,6 +323,86 @@ void registerCovarianceNetPredictors(PredictorRegistry& registry) {
       "CovarianceNet around constant velocity, z at the prior mean");
 }
 
+CovNetSamples covnetTrainingSamples(const TrainOptions& o, const std::string& base_name,
+                                    const std::vector<Window>& train_w,
+                                    const std::vector<Window>& val_w, const std::string& what) {
+  SampleOptions so;
+  CovNetSamples s{samplesFromWindows(train_w, so), samplesFromWindows(val_w, so)};
+  if (s.train.size == 0 || s.val.size == 0) throw Error(what + " training: no samples");
+  PredictorConfig base_config;
+  base_config.models_dir = o.models_dir;
+  base_config.model_set = o.split;
+  const auto base = PredictorRegistry::instance().create(base_name, base_config);
+  s.train.base =
+      baseMeansForWindows(*base, train_w, s.train, o.progress, "base " + base_name + " train");
+  s.val.base = baseMeansForWindows(*base, val_w, s.val, o.progress, "base " + base_name + " val");
+  return s;
+}
+
+namespace {
+
+/// The validation metric: NLL per step with z at the prior mean. Logged beside it (round
+/// `round` of run `label`): the NLL with z from the posterior (the gap between the two is what
+/// the prior has not learnt), PPEI_1/3 and the worst per-step NLL (overconfidence shows there
+/// first).
+double covnetValidation(CovNet& net, const Batch& val, const torch::Tensor& val_err, unsigned seed,
+                        const std::string& label, int round) {
+  const auto c = net->infer(val, false);
+  const auto nll = gaussianNll(c, val_err);
+  const double val_nll = nll.mean().item<double>();
+  auto gen = at::make_generator<at::CPUGeneratorImpl>(seed);
+  const auto post = net->trainForward(val, gen);
+  const auto d2 = mahalanobisSq(c, val_err);
+  std::fprintf(
+      stderr,
+      "%s validation %d: NLL prior-mean %.4f posterior %.4f, KL %.3f, PPEI1 %.1f %%, "
+      "PPEI3 %.1f %%, max step NLL %.1f\n",
+      label.c_str(), round, val_nll, gaussianNll(post.posterior, val_err).mean().item<double>(),
+      post.kl.mean().item<double>(), 100 * (d2 < 1.0).to(torch::kFloat64).mean().item<double>(),
+      100 * (d2 < 9.0).to(torch::kFloat64).mean().item<double>(), nll.max().item<double>());
+  return val_nll;
+}
+
+/// The trained network on val: per-horizon temperatures and the PPEI_1/3 fractions (0..1).
+struct ValCalibration {
+  std::vector<double> temperatures;
+  double ppei1 = 0.0, ppei3 = 0.0;
+};
+
+/// Per-horizon temperature scaling on val (Guo et al. 2017): the NLL-optimal factor c_k of
+/// Sigma' = c_k Sigma is mean(d_k^2) / 2.
+ValCalibration calibrateOnVal(CovNet& net, const Batch& val, const torch::Tensor& val_err,
+                              int pred_len) {
+  ValCalibration cal;
+  torch::NoGradGuard ng;
+  const auto c = net->infer(val, false);
+  const auto d2 = mahalanobisSq(c, val_err);  // [N,P]
+  const auto t = (d2.mean(0) / 2.0).to(torch::kFloat64).contiguous();
+  for (int k = 0; k < pred_len; ++k) cal.temperatures.push_back(t[k].item<double>());
+  cal.ppei1 = (d2 < 1.0).to(torch::kFloat64).mean().item<double>();
+  cal.ppei3 = (d2 < 9.0).to(torch::kFloat64).mean().item<double>();
+  return cal;
+}
+
+/// The model file's metadata: the shared fields, the variant, the loss, the calibration and
+/// the validation figures.
+nlohmann::json covnetMetadata(const TrainOptions& o, const std::string& variant,
+                              const CovNetConfig& cfg, const CovNetSamples& s,
+                              const TrainLoopResult& res, const ValCalibration& cal) {
+  nlohmann::json meta =
+      trainedModelMetadata(kCovNetModelName, o, cfg.dt_s, cfg.obs_len, cfg.pred_len,
+                           cfg.pos_scale_m, nlohmann::json(cfg), s.train.size, s.val.size, res);
+  meta["variant"] = variant;
+  meta["loss"] = {{"alpha", kCovNetAlpha}, {"kl_warmup_epochs", kCovNetKlWarmupEpochs}};
+  meta["calibration"] = cal.temperatures;
+  meta["val_nll"] = res.best_val;
+  meta["val_ppei1"] = 100 * cal.ppei1;
+  meta["val_ppei3"] = 100 * cal.ppei3;
+  return meta;
+}
+
+}  // namespace
+
 TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant,
                                const std::string& base_name) {
   torch::set_num_threads(o.threads);
@@ -330,22 +410,12 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
   CovNetConfig cfg;
   cfg.base = base_name;
   if (o.sigma_floor_m > 0.0) cfg.sigma_floor_m = o.sigma_floor_m;
-  SampleOptions so;
   const auto train_w = trainingWindows(o.data_root, o.split, "train");
   const auto val_w = trainingWindows(o.data_root, o.split, "val");
-  auto train_s = samplesFromWindows(train_w, so);
-  auto val_s = samplesFromWindows(val_w, so);
-  if (train_s.size == 0 || val_s.size == 0) throw Error("covnet training: no samples");
-  PredictorConfig base_config;
-  base_config.models_dir = o.models_dir;
-  base_config.model_set = o.split;
-  const auto base = PredictorRegistry::instance().create(base_name, base_config);
-  train_s.base =
-      baseMeansForWindows(*base, train_w, train_s, o.progress, "base " + base_name + " train");
-  val_s.base = baseMeansForWindows(*base, val_w, val_s, o.progress, "base " + base_name + " val");
-  cfg.pos_scale_m = rmsObservedPosition(train_s);
+  const CovNetSamples s = covnetTrainingSamples(o, base_name, train_w, val_w, "covnet");
+  cfg.pos_scale_m = rmsObservedPosition(s.train);
   CovNet net(cfg);
-  const Batch train = toBatch(train_s), val = toBatch(val_s);
+  const Batch train = toBatch(s.train), val = toBatch(s.val);
   const auto val_err = val.fut - val.base;
   TrainLoopConfig lc = trainLoopConfigFor(o, variant);
   lc.epochs = o.epochs > 0 ? o.epochs : 16;
@@ -359,57 +429,19 @@ TrainReport trainCovarianceNet(const TrainOptions& o, const std::string& variant
   };
   int val_round = 0;
   auto validate = [&]() {
-    // The metric: NLL per step with z at the prior mean. Logged beside it: the NLL with z from
-    // the posterior (the gap between the two is what the prior has not learnt), PPEI_1/3 and the
-    // worst per-step NLL (overconfidence shows there first).
-    const auto c = net->infer(val, false);
-    const auto nll = gaussianNll(c, val_err);
-    const double val_nll = nll.mean().item<double>();
-    auto gen = at::make_generator<at::CPUGeneratorImpl>(o.seed);
-    const auto post = net->trainForward(val, gen);
-    const auto d2 = mahalanobisSq(c, val_err);
-    std::fprintf(
-        stderr,
-        "%s %s validation %d: NLL prior-mean %.4f posterior %.4f, KL %.3f, PPEI1 %.1f %%, "
-        "PPEI3 %.1f %%, max step NLL %.1f\n",
-        variant.c_str(), o.split.c_str(), ++val_round, val_nll,
-        gaussianNll(post.posterior, val_err).mean().item<double>(), post.kl.mean().item<double>(),
-        100 * (d2 < 1.0).to(torch::kFloat64).mean().item<double>(),
-        100 * (d2 < 9.0).to(torch::kFloat64).mean().item<double>(), nll.max().item<double>());
-    return val_nll;
+    return covnetValidation(net, val, val_err, o.seed, variant + " " + o.split, ++val_round);
   };
   const auto res = runTrainLoop(*net, train, batch_loss, validate, lc);
-  // Per-horizon temperature scaling on val (Guo et al. 2017): the NLL-optimal factor c_k of
-  // Sigma' = c_k Sigma is mean(d_k^2) / 2.
-  std::vector<double> calibration;
-  double val_ppei1 = 0.0, val_ppei3 = 0.0;
-  {
-    torch::NoGradGuard ng;
-    const auto c = net->infer(val, false);
-    const auto d2 = mahalanobisSq(c, val_err);  // [N,P]
-    const auto cal = (d2.mean(0) / 2.0).to(torch::kFloat64).contiguous();
-    for (int k = 0; k < cfg.pred_len; ++k) calibration.push_back(cal[k].item<double>());
-    val_ppei1 = (d2 < 1.0).to(torch::kFloat64).mean().item<double>();
-    val_ppei3 = (d2 < 9.0).to(torch::kFloat64).mean().item<double>();
-  }
+  const ValCalibration cal = calibrateOnVal(net, val, val_err, cfg.pred_len);
   const std::string path = covnetModelPath(o.models_dir, variant, o.split);
-  nlohmann::json meta =
-      trainedModelMetadata(kCovNetModelName, o, cfg.dt_s, cfg.obs_len, cfg.pred_len,
-                           cfg.pos_scale_m, nlohmann::json(cfg), train_s.size, val_s.size, res);
-  meta["variant"] = variant;
-  meta["loss"] = {{"alpha", kCovNetAlpha}, {"kl_warmup_epochs", kCovNetKlWarmupEpochs}};
-  meta["calibration"] = calibration;
-  meta["val_nll"] = res.best_val;
-  meta["val_ppei1"] = 100 * val_ppei1;
-  meta["val_ppei3"] = 100 * val_ppei3;
-  saveModelFile(path, meta, *net);
+  saveModelFile(path, covnetMetadata(o, variant, cfg, s, res, cal), *net);
   TrainReport rep = trainReportFor(path, res, "val NLL per step (nats)");
   char buf[400];
   std::snprintf(buf, sizeof buf,
                 "%s %s (base %s): %zu train / %zu val samples, best epoch %d of %d, val NLL "
                 "%.4f, val PPEI1 %.1f %%, PPEI3 %.1f %%, %.0f s%s",
-                variant.c_str(), o.split.c_str(), base_name.c_str(), train_s.size, val_s.size,
-                rep.best_epoch, rep.epochs_run, rep.best_val, 100 * val_ppei1, 100 * val_ppei3,
+                variant.c_str(), o.split.c_str(), base_name.c_str(), s.train.size, s.val.size,
+                rep.best_epoch, rep.epochs_run, rep.best_val, 100 * cal.ppei1, 100 * cal.ppei3,
                 rep.seconds, res.resumed ? " (this run, resumed)" : "");
   rep.summary = buf;
   return rep;

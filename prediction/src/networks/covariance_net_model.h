@@ -257,4 +257,14 @@ struct LoadedCovNet {
 LoadedCovNet loadCovNetModel(const std::string& path, const std::string& model_name,
                              const PredictorConfig& config, NetworkBackend backend);
 
+/// The samples a CovarianceNet-family trainer learns from: the targets of the train and val
+/// windows, each with the agent-centric means of the base predictor `base_name` of o.split.
+struct CovNetSamples {
+  SampleSet train, val;
+};
+/// Throws covnav::Error "<what> training: no samples" when either set is empty.
+CovNetSamples covnetTrainingSamples(const TrainOptions& o, const std::string& base_name,
+                                    const std::vector<Window>& train_w,
+                                    const std::vector<Window>& val_w, const std::string& what);
+
 }  // namespace covnav::prediction::detail

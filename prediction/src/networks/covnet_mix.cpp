@@ -214,26 +214,56 @@ void registerCovNetMixPredictor(PredictorRegistry& registry) {
        covnetVariantBase(kMixModelName)});
 }
 
+namespace {
+
+/// The validation metric: the mixture NLL per step with z at the prior mean. Logged beside it
+/// (round `round`): the mean component weights and the worst per-step NLL.
+double mixValidation(const CovNetConfig& cfg, CovNet& net, const Batch& val,
+                     const std::string& split, int round) {
+  const auto m = mixOf(cfg, net->inferRaw(val, false), val.base);
+  const auto nll = mixtureNll(m, val.fut);
+  const double v = nll.mean().item<double>();
+  const auto w = m.log_w.exp().mean(std::vector<int64_t>{0, 1});
+  std::fprintf(stderr,
+               "covnet_mix %s validation %d: mixture NLL %.4f (z at the prior mean), mean "
+               "weights stays %.3f moves %.3f elsewhere %.3f, max step NLL %.1f\n",
+               split.c_str(), round, v, w[0].template item<double>(), w[1].template item<double>(),
+               w[2].template item<double>(), nll.max().template item<double>());
+  return v;
+}
+
+/// The model file's metadata: the shared fields, the components, the warm start (file and its
+/// val NLL), the val part, the loss and the best val NLL.
+nlohmann::json mixMetadata(const TrainOptions& o, const CovNetConfig& cfg, const CovNetSamples& s,
+                           const TrainLoopResult& res, const std::string& covnet_path,
+                           double warm_val) {
+  nlohmann::json meta =
+      trainedModelMetadata(kMixModelName, o, cfg.dt_s, cfg.obs_len, cfg.pred_len, cfg.pos_scale_m,
+                           nlohmann::json(cfg), s.train.size, s.val.size, res);
+  meta["components"] = {"stays", "moves", "moves elsewhere"};
+  meta["warm_start"] = covnet_path.substr(covnet_path.find_last_of('/') + 1);
+  meta["warm_start_val_nll"] = warm_val;
+  meta["val_part"] = "calibration half of val (seed " + std::to_string(kValHalfSeed) + ")";
+  meta["loss"] = {{"alpha", kCovNetAlpha},
+                  {"kl_warmup_epochs", kCovNetKlWarmupEpochs},
+                  {"prior_nll_weight", kCovNetPriorNllWeight}};
+  meta["val_nll"] = res.best_val;
+  return meta;
+}
+
+}  // namespace
+
 TrainReport trainCovNetMix(const TrainOptions& o) {
   torch::set_num_threads(o.threads);
   torch::manual_seed(o.seed);
   CovNetConfig cfg;
   cfg.base = "sfm_goal";
   cfg.head_outputs = kMixComponents * kOutputsPerComponent;
-  SampleOptions so;
   const auto train_w = trainingWindows(o.data_root, o.split, "train");
   // Early stopping on the calibration half: the selection half stays unseen for the choice of
   // the recommended predictor (docs/calibration.md).
   const auto val_w = valHalfWindows(o.data_root, o.split, ValHalf::kCalibration);
-  auto train_s = samplesFromWindows(train_w, so);
-  auto val_s = samplesFromWindows(val_w, so);
-  if (train_s.size == 0 || val_s.size == 0) throw Error("covnet_mix training: no samples");
-  PredictorConfig base_config;
-  base_config.models_dir = o.models_dir;
-  base_config.model_set = o.split;
-  const auto base = PredictorRegistry::instance().create(cfg.base, base_config);
-  train_s.base = baseMeansForWindows(*base, train_w, train_s, o.progress, "base sfm_goal train");
-  val_s.base = baseMeansForWindows(*base, val_w, val_s, o.progress, "base sfm_goal val");
+  const CovNetSamples s = covnetTrainingSamples(o, cfg.base, train_w, val_w, "covnet_mix");
   const std::string covnet_path = covnetModelPath(o.models_dir, "covnet", o.split);
   {
     const auto meta = readModelMeta(covnet_path, kCovNetModelName, o.split);
@@ -241,7 +271,7 @@ TrainReport trainCovNetMix(const TrainOptions& o) {
   }
   CovNet net(cfg);
   warmStart(net, covnet_path, o.split);
-  const Batch train = toBatch(train_s), val = toBatch(val_s);
+  const Batch train = toBatch(s.train), val = toBatch(s.val);
   TrainLoopConfig lc = trainLoopConfigFor(o, kMixModelName);
   lc.epochs = o.epochs > 0 ? o.epochs : 8;
   lc.batch_size = 256;
@@ -253,19 +283,7 @@ TrainReport trainCovNetMix(const TrainOptions& o) {
     return mixLoss(net, b, gen, epoch);
   };
   int round = 0;
-  auto validate = [&]() {
-    const auto m = mixOf(cfg, net->inferRaw(val, false), val.base);
-    const auto nll = mixtureNll(m, val.fut);
-    const double v = nll.mean().item<double>();
-    const auto w = m.log_w.exp().mean(std::vector<int64_t>{0, 1});
-    std::fprintf(stderr,
-                 "covnet_mix %s validation %d: mixture NLL %.4f (z at the prior mean), mean "
-                 "weights stays %.3f moves %.3f elsewhere %.3f, max step NLL %.1f\n",
-                 o.split.c_str(), ++round, v, w[0].template item<double>(),
-                 w[1].template item<double>(), w[2].template item<double>(),
-                 nll.max().template item<double>());
-    return v;
-  };
+  auto validate = [&]() { return mixValidation(cfg, net, val, o.split, ++round); };
   double warm_val;
   {
     torch::NoGradGuard ng;
@@ -274,24 +292,13 @@ TrainReport trainCovNetMix(const TrainOptions& o) {
   }
   const auto res = runTrainLoop(*net, train, batch_loss, validate, lc);
   const std::string path = covnetModelPath(o.models_dir, kMixModelName, o.split);
-  nlohmann::json meta =
-      trainedModelMetadata(kMixModelName, o, cfg.dt_s, cfg.obs_len, cfg.pred_len, cfg.pos_scale_m,
-                           nlohmann::json(cfg), train_s.size, val_s.size, res);
-  meta["components"] = {"stays", "moves", "moves elsewhere"};
-  meta["warm_start"] = covnet_path.substr(covnet_path.find_last_of('/') + 1);
-  meta["warm_start_val_nll"] = warm_val;
-  meta["val_part"] = "calibration half of val (seed " + std::to_string(kValHalfSeed) + ")";
-  meta["loss"] = {{"alpha", kCovNetAlpha},
-                  {"kl_warmup_epochs", kCovNetKlWarmupEpochs},
-                  {"prior_nll_weight", kCovNetPriorNllWeight}};
-  meta["val_nll"] = res.best_val;
-  saveModelFile(path, meta, *net);
+  saveModelFile(path, mixMetadata(o, cfg, s, res, covnet_path, warm_val), *net);
   TrainReport rep = trainReportFor(path, res, "val (calibration half) mixture NLL per step");
   char buf[400];
   std::snprintf(buf, sizeof buf,
                 "covnet_mix %s: %zu train / %zu val-calibration samples, warm start %.4f, best "
                 "epoch %d of %d, val mixture NLL %.4f, %.0f s%s",
-                o.split.c_str(), train_s.size, val_s.size, warm_val, rep.best_epoch, rep.epochs_run,
+                o.split.c_str(), s.train.size, s.val.size, warm_val, rep.best_epoch, rep.epochs_run,
                 rep.best_val, rep.seconds, res.resumed ? " (this run, resumed)" : "");
   rep.summary = buf;
   return rep;
