@@ -136,6 +136,54 @@ std::unique_ptr<Predictor> makeTrajectronPredictor(const std::string& name, cons
   }
 }
 
+namespace {
+
+/// The validation figures of a Trajectron on val: the mixture NLL per step (the metric), the
+/// ADE / FDE (m) and PPEI_1 (0..1) of the top component, the best-of-latent ADE (m).
+struct TrajectronVal {
+  double nll, ade_top, fde_top, ppei1_top, best_of_z_ade;
+};
+
+TrajectronVal trajectronFigures(Trajectron& net, const Batch& val, const TrajectronConfig& cfg) {
+  const auto [w, out] = net->infer(val);
+  const double nll = mixtureNll(w, out, val.fut).mean().item<double>();
+  const auto top = w.argmax(1);  // [B]
+  const auto idx = top.view({-1, 1, 1, 1}).expand({val.size(), 1, cfg.pred_len, 2});
+  const auto mean_top = out.mean.gather(1, idx).squeeze(1);  // [B,P,2]
+  const auto d = (mean_top - val.fut).norm(2, -1);
+  const auto pick = [&](const torch::Tensor& t) {
+    return t.gather(1, top.view({-1, 1, 1}).expand({val.size(), 1, cfg.pred_len})).squeeze(1);
+  };
+  const auto e = val.fut - mean_top;
+  const auto xx = pick(out.xx), xy = pick(out.xy), yy = pick(out.yy);
+  const auto ex = e.select(-1, 0), ey = e.select(-1, 1);
+  const auto d2 = (yy * ex * ex - 2 * xy * ex * ey + xx * ey * ey) / (xx * yy - xy * xy);
+  const auto ade_z = (out.mean - val.fut.unsqueeze(1)).norm(2, -1).mean(-1);  // [B,Z]
+  return TrajectronVal{nll, d.mean().item<double>(),
+                       d.select(1, cfg.pred_len - 1).mean().item<double>(),
+                       (d2 < 1.0).to(torch::kFloat64).mean().item<double>(),
+                       std::get<0>(ade_z.min(1)).mean().item<double>()};
+}
+
+/// The model file's metadata: the shared fields, the loss and the final validation figures.
+nlohmann::json trajectronMetadata(const TrainOptions& o, const TrajectronConfig& cfg,
+                                  std::size_t train_samples, std::size_t val_samples,
+                                  const TrainLoopResult& res, const TrajectronVal& v) {
+  nlohmann::json meta =
+      trainedModelMetadata(kTrajectronModelName, o, cfg.dt_s, cfg.obs_len, cfg.pred_len,
+                           cfg.pos_scale_m, nlohmann::json(cfg), train_samples, val_samples, res);
+  meta["loss"] = {{"kl_warmup_epochs", kTrajectronKlWarmupEpochs},
+                  {"log_likelihood_cap", kTrajectronLogLikelihoodCap}};
+  meta["val_mixture_nll"] = v.nll;
+  meta["val_top_ade_m"] = v.ade_top;
+  meta["val_top_fde_m"] = v.fde_top;
+  meta["val_top_ppei1"] = 100 * v.ppei1_top;
+  meta["val_best_of_latent_ade_m"] = v.best_of_z_ade;
+  return meta;
+}
+
+}  // namespace
+
 TrainReport trainTrajectron(const TrainOptions& o) {
   torch::set_num_threads(o.threads);
   torch::manual_seed(o.seed);
@@ -158,31 +206,9 @@ TrainReport trainTrajectron(const TrainOptions& o) {
   auto batch_loss = [&](const Batch& b, torch::Generator& gen, int epoch) {
     return trajectronLoss(net, b, gen, epoch, /*augment=*/true);
   };
-  struct Val {
-    double nll, ade_top, fde_top, ppei1_top, best_of_z_ade;
-  };
-  auto figures = [&]() {
-    const auto [w, out] = net->infer(val);
-    const double nll = mixtureNll(w, out, val.fut).mean().item<double>();
-    const auto top = w.argmax(1);  // [B]
-    const auto idx = top.view({-1, 1, 1, 1}).expand({val.size(), 1, cfg.pred_len, 2});
-    const auto mean_top = out.mean.gather(1, idx).squeeze(1);  // [B,P,2]
-    const auto d = (mean_top - val.fut).norm(2, -1);
-    const auto pick = [&](const torch::Tensor& t) {
-      return t.gather(1, top.view({-1, 1, 1}).expand({val.size(), 1, cfg.pred_len})).squeeze(1);
-    };
-    const auto e = val.fut - mean_top;
-    const auto xx = pick(out.xx), xy = pick(out.xy), yy = pick(out.yy);
-    const auto ex = e.select(-1, 0), ey = e.select(-1, 1);
-    const auto d2 = (yy * ex * ex - 2 * xy * ex * ey + xx * ey * ey) / (xx * yy - xy * xy);
-    const auto ade_z = (out.mean - val.fut.unsqueeze(1)).norm(2, -1).mean(-1);  // [B,Z]
-    return Val{nll, d.mean().item<double>(), d.select(1, cfg.pred_len - 1).mean().item<double>(),
-               (d2 < 1.0).to(torch::kFloat64).mean().item<double>(),
-               std::get<0>(ade_z.min(1)).mean().item<double>()};
-  };
   int round = 0;
   auto validate = [&]() {
-    const Val v = figures();
+    const TrajectronVal v = trajectronFigures(net, val, cfg);
     std::fprintf(stderr,
                  "trajectron %s validation %d: mixture NLL %.4f, top ADE %.4f m, FDE %.4f m, top "
                  "PPEI1 %.1f %%, best-of-%d ADE %.4f m\n",
@@ -191,23 +217,13 @@ TrainReport trainTrajectron(const TrainOptions& o) {
     return v.nll;
   };
   const auto res = runTrainLoop(*net, train, batch_loss, validate, lc);
-  Val v;
+  TrajectronVal v;
   {
     torch::NoGradGuard ng;
-    v = figures();
+    v = trajectronFigures(net, val, cfg);
   }
   const std::string path = baselineModelPath(o.models_dir, kTrajectronModelName, o.split);
-  nlohmann::json meta =
-      trainedModelMetadata(kTrajectronModelName, o, cfg.dt_s, cfg.obs_len, cfg.pred_len,
-                           cfg.pos_scale_m, nlohmann::json(cfg), train_s.size, val_s.size, res);
-  meta["loss"] = {{"kl_warmup_epochs", kTrajectronKlWarmupEpochs},
-                  {"log_likelihood_cap", kTrajectronLogLikelihoodCap}};
-  meta["val_mixture_nll"] = v.nll;
-  meta["val_top_ade_m"] = v.ade_top;
-  meta["val_top_fde_m"] = v.fde_top;
-  meta["val_top_ppei1"] = 100 * v.ppei1_top;
-  meta["val_best_of_latent_ade_m"] = v.best_of_z_ade;
-  saveModelFile(path, meta, *net);
+  saveModelFile(path, trajectronMetadata(o, cfg, train_s.size, val_s.size, res, v), *net);
   TrainReport rep = trainReportFor(path, res, "val mixture NLL per step (nats)");
   char buf[400];
   std::snprintf(buf, sizeof buf,
