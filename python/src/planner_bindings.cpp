@@ -227,7 +227,10 @@ planner::PlanGoal toGoal(const py::handle& goal, const py::handle& tolerance) {
   return g;
 }
 
-void bindPlanner(py::module_& m) {
+namespace {
+
+/// covnav.disc_probability, half_plane_bound, annulus_bound and restart_random_seed.
+void bindPlannerFunctions(py::module_& m) {
   // The exact value and the two bounds: one signature, one vectorised loop.
   const std::vector<std::pair<const char*, const char*>> disc_functions = {
       {"disc_probability",
@@ -256,7 +259,10 @@ void bindPlanner(py::module_& m) {
         "Restarts OMPL's process-wide stream of seeds (planner::restartRandomSeed): the plans "
         "that follow, under an iteration budget, replay those after any restart with this seed. "
         "Not while another thread plans.");
+}
 
+/// covnav.PlanningWorld: bounds and obstacles, immutable.
+void bindPlanningWorld(py::module_& m) {
   py::class_<planner::PlanningWorld>(
       m, "PlanningWorld",
       "The static map: bounds [[x_min, y_min], [x_max, y_max]] (m) and obstacles, each a dict "
@@ -274,7 +280,10 @@ void bindPlanner(py::module_& m) {
         b(1, 1) = w.hi().y();
         return a;
       });
+}
 
+/// covnav.PlanResult: read-only views of a planner::PlanResult, arrays as copies.
+void bindPlanResult(py::module_& m) {
   py::class_<planner::PlanResult>(
       m, "PlanResult",
       "One plan (planner::PlanResult). trajectory (M, 5): t_s, x_m, y_m, theta_rad, v_mps at "
@@ -322,7 +331,10 @@ void bindPlanner(py::module_& m) {
            << "', states=" << r.trajectory.size() << ", risk_joint=" << r.risk_joint << ")";
         return os.str();
       });
+}
 
+/// covnav.Planner: a RiskAwarePlanner under keyword options; plan() releases the GIL.
+void bindPlannerClass(py::module_& m) {
   py::class_<PyPlanner>(m, "Planner",
                         "The risk-aware planner (planner::RiskAwarePlanner) under PlannerOptions "
                         "given as keyword arguments (docs/python.md).")
@@ -351,6 +363,16 @@ void bindPlanner(py::module_& m) {
           "the disc of goal_tolerance m around goal (x_m, y_m) among predictions ({agent id: "
           "Prediction}, a list of them, or None) in world. Every planning outcome is a status; "
           "raises ValueError for invalid input. The GIL is released while it plans.");
+}
+
+}  // namespace
+
+void bindPlanner(py::module_& m) {
+  bindPlannerFunctions(m);
+  bindPlanningWorld(m);
+  // PlanResult before Planner: plan()'s signature names the type it returns.
+  bindPlanResult(m);
+  bindPlannerClass(m);
 }
 
 }  // namespace covnav::python
