@@ -276,7 +276,10 @@ std::vector<core::PredictedTrajectory> toPredictions(const py::handle& predictio
   return out;
 }
 
-void bindPrediction(py::module_& m) {
+namespace {
+
+/// covnav.predictors, models_dir and data_root: the registry and the folders.
+void bindRegistryAndFolders(py::module_& m) {
   m.def(
       "predictors", [] { return prediction::PredictorRegistry::instance().names(); },
       "The registered predictor names (docs/predictors.md).");
@@ -293,6 +296,10 @@ void bindPrediction(py::module_& m) {
       py::arg("value") = "",
       "The ETH/UCY data folder (value, else $COVNAV_DATA, else ../shared/data/eth_ucy beside the "
       "source tree), or None when there is none.");
+}
+
+/// covnav.read_tracks, synthetic_walkers and synthetic_recording: tracks as (N, 4) rows.
+void bindTrackSources(py::module_& m) {
   m.def("read_tracks", &readTracks, py::arg("path"), py::arg("frame_step") = 10,
         py::arg("frame_dt") = 0.4,
         "Reads a `frame id x y` file (the ETH/UCY format; time = frame / frame_step * frame_dt) "
@@ -321,7 +328,10 @@ void bindPrediction(py::module_& m) {
       "The same walkers recorded over `frames` frames of 0.4 s from t = 0 "
       "(prediction::syntheticRecording; some enter late and leave early), as (N, 4) rows of "
       "(agent id, t_s, x_m, y_m): a crowd to drive through.");
+}
 
+/// covnav.Prediction: one agent's predicted mixtures, arrays as copies.
+void bindPredictionClass(py::module_& m) {
   py::class_<core::PredictedTrajectory>(
       m, "Prediction",
       "One agent's predicted future: step k is the Gaussian mixture of its position at "
@@ -344,7 +354,10 @@ void bindPrediction(py::module_& m) {
            << ", steps=" << p.steps.size() << ", components=" << componentCount(p) << ")";
         return os.str();
       });
+}
 
+/// covnav.Predictor: a registered predictor; predict() releases the GIL.
+void bindPredictorClass(py::module_& m) {
   py::class_<PyPredictor>(m, "Predictor",
                           "A registered predictor built from model files (docs/predictors.md).")
       .def(py::init([](const std::string& name, const py::object& models,
@@ -393,6 +406,15 @@ void bindPrediction(py::module_& m) {
           "y_m)}. "
           "Returns {agent id: Prediction} (12 steps of 0.4 s); empty when nobody is observed. "
           "The GIL is released while the predictor runs.");
+}
+
+}  // namespace
+
+void bindPrediction(py::module_& m) {
+  bindRegistryAndFolders(m);
+  bindTrackSources(m);
+  bindPredictionClass(m);
+  bindPredictorClass(m);
 }
 
 }  // namespace covnav::python
