@@ -187,15 +187,18 @@ struct BatchKernel {
     int nodes;
   };
 
-  /// The set-up of kLanes elements at once, element j in lane j (out[j], path[j]; lanes past
-  /// `count` are copies of the last element and are not written): the whitened geometry, the
-  /// trivial exits and the node angles. Same whitened ellipse-angle integral as the scalar fast
-  /// path, but one midpoint rule with an a priori node count (a multiple of 4, of 8 on AVX-512)
-  /// instead of nested doubling, the nodes in vector lanes. The square roots, divisions, the eigen
-  /// decomposition and the node rotations run across the elements' lanes; only the decisions, the
-  /// node count and the one atan2 of a partial window are per element. No lane reads another's, so
-  /// an element's result does not depend on its neighbours in the batch.
-  static void prepare(const Block& b, std::size_t count, Prepared* out, std::uint8_t* path) {
+  /// The whitened geometry of kLanes elements, element j in lane j, as the per-element decisions
+  /// of classify() read it.
+  struct Lanes {
+    alignas(kAlign) double r[kLanes], s[kLanes], acx[kLanes], acy[kLanes], l2[kLanes], a1[kLanes],
+        a2[kLanes], ratio[kLanes], e1[kLanes], e2[kLanes], chi[kLanes], clo[kLanes], shi[kLanes],
+        slo[kLanes];
+  };
+
+  /// The whitened geometry across lanes into *l: eigen2() of the covariance, the whitened
+  /// ellipse's semi-axes a1, a2 and centre (e1, e2), and the clipped window's cosines and sines;
+  /// a2 and the window's upper cosine and sine also as vectors, for the node angles.
+  static void whiten(const Block& b, Lanes* l, V* a2_out, V* c_hi_out, V* sn_hi_out) {
     const V zero = S::set1(0.0), one = S::set1(1.0), half = S::set1(0.5);
     const V cx = S::sub(b.px, b.mx), cy = S::sub(b.py, b.my);
     const V s_max = S::sqrt(S::mul(S::set1(2.0), S::max(b.cxx, b.cyy)));
@@ -230,63 +233,70 @@ struct BatchKernel {
     const V c_lo = S::max(S::mul(S::sub(e2, S::set1(kBatchClip)), inv_a2), S::set1(-1.0));
     const V sn_hi = S::sqrt(S::max(S::mul(S::sub(one, c_hi), S::add(one, c_hi)), zero));
     const V sn_lo = S::sqrt(S::max(S::mul(S::sub(one, c_lo), S::add(one, c_lo)), zero));
-    alignas(kAlign) double l_r[kLanes], l_s[kLanes], l_acx[kLanes], l_acy[kLanes], l_l2[kLanes],
-        l_a1[kLanes], l_a2[kLanes], l_ratio[kLanes], l_e1[kLanes], l_e2[kLanes], l_chi[kLanes],
-        l_clo[kLanes], l_shi[kLanes], l_slo[kLanes], l_span[kLanes], l_nodes[kLanes];
-    S::store(l_r, b.r);
-    S::store(l_s, s_max);
-    S::store(l_acx, acx);
-    S::store(l_acy, acy);
-    S::store(l_l2, l2);
-    S::store(l_a1, a1);
-    S::store(l_a2, a2);
-    S::store(l_ratio, ratio);
-    S::store(l_e1, e1);
-    S::store(l_e2, e2);
-    S::store(l_chi, c_hi);
-    S::store(l_clo, c_lo);
-    S::store(l_shi, sn_hi);
-    S::store(l_slo, sn_lo);
-    for (int j = 0; j < kLanes; ++j) {
-      Prepared& o = out[j];
-      l_span[j] = 0.0;
-      l_nodes[j] = 1.0;
-      if (static_cast<std::size_t>(j) >= count) continue;
-      o.nodes = 0;
-      o.value = 0.0;
-      path[j] = kPathTrivial;
-      const double radius = l_r[j];
-      if (radius == 0.0) continue;
-      if ((l_acx[j] > l_acy[j] ? l_acx[j] : l_acy[j]) > radius + 40.0 * l_s[j]) continue;
-      if (l_acx[j] + l_acy[j] < radius - 40.0 * l_s[j]) {
-        o.value = 1.0;
-        continue;
-      }
-      path[j] = kPathScalar;
-      o.value = NAN;
-      if (!(l_l2[j] > 0.0)) continue;
-      if (l_ratio[j] >= 2e9 || l_a2[j] > kBatchMaxA2) continue;  // flat limit or huge ratio
-      path[j] = kPathTrivial;
-      o.value = 0.0;
-      if (std::fabs(l_e1[j]) > l_a1[j] + 9.0) continue;  // every inner band below Q(9) = 1e-19
-      const double ch = l_chi[j], cl = l_clo[j], sh = l_shi[j], sl = l_slo[j];
-      if (!(ch > cl)) continue;  // the ellipse lies beyond |y| = kBatchClip
-      const double span =
-          ch == 1.0 && cl == -1.0 ? kBatchPi : std::atan2(sl * ch - cl * sh, ch * cl + sh * sl);
-      const double wanted = std::ceil(span * l_a2[j] + kBatchExtraNodes);
-      int nodes = wanted > kBatchMinNodes ? static_cast<int>(wanted) : kBatchMinNodes;
-      nodes = (nodes + kNodeRound - 1) / kNodeRound * kNodeRound;
-      path[j] = kPathScalar;
-      o.value = NAN;
-      if (nodes > kBatchMaxNodes || !(span > 0.0)) continue;
-      path[j] = kPathVector;
-      o.nodes = nodes;
-      l_span[j] = span;
-      l_nodes[j] = nodes;
+    S::store(l->r, b.r);
+    S::store(l->s, s_max);
+    S::store(l->acx, acx);
+    S::store(l->acy, acy);
+    S::store(l->l2, l2);
+    S::store(l->a1, a1);
+    S::store(l->a2, a2);
+    S::store(l->ratio, ratio);
+    S::store(l->e1, e1);
+    S::store(l->e2, e2);
+    S::store(l->chi, c_hi);
+    S::store(l->clo, c_lo);
+    S::store(l->shi, sn_hi);
+    S::store(l->slo, sn_lo);
+    *a2_out = a2;
+    *c_hi_out = c_hi;
+    *sn_hi_out = sn_hi;
+  }
+
+  /// The decisions of element j: a trivial answer (*path kPathTrivial, o->value 0 or 1), the
+  /// scalar discProbability() (kPathScalar, NaN), or the node loop (kPathVector, o->nodes > 0,
+  /// its angle window into *span and its node count into *nodes; both left alone otherwise).
+  static void classify(const Lanes& l, int j, Prepared* o, std::uint8_t* path, double* span_out,
+                       double* nodes_out) {
+    o->nodes = 0;
+    o->value = 0.0;
+    *path = kPathTrivial;
+    const double radius = l.r[j];
+    if (radius == 0.0) return;
+    if ((l.acx[j] > l.acy[j] ? l.acx[j] : l.acy[j]) > radius + 40.0 * l.s[j]) return;
+    if (l.acx[j] + l.acy[j] < radius - 40.0 * l.s[j]) {
+      o->value = 1.0;
+      return;
     }
-    // Nodes t_a + (k + 1/2) step, k = 0 .. nodes - 1: rotations of (cos t_a, sin t_a), with the
-    // half step's sine and cosine by their Taylor series (|step / 2| <= pi / 16).
-    const V step = S::div(S::load(l_span), S::load(l_nodes));
+    *path = kPathScalar;
+    o->value = NAN;
+    if (!(l.l2[j] > 0.0)) return;
+    if (l.ratio[j] >= 2e9 || l.a2[j] > kBatchMaxA2) return;  // flat limit or huge ratio
+    *path = kPathTrivial;
+    o->value = 0.0;
+    if (std::fabs(l.e1[j]) > l.a1[j] + 9.0) return;  // every inner band below Q(9) = 1e-19
+    const double ch = l.chi[j], cl = l.clo[j], sh = l.shi[j], sl = l.slo[j];
+    if (!(ch > cl)) return;  // the ellipse lies beyond |y| = kBatchClip
+    const double span =
+        ch == 1.0 && cl == -1.0 ? kBatchPi : std::atan2(sl * ch - cl * sh, ch * cl + sh * sl);
+    const double wanted = std::ceil(span * l.a2[j] + kBatchExtraNodes);
+    int nodes = wanted > kBatchMinNodes ? static_cast<int>(wanted) : kBatchMinNodes;
+    nodes = (nodes + kNodeRound - 1) / kNodeRound * kNodeRound;
+    *path = kPathScalar;
+    o->value = NAN;
+    if (nodes > kBatchMaxNodes || !(span > 0.0)) return;
+    *path = kPathVector;
+    o->nodes = nodes;
+    *span_out = span;
+    *nodes_out = nodes;
+  }
+
+  /// Nodes t_a + (k + 1/2) step, k = 0 .. nodes - 1: rotations of (cos t_a, sin t_a), with the
+  /// half step's sine and cosine by their Taylor series (|step / 2| <= pi / 16). The first kLanes
+  /// nodes' cosines and sines into v_c and v_s ([node lane][element]), the rotation by kLanes
+  /// steps into *rc and *rs.
+  static void nodeAngles(V step, V c_hi, V sn_hi, double (*v_c)[kLanes], double (*v_s)[kLanes],
+                         V* rc_out, V* rs_out) {
+    const V one = S::set1(1.0), half = S::set1(0.5);
     const V x = S::mul(half, step), x2 = S::mul(x, x);
     V ps = S::set1(-1.0 / 39916800), pc = S::set1(1.0 / 479001600.0);
     for (double c : {1.0 / 362880, -1.0 / 5040, 1.0 / 120, -1.0 / 6, 1.0})
@@ -297,8 +307,7 @@ struct BatchKernel {
     const V cs = S::fnma(S::add(sh, sh), sh, one), ss = S::mul(S::add(sh, sh), chh);
     V lc = S::fnma(sn_hi, sh, S::mul(c_hi, chh));
     V ls = S::fma(c_hi, sh, S::mul(sn_hi, chh));
-    V rc = cs, rs = ss;                                               // the rotation by j + 1 steps
-    alignas(kAlign) double v_c[kLanes][kLanes], v_s[kLanes][kLanes];  // [node lane][element]
+    V rc = cs, rs = ss;  // the rotation by j + 1 steps
     S::store(v_c[0], lc);
     S::store(v_s[0], ls);
     for (int k = 1; k < kLanes; ++k) {
@@ -311,6 +320,33 @@ struct BatchKernel {
       rs = S::fma(rc, ss, S::mul(rs, cs));
       rc = rn;
     }
+    *rc_out = rc;
+    *rs_out = rs;
+  }
+
+  /// The set-up of kLanes elements at once, element j in lane j (out[j], path[j]; lanes past
+  /// `count` are copies of the last element and are not written): the whitened geometry, the
+  /// trivial exits and the node angles. Same whitened ellipse-angle integral as the scalar fast
+  /// path, but one midpoint rule with an a priori node count (a multiple of 4, of 8 on AVX-512)
+  /// instead of nested doubling, the nodes in vector lanes. The square roots, divisions, the eigen
+  /// decomposition and the node rotations run across the elements' lanes; only the decisions, the
+  /// node count and the one atan2 of a partial window are per element. No lane reads another's, so
+  /// an element's result does not depend on its neighbours in the batch.
+  static void prepare(const Block& b, std::size_t count, Prepared* out, std::uint8_t* path) {
+    Lanes l;
+    V a2, c_hi, sn_hi;
+    whiten(b, &l, &a2, &c_hi, &sn_hi);
+    alignas(kAlign) double l_span[kLanes], l_nodes[kLanes];
+    for (int j = 0; j < kLanes; ++j) {
+      l_span[j] = 0.0;
+      l_nodes[j] = 1.0;
+      if (static_cast<std::size_t>(j) < count)
+        classify(l, j, &out[j], &path[j], &l_span[j], &l_nodes[j]);
+    }
+    const V step = S::div(S::load(l_span), S::load(l_nodes));
+    alignas(kAlign) double v_c[kLanes][kLanes], v_s[kLanes][kLanes];  // [node lane][element]
+    V rc, rs;
+    nodeAngles(step, c_hi, sn_hi, v_c, v_s, &rc, &rs);
     alignas(kAlign) double l_cl[kLanes], l_sl[kLanes], l_w[kLanes];
     S::store(l_cl, rc);
     S::store(l_sl, rs);
@@ -322,10 +358,10 @@ struct BatchKernel {
         o.lane_c[k] = v_c[k][j];
         o.lane_s[k] = v_s[k][j];
       }
-      o.a1 = l_a1[j];
-      o.a2 = l_a2[j];
-      o.e1 = l_e1[j];
-      o.e2 = l_e2[j];
+      o.a1 = l.a1[j];
+      o.a2 = l.a2[j];
+      o.e1 = l.e1[j];
+      o.e2 = l.e2[j];
       o.cl = l_cl[j];
       o.sl = l_sl[j];
       o.weight = l_w[j];
