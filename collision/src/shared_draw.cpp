@@ -87,6 +87,83 @@ bool cholesky(const Eigen::Matrix2d& c, Eigen::Matrix2d* l) {
   return true;
 }
 
+// The arguments sharedDrawDifferenceScaled() needs: at least one member, each with a finite
+// scale > 0 and a finite weight >= 0, and a finite relative tolerance >= 0.
+bool validScaleArguments(const ScaleComponent* members, std::size_t n, double relative_tolerance) {
+  if (n == 0 || members == nullptr || !(relative_tolerance >= 0.0) ||
+      !std::isfinite(relative_tolerance))
+    return false;
+  for (std::size_t j = 0; j < n; ++j)
+    if (!(members[j].scale > 0.0) || !std::isfinite(members[j].scale) ||
+        !(members[j].weight >= 0.0) || !std::isfinite(members[j].weight))
+      return false;
+  return true;
+}
+
+// What chainMap() found of the previous capsule B.
+enum class ChainCase { kBadCovariance, kContained, kOpen };
+
+// The map to the previous interval, M = L_prev L^-1 (l = L, the factor of the current
+// covariance), into *m, and whether the image of A and B are surely disjoint into *disjoint;
+// kContained when the image of A lies inside B, kBadCovariance when cov_prev is not SPD.
+ChainCase chainMap(const Eigen::Matrix2d& l, const Eigen::Vector2d& mu, const Capsule& a,
+                   const Eigen::Vector2d& mu_prev, const Eigen::Matrix2d& cov_prev,
+                   const Capsule& b, Eigen::Matrix2d* m, bool* disjoint) {
+  Eigen::Matrix2d lp;
+  if (!cholesky(cov_prev, &lp)) return ChainCase::kBadCovariance;
+  *m = lp * l.inverse();
+  // Largest singular value of M in closed form, for the containment tests: the image of A is
+  // within a.radius_m * smax of the image of A's segment.
+  const double fro2 = m->squaredNorm(), det = m->determinant();
+  const double smax =
+      std::sqrt(0.5 * (fro2 + std::sqrt(std::max(0.0, fro2 * fro2 - 4.0 * det * det))));
+  const Eigen::Vector2d ea = *m * (a.a_m - mu) + mu_prev, eb = *m * (a.b_m - mu) + mu_prev;
+  const double r = a.radius_m * smax;
+  if (std::max(segmentDistance(ea, b), segmentDistance(eb, b)) + r <= b.radius_m)
+    return ChainCase::kContained;
+  const double gap = (0.5 * (ea + eb) - 0.5 * (b.a_m + b.b_m)).norm() - 0.5 * (eb - ea).norm() -
+                     0.5 * (b.b_m - b.a_m).norm();
+  *disjoint = gap > r + b.radius_m;
+  return ChainCase::kOpen;
+}
+
+// The integral of ray(phi) over every direction when mu lies inside A, plus its error estimate:
+// four panels from the direction of A's middle (kinks where B's trace begins and ends).
+template <class Ray>
+double integrateAround(const Ray& ray, const Eigen::Vector2d& mu, const Capsule& a,
+                       double tolerance, double relative_tolerance) {
+  detail::GaussKronrod15<double> gk(0.25 * tolerance, 64, relative_tolerance);  // four integrals
+  double value = 0.0, error = 0.0;
+  const Eigen::Vector2d d = 0.5 * (a.a_m + a.b_m) - mu;
+  const double phi0 = d.squaredNorm() > 0.0 ? std::atan2(d.y(), d.x()) : 0.0;
+  for (int i = 0; i < 4; ++i) {
+    value += gk.integrate(ray, phi0 + 0.5 * M_PI * (i - 2), phi0 + 0.5 * M_PI * (i - 1));
+    error += gk.error();
+  }
+  return value + error;
+}
+
+// The integral of ray(phi) over the directions that meet A when mu lies outside it, plus its
+// error estimate: A seen from mu is the hull of its end discs' cones (both < pi/2 wide).
+template <class Ray>
+double integrateCone(const Ray& ray, const Eigen::Vector2d& mu, const Capsule& a, double tolerance,
+                     double relative_tolerance) {
+  const Eigen::Vector2d d1 = a.a_m - mu, d2 = a.b_m - mu;
+  const double phi1 = std::atan2(d1.y(), d1.x());
+  const double al1 = std::asin(std::min(1.0, a.radius_m / d1.norm()));
+  const double al2 = std::asin(std::min(1.0, a.radius_m / d2.norm()));
+  const double delta = std::remainder(std::atan2(d2.y(), d2.x()) - phi1, 2.0 * M_PI);
+  const double lo = std::min(-al1, delta - al2), hi = std::max(al1, delta + al2);
+  const double centre = phi1 + 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+  // One integral over the whole cone (bisected at its centre first when one panel is not
+  // accurate enough), with the two halves' share of the tolerance; phi = centre + half sin(psi)
+  // removes the square-root behaviour at the tangent rays.
+  detail::GaussKronrod15<double> whole(0.5 * tolerance, 64, relative_tolerance);
+  auto f = [&](double psi) { return half * std::cos(psi) * ray(centre + half * std::sin(psi)); };
+  const double value = whole.integrate(f, -0.5 * M_PI, 0.5 * M_PI);
+  return value + whole.error();
+}
+
 }  // namespace
 
 double sharedDrawDifference(const Eigen::Vector2d& mu, const Eigen::Matrix2d& cov, const Capsule& a,
@@ -101,37 +178,23 @@ double sharedDrawDifferenceScaled(const Eigen::Vector2d& mu, const Eigen::Matrix
                                   const Eigen::Matrix2d& cov_prev, const Capsule& b,
                                   const ScaleComponent* members, std::size_t n, double tolerance,
                                   double relative_tolerance) {
-  if (n == 0 || members == nullptr || !(relative_tolerance >= 0.0) ||
-      !std::isfinite(relative_tolerance))
-    return -1.0;
-  for (std::size_t j = 0; j < n; ++j)
-    if (!(members[j].scale > 0.0) || !std::isfinite(members[j].scale) ||
-        !(members[j].weight >= 0.0) || !std::isfinite(members[j].weight))
-      return -1.0;
+  if (!validScaleArguments(members, n, relative_tolerance)) return -1.0;
   Eigen::Matrix2d l;
   if (!cholesky(cov, &l)) return -1.0;
   if (!(a.radius_m > 0.0)) return 0.0;
-  const bool chained = b.radius_m >= 0.0;
   // x_prev = mu_prev + M (x - mu), M = L_prev L^-1: along the ray x = mu + t w the previous
   // position is mu_prev + t M w.
   Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
   bool disjoint = true;
-  if (chained) {
-    Eigen::Matrix2d lp;
-    if (!cholesky(cov_prev, &lp)) return -1.0;
-    m = lp * l.inverse();
-    // Largest singular value of M in closed form, for the containment tests: the image of A is
-    // within a.radius_m * smax of the image of A's segment.
-    const double fro2 = m.squaredNorm(), det = m.determinant();
-    const double smax =
-        std::sqrt(0.5 * (fro2 + std::sqrt(std::max(0.0, fro2 * fro2 - 4.0 * det * det))));
-    const Eigen::Vector2d ea = m * (a.a_m - mu) + mu_prev, eb = m * (a.b_m - mu) + mu_prev;
-    const double r = a.radius_m * smax;
-    if (std::max(segmentDistance(ea, b), segmentDistance(eb, b)) + r <= b.radius_m)
-      return 0.0;  // A inside B: nothing new
-    const double gap = (0.5 * (ea + eb) - 0.5 * (b.a_m + b.b_m)).norm() - 0.5 * (eb - ea).norm() -
-                       0.5 * (b.b_m - b.a_m).norm();
-    disjoint = gap > r + b.radius_m;
+  if (b.radius_m >= 0.0) {
+    switch (chainMap(l, mu, a, mu_prev, cov_prev, b, &m, &disjoint)) {
+      case ChainCase::kBadCovariance:
+        return -1.0;
+      case ChainCase::kContained:
+        return 0.0;  // A inside B: nothing new
+      case ChainCase::kOpen:
+        break;
+    }
   }
   const double det_s = cov.determinant();
   const double pxx = cov(1, 1) / det_s, pxy = -cov(0, 1) / det_s, pyy = cov(0, 0) / det_s;
@@ -156,34 +219,10 @@ double sharedDrawDifferenceScaled(const Eigen::Vector2d& mu, const Eigen::Matrix
     return sum;
   };
   auto ray = [&](double phi) { return along(Eigen::Vector2d(std::cos(phi), std::sin(phi))); };
-  detail::GaussKronrod15<double> gk(0.25 * tolerance, 64, relative_tolerance);  // four integrals
-  double value = 0.0, error = 0.0;
-  if (segmentDistance(mu, a) <= a.radius_m) {
-    // mu inside A: every direction, from the direction of A's middle.
-    const Eigen::Vector2d d = 0.5 * (a.a_m + a.b_m) - mu;
-    const double phi0 = d.squaredNorm() > 0.0 ? std::atan2(d.y(), d.x()) : 0.0;
-    for (int i = 0; i < 4; ++i) {  // four panels: kinks where B's trace begins and ends
-      value += gk.integrate(ray, phi0 + 0.5 * M_PI * (i - 2), phi0 + 0.5 * M_PI * (i - 1));
-      error += gk.error();
-    }
-  } else {
-    // A seen from mu: the hull of its end discs' cones (both < pi/2 wide: mu is outside A).
-    const Eigen::Vector2d d1 = a.a_m - mu, d2 = a.b_m - mu;
-    const double phi1 = std::atan2(d1.y(), d1.x());
-    const double al1 = std::asin(std::min(1.0, a.radius_m / d1.norm()));
-    const double al2 = std::asin(std::min(1.0, a.radius_m / d2.norm()));
-    const double delta = std::remainder(std::atan2(d2.y(), d2.x()) - phi1, 2.0 * M_PI);
-    const double lo = std::min(-al1, delta - al2), hi = std::max(al1, delta + al2);
-    const double centre = phi1 + 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-    // One integral over the whole cone (bisected at its centre first when one panel is not
-    // accurate enough), with the two halves' share of the tolerance; phi = centre + half sin(psi)
-    // removes the square-root behaviour at the tangent rays.
-    detail::GaussKronrod15<double> whole(0.5 * tolerance, 64, relative_tolerance);
-    auto f = [&](double psi) { return half * std::cos(psi) * ray(centre + half * std::sin(psi)); };
-    value = whole.integrate(f, -0.5 * M_PI, 0.5 * M_PI);
-    error = whole.error();
-  }
-  return std::clamp(value + error, 0.0, 1.0);
+  const double bound = segmentDistance(mu, a) <= a.radius_m
+                           ? integrateAround(ray, mu, a, tolerance, relative_tolerance)
+                           : integrateCone(ray, mu, a, tolerance, relative_tolerance);
+  return std::clamp(bound, 0.0, 1.0);
 }
 
 }  // namespace covnav::collision
