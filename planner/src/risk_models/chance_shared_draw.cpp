@@ -68,6 +68,23 @@ double scaleOf(const RiskComponent& ref, const RiskComponent& x, const RiskCompo
   return c > 0.0 && times(ref, x) && times(ref_y, y) && times(ref_z, z) ? c : -1.0;
 }
 
+// x == y to 1e-12 relative.
+bool nearlyEqual(double x, double y) {
+  return std::abs(x - y) <= 1e-12 * (std::abs(x) + std::abs(y));
+}
+
+// x's covariance is ref's times scale (to 1e-12 relative).
+bool proportional(const RiskComponent& x, const RiskComponent& ref, double scale) {
+  return nearlyEqual(x.sxx, scale * ref.sxx) && nearlyEqual(x.syy, scale * ref.syy) &&
+         std::abs(x.sxy - scale * ref.sxy) <= 1e-12 * (std::abs(x.sxx) + std::abs(x.syy));
+}
+
+Eigen::Matrix2d covarianceOf(const RiskComponent& c) {
+  Eigen::Matrix2d cov;
+  cov << c.sxx, c.sxy, c.sxy, c.syy;
+  return cov;
+}
+
 class SharedDrawChanceModel final : public RiskModel {
  public:
   explicit SharedDrawChanceModel(const CrowdRiskOptions& o)
@@ -122,6 +139,21 @@ class SharedDrawChanceModel final : public RiskModel {
   // previous interval's events (as many as now) or null when there is no chain.
   static double agentChainRisk(const std::vector<ModelEvent>& now, const ModelEvent* before,
                                double weight_sum, double screen_probability, Scratch& scratch);
+  // agentChainRisk()'s steps. The screening bound of each of now's events into scratch.screen
+  // and the events left for the quadrature into scratch.exact; returns the sum of the others'
+  // weighted bounds.
+  static double screenEvents(const std::vector<ModelEvent>& now, double weight_sum,
+                             double screen_probability, Scratch& scratch);
+  // The scale family of scratch.exact's first event: its events into scratch.family, their
+  // scales and weights into scratch.members, the events not in it into scratch.rest, and the
+  // family's capsules now and before (none: radius -1) into *a and *b.
+  static void gatherFamily(const std::vector<ModelEvent>& now, const ModelEvent* before,
+                           double weight_sum, Scratch& scratch, collision::Capsule* a,
+                           collision::Capsule* b);
+  // The family's term (er its first event now, br before or null): the lesser of its weighted
+  // screening bounds' sum and its chain value.
+  static double familyTerm(const ModelEvent& er, const ModelEvent* br, const collision::Capsule& a,
+                           const collision::Capsule& b, const Scratch& scratch);
 
   // The calling thread's buffers. Not inlined: the one thread-local look-up of a call then
   // stays one (GCC would otherwise specialise the helpers on the buffers' address and repeat the
@@ -197,12 +229,8 @@ void SharedDrawChanceModel::modelEvents(const AgentPrediction& a, double t1, dou
   }
 }
 
-double SharedDrawChanceModel::agentChainRisk(const std::vector<ModelEvent>& now,
-                                             const ModelEvent* before, double weight_sum,
-                                             double screen_probability, Scratch& scratch) {
-  // Screening: for each component the disc about its capsule's middle that holds the capsule,
-  // by the half-plane bound (an upper bound on P(A_k), so also on P(A_k and not A_k-1)); below
-  // kChainFloor the bound itself is used (the quadrature costs microseconds).
+double SharedDrawChanceModel::screenEvents(const std::vector<ModelEvent>& now, double weight_sum,
+                                           double screen_probability, Scratch& scratch) {
   std::vector<double>& screen = scratch.screen;
   std::vector<std::size_t>& exact = scratch.exact;
   screen.resize(now.size());
@@ -218,70 +246,88 @@ double SharedDrawChanceModel::agentChainRisk(const std::vector<ModelEvent>& now,
     else
       total += e.at_mid.w / weight_sum * screen[i];
   }
+  return total;
+}
+
+void SharedDrawChanceModel::gatherFamily(const std::vector<ModelEvent>& now,
+                                         const ModelEvent* before, double weight_sum,
+                                         Scratch& scratch, collision::Capsule* a,
+                                         collision::Capsule* b) {
+  const std::vector<std::size_t>& exact = scratch.exact;
+  std::vector<collision::ScaleComponent>& members = scratch.members;
+  std::vector<std::size_t>&family = scratch.family, &rest = scratch.rest;
+  const std::size_t r = exact.front();
+  const ModelEvent& er = now[r];
+  const ModelEvent* br = before ? before + r : nullptr;
+  family.assign(1, r);
+  rest.clear();
   const collision::Capsule none{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), -1.0};
-  const auto covOf = [](const RiskComponent& c) {
-    Eigen::Matrix2d cov;
-    cov << c.sxx, c.sxy, c.sxy, c.syy;
-    return cov;
-  };
+  *a = er.capsule;
+  *b = br ? br->capsule : none;
+  members.assign(1, {1.0, er.at_mid.w / weight_sum});
+  for (std::size_t k = 1; k < exact.size(); ++k) {
+    const std::size_t j = exact[k];
+    const ModelEvent& ej = now[j];
+    const ModelEvent* bj = before ? before + j : nullptr;
+    const double scale = er.at_mid.sxx > 0.0 ? ej.at_mid.sxx / er.at_mid.sxx : -1.0;
+    bool joins = scale > 0.0 && ej.at_mid.mx == er.at_mid.mx && ej.at_mid.my == er.at_mid.my &&
+                 ej.capsule.a_m == er.capsule.a_m && ej.capsule.b_m == er.capsule.b_m &&
+                 proportional(ej.at_mid, er.at_mid, scale);
+    if (joins && br)
+      joins = bj->at_mid.mx == br->at_mid.mx && bj->at_mid.my == br->at_mid.my &&
+              bj->capsule.a_m == br->capsule.a_m && bj->capsule.b_m == br->capsule.b_m &&
+              proportional(bj->at_mid, br->at_mid, scale);
+    if (!joins) {
+      rest.push_back(j);
+      continue;
+    }
+    family.push_back(j);
+    members.push_back({scale, ej.at_mid.w / weight_sum});
+    // One capsule for the family: the widest now (more of A counts) and the narrowest before
+    // (less of it is taken away), so that the family's value bounds each member's from above.
+    a->radius_m = std::max(a->radius_m, ej.capsule.radius_m);
+    if (br) b->radius_m = std::min(b->radius_m, bj->capsule.radius_m);
+  }
+}
+
+double SharedDrawChanceModel::familyTerm(const ModelEvent& er, const ModelEvent* br,
+                                         const collision::Capsule& a, const collision::Capsule& b,
+                                         const Scratch& scratch) {
+  const std::vector<collision::ScaleComponent>& members = scratch.members;
+  const std::vector<std::size_t>& family = scratch.family;
+  double bound = 0.0, weight = 0.0;
+  for (std::size_t k = 0; k < family.size(); ++k) {
+    bound += members[k].weight * scratch.screen[family[k]];
+    weight += members[k].weight;
+  }
+  const double exact_value = collision::sharedDrawDifferenceScaled(
+      Eigen::Vector2d(er.at_mid.mx, er.at_mid.my), covarianceOf(er.at_mid), a,
+      br ? Eigen::Vector2d(br->at_mid.mx, br->at_mid.my)
+         : Eigen::Vector2d(er.at_mid.mx, er.at_mid.my),
+      br ? covarianceOf(br->at_mid) : covarianceOf(er.at_mid), b, members.data(), members.size(),
+      kChainTolerance * weight, kChainRelativeTolerance);
+  return exact_value >= 0.0 ? std::min(bound, exact_value) : bound;
+}
+
+double SharedDrawChanceModel::agentChainRisk(const std::vector<ModelEvent>& now,
+                                             const ModelEvent* before, double weight_sum,
+                                             double screen_probability, Scratch& scratch) {
+  // Screening: for each component the disc about its capsule's middle that holds the capsule,
+  // by the half-plane bound (an upper bound on P(A_k), so also on P(A_k and not A_k-1)); below
+  // kChainFloor the bound itself is used (the quadrature costs microseconds).
+  double total = screenEvents(now, weight_sum, screen_probability, scratch);
   // The components left for the quadrature, taken in scale families: those that share the first
   // one's mean, capsule (and, chained, its previous mean and capsule) and whose covariances are
   // that one's times one scale at both ends (a Gaussian scale mixture) share one quadrature
   // (collision::sharedDrawDifferenceScaled); the others get their own. A family's term is the
   // lesser of its weighted screening bounds' sum and its chain value.
-  std::vector<collision::ScaleComponent>& members = scratch.members;
-  std::vector<std::size_t>&family = scratch.family, &rest = scratch.rest;
+  std::vector<std::size_t>& exact = scratch.exact;
   while (!exact.empty()) {
     const std::size_t r = exact.front();
-    const ModelEvent& er = now[r];
-    const ModelEvent* br = before ? before + r : nullptr;
-    family.assign(1, r);
-    rest.clear();
-    collision::Capsule a = er.capsule, b = br ? br->capsule : none;
-    const auto close = [](double x, double y) {
-      return std::abs(x - y) <= 1e-12 * (std::abs(x) + std::abs(y));
-    };
-    const auto proportional = [&](const RiskComponent& x, const RiskComponent& ref, double scale) {
-      return close(x.sxx, scale * ref.sxx) && close(x.syy, scale * ref.syy) &&
-             std::abs(x.sxy - scale * ref.sxy) <= 1e-12 * (std::abs(x.sxx) + std::abs(x.syy));
-    };
-    members.assign(1, {1.0, er.at_mid.w / weight_sum});
-    for (std::size_t k = 1; k < exact.size(); ++k) {
-      const std::size_t j = exact[k];
-      const ModelEvent& ej = now[j];
-      const ModelEvent* bj = before ? before + j : nullptr;
-      const double scale = er.at_mid.sxx > 0.0 ? ej.at_mid.sxx / er.at_mid.sxx : -1.0;
-      bool joins = scale > 0.0 && ej.at_mid.mx == er.at_mid.mx && ej.at_mid.my == er.at_mid.my &&
-                   ej.capsule.a_m == er.capsule.a_m && ej.capsule.b_m == er.capsule.b_m &&
-                   proportional(ej.at_mid, er.at_mid, scale);
-      if (joins && br)
-        joins = bj->at_mid.mx == br->at_mid.mx && bj->at_mid.my == br->at_mid.my &&
-                bj->capsule.a_m == br->capsule.a_m && bj->capsule.b_m == br->capsule.b_m &&
-                proportional(bj->at_mid, br->at_mid, scale);
-      if (!joins) {
-        rest.push_back(j);
-        continue;
-      }
-      family.push_back(j);
-      members.push_back({scale, ej.at_mid.w / weight_sum});
-      // One capsule for the family: the widest now (more of A counts) and the narrowest before
-      // (less of it is taken away), so that the family's value bounds each member's from above.
-      a.radius_m = std::max(a.radius_m, ej.capsule.radius_m);
-      if (br) b.radius_m = std::min(b.radius_m, bj->capsule.radius_m);
-    }
-    double bound = 0.0, weight = 0.0;
-    for (std::size_t k = 0; k < family.size(); ++k) {
-      bound += members[k].weight * screen[family[k]];
-      weight += members[k].weight;
-    }
-    const double exact_value = collision::sharedDrawDifferenceScaled(
-        Eigen::Vector2d(er.at_mid.mx, er.at_mid.my), covOf(er.at_mid), a,
-        br ? Eigen::Vector2d(br->at_mid.mx, br->at_mid.my)
-           : Eigen::Vector2d(er.at_mid.mx, er.at_mid.my),
-        br ? covOf(br->at_mid) : covOf(er.at_mid), b, members.data(), members.size(),
-        kChainTolerance * weight, kChainRelativeTolerance);
-    total += exact_value >= 0.0 ? std::min(bound, exact_value) : bound;
-    exact.swap(rest);
+    collision::Capsule a, b;
+    gatherFamily(now, before, weight_sum, scratch, &a, &b);
+    total += familyTerm(now[r], before ? before + r : nullptr, a, b, scratch);
+    exact.swap(scratch.rest);
   }
   return total;
 }
