@@ -259,6 +259,91 @@ void writeState(const RobotOptions& robot, const FullState& in, ob::State* s) {
   budget[9] = std::min(in.contingency, kNoContingency);
 }
 
+namespace {
+
+// The control effort after `effort`: u's inputs over their limits, squared, for duration_s.
+double effortAfter(const RobotOptions& robot, double effort, const RobotControl& u,
+                   double duration_s) {
+  const double u1_max =
+      robot.kind == RobotKind::kUnicycle ? robot.max_yaw_rate_rps : robot.max_accel_mps2;
+  return effort + duration_s * ((u.u0 * u.u0) / (robot.max_accel_mps2 * robot.max_accel_mps2) +
+                                (u.u1 * u.u1) / (u1_max * u1_max));
+}
+
+// Whether a sub-step leaves the map or its disc of radius_m (inflated by the caller) meets a
+// static obstacle.
+bool hitsStatic(const Problem& problem, const std::vector<RobotState>& samples, double radius_m) {
+  for (const RobotState& s : samples) {
+    const Eigen::Vector2d p = s.position();
+    if (!problem.world->inBounds(p) || problem.world->world().inCollision(p, radius_m)) return true;
+  }
+  return false;
+}
+
+// The robot's position at time t (linear between the samples around it), from p1 at t1.
+Eigen::Vector2d positionAt(const Eigen::Vector2d& p1, double t1,
+                           const std::vector<RobotState>& samples, double t) {
+  Eigen::Vector2d prev = p1;
+  double prev_t = t1;
+  for (const RobotState& s : samples) {
+    if (s.t_s >= t - 1e-12) {
+      const double a = s.t_s > prev_t ? (t - prev_t) / (s.t_s - prev_t) : 0.0;
+      return Eigen::Vector2d(prev + a * (s.position() - prev));
+    }
+    prev = s.position();
+    prev_t = s.t_s;
+  }
+  return prev;
+}
+
+// The chance-constraint interval [t1, t2] (midpoint tm) of a step from p1 through `samples`,
+// `gap` the travel between samples.
+RobotInterval intervalOf(const Eigen::Vector2d& p1, const std::vector<RobotState>& samples,
+                         double t1, double t2, double tm, double gap) {
+  RobotInterval iv;
+  iv.t1_s = t1;
+  iv.t2_s = t2;
+  iv.p1_m = p1;
+  iv.p2_m = positionAt(p1, t1, samples, t2);
+  iv.p_mid_m = positionAt(p1, t1, samples, tm);
+  // The largest distance from the midpoint position and from the even-speed chord over the
+  // samples, plus the travel between samples.
+  iv.travel_m = (iv.p1_m - iv.p_mid_m).norm();
+  iv.slack_m = 0.0;
+  for (const RobotState& s : samples) {
+    if (s.t_s > t2 + 1e-12) break;
+    iv.travel_m = std::max(iv.travel_m, (s.position() - iv.p_mid_m).norm());
+    const double f = (s.t_s - t1) / (t2 - t1);
+    iv.slack_m = std::max(iv.slack_m, (s.position() - (iv.p1_m + f * (iv.p2_m - iv.p1_m))).norm());
+  }
+  iv.travel_m += gap;
+  iv.slack_m += gap;
+  return iv;
+}
+
+// Charges the crowd's risk over [t1, t2] to `to` (and, at the committed segment's end, its
+// contingency); the interval's bound and the instant estimate at its midpoint into the outputs.
+void chargeInterval(const Problem& problem, const FullState& from,
+                    const std::vector<RobotState>& samples, double t1, double t2, double gap,
+                    FullState* to, double* interval_risk, double* instant_estimate) {
+  const double tm = 0.5 * (t1 + t2);
+  const RobotInterval iv = intervalOf(from.robot.position(), samples, t1, t2, tm, gap);
+  const double r = problem.risk->intervalRisk(iv, from.last, &to->last);
+  to->risk = from.risk + r;
+  // Commit mode: past the committed segment the bounds only enter the cost; the sum is capped
+  // below the blocked marker (a plan whose tail sums to 1.5 is as bad as it gets).
+  if (problem.committing()) to->risk = std::min(to->risk, 0.75 * kInvalidRisk);
+  // At the committed segment's end: the risk so far plus braking from there (the contingency
+  // that stands in for whatever the plan does next; stateValid).
+  if (problem.committing() && std::abs(to->robot.t_s - problem.t_commit) <= 1e-6 &&
+      to->robot.t_s < problem.t_end - 1e-9)
+    to->contingency = std::min(kNoContingency, to->risk + brakingRiskFrom(problem, *to));
+  if (interval_risk) *interval_risk = r;
+  if (instant_estimate) *instant_estimate = problem.risk->instantRisk(tm, iv.p_mid_m);
+}
+
+}  // namespace
+
 FullState stepState(const Problem& problem, const FullState& from, const RobotControl& u_in,
                     double duration_s, double* interval_risk, double* instant_estimate) {
   const PlannerOptions& opt = *problem.options;
@@ -267,11 +352,7 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
   thread_local std::vector<RobotState> samples;
   FullState to;
   to.robot = propagate(robot, from.robot, u, duration_s, opt.integration_step_s, &samples);
-  const double u1_max =
-      robot.kind == RobotKind::kUnicycle ? robot.max_yaw_rate_rps : robot.max_accel_mps2;
-  to.effort =
-      from.effort + duration_s * ((u.u0 * u.u0) / (robot.max_accel_mps2 * robot.max_accel_mps2) +
-                                  (u.u1 * u.u1) / (u1_max * u1_max));
+  to.effort = effortAfter(robot, from.effort, u, duration_s);
   to.risk = from.risk;
   to.last = from.last;
   to.contingency = from.contingency;
@@ -286,65 +367,15 @@ FullState stepState(const Problem& problem, const FullState& from, const RobotCo
   // sub-step travel so that nothing is missed between sub-steps.
   const double h = samples.size() > 0 ? duration_s / static_cast<double>(samples.size()) : 0.0;
   const double gap = 0.5 * robot.max_speed_mps * h;
-  for (const RobotState& s : samples) {
-    const Eigen::Vector2d p = s.position();
-    if (!problem.world->inBounds(p) ||
-        problem.world->world().inCollision(p, robot.radius_m + gap)) {
-      to.risk = kInvalidRisk;
-      to.blocked = true;
-      return to;
-    }
+  if (hitsStatic(problem, samples, robot.radius_m + gap)) {
+    to.risk = kInvalidRisk;
+    to.blocked = true;
+    return to;
   }
   // The chance-constraint interval: [t1, t2] cut to the horizon; nothing after it is promised.
   const double t1 = from.robot.t_s, t2 = std::min(to.robot.t_s, problem.t_end);
-  if (t2 > t1 + 1e-12 && problem.risk->size() > 0) {
-    const double tm = 0.5 * (t1 + t2);
-    // The robot's position at time t (linear between the samples around it).
-    auto at = [&](double t) {
-      Eigen::Vector2d prev = from.robot.position();
-      double prev_t = t1;
-      for (const RobotState& s : samples) {
-        if (s.t_s >= t - 1e-12) {
-          const double a = s.t_s > prev_t ? (t - prev_t) / (s.t_s - prev_t) : 0.0;
-          return Eigen::Vector2d(prev + a * (s.position() - prev));
-        }
-        prev = s.position();
-        prev_t = s.t_s;
-      }
-      return prev;
-    };
-    RobotInterval iv;
-    iv.t1_s = t1;
-    iv.t2_s = t2;
-    iv.p1_m = from.robot.position();
-    iv.p2_m = at(t2);
-    iv.p_mid_m = at(tm);
-    // The largest distance from the midpoint position and from the even-speed chord over the
-    // samples, plus the travel between samples.
-    iv.travel_m = (iv.p1_m - iv.p_mid_m).norm();
-    iv.slack_m = 0.0;
-    for (const RobotState& s : samples) {
-      if (s.t_s > t2 + 1e-12) break;
-      iv.travel_m = std::max(iv.travel_m, (s.position() - iv.p_mid_m).norm());
-      const double f = (s.t_s - t1) / (t2 - t1);
-      iv.slack_m =
-          std::max(iv.slack_m, (s.position() - (iv.p1_m + f * (iv.p2_m - iv.p1_m))).norm());
-    }
-    iv.travel_m += gap;
-    iv.slack_m += gap;
-    const double r = problem.risk->intervalRisk(iv, from.last, &to.last);
-    to.risk = from.risk + r;
-    // Commit mode: past the committed segment the bounds only enter the cost; the sum is capped
-    // below the blocked marker (a plan whose tail sums to 1.5 is as bad as it gets).
-    if (problem.committing()) to.risk = std::min(to.risk, 0.75 * kInvalidRisk);
-    // At the committed segment's end: the risk so far plus braking from there (the contingency
-    // that stands in for whatever the plan does next; stateValid).
-    if (problem.committing() && std::abs(to.robot.t_s - problem.t_commit) <= 1e-6 &&
-        to.robot.t_s < problem.t_end - 1e-9)
-      to.contingency = std::min(kNoContingency, to.risk + brakingRiskFrom(problem, to));
-    if (interval_risk) *interval_risk = r;
-    if (instant_estimate) *instant_estimate = problem.risk->instantRisk(tm, iv.p_mid_m);
-  }
+  if (t2 > t1 + 1e-12 && problem.risk->size() > 0)
+    chargeInterval(problem, from, samples, t1, t2, gap, &to, interval_risk, instant_estimate);
   return to;
 }
 
