@@ -20,6 +20,109 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw Error("network weights: social_lstm: " + what);
 }
 
+/// The sizes and constants of one rollout: A agents, C = A * copies columns, H hidden units, T
+/// observed slots, a G x G grid, L steps; step and cell scales as floats.
+struct RolloutShape {
+  Index A = 0, C = 0, H = 0;
+  int T = 0, G = 0, L = 0, copies = 0;
+  float inv_scale = 0.0f, scale = 0.0f, floor_m = 0.0f, inv_cell = 0.0f, half = 0.0f;
+};
+
+bool observedAt(const SceneSet& scene, int T, Index a, int t) {
+  return t < T && scene.mask[a * T + t] > 0.5f;
+}
+
+/// Step t's inputs of every column: its position into *x (observed, else the last prediction),
+/// the scaled displacement and whether it is known into *pos_in, and whether the column takes
+/// part (observed now, or rolled out past its last observation) into *active.
+void gatherInputs(const SceneSet& scene, const std::vector<int>& last, const RolloutShape& k, int t,
+                  const Eigen::ArrayXXf& x_pred, const Eigen::ArrayXXf& d_pred, Eigen::ArrayXXf* x,
+                  NnMatrix* pos_in, std::vector<char>* active) {
+  const int T = k.T;
+  auto obs_pos = [&](Index a, int s, int d) { return scene.pos[(a * T + s) * 2 + d]; };
+  for (Index col = 0; col < k.C; ++col) {
+    const Index a = col % k.A;
+    const bool obs = observedAt(scene, T, a, t);
+    const bool rolled = !obs && last[a] < t;
+    (*active)[col] = obs || rolled;
+    if (obs) {
+      const float prev = t > 0 && observedAt(scene, T, a, t - 1) ? 1.0f : 0.0f;
+      for (int d = 0; d < 2; ++d) {
+        (*x)(d, col) = obs_pos(a, t, d);
+        (*pos_in)(d, col) =
+            prev > 0 ? (obs_pos(a, t, d) - obs_pos(a, t - 1, d)) * k.inv_scale : 0.0f;
+      }
+      (*pos_in)(2, col) = prev;
+    } else {
+      x->col(col) = x_pred.col(col);
+      pos_in->col(col).head(2) = (d_pred.col(col) * k.inv_scale).matrix();
+      (*pos_in)(2, col) = rolled ? 1.0f : 0.0f;
+    }
+  }
+}
+
+/// The social embedding into *soc: W (sum of neighbours' states per cell) + b, one cell block of
+/// W per neighbour (the pooled tensor is mostly zero); neighbours within the same copy only.
+void socialEmbedding(const NnLinear& social_embed, const RolloutShape& k, const Eigen::ArrayXXf& x,
+                     const NnMatrix& h, const std::vector<char>& active, NnMatrix* soc) {
+  const Index A = k.A, H = k.H;
+  const int G = k.G;
+  soc->colwise() = social_embed.b;
+  for (int r = 0; r < k.copies; ++r) {
+    for (Index i = 0; i < A; ++i) {
+      const Index ci = r * A + i;
+      if (!active[ci]) continue;
+      for (Index j = 0; j < A; ++j) {
+        const Index cj = r * A + j;
+        if (j == i || !active[cj]) continue;
+        const float gx = std::floor((x(0, cj) - x(0, ci)) * k.inv_cell + k.half);
+        const float gy = std::floor((x(1, cj) - x(1, ci)) * k.inv_cell + k.half);
+        if (gx < 0 || gy < 0 || gx >= static_cast<float>(G) || gy >= static_cast<float>(G)) {
+          continue;
+        }
+        const Index cell = static_cast<Index>(gx) * G + static_cast<Index>(gy);
+        soc->col(ci).noalias() += social_embed.w.middleCols(cell * H, H) * h.col(cj);
+      }
+    }
+  }
+}
+
+/// Step t's head outputs `raw` ([5, C]) turned into each column's next position (the mean step,
+/// or a draw with eps) into *x_pred and *d_pred, and from the first predicted slot on into *o.
+void emitStep(const NnMatrix& raw, const RolloutShape& k, int t, const float* eps,
+              const Eigen::ArrayXXf& x, Eigen::ArrayXXf* x_pred, Eigen::ArrayXXf* d_pred,
+              EigenSocialLstm::Output* o) {
+  const Index A = k.A;
+  const float scale = k.scale, floor_m = k.floor_m;
+  for (Index col = 0; col < k.C; ++col) {
+    const float mx = raw(0, col) * scale, my = raw(1, col) * scale;
+    const float sx = softplus(raw(2, col)) * scale + floor_m;
+    const float sy = softplus(raw(3, col)) * scale + floor_m;
+    const float rho = std::tanh(raw(4, col)) * 0.995f;
+    float dx = mx, dy = my;
+    if (eps) {
+      const Index r = col / A, a = col % A;
+      const float* z = eps + ((r * A + a) * k.L + t) * 2;
+      dx = mx + sx * z[0];
+      dy = my + sy * (rho * z[0] + std::sqrt(1.0f - rho * rho) * z[1]);
+    }
+    (*x_pred)(0, col) = x(0, col) + dx;
+    (*x_pred)(1, col) = x(1, col) + dy;
+    (*d_pred)(0, col) = dx;
+    (*d_pred)(1, col) = dy;
+    if (t + 1 >= k.T) {
+      const int s = t + 1 - k.T;
+      o->pos_x(s, col) = (*x_pred)(0, col);
+      o->pos_y(s, col) = (*x_pred)(1, col);
+      o->mean_x(s, col) = x(0, col) + mx;
+      o->mean_y(s, col) = x(1, col) + my;
+      o->sx(s, col) = sx;
+      o->sy(s, col) = sy;
+      o->rho(s, col) = rho;
+    }
+  }
+}
+
 }  // namespace
 
 EigenSocialLstm::EigenSocialLstm(const NamedWeights& p, const Options& options) : opt_(options) {
@@ -47,64 +150,34 @@ EigenSocialLstm::Output EigenSocialLstm::rollout(const SceneSet& scene, int step
     throw Error("EigenSocialLstm: expects one scene of " + std::to_string(opt_.obs_len) +
                 " observed slots");
   }
-  const Index A = static_cast<Index>(scene.agents()), C = A * copies, H = hidden_;
-  const int T = opt_.obs_len, G = opt_.grid, L = T + steps - 1;
-  const float inv_scale = static_cast<float>(1.0 / opt_.step_scale_m),
-              scale = static_cast<float>(opt_.step_scale_m),
-              floor_m = static_cast<float>(opt_.sigma_floor_m),
-              inv_cell = static_cast<float>(1.0 / opt_.cell_m), half = static_cast<float>(G) / 2.0f;
-  std::vector<int> last(A);
-  for (Index a = 0; a < A; ++a) last[a] = scene.lastObserved(static_cast<std::size_t>(a));
-  auto obs_pos = [&](Index a, int t, int d) { return scene.pos[(a * T + t) * 2 + d]; };
-  auto observed = [&](Index a, int t) { return t < T && scene.mask[a * T + t] > 0.5f; };
+  RolloutShape k;
+  k.A = static_cast<Index>(scene.agents());
+  k.C = k.A * copies;
+  k.H = hidden_;
+  k.T = opt_.obs_len;
+  k.G = opt_.grid;
+  k.L = k.T + steps - 1;
+  k.copies = copies;
+  k.inv_scale = static_cast<float>(1.0 / opt_.step_scale_m);
+  k.scale = static_cast<float>(opt_.step_scale_m);
+  k.floor_m = static_cast<float>(opt_.sigma_floor_m);
+  k.inv_cell = static_cast<float>(1.0 / opt_.cell_m);
+  k.half = static_cast<float>(k.G) / 2.0f;
+  std::vector<int> last(k.A);
+  for (Index a = 0; a < k.A; ++a) last[a] = scene.lastObserved(static_cast<std::size_t>(a));
 
   Output o;
   for (auto* m : {&o.pos_x, &o.pos_y, &o.mean_x, &o.mean_y, &o.sx, &o.sy, &o.rho}) {
-    m->resize(steps, C);
+    m->resize(steps, k.C);
   }
+  const Index C = k.C, H = k.H;
   NnMatrix h = NnMatrix::Zero(H, C), c = NnMatrix::Zero(H, C), h_new, c_new;
   Eigen::ArrayXXf x(2, C), x_pred = Eigen::ArrayXXf::Zero(2, C), d_pred = x_pred;
   std::vector<char> active(C);
   NnMatrix pos_in(3, C), e(2 * embed_, C), soc(embed_, C);
-  for (int t = 0; t < L; ++t) {
-    for (Index col = 0; col < C; ++col) {
-      const Index a = col % A;
-      const bool obs = observed(a, t);
-      const bool rolled = !obs && last[a] < t;
-      active[col] = obs || rolled;
-      if (obs) {
-        const float prev = t > 0 && observed(a, t - 1) ? 1.0f : 0.0f;
-        for (int d = 0; d < 2; ++d) {
-          x(d, col) = obs_pos(a, t, d);
-          pos_in(d, col) = prev > 0 ? (obs_pos(a, t, d) - obs_pos(a, t - 1, d)) * inv_scale : 0.0f;
-        }
-        pos_in(2, col) = prev;
-      } else {
-        x.col(col) = x_pred.col(col);
-        pos_in.col(col).head(2) = (d_pred.col(col) * inv_scale).matrix();
-        pos_in(2, col) = rolled ? 1.0f : 0.0f;
-      }
-    }
-    // The social embedding: W (sum of neighbours' states per cell) + b, one cell block of W per
-    // neighbour (the pooled tensor is mostly zero).
-    soc.colwise() = social_embed_.b;
-    for (int r = 0; r < copies; ++r) {
-      for (Index i = 0; i < A; ++i) {
-        const Index ci = r * A + i;
-        if (!active[ci]) continue;
-        for (Index j = 0; j < A; ++j) {
-          const Index cj = r * A + j;
-          if (j == i || !active[cj]) continue;
-          const float gx = std::floor((x(0, cj) - x(0, ci)) * inv_cell + half);
-          const float gy = std::floor((x(1, cj) - x(1, ci)) * inv_cell + half);
-          if (gx < 0 || gy < 0 || gx >= static_cast<float>(G) || gy >= static_cast<float>(G)) {
-            continue;
-          }
-          const Index cell = static_cast<Index>(gx) * G + static_cast<Index>(gy);
-          soc.col(ci).noalias() += social_embed_.w.middleCols(cell * H, H) * h.col(cj);
-        }
-      }
-    }
+  for (int t = 0; t < k.L; ++t) {
+    gatherInputs(scene, last, k, t, x_pred, d_pred, &x, &pos_in, &active);
+    socialEmbedding(social_embed_, k, x, h, active, &soc);
     e.topRows(embed_) = pos_embed_(pos_in).cwiseMax(0.0f);
     e.bottomRows(embed_) = soc.cwiseMax(0.0f);
     h_new = h;
@@ -115,34 +188,7 @@ EigenSocialLstm::Output EigenSocialLstm::rollout(const SceneSet& scene, int step
       h.col(col) = h_new.col(col);
       c.col(col) = c_new.col(col);
     }
-    const NnMatrix raw = head_(h);
-    for (Index col = 0; col < C; ++col) {
-      const float mx = raw(0, col) * scale, my = raw(1, col) * scale;
-      const float sx = softplus(raw(2, col)) * scale + floor_m;
-      const float sy = softplus(raw(3, col)) * scale + floor_m;
-      const float rho = std::tanh(raw(4, col)) * 0.995f;
-      float dx = mx, dy = my;
-      if (eps) {
-        const Index r = col / A, a = col % A;
-        const float* z = eps + ((r * A + a) * L + t) * 2;
-        dx = mx + sx * z[0];
-        dy = my + sy * (rho * z[0] + std::sqrt(1.0f - rho * rho) * z[1]);
-      }
-      x_pred(0, col) = x(0, col) + dx;
-      x_pred(1, col) = x(1, col) + dy;
-      d_pred(0, col) = dx;
-      d_pred(1, col) = dy;
-      if (t + 1 >= T) {
-        const int k = t + 1 - T;
-        o.pos_x(k, col) = x_pred(0, col);
-        o.pos_y(k, col) = x_pred(1, col);
-        o.mean_x(k, col) = x(0, col) + mx;
-        o.mean_y(k, col) = x(1, col) + my;
-        o.sx(k, col) = sx;
-        o.sy(k, col) = sy;
-        o.rho(k, col) = rho;
-      }
-    }
+    emitStep(head_(h), k, t, eps, x, &x_pred, &d_pred, &o);
   }
   return o;
 }
