@@ -328,99 +328,89 @@ std::size_t NavigationLoop::faultCycles(CycleFault fault) const {
   return 0;
 }
 
-NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& tracks,
-                                      const planner::RobotState& robot,
-                                      const planner::PlanGoal& goal, const FutureLookup& future) {
-  NavigationCycle out;
+void NavigationLoop::brakeUnknownRobot(const planner::RobotState& robot, NavigationCycle* out) {
+  CycleStatus& st = out->status;
   const double t = robot.t_s;
-  out.t_s = t;
-  CycleStatus& st = out.status;
-  if (!robot.finite() || (have_first_cycle_ && t < last_cycle_s_ - 1e-9)) {
-    // Nothing is known of where the robot is, or when: brake, and charge the plan it was
-    // executing whole (how much of it ran is not known).
-    st.add(CycleFault::kBadRobotState);
-    std::ostringstream os;
-    if (robot.finite())
-      os << "the robot's time " << t << " s is before the last cycle's " << last_cycle_s_ << " s";
-    else
-      os << "the robot's state is not finite";
-    st.message = os.str();
-    settle(std::numeric_limits<double>::infinity());
-    withoutPlan(robot, false, &out);
-    adopt(&out);
-    return out;
-  }
-  const std::vector<core::AgentTrack> valid = validTracks(tracks, t, &st);
-  if (online_ != nullptr) revealMatured(valid, t);
-  // What the tracker holds now: the agents seen within the presence window, near the map.
+  // Nothing is known of where the robot is, or when: brake, and charge the plan it was
+  // executing whole (how much of it ran is not known).
+  st.add(CycleFault::kBadRobotState);
+  std::ostringstream os;
+  if (robot.finite())
+    os << "the robot's time " << t << " s is before the last cycle's " << last_cycle_s_ << " s";
+  else
+    os << "the robot's state is not finite";
+  st.message = os.str();
+  settle(std::numeric_limits<double>::infinity());
+  withoutPlan(robot, false, out);
+  adopt(out);
+}
+
+std::vector<core::AgentTrack> NavigationLoop::presentTracks(
+    const std::vector<core::AgentTrack>& valid, double t_s, CycleStatus* status) const {
   std::vector<core::AgentTrack> present;
   const Eigen::Vector2d lo = world_.lo().array() - options_.off_map_m;
   const Eigen::Vector2d hi = world_.hi().array() + options_.off_map_m;
   for (const auto& a : valid) {
-    if (a.t_s.back() < t - options_.presence_s - 1e-9) continue;
+    if (a.t_s.back() < t_s - options_.presence_s - 1e-9) continue;
     const Eigen::Vector2d& p = a.p_world.back();
     if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) {
-      ++st.off_map_tracks;
+      ++status->off_map_tracks;
       continue;
     }
     present.push_back(a);
   }
-  if (st.off_map_tracks > 0) st.add(CycleFault::kOffMap);
-  prediction::GridOptions grid;
-  grid.dt_s = options_.prediction_dt_s;
-  grid.obs_len = options_.history_steps;
-  grid.horizon_steps = options_.horizon_steps;
-  out.observation = prediction::resampleObservation(present, t, grid);
-  bool can_plan = true;
-  if (predictor_ != nullptr && !out.observation.agents.empty()) {
-    if (needs_future_ && !future)
-      throw Error("navigation loop: the oracle predictor needs the future");
-    const double c0 = threadCpuMs();
-    try {
-      if (needs_future_) {
-        std::vector<core::AgentTrack> fut;
-        fut.reserve(out.observation.agents.size());
-        for (const auto& a : out.observation.agents) fut.push_back(future(a.id, t));
-        out.predictions = static_cast<const prediction::OraclePredictor*>(predictor_)
-                              ->predictWithFuture(out.observation, fut);
-      } else {
-        out.predictions = predictor_->predict(out.observation);
-      }
-      st.message = predictionProblem(out.predictions, out.observation);
-    } catch (const std::exception& e) {
-      st.message = std::string("the predictor threw: ") + e.what();
-    }
-    out.prediction_ms = threadCpuMs() - c0;
-    if (!st.message.empty()) {
-      st.add(CycleFault::kPredictorFailed);
-      st.message = "prediction: " + st.message;
-      out.predictions.clear();
-      can_plan = false;
+  if (status->off_map_tracks > 0) status->add(CycleFault::kOffMap);
+  return present;
+}
+
+bool NavigationLoop::predictInto(double t_s, const FutureLookup& future, NavigationCycle* out) {
+  CycleStatus& st = out->status;
+  if (predictor_ == nullptr || out->observation.agents.empty()) return true;
+  if (needs_future_ && !future)
+    throw Error("navigation loop: the oracle predictor needs the future");
+  const double c0 = threadCpuMs();
+  try {
+    if (needs_future_) {
+      std::vector<core::AgentTrack> fut;
+      fut.reserve(out->observation.agents.size());
+      for (const auto& a : out->observation.agents) fut.push_back(future(a.id, t_s));
+      out->predictions = static_cast<const prediction::OraclePredictor*>(predictor_)
+                             ->predictWithFuture(out->observation, fut);
     } else {
-      if (online_ != nullptr)
-        pending_.insert(pending_.end(), out.predictions.begin(), out.predictions.end());
-      if (options_.track_noise_m > 0.0) inflateForTrackNoise(&out.predictions);
+      out->predictions = predictor_->predict(out->observation);
     }
+    st.message = predictionProblem(out->predictions, out->observation);
+  } catch (const std::exception& e) {
+    st.message = std::string("the predictor threw: ") + e.what();
   }
-  learnAppearances(present, t);
-  settle(t);
-  if (!(goal.position_m.allFinite() && std::isfinite(goal.tolerance_m) && goal.tolerance_m > 0.0)) {
-    st.add(CycleFault::kBadGoal);
-    if (st.message.empty()) st.message = "the goal needs a finite position and a tolerance > 0";
-    can_plan = false;
+  out->prediction_ms = threadCpuMs() - c0;
+  if (!st.message.empty()) {
+    st.add(CycleFault::kPredictorFailed);
+    st.message = "prediction: " + st.message;
+    out->predictions.clear();
+    return false;
   }
+  if (online_ != nullptr)
+    pending_.insert(pending_.end(), out->predictions.begin(), out->predictions.end());
+  if (options_.track_noise_m > 0.0) inflateForTrackNoise(&out->predictions);
+  return true;
+}
+
+void NavigationLoop::planOrFallBack(const planner::RobotState& robot, const planner::PlanGoal& goal,
+                                    bool can_plan, NavigationCycle* out) {
+  CycleStatus& st = out->status;
   const double budget_ms = options_.cycle_budget_ms;
-  if (can_plan && budget_ms > 0.0 && out.prediction_ms >= budget_ms) {
+  if (can_plan && budget_ms > 0.0 && out->prediction_ms >= budget_ms) {
     st.add(CycleFault::kOverrun);
     std::ostringstream os;
-    os << "the prediction took " << out.prediction_ms << " ms of the cycle's " << budget_ms
+    os << "the prediction took " << out->prediction_ms << " ms of the cycle's " << budget_ms
        << " ms";
     st.message = os.str();
     can_plan = false;
   }
   if (can_plan) {
     try {
-      planWith(robot, goal, &out);
+      planWith(robot, goal, out);
     } catch (const std::exception& e) {
       st.add(CycleFault::kPlannerFailed);
       st.message =
@@ -429,14 +419,45 @@ NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& track
     }
   }
   if (!can_plan) {
-    withoutPlan(robot, true, &out);
-  } else if (budget_ms > 0.0 && out.prediction_ms + out.plan.timings.total_ms > budget_ms) {
+    withoutPlan(robot, true, out);
+  } else if (budget_ms > 0.0 && out->prediction_ms + out->plan.timings.total_ms > budget_ms) {
     st.add(CycleFault::kOverrun);
     std::ostringstream os;
-    os << "the cycle took " << out.prediction_ms + out.plan.timings.total_ms << " ms of "
+    os << "the cycle took " << out->prediction_ms + out->plan.timings.total_ms << " ms of "
        << budget_ms << " ms; its plan is used";
     st.message = os.str();
   }
+}
+
+NavigationCycle NavigationLoop::cycle(const std::vector<core::AgentTrack>& tracks,
+                                      const planner::RobotState& robot,
+                                      const planner::PlanGoal& goal, const FutureLookup& future) {
+  NavigationCycle out;
+  const double t = robot.t_s;
+  out.t_s = t;
+  CycleStatus& st = out.status;
+  if (!robot.finite() || (have_first_cycle_ && t < last_cycle_s_ - 1e-9)) {
+    brakeUnknownRobot(robot, &out);
+    return out;
+  }
+  const std::vector<core::AgentTrack> valid = validTracks(tracks, t, &st);
+  if (online_ != nullptr) revealMatured(valid, t);
+  // What the tracker holds now: the agents seen within the presence window, near the map.
+  const std::vector<core::AgentTrack> present = presentTracks(valid, t, &st);
+  prediction::GridOptions grid;
+  grid.dt_s = options_.prediction_dt_s;
+  grid.obs_len = options_.history_steps;
+  grid.horizon_steps = options_.horizon_steps;
+  out.observation = prediction::resampleObservation(present, t, grid);
+  bool can_plan = predictInto(t, future, &out);
+  learnAppearances(present, t);
+  settle(t);
+  if (!(goal.position_m.allFinite() && std::isfinite(goal.tolerance_m) && goal.tolerance_m > 0.0)) {
+    st.add(CycleFault::kBadGoal);
+    if (st.message.empty()) st.message = "the goal needs a finite position and a tolerance > 0";
+    can_plan = false;
+  }
+  planOrFallBack(robot, goal, can_plan, &out);
   adopt(&out);
   return out;
 }

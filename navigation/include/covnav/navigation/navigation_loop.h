@@ -255,6 +255,20 @@ class NavigationLoop final {
   /// Empty when `predictions` are one finite trajectory of the horizon per observed agent.
   std::string predictionProblem(const std::vector<core::PredictedTrajectory>& predictions,
                                 const prediction::Observation& observation) const;
+  /// cycle()'s steps. The cycle whose robot state is not finite or goes back in time: a fault,
+  /// the last plan charged whole, braking.
+  void brakeUnknownRobot(const planner::RobotState& robot, NavigationCycle* out);
+  /// What the tracker holds at t_s: the valid tracks seen within the presence window, near the
+  /// map (the others counted as off the map).
+  std::vector<core::AgentTrack> presentTracks(const std::vector<core::AgentTrack>& valid,
+                                              double t_s, CycleStatus* status) const;
+  /// The predictor's predictions of out->observation into out->predictions (with their CPU
+  /// time); false when it failed (a fault, no predictions); true without a predictor or agents.
+  bool predictInto(double t_s, const FutureLookup& future, NavigationCycle* out);
+  /// Plans when can_plan and the prediction left some of the cycle's budget, else (or when
+  /// planning throws) continues or brakes; counts an overrun.
+  void planOrFallBack(const planner::RobotState& robot, const planner::PlanGoal& goal,
+                      bool can_plan, NavigationCycle* out);
   /// Plans (or runs the controller) for `out`'s predictions into out->plan; may throw.
   void planWith(const planner::RobotState& robot, const planner::PlanGoal& goal,
                 NavigationCycle* out);
