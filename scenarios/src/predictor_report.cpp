@@ -171,9 +171,10 @@ void writeReliabilityPlots(const std::vector<Row>& rows, const std::string& dir,
   }
 }
 
-nlohmann::json rowJson(const Row& row) {
+/// The row's identity and its scores over the whole horizon: the figures, their intervals and
+/// the coverage and calibration curves (percentages in percent).
+nlohmann::json rowScoresJson(const Row& row) {
   const auto& r = row.report;
-  const auto& ph = r.per_horizon;
   nlohmann::json j;
   j["predictor"] = row.predictor;
   j["split"] = row.split;
@@ -215,18 +216,27 @@ nlohmann::json rowJson(const Row& row) {
   j["calibration_curve"] = {{"nominal", percentVec(r.calibration_levels)},
                             {"coverage", percentVec(r.calibration_coverage)}};
   j["sharpness"] = r.sharpness;
-  j["per_horizon"] = {{"ade", ph.ade},
-                      {"ppei1", percentVec(ph.ppei1)},
-                      {"ppei3", percentVec(ph.ppei3)},
-                      {"hdr1", percentVec(ph.hdr1)},
-                      {"hdr3", percentVec(ph.hdr3)},
-                      {"median_mahalanobis", ph.median_mahalanobis},
-                      {"mahalanobis_q25", ph.mahalanobis_q25},
-                      {"mahalanobis_q75", ph.mahalanobis_q75},
-                      {"nll", ph.nll},
-                      {"sharpness", ph.sharpness}};
-  // The horizon groups: HDR and NLL as the mean of their steps' figures, and the risk
-  // calibration of their probes.
+  return j;
+}
+
+/// The figures of each step of the horizon.
+nlohmann::json perHorizonJson(const pred::MetricsReport::PerStep& ph) {
+  return {{"ade", ph.ade},
+          {"ppei1", percentVec(ph.ppei1)},
+          {"ppei3", percentVec(ph.ppei3)},
+          {"hdr1", percentVec(ph.hdr1)},
+          {"hdr3", percentVec(ph.hdr3)},
+          {"median_mahalanobis", ph.median_mahalanobis},
+          {"mahalanobis_q25", ph.mahalanobis_q25},
+          {"mahalanobis_q75", ph.mahalanobis_q75},
+          {"nll", ph.nll},
+          {"sharpness", ph.sharpness}};
+}
+
+/// The horizon groups: HDR and NLL as the mean of their steps' figures, and the risk
+/// calibration of their probes.
+nlohmann::json byHorizonJson(const Row& row) {
+  const auto& ph = row.report.per_horizon;
   const auto& groups = horizonGroups();
   nlohmann::json by_horizon = nlohmann::json::object();
   for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -250,7 +260,13 @@ nlohmann::json rowJson(const Row& row) {
     }
     by_horizon[hg.name] = std::move(e);
   }
-  j["by_horizon"] = std::move(by_horizon);
+  return by_horizon;
+}
+
+nlohmann::json rowJson(const Row& row) {
+  nlohmann::json j = rowScoresJson(row);
+  j["per_horizon"] = perHorizonJson(row.report.per_horizon);
+  j["by_horizon"] = byHorizonJson(row);
   if (!row.risk_calibration.empty())
     j["risk_calibration"] = riskCalibrationJson(row.risk_calibration);
   return j;
