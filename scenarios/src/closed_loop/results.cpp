@@ -873,93 +873,110 @@ std::string method(const ResultRow& r) {
   return m;
 }
 
+/// x in percent with its interval: "12.3 (10.1-14.8)".
+std::string pctWithCi(double x, const Interval& c, int digits = 1) {
+  return pct(x, digits) + " (" + pct(c[0], digits) + "-" + pct(c[1], digits) + ")";
+}
+
+/// The outcome table of one delta's rows (success, collisions, time to goal, latency), then a
+/// note when an episode ended in an internal error.
+void outcomeTable(std::ostringstream& os, double d, const std::vector<const ResultRow*>& list) {
+  os << "\n"
+     << (d > 1.0 ? "Without a delta (static-only `none`, mean-plus-margin, conformal sets)"
+                 : "delta = " + fmtDelta(d))
+     << "\n\n| predictor | scenario | episodes | success % (95 % CI) | collision % (95 % CI) | "
+        "walk-in / unseen | avoidable % (95 % CI) | timeouts | time to goal s | vs oracle | "
+        "min clearance m | cycle p95 ms |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::size_t errors = 0;
+  for (const ResultRow* r : list) {
+    errors += r->errors;
+    // An episode that ended in an internal error is no result: the row says so instead of a
+    // success rate that counts it as a failure.
+    os << "| " << method(*r) << " | " << r->scenario << " | " << r->episodes << " | "
+       << (r->errors > 0 ? "**ERROR: " + std::to_string(r->errors) + " of " +
+                               std::to_string(r->episodes) + " episodes failed to run**"
+                         : pctWithCi(r->success_rate, r->success_ci95))
+       << " | " << pctWithCi(r->collision_rate, r->collision_ci95) << " | " << r->collisions_walk_in
+       << " / " << r->collisions_unobserved << " | "
+       << pctWithCi(r->collision_avoidable_rate, r->collision_avoidable_ci95) << " | "
+       << r->timeouts << " | " << fixed(r->time_to_goal_s, 1) << " | "
+       << (std::isfinite(r->time_to_goal_vs_oracle)
+               ? fixed(r->time_to_goal_vs_oracle, 3) + " (" + std::to_string(r->oracle_pairs) + ")"
+               : std::string("-"))
+       << " | " << fixed(r->min_clearance_m, 2) << " | " << fixed(r->latency_cycle.p95_ms, 1)
+       << " |\n";
+  }
+  if (errors > 0)
+    os << "\n**" << errors
+       << " episode(s) ended in an internal error** (status \"error\"; the message of each is "
+          "in its episodes file): the rows marked ERROR are not results.\n";
+}
+
+/// The table of one delta's rows on what the promise covers, and on arrival.
+void promiseTable(std::ostringstream& os, double d, const std::vector<const ResultRow*>& list) {
+  os << "\nThe promise on what it covers, and arrival"
+     << (d > 1.0 ? "" : " (delta = " + fmtDelta(d) + ")")
+     << "\n\n| predictor | scenario | within delta: bound sum | seen-in-time collisions | "
+        "per unit promised (95 % CI) | over delta: cycles % | episodes % | collisions <= 2 s "
+        "after | union bound % (estimate .. bound) | braking cycles % | timeouts: distance "
+        "left m | line covered % | below 0.1 m/s s | progress m/cycle |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const ResultRow* r : list) {
+    const double n = std::max<double>(1.0, static_cast<double>(r->episodes));
+    os << "| " << method(*r) << " | " << r->scenario << " | ";
+    if (r->has_promise) {
+      os << fixed(r->within_bound_sum, 3) << " | " << r->within_collisions << " | "
+         << (std::isfinite(r->within_ratio)
+                 ? fixed(r->within_ratio, 2) + " (" + fixed(r->within_ratio_ci95[0], 2) + "-" +
+                       fixed(r->within_ratio_ci95[1], 2) + ")"
+                 : std::string("-"))
+         << " | ";
+    } else {
+      os << "- | - | - | ";
+    }
+    os << pct(r->infeasible_rate, 2) << " | " << pct(r->episodes_with_infeasible / n) << " | "
+       << r->collisions_after_infeasible << " | "
+       << (r->has_promise
+               ? pct(r->mean_promised_risk_estimate, 2) + " .. " + pct(r->mean_promised_risk, 2)
+               : std::string("-"))
+       << " | " << pct(r->fallback_rate, 2) << " | " << fixed(r->timeout_distance_left_m, 2)
+       << " | " << (std::isfinite(r->timeout_line_covered) ? pct(r->timeout_line_covered) : "-")
+       << " | " << fixed(r->slow_time_s, 1) << " | " << fixed(r->progress_per_cycle_m, 3) << " |\n";
+  }
+}
+
+/// The table of one delta's rows that promise per drive (budget = d); nothing when none does.
+void perDriveTable(std::ostringstream& os, double d, const std::vector<const ResultRow*>& list) {
+  bool any_per_drive = false;
+  for (const ResultRow* r : list) any_per_drive |= r->per_drive;
+  if (!any_per_drive) return;
+  os << "\nOne promise per drive (budget = " << fmtDelta(d)
+     << "): the drives within budget (promise at most the budget) hold the promise's test "
+        "above; the others are its own failure\n\n| predictor | scenario | over budget: "
+        "episodes % (95 % CI) | cycles over their allocation % | mean promise: within "
+        "allocations | over them |\n|---|---|---|---|---|---|\n";
+  for (const ResultRow* r : list) {
+    if (!r->per_drive) continue;
+    const Interval c = clopperPearson95(r->over_budget_episodes, r->episodes);
+    os << "| " << method(*r) << " | " << r->scenario << " | "
+       << pctWithCi(r->over_budget_episodes / std::max(1.0, double(r->episodes)), c) << " | "
+       << pct(r->over_allocation_cycles / std::max(1.0, double(r->cycles)), 2) << " | "
+       << fixed(r->mean_promise_within_allocation, 4) << " | "
+       << fixed(r->mean_promise_over_allocation, 4) << " |\n";
+  }
+}
+
 }  // namespace
 
 std::string resultsMarkdown(const std::vector<ResultRow>& rows) {
   std::map<double, std::vector<const ResultRow*>> by_delta;
   for (const auto& r : rows) by_delta[std::isfinite(r.delta) ? r.delta : 2.0].push_back(&r);
   std::ostringstream os;
-  auto ci = [](double x, const Interval& c, int digits = 1) {
-    return pct(x, digits) + " (" + pct(c[0], digits) + "-" + pct(c[1], digits) + ")";
-  };
   for (const auto& [d, list] : by_delta) {
-    os << "\n"
-       << (d > 1.0 ? "Without a delta (static-only `none`, mean-plus-margin, conformal sets)"
-                   : "delta = " + fmtDelta(d))
-       << "\n\n| predictor | scenario | episodes | success % (95 % CI) | collision % (95 % CI) | "
-          "walk-in / unseen | avoidable % (95 % CI) | timeouts | time to goal s | vs oracle | "
-          "min clearance m | cycle p95 ms |\n"
-          "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    std::size_t errors = 0;
-    for (const ResultRow* r : list) {
-      errors += r->errors;
-      // An episode that ended in an internal error is no result: the row says so instead of a
-      // success rate that counts it as a failure.
-      os << "| " << method(*r) << " | " << r->scenario << " | " << r->episodes << " | "
-         << (r->errors > 0 ? "**ERROR: " + std::to_string(r->errors) + " of " +
-                                 std::to_string(r->episodes) + " episodes failed to run**"
-                           : ci(r->success_rate, r->success_ci95))
-         << " | " << ci(r->collision_rate, r->collision_ci95) << " | " << r->collisions_walk_in
-         << " / " << r->collisions_unobserved << " | "
-         << ci(r->collision_avoidable_rate, r->collision_avoidable_ci95) << " | " << r->timeouts
-         << " | " << fixed(r->time_to_goal_s, 1) << " | "
-         << (std::isfinite(r->time_to_goal_vs_oracle) ? fixed(r->time_to_goal_vs_oracle, 3) + " (" +
-                                                            std::to_string(r->oracle_pairs) + ")"
-                                                      : std::string("-"))
-         << " | " << fixed(r->min_clearance_m, 2) << " | " << fixed(r->latency_cycle.p95_ms, 1)
-         << " |\n";
-    }
-    if (errors > 0)
-      os << "\n**" << errors
-         << " episode(s) ended in an internal error** (status \"error\"; the message of each is "
-            "in its episodes file): the rows marked ERROR are not results.\n";
-    os << "\nThe promise on what it covers, and arrival"
-       << (d > 1.0 ? "" : " (delta = " + fmtDelta(d) + ")")
-       << "\n\n| predictor | scenario | within delta: bound sum | seen-in-time collisions | "
-          "per unit promised (95 % CI) | over delta: cycles % | episodes % | collisions <= 2 s "
-          "after | union bound % (estimate .. bound) | braking cycles % | timeouts: distance "
-          "left m | line covered % | below 0.1 m/s s | progress m/cycle |\n"
-          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const ResultRow* r : list) {
-      const double n = std::max<double>(1.0, static_cast<double>(r->episodes));
-      os << "| " << method(*r) << " | " << r->scenario << " | ";
-      if (r->has_promise) {
-        os << fixed(r->within_bound_sum, 3) << " | " << r->within_collisions << " | "
-           << (std::isfinite(r->within_ratio)
-                   ? fixed(r->within_ratio, 2) + " (" + fixed(r->within_ratio_ci95[0], 2) + "-" +
-                         fixed(r->within_ratio_ci95[1], 2) + ")"
-                   : std::string("-"))
-           << " | ";
-      } else {
-        os << "- | - | - | ";
-      }
-      os << pct(r->infeasible_rate, 2) << " | " << pct(r->episodes_with_infeasible / n) << " | "
-         << r->collisions_after_infeasible << " | "
-         << (r->has_promise
-                 ? pct(r->mean_promised_risk_estimate, 2) + " .. " + pct(r->mean_promised_risk, 2)
-                 : std::string("-"))
-         << " | " << pct(r->fallback_rate, 2) << " | " << fixed(r->timeout_distance_left_m, 2)
-         << " | " << (std::isfinite(r->timeout_line_covered) ? pct(r->timeout_line_covered) : "-")
-         << " | " << fixed(r->slow_time_s, 1) << " | " << fixed(r->progress_per_cycle_m, 3)
-         << " |\n";
-    }
-    bool any_per_drive = false;
-    for (const ResultRow* r : list) any_per_drive |= r->per_drive;
-    if (!any_per_drive) continue;
-    os << "\nOne promise per drive (budget = " << fmtDelta(d)
-       << "): the drives within budget (promise at most the budget) hold the promise's test "
-          "above; the others are its own failure\n\n| predictor | scenario | over budget: "
-          "episodes % (95 % CI) | cycles over their allocation % | mean promise: within "
-          "allocations | over them |\n|---|---|---|---|---|---|\n";
-    for (const ResultRow* r : list) {
-      if (!r->per_drive) continue;
-      const Interval c = clopperPearson95(r->over_budget_episodes, r->episodes);
-      os << "| " << method(*r) << " | " << r->scenario << " | "
-         << ci(r->over_budget_episodes / std::max(1.0, double(r->episodes)), c) << " | "
-         << pct(r->over_allocation_cycles / std::max(1.0, double(r->cycles)), 2) << " | "
-         << fixed(r->mean_promise_within_allocation, 4) << " | "
-         << fixed(r->mean_promise_over_allocation, 4) << " |\n";
-    }
+    outcomeTable(os, d, list);
+    promiseTable(os, d, list);
+    perDriveTable(os, d, list);
   }
   return os.str();
 }
