@@ -155,6 +155,131 @@ std::vector<pred::Window> windowsOf(const std::string& root, const std::string& 
       root, split, part == "selection" ? pred::ValHalf::kSelection : pred::ValHalf::kCalibration);
 }
 
+/// The passes of one evaluation, split by split, into its rows; keeps what the splits pool for
+/// the average rows and the first split's predictors (the test files are scored with them).
+class Evaluator {
+ public:
+  Evaluator(const PredictorEvaluationOptions& options, std::vector<PredictorEvaluationRow>* rows)
+      : options_(options), rows_(*rows) {
+    mopts_.bootstrap_replicates = options.bootstrap;
+    eopts_.progress = options.progress;
+  }
+
+  /// The nested part of one split: each training scene held out in turn, its selection half
+  /// scored by predictors whose calibration never saw it; the folds' samples and probes pooled
+  /// into the split's rows.
+  void scoreNestedSplit(const std::string& split) {
+    pred::NestedSelectionOptions no;
+    no.data_root = options_.data_root;
+    no.models_dir = options_.models_dir;
+    no.split = split;
+    no.base = nestedBase(options_.predictors.front());
+    no.predictors = options_.predictors;
+    no.progress = options_.progress;
+    auto folds = pred::nestedSelectionFolds(no);
+    for (std::size_t pi = 0; pi < options_.predictors.size(); ++pi) {
+      const auto& name = options_.predictors[pi];
+      Pass merged;
+      for (auto& fold : folds) {
+        eopts_.label = name + " on " + split + " without " + fold.held_out;
+        mergePass(merged,
+                  runPass(*fold.predictors[pi], name, split, fold.windows, options_, eopts_));
+      }
+      addRows(rows_, name, split, *folds.front().predictors[pi], merged, options_, mopts_,
+              &per_predictor_);
+      pool(name, merged);
+    }
+  }
+
+  /// One split's part (test, or a half of val), each predictor built with the split's models;
+  /// `keep` keeps the predictors for the test files.
+  void scoreSplit(const std::string& split, bool keep) {
+    const auto windows = windowsOf(options_.data_root, split, options_.part);
+    if (windows.empty()) {
+      throw Error("split " + split + ": the " + options_.part + " part yields no window");
+    }
+    pred::PredictorConfig config;
+    config.models_dir = options_.models_dir;
+    config.model_set = split;  // leave-one-scene-out: the models trained without this scene
+    for (const auto& name : options_.predictors) {
+      auto predictor = pred::PredictorRegistry::instance().create(name, config);
+      eopts_.label = name + " on " + split;
+      const Pass pass = runPass(*predictor, name, split, windows, options_, eopts_);
+      addRows(rows_, name, split, *predictor, pass, options_, mopts_, &per_predictor_);
+      pool(name, pass);
+      if (keep) first_split_predictors_[name] = std::move(predictor);
+    }
+  }
+
+  /// The average rows of each predictor and agent set scored on all `split_count` splits: the
+  /// splits' reports averaged, the risk calibration of their pooled probes.
+  void addAverageRows(std::size_t split_count) {
+    for (const auto& name : options_.predictors) {
+      for (const auto motion : kMotions) {
+        const auto it = per_predictor_.find({name, static_cast<int>(motion)});
+        if (it == per_predictor_.end() || it->second.size() != split_count) continue;
+        std::vector<pred::MetricsReport> reports;
+        for (const auto& r : it->second) reports.push_back(r.report);
+        PredictorEvaluationRow row{name, "average",
+                                   pred::PredictorRegistry::instance().entry(name).oracle,
+                                   pred::averageReports(reports)};
+        row.agents = motion;
+        row.components = components_[name];
+        row.dt_s = it->second.front().dt_s;
+        if (options_.risk_calibration && motion == pred::AgentMotion::kAll) {
+          row.risk_calibration = pooled_[name].bins(options_.bootstrap);
+          for (const auto& t : pooled_by_horizon_[name]) {
+            row.risk_calibration_by_horizon.push_back(t.bins(options_.bootstrap));
+          }
+        }
+        rows_.push_back(std::move(row));
+      }
+    }
+  }
+
+  /// The rows of each test file, scored by the first split's predictors.
+  void scoreTestFiles() {
+    for (const auto& file : options_.test_files) {
+      const auto windows = pred::loadFileWindows(file);
+      if (windows.empty()) {
+        throw Error(file +
+                    ": yields no evaluation window (need 20 consecutive frames with at least "
+                    "two agents present throughout)");
+      }
+      const std::string base = std::filesystem::path(file).stem().string();
+      for (const auto& name : options_.predictors) {
+        auto& predictor = *first_split_predictors_.at(name);
+        eopts_.label = name + " on " + base;
+        const Pass pass = runPass(predictor, name, base, windows, options_, eopts_);
+        addRows(rows_, name, base, predictor, pass, options_, mopts_, nullptr);
+      }
+    }
+  }
+
+ private:
+  /// Adds a split's pass of predictor `name` to what the average rows pool.
+  void pool(const std::string& name, const Pass& pass) {
+    if (options_.risk_calibration) {
+      pooled_[name].merge(pass.tally);
+      auto& ph = pooled_by_horizon_[name];
+      ph.resize(horizonGroups().size());
+      for (std::size_t g = 0; g < ph.size(); ++g) ph[g].merge(pass.by_horizon[g]);
+    }
+    components_[name] = std::max(components_[name], pass.components);
+  }
+
+  const PredictorEvaluationOptions& options_;
+  std::vector<PredictorEvaluationRow>& rows_;
+  pred::MetricsOptions mopts_;
+  pred::EvaluationOptions eopts_;  ///< its label names the pass under way
+  /// The split rows of each (predictor, agent set), for the average rows.
+  std::map<std::pair<std::string, int>, std::vector<PredictorEvaluationRow>> per_predictor_;
+  std::map<std::string, collision::RiskCalibrationTally> pooled_;
+  std::map<std::string, std::vector<collision::RiskCalibrationTally>> pooled_by_horizon_;
+  std::map<std::string, std::size_t> components_;
+  std::map<std::string, std::unique_ptr<pred::Predictor>> first_split_predictors_;
+};
+
 }  // namespace
 
 const std::vector<HorizonGroup>& horizonGroups() {
@@ -200,118 +325,24 @@ PredictorEvaluation evaluatePredictors(const PredictorEvaluationOptions& options
   if (const std::string why = options.validate(); !why.empty()) {
     throw Error("predictor evaluation: " + why);
   }
-  auto& registry = pred::PredictorRegistry::instance();
   const std::vector<std::string> splits =
       options.split == "all" ? pred::splitNames() : std::vector<std::string>{options.split};
-  pred::MetricsOptions mopts;
-  mopts.bootstrap_replicates = options.bootstrap;
-  pred::EvaluationOptions eopts;
-  eopts.progress = options.progress;
-
   PredictorEvaluation out;
   out.data_root = options.data_root;
   out.part = options.part;
   out.models_split_for_test_files = splits.front();
   out.risk_calibration = options.risk_calibration;
   out.probe_radius_m = options.probe_radius_m;
-  auto& rows = out.rows;
-  std::map<std::pair<std::string, int>, std::vector<PredictorEvaluationRow>> per_predictor;
-  std::map<std::string, collision::RiskCalibrationTally> pooled;
-  std::map<std::string, std::vector<collision::RiskCalibrationTally>> pooled_by_horizon;
-  std::map<std::string, std::size_t> components;
-  std::map<std::string, std::unique_ptr<pred::Predictor>> first_split_predictors;
+  Evaluator evaluator(options, &out.rows);
   for (std::size_t si = 0; si < splits.size(); ++si) {
-    const auto& split = splits[si];
     if (options.part == "nested") {
-      // Each training scene held out in turn: its selection half scored by predictors whose
-      // calibration never saw it; the folds' samples and probes pooled into the split's rows.
-      pred::NestedSelectionOptions no;
-      no.data_root = options.data_root;
-      no.models_dir = options.models_dir;
-      no.split = split;
-      no.base = nestedBase(options.predictors.front());
-      no.predictors = options.predictors;
-      no.progress = options.progress;
-      auto folds = pred::nestedSelectionFolds(no);
-      for (std::size_t pi = 0; pi < options.predictors.size(); ++pi) {
-        const auto& name = options.predictors[pi];
-        Pass merged;
-        for (auto& fold : folds) {
-          eopts.label = name + " on " + split + " without " + fold.held_out;
-          mergePass(merged,
-                    runPass(*fold.predictors[pi], name, split, fold.windows, options, eopts));
-        }
-        addRows(rows, name, split, *folds.front().predictors[pi], merged, options, mopts,
-                &per_predictor);
-        if (options.risk_calibration) {
-          pooled[name].merge(merged.tally);
-          auto& ph = pooled_by_horizon[name];
-          ph.resize(horizonGroups().size());
-          for (std::size_t g = 0; g < ph.size(); ++g) ph[g].merge(merged.by_horizon[g]);
-        }
-        components[name] = std::max(components[name], merged.components);
-      }
-      continue;
-    }
-    const auto windows = windowsOf(options.data_root, split, options.part);
-    if (windows.empty()) {
-      throw Error("split " + split + ": the " + options.part + " part yields no window");
-    }
-    pred::PredictorConfig config;
-    config.models_dir = options.models_dir;
-    config.model_set = split;  // leave-one-scene-out: the models trained without this scene
-    for (const auto& name : options.predictors) {
-      auto predictor = registry.create(name, config);
-      eopts.label = name + " on " + split;
-      const Pass pass = runPass(*predictor, name, split, windows, options, eopts);
-      addRows(rows, name, split, *predictor, pass, options, mopts, &per_predictor);
-      if (options.risk_calibration) {
-        pooled[name].merge(pass.tally);
-        auto& ph = pooled_by_horizon[name];
-        ph.resize(horizonGroups().size());
-        for (std::size_t g = 0; g < ph.size(); ++g) ph[g].merge(pass.by_horizon[g]);
-      }
-      components[name] = std::max(components[name], pass.components);
-      if (si == 0) first_split_predictors[name] = std::move(predictor);
+      evaluator.scoreNestedSplit(splits[si]);
+    } else {
+      evaluator.scoreSplit(splits[si], si == 0);
     }
   }
-  if (options.split == "all") {
-    for (const auto& name : options.predictors) {
-      for (const auto motion : kMotions) {
-        const auto it = per_predictor.find({name, static_cast<int>(motion)});
-        if (it == per_predictor.end() || it->second.size() != splits.size()) continue;
-        std::vector<pred::MetricsReport> reports;
-        for (const auto& r : it->second) reports.push_back(r.report);
-        PredictorEvaluationRow row{name, "average", registry.entry(name).oracle,
-                                   pred::averageReports(reports)};
-        row.agents = motion;
-        row.components = components[name];
-        row.dt_s = it->second.front().dt_s;
-        if (options.risk_calibration && motion == pred::AgentMotion::kAll) {
-          row.risk_calibration = pooled[name].bins(options.bootstrap);
-          for (const auto& t : pooled_by_horizon[name]) {
-            row.risk_calibration_by_horizon.push_back(t.bins(options.bootstrap));
-          }
-        }
-        rows.push_back(std::move(row));
-      }
-    }
-  }
-  for (const auto& file : options.test_files) {
-    const auto windows = pred::loadFileWindows(file);
-    if (windows.empty()) {
-      throw Error(file +
-                  ": yields no evaluation window (need 20 consecutive frames with at least "
-                  "two agents present throughout)");
-    }
-    const std::string base = std::filesystem::path(file).stem().string();
-    for (const auto& name : options.predictors) {
-      auto& predictor = *first_split_predictors.at(name);
-      eopts.label = name + " on " + base;
-      const Pass pass = runPass(predictor, name, base, windows, options, eopts);
-      addRows(rows, name, base, predictor, pass, options, mopts, nullptr);
-    }
-  }
+  if (options.split == "all") evaluator.addAverageRows(splits.size());
+  evaluator.scoreTestFiles();
   return out;
 }
 
