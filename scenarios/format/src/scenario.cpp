@@ -272,7 +272,19 @@ double recordedStepSeconds(const std::string& file) {
   return fs::path(file).filename().string() == "biwi_eth.txt" ? 0.4 * 10.0 / 6.0 : 0.4;
 }
 
-std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path) {
+namespace {
+
+/// The fields of an occupancy grid's YAML file (map_server format).
+struct GridFile {
+  std::string image;  ///< relative to the YAML file's folder
+  double resolution_m = 0.0;
+  double origin_x_m = 0.0, origin_y_m = 0.0;
+  bool negate = false;
+  double occupied_thresh = 0.65, free_thresh = 0.65;
+};
+
+/// Reads and checks an occupancy grid's YAML file; every error names yaml_path:line.
+GridFile readGridFile(const std::string& yaml_path) {
   const std::string yaml_text = readFileLimited(yaml_path, "occupancy grid");
   YAML::Node doc;
   try {
@@ -296,29 +308,41 @@ std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path) {
     if (mode != "trinary")
       fail(mc, "unknown mode '" + mode.substr(0, 40) + "' (map_server knows trinary, scale, raw)");
   }
-  const std::string image = text(at(c, doc["image"], "image"), required(c, doc, "image"));
-  const double res = number(at(c, doc["resolution"], "resolution"), required(c, doc, "resolution"));
-  if (!(res > 0.0) || res > 100.0)
+  GridFile g;
+  g.image = text(at(c, doc["image"], "image"), required(c, doc, "image"));
+  g.resolution_m = number(at(c, doc["resolution"], "resolution"), required(c, doc, "resolution"));
+  if (!(g.resolution_m > 0.0) || g.resolution_m > 100.0)
     fail(at(c, doc["resolution"], "resolution"), "must be in (0, 100] m");
   const YAML::Node origin = required(c, doc, "origin");
   const Ctx oc = at(c, origin, "origin");
   if (!origin.IsSequence() || origin.size() != 3) fail(oc, "expected [x, y, yaw]");
-  const double ox = number(oc, origin[0]), oy = number(oc, origin[1]), oyaw = number(oc, origin[2]);
-  if (oyaw != 0.0) fail(oc, "a rotated map origin (yaw != 0) is not supported");
-  const bool negate = doc["negate"].IsDefined()
-                          ? integer(at(c, doc["negate"], "negate"), doc["negate"], 0, 1) == 1
-                          : false;
-  const double occ_thresh = numberOr(c, doc, "occupied_thresh", 0.65);
-  if (!(occ_thresh > 0.0 && occ_thresh <= 1.0))
+  g.origin_x_m = number(oc, origin[0]);
+  g.origin_y_m = number(oc, origin[1]);
+  if (number(oc, origin[2]) != 0.0) fail(oc, "a rotated map origin (yaw != 0) is not supported");
+  g.negate = doc["negate"].IsDefined()
+                 ? integer(at(c, doc["negate"], "negate"), doc["negate"], 0, 1) == 1
+                 : false;
+  g.occupied_thresh = numberOr(c, doc, "occupied_thresh", 0.65);
+  if (!(g.occupied_thresh > 0.0 && g.occupied_thresh <= 1.0))
     fail(at(c, doc["occupied_thresh"], "occupied_thresh"), "must be in (0, 1]");
   // map_server's trinary meaning: occupied above occupied_thresh, free below free_thresh,
   // unknown in between; covnav treats an unknown cell as an obstacle (it does not plan through
   // space its map does not know). Without free_thresh every cell that is not occupied is free.
-  const double free_thresh = numberOr(c, doc, "free_thresh", occ_thresh);
-  if (!(free_thresh >= 0.0 && free_thresh <= occ_thresh))
+  g.free_thresh = numberOr(c, doc, "free_thresh", g.occupied_thresh);
+  if (!(g.free_thresh >= 0.0 && g.free_thresh <= g.occupied_thresh))
     fail(at(c, doc["free_thresh"], "free_thresh"), "must be in [0, occupied_thresh]");
-  const fs::path image_path = fs::path(yaml_path).parent_path() / image;
-  const std::string pgm = readFileLimited(image_path.string(), "occupancy grid image");
+  return g;
+}
+
+/// A grey image, row by row from the top.
+struct PgmImage {
+  long width = 0, height = 0, maxval = 0;
+  std::vector<int> pixels;  ///< width * height values in [0, maxval]
+};
+
+/// Reads a PGM image (P5 binary or P2 plain); every error names the file.
+PgmImage readPgm(const std::string& path) {
+  const std::string pgm = readFileLimited(path, "occupancy grid image");
   // PGM header: magic, width, height, maxval, with comments.
   std::size_t pos = 0;
   auto token = [&]() {
@@ -336,43 +360,55 @@ std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path) {
     return t;
   };
   const std::string magic = token();
-  if (magic != "P5" && magic != "P2")
-    throw Error(image_path.string() + ": not a PGM image (P5 or P2)");
+  if (magic != "P5" && magic != "P2") throw Error(path + ": not a PGM image (P5 or P2)");
   auto header_int = [&](const char* what, long lo, long hi) {
     const std::string t = token();
     std::int64_t v = 0;
     if (const auto problem = core::parseInteger(t, lo, hi, &v); !problem.empty())
-      throw Error(image_path.string() + ": bad PGM " + what + ": " + problem);
+      throw Error(path + ": bad PGM " + what + ": " + problem);
     return static_cast<long>(v);
   };
-  const long w = header_int("width", 1, 20000), h = header_int("height", 1, 20000);
-  const long maxval = header_int("maxval", 1, 255);
-  if (w * h > 25000000L) throw Error(image_path.string() + ": more than 25 million cells");
-  std::vector<int> pixels(static_cast<std::size_t>(w * h));
+  PgmImage img;
+  img.width = header_int("width", 1, 20000);
+  img.height = header_int("height", 1, 20000);
+  img.maxval = header_int("maxval", 1, 255);
+  if (img.width * img.height > 25000000L) throw Error(path + ": more than 25 million cells");
+  img.pixels.resize(static_cast<std::size_t>(img.width * img.height));
   if (magic == "P5") {
     ++pos;  // the single whitespace after maxval
-    if (pgm.size() < pos + pixels.size()) throw Error(image_path.string() + ": truncated PGM data");
-    for (std::size_t i = 0; i < pixels.size(); ++i)
-      pixels[i] = static_cast<unsigned char>(pgm[pos + i]);
+    if (pgm.size() < pos + img.pixels.size()) throw Error(path + ": truncated PGM data");
+    for (std::size_t i = 0; i < img.pixels.size(); ++i)
+      img.pixels[i] = static_cast<unsigned char>(pgm[pos + i]);
   } else {
-    for (auto& p : pixels) p = static_cast<int>(header_int("pixel", 0, maxval));
+    for (auto& p : img.pixels) p = static_cast<int>(header_int("pixel", 0, img.maxval));
   }
+  return img;
+}
+
+/// One box obstacle per run of cells in an image row that are not free (occupied, or unknown),
+/// placed by the grid's origin and resolution; throws past kMaxObstacles (naming yaml_path).
+std::vector<core::Obstacle> occupiedRunBoxes(const GridFile& g, const PgmImage& img,
+                                             const std::string& yaml_path) {
+  const long w = img.width, h = img.height;
+  const double res = g.resolution_m;
   std::vector<core::Obstacle> out;
   for (long j = 0; j < h; ++j) {
     long run_start = -1;
     for (long i = 0; i <= w; ++i) {
       bool occupied = false;
       if (i < w) {
-        const double v = static_cast<double>(pixels[static_cast<std::size_t>(j * w + i)]) / maxval;
-        const double occ = negate ? v : 1.0 - v;
+        const double v =
+            static_cast<double>(img.pixels[static_cast<std::size_t>(j * w + i)]) / img.maxval;
+        const double occ = g.negate ? v : 1.0 - v;
         // Not free: occupied or (with free_thresh below occupied_thresh) unknown.
-        occupied = free_thresh == occ_thresh ? occ > occ_thresh : !(occ < free_thresh);
+        occupied =
+            g.free_thresh == g.occupied_thresh ? occ > g.occupied_thresh : !(occ < g.free_thresh);
       }
       if (occupied && run_start < 0) run_start = i;
       if (!occupied && run_start >= 0) {
         // Image row j is counted from the top; the origin is the lower-left pixel's corner.
-        const double y = oy + (static_cast<double>(h - 1 - j) + 0.5) * res;
-        const double x0 = ox + run_start * res, x1 = ox + i * res;
+        const double y = g.origin_y_m + (static_cast<double>(h - 1 - j) + 0.5) * res;
+        const double x0 = g.origin_x_m + run_start * res, x1 = g.origin_x_m + i * res;
         core::BoxObstacle b;
         b.center_m = {0.5 * (x0 + x1), y};
         b.half_extents_m = {0.5 * (x1 - x0), 0.5 * res};
@@ -385,6 +421,14 @@ std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path) {
     }
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<core::Obstacle> loadOccupancyGrid(const std::string& yaml_path) {
+  const GridFile grid = readGridFile(yaml_path);
+  const fs::path image_path = fs::path(yaml_path).parent_path() / grid.image;
+  return occupiedRunBoxes(grid, readPgm(image_path.string()), yaml_path);
 }
 
 namespace {
