@@ -77,19 +77,13 @@ std::string formatSeconds(double s) {
 /// Completes a.options from the flags that do not write into it, and checks it (UsageError).
 void completeRunOptions(RunArgs& a) {
   sc::EvaluationOptions& o = a.options;
-  const auto names = sc::loopPredictorNames();
-  for (const auto& p : o.predictors)
-    if (std::find(names.begin(), names.end(), p) == names.end()) {
-      std::string known;
-      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw UsageError("unknown predictor '" + p + "' (known: " + known + ")");
-    }
+  if (const auto problem = sc::loopPredictorsProblem(o.predictors); !problem.empty())
+    throw UsageError(problem);
   for (const auto& c : o.controllers)
     if (const auto problem = navigation::validateController({c, {}}); !problem.empty())
       throw UsageError("--controller: " + problem);
-  if (!o.risk_temporal.empty() && o.risk_temporal != "any" && o.risk_temporal != "shared-draw")
-    throw UsageError("--risk-temporal: unknown temporal model '" + o.risk_temporal.substr(0, 40) +
-                     "' (known: any, shared-draw)");
+  if (const auto problem = sc::riskTemporalProblem(o.risk_temporal); !problem.empty())
+    throw UsageError("--risk-temporal: " + problem);
   if (!a.deltas_text.empty()) {
     o.deltas.clear();
     for (const auto& d : a.deltas_text) {  // checked by deltaRange() when parsed

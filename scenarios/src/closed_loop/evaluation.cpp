@@ -315,6 +315,16 @@ void applyEvaluationBudget(const planner::PlannerOptions& budget, planner::Plann
   plan->refine_iterations = budget.refine_iterations;
 }
 
+std::string riskTemporalProblem(const std::string& name) {
+  if (name.empty()) return "";
+  try {
+    planner::CrowdRiskOptions().parseTemporal(name);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 std::string EvaluationOptions::validate() const {
   std::ostringstream os;
   if (scenario_files.empty()) {
@@ -338,9 +348,8 @@ std::string EvaluationOptions::validate() const {
     os << budget;
   } else if (out_dir.empty()) {
     os << "no output folder given";
-  } else if (!risk_temporal.empty() && risk_temporal != "any" && risk_temporal != "shared-draw") {
-    os << "unknown temporal risk model '" << risk_temporal.substr(0, 40)
-       << "' (known: any, shared-draw)";
+  } else if (const std::string temporal = riskTemporalProblem(risk_temporal); !temporal.empty()) {
+    os << temporal;
   } else {
     for (double d : deltas) {  // each delta of the sweep under the planner's rule
       planner::PlannerOptions p = planner;
@@ -480,13 +489,8 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
                                          const EvaluationProgress& progress) {
   const std::string problem = o.validate();
   if (!problem.empty()) throw Error("closed-loop evaluation: " + problem);
-  const auto names = loopPredictorNames();
-  for (const auto& p : o.predictors)
-    if (std::find(names.begin(), names.end(), p) == names.end()) {
-      std::string known;
-      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw Error("unknown predictor '" + p.substr(0, 40) + "' (known: " + known + ")");
-    }
+  if (const std::string unknown = loopPredictorsProblem(o.predictors); !unknown.empty())
+    throw Error(unknown);
   const std::vector<Scenario> scenarios = loadEvaluationScenarios(o);
   std::vector<std::string> ids;
   for (const auto& f : o.scenario_files) ids.push_back(scenarioFileId(f));

@@ -59,6 +59,25 @@ std::vector<std::string> loopPredictorNames() {
   return names;
 }
 
+namespace {
+
+/// loopPredictorNames() as "a, b, c".
+std::string knownLoopPredictors() {
+  std::string known;
+  for (const auto& n : loopPredictorNames()) known += (known.empty() ? "" : ", ") + n;
+  return known;
+}
+
+}  // namespace
+
+std::string loopPredictorsProblem(const std::vector<std::string>& names) {
+  const auto known = loopPredictorNames();
+  for (const auto& p : names)
+    if (std::find(known.begin(), known.end(), p) == known.end())
+      return "unknown predictor '" + p.substr(0, 40) + "' (known: " + knownLoopPredictors() + ")";
+  return "";
+}
+
 std::unique_ptr<prediction::Predictor> makeLoopPredictor(
     const std::string& name, const std::string& models_dir, const std::string& model_set,
     const prediction::PredictorOptions& options) {
@@ -66,11 +85,9 @@ std::unique_ptr<prediction::Predictor> makeLoopPredictor(
   auto& registry = prediction::PredictorRegistry::instance();
   if (name == FuturePredictor::kName && !registry.contains(name))
     return std::make_unique<FuturePredictor>();
-  if (!registry.contains(name)) {
-    std::string known;
-    for (const auto& n : loopPredictorNames()) known += (known.empty() ? "" : ", ") + n;
-    throw Error("unknown predictor '" + name.substr(0, 40) + "' (known here: " + known + ")");
-  }
+  if (!registry.contains(name))
+    throw Error("unknown predictor '" + name.substr(0, 40) +
+                "' (known here: " + knownLoopPredictors() + ")");
   return prediction::makePredictor(name, models_dir, model_set, options);
 }
 

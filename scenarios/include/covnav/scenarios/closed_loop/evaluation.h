@@ -22,6 +22,10 @@ planner::PlannerOptions evaluationPlannerDefaults();
 /// iterations, deadline_ms, cpu_time_budget, refine and refine_iterations.
 void applyEvaluationBudget(const planner::PlannerOptions& budget, planner::PlannerOptions* plan);
 
+/// Empty when `name` may be EvaluationOptions::risk_temporal (empty, or a temporal model that
+/// planner::CrowdRiskOptions::parseTemporal() knows), else what is wrong.
+std::string riskTemporalProblem(const std::string& name);
+
 /// Configuration of runEvaluation() (`covnav run`): which scenarios, predictors, risk models and
 /// deltas, how many episodes, which shard.
 struct EvaluationOptions {

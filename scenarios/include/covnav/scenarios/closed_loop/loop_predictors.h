@@ -37,6 +37,10 @@ constexpr const char* kNoPredictorName = "none";
 /// so that predictors added later appear without a change here), `oracle` and `none`.
 std::vector<std::string> loopPredictorNames();
 
+/// Empty when every name is one of loopPredictorNames(), else "unknown predictor '...' (known:
+/// ...)" for the first that is not.
+std::string loopPredictorsProblem(const std::vector<std::string>& names);
+
 /// Builds a loop predictor by name: nullptr for `none`, a FuturePredictor for `oracle`, else
 /// prediction::makePredictor(name, models_dir, model_set, options). Throws covnav::Error on an
 /// unknown name (listing loopPredictorNames()) or a missing model file.
