@@ -485,6 +485,71 @@ std::string fileSafe(std::string s) {
 
 }  // namespace
 
+namespace {
+
+/// The episodes this shard's file already holds (a resumed run), each once, their keys in
+/// `done`. A run stopped while writing leaves a last line without its newline: it is dropped from
+/// the file (that episode runs again) and said so; any other bad line is an error naming
+/// file:line.
+std::vector<EpisodeResult> resumeEpisodes(const std::string& file,
+                                          const std::vector<Scenario>& scenarios,
+                                          const std::vector<std::string>& ids,
+                                          std::set<std::string>* done) {
+  std::vector<EpisodeResult> results;
+  if (!fs::exists(file)) return results;
+  std::string text;
+  {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream os;
+    os << in.rdbuf();
+    text = os.str();
+  }
+  if (!text.empty() && text.back() != '\n') {
+    const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+    std::cerr << "covnav run: " << file << ": dropping an unfinished last line ("
+              << text.size() - keep << " bytes)\n";
+    text.resize(keep);
+    core::writeFileAtomic(file, text);
+  }
+  forEachEpisodeInFile(file, [&](EpisodeResult&& r, const std::string&) {
+    // A line from before scenario ids were recorded: the file of its name in this run.
+    if (r.scenario_id.empty())
+      for (std::size_t i = 0; i < scenarios.size(); ++i)
+        if (scenarios[i].name == r.scenario) r.scenario_id = ids[i];
+    if (done->insert(episodeKey(r)).second) results.push_back(std::move(r));
+  });
+  return results;
+}
+
+/// The key fields of task t's episode as the runner records them (episodeKey()), to tell
+/// whether a resumed run has it already.
+EpisodeResult taskProbe(const EvaluationOptions& o, const Scenario& s, const std::string& id,
+                        const EvaluationTask& t, const ClosedLoopOptions& lo) {
+  EpisodeResult probe;
+  probe.scenario = s.name;
+  probe.scenario_id = id;
+  probe.episode = t.episode;
+  probe.predictor = t.predictor;
+  probe.risk_model = recordedRiskModel(lo);  // as the runner records it
+  probe.controller = lo.controller.name;
+  probe.delta = t.delta;
+  probe.motion = pedestrianMotionName(o.motion);
+  probe.tracker = lo.tracker.describe();
+  return probe;
+}
+
+/// The HTML replay and the SVG picture of task t's episode r in replay_dir.
+void writeTaskReplay(const std::string& replay_dir, const Scenario& s, const EvaluationTask& t,
+                     const EpisodeResult& r) {
+  const std::string stem = fileSafe(s.name + "_" + t.predictor + "_" + methodText(t) + "_ep" +
+                                    std::to_string(t.episode)) +
+                           (r.collision ? "_collision" : "");
+  writeReplayHtml((fs::path(replay_dir) / (stem + ".html")).string(), s, r);
+  writeEpisodeSvg((fs::path(replay_dir) / (stem + ".svg")).string(), s, r);
+}
+
+}  // namespace
+
 std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
                                          const EvaluationProgress& progress) {
   const std::string problem = o.validate();
@@ -502,38 +567,14 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
   std::error_code ec;
   const std::string file =
       (fs::path(o.out_dir) / episodesFileName(o.shard_index, o.shard_count)).string();
-  std::vector<EpisodeResult> results;
   std::set<std::string> done;
-  if (fs::exists(file)) {
-    std::string text;
-    {
-      std::ifstream in(file, std::ios::binary);
-      std::ostringstream os;
-      os << in.rdbuf();
-      text = os.str();
-    }
-    // A run stopped while writing leaves a last line without its newline: drop it (that episode
-    // runs again) and say so; any other bad line is an error naming file:line.
-    if (!text.empty() && text.back() != '\n') {
-      const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-      std::cerr << "covnav run: " << file << ": dropping an unfinished last line ("
-                << text.size() - keep << " bytes)\n";
-      text.resize(keep);
-      core::writeFileAtomic(file, text);
-    }
-    forEachEpisodeInFile(file, [&](EpisodeResult&& r, const std::string&) {
-      // A line from before scenario ids were recorded: the file of its name in this run.
-      if (r.scenario_id.empty())
-        for (std::size_t i = 0; i < scenarios.size(); ++i)
-          if (scenarios[i].name == r.scenario) r.scenario_id = ids[i];
-      if (done.insert(episodeKey(r)).second) results.push_back(std::move(r));
-    });
-  }
+  std::vector<EpisodeResult> results = resumeEpisodes(file, scenarios, ids, &done);
   std::ofstream out(file, std::ios::app);
   if (!out) throw Error("cannot append to " + file);
   const std::string replay_dir = (fs::path(o.out_dir) / "replays").string();
   if (o.replays) fs::create_directories(replay_dir, ec);
 
+  // One runner per (scenario, predictor, method) group of consecutive tasks.
   std::unique_ptr<ClosedLoopRunner> runner;
   std::string runner_key;
   std::set<std::string> replayed_groups;
@@ -541,17 +582,7 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
   for (const EvaluationTask& t : mine) {
     const Scenario& s = scenarios[t.scenario];
     const ClosedLoopOptions lo = taskLoopOptions(o, s, t);
-    EpisodeResult probe;
-    probe.scenario = s.name;
-    probe.scenario_id = ids[t.scenario];
-    probe.episode = t.episode;
-    probe.predictor = t.predictor;
-    probe.risk_model = recordedRiskModel(lo);  // as the runner records it
-    probe.controller = lo.controller.name;
-    probe.delta = t.delta;
-    probe.motion = pedestrianMotionName(o.motion);
-    probe.tracker = lo.tracker.describe();
-    if (done.count(episodeKey(probe))) continue;
+    if (done.count(episodeKey(taskProbe(o, s, ids[t.scenario], t, lo)))) continue;
     const std::string group = s.name + "|" + t.predictor + "|" + methodText(t);
     if (group != runner_key) {
       runner.reset();
@@ -560,13 +591,8 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
     }
     EpisodeResult r = runner->run(t.episode);
     r.scenario_id = ids[t.scenario];
-    if (o.replays && (replayed_groups.insert(group).second || r.collision)) {
-      const std::string stem = fileSafe(s.name + "_" + t.predictor + "_" + methodText(t) + "_ep" +
-                                        std::to_string(t.episode)) +
-                               (r.collision ? "_collision" : "");
-      writeReplayHtml((fs::path(replay_dir) / (stem + ".html")).string(), s, r);
-      writeEpisodeSvg((fs::path(replay_dir) / (stem + ".svg")).string(), s, r);
-    }
+    if (o.replays && (replayed_groups.insert(group).second || r.collision))
+      writeTaskReplay(replay_dir, s, t, r);
     r.trace = {};
     out << episodeToJson(r) << "\n";
     out.flush();
