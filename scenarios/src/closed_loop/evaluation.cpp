@@ -604,6 +604,55 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
   return results;
 }
 
+namespace {
+
+/// report.md: what the report counts, the tables, the plots (the margin sweep when drawn).
+std::string reportMarkdown(std::size_t episodes, std::size_t folders,
+                           const std::vector<ResultRow>& rows, bool margin_plot) {
+  std::ostringstream md;
+  md << "# Closed-loop report\n\n"
+     << episodes << " episodes from " << folders
+     << " folder(s). Collision: robot and pedestrian discs overlap at any instant (continuous "
+        "time); \"standing / unseen\": of those, the robot was at most 0.05 m/s at the contact "
+        "(a replayed pedestrian walked into it) / the pedestrian was seen too late to stop for "
+        "(first observed less than a replanning period plus the braking time before the "
+        "contact). "
+        "Promised: the mean over episodes of the lower "
+        "estimate (largest per-instant probability) and of the union bound over the executed "
+        "plan segments. Intervals: Clopper-Pearson 95 %.\n"
+     << resultsMarkdown(rows) << "\n![realized vs promised](realized_vs_promised.svg)\n";
+  if (margin_plot) md << "\n![margin sweep](margin_sweep.svg)\n";
+  return md.str();
+}
+
+/// index.html: the links to every folder's replays, relative to out_dir where they can be.
+std::string replayIndexHtml(const std::vector<std::string>& folders, const std::string& out_dir) {
+  std::error_code ec;
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>covnav closed-loop "
+          "replays</title></head><body style='font-family:sans-serif'>\n<h2>Closed-loop "
+          "replays</h2>\n<p><img src='realized_vs_promised.svg'></p>\n<ul>\n";
+  std::size_t replays = 0;
+  for (const auto& dir : folders) {
+    const fs::path rd = fs::path(dir) / "replays";
+    if (!fs::is_directory(rd, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(rd))
+      if (e.path().extension() == ".html") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& p : files) {
+      const fs::path rel = fs::relative(p, out_dir, ec);
+      html << "<li><a href='" << (ec ? p.string() : rel.string()) << "'>" << p.stem().string()
+           << "</a></li>\n";
+      ++replays;
+    }
+  }
+  html << "</ul>\n<p>" << replays << " replays.</p></body></html>\n";
+  return html.str();
+}
+
+}  // namespace
+
 ReportFiles writeReport(const std::vector<std::string>& folders, const std::string& out_dir,
                         const std::string& json_path) {
   const std::vector<EpisodeResult> episodes = readEpisodeFolders(folders);
@@ -646,44 +695,11 @@ ReportFiles writeReport(const std::vector<std::string>& folders, const std::stri
     f.margin_plot = (fs::path(out_dir) / "margin_sweep.svg").string();
     core::writeFileAtomic(f.margin_plot, margin);
   }
-  std::ostringstream md;
-  md << "# Closed-loop report\n\n"
-     << episodes.size() << " episodes from " << folders.size()
-     << " folder(s). Collision: robot and pedestrian discs overlap at any instant (continuous "
-        "time); \"standing / unseen\": of those, the robot was at most 0.05 m/s at the contact "
-        "(a replayed pedestrian walked into it) / the pedestrian was seen too late to stop for "
-        "(first observed less than a replanning period plus the braking time before the "
-        "contact). "
-        "Promised: the mean over episodes of the lower "
-        "estimate (largest per-instant probability) and of the union bound over the executed "
-        "plan segments. Intervals: Clopper-Pearson 95 %.\n"
-     << resultsMarkdown(rows) << "\n![realized vs promised](realized_vs_promised.svg)\n";
-  if (!margin.empty()) md << "\n![margin sweep](margin_sweep.svg)\n";
   f.markdown = (fs::path(out_dir) / "report.md").string();
-  core::writeFileAtomic(f.markdown, md.str());
-  // Index of the replays.
-  std::ostringstream html;
-  html << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>covnav closed-loop "
-          "replays</title></head><body style='font-family:sans-serif'>\n<h2>Closed-loop "
-          "replays</h2>\n<p><img src='realized_vs_promised.svg'></p>\n<ul>\n";
-  std::size_t replays = 0;
-  for (const auto& dir : folders) {
-    const fs::path rd = fs::path(dir) / "replays";
-    if (!fs::is_directory(rd, ec)) continue;
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(rd))
-      if (e.path().extension() == ".html") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    for (const auto& p : files) {
-      const fs::path rel = fs::relative(p, out_dir, ec);
-      html << "<li><a href='" << (ec ? p.string() : rel.string()) << "'>" << p.stem().string()
-           << "</a></li>\n";
-      ++replays;
-    }
-  }
-  html << "</ul>\n<p>" << replays << " replays.</p></body></html>\n";
+  core::writeFileAtomic(f.markdown,
+                        reportMarkdown(episodes.size(), folders.size(), rows, !margin.empty()));
   f.index = (fs::path(out_dir) / "index.html").string();
-  core::writeFileAtomic(f.index, html.str());
+  core::writeFileAtomic(f.index, replayIndexHtml(folders, out_dir));
   return f;
 }
 
