@@ -315,6 +315,16 @@ void applyEvaluationBudget(const planner::PlannerOptions& budget, planner::Plann
   plan->refine_iterations = budget.refine_iterations;
 }
 
+std::string riskTemporalProblem(const std::string& name) {
+  if (name.empty()) return "";
+  try {
+    planner::CrowdRiskOptions().parseTemporal(name);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 std::string EvaluationOptions::validate() const {
   std::ostringstream os;
   if (scenario_files.empty()) {
@@ -338,9 +348,8 @@ std::string EvaluationOptions::validate() const {
     os << budget;
   } else if (out_dir.empty()) {
     os << "no output folder given";
-  } else if (!risk_temporal.empty() && risk_temporal != "any" && risk_temporal != "shared-draw") {
-    os << "unknown temporal risk model '" << risk_temporal.substr(0, 40)
-       << "' (known: any, shared-draw)";
+  } else if (const std::string temporal = riskTemporalProblem(risk_temporal); !temporal.empty()) {
+    os << temporal;
   } else {
     for (double d : deltas) {  // each delta of the sweep under the planner's rule
       planner::PlannerOptions p = planner;
@@ -476,17 +485,77 @@ std::string fileSafe(std::string s) {
 
 }  // namespace
 
+namespace {
+
+/// The episodes this shard's file already holds (a resumed run), each once, their keys in
+/// `done`. A run stopped while writing leaves a last line without its newline: it is dropped from
+/// the file (that episode runs again) and said so; any other bad line is an error naming
+/// file:line.
+std::vector<EpisodeResult> resumeEpisodes(const std::string& file,
+                                          const std::vector<Scenario>& scenarios,
+                                          const std::vector<std::string>& ids,
+                                          std::set<std::string>* done) {
+  std::vector<EpisodeResult> results;
+  if (!fs::exists(file)) return results;
+  std::string text;
+  {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream os;
+    os << in.rdbuf();
+    text = os.str();
+  }
+  if (!text.empty() && text.back() != '\n') {
+    const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+    std::cerr << "covnav run: " << file << ": dropping an unfinished last line ("
+              << text.size() - keep << " bytes)\n";
+    text.resize(keep);
+    core::writeFileAtomic(file, text);
+  }
+  forEachEpisodeInFile(file, [&](EpisodeResult&& r, const std::string&) {
+    // A line from before scenario ids were recorded: the file of its name in this run.
+    if (r.scenario_id.empty())
+      for (std::size_t i = 0; i < scenarios.size(); ++i)
+        if (scenarios[i].name == r.scenario) r.scenario_id = ids[i];
+    if (done->insert(episodeKey(r)).second) results.push_back(std::move(r));
+  });
+  return results;
+}
+
+/// The key fields of task t's episode as the runner records them (episodeKey()), to tell
+/// whether a resumed run has it already.
+EpisodeResult taskProbe(const EvaluationOptions& o, const Scenario& s, const std::string& id,
+                        const EvaluationTask& t, const ClosedLoopOptions& lo) {
+  EpisodeResult probe;
+  probe.scenario = s.name;
+  probe.scenario_id = id;
+  probe.episode = t.episode;
+  probe.predictor = t.predictor;
+  probe.risk_model = recordedRiskModel(lo);  // as the runner records it
+  probe.controller = lo.controller.name;
+  probe.delta = t.delta;
+  probe.motion = pedestrianMotionName(o.motion);
+  probe.tracker = lo.tracker.describe();
+  return probe;
+}
+
+/// The HTML replay and the SVG picture of task t's episode r in replay_dir.
+void writeTaskReplay(const std::string& replay_dir, const Scenario& s, const EvaluationTask& t,
+                     const EpisodeResult& r) {
+  const std::string stem = fileSafe(s.name + "_" + t.predictor + "_" + methodText(t) + "_ep" +
+                                    std::to_string(t.episode)) +
+                           (r.collision ? "_collision" : "");
+  writeReplayHtml((fs::path(replay_dir) / (stem + ".html")).string(), s, r);
+  writeEpisodeSvg((fs::path(replay_dir) / (stem + ".svg")).string(), s, r);
+}
+
+}  // namespace
+
 std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
                                          const EvaluationProgress& progress) {
   const std::string problem = o.validate();
   if (!problem.empty()) throw Error("closed-loop evaluation: " + problem);
-  const auto names = loopPredictorNames();
-  for (const auto& p : o.predictors)
-    if (std::find(names.begin(), names.end(), p) == names.end()) {
-      std::string known;
-      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw Error("unknown predictor '" + p.substr(0, 40) + "' (known: " + known + ")");
-    }
+  if (const std::string unknown = loopPredictorsProblem(o.predictors); !unknown.empty())
+    throw Error(unknown);
   const std::vector<Scenario> scenarios = loadEvaluationScenarios(o);
   std::vector<std::string> ids;
   for (const auto& f : o.scenario_files) ids.push_back(scenarioFileId(f));
@@ -498,38 +567,14 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
   std::error_code ec;
   const std::string file =
       (fs::path(o.out_dir) / episodesFileName(o.shard_index, o.shard_count)).string();
-  std::vector<EpisodeResult> results;
   std::set<std::string> done;
-  if (fs::exists(file)) {
-    std::string text;
-    {
-      std::ifstream in(file, std::ios::binary);
-      std::ostringstream os;
-      os << in.rdbuf();
-      text = os.str();
-    }
-    // A run stopped while writing leaves a last line without its newline: drop it (that episode
-    // runs again) and say so; any other bad line is an error naming file:line.
-    if (!text.empty() && text.back() != '\n') {
-      const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-      std::cerr << "covnav run: " << file << ": dropping an unfinished last line ("
-                << text.size() - keep << " bytes)\n";
-      text.resize(keep);
-      core::writeFileAtomic(file, text);
-    }
-    forEachEpisodeInFile(file, [&](EpisodeResult&& r, const std::string&) {
-      // A line from before scenario ids were recorded: the file of its name in this run.
-      if (r.scenario_id.empty())
-        for (std::size_t i = 0; i < scenarios.size(); ++i)
-          if (scenarios[i].name == r.scenario) r.scenario_id = ids[i];
-      if (done.insert(episodeKey(r)).second) results.push_back(std::move(r));
-    });
-  }
+  std::vector<EpisodeResult> results = resumeEpisodes(file, scenarios, ids, &done);
   std::ofstream out(file, std::ios::app);
   if (!out) throw Error("cannot append to " + file);
   const std::string replay_dir = (fs::path(o.out_dir) / "replays").string();
   if (o.replays) fs::create_directories(replay_dir, ec);
 
+  // One runner per (scenario, predictor, method) group of consecutive tasks.
   std::unique_ptr<ClosedLoopRunner> runner;
   std::string runner_key;
   std::set<std::string> replayed_groups;
@@ -537,17 +582,7 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
   for (const EvaluationTask& t : mine) {
     const Scenario& s = scenarios[t.scenario];
     const ClosedLoopOptions lo = taskLoopOptions(o, s, t);
-    EpisodeResult probe;
-    probe.scenario = s.name;
-    probe.scenario_id = ids[t.scenario];
-    probe.episode = t.episode;
-    probe.predictor = t.predictor;
-    probe.risk_model = recordedRiskModel(lo);  // as the runner records it
-    probe.controller = lo.controller.name;
-    probe.delta = t.delta;
-    probe.motion = pedestrianMotionName(o.motion);
-    probe.tracker = lo.tracker.describe();
-    if (done.count(episodeKey(probe))) continue;
+    if (done.count(episodeKey(taskProbe(o, s, ids[t.scenario], t, lo)))) continue;
     const std::string group = s.name + "|" + t.predictor + "|" + methodText(t);
     if (group != runner_key) {
       runner.reset();
@@ -556,13 +591,8 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
     }
     EpisodeResult r = runner->run(t.episode);
     r.scenario_id = ids[t.scenario];
-    if (o.replays && (replayed_groups.insert(group).second || r.collision)) {
-      const std::string stem = fileSafe(s.name + "_" + t.predictor + "_" + methodText(t) + "_ep" +
-                                        std::to_string(t.episode)) +
-                               (r.collision ? "_collision" : "");
-      writeReplayHtml((fs::path(replay_dir) / (stem + ".html")).string(), s, r);
-      writeEpisodeSvg((fs::path(replay_dir) / (stem + ".svg")).string(), s, r);
-    }
+    if (o.replays && (replayed_groups.insert(group).second || r.collision))
+      writeTaskReplay(replay_dir, s, t, r);
     r.trace = {};
     out << episodeToJson(r) << "\n";
     out.flush();
@@ -573,6 +603,55 @@ std::vector<EpisodeResult> runEvaluation(const EvaluationOptions& o,
   }
   return results;
 }
+
+namespace {
+
+/// report.md: what the report counts, the tables, the plots (the margin sweep when drawn).
+std::string reportMarkdown(std::size_t episodes, std::size_t folders,
+                           const std::vector<ResultRow>& rows, bool margin_plot) {
+  std::ostringstream md;
+  md << "# Closed-loop report\n\n"
+     << episodes << " episodes from " << folders
+     << " folder(s). Collision: robot and pedestrian discs overlap at any instant (continuous "
+        "time); \"standing / unseen\": of those, the robot was at most 0.05 m/s at the contact "
+        "(a replayed pedestrian walked into it) / the pedestrian was seen too late to stop for "
+        "(first observed less than a replanning period plus the braking time before the "
+        "contact). "
+        "Promised: the mean over episodes of the lower "
+        "estimate (largest per-instant probability) and of the union bound over the executed "
+        "plan segments. Intervals: Clopper-Pearson 95 %.\n"
+     << resultsMarkdown(rows) << "\n![realized vs promised](realized_vs_promised.svg)\n";
+  if (margin_plot) md << "\n![margin sweep](margin_sweep.svg)\n";
+  return md.str();
+}
+
+/// index.html: the links to every folder's replays, relative to out_dir where they can be.
+std::string replayIndexHtml(const std::vector<std::string>& folders, const std::string& out_dir) {
+  std::error_code ec;
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>covnav closed-loop "
+          "replays</title></head><body style='font-family:sans-serif'>\n<h2>Closed-loop "
+          "replays</h2>\n<p><img src='realized_vs_promised.svg'></p>\n<ul>\n";
+  std::size_t replays = 0;
+  for (const auto& dir : folders) {
+    const fs::path rd = fs::path(dir) / "replays";
+    if (!fs::is_directory(rd, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(rd))
+      if (e.path().extension() == ".html") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& p : files) {
+      const fs::path rel = fs::relative(p, out_dir, ec);
+      html << "<li><a href='" << (ec ? p.string() : rel.string()) << "'>" << p.stem().string()
+           << "</a></li>\n";
+      ++replays;
+    }
+  }
+  html << "</ul>\n<p>" << replays << " replays.</p></body></html>\n";
+  return html.str();
+}
+
+}  // namespace
 
 ReportFiles writeReport(const std::vector<std::string>& folders, const std::string& out_dir,
                         const std::string& json_path) {
@@ -616,44 +695,11 @@ ReportFiles writeReport(const std::vector<std::string>& folders, const std::stri
     f.margin_plot = (fs::path(out_dir) / "margin_sweep.svg").string();
     core::writeFileAtomic(f.margin_plot, margin);
   }
-  std::ostringstream md;
-  md << "# Closed-loop report\n\n"
-     << episodes.size() << " episodes from " << folders.size()
-     << " folder(s). Collision: robot and pedestrian discs overlap at any instant (continuous "
-        "time); \"standing / unseen\": of those, the robot was at most 0.05 m/s at the contact "
-        "(a replayed pedestrian walked into it) / the pedestrian was seen too late to stop for "
-        "(first observed less than a replanning period plus the braking time before the "
-        "contact). "
-        "Promised: the mean over episodes of the lower "
-        "estimate (largest per-instant probability) and of the union bound over the executed "
-        "plan segments. Intervals: Clopper-Pearson 95 %.\n"
-     << resultsMarkdown(rows) << "\n![realized vs promised](realized_vs_promised.svg)\n";
-  if (!margin.empty()) md << "\n![margin sweep](margin_sweep.svg)\n";
   f.markdown = (fs::path(out_dir) / "report.md").string();
-  core::writeFileAtomic(f.markdown, md.str());
-  // Index of the replays.
-  std::ostringstream html;
-  html << "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>covnav closed-loop "
-          "replays</title></head><body style='font-family:sans-serif'>\n<h2>Closed-loop "
-          "replays</h2>\n<p><img src='realized_vs_promised.svg'></p>\n<ul>\n";
-  std::size_t replays = 0;
-  for (const auto& dir : folders) {
-    const fs::path rd = fs::path(dir) / "replays";
-    if (!fs::is_directory(rd, ec)) continue;
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(rd))
-      if (e.path().extension() == ".html") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    for (const auto& p : files) {
-      const fs::path rel = fs::relative(p, out_dir, ec);
-      html << "<li><a href='" << (ec ? p.string() : rel.string()) << "'>" << p.stem().string()
-           << "</a></li>\n";
-      ++replays;
-    }
-  }
-  html << "</ul>\n<p>" << replays << " replays.</p></body></html>\n";
+  core::writeFileAtomic(f.markdown,
+                        reportMarkdown(episodes.size(), folders.size(), rows, !margin.empty()));
   f.index = (fs::path(out_dir) / "index.html").string();
-  core::writeFileAtomic(f.index, html.str());
+  core::writeFileAtomic(f.index, replayIndexHtml(folders, out_dir));
   return f;
 }
 
