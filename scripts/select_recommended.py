@@ -24,35 +24,28 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tails_report as tr  # noqa: E402
 
 
-def count_ok(j, p, group):
-    r = tr.find(tr.rows_of(j), p, tr.pooled_split(j))
-    if r is None or tr.risk_of(r, group) is None:
-        return 0
-    return sum(1 for b in tr.risk_bins(r, group) if b["ratio"] is not None and
-               0.8 <= b["ratio"] <= 1.25)
-
-
-def split_share(j, p):
-    covered = total = 0
-    for split in tr.SPLITS[:-1]:
-        r = tr.find(tr.rows_of(j), p, split)
-        if r is None:
-            continue
-        bins = [b for b in tr.risk_bins(r) if b["expected_hits"] >= 30]
-        covered += sum(1 for b in bins if b["ci95"]["ratio"][0] <= 1.0 <= b["ci95"]["ratio"][1])
-        total += len(bins)
-    return covered, total
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("json", nargs="+")
     ap.add_argument("--cost", nargs="*", default=[], help="NAME=MS per cycle")
     a = ap.parse_args()
-    cost = {k: float(v) for k, v in (c.split("=", 1) for c in a.cost)}
+    cost = {}
+    for c in a.cost:
+        name, _, ms = c.partition("=")
+        try:
+            cost[name] = float(ms)
+        except ValueError:
+            ap.error(f"--cost: '{c}' is not NAME=MS")
+        if not name or not cost[name] >= 0 or cost[name] == float("inf"):
+            ap.error(f"--cost: '{c}' needs a name and a finite cost >= 0 ms")
     cands = []
     for path in a.json:
-        j = json.load(gzip.open(path, "rt") if path.endswith(".gz") else open(path))
+        try:
+            j = json.load(gzip.open(path, "rt") if path.endswith(".gz") else open(path))
+        except (OSError, ValueError) as e:
+            ap.error(f"{path}: not a readable `covnav evaluate --json` file ({e})")
+        if j.get("part") != "nested":
+            ap.error(f"{path}: part '{j.get('part')}', not the nested scores (--part nested)")
         rows = tr.rows_of(j)
         names = []
         for r in rows:
@@ -63,15 +56,18 @@ def main():
             if p == base:
                 continue
             avg = tr.find(rows, p, "average")
+            if avg is None:
+                ap.error(f"{path}: no five-split average row of {p} (run with --split all)")
             nll_below = all(tr.find(rows, p, s)["nll"] < tr.find(rows, base, s)["nll"]
                             for s in tr.SPLITS[:-1] if tr.find(rows, p, s))
             eligible = abs(avg["hdr3"] - tr.IDEAL3) <= 1.0 and nll_below
-            pooled = count_ok(j, p, None) + count_ok(j, p, "steps_1_3")
-            cov, tot = split_share(j, p)
+            pooled_all = (tr.pooled_ok(j, p) or (0, 0))[0]
+            pooled_13 = (tr.pooled_ok(j, p, "steps_1_3") or (0, 0))[0]
+            pooled = pooled_all + pooled_13
+            cov, tot, _ = tr.split_cover(j, p)
             cands.append({"name": p, "eligible": eligible, "hdr3": avg["hdr3"],
                           "nll_below": nll_below, "pooled": pooled,
-                          "pooled_all": count_ok(j, p, None),
-                          "pooled_13": count_ok(j, p, "steps_1_3"), "split": (cov, tot),
+                          "pooled_all": pooled_all, "pooled_13": pooled_13, "split": (cov, tot),
                           "share": cov / tot if tot else 0.0, "nll": avg["nll"],
                           "cost": cost.get(p)})
     print("| candidate | HDR3 % | NLL below base on every split | eligible | pooled bins in "

@@ -110,18 +110,26 @@ def risk_table(j, preds, group=None):
     return "\n".join(out)
 
 
-def pooled_count(j, p, group=None):
-    """Pooled bins in [0.001, 0.1] whose ratio lies in [0.8, 1.25], as "k of n"."""
+def pooled_ok(j, p, group=None):
+    """Pooled bins in [0.001, 0.1] whose ratio lies in [0.8, 1.25] and all such bins, as
+    (k, n); None when the row or its reliability is absent."""
     r = find(rows_of(j), p, pooled_split(j))
     if r is None or risk_of(r, group) is None:
-        return "-"
+        return None
     bins = risk_bins(r, group)
     ok = [b for b in bins if b["ratio"] is not None and 0.8 <= b["ratio"] <= 1.25]
-    return f"{len(ok)} of {len(bins)}"
+    return len(ok), len(bins)
 
 
-def split_risk_check(j, p, group=None):
-    """Per split: bins with >= 30 expected hits whose interval covers 1, "k of n (per split)"."""
+def pooled_count(j, p, group=None):
+    """pooled_ok as "k of n"."""
+    k = pooled_ok(j, p, group)
+    return "-" if k is None else f"{k[0]} of {k[1]}"
+
+
+def split_cover(j, p, group=None):
+    """Per split: bins with >= 30 expected hits whose interval covers 1. Returns (covered,
+    total, one "split: k/n (misses ...)" text per split)."""
     rows = rows_of(j)
     res, covered, total = [], 0, 0
     for split in SPLITS[:-1]:
@@ -133,6 +141,12 @@ def split_risk_check(j, p, group=None):
         bad = [f"[{b['p_lo']:g},{b['p_hi']:g}) {b['ratio']:.2f}" for b in bins if b not in cov]
         res.append(f"{split}: {len(cov)}/{len(bins)}" + (f" (misses {', '.join(bad)})" if bad else ""))
         covered, total = covered + len(cov), total + len(bins)
+    return covered, total, res
+
+
+def split_risk_check(j, p, group=None):
+    """split_cover as "k of n (per split)"."""
+    covered, total, res = split_cover(j, p, group)
     return f"{covered} of {total}" + (" (" + "; ".join(res) + ")" if res else "")
 
 
