@@ -185,8 +185,16 @@ class Evaluator {
         mergePass(merged,
                   runPass(*fold.predictors[pi], name, split, fold.windows, options_, eopts_));
       }
+      const std::size_t first_row = rows_.size();
       addRows(rows_, name, split, *folds.front().predictors[pi], merged, options_, mopts_,
               &per_predictor_);
+      for (std::size_t r = first_row; r < rows_.size(); ++r) {
+        for (const auto& fold : folds) {
+          rows_[r].nested_folds.push_back({fold.held_out, fold.windows.size(),
+                                           fold.online_params[pi].prior_strength,
+                                           fold.online_params[pi].forgetting});
+        }
+      }
       pool(name, merged);
     }
   }

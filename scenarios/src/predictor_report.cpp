@@ -263,12 +263,25 @@ nlohmann::json byHorizonJson(const Row& row) {
   return by_horizon;
 }
 
+/// A nested row's folds; an online row's with the prior strength and forgetting it chose.
+nlohmann::json nestedFoldsJson(const std::vector<NestedFoldScore>& folds) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& f : folds) {
+    nlohmann::json e{{"held_out", f.held_out}, {"windows", f.windows}};
+    if (!std::isnan(f.prior_strength)) e["prior_strength"] = f.prior_strength;
+    if (!std::isnan(f.forgetting)) e["forgetting"] = f.forgetting;
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
 nlohmann::json rowJson(const Row& row) {
   nlohmann::json j = rowScoresJson(row);
   j["per_horizon"] = perHorizonJson(row.report.per_horizon);
   j["by_horizon"] = byHorizonJson(row);
   if (!row.risk_calibration.empty())
     j["risk_calibration"] = riskCalibrationJson(row.risk_calibration);
+  if (!row.nested_folds.empty()) j["nested_folds"] = nestedFoldsJson(row.nested_folds);
   return j;
 }
 

@@ -84,4 +84,32 @@ TEST(PredictorEvaluation, HorizonGroupsPartitionTheRiskCalibrationProbes) {
   }
 }
 
+TEST(PredictorEvaluation, NestedRowsWriteTheirFoldsAndTheOnlineParametersChosenInEach) {
+  // A nested row's JSON names each held-out scene with its scored windows; an online row also
+  // the prior strength and forgetting its fold chose; a row of another part has no folds.
+  covnav::scenarios::PredictorEvaluation ev;
+  ev.part = "nested";
+  covnav::scenarios::PredictorEvaluationRow online{"covnet_igsm", "hotel"};
+  online.online = true;
+  online.nested_folds = {{"eth", 120, 30.0, 0.98}, {"univ", 800, 100.0, 0.995}};
+  covnav::scenarios::PredictorEvaluationRow offline{"covnet_gsm", "hotel"};
+  offline.nested_folds = {{"eth", 120}, {"univ", 800}};
+  covnav::scenarios::PredictorEvaluationRow plain{"covnet", "average"};
+  ev.rows = {online, offline, plain};
+  const auto j = nlohmann::json::parse(covnav::scenarios::evaluationJson(ev));
+  ASSERT_EQ(j["rows"].size(), 3u);
+  const auto& f = j["rows"][0]["nested_folds"];
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0]["held_out"], "eth");
+  EXPECT_EQ(f[0]["windows"], 120);
+  EXPECT_EQ(f[0]["prior_strength"], 30.0);
+  EXPECT_EQ(f[1]["forgetting"], 0.995);
+  const auto& g = j["rows"][1]["nested_folds"];
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_EQ(g[1]["held_out"], "univ");
+  EXPECT_FALSE(g[1].contains("prior_strength"));
+  EXPECT_FALSE(g[1].contains("forgetting"));
+  EXPECT_FALSE(j["rows"][2].contains("nested_folds"));
+}
+
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,16 @@ const std::vector<HorizonGroup>& horizonGroups();
 std::size_t horizonGroupOf(int step);
 
 /// One row of the evaluation: one predictor on one split (or file, or "average") and agent set.
+/// One fold of a nested row (part "nested"): the training scene held out, how many of its
+/// selection-half windows were scored, and the online updater's prior strength and forgetting
+/// chosen inside the fold (NaN for a row without an online updater).
+struct NestedFoldScore {
+  std::string held_out;
+  std::size_t windows = 0;
+  double prior_strength = std::numeric_limits<double>::quiet_NaN();
+  double forgetting = std::numeric_limits<double>::quiet_NaN();
+};
+
 struct PredictorEvaluationRow {
   std::string predictor, split;
   bool oracle = false;
@@ -71,6 +82,8 @@ struct PredictorEvaluationRow {
   std::size_t components = 1;  ///< the most mixture components of one step
   bool online = false;
   double dt_s = 0.0;  ///< the step of the scored predictions, s
+  /// Part "nested", on a split's rows: its folds in the order scored (empty otherwise).
+  std::vector<NestedFoldScore> nested_folds{};
 };
 
 /// What evaluatePredictors() measured, and on what.
