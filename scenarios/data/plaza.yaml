@@ -1,5 +1,6 @@
 # A 14 m x 14 m plaza with a fountain in the middle; SFM-simulated pedestrians walk between random
-# points on its edges. The robot crosses the plaza. No dataset.
+# points on its edges, coming in from 3 m outside (entry: outside). The robot crosses the plaza.
+# No dataset.
 covnav_scenario: 1
 name: plaza
 map:
@@ -12,4 +13,4 @@ goal: {position: [6, 5], tolerance: 0.3}
 delta: 0.05
 predictor: {name: cv, model_set: all5}
 planner: {algorithm: sst, deadline_ms: 50, refine: true, seed: 1}
-crowd: {source: synthetic, pattern: plaza, pedestrians: 20, seed: 11, duration: 120}
+crowd: {source: synthetic, pattern: plaza, pedestrians: 20, seed: 11, duration: 120, entry: outside}

@@ -28,6 +28,7 @@ core::Scene loadCrowd(const Scenario& s, const std::string& data_root) {
     o.pedestrians = s.crowd.pedestrians;
     o.seed = s.crowd.seed;
     o.duration_s = s.crowd.duration_s;
+    o.entry = s.crowd.entry;
     return simulateCrowd(s.lo_m, s.hi_m, s.obstacles, o);
   }
   if (data_root.empty())

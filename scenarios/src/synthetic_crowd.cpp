@@ -145,6 +145,8 @@ std::string CrowdSimulationOptions::validate() const {
     os << "duration must be in (0, 3600] s, got " << duration_s;
   else if (!(dt_s > 0.0 && dt_s <= 2.0))
     os << "dt must be in (0, 2] s, got " << dt_s;
+  else if (entry != "edge" && entry != "outside")
+    os << "unknown crowd entry '" << entry.substr(0, 40) << "' (known: edge, outside)";
   return os.str();
 }
 
@@ -164,7 +166,8 @@ struct CrowdSimulation {
   std::mt19937_64 rng;
   std::uniform_real_distribution<double> u{0.0, 1.0};
   const Eigen::Vector2d c, size;
-  const double inset = 0.6;  // entries and goals this far inside the map edge
+  const double inset = 0.6;  // entries and goals this far inside the map edge (entry "edge")
+  const bool outside = o.entry == "outside";
   collision::StaticWorld world;
   const prediction::SocialForceParams params;
   const std::vector<prediction::SfmObstacle> sfm_obstacles;
@@ -186,20 +189,41 @@ struct CrowdSimulation {
         world(obstacles),
         sfm_obstacles(prediction::prepareObstacles(obstacles)) {}
 
-  /// A point inset on the given edge (0: low x, 1: high x, 2: low y, 3: high y), drawn in the
-  /// middle band of the edge when band is set.
-  Eigen::Vector2d edgePoint(int edge, bool band) {
-    const double f = band ? 0.5 + 0.4 * (u(rng) - 0.5) : u(rng);
+  /// The point at fraction f along the given edge (0: low x, 1: high x, 2: low y, 3: high y),
+  /// `in` metres inside it (negative: beyond it).
+  Eigen::Vector2d onEdge(int edge, double f, double in) const {
     switch (edge) {
       case 0:
-        return Eigen::Vector2d(lo.x() + inset, lo.y() + f * size.y());
+        return Eigen::Vector2d(lo.x() + in, lo.y() + f * size.y());
       case 1:
-        return Eigen::Vector2d(hi.x() - inset, lo.y() + f * size.y());
+        return Eigen::Vector2d(hi.x() - in, lo.y() + f * size.y());
       case 2:
-        return Eigen::Vector2d(lo.x() + f * size.x(), lo.y() + inset);
+        return Eigen::Vector2d(lo.x() + f * size.x(), lo.y() + in);
       default:
-        return Eigen::Vector2d(lo.x() + f * size.x(), hi.y() - inset);
+        return Eigen::Vector2d(lo.x() + f * size.x(), hi.y() - in);
     }
+  }
+
+  /// Whether a walker fits along the straight way from a to b (every 0.1 m).
+  bool freeWay(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.1)));
+    for (int i = 0; i <= n; ++i)
+      if (world.inCollision(a + (b - a) * (static_cast<double>(i) / n), 0.35)) return false;
+    return true;
+  }
+
+  /// A walker's end on the given edge, drawn in the middle band of the edge when band is set:
+  /// inset inside it, or (entry "outside") kOutsideEntryM beyond it with a free way to the
+  /// inset point; false when that way is blocked.
+  bool edgePoint(int edge, bool band, Eigen::Vector2d* p) {
+    const double f = band ? 0.5 + 0.4 * (u(rng) - 0.5) : u(rng);
+    const Eigen::Vector2d in = onEdge(edge, f, inset);
+    if (!outside) {
+      *p = in;
+      return !world.inCollision(in, 0.35);
+    }
+    *p = onEdge(edge, f, -kOutsideEntryM);
+    return freeWay(*p, in);
   }
 
   /// A new walker: an entry *p0 and a goal, free points on the edge and one on the opposite
@@ -215,8 +239,10 @@ struct CrowdSimulation {
         from = static_cast<int>(4 * u(rng)) % 4;
         to = (from + 1 + static_cast<int>(3 * u(rng)) % 3) % 4;
       }
-      const Eigen::Vector2d a = edgePoint(from, crossing), b = edgePoint(to, crossing);
-      if (world.inCollision(a, 0.35) || world.inCollision(b, 0.35)) continue;
+      Eigen::Vector2d a, b;
+      const bool a_ok = edgePoint(from, crossing, &a);
+      const bool b_ok = edgePoint(to, crossing, &b);
+      if (!a_ok || !b_ok) continue;
       *p0 = a;
       return Walker{id, b, 0.9 + 0.6 * u(rng)};
     }

@@ -80,6 +80,23 @@ TEST(Scenario, PlannerRiskWeightParsesAndRoundTrips) {
             std::string::npos);
 }
 
+TEST(Scenario, SyntheticCrowdEntryParsesAndRoundTrips) {
+  // entry: edge (the default, not written, so the sets made before it keep their bytes) or
+  // outside (written).
+  const Scenario d = parseScenario(kValid, "s.yaml", ".");
+  EXPECT_EQ(d.crowd.entry, "edge");
+  EXPECT_EQ(scenarioToYaml(d).find("entry"), std::string::npos);
+  const std::string crowd = "pedestrians: 5, seed: 2, duration: 20";
+  const Scenario s =
+      parseScenario(replaceOnce(kValid, crowd, crowd + ", entry: outside"), "s.yaml", ".");
+  EXPECT_EQ(s.crowd.entry, "outside");
+  EXPECT_NE(scenarioToYaml(s).find("duration: 20, entry: outside}"), std::string::npos);
+  EXPECT_EQ(parseScenario(scenarioToYaml(s), "again.yaml", ".").crowd.entry, "outside");
+  EXPECT_NE(errorOf(replaceOnce(kValid, crowd, crowd + ", entry: door"))
+                .find("'crowd.entry': unknown entry (known: edge, outside)"),
+            std::string::npos);
+}
+
 TEST(Scenario, PlannerAppearanceWeightParsesAndRoundTrips) {
   const Scenario d = parseScenario(kValid, "s.yaml", ".");
   EXPECT_EQ(d.planner.appearance.weight_s, 0.0);

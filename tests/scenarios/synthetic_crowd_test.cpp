@@ -2,6 +2,9 @@
 // sampled collisions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "covnav/scenarios/plan_once.h"  // observeAt
 #include "covnav/scenarios/synthetic_crowd.h"
 
@@ -33,6 +36,51 @@ TEST(SyntheticCrowd, SimulationKeepsItsPopulationAndIsSeeded) {
     const double v = (t.p_world[2] - t.p_world[1]).norm() / (t.t_s[2] - t.t_s[1]);
     EXPECT_LT(v, 2.5);
   }
+}
+
+TEST(SyntheticCrowd, WalkersFromOutsideComeInThroughTheOpenings) {
+  // entry "outside" in the crossing hall with doorways (scenarios/data/crossing.yaml): every
+  // walker created after t = 0 is first seen kOutsideEntryM beyond an edge, none through a wall;
+  // with entry "edge" (the default) they appear 0.6 m inside it, also next to the walls.
+  using core::SegmentObstacle;
+  const std::vector<core::Obstacle> walls = {
+      SegmentObstacle{{-8, -6}, {-3.8, -6}, 0.2}, SegmentObstacle{{3.8, -6}, {8, -6}, 0.2},
+      SegmentObstacle{{-8, 6}, {-3.8, 6}, 0.2}, SegmentObstacle{{3.8, 6}, {8, 6}, 0.2}};
+  CrowdSimulationOptions o;
+  o.pattern = "crossing";
+  o.pedestrians = 16;
+  o.duration_s = 120.0;
+  o.entry = "outside";
+  EXPECT_EQ(o.validate(), "");
+  const core::Scene s = simulateCrowd({-8, -6}, {8, 6}, walls, o);
+  const auto beyond = [](const Eigen::Vector2d& p) {
+    return std::max({-8.0 - p.x(), p.x() - 8.0, -6.0 - p.y(), p.y() - 6.0});
+  };
+  int late = 0, through_doorway = 0;
+  for (const auto& tr : s.agents) {
+    for (const auto& p : tr.p_world) {
+      // No sample inside a wall: within 0.1 m of the line y = +-6 outside the doorways.
+      if (std::abs(p.x()) > 3.8) EXPECT_GT(std::abs(std::abs(p.y()) - 6.0), 0.1) << p.transpose();
+    }
+    if (tr.t_s.front() < 1e-9) continue;  // the initial walkers, spread along their ways
+    ++late;
+    EXPECT_NEAR(beyond(tr.p_world.front()), kOutsideEntryM, 0.5) << tr.p_world.front().transpose();
+    if (std::abs(tr.p_world.front().y()) > 6.0) {
+      ++through_doorway;
+      EXPECT_LT(std::abs(tr.p_world.front().x()), 3.8);
+    }
+  }
+  EXPECT_GT(late, 20);
+  EXPECT_GT(through_doorway, 5);  // the stream across the hall comes in through the doorways
+  o.entry = "edge";
+  const core::Scene e = simulateCrowd({-8, -6}, {8, 6}, walls, o);
+  int inside = 0;
+  for (const auto& tr : e.agents)
+    if (tr.t_s.front() > 1e-9 && std::abs(beyond(tr.p_world.front()) + 0.6) < 0.3) ++inside;
+  EXPECT_GT(inside, 20);
+  o.entry = "door";
+  EXPECT_NE(o.validate().find("unknown crowd entry 'door' (known: edge, outside)"),
+            std::string::npos);
 }
 
 TEST(SyntheticCrowd, ObservationResamplesAnotherRate) {

@@ -850,12 +850,17 @@ class ScenarioReader {
   }
 
   void readSyntheticCrowd(const Ctx& cc, const YAML::Node& crowd) {
-    checkKeys(cc, crowd, {"source", "pattern", "pedestrians", "seed", "duration"});
+    checkKeys(cc, crowd, {"source", "pattern", "pedestrians", "seed", "duration", "entry"});
     s_.crowd.kind = CrowdSource::Kind::kSynthetic;
     if (crowd["pattern"].IsDefined()) {
       s_.crowd.pattern = text(at(cc, crowd["pattern"], "pattern"), crowd["pattern"]);
       if (s_.crowd.pattern != "crossing" && s_.crowd.pattern != "plaza")
         fail(at(cc, crowd["pattern"], "pattern"), "unknown pattern (known: crossing, plaza)");
+    }
+    if (crowd["entry"].IsDefined()) {
+      s_.crowd.entry = text(at(cc, crowd["entry"], "entry"), crowd["entry"]);
+      if (s_.crowd.entry != "edge" && s_.crowd.entry != "outside")
+        fail(at(cc, crowd["entry"], "entry"), "unknown entry (known: edge, outside)");
     }
     if (crowd["pedestrians"].IsDefined())
       s_.crowd.pedestrians =
@@ -991,7 +996,9 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
     if (c.step_s != recordedStepSeconds(c.file)) os << "  step_s: " << num(c.step_s) << "\n";
   } else {
     os << "crowd: {source: synthetic, pattern: " << c.pattern << ", pedestrians: " << c.pedestrians
-       << ", seed: " << c.seed << ", duration: " << num(c.duration_s) << "}\n";
+       << ", seed: " << c.seed << ", duration: " << num(c.duration_s);
+    if (c.entry != "edge") os << ", entry: " << c.entry;
+    os << "}\n";
   }
   return os.str();
 }

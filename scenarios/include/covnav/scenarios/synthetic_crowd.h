@@ -80,6 +80,9 @@ bool sampledCollision(const std::vector<double>& t_robot,
 
 namespace covnav::scenarios {
 
+/// With entry "outside": how far beyond the map edge a walker starts and ends, m.
+inline constexpr double kOutsideEntryM = 3.0;
+
 /// Configuration of simulateCrowd().
 struct CrowdSimulationOptions {
   std::string pattern = "crossing";  ///< crossing | plaza
@@ -87,6 +90,12 @@ struct CrowdSimulationOptions {
   std::uint64_t seed = 1;
   double duration_s = 60.0;
   double dt_s = 0.4;  ///< sampling step of the tracks
+  /// Where walkers come from and go to: "edge" (the sets made before session 18) they appear
+  /// and vanish 0.6 m inside the map edge; "outside" they start kOutsideEntryM beyond the edge
+  /// and walk in, and walk out as far before they are replaced, so a robot sees them coming as
+  /// people come into a hall (an entry whose way into the map crosses an obstacle is drawn
+  /// again: a wall along an edge needs a gap).
+  std::string entry = "edge";
   /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
@@ -99,6 +108,7 @@ struct CrowdSimulationOptions {
 ///   the left or right edge, |y - centre| < 20 % of the height), one along y (bottom or top edge,
 ///   |x - centre| < 20 % of the width);
 /// - plaza: from a random point on the map's edge to a random point on another edge.
+/// Entries and goals lie 0.6 m inside the edge, or kOutsideEntryM beyond it (entry "outside").
 /// Desired speeds are uniform in [0.9, 1.5] m/s. Pedestrians react to each other and to the
 /// static obstacles, not to a robot.
 core::Scene simulateCrowd(const Eigen::Vector2d& lo_m, const Eigen::Vector2d& hi_m,

@@ -53,6 +53,9 @@ struct CrowdSource {
   int pedestrians = 20;
   std::uint64_t seed = 1;
   double duration_s = 60.0;
+  /// Where walkers appear: "edge" (0.6 m inside the map edge) or "outside" (beyond it, walking
+  /// in: CrowdSimulationOptions::entry).
+  std::string entry = "edge";
 };
 
 /// A scenario, format v1 (docs/scenarios.md): the map, the robot, what to plan and against
