@@ -82,7 +82,7 @@ covnav_add_test(NAME covnav_prediction_tests
           prediction/golden_models_test.cpp prediction/deployment_test.cpp
           prediction/resampling_test.cpp prediction/calibration_methods_test.cpp
           prediction/nested_selection_test.cpp
-  LIBS covnav::prediction)
+  LIBS covnav::prediction nlohmann_json::nlohmann_json)
 target_compile_definitions(covnav_prediction_tests PRIVATE COVNAV_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   COVNAV_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

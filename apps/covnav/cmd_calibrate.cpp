@@ -62,6 +62,11 @@ void addCalibrateCommand(CLI::App& root, CommandList& commands) {
                        "ogsm: candidate forgetting factors in (0, 1]")
            ->transform(numberIn(1e-6, 1.0)),
        {"ogsm"}},
+      {cmd->add_option("--held-out", o.held_out,
+                       "ogsm: the unit each held-out walk holds out: scene (default: each "
+                       "benchmark scene, as the nested selection does) or file (each val file)")
+           ->check(CLI::IsMember({"file", "scene"})),
+       {"ogsm"}},
       {cmd->add_option("--seed", o.seed, "conf: seed of the one-window-per-pedestrian choice")
            ->transform(seedRange()),
        {"conf"}}};

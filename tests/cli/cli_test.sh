@@ -211,6 +211,8 @@ expect 2 "--probe-radius: 'nan' is not a number" -- "$covnav" evaluate --predict
   --data "$tmp/data" --risk-calibration --probe-radius nan
 expect 2 "--goals has no effect without the sfm model" -- "$covnav" train goal --split eth --goals cv
 expect 2 "--gammas has no effect without the method aci" -- "$covnav" calibrate gsm --base cv --split eth --gammas 0.01
+expect 2 "--held-out has no effect without the method ogsm" -- "$covnav" calibrate gsm --base cv --split eth --held-out scene
+expect 2 "held-out" -- "$covnav" calibrate ogsm --base cv --split eth --held-out split
 expect 2 "--refine-iterations has no effect" -- "$covnav" run "$tmp/sets/plaza.yaml" --no-refine --refine-iterations 3
 # Conflicting options are refused where parsed (issue 31, class 6).
 expect 2 "--delta has no effect without the planner \(--controller planner\)" -- "$covnav" run \

@@ -10,6 +10,7 @@
 #include <string>
 
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "common/test_data.h"
 #include "covnav/core/error.h"
@@ -84,4 +85,51 @@ TEST(NestedSelection, NeverReadsTheTestSceneAndHoldsEachTrainingSceneOut) {
   o.predictors = {"cv", "cv_conf"};
   EXPECT_THROW(nestedSelectionFolds(o), covnav::Error);
   fs::remove_all(root);
+}
+
+TEST(CalibrateOgsm, ChoosesItsPriorOnWalksThatHoldOutWholeScenes) {
+  // The deployed online scale mixture's prior strength and forgetting are chosen as the nested
+  // selection scores them: each benchmark scene of the val part held out in turn (hotel's split:
+  // eth, univ, zara1, zara2), not each file (a held-out zara01 whose prior saw zara02).
+  COVNAV_REQUIRE_SHARED_DATA(data);
+  COVNAV_REQUIRE_FILE(std::string(COVNAV_TEST_MODELS_DIR) + "/cv_gsm_hotel.json");
+  const fs::path models =
+      fs::temp_directory_path() / ("covnav_calibrate_ogsm_" + std::to_string(::getpid()));
+  fs::remove_all(models);
+  fs::create_directories(models);
+  for (const char* f : {"cv_hotel.json", "cv_gsm_hotel.json"})
+    fs::copy_file(fs::path(COVNAV_TEST_MODELS_DIR) / f, models / f);
+  CalibrateOptions o;
+  o.method = "ogsm";
+  o.base = "cv";
+  o.model_set = "hotel";
+  o.data_root = data;
+  o.models_dir = models.string();
+  o.prior_strengths = {3, 30};
+  o.forgettings = {0.98};
+  o.progress = false;
+  EXPECT_EQ(o.held_out, "scene");  // the default
+  const auto read = [&](const CalibrateOptions& opt) {
+    const auto rep = calibrate(opt);
+    std::ifstream in(rep.model_path);
+    return nlohmann::json::parse(in);
+  };
+  const auto by_scene = read(o);
+  EXPECT_EQ(by_scene["report"]["held_out_unit"], "scene");
+  std::set<std::string> scenes;
+  for (const auto& s : by_scene["report"]["held_out_scenes"]) scenes.insert(s.get<std::string>());
+  EXPECT_EQ(scenes, (std::set<std::string>{"eth", "univ", "zara1", "zara2"}));
+  const double lambda = by_scene["prior_strength"].get<double>();
+  EXPECT_TRUE(lambda == 3.0 || lambda == 30.0) << lambda;
+  EXPECT_EQ(by_scene["forgetting"].get<double>(), 0.98);
+  o.held_out = "file";
+  const auto by_file = read(o);
+  EXPECT_EQ(by_file["report"]["held_out_unit"], "file");
+  std::set<std::string> files;
+  for (const auto& s : by_file["report"]["held_out_scenes"]) files.insert(s.get<std::string>());
+  EXPECT_EQ(files.size(), 7u);  // every val file, crowds_zara03 and uni_examples among them
+  EXPECT_EQ(files.count("students001_val"), 1u);
+  o.held_out = "split";
+  EXPECT_NE(o.validate().find("held_out must be file or scene"), std::string::npos);
+  fs::remove_all(models);
 }

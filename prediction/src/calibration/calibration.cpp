@@ -66,6 +66,7 @@ std::string CalibrateOptions::validate() const {
   for (double r : forgettings) {
     if (!(r > 0.0 && r <= 1.0)) return "forgetting factors must lie in (0, 1]";
   }
+  if (held_out != "file" && held_out != "scene") return "held_out must be file or scene";
   return {};
 }
 
@@ -656,7 +657,8 @@ void MethodFit::ogsm() {
   const auto gsm_model = loadCalibrationModel(
       calibrationModelPath(o.models_dir, o.base, "gsm", o.model_set), "gsm", o.base, o.model_set);
   std::vector<std::string> scenes;
-  const std::vector<HeldOutFold> folds = heldOutFolds(o, cal, sel, H, gsm_model, &scenes);
+  const SceneKey key = o.held_out == "scene" ? SceneKey{benchmarkSceneOf} : SceneKey{};
+  const std::vector<HeldOutFold> folds = heldOutFolds(o, cal, sel, H, gsm_model, &scenes, key);
   const auto gsmOf = [&](const HeldOutFold& f) {
     return std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), f.prior);
   };
@@ -670,6 +672,7 @@ void MethodFit::ogsm() {
   m.prior_strength = best.prior_strength;
   m.forgetting = best.forgetting;
   rep["held_out_scenes"] = scenes;
+  rep["held_out_unit"] = o.held_out;
   rep["candidates"] = tried;
   rep["held_out_gsm_nll"] = {{"nll", static_nll}, {"per_scene", static_scenes}};
   rep["held_out_ogsm_nll"] = best_nll;

@@ -54,6 +54,11 @@ struct CalibrateOptions {
   /// with the lowest online NLL over the held-out scenes of the selection half wins.
   std::vector<double> prior_strengths = {3, 10, 30, 100, 300};
   std::vector<double> forgettings = {1.0, 0.995, 0.98};
+  /// ogsm: the unit the held-out walks hold out: "scene" (default since session 18: each
+  /// benchmark scene, benchmarkSceneOf, as the nested selection does; crowds_zara03 and
+  /// uni_examples are never held out and stay in every fit) or "file" (each val file alone, the
+  /// rule of the models made before: a held-out file's prior saw the other files of its scene).
+  std::string held_out = "scene";
   std::uint64_t val_seed = kValHalfSeed;  ///< the calibration / selection split of val
   std::uint64_t seed = 1;                 ///< conf: which window of each pedestrian is kept
   bool progress = true;
