@@ -119,10 +119,11 @@ elif [[ "$group" == arrival_*_reactive || "$group" == arrival_*_sampled ]]; then
   # main names covnet_gsm, the recommended predictor until session 17.
   methods=(
     "main|--predictor covnet_gsm --predictor cv --predictor sfm_fp --predictor social_lstm --risk-budget 0.05 --risk-budget 0.01"
-    "none|--predictor none"
     # the recommended predictor since session 17 (issue 28's selection rule)
     "igsm|--predictor covnet_igsm --risk-budget 0.05 --risk-budget 0.01"
   )
+  # sampled pedestrians follow draws of the robot's predictions: none has none to draw from
+  [[ "$group" == *_reactive ]] && methods+=("none|--predictor none")
 elif [ "$group" = arrival_crossing ] || [ "$group" = arrival_replace ]; then
   # Issue 32's main rows: the drive's risk budget D per drive (docs/planner.md, "One promise per
   # drive"), the predictors of the issue, then the references.
