@@ -129,8 +129,10 @@ void completeRunOptions(RunArgs& a) {
   if (!problem.empty()) throw UsageError(problem);
 }
 
-/// Prints a finished shard (`shard` as typed): its internal errors on stderr, then its table.
-int printShard(const std::string& shard, const std::string& out_dir, const sc::ShardRunReport& r) {
+/// Prints a finished shard (`shard` as typed): its internal errors on stderr, then its table;
+/// returns how many of its episodes ended in an internal error.
+std::size_t printShard(const std::string& shard, const std::string& out_dir,
+                       const sc::ShardRunReport& r) {
   std::size_t errors = 0;
   for (const auto& e : r.episodes)
     if (e.status == sc::EpisodeStatus::kError) {
@@ -144,7 +146,7 @@ int printShard(const std::string& shard, const std::string& out_dir, const sc::S
   std::cout << "covnav run: shard " << shard << ": " << r.episodes.size() << " episodes in "
             << out_dir << " (" << formatSeconds(r.wall_s) << " wall this call)\n"
             << sc::resultsMarkdown(r.rows) << "wrote " << r.json_path << "\n";
-  return 0;
+  return errors;
 }
 
 int runRun(RunArgs& a) {
@@ -164,7 +166,9 @@ int runRun(RunArgs& a) {
   run.child_args = {"covnav", kJobCommand};
   run.json_path = a.json;
   if (!a.no_progress) run.progress_label = "covnav run " + a.shard;
-  return printShard(a.shard, o.out_dir, sc::runShard(run));
+  // An episode that ended in an internal error is no result: everything is written, and the run
+  // exits 1 so that a script does not take the shard for a finished one.
+  return printShard(a.shard, o.out_dir, sc::runShard(run)) > 0 ? 1 : 0;
 }
 
 /// A job of `covnav run --jobs`: its sub-shard's options as JSON (sc::ShardRunOptions).
@@ -172,8 +176,11 @@ int runJob(const std::string& options_json) {
   sc::ShardRunOptions run;
   run.evaluation = sc::evaluationOptionsFromJson(options_json);
   const sc::EvaluationOptions& o = run.evaluation;
-  return printShard(std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count), o.out_dir,
-                    sc::runShard(run));
+  // A job's internal errors are in its episodes: the parent reports them after the merge (a job
+  // that exits non-zero is one that failed to run).
+  printShard(std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count), o.out_dir,
+             sc::runShard(run));
+  return 0;
 }
 
 struct ReportArgs {

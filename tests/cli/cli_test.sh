@@ -166,6 +166,19 @@ printf '{"scenario": "plaza", "epis' >> "$tmp/loop/episodes_0of2.jsonl"
 expect 0 "dropping an unfinished last line" -- "$covnav" run "$tmp/sets/plaza.yaml" "${loop[@]}" \
   --shard 0/2 --out "$tmp/loop" --no-progress
 expect 0 "covnav report: 4 episodes, 2 rows" -- "$covnav" report "$tmp/loop" --out "$tmp/report2"
+# An episode that ended in an internal error (one marked so in a copy of the folder): the resumed
+# run reports it, writes its table and exits 1.
+cp -r "$tmp/loop" "$tmp/loop_err"
+python3 - "$tmp/loop_err/episodes_0of2.jsonl" <<'PY'
+import json, sys
+lines = open(sys.argv[1]).read().splitlines()
+e = json.loads(lines[-1])
+e.update(status="error", success=False, collision=False, message="injected")
+lines[-1] = json.dumps(e)
+open(sys.argv[1], "w").write("\n".join(lines) + "\n")
+PY
+expect 1 "1 episode\(s\) ended in an internal error; their rows are marked ERROR" -- "$covnav" run "$tmp/sets/plaza.yaml" \
+  "${loop[@]}" --shard 0/2 --out "$tmp/loop_err" --no-progress
 
 # covnav demo: the recommended predictor with the shipped all5 models through the synthetic
 # crossing (one short episode), its picture, replay and summary; bad scenes and missing data.
