@@ -16,6 +16,11 @@
       0.6 m (contact distance) for at least half of the last 4 s of the time limit, and within
       0.3 m (inside the goal disc: no arrival without contact); the goals come from the episode
       set files under scenarios/data/closed_loop
+  scripts/loss_diagnostics.py fresh DIR [--data PATH] [--predictor NAME] [--budget D]
+      how often a cycle has a pedestrian first recorded in the last 1.2 s (three cycles) within
+      2 m of the robot (a fresh appearance within reach): over all cycles, over the infeasible
+      ones, and over the cycles of the 2 s before each avoidable collision; the replaced
+      pedestrian is left out
   scripts/loss_diagnostics.py latency DIR
       p50 / p95 / p99 of each cycle's prediction, planning and their sum, ms, as the cycle logs
       hold them (thread CPU when the files' planner line says cpu_time_budget: true, else wall)
@@ -32,6 +37,8 @@ FILES = {'eth': 'eth/test/biwi_eth.txt', 'hotel': 'hotel/test/biwi_hotel.txt',
 
 def episodes(folder):
     for f in sorted(glob.glob(os.path.join(folder, '*.jsonl*'))):
+        if f.endswith('.jsonl') and os.path.exists(f + '.gz'):
+            continue  # the same episodes, committed gzipped beside the working file
         op = gzip.open if f.endswith('.gz') else open
         with op(f, 'rt') as h:
             for line in h:
@@ -127,6 +134,58 @@ def appearances(folder, data):
         print('random drive points', len(drives), 'median rate %.4f /s' % statistics.median(drives))
 
 
+def fresh_within_reach(data, scene, t, x, y, skip, window=1.2, reach=2.0, cache={}):
+    """Whether a pedestrian first recorded in (t - window, t] is within reach of (x, y) at t."""
+    if scene not in cache:
+        tr = tracks(data, scene)
+        cache[scene] = sorted((v[0][0], i) for i, v in tr.items())
+    firsts = cache[scene]
+    lo = bisect.bisect_right(firsts, (t - window, float('inf')))
+    hi = bisect.bisect_right(firsts, (t, float('inf')))
+    for _, i in firsts[lo:hi]:
+        if i == skip:
+            continue
+        p = position(tracks(data, scene)[i], t)
+        if p and math.hypot(p[0] - x, p[1] - y) <= reach:
+            return True
+    return False
+
+
+def fresh(folder, data, predictor=None, budget=None):
+    counts = collections.Counter()
+    for e in episodes(folder):
+        if predictor and e['predictor'] != predictor:
+            continue
+        if budget is not None and e.get('risk_budget') != budget:
+            continue
+        scene = e['scenario'].split('_')[0]
+        rob = e.get('robot')
+        if not rob:
+            sys.exit('the episodes carry no robot rows')
+        ts = [r[0] for r in rob]
+        skip = e.get('replaces_agent', -1)
+        tc = e['collision_time_s'] if (e['collision'] and not e['collision_unobserved'] and
+                                      not e['collision_robot_stopped']) else None
+        for c in e['cycle_log']:
+            j = min(len(rob) - 1, bisect.bisect_left(ts, c['t_s']))
+            _, x, y, _, _ = rob[j]
+            f = fresh_within_reach(data, scene, c['t_s'], x, y, skip)
+            counts['cycles'] += 1
+            counts['cycles fresh'] += f
+            if c['status'] == 'infeasible':
+                counts['infeasible'] += 1
+                counts['infeasible fresh'] += f
+            if tc is not None and tc - 2.0 <= c['t_s'] <= tc:
+                counts['before avoidable'] += 1
+                counts['before avoidable fresh'] += f
+        counts['avoidable collisions'] += tc is not None
+    for k in ('cycles', 'infeasible', 'before avoidable'):
+        n = counts[k]
+        print('%-18s %6d, with a fresh appearance within 2 m: %5.1f %%' %
+              (k, n, 100.0 * counts[k + ' fresh'] / n if n else float('nan')))
+    print('avoidable collisions', counts['avoidable collisions'])
+
+
 def set_episodes(scenario):
     """The episodes (goal, replaced agent) of a shipped episode set, by the scenario's name."""
     here = os.path.join(os.path.dirname(__file__), '..', 'scenarios', 'data', 'closed_loop')
@@ -192,8 +251,19 @@ if __name__ == '__main__':
         k = args.index('--data')
         data = args[k + 1]
         del args[k:k + 2]
-    if len(args) != 2 or args[0] not in ('infeasible', 'avoidable', 'appearances', 'latency', 'occupied-goal'):
+    opts = {}
+    for flag in ('--predictor', '--budget'):
+        if flag in args:
+            k = args.index(flag)
+            opts[flag] = args[k + 1]
+            del args[k:k + 2]
+    if len(args) != 2 or args[0] not in ('infeasible', 'avoidable', 'appearances', 'latency', 'occupied-goal',
+                                         'fresh'):
         sys.exit(__doc__)
+    if args[0] == 'fresh':
+        fresh(args[1], data, opts.get('--predictor'),
+              float(opts['--budget']) if '--budget' in opts else None)
+        sys.exit(0)
     if args[0] == 'infeasible':
         infeasible(args[1], data)
     elif args[0] == 'avoidable':
