@@ -137,7 +137,10 @@ elif [ "$group" = arrival_crossing ] || [ "$group" = arrival_replace ]; then
     "others|--predictor covnet --predictor covnet_mix --predictor covnet_ogsm --predictor trajectron --predictor linear --predictor sfm_goal --risk-budget 0.05"
   )
 elif [ "$group" = synthetic ]; then
+  # Since session 18 the shipped crossing and plaza sets have walkers who come in from outside;
+  # the rows made with the earlier sets are in results/closed_loop/synthetic_edge_s9.
   methods=(
+    "covnet_igsm_d0.05|--predictor covnet_igsm --delta 0.05"
     "oracle_d0.05|--predictor oracle --delta 0.05"
     "cv_d0.05|--predictor cv --delta 0.05"
     "covnet_d0.05|--predictor covnet --delta 0.05"
