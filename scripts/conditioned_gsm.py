@@ -31,14 +31,22 @@ from collections import defaultdict
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import scale_conditioning as sc  # noqa: E402
+from hindsight_gsm import SCALES, fit as fit_weights, survival  # noqa: E402
 
-SCALES = [1 / 16, 1 / 4, 1, 4, 16, 64]
 HDR3_TAIL = 1 - 0.9889
 MIN_CLASS_POINTS = 200
 
 
 def samples_of(path, data, tracks):
-    rows = [json.loads(line) for line in open(path) if line.strip()]
+    try:
+        with open(path) as f:
+            rows = [json.loads(line) for line in f if line.strip()]
+    except OSError as e:
+        sys.exit(f"conditioned_gsm: {path}: {e.strerror}")
+    except ValueError as e:
+        sys.exit(f"conditioned_gsm: {path}: not JSON Lines ({e})")
+    if not rows:
+        sys.exit(f"conditioned_gsm: {path}: no windows")
     by_key = {(r["scene"], r["agent_id"], round(r["t0_s"], 3)): r for r in rows}
     out = []
     for r in rows:
@@ -70,27 +78,13 @@ def samples_of(path, data, tracks):
     return out
 
 
-def fit(d2s, iterations=80):
-    w = [1 / len(SCALES)] * len(SCALES)
-    lik = [[math.exp(-d / (2 * s)) / s for s in SCALES] for d in d2s]
-    for _ in range(iterations):
-        r = [1e-12] * len(SCALES)
-        for l in lik:
-            z = sum(wj * lj for wj, lj in zip(w, l)) or 1e-300
-            for j in range(len(SCALES)):
-                r[j] += w[j] * l[j] / z
-        t = sum(r)
-        w = [x / t for x in r]
-    return w
+def fit(d2s):
+    return fit_weights(d2s, 80)
 
 
 def nll(w, d):
     return -math.log(max(sum(wj * math.exp(-d / (2 * s)) / s for wj, s in zip(w, SCALES)),
                          1e-300))
-
-
-def survival(w, d):
-    return sum(wj * math.exp(-d / (2 * s)) for wj, s in zip(w, SCALES))
 
 
 def class_of(s, feature, cuts):
@@ -114,7 +108,10 @@ def main():
           " | ".join(f"{f or 'none'}: NLL, HDR_3 %" for f in features) + " |")
     print("|---|---|---:|" + "---|" * len(features))
     for path in a.dumps:
-        split = os.path.basename(path).rsplit("_", 1)[1].split(".")[0]
+        name = os.path.basename(path)
+        if "_" not in name:
+            sys.exit(f"conditioned_gsm: {path}: expected a dump named <predictor>_<split>.jsonl")
+        split = name.rsplit("_", 1)[1].split(".")[0]
         smp = samples_of(path, a.data, tracks)
         scenes = sorted(set(s["scene"] for s in smp) - {"zara3", "uni_examples"})
         for x in scenes:

@@ -28,7 +28,12 @@ Usage: scripts/hindsight_gsm.py [--thirds | --online-sim GSM.json] DUMP.jsonl [.
 import argparse
 import json
 import math
+import os
 import random
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from scale_conditioning import mahalanobis_sq  # noqa: E402
 
 SCALES = [1 / 16, 1 / 4, 1, 4, 16, 64]
 HDR3 = 0.9889
@@ -36,36 +41,47 @@ HDR1 = 0.3935
 
 
 def d2_of(step, truth):
-    m, c = step["means"][0], step["covariances"][0]
-    a, b, d = c[0][0], c[0][1], c[1][1]
-    det = a * d - b * b
-    dx, dy = truth[0] - m[0], truth[1] - m[1]
-    return (d * dx * dx - 2 * b * dx * dy + a * dy * dy) / det, math.sqrt(det)
+    """The truth's squared Mahalanobis distance under the step's first Gaussian, and sqrt(det)."""
+    c = step["covariances"][0]
+    det = c[0][0] * c[1][1] - c[0][1] * c[1][0]
+    return mahalanobis_sq(step["means"][0], c, truth), math.sqrt(det)
 
 
 def windows(path):
+    """A dump's windows in time order; exits naming the file when it is unreadable or empty."""
     out = []
-    for line in open(path):
-        if line.strip():
-            r = json.loads(line)
-            out.append((r["t0_s"], r["steps"], [t["p"] for t in r["truth"]]))
+    try:
+        with open(path) as f:
+            for n, line in enumerate(f, 1):
+                if line.strip():
+                    r = json.loads(line)
+                    out.append((r["t0_s"], r["steps"], [t["p"] for t in r["truth"]]))
+    except OSError as e:
+        sys.exit(f"hindsight_gsm: {path}: {e.strerror}")
+    except (ValueError, KeyError, TypeError) as e:
+        sys.exit(f"hindsight_gsm: {path}:{n}: not a `covnav evaluate --dump` line ({e})")
+    if not out:
+        sys.exit(f"hindsight_gsm: {path}: no windows")
     out.sort(key=lambda w: w[0])
     return out
 
 
-def fit(d2s, iterations=300, prior=None):
-    """EM for the weights of the fixed scales; prior: Dirichlet pseudo-counts (MAP)."""
+def fit(d2s, iterations=300, prior=None, weights=None):
+    """EM for the weights of the fixed scales: maximum likelihood, or with prior (Dirichlet
+    pseudo-counts) the posterior mode, starting from the prior's weights; weights: one per d2
+    (forgetting), 1 each by default."""
     j_count = len(SCALES)
     a = prior or [0.0] * j_count
     lam = sum(a)
     w = [x / lam for x in a] if lam > 0 else [1 / j_count] * j_count
     lik = [[math.exp(-d / (2 * s)) / s for s in SCALES] for d in d2s]
+    v = weights or [1.0] * len(d2s)
     for _ in range(iterations):
         r = list(a)
-        for l in lik:
+        for l, vi in zip(lik, v):
             z = sum(wj * lj for wj, lj in zip(w, l)) or 1e-300
             for j in range(j_count):
-                r[j] += w[j] * l[j] / z
+                r[j] += vi * w[j] * l[j] / z
         t = sum(r) or 1.0
         w = [x / t for x in r]
     return w
@@ -156,20 +172,9 @@ def online_sim(path, model):
                 ready = [e[k] for t1, e in wins[:i]
                          if (t1 + 0.4 * (k + 1) if per_step else t1 + 0.4 * horizon) <= t0]
                 ready = ready[-300:]
-                # forgetting: the i-th newest truth weighs rho^i (as a repeated pseudo-count)
+                # forgetting: the i-th newest truth weighs rho^i
                 wts = [rho ** (len(ready) - 1 - q) for q in range(len(ready))]
-                w = a[:]
-                lik = [[math.exp(-d / (2 * s)) / s for s in SCALES] for d in ready]
-                cur = [x / sum(a) for x in a]
-                for _ in range(15):
-                    r = list(a)
-                    for l, v in zip(lik, wts):
-                        z = sum(cj * lj for cj, lj in zip(cur, l)) or 1e-300
-                        for j in range(len(SCALES)):
-                            r[j] += v * cur[j] * l[j] / z
-                    t = sum(r)
-                    cur = [x / t for x in r]
-                w = cur
+                w = fit(ready, 15, prior=a, weights=wts)
                 n += 1
                 hits += survival(w, d2[k]) >= 1 - HDR3
         return 100 * hits / n

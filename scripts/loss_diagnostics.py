@@ -255,16 +255,24 @@ if __name__ == '__main__':
     for flag in ('--predictor', '--budget'):
         if flag in args:
             k = args.index(flag)
+            if k + 1 >= len(args):
+                sys.exit(f'loss_diagnostics: {flag} needs a value')
             opts[flag] = args[k + 1]
             del args[k:k + 2]
+    if '--budget' in opts:
+        try:
+            budget = float(opts['--budget'])
+        except ValueError:
+            budget = float('nan')
+        if not 0.0 < budget < 1.0:
+            sys.exit(f"loss_diagnostics: --budget must be a number in (0, 1), got '{opts['--budget']}'")
     if len(args) != 2 or args[0] not in ('infeasible', 'avoidable', 'appearances', 'latency', 'occupied-goal',
                                          'fresh'):
         sys.exit(__doc__)
     if args[0] == 'fresh':
         fresh(args[1], data, opts.get('--predictor'),
               float(opts['--budget']) if '--budget' in opts else None)
-        sys.exit(0)
-    if args[0] == 'infeasible':
+    elif args[0] == 'infeasible':
         infeasible(args[1], data)
     elif args[0] == 'avoidable':
         avoidable(args[1])
