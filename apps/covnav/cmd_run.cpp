@@ -345,6 +345,11 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
                   "horizon over the least remaining drive, in (0, 100] (default: the scenario's, "
                   "else 100: all that is left; docs/planner.md)")
       ->check(CLI::Range(1e-9, 100.0));
+  app->add_option("--plan-risk-factor", a->options.plan_risk_factor,
+                  "with --risk-budget: each plan's executed part (one replanning period) is held "
+                  "to the cycle's allocation and its whole horizon to this multiple of it, at "
+                  "most 0.5, in [1, 100] (default: the scenario's, else 6; docs/planner.md)")
+      ->check(CLI::Range(1.0, 100.0));
   app->add_option("--controller", a->options.controllers,
                   "who drives: planner (the risk-aware planner) and/or the controllers of `covnav "
                   "controllers` (orca, mpc, dwa, ...; no risk model, no delta); default: the "

@@ -32,6 +32,8 @@ std::string NavigationLoopOptions::validate() const {
     os << "the risk budget per drive must be 0 (off) or in (0, 1), got " << risk_budget;
   else if (!(budget_pace > 0.0 && budget_pace <= 100.0))
     os << "the budget pace must be in (0, 100], got " << budget_pace;
+  else if (!(plan_risk_factor >= 1.0 && plan_risk_factor <= 100.0))
+    os << "the plan risk factor must be in [1, 100], got " << plan_risk_factor;
   else if (const std::string c = validateController(controller); !c.empty())
     os << c;
   else if (risk_budget > 0.0 && controller.name != "planner")
@@ -507,6 +509,13 @@ void NavigationLoop::planWith(const planner::RobotState& robot, const planner::P
     out->allocation = budget_->allocation(options_.planner.horizon_s, least_s);
     planner::PlannerOptions po = options_.planner;
     po.delta = budget_->plannerDelta(out->allocation);
+    if (options_.plan_risk_factor > 1.0) {
+      // The executed part within what is charged; the whole plan within a multiple of it.
+      po.executed_delta = po.delta;
+      po.executed_s = options_.period_s;
+      po.delta = std::max(
+          po.delta, std::min(RiskBudget::kMaxPlanDelta, options_.plan_risk_factor * po.delta));
+    }
     out->plan = planner_.plan(robot, goal, out->predictions, world_, po, previous, seen);
   } else {
     out->plan =

@@ -436,6 +436,8 @@ bool stateValid(const Problem& problem, const FullState& s) {
   if (!problem.committing() || t <= problem.t_commit + 1e-9) {
     if (!(s.risk <= problem.options->delta)) return false;
   }
+  // The executed part: what the loop charges against its allocation.
+  if (t <= problem.t_executed + 1e-9 && !(s.risk <= problem.options->executed_delta)) return false;
   const Eigen::Vector2d p = s.robot.position();
   if (!problem.world->inBounds(p)) return false;
   if (problem.world->world().inCollision(p, problem.options->robot.radius_m)) return false;

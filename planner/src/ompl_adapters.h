@@ -63,6 +63,10 @@ struct Problem {
   /// after the start); the chance constraint binds up to it, plus braking from the state there.
   /// +infinity otherwise (the whole horizon is constrained).
   double t_commit = std::numeric_limits<double>::infinity();
+  /// PlannerOptions::executed_delta > 0: the end of the executed part (whole propagation steps
+  /// after the start), whose states must keep their risk within executed_delta; -infinity
+  /// otherwise (no state is held to it).
+  double t_executed = -std::numeric_limits<double>::infinity();
   const BudgetClock* clock = nullptr;  ///< the deadline's clock, started with plan()
   /// The cost-to-go around the static map; null: the straight-line distance.
   const GoalDistance* goal_distance = nullptr;
@@ -89,6 +93,9 @@ struct Problem {
     if (opt.commit_s > 0.0)
       t_commit = start_s +
                  opt.propagation_step_s * std::ceil(opt.commit_s / opt.propagation_step_s - 1e-9);
+    if (opt.executed_delta > 0.0)
+      t_executed = start_s + opt.propagation_step_s *
+                                 std::ceil(opt.executed_s / opt.propagation_step_s - 1e-9);
   }
   /// Whether risk bounds past the committed segment are capped (commit mode): only the cost
   /// sees them, and a capped sum stays below the blocked marker kInvalidRisk.

@@ -493,6 +493,10 @@ std::string PlannerOptions::validate() const {
     os << "commitment must be in [0, 100] s, got " << commitment_s;
   else if (!(commit_s >= 0.0 && commit_s <= horizon_s))
     os << "the committed segment must be in [0, horizon] s, got " << commit_s;
+  else if (!(executed_delta >= 0.0 && executed_delta <= delta))
+    os << "the executed part's delta must be in [0, delta], got " << executed_delta;
+  else if (!(executed_s > 0.0 && executed_s <= horizon_s))
+    os << "the executed part must be in (0, horizon] s, got " << executed_s;
   else if (!(arc_candidates_s >= 0.0 && arc_candidates_s <= horizon_s))
     os << "the arc candidates' span must be in [0, horizon] s, got " << arc_candidates_s;
   else if (!(proximity.weight_s >= 0.0) || !std::isfinite(proximity.weight_s))

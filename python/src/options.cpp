@@ -96,6 +96,8 @@ std::vector<Field<planner::PlannerOptions>> plannerFields() {
       COVNAV_FIELD(O, double, "arc_candidates_s", arc_candidates_s),
       COVNAV_FIELD(O, bool, "geodesic_cost_to_go", geodesic_cost_to_go),
       COVNAV_FIELD(O, double, "commit_s", commit_s),
+      COVNAV_FIELD(O, double, "executed_delta", executed_delta),
+      COVNAV_FIELD(O, double, "executed_s", executed_s),
       COVNAV_FIELD(O, std::uint32_t, "seed", seed),
       COVNAV_FIELD(O, double, "robot_radius_m", robot.radius_m),
       COVNAV_FIELD(O, double, "max_speed_mps", robot.max_speed_mps),
@@ -134,6 +136,7 @@ std::vector<Field<navigation::NavigationLoopOptions>> loopFields() {
       COVNAV_FIELD(O, double, "presence_s", presence_s),
       COVNAV_FIELD(O, double, "risk_budget", risk_budget),
       COVNAV_FIELD(O, double, "budget_pace", budget_pace),
+      COVNAV_FIELD(O, double, "plan_risk_factor", plan_risk_factor),
   };
   f.push_back(parsedField<O>(
       "controller", [](O& o, const std::string& v) { o.controller.name = v; },

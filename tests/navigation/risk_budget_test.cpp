@@ -116,13 +116,18 @@ core::AgentTrack standingTrack(int id, double t1, const Eigen::Vector2d& p) {
 // The loop spends the budget: each plan is made under its cycle's allocation, what was executed
 // is charged once, and the drive's promise (the charges summed) stays within the budget while no
 // cycle exceeds its allocation.
-TEST(NavigationLoop, SpendsARiskBudgetPerDriveOverItsCycles) {
+// With a plan risk factor the whole plan is held to that multiple of the allocation (at most
+// RiskBudget::kMaxPlanDelta) and its executed part to the allocation itself, so no cycle within
+// its plan's delta charges more than its allocation.
+void driveWithABudget(double plan_risk_factor, const std::vector<Eigen::Vector2d>& others = {}) {
+  SCOPED_TRACE(plan_risk_factor);
   const planner::PlanningWorld world({0.0, 0.0}, {12.0, 6.0}, {});
   const StandingPredictor predictor;
   NavigationLoopOptions o;
   o.planner.iterations = 200;
   o.planner.refine = false;
   o.risk_budget = 0.05;
+  o.plan_risk_factor = plan_risk_factor;
   NavigationLoop loop(world, &predictor, o);
   ASSERT_NE(loop.budget(), nullptr);
   planner::RobotState robot;
@@ -133,27 +138,42 @@ TEST(NavigationLoop, SpendsARiskBudgetPerDriveOverItsCycles) {
   for (int k = 0; k < 12; ++k) {
     robot.t_s = 3.0 + 0.4 * k;
     // People standing near the line the robot drives: every plan carries some risk.
-    const std::vector<core::AgentTrack> tracks = {standingTrack(1, robot.t_s, {5.0, 3.9}),
-                                                  standingTrack(2, robot.t_s, {8.0, 2.0})};
+    std::vector<core::AgentTrack> tracks = {standingTrack(1, robot.t_s, {5.0, 3.9}),
+                                            standingTrack(2, robot.t_s, {8.0, 2.0})};
+    for (std::size_t j = 0; j < others.size(); ++j)
+      tracks.push_back(standingTrack(static_cast<int>(3 + j), robot.t_s, others[j]));
     const double left_before = loop.budget()->left();
     charged = loop.promised();
     const NavigationCycle c = loop.cycle(tracks, robot, goal);
     ASSERT_TRUE(std::isfinite(c.allocation));
     EXPECT_LE(c.allocation, left_before + 1e-15);
-    EXPECT_DOUBLE_EQ(c.plan.delta, loop.budget()->plannerDelta(c.allocation));
+    const double executed_delta = loop.budget()->plannerDelta(c.allocation);
+    EXPECT_DOUBLE_EQ(c.plan.delta,
+                     std::max(executed_delta, std::min(RiskBudget::kMaxPlanDelta,
+                                                       plan_risk_factor * executed_delta)));
     if (c.plan.safe()) {
       EXPECT_LE(c.plan.risk_joint, c.plan.delta * (1.0 + 1e-9));
+      // The executed part: the steps of the first 0.4 s (one step for a plan that ends sooner).
+      double executed = 0.0;
+      for (std::size_t s = 0; s < std::min<std::size_t>(2, c.plan.risk_per_step.size()); ++s)
+        executed += c.plan.risk_per_step[s];
+      EXPECT_LE(executed, executed_delta * (1.0 + 1e-9));
     }
+    const bool broken_before = loop.budget()->broken();
     last_allocation = c.allocation;
     // Drive the plan for one period (its state 0.4 s on) and settle what was executed.
-    const std::size_t i = std::min<std::size_t>(c.plan.trajectory.size() - 1, 4);
+    const std::size_t i = std::min<std::size_t>(c.plan.trajectory.size() - 1, 2);
     robot = c.plan.trajectory[i];
     const double spent = loop.settle(robot.t_s);
     EXPECT_GE(spent, 0.0);
+    // A plan within its delta charges at most its allocation (unless it was made at the floor,
+    // or after the drive broke its promise).
+    if (c.plan.safe() && !broken_before && c.allocation >= RiskBudget::floorShare() * o.risk_budget)
+      EXPECT_LE(spent, c.allocation * (1.0 + 1e-9));
     EXPECT_EQ(loop.settle(robot.t_s), 0.0);  // once only
     EXPECT_NEAR(loop.promised(), charged + spent, 1e-15);
   }
-  EXPECT_GT(last_allocation, 0.0);
+  if (others.empty()) EXPECT_GT(last_allocation, 0.0);  // the open scene leaves some budget
   EXPECT_GT(loop.promised(), 0.0);
   EXPECT_EQ(loop.budget()->cycles(), 12u);
   EXPECT_NEAR(loop.budget()->spent(), loop.promised(), 1e-15);
@@ -161,6 +181,20 @@ TEST(NavigationLoop, SpendsARiskBudgetPerDriveOverItsCycles) {
     EXPECT_LE(loop.promised(), 0.05 * (1.0 + 1e-9));
   }
   EXPECT_THROW(loop.settle(robot.t_s, -1.0), Error);
+}
+
+TEST(NavigationLoop, SpendsARiskBudgetPerDriveOverItsCycles) { driveWithABudget(1.0); }
+
+TEST(NavigationLoop, APlanRiskFactorLoosensTheWholePlanButNotWhatIsCharged) {
+  // Someone close to the robot's way: passing them, the executed part is what binds.
+  driveWithABudget(6.0, {{3.5, 3.5}});
+  NavigationLoopOptions o;
+  o.plan_risk_factor = 0.5;
+  EXPECT_NE(o.validate().find("plan risk factor"), std::string::npos);
+  o.plan_risk_factor = 101.0;
+  EXPECT_NE(o.validate().find("plan risk factor"), std::string::npos);
+  o.plan_risk_factor = 100.0;
+  EXPECT_EQ(o.validate(), "");
 }
 
 TEST(NavigationLoop, ARiskBudgetNeedsTheChanceModelAndABudgetBelowOne) {

@@ -691,5 +691,85 @@ TEST(PlanProperty, EveryCommittedSegmentEndsWhereAContingencyStaysWithinBudget) 
   EXPECT_GE(checked, 20);
 }
 
+// The executed part's own delta (PlannerOptions::executed_delta, what the navigation loop charges
+// against its allocation): over seeded crowds, every plan within delta keeps its first 0.4 s (two
+// 0.2 s steps) within executed_delta and its whole horizon within delta, and the same scenes
+// planned without it give plans whose executed part exceeds executed_delta (the constraint binds).
+TEST(PlanProperty, TheExecutedPartStaysWithinItsOwnDeltaAndTheWholePlanWithinDelta) {
+  int checked = 0, unconstrained_over = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    scenarios::SyntheticCrowdOptions so;
+    so.seed = seed;
+    so.pedestrians = 6 + static_cast<int>(seed % 9);
+    const auto crowd = scenarios::makeSyntheticCrowd(so);
+    const PlanningWorld world(crowd.lo_m, crowd.hi_m, {});
+    RobotState start;
+    start.x_m = crowd.start_m.x();
+    start.y_m = crowd.start_m.y();
+    start.theta_rad =
+        std::atan2(crowd.goal_m.y() - crowd.start_m.y(), crowd.goal_m.x() - crowd.start_m.x());
+    start.v_mps = 0.3 * static_cast<double>(seed % 5);
+    start.t_s = crowd.predictions.empty() ? 0.0 : crowd.predictions.front().t0_s;
+    // Someone walking at the robot from 1.8 m ahead (off its line by -0.4, 0 or 0.4 m): the
+    // plan's first 0.4 s carries risk unless it keeps clear of them from the start.
+    const Eigen::Vector2d heading(std::cos(start.theta_rad), std::sin(start.theta_rad));
+    const Eigen::Vector2d side(-heading.y(), heading.x());
+    const Eigen::Vector2d p0 =
+        crowd.start_m + 1.8 * heading + 0.4 * (static_cast<double>(seed % 3) - 1.0) * side;
+    std::vector<core::PredictedTrajectory> predictions = crowd.predictions;
+    core::PredictedTrajectory oncoming;
+    oncoming.agent_id = 10000;
+    oncoming.t0_s = start.t_s;
+    oncoming.dt_s = 0.4;
+    for (int k = 1; k <= 12; ++k) {
+      const double sd = 0.15 * (1.0 + 0.2 * k);
+      oncoming.steps.emplace_back(
+          core::Gaussian2(p0 - 0.4 * k * heading, sd * sd * Eigen::Matrix2d::Identity()));
+    }
+    predictions.push_back(oncoming);
+    for (const bool constrained : {true, false}) {
+      PlannerOptions o;
+      o.iterations = 300;
+      o.refine_iterations = 5;
+      o.delta = 0.3;
+      o.executed_delta = constrained ? 1e-3 : 0.0;
+      o.executed_s = 0.4;
+      o.seed = static_cast<std::uint32_t>(seed);
+      restartRandomSeed(static_cast<std::uint32_t>(seed));
+      const PlanResult r =
+          RiskAwarePlanner().plan(start, {crowd.goal_m, 0.3}, predictions, world, o);
+      if (!r.safe() || r.risk_per_step.size() < 2) continue;
+      ASSERT_GE(r.trajectory.size(), 3u);
+      EXPECT_NEAR(r.trajectory[2].t_s - start.t_s, 0.4, 1e-9);
+      const double executed = r.risk_per_step[0] + r.risk_per_step[1];
+      double whole = 0.0;
+      for (double q : r.risk_per_step) whole += q;
+      EXPECT_LE(whole, o.delta * (1.0 + 1e-9)) << "seed " << seed;
+      if (constrained) {
+        EXPECT_LE(executed, o.executed_delta * (1.0 + 1e-9)) << "seed " << seed;
+        ++checked;
+      } else {
+        unconstrained_over += executed > 1e-3 ? 1 : 0;
+      }
+    }
+  }
+  std::cout << "[executed] " << checked << " plans checked; " << unconstrained_over
+            << " plans made without the executed part's delta exceed it\n";
+  EXPECT_GE(checked, 20);
+  EXPECT_GE(unconstrained_over, 3);
+}
+
+TEST(PlanProperty, TheExecutedPartsDeltaIsValidated) {
+  PlannerOptions o;
+  o.executed_delta = 0.06;  // above delta 0.05
+  EXPECT_NE(o.validate().find("executed"), std::string::npos);
+  o.executed_delta = 0.01;
+  EXPECT_EQ(o.validate(), "");
+  o.executed_s = 0.0;
+  EXPECT_NE(o.validate().find("executed"), std::string::npos);
+  o.executed_s = 3.0;  // past the 2.4 s horizon
+  EXPECT_NE(o.validate().find("executed"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace covnav::planner

@@ -88,6 +88,15 @@ struct PlannerOptions {
   /// the rest of the plan's risk enters only the cost (risk_weight). 0 (default): the whole
   /// horizon within delta.
   double commit_s = 0.0;
+  /// The promise of what a receding-horizon loop executes (issue 32, step 3): when > 0, the
+  /// plan's first executed_s seconds (rounded up to whole propagation steps: the part executed
+  /// before the next plan) must stay within executed_delta, and the whole horizon within delta
+  /// as always; executed_delta <= delta. The navigation loop with a per-drive budget holds this
+  /// part to the cycle's allocation, which is what it charges, and the whole plan to a multiple
+  /// of it (NavigationLoopOptions::plan_risk_factor). 0 (default): off, the whole plan within
+  /// delta only.
+  double executed_delta = 0.0;
+  double executed_s = 0.4;  ///< the executed part's span, s, in (0, horizon]
   /// People who may appear (issue 32, step 5): the cost of the expected number of appearances
   /// within reach, given an AppearanceMap to plan(); off by default (weight 0).
   AppearanceOptions appearance;

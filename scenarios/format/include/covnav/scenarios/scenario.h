@@ -76,6 +76,9 @@ struct Scenario {
   /// `budget_pace`: navigation::NavigationLoopOptions::budget_pace, in (0, 100] (100 when absent:
   /// each plan may take all that is left of the budget).
   double budget_pace = navigation::RiskBudget::kDefaultPace;
+  /// `plan_risk_factor`: navigation::NavigationLoopOptions::plan_risk_factor, in [1, 100] (its
+  /// default when absent).
+  double plan_risk_factor = navigation::RiskBudget::kDefaultPlanRiskFactor;
   /// `controller: {name: N, <parameter>: value, ...}`: who drives the closed loop (the planner
   /// when absent; docs/controllers.md).
   navigation::ControllerSettings controller;
