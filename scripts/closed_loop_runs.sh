@@ -135,11 +135,11 @@ elif [ "$group" = arrival_crossing ] || [ "$group" = arrival_replace ]; then
     "igsm|--predictor covnet_igsm --risk-budget 0.05 --risk-budget 0.01"
     # the other predictors, 100 episodes (shard 0)
     "others|--predictor covnet --predictor covnet_mix --predictor covnet_ogsm --predictor trajectron --predictor linear --predictor sfm_goal --risk-budget 0.05"
-    # since session 19 the whole plan is held to 6 x the allocation, its executed part to the
-    # allocation (NavigationLoopOptions::plan_risk_factor, the default): the rows above with
-    # the binaries before it held the whole plan within the allocation
-    "igsm_f6|--predictor covnet_igsm --risk-budget 0.05 --risk-budget 0.01"
-    "main_f6|--predictor covnet_gsm --predictor cv --predictor sfm_fp --predictor social_lstm --predictor oracle --risk-budget 0.05 --risk-budget 0.01"
+    # since session 19 each plan's executed part is held to the allocation and the whole plan to
+    # 0.3 (NavigationLoopOptions::budget_plan_delta, the default): the rows above, made with the
+    # binaries before it, held the whole plan within the allocation
+    "igsm_p03|--predictor covnet_igsm --risk-budget 0.05 --risk-budget 0.01"
+    "main_p03|--predictor covnet_gsm --predictor cv --predictor sfm_fp --predictor social_lstm --predictor oracle --risk-budget 0.05 --risk-budget 0.01"
   )
 elif [ "$group" = synthetic ]; then
   # Since session 18 the shipped crossing and plaza sets have walkers who come in from outside;

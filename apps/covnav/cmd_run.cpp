@@ -345,11 +345,12 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
                   "horizon over the least remaining drive, in (0, 100] (default: the scenario's, "
                   "else 100: all that is left; docs/planner.md)")
       ->check(CLI::Range(1e-9, 100.0));
-  app->add_option("--plan-risk-factor", a->options.plan_risk_factor,
+  app->add_option("--budget-plan-delta", a->options.budget_plan_delta,
                   "with --risk-budget: each plan's executed part (one replanning period) is held "
-                  "to the cycle's allocation and its whole horizon to this multiple of it, at "
-                  "most 0.5, in [1, 100] (default: the scenario's, else 6; docs/planner.md)")
-      ->check(CLI::Range(1.0, 100.0));
+                  "to the cycle's allocation and its whole horizon to this delta (or the "
+                  "allocation, if larger); 0: the whole plan within the allocation, as before "
+                  "session 19; in [0, 1) (default: the scenario's, else 0.3; docs/planner.md)")
+      ->check(CLI::Range(0.0, 0.999999));
   app->add_option("--controller", a->options.controllers,
                   "who drives: planner (the risk-aware planner) and/or the controllers of `covnav "
                   "controllers` (orca, mpc, dwa, ...; no risk model, no delta); default: the "

@@ -32,8 +32,8 @@ std::string NavigationLoopOptions::validate() const {
     os << "the risk budget per drive must be 0 (off) or in (0, 1), got " << risk_budget;
   else if (!(budget_pace > 0.0 && budget_pace <= 100.0))
     os << "the budget pace must be in (0, 100], got " << budget_pace;
-  else if (!(plan_risk_factor >= 1.0 && plan_risk_factor <= 100.0))
-    os << "the plan risk factor must be in [1, 100], got " << plan_risk_factor;
+  else if (!(budget_plan_delta >= 0.0 && budget_plan_delta < 1.0))
+    os << "the budget's plan delta must be 0 (off) or in (0, 1), got " << budget_plan_delta;
   else if (const std::string c = validateController(controller); !c.empty())
     os << c;
   else if (risk_budget > 0.0 && controller.name != "planner")
@@ -509,12 +509,11 @@ void NavigationLoop::planWith(const planner::RobotState& robot, const planner::P
     out->allocation = budget_->allocation(options_.planner.horizon_s, least_s);
     planner::PlannerOptions po = options_.planner;
     po.delta = budget_->plannerDelta(out->allocation);
-    if (options_.plan_risk_factor > 1.0) {
-      // The executed part within what is charged; the whole plan within a multiple of it.
+    if (options_.budget_plan_delta > 0.0) {
+      // The executed part within what is charged; the whole plan within the plan delta.
       po.executed_delta = po.delta;
       po.executed_s = options_.period_s;
-      po.delta = std::max(
-          po.delta, std::min(RiskBudget::kMaxPlanDelta, options_.plan_risk_factor * po.delta));
+      po.delta = std::max(po.delta, options_.budget_plan_delta);
     }
     out->plan = planner_.plan(robot, goal, out->predictions, world_, po, previous, seen);
   } else {

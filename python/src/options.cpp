@@ -136,7 +136,7 @@ std::vector<Field<navigation::NavigationLoopOptions>> loopFields() {
       COVNAV_FIELD(O, double, "presence_s", presence_s),
       COVNAV_FIELD(O, double, "risk_budget", risk_budget),
       COVNAV_FIELD(O, double, "budget_pace", budget_pace),
-      COVNAV_FIELD(O, double, "plan_risk_factor", plan_risk_factor),
+      COVNAV_FIELD(O, double, "budget_plan_delta", budget_plan_delta),
   };
   f.push_back(parsedField<O>(
       "controller", [](O& o, const std::string& v) { o.controller.name = v; },

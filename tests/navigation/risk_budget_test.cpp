@@ -116,18 +116,18 @@ core::AgentTrack standingTrack(int id, double t1, const Eigen::Vector2d& p) {
 // The loop spends the budget: each plan is made under its cycle's allocation, what was executed
 // is charged once, and the drive's promise (the charges summed) stays within the budget while no
 // cycle exceeds its allocation.
-// With a plan risk factor the whole plan is held to that multiple of the allocation (at most
-// RiskBudget::kMaxPlanDelta) and its executed part to the allocation itself, so no cycle within
-// its plan's delta charges more than its allocation.
-void driveWithABudget(double plan_risk_factor, const std::vector<Eigen::Vector2d>& others = {}) {
-  SCOPED_TRACE(plan_risk_factor);
+// With a plan delta the whole plan is held to it (or to the allocation, if larger) and its
+// executed part to the allocation itself, so no cycle within its plan's delta charges more than
+// its allocation.
+void driveWithABudget(double budget_plan_delta, const std::vector<Eigen::Vector2d>& others = {}) {
+  SCOPED_TRACE(budget_plan_delta);
   const planner::PlanningWorld world({0.0, 0.0}, {12.0, 6.0}, {});
   const StandingPredictor predictor;
   NavigationLoopOptions o;
   o.planner.iterations = 200;
   o.planner.refine = false;
   o.risk_budget = 0.05;
-  o.plan_risk_factor = plan_risk_factor;
+  o.budget_plan_delta = budget_plan_delta;
   NavigationLoop loop(world, &predictor, o);
   ASSERT_NE(loop.budget(), nullptr);
   planner::RobotState robot;
@@ -148,9 +148,7 @@ void driveWithABudget(double plan_risk_factor, const std::vector<Eigen::Vector2d
     ASSERT_TRUE(std::isfinite(c.allocation));
     EXPECT_LE(c.allocation, left_before + 1e-15);
     const double executed_delta = loop.budget()->plannerDelta(c.allocation);
-    EXPECT_DOUBLE_EQ(c.plan.delta,
-                     std::max(executed_delta, std::min(RiskBudget::kMaxPlanDelta,
-                                                       plan_risk_factor * executed_delta)));
+    EXPECT_DOUBLE_EQ(c.plan.delta, std::max(executed_delta, budget_plan_delta));
     if (c.plan.safe()) {
       EXPECT_LE(c.plan.risk_joint, c.plan.delta * (1.0 + 1e-9));
       // The executed part: the steps of the first 0.4 s (one step for a plan that ends sooner).
@@ -183,17 +181,19 @@ void driveWithABudget(double plan_risk_factor, const std::vector<Eigen::Vector2d
   EXPECT_THROW(loop.settle(robot.t_s, -1.0), Error);
 }
 
-TEST(NavigationLoop, SpendsARiskBudgetPerDriveOverItsCycles) { driveWithABudget(1.0); }
+TEST(NavigationLoop, SpendsARiskBudgetPerDriveOverItsCycles) { driveWithABudget(0.0); }
 
-TEST(NavigationLoop, APlanRiskFactorLoosensTheWholePlanButNotWhatIsCharged) {
+TEST(NavigationLoop, APlanDeltaLoosensTheWholePlanButNotWhatIsCharged) {
   // Someone close to the robot's way: passing them, the executed part is what binds.
-  driveWithABudget(6.0, {{3.5, 3.5}});
+  driveWithABudget(0.3, {{3.5, 3.5}});
   NavigationLoopOptions o;
-  o.plan_risk_factor = 0.5;
-  EXPECT_NE(o.validate().find("plan risk factor"), std::string::npos);
-  o.plan_risk_factor = 101.0;
-  EXPECT_NE(o.validate().find("plan risk factor"), std::string::npos);
-  o.plan_risk_factor = 100.0;
+  o.budget_plan_delta = -0.1;
+  EXPECT_NE(o.validate().find("plan delta"), std::string::npos);
+  o.budget_plan_delta = 1.0;
+  EXPECT_NE(o.validate().find("plan delta"), std::string::npos);
+  o.budget_plan_delta = 0.0;
+  EXPECT_EQ(o.validate(), "");
+  o.budget_plan_delta = 0.5;
   EXPECT_EQ(o.validate(), "");
 }
 

@@ -244,15 +244,15 @@ TEST(ClosedLoop, ARiskBudgetPerDriveIsAllocatedOverTheDrive) {
   const ClosedLoopOptions po = closedLoopOptionsFor(paced);
   EXPECT_DOUBLE_EQ(po.budget_pace, 1.0);
   EXPECT_EQ(recordedRiskModel(po), recordedRiskModel(o) + " pace 1");
-  // So does the plan risk factor; a factor above 1 is named (the default, 6, too), 1 is not.
+  // So does the budget's plan delta; one above 0 is named (the default, 0.3, too), 0 is not.
   Scenario factored = paced;
   factored.budget_pace = navigation::RiskBudget::kDefaultPace;
-  factored.plan_risk_factor = 2.0;
+  factored.budget_plan_delta = 0.2;
   const ClosedLoopOptions fo = closedLoopOptionsFor(factored);
-  EXPECT_DOUBLE_EQ(fo.plan_risk_factor, 2.0);
+  EXPECT_DOUBLE_EQ(fo.budget_plan_delta, 0.2);
   const std::string fo_name = recordedRiskModel(fo);
-  EXPECT_EQ(fo_name.substr(fo_name.size() - 19), " per-drive factor 2") << fo_name;
-  factored.plan_risk_factor = 1.0;
+  EXPECT_EQ(fo_name.substr(fo_name.size() - 19), " per-drive plan 0.2") << fo_name;
+  factored.budget_plan_delta = 0.0;
   const std::string one_name = recordedRiskModel(closedLoopOptionsFor(factored));
   EXPECT_EQ(one_name.substr(one_name.size() - 10), " per-drive") << one_name;
 
@@ -1209,7 +1209,7 @@ TEST(Evaluation, OptionsSurviveTheirJsonBothWays) {
   o.deltas = {0.1, 1.0 / 3.0};
   o.risk_budgets = {0.2, 0.07};
   o.budget_pace = 2.5;
-  o.plan_risk_factor = 3.5;
+  o.budget_plan_delta = 0.125;
   o.controllers = {"planner", "orca"};
   o.risk_temporal = "any";
   o.episodes = 7;
@@ -1256,7 +1256,7 @@ TEST(Evaluation, OptionsSurviveTheirJsonBothWays) {
   EXPECT_EQ(back.controllers, o.controllers);
   EXPECT_EQ(back.risk_temporal, o.risk_temporal);
   EXPECT_DOUBLE_EQ(back.budget_pace, o.budget_pace);
-  EXPECT_DOUBLE_EQ(back.plan_risk_factor, o.plan_risk_factor);
+  EXPECT_DOUBLE_EQ(back.budget_plan_delta, o.budget_plan_delta);
   EXPECT_EQ(back.episodes, o.episodes);
   EXPECT_EQ(back.shard_index, o.shard_index);
   EXPECT_EQ(back.shard_count, o.shard_count);

@@ -141,20 +141,20 @@ TEST(Scenario, RiskBudgetPerDriveParsesAndRoundTrips) {
             .find("budget_pace"),
         std::string::npos)
         << bad;
-  // The plan risk factor: the default is not written; another one is, and reads back.
-  EXPECT_DOUBLE_EQ(d.plan_risk_factor, navigation::RiskBudget::kDefaultPlanRiskFactor);
-  EXPECT_EQ(scenarioToYaml(d).find("plan_risk_factor"), std::string::npos);
-  const double other = navigation::RiskBudget::kDefaultPlanRiskFactor == 2.5 ? 4.0 : 2.5;
+  // The budget's plan delta: the default is not written; another one is, and reads back.
+  EXPECT_DOUBLE_EQ(d.budget_plan_delta, navigation::RiskBudget::kDefaultPlanDelta);
+  EXPECT_EQ(scenarioToYaml(d).find("budget_plan_delta"), std::string::npos);
+  const double other = navigation::RiskBudget::kDefaultPlanDelta == 0.25 ? 0.5 : 0.25;
   const Scenario f = parseScenario(
       replaceOnce(kValid, "delta: 0.05",
-                  "delta: 0.05\nrisk_budget: 0.02\nplan_risk_factor: " + std::to_string(other)),
+                  "delta: 0.05\nrisk_budget: 0.02\nbudget_plan_delta: " + std::to_string(other)),
       "s.yaml", ".");
-  EXPECT_DOUBLE_EQ(f.plan_risk_factor, other);
-  EXPECT_DOUBLE_EQ(parseScenario(scenarioToYaml(f), "again.yaml", ".").plan_risk_factor, other);
-  for (const char* bad : {"0.5", "101", "x"})
+  EXPECT_DOUBLE_EQ(f.budget_plan_delta, other);
+  EXPECT_DOUBLE_EQ(parseScenario(scenarioToYaml(f), "again.yaml", ".").budget_plan_delta, other);
+  for (const char* bad : {"-0.1", "1", "x"})
     EXPECT_NE(errorOf(replaceOnce(kValid, "delta: 0.05",
-                                  std::string("delta: 0.05\nplan_risk_factor: ") + bad))
-                  .find("plan_risk_factor"),
+                                  std::string("delta: 0.05\nbudget_plan_delta: ") + bad))
+                  .find("budget_plan_delta"),
               std::string::npos)
         << bad;
 }

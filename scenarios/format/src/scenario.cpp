@@ -470,7 +470,7 @@ class ScenarioReader {
     checkNoDuplicateKeys(root_.file, doc_);
     checkKeys(root_, doc_,
               {"covnav_scenario", "name", "map", "robot", "start", "goal", "episodes", "delta",
-               "risk_budget", "budget_pace", "plan_risk_factor", "controller", "tracker",
+               "risk_budget", "budget_pace", "budget_plan_delta", "controller", "tracker",
                "predictor", "planner", "crowd"});
     s_.path = root_.file;
     const YAML::Node v = required(root_, doc_, "covnav_scenario");
@@ -693,13 +693,13 @@ class ScenarioReader {
       if (!(s_.budget_pace > 0.0 && s_.budget_pace <= 100.0))
         fail(pc, "budget_pace (the share of the budget a plan may take) must be in (0, 100]");
     }
-    if (doc_["plan_risk_factor"].IsDefined()) {
-      const Ctx fc = at(root_, doc_["plan_risk_factor"], "plan_risk_factor");
-      s_.plan_risk_factor = number(fc, doc_["plan_risk_factor"]);
-      if (!(s_.plan_risk_factor >= 1.0 && s_.plan_risk_factor <= 100.0))
+    if (doc_["budget_plan_delta"].IsDefined()) {
+      const Ctx fc = at(root_, doc_["budget_plan_delta"], "budget_plan_delta");
+      s_.budget_plan_delta = number(fc, doc_["budget_plan_delta"]);
+      if (!(s_.budget_plan_delta >= 0.0 && s_.budget_plan_delta < 1.0))
         fail(fc,
-             "plan_risk_factor (the whole plan's delta over its executed part's) must be in "
-             "[1, 100]");
+             "budget_plan_delta (the delta of a whole plan under a risk budget) must be 0 or "
+             "in (0, 1)");
     }
   }
 
@@ -959,8 +959,8 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
   if (s.risk_budget > 0.0) os << "risk_budget: " << num(s.risk_budget) << "\n";
   if (s.budget_pace != navigation::RiskBudget::kDefaultPace)
     os << "budget_pace: " << num(s.budget_pace) << "\n";
-  if (s.plan_risk_factor != navigation::RiskBudget::kDefaultPlanRiskFactor)
-    os << "plan_risk_factor: " << num(s.plan_risk_factor) << "\n";
+  if (s.budget_plan_delta != navigation::RiskBudget::kDefaultPlanDelta)
+    os << "budget_plan_delta: " << num(s.budget_plan_delta) << "\n";
   if (s.tracker.active()) {
     os << "tracker: {";
     for (const auto& [key, member] : kTrackerKeys)

@@ -160,7 +160,7 @@ std::string evaluationOptionsToJson(const EvaluationOptions& o) {
                   {"deltas", o.deltas},
                   {"risk_budgets", o.risk_budgets},
                   {"budget_pace", o.budget_pace},
-                  {"plan_risk_factor", o.plan_risk_factor},
+                  {"budget_plan_delta", o.budget_plan_delta},
                   {"controllers", o.controllers},
                   {"risk_temporal", o.risk_temporal},
                   {"episodes", o.episodes},
@@ -199,7 +199,7 @@ EvaluationOptions evaluationOptionsFromJson(const std::string& text) {
   readField(j, "controllers", &o.controllers);
   readField(j, "risk_temporal", &o.risk_temporal);
   readField(j, "budget_pace", &o.budget_pace);
-  readField(j, "plan_risk_factor", &o.plan_risk_factor);
+  readField(j, "budget_plan_delta", &o.budget_plan_delta);
   readField(j, "episodes", &o.episodes);
   readField(j, "shard_index", &o.shard_index);
   readField(j, "shard_count", &o.shard_count);
@@ -344,9 +344,9 @@ std::string EvaluationOptions::validate() const {
     os << "the oracle sees the future, not a tracker's output: run it without --tracker-*";
   } else if (!(budget_pace == 0.0 || (budget_pace > 0.0 && budget_pace <= 100.0))) {
     os << "the budget pace must be 0 (the scenario's) or in (0, 100], got " << budget_pace;
-  } else if (!(plan_risk_factor == 0.0 || (plan_risk_factor >= 1.0 && plan_risk_factor <= 100.0))) {
-    os << "the plan risk factor must be 0 (the scenario's) or in [1, 100], got "
-       << plan_risk_factor;
+  } else if (!(budget_plan_delta < 0.0 || (budget_plan_delta >= 0.0 && budget_plan_delta < 1.0))) {
+    os << "the budget's plan delta must be negative (the scenario's), 0 (off) or in (0, 1), got "
+       << budget_plan_delta;
   } else if (deltas.empty() && risk_budgets.empty()) {
     os << "no delta or risk budget given";
   } else if (const std::string budget = planner.validate(); !budget.empty()) {
@@ -461,7 +461,7 @@ ClosedLoopOptions taskLoopOptions(const EvaluationOptions& o, const Scenario& s,
   // controller has neither (the planner's fields stay as they are, unused).
   lo.risk_budget = t.per_drive ? t.delta : 0.0;
   if (o.budget_pace > 0.0) lo.budget_pace = o.budget_pace;
-  if (o.plan_risk_factor > 0.0) lo.plan_risk_factor = o.plan_risk_factor;
+  if (o.budget_plan_delta >= 0.0) lo.budget_plan_delta = o.budget_plan_delta;
   if (t.controller != "planner") return lo;
   lo.planner.risk.parseModel(t.risk_model);
   if (!o.risk_temporal.empty()) lo.planner.risk.parseTemporal(o.risk_temporal);

@@ -75,7 +75,7 @@ std::string ClosedLoopOptions::validate() const {
   loop.period_s = replan_period_s;
   loop.risk_budget = risk_budget;
   loop.budget_pace = budget_pace;
-  loop.plan_risk_factor = plan_risk_factor;
+  loop.budget_plan_delta = budget_plan_delta;
   loop.controller = controller;
   const std::string p = loop.validate();
   if (!p.empty())
@@ -105,7 +105,7 @@ ClosedLoopOptions closedLoopOptionsFor(const Scenario& s) {
   o.planner.robot = s.robot;
   o.risk_budget = s.risk_budget;
   o.budget_pace = s.budget_pace;
-  o.plan_risk_factor = s.plan_risk_factor;
+  o.budget_plan_delta = s.budget_plan_delta;
   o.controller = s.controller;
   o.tracker = s.tracker;
   return o;
@@ -119,12 +119,12 @@ std::string recordedRiskModel(const ClosedLoopOptions& o) {
     name += " " + o.planner.risk.temporalName();
   if (o.risk_budget > 0.0) {
     name += " per-drive";
-    // A plan risk factor above 1 (the default since session 19) is named: the rows made before
-    // it, and with factor 1, held the whole plan within the allocation.
-    if (o.plan_risk_factor != 1.0) {
-      std::ostringstream factor;
-      factor << " factor " << o.plan_risk_factor;
-      name += factor.str();
+    // A plan delta (the default since session 19) is named: the rows made before it, and with
+    // 0, held the whole plan within the allocation.
+    if (o.budget_plan_delta > 0.0) {
+      std::ostringstream plan;
+      plan << " plan " << o.budget_plan_delta;
+      name += plan.str();
     }
     // A pace other than the default is a row of its own (the default spends all that is left).
     if (o.budget_pace != navigation::RiskBudget::kDefaultPace) {
@@ -414,7 +414,7 @@ NavigationLoopOptions EpisodeDrive::loopOptions() {
   lo.period_s = options_.replan_period_s;
   lo.risk_budget = options_.risk_budget;
   lo.budget_pace = options_.budget_pace;
-  lo.plan_risk_factor = options_.plan_risk_factor;
+  lo.budget_plan_delta = options_.budget_plan_delta;
   lo.controller = options_.controller;
   lo.track_noise_m = options_.tracker.inflate_m;
   // A tracker holds an agent for one step of its own rate (biwi_eth: 0.667 s).

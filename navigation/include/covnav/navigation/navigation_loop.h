@@ -43,11 +43,11 @@ struct NavigationLoopOptions {
   double budget_pace = RiskBudget::kDefaultPace;
   /// With a risk budget: each plan's part executed before the next cycle (period_s) is held to
   /// the cycle's allocation, which is what the loop charges, and the whole plan's horizon to
-  /// plan_risk_factor times it (at most RiskBudget::kMaxPlanDelta): the promise per drive keeps
-  /// its proof, while the plan's far future, which the next cycles replan, is held less tightly
-  /// (issue 32, step 3; docs/planner.md). In [1, 100]; 1: the whole plan within the allocation (the
-  /// rule before session 19).
-  double plan_risk_factor = RiskBudget::kDefaultPlanRiskFactor;
+  /// max(allocation, budget_plan_delta): the promise per drive keeps its proof, while the plan's
+  /// far future, which the next cycles replan, is held less tightly (issue 32, step 3;
+  /// docs/planner.md). 0 or in (0, 1); 0: the whole plan within the allocation (the rule before
+  /// session 19).
+  double budget_plan_delta = RiskBudget::kDefaultPlanDelta;
   /// Who turns the predictions into controls: the risk-aware planner (default) or a controller
   /// people run instead (docs/controllers.md; makeController), with the same robot, limits and
   /// propagation step. A controller makes no probabilistic promise (a risk budget needs the

@@ -26,11 +26,9 @@ class RiskBudget final {
   /// The default pace: every plan may take all that is left (for a drive whose least remaining
   /// time is at most 100 horizons), since only what the robot executes of it is charged.
   static constexpr double kDefaultPace = 100.0;
-  /// The default of NavigationLoopOptions::plan_risk_factor (session 19; 1, the whole plan within
-  /// the allocation, before; docs/planner.md).
-  static constexpr double kDefaultPlanRiskFactor = 6.0;
-  /// The largest delta a plan's whole horizon is held to under a plan risk factor.
-  static constexpr double kMaxPlanDelta = 0.5;
+  /// The default of NavigationLoopOptions::budget_plan_delta (session 19; before it, 0: the whole
+  /// plan within the allocation; docs/planner.md).
+  static constexpr double kDefaultPlanDelta = 0.3;
   /// Throws covnav::Error unless budget is in (0, 1) and pace in (0, 100].
   explicit RiskBudget(double budget, double pace = kDefaultPace);
 

@@ -92,8 +92,8 @@ struct PlannerOptions {
   /// plan's first executed_s seconds (rounded up to whole propagation steps: the part executed
   /// before the next plan) must stay within executed_delta, and the whole horizon within delta
   /// as always; executed_delta <= delta. The navigation loop with a per-drive budget holds this
-  /// part to the cycle's allocation, which is what it charges, and the whole plan to a multiple
-  /// of it (NavigationLoopOptions::plan_risk_factor). 0 (default): off, the whole plan within
+  /// part to the cycle's allocation, which is what it charges, and the whole plan to a larger
+  /// delta (NavigationLoopOptions::budget_plan_delta). 0 (default): off, the whole plan within
   /// delta only.
   double executed_delta = 0.0;
   double executed_s = 0.4;  ///< the executed part's span, s, in (0, horizon]

@@ -76,9 +76,9 @@ struct Scenario {
   /// `budget_pace`: navigation::NavigationLoopOptions::budget_pace, in (0, 100] (100 when absent:
   /// each plan may take all that is left of the budget).
   double budget_pace = navigation::RiskBudget::kDefaultPace;
-  /// `plan_risk_factor`: navigation::NavigationLoopOptions::plan_risk_factor, in [1, 100] (its
+  /// `budget_plan_delta`: navigation::NavigationLoopOptions::budget_plan_delta, 0 or in (0, 1) (its
   /// default when absent).
-  double plan_risk_factor = navigation::RiskBudget::kDefaultPlanRiskFactor;
+  double budget_plan_delta = navigation::RiskBudget::kDefaultPlanDelta;
   /// `controller: {name: N, <parameter>: value, ...}`: who drives the closed loop (the planner
   /// when absent; docs/controllers.md).
   navigation::ControllerSettings controller;

@@ -44,9 +44,10 @@ struct EvaluationOptions {
   /// The budget's allocation pace (navigation::NavigationLoopOptions::budget_pace) of every
   /// per-drive task, in (0, 100]; 0 = each scenario's own (`budget_pace`, 100 when absent).
   double budget_pace = 0.0;
-  /// The plan risk factor (navigation::NavigationLoopOptions::plan_risk_factor) of every
-  /// per-drive task, in [1, 100]; 0 = each scenario's own (`plan_risk_factor`).
-  double plan_risk_factor = 0.0;
+  /// The whole plan's delta under a budget (navigation::NavigationLoopOptions::budget_plan_delta)
+  /// of every per-drive task: 0 (off) or in (0, 1); negative = each scenario's own
+  /// (`budget_plan_delta`).
+  double budget_plan_delta = -1.0;
   /// Who drives (navigation::controllerInfos()): "planner" runs the risk models, deltas and
   /// budgets above; a controller runs once per predictor and episode (no risk model, no delta),
   /// with the scenario's controller parameters when it names the same controller. Empty = each

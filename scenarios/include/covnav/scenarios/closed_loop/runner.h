@@ -53,8 +53,8 @@ struct ClosedLoopOptions {
   double risk_budget = 0.0;
   double budget_pace =
       navigation::RiskBudget::kDefaultPace;  ///< NavigationLoopOptions::budget_pace
-  double plan_risk_factor =
-      navigation::RiskBudget::kDefaultPlanRiskFactor;  ///< NavigationLoopOptions::plan_risk_factor
+  double budget_plan_delta =
+      navigation::RiskBudget::kDefaultPlanDelta;  ///< NavigationLoopOptions::budget_plan_delta
   /// Who drives: the planner (default) or a controller (navigation::makeController), with the
   /// same robot and loop. A controller's episodes make no promise.
   navigation::ControllerSettings controller;
