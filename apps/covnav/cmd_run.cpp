@@ -351,6 +351,11 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
                   "allocation, if larger); 0: the whole plan within the allocation, as before "
                   "session 19; in [0, 1) (default: the scenario's, else 0.3; docs/planner.md)")
       ->check(CLI::Range(0.0, 0.999999));
+  app->add_option("--watch", a->options.watch_s,
+                  "seconds of the recording an online-adaptive predictor (covnet_igsm, ...) "
+                  "watches before each drive, learning from the outcomes observed by its start; "
+                  "its rows are named '... watch Ss' (default 0: none; docs/closed_loop.md)")
+      ->check(CLI::Range(0.0, 600.0));
   app->add_option("--controller", a->options.controllers,
                   "who drives: planner (the risk-aware planner) and/or the controllers of `covnav "
                   "controllers` (orca, mpc, dwa, ...; no risk model, no delta); default: the "

@@ -133,6 +133,12 @@ void NavigationLoop::revealMatured(const std::vector<core::AgentTrack>& tracks, 
     const core::AgentTrack* track = nullptr;
     for (const auto& a : tracks)
       if (a.id == p.agent_id) track = &a;
+    // Still tracked, but the newest sample is older than the last step (a cycle between two of
+    // the tracker's frames): wait for the next cycle (the later predictions are later still).
+    const double t_last = p.timeOf(p.steps.size() - 1);
+    if (track != nullptr && !track->empty() && track->t_s.back() < t_last - 1e-9 &&
+        track->t_s.back() >= t_s - options_.presence_s - 1e-9)
+      break;
     std::vector<Eigen::Vector2d> truth;
     if (track != nullptr && !track->empty()) {
       for (std::size_t k = 0; k < p.steps.size(); ++k) {
@@ -152,16 +158,47 @@ void NavigationLoop::revealMatured(const std::vector<core::AgentTrack>& tracks, 
   }
 }
 
+void NavigationLoop::watch(const std::vector<core::AgentTrack>& tracks, double t_s) {
+  if (have_first_cycle_) throw Error("navigation loop: watch() comes before the first cycle");
+  if (!std::isfinite(t_s) || (watched_ > 0 && !(t_s > last_watch_s_ + 1e-9)))
+    throw Error("navigation loop: watch() times must be finite and increasing");
+  last_watch_s_ = t_s;
+  ++watched_;
+  if (online_ == nullptr) return;
+  CycleStatus st;  // what the watch drops is not the drive's fault
+  const std::vector<core::AgentTrack> valid = validTracks(tracks, t_s, &st);
+  revealMatured(valid, t_s);
+  prediction::GridOptions grid;
+  grid.dt_s = options_.prediction_dt_s;
+  grid.obs_len = options_.history_steps;
+  grid.horizon_steps = options_.horizon_steps;
+  const prediction::Observation obs =
+      prediction::resampleObservation(presentTracks(valid, t_s, &st), t_s, grid);
+  if (obs.agents.empty()) return;
+  std::vector<core::PredictedTrajectory> predictions;
+  try {
+    predictions = predictor_->predict(obs);
+  } catch (const std::exception&) {
+    return;
+  }
+  if (predictionProblem(predictions, obs).empty()) holdForReveal(predictions, obs);
+}
+
 void NavigationLoop::holdForReveal(const std::vector<core::PredictedTrajectory>& predictions,
                                    const prediction::Observation& observation) {
   for (const auto& p : predictions) {
     if (options_.reveal_complete_only) {
-      // A full history ending now: the resampled track holds history_steps samples up to t0.
+      // A full history up to the tracker's newest sample: the resampled track holds
+      // history_steps samples up to t0, or one fewer when the newest sample is older than t0 (a
+      // cycle between two of the tracker's frames: the grid's last instant is not observed yet),
+      // which is at most one grid step old.
       const core::AgentTrack* a = nullptr;
       for (const auto& o : observation.agents)
         if (o.id == p.agent_id) a = &o;
-      if (a == nullptr || static_cast<int>(a->t_s.size()) < options_.history_steps ||
-          a->t_s.back() < observation.t0_s - 1e-6)
+      if (a == nullptr || a->t_s.empty()) continue;
+      const bool stale = a->t_s.back() < observation.t0_s - 1e-6;
+      if (static_cast<int>(a->t_s.size()) < options_.history_steps - (stale ? 1 : 0) ||
+          a->t_s.back() < observation.t0_s - observation.dt_s - 1e-6)
         continue;
     }
     pending_.push_back(p);

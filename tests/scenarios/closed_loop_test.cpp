@@ -724,8 +724,11 @@ namespace {
 
 /// Three walkers on the 0.4 s grid, driven by a loop with a recording online predictor from
 /// t = 3.2 to 12 s: agent 1 walks the whole time, agent 2 is lost at t = 6 s, agent 3 appears
-/// at t = 4 s. Returns what was revealed.
-std::vector<RecordingOnlinePredictor::Reveal> revealsOfThreeWalkers(bool complete_only) {
+/// at t = 4 s. Before watch_until the loop only watches (NavigationLoop::watch), then it drives.
+/// Returns what was revealed.
+std::vector<RecordingOnlinePredictor::Reveal> revealsOfThreeWalkers(bool complete_only,
+                                                                    double watch_until = 0.0,
+                                                                    double offset_s = 0.0) {
   auto walker = [](int id, double t_begin, double t_end, double y) {
     core::AgentTrack a;
     a.id = id;
@@ -753,10 +756,15 @@ std::vector<RecordingOnlinePredictor::Reveal> revealsOfThreeWalkers(bool complet
   const planner::PlanGoal goal{Eigen::Vector2d(5.0, 0.0), 0.3};
   planner::RobotState robot;
   robot.x_m = -5.0;
-  for (double t = 3.2; t <= 12.0 + 1e-9; t += 0.4) {
+  for (int k = 0; k <= 22; ++k) {
+    const double t = 3.2 + offset_s + 0.4 * k;
+    if (t > 12.0 + 1e-9) break;
     robot.t_s = t;
     predictor.now_s = t;
-    loop.cycle(tracksUpTo(t), robot, goal);
+    if (t < watch_until - 1e-9)
+      loop.watch(tracksUpTo(t), t);
+    else
+      loop.cycle(tracksUpTo(t), robot, goal);
   }
   EXPECT_EQ(loop.revealedPredictions(), predictor.reveals.size());
   for (const auto& r : predictor.reveals) {
@@ -807,6 +815,63 @@ TEST(NavigationLoop, OnlinePredictorIsShownMaturedPredictionsWithObservedTruthOn
   }
   // Agent 3 from its first sample: t0 = 4.0 .. 7.2 s.
   EXPECT_EQ(revealsOf(all, 3), 9);
+}
+
+// Cycles between the tracker's frames (0.1 s after each): the newest sample is one grid step
+// older than the cycle, and those predictions count as from a full history too (until session
+// 19 none was revealed).
+TEST(NavigationLoop, CyclesBetweenTheTrackersFramesRevealTheirCompletePredictions) {
+  const auto between = revealsOfThreeWalkers(true, 0.0, 0.1);
+  // Agent 1's predictions whose last step the tracker has seen by the last cycle (11.9 s, its
+  // newest sample 11.6 s): t0 = 3.3 .. 6.8 s.
+  EXPECT_EQ(revealsOf(between, 1),
+            static_cast<int>(std::floor((11.6 - 4.8 - 3.3) / 0.4 + 1e-9)) + 1);
+  for (const auto& r : between) EXPECT_EQ(r.truth.size(), r.prediction.steps.size());
+  EXPECT_EQ(revealsOf(between, 2), 0);  // lost at 6 s
+}
+
+// A loop that watched the scene before its first cycle (NavigationLoop::watch) shows its online
+// predictor the same outcomes, at the same times, as one that drove all along: watching until 8 s
+// and driving on reveals what driving from 3.2 s did, and no truth before its time.
+TEST(NavigationLoop, WatchingBeforeTheDriveRevealsWhatDrivingWouldHave) {
+  const auto drove = revealsOfThreeWalkers(true);
+  const auto watched = revealsOfThreeWalkers(true, 8.0);
+  ASSERT_EQ(watched.size(), drove.size());
+  for (std::size_t i = 0; i < drove.size(); ++i) {
+    EXPECT_EQ(watched[i].prediction.agent_id, drove[i].prediction.agent_id);
+    EXPECT_DOUBLE_EQ(watched[i].prediction.t0_s, drove[i].prediction.t0_s);
+    EXPECT_DOUBLE_EQ(watched[i].shown_at_s, drove[i].shown_at_s);
+  }
+  // The watch alone, until 9.6 s, already reveals agent 1's predictions from t0 3.2 .. 4.8 s.
+  const auto early = revealsOfThreeWalkers(true, 12.0 + 0.4);
+  EXPECT_EQ(revealsOf(early, 1), static_cast<int>(std::floor((12.0 - 4.8 - 3.2) / 0.4 + 1e-9)) + 1);
+  // It comes before the drive, at increasing times.
+  const planner::PlanningWorld world(Eigen::Vector2d(-10, -10), Eigen::Vector2d(10, 10), {});
+  RecordingOnlinePredictor predictor;
+  NavigationLoop loop(world, &predictor, NavigationLoopOptions{});
+  loop.watch({}, 1.0);
+  EXPECT_THROW(loop.watch({}, 1.0), Error);
+  EXPECT_THROW(loop.watch({}, std::nan("")), Error);
+  planner::RobotState robot;
+  robot.t_s = 1.4;
+  loop.cycle({}, robot, {Eigen::Vector2d(5.0, 0.0), 0.3});
+  EXPECT_THROW(loop.watch({}, 1.8), Error);
+  EXPECT_EQ(loop.watchedSteps(), 1u);
+}
+
+// In the closed loop: a drive after a watch reveals more, and the row says it watched.
+TEST(ClosedLoop, AnOnlinePredictorWatchesTheRecordingBeforeItsDrive) {
+  const Scenario s = parseScenario(hall(2, kEpisodes), "hall.yaml", ".");
+  ClosedLoopOptions o = fastOptions(s, "cv_aci");
+  o.time_limit_factor = 1.5;
+  const EpisodeResult cold = ClosedLoopRunner(s, o).run(1);
+  o.watch_s = 20.0;
+  EXPECT_EQ(o.validate(), "");
+  const EpisodeResult warm = ClosedLoopRunner(s, o).run(1);
+  EXPECT_GT(warm.revealed_predictions, cold.revealed_predictions);
+  EXPECT_EQ(warm.risk_model, cold.risk_model + " watch 20s");
+  o.watch_s = 601.0;
+  EXPECT_NE(o.validate().find("watch"), std::string::npos);
 }
 
 TEST(ClosedLoop, OnlinePredictorLearnsWithinEachEpisodeOnly) {

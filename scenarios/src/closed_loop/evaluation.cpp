@@ -161,6 +161,7 @@ std::string evaluationOptionsToJson(const EvaluationOptions& o) {
                   {"risk_budgets", o.risk_budgets},
                   {"budget_pace", o.budget_pace},
                   {"budget_plan_delta", o.budget_plan_delta},
+                  {"watch_s", o.watch_s},
                   {"controllers", o.controllers},
                   {"risk_temporal", o.risk_temporal},
                   {"episodes", o.episodes},
@@ -200,6 +201,7 @@ EvaluationOptions evaluationOptionsFromJson(const std::string& text) {
   readField(j, "risk_temporal", &o.risk_temporal);
   readField(j, "budget_pace", &o.budget_pace);
   readField(j, "budget_plan_delta", &o.budget_plan_delta);
+  readField(j, "watch_s", &o.watch_s);
   readField(j, "episodes", &o.episodes);
   readField(j, "shard_index", &o.shard_index);
   readField(j, "shard_count", &o.shard_count);
@@ -347,6 +349,8 @@ std::string EvaluationOptions::validate() const {
   } else if (!(budget_plan_delta < 0.0 || (budget_plan_delta >= 0.0 && budget_plan_delta < 1.0))) {
     os << "the budget's plan delta must be negative (the scenario's), 0 (off) or in (0, 1), got "
        << budget_plan_delta;
+  } else if (!(watch_s >= 0.0 && watch_s <= 600.0)) {
+    os << "the watch before a drive must be in [0, 600] s, got " << watch_s;
   } else if (deltas.empty() && risk_budgets.empty()) {
     os << "no delta or risk budget given";
   } else if (const std::string budget = planner.validate(); !budget.empty()) {
@@ -462,6 +466,7 @@ ClosedLoopOptions taskLoopOptions(const EvaluationOptions& o, const Scenario& s,
   lo.risk_budget = t.per_drive ? t.delta : 0.0;
   if (o.budget_pace > 0.0) lo.budget_pace = o.budget_pace;
   if (o.budget_plan_delta >= 0.0) lo.budget_plan_delta = o.budget_plan_delta;
+  lo.watch_s = o.watch_s;
   if (t.controller != "planner") return lo;
   lo.planner.risk.parseModel(t.risk_model);
   if (!o.risk_temporal.empty()) lo.planner.risk.parseTemporal(o.risk_temporal);

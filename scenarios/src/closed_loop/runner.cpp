@@ -82,6 +82,8 @@ std::string ClosedLoopOptions::validate() const {
     os << p;
   else if (predictor.empty())
     os << "no predictor given";
+  else if (!(watch_s >= 0.0 && watch_s <= 600.0))
+    os << "the watch before a drive must be in [0, 600] s, got " << watch_s;
   else if (!(control_step_s > 0.0 && control_step_s <= replan_period_s))
     os << "the control step must be in (0, replanning period], got " << control_step_s;
   else if (!(time_limit_factor >= 1.0 && time_limit_factor <= 100.0))
@@ -132,6 +134,13 @@ std::string recordedRiskModel(const ClosedLoopOptions& o) {
       pace << " pace " << o.budget_pace;
       name += pace.str();
     }
+  }
+  // What an online predictor watched before the drive (the same label for any predictor, so that
+  // a row says how it was run; one that does not learn is unchanged by it).
+  if (o.watch_s > 0.0) {
+    std::ostringstream watch;
+    watch << " watch " << o.watch_s << "s";
+    name += watch.str();
   }
   return name;
 }
@@ -310,6 +319,7 @@ class EpisodeDrive final {
   NavigationLoopOptions loopOptions();
   void makeLoop(prediction::Predictor* predictor, const NavigationLoopOptions& lo);
   void prepareCrowd();
+  void watchBefore(const core::Scene& episode_crowd);
   bool cycleOnce();
   CycleRecord cycleRecord(const NavigationCycle& c, double t);
   void traceCycle(const NavigationCycle& c, const CycleRecord& rec, double t);
@@ -369,10 +379,10 @@ EpisodeDrive::EpisodeDrive(const Scenario& scenario, const ClosedLoopOptions& op
   rng_.seed(seed_);
   startResult();
   const NavigationLoopOptions lo = loopOptions();
-  makeLoop(predictor, lo);
-  prepareCrowd();
   // History the tracker keeps: the predictor's window plus the largest gap it interpolates over.
   keep_s_ = lo.prediction_dt_s * lo.history_steps + 2.5;
+  makeLoop(predictor, lo);
+  prepareCrowd();
   s_ = episodeStartState(scenario_, index_, e_.start_time_s);
   goal_ = {e_.goal_m, scenario_.goal_tolerance_m};
   t_end_ = e_.start_time_s + r_.time_limit_s;
@@ -438,6 +448,20 @@ void EpisodeDrive::makeLoop(prediction::Predictor* predictor, const NavigationLo
                             : std::make_unique<NavigationLoop>(world_, predictor, lo);
 }
 
+/// What the robot watched before the drive (ClosedLoopOptions::watch_s): the recording's tracks
+/// at every replanning period of the watch_s seconds before the start, from the earliest on.
+void EpisodeDrive::watchBefore(const core::Scene& episode_crowd) {
+  if (!(options_.watch_s > 0.0)) return;
+  const auto past = detail::makeCrowdMotion(PedestrianMotion::kReplay, episode_crowd,
+                                            e_.start_time_s, scenario_.obstacles);
+  const double period = options_.replan_period_s;
+  const auto steps = static_cast<int>(std::floor(options_.watch_s / period + 1e-9));
+  for (int k = steps; k >= 1; --k) {
+    const double t = e_.start_time_s - k * period;
+    loop_->watch(past->tracks(t, keep_s_), t);
+  }
+}
+
 /// The episode's crowd (without a replaced pedestrian), what the robot knew of the place before
 /// the drive, and the crowd's motion.
 void EpisodeDrive::prepareCrowd() {
@@ -465,6 +489,7 @@ void EpisodeDrive::prepareCrowd() {
     first_s = std::min(first_s, a.t_s.front());
   }
   loop_->rememberAppearances(births, e_.start_time_s - first_s);
+  watchBefore(episode_crowd);
   motion_ =
       detail::makeCrowdMotion(options_.motion, episode_crowd, e_.start_time_s, scenario_.obstacles);
   detail::CrowdMotion* motion = motion_.get();

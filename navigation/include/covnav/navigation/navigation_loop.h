@@ -74,8 +74,10 @@ struct NavigationLoopOptions {
   double track_noise_m = 0.0;
   /// An online-adaptive predictor learns from the outcomes of the predictions like those it
   /// was calibrated on: true (default) reveals only a prediction made from a full history
-  /// (history_steps samples ending at t0) whose every step was observed, as the evaluation's
-  /// windows are; false reveals every matured prediction, with the steps its agent was seen for
+  /// (history_steps samples ending at t0, or ending one grid step before it when the cycle falls
+  /// between two of the tracker's frames; until session 19 only the first, which a cycle
+  /// between frames never met) whose every step was observed, as the evaluation's windows are;
+  /// false reveals every matured prediction, with the steps its agent was seen for
   /// (session 16's loop: the updater also learned from agents just seen and agents lost early).
   bool reveal_complete_only = true;
   /// Empty when usable, else what is wrong.
@@ -235,6 +237,18 @@ class NavigationLoop final {
   void rememberAppearances(const std::vector<Eigen::Vector2d>& points_m, double watched_s);
   const planner::AppearanceMap& appearances() const { return appearances_; }
 
+  /// Before the drive, what the robot watched of the place at t_s (the tracks as cycle() takes
+  /// them): an online predictor predicts the agents present then, and each of those predictions
+  /// is revealed to it, as a cycle's are, once its whole horizon has passed (during the watch or
+  /// the drive). So a robot that watched the scene starts its drive calibrated to it, from
+  /// outcomes it observed and nothing later. No plan, no promise, no fault counted; a predictor
+  /// that fails a watch step is skipped for it. A no-op for a predictor that does not learn.
+  /// Throws covnav::Error after the first cycle() or for a time that is not finite or not later
+  /// than the last watch.
+  void watch(const std::vector<core::AgentTrack>& tracks, double t_s);
+  /// The watch steps so far.
+  std::size_t watchedSteps() const { return watched_; }
+
   bool needsFuture() const { return needs_future_; }
   /// Predictions revealed to the online predictor so far (0 without one).
   std::size_t revealedPredictions() const { return revealed_; }
@@ -262,6 +276,8 @@ class NavigationLoop final {
   prediction::OnlinePredictor* online_ = nullptr;  ///< the same object as predictor_
   std::deque<core::PredictedTrajectory> pending_;  ///< predictions awaiting their truth
   std::size_t revealed_ = 0;
+  std::size_t watched_ = 0;  ///< watch() steps
+  double last_watch_s_ = 0.0;
 
   void revealMatured(const std::vector<core::AgentTrack>& tracks, double t_s);
   /// Keeps this cycle's predictions until their horizon has passed (those reveal_complete_only

@@ -48,6 +48,9 @@ struct EvaluationOptions {
   /// of every per-drive task: 0 (off) or in (0, 1); negative = each scenario's own
   /// (`budget_plan_delta`).
   double budget_plan_delta = -1.0;
+  /// Seconds of the recording an online-adaptive predictor watches before each drive
+  /// (ClosedLoopOptions::watch_s), in [0, 600]; 0: none.
+  double watch_s = 0.0;
   /// Who drives (navigation::controllerInfos()): "planner" runs the risk models, deltas and
   /// budgets above; a controller runs once per predictor and episode (no risk model, no delta),
   /// with the scenario's controller parameters when it names the same controller. Empty = each

@@ -60,6 +60,13 @@ struct ClosedLoopOptions {
   navigation::ControllerSettings controller;
   double replan_period_s = 0.4;  ///< one cycle: observe, predict, plan
   double control_step_s = 0.1;   ///< the plan's control is applied and checked at this step
+  /// > 0: before each drive an online-adaptive predictor watches the recording's last watch_s
+  /// seconds before the drive's start, one step per replanning period (NavigationLoop::watch:
+  /// the recorded tracks, without the tracker model), and learns from the outcomes observed by
+  /// then; the rows are named "... watch <watch_s>s" (any predictor's: one that does not learn
+  /// is unchanged by it). 0 (default): it starts from its prior.
+  /// In [0, 600].
+  double watch_s = 0.0;
   /// Success: the goal reached within time_limit_factor x (straight-line distance / v_max).
   double time_limit_factor = kTimeLimitFactor;
   PedestrianMotion motion = PedestrianMotion::kReplay;
