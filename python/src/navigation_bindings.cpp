@@ -88,6 +88,19 @@ void bindNavigation(py::module_& m) {
           "that time), robot (t_s, x_m, y_m, theta_rad, v_mps), goal (x_m, y_m). Cycles come in "
           "time order. The GIL is released while it predicts and plans.")
       .def(
+          "watch",
+          [](PyLoop& self, const py::object& tracks, double t_s) {
+            const std::vector<core::AgentTrack> agents = toTracks(tracks);
+            self.locked([&](Loop& loop) { loop.watch(agents, t_s); });
+          },
+          py::arg("tracks"), py::arg("t_s"),
+          "Before the first cycle: what the robot watched of the place at t_s. An online "
+          "predictor learns from those predictions' outcomes once their horizon has passed "
+          "(NavigationLoop::watch); a no-op for another. Watches come in time order.")
+      .def_property_readonly(
+          "watched_steps",
+          [](PyLoop& self) { return self.locked([](Loop& loop) { return loop.watchedSteps(); }); })
+      .def(
           "command_at",
           [](PyLoop& self, const planner::PlanResult& plan, double t_s) {
             const navigation::VelocityCommand c = self.loop->commandAt(plan, t_s);

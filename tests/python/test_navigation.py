@@ -65,3 +65,18 @@ def test_loop_without_predictor_plans_on_the_map():
     loop = covnav.NavigationLoop(world, None, iterations=100)
     c = loop.cycle(np.zeros((0, 4)), [0.0, 1.0, 2.0, 0.0, 0.0], [9.0, 2.0])
     assert c.predictions == {} and c.plan.safe
+
+
+def test_an_online_predictor_learns_from_what_the_loop_watched_before_the_drive():
+    crowd = covnav.synthetic_recording(agents=8, seed=2)
+    world = covnav.PlanningWorld([[-1.0, -1.0], [16.0, 16.0]])
+    loop = covnav.NavigationLoop(world, covnav.Predictor("cv_aci"), iterations=50)
+    for k in range(1, 26):  # 0.4 .. 10.0 s, before the drive
+        t = 0.4 * k
+        loop.watch(crowd[crowd[:, 1] <= t + 1e-9], t)
+    assert loop.watched_steps == 25
+    assert loop.revealed_predictions > 0  # predictions from t0 <= 5.2 s have matured
+    robot = np.array([10.4, 1.0, 7.5, 0.0, 0.0])
+    loop.cycle(crowd[crowd[:, 1] <= robot[0] + 1e-9], robot, GOAL)
+    with pytest.raises(ValueError, match="before the first cycle"):
+        loop.watch(crowd[crowd[:, 1] <= 10.8 + 1e-9], 10.8)
