@@ -315,6 +315,27 @@ void addRunJobCommand(CLI::App& root, CommandList& commands) {
 
 }  // namespace
 
+/// `covnav run`'s settings of the budget per drive (pace, plan delta) and of the watch before a
+/// drive.
+void addBudgetAndWatchOptions(CLI::App* app, RunArgs* a) {
+  app->add_option("--budget-pace", a->options.budget_pace,
+                  "with --risk-budget: the share of what is left each plan may take, pace x its "
+                  "horizon over the least remaining drive, in (0, 100] (default: the scenario's, "
+                  "else 100: all that is left; docs/planner.md)")
+      ->check(CLI::Range(1e-9, 100.0));
+  app->add_option("--budget-plan-delta", a->options.budget_plan_delta,
+                  "with --risk-budget: each plan's executed part (one replanning period) is held "
+                  "to the cycle's allocation and its whole horizon to this delta (or the "
+                  "allocation, if larger); 0: the whole plan within the allocation, as before "
+                  "session 19; in [0, 1) (default: the scenario's, else 0.3; docs/planner.md)")
+      ->check(CLI::Range(0.0, 0.999999));
+  app->add_option("--watch", a->options.watch_s,
+                  "seconds of the recording an online-adaptive predictor (covnet_igsm, ...) "
+                  "watches before each drive, learning from the outcomes observed by its start; "
+                  "its rows are named '... watch Ss' (default 0: none; docs/closed_loop.md)")
+      ->check(CLI::Range(0.0, 600.0));
+}
+
 void addRunCommand(CLI::App& root, CommandList& commands) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* app = root.add_subcommand(
@@ -340,22 +361,7 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
              "promise per drive, docs/planner.md); replaces the default --delta unless "
              "--delta is given too")
           ->transform(deltaRange());
-  app->add_option("--budget-pace", a->options.budget_pace,
-                  "with --risk-budget: the share of what is left each plan may take, pace x its "
-                  "horizon over the least remaining drive, in (0, 100] (default: the scenario's, "
-                  "else 100: all that is left; docs/planner.md)")
-      ->check(CLI::Range(1e-9, 100.0));
-  app->add_option("--budget-plan-delta", a->options.budget_plan_delta,
-                  "with --risk-budget: each plan's executed part (one replanning period) is held "
-                  "to the cycle's allocation and its whole horizon to this delta (or the "
-                  "allocation, if larger); 0: the whole plan within the allocation, as before "
-                  "session 19; in [0, 1) (default: the scenario's, else 0.3; docs/planner.md)")
-      ->check(CLI::Range(0.0, 0.999999));
-  app->add_option("--watch", a->options.watch_s,
-                  "seconds of the recording an online-adaptive predictor (covnet_igsm, ...) "
-                  "watches before each drive, learning from the outcomes observed by its start; "
-                  "its rows are named '... watch Ss' (default 0: none; docs/closed_loop.md)")
-      ->check(CLI::Range(0.0, 600.0));
+  addBudgetAndWatchOptions(app, a.get());
   app->add_option("--controller", a->options.controllers,
                   "who drives: planner (the risk-aware planner) and/or the controllers of `covnav "
                   "controllers` (orca, mpc, dwa, ...; no risk model, no delta); default: the "

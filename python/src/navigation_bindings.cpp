@@ -46,9 +46,7 @@ std::unique_ptr<PyLoop> makeLoop(const planner::PlanningWorld& world, PyPredicto
 
 using Loop = navigation::NavigationLoop;
 
-}  // namespace
-
-void bindNavigation(py::module_& m) {
+void bindNavigationCycle(py::module_& m) {
   py::class_<navigation::NavigationCycle>(m, "NavigationCycle",
                                           "What one NavigationLoop.cycle() saw and decided.")
       .def_readonly("t_s", &navigation::NavigationCycle::t_s)
@@ -62,7 +60,12 @@ void bindNavigation(py::module_& m) {
       .def_readonly("plan", &navigation::NavigationCycle::plan)
       .def_readonly("prediction_ms", &navigation::NavigationCycle::prediction_ms)
       .def_readonly("allocation", &navigation::NavigationCycle::allocation);
+}
 
+}  // namespace
+
+void bindNavigation(py::module_& m) {
+  bindNavigationCycle(m);
   py::class_<PyLoop>(
       m, "NavigationLoop",
       "The robot side of the navigation loop (navigation::NavigationLoop, docs/embedding.md): "

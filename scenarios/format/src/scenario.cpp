@@ -929,6 +929,20 @@ std::string obstacleYaml(const core::Obstacle& o) {
          ", thickness: " + num(sg.thickness_m) + "}";
 }
 
+/// The `episodes:` list of scenarioToYaml (a heading or speed only where it is not the default).
+void writeEpisodes(std::ostringstream& os, const std::vector<Episode>& episodes) {
+  os << "episodes:\n";
+  for (const auto& e : episodes) {
+    os << "  - {start: " << pt(e.start_m) << ", goal: " << pt(e.goal_m)
+       << ", time: " << num(e.start_time_s);
+    const double toward = std::atan2(e.goal_m.y() - e.start_m.y(), e.goal_m.x() - e.start_m.x());
+    if (std::abs(e.heading_rad - toward) > 1e-9) os << ", heading: " << num(e.heading_rad);
+    if (e.replaces_agent >= 0) os << ", replaces: " << e.replaces_agent;
+    if (std::isfinite(e.initial_speed_mps)) os << ", speed: " << num(e.initial_speed_mps);
+    os << "}\n";
+  }
+}
+
 }  // namespace
 
 std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
@@ -945,16 +959,7 @@ std::string scenarioToYaml(const Scenario& s, const std::string& comment) {
   os << "robot: {model: " << planner::robotKindName(r.kind) << ", radius: " << num(r.radius_m)
      << ", max_speed: " << num(r.max_speed_mps) << ", max_accel: " << num(r.max_accel_mps2)
      << ", max_yaw_rate: " << num(r.max_yaw_rate_rps) << "}\n";
-  os << "episodes:\n";
-  for (const auto& e : s.episodes) {
-    os << "  - {start: " << pt(e.start_m) << ", goal: " << pt(e.goal_m)
-       << ", time: " << num(e.start_time_s);
-    const double toward = std::atan2(e.goal_m.y() - e.start_m.y(), e.goal_m.x() - e.start_m.x());
-    if (std::abs(e.heading_rad - toward) > 1e-9) os << ", heading: " << num(e.heading_rad);
-    if (e.replaces_agent >= 0) os << ", replaces: " << e.replaces_agent;
-    if (std::isfinite(e.initial_speed_mps)) os << ", speed: " << num(e.initial_speed_mps);
-    os << "}\n";
-  }
+  writeEpisodes(os, s.episodes);
   os << "delta: " << num(s.planner.delta) << "\n";
   if (s.risk_budget > 0.0) os << "risk_budget: " << num(s.risk_budget) << "\n";
   if (s.budget_pace != navigation::RiskBudget::kDefaultPace)
