@@ -612,6 +612,19 @@ TEST(PlanProperty, NoPlanWithinDeltaViolatesItsConstraints) {
   EXPECT_GE(2 * (solved + approximate), scenes);
 }
 
+/// The robot at a seeded crowd's start, heading for its goal, at 0 to 1.2 m/s by the seed, at the
+/// predictions' t0.
+RobotState seededStart(const scenarios::SyntheticCrowd& crowd, std::uint64_t seed) {
+  RobotState start;
+  start.x_m = crowd.start_m.x();
+  start.y_m = crowd.start_m.y();
+  start.theta_rad =
+      std::atan2(crowd.goal_m.y() - crowd.start_m.y(), crowd.goal_m.x() - crowd.start_m.x());
+  start.v_mps = 0.3 * static_cast<double>(seed % 5);
+  start.t_s = crowd.predictions.empty() ? 0.0 : crowd.predictions.front().t0_s;
+  return start;
+}
+
 // Risk bounded where the robot commits (PlannerOptions::commit_s): over seeded crowds, every plan
 // within delta ends its committed segment where a contingency within budget exists: the bounds of
 // the committed steps plus braking at full deceleration from the segment's end (integrated here
@@ -635,13 +648,7 @@ TEST(PlanProperty, EveryCommittedSegmentEndsWhereAContingencyStaysWithinBudget) 
     o.delta = seed % 2 == 0 ? 0.05 : 0.01;
     o.seed = static_cast<std::uint32_t>(seed);
     restartRandomSeed(static_cast<std::uint32_t>(seed));
-    RobotState start;
-    start.x_m = crowd.start_m.x();
-    start.y_m = crowd.start_m.y();
-    start.theta_rad =
-        std::atan2(crowd.goal_m.y() - crowd.start_m.y(), crowd.goal_m.x() - crowd.start_m.x());
-    start.v_mps = 0.3 * static_cast<double>(seed % 5);
-    start.t_s = crowd.predictions.empty() ? 0.0 : crowd.predictions.front().t0_s;
+    const RobotState start = seededStart(crowd, seed);
     const PlanResult r =
         RiskAwarePlanner().plan(start, {crowd.goal_m, 0.3}, crowd.predictions, world, o);
     if (!r.safe() || r.trajectory.size() < 3) continue;
@@ -703,13 +710,7 @@ TEST(PlanProperty, TheExecutedPartStaysWithinItsOwnDeltaAndTheWholePlanWithinDel
     so.pedestrians = 6 + static_cast<int>(seed % 9);
     const auto crowd = scenarios::makeSyntheticCrowd(so);
     const PlanningWorld world(crowd.lo_m, crowd.hi_m, {});
-    RobotState start;
-    start.x_m = crowd.start_m.x();
-    start.y_m = crowd.start_m.y();
-    start.theta_rad =
-        std::atan2(crowd.goal_m.y() - crowd.start_m.y(), crowd.goal_m.x() - crowd.start_m.x());
-    start.v_mps = 0.3 * static_cast<double>(seed % 5);
-    start.t_s = crowd.predictions.empty() ? 0.0 : crowd.predictions.front().t0_s;
+    const RobotState start = seededStart(crowd, seed);
     // Someone walking at the robot from 1.8 m ahead (off its line by -0.4, 0 or 0.4 m): the
     // plan's first 0.4 s carries risk unless it keeps clear of them from the start.
     const Eigen::Vector2d heading(std::cos(start.theta_rad), std::sin(start.theta_rad));
