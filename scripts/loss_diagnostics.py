@@ -21,6 +21,12 @@
       2 m of the robot (a fresh appearance within reach): over all cycles, over the infeasible
       ones, and over the cycles of the 2 s before each avoidable collision; the replaced
       pedestrian is left out
+  scripts/loss_diagnostics.py human-walk DIR [--data PATH]
+      replace-protocol drives only: whether the replaced pedestrian's own recorded walk came
+      within contact distance (0.6 m, the loop's robot + pedestrian radii, in continuous time
+      between samples) of another recorded pedestrian, and how soon after its start; per row,
+      the robot's outcomes on the drives whose walk had such a contact and on the others, and
+      how many of its collisions were with someone the walk itself came that close to
   scripts/loss_diagnostics.py latency DIR
       p50 / p95 / p99 of each cycle's prediction, planning and their sum, ms, as the cycle logs
       hold them (thread CPU when the files' planner line says cpu_time_budget: true, else wall)
@@ -230,6 +236,85 @@ def occupied_goal(folder, data, tail_s=4.0):
         print('%s | %d | %d | %d' % (st, total[st], held[st], inside[st]))
 
 
+def closest_on_piece(ax, ay, bx, by):
+    """Least |a + s (b - a)| over s in [0, 1]: the relative position linear between two instants."""
+    dx, dy = bx - ax, by - ay
+    dd = dx * dx + dy * dy
+    s = 0.0 if dd == 0 else max(0.0, min(1.0, -(ax * dx + ay * dy) / dd))
+    return math.hypot(ax + s * dx, ay + s * dy), s
+
+
+def walk_contact(tr, replaced, contact=0.6):
+    """(the first time after the replaced pedestrian's first sample at which another recorded
+    pedestrian came within `contact` of it, both linear between samples, or None; the ids of
+    those who did)."""
+    own = tr[replaced]
+    t0, t1 = own[0][0], own[-1][0]
+    first, partners = None, set()
+    for i, other in tr.items():
+        if i == replaced or other[-1][0] < t0 or other[0][0] > t1:
+            continue
+        lo, hi = max(t0, other[0][0]), min(t1, other[-1][0])
+        ts = sorted({p[0] for p in own + other if lo <= p[0] <= hi} | {lo, hi})
+        for a, b in zip(ts, ts[1:]):
+            pa, qa, pb, qb = position(own, a), position(other, a), position(own, b), position(other, b)
+            d, s = closest_on_piece(pa[0] - qa[0], pa[1] - qa[1], pb[0] - qb[0], pb[1] - qb[1])
+            if d < contact:
+                t = a + s * (b - a)
+                first = t if first is None else min(first, t)
+                partners.add(i)
+                break
+    return (None if first is None else first - t0), partners
+
+
+def outcome(e):
+    if e['success']:
+        return 'success'
+    if e['collision']:
+        if e['collision_unobserved']:
+            return 'unseen'
+        return 'walk-in' if e['collision_robot_stopped'] else 'avoidable'
+    return e['status']
+
+
+def human_walk(folder, data):
+    walks, rows = {}, collections.defaultdict(lambda: collections.defaultdict(collections.Counter))
+    with_partner = collections.Counter()
+    for e in episodes(folder):
+        if e.get('replaces_agent', -1) < 0:
+            continue
+        scene = e['scenario'].split('_')[0]
+        key = (scene, e['replaces_agent'])
+        if key not in walks:
+            walks[key] = walk_contact(tracks(data, scene), e['replaces_agent'])
+        row = '%s %s' % (e['predictor'], e.get('risk_budget') or e.get('delta'))
+        first, partners = walks[key]
+        part = 'contact' if first is not None else 'clear'
+        rows[row][part][outcome(e)] += 1
+        if e['collision'] and not e['static_collision']:
+            with_partner[(row, part)] += e['collision_agent'] in partners
+    per_scene = collections.defaultdict(collections.Counter)
+    for (scene, _), (t, _) in sorted(walks.items()):
+        c = per_scene[scene]
+        c['walks'] += 1
+        c['contact'] += t is not None
+        c['within 2 s'] += t is not None and t <= 2.0
+    print('scene | walks | own walk within 0.6 m of another pedestrian | of them within 2 s of its start')
+    for scene, c in sorted(per_scene.items()) + [('all', sum(per_scene.values(), collections.Counter()))]:
+        print('%s | %d | %d (%.1f %%) | %d' % (scene, c['walks'], c['contact'],
+                                              100.0 * c['contact'] / max(1, c['walks']), c['within 2 s']))
+    names = ['success', 'unseen', 'walk-in', 'avoidable', 'timeout']
+    print('row | the walk | drives | ' + ' | '.join(names) + ' | other | collisions with a walk partner')
+    for row in sorted(rows):
+        for part in ('contact', 'clear'):
+            c = rows[row][part]
+            n = sum(c.values())
+            if n:
+                print('%s | %s | %d | %s | %d | %d' % (row, part, n, ' | '.join(
+                    '%d (%.1f %%)' % (c[k], 100.0 * c[k] / n) for k in names),
+                    n - sum(c[k] for k in names), with_partner[(row, part)]))
+
+
 def latency(folder):
     rows = {'prediction': [], 'planning': [], 'cycle': []}
     for e in episodes(folder):
@@ -267,7 +352,7 @@ if __name__ == '__main__':
         if not 0.0 < budget < 1.0:
             sys.exit(f"loss_diagnostics: --budget must be a number in (0, 1), got '{opts['--budget']}'")
     if len(args) != 2 or args[0] not in ('infeasible', 'avoidable', 'appearances', 'latency', 'occupied-goal',
-                                         'fresh'):
+                                         'fresh', 'human-walk'):
         sys.exit(__doc__)
     if args[0] == 'fresh':
         fresh(args[1], data, opts.get('--predictor'),
@@ -278,6 +363,8 @@ if __name__ == '__main__':
         avoidable(args[1])
     elif args[0] == 'latency':
         latency(args[1])
+    elif args[0] == 'human-walk':
+        human_walk(args[1], data)
     elif args[0] == 'occupied-goal':
         occupied_goal(args[1], data)
     else:
