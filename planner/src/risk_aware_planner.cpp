@@ -246,10 +246,13 @@ std::vector<RobotControl> escapeControls(const detail::Problem& problem, const R
 /// rollout after braking's (a deadline's time left): the previous plan's continuation first,
 /// then the escapes at full speed for a quarter of the span in the 12 directions, then the
 /// others, so that a deadline cut keeps the likeliest ones (with every rollout run, the choice
-/// does not depend on the order). Returns false when none does (then braking is returned).
+/// does not depend on the order). `paid` (the candidate library's least-risk rollout, when not
+/// empty) competes first, at no cost: a search whose candidates used up the deadline still has
+/// those to choose from, not only braking (since session 20). Returns false when none does
+/// (then braking is returned).
 bool leastRiskEscape(const detail::Problem& problem, const RobotState& start,
-                     const std::vector<RobotControl>& continuation, Rollout* best,
-                     const std::function<bool()>& more) {
+                     const std::vector<RobotControl>& continuation, const Rollout& paid,
+                     Rollout* best, const std::function<bool()>& more) {
   const PlannerOptions& opt = *problem.options;
   const double heading =
       opt.robot.kind == RobotKind::kUnicycle
@@ -270,6 +273,7 @@ bool leastRiskEscape(const detail::Problem& problem, const RobotState& start,
     }
   };
   consider(brakingRollout(problem, start));
+  if (!paid.states.empty()) consider(paid);
   if (!continuation.empty() && more()) consider(rollout(problem, start, continuation));
   for (const auto& [f, drive] :
        {std::pair<double, double>{1.0, 0.25}, {1.0, 0.5}, {0.5, 0.25}, {0.5, 0.5}}) {
@@ -396,10 +400,13 @@ std::vector<RobotControl> continuationControls(const detail::Problem& problem,
 /// normal at its middle (0, +-1.5 m) times speeds (1, 0.5) x v_max times stopping distances
 /// (none, 1 m, 2.5 m), plus braking and the previous plan's continuation: 19 or 20 rollouts;
 /// with PlannerOptions::arc_candidates_s 15 constant (speed, yaw-rate) arcs more.
-/// Every candidate is checked exactly like the tree's motions.
+/// Every candidate is checked exactly like the tree's motions. `least_risk` (when not null)
+/// gets the candidate of least risk bound (the Boole sum of its step bounds) among those that
+/// run to the horizon or the goal in bounds and clear of static obstacles and end standing (or
+/// at the goal), within delta or not: an escape already paid for (leastRiskEscape()).
 bool bestCandidate(const detail::Problem& problem, const RobotState& start,
-                   const std::vector<RobotControl>& continuation, Rollout* best,
-                   double* best_cost) {
+                   const std::vector<RobotControl>& continuation, Rollout* best, double* best_cost,
+                   Rollout* least_risk = nullptr) {
   const PlannerOptions& opt = *problem.options;
   const Eigen::Vector2d goal = problem.goal.position_m;
   const Eigen::Vector2d line = goal - start.position();
@@ -408,9 +415,23 @@ bool bestCandidate(const detail::Problem& problem, const RobotState& start,
                                      : Eigen::Vector2d(0, 1);
   const Eigen::Vector2d mid = start.position() + 0.5 * line;
   bool found = false;
+  double least_sum = 0.0;
   auto consider = [&](const Rollout& r, double bonus = 0.0) {
-    if (!r.valid || !r.reaches || r.states.size() < 2) return;
+    if (!r.reaches || r.states.size() < 2) return;
+    if (!r.valid && (least_risk == nullptr || !r.static_ok)) return;
     if (!brakesClear(problem, r.states.back().robot)) return;
+    // An escape ends standing, as braking and the escapes do (or at the goal).
+    const bool stands =
+        r.states.back().robot.speed() <= 1e-6 ||
+        (r.states.back().robot.position() - goal).norm() <= problem.goal.tolerance_m;
+    if (least_risk != nullptr && r.static_ok && stands) {
+      const double sum = rolloutRiskSum(r);
+      if (least_risk->states.empty() || sum < least_sum) {
+        *least_risk = r;
+        least_sum = sum;
+      }
+    }
+    if (!r.valid) return;
     const double cost = rolloutCost(problem, r) - bonus;
     if (!found || cost < *best_cost) {
       *best = r;
@@ -617,6 +638,9 @@ struct SearchOutcome {
   bool have_path = false;
   double rollout_ms = 0.0;  ///< one exact rollout's cost, for the later steps' time budgets
   std::vector<RobotControl> continuation;  ///< the previous plan's rest from this start
+  /// The candidate of least risk bound, within delta or not (empty when none qualified): the
+  /// escapes' first rival, already rolled out (bestCandidate()).
+  Rollout least_risk_candidate;
 };
 
 /// The search: the start itself when it already reaches the goal or the horizon; else the
@@ -646,8 +670,8 @@ SearchOutcome search(const detail::Problem& problem, ob::Planner& planner,
   out.continuation = continuationControls(problem, start, previous);
   Rollout candidate;
   double candidate_cost = 0.0;
-  const bool have_candidate =
-      bestCandidate(problem, start, out.continuation, &candidate, &candidate_cost);
+  const bool have_candidate = bestCandidate(problem, start, out.continuation, &candidate,
+                                            &candidate_cost, &out.least_risk_candidate);
   // One exact rollout's cost, for the refinement's time budget (19 or 20 were rolled out, 15
   // more with the arc candidates).
   const double rolled =
@@ -701,7 +725,8 @@ void fallBack(const detail::Problem& problem, const RobotState& start,
     Rollout least;
     // A braking that hits a wall loses to any manoeuvre clear of it (its risk sum stops
     // growing where it is blocked, so the sums do not compare).
-    if (leastRiskEscape(problem, start, searched.continuation, &least, time_for_one) &&
+    if (leastRiskEscape(problem, start, searched.continuation, searched.least_risk_candidate,
+                        &least, time_for_one) &&
         (!fallback.static_ok || rolloutRiskSum(least) < rolloutRiskSum(fallback))) {
       fallback = least;
       escape = true;

@@ -617,6 +617,31 @@ TEST_F(PlannerScene, InfeasibleReturnsTheLeastRiskEscapeNotBlindBraking) {
     EXPECT_FALSE(world.world().inCollision(st.position(), 0.3)) << st.x_m << "," << st.y_m;
 }
 
+// Under a deadline that the candidate library alone uses up (a dense crowd makes every rollout
+// dear), no escape rollout fits in the time left. The candidates already rolled out still
+// compete as escapes: the robot drives away from the crowd that walks at it instead of braking
+// where it stands (before session 20 it stood, and in the closed loop the crowd walked into it).
+TEST_F(PlannerScene, ADeadlineSpentOnTheCandidatesStillEscapesByTheirLeastRisk) {
+  std::vector<core::PredictedTrajectory> peds;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 10; ++j)
+      peds.push_back(
+          constantVelocity(10 * i + j + 1, {6.5 + 0.2 * i, -1.0 + 0.2 * j}, {-1.5, 0.0}, 0.3));
+  const PlanningWorld world = openWorld();
+  RobotState start;
+  start.x_m = 4.0;
+  start.theta_rad = M_PI;
+  PlanGoal goal{{-1.5, 0.0}, 0.3};
+  PlannerOptions o;
+  o.delta = 1e-6;
+  o.deadline_ms = 10.0;
+  const PlanResult r = RiskAwarePlanner().plan(start, goal, peds, world, o);
+  ASSERT_EQ(r.status, PlanStatus::kInfeasible) << r.message;
+  EXPECT_GT(r.timings.total_ms, o.deadline_ms) << "the candidates fitted in the deadline";
+  EXPECT_NE(r.message.find("least-risk escape"), std::string::npos) << r.message;
+  EXPECT_LT(r.trajectory.back().x_m, start.x_m - 1.0) << "it stood where the crowd walks";
+}
+
 TEST_F(PlannerScene, EveryPlanEndsWhereTheRobotCanStillStop) {
   // A wall across the way to the goal, the robot driving at it at full speed, a plan horizon of
   // 1 s: the fastest plan would end at speed right before the wall. Every returned plan must end
