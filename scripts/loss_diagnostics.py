@@ -27,6 +27,12 @@
       between samples) of another recorded pedestrian, and how soon after its start; per row,
       the robot's outcomes on the drives whose walk had such a contact and on the others, and
       how many of its collisions were with someone the walk itself came that close to
+  scripts/loss_diagnostics.py unseen DIR [--data PATH]
+      per row, the collisions with pedestrians seen too late by how long before the contact the
+      pedestrian's recording began (under 0.5 s, 0.5 to 1 s, 1 s and more, or before the drive)
+      and how far from the robot its first sample was (within contact: it appeared inside the
+      robot's contact disc), and for those met 0.5 s or more after it whether the tracks that
+      began near the same place earlier (the recording's past) moved the way it did
   scripts/loss_diagnostics.py latency DIR
       p50 / p95 / p99 of each cycle's prediction, planning and their sum, ms, as the cycle logs
       hold them (thread CPU when the files' planner line says cpu_time_budget: true, else wall)
@@ -315,6 +321,73 @@ def human_walk(folder, data):
                     n - sum(c[k] for k in names), with_partner[(row, part)]))
 
 
+def robot_at(e, t):
+    """The robot's (x, y) at time t, linear between the episode's robot rows."""
+    rows = e['robot']
+    for a, b in zip(rows, rows[1:]):
+        if a[0] <= t <= b[0]:
+            f = (t - a[0]) / (b[0] - a[0]) if b[0] > a[0] else 0.0
+            return (a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2]))
+    return tuple(rows[-1][1:3]) if t > rows[-1][0] else tuple(rows[0][1:3])
+
+
+def first_velocity(track):
+    (t0, x0, y0), (t1, x1, y1) = track[0], track[1]
+    return ((x1 - x0) / (t1 - t0), (y1 - y0) / (t1 - t0))
+
+
+def entry_prior(tr, agent, radius=1.5, least=3):
+    """The angle (degrees) between the agent's first velocity and the mean first velocity of the
+    tracks that began within `radius` of its first position before it did (the recording's
+    past), or None with fewer than `least` such tracks or a track of one sample."""
+    a = tr[agent]
+    if len(a) < 2:
+        return None
+    t0, x0, y0 = a[0]
+    near = [first_velocity(o) for i, o in tr.items() if i != agent and len(o) > 1 and
+            o[0][0] < t0 and math.hypot(o[0][1] - x0, o[0][2] - y0) < radius]
+    if len(near) < least:
+        return None
+    mx, my = sum(v[0] for v in near) / len(near), sum(v[1] for v in near) / len(near)
+    vx, vy = first_velocity(a)
+    d = abs(math.degrees(math.atan2(vy, vx) - math.atan2(my, mx))) % 360.0
+    return min(d, 360.0 - d)
+
+
+def unseen(folder, data):
+    bins = ['before the drive', 'under 0.5 s', '0.5 to 1 s', '1 s and more']
+    rows = collections.defaultdict(collections.Counter)
+    near = collections.defaultdict(list)
+    for e in episodes(folder):
+        if not (e['collision'] and e['collision_unobserved']) or e['collision_agent'] < 0:
+            continue
+        row = '%s %s' % (e['predictor'], e.get('risk_budget') or e.get('delta'))
+        first = tracks(data, e['scenario'].split('_')[0])[e['collision_agent']][0]
+        if first[0] < e['start_time_s']:
+            rows[row][bins[0]] += 1
+            continue
+        lag = e['collision_time_s'] - first[0]
+        rows[row][bins[1] if lag < 0.5 else bins[2] if lag < 1.0 else bins[3]] += 1
+        rx, ry = robot_at(e, first[0])
+        near[row].append(math.hypot(first[1] - rx, first[2] - ry))
+        rows[row]['inside'] += near[row][-1] <= 0.6
+        if lag >= 0.5:
+            prior = entry_prior(tracks(data, e['scenario'].split('_')[0]), e['collision_agent'])
+            if prior is not None:
+                rows[row]['with a prior'] += 1
+                rows[row]['prior within 30 deg'] += prior <= 30.0
+    print('row | unseen collisions | recording began ' + ' | '.join(bins) +
+          ' | first sample from the robot, median m | first sample within contact (0.6 m)' +
+          ' | 0.5 s and more: with 3+ earlier tracks begun within 1.5 m, their mean first' +
+          ' velocity within 30 degrees')
+    for row in sorted(rows):
+        c, d = rows[row], sorted(near[row])
+        print('%s | %d | %s | %s | %d | %d, %d' % (
+            row, sum(c[b] for b in bins), ' | '.join(str(c[b]) for b in bins),
+            '%.2f' % d[len(d) // 2] if d else '-', c['inside'], c['with a prior'],
+            c['prior within 30 deg']))
+
+
 def latency(folder):
     rows = {'prediction': [], 'planning': [], 'cycle': []}
     for e in episodes(folder):
@@ -352,7 +425,7 @@ if __name__ == '__main__':
         if not 0.0 < budget < 1.0:
             sys.exit(f"loss_diagnostics: --budget must be a number in (0, 1), got '{opts['--budget']}'")
     if len(args) != 2 or args[0] not in ('infeasible', 'avoidable', 'appearances', 'latency', 'occupied-goal',
-                                         'fresh', 'human-walk'):
+                                         'fresh', 'human-walk', 'unseen'):
         sys.exit(__doc__)
     if args[0] == 'fresh':
         fresh(args[1], data, opts.get('--predictor'),
@@ -363,6 +436,8 @@ if __name__ == '__main__':
         avoidable(args[1])
     elif args[0] == 'latency':
         latency(args[1])
+    elif args[0] == 'unseen':
+        unseen(args[1], data)
     elif args[0] == 'human-walk':
         human_walk(args[1], data)
     elif args[0] == 'occupied-goal':
