@@ -26,7 +26,8 @@
       within contact distance (0.6 m, the loop's robot + pedestrian radii, in continuous time
       between samples) of another recorded pedestrian, and how soon after its start; per row,
       the robot's outcomes on the drives whose walk had such a contact and on the others, and
-      how many of its collisions were with someone the walk itself came that close to
+      how many of its collisions were with someone the walk itself came that close to; and the
+      same split by whether the pedestrian walked faster than the robot's 1.2 m/s on average
   scripts/loss_diagnostics.py unseen DIR [--data PATH]
       per row, the collisions with pedestrians seen too late by how long before the contact the
       pedestrian's recording began (under 0.5 s, 0.5 to 1 s, 1 s and more, or before the drive)
@@ -283,6 +284,15 @@ def outcome(e):
     return e['status']
 
 
+ROBOT_MAX_SPEED = 1.2  # the closed loop's unicycle (planner::RobotOptions)
+
+
+def walk_speed(track):
+    """Mean speed over a recorded track: its path length over its duration."""
+    length = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(track, track[1:]))
+    return length / max(1e-9, track[-1][0] - track[0][0])
+
+
 def human_walk(folder, data):
     walks, rows = {}, collections.defaultdict(lambda: collections.defaultdict(collections.Counter))
     with_partner = collections.Counter()
@@ -297,28 +307,35 @@ def human_walk(folder, data):
         first, partners = walks[key]
         part = 'contact' if first is not None else 'clear'
         rows[row][part][outcome(e)] += 1
+        own = tracks(data, scene)[e['replaces_agent']]
+        fast = walk_speed(own) > ROBOT_MAX_SPEED
+        rows[row]['faster than the robot' if fast else 'at most its speed'][outcome(e)] += 1
         if e['collision'] and not e['static_collision']:
             with_partner[(row, part)] += e['collision_agent'] in partners
     per_scene = collections.defaultdict(collections.Counter)
-    for (scene, _), (t, _) in sorted(walks.items()):
+    for (scene, _), (t, _p) in sorted(walks.items()):
         c = per_scene[scene]
         c['walks'] += 1
         c['contact'] += t is not None
         c['within 2 s'] += t is not None and t <= 2.0
-    print('scene | walks | own walk within 0.6 m of another pedestrian | of them within 2 s of its start')
+        c['fast'] += walk_speed(tracks(data, scene)[_]) > ROBOT_MAX_SPEED
+    print('scene | walks | own walk within 0.6 m of another pedestrian | of them within 2 s of its start'
+          ' | walked faster than the robot can (mean over the walk > %.1f m/s)' % ROBOT_MAX_SPEED)
     for scene, c in sorted(per_scene.items()) + [('all', sum(per_scene.values(), collections.Counter()))]:
-        print('%s | %d | %d (%.1f %%) | %d' % (scene, c['walks'], c['contact'],
-                                              100.0 * c['contact'] / max(1, c['walks']), c['within 2 s']))
+        print('%s | %d | %d (%.1f %%) | %d | %d' % (scene, c['walks'], c['contact'],
+                                                   100.0 * c['contact'] / max(1, c['walks']),
+                                                   c['within 2 s'], c['fast']))
     names = ['success', 'unseen', 'walk-in', 'avoidable', 'timeout']
     print('row | the walk | drives | ' + ' | '.join(names) + ' | other | collisions with a walk partner')
     for row in sorted(rows):
-        for part in ('contact', 'clear'):
+        for part in ('contact', 'clear', 'faster than the robot', 'at most its speed'):
             c = rows[row][part]
             n = sum(c.values())
             if n:
-                print('%s | %s | %d | %s | %d | %d' % (row, part, n, ' | '.join(
+                print('%s | %s | %d | %s | %d | %s' % (row, part, n, ' | '.join(
                     '%d (%.1f %%)' % (c[k], 100.0 * c[k] / n) for k in names),
-                    n - sum(c[k] for k in names), with_partner[(row, part)]))
+                    n - sum(c[k] for k in names),
+                    with_partner[(row, part)] if part in ('contact', 'clear') else '-'))
 
 
 def robot_at(e, t):
