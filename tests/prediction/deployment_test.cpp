@@ -151,6 +151,42 @@ TEST(MakePredictor, BuildsEveryPredictorFromTheCommittedModelsWithoutDataOrOutpu
   }
 }
 
+// A walker seen once has no velocity. CovarianceNet, trained on full histories, predicted it
+// standing with a tight spread (its truth within 3 sigma at steps 1-3 in about 10 % of the ETH/UCY
+// test cases); the CovarianceNet family now gives it at least the variance of an unknown
+// velocity, (1 m/s x h)^2 per axis, as cv does, and leaves a walker with a history as it was.
+TEST(MakePredictor, AWalkerSeenOnceGetsTheSpreadOfAnUnknownVelocity) {
+  Observation obs;
+  obs.t0_s = 2.8;
+  covnav::core::AgentTrack walker, once;
+  walker.id = 1;
+  for (int k = 0; k < 8; ++k) walker.append(0.4 * k, Eigen::Vector2d(1.2 * 0.4 * k, 0.0));
+  once.id = 2;
+  once.append(2.8, Eigen::Vector2d(3.0, 4.0));
+  obs.agents = {walker, once};
+  // A mixture's variance along x.
+  const auto var_x = [](const covnav::core::GaussianMixture2& m) {
+    double mean = 0.0, var = 0.0;
+    for (const auto& c : m.components()) mean += c.weight * c.gaussian.mean().x();
+    for (const auto& c : m.components())
+      var += c.weight * (c.gaussian.cov()(0, 0) + std::pow(c.gaussian.mean().x() - mean, 2.0));
+    return var;
+  };
+  for (const std::string name : {"covnet", "covnet_gsm", "covnet_igsm"}) {
+    const auto p = makePredictor(name, COVNAV_TEST_MODELS_DIR, "all5");
+    const auto preds = p->predict(obs);
+    ASSERT_EQ(preds.size(), 2u) << name;
+    ASSERT_EQ(preds[1].agent_id, 2) << name;
+    for (int k = 0; k < obs.horizon_steps; ++k) {
+      const double h = 0.4 * (k + 1);
+      const auto i = static_cast<std::size_t>(k);
+      EXPECT_GE(var_x(preds[1].steps[i]), 0.5 * h * h) << name << " step " << k + 1;
+      // The walker with a history keeps the network's own, far smaller, spread.
+      EXPECT_LT(var_x(preds[0].steps[i]), 0.5 * h * h) << name << " step " << k + 1;
+    }
+  }
+}
+
 TEST(MakePredictor, RejectsUnknownSetsAndOptions) {
   EXPECT_NE(errorOf([] {
               makePredictor("cv", COVNAV_TEST_MODELS_DIR, "mars");

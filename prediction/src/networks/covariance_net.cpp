@@ -3,6 +3,7 @@
 // goals in the paper). Architecture, loss and every hyper-parameter: docs/covariance_net.md.
 #include <ATen/CPUGeneratorImpl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "covnav/core/error.h"
 #include "covnav/core/progress.h"
 #include "covnav/prediction/evaluation.h"
+#include "covnav/prediction/kinematic_predictor.h"
 #include "covnav/prediction/metrics.h"
 #include "covnav/prediction/predictor_registry.h"
 #include "covnav/prediction/splits.h"
@@ -23,6 +25,27 @@
 namespace covnav::prediction::detail {
 
 namespace {
+
+/// An agent seen only once has no velocity. The network, trained on full 3.2 s histories,
+/// predicts such a walker standing with a standing walker's spread: its truth lay within 3
+/// sigma at steps 1-3 in about 10 % of the cases on the ETH/UCY test scenes (docs/calibration.md,
+/// "Tracks that just began"). Its prediction gets the variance of an unknown velocity instead,
+/// as the kinematic predictors give it: (s h)^2 per axis at h seconds after its sample, s =
+/// KinematicOptions::unknown_speed_std_mps (1 m/s).
+void widenUnknownVelocity(const Observation& obs, std::vector<core::PredictedTrajectory>& preds) {
+  const double s = KinematicOptions{}.unknown_speed_std_mps;
+  for (auto& traj : preds) {
+    const auto it = std::find_if(obs.agents.begin(), obs.agents.end(),
+                                 [&](const core::AgentTrack& a) { return a.id == traj.agent_id; });
+    if (it == obs.agents.end() || it->size() != 1) continue;
+    for (std::size_t k = 0; k < traj.steps.size(); ++k) {
+      const double h = traj.t0_s + static_cast<double>(k + 1) * traj.dt_s - it->t_s.back();
+      const core::Gaussian2& g = traj.steps[k].top();
+      traj.steps[k] = core::GaussianMixture2(
+          core::Gaussian2(g.mean(), g.cov() + s * s * h * h * Eigen::Matrix2d::Identity()));
+    }
+  }
+}
 
 /// The predictor: base means from another registered predictor, covariances from the network.
 /// The network runs on the Eigen path (eigen_nn.h; the default) or on libtorch (the reference).
@@ -66,6 +89,7 @@ class CovNetPredictor final : public Predictor {
     auto samples = samplesFromObservation(obs, sampleOptions(obs));
     setBaseMeans(samples, preds);
     setCovariances(moments(samples), 0, preds);
+    widenUnknownVelocity(obs, preds);
     return preds;
   }
 
@@ -93,7 +117,10 @@ class CovNetPredictor final : public Predictor {
     }
     if (all.size == 0) return preds;
     const Moments m = moments(all);
-    for (std::size_t s = 0; s < scenes.size(); ++s) setCovariances(m, first[s], preds[s]);
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      setCovariances(m, first[s], preds[s]);
+      widenUnknownVelocity(scenes[s], preds[s]);
+    }
     return preds;
   }
 
