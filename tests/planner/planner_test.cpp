@@ -617,13 +617,13 @@ TEST_F(PlannerScene, InfeasibleReturnsTheLeastRiskEscapeNotBlindBraking) {
     EXPECT_FALSE(world.world().inCollision(st.position(), 0.3)) << st.x_m << "," << st.y_m;
 }
 
-// Under a deadline that the candidate library alone uses up (a dense crowd makes every rollout
+// Under a deadline that the candidate library alone uses up (300 pedestrians make every rollout
 // dear), no escape rollout fits in the time left. The candidates already rolled out still
 // compete as escapes: the robot drives away from the crowd that walks at it instead of braking
 // where it stands (before session 20 it stood, and in the closed loop the crowd walked into it).
 TEST_F(PlannerScene, ADeadlineSpentOnTheCandidatesStillEscapesByTheirLeastRisk) {
   std::vector<core::PredictedTrajectory> peds;
-  for (int i = 0; i < 20; ++i)
+  for (int i = 0; i < 30; ++i)
     for (int j = 0; j < 10; ++j)
       peds.push_back(
           constantVelocity(10 * i + j + 1, {6.5 + 0.2 * i, -1.0 + 0.2 * j}, {-1.5, 0.0}, 0.3));
@@ -634,7 +634,11 @@ TEST_F(PlannerScene, ADeadlineSpentOnTheCandidatesStillEscapesByTheirLeastRisk) 
   PlanGoal goal{{-1.5, 0.0}, 0.3};
   PlannerOptions o;
   o.delta = 1e-6;
-  o.deadline_ms = 10.0;
+  // On the planning thread's CPU clock, so that a loaded machine cannot spend the deadline on
+  // the search's set-up (a timeout returns braking by design); the candidates alone take about
+  // four times the deadline here.
+  o.deadline_ms = 20.0;
+  o.cpu_time_budget = true;
   const PlanResult r = RiskAwarePlanner().plan(start, goal, peds, world, o);
   ASSERT_EQ(r.status, PlanStatus::kInfeasible) << r.message;
   EXPECT_GT(r.timings.total_ms, o.deadline_ms) << "the candidates fitted in the deadline";
