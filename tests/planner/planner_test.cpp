@@ -635,12 +635,16 @@ TEST_F(PlannerScene, ADeadlineSpentOnTheCandidatesStillEscapesByTheirLeastRisk) 
   PlannerOptions o;
   o.delta = 1e-6;
   // On the planning thread's CPU clock, so that a loaded machine cannot spend the deadline on
-  // the search's set-up (a timeout returns braking by design); the candidates alone take about
-  // four times the deadline here.
+  // the search's set-up (a timeout returns braking by design), and after a first plan that
+  // builds the planner's cost-to-go field for this goal (set-up, several ms under the
+  // sanitizers). The candidates alone take about four times the deadline here.
   o.deadline_ms = 20.0;
   o.cpu_time_budget = true;
-  const PlanResult r = RiskAwarePlanner().plan(start, goal, peds, world, o);
-  ASSERT_EQ(r.status, PlanStatus::kInfeasible) << r.message;
+  RiskAwarePlanner planner;
+  planner.plan(start, goal, {}, world, budgetOptions(1));
+  const PlanResult r = planner.plan(start, goal, peds, world, o);
+  ASSERT_EQ(r.status, PlanStatus::kInfeasible)
+      << r.message << " (set-up " << r.timings.setup_ms << " ms)";
   EXPECT_GT(r.timings.total_ms, o.deadline_ms) << "the candidates fitted in the deadline";
   EXPECT_NE(r.message.find("least-risk escape"), std::string::npos) << r.message;
   EXPECT_LT(r.trajectory.back().x_m, start.x_m - 1.0) << "it stood where the crowd walks";
