@@ -147,6 +147,7 @@ elif [ "$group" = arrival_crossing ] || [ "$group" = arrival_replace ]; then
     # CovarianceNet family), and the candidates compete as escapes
     "igsm_s20|--predictor covnet_igsm --risk-budget 0.05 --risk-budget 0.01"
     "gsm_s20|--predictor covnet_gsm --risk-budget 0.05 --risk-budget 0.01"
+    "main_s20|--predictor cv --predictor sfm_fp --predictor social_lstm --predictor oracle --risk-budget 0.05 --risk-budget 0.01"
   )
 elif [ "$group" = synthetic ]; then
   # Since session 18 the shipped crossing and plaza sets have walkers who come in from outside;
