@@ -124,6 +124,8 @@ elif [[ "$group" == arrival_*_reactive || "$group" == arrival_*_sampled ]]; then
     # since session 19: the executed part within the allocation, the whole plan within 0.3
     "igsm_p03|--predictor covnet_igsm --risk-budget 0.05 --risk-budget 0.01"
     "main_p03|--predictor covnet_gsm --predictor cv --predictor sfm_fp --predictor social_lstm --risk-budget 0.05 --risk-budget 0.01"
+    # since session 20: calibrated births (a walker seen once) and the candidates as escapes
+    "igsm_s20|--predictor covnet_igsm --risk-budget 0.05 --risk-budget 0.01"
   )
   # sampled pedestrians follow draws of the robot's predictions: none has none to draw from
   [[ "$group" == *_reactive ]] && methods+=("none|--predictor none")
