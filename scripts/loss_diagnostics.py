@@ -444,6 +444,8 @@ if __name__ == '__main__':
     if len(args) != 2 or args[0] not in ('infeasible', 'avoidable', 'appearances', 'latency', 'occupied-goal',
                                          'fresh', 'human-walk', 'unseen'):
         sys.exit(__doc__)
+    if not os.path.isdir(args[1]):
+        sys.exit(f"loss_diagnostics: '{args[1]}' is not a folder of episode files")
     if args[0] == 'fresh':
         fresh(args[1], data, opts.get('--predictor'),
               float(opts['--budget']) if '--budget' in opts else None)

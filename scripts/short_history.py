@@ -86,4 +86,7 @@ def main():
 
 
 if __name__ == '__main__':
-    main()
+    try:
+        main()
+    except covnav.Error as e:  # an unknown predictor, a missing data file: the library's words
+        sys.exit(f'short_history: {e}')
