@@ -34,6 +34,12 @@
       and how far from the robot its first sample was (within contact: it appeared inside the
       robot's contact disc), and for those met 0.5 s or more after it whether the tracks that
       began near the same place earlier (the recording's past) moved the way it did
+  scripts/loss_diagnostics.py best-of DIR [DIR ...] [--motion M]
+      on the drives that every row of the folders holds (a row: controller, predictor, risk model,
+      budget or delta, motion), how many at least one row completes, with and without the oracle
+      rows, each row's own success on them, and how the drives no row completes end for the
+      oracle (or, without one, for the most successful row): the most any one of these
+      controllers could reach, if it were as good as all of them together on every drive
   scripts/loss_diagnostics.py latency DIR
       p50 / p95 / p99 of each cycle's prediction, planning and their sum, ms, as the cycle logs
       hold them (thread CPU when the files' planner line says cpu_time_budget: true, else wall)
@@ -405,6 +411,40 @@ def unseen(folder, data):
             c['prior within 30 deg']))
 
 
+def row_name(e):
+    budget = e.get('risk_budget') or e.get('delta')
+    return ' '.join(str(x) for x in (e.get('controller', 'planner'), e['predictor'],
+                                     e.get('risk_model', ''), budget if budget is not None else '-',
+                                     e.get('motion', 'replay')))
+
+
+def best_of(folders, motion=None):
+    drives = collections.defaultdict(dict)
+    for folder in folders:
+        for e in episodes(folder):
+            if motion is not None and e.get('motion', 'replay') != motion:
+                continue
+            drives[(e['scenario'], e['episode'], e.get('motion', 'replay'))][row_name(e)] = e
+    rows = sorted({r for d in drives.values() for r in d})
+    common = [k for k, d in drives.items() if len(d) == len(rows)]
+    if not common:
+        sys.exit('loss_diagnostics: no drive is held by every row (mixed motions? try --motion)')
+    n = len(common)
+    print(f'{n} drives held by all {len(rows)} rows')
+    per = {r: sum(drives[k][r]['success'] for k in common) for r in rows}
+    for r in sorted(rows, key=lambda r: -per[r]):
+        print('  %-70s %5.1f %%' % (r, 100.0 * per[r] / n))
+    some = [k for k in common if any(e['success'] for e in drives[k].values())]
+    no_oracle = [k for k in common if any(e['success'] for e in drives[k].values() if not e.get('oracle'))]
+    print('at least one row completes: %d (%.1f %%); at least one row without the oracle: %d (%.1f %%)'
+          % (len(some), 100.0 * len(some) / n, len(no_oracle), 100.0 * len(no_oracle) / n))
+    oracle = [r for r in rows if drives[common[0]][r].get('oracle')]
+    ref = oracle[0] if oracle else max(rows, key=lambda r: per[r])
+    lost = collections.Counter(outcome(drives[k][ref]) for k in common if k not in some)
+    print(f'the {n - len(some)} drives no row completes, as {ref} ends them: ' +
+          ', '.join(f'{v} {k}' for k, v in lost.most_common()))
+
+
 def latency(folder):
     rows = {'prediction': [], 'planning': [], 'cycle': []}
     for e in episodes(folder):
@@ -441,6 +481,21 @@ if __name__ == '__main__':
             budget = float('nan')
         if not 0.0 < budget < 1.0:
             sys.exit(f"loss_diagnostics: --budget must be a number in (0, 1), got '{opts['--budget']}'")
+    if args and args[0] == 'best-of':
+        motion = None
+        if '--motion' in args:
+            k = args.index('--motion')
+            if k + 1 >= len(args):
+                sys.exit('loss_diagnostics: --motion needs a value')
+            motion = args[k + 1]
+            del args[k:k + 2]
+        if len(args) < 2:
+            sys.exit(__doc__)
+        for folder in args[1:]:
+            if not os.path.isdir(folder):
+                sys.exit(f"loss_diagnostics: '{folder}' is not a folder of episode files")
+        best_of(args[1:], motion)
+        sys.exit(0)
     if len(args) != 2 or args[0] not in ('infeasible', 'avoidable', 'appearances', 'latency', 'occupied-goal',
                                          'fresh', 'human-walk', 'unseen'):
         sys.exit(__doc__)
