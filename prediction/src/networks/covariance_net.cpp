@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "covnav/core/error.h"
 #include "covnav/core/progress.h"
@@ -34,12 +36,17 @@ namespace {
 /// KinematicOptions::unknown_speed_std_mps (1 m/s).
 void widenUnknownVelocity(const Observation& obs, std::vector<core::PredictedTrajectory>& preds) {
   const double s = KinematicOptions{}.unknown_speed_std_mps;
+  // The tracks of one sample (few: those that began this frame), with their sample's time.
+  std::vector<std::pair<int, double>> once;
+  for (const core::AgentTrack& a : obs.agents)
+    if (a.size() == 1) once.emplace_back(a.id, a.t_s.back());
+  if (once.empty()) return;
   for (auto& traj : preds) {
-    const auto it = std::find_if(obs.agents.begin(), obs.agents.end(),
-                                 [&](const core::AgentTrack& a) { return a.id == traj.agent_id; });
-    if (it == obs.agents.end() || it->size() != 1) continue;
+    const auto it = std::find_if(once.begin(), once.end(),
+                                 [&](const auto& o) { return o.first == traj.agent_id; });
+    if (it == once.end()) continue;
     for (std::size_t k = 0; k < traj.steps.size(); ++k) {
-      const double h = traj.t0_s + static_cast<double>(k + 1) * traj.dt_s - it->t_s.back();
+      const double h = traj.t0_s + static_cast<double>(k + 1) * traj.dt_s - it->second;
       const core::Gaussian2& g = traj.steps[k].top();
       traj.steps[k] = core::GaussianMixture2(
           core::Gaussian2(g.mean(), g.cov() + s * s * h * h * Eigen::Matrix2d::Identity()));
