@@ -374,6 +374,10 @@ void addRunCommand(CLI::App& root, CommandList& commands) {
   app->add_option("--episodes", a->options.episodes,
                   "the first N episodes of each scenario (0 = all)")
       ->transform(integerIn(0, 1000000));
+  app->add_option("--episode", a->options.only_episodes,
+                  "only episode K (0-based) of each scenario, repeatable; it keeps its random "
+                  "streams, so it drives as it did in the full run (to replay a committed drive)")
+      ->transform(integerIn(0, 1000000));
   app->add_option("--shard", a->shard, "run shard I of N (I/N, tasks i with i % N == I)");
   app->add_option("--jobs", a->jobs, "separate processes for this shard (default 1)")
       ->transform(integerIn(1, 64));

@@ -341,6 +341,42 @@ TEST(ClosedLoop, AControllerDrivesTheSameLoopWithoutAPromise) {
   EXPECT_NE(e.validate().find("unknown controller"), std::string::npos);
 }
 
+// `covnav run --episode K` (EvaluationOptions::only_episodes) runs only those episodes, each under
+// its own index (so with the random streams of the full run), in every row, and refuses an index
+// that no scenario has.
+TEST(ClosedLoop, OnlyTheChosenEpisodesRunUnderTheirOwnIndices) {
+  const Scenario s = parseScenario(hall(6, kEpisodes), "hall.yaml", ".");
+  EvaluationOptions e;
+  e.scenario_files = {"hall.yaml"};
+  e.predictors = {"cv"};
+  e.deltas = {0.05};
+  e.risk_budgets = {0.01};
+  e.only_episodes = {5, 2};
+  const auto tasks = evaluationTasks(e, {s});
+  ASSERT_EQ(tasks.size(), 4u);  // 2 episodes at the delta, 2 at the budget
+  EXPECT_EQ(tasks[0].episode, 2u);
+  EXPECT_EQ(tasks[1].episode, 5u);
+  EXPECT_EQ(tasks[2].episode, 2u);
+  EXPECT_TRUE(tasks[2].per_drive);
+  // The same tasks as in the full list, in its order.
+  EvaluationOptions all = e;
+  all.only_episodes.clear();
+  std::vector<EvaluationTask> kept;
+  for (const auto& t : evaluationTasks(all, {s}))
+    if (t.episode == 2 || t.episode == 5) kept.push_back(t);
+  ASSERT_EQ(kept.size(), tasks.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    EXPECT_EQ(kept[i].episode, tasks[i].episode);
+    EXPECT_EQ(kept[i].delta, tasks[i].delta);
+  }
+  // Within --episodes: the first 3 hold episode 2, not 5.
+  e.episodes = 3;
+  EXPECT_NE(test::errorOf([&] { evaluationTasks(e, {s}); }).find("episode 5"), std::string::npos);
+  e.episodes = 0;
+  e.only_episodes = {8};  // the hall has 8 episodes, 0 to 7
+  EXPECT_NE(test::errorOf([&] { evaluationTasks(e, {s}); }).find("no scenario"), std::string::npos);
+}
+
 /// Everything of a result but the latencies (which are measured, not replayed).
 std::string withoutTimings(EpisodeResult r) {
   for (auto& c : r.cycle_log) c.prediction_ms = c.planning_ms = c.refine_ms = 0.0;
@@ -1278,6 +1314,7 @@ TEST(Evaluation, OptionsSurviveTheirJsonBothWays) {
   o.controllers = {"planner", "orca"};
   o.risk_temporal = "any";
   o.episodes = 7;
+  o.only_episodes = {5, 2};
   o.shard_index = 3;
   o.shard_count = 24;
   o.data_root = "/data/eth_ucy";
@@ -1323,6 +1360,7 @@ TEST(Evaluation, OptionsSurviveTheirJsonBothWays) {
   EXPECT_DOUBLE_EQ(back.budget_pace, o.budget_pace);
   EXPECT_DOUBLE_EQ(back.budget_plan_delta, o.budget_plan_delta);
   EXPECT_EQ(back.episodes, o.episodes);
+  EXPECT_EQ(back.only_episodes, o.only_episodes);
   EXPECT_EQ(back.shard_index, o.shard_index);
   EXPECT_EQ(back.shard_count, o.shard_count);
   EXPECT_EQ(back.data_root, o.data_root);

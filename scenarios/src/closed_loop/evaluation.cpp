@@ -165,6 +165,7 @@ std::string evaluationOptionsToJson(const EvaluationOptions& o) {
                   {"controllers", o.controllers},
                   {"risk_temporal", o.risk_temporal},
                   {"episodes", o.episodes},
+                  {"only_episodes", o.only_episodes},
                   {"shard_index", o.shard_index},
                   {"shard_count", o.shard_count},
                   {"data_root", o.data_root},
@@ -203,6 +204,7 @@ EvaluationOptions evaluationOptionsFromJson(const std::string& text) {
   readField(j, "budget_plan_delta", &o.budget_plan_delta);
   readField(j, "watch_s", &o.watch_s);
   readField(j, "episodes", &o.episodes);
+  readField(j, "only_episodes", &o.only_episodes);
   readField(j, "shard_index", &o.shard_index);
   readField(j, "shard_count", &o.shard_count);
   readField(j, "data_root", &o.data_root);
@@ -394,10 +396,17 @@ std::string EvaluationOptions::validate() const {
 std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& o,
                                             const std::vector<Scenario>& scenarios) {
   std::vector<EvaluationTask> out;
+  const std::set<std::size_t> only(o.only_episodes.begin(), o.only_episodes.end());
+  std::set<std::size_t> found;
   for (std::size_t si = 0; si < scenarios.size(); ++si) {
     const Scenario& s = scenarios[si];
     const std::size_t n =
         o.episodes == 0 ? s.episodes.size() : std::min(o.episodes, s.episodes.size());
+    // The episode indices this run drives, in order.
+    std::vector<std::size_t> indices;
+    for (std::size_t e = 0; e < n; ++e)
+      if (only.empty() || only.count(e) > 0) indices.push_back(e);
+    found.insert(indices.begin(), indices.end());
     const std::vector<std::string> predictors =
         o.predictors.empty() ? std::vector<std::string>{s.predictor} : o.predictors;
     const std::vector<std::string> controllers =
@@ -405,7 +414,7 @@ std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& o,
     for (const auto& c : controllers) {
       if (c == "planner") continue;
       for (const auto& p : predictors)
-        for (std::size_t e = 0; e < n; ++e) {
+        for (const std::size_t e : indices) {
           EvaluationTask t{si, p, "none", std::numeric_limits<double>::quiet_NaN(), e};
           t.controller = c;
           out.push_back(t);
@@ -422,20 +431,24 @@ std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& o,
         // Only a promise per plan is swept over deltas (and risk budgets).
         if (p == kNoPredictorName ||
             planner::makeRiskModel(r)->promise() != planner::RiskPromise::kPerPlan) {
-          for (std::size_t e = 0; e < n; ++e)
+          for (const std::size_t e : indices)
             out.push_back({si, p, r.modelName(), std::numeric_limits<double>::quiet_NaN(), e});
           continue;
         }
         for (double d : o.deltas)
-          for (std::size_t e = 0; e < n; ++e) out.push_back({si, p, r.modelName(), d, e});
+          for (const std::size_t e : indices) out.push_back({si, p, r.modelName(), d, e});
         // Each --risk-budget; without one, the scenario's own risk_budget when it sets one.
         std::vector<double> budgets = o.risk_budgets;
         if (budgets.empty() && s.risk_budget > 0.0) budgets = {s.risk_budget};
         for (double d : budgets)
-          for (std::size_t e = 0; e < n; ++e) out.push_back({si, p, r.modelName(), d, e, true});
+          for (const std::size_t e : indices) out.push_back({si, p, r.modelName(), d, e, true});
       }
     }
   }
+  for (const std::size_t e : only)
+    if (found.count(e) == 0)
+      throw Error("episode " + std::to_string(e) +
+                  ": no scenario of the run has it (episodes are " + "0-based, within --episodes)");
   return out;
 }
 

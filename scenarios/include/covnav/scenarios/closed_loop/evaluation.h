@@ -60,6 +60,10 @@ struct EvaluationOptions {
   /// empty = each scenario's own. Recorded in the episodes' risk_model ("chance shared-draw").
   std::string risk_temporal;
   std::size_t episodes = 0;  ///< the first N of each scenario's episodes; 0 = all
+  /// Given: only the episodes of these indices (0-based, within the first `episodes`) of each
+  /// scenario that has them. An episode keeps its index and so its random streams
+  /// (episodeSeed()): run alone, it drives as it did in the full run. Empty: every episode.
+  std::vector<std::size_t> only_episodes;
   std::size_t shard_index = 0, shard_count = 1;  ///< this process runs tasks i % count == index
   std::string data_root, models_dir;
   std::string out_dir = "out/closed_loop";
