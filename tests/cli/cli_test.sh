@@ -129,6 +129,20 @@ else
   fails=$((fails + 1))
 fi
 expect 1 "does not exist" -- "$covnav" report "$tmp/nowhere"
+# --episode K replays one drive of a run as it drove there (its own index, its random streams).
+expect 0 "covnav run: shard 0/1" -- "$covnav" run "$tmp/sets/plaza.yaml" --predictor cv --episode 1 \
+  --iterations 100 --refine-iterations 3 --no-replays --out "$tmp/one" --no-progress
+expect 1 "episode 7: no scenario" -- "$covnav" run "$tmp/sets/plaza.yaml" --predictor cv \
+  --episode 7 --no-replays --out "$tmp/seven" --no-progress
+if python3 - "$tmp/one/episodes_0of1.jsonl" "$tmp"/loop/episodes_*.jsonl <<'PY'
+import json, sys
+one = [json.loads(l) for l in open(sys.argv[1])]
+full = [json.loads(l) for f in sys.argv[2:] for l in open(f)]
+match = [e for e in full if e['episode'] == 1 and e['predictor'] == 'cv']
+sys.exit(0 if len(one) == 1 and one[0]['episode'] == 1 and len(match) == 1 and
+         one[0]['robot'] == match[0]['robot'] and one[0]['status'] == match[0]['status'] else 1)
+PY
+then passes=$((passes + 1)); else echo "FAIL: --episode 1 drove otherwise than in the full run"; fails=$((fails + 1)); fi
 # Runs that would merge or lose (issue 31, class 5): a resume with other settings, a second run
 # of one shard into one folder at once, an empty report, two templates of one output name.
 expect 1 "holds episodes run with other settings .*iterations: 100 in the folder, 50 now" -- \
