@@ -34,12 +34,13 @@
       and how far from the robot its first sample was (within contact: it appeared inside the
       robot's contact disc), and for those met 0.5 s or more after it whether the tracks that
       began near the same place earlier (the recording's past) moved the way it did
-  scripts/loss_diagnostics.py best-of DIR [DIR ...] [--motion M]
+  scripts/loss_diagnostics.py best-of DIR [DIR ...] [--motion M] [--against TEXT]
       on the drives that every row of the folders holds (a row: controller, predictor, risk model,
       budget or delta, motion), how many at least one row completes, with and without the oracle
       rows, each row's own success on them, and how the drives no row completes end for the
       oracle (or, without one, for the most successful row): the most any one of these
-      controllers could reach, if it were as good as all of them together on every drive
+      controllers could reach, if it were as good as all of them together on every drive; with
+      --against, for each row whose name holds TEXT, how it fails the drives another row completes
   scripts/loss_diagnostics.py latency DIR
       p50 / p95 / p99 of each cycle's prediction, planning and their sum, ms, as the cycle logs
       hold them (thread CPU when the files' planner line says cpu_time_budget: true, else wall)
@@ -418,7 +419,7 @@ def row_name(e):
                                      e.get('motion', 'replay')))
 
 
-def best_of(folders, motion=None):
+def best_of(folders, motion=None, against=None):
     drives = collections.defaultdict(dict)
     for folder in folders:
         for e in episodes(folder):
@@ -443,6 +444,13 @@ def best_of(folders, motion=None):
     lost = collections.Counter(outcome(drives[k][ref]) for k in common if k not in some)
     print(f'the {n - len(some)} drives no row completes, as {ref} ends them: ' +
           ', '.join(f'{v} {k}' for k, v in lost.most_common()))
+    for r in rows:
+        if against is None or against not in r:
+            continue
+        missed = [k for k in some if not drives[k][r]['success']]
+        how = collections.Counter(outcome(drives[k][r]) for k in missed)
+        print(f'{r}: fails {len(missed)} drives another row completes: ' +
+              ', '.join(f'{v} {k}' for k, v in how.most_common()))
 
 
 def latency(folder):
@@ -482,19 +490,20 @@ if __name__ == '__main__':
         if not 0.0 < budget < 1.0:
             sys.exit(f"loss_diagnostics: --budget must be a number in (0, 1), got '{opts['--budget']}'")
     if args and args[0] == 'best-of':
-        motion = None
-        if '--motion' in args:
-            k = args.index('--motion')
-            if k + 1 >= len(args):
-                sys.exit('loss_diagnostics: --motion needs a value')
-            motion = args[k + 1]
-            del args[k:k + 2]
+        flags = {}
+        for flag in ('--motion', '--against'):
+            if flag in args:
+                k = args.index(flag)
+                if k + 1 >= len(args):
+                    sys.exit(f'loss_diagnostics: {flag} needs a value')
+                flags[flag] = args[k + 1]
+                del args[k:k + 2]
         if len(args) < 2:
             sys.exit(__doc__)
         for folder in args[1:]:
             if not os.path.isdir(folder):
                 sys.exit(f"loss_diagnostics: '{folder}' is not a folder of episode files")
-        best_of(args[1:], motion)
+        best_of(args[1:], flags.get('--motion'), flags.get('--against'))
         sys.exit(0)
     if len(args) != 2 or args[0] not in ('infeasible', 'avoidable', 'appearances', 'latency', 'occupied-goal',
                                          'fresh', 'human-walk', 'unseen'):
