@@ -120,6 +120,11 @@ set_tests_properties(cli.Deterministic PROPERTIES TIMEOUT 600)
 add_test(NAME cli.TrainingSurvivesKill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_kill_test.sh $<TARGET_FILE:covnav_cli>)
 set_tests_properties(cli.TrainingSurvivesKill PROPERTIES TIMEOUT 600)
 
+# The closed-loop analysis that the issue-32 bound is counted with (scripts/loss_diagnostics.py
+# best-of), on hand-made rows.
+find_program(COVNAV_PYTHON3 python3 REQUIRED)
+add_test(NAME scripts.BestOf COMMAND ${COVNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/best_of_test.py)
+
 # Every tracked C++ file as clang-format writes it (scripts/check-format.sh names the ones that
 # are not, with the command that fixes them).
 add_test(NAME format.ClangFormat COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
