@@ -467,6 +467,19 @@ def latency(folder):
             print('%-10s %d cycles: p50 %.1f  p95 %.1f  p99 %.1f ms' % (name, len(xs), *q))
 
 
+def pop_flags(args, names):
+    """Removes each `--flag VALUE` of names from args; returns {flag: value}."""
+    out = {}
+    for flag in names:
+        if flag in args:
+            k = args.index(flag)
+            if k + 1 >= len(args):
+                sys.exit(f'loss_diagnostics: {flag} needs a value')
+            out[flag] = args[k + 1]
+            del args[k:k + 2]
+    return out
+
+
 if __name__ == '__main__':
     args = sys.argv[1:]
     data = os.environ.get('COVNAV_DATA', os.path.join(os.path.dirname(__file__), '..', '..', 'shared', 'data', 'eth_ucy'))
@@ -474,14 +487,7 @@ if __name__ == '__main__':
         k = args.index('--data')
         data = args[k + 1]
         del args[k:k + 2]
-    opts = {}
-    for flag in ('--predictor', '--budget'):
-        if flag in args:
-            k = args.index(flag)
-            if k + 1 >= len(args):
-                sys.exit(f'loss_diagnostics: {flag} needs a value')
-            opts[flag] = args[k + 1]
-            del args[k:k + 2]
+    opts = pop_flags(args, ('--predictor', '--budget'))
     if '--budget' in opts:
         try:
             budget = float(opts['--budget'])
@@ -490,14 +496,7 @@ if __name__ == '__main__':
         if not 0.0 < budget < 1.0:
             sys.exit(f"loss_diagnostics: --budget must be a number in (0, 1), got '{opts['--budget']}'")
     if args and args[0] == 'best-of':
-        flags = {}
-        for flag in ('--motion', '--against'):
-            if flag in args:
-                k = args.index(flag)
-                if k + 1 >= len(args):
-                    sys.exit(f'loss_diagnostics: {flag} needs a value')
-                flags[flag] = args[k + 1]
-                del args[k:k + 2]
+        flags = pop_flags(args, ('--motion', '--against'))
         if len(args) < 2:
             sys.exit(__doc__)
         for folder in args[1:]:
