@@ -448,7 +448,7 @@ std::vector<EvaluationTask> evaluationTasks(const EvaluationOptions& o,
   for (const std::size_t e : only)
     if (found.count(e) == 0)
       throw Error("episode " + std::to_string(e) +
-                  ": no scenario of the run has it (episodes are " + "0-based, within --episodes)");
+                  ": no scenario of the run has it (episodes are 0-based, within --episodes)");
   return out;
 }
 
