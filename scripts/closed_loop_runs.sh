@@ -150,6 +150,10 @@ elif [ "$group" = arrival_crossing ] || [ "$group" = arrival_replace ]; then
     "igsm_s20|--predictor covnet_igsm --risk-budget 0.05 --risk-budget 0.01"
     "gsm_s20|--predictor covnet_gsm --risk-budget 0.05 --risk-budget 0.01"
     "main_s20|--predictor cv --predictor sfm_fp --predictor social_lstm --predictor oracle --risk-budget 0.05 --risk-budget 0.01"
+    # session 22, a diagnosis: covnet_gsm's spread around the true means, and its means with no
+    # spread (docs/closed_loop.md, "Mean against spread"); covnet_gsm and the oracle are gsm_s20
+    # and main_s20
+    "split_s22|--predictor truemean_covnet_gsm --predictor sharp_covnet_gsm --risk-budget 0.05 --risk-budget 0.01"
   )
 elif [ "$group" = synthetic ]; then
   # Since session 18 the shipped crossing and plaza sets have walkers who come in from outside;

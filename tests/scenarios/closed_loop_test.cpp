@@ -71,6 +71,100 @@ TEST(LoopPredictors, OracleFollowsTheRecordedFutureWithATinyCovariance) {
   EXPECT_THROW(oracle.predict(obs), Error);
 }
 
+/// A base predictor for the transforms: two components per step, means (k, 1) and (k, 3).
+class TwoHumpsPredictor final : public prediction::Predictor {
+ public:
+  std::string name() const override { return "humps"; }
+  std::vector<core::PredictedTrajectory> predict(
+      const prediction::Observation& obs) const override {
+    std::vector<core::PredictedTrajectory> out;
+    for (const auto& a : obs.agents) {
+      core::PredictedTrajectory p;
+      p.agent_id = a.id;
+      p.t0_s = obs.t0_s;
+      p.dt_s = obs.dt_s;
+      for (int k = 0; k < obs.horizon_steps; ++k) {
+        const Eigen::Matrix2d c1 = Eigen::Vector2d(0.1, 0.2).asDiagonal();
+        const Eigen::Matrix2d c2 = Eigen::Vector2d(0.3, 0.1).asDiagonal();
+        p.steps.emplace_back(std::vector<core::GaussianMixture2::Component>{
+            {0.25, core::Gaussian2({double(k), 1.0}, c1)},
+            {0.75, core::Gaussian2({double(k), 3.0}, c2)}});
+      }
+      out.push_back(std::move(p));
+    }
+    return out;
+  }
+};
+
+TEST(LoopPredictors, TrueMeanMovesTheBaseOntoTheTruthAndSharpDropsItsSpread) {
+  prediction::Observation obs;
+  obs.t0_s = 1.0;
+  core::AgentTrack a;
+  a.id = 3;
+  a.append(0.6, {0.0, 0.0});
+  a.append(1.0, {0.4, 0.0});
+  obs.agents = {a};
+  core::AgentTrack future;
+  future.id = 3;
+  future.append(1.4, {1.0, 0.5});
+  future.append(1.8, {1.5, 1.0});
+  const auto truth = FuturePredictor().predictWithFuture(obs, {future});
+  const TrueMeanPredictor truemean(std::make_unique<TwoHumpsPredictor>());
+  EXPECT_EQ(truemean.name(), "truemean_humps");
+  EXPECT_THROW(truemean.predict(obs), Error);  // an oracle
+  const auto moved = truemean.predictWithFuture(obs, {future});
+  const auto base = TwoHumpsPredictor().predict(obs);
+  ASSERT_EQ(moved.size(), 1u);
+  ASSERT_EQ(moved[0].steps.size(), base[0].steps.size());
+  for (std::size_t k = 0; k < moved[0].steps.size(); ++k) {
+    const auto& m = moved[0].steps[k];
+    EXPECT_NEAR((m.mean() - truth[0].steps[k].mean()).norm(), 0.0, 1e-12) << k;
+    // Moved as a whole: the same weights, covariances and spacing of the components.
+    ASSERT_EQ(m.size(), 2u);
+    for (std::size_t c = 0; c < 2; ++c) {
+      const auto& b = base[0].steps[k].components()[c];
+      EXPECT_EQ(m.components()[c].weight, b.weight);
+      EXPECT_EQ(m.components()[c].gaussian.cov(), b.gaussian.cov());
+    }
+    EXPECT_NEAR((m.components()[1].gaussian.mean() - m.components()[0].gaussian.mean() -
+                 Eigen::Vector2d(0.0, 2.0))
+                    .norm(),
+                0.0, 1e-12);
+  }
+  const SharpPredictor sharp(std::make_unique<TwoHumpsPredictor>(), 0.05);
+  EXPECT_EQ(sharp.name(), "sharp_humps");
+  const auto s = sharp.predict(obs);
+  ASSERT_EQ(s[0].steps.size(), base[0].steps.size());
+  for (std::size_t k = 0; k < s[0].steps.size(); ++k) {
+    ASSERT_EQ(s[0].steps[k].size(), 1u);
+    EXPECT_NEAR((s[0].steps[k].mean() - Eigen::Vector2d(double(k), 2.5)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((s[0].steps[k].top().cov() - 0.0025 * Eigen::Matrix2d::Identity()).norm(), 0.0,
+                1e-15);
+  }
+  EXPECT_THROW(SharpPredictor(std::make_unique<TwoHumpsPredictor>(), 0.0), Error);
+}
+
+TEST(LoopPredictors, TransformNamesTakeAnOfflineBaseThatDoesNotSeeTheFuture) {
+  EXPECT_EQ(loopPredictorsProblem({"truemean_cv", "sharp_covnet_gsm", "cv"}), "");
+  EXPECT_NE(loopPredictorsProblem({"truemean_nope"}).find("unknown base"), std::string::npos);
+  EXPECT_NE(loopPredictorsProblem({"sharp_sfm_gtgoal"}).find("future"), std::string::npos);
+  EXPECT_NE(loopPredictorsProblem({"truemean_"}), "");
+  EXPECT_TRUE(isOracleLoopPredictor("truemean_cv"));
+  EXPECT_TRUE(readsTheReplayedFuture("truemean_cv"));
+  EXPECT_FALSE(isOracleLoopPredictor("sharp_cv"));
+  EXPECT_FALSE(readsTheReplayedFuture("sfm_gtgoal"));
+  const auto t = makeLoopPredictor("truemean_cv", modelsDir(), "eth");
+  ASSERT_NE(dynamic_cast<const TrueMeanPredictor*>(t.get()), nullptr);
+  EXPECT_EQ(t->name(), "truemean_cv");
+  EXPECT_NE(
+      dynamic_cast<const SharpPredictor*>(makeLoopPredictor("sharp_cv", modelsDir(), "eth").get()),
+      nullptr);
+  EXPECT_NE(test::errorOf([] {
+              makeLoopPredictor("truemean_cv_igsm", modelsDir(), "eth");
+            }).find("online"),
+            std::string::npos);
+}
+
 TEST(LoopPredictors, NamesAreTheRegistryPlusOracleAndNone) {
   const auto names = loopPredictorNames();
   for (const char* n : {"cv", "covnet", "sfm_fp", "oracle", "none"})

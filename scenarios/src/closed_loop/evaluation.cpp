@@ -343,8 +343,7 @@ std::string EvaluationOptions::validate() const {
   } else if (tracker && !tracker->validate().empty()) {
     os << tracker->validate();
   } else if (tracker && tracker->active() &&
-             std::find(predictors.begin(), predictors.end(), FuturePredictor::kName) !=
-                 predictors.end()) {
+             std::any_of(predictors.begin(), predictors.end(), readsTheReplayedFuture)) {
     os << "the oracle sees the future, not a tracker's output: run it without --tracker-*";
   } else if (!(budget_pace == 0.0 || (budget_pace > 0.0 && budget_pace <= 100.0))) {
     os << "the budget pace must be 0 (the scenario's) or in (0, 100], got " << budget_pace;

@@ -52,6 +52,47 @@ std::vector<core::PredictedTrajectory> FuturePredictor::predictWithFuture(
   return out;
 }
 
+TrueMeanPredictor::TrueMeanPredictor(std::unique_ptr<prediction::Predictor> base)
+    : base_(std::move(base)) {
+  if (base_ == nullptr) throw Error("truemean predictor: no base predictor");
+}
+
+std::vector<core::PredictedTrajectory> TrueMeanPredictor::predictWithFuture(
+    const prediction::Observation& obs, const std::vector<core::AgentTrack>& future) const {
+  std::vector<core::PredictedTrajectory> out = base_->predict(obs);
+  const std::vector<core::PredictedTrajectory> truth = truth_.predictWithFuture(obs, future);
+  if (out.size() != truth.size())
+    throw Error("truemean predictor: the base predicted " + std::to_string(out.size()) +
+                " agents of " + std::to_string(truth.size()));
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    auto& steps = out[i].steps;
+    for (std::size_t k = 0; k < steps.size() && k < truth[i].steps.size(); ++k) {
+      const Eigen::Vector2d shift = truth[i].steps[k].mean() - steps[k].mean();
+      std::vector<core::GaussianMixture2::Component> moved;
+      moved.reserve(steps[k].size());
+      for (const auto& c : steps[k].components())
+        moved.push_back({c.weight, core::Gaussian2(c.gaussian.mean() + shift, c.gaussian.cov())});
+      steps[k] = core::GaussianMixture2(std::move(moved));
+    }
+  }
+  return out;
+}
+
+SharpPredictor::SharpPredictor(std::unique_ptr<prediction::Predictor> base, double sigma_m)
+    : base_(std::move(base)), sigma_m_(sigma_m) {
+  if (base_ == nullptr) throw Error("sharp predictor: no base predictor");
+  if (!(sigma_m > 0.0 && sigma_m <= 1.0)) throw Error("sharp predictor: sigma must be in (0, 1] m");
+}
+
+std::vector<core::PredictedTrajectory> SharpPredictor::predict(
+    const prediction::Observation& obs) const {
+  std::vector<core::PredictedTrajectory> out = base_->predict(obs);
+  const Eigen::Matrix2d cov = sigma_m_ * sigma_m_ * Eigen::Matrix2d::Identity();
+  for (auto& p : out)
+    for (auto& step : p.steps) step = core::GaussianMixture2(core::Gaussian2(step.mean(), cov));
+  return out;
+}
+
 std::vector<std::string> loopPredictorNames() {
   std::vector<std::string> names = prediction::PredictorRegistry::instance().names();
   for (const char* extra : {FuturePredictor::kName, kNoPredictorName})
@@ -68,13 +109,44 @@ std::string knownLoopPredictors() {
   return known;
 }
 
+/// The base of a diagnostic transform's name (`truemean_<base>`, `sharp_<base>`), else "".
+std::string transformBase(const std::string& name) {
+  for (const std::string prefix : {kTrueMeanPrefix, kSharpPrefix})
+    if (name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0)
+      return name.substr(prefix.size());
+  return "";
+}
+
+/// Whether `name` is a `truemean_<base>` transform.
+bool isTrueMean(const std::string& name) {
+  return !transformBase(name).empty() &&
+         name.compare(0, std::string(kTrueMeanPrefix).size(), kTrueMeanPrefix) == 0;
+}
+
+/// Empty when `base` may be transformed: registered, and no oracle.
+std::string transformBaseProblem(const std::string& name, const std::string& base) {
+  auto& registry = prediction::PredictorRegistry::instance();
+  if (!registry.contains(base))
+    return "unknown base predictor '" + base.substr(0, 40) + "' in '" + name.substr(0, 60) +
+           "' (known: " + knownLoopPredictors() + ")";
+  if (registry.entry(base).oracle)
+    return "'" + name.substr(0, 60) + "': the base must not see the future";
+  return "";
+}
+
 }  // namespace
 
 std::string loopPredictorsProblem(const std::vector<std::string>& names) {
   const auto known = loopPredictorNames();
-  for (const auto& p : names)
-    if (std::find(known.begin(), known.end(), p) == known.end())
-      return "unknown predictor '" + p.substr(0, 40) + "' (known: " + knownLoopPredictors() + ")";
+  for (const auto& p : names) {
+    if (std::find(known.begin(), known.end(), p) != known.end()) continue;
+    if (const std::string base = transformBase(p); !base.empty()) {
+      if (const std::string problem = transformBaseProblem(p, base); !problem.empty())
+        return problem;
+      continue;
+    }
+    return "unknown predictor '" + p.substr(0, 40) + "' (known: " + knownLoopPredictors() + ")";
+  }
   return "";
 }
 
@@ -83,6 +155,16 @@ std::unique_ptr<prediction::Predictor> makeLoopPredictor(
     const prediction::PredictorOptions& options) {
   if (name == kNoPredictorName) return nullptr;
   auto& registry = prediction::PredictorRegistry::instance();
+  if (const std::string base = transformBase(name); !base.empty() && !registry.contains(name)) {
+    if (const std::string problem = transformBaseProblem(name, base); !problem.empty())
+      throw Error(problem);
+    auto inner = prediction::makePredictor(base, models_dir, model_set, options);
+    if (dynamic_cast<const prediction::OnlinePredictor*>(inner.get()) != nullptr)
+      throw Error("'" + name.substr(0, 60) +
+                  "': the base must not learn online (the transform would hide its reveals)");
+    if (isTrueMean(name)) return std::make_unique<TrueMeanPredictor>(std::move(inner));
+    return std::make_unique<SharpPredictor>(std::move(inner));
+  }
   if (name == FuturePredictor::kName && !registry.contains(name))
     return std::make_unique<FuturePredictor>();
   if (!registry.contains(name))
@@ -91,8 +173,12 @@ std::unique_ptr<prediction::Predictor> makeLoopPredictor(
   return prediction::makePredictor(name, models_dir, model_set, options);
 }
 
+bool readsTheReplayedFuture(const std::string& name) {
+  return name == FuturePredictor::kName || isTrueMean(name);
+}
+
 bool isOracleLoopPredictor(const std::string& name) {
-  if (name == FuturePredictor::kName) return true;
+  if (readsTheReplayedFuture(name)) return true;
   auto& registry = prediction::PredictorRegistry::instance();
   return registry.contains(name) && registry.entry(name).oracle;
 }

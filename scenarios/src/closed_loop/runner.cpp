@@ -94,7 +94,7 @@ std::string ClosedLoopOptions::validate() const {
     os << "the stopped speed must be in [0, 1) m/s, got " << stopped_speed_mps;
   else if (const std::string t = tracker.validate(); !t.empty())
     os << t;
-  else if (tracker.active() && predictor == FuturePredictor::kName)
+  else if (tracker.active() && readsTheReplayedFuture(predictor))
     os << "the oracle sees the future, not a tracker's output: no tracker with it";
   return os.str();
 }
@@ -201,8 +201,9 @@ ClosedLoopRunner::ClosedLoopRunner(Scenario scenario, ClosedLoopOptions options)
   const std::string problem = options_.validate();
   if (!problem.empty()) throw Error("closed loop: " + problem);
   const bool recorded = scenario_.crowd.kind == CrowdSource::Kind::kRecorded;
-  if (options_.predictor == FuturePredictor::kName && options_.motion != PedestrianMotion::kReplay)
-    throw Error("closed loop: the oracle knows the future of replayed pedestrians only (motion " +
+  if (readsTheReplayedFuture(options_.predictor) && options_.motion != PedestrianMotion::kReplay)
+    throw Error("closed loop: " + options_.predictor +
+                " knows the future of replayed pedestrians only (motion " +
                 pedestrianMotionName(options_.motion) + ")");
   if (options_.predictor == kNoPredictorName && options_.motion == PedestrianMotion::kSampled)
     throw Error("closed loop: sampled pedestrians need a predictor to sample from (not 'none')");

@@ -30,25 +30,72 @@ class FuturePredictor final : public prediction::OraclePredictor {
   double sigma_m_;
 };
 
+/// Prefixes of the two diagnostic transforms of a base predictor, which split the loop's losses
+/// between a predictor's mean errors and its spread (docs/closed_loop.md, "Mean against
+/// spread"): `truemean_<base>` and `sharp_<base>`, where base is a registered predictor that
+/// neither sees the future nor learns online.
+constexpr const char* kTrueMeanPrefix = "truemean_";
+constexpr const char* kSharpPrefix = "sharp_";
+
+/// `truemean_<base>`: the base's distributions, each step's mixture moved as a whole so that its
+/// mean is the oracle's position (FuturePredictor); the spread and shape stay the base's. An
+/// oracle (replayed crowds only): with it the loop loses only what the base's spread costs.
+class TrueMeanPredictor final : public prediction::OraclePredictor {
+ public:
+  explicit TrueMeanPredictor(std::unique_ptr<prediction::Predictor> base);
+  std::string name() const override { return kTrueMeanPrefix + base_->name(); }
+  std::vector<core::PredictedTrajectory> predictWithFuture(
+      const prediction::Observation& observation,
+      const std::vector<core::AgentTrack>& future) const override;
+
+ private:
+  std::unique_ptr<prediction::Predictor> base_;
+  FuturePredictor truth_;
+};
+
+/// `sharp_<base>`: each step of the base's prediction replaced by one Gaussian at its mixture
+/// mean with the oracle's covariance sigma_m^2 I: the base's mean errors with no spread to hedge
+/// them (deployable, but overconfident by construction).
+class SharpPredictor final : public prediction::Predictor {
+ public:
+  /// Throws covnav::Error unless 0 < sigma_m <= 1.
+  explicit SharpPredictor(std::unique_ptr<prediction::Predictor> base, double sigma_m = 0.02);
+  std::string name() const override { return kSharpPrefix + base_->name(); }
+  std::vector<core::PredictedTrajectory> predict(
+      const prediction::Observation& observation) const override;
+
+ private:
+  std::unique_ptr<prediction::Predictor> base_;
+  double sigma_m_;
+};
+
 /// The predictor name of the closed loop's static-only planner: no pedestrian is predicted.
 constexpr const char* kNoPredictorName = "none";
 
 /// Every name the closed loop accepts: the registered predictors (prediction::PredictorRegistry,
-/// so that predictors added later appear without a change here), `oracle` and `none`.
+/// so that predictors added later appear without a change here), `oracle` and `none`. The
+/// diagnostic transforms (`truemean_<base>`, `sharp_<base>`) are accepted too but not listed.
 std::vector<std::string> loopPredictorNames();
 
 /// Empty when every name is one of loopPredictorNames(), else "unknown predictor '...' (known:
 /// ...)" for the first that is not.
 std::string loopPredictorsProblem(const std::vector<std::string>& names);
 
-/// Builds a loop predictor by name: nullptr for `none`, a FuturePredictor for `oracle`, else
+/// Builds a loop predictor by name: nullptr for `none`, a FuturePredictor for `oracle`, a
+/// transform around its base for `truemean_<base>` and `sharp_<base>`, else
 /// prediction::makePredictor(name, models_dir, model_set, options). Throws covnav::Error on an
-/// unknown name (listing loopPredictorNames()) or a missing model file.
+/// unknown name (listing loopPredictorNames()), a transform of an oracle or online base, or a
+/// missing model file.
 std::unique_ptr<prediction::Predictor> makeLoopPredictor(
     const std::string& name, const std::string& models_dir, const std::string& model_set,
     const prediction::PredictorOptions& options = {});
 
-/// Whether the named loop predictor sees the future (`oracle`, or a registered oracle).
+/// Whether the named loop predictor sees the future (`oracle`, `truemean_<base>`, or a
+/// registered oracle).
 bool isOracleLoopPredictor(const std::string& name);
+
+/// Whether the named loop predictor reads the replayed pedestrians' recorded future, so that it
+/// runs only on replayed crowds and without a tracker: `oracle` and `truemean_<base>`.
+bool readsTheReplayedFuture(const std::string& name);
 
 }  // namespace covnav::scenarios
