@@ -110,6 +110,14 @@ expect 2 "delta" -- "$covnav" run "$tmp/sets/plaza.yaml" --delta 2
 expect 2 "shard" -- "$covnav" run "$tmp/sets/plaza.yaml" --shard 2/2
 expect 2 "unknown predictor 'nope'.*oracle" -- "$covnav" run "$tmp/sets/plaza.yaml" --predictor nope
 expect 2 "motion" -- "$covnav" run "$tmp/sets/plaza.yaml" --motion teleport
+# The diagnostic transforms (docs/closed_loop.md, "Mean against spread"): truemean_ is an oracle.
+expect 0 "truemean_cv \+ chance[^|]*\(oracle\)" -- "$covnav" run "$tmp/sets/plaza.yaml" \
+  --predictor truemean_cv --predictor sharp_cv --episodes 1 --iterations 50 --refine-iterations 3 \
+  --no-replays --out "$tmp/transforms" --no-progress
+expect 1 "truemean_cv knows the future of replayed pedestrians only" -- "$covnav" run \
+  "$tmp/sets/plaza.yaml" --predictor truemean_cv --motion reactive --episodes 1 --no-replays \
+  --out "$tmp/transforms_reactive" --no-progress
+expect 2 "unknown base predictor 'nope'" -- "$covnav" run "$tmp/sets/plaza.yaml" --predictor truemean_nope
 loop=(--predictor cv --predictor none --episodes 2 --iterations 100 --refine-iterations 3 --no-replays)
 for shard in 0/2 1/2; do
   expect 0 "covnav run: shard $shard" -- "$covnav" run "$tmp/sets/plaza.yaml" "${loop[@]}" \
