@@ -154,6 +154,7 @@ elif [ "$group" = arrival_crossing ] || [ "$group" = arrival_replace ]; then
     # spread (docs/closed_loop.md, "Mean against spread"); covnet_gsm and the oracle are gsm_s20
     # and main_s20
     "split_s22|--predictor truemean_covnet_gsm --predictor sharp_covnet_gsm --risk-budget 0.05 --risk-budget 0.01"
+    "split_cv_s22|--predictor truemean_cv --predictor sharp_cv --risk-budget 0.05 --risk-budget 0.01"
   )
 elif [ "$group" = synthetic ]; then
   # Since session 18 the shipped crossing and plaza sets have walkers who come in from outside;
