@@ -131,6 +131,20 @@ TEST(LoopPredictors, TrueMeanMovesTheBaseOntoTheTruthAndSharpDropsItsSpread) {
                     .norm(),
                 0.0, 1e-12);
   }
+  // truemean<S>_: the same move, every covariance scaled by S^2.
+  const TrueMeanPredictor half(std::make_unique<TwoHumpsPredictor>(), 0.5);
+  EXPECT_EQ(half.name(), "truemean0.5_humps");
+  const auto h = half.predictWithFuture(obs, {future});
+  for (std::size_t k = 0; k < h[0].steps.size(); ++k) {
+    EXPECT_NEAR((h[0].steps[k].mean() - truth[0].steps[k].mean()).norm(), 0.0, 1e-12) << k;
+    for (std::size_t c = 0; c < 2; ++c)
+      EXPECT_NEAR((h[0].steps[k].components()[c].gaussian.cov() -
+                   0.25 * base[0].steps[k].components()[c].gaussian.cov())
+                      .norm(),
+                  0.0, 1e-15);
+  }
+  EXPECT_THROW(TrueMeanPredictor(std::make_unique<TwoHumpsPredictor>(), 0.0), Error);
+  EXPECT_THROW(TrueMeanPredictor(std::make_unique<TwoHumpsPredictor>(), 5.0), Error);
   const SharpPredictor sharp(std::make_unique<TwoHumpsPredictor>(), 0.05);
   EXPECT_EQ(sharp.name(), "sharp_humps");
   const auto s = sharp.predict(obs);
@@ -145,7 +159,11 @@ TEST(LoopPredictors, TrueMeanMovesTheBaseOntoTheTruthAndSharpDropsItsSpread) {
 }
 
 TEST(LoopPredictors, TransformNamesTakeAnOfflineBaseThatDoesNotSeeTheFuture) {
-  EXPECT_EQ(loopPredictorsProblem({"truemean_cv", "sharp_covnet_gsm", "cv"}), "");
+  EXPECT_EQ(loopPredictorsProblem({"truemean_cv", "sharp_covnet_gsm", "cv", "truemean0.5_cv"}), "");
+  for (const char* bad : {"truemean9_cv", "truemeanx_cv", "truemean0_cv", "truemean0.5_"})
+    EXPECT_NE(loopPredictorsProblem({bad}), "") << bad;
+  EXPECT_TRUE(isOracleLoopPredictor("truemean0.25_cv"));
+  EXPECT_EQ(makeLoopPredictor("truemean0.25_cv", modelsDir(), "eth")->name(), "truemean0.25_cv");
   EXPECT_NE(loopPredictorsProblem({"truemean_nope"}).find("unknown base"), std::string::npos);
   EXPECT_NE(loopPredictorsProblem({"sharp_sfm_gtgoal"}).find("future"), std::string::npos);
   EXPECT_NE(loopPredictorsProblem({"truemean_"}), "");

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "covnav/core/error.h"
+#include "covnav/core/number_text.h"
 #include "covnav/navigation/closest_approach.h"
 #include "covnav/prediction/predictor_registry.h"
 
@@ -52,9 +54,20 @@ std::vector<core::PredictedTrajectory> FuturePredictor::predictWithFuture(
   return out;
 }
 
-TrueMeanPredictor::TrueMeanPredictor(std::unique_ptr<prediction::Predictor> base)
-    : base_(std::move(base)) {
+TrueMeanPredictor::TrueMeanPredictor(std::unique_ptr<prediction::Predictor> base,
+                                     double spread_scale)
+    : base_(std::move(base)), spread_scale_(spread_scale) {
   if (base_ == nullptr) throw Error("truemean predictor: no base predictor");
+  if (!(spread_scale > 0.0 && spread_scale <= kMaxSpreadScale))
+    throw Error("truemean predictor: the spread scale must be in (0, " +
+                core::formatBound(kMaxSpreadScale) + "]");
+}
+
+std::string TrueMeanPredictor::name() const {
+  if (spread_scale_ == 1.0) return kTrueMeanPrefix + base_->name();
+  std::ostringstream os;
+  os << "truemean" << spread_scale_ << "_" << base_->name();
+  return os.str();
 }
 
 std::vector<core::PredictedTrajectory> TrueMeanPredictor::predictWithFuture(
@@ -70,8 +83,10 @@ std::vector<core::PredictedTrajectory> TrueMeanPredictor::predictWithFuture(
       const Eigen::Vector2d shift = truth[i].steps[k].mean() - steps[k].mean();
       std::vector<core::GaussianMixture2::Component> moved;
       moved.reserve(steps[k].size());
+      const double s2 = spread_scale_ * spread_scale_;
       for (const auto& c : steps[k].components())
-        moved.push_back({c.weight, core::Gaussian2(c.gaussian.mean() + shift, c.gaussian.cov())});
+        moved.push_back(
+            {c.weight, core::Gaussian2(c.gaussian.mean() + shift, s2 * c.gaussian.cov())});
       steps[k] = core::GaussianMixture2(std::move(moved));
     }
   }
@@ -109,18 +124,45 @@ std::string knownLoopPredictors() {
   return known;
 }
 
-/// The base of a diagnostic transform's name (`truemean_<base>`, `sharp_<base>`), else "".
-std::string transformBase(const std::string& name) {
-  for (const std::string prefix : {kTrueMeanPrefix, kSharpPrefix})
-    if (name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0)
-      return name.substr(prefix.size());
-  return "";
+/// A diagnostic transform's name taken apart: `truemean_<base>`, `truemean<S>_<base>` (the
+/// spread scaled by S) or `sharp_<base>`; an empty base when the name is none of them.
+struct TransformName {
+  bool truemean = false;
+  double spread_scale = 1.0;
+  std::string base;
+};
+
+TransformName parseTransformName(const std::string& name) {
+  TransformName t;
+  const std::string sharp = kSharpPrefix;
+  if (name.size() > sharp.size() && name.compare(0, sharp.size(), sharp) == 0) {
+    t.base = name.substr(sharp.size());
+    return t;
+  }
+  const std::string truemean = kTrueMeanPrefix;  // "truemean_"
+  const std::string stem = truemean.substr(0, truemean.size() - 1);
+  if (name.compare(0, stem.size(), stem) != 0) return t;
+  const std::size_t cut = name.find('_', stem.size());
+  if (cut == std::string::npos || cut + 1 >= name.size()) return t;
+  if (cut > stem.size()) {
+    double scale = 0.0;
+    if (!core::parseFiniteNumber(name.substr(stem.size(), cut - stem.size()), &scale).empty() ||
+        !(scale > 0.0 && scale <= kMaxSpreadScale))
+      return t;
+    t.spread_scale = scale;
+  }
+  t.truemean = true;
+  t.base = name.substr(cut + 1);
+  return t;
 }
 
-/// Whether `name` is a `truemean_<base>` transform.
+/// The base of a diagnostic transform's name, else "".
+std::string transformBase(const std::string& name) { return parseTransformName(name).base; }
+
+/// Whether `name` is a `truemean[S]_<base>` transform.
 bool isTrueMean(const std::string& name) {
-  return !transformBase(name).empty() &&
-         name.compare(0, std::string(kTrueMeanPrefix).size(), kTrueMeanPrefix) == 0;
+  const TransformName t = parseTransformName(name);
+  return t.truemean && !t.base.empty();
 }
 
 /// Empty when `base` may be transformed: registered, and no oracle.
@@ -162,7 +204,8 @@ std::unique_ptr<prediction::Predictor> makeLoopPredictor(
     if (dynamic_cast<const prediction::OnlinePredictor*>(inner.get()) != nullptr)
       throw Error("'" + name.substr(0, 60) +
                   "': the base must not learn online (the transform would hide its reveals)");
-    if (isTrueMean(name)) return std::make_unique<TrueMeanPredictor>(std::move(inner));
+    if (const TransformName t = parseTransformName(name); t.truemean)
+      return std::make_unique<TrueMeanPredictor>(std::move(inner), t.spread_scale);
     return std::make_unique<SharpPredictor>(std::move(inner));
   }
   if (name == FuturePredictor::kName && !registry.contains(name))

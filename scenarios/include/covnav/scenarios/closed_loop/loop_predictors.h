@@ -36,20 +36,28 @@ class FuturePredictor final : public prediction::OraclePredictor {
 /// neither sees the future nor learns online.
 constexpr const char* kTrueMeanPrefix = "truemean_";
 constexpr const char* kSharpPrefix = "sharp_";
+/// The largest spread scale S of `truemean<S>_<base>`.
+constexpr double kMaxSpreadScale = 4.0;
 
 /// `truemean_<base>`: the base's distributions, each step's mixture moved as a whole so that its
 /// mean is the oracle's position (FuturePredictor); the spread and shape stay the base's. An
 /// oracle (replayed crowds only): with it the loop loses only what the base's spread costs.
+/// `truemean<S>_<base>` (e.g. truemean0.5_covnet_gsm) also scales every component's standard
+/// deviations by S (covariances by S^2): the spread of a base whose errors were S times its own.
 class TrueMeanPredictor final : public prediction::OraclePredictor {
  public:
-  explicit TrueMeanPredictor(std::unique_ptr<prediction::Predictor> base);
-  std::string name() const override { return kTrueMeanPrefix + base_->name(); }
+  /// Throws covnav::Error unless 0 < spread_scale <= kMaxSpreadScale.
+  explicit TrueMeanPredictor(std::unique_ptr<prediction::Predictor> base,
+                             double spread_scale = 1.0);
+  /// truemean_<base>, or truemean<S>_<base> with S as the shortest decimal (%g).
+  std::string name() const override;
   std::vector<core::PredictedTrajectory> predictWithFuture(
       const prediction::Observation& observation,
       const std::vector<core::AgentTrack>& future) const override;
 
  private:
   std::unique_ptr<prediction::Predictor> base_;
+  double spread_scale_;
   FuturePredictor truth_;
 };
 
