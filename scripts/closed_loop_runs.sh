@@ -158,7 +158,7 @@ elif [ "$group" = arrival_crossing ] || [ "$group" = arrival_replace ]; then
     # ... and covnet_gsm's spread narrowed around the true means (sigma x 0.5, x 0.25)
     "spread_s22|--predictor truemean0.5_covnet_gsm --predictor truemean0.25_covnet_gsm --risk-budget 0.05"
     # ... and covnet's own single Gaussian (no heavy components) around the true means
-    "tails_s22|--predictor truemean_covnet --risk-budget 0.05"
+    "tails_s22|--predictor truemean_covnet --predictor covnet --risk-budget 0.05"
   )
 elif [ "$group" = synthetic ]; then
   # Since session 18 the shipped crossing and plaza sets have walkers who come in from outside;
