@@ -126,6 +126,9 @@ elif [[ "$group" == arrival_*_reactive || "$group" == arrival_*_sampled ]]; then
     "main_p03|--predictor covnet_gsm --predictor cv --predictor sfm_fp --predictor social_lstm --risk-budget 0.05 --risk-budget 0.01"
     # since session 20: calibrated births (a walker seen once) and the candidates as escapes
     "igsm_s20|--predictor covnet_igsm --risk-budget 0.05 --risk-budget 0.01"
+    # session 22: covnet_gsm's means with no spread beside covnet_gsm, the same binary
+    # (truemean_ needs replayed pedestrians)
+    "split_s22|--predictor sharp_covnet_gsm --predictor covnet_gsm --risk-budget 0.05"
   )
   # sampled pedestrians follow draws of the robot's predictions: none has none to draw from
   [[ "$group" == *_reactive ]] && methods+=("none|--predictor none")
