@@ -532,6 +532,10 @@ TEST(ClosedLoop, ATrackerChangesWhatTheLoopSeesNotTheCrowd) {
   ClosedLoopOptions oracle = tracked;
   oracle.predictor = FuturePredictor::kName;
   EXPECT_NE(oracle.validate().find("not a tracker's output"), std::string::npos);
+  oracle.predictor = "truemean_cv";  // reads the recorded future too
+  EXPECT_NE(oracle.validate().find("not a tracker's output"), std::string::npos);
+  oracle.predictor = "sharp_cv";  // does not
+  EXPECT_EQ(oracle.validate(), "");
   tracked.tracker.dropout = 1.0;
   EXPECT_NE(tracked.validate().find("dropout"), std::string::npos);
 }
