@@ -43,14 +43,20 @@ std::string modelsDir() { return std::string(COVNAV_TEST_SOURCE_ROOT) + "/models
 
 // ---- loop predictors -----------------------------------------------------------------------
 
-TEST(LoopPredictors, OracleFollowsTheRecordedFutureWithATinyCovariance) {
+/// One walker `id` observed at 0.6 s (0, 0) and 1.0 s (0.4, 0); t0 1.0 s.
+prediction::Observation oneWalker(int id) {
   prediction::Observation obs;
   obs.t0_s = 1.0;
   core::AgentTrack a;
-  a.id = 7;
+  a.id = id;
   a.append(0.6, {0.0, 0.0});
   a.append(1.0, {0.4, 0.0});
   obs.agents = {a};
+  return obs;
+}
+
+TEST(LoopPredictors, OracleFollowsTheRecordedFutureWithATinyCovariance) {
+  const prediction::Observation obs = oneWalker(7);
   core::AgentTrack future;
   future.id = 7;
   future.append(1.667, {1.0, 0.5});  // another rate than the 0.4 s grid
@@ -71,39 +77,25 @@ TEST(LoopPredictors, OracleFollowsTheRecordedFutureWithATinyCovariance) {
   EXPECT_THROW(oracle.predict(obs), Error);
 }
 
-/// A base predictor for the transforms: two components per step, means (k, 1) and (k, 3).
+/// A base predictor for the transforms: two components per step k (0-based), means (k, 1) and
+/// (k, 3).
 class TwoHumpsPredictor final : public prediction::Predictor {
  public:
   std::string name() const override { return "humps"; }
   std::vector<core::PredictedTrajectory> predict(
       const prediction::Observation& obs) const override {
-    std::vector<core::PredictedTrajectory> out;
-    for (const auto& a : obs.agents) {
-      core::PredictedTrajectory p;
-      p.agent_id = a.id;
-      p.t0_s = obs.t0_s;
-      p.dt_s = obs.dt_s;
-      for (int k = 0; k < obs.horizon_steps; ++k) {
-        const Eigen::Matrix2d c1 = Eigen::Vector2d(0.1, 0.2).asDiagonal();
-        const Eigen::Matrix2d c2 = Eigen::Vector2d(0.3, 0.1).asDiagonal();
-        p.steps.emplace_back(std::vector<core::GaussianMixture2::Component>{
-            {0.25, core::Gaussian2({double(k), 1.0}, c1)},
-            {0.75, core::Gaussian2({double(k), 3.0}, c2)}});
-      }
-      out.push_back(std::move(p));
-    }
-    return out;
+    const Eigen::Matrix2d c1 = Eigen::Vector2d(0.1, 0.2).asDiagonal();
+    const Eigen::Matrix2d c2 = Eigen::Vector2d(0.3, 0.1).asDiagonal();
+    return test::predictEachAgent(obs, [&](const core::AgentTrack&, int step) {
+      const double k = step - 1;
+      return core::GaussianMixture2(std::vector<core::GaussianMixture2::Component>{
+          {0.25, core::Gaussian2({k, 1.0}, c1)}, {0.75, core::Gaussian2({k, 3.0}, c2)}});
+    });
   }
 };
 
 TEST(LoopPredictors, TrueMeanMovesTheBaseOntoTheTruthAndSharpDropsItsSpread) {
-  prediction::Observation obs;
-  obs.t0_s = 1.0;
-  core::AgentTrack a;
-  a.id = 3;
-  a.append(0.6, {0.0, 0.0});
-  a.append(1.0, {0.4, 0.0});
-  obs.agents = {a};
+  const prediction::Observation obs = oneWalker(3);
   core::AgentTrack future;
   future.id = 3;
   future.append(1.4, {1.0, 0.5});
@@ -160,8 +152,12 @@ TEST(LoopPredictors, TrueMeanMovesTheBaseOntoTheTruthAndSharpDropsItsSpread) {
 
 TEST(LoopPredictors, TransformNamesTakeAnOfflineBaseThatDoesNotSeeTheFuture) {
   EXPECT_EQ(loopPredictorsProblem({"truemean_cv", "sharp_covnet_gsm", "cv", "truemean0.5_cv"}), "");
-  for (const char* bad : {"truemean9_cv", "truemeanx_cv", "truemean0_cv", "truemean0.5_"})
-    EXPECT_NE(loopPredictorsProblem({bad}), "") << bad;
+  for (const char* bad : {"truemean9_cv", "truemeanx_cv", "truemean0_cv", "truemeannan_cv"})
+    EXPECT_NE(loopPredictorsProblem({bad}).find("spread scale"), std::string::npos) << bad;
+  EXPECT_NE(loopPredictorsProblem({"truemean0.5_"}), "");
+  EXPECT_NE(
+      test::errorOf([] { makeLoopPredictor("truemean9_cv", modelsDir(), "eth"); }).find("(0, 4]"),
+      std::string::npos);
   EXPECT_TRUE(isOracleLoopPredictor("truemean0.25_cv"));
   EXPECT_EQ(makeLoopPredictor("truemean0.25_cv", modelsDir(), "eth")->name(), "truemean0.25_cv");
   EXPECT_NE(loopPredictorsProblem({"truemean_nope"}).find("unknown base"), std::string::npos);

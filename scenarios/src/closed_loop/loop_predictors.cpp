@@ -125,13 +125,16 @@ std::string knownLoopPredictors() {
 }
 
 /// A diagnostic transform's name taken apart: `truemean_<base>`, `truemean<S>_<base>` (the
-/// spread scaled by S) or `sharp_<base>`; an empty base when the name is none of them.
+/// spread scaled by S) or `sharp_<base>`; an empty base when the name is none of them, and a
+/// problem when it is one but cannot be built (a bad S, an unknown or oracle base).
 struct TransformName {
   bool truemean = false;
   double spread_scale = 1.0;
   std::string base;
+  std::string problem;
 };
 
+/// The name's parts, its base not checked.
 TransformName parseTransformName(const std::string& name) {
   TransformName t;
   const std::string sharp = kSharpPrefix;
@@ -144,36 +147,36 @@ TransformName parseTransformName(const std::string& name) {
   if (name.compare(0, stem.size(), stem) != 0) return t;
   const std::size_t cut = name.find('_', stem.size());
   if (cut == std::string::npos || cut + 1 >= name.size()) return t;
+  t.truemean = true;
+  t.base = name.substr(cut + 1);
   if (cut > stem.size()) {
     double scale = 0.0;
     if (!core::parseFiniteNumber(name.substr(stem.size(), cut - stem.size()), &scale).empty() ||
         !(scale > 0.0 && scale <= kMaxSpreadScale))
-      return t;
+      t.problem = "'" + name.substr(0, 60) + "': the spread scale S of truemean<S>_<base> must be" +
+                  " a number in (0, " + core::formatBound(kMaxSpreadScale) + "]";
     t.spread_scale = scale;
   }
-  t.truemean = true;
-  t.base = name.substr(cut + 1);
   return t;
 }
 
-/// The base of a diagnostic transform's name, else "".
-std::string transformBase(const std::string& name) { return parseTransformName(name).base; }
+/// parseTransformName, with the base checked: registered, and no oracle.
+TransformName checkedTransformName(const std::string& name) {
+  TransformName t = parseTransformName(name);
+  if (t.base.empty() || !t.problem.empty()) return t;
+  auto& registry = prediction::PredictorRegistry::instance();
+  if (!registry.contains(t.base))
+    t.problem = "unknown base predictor '" + t.base.substr(0, 40) + "' in '" + name.substr(0, 60) +
+                "' (known: " + knownLoopPredictors() + ")";
+  else if (registry.entry(t.base).oracle)
+    t.problem = "'" + name.substr(0, 60) + "': the base must not see the future";
+  return t;
+}
 
 /// Whether `name` is a `truemean[S]_<base>` transform.
 bool isTrueMean(const std::string& name) {
   const TransformName t = parseTransformName(name);
-  return t.truemean && !t.base.empty();
-}
-
-/// Empty when `base` may be transformed: registered, and no oracle.
-std::string transformBaseProblem(const std::string& name, const std::string& base) {
-  auto& registry = prediction::PredictorRegistry::instance();
-  if (!registry.contains(base))
-    return "unknown base predictor '" + base.substr(0, 40) + "' in '" + name.substr(0, 60) +
-           "' (known: " + knownLoopPredictors() + ")";
-  if (registry.entry(base).oracle)
-    return "'" + name.substr(0, 60) + "': the base must not see the future";
-  return "";
+  return t.truemean && t.problem.empty();
 }
 
 }  // namespace
@@ -182,9 +185,8 @@ std::string loopPredictorsProblem(const std::vector<std::string>& names) {
   const auto known = loopPredictorNames();
   for (const auto& p : names) {
     if (std::find(known.begin(), known.end(), p) != known.end()) continue;
-    if (const std::string base = transformBase(p); !base.empty()) {
-      if (const std::string problem = transformBaseProblem(p, base); !problem.empty())
-        return problem;
+    if (const TransformName t = checkedTransformName(p); !t.base.empty()) {
+      if (!t.problem.empty()) return t.problem;
       continue;
     }
     return "unknown predictor '" + p.substr(0, 40) + "' (known: " + knownLoopPredictors() + ")";
@@ -197,15 +199,14 @@ std::unique_ptr<prediction::Predictor> makeLoopPredictor(
     const prediction::PredictorOptions& options) {
   if (name == kNoPredictorName) return nullptr;
   auto& registry = prediction::PredictorRegistry::instance();
-  if (const std::string base = transformBase(name); !base.empty() && !registry.contains(name)) {
-    if (const std::string problem = transformBaseProblem(name, base); !problem.empty())
-      throw Error(problem);
-    auto inner = prediction::makePredictor(base, models_dir, model_set, options);
+  if (const TransformName t = checkedTransformName(name);
+      !t.base.empty() && !registry.contains(name)) {
+    if (!t.problem.empty()) throw Error(t.problem);
+    auto inner = prediction::makePredictor(t.base, models_dir, model_set, options);
     if (dynamic_cast<const prediction::OnlinePredictor*>(inner.get()) != nullptr)
       throw Error("'" + name.substr(0, 60) +
                   "': the base must not learn online (the transform would hide its reveals)");
-    if (const TransformName t = parseTransformName(name); t.truemean)
-      return std::make_unique<TrueMeanPredictor>(std::move(inner), t.spread_scale);
+    if (t.truemean) return std::make_unique<TrueMeanPredictor>(std::move(inner), t.spread_scale);
     return std::make_unique<SharpPredictor>(std::move(inner));
   }
   if (name == FuturePredictor::kName && !registry.contains(name))
