@@ -67,6 +67,11 @@ void addCalibrateCommand(CLI::App& root, CommandList& commands) {
                        "benchmark scene, as the nested selection does) or file (each val file)")
            ->check(CLI::IsMember({"file", "scene"})),
        {"ogsm"}},
+      {cmd->add_flag("--reveal-each-step", o.reveal_each_step,
+                     "ogsm: the held-out walks also reveal each step of a prediction once its own "
+                     "time has passed, as `covnav evaluate --reveal-each-step` and the loop's "
+                     "--reveal-each-step do"),
+       {"ogsm"}},
       {cmd->add_option("--seed", o.seed, "conf: seed of the one-window-per-pedestrian choice")
            ->transform(seedRange()),
        {"conf"}}};

@@ -31,6 +31,8 @@ struct EvaluateArgs {
   double probe_radius = 0.6;
   int probes = 4;
   std::string part = "test";  ///< test, or the selection / calibration half of val
+  std::vector<double> prior_strengths, forgettings;  ///< nested: the online rows' grid
+  bool reveal_each_step = false;
 };
 
 int runEvaluate(const EvaluateArgs& args) {
@@ -51,6 +53,9 @@ int runEvaluate(const EvaluateArgs& args) {
   options.risk_calibration = args.risk_calibration;
   options.probe_radius_m = args.probe_radius;
   options.probes_per_step = args.probes;
+  options.prior_strengths = args.prior_strengths;
+  options.forgettings = args.forgettings;
+  options.reveal_each_step = args.reveal_each_step;
   options.on_written = [](const std::string& path) { std::cerr << "wrote " << path << "\n"; };
   const auto evaluation = scenarios::evaluatePredictors(options);
   std::cout << scenarios::evaluationTables(evaluation);
@@ -107,10 +112,28 @@ void addEvaluateCommand(CLI::App& root, CommandList& commands) {
       cmd->add_option("--probes", args->probes,
                       "with --risk-calibration: probe discs per prediction step (default 4)")
           ->transform(integerIn(1, 1000));
+  CLI::Option* strengths =
+      cmd->add_option(
+             "--prior-strengths", args->prior_strengths,
+             "with --part nested: the Dirichlet prior strengths the online rows choose from "
+             "inside each fold (default: covnav calibrate ogsm's grid)")
+          ->transform(numberIn(1e-6, 1e9));
+  CLI::Option* forgettings =
+      cmd->add_option(
+             "--forgettings", args->forgettings,
+             "with --part nested: the forgetting factors in (0, 1] they choose from (default: "
+             "covnav calibrate ogsm's grid)")
+          ->transform(numberIn(1e-6, 1.0));
+  cmd->add_flag("--reveal-each-step", args->reveal_each_step,
+                "online predictors also learn each step of a prediction once its own time has "
+                "passed, not only whole windows once their horizon has (docs/calibration.md)");
   cmd->footer(kPredictorsFooter);
-  commands.push_back({cmd, [args, radius, probes] {
+  commands.push_back({cmd, [args, radius, probes, strengths, forgettings] {
                         requireCombination(radius, args->risk_calibration, "--risk-calibration");
                         requireCombination(probes, args->risk_calibration, "--risk-calibration");
+                        const bool nested = args->part == "nested";
+                        requireCombination(strengths, nested, "--part nested");
+                        requireCombination(forgettings, nested, "--part nested");
                         return runEvaluate(*args);
                       }});
 }

@@ -334,6 +334,10 @@ void addBudgetAndWatchOptions(CLI::App* app, RunArgs* a) {
                   "watches before each drive, learning from the outcomes observed by its start; "
                   "its rows are named '... watch Ss' (default 0: none; docs/closed_loop.md)")
       ->check(CLI::Range(0.0, 600.0));
+  app->add_flag("--reveal-each-step", a->options.reveal_each_step,
+                "an online-adaptive predictor also learns each step of its earlier predictions "
+                "once the step's time has passed, not only whole predictions once their horizon "
+                "has; its rows are named '... each-step' (docs/closed_loop.md)");
 }
 
 void addRunCommand(CLI::App& root, CommandList& commands) {

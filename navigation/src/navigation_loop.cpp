@@ -126,35 +126,59 @@ NavigationLoop::NavigationLoop(const planner::PlanningWorld& world,
   online_ = predictor;
 }
 
+namespace {
+
+/// The agent's observed positions at the prediction's step times, up to the first step after
+/// t_s or outside the track's samples (no extrapolation past the last one).
+std::vector<Eigen::Vector2d> observedTruth(const core::PredictedTrajectory& p,
+                                           const core::AgentTrack* track, double t_s) {
+  std::vector<Eigen::Vector2d> truth;
+  if (track == nullptr || track->empty()) return truth;
+  for (std::size_t k = 0; k < p.steps.size(); ++k) {
+    const double tk = p.timeOf(k);
+    if (tk < track->t_s.front() - 1e-9 || tk > track->t_s.back() + 1e-9 || tk > t_s + 1e-9) break;
+    truth.push_back(positionAt(track->t_s, track->p_world, tk));
+  }
+  return truth;
+}
+
+const core::AgentTrack* trackOf(const std::vector<core::AgentTrack>& tracks, int id) {
+  const core::AgentTrack* track = nullptr;
+  for (const auto& a : tracks)
+    if (a.id == id) track = &a;
+  return track;
+}
+
+}  // namespace
+
 void NavigationLoop::revealMatured(const std::vector<core::AgentTrack>& tracks, double t_s) {
   while (!pending_.empty()) {
-    const core::PredictedTrajectory& p = pending_.front();
+    const core::PredictedTrajectory& p = pending_.front().prediction;
     if (p.steps.empty() || p.timeOf(p.steps.size() - 1) > t_s + 1e-6) break;
-    const core::AgentTrack* track = nullptr;
-    for (const auto& a : tracks)
-      if (a.id == p.agent_id) track = &a;
+    const core::AgentTrack* track = trackOf(tracks, p.agent_id);
     // Still tracked, but the newest sample is older than the last step (a cycle between two of
     // the tracker's frames): wait for the next cycle (the later predictions are later still).
     const double t_last = p.timeOf(p.steps.size() - 1);
     if (track != nullptr && !track->empty() && track->t_s.back() < t_last - 1e-9 &&
         track->t_s.back() >= t_s - options_.presence_s - 1e-9)
       break;
-    std::vector<Eigen::Vector2d> truth;
-    if (track != nullptr && !track->empty()) {
-      for (std::size_t k = 0; k < p.steps.size(); ++k) {
-        const double tk = p.timeOf(k);
-        // Observed samples only: no extrapolation past the last one (an agent lost early).
-        if (tk < track->t_s.front() - 1e-9 || tk > track->t_s.back() + 1e-9 || tk > t_s + 1e-9)
-          break;
-        truth.push_back(positionAt(track->t_s, track->p_world, tk));
-      }
-    }
+    const std::vector<Eigen::Vector2d> truth = observedTruth(p, track, t_s);
     const bool complete = truth.size() == p.steps.size();
     if (!truth.empty() && (complete || !options_.reveal_complete_only)) {
       online_->reveal(p, truth);
       ++revealed_;
     }
     pending_.pop_front();
+  }
+  if (!options_.reveal_each_step) return;
+  // The observed steps of the predictions still held, each once.
+  for (Pending& held : pending_) {
+    const core::PredictedTrajectory& p = held.prediction;
+    if (p.steps.empty() || p.timeOf(held.revealed_steps) > t_s + 1e-6) continue;
+    const std::vector<Eigen::Vector2d> truth = observedTruth(p, trackOf(tracks, p.agent_id), t_s);
+    if (truth.size() <= held.revealed_steps) continue;
+    online_->revealSoFar(p, truth);
+    held.revealed_steps = truth.size();
   }
 }
 
@@ -201,7 +225,7 @@ void NavigationLoop::holdForReveal(const std::vector<core::PredictedTrajectory>&
           a->t_s.back() < observation.t0_s - observation.dt_s - 1e-6)
         continue;
     }
-    pending_.push_back(p);
+    pending_.push_back({p, 0});
   }
 }
 

@@ -163,6 +163,7 @@ class Evaluator {
       : options_(options), rows_(*rows) {
     mopts_.bootstrap_replicates = options.bootstrap;
     eopts_.progress = options.progress;
+    eopts_.reveal_each_step = options.reveal_each_step;
   }
 
   /// The nested part of one split: each training scene held out in turn, its selection half
@@ -176,6 +177,9 @@ class Evaluator {
     no.base = nestedBase(options_.predictors.front());
     no.predictors = options_.predictors;
     no.progress = options_.progress;
+    if (!options_.prior_strengths.empty()) no.fit.prior_strengths = options_.prior_strengths;
+    if (!options_.forgettings.empty()) no.fit.forgettings = options_.forgettings;
+    no.fit.reveal_each_step = options_.reveal_each_step;
     auto folds = pred::nestedSelectionFolds(no);
     for (std::size_t pi = 0; pi < options_.predictors.size(); ++pi) {
       const auto& name = options_.predictors[pi];
@@ -323,7 +327,16 @@ std::string PredictorEvaluationOptions::validate() const {
                " or " + base + "_gsm, _ogsm, _igsm)";
       }
     }
+  } else if (!prior_strengths.empty() || !forgettings.empty()) {
+    return "prior strengths and forgettings are chosen from only in the nested part";
   }
+  pred::CalibrateOptions grid;
+  grid.data_root = grid.models_dir = grid.base = "-";
+  grid.model_set = "eth";  // only the grid is checked here
+  grid.method = "ogsm";
+  if (!prior_strengths.empty()) grid.prior_strengths = prior_strengths;
+  if (!forgettings.empty()) grid.forgettings = forgettings;
+  if (const std::string why = grid.validate(); !why.empty()) return why;
   if (risk_calibration && !(probe_radius_m > 0.0)) return "the probe radius must be positive";
   if (risk_calibration && probes_per_step < 1) return "at least one probe per step is needed";
   return "";

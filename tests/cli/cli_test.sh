@@ -36,6 +36,8 @@ expect 2 "unknown predictor 'nope'" -- "$covnav" bench predict --predictor nope
 expect 2 "method" -- "$covnav" calibrate nomethod --base cv --split eth
 expect 2 "unknown predictor 'nope'" -- "$covnav" calibrate gsm --base nope --split eth
 expect 2 "part" -- "$covnav" evaluate --predictor cv --split eth --part train
+expect 2 "prior-strengths has no effect without --part nested" -- "$covnav" evaluate --predictor cv_igsm --split eth --prior-strengths 3
+expect 2 "forgettings" -- "$covnav" evaluate --predictor cv_igsm --split eth --part nested --forgettings 1.5
 
 # A data root of synthetic files: bad input gets file:line, good input gets its own row.
 mkdir -p "$tmp/data/eth/train" "$tmp/data/eth/val" "$tmp/data/eth/test"

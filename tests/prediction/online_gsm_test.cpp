@@ -91,6 +91,35 @@ TEST_P(OgsmBothUpdaters, AbsorbsEveryOutcomeOnceFromConcurrentThreads) {
   EXPECT_NE(ogsm->weightsOf(0, 0), w);
 }
 
+TEST_P(OgsmBothUpdaters, LearnsEachStepOnceWhenRevealedStepByStep) {
+  // revealSoFar() with growing prefixes, then reveal() of the whole outcome, learns every step
+  // once: the weights equal those of one whole reveal, a prefix revealed again adds nothing, and
+  // the prediction stays held until reveal().
+  COVNAV_REQUIRE_FILE(std::string(COVNAV_TEST_MODELS_DIR) + "/cv_gsm_eth.json");
+  auto whole = makeCvOgsm(GetParam()), steps = makeCvOgsm(GetParam());
+  const auto preds = whole->predict(walkers(3.0, 0));
+  ASSERT_EQ(steps->predict(walkers(3.0, 0)).size(), preds.size());
+  std::mt19937_64 rng(9);
+  std::vector<std::vector<Eigen::Vector2d>> truths;
+  for (const auto& p : preds) truths.push_back(truthOf(p, rng));
+  for (std::size_t i = 0; i < preds.size(); ++i) whole->reveal(preds[i], truths[i]);
+  const auto prefix = [&](std::size_t i, std::size_t n) {
+    return std::vector<Eigen::Vector2d>(truths[i].begin(), truths[i].begin() + n);
+  };
+  for (std::size_t n : {std::size_t{3}, std::size_t{3}, std::size_t{8}}) {
+    for (std::size_t i = 0; i < preds.size(); ++i) steps->revealSoFar(preds[i], prefix(i, n));
+  }
+  EXPECT_EQ(steps->absorbed(), preds.size() * 8);
+  EXPECT_EQ(steps->pending(), preds.size());
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(steps->weightsOf(0, k), whole->weightsOf(0, k)) << k;
+  EXPECT_NE(steps->weightsOf(0, 10), whole->weightsOf(0, 10));  // not revealed yet
+  for (std::size_t i = 0; i < preds.size(); ++i) steps->reveal(preds[i], truths[i]);
+  EXPECT_EQ(steps->absorbed(), whole->absorbed());
+  EXPECT_EQ(steps->pending(), 0u);
+  EXPECT_EQ(steps->unmatched(), 0u);
+  for (int k = 0; k < 12; ++k) EXPECT_EQ(steps->weightsOf(0, k), whole->weightsOf(0, k)) << k;
+}
+
 INSTANTIATE_TEST_SUITE_P(OgsmPredictor, OgsmBothUpdaters, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "igsm" : "ogsm"; });
 

@@ -207,11 +207,22 @@ TEST(PredictorContract, OnlinePredictorsReadOnlyRevealedOutcomes) {
       for (auto& p : f.p_world) p += Eigen::Vector2d(z(rng), z(rng));
     }
   }
+  // Revealed step by step (EvaluationOptions::reveal_each_step), each future position after T
+  // moves: no prediction at t0 <= T may change.
+  auto moved_steps = windows;
+  for (auto& w : moved_steps) {
+    for (auto& f : w.future) {
+      for (std::size_t k = 0; k < f.p_world.size(); ++k) {
+        if (f.t_s[k] > T + 1e-9) f.p_world[k] += Eigen::Vector2d(z(rng), z(rng));
+      }
+    }
+  }
   using Key = std::tuple<std::string, std::int64_t, std::size_t>;
-  auto run = [&](Predictor& p, const std::vector<Window>& ws) {
+  auto run = [&](Predictor& p, const std::vector<Window>& ws, bool each_step = false) {
     std::map<Key, covnav::core::PredictedTrajectory> out;
     EvaluationOptions o;
     o.progress = false;
+    o.reveal_each_step = each_step;
     visitPredictions(
         p, ws,
         [&](const Window& w, std::size_t idx, const auto& pred) {
@@ -245,6 +256,21 @@ TEST(PredictorContract, OnlinePredictorsReadOnlyRevealedOutcomes) {
       }
     }
     EXPECT_GT(later_changed, 0) << name << " never adapted to the revealed outcomes";
+    const auto c = run(*predictor, windows, true), d = run(*predictor, moved_steps, true);
+    int later_steps_changed = 0;
+    for (const auto& w : windows) {
+      for (std::size_t idx : w.targets) {
+        const Key key{w.scene, w.first_frame, idx};
+        const bool same = samePrediction({c.at(key)}, {d.at(key)});
+        if (w.observation.t0_s <= T + 1e-9) {
+          EXPECT_TRUE(same) << name << " (each step): window at t0 " << w.observation.t0_s
+                            << " changed although only positions after " << T << " moved";
+        } else {
+          later_steps_changed += !same;
+        }
+      }
+    }
+    EXPECT_GT(later_steps_changed, 0) << name << " (each step) never adapted";
     // Offline scoring of an online predictor is refused.
     EXPECT_THROW(scoreWindows(static_cast<const Predictor&>(*predictor), windows), covnav::Error);
   }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <random>
 #include <set>
 #include <sstream>
@@ -864,6 +865,11 @@ class RecordingOnlinePredictor final : public prediction::OnlinePredictor {
               const std::vector<Eigen::Vector2d>& truth) override {
     reveals.push_back({p, truth, now_s});
   }
+  std::vector<Reveal> so_far;  // revealSoFar() calls
+  void revealSoFar(const core::PredictedTrajectory& p,
+                   const std::vector<Eigen::Vector2d>& truth) override {
+    so_far.push_back({p, truth, now_s});
+  }
 };
 
 }  // namespace
@@ -874,9 +880,9 @@ namespace {
 /// t = 3.2 to 12 s: agent 1 walks the whole time, agent 2 is lost at t = 6 s, agent 3 appears
 /// at t = 4 s. Before watch_until the loop only watches (NavigationLoop::watch), then it drives.
 /// Returns what was revealed.
-std::vector<RecordingOnlinePredictor::Reveal> revealsOfThreeWalkers(bool complete_only,
-                                                                    double watch_until = 0.0,
-                                                                    double offset_s = 0.0) {
+std::vector<RecordingOnlinePredictor::Reveal> revealsOfThreeWalkers(
+    bool complete_only, double watch_until = 0.0, double offset_s = 0.0,
+    std::vector<RecordingOnlinePredictor::Reveal>* so_far = nullptr) {
   auto walker = [](int id, double t_begin, double t_end, double y) {
     core::AgentTrack a;
     a.id = id;
@@ -900,6 +906,7 @@ std::vector<RecordingOnlinePredictor::Reveal> revealsOfThreeWalkers(bool complet
   options.planner.iterations = 50;
   options.planner.refine_iterations = 1;
   options.reveal_complete_only = complete_only;
+  options.reveal_each_step = so_far != nullptr;
   NavigationLoop loop(world, &predictor, options);
   const planner::PlanGoal goal{Eigen::Vector2d(5.0, 0.0), 0.3};
   planner::RobotState robot;
@@ -927,6 +934,7 @@ std::vector<RecordingOnlinePredictor::Reveal> revealsOfThreeWalkers(bool complet
       EXPECT_NEAR((r.truth[k] - Eigen::Vector2d(-4.0 + 0.8 * tk, y)).norm(), 0.0, 1e-9);
     }
   }
+  if (so_far != nullptr) *so_far = predictor.so_far;
   return predictor.reveals;
 }
 
@@ -936,6 +944,42 @@ int revealsOf(const std::vector<RecordingOnlinePredictor::Reveal>& reveals, int 
 }
 
 }  // namespace
+
+TEST(NavigationLoop, RevealedStepByStepEachObservedStepIsShownOnceItsTimeHasPassed) {
+  // NavigationLoopOptions::reveal_each_step: each held prediction's observed steps are shown
+  // through revealSoFar() from the cycle after their time, each prefix longer than the last
+  // shown for that prediction, never a step after the cycle's time or after the agent was lost;
+  // the whole reveals are those of the default.
+  std::vector<RecordingOnlinePredictor::Reveal> so_far;
+  const auto whole = revealsOfThreeWalkers(true, 0.0, 0.0, &so_far);
+  EXPECT_EQ(whole.size(), revealsOfThreeWalkers(true).size());
+  std::map<std::pair<int, long long>, std::size_t> shown;
+  int before_horizon = 0;
+  for (const auto& r : so_far) {
+    const auto& p = r.prediction;
+    ASSERT_FALSE(r.truth.empty());
+    auto& n = shown[{p.agent_id, std::llround(p.t0_s * 1e6)}];
+    EXPECT_GT(r.truth.size(), n) << "a prefix shown again";
+    n = r.truth.size();
+    const double y = p.agent_id == 1 ? 3.0 : p.agent_id == 2 ? -3.0 : 6.0;
+    for (std::size_t k = 0; k < r.truth.size(); ++k) {
+      const double tk = p.timeOf(k);
+      EXPECT_LE(tk, r.shown_at_s + 1e-9);
+      if (p.agent_id == 2) EXPECT_LE(tk, 6.0 + 1e-9);
+      EXPECT_NEAR((r.truth[k] - Eigen::Vector2d(-4.0 + 0.8 * tk, y)).norm(), 0.0, 1e-9);
+    }
+    before_horizon += r.shown_at_s < p.timeOf(p.steps.size() - 1) - 1e-6;
+  }
+  EXPECT_GT(before_horizon, 0);
+  // Agent 1's first step of the prediction at t0 = 3.2 s is shown at 3.6 s, 4.4 s before its
+  // horizon ends.
+  bool first_step = false;
+  for (const auto& r : so_far) {
+    first_step |= r.prediction.agent_id == 1 && std::abs(r.prediction.t0_s - 3.2) < 1e-9 &&
+                  std::abs(r.shown_at_s - 3.6) < 1e-9 && r.truth.size() == 1;
+  }
+  EXPECT_TRUE(first_step);
+}
 
 TEST(NavigationLoop, OnlinePredictorIsShownMaturedPredictionsWithObservedTruthOnly) {
   // Agent 1 was predicted at every cycle; those from t0 <= 12 - 4.8 s have matured.

@@ -112,4 +112,40 @@ TEST(PredictorEvaluation, NestedRowsWriteTheirFoldsAndTheOnlineParametersChosenI
   EXPECT_FALSE(j["rows"][2].contains("nested_folds"));
 }
 
+TEST(PredictorEvaluation, ANestedGridOfOnePairScoresThatPairInEveryFold) {
+  // `covnav evaluate --part nested --prior-strengths L --forgettings R`: every fold's online row
+  // uses the one pair given (so pairs can be compared held out on the training scenes); a grid
+  // outside the nested part, or a forgetting outside (0, 1], is refused before any work.
+  covnav::scenarios::PredictorEvaluationOptions bad;
+  bad.predictors = {"cv_igsm"};
+  bad.split = "eth";
+  bad.prior_strengths = {30};
+  EXPECT_NE(bad.validate().find("only in the nested part"), std::string::npos) << bad.validate();
+  bad.part = "nested";
+  EXPECT_EQ(bad.validate(), "");
+  bad.forgettings = {1.5};
+  EXPECT_NE(bad.validate().find("(0, 1]"), std::string::npos) << bad.validate();
+  COVNAV_REQUIRE_SHARED_DATA(data);
+  covnav::scenarios::PredictorEvaluationOptions o;
+  o.predictors = {"cv_igsm"};
+  o.split = "zara1";
+  o.part = "nested";
+  o.data_root = data;
+  o.models_dir = std::string(COVNAV_TEST_SOURCE_ROOT) + "/models";
+  o.bootstrap = 10;
+  o.progress = false;
+  o.prior_strengths = {30};
+  o.forgettings = {0.995};
+  const auto ev = covnav::scenarios::evaluatePredictors(o);
+  int folds = 0;
+  for (const auto& row : ev.rows) {
+    for (const auto& f : row.nested_folds) {
+      EXPECT_EQ(f.prior_strength, 30.0) << f.held_out;
+      EXPECT_EQ(f.forgetting, 0.995) << f.held_out;
+      ++folds;
+    }
+  }
+  EXPECT_GE(folds, 4);  // zara1's four training scenes, in every agent set's row
+}
+
 }  // namespace

@@ -136,6 +136,7 @@ void visitPredictions(Predictor& predictor, const std::vector<Window>& windows,
     double end_s;
     const Window* window;
     std::vector<core::PredictedTrajectory> preds;
+    std::size_t revealed = 0;  // steps revealed so far by revealSoFar()
   };
   std::deque<Pending> pending;  // in t0 order, so in end order
   core::ProgressBar bar(options.label.empty() ? predictor.name() : options.label, windows.size(),
@@ -156,6 +157,19 @@ void visitPredictions(Predictor& predictor, const std::vector<Window>& windows,
         online->reveal(p.preds[idx], truthOf(p.window->future[idx]));
       }
       pending.pop_front();
+    }
+    // The steps of the windows still pending whose times have passed (t0' + (k + 1) dt <= t0).
+    for (Pending& p : pending) {
+      if (!options.reveal_each_step) break;
+      const auto n = static_cast<std::size_t>(
+          std::floor((t0 - p.window->observation.t0_s) / p.window->observation.dt_s + 1e-6));
+      if (n <= p.revealed) continue;
+      for (std::size_t idx : p.window->targets) {
+        auto y = truthOf(p.window->future[idx]);
+        y.resize(std::min(y.size(), n));
+        online->revealSoFar(p.preds[idx], y);
+      }
+      p.revealed = n;
     }
     auto preds = predictWindow(predictor, w);
     for (std::size_t idx : w.targets) visit(w, idx, preds[idx]);

@@ -302,6 +302,16 @@ void OgsmPredictor::reset() {
 
 void OgsmPredictor::reveal(const core::PredictedTrajectory& prediction,
                            const std::vector<Eigen::Vector2d>& truth) {
+  absorb(prediction, truth, true);
+}
+
+void OgsmPredictor::revealSoFar(const core::PredictedTrajectory& prediction,
+                                const std::vector<Eigen::Vector2d>& truth) {
+  absorb(prediction, truth, false);
+}
+
+void OgsmPredictor::absorb(const core::PredictedTrajectory& prediction,
+                           const std::vector<Eigen::Vector2d>& truth, bool whole) {
   for (const auto& y : truth) {
     if (!y.allFinite()) throw Error(name_ + ": revealed a non-finite true position");
   }
@@ -320,16 +330,17 @@ void OgsmPredictor::reveal(const core::PredictedTrajectory& prediction,
     return;
   }
   const BaseRecord& b = it->second.base;
-  const std::size_t n =
-      std::min({truth.size(), b.steps.size(), static_cast<std::size_t>(model_.horizon_steps)});
-  for (std::size_t k = 0; k < n; ++k) {
+  const std::size_t last = std::min(b.steps.size(), static_cast<std::size_t>(model_.horizon_steps));
+  const std::size_t n = std::min(truth.size(), last);
+  for (std::size_t k = it->second.revealed; k < n; ++k) {
     if (incremental_)
       inc_[b.motion_class][k].update(b.steps[k], truth[k]);
     else
       mix_[b.motion_class][k].update(b.steps[k], truth[k]);
     ++absorbed_;
   }
-  held_.erase(it);
+  it->second.revealed = std::max(it->second.revealed, n);
+  if (whole) held_.erase(it);
 }
 
 std::vector<double> OgsmPredictor::weightsOf(int motion_class, int step) const {
@@ -382,6 +393,9 @@ class Renamed final : public Base {
   }
   void reveal(const core::PredictedTrajectory& p, const std::vector<Eigen::Vector2d>& truth) {
     if constexpr (std::is_same_v<Base, OnlinePredictor>) inner_->reveal(p, truth);
+  }
+  void revealSoFar(const core::PredictedTrajectory& p, const std::vector<Eigen::Vector2d>& truth) {
+    if constexpr (std::is_same_v<Base, OnlinePredictor>) inner_->revealSoFar(p, truth);
   }
 
  private:

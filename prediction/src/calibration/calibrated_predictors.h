@@ -127,6 +127,9 @@ class OgsmPredictor final : public OnlinePredictor {
   void reset() override;
   void reveal(const core::PredictedTrajectory& prediction,
               const std::vector<Eigen::Vector2d>& truth) override;
+  /// Learns the steps of `truth` not yet learned for this prediction and keeps holding it.
+  void revealSoFar(const core::PredictedTrajectory& prediction,
+                   const std::vector<Eigen::Vector2d>& truth) override;
   /// The current weights (before pruning) of a motion class and step.
   std::vector<double> weightsOf(int motion_class, int step) const;
   /// Revealed truths absorbed so far (all classes and steps), and outcomes ignored.
@@ -137,9 +140,12 @@ class OgsmPredictor final : public OnlinePredictor {
 
  private:
   using Key = std::pair<int, long long>;  ///< agent id, t0 in microseconds
+  void absorb(const core::PredictedTrajectory& prediction,
+              const std::vector<Eigen::Vector2d>& truth, bool whole);
   struct Held {
     std::uint64_t seq = 0;
     BaseRecord base;
+    std::size_t revealed = 0;  ///< steps learned so far (revealSoFar)
   };
   std::string name_;
   std::unique_ptr<GsmPredictor> gsm_;

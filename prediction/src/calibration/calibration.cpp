@@ -400,9 +400,17 @@ GsmFit fitGsm(const std::vector<Point>& points, const std::function<bool(const P
   return out;
 }
 
-MetricsReport scoreOn(Predictor& p, const Half& h, std::vector<SampleScores>* keep = nullptr) {
+/// How the calibration walks run a predictor: no progress bar; online predictors learn each
+/// step as soon as its time has passed when the options ask for it.
+EvaluationOptions walkOptions(bool reveal_each_step = false) {
   EvaluationOptions eo;
   eo.progress = false;
+  eo.reveal_each_step = reveal_each_step;
+  return eo;
+}
+
+MetricsReport scoreOn(Predictor& p, const Half& h, std::vector<SampleScores>* keep = nullptr,
+                      const EvaluationOptions& eo = walkOptions()) {
   auto scores = scoreWindows(p, h.windows, eo);
   MetricsOptions mo;
   mo.bootstrap_replicates = 100;
@@ -575,13 +583,11 @@ std::vector<HeldOutFold> heldOutFolds(const CalibrateOptions& o, const Half& cal
 /// into *per_scene when given.
 double heldOutOnlineNll(const std::vector<HeldOutFold>& folds,
                         const std::function<std::unique_ptr<Predictor>(const HeldOutFold&)>& make,
-                        json* per_scene) {
+                        json* per_scene, const EvaluationOptions& eo) {
   double total = 0.0, count = 0.0;
   for (const auto& f : folds) {
     auto p = make(f);
     double s = 0.0, n = 0.0;
-    EvaluationOptions eo;
-    eo.progress = false;
     visitPredictions(
         *p, f.windows,
         [&](const Window& w, std::size_t idx, const core::PredictedTrajectory& pred) {
@@ -602,11 +608,10 @@ double heldOutOnlineNll(const std::vector<HeldOutFold>& folds,
 /// The metrics of a predictor over every fold's windows pooled (100 bootstrap replicates).
 MetricsReport heldOutMetrics(
     const std::vector<HeldOutFold>& folds,
-    const std::function<std::unique_ptr<Predictor>(const HeldOutFold&)>& make) {
+    const std::function<std::unique_ptr<Predictor>(const HeldOutFold&)>& make,
+    const EvaluationOptions& eo) {
   std::vector<SampleScores> all;
   for (const auto& f : folds) {
-    EvaluationOptions eo;
-    eo.progress = false;
     auto p = make(f);
     auto sc = scoreWindows(*p, f.windows, eo);
     all.insert(all.end(), sc.begin(), sc.end());
@@ -638,7 +643,7 @@ OnlinePair bestOnlinePair(const CalibrateOptions& o, const std::vector<HeldOutFo
                 name, std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), f.prior), trial,
                 incremental);
           },
-          tried ? &per_scene : nullptr);
+          tried ? &per_scene : nullptr, walkOptions(o.reveal_each_step));
       if (tried) {
         tried->push_back({{"prior_strength", lambda},
                           {"forgetting", rho},
@@ -665,7 +670,7 @@ void MethodFit::ogsm() {
   json static_scenes = json::object();
   const double static_nll = heldOutOnlineNll(
       folds, [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> { return gsmOf(f); },
-      &static_scenes);
+      &static_scenes, walkOptions());
   json tried = json::array();
   const OnlinePair best = bestOnlinePair(o, folds, sel, m, o.base + "_ogsm", false, &tried);
   const double best_nll = best.nll;
@@ -677,20 +682,24 @@ void MethodFit::ogsm() {
   rep["held_out_gsm_nll"] = {{"nll", static_nll}, {"per_scene", static_scenes}};
   rep["held_out_ogsm_nll"] = best_nll;
   // The chosen pair under the held-out protocol: coverage of the static and the online law.
+  const auto walk = walkOptions(o.reveal_each_step);
   const auto ho_gsm = heldOutMetrics(
-      folds, [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> { return gsmOf(f); });
-  const auto ho_ogsm =
-      heldOutMetrics(folds, [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> {
+      folds, [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> { return gsmOf(f); }, walk);
+  const auto ho_ogsm = heldOutMetrics(
+      folds,
+      [&](const HeldOutFold& f) -> std::unique_ptr<Predictor> {
         return std::make_unique<OgsmPredictor>(o.base + "_ogsm", gsmOf(f), m);
-      });
+      },
+      walk);
   rep["held_out_gsm"] = metricsJson(ho_gsm);
   rep["held_out_ogsm"] = metricsJson(ho_ogsm);
   // The deployed predictor (prior: the gsm of every calibration point) on the selection half.
   OgsmPredictor deployed(o.base + "_ogsm",
                          std::make_unique<GsmPredictor>(o.base + "_gsm", sel.replay(), gsm_model),
                          m);
-  const auto r = scoreOn(deployed, sel);
+  const auto r = scoreOn(deployed, sel, nullptr, walk);
   rep["selection"] = metricsJson(r);
+  rep["reveal_each_step"] = o.reveal_each_step;
   rep["gsm_command"] = gsm_model.command;
   summary << "prior strength " << m.prior_strength << ", forgetting " << m.forgetting << " of "
           << tried.size() << " pairs; held-out scenes (" << folds.size() << ") online NLL gsm "

@@ -162,6 +162,7 @@ std::string evaluationOptionsToJson(const EvaluationOptions& o) {
                   {"budget_pace", o.budget_pace},
                   {"budget_plan_delta", o.budget_plan_delta},
                   {"watch_s", o.watch_s},
+                  {"reveal_each_step", o.reveal_each_step},
                   {"controllers", o.controllers},
                   {"risk_temporal", o.risk_temporal},
                   {"episodes", o.episodes},
@@ -203,6 +204,7 @@ EvaluationOptions evaluationOptionsFromJson(const std::string& text) {
   readField(j, "budget_pace", &o.budget_pace);
   readField(j, "budget_plan_delta", &o.budget_plan_delta);
   readField(j, "watch_s", &o.watch_s);
+  readField(j, "reveal_each_step", &o.reveal_each_step);
   readField(j, "episodes", &o.episodes);
   readField(j, "only_episodes", &o.only_episodes);
   readField(j, "shard_index", &o.shard_index);
@@ -479,6 +481,7 @@ ClosedLoopOptions taskLoopOptions(const EvaluationOptions& o, const Scenario& s,
   if (o.budget_pace > 0.0) lo.budget_pace = o.budget_pace;
   if (o.budget_plan_delta >= 0.0) lo.budget_plan_delta = o.budget_plan_delta;
   lo.watch_s = o.watch_s;
+  lo.reveal_each_step = o.reveal_each_step;
   if (t.controller != "planner") return lo;
   lo.planner.risk.parseModel(t.risk_model);
   if (!o.risk_temporal.empty()) lo.planner.risk.parseTemporal(o.risk_temporal);

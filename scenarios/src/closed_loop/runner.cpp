@@ -142,6 +142,7 @@ std::string recordedRiskModel(const ClosedLoopOptions& o) {
     watch << " watch " << o.watch_s << "s";
     name += watch.str();
   }
+  if (o.reveal_each_step) name += " each-step";
   return name;
 }
 
@@ -428,6 +429,7 @@ NavigationLoopOptions EpisodeDrive::loopOptions() {
   lo.budget_plan_delta = options_.budget_plan_delta;
   lo.controller = options_.controller;
   lo.track_noise_m = options_.tracker.inflate_m;
+  lo.reveal_each_step = options_.reveal_each_step;
   // A tracker holds an agent for one step of its own rate (biwi_eth: 0.667 s).
   lo.presence_s = std::max(lo.prediction_dt_s, crowd_.dt_s) + 1e-6;
   // Through a tracker: its newest detection is its latency older, and a track is held through

@@ -80,6 +80,13 @@ struct NavigationLoopOptions {
   /// false reveals every matured prediction, with the steps its agent was seen for
   /// (session 16's loop: the updater also learned from agents just seen and agents lost early).
   bool reveal_complete_only = true;
+  /// Also reveal each step of a held prediction as soon as its time has passed and the tracker
+  /// has observed it (prediction::OnlinePredictor::revealSoFar), not only the whole prediction
+  /// once its horizon has: the predictor learns from outcomes 0.4 s old instead of 4.8 s.
+  /// With reveal_complete_only the held predictions are still those from full histories, but
+  /// the steps of one whose agent is lost early have been learned already. false (default):
+  /// whole predictions only.
+  bool reveal_each_step = false;
   /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
@@ -170,8 +177,9 @@ struct VelocityCommand {
 /// truth the tracker has observed since (the agent's samples up to now, interpolated at the
 /// prediction's step times; an agent lost early reveals the steps it was seen for, one never seen
 /// again reveals nothing; with NavigationLoopOptions::reveal_complete_only, the default, only
-/// predictions from a full history whose every step was observed are revealed). Only observed
-/// samples are revealed, never a future one. Not
+/// predictions from a full history whose every step was observed are revealed; with
+/// NavigationLoopOptions::reveal_each_step also each observed step of a held prediction once its
+/// time has passed). Only observed samples are revealed, never a future one. Not
 /// thread-safe: one loop per thread, and one online predictor per loop.
 class NavigationLoop final {
  public:
@@ -274,7 +282,11 @@ class NavigationLoop final {
   double promised_ = 0.0;
   std::optional<RiskBudget> budget_;
   prediction::OnlinePredictor* online_ = nullptr;  ///< the same object as predictor_
-  std::deque<core::PredictedTrajectory> pending_;  ///< predictions awaiting their truth
+  struct Pending {
+    core::PredictedTrajectory prediction;
+    std::size_t revealed_steps = 0;  ///< steps already revealed by revealSoFar()
+  };
+  std::deque<Pending> pending_;  ///< predictions awaiting their truth
   std::size_t revealed_ = 0;
   std::size_t watched_ = 0;  ///< watch() steps
   double last_watch_s_ = 0.0;

@@ -59,6 +59,9 @@ struct CalibrateOptions {
   /// uni_examples are never held out and stay in every fit) or "file" (each val file alone, the
   /// rule of the models made before: a held-out file's prior saw the other files of its scene).
   std::string held_out = "scene";
+  /// ogsm: the held-out walks also reveal each step of a prediction once its own time has
+  /// passed (EvaluationOptions::reveal_each_step), not only whole windows.
+  bool reveal_each_step = false;
   std::uint64_t val_seed = kValHalfSeed;  ///< the calibration / selection split of val
   std::uint64_t seed = 1;                 ///< conf: which window of each pedestrian is kept
   bool progress = true;

@@ -32,6 +32,14 @@ struct PredictorEvaluationOptions {
   /// (prediction::nestedSelectionFolds; one base and its _gsm, _ogsm, _igsm; no test files or
   /// dumps).
   std::string part = "test";
+  /// nested only: the prior strengths and forgettings the online rows choose from inside each
+  /// fold (empty: prediction::CalibrateOptions' grid, as `covnav calibrate ogsm`). One of each
+  /// scores that pair held out, the way to compare pairs on the training scenes.
+  std::vector<double> prior_strengths, forgettings;
+  /// Online predictors also learn each step of a prediction once its own time has passed
+  /// (prediction::EvaluationOptions::reveal_each_step), in every part; in the nested part the
+  /// folds choose their prior strength and forgetting on walks that do the same.
+  bool reveal_each_step = false;
   /// Also bins the exact collision probability of probe discs against the truth
   /// (collision::RiskCalibrationTally, docs/collision.md).
   bool risk_calibration = false;

@@ -30,6 +30,9 @@ struct EvaluationOptions {
   /// components (trajectron: 25) this is most of the scoring time; false leaves it NaN, for
   /// figures that do not use it.
   bool hdr_levels = true;
+  /// Online protocol: also reveal each step of a pending window once its own time has passed
+  /// (OnlinePredictor::revealSoFar), not only the whole window once its horizon has.
+  bool reveal_each_step = false;
 };
 
 /// Whether a predictor adapts to revealed outcomes (an OnlinePredictor).
@@ -45,8 +48,9 @@ using PredictionVisitor = std::function<void(const Window& window, std::size_t a
 /// in time order (by t0), and before predicting at t0 it is shown, through reveal(), the
 /// predictions and true futures of every earlier window of the scene whose future has ended,
 /// t0' + horizon * dt <= t0 (the position at t0 is part of the observation at t0), in t0 order;
-/// nothing else of the future ever reaches it. After the call the predictor holds the state of
-/// the last scene's walk.
+/// with `reveal_each_step`, also, through revealSoFar(), the steps of the windows still pending
+/// whose times are at most t0. Nothing else of the future ever reaches it. After the call the
+/// predictor holds the state of the last scene's walk.
 void visitPredictions(Predictor& predictor, const std::vector<Window>& windows,
                       const PredictionVisitor& visit, const EvaluationOptions& options = {});
 

@@ -79,6 +79,17 @@ class OnlinePredictor : public Predictor {
   /// only the steps it has. Throws covnav::Error on a non-finite truth.
   virtual void reveal(const core::PredictedTrajectory& prediction,
                       const std::vector<Eigen::Vector2d>& truth) = 0;
+  /// Reveals the first steps of an earlier prediction before its whole horizon has passed:
+  /// `truth[k]` for k < truth.size(), each once prediction.timeOf(k) has passed. A later call for
+  /// the same prediction with a longer truth adds only the new steps, and reveal() then adds the
+  /// rest, so every step is learned once (EvaluationOptions::reveal_each_step, the navigation
+  /// loop's NavigationLoopOptions::reveal_each_step). The default ignores it: a predictor that
+  /// learns only from whole outcomes waits for reveal().
+  virtual void revealSoFar(const core::PredictedTrajectory& prediction,
+                           const std::vector<Eigen::Vector2d>& truth) {
+    (void)prediction;
+    (void)truth;
+  }
 };
 
 }  // namespace covnav::prediction

@@ -51,6 +51,9 @@ struct EvaluationOptions {
   /// Seconds of the recording an online-adaptive predictor watches before each drive
   /// (ClosedLoopOptions::watch_s), in [0, 600]; 0: none.
   double watch_s = 0.0;
+  /// Online-adaptive predictors learn each step once its time has passed
+  /// (ClosedLoopOptions::reveal_each_step).
+  bool reveal_each_step = false;
   /// Who drives (navigation::controllerInfos()): "planner" runs the risk models, deltas and
   /// budgets above; a controller runs once per predictor and episode (no risk model, no delta),
   /// with the scenario's controller parameters when it names the same controller. Empty = each

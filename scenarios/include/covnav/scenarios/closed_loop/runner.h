@@ -67,6 +67,10 @@ struct ClosedLoopOptions {
   /// is unchanged by it). 0 (default): it starts from its prior.
   /// In [0, 600].
   double watch_s = 0.0;
+  /// An online-adaptive predictor also learns each step of its earlier predictions as soon as
+  /// the step's time has passed (navigation::NavigationLoopOptions::reveal_each_step), not only
+  /// whole predictions 4.8 s later; the rows are named "... each-step" (any predictor's).
+  bool reveal_each_step = false;
   /// Success: the goal reached within time_limit_factor x (straight-line distance / v_max).
   double time_limit_factor = kTimeLimitFactor;
   PedestrianMotion motion = PedestrianMotion::kReplay;
