@@ -137,6 +137,8 @@ std::vector<Field<navigation::NavigationLoopOptions>> loopFields() {
       COVNAV_FIELD(O, double, "risk_budget", risk_budget),
       COVNAV_FIELD(O, double, "budget_pace", budget_pace),
       COVNAV_FIELD(O, double, "budget_plan_delta", budget_plan_delta),
+      COVNAV_FIELD(O, bool, "reveal_complete_only", reveal_complete_only),
+      COVNAV_FIELD(O, bool, "reveal_each_step", reveal_each_step),
   };
   f.push_back(parsedField<O>(
       "controller", [](O& o, const std::string& v) { o.controller.name = v; },

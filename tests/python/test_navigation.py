@@ -50,6 +50,8 @@ def test_loop_options_are_keywords_with_the_cpp_validation():
     loop = make_loop(period_s=0.5, delta=0.1)
     assert loop.options["period_s"] == 0.5 and loop.options["delta"] == 0.1
     assert loop.options["controller"] == "planner"
+    assert loop.options["reveal_each_step"] is False
+    assert make_loop(reveal_each_step=True).options["reveal_each_step"] is True
     with pytest.raises(ValueError, match="period"):
         make_loop(period_s=0.0)
     with pytest.raises(ValueError, match=r"^delta must be in \(0, 1\), got 2$"):

@@ -56,7 +56,7 @@ def test_python_threads_run_while_covnav_plans_and_predicts():
 def test_two_planners_plan_concurrently():
     world = covnav.PlanningWorld(WORLD_BOUNDS)
     predictions = crowd_predictions()
-    planners = [covnav.Planner(iterations=3000) for _ in range(2)]
+    planners = [covnav.Planner(iterations=8000) for _ in range(2)]
     spans, results = [None, None], [None, None]
     started = threading.Event()
 
