@@ -162,6 +162,9 @@ elif [ "$group" = arrival_crossing ] || [ "$group" = arrival_replace ]; then
     "spread_s22|--predictor truemean0.5_covnet_gsm --predictor truemean0.25_covnet_gsm --risk-budget 0.05"
     # ... and covnet's own single Gaussian (no heavy components) around the true means
     "tails_s22|--predictor truemean_covnet --predictor covnet --risk-budget 0.05"
+    # session 23 (issue 28): the recommended predictor learning each step once its time has
+    # passed (--reveal-each-step), against igsm_s20 (whole predictions, 4.8 s later)
+    "igsm_each_s23|--predictor covnet_igsm --risk-budget 0.05 --risk-budget 0.01 --reveal-each-step"
   )
 elif [ "$group" = synthetic ]; then
   # Since session 18 the shipped crossing and plaza sets have walkers who come in from outside;

@@ -124,6 +124,9 @@ set_tests_properties(cli.TrainingSurvivesKill PROPERTIES TIMEOUT 600)
 # best-of), on hand-made rows.
 find_program(COVNAV_PYTHON3 python3 REQUIRED)
 add_test(NAME scripts.BestOf COMMAND ${COVNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/best_of_test.py)
+# The per-pair table of the online scale mixture's prior strength and forgetting (issue 28,
+# scripts/online_pairs.py): the rule's pick and the test counts, on hand-made rows.
+add_test(NAME scripts.OnlinePairs COMMAND ${COVNAV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/online_pairs_test.py)
 
 # Every tracked C++ file as clang-format writes it (scripts/check-format.sh names the ones that
 # are not, with the command that fixes them).
