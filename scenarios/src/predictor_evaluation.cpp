@@ -330,13 +330,8 @@ std::string PredictorEvaluationOptions::validate() const {
   } else if (!prior_strengths.empty() || !forgettings.empty()) {
     return "prior strengths and forgettings are chosen from only in the nested part";
   }
-  pred::CalibrateOptions grid;
-  grid.data_root = grid.models_dir = grid.base = "-";
-  grid.model_set = "eth";  // only the grid is checked here
-  grid.method = "ogsm";
-  if (!prior_strengths.empty()) grid.prior_strengths = prior_strengths;
-  if (!forgettings.empty()) grid.forgettings = forgettings;
-  if (const std::string why = grid.validate(); !why.empty()) return why;
+  if (std::string why = pred::onlineGridProblem(prior_strengths, forgettings); !why.empty())
+    return why;
   if (risk_calibration && !(probe_radius_m > 0.0)) return "the probe radius must be positive";
   if (risk_calibration && probes_per_step < 1) return "at least one probe per step is needed";
   return "";

@@ -240,37 +240,28 @@ TEST(PredictorContract, OnlinePredictorsReadOnlyRevealedOutcomes) {
     if (!isOnline(*predictor)) continue;
     ++online;
     checked.insert(name);
-    const auto a = run(*predictor, windows), b = run(*predictor, moved);
-    ASSERT_EQ(a.size(), b.size());
-    int later_changed = 0;
-    for (const auto& w : windows) {
-      for (std::size_t idx : w.targets) {
-        const Key key{w.scene, w.first_frame, idx};
-        const bool same = samePrediction({a.at(key)}, {b.at(key)});
-        if (w.observation.t0_s <= T + 1e-9) {
-          EXPECT_TRUE(same) << name << ": window at t0 " << w.observation.t0_s
-                            << " changed although only futures ending after " << T << " moved";
-        } else {
-          later_changed += !same;
+    // Predictions at t0 <= T must not change between the two walks; later ones must, somewhere.
+    const auto compare = [&](bool each_step, const std::vector<Window>& changed,
+                             const std::string& label, const std::string& what) {
+      const auto a = run(*predictor, windows, each_step), b = run(*predictor, changed, each_step);
+      ASSERT_EQ(a.size(), b.size());
+      int later_changed = 0;
+      for (const auto& w : windows) {
+        for (std::size_t idx : w.targets) {
+          const Key key{w.scene, w.first_frame, idx};
+          const bool same = samePrediction({a.at(key)}, {b.at(key)});
+          if (w.observation.t0_s <= T + 1e-9) {
+            EXPECT_TRUE(same) << label << ": window at t0 " << w.observation.t0_s
+                              << " changed although only " << what << " after " << T << " moved";
+          } else {
+            later_changed += !same;
+          }
         }
       }
-    }
-    EXPECT_GT(later_changed, 0) << name << " never adapted to the revealed outcomes";
-    const auto c = run(*predictor, windows, true), d = run(*predictor, moved_steps, true);
-    int later_steps_changed = 0;
-    for (const auto& w : windows) {
-      for (std::size_t idx : w.targets) {
-        const Key key{w.scene, w.first_frame, idx};
-        const bool same = samePrediction({c.at(key)}, {d.at(key)});
-        if (w.observation.t0_s <= T + 1e-9) {
-          EXPECT_TRUE(same) << name << " (each step): window at t0 " << w.observation.t0_s
-                            << " changed although only positions after " << T << " moved";
-        } else {
-          later_steps_changed += !same;
-        }
-      }
-    }
-    EXPECT_GT(later_steps_changed, 0) << name << " (each step) never adapted";
+      EXPECT_GT(later_changed, 0) << label << " never adapted to the revealed outcomes";
+    };
+    compare(false, moved, name, "futures ending");
+    compare(true, moved_steps, name + " (each step)", "positions");
     // Offline scoring of an online predictor is refused.
     EXPECT_THROW(scoreWindows(static_cast<const Predictor&>(*predictor), windows), covnav::Error);
   }

@@ -159,17 +159,17 @@ void visitPredictions(Predictor& predictor, const std::vector<Window>& windows,
       pending.pop_front();
     }
     // The steps of the windows still pending whose times have passed (t0' + (k + 1) dt <= t0).
-    for (Pending& p : pending) {
-      if (!options.reveal_each_step) break;
-      const auto n = static_cast<std::size_t>(
-          std::floor((t0 - p.window->observation.t0_s) / p.window->observation.dt_s + 1e-6));
-      if (n <= p.revealed) continue;
-      for (std::size_t idx : p.window->targets) {
-        auto y = truthOf(p.window->future[idx]);
-        y.resize(std::min(y.size(), n));
-        online->revealSoFar(p.preds[idx], y);
+    if (options.reveal_each_step) {
+      for (Pending& p : pending) {
+        const auto n = static_cast<std::size_t>(
+            std::floor((t0 - p.window->observation.t0_s) / p.window->observation.dt_s + 1e-6));
+        if (n <= p.revealed) continue;
+        for (std::size_t idx : p.window->targets) {
+          const auto& y = p.window->future[idx].p_world;
+          online->revealSoFar(p.preds[idx], {y.begin(), y.begin() + std::min(y.size(), n)});
+        }
+        p.revealed = n;
       }
-      p.revealed = n;
     }
     auto preds = predictWindow(predictor, w);
     for (std::size_t idx : w.targets) visit(w, idx, preds[idx]);

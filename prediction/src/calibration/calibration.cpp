@@ -40,6 +40,17 @@ std::string calibrationModelPath(const std::string& models_dir, const std::strin
   return (fs::path(models_dir) / (base + "_" + method + "_" + model_set + ".json")).string();
 }
 
+std::string onlineGridProblem(const std::vector<double>& prior_strengths,
+                              const std::vector<double>& forgettings) {
+  for (double l : prior_strengths) {
+    if (!(l > 0.0) || !std::isfinite(l)) return "prior strengths must be finite and > 0";
+  }
+  for (double r : forgettings) {
+    if (!(r > 0.0 && r <= 1.0)) return "forgetting factors must lie in (0, 1]";
+  }
+  return {};
+}
+
 std::string CalibrateOptions::validate() const {
   const auto& m = calibrationMethods();
   if (std::find(m.begin(), m.end(), method) == m.end()) {
@@ -60,12 +71,7 @@ std::string CalibrateOptions::validate() const {
   if (prior_strengths.empty() || forgettings.empty()) {
     return "ogsm needs at least one prior strength and one forgetting factor";
   }
-  for (double l : prior_strengths) {
-    if (!(l > 0.0) || !std::isfinite(l)) return "prior strengths must be finite and > 0";
-  }
-  for (double r : forgettings) {
-    if (!(r > 0.0 && r <= 1.0)) return "forgetting factors must lie in (0, 1]";
-  }
+  if (auto why = onlineGridProblem(prior_strengths, forgettings); !why.empty()) return why;
   if (held_out != "file" && held_out != "scene") return "held_out must be file or scene";
   return {};
 }

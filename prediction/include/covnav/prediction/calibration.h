@@ -69,6 +69,12 @@ struct CalibrateOptions {
   std::string validate() const;
 };
 
+/// Empty when every prior strength is finite and > 0 and every forgetting lies in (0, 1], else
+/// what is wrong (CalibrateOptions::validate, and the grids `covnav evaluate --part nested`
+/// takes). Empty lists are valid here.
+std::string onlineGridProblem(const std::vector<double>& prior_strengths,
+                              const std::vector<double>& forgettings);
+
 struct CalibrateReport {
   std::string model_path;
   std::string summary;  ///< a paragraph for the log and models/README.md
